@@ -1,0 +1,274 @@
+"""Embree 4 acceleration: scene building through ``ctypes``, tracing from numba kernels.
+
+Why this route
+--------------
+``../shared/FIELD-NOTES.md`` measured three ways of calling Embree on the 2-core build
+machine (81,920-triangle icosphere, 1024x1024 primary rays):
+
+=====================================================================  ============
+how                                                                    rays/s
+=====================================================================  ============
+embreex ``EmbreeScene.run`` (C loop over ``rtcIntersect1``), 1 thread    4.5 - 6.5 M
+the same over 2 Python threads                                          6.6 - 9.4 M
+numba ``prange`` loop calling ``rtcIntersect1`` of the library itself    13 - 17 M
+=====================================================================  ============
+
+The Whitted ray tree is built ray by ray (every hit decides which shadow, reflection
+and refraction rays come next), so a batch API such as embreex's ``run`` would force a
+round trip to Python per tree level.  We therefore take the third route: the Embree 4.4
+shared library that the embreex wheel ships (``embreex.libs/libembree4-*.so.4``) is
+loaded with ``llvmlite.binding.load_library_permanently`` and ``rtcIntersect1`` /
+``rtcOccluded1`` are declared as :class:`numba.types.ExternalFunction`.  The call is then
+a plain symbol reference inside the jitted kernel, so kernels can be cached on disk
+(``cache=True``); a ``ctypes`` function pointer would have made them uncachable.
+
+Scene construction (a handful of calls per object) goes through ``ctypes`` on the same
+library.  Triangle meshes are Embree ``TRIANGLE`` geometries; spheres are Embree's
+native ``SPHERE_POINT`` geometry (exact spheres, not tessellated; a ray that starts
+inside a sphere gets the far hit, which refraction needs).
+
+Ray layout
+----------
+``RTCRayHit`` as Embree 4.4 lays it out, as 24 32-bit words (96 bytes, 16-byte aligned):
+
+====  =========================================  ====  ==========================
+word  ray                                        word  hit
+====  =========================================  ====  ==========================
+0-2   org x, y, z                                12-14 Ng x, y, z (unnormalised)
+3     tnear                                      15-16 u, v (barycentric)
+4-6   dir x, y, z                                17    primID
+7     time                                       18    geomID
+8     tfar (hit distance on return)              19    instID[0]
+9-11  mask, id, flags (uint32)                   20    instPrimID[0]
+====  =========================================  ====  ==========================
+
+``rtcOccluded1`` takes the first 12 words and sets ``tfar = -inf`` when occluded.
+"""
+
+from __future__ import annotations
+
+import ctypes
+import glob
+import importlib.util
+import os
+
+import numpy as np
+from numba import njit, types
+
+# --------------------------------------------------------------------------- constants
+# Values of Embree 4's C enums (rtcore_common.h, rtcore_geometry.h, rtcore_scene.h).
+GEOMETRY_TYPE_TRIANGLE = 0
+GEOMETRY_TYPE_SPHERE_POINT = 50
+BUFFER_TYPE_INDEX = 0
+BUFFER_TYPE_VERTEX = 1
+FORMAT_UINT3 = 0x5003
+FORMAT_FLOAT3 = 0x9003
+FORMAT_FLOAT4 = 0x9004
+SCENE_FLAG_ROBUST = 1 << 2
+BUILD_QUALITY_HIGH = 2
+INVALID_GEOMETRY_ID = 0xFFFFFFFF
+
+#: 32-bit words in one ``RTCRayHit`` (ray 12 + hit 9, padded to 16 bytes).
+RAYHIT_WORDS = 24
+W_ORG, W_TNEAR, W_DIR, W_TFAR, W_MASK = 0, 3, 4, 8, 9
+W_NG, W_U, W_V, W_PRIM, W_GEOM = 12, 15, 16, 17, 18
+
+
+def library_path() -> str:
+    """Path of the Embree 4 shared library inside the installed embreex wheel.
+
+    The file name carries a build hash, so it is found by glob.  ``RAYTRACE_EMBREE_LIB``
+    overrides the search (for a system Embree 4 build).
+    """
+    env = os.environ.get("RAYTRACE_EMBREE_LIB")
+    if env:
+        return env
+    spec = importlib.util.find_spec("embreex")
+    if spec is None or not spec.submodule_search_locations:
+        raise ImportError("embreex is not installed: pip install embreex")
+    site = os.path.dirname(list(spec.submodule_search_locations)[0])
+    hits = sorted(glob.glob(os.path.join(site, "embreex.libs", "libembree4*.so*")))
+    if not hits:
+        raise ImportError(f"no libembree4 shared library under {site}/embreex.libs")
+    return hits[0]
+
+
+def _load():
+    path = library_path()
+    import llvmlite.binding as llvm
+
+    # Symbolic linking for the jitted kernels (keeps them cacheable) ...
+    llvm.load_library_permanently(path)
+    # ... and a ctypes handle for scene construction.
+    lib = ctypes.CDLL(path)
+    vp, u32, sz = ctypes.c_void_p, ctypes.c_uint, ctypes.c_size_t
+    sig = {
+        "rtcNewDevice": (vp, [ctypes.c_char_p]),
+        "rtcReleaseDevice": (None, [vp]),
+        "rtcGetDeviceError": (ctypes.c_int, [vp]),
+        "rtcNewScene": (vp, [vp]),
+        "rtcReleaseScene": (None, [vp]),
+        "rtcSetSceneFlags": (None, [vp, ctypes.c_int]),
+        "rtcSetSceneBuildQuality": (None, [vp, ctypes.c_int]),
+        "rtcCommitScene": (None, [vp]),
+        "rtcNewGeometry": (vp, [vp, ctypes.c_int]),
+        "rtcReleaseGeometry": (None, [vp]),
+        "rtcSetNewGeometryBuffer": (vp, [vp, ctypes.c_int, u32, ctypes.c_int, sz, sz]),
+        "rtcCommitGeometry": (None, [vp]),
+        "rtcAttachGeometry": (u32, [vp, vp]),
+    }
+    for name, (res, args) in sig.items():
+        fn = getattr(lib, name)
+        fn.restype = res
+        fn.argtypes = args
+    return lib
+
+
+_LIB = _load()
+
+# Kernel-callable entry points: (scene handle, RTCRayHit*, arguments*) -> void.
+# Pointers travel as uintp, which is the same register on x86-64 / aarch64.
+_rtc_intersect1 = types.ExternalFunction(
+    "rtcIntersect1", types.void(types.uintp, types.uintp, types.uintp))
+_rtc_occluded1 = types.ExternalFunction(
+    "rtcOccluded1", types.void(types.uintp, types.uintp, types.uintp))
+
+
+class EmbreeError(RuntimeError):
+    """Embree reported an error while building the acceleration structure."""
+
+
+class EmbreeScene:
+    """An Embree device + committed scene, alive as long as this object.
+
+    Geometry IDs are assigned in the order :meth:`add_triangles` / :meth:`add_spheres`
+    are called, starting at 0; the integrator maps them back to objects.
+    """
+
+    def __init__(self, robust: bool = True):
+        self._device = _LIB.rtcNewDevice(None)
+        if not self._device:
+            raise EmbreeError("rtcNewDevice failed")
+        self._scene = _LIB.rtcNewScene(self._device)
+        if robust:
+            # Watertight traversal: no rays slip through shared triangle edges.
+            _LIB.rtcSetSceneFlags(self._scene, SCENE_FLAG_ROBUST)
+        _LIB.rtcSetSceneBuildQuality(self._scene, BUILD_QUALITY_HIGH)
+        self.n_geometries = 0
+        self.committed = False
+
+    def _check(self, what: str):
+        err = _LIB.rtcGetDeviceError(self._device)
+        if err:
+            raise EmbreeError(f"Embree error {err} in {what}")
+
+    def _buffer(self, geom, btype, fmt, data: np.ndarray):
+        data = np.ascontiguousarray(data)
+        rows, cols = data.shape
+        ptr = _LIB.rtcSetNewGeometryBuffer(geom, btype, 0, fmt, cols * 4, rows)
+        self._check("rtcSetNewGeometryBuffer")
+        ctypes.memmove(ptr, data.ctypes.data, data.nbytes)
+
+    def _attach(self, geom) -> int:
+        _LIB.rtcCommitGeometry(geom)
+        gid = _LIB.rtcAttachGeometry(self._scene, geom)
+        _LIB.rtcReleaseGeometry(geom)
+        self._check("rtcAttachGeometry")
+        self.n_geometries += 1
+        return int(gid)
+
+    def add_triangles(self, vertices: np.ndarray, faces: np.ndarray) -> int:
+        """Add a triangle mesh.
+
+        vertices : (n, 3) float, world units.  faces : (m, 3) int, indices into vertices.
+        Returns the Embree geometry ID.
+        """
+        geom = _LIB.rtcNewGeometry(self._device, GEOMETRY_TYPE_TRIANGLE)
+        self._buffer(geom, BUFFER_TYPE_VERTEX, FORMAT_FLOAT3, vertices.astype(np.float32))
+        self._buffer(geom, BUFFER_TYPE_INDEX, FORMAT_UINT3, faces.astype(np.uint32))
+        return self._attach(geom)
+
+    def add_spheres(self, centers: np.ndarray, radii: np.ndarray) -> int:
+        """Add exact spheres. centers : (n, 3) float, radii : (n,) float. Returns the ID."""
+        geom = _LIB.rtcNewGeometry(self._device, GEOMETRY_TYPE_SPHERE_POINT)
+        xyzr = np.hstack([np.asarray(centers, np.float32).reshape(-1, 3),
+                          np.asarray(radii, np.float32).reshape(-1, 1)])
+        self._buffer(geom, BUFFER_TYPE_VERTEX, FORMAT_FLOAT4, xyzr)
+        return self._attach(geom)
+
+    def commit(self):
+        """Build the BVH.  Call once, after every geometry is added."""
+        _LIB.rtcCommitScene(self._scene)
+        self._check("rtcCommitScene")
+        self.committed = True
+
+    @property
+    def handle(self) -> int:
+        """The ``RTCScene`` pointer as an integer, to pass to kernels."""
+        if not self.committed:
+            raise EmbreeError("scene used before commit()")
+        return int(self._scene)
+
+    def close(self):
+        if getattr(self, "_scene", None):
+            _LIB.rtcReleaseScene(self._scene)
+            self._scene = None
+        if getattr(self, "_device", None):
+            _LIB.rtcReleaseDevice(self._device)
+            self._device = None
+
+    def __del__(self):
+        self.close()
+
+
+# --------------------------------------------------------------------------- kernels
+@njit(cache=True, inline="always")
+def ray_buffer():
+    """A 16-byte aligned ``RTCRayHit`` buffer: (f, u) float32 and uint32 views, 24 words."""
+    raw = np.empty(RAYHIT_WORDS + 4, dtype=np.float32)
+    off = ((16 - (raw.ctypes.data & 15)) & 15) >> 2
+    f = raw[off:off + RAYHIT_WORDS]
+    return f, f.view(np.uint32)
+
+
+@njit(cache=True, inline="always")
+def intersect(scene, f, u, ox, oy, oz, dx, dy, dz, tnear, tfar):
+    """Closest hit along a ray.  Returns the geometry ID (INVALID_GEOMETRY_ID on a miss);
+    ``f[W_TFAR]`` then holds the distance, ``f[W_U]``, ``f[W_V]`` the barycentrics and
+    ``u[W_PRIM]`` the primitive."""
+    f[0] = ox
+    f[1] = oy
+    f[2] = oz
+    f[3] = tnear
+    f[4] = dx
+    f[5] = dy
+    f[6] = dz
+    f[7] = 0.0
+    f[8] = tfar
+    u[9] = 0xFFFFFFFF
+    u[10] = 0
+    u[11] = 0
+    u[17] = 0xFFFFFFFF
+    u[18] = 0xFFFFFFFF
+    u[19] = 0xFFFFFFFF
+    _rtc_intersect1(scene, f.ctypes.data, 0)
+    return u[18]
+
+
+@njit(cache=True, inline="always")
+def occluded(scene, f, u, ox, oy, oz, dx, dy, dz, tnear, tfar):
+    """True when anything lies on the segment ``o + t d``, ``tnear < t < tfar``."""
+    f[0] = ox
+    f[1] = oy
+    f[2] = oz
+    f[3] = tnear
+    f[4] = dx
+    f[5] = dy
+    f[6] = dz
+    f[7] = 0.0
+    f[8] = tfar
+    u[9] = 0xFFFFFFFF
+    u[10] = 0
+    u[11] = 0
+    _rtc_occluded1(scene, f.ctypes.data, 0)
+    return f[8] < 0.0

@@ -1,0 +1,159 @@
+"""Scene geometry as flat world-space arrays, the input of the acceleration structure and
+the shading kernels.
+
+Objects become either an exact sphere or a triangle mesh.  Mesh normals follow the
+course notes: a vertex normal is the normalised sum of the unit normals of the faces
+around it (vertices at the same position are merged for this sum, so uv seams do not
+crease the shading), computed in object space and carried to world space by the
+inverse transpose of the object's transform.  A transform with negative determinant
+(a mirror) reverses the triangle winding, so the geometric normal
+``cross(p1 - p0, p2 - p0)`` keeps pointing to the outside, as in pbrt.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from .. import transform as tf
+from ..errors import SceneError
+from . import shapes
+
+KIND_MESH, KIND_SPHERE = 0, 1
+UV_VERTEX, UV_BARYCENTRIC, UV_SPHERE = 0, 1, 2
+
+#: Object types that tessellate to meshes: ``type -> fn(obj) -> (V, F, UV|None, N|None)``,
+#: in object space.  Curved surfaces register themselves here.
+TESSELLATORS = {
+    "rectangle": lambda o: (*shapes.rectangle(), None),
+    "box": lambda o: (*shapes.box(), None),
+    "disk": lambda o: (*shapes.disk(o.params["segments"]), None),
+    "cylinder": lambda o: (*shapes.cylinder(o.params["segments"]), None),
+}
+
+
+@dataclass
+class MeshData:
+    """One object's triangles in world space."""
+
+    vertices: np.ndarray      #: (n, 3) float64, world units
+    faces: np.ndarray         #: (m, 3) int64, indices into vertices
+    normals: np.ndarray       #: (n, 3) float64 unit vertex normals (world)
+    uvs: np.ndarray | None    #: (n, 2) float64 or None (then uv = barycentrics)
+
+
+@dataclass
+class SceneGeometry:
+    """Everything the kernels need about shapes, as flat arrays.
+
+    Object ``i`` is Embree geometry ``i``.
+    """
+
+    kind: np.ndarray          #: (n_obj,) int32: KIND_MESH | KIND_SPHERE
+    face0: np.ndarray         #: (n_obj,) int64: first row in ``faces`` (meshes)
+    uvmode: np.ndarray        #: (n_obj,) int32: UV_*
+    vertices: np.ndarray      #: (nv, 3) float64 world
+    normals: np.ndarray       #: (nv, 3) float64 vertex normals
+    uvs: np.ndarray           #: (nv, 2) float64 (zeros where an object has none)
+    faces: np.ndarray         #: (nf, 3) int64 global vertex indices
+    face_normals: np.ndarray  #: (nf, 3) float64 unit geometric normals
+    spheres: np.ndarray       #: (n_obj, 13) float64: centre xyz, radius, object-from-world 3x3
+    meshes: dict = field(default_factory=dict)  #: object index -> MeshData
+
+    @property
+    def n_triangles(self) -> int:
+        return len(self.faces)
+
+
+def vertex_normals(vertices: np.ndarray, faces: np.ndarray) -> np.ndarray:
+    """(n, 3) unit vertex normals: normalised sum of adjacent unit face normals.
+
+    Vertices sharing a position share the sum.  A vertex whose sum vanishes (or that
+    no face uses) gets the normal of one of its faces, or +z, never NaN.
+    """
+    p0, p1, p2 = (vertices[faces[:, k]] for k in range(3))
+    fn = np.cross(p1 - p0, p2 - p0)
+    length = np.linalg.norm(fn, axis=1, keepdims=True)
+    fn = np.divide(fn, length, out=np.zeros_like(fn), where=length > 0)
+    _, key = np.unique(np.round(vertices, 9), axis=0, return_inverse=True)
+    key = key.ravel()
+    acc = np.zeros((key.max() + 1, 3))
+    for k in range(3):
+        np.add.at(acc, key[faces[:, k]], fn)
+    n = acc[key]
+    length = np.linalg.norm(n, axis=1, keepdims=True)
+    fallback = np.tile([0.0, 0.0, 1.0], (len(vertices), 1))
+    for k in range(3):
+        fallback[faces[:, k]] = np.where(np.linalg.norm(fn, axis=1, keepdims=True) > 0, fn,
+                                         fallback[faces[:, k]])
+    return np.where(length > 1e-12, n / np.where(length > 0, length, 1.0), fallback)
+
+
+def object_mesh(obj, scene_file: str = "scene") -> MeshData:
+    """Tessellate/load one non-sphere object and carry it to world space."""
+    if obj.type == "mesh":
+        try:
+            v, f, uv = shapes.load_mesh_file(obj.params["file"])
+        except ValueError as e:
+            raise SceneError(scene_file, f"objects[{obj.index}].file", f'{obj.params["file"]}: {e}') from None
+        n = None
+    else:
+        v, f, uv, n = TESSELLATORS[obj.type](obj)
+    if n is None:
+        n = vertex_normals(v, f)
+    m = obj.transform
+    vw = tf.apply_points(m, v)
+    nw = tf.apply_normals(m, n)
+    f = np.asarray(f, dtype=np.int64)
+    if np.linalg.det(m[:3, :3]) < 0:
+        f = f[:, ::-1].copy()
+    return MeshData(vw, f, nw, uv)
+
+
+def build(scene) -> SceneGeometry:
+    """World-space geometry of every object in ``scene`` (a :class:`raytrace.scene.Scene`)."""
+    n_obj = len(scene.objects)
+    kind = np.zeros(n_obj, np.int32)
+    face0 = np.zeros(n_obj, np.int64)
+    uvmode = np.zeros(n_obj, np.int32)
+    spheres = np.zeros((n_obj, 13))
+    vs, ns, uvs, fs = [], [], [], []
+    meshes = {}
+    nv = nf = 0
+    for i, obj in enumerate(scene.objects):
+        if obj.type == "sphere":
+            kind[i] = KIND_SPHERE
+            uvmode[i] = UV_SPHERE
+            m = obj.transform
+            c = tf.apply_points(m, np.array([obj.params["center"]]))[0]
+            s = np.linalg.svd(m[:3, :3], compute_uv=False)[0]
+            rot = m[:3, :3] / s  # world-from-object rotation
+            spheres[i, :3] = c
+            spheres[i, 3] = obj.params["radius"] * s
+            spheres[i, 4:] = rot.T.ravel()  # object-from-world, for uv
+            continue
+        mesh = object_mesh(obj, str(scene.path))
+        meshes[i] = mesh
+        kind[i] = KIND_MESH
+        face0[i] = nf
+        uvmode[i] = UV_VERTEX if mesh.uvs is not None else UV_BARYCENTRIC
+        vs.append(mesh.vertices)
+        ns.append(mesh.normals)
+        uvs.append(mesh.uvs if mesh.uvs is not None else np.zeros((len(mesh.vertices), 2)))
+        fs.append(mesh.faces + nv)
+        nv += len(mesh.vertices)
+        nf += len(mesh.faces)
+    cat = lambda a, w, dt: np.concatenate(a).astype(dt) if a else np.zeros((0, w), dt)  # noqa: E731
+    verts = cat(vs, 3, np.float64)
+    faces = cat(fs, 3, np.int64)
+    if len(faces):
+        p0, p1, p2 = (verts[faces[:, k]] for k in range(3))
+        fn = np.cross(p1 - p0, p2 - p0)
+        length = np.linalg.norm(fn, axis=1, keepdims=True)
+        fn = np.divide(fn, length, out=np.tile([0.0, 0.0, 1.0], (len(fn), 1)), where=length > 0)
+    else:
+        fn = np.zeros((0, 3))
+    return SceneGeometry(kind=kind, face0=face0, uvmode=uvmode, vertices=verts,
+                         normals=cat(ns, 3, np.float64), uvs=cat(uvs, 2, np.float64),
+                         faces=faces, face_normals=fn, spheres=spheres, meshes=meshes)

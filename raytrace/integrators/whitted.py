@@ -1,0 +1,521 @@
+"""Whitted transport: the reflection/refraction ray tree, in numba over Embree.
+
+The illumination model (written out for users in README.md, "Illumination model"):
+
+* At every hit, ambient ``k_a * I_a`` (``k_a`` defaults to the possibly textured ``k_d``).
+* For every light, a shadow ray; if it is unoccluded the BRDF
+
+      f(wi, wo) = k_d / pi  +  k_s (n + 2) / (2 pi) * max(0, R(wi) . wo)^n
+
+  (Lambert plus the energy-normalised Phong lobe; ``R(wi) = 2 (N . wi) N - wi``) times the
+  light's contribution ``E cos(theta_i)``: point ``I / r^2``, spot ``I falloff / r^2``
+  (Mitsuba's spot falloff), directional ``E`` (irradiance at normal incidence).
+* Then a mirror ray with weight ``k_r`` and a refracted ray with weight ``k_t``; with
+  ``fresnel = true`` the weights are ``F k_r`` and ``(1 - F) k_t`` with the exact
+  unpolarised dielectric Fresnel reflectance ``F``.  Total internal reflection sends the
+  refracted weight to the mirror ray.  Refracted radiance is scaled by ``(n_i / n_t)^2``
+  (radiance compresses entering a denser medium), as in Mitsuba and pbrt.
+* A branch whose throughput falls below ``config.WEIGHT_CUTOFF`` is pruned, and no
+  branch goes deeper than ``max_depth`` bounces.
+
+Surfaces are one-sided (Mitsuba's convention): an opaque surface seen from the side its
+shading normal points away from is black, unless the material is ``twosided``; a
+dielectric (``transmission > 0`` or ``fresnel``) is an interface and has two sides.
+
+The tree is walked with an explicit stack (no recursion: numba's cached recursive
+functions crash on reload, see FIELD-NOTES), depth-first, accumulating
+``throughput * local radiance`` into the sample.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit, prange
+
+from .. import config
+from ..accel.embree import INVALID_GEOMETRY_ID, intersect, occluded, ray_buffer
+from ..camera import camera_ray
+from ..geometry import KIND_SPHERE, UV_BARYCENTRIC, UV_SPHERE
+
+# ------------------------------------------------------------------ packed layouts
+# materials: (n_mat, MAT_WORDS) float64
+M_KD, M_KS, M_N, M_KA, M_KR, M_KT, M_IOR, M_FLAGS, M_C0, M_C1, M_CS = 0, 3, 6, 7, 10, 13, 16, 17, 18, 21, 24
+MAT_WORDS = 25
+MF_FRESNEL, MF_TWOSIDED, MF_DIELECTRIC, MF_CHECKER, MF_KA_IS_KD = 1, 2, 4, 8, 16
+# lights: (n_light, LIGHT_WORDS) float64
+L_TYPE, L_POS, L_I, L_DIR, L_COSCUT, L_CUT, L_INVTRANS, L_COSBEAM = 0, 1, 4, 7, 10, 11, 12, 13
+LIGHT_WORDS = 14
+LT_POINT, LT_DIRECTIONAL, LT_SPOT = 0, 1, 2
+# object flags
+OF_PHONG, OF_CULL, OF_GOURAUD = 1, 2, 4
+# per-row counters: (height, N_COUNTERS) int64
+K_CAMERA, K_SHADOW, K_REFLECT, K_REFRACT, K_PRUNED = 0, 1, 2, 3, 4
+N_COUNTERS = 5
+# film channels: (height, width, N_CHANNELS) float32
+F_RGB, F_A, F_Z, F_N, F_ALBEDO, F_DEPTH, F_RAYS = 0, 3, 4, 5, 8, 11, 12
+N_CHANNELS = 13
+CHANNEL_NAMES = ("R", "G", "B", "A", "Z", "N.X", "N.Y", "N.Z",
+                 "albedo.R", "albedo.G", "albedo.B", "depth", "rays")
+
+INV_PI = 1.0 / math.pi
+RAY_EPSILON = config.RAY_EPSILON
+WEIGHT_CUTOFF = config.WEIGHT_CUTOFF
+
+
+# ------------------------------------------------------------------ small kernels
+@njit(cache=True, inline="always")
+def _hash(x):
+    """splitmix64 finaliser: a well-mixed uint64 from a uint64."""
+    x = (x + np.uint64(0x9E3779B97F4A7C15))
+    x = (x ^ (x >> np.uint64(30))) * np.uint64(0xBF58476D1CE4E5B9)
+    x = (x ^ (x >> np.uint64(27))) * np.uint64(0x94D049BB133111EB)
+    return x ^ (x >> np.uint64(31))
+
+
+@njit(cache=True, inline="always")
+def _uniform(seed, pixel, sample, dim):
+    """Deterministic uniform [0, 1) for (seed, pixel, sample, dimension)."""
+    h = _hash(np.uint64(seed) ^ _hash(np.uint64(pixel) * np.uint64(0x100000001B3)
+                                     ^ _hash(np.uint64(sample) * np.uint64(4) + np.uint64(dim))))
+    return (h >> np.uint64(11)) * (1.0 / 9007199254740992.0)
+
+
+@njit(cache=True, inline="always")
+def fresnel_dielectric(cos_i, eta):
+    """Unpolarised Fresnel reflectance of a smooth dielectric interface.
+
+    cos_i : cosine of the incident angle, in (0, 1].  eta : n_t / n_i.
+    Returns (F, cos_t); cos_t = 0 and F = 1 under total internal reflection.
+    """
+    sin2_t = (1.0 - cos_i * cos_i) / (eta * eta)
+    if sin2_t >= 1.0:
+        return 1.0, 0.0
+    cos_t = math.sqrt(1.0 - sin2_t)
+    rs = (cos_i - eta * cos_t) / (cos_i + eta * cos_t)
+    rp = (eta * cos_i - cos_t) / (eta * cos_i + cos_t)
+    return 0.5 * (rs * rs + rp * rp), cos_t
+
+
+@njit(cache=True, inline="always")
+def _checker(mats, m, u, v):
+    s = mats[m, M_CS]
+    a = (u * s - math.floor(u * s)) > 0.5
+    b = (v * s - math.floor(v * s)) > 0.5
+    o = M_C0 if a == b else M_C1
+    return mats[m, o], mats[m, o + 1], mats[m, o + 2]
+
+
+@njit(cache=True, inline="always")
+def _surface(g, prim, bu, bv, ox, oy, oz, dx, dy, dz, t,
+             kind, face0, uvmode, oflags, verts, vnormals, uvs, faces, fnormals, spheres):
+    """Hit point, unit geometric normal, unit shading normal and uv of a hit."""
+    if kind[g] == KIND_SPHERE:
+        cx, cy, cz, r = spheres[g, 0], spheres[g, 1], spheres[g, 2], spheres[g, 3]
+        qx, qy, qz = ox + t * dx - cx, oy + t * dy - cy, oz + t * dz - cz
+        inv = 1.0 / math.sqrt(qx * qx + qy * qy + qz * qz)
+        nx, ny, nz = qx * inv, qy * inv, qz * inv
+        px, py, pz = cx + r * nx, cy + r * ny, cz + r * nz
+        # uv as Mitsuba's sphere: (phi / 2 pi, theta / pi) in object space
+        lx = spheres[g, 4] * nx + spheres[g, 5] * ny + spheres[g, 6] * nz
+        ly = spheres[g, 7] * nx + spheres[g, 8] * ny + spheres[g, 9] * nz
+        lz = spheres[g, 10] * nx + spheres[g, 11] * ny + spheres[g, 12] * nz
+        phi = math.atan2(ly, lx)
+        if phi < 0.0:
+            phi += 2.0 * math.pi
+        uu = phi * (0.5 * INV_PI)
+        vv = math.acos(min(1.0, max(-1.0, lz))) * INV_PI
+        return px, py, pz, nx, ny, nz, nx, ny, nz, uu, vv
+    fi = face0[g] + prim
+    i0, i1, i2 = faces[fi, 0], faces[fi, 1], faces[fi, 2]
+    w0 = 1.0 - bu - bv
+    px = w0 * verts[i0, 0] + bu * verts[i1, 0] + bv * verts[i2, 0]
+    py = w0 * verts[i0, 1] + bu * verts[i1, 1] + bv * verts[i2, 1]
+    pz = w0 * verts[i0, 2] + bu * verts[i1, 2] + bv * verts[i2, 2]
+    gx, gy, gz = fnormals[fi, 0], fnormals[fi, 1], fnormals[fi, 2]
+    if oflags[g] & OF_PHONG:
+        sx = w0 * vnormals[i0, 0] + bu * vnormals[i1, 0] + bv * vnormals[i2, 0]
+        sy = w0 * vnormals[i0, 1] + bu * vnormals[i1, 1] + bv * vnormals[i2, 1]
+        sz = w0 * vnormals[i0, 2] + bu * vnormals[i1, 2] + bv * vnormals[i2, 2]
+        ln = math.sqrt(sx * sx + sy * sy + sz * sz)
+        if ln > 1e-12:
+            sx, sy, sz = sx / ln, sy / ln, sz / ln
+        else:
+            sx, sy, sz = gx, gy, gz
+    else:
+        sx, sy, sz = gx, gy, gz
+    if uvmode[g] == UV_BARYCENTRIC:
+        uu, vv = bu, bv
+    else:
+        uu = w0 * uvs[i0, 0] + bu * uvs[i1, 0] + bv * uvs[i2, 0]
+        vv = w0 * uvs[i0, 1] + bu * uvs[i1, 1] + bv * uvs[i2, 1]
+    return px, py, pz, gx, gy, gz, sx, sy, sz, uu, vv
+
+
+@njit(cache=True, inline="always")
+def _closest(scene, f, u, ox, oy, oz, dx, dy, dz, tfar, has_cull,
+             kind, face0, oflags, fnormals, spheres):
+    """Closest hit, skipping back faces of objects with ``cull_backfaces``.
+
+    Returns (geomID, t, prim, u, v); geomID = INVALID_GEOMETRY_ID on a miss.
+    """
+    tnear = 0.0
+    while True:
+        g = intersect(scene, f, u, ox, oy, oz, dx, dy, dz, tnear, tfar)
+        if g == INVALID_GEOMETRY_ID:
+            return g, 0.0, 0, 0.0, 0.0
+        t = np.float64(f[8])
+        prim = u[17]
+        if has_cull and (oflags[g] & OF_CULL):
+            if kind[g] == KIND_SPHERE:
+                ndx = ox + t * dx - spheres[g, 0]
+                ndy = oy + t * dy - spheres[g, 1]
+                ndz = oz + t * dz - spheres[g, 2]
+            else:
+                fi = face0[g] + prim
+                ndx, ndy, ndz = fnormals[fi, 0], fnormals[fi, 1], fnormals[fi, 2]
+            if dx * ndx + dy * ndy + dz * ndz > 0.0:
+                tnear = t + RAY_EPSILON * (1.0 + t)
+                continue
+        return g, t, prim, np.float64(f[15]), np.float64(f[16])
+
+
+@njit(cache=True, inline="always")
+def _blocked(scene, f, u, ox, oy, oz, dx, dy, dz, tfar, has_cull,
+             kind, face0, oflags, fnormals, spheres):
+    """Shadow test on the segment (0, tfar)."""
+    if not has_cull:
+        return occluded(scene, f, u, ox, oy, oz, dx, dy, dz, 0.0, tfar)
+    g, _t, _p, _u, _v = _closest(scene, f, u, ox, oy, oz, dx, dy, dz, tfar, has_cull,
+                                 kind, face0, oflags, fnormals, spheres)
+    return g != INVALID_GEOMETRY_ID
+
+
+@njit(cache=True, inline="always")
+def _light_sample(lights, k, px, py, pz):
+    """Direction to light k (unit), distance (inf for directional), incident (E_r, E_g, E_b)."""
+    lt = lights[k, L_TYPE]
+    if lt == LT_DIRECTIONAL:
+        return (-lights[k, L_DIR], -lights[k, L_DIR + 1], -lights[k, L_DIR + 2], np.inf,
+                lights[k, L_I], lights[k, L_I + 1], lights[k, L_I + 2])
+    wx, wy, wz = lights[k, L_POS] - px, lights[k, L_POS + 1] - py, lights[k, L_POS + 2] - pz
+    d2 = wx * wx + wy * wy + wz * wz
+    dist = math.sqrt(d2)
+    wx, wy, wz = wx / dist, wy / dist, wz / dist
+    scale = 1.0 / d2
+    if lt == LT_SPOT:
+        # Mitsuba 3 spot: full inside beam_width, linear in angle to 0 at cutoff_angle.
+        cos_t = -(wx * lights[k, L_DIR] + wy * lights[k, L_DIR + 1] + wz * lights[k, L_DIR + 2])
+        if cos_t <= lights[k, L_COSCUT]:
+            scale = 0.0
+        elif cos_t < lights[k, L_COSBEAM]:
+            scale *= (lights[k, L_CUT] - math.acos(min(1.0, cos_t))) * lights[k, L_INVTRANS]
+    return (wx, wy, wz, dist, lights[k, L_I] * scale, lights[k, L_I + 1] * scale,
+            lights[k, L_I + 2] * scale)
+
+
+# ------------------------------------------------------------------ the ray tree
+@njit(cache=True)
+def _trace_sample(scene, f, u, ox, oy, oz, dx, dy, dz, max_depth, bg, amb, has_cull,
+                  kind, face0, uvmode, omat, oflags, verts, vnormals, uvs, faces, fnormals,
+                  spheres, mats, lights, stack, istack, counts, row, aov):
+    """Radiance along one camera ray.  ``aov`` (8,) receives: hit flag, Z, N xyz, albedo rgb.
+
+    stack : (max_depth + 3, 9) float64 scratch (origin, direction, throughput);
+    istack : (max_depth + 3, 2) int64 scratch (depth, kind: 0 camera, 1 reflection,
+    2 refraction).  Returns (r, g, b, deepest depth reached, rays traced).
+    """
+    lr = 0.0
+    lg = 0.0
+    lb = 0.0
+    deepest = 0
+    rays = 0
+    sp = 0
+    stack[0, 0], stack[0, 1], stack[0, 2] = ox, oy, oz
+    stack[0, 3], stack[0, 4], stack[0, 5] = dx, dy, dz
+    stack[0, 6], stack[0, 7], stack[0, 8] = 1.0, 1.0, 1.0
+    istack[0, 0], istack[0, 1] = 0, 0
+    sp = 1
+    aov[0] = 0.0
+    n_lights = lights.shape[0]
+    while sp > 0:
+        sp -= 1
+        ox, oy, oz = stack[sp, 0], stack[sp, 1], stack[sp, 2]
+        dx, dy, dz = stack[sp, 3], stack[sp, 4], stack[sp, 5]
+        wr, wg, wb = stack[sp, 6], stack[sp, 7], stack[sp, 8]
+        depth, rkind = istack[sp, 0], istack[sp, 1]
+        counts[row, K_CAMERA if rkind == 0 else rkind + 1] += 1
+        rays += 1
+        if depth > deepest:
+            deepest = depth
+        g, t, prim, bu, bv = _closest(scene, f, u, ox, oy, oz, dx, dy, dz, np.inf, has_cull,
+                                      kind, face0, oflags, fnormals, spheres)
+        if g == INVALID_GEOMETRY_ID:
+            lr += wr * bg[0]
+            lg += wg * bg[1]
+            lb += wb * bg[2]
+            continue
+        px, py, pz, gx, gy, gz, nx, ny, nz, uu, vv = _surface(
+            g, prim, bu, bv, ox, oy, oz, dx, dy, dz, t,
+            kind, face0, uvmode, oflags, verts, vnormals, uvs, faces, fnormals, spheres)
+        m = omat[g]
+        mflags = int(mats[m, M_FLAGS])
+        dielectric = (mflags & MF_DIELECTRIC) != 0
+        if mflags & MF_CHECKER:
+            kdr, kdg, kdb = _checker(mats, m, uu, vv)
+        else:
+            kdr, kdg, kdb = mats[m, M_KD], mats[m, M_KD + 1], mats[m, M_KD + 2]
+        # Orient: geometric normal towards the incoming side, for ray offsets.
+        if dx * gx + dy * gy + dz * gz > 0.0:
+            gx, gy, gz = -gx, -gy, -gz
+        cos_o = -(dx * nx + dy * ny + dz * nz)
+        entering = cos_o > 0.0
+        if not entering:
+            if dielectric or (mflags & MF_TWOSIDED):
+                nx, ny, nz = -nx, -ny, -nz
+                cos_o = -cos_o
+            else:
+                if depth == 0:
+                    aov[0], aov[1] = 1.0, t
+                    aov[2], aov[3], aov[4] = nx, ny, nz
+                    aov[5], aov[6], aov[7] = 0.0, 0.0, 0.0
+                continue  # the back of a one-sided surface: black
+        if depth == 0:
+            aov[0], aov[1] = 1.0, t
+            aov[2], aov[3], aov[4] = nx, ny, nz
+            aov[5], aov[6], aov[7] = kdr, kdg, kdb
+        eps = RAY_EPSILON * (1.0 + max(abs(px), abs(py), abs(pz)))
+        # ---------------------------------------------------------- ambient
+        if mflags & MF_KA_IS_KD:
+            kar, kag, kab = kdr, kdg, kdb
+        else:
+            kar, kag, kab = mats[m, M_KA], mats[m, M_KA + 1], mats[m, M_KA + 2]
+        lr += wr * kar * amb[0]
+        lg += wg * kag * amb[1]
+        lb += wb * kab * amb[2]
+        # ---------------------------------------------------------- direct light
+        ksr, ksg, ksb = mats[m, M_KS], mats[m, M_KS + 1], mats[m, M_KS + 2]
+        shin = mats[m, M_N]
+        has_diffuse = kdr > 0.0 or kdg > 0.0 or kdb > 0.0
+        has_spec = ksr > 0.0 or ksg > 0.0 or ksb > 0.0
+        if has_diffuse or has_spec:
+            sox, soy, soz = px + eps * gx, py + eps * gy, pz + eps * gz
+            spec_norm = (shin + 2.0) * (0.5 * INV_PI)
+            for k in range(n_lights):
+                lx, ly, lz, dist, er, eg, eb = _light_sample(lights, k, px, py, pz)
+                if er <= 0.0 and eg <= 0.0 and eb <= 0.0:
+                    continue
+                cos_i = nx * lx + ny * ly + nz * lz
+                if cos_i <= 0.0 or gx * lx + gy * ly + gz * lz <= 0.0:
+                    continue
+                counts[row, K_SHADOW] += 1
+                rays += 1
+                tmax = dist - 2.0 * eps if dist < np.inf else np.inf
+                if _blocked(scene, f, u, sox, soy, soz, lx, ly, lz, tmax, has_cull,
+                            kind, face0, oflags, fnormals, spheres):
+                    continue
+                fd = INV_PI
+                fs = 0.0
+                if has_spec:
+                    rdot = (2.0 * cos_i * nx - lx) * -dx + (2.0 * cos_i * ny - ly) * -dy \
+                        + (2.0 * cos_i * nz - lz) * -dz
+                    if rdot > 0.0:
+                        fs = spec_norm * rdot ** shin
+                lr += wr * (kdr * fd + ksr * fs) * er * cos_i
+                lg += wg * (kdg * fd + ksg * fs) * eg * cos_i
+                lb += wb * (kdb * fd + ksb * fs) * eb * cos_i
+        # ---------------------------------------------------------- secondary rays
+        if depth >= max_depth:
+            continue
+        krr, krg, krb = mats[m, M_KR], mats[m, M_KR + 1], mats[m, M_KR + 2]
+        ktr, ktg, ktb = mats[m, M_KT], mats[m, M_KT + 1], mats[m, M_KT + 2]
+        if not (krr > 0.0 or krg > 0.0 or krb > 0.0 or ktr > 0.0 or ktg > 0.0 or ktb > 0.0):
+            continue
+        cos_i = cos_o
+        # reflection direction about the shading normal
+        rx, ry, rz = dx + 2.0 * cos_i * nx, dy + 2.0 * cos_i * ny, dz + 2.0 * cos_i * nz
+        tx = ty = tz = 0.0
+        refract = False
+        fr = 1.0
+        radiance_scale = 1.0
+        if ktr > 0.0 or ktg > 0.0 or ktb > 0.0:
+            eta = mats[m, M_IOR] if entering else 1.0 / mats[m, M_IOR]
+            fr, cos_t = fresnel_dielectric(cos_i, eta)
+            if cos_t > 0.0:
+                refract = True
+                inv_eta = 1.0 / eta
+                tx = dx * inv_eta + (cos_i * inv_eta - cos_t) * nx
+                ty = dy * inv_eta + (cos_i * inv_eta - cos_t) * ny
+                tz = dz * inv_eta + (cos_i * inv_eta - cos_t) * nz
+                radiance_scale = inv_eta * inv_eta
+        if mflags & MF_FRESNEL:
+            cr, cg, cb = krr * fr, krg * fr, krb * fr
+            ft = (1.0 - fr) * radiance_scale
+            tr, tg, tb = ktr * ft, ktg * ft, ktb * ft
+        else:
+            cr, cg, cb = krr, krg, krb
+            tr, tg, tb = ktr * radiance_scale, ktg * radiance_scale, ktb * radiance_scale
+            if not refract:  # total internal reflection: the transmitted share reflects
+                cr, cg, cb = cr + ktr, cg + ktg, cb + ktb
+        for child in range(2):
+            if child == 0:
+                cwr, cwg, cwb = wr * cr, wg * cg, wb * cb
+                cdx, cdy, cdz = rx, ry, rz
+                sgn = 1.0
+            else:
+                if not refract:
+                    break
+                cwr, cwg, cwb = wr * tr, wg * tg, wb * tb
+                cdx, cdy, cdz = tx, ty, tz
+                sgn = -1.0
+            wmax = max(cwr, cwg, cwb)
+            if wmax <= 0.0:
+                continue
+            if wmax < WEIGHT_CUTOFF:
+                counts[row, K_PRUNED] += 1
+                continue
+            ln = 1.0 / math.sqrt(cdx * cdx + cdy * cdy + cdz * cdz)
+            stack[sp, 0] = px + sgn * eps * gx
+            stack[sp, 1] = py + sgn * eps * gy
+            stack[sp, 2] = pz + sgn * eps * gz
+            stack[sp, 3], stack[sp, 4], stack[sp, 5] = cdx * ln, cdy * ln, cdz * ln
+            stack[sp, 6], stack[sp, 7], stack[sp, 8] = cwr, cwg, cwb
+            istack[sp, 0] = depth + 1
+            istack[sp, 1] = 1 + child
+            sp += 1
+    return lr, lg, lb, deepest, rays
+
+
+@njit(cache=True, parallel=True)
+def _render_rows(scene, rows, width, height, nx_s, ny_s, seed, jitter, max_depth, cam, bg, amb,
+                 has_cull, kind, face0, uvmode, omat, oflags, verts, vnormals, uvs, faces,
+                 fnormals, spheres, mats, lights, film, counts):
+    """Render the given rows into ``film`` (height, width, N_CHANNELS) float32.
+
+    Samples: an ``nx_s x ny_s`` stratified grid per pixel (jittered unless ``jitter`` is
+    False), box filter.  Rows are independent; each writes only its own film row and
+    counter row, so threads never share memory.
+    """
+    spp = nx_s * ny_s
+    inv_spp = 1.0 / spp
+    for k in prange(rows.shape[0]):
+        j = rows[k]
+        f, u = ray_buffer()
+        stack = np.empty((max_depth + 3, 9))
+        istack = np.empty((max_depth + 3, 2), np.int64)
+        aov = np.empty(8)
+        for i in range(width):
+            pixel = j * width + i
+            sr = sg = sb = 0.0
+            hits = 0
+            zsum = 0.0
+            nsx = nsy = nsz = 0.0
+            alr = alg = alb = 0.0
+            deepest = 0
+            rays = 0
+            for s in range(spp):
+                ix, iy = s % nx_s, s // nx_s
+                if jitter:
+                    jx = _uniform(seed, pixel, s, 0)
+                    jy = _uniform(seed, pixel, s, 1)
+                else:
+                    jx = jy = 0.5
+                ox, oy, oz, dx, dy, dz = camera_ray(cam, i, j, (ix + jx) / nx_s, (iy + jy) / ny_s,
+                                                    width, height)
+                r, g, b, dpt, nr = _trace_sample(
+                    scene, f, u, ox, oy, oz, dx, dy, dz, max_depth, bg, amb, has_cull,
+                    kind, face0, uvmode, omat, oflags, verts, vnormals, uvs, faces, fnormals,
+                    spheres, mats, lights, stack, istack, counts, j, aov)
+                # No NaN or Inf reaches the film.
+                if not (math.isfinite(r) and math.isfinite(g) and math.isfinite(b)):
+                    r = g = b = 0.0
+                sr += r
+                sg += g
+                sb += b
+                rays += nr
+                if dpt > deepest:
+                    deepest = dpt
+                if aov[0] > 0.0:
+                    hits += 1
+                    zsum += aov[1]
+                    nsx += aov[2]
+                    nsy += aov[3]
+                    nsz += aov[4]
+                alr += aov[5]
+                alg += aov[6]
+                alb += aov[7]
+            film[j, i, F_RGB] = sr * inv_spp
+            film[j, i, F_RGB + 1] = sg * inv_spp
+            film[j, i, F_RGB + 2] = sb * inv_spp
+            film[j, i, F_A] = hits * inv_spp
+            if hits > 0:
+                film[j, i, F_Z] = zsum / hits
+                ln = math.sqrt(nsx * nsx + nsy * nsy + nsz * nsz)
+                if ln > 0.0:
+                    film[j, i, F_N] = nsx / ln
+                    film[j, i, F_N + 1] = nsy / ln
+                    film[j, i, F_N + 2] = nsz / ln
+            film[j, i, F_ALBEDO] = alr * inv_spp
+            film[j, i, F_ALBEDO + 1] = alg * inv_spp
+            film[j, i, F_ALBEDO + 2] = alb * inv_spp
+            film[j, i, F_DEPTH] = deepest
+            film[j, i, F_RAYS] = rays
+
+
+# ------------------------------------------------------------------ packing
+def pack_materials(scene) -> tuple[np.ndarray, dict]:
+    """(n_mat, MAT_WORDS) float64 and name -> row."""
+    names = list(scene.materials)
+    out = np.zeros((max(1, len(names)), MAT_WORDS))
+    for r, name in enumerate(names):
+        m = scene.materials[name]
+        out[r, M_KD:M_KD + 3] = m.diffuse
+        out[r, M_KS:M_KS + 3] = m.specular
+        out[r, M_N] = m.shininess
+        out[r, M_KA:M_KA + 3] = m.ambient if m.ambient is not None else m.diffuse
+        out[r, M_KR:M_KR + 3] = m.mirror
+        out[r, M_KT:M_KT + 3] = m.transmission
+        out[r, M_IOR] = m.ior
+        flags = (MF_FRESNEL * m.fresnel) | (MF_TWOSIDED * m.twosided) | (MF_DIELECTRIC * m.is_dielectric)
+        if m.checker is not None:
+            flags |= MF_CHECKER
+            out[r, M_C0:M_C0 + 3] = m.checker.color0
+            out[r, M_C1:M_C1 + 3] = m.checker.color1
+            out[r, M_CS] = m.checker.scale
+        if m.ambient is None:
+            flags |= MF_KA_IS_KD
+        out[r, M_FLAGS] = flags
+    return out, {n: i for i, n in enumerate(names)}
+
+
+def pack_lights(scene) -> np.ndarray:
+    """(n_light, LIGHT_WORDS) float64."""
+    out = np.zeros((len(scene.lights), LIGHT_WORDS))
+    for r, lt in enumerate(scene.lights):
+        if lt.type == "directional":
+            out[r, L_TYPE] = LT_DIRECTIONAL
+            out[r, L_DIR:L_DIR + 3] = lt.direction
+            out[r, L_I:L_I + 3] = lt.irradiance
+            continue
+        out[r, L_TYPE] = LT_POINT if lt.type == "point" else LT_SPOT
+        out[r, L_POS:L_POS + 3] = lt.position
+        out[r, L_I:L_I + 3] = lt.intensity
+        if lt.type == "spot":
+            axis = np.subtract(lt.look_at, lt.position)
+            out[r, L_DIR:L_DIR + 3] = axis / np.linalg.norm(axis)
+            cut, beam = np.radians(lt.cutoff_angle), np.radians(lt.beam_width)
+            out[r, L_COSCUT] = np.cos(cut)
+            out[r, L_CUT] = cut
+            out[r, L_COSBEAM] = np.cos(beam)
+            out[r, L_INVTRANS] = 1.0 / (cut - beam) if cut > beam else 0.0
+    return out
+
+
+def sample_grid(spp: int) -> tuple[int, int]:
+    """Stratification grid ``(nx, ny)`` with ``nx * ny = spp`` and ``ny`` the largest
+    divisor of spp not above sqrt(spp) (a square grid when spp is a square)."""
+    ny = int(math.isqrt(spp))
+    while spp % ny:
+        ny -= 1
+    return spp // ny, ny

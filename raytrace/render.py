@@ -1,0 +1,157 @@
+"""Rendering a scene: geometry -> Embree -> Whitted kernels -> film arrays.
+
+The public entry point :func:`render` validates and orchestrates; all per-ray work is in
+the jitted kernels of :mod:`raytrace.integrators.whitted`.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field, replace
+from pathlib import Path
+
+import numpy as np
+
+from . import camera as cam_mod
+from . import config
+from . import geometry as geo_mod
+from .errors import UserError
+from .integrators import whitted as W
+from .scene import Scene, load_scene
+
+
+@dataclass
+class RenderResult:
+    """What a render produced.
+
+    image : (H, W, 3) float32 linear radiance.  aovs : name -> (H, W) or (H, W, 3) float32
+    (``alpha`` coverage, ``Z`` distance along the primary ray (0 where nothing is hit),
+    ``N`` unit shading normal, ``albedo``, ``depth`` deepest bounce, ``rays`` rays traced).
+    """
+
+    image: np.ndarray
+    aovs: dict
+    film: np.ndarray                 #: (H, W, N_CHANNELS) float32, all channels
+    seconds: float
+    counts: dict                     #: camera, shadow, reflection, refraction, pruned
+    spp: int
+    scene: Scene
+    timings: dict = field(default_factory=dict)
+
+    @property
+    def rays(self) -> int:
+        c = self.counts
+        return c["camera"] + c["shadow"] + c["reflection"] + c["refraction"]
+
+    @property
+    def rays_per_second(self) -> float:
+        return self.rays / self.timings.get("trace", self.seconds) if self.seconds > 0 else 0.0
+
+
+class Prepared:
+    """A scene turned into kernel inputs (Embree scene built, arrays packed)."""
+
+    def __init__(self, scene: Scene):
+        t0 = time.perf_counter()
+        self.scene = scene
+        self.geometry = geo_mod.build(scene)
+        t1 = time.perf_counter()
+        from .accel.embree import EmbreeScene  # loads the Embree library
+
+        g = self.geometry
+        self.embree = EmbreeScene()
+        for i, obj in enumerate(scene.objects):
+            if g.kind[i] == geo_mod.KIND_SPHERE:
+                gid = self.embree.add_spheres(g.spheres[i:i + 1, :3], g.spheres[i:i + 1, 3])
+            else:
+                mesh = g.meshes[i]
+                gid = self.embree.add_triangles(mesh.vertices, mesh.faces)
+            assert gid == i
+        self.embree.commit()
+        t2 = time.perf_counter()
+        self.mats, mat_index = W.pack_materials(scene)
+        self.omat = np.array([mat_index[o.material] for o in scene.objects] or [0], np.int64)
+        flags = []
+        for o in scene.objects:
+            fl = 0
+            if o.shading in ("phong", "gouraud"):
+                fl |= W.OF_PHONG
+            if o.cull_backfaces:
+                fl |= W.OF_CULL
+            flags.append(fl)
+        self.oflags = np.array(flags or [0], np.int64)
+        self.has_cull = bool(any(o.cull_backfaces for o in scene.objects))
+        self.lights = W.pack_lights(scene)
+        self.timings = {"geometry": t1 - t0, "accel": t2 - t1}
+
+    def geo_args(self):
+        g = self.geometry
+        kind = g.kind if len(g.kind) else np.zeros(1, np.int32)
+        return (kind, g.face0 if len(g.face0) else np.zeros(1, np.int64),
+                g.uvmode if len(g.uvmode) else np.zeros(1, np.int32), self.omat, self.oflags,
+                g.vertices, g.normals, g.uvs, g.faces, g.face_normals,
+                g.spheres if len(g.spheres) else np.zeros((1, 13)))
+
+
+def render(scene, width: int | None = None, height: int | None = None, spp: int | None = None,
+           max_depth: int | None = None, progress=None, prepared: Prepared | None = None) -> RenderResult:
+    """Render a scene (a :class:`Scene` or a path to a TOML file).
+
+    Overrides replace the scene's ``[render]`` values.  ``progress(done_rows, total_rows)``
+    is called between kernel chunks.  Returns a :class:`RenderResult`;
+    ``result.image`` is the (H, W, 3) float32 linear image.
+    """
+    t_start = time.perf_counter()
+    if not isinstance(scene, Scene):
+        scene = load_scene(Path(scene))
+    rs = scene.render
+    over = {k: v for k, v in dict(width=width, height=height, spp=spp, max_depth=max_depth).items()
+            if v is not None}
+    for k, v in over.items():
+        if not isinstance(v, int) or v < (0 if k == "max_depth" else 1):
+            raise UserError(f"--{k.replace('_', '-')}: expected a positive integer, got {v}")
+    if over.get("max_depth", 0) > config.MAX_DEPTH_LIMIT:
+        raise UserError(f"--max-depth: at most {config.MAX_DEPTH_LIMIT}")
+    if over:
+        rs = replace(rs, **over)
+        scene = replace(scene, render=rs)
+        cam = scene.camera
+        if cam.fov is not None or cam.view_height is not None:
+            # Keep the vertical extent (fov or view_height); refit x to the new aspect.
+            aspect = rs.width / rs.height
+            _, _, ymin, ymax = cam.window
+            scene = replace(scene, camera=replace(cam, window=(ymin * aspect, ymax * aspect, ymin, ymax)))
+    prep = prepared if prepared is not None else Prepared(scene)
+    H, Wd = rs.height, rs.width
+    nx_s, ny_s = W.sample_grid(rs.spp)
+    film = np.zeros((H, Wd, W.N_CHANNELS), np.float32)
+    counts = np.zeros((H, W.N_COUNTERS), np.int64)
+    cam = cam_mod.pack(scene.camera)
+    bg = np.array(rs.background, float)
+    amb = np.array(rs.ambient, float)
+    t_trace = time.perf_counter()
+    chunk = config.ROWS_PER_CHUNK
+    for r0 in range(0, H, chunk):
+        rows = np.arange(r0, min(H, r0 + chunk), dtype=np.int64)
+        W._render_rows(prep.embree.handle, rows, Wd, H, nx_s, ny_s, rs.seed, rs.jitter, rs.max_depth,
+                       cam, bg, amb, prep.has_cull, *prep.geo_args(), prep.mats, prep.lights,
+                       film, counts)
+        if progress is not None:
+            progress(int(rows[-1]) + 1, H)
+    t_end = time.perf_counter()
+    tot = counts.sum(axis=0)
+    counts_d = {"camera": int(tot[W.K_CAMERA]), "shadow": int(tot[W.K_SHADOW]),
+                "reflection": int(tot[W.K_REFLECT]), "refraction": int(tot[W.K_REFRACT]),
+                "pruned": int(tot[W.K_PRUNED])}
+    aovs = {
+        "alpha": film[..., W.F_A],
+        "Z": film[..., W.F_Z],
+        "N": film[..., W.F_N:W.F_N + 3],
+        "albedo": film[..., W.F_ALBEDO:W.F_ALBEDO + 3],
+        "depth": film[..., W.F_DEPTH],
+        "rays": film[..., W.F_RAYS],
+    }
+    timings = dict(prep.timings)
+    timings["trace"] = t_end - t_trace
+    return RenderResult(image=film[..., :3], aovs=aovs, film=film, seconds=t_end - t_start,
+                        counts=counts_d, spp=rs.spp, scene=scene, timings=timings)

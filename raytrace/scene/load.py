@@ -1,0 +1,419 @@
+"""Reading and validating TOML scene files (standard library ``tomllib``).
+
+Every mistake raises :class:`raytrace.errors.SceneError` naming the file, the key path
+and what was expected, e.g.::
+
+    scenes/x.toml: objects[2].material: unknown material "glas" (defined: floor, glass)
+
+Unknown keys are errors (a typo must not silently fall back to a default).
+"""
+
+from __future__ import annotations
+
+import difflib
+import hashlib
+import math
+import tomllib
+from pathlib import Path
+
+import numpy as np
+
+from .. import transform as tf
+from ..colour import ColourError, parse_colour
+from ..errors import SceneError
+from .model import Camera, Checker, Light, Material, Object, RenderSettings, Scene
+
+_REQUIRED = object()
+
+#: Keys each object type accepts besides the common ones.
+OBJECT_KEYS = {
+    "sphere": {"center", "radius"},
+    "mesh": {"file"},
+    "rectangle": set(),
+    "box": set(),
+    "disk": {"segments"},
+    "cylinder": {"segments"},
+}
+COMMON_OBJECT_KEYS = {"type", "material", "transform", "shading", "cull_backfaces", "name"}
+SHADINGS = ("flat", "phong", "gouraud")
+#: Extension point: other modules (curved surfaces) register object types here as
+#: ``type -> (extra keys, parse(table) -> params dict)``.
+EXTRA_OBJECT_TYPES: dict = {}
+
+
+def _fmt(v) -> str:
+    return f'"{v}"' if isinstance(v, str) else repr(v)
+
+
+class _Table:
+    """One TOML table being validated: typed getters and an unknown-key check."""
+
+    def __init__(self, file: str, data, path: str):
+        self.file, self.path = file, path
+        if not isinstance(data, dict):
+            raise SceneError(file, path, f"expected a table, got {_fmt(data)}")
+        self.data = data
+        self.used: set[str] = set()
+
+    def key(self, k: str) -> str:
+        return f"{self.path}.{k}" if self.path else k
+
+    def error(self, k: str, message: str) -> SceneError:
+        return SceneError(self.file, self.key(k), message)
+
+    def has(self, k: str) -> bool:
+        return k in self.data
+
+    def raw(self, k: str, default=_REQUIRED):
+        self.used.add(k)
+        if k not in self.data:
+            if default is _REQUIRED:
+                raise SceneError(self.file, self.key(k), "missing required key")
+            return default
+        return self.data[k]
+
+    def number(self, k, default=_REQUIRED, lo=None, hi=None, lo_open=False):
+        v = self.raw(k, default)
+        if v is default and k not in self.data:
+            return v
+        if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
+            raise self.error(k, f"expected a finite number, got {_fmt(v)}")
+        if lo is not None and (v < lo or (lo_open and v == lo)):
+            raise self.error(k, f"expected a number {'>' if lo_open else '>='} {lo}, got {v}")
+        if hi is not None and v > hi:
+            raise self.error(k, f"expected a number <= {hi}, got {v}")
+        return float(v)
+
+    def integer(self, k, default=_REQUIRED, lo=None, hi=None):
+        v = self.raw(k, default)
+        if v is default and k not in self.data:
+            return v
+        if isinstance(v, bool) or not isinstance(v, int):
+            raise self.error(k, f"expected an integer, got {_fmt(v)}")
+        if (lo is not None and v < lo) or (hi is not None and v > hi):
+            raise self.error(k, f"expected an integer in [{lo}, {hi}], got {v}")
+        return v
+
+    def boolean(self, k, default=_REQUIRED):
+        v = self.raw(k, default)
+        if not isinstance(v, bool):
+            raise self.error(k, f"expected true or false, got {_fmt(v)}")
+        return v
+
+    def string(self, k, default=_REQUIRED, choices=None):
+        v = self.raw(k, default)
+        if v is default and k not in self.data:
+            return v
+        if not isinstance(v, str):
+            raise self.error(k, f"expected a string, got {_fmt(v)}")
+        if choices is not None and v not in choices:
+            raise self.error(k, f"expected one of {', '.join(_fmt(c) for c in choices)}, got {_fmt(v)}")
+        return v
+
+    def vec3(self, k, default=_REQUIRED):
+        v = self.raw(k, default)
+        if v is default and k not in self.data:
+            return v
+        if (not isinstance(v, list) or len(v) != 3
+                or any(isinstance(x, bool) or not isinstance(x, (int, float)) or not math.isfinite(x) for x in v)):
+            raise self.error(k, f"expected [x, y, z] (3 finite numbers), got {_fmt(v)}")
+        return tuple(float(x) for x in v)
+
+    def colour(self, k, default=_REQUIRED):
+        v = self.raw(k, default)
+        if v is default and k not in self.data:
+            return v
+        try:
+            return tuple(float(c) for c in parse_colour(v, ""))
+        except ColourError as e:
+            msg = str(e)
+            raise self.error(k, msg[2:] if msg.startswith(": ") else msg) from None
+
+    def finish(self):
+        unknown = [k for k in self.data if k not in self.used]
+        if unknown:
+            k = unknown[0]
+            allowed = sorted(self.used)
+            hint = difflib.get_close_matches(k, allowed, n=1)
+            extra = f' (did you mean "{hint[0]}"?)' if hint else ""
+            raise self.error(k, f"unknown key{extra}; expected one of: {', '.join(allowed)}")
+
+
+# ----------------------------------------------------------------------------- sections
+def _render(file, data) -> RenderSettings:
+    t = _Table(file, data, "render")
+    d = RenderSettings()
+    r = RenderSettings(
+        width=t.integer("width", d.width, 1, 16384),
+        height=t.integer("height", d.height, 1, 16384),
+        spp=t.integer("spp", d.spp, 1, 65536),
+        max_depth=t.integer("max_depth", d.max_depth, 0, 64),
+        background=t.colour("background", d.background),
+        ambient=t.colour("ambient", d.ambient),
+        seed=t.integer("seed", d.seed, 0, 2**63 - 1),
+        jitter=t.boolean("jitter", d.jitter),
+    )
+    t.finish()
+    return r
+
+
+ORTHO_PRESETS = {
+    # name: (direction from look_at to the camera, up)
+    "front": ((0.0, 0.0, 1.0), (0.0, 1.0, 0.0)),
+    "back": ((0.0, 0.0, -1.0), (0.0, 1.0, 0.0)),
+    "side": ((1.0, 0.0, 0.0), (0.0, 1.0, 0.0)),
+    "left": ((-1.0, 0.0, 0.0), (0.0, 1.0, 0.0)),
+    "top": ((0.0, 1.0, 0.0), (0.0, 0.0, -1.0)),
+    "bottom": ((0.0, -1.0, 0.0), (0.0, 0.0, 1.0)),
+    "isometric": ((1.0, 1.0, 1.0), (0.0, 1.0, 0.0)),
+}
+#: Oblique presets: alpha in degrees.  Cavalier: alpha = 45 (L1 = 1).
+#: Cabinet: tan(alpha) = 2 (L1 = 1/2).
+OBLIQUE_PRESETS = {"cavalier": 45.0, "cabinet": math.degrees(math.atan(2.0))}
+
+
+def _camera(file, data, aspect: float) -> Camera:
+    t = _Table(file, data, "camera")
+    kind = t.string("type", "perspective", ("perspective", "orthographic", "oblique"))
+    preset = None
+    if kind == "orthographic" and t.has("preset"):
+        preset = t.string("preset", choices=tuple(ORTHO_PRESETS))
+        if t.has("position") or t.has("up"):
+            raise t.error("position" if t.has("position") else "up",
+                          f'not allowed with preset "{preset}" (the preset sets the view; use look_at and distance)')
+        look_at = np.array(t.vec3("look_at", (0.0, 0.0, 0.0)))
+        distance = t.number("distance", 100.0, lo=0.0, lo_open=True)
+        direction, up = (np.array(x) for x in ORTHO_PRESETS[preset])
+        position = look_at + distance * direction / np.linalg.norm(direction)
+        up = np.array(up)
+    else:
+        position = np.array(t.vec3("position"))
+        look_at = np.array(t.vec3("look_at"))
+        up = np.array(t.vec3("up", (0.0, 1.0, 0.0)))
+    try:
+        right, true_up, fwd = tf.look_at_frame(position, look_at, up)
+    except ValueError as e:
+        raise t.error("look_at" if "coincide" in str(e) else "up", str(e)) from None
+
+    cam = dict(type=kind, position=position, look_at=look_at, up=up, right=right,
+               true_up=true_up, forward=fwd, preset=preset)
+    if kind == "perspective":
+        plane = [k for k in ("z_prp", "z_vp", "window") if t.has(k)]
+        if t.has("fov") and plane:
+            raise t.error("fov", f"give either fov or the view-plane form (z_prp, z_vp, window), not both (found {plane[0]})")
+        if plane:
+            z_prp = t.number("z_prp", 0.0)
+            z_vp = t.number("z_vp")
+            if z_vp >= z_prp:
+                raise t.error("z_vp", f"expected the view plane in front of the viewer (z_vp < z_prp = {z_prp}), got {z_vp}")
+            w = t.raw("window")
+            if (not isinstance(w, list) or len(w) != 4 or any(
+                    isinstance(x, bool) or not isinstance(x, (int, float)) for x in w)
+                    or not (w[0] < w[1] and w[2] < w[3])):
+                raise t.error("window", f"expected [xmin, xmax, ymin, ymax] with xmin < xmax and ymin < ymax, got {_fmt(w)}")
+            cam.update(z_prp=z_prp, z_vp=z_vp, window=tuple(float(x) for x in w))
+        else:
+            fov = t.number("fov", 45.0, lo=0.0, lo_open=True, hi=179.0)
+            h = math.tan(math.radians(fov) / 2)
+            cam.update(fov=fov, z_prp=0.0, z_vp=-1.0, window=(-h * aspect, h * aspect, -h, h))
+    else:
+        vh = t.number("view_height", lo=0.0, lo_open=True)
+        if preset is None:
+            distance = float(np.linalg.norm(look_at - position))
+        cam.update(view_height=vh, distance=distance,
+                   window=(-vh * aspect / 2, vh * aspect / 2, -vh / 2, vh / 2))
+        if kind == "oblique":
+            if t.has("preset") and t.has("alpha"):
+                raise t.error("alpha", "give either alpha or preset, not both")
+            if t.has("preset"):
+                cam["preset"] = t.string("preset", choices=tuple(OBLIQUE_PRESETS))
+                alpha = OBLIQUE_PRESETS[cam["preset"]]
+            else:
+                alpha = t.number("alpha", 45.0, lo=0.0, lo_open=True, hi=90.0)
+            cam.update(alpha=alpha, phi=t.number("phi", 45.0))
+    t.finish()
+    return Camera(**cam)
+
+
+def _material(file, name, data) -> Material:
+    t = _Table(file, data, f"materials.{name}")
+    d = Material(name)
+    fresnel = t.boolean("fresnel", False)
+    # With Fresnel on, k_r and k_t scale the Fresnel split and default to 1.
+    one = (1.0, 1.0, 1.0)
+    m = Material(
+        name=name,
+        diffuse=d.diffuse,
+        specular=t.colour("specular", d.specular),
+        shininess=t.number("shininess", d.shininess, lo=0.0),
+        ambient=t.colour("ambient", None),
+        mirror=t.colour("mirror", one if fresnel else d.mirror),
+        transmission=t.colour("transmission", one if fresnel else d.transmission),
+        ior=t.number("ior", d.ior, lo=0.0, lo_open=True),
+        fresnel=fresnel,
+        twosided=t.boolean("twosided", False),
+    )
+    if t.has("diffuse"):
+        v = t.raw("diffuse")
+        if isinstance(v, dict) and "checker" in v:
+            raise t.error("diffuse", "a checker texture goes in its own key: checker = {colors = [a, b], scale = s}")
+        m.diffuse = t.colour("diffuse")
+    if t.has("checker"):
+        c = _Table(file, t.raw("checker"), t.key("checker"))
+        cols = c.raw("colors")
+        if not isinstance(cols, list) or len(cols) != 2:
+            raise c.error("colors", f"expected two colours [colour0, colour1], got {_fmt(cols)}")
+        try:
+            c0, c1 = (tuple(parse_colour(x, "")) for x in cols)
+        except ColourError as e:
+            raise c.error("colors", str(e).lstrip(": ")) from None
+        m.checker = Checker(c0, c1, c.number("scale", 1.0, lo=0.0, lo_open=True))
+        c.finish()
+    t.finish()
+    return m
+
+
+def _light(file, i, data) -> Light:
+    t = _Table(file, data, f"lights[{i}]")
+    kind = t.string("type", choices=("point", "directional", "spot"))
+    if kind == "point":
+        lt = Light(kind, position=t.vec3("position"), intensity=t.colour("intensity"))
+    elif kind == "directional":
+        direction = t.vec3("direction")
+        if np.linalg.norm(direction) == 0:
+            raise t.error("direction", "expected a non-zero vector")
+        lt = Light(kind, direction=tuple(np.array(direction) / np.linalg.norm(direction)),
+                   irradiance=t.colour("irradiance"))
+    else:
+        position, look_at = t.vec3("position"), t.vec3("look_at")
+        if np.allclose(position, look_at):
+            raise t.error("look_at", "expected a point different from position")
+        cutoff = t.number("cutoff_angle", 20.0, lo=0.0, lo_open=True, hi=90.0)
+        beam = t.number("beam_width", cutoff * 0.75, lo=0.0, hi=cutoff)
+        lt = Light(kind, position=position, look_at=look_at, intensity=t.colour("intensity"),
+                   cutoff_angle=cutoff, beam_width=beam)
+    t.finish()
+    return lt
+
+
+def _transform(t: _Table) -> np.ndarray:
+    steps = t.raw("transform", [])
+    if not isinstance(steps, list):
+        raise t.error("transform", "expected a list of steps like [{translate = [x, y, z]}, {rotate_y = 30}]")
+    mats = []
+    names = ("translate", "rotate_x", "rotate_y", "rotate_z", "scale", "matrix")
+    for j, step in enumerate(steps):
+        key = f"transform[{j}]"
+        if not isinstance(step, dict) or len(step) != 1:
+            raise t.error(key, f"expected a table with exactly one of {', '.join(names)}, got {_fmt(step)}")
+        (op, val), = step.items()
+        s = _Table(t.file, step, t.key(key))
+        if op == "translate":
+            mats.append(tf.translate(s.vec3(op)))
+        elif op in ("rotate_x", "rotate_y", "rotate_z"):
+            mats.append(getattr(tf, op)(s.number(op)))
+        elif op == "scale":
+            if isinstance(val, list):
+                v = s.vec3(op)
+            else:
+                v = s.number(op)
+            if np.any(np.asarray(v) == 0):
+                raise s.error(op, f"expected non-zero scale factors, got {_fmt(val)}")
+            mats.append(tf.scale(v))
+        elif op == "matrix":
+            a = np.asarray(val, dtype=object)
+            ok = (isinstance(val, list) and a.shape == (4, 4)
+                  and all(isinstance(x, (int, float)) and not isinstance(x, bool) and math.isfinite(x) for x in a.ravel()))
+            if not ok:
+                raise s.error(op, "expected a 4x4 list of finite numbers (rows)")
+            m = np.array(val, dtype=float)
+            if abs(np.linalg.det(m[:3, :3])) < 1e-12 or not np.allclose(m[3], [0, 0, 0, 1]):
+                raise s.error(op, "expected an invertible affine matrix (last row [0, 0, 0, 1])")
+            mats.append(m)
+        else:
+            hint = difflib.get_close_matches(op, names, n=1)
+            raise t.error(key, f'unknown transform step "{op}"' + (f' (did you mean "{hint[0]}"?)' if hint else "")
+                          + f"; expected one of {', '.join(names)}")
+    return tf.compose(*mats)
+
+
+def _object(file, i, data, materials, base: Path) -> Object:
+    t = _Table(file, data, f"objects[{i}]")
+    types = {**{k: None for k in OBJECT_KEYS}, **EXTRA_OBJECT_TYPES}
+    kind = t.string("type", choices=tuple(types))
+    mat = t.string("material")
+    if mat not in materials:
+        hint = difflib.get_close_matches(mat, list(materials), n=1)
+        raise t.error("material", f'unknown material "{mat}"' + (f' (did you mean "{hint[0]}"?)' if hint else "")
+                      + f" (defined: {', '.join(materials) or 'none'})")
+    obj = Object(index=i, type=kind, material=mat, name=t.string("name", f"{kind}{i}"))
+    obj.transform = _transform(t)
+    default_shading = "phong" if kind == "cylinder" else "flat"
+    obj.shading = t.string("shading", default_shading, SHADINGS)
+    obj.cull_backfaces = t.boolean("cull_backfaces", False)
+    if kind == "sphere":
+        obj.params = {"center": t.vec3("center", (0.0, 0.0, 0.0)),
+                      "radius": t.number("radius", 1.0, lo=0.0, lo_open=True)}
+        lin = obj.transform[:3, :3]
+        sv = np.linalg.svd(lin, compute_uv=False)
+        if not np.allclose(sv, sv[0], rtol=1e-6) or np.linalg.det(lin) < 0:
+            raise t.error("transform", "a sphere accepts only rotations, translations and uniform positive "
+                          "scales (it stays an exact sphere); use a mesh for an ellipsoid")
+    elif kind == "mesh":
+        f = t.string("file")
+        p = (base / f).resolve()
+        if not p.is_file():
+            raise t.error("file", f'mesh file "{f}" not found (looked for {p})')
+        if p.suffix.lower() not in (".obj", ".ply", ".stl", ".glb", ".gltf", ".off"):
+            raise t.error("file", f'unsupported mesh format "{p.suffix}"; expected .obj, .ply, .stl or .glb')
+        obj.params = {"file": p}
+    elif kind in ("disk", "cylinder"):
+        obj.params = {"segments": t.integer("segments", 128, 3, 1 << 16)}
+    elif kind in EXTRA_OBJECT_TYPES:
+        _keys, parse = EXTRA_OBJECT_TYPES[kind]
+        obj.params = parse(t, base)
+    t.finish()
+    return obj
+
+
+def load_scene(path) -> Scene:
+    """Read and validate a scene file.  Raises SceneError on any mistake."""
+    path = Path(path)
+    file = str(path)
+    try:
+        raw_bytes = path.read_bytes()
+    except FileNotFoundError:
+        raise SceneError(file, "", "file not found") from None
+    except OSError as e:
+        raise SceneError(file, "", f"cannot read: {e.strerror}") from None
+    try:
+        data = tomllib.loads(raw_bytes.decode("utf-8"))
+    except UnicodeDecodeError:
+        raise SceneError(file, "", "expected UTF-8 text (a TOML file)") from None
+    except tomllib.TOMLDecodeError as e:
+        raise SceneError(file, "", f"invalid TOML: {e}") from None
+    return scene_from_dict(data, path, hashlib.sha256(raw_bytes).hexdigest())
+
+
+def scene_from_dict(data: dict, path, sha256: str = "") -> Scene:
+    """Validate an already-parsed scene (a dict as tomllib returns it)."""
+    path = Path(path)
+    file = str(path)
+    top = _Table(file, data, "")
+    render = _render(file, top.raw("render", {}))
+    camera = _camera(file, top.raw("camera"), render.width / render.height)
+    mats_raw = top.raw("materials", {})
+    if not isinstance(mats_raw, dict):
+        raise SceneError(file, "materials", "expected tables [materials.NAME]")
+    materials = {name: _material(file, name, m) for name, m in mats_raw.items()}
+    lights_raw = top.raw("lights", [])
+    if not isinstance(lights_raw, list):
+        raise SceneError(file, "lights", "expected an array of tables [[lights]]")
+    lights = [_light(file, i, d) for i, d in enumerate(lights_raw)]
+    objs_raw = top.raw("objects", [])
+    if not isinstance(objs_raw, list):
+        raise SceneError(file, "objects", "expected an array of tables [[objects]]")
+    objects = [_object(file, i, d, materials, path.parent) for i, d in enumerate(objs_raw)]
+    top.finish()
+    return Scene(path=path, render=render, camera=camera, materials=materials,
+                 lights=lights, objects=objects, sha256=sha256)

@@ -1,0 +1,136 @@
+"""The typed scene model: what a scene file means, after validation.
+
+Every renderer (the Whitted tracer, the raster preview, the Mitsuba reference) reads this
+model and nothing else; none of them parses TOML.  Colours are linear RGB triples,
+positions world units, angles degrees, matrices (4, 4) float64 mapping object to world.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+Vec3 = tuple[float, float, float]
+RGB = tuple[float, float, float]
+
+
+@dataclass
+class RenderSettings:
+    width: int = 640
+    height: int = 480
+    spp: int = 4               #: samples per pixel, stratified
+    max_depth: int = 5         #: reflection/refraction bounces after the first hit
+    background: RGB = (0.0, 0.0, 0.0)  #: radiance of rays that escape
+    ambient: RGB = (0.0, 0.0, 0.0)     #: ambient light I_a (radiance)
+    seed: int = 0
+    jitter: bool = True        #: False: samples at stratum centres (spp = 1: pixel centre)
+
+
+@dataclass
+class Camera:
+    """A camera, reduced to the view-plane form every projection shares.
+
+    Viewing frame: origin ``position`` (the view reference point), axes ``right``,
+    ``up``, ``back`` (= -forward, the notes' z_v pointing at the viewer).
+
+    * ``perspective``: eye at ``position + z_prp * back``; the view plane is
+      ``z_v = z_vp`` and ``window = (xmin, xmax, ymin, ymax)`` lies on it.  A ``fov``
+      camera is the special case ``z_prp = 0, z_vp = -1``, ``window = +-tan(fov/2)``.
+    * ``orthographic`` / ``oblique``: parallel rays; the projection plane passes through
+      ``look_at``, the window is ``view_height`` high, rays start ``distance`` in front of it.
+      Oblique shear: ``x_p = x + z L1 cos(phi)``, ``y_p = y + z L1 sin(phi)``, ``L1 = 1/tan(alpha)``.
+    """
+
+    type: str
+    position: np.ndarray
+    look_at: np.ndarray
+    up: np.ndarray
+    right: np.ndarray
+    true_up: np.ndarray
+    forward: np.ndarray
+    window: tuple[float, float, float, float]
+    z_prp: float = 0.0
+    z_vp: float = -1.0
+    fov: float | None = None
+    view_height: float | None = None
+    alpha: float = 90.0        #: oblique angle, degrees (90 = orthographic)
+    phi: float = 45.0
+    distance: float = 0.0      #: parallel cameras: |position - look_at|
+    preset: str | None = None
+
+    @property
+    def l1(self) -> float:
+        return 0.0 if self.type != "oblique" else 1.0 / np.tan(np.radians(self.alpha))
+
+
+@dataclass
+class Checker:
+    """Mitsuba's ``checkerboard``: colour0 where frac(s u) > 1/2 equals frac(s v) > 1/2."""
+
+    color0: RGB
+    color1: RGB
+    scale: float = 1.0
+
+
+@dataclass
+class Material:
+    name: str
+    diffuse: RGB = (0.0, 0.0, 0.0)       #: k_d, albedo of the Lambertian lobe k_d / pi
+    specular: RGB = (0.0, 0.0, 0.0)      #: k_s of the normalised Phong lobe
+    shininess: float = 32.0              #: Phong exponent n
+    ambient: RGB | None = None           #: k_a; None means "same as diffuse (and its texture)"
+    mirror: RGB = (0.0, 0.0, 0.0)        #: k_r, weight of the mirror ray
+    transmission: RGB = (0.0, 0.0, 0.0)  #: k_t, weight of the refracted ray
+    ior: float = 1.5
+    fresnel: bool = False
+    twosided: bool = False
+    checker: Checker | None = None
+
+    @property
+    def is_dielectric(self) -> bool:
+        """An interface that can be crossed: both of its sides are valid."""
+        return self.fresnel or max(self.transmission) > 0.0
+
+
+@dataclass
+class Light:
+    type: str                            #: point | directional | spot
+    position: Vec3 = (0.0, 0.0, 0.0)
+    intensity: RGB = (0.0, 0.0, 0.0)     #: point / spot, W/sr per channel
+    direction: Vec3 = (0.0, 0.0, -1.0)   #: directional: direction the light travels
+    irradiance: RGB = (0.0, 0.0, 0.0)    #: directional, W/m^2 on a surface facing it
+    look_at: Vec3 = (0.0, 0.0, 0.0)      #: spot
+    cutoff_angle: float = 20.0           #: spot, degrees
+    beam_width: float = 15.0             #: spot, degrees (default 3/4 of cutoff)
+
+
+@dataclass
+class Object:
+    """One scene object.  ``params`` holds the type's own keys (``center``, ``radius``,
+    ``file``, ``segments`` ...), already validated."""
+
+    index: int
+    type: str
+    material: str
+    transform: np.ndarray = field(default_factory=lambda: np.eye(4))
+    shading: str = "flat"                #: flat | phong | gouraud
+    cull_backfaces: bool = False
+    params: dict = field(default_factory=dict)
+    name: str = ""
+
+
+@dataclass
+class Scene:
+    path: Path
+    render: RenderSettings
+    camera: Camera
+    materials: dict[str, Material]
+    lights: list[Light]
+    objects: list[Object]
+    sha256: str = ""                     #: hash of the scene file's bytes
+
+    @property
+    def directory(self) -> Path:
+        return self.path.parent
