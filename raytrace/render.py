@@ -37,6 +37,8 @@ class RenderResult:
     spp: int
     scene: Scene
     timings: dict = field(default_factory=dict)
+    rays_per_row: np.ndarray | None = None   #: (H,) int64 rays traced per image row
+    rays_traced: np.ndarray | None = None    #: (n, 8) float32 when rendered with ``record``
 
     @property
     def rays(self) -> int:
@@ -94,11 +96,14 @@ class Prepared:
 
 
 def render(scene, width: int | None = None, height: int | None = None, spp: int | None = None,
-           max_depth: int | None = None, progress=None, prepared: Prepared | None = None) -> RenderResult:
+           max_depth: int | None = None, progress=None, prepared: Prepared | None = None,
+           record: np.ndarray | None = None) -> RenderResult:
     """Render a scene (a :class:`Scene` or a path to a TOML file).
 
     Overrides replace the scene's ``[render]`` values.  ``progress(done_rows, total_rows)``
-    is called between kernel chunks.  Returns a :class:`RenderResult`;
+    is called between kernel chunks.  ``record``: (H,) int64 rays per row from an
+    earlier identical render; every ray traced is then stored in ``result.rays_traced``
+    ((n, 8) float32: origin, direction, tfar, kind), for benchmarks.  Returns a :class:`RenderResult`;
     ``result.image`` is the (H, W, 3) float32 linear image.
     """
     t_start = time.perf_counter()
@@ -129,13 +134,23 @@ def render(scene, width: int | None = None, height: int | None = None, spp: int 
     cam = cam_mod.pack(scene.camera)
     bg = np.array(rs.background, float)
     amb = np.array(rs.ambient, float)
+    if record is not None:
+        offsets = np.concatenate([[0], np.cumsum(record)]).astype(np.int64)
+        rec = np.zeros((int(offsets[-1]), 8), np.float32)
+        rec_idx = offsets[:-1].copy()
+    else:
+        rec = np.zeros((0, 8), np.float32)
+        rec_idx = np.zeros(H, np.int64)
+    args = (nx_s, ny_s, rs.seed, rs.jitter, rs.max_depth, cam, bg, amb, prep.has_cull,
+            prep.geo_args(), prep.mats, prep.lights, film, counts, rec, rec_idx)
+    # Compile, or load from numba's cache, before the clock for tracing starts.
+    t_compile = time.perf_counter()
+    W._render_rows(prep.embree.handle, np.zeros(0, np.int64), Wd, H, *args)
     t_trace = time.perf_counter()
     chunk = config.ROWS_PER_CHUNK
     for r0 in range(0, H, chunk):
         rows = np.arange(r0, min(H, r0 + chunk), dtype=np.int64)
-        W._render_rows(prep.embree.handle, rows, Wd, H, nx_s, ny_s, rs.seed, rs.jitter, rs.max_depth,
-                       cam, bg, amb, prep.has_cull, *prep.geo_args(), prep.mats, prep.lights,
-                       film, counts)
+        W._render_rows(prep.embree.handle, rows, Wd, H, *args)
         if progress is not None:
             progress(int(rows[-1]) + 1, H)
     t_end = time.perf_counter()
@@ -152,6 +167,9 @@ def render(scene, width: int | None = None, height: int | None = None, spp: int 
         "rays": film[..., W.F_RAYS],
     }
     timings = dict(prep.timings)
+    timings["compile"] = t_trace - t_compile
     timings["trace"] = t_end - t_trace
     return RenderResult(image=film[..., :3], aovs=aovs, film=film, seconds=t_end - t_start,
-                        counts=counts_d, spp=rs.spp, scene=scene, timings=timings)
+                        counts=counts_d, spp=rs.spp, scene=scene, timings=timings,
+                        rays_per_row=counts[:, :W.K_PRUNED].sum(axis=1),
+                        rays_traced=rec if record is not None else None)

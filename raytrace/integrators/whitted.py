@@ -65,7 +65,7 @@ WEIGHT_CUTOFF = config.WEIGHT_CUTOFF
 
 
 # ------------------------------------------------------------------ small kernels
-@njit(cache=True, inline="always")
+@njit(cache=True, inline="always", error_model="numpy")
 def _hash(x):
     """splitmix64 finaliser: a well-mixed uint64 from a uint64."""
     x = (x + np.uint64(0x9E3779B97F4A7C15))
@@ -74,7 +74,7 @@ def _hash(x):
     return x ^ (x >> np.uint64(31))
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, inline="always", error_model="numpy")
 def _uniform(seed, pixel, sample, dim):
     """Deterministic uniform [0, 1) for (seed, pixel, sample, dimension)."""
     h = _hash(np.uint64(seed) ^ _hash(np.uint64(pixel) * np.uint64(0x100000001B3)
@@ -82,7 +82,7 @@ def _uniform(seed, pixel, sample, dim):
     return (h >> np.uint64(11)) * (1.0 / 9007199254740992.0)
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, inline="always", error_model="numpy")
 def fresnel_dielectric(cos_i, eta):
     """Unpolarised Fresnel reflectance of a smooth dielectric interface.
 
@@ -98,7 +98,7 @@ def fresnel_dielectric(cos_i, eta):
     return 0.5 * (rs * rs + rp * rp), cos_t
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, inline="always", error_model="numpy")
 def _checker(mats, m, u, v):
     s = mats[m, M_CS]
     a = (u * s - math.floor(u * s)) > 0.5
@@ -107,26 +107,16 @@ def _checker(mats, m, u, v):
     return mats[m, o], mats[m, o + 1], mats[m, o + 2]
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, inline="always", error_model="numpy")
 def _surface(g, prim, bu, bv, ox, oy, oz, dx, dy, dz, t,
-             kind, face0, uvmode, oflags, verts, vnormals, uvs, faces, fnormals, spheres):
-    """Hit point, unit geometric normal, unit shading normal and uv of a hit."""
+             kind, face0, oflags, verts, vnormals, faces, fnormals, spheres):
+    """Hit point, unit geometric normal and unit shading normal of a hit."""
     if kind[g] == KIND_SPHERE:
         cx, cy, cz, r = spheres[g, 0], spheres[g, 1], spheres[g, 2], spheres[g, 3]
         qx, qy, qz = ox + t * dx - cx, oy + t * dy - cy, oz + t * dz - cz
         inv = 1.0 / math.sqrt(qx * qx + qy * qy + qz * qz)
         nx, ny, nz = qx * inv, qy * inv, qz * inv
-        px, py, pz = cx + r * nx, cy + r * ny, cz + r * nz
-        # uv as Mitsuba's sphere: (phi / 2 pi, theta / pi) in object space
-        lx = spheres[g, 4] * nx + spheres[g, 5] * ny + spheres[g, 6] * nz
-        ly = spheres[g, 7] * nx + spheres[g, 8] * ny + spheres[g, 9] * nz
-        lz = spheres[g, 10] * nx + spheres[g, 11] * ny + spheres[g, 12] * nz
-        phi = math.atan2(ly, lx)
-        if phi < 0.0:
-            phi += 2.0 * math.pi
-        uu = phi * (0.5 * INV_PI)
-        vv = math.acos(min(1.0, max(-1.0, lz))) * INV_PI
-        return px, py, pz, nx, ny, nz, nx, ny, nz, uu, vv
+        return cx + r * nx, cy + r * ny, cz + r * nz, nx, ny, nz, nx, ny, nz
     fi = face0[g] + prim
     i0, i1, i2 = faces[fi, 0], faces[fi, 1], faces[fi, 2]
     w0 = 1.0 - bu - bv
@@ -140,20 +130,35 @@ def _surface(g, prim, bu, bv, ox, oy, oz, dx, dy, dz, t,
         sz = w0 * vnormals[i0, 2] + bu * vnormals[i1, 2] + bv * vnormals[i2, 2]
         ln = math.sqrt(sx * sx + sy * sy + sz * sz)
         if ln > 1e-12:
-            sx, sy, sz = sx / ln, sy / ln, sz / ln
-        else:
-            sx, sy, sz = gx, gy, gz
-    else:
-        sx, sy, sz = gx, gy, gz
+            return px, py, pz, gx, gy, gz, sx / ln, sy / ln, sz / ln
+    return px, py, pz, gx, gy, gz, gx, gy, gz
+
+
+@njit(cache=True, inline="always", error_model="numpy")
+def _surface_uv(g, prim, bu, bv, nx, ny, nz, face0, uvmode, uvs, faces, spheres):
+    """Texture coordinates of a hit (only computed for textured materials).
+
+    Spheres as Mitsuba's ``sphere``: (phi / 2 pi, theta / pi) of the object-space normal
+    (nx, ny, nz: the world-space unit normal).  Meshes: interpolated vertex uvs, or the
+    barycentrics (u, v) when the mesh has none (Mitsuba's convention)."""
+    if uvmode[g] == UV_SPHERE:
+        lx = spheres[g, 4] * nx + spheres[g, 5] * ny + spheres[g, 6] * nz
+        ly = spheres[g, 7] * nx + spheres[g, 8] * ny + spheres[g, 9] * nz
+        lz = spheres[g, 10] * nx + spheres[g, 11] * ny + spheres[g, 12] * nz
+        phi = math.atan2(ly, lx)
+        if phi < 0.0:
+            phi += 2.0 * math.pi
+        return phi * (0.5 * INV_PI), math.acos(min(1.0, max(-1.0, lz))) * INV_PI
     if uvmode[g] == UV_BARYCENTRIC:
-        uu, vv = bu, bv
-    else:
-        uu = w0 * uvs[i0, 0] + bu * uvs[i1, 0] + bv * uvs[i2, 0]
-        vv = w0 * uvs[i0, 1] + bu * uvs[i1, 1] + bv * uvs[i2, 1]
-    return px, py, pz, gx, gy, gz, sx, sy, sz, uu, vv
+        return bu, bv
+    fi = face0[g] + prim
+    i0, i1, i2 = faces[fi, 0], faces[fi, 1], faces[fi, 2]
+    w0 = 1.0 - bu - bv
+    return (w0 * uvs[i0, 0] + bu * uvs[i1, 0] + bv * uvs[i2, 0],
+            w0 * uvs[i0, 1] + bu * uvs[i1, 1] + bv * uvs[i2, 1])
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, inline="always", error_model="numpy")
 def _closest(scene, f, u, ox, oy, oz, dx, dy, dz, tfar, has_cull,
              kind, face0, oflags, fnormals, spheres):
     """Closest hit, skipping back faces of objects with ``cull_backfaces``.
@@ -181,7 +186,7 @@ def _closest(scene, f, u, ox, oy, oz, dx, dy, dz, tfar, has_cull,
         return g, t, prim, np.float64(f[15]), np.float64(f[16])
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, inline="always", error_model="numpy")
 def _blocked(scene, f, u, ox, oy, oz, dx, dy, dz, tfar, has_cull,
              kind, face0, oflags, fnormals, spheres):
     """Shadow test on the segment (0, tfar)."""
@@ -192,7 +197,7 @@ def _blocked(scene, f, u, ox, oy, oz, dx, dy, dz, tfar, has_cull,
     return g != INVALID_GEOMETRY_ID
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, inline="always", error_model="numpy")
 def _light_sample(lights, k, px, py, pz):
     """Direction to light k (unit), distance (inf for directional), incident (E_r, E_g, E_b)."""
     lt = lights[k, L_TYPE]
@@ -216,16 +221,28 @@ def _light_sample(lights, k, px, py, pz):
 
 
 # ------------------------------------------------------------------ the ray tree
-@njit(cache=True)
+@njit(cache=True, inline="always", error_model="numpy")
+def _record(rec, rec_idx, row, ox, oy, oz, dx, dy, dz, tfar, kind):
+    i = rec_idx[row]
+    rec[i, 0], rec[i, 1], rec[i, 2] = ox, oy, oz
+    rec[i, 3], rec[i, 4], rec[i, 5] = dx, dy, dz
+    rec[i, 6], rec[i, 7] = tfar, kind
+    rec_idx[row] = i + 1
+
+
+@njit(cache=True, inline="always", error_model="numpy")
 def _trace_sample(scene, f, u, ox, oy, oz, dx, dy, dz, max_depth, bg, amb, has_cull,
-                  kind, face0, uvmode, omat, oflags, verts, vnormals, uvs, faces, fnormals,
-                  spheres, mats, lights, stack, istack, counts, row, aov):
+                  geo, mats, lights, stack, istack, counts, row, aov, rec, rec_idx):
     """Radiance along one camera ray.  ``aov`` (8,) receives: hit flag, Z, N xyz, albedo rgb.
 
     stack : (max_depth + 3, 9) float64 scratch (origin, direction, throughput);
     istack : (max_depth + 3, 2) int64 scratch (depth, kind: 0 camera, 1 reflection,
-    2 refraction).  Returns (r, g, b, deepest depth reached, rays traced).
+    2 refraction).  ``rec`` (n, 8) float32, when not empty, receives every ray traced
+    (origin, direction, tfar, kind) at row ``rec_idx[row]`` (benchmarks replay them
+    through Embree alone).  Returns (r, g, b, deepest depth reached, rays traced).
     """
+    kind, face0, uvmode, omat, oflags, verts, vnormals, uvs, faces, fnormals, spheres = geo
+    recording = rec.shape[0] > 0
     lr = 0.0
     lg = 0.0
     lb = 0.0
@@ -249,6 +266,8 @@ def _trace_sample(scene, f, u, ox, oy, oz, dx, dy, dz, max_depth, bg, amb, has_c
         rays += 1
         if depth > deepest:
             deepest = depth
+        if recording:
+            _record(rec, rec_idx, row, ox, oy, oz, dx, dy, dz, np.inf, rkind)
         g, t, prim, bu, bv = _closest(scene, f, u, ox, oy, oz, dx, dy, dz, np.inf, has_cull,
                                       kind, face0, oflags, fnormals, spheres)
         if g == INVALID_GEOMETRY_ID:
@@ -256,13 +275,14 @@ def _trace_sample(scene, f, u, ox, oy, oz, dx, dy, dz, max_depth, bg, amb, has_c
             lg += wg * bg[1]
             lb += wb * bg[2]
             continue
-        px, py, pz, gx, gy, gz, nx, ny, nz, uu, vv = _surface(
+        px, py, pz, gx, gy, gz, nx, ny, nz = _surface(
             g, prim, bu, bv, ox, oy, oz, dx, dy, dz, t,
-            kind, face0, uvmode, oflags, verts, vnormals, uvs, faces, fnormals, spheres)
+            kind, face0, oflags, verts, vnormals, faces, fnormals, spheres)
         m = omat[g]
         mflags = int(mats[m, M_FLAGS])
         dielectric = (mflags & MF_DIELECTRIC) != 0
         if mflags & MF_CHECKER:
+            uu, vv = _surface_uv(g, prim, bu, bv, nx, ny, nz, face0, uvmode, uvs, faces, spheres)
             kdr, kdg, kdb = _checker(mats, m, uu, vv)
         else:
             kdr, kdg, kdb = mats[m, M_KD], mats[m, M_KD + 1], mats[m, M_KD + 2]
@@ -312,6 +332,8 @@ def _trace_sample(scene, f, u, ox, oy, oz, dx, dy, dz, max_depth, bg, amb, has_c
                 counts[row, K_SHADOW] += 1
                 rays += 1
                 tmax = dist - 2.0 * eps if dist < np.inf else np.inf
+                if recording:
+                    _record(rec, rec_idx, row, sox, soy, soz, lx, ly, lz, tmax, 3)
                 if _blocked(scene, f, u, sox, soy, soz, lx, ly, lz, tmax, has_cull,
                             kind, face0, oflags, fnormals, spheres):
                     continue
@@ -387,10 +409,9 @@ def _trace_sample(scene, f, u, ox, oy, oz, dx, dy, dz, max_depth, bg, amb, has_c
     return lr, lg, lb, deepest, rays
 
 
-@njit(cache=True, parallel=True)
+@njit(cache=True, parallel=True, error_model="numpy")
 def _render_rows(scene, rows, width, height, nx_s, ny_s, seed, jitter, max_depth, cam, bg, amb,
-                 has_cull, kind, face0, uvmode, omat, oflags, verts, vnormals, uvs, faces,
-                 fnormals, spheres, mats, lights, film, counts):
+                 has_cull, geo, mats, lights, film, counts, rec, rec_idx):
     """Render the given rows into ``film`` (height, width, N_CHANNELS) float32.
 
     Samples: an ``nx_s x ny_s`` stratified grid per pixel (jittered unless ``jitter`` is
@@ -425,8 +446,7 @@ def _render_rows(scene, rows, width, height, nx_s, ny_s, seed, jitter, max_depth
                                                     width, height)
                 r, g, b, dpt, nr = _trace_sample(
                     scene, f, u, ox, oy, oz, dx, dy, dz, max_depth, bg, amb, has_cull,
-                    kind, face0, uvmode, omat, oflags, verts, vnormals, uvs, faces, fnormals,
-                    spheres, mats, lights, stack, istack, counts, j, aov)
+                    geo, mats, lights, stack, istack, counts, j, aov, rec, rec_idx)
                 # No NaN or Inf reaches the film.
                 if not (math.isfinite(r) and math.isfinite(g) and math.isfinite(b)):
                     r = g = b = 0.0
@@ -461,6 +481,28 @@ def _render_rows(scene, rows, width, height, nx_s, ny_s, seed, jitter, max_depth
             film[j, i, F_ALBEDO + 2] = alb * inv_spp
             film[j, i, F_DEPTH] = deepest
             film[j, i, F_RAYS] = rays
+
+
+@njit(cache=True, parallel=True, error_model="numpy")
+def replay_embree(scene, rec, counts):
+    """Trace recorded rays with Embree alone (no shading): closest hit for camera and
+    secondary rays, occlusion for shadow rays (kind 3).  counts (n_threads_chunks,) int64
+    receives hits per chunk, so the work cannot be optimised away."""
+    n = rec.shape[0]
+    chunks = counts.shape[0]
+    for c in prange(chunks):
+        f, u = ray_buffer()
+        hits = 0
+        for i in range(c * n // chunks, (c + 1) * n // chunks):
+            if rec[i, 7] == 3:
+                if occluded(scene, f, u, rec[i, 0], rec[i, 1], rec[i, 2], rec[i, 3], rec[i, 4],
+                            rec[i, 5], 0.0, rec[i, 6]):
+                    hits += 1
+            else:
+                if intersect(scene, f, u, rec[i, 0], rec[i, 1], rec[i, 2], rec[i, 3], rec[i, 4],
+                             rec[i, 5], 0.0, np.inf) != INVALID_GEOMETRY_ID:
+                    hits += 1
+        counts[c] = hits
 
 
 # ------------------------------------------------------------------ packing

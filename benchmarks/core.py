@@ -1,0 +1,100 @@
+"""Core benchmark: the renderer against Embree alone tracing the very same rays.
+
+    python benchmarks/core.py [SCENE.toml ...] [--width 512 --height 512 --spp 4] [--repeat 3]
+
+For each scene (default: scenes/whitted.toml and scenes/cornell.toml) it prints, from one
+run: render seconds, rays by kind, renderer rays/s; then Embree-alone rays/s for the
+recorded rays (closest hit for camera/secondary rays, occlusion for shadow rays, no
+shading) and the ratio renderer / Embree-alone.  Best of ``--repeat`` runs for each, with
+kernels compiled (or loaded from cache) beforehand, so the figures are steady state.
+Then the whole ``raytrace render`` process, timed with warm numba caches.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import platform
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+
+from raytrace.integrators.whitted import replay_embree  # noqa: E402
+from raytrace.render import Prepared, render  # noqa: E402
+from raytrace.scene import load_scene  # noqa: E402
+
+
+def bench_scene(path, width, height, spp, repeat):
+    scene = load_scene(path)
+    res = render(scene, width=width, height=height, spp=spp)  # warm-up (compile / cache load)
+    prep = Prepared(res.scene)
+    best = None
+    for _ in range(repeat):
+        r = render(res.scene, prepared=prep)
+        if best is None or r.timings["trace"] < best.timings["trace"]:
+            best = r
+    rec = render(res.scene, prepared=prep, record=best.rays_per_row).rays_traced
+    assert len(rec) == best.rays, (len(rec), best.rays)
+    chunks = np.zeros(64, np.int64)
+    replay_embree(prep.embree.handle, rec[:1], chunks)  # compile
+    t_embree = min(_timed(replay_embree, prep.embree.handle, rec, chunks) for _ in range(repeat))
+    rps = best.rays / best.timings["trace"]
+    eps = len(rec) / t_embree
+    c = best.counts
+    print(f"{path} {res.scene.render.width}x{res.scene.render.height} {spp} spp")
+    print(f"  render      {best.timings['trace']:.3f} s   rays {best.rays:,} (camera {c['camera']:,}, "
+          f"shadow {c['shadow']:,}, secondary {c['reflection'] + c['refraction']:,})")
+    print(f"  renderer    {rps / 1e6:6.2f} M rays/s")
+    print(f"  embree only {eps / 1e6:6.2f} M rays/s   ({t_embree:.3f} s for the same rays)")
+    print(f"  ratio renderer / embree-alone = {rps / eps:.2f}")
+    return rps, eps
+
+
+def _timed(fn, *args):
+    t = time.perf_counter()
+    fn(*args)
+    return time.perf_counter() - t
+
+
+def bench_process(path, width, height, spp, repeat):
+    exe = [sys.executable, "-m", "raytrace", "render", str(path), "--width", str(width),
+           "--height", str(height), "--spp", str(spp), "-q"]
+    with tempfile.TemporaryDirectory() as tmp:
+        out = ["-o", os.path.join(tmp, "o.exr"), "--png", os.path.join(tmp, "o.png")]
+        subprocess.run(exe + out, check=True, capture_output=True, cwd=ROOT)  # warm the caches
+        times = []
+        for _ in range(repeat):
+            t = time.perf_counter()
+            subprocess.run(exe + out, check=True, capture_output=True, cwd=ROOT)
+            times.append(time.perf_counter() - t)
+    print(f"  whole `raytrace render` process (warm caches, EXR + PNG): best {min(times):.2f} s, "
+          f"median {sorted(times)[len(times) // 2]:.2f} s")
+    return min(times)
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("scenes", nargs="*", default=["scenes/whitted.toml", "scenes/cornell.toml"])
+    ap.add_argument("--width", type=int, default=512)
+    ap.add_argument("--height", type=int, default=512)
+    ap.add_argument("--spp", type=int, default=4)
+    ap.add_argument("--repeat", type=int, default=3)
+    a = ap.parse_args()
+    import numba
+
+    print(f"machine: {platform.processor() or platform.machine()}, {os.cpu_count()} cores, "
+          f"numba {numba.__version__} ({numba.config.NUMBA_NUM_THREADS} threads), python {platform.python_version()}")
+    for s in a.scenes:
+        bench_scene(ROOT / s if not os.path.isabs(s) else s, a.width, a.height, a.spp, a.repeat)
+        bench_process(s, a.width, a.height, a.spp, a.repeat)
+
+
+if __name__ == "__main__":
+    main()

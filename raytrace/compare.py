@@ -1,0 +1,156 @@
+"""Comparing a render with its reference: error metrics, FLIP, and Mitsuba's Z-test.
+
+``compare_images(test, ref, ref_var)`` returns a dict of metrics and a pass/fail verdict
+against :data:`THRESHOLDS` (the only place thresholds are written).
+
+Metrics (RGB unless named ``*_Y``; Y is :func:`raytrace.colour.luminance`):
+
+* ``mae``, ``rmse``, ``psnr``, ``max_error`` from OpenImageIO's ``ImageBufAlgo.compare``
+  (PSNR relative to peak 1, as OIIO defines it);
+* ``rel_mse`` = mean((t - r)^2 / (r^2 + 1e-2)), the usual relative MSE;
+* ``mae_Y``, ``rmse_Y``, ``rel_mse_Y`` on luminance;
+* ``flip`` mean HDR-FLIP (``flip_evaluator.evaluate(reference, test, "HDR")``), with its
+  per-pixel map under ``maps["flip"]``;
+* ``ztest_*``: the render-test criterion of Mitsuba 3 (src/render/tests/test_renders.py):
+  the per-sample variance of the reference is floored at 1e-4 (their handling of
+  near-zero variance), ``z = |t - r| * sqrt(test_spp / var)``, two-sided p-value,
+  significance ``alpha = 0.01`` with the Sidak correction ``1 - (1 - alpha)^(1/pixels)``,
+  and the image passes when at least 99.75 % of the (pixel, channel) tests pass
+  (their count over the three channels, divided by 3).  Mitsuba compares in XYZ; we
+  compare our linear RGB channels.  Our stored variance is the variance *of the
+  reference mean*; times the reference spp it is the per-sample variance Mitsuba uses.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+#: Every threshold of the validation, with the measurement behind it.
+#:
+#: Measured (tests/test_reference.py scenes, 160-px references at 1024 spp, our tracer at
+#: the scene's own spp; see the table in the final report of the validation issue):
+#: correct renders score mean HDR-FLIP <= 0.03 (worst: glass edges), the negative
+#: controls (glass IOR +0.05, a light moved 5 %, Phong exponent halved) score >= 0.05 on
+#: the scenes that show the feature.  ``max_flip`` sits between the two; the Z-test
+#: parameters are Mitsuba's own.
+THRESHOLDS = {
+    "max_flip": 0.04,            # mean HDR-FLIP above this fails
+    "z_alpha": 0.01,             # Mitsuba: significance level before the Sidak correction
+    "z_pass_fraction": 0.9975,   # Mitsuba: fraction of pixel tests that must pass
+    "z_var_floor": 1e-4,         # Mitsuba: floor on the reference's per-sample variance
+}
+
+
+def _oiio_compare(test: np.ndarray, ref: np.ndarray) -> dict:
+    import OpenImageIO as oiio
+
+    a = oiio.ImageBuf(np.ascontiguousarray(test, np.float32))
+    b = oiio.ImageBuf(np.ascontiguousarray(ref, np.float32))
+    c = oiio.ImageBufAlgo.compare(a, b, 1e30, 1e30)
+    psnr = float(c.PSNR)
+    return {"mae": float(c.meanerror), "rmse": float(c.rms_error),
+            "psnr": psnr if math.isfinite(psnr) else float("inf"), "max_error": float(c.maxerror)}
+
+
+def flip(test: np.ndarray, ref: np.ndarray) -> tuple[float, np.ndarray]:
+    """Mean HDR-FLIP and the (H, W) error map (reference first, as FLIP expects)."""
+    import flip_evaluator
+
+    r = np.ascontiguousarray(np.maximum(ref, 0.0), np.float32)
+    t = np.ascontiguousarray(np.maximum(test, 0.0), np.float32)
+    emap, mean, _params = flip_evaluator.evaluate(r, t, "HDR", applyMagma=False)
+    emap = np.asarray(emap, np.float32)
+    if emap.ndim == 3:
+        emap = emap[..., 0]
+    return float(mean), emap
+
+
+def _norm_sf2(z: np.ndarray) -> np.ndarray:
+    """Two-sided p-value 2 (1 - Phi(z)) = erfc(z / sqrt 2)."""
+    from math import erfc
+
+    return np.vectorize(lambda x: erfc(x / math.sqrt(2.0)), otypes=[np.float64])(z)
+
+
+def z_test(test: np.ndarray, ref: np.ndarray, ref_sample_var: np.ndarray, test_spp: int,
+           alpha: float | None = None, pass_fraction: float | None = None) -> dict:
+    """Mitsuba's render-test Z-test (see the module docstring)."""
+    alpha = THRESHOLDS["z_alpha"] if alpha is None else alpha
+    pass_fraction = THRESHOLDS["z_pass_fraction"] if pass_fraction is None else pass_fraction
+    var = np.maximum(np.asarray(ref_sample_var, np.float64), THRESHOLDS["z_var_floor"])
+    z = np.abs(np.asarray(test, np.float64) - ref) * np.sqrt(test_spp / var)
+    p = _norm_sf2(z)
+    pixels = test.shape[0] * test.shape[1]
+    sidak = 1.0 - (1.0 - alpha) ** (1.0 / pixels)
+    ok = p > sidak
+    frac = np.count_nonzero(ok) / 3.0 / pixels
+    return {"ztest_pass": bool(frac >= pass_fraction), "ztest_fraction": float(frac),
+            "ztest_alpha": float(sidak), "ztest_min_p": float(p.min()),
+            "ztest_failed_pixels": int(np.count_nonzero(~ok.all(axis=2))), "_ok": ok}
+
+
+def compare_images(test, ref, ref_var=None, test_spp: int | None = None, ref_spp: int | None = None,
+                   max_flip: float | None = None) -> dict:
+    """Metrics of ``test`` (H, W, 3) against ``ref`` (H, W, 3).
+
+    ``ref_var`` is the per-pixel variance of the reference mean (our ``NAME.var.exr``),
+    ``ref_spp`` the reference's sample count and ``test_spp`` ours; with all three the
+    Z-test runs.  Returns plain numbers under their names, ``passed`` (bool),
+    ``failures`` (list of str) and ``maps`` ({"flip": (H, W), "ztest_ok": (H, W) bool}).
+    """
+    from .colour import luminance
+
+    test = np.nan_to_num(np.asarray(test, np.float32)[..., :3])
+    ref = np.nan_to_num(np.asarray(ref, np.float32)[..., :3])
+    if test.shape != ref.shape:
+        from .errors import UserError
+
+        raise UserError(f"image sizes differ: test {test.shape[1]}x{test.shape[0]}, "
+                        f"reference {ref.shape[1]}x{ref.shape[0]}")
+    max_flip = THRESHOLDS["max_flip"] if max_flip is None else float(max_flip)
+    out = _oiio_compare(test, ref)
+    d = test.astype(np.float64) - ref
+    out["rel_mse"] = float(np.mean(d * d / (ref.astype(np.float64) ** 2 + 1e-2)))
+    ty, ry = luminance(test), luminance(ref)
+    dy = ty - ry
+    out["mae_Y"] = float(np.mean(np.abs(dy)))
+    out["rmse_Y"] = float(np.sqrt(np.mean(dy * dy)))
+    out["rel_mse_Y"] = float(np.mean(dy * dy / (ry * ry + 1e-2)))
+    out["flip"], fmap = flip(test, ref)
+    out["mean_ref_Y"] = float(np.mean(ry))
+    maps = {"flip": fmap}
+    failures = []
+    if out["flip"] > max_flip:
+        failures.append(f"mean HDR-FLIP {out['flip']:.4f} > {max_flip}")
+    if ref_var is not None and test_spp and ref_spp:
+        zt = z_test(test, ref, np.asarray(ref_var, np.float64)[..., :3] * ref_spp, test_spp)
+        maps["ztest_ok"] = zt.pop("_ok").all(axis=2)
+        out.update(zt)
+        if not zt["ztest_pass"]:
+            failures.append(f"Z-test: {100 * zt['ztest_fraction']:.2f} % of pixel tests pass "
+                            f"< {100 * THRESHOLDS['z_pass_fraction']:.2f} %")
+    else:
+        out["ztest_pass"] = None
+    out["max_flip"] = max_flip
+    out["passed"] = not failures
+    out["failures"] = failures
+    out["maps"] = maps
+    return out
+
+
+def json_metrics(m: dict) -> dict:
+    """The metrics without the maps (JSON-serialisable)."""
+    return {k: v for k, v in m.items() if k != "maps"}
+
+
+def write_heatmap(path, error_map: np.ndarray, vmax: float = 1.0):
+    """A PNG of an (H, W) error map in [0, vmax] with the magma colour map (FLIP's)."""
+    from matplotlib import colormaps
+
+    from .film import write_image
+
+    e = np.clip(np.asarray(error_map, np.float64) / vmax, 0.0, 1.0)
+    rgb = colormaps["magma"](e)[..., :3]
+    write_image(path, rgb.astype(np.float32), ["R", "G", "B"])

@@ -1,0 +1,257 @@
+"""Reference images from Mitsuba 3 for our scenes.
+
+``render_reference(scene, spp)`` converts the scene exactly (:mod:`.convert`), renders it
+with our Whitted model written as a Mitsuba integrator (:mod:`.integrator`) in
+``batches`` independent batches (different seeds) and returns their mean and the
+per-pixel variance *of that mean* (variance of the batch means / batches).
+
+``write_reference`` stores ``NAME.exr`` (float32 mean), ``NAME.var.exr`` (half variance
+of the mean) and ``NAME.json`` (Mitsuba version, variant, spp, batches, seconds, size,
+sha256 of the scene file and of every mesh file it uses); ``reference_status`` says
+whether a stored reference is ``missing``, ``stale`` (the scene or a mesh changed) or
+``ok``.
+
+The resolution rule is the one of :func:`raytrace.render.render`: overriding the size
+keeps the vertical extent of a ``fov`` / ``view_height`` camera and refits x.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import os
+import pickle
+import subprocess
+import sys
+import tempfile
+import time
+from dataclasses import dataclass, replace
+from pathlib import Path
+
+import numpy as np
+
+from ..errors import UserError
+from ..scene import Scene, load_scene
+from .variant import choose_variant, llvm_env, libllvm_path
+
+#: Reference resolution used for refs/: this many pixels wide, keeping the scene's aspect.
+REF_WIDTH = 160
+#: Default reference samples per pixel (split over the batches).
+REF_SPP = 1024
+
+
+@dataclass
+class ReferenceResult:
+    mean: np.ndarray          #: (H, W, 3) float32
+    variance: np.ndarray      #: (H, W, 3) float32, variance of ``mean`` (from the batches)
+    seconds: float
+    variant: str
+    mitsuba_version: str
+    spp: int
+    batches: int = 8
+
+    @property
+    def sample_variance(self) -> np.ndarray:
+        """Per-sample variance (what Mitsuba's render tests call the variance image)."""
+        return self.variance * self.spp
+
+
+def ref_size(scene: Scene, width: int | None = None, height: int | None = None) -> tuple[int, int]:
+    """(width, height) of a reference: the given size, or REF_WIDTH wide keeping the aspect."""
+    rs = scene.render
+    if width is None and height is None:
+        width = min(REF_WIDTH, rs.width)
+    if height is None:
+        height = max(1, round(width * rs.height / rs.width))
+    if width is None:
+        width = max(1, round(height * rs.width / rs.height))
+    for k, v in (("width", width), ("height", height)):
+        if not isinstance(v, int) or v < 1:
+            raise UserError(f"--{k}: expected a positive integer, got {v}")
+    return width, height
+
+
+def at_resolution(scene: Scene, width: int, height: int) -> Scene:
+    """The scene as :func:`raytrace.render.render` renders it at ``width x height``."""
+    rs = scene.render
+    if (width, height) == (rs.width, rs.height):
+        return scene
+    scene = replace(scene, render=replace(rs, width=width, height=height))
+    cam = scene.camera
+    if cam.fov is not None or cam.view_height is not None:
+        aspect = width / height
+        _, _, ymin, ymax = cam.window
+        scene = replace(scene, camera=replace(cam, window=(ymin * aspect, ymax * aspect, ymin, ymax)))
+    return scene
+
+
+def _render_in_process(scene: Scene, spp: int, variant: str, width: int, height: int,
+                       batches: int) -> ReferenceResult:
+    import mitsuba as mi
+
+    from .. import geometry
+    from .convert import to_mitsuba_dict
+
+    t0 = time.perf_counter()
+    mi.set_variant(variant)
+    sc = at_resolution(scene, width, height)
+    geo = geometry.build(sc)
+    per = max(1, spp // batches)
+    d = to_mitsuba_dict(sc, geo, width, height, spp=per, seed=0)
+    mscene = mi.load_dict(d)
+    imgs = []
+    for b in range(batches):
+        img = mi.render(mscene, spp=per, seed=b)
+        imgs.append(np.array(img, dtype=np.float64)[..., :3])
+    stack = np.stack(imgs)
+    mean = stack.mean(axis=0)
+    var = stack.var(axis=0, ddof=1) / batches if batches > 1 else np.zeros_like(mean)
+    return ReferenceResult(mean=mean.astype(np.float32), variance=var.astype(np.float32),
+                           seconds=time.perf_counter() - t0, variant=variant,
+                           mitsuba_version=mi.__version__, spp=per * batches, batches=batches)
+
+
+def _needs_child(variant: str) -> bool:
+    """llvm_ad_rgb must see DRJIT_LIBLLVM_PATH before Dr.Jit initialises LLVM; if Mitsuba is
+    already imported without it, render in a fresh child process."""
+    if variant != "llvm_ad_rgb":
+        return False
+    return "drjit" in sys.modules and os.environ.get("DRJIT_LIBLLVM_PATH") != libllvm_path()
+
+
+_CHILD = r"""
+import pickle, sys
+from raytrace.reference import _render_in_process
+args = pickle.load(open(sys.argv[1], "rb"))
+res = _render_in_process(*args)
+pickle.dump(res, open(sys.argv[2], "wb"))
+"""
+
+
+def render_reference(scene, spp: int = REF_SPP, variant: str = "auto", width: int | None = None,
+                     height: int | None = None, batches: int = 8) -> ReferenceResult:
+    """Render the Mitsuba reference of ``scene`` (a Scene or a path) at ``width x height``
+    (default: the scene's own size) with ``spp`` samples per pixel in ``batches`` batches."""
+    if not isinstance(scene, Scene):
+        scene = load_scene(Path(scene))
+    if not isinstance(spp, int) or spp < 1:
+        raise UserError(f"--spp: expected a positive integer, got {spp}")
+    if not isinstance(batches, int) or batches < 1 or batches > spp:
+        raise UserError(f"batches: expected an integer in [1, spp = {spp}], got {batches}")
+    width = scene.render.width if width is None and height is None else width
+    width, height = ref_size(scene, width, height)
+    variant = choose_variant(variant)
+    if not _needs_child(variant):
+        return _render_in_process(scene, spp, variant, width, height, batches)
+    with tempfile.TemporaryDirectory() as tmp:
+        a, b = Path(tmp) / "args.pkl", Path(tmp) / "res.pkl"
+        a.write_bytes(pickle.dumps((scene, spp, variant, width, height, batches)))
+        env = llvm_env()
+        root = str(Path(__file__).resolve().parents[2])
+        env["PYTHONPATH"] = root + os.pathsep + env.get("PYTHONPATH", "")
+        r = subprocess.run([sys.executable, "-c", _CHILD, str(a), str(b)], env=env,
+                           capture_output=True, text=True)
+        if r.returncode != 0:
+            raise UserError(f"{scene.path.name}: Mitsuba reference render failed: "
+                            + (r.stderr.strip().splitlines() or ["(no output)"])[-1])
+        return pickle.loads(b.read_bytes())
+
+
+# ----------------------------------------------------------------------------- files
+def _sha256(path: Path) -> str:
+    return hashlib.sha256(Path(path).read_bytes()).hexdigest()
+
+
+def input_files(scene: Scene) -> list[Path]:
+    """Files besides the scene file that the scene reads (meshes ...)."""
+    out = []
+    for o in scene.objects:
+        for v in o.params.values():
+            if isinstance(v, Path) and v.is_file() and v not in out:
+                out.append(v)
+    return out
+
+
+def input_hashes(scene: Scene) -> dict:
+    """{"scene": sha256 of the scene file, "meshes": {relative path: sha256}}."""
+    scene_sha = scene.sha256 or (_sha256(scene.path) if scene.path.is_file() else "")
+    meshes = {}
+    for p in input_files(scene):
+        try:
+            key = os.path.relpath(p, scene.directory)
+        except ValueError:
+            key = str(p)
+        meshes[key] = _sha256(p)
+    return {"scene": scene_sha, "meshes": meshes}
+
+
+def sidecar_paths(ref_exr) -> tuple[Path, Path]:
+    """(variance EXR, JSON sidecar) next to ``ref_exr``: NAME.var.exr, NAME.json."""
+    p = Path(ref_exr)
+    stem = p.name[:-4] if p.name.lower().endswith(".exr") else p.name
+    return p.with_name(stem + ".var.exr"), p.with_name(stem + ".json")
+
+
+def read_sidecar(ref_exr) -> dict | None:
+    _, js = sidecar_paths(ref_exr)
+    if not js.is_file():
+        return None
+    try:
+        return json.loads(js.read_text())
+    except (OSError, json.JSONDecodeError):
+        return None
+
+
+def reference_status(scene, ref_exr) -> str:
+    """"missing" (no EXR or sidecar), "stale" (scene or mesh hashes differ) or "ok"."""
+    if not isinstance(scene, Scene):
+        scene = load_scene(Path(scene))
+    ref_exr = Path(ref_exr)
+    var, _ = sidecar_paths(ref_exr)
+    meta = read_sidecar(ref_exr)
+    if not ref_exr.is_file() or not var.is_file() or meta is None:
+        return "missing"
+    h = input_hashes(scene)
+    if meta.get("scene_sha256") != h["scene"] or meta.get("mesh_sha256", {}) != h["meshes"]:
+        return "stale"
+    return "ok"
+
+
+def default_ref_path(scene_path, refs_dir="refs") -> Path:
+    return Path(refs_dir) / (Path(scene_path).stem + ".exr")
+
+
+def write_reference(scene, out_exr=None, spp: int = REF_SPP, variant: str = "auto", force: bool = False,
+                    width: int | None = None, height: int | None = None, batches: int = 8) -> ReferenceResult:
+    """Render and store a reference (default size: REF_WIDTH wide, keeping the aspect).
+
+    Refuses to overwrite an existing reference unless ``force``.
+    """
+    from ..film import write_image
+
+    if not isinstance(scene, Scene):
+        scene = load_scene(Path(scene))
+    out = Path(out_exr) if out_exr is not None else default_ref_path(scene.path)
+    var_p, js_p = sidecar_paths(out)
+    if not force and (out.exists() or var_p.exists() or js_p.exists()):
+        status = reference_status(scene, out)
+        raise UserError(f"{out}: a reference already exists ({status}); use --force to overwrite it")
+    if not out.parent.is_dir():
+        raise UserError(f"{out}: folder {out.parent} does not exist")
+    w, h = ref_size(scene, width, height)
+    res = render_reference(scene, spp=spp, variant=variant, width=w, height=h, batches=batches)
+    hashes = input_hashes(scene)
+    meta = {"scene": scene.path.name, "mitsuba_version": res.mitsuba_version, "variant": res.variant,
+            "spp": res.spp, "batches": res.batches, "seconds": round(res.seconds, 3),
+            "width": w, "height": h, "integrator": "raytrace_whitted_integrator",
+            "scene_sha256": hashes["scene"], "mesh_sha256": hashes["meshes"]}
+    exr_meta = {"raytrace:reference": json.dumps({k: v for k, v in meta.items() if k != "mesh_sha256"}),
+                "raytrace:spp": res.spp}
+    write_image(out, res.mean, ["R", "G", "B"], metadata=exr_meta)
+    write_image(var_p, res.variance, ["R", "G", "B"], metadata={"raytrace:spp": res.spp}, half=True)
+    fd, tmp = tempfile.mkstemp(prefix=f".{js_p.stem}.", suffix=".json", dir=js_p.parent)
+    with os.fdopen(fd, "w") as f:
+        json.dump(meta, f, indent=2, sort_keys=True)
+        f.write("\n")
+    os.replace(tmp, js_p)
+    return res

@@ -1,0 +1,199 @@
+"""Scene model -> Mitsuba 3 scene dictionary (for ``mi.load_dict``), exactly.
+
+Everything is handed over as our tracer sees it, never re-derived:
+
+* meshes are the very triangles of :func:`raytrace.geometry.build` (world space), built
+  as ``mi.Mesh`` objects from the arrays; flat-shaded objects get no vertex normals (so
+  Mitsuba shades with the face normal ``cross(p1 - p0, p2 - p0)``, as we do), phong /
+  gouraud objects get our vertex normals; our uvs when the mesh has them (otherwise
+  both renderers use the barycentrics as uv);
+* spheres are Mitsuba's exact ``sphere`` with ``to_world = T(c) R s`` (R the same
+  rotation our uv mapping uses);
+* cameras are a Mitsuba sensor whose ``to_world`` maps its canonical frustum (or, for
+  parallel projections, its canonical ray slab) onto our view window, so every film
+  position gets the ray our ``camera_ray`` makes for it.  Perspective: a 90 degree
+  (vertical) ``perspective`` whose ``to_world`` columns are the window's half extents
+  and centre (this covers ``fov`` cameras and the asymmetric view-plane form).
+  Orthographic / oblique: an ``orthographic`` sensor with a sheared ``to_world``;
+* lights map to ``point`` (``intensity`` W/sr), ``directional`` (``irradiance``) and
+  ``spot`` (``cutoff_angle`` / ``beam_width`` in degrees, Mitsuba's linear falloff,
+  which our tracer implements);
+* every material becomes our own ``raytrace_whitted`` BSDF (see :mod:`.bsdf`), whose
+  diffuse texture is Mitsuba's ``checkerboard`` with ``to_uv = scale(s)`` for checkers.
+
+What cannot be expressed exactly raises :class:`raytrace.errors.UserError` naming the
+scene and the feature.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..errors import UserError
+from ..geometry import KIND_SPHERE
+
+#: Mitsuba's near clip: our rays start at the eye with t_near = 0.  Mitsuba moves the
+#: origin by near_clip along the ray; 1e-6 world units is far below any feature size.
+NEAR_CLIP = 1e-6
+
+
+def _rgb(c):
+    return {"type": "rgb", "value": [float(x) for x in c]}
+
+
+def _closed(faces: np.ndarray) -> bool:
+    """Every directed edge has exactly one opposite partner: a closed, consistently
+    oriented 2-manifold (then back faces are never the first hit from outside)."""
+    e = np.concatenate([faces[:, [0, 1]], faces[:, [1, 2]], faces[:, [2, 0]]])
+    fwd = {tuple(x) for x in e.tolist()}
+    if len(fwd) != len(e):
+        return False
+    return all((b, a) in fwd for a, b in fwd)
+
+
+def material_dict(m) -> dict:
+    """Our material as the parameters of the ``raytrace_whitted`` BSDF."""
+    if m.checker is not None:
+        import mitsuba as mi
+
+        kd = {"type": "checkerboard", "color0": _rgb(m.checker.color0), "color1": _rgb(m.checker.color1),
+              "to_uv": mi.ScalarTransform3f().scale(m.checker.scale)}
+    else:
+        kd = [float(x) for x in m.diffuse]
+    d = {"type": "raytrace_whitted", "kd": kd,
+         "ks": [float(x) for x in m.specular], "n": float(m.shininess),
+         "kr": [float(x) for x in m.mirror], "kt": [float(x) for x in m.transmission],
+         "ior": float(m.ior), "fresnel": bool(m.fresnel), "twosided": bool(m.twosided),
+         "dielectric": bool(m.is_dielectric)}
+    if m.ambient is not None:
+        d["ka"] = [float(x) for x in m.ambient]
+    return d
+
+
+def camera_dict(cam, width: int, height: int, spp: int, seed: int = 0, scene_name: str = "scene") -> dict:
+    """The Mitsuba sensor whose rays are our ``camera.camera_ray`` for the same film position."""
+    import mitsuba as mi
+
+    xmin, xmax, ymin, ymax = cam.window
+    cx, cy = (xmin + xmax) / 2, (ymin + ymax) / 2
+    wx, wy = xmax - xmin, ymax - ymin
+    right, up, fwd = (np.asarray(v, float) for v in (cam.right, cam.true_up, cam.forward))
+    aspect = width / height
+    film = {"type": "hdrfilm", "width": int(width), "height": int(height), "rfilter": {"type": "box"},
+            "pixel_format": "rgb", "component_format": "float32"}
+    sampler = {"type": "independent", "sample_count": int(spp), "seed": int(seed)}
+    if cam.type == "perspective":
+        # Mitsuba's perspective sensor allows no scale in to_world: a rotation to our
+        # viewing frame, the vertical fov of the window, and the window's off-centre
+        # part as principal point offset (measured: offset_x shifts the image centre
+        # right by offset_x film widths, offset_y shifts it down by offset_y heights).
+        dp = cam.z_prp - cam.z_vp
+        if abs((wx / wy) / aspect - 1.0) > 1e-6:
+            raise UserError(f"{scene_name}: camera.window: aspect {wx / wy:.6g} differs from the film's "
+                            f"{width}x{height} ({aspect:.6g}): non-square pixels have no exact Mitsuba sensor")
+        eye = np.asarray(cam.position, float) + cam.z_prp * (-fwd)
+        fov = float(np.degrees(2.0 * np.arctan((wy / 2) / dp)))
+        to_world = mi.ScalarTransform4f().look_at(origin=eye.tolist(), target=(eye + fwd).tolist(),
+                                                  up=up.tolist())
+        return {"type": "perspective", "fov": fov, "fov_axis": "y", "near_clip": NEAR_CLIP,
+                "far_clip": 1e7, "principal_point_offset_x": float(cx / wx),
+                "principal_point_offset_y": float(-cy / wy),
+                "to_world": to_world, "film": film, "sampler": sampler}
+    # Parallel: Mitsuba's orthographic camera space has x in [-1, 1] (left), y in
+    # [-1/aspect, 1/aspect], rays along +z from z = 0.
+    phi = np.radians(cam.phi)
+    a, b = cam.l1 * np.cos(phi), cam.l1 * np.sin(phi)
+    dist = cam.distance
+    look = np.asarray(cam.look_at, float)
+    m = np.eye(4)
+    m[:3, 0] = -(wx / 2) * right
+    m[:3, 1] = (aspect * wy / 2) * up
+    m[:3, 2] = a * right + b * up + fwd
+    m[:3, 3] = look + (cx - dist * a) * right + (cy - dist * b) * up - dist * fwd
+    return {"type": "orthographic", "near_clip": NEAR_CLIP, "far_clip": 1e7,
+            "to_world": mi.ScalarTransform4f(m), "film": film, "sampler": sampler}
+
+
+def _mesh(name, md, phong: bool, bsdf):
+    import mitsuba as mi
+
+    has_uv = md.uvs is not None
+    props = mi.Properties()
+    props["bsdf"] = bsdf
+    mesh = mi.Mesh(name, len(md.vertices), len(md.faces), props, bool(phong), has_uv)
+    p = mi.traverse(mesh)
+    p["vertex_positions"] = np.ascontiguousarray(md.vertices, np.float32).ravel()
+    p["faces"] = np.ascontiguousarray(md.faces, np.uint32).ravel()
+    if phong:
+        p["vertex_normals"] = np.ascontiguousarray(md.normals, np.float32).ravel()
+    if has_uv:
+        p["vertex_texcoords"] = np.ascontiguousarray(md.uvs, np.float32).ravel()
+    p.update()
+    return mesh
+
+
+def to_mitsuba_dict(scene, geometry, width: int, height: int, spp: int = 16, seed: int = 0) -> dict:
+    """A ``mi.load_dict`` dictionary for ``scene`` (the :class:`raytrace.scene.Scene`) with
+    ``geometry = raytrace.geometry.build(scene)``, rendered at ``width x height``.
+
+    The camera window must already be fitted to ``width / height`` (as ``render`` does).
+    Needs a Mitsuba variant set and the plugins registered (:func:`.integrator.register`).
+    """
+    import mitsuba as mi
+
+    from .integrator import register
+
+    register()
+    name = scene.path.name
+    rs = scene.render
+    d = {"type": "scene",
+         "integrator": {"type": "raytrace_whitted_integrator", "max_depth": int(rs.max_depth),
+                        "background": [float(x) for x in rs.background],
+                        "ambient": [float(x) for x in rs.ambient]},
+         "sensor": camera_dict(scene.camera, width, height, spp, seed, name)}
+    bsdfs = {}
+    for mname, m in scene.materials.items():
+        bsdfs[mname] = mi.load_dict(material_dict(m))
+    for i, obj in enumerate(scene.objects):
+        mat = scene.materials[obj.material]
+        key = f"obj{i:04d}"
+        if obj.cull_backfaces:
+            if mat.is_dielectric:
+                raise UserError(f"{name}: objects[{i}] ({obj.name}): cull_backfaces on a dielectric "
+                                "(rays inside it would pass its back faces) has no exact Mitsuba equivalent")
+            if geometry.kind[i] != KIND_SPHERE and not _closed(geometry.meshes[i].faces):
+                raise UserError(f"{name}: objects[{i}] ({obj.name}): cull_backfaces on an open mesh "
+                                "has no exact Mitsuba equivalent (Mitsuba does not cull back faces)")
+        if geometry.kind[i] == KIND_SPHERE:
+            s = geometry.spheres[i]
+            rot = s[4:].reshape(3, 3).T  # world-from-object
+            t = np.eye(4)
+            t[:3, :3] = rot * s[3]
+            t[:3, 3] = s[:3]
+            d[key] = {"type": "sphere", "to_world": mi.ScalarTransform4f(t), "bsdf": bsdfs[obj.material]}
+        else:
+            md = geometry.meshes[i]
+            if len(md.faces) == 0:
+                continue
+            d[key] = _mesh(key, md, obj.shading in ("phong", "gouraud"), bsdfs[obj.material])
+    for k, lt in enumerate(scene.lights):
+        key = f"light{k:03d}"
+        if lt.type == "point":
+            d[key] = {"type": "point", "position": [float(x) for x in lt.position], "intensity": _rgb(lt.intensity)}
+        elif lt.type == "directional":
+            d[key] = {"type": "directional", "direction": [float(x) for x in lt.direction],
+                      "irradiance": _rgb(lt.irradiance)}
+        elif lt.type == "spot":
+            axis = np.subtract(lt.look_at, lt.position)
+            axis = axis / np.linalg.norm(axis)
+            up = np.array([0.0, 1.0, 0.0]) if abs(axis[1]) < 0.9 else np.array([1.0, 0.0, 0.0])
+            d[key] = {"type": "spot", "intensity": _rgb(lt.intensity),
+                      "cutoff_angle": float(lt.cutoff_angle), "beam_width": float(lt.beam_width),
+                      "to_world": mi.ScalarTransform4f().look_at(origin=[float(x) for x in lt.position],
+                                                                 target=[float(x) for x in lt.look_at],
+                                                                 up=up.tolist())}
+        else:
+            raise UserError(f"{name}: lights[{k}]: light type {lt.type!r} has no Mitsuba equivalent")
+    if not scene.lights:
+        pass  # ambient and background only: the integrator handles no emitters
+    return d

@@ -1,0 +1,154 @@
+"""``raytrace_whitted``: a Mitsuba 3 ``SamplingIntegrator`` computing our Whitted model.
+
+Per camera ray, as :mod:`raytrace.integrators.whitted` does:
+
+* escaping rays return ``background``;
+* at a hit seen from a valid side (front of the shading normal, or any side of a
+  twosided / dielectric material; otherwise black): ambient ``k_a * I_a``;
+* per emitter, Mitsuba's own ``emitter.sample_direction`` (point ``I / r^2``, spot with
+  Mitsuba's falloff, directional irradiance), a shadow ray (``scene.ray_test``), kept when
+  the light is above the shading *and* the (viewer-facing) geometric normal, times
+  ``bsdf.eval`` (our Lambert + Phong lobes, with the cosine);
+* continuation only through the BSDF's delta lobes, with our weights, up to
+  ``max_depth`` bounces; a branch whose tree weight falls below
+  ``raytrace.config.WEIGHT_CUTOFF`` is dropped, as ours are.
+
+``scalar_rgb``: plain Python control flow, walking both delta lobes (the whole tree,
+deterministically per camera ray).  JIT variants (``llvm_ad_rgb``): a vectorised
+estimator that follows one lobe, chosen in proportion to its weight (unbiased for the
+same tree).  Only the pixel position is random in scalar mode: the box-filtered pixel
+integral is the same one our stratified sampler estimates.
+"""
+
+from __future__ import annotations
+
+import drjit as dr
+import mitsuba as mi
+
+from .. import config
+from .bsdf import NAME as BSDF_NAME
+from .bsdf import WhittedBSDF
+
+NAME = "raytrace_whitted_integrator"
+_registered: set[str] = set()
+
+
+def _vec3(props, key):
+    v = props.get(key) if props.has_property(key) else (0.0, 0.0, 0.0)
+    return (float(v[0]), float(v[1]), float(v[2]))
+
+
+class WhittedIntegrator(mi.SamplingIntegrator):
+    def __init__(self, props):
+        mi.SamplingIntegrator.__init__(self, props)
+        self.max_depth = int(props.get("max_depth", 5))
+        self.background = _vec3(props, "background")
+        self.ambient = _vec3(props, "ambient")
+        self.cutoff = float(props.get("weight_cutoff", config.WEIGHT_CUTOFF))
+        self.scalar = not dr.is_jit_v(mi.Float)
+
+    # ---------------------------------------------------------------- scalar_rgb
+    def _direct_scalar(self, scene, si, bsdf, ray_d):
+        ctx = mi.BSDFContext()
+        ng = si.n if dr.dot(si.n, ray_d) < 0 else -si.n
+        out = mi.Color3f(0.0)
+        for em in scene.emitters():
+            ds, e = em.sample_direction(si, mi.Point2f(0.5, 0.5), True)
+            if max(e[0], e[1], e[2]) <= 0.0 or dr.dot(ng, ds.d) <= 0.0:
+                continue
+            wo = si.to_local(ds.d)
+            f = bsdf.eval(ctx, si, wo, True)
+            if max(f[0], f[1], f[2]) <= 0.0:
+                continue
+            if scene.ray_test(si.spawn_ray_to(ds.p), True):
+                continue
+            out += f * e
+        return out
+
+    def _trace_scalar(self, scene, ray, depth, weight):
+        si = scene.ray_intersect(ray, True)
+        if not si.is_valid():
+            return mi.Color3f(self.background)
+        bsdf = si.bsdf()
+        if not isinstance(bsdf, WhittedBSDF):
+            return mi.Color3f(0.0)
+        if mi.Frame3f.cos_theta(si.wi) <= 0.0 and not bsdf.backside:
+            return mi.Color3f(0.0)
+        L = bsdf.eval_attribute_3("ambient", si, True) * mi.Color3f(self.ambient)
+        L += self._direct_scalar(scene, si, bsdf, ray.d)
+        if depth >= self.max_depth or not (bsdf.has_kr or bsdf.has_kt):
+            return L
+        ctx = mi.BSDFContext()
+        for comp in (0, 1):
+            ctx.component = comp
+            bs, w = bsdf.sample(ctx, si, 0.5, mi.Point2f(0.5, 0.5), True)
+            if bs.pdf <= 0.0:
+                continue
+            cw = weight * w
+            if max(cw[0], cw[1], cw[2]) < self.cutoff:
+                continue
+            child = si.spawn_ray(si.to_world(bs.wo))
+            L += w * self._trace_scalar(scene, child, depth + 1, cw)
+        return L
+
+    # ---------------------------------------------------------------- JIT variants
+    def _sample_vector(self, scene, sampler, ray, active):
+        L = mi.Spectrum(0.0)
+        beta = mi.Spectrum(1.0)     # estimator throughput (weight / selection pdf)
+        tree = mi.Spectrum(1.0)     # the tree's own weight, for the pruning rule
+        active = mi.Bool(active)
+        ray = mi.Ray3f(ray)
+        ctx = mi.BSDFContext()
+        bg = mi.Spectrum(self.background)
+        amb = mi.Spectrum(self.ambient)
+        emitters = scene.emitters()
+        for depth in range(self.max_depth + 1):
+            si = scene.ray_intersect(ray, active)
+            hit = active & si.is_valid()
+            L += dr.select(active & ~hit, beta * bg, 0.0)
+            bsdf = si.bsdf(ray)
+            back_ok = bsdf.eval_attribute_1("backside", si, hit) > 0.5
+            ok = hit & ((mi.Frame3f.cos_theta(si.wi) > 0) | back_ok)
+            L += dr.select(ok, beta * bsdf.eval_attribute_3("ambient", si, ok) * amb, 0.0)
+            ng = dr.select(dr.dot(si.n, ray.d) < 0, si.n, -si.n)
+            for em in emitters:
+                ds, e = em.sample_direction(si, mi.Point2f(0.5, 0.5), ok)
+                m = ok & (dr.max(e) > 0) & (dr.dot(ng, ds.d) > 0)
+                f = bsdf.eval(ctx, si, si.to_local(ds.d), m)
+                m &= dr.max(f) > 0
+                m &= ~scene.ray_test(si.spawn_ray_to(ds.p), m)
+                L += dr.select(m, beta * f * e, 0.0)
+            if depth == self.max_depth:
+                break
+            bs, w = bsdf.sample(ctx, si, sampler.next_1d(ok), sampler.next_2d(ok), ok)
+            tree = tree * w * bs.pdf
+            active = ok & (bs.pdf > 0) & (dr.max(tree) >= self.cutoff)
+            beta = beta * w
+            ray = si.spawn_ray(si.to_world(bs.wo))
+            if not dr.any(active):
+                break
+        return L
+
+    def sample(self, scene, sampler, ray, medium=None, active=True):
+        if self.scalar:
+            r = mi.Ray3f(ray.o, dr.normalize(ray.d))
+            L = self._trace_scalar(scene, r, 0, mi.Color3f(1.0))
+            return L, True, []
+        L = self._sample_vector(scene, sampler, mi.Ray3f(ray.o, dr.normalize(ray.d)), active)
+        return L, mi.Bool(active), []
+
+    def aov_names(self):
+        return []
+
+    def to_string(self):
+        return f"WhittedIntegrator[max_depth={self.max_depth}]"
+
+
+def register():
+    """Register the BSDF and the integrator for the current variant (idempotent)."""
+    v = mi.variant()
+    if v in _registered:
+        return
+    mi.register_bsdf(BSDF_NAME, lambda props: WhittedBSDF(props))
+    mi.register_integrator(NAME, lambda props: WhittedIntegrator(props))
+    _registered.add(v)
