@@ -29,17 +29,22 @@ import numpy as np
 
 #: Every threshold of the validation, with the measurement behind it.
 #:
-#: Measured (tests/test_reference.py scenes, 160-px references at 1024 spp, our tracer at
-#: the scene's own spp; see the table in the final report of the validation issue):
-#: correct renders score mean HDR-FLIP <= 0.03 (worst: glass edges), the negative
-#: controls (glass IOR +0.05, a light moved 5 %, Phong exponent halved) score >= 0.05 on
-#: the scenes that show the feature.  ``max_flip`` sits between the two; the Z-test
-#: parameters are Mitsuba's own.
+#: Measured on scenes/whitted.toml at 160x160 (reference: llvm_ad_rgb, 1024 spp in 8
+#: batches; ours at ``test_spp``), mean HDR-FLIP / relative MSE / Z-test pass fraction:
+#:   correct render            0.0092 / 1.5e-4 / 100 %    (at 4 spp: 0.029 / 1.8e-3)
+#:   Phong exponent halved     0.0139 / 5.1e-3 / 99.13 %  (mirror only: 0.0118 / 1.1e-3 / 99.32 %)
+#:   glass IOR + 0.05          0.0290 / 3.1e-3 / 99.46 %
+#:   point light moved 5 %     0.0657 / 1.3e-3 / 83.65 %
+#: so ``max_flip`` and ``max_rel_mse`` sit about 2x and 3x above the correct render and
+#: below every control; the Z-test parameters are Mitsuba's own.  Renders are compared
+#: at ``test_spp`` (at 4 spp our own edge noise alone gives FLIP 0.029).
 THRESHOLDS = {
-    "max_flip": 0.04,            # mean HDR-FLIP above this fails
+    "max_flip": 0.02,            # mean HDR-FLIP above this fails
+    "max_rel_mse": 5e-4,         # relative MSE above this fails
     "z_alpha": 0.01,             # Mitsuba: significance level before the Sidak correction
     "z_pass_fraction": 0.9975,   # Mitsuba: fraction of pixel tests that must pass
     "z_var_floor": 1e-4,         # Mitsuba: floor on the reference's per-sample variance
+    "test_spp": 64,              # our samples per pixel when validating against a reference
 }
 
 
@@ -124,6 +129,8 @@ def compare_images(test, ref, ref_var=None, test_spp: int | None = None, ref_spp
     failures = []
     if out["flip"] > max_flip:
         failures.append(f"mean HDR-FLIP {out['flip']:.4f} > {max_flip}")
+    if out["rel_mse"] > THRESHOLDS["max_rel_mse"]:
+        failures.append(f"relative MSE {out['rel_mse']:.2e} > {THRESHOLDS['max_rel_mse']:.0e}")
     if ref_var is not None and test_spp and ref_spp:
         zt = z_test(test, ref, np.asarray(ref_var, np.float64)[..., :3] * ref_spp, test_spp)
         maps["ztest_ok"] = zt.pop("_ok").all(axis=2)
@@ -153,4 +160,4 @@ def write_heatmap(path, error_map: np.ndarray, vmax: float = 1.0):
 
     e = np.clip(np.asarray(error_map, np.float64) / vmax, 0.0, 1.0)
     rgb = colormaps["magma"](e)[..., :3]
-    write_image(path, rgb.astype(np.float32), ["R", "G", "B"])
+    write_image(path, np.ascontiguousarray(rgb, np.float32), ["R", "G", "B"])

@@ -99,6 +99,16 @@ def fresnel_dielectric(cos_i, eta):
 
 
 @njit(cache=True, inline="always", error_model="numpy")
+def refract_direction(dx, dy, dz, nx, ny, nz, cos_i, cos_t, eta):
+    """Snell refraction of unit direction d at unit normal n (n on the incident side,
+    cos_i = -d.n > 0), with eta = n_t / n_i and cos_t from :func:`fresnel_dielectric`:
+    ``t = d / eta + (cos_i / eta - cos_t) n`` (unit length)."""
+    inv_eta = 1.0 / eta
+    k = cos_i * inv_eta - cos_t
+    return dx * inv_eta + k * nx, dy * inv_eta + k * ny, dz * inv_eta + k * nz
+
+
+@njit(cache=True, inline="always", error_model="numpy")
 def _checker(mats, m, u, v):
     s = mats[m, M_CS]
     a = (u * s - math.floor(u * s)) > 0.5
@@ -366,11 +376,8 @@ def _trace_sample(scene, f, u, ox, oy, oz, dx, dy, dz, max_depth, bg, amb, has_c
             fr, cos_t = fresnel_dielectric(cos_i, eta)
             if cos_t > 0.0:
                 refract = True
-                inv_eta = 1.0 / eta
-                tx = dx * inv_eta + (cos_i * inv_eta - cos_t) * nx
-                ty = dy * inv_eta + (cos_i * inv_eta - cos_t) * ny
-                tz = dz * inv_eta + (cos_i * inv_eta - cos_t) * nz
-                radiance_scale = inv_eta * inv_eta
+                tx, ty, tz = refract_direction(dx, dy, dz, nx, ny, nz, cos_i, cos_t, eta)
+                radiance_scale = 1.0 / (eta * eta)
         if mflags & MF_FRESNEL:
             cr, cg, cb = krr * fr, krg * fr, krb * fr
             ft = (1.0 - fr) * radiance_scale
@@ -409,6 +416,77 @@ def _trace_sample(scene, f, u, ox, oy, oz, dx, dy, dz, max_depth, bg, amb, has_c
     return lr, lg, lb, deepest, rays
 
 
+@njit(cache=True, error_model="numpy")
+def _render_row(scene, j, width, height, nx_s, ny_s, seed, jitter, max_depth, cam, bg, amb,
+                has_cull, geo, mats, lights, film, counts, rec, rec_idx):
+    """Render image row ``j`` into ``film[j]`` (see :func:`_render_rows`).
+
+    The ray tree is inlined here, in a plain (not parallel) function: inlined into the
+    parallel loop body it made numba's compile 3x slower for no gain at run time.
+    """
+    spp = nx_s * ny_s
+    inv_spp = 1.0 / spp
+    f, u = ray_buffer()
+    stack = np.empty((max_depth + 3, 9))
+    istack = np.empty((max_depth + 3, 2), np.int64)
+    aov = np.empty(8)
+    for i in range(width):
+        pixel = j * width + i
+        sr = sg = sb = 0.0
+        hits = 0
+        zsum = 0.0
+        nsx = nsy = nsz = 0.0
+        alr = alg = alb = 0.0
+        deepest = 0
+        rays = 0
+        for s in range(spp):
+            ix, iy = s % nx_s, s // nx_s
+            if jitter:
+                jx = _uniform(seed, pixel, s, 0)
+                jy = _uniform(seed, pixel, s, 1)
+            else:
+                jx = jy = 0.5
+            ox, oy, oz, dx, dy, dz = camera_ray(cam, i, j, (ix + jx) / nx_s, (iy + jy) / ny_s,
+                                                width, height)
+            r, g, b, dpt, nr = _trace_sample(
+                scene, f, u, ox, oy, oz, dx, dy, dz, max_depth, bg, amb, has_cull,
+                geo, mats, lights, stack, istack, counts, j, aov, rec, rec_idx)
+            # No NaN or Inf reaches the film.
+            if not (math.isfinite(r) and math.isfinite(g) and math.isfinite(b)):
+                r = g = b = 0.0
+            sr += r
+            sg += g
+            sb += b
+            rays += nr
+            if dpt > deepest:
+                deepest = dpt
+            if aov[0] > 0.0:
+                hits += 1
+                zsum += aov[1]
+                nsx += aov[2]
+                nsy += aov[3]
+                nsz += aov[4]
+            alr += aov[5]
+            alg += aov[6]
+            alb += aov[7]
+        film[j, i, F_RGB] = sr * inv_spp
+        film[j, i, F_RGB + 1] = sg * inv_spp
+        film[j, i, F_RGB + 2] = sb * inv_spp
+        film[j, i, F_A] = hits * inv_spp
+        if hits > 0:
+            film[j, i, F_Z] = zsum / hits
+            ln = math.sqrt(nsx * nsx + nsy * nsy + nsz * nsz)
+            if ln > 0.0:
+                film[j, i, F_N] = nsx / ln
+                film[j, i, F_N + 1] = nsy / ln
+                film[j, i, F_N + 2] = nsz / ln
+        film[j, i, F_ALBEDO] = alr * inv_spp
+        film[j, i, F_ALBEDO + 1] = alg * inv_spp
+        film[j, i, F_ALBEDO + 2] = alb * inv_spp
+        film[j, i, F_DEPTH] = deepest
+        film[j, i, F_RAYS] = rays
+
+
 @njit(cache=True, parallel=True, error_model="numpy")
 def _render_rows(scene, rows, width, height, nx_s, ny_s, seed, jitter, max_depth, cam, bg, amb,
                  has_cull, geo, mats, lights, film, counts, rec, rec_idx):
@@ -418,69 +496,9 @@ def _render_rows(scene, rows, width, height, nx_s, ny_s, seed, jitter, max_depth
     False), box filter.  Rows are independent; each writes only its own film row and
     counter row, so threads never share memory.
     """
-    spp = nx_s * ny_s
-    inv_spp = 1.0 / spp
     for k in prange(rows.shape[0]):
-        j = rows[k]
-        f, u = ray_buffer()
-        stack = np.empty((max_depth + 3, 9))
-        istack = np.empty((max_depth + 3, 2), np.int64)
-        aov = np.empty(8)
-        for i in range(width):
-            pixel = j * width + i
-            sr = sg = sb = 0.0
-            hits = 0
-            zsum = 0.0
-            nsx = nsy = nsz = 0.0
-            alr = alg = alb = 0.0
-            deepest = 0
-            rays = 0
-            for s in range(spp):
-                ix, iy = s % nx_s, s // nx_s
-                if jitter:
-                    jx = _uniform(seed, pixel, s, 0)
-                    jy = _uniform(seed, pixel, s, 1)
-                else:
-                    jx = jy = 0.5
-                ox, oy, oz, dx, dy, dz = camera_ray(cam, i, j, (ix + jx) / nx_s, (iy + jy) / ny_s,
-                                                    width, height)
-                r, g, b, dpt, nr = _trace_sample(
-                    scene, f, u, ox, oy, oz, dx, dy, dz, max_depth, bg, amb, has_cull,
-                    geo, mats, lights, stack, istack, counts, j, aov, rec, rec_idx)
-                # No NaN or Inf reaches the film.
-                if not (math.isfinite(r) and math.isfinite(g) and math.isfinite(b)):
-                    r = g = b = 0.0
-                sr += r
-                sg += g
-                sb += b
-                rays += nr
-                if dpt > deepest:
-                    deepest = dpt
-                if aov[0] > 0.0:
-                    hits += 1
-                    zsum += aov[1]
-                    nsx += aov[2]
-                    nsy += aov[3]
-                    nsz += aov[4]
-                alr += aov[5]
-                alg += aov[6]
-                alb += aov[7]
-            film[j, i, F_RGB] = sr * inv_spp
-            film[j, i, F_RGB + 1] = sg * inv_spp
-            film[j, i, F_RGB + 2] = sb * inv_spp
-            film[j, i, F_A] = hits * inv_spp
-            if hits > 0:
-                film[j, i, F_Z] = zsum / hits
-                ln = math.sqrt(nsx * nsx + nsy * nsy + nsz * nsz)
-                if ln > 0.0:
-                    film[j, i, F_N] = nsx / ln
-                    film[j, i, F_N + 1] = nsy / ln
-                    film[j, i, F_N + 2] = nsz / ln
-            film[j, i, F_ALBEDO] = alr * inv_spp
-            film[j, i, F_ALBEDO + 1] = alg * inv_spp
-            film[j, i, F_ALBEDO + 2] = alb * inv_spp
-            film[j, i, F_DEPTH] = deepest
-            film[j, i, F_RAYS] = rays
+        _render_row(scene, rows[k], width, height, nx_s, ny_s, seed, jitter, max_depth, cam, bg,
+                    amb, has_cull, geo, mats, lights, film, counts, rec, rec_idx)
 
 
 @njit(cache=True, parallel=True, error_model="numpy")

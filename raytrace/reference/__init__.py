@@ -254,4 +254,6 @@ def write_reference(scene, out_exr=None, spp: int = REF_SPP, variant: str = "aut
         json.dump(meta, f, indent=2, sort_keys=True)
         f.write("\n")
     os.replace(tmp, js_p)
+    for p in (out, var_p, js_p):
+        os.chmod(p, 0o644)
     return res

@@ -1,0 +1,133 @@
+"""The validation subcommands of the ``raytrace`` CLI: reference, compare, report."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+from .errors import UserError
+
+
+def _positive(name):
+    def parse(text):
+        try:
+            v = int(text)
+        except ValueError:
+            raise UserError(f"{name}: expected a positive integer, got {text!r}") from None
+        if v < 1:
+            raise UserError(f"{name}: expected a positive integer, got {v}")
+        return v
+    return parse
+
+
+def _float(text):
+    try:
+        return float(text)
+    except ValueError:
+        raise UserError(f"expected a number, got {text!r}") from None
+
+
+def cmd_reference(args) -> int:
+    from .reference import REF_SPP, default_ref_path, reference_status, write_reference
+    from .scene import load_scene
+
+    scene = load_scene(Path(args.scene))
+    out = Path(args.output) if args.output else default_ref_path(args.scene)
+    if not out.name.lower().endswith(".exr"):
+        raise UserError(f"-o {out}: expected a .exr file name")
+    if out.exists() and not args.force:
+        st = reference_status(scene, out)
+        if st == "stale":
+            raise UserError(f"{out}: the existing reference is STALE (the scene or a mesh changed); "
+                            "use --force to re-render it")
+    res = write_reference(scene, out, spp=args.spp or REF_SPP, variant=args.variant, force=args.force,
+                          width=args.width, height=args.height)
+    h, w = res.mean.shape[:2]
+    print(f"{out}: {w}x{h}, {res.spp} spp, Mitsuba {res.mitsuba_version} {res.variant}, {res.seconds:.1f} s")
+    return 0
+
+
+def cmd_compare(args) -> int:
+    from .compare import THRESHOLDS, compare_images, json_metrics, write_heatmap
+    from .film import read_image, read_rgb
+    from .reference import read_sidecar, sidecar_paths
+
+    test = read_rgb(args.test)
+    ref = read_rgb(args.ref)
+    var_p, _ = sidecar_paths(args.ref)
+    ref_var = read_rgb(var_p) if var_p.is_file() else None
+    meta = read_sidecar(args.ref) or {}
+    ref_spp = meta.get("spp")
+    test_spp = args.spp
+    if test_spp is None:
+        _, _, tmeta = read_image(args.test)
+        for k in ("raytrace:spp", "spp"):
+            if k in tmeta:
+                try:
+                    test_spp = int(tmeta[k])
+                except (TypeError, ValueError):
+                    pass
+                break
+    if ref_var is not None and ref_spp and not test_spp:
+        test_spp = THRESHOLDS["test_spp"]
+    m = compare_images(test, ref, ref_var, test_spp=test_spp, ref_spp=ref_spp, max_flip=args.max_flip)
+    for k in ("flip", "rel_mse", "mae", "rmse", "psnr", "max_error", "mae_Y", "rmse_Y", "rel_mse_Y",
+              "ztest_fraction", "ztest_failed_pixels"):
+        if k in m:
+            print(f"{k:20s} {m[k]:.6g}")
+    print(f"{'result':20s} {'PASS' if m['passed'] else 'FAIL'}" +
+          ("" if m["passed"] else ": " + "; ".join(m["failures"])))
+    if args.json:
+        Path(args.json).write_text(json.dumps(json_metrics(m), indent=2, default=float) + "\n")
+    if args.heatmap:
+        write_heatmap(args.heatmap, m["maps"]["flip"])
+    return 0 if m["passed"] else 1
+
+
+def cmd_report(args) -> int:
+    from .report import write_report
+
+    scenes = args.scenes or sorted(str(p) for p in Path("scenes").glob("*.toml"))
+    if not scenes:
+        raise UserError("no scenes given and none in scenes/*.toml")
+    for s in scenes:
+        if not Path(s).is_file():
+            raise UserError(f"{s}: file not found")
+    results = write_report(scenes, args.output, refs_dir=args.refs, spp=args.spp, variant=args.variant)
+    n_pass = sum(r.passed for r in results)
+    for r in results:
+        print(f"{'PASS' if r.passed else 'FAIL'}  {r.scene_path.name}"
+              + (f"  {r.error}" if r.error else f"  flip={r.metrics['flip']:.4f}"))
+    print(f"{n_pass}/{len(results)} scenes pass; report: {Path(args.output) / 'index.html'}")
+    return 0 if n_pass == len(results) else 1
+
+
+def add_commands(subparsers) -> None:
+    from .reference.variant import VARIANTS
+
+    r = subparsers.add_parser("reference", help="render a Mitsuba 3 reference for a scene")
+    r.add_argument("scene", help="scene file (TOML)")
+    r.add_argument("-o", "--output", help="reference .exr (default refs/SCENE_NAME.exr)")
+    r.add_argument("--spp", type=_positive("--spp"), help="samples per pixel (default 1024)")
+    r.add_argument("--variant", choices=VARIANTS, default="auto")
+    r.add_argument("--force", action="store_true", help="overwrite an existing reference")
+    r.add_argument("--width", type=_positive("--width"), help="default: 160, keeping the aspect")
+    r.add_argument("--height", type=_positive("--height"))
+    r.set_defaults(func=cmd_reference)
+
+    c = subparsers.add_parser("compare", help="compare a render with a reference (exit 1 on failure)")
+    c.add_argument("test", help="our render (.exr)")
+    c.add_argument("ref", help="reference (.exr); REF.var.exr and REF.json beside it are used")
+    c.add_argument("--json", help="write the metrics here")
+    c.add_argument("--heatmap", help="write the FLIP error map here (.png)")
+    c.add_argument("--max-flip", type=_float, help="mean HDR-FLIP threshold (default from THRESHOLDS)")
+    c.add_argument("--spp", type=_positive("--spp"), help="samples per pixel of TEST (for the Z-test)")
+    c.set_defaults(func=cmd_compare)
+
+    p = subparsers.add_parser("report", help="validate scenes against references; write an HTML report")
+    p.add_argument("scenes", nargs="*", help="scene files (default: scenes/*.toml)")
+    p.add_argument("-o", "--output", default="report", help="report folder (default report/)")
+    p.add_argument("--refs", default="refs", help="reference folder (default refs/)")
+    p.add_argument("--spp", type=_positive("--spp"), help="spp for references that must be rendered")
+    p.add_argument("--variant", choices=VARIANTS, default="auto")
+    p.set_defaults(func=cmd_report)
