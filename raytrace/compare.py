@@ -35,7 +35,11 @@ import numpy as np
 #:   Phong exponent halved     0.0139 / 5.1e-3 / 99.13 %  (mirror only: 0.0118 / 1.1e-3 / 99.32 %)
 #:   glass IOR + 0.05          0.0290 / 3.1e-3 / 99.46 %
 #:   point light moved 5 %     0.0657 / 1.3e-3 / 83.65 %
-#: so ``max_flip`` and ``max_rel_mse`` sit about 2x and 3x above the correct render and
+#: scenes/cornell.toml (160x160, same settings): correct 0.0050 / 5.7e-5 / 100 %;
+#:   all Phong exponents halved 0.0145 / 2.9e-3 / 98.5 %; point light moved 5 % 0.160 /
+#:   2.4e-2 / 32 %.  The other five scenes: FLIP 0.0018-0.0034, rel. MSE <= 2.4e-5.
+#: (A faint highlight alone, k_s = 0.15 on the Cornell block, is below any threshold.)
+#: So ``max_flip`` and ``max_rel_mse`` sit about 2x and 3x above the correct render and
 #: below every control; the Z-test parameters are Mitsuba's own.  Renders are compared
 #: at ``test_spp`` (at 4 spp our own edge noise alone gives FLIP 0.029).
 THRESHOLDS = {

@@ -30,11 +30,14 @@ def _atomic_target(path: Path):
         raise UserError(f"{path}: folder {folder} does not exist")
     fd, tmp = tempfile.mkstemp(prefix=f".{path.stem}.", suffix=path.suffix, dir=folder)
     os.close(fd)
+    umask = os.umask(0)
+    os.umask(umask)
+    os.chmod(tmp, 0o666 & ~umask)  # mkstemp makes 0600; outputs get the usual mode
     return Path(tmp)
 
 
 def _finite(a: np.ndarray) -> np.ndarray:
-    return np.nan_to_num(np.asarray(a, np.float32), nan=0.0, posinf=0.0, neginf=0.0)
+    return np.ascontiguousarray(np.nan_to_num(np.asarray(a, np.float32), nan=0.0, posinf=0.0, neginf=0.0))
 
 
 def write_image(path, pixels: np.ndarray, channel_names, metadata: dict | None = None,

@@ -264,7 +264,7 @@ def _trace_sample(scene, f, u, ox, oy, oz, dx, dy, dz, max_depth, bg, amb, has_c
     stack[0, 6], stack[0, 7], stack[0, 8] = 1.0, 1.0, 1.0
     istack[0, 0], istack[0, 1] = 0, 0
     sp = 1
-    aov[0] = 0.0
+    aov[:] = 0.0
     n_lights = lights.shape[0]
     while sp > 0:
         sp -= 1

@@ -30,7 +30,7 @@ NAME = "raytrace_whitted"
 
 
 def _c3(props, key, default):
-    v = props.get(key, None) if props.has_property(key) else None
+    v = props.get(key, None) if (key in props) else None
     if v is None:
         return mi.ScalarColor3f(*default)
     return mi.ScalarColor3f(v[0], v[1], v[2])
@@ -39,12 +39,12 @@ def _c3(props, key, default):
 class WhittedBSDF(mi.BSDF):
     def __init__(self, props):
         mi.BSDF.__init__(self, props)
-        kd = props.get("kd") if props.has_property("kd") else None
+        kd = props.get("kd") if ("kd" in props) else None
         self.kd_tex = kd if isinstance(kd, mi.Texture) else None
         self.kd = mi.ScalarColor3f(0.0) if kd is None or self.kd_tex is not None else mi.ScalarColor3f(kd[0], kd[1], kd[2])
         self.ks = _c3(props, "ks", (0, 0, 0))
         self.n = float(props.get("n", 32.0))
-        self.has_ka = props.has_property("ka")
+        self.has_ka = ("ka" in props)
         self.ka = _c3(props, "ka", (0, 0, 0))
         self.kr = _c3(props, "kr", (0, 0, 0))
         self.kt = _c3(props, "kt", (0, 0, 0))

@@ -34,7 +34,7 @@ _registered: set[str] = set()
 
 
 def _vec3(props, key):
-    v = props.get(key) if props.has_property(key) else (0.0, 0.0, 0.0)
+    v = props.get(key) if (key in props) else (0.0, 0.0, 0.0)
     return (float(v[0]), float(v[1]), float(v[2]))
 
 

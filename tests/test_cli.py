@@ -1,0 +1,70 @@
+"""The command line end to end: outputs, metadata, atomic writes, user errors."""
+
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+from raytrace.cli import main
+from raytrace.film import read_image
+
+from conftest import ROOT, SCENES
+
+
+def test01_render_exr_and_png(tmp_path, capsys):
+    exr, png = tmp_path / "w.exr", tmp_path / "w.png"
+    rc = main(["render", str(SCENES / "whitted.toml"), "-o", str(exr), "--png", str(png),
+               "--width", "40", "--height", "30", "--spp", "2", "--max-depth", "3", "--exposure", "1",
+               "--channels", "yiq"])
+    assert rc == 0
+    err = capsys.readouterr().err
+    assert "40x30, 2 spp" in err and "rays/s" in err and "camera 2,400" in err
+    px, names, meta = read_image(exr)
+    assert px.shape == (30, 40, len(names))
+    for ch in ("R", "G", "B", "A", "Z", "N.X", "N.Y", "N.Z", "albedo.R", "depth", "yiq.Y"):
+        assert ch in names
+    assert meta["raytrace:spp"] == 2 and len(meta["raytrace:scene_sha256"]) == 64
+    assert np.all(np.isfinite(px))
+    d, _, _ = read_image(png)
+    assert d.shape == (30, 40, 3)
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["w.exr", "w.png"]  # no temporaries left
+
+
+def _run(*args, cwd=ROOT):
+    return subprocess.run([sys.executable, "-m", "raytrace", *args], capture_output=True, text=True, cwd=cwd)
+
+
+def test02_python_dash_m_and_scene_error_exit_code(tmp_path):
+    bad = tmp_path / "bad.toml"
+    bad.write_text((SCENES / "whitted.toml").read_text().replace('material = "glass"', 'material = "glas"'))
+    r = _run("render", str(bad), "-o", str(tmp_path / "x.exr"))
+    assert r.returncode == 2
+    lines = r.stderr.strip().splitlines()
+    assert lines == [f'{bad}: objects[2].material: unknown material "glas" (did you mean "glass"?) '
+                     f'(defined: floor, mirror, glass)']
+    assert "Traceback" not in r.stderr
+    assert not (tmp_path / "x.exr").exists()
+
+
+@pytest.mark.parametrize("args, fragment", [
+    (["render", "nothere.toml"], "nothere.toml: file not found"),
+    (["render", "scenes/whitted.toml", "--spp", "0"], "--spp: expected a positive integer"),
+    (["render", "scenes/whitted.toml", "-o", "/nonexistent/dir/x.exr"], "does not exist"),
+    (["render", "scenes/whitted.toml", "-o", "x.jpg"], "expected a .exr or .png"),
+    (["frobnicate"], "invalid choice"),
+])
+def test03_user_errors_are_one_line_exit_2(args, fragment):
+    r = _run(*args)
+    assert r.returncode == 2, r.stderr
+    assert fragment in r.stderr and "Traceback" not in r.stderr
+    assert len(r.stderr.strip().splitlines()) == 1
+
+
+def test04_existing_output_survives_a_failed_render(tmp_path):
+    out = tmp_path / "keep.exr"
+    out.write_bytes(b"precious")
+    bad = tmp_path / "bad.toml"
+    bad.write_text("[render]\nwidth = -1\n")
+    assert main(["render", str(bad), "-o", str(out)]) == 2
+    assert out.read_bytes() == b"precious"

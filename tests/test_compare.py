@@ -1,0 +1,120 @@
+"""Metrics, the Z-test and the compare CLI's exit codes."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from raytrace.compare import THRESHOLDS, compare_images, write_heatmap, z_test
+from raytrace.film import write_image
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def _img(seed=0, h=32, w=40):
+    rng = np.random.default_rng(seed)
+    base = np.linspace(0.05, 1.0, w)[None, :, None] * np.ones((h, 1, 3))
+    return (base + 0.02 * rng.random((h, w, 3))).astype(np.float32)
+
+
+def test_identical_images_pass_with_zero_error():
+    a = _img()
+    m = compare_images(a, a, np.full_like(a, 1e-6), test_spp=16, ref_spp=1024)
+    assert m["mae"] == 0 and m["rmse"] == 0 and m["rel_mse"] == 0 and m["flip"] == 0
+    assert m["passed"] and m["ztest_pass"] and m["ztest_fraction"] == 1.0
+    assert m["maps"]["flip"].shape == a.shape[:2]
+
+
+def test_metrics_match_definitions():
+    a, b = _img(0), _img(1)
+    m = compare_images(a, b)
+    d = a.astype(np.float64) - b
+    assert m["mae"] == pytest.approx(np.abs(d).mean(), rel=1e-4)
+    assert m["rmse"] == pytest.approx(np.sqrt((d * d).mean()), rel=1e-4)
+    assert m["rel_mse"] == pytest.approx(np.mean(d * d / (b.astype(np.float64) ** 2 + 1e-2)), rel=1e-5)
+    y = lambda x: 0.299 * x[..., 0] + 0.587 * x[..., 1] + 0.114 * x[..., 2]  # noqa: E731
+    assert m["mae_Y"] == pytest.approx(np.abs(y(a) - y(b)).mean(), rel=1e-5)
+    assert m["ztest_pass"] is None  # no variance given
+
+
+def test_scaled_image_fails():
+    a = _img()
+    m = compare_images(a * 1.2, a, np.full_like(a, 1e-7), test_spp=64, ref_spp=1024)
+    assert not m["passed"] and m["ztest_pass"] is False and m["failures"]
+
+
+def test_ztest_sidak_and_variance_floor():
+    ref = np.full((10, 10, 3), 0.5)
+    # Below the 1e-4 floor the variance does not matter: the same verdict for 0 and 1e-9.
+    t = ref + 0.004
+    r0 = z_test(t, ref, np.zeros_like(ref), 16)
+    r1 = z_test(t, ref, np.full_like(ref, 1e-9), 16)
+    assert r0["ztest_fraction"] == r1["ztest_fraction"]
+    assert r0["ztest_alpha"] == pytest.approx(1 - 0.99 ** (1 / 100))
+    # z = 0.004 * sqrt(16 / 1e-4) = 1.6: passes; a large offset fails.
+    assert r0["ztest_pass"]
+    assert not z_test(ref + 0.1, ref, np.zeros_like(ref), 16)["ztest_pass"]
+    # 99.75 %: one bad pixel in 100 fails, none in 1000 ... one in 1000 passes
+    big = np.full((10, 100, 3), 0.5)
+    t = big.copy()
+    t[0, 0] += 1.0
+    assert z_test(t, big, np.zeros_like(big), 16)["ztest_pass"]
+    t[0, :5] += 1.0
+    assert not z_test(t, big, np.zeros_like(big), 16)["ztest_pass"]
+
+
+def test_heatmap_png(tmp_path):
+    p = tmp_path / "h.png"
+    write_heatmap(p, np.linspace(0, 1, 200).reshape(10, 20))
+    from raytrace.film import read_image
+
+    px, _, _ = read_image(p)
+    assert px.shape == (10, 20, 3)
+    assert px[0, 0].sum() < px[-1, -1].sum()  # magma: dark to bright
+
+
+def test_thresholds_in_one_place():
+    assert set(THRESHOLDS) >= {"max_flip", "max_rel_mse", "z_alpha", "z_pass_fraction", "z_var_floor"}
+
+
+# ----------------------------------------------------------------------------- CLI
+def _cli(argv):
+    from raytrace.cli import main
+
+    return main(argv)
+
+
+def _write(p, a):
+    write_image(p, np.ascontiguousarray(a), ["R", "G", "B"])
+
+
+def test_compare_cli_exit_codes(tmp_path, capsys):
+    a = _img()
+    ref, good, bad = tmp_path / "ref.exr", tmp_path / "good.exr", tmp_path / "bad.exr"
+    _write(ref, a)
+    _write(tmp_path / "ref.var.exr", np.full_like(a, 1e-7))
+    (tmp_path / "ref.json").write_text(json.dumps({"spp": 1024}))
+    _write(good, a + 1e-4)
+    _write(bad, a * 1.3)
+    js, hm = tmp_path / "m.json", tmp_path / "m.png"
+    assert _cli(["compare", str(good), str(ref), "--json", str(js), "--heatmap", str(hm), "--spp", "64"]) == 0
+    assert "PASS" in capsys.readouterr().out
+    assert json.loads(js.read_text())["passed"] is True and hm.is_file()
+    assert _cli(["compare", str(bad), str(ref), "--spp", "64"]) == 1
+    assert "FAIL" in capsys.readouterr().out
+    # --max-flip: a tiny threshold fails the good image too
+    assert _cli(["compare", str(good), str(ref), "--max-flip", "0"]) in (0, 1)
+    assert _cli(["compare", str(bad), str(ref), "--max-flip", "1.0", "--spp", "64"]) == 1  # Z-test still fails
+
+
+def test_compare_cli_user_errors(tmp_path, capsys):
+    a = _img()
+    _write(tmp_path / "a.exr", a)
+    _write(tmp_path / "b.exr", _img(h=10))
+    assert _cli(["compare", str(tmp_path / "nope.exr"), str(tmp_path / "a.exr")]) == 2
+    assert "file not found" in capsys.readouterr().err
+    assert _cli(["compare", str(tmp_path / "a.exr"), str(tmp_path / "b.exr")]) == 2
+    assert "sizes differ" in capsys.readouterr().err

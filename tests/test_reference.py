@@ -1,0 +1,207 @@
+"""Every scene passes against its committed Mitsuba reference; negative controls fail;
+a tiny scene goes through Mitsuba live (scalar_rgb) so converter and integrator run."""
+
+from __future__ import annotations
+
+import copy
+import tomllib
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from raytrace.compare import THRESHOLDS, compare_images
+from raytrace.errors import UserError
+from raytrace.reference import default_ref_path, reference_status
+from raytrace.report import validate_scene
+from raytrace.scene import load_scene
+from raytrace.scene.load import scene_from_dict
+
+ROOT = Path(__file__).resolve().parents[1]
+SCENES = sorted((ROOT / "scenes").glob("*.toml"))
+REFS = ROOT / "refs"
+
+
+def _ref(path: Path) -> Path:
+    return default_ref_path(path, REFS)
+
+
+@pytest.mark.parametrize("scene_path", SCENES, ids=[p.stem for p in SCENES])
+def test_scene_matches_reference(scene_path):
+    ref = _ref(scene_path)
+    status = reference_status(load_scene(scene_path), ref)
+    assert status != "missing", f"{scene_path.name}: no reference (run: raytrace reference {scene_path})"
+    assert status == "ok", f"{scene_path.name}: reference is stale (scene or mesh changed): re-render it"
+    v = validate_scene(scene_path, ref)
+    m = v.metrics
+    assert m["passed"], f"{scene_path.name}: {'; '.join(m['failures'])} (flip={m['flip']:.4f})"
+    assert m["ztest_pass"] is True
+
+
+# ----------------------------------------------------------------------------- controls
+WHITTED = ROOT / "scenes" / "whitted.toml"
+
+
+def _modified(fn):
+    data = tomllib.loads(WHITTED.read_text())
+    d = copy.deepcopy(data)
+    fn(d)
+    return scene_from_dict(d, WHITTED)
+
+
+def _ior(d):
+    d["materials"]["glass"]["ior"] = d["materials"]["glass"].get("ior", 1.5) + 0.05
+
+
+def _light(d):
+    d["lights"][0]["position"] = [1.05 * x for x in d["lights"][0]["position"]]
+
+
+def _phong(d):
+    for m in d["materials"].values():
+        if "specular" in m:
+            m["shininess"] = m.get("shininess", 32.0) / 2
+
+
+@pytest.mark.parametrize("change", [_ior, _light, _phong], ids=["ior+0.05", "light*1.05", "phong_n/2"])
+def test_negative_controls_fail(change):
+    ref = _ref(WHITTED)
+    assert ref.is_file(), "whitted reference missing"
+    v = validate_scene(_modified(change), ref)
+    assert not v.metrics["passed"], f"control passed: {v.metrics['flip']:.4f}"
+
+
+CORNELL = ROOT / "scenes" / "cornell.toml"
+
+
+@pytest.mark.parametrize("change", [_light, _phong], ids=["light*1.05", "phong_n/2"])
+def test_negative_controls_fail_cornell(change):
+    data = tomllib.loads(CORNELL.read_text())
+    change(data)
+    v = validate_scene(scene_from_dict(data, CORNELL), _ref(CORNELL))
+    assert not v.metrics["passed"], f"control passed: {v.metrics['flip']:.4f}"
+
+
+def test_dataclass_replace_control():
+    """The same control through dataclasses.replace on the loaded model."""
+    import dataclasses
+
+    sc = load_scene(WHITTED)
+    mats = dict(sc.materials)
+    mats["glass"] = dataclasses.replace(mats["glass"], ior=mats["glass"].ior + 0.05)
+    v = validate_scene(dataclasses.replace(sc, materials=mats), _ref(WHITTED))
+    assert not v.metrics["passed"]
+
+
+# ----------------------------------------------------------------------------- live Mitsuba
+TINY = {
+    "render": {"width": 24, "height": 18, "spp": 4, "max_depth": 3, "background": [0.2, 0.3, 0.5],
+               "ambient": [0.05, 0.05, 0.05]},
+    "camera": {"type": "perspective", "position": [0.0, 1.0, 4.0], "look_at": [0.0, 0.5, 0.0], "fov": 45},
+    "materials": {
+        "floor": {"checker": {"colors": [[0.8, 0.1, 0.1], [0.9, 0.9, 0.2]], "scale": 4}, "diffuse": 0.5},
+        "shiny": {"diffuse": [0.2, 0.4, 0.8], "specular": 0.5, "shininess": 20, "mirror": 0.3},
+        "glass": {"transmission": 1.0, "ior": 1.5, "fresnel": True},
+    },
+    "lights": [{"type": "point", "position": [-2.0, 4.0, 3.0], "intensity": 30.0},
+               {"type": "directional", "direction": [0.3, -1.0, -0.2], "irradiance": 0.5},
+               {"type": "spot", "position": [2.0, 3.0, 2.0], "look_at": [0.0, 0.0, 0.0], "intensity": 20.0,
+                "cutoff_angle": 25, "beam_width": 15}],
+    "objects": [
+        {"type": "rectangle", "material": "floor", "transform": [{"scale": 3.0}, {"rotate_x": -90}]},
+        {"type": "sphere", "material": "shiny", "center": [-0.6, 0.5, 0.0], "radius": 0.5},
+        {"type": "sphere", "material": "glass", "center": [0.6, 0.45, 0.6], "radius": 0.45},
+        {"type": "box", "material": "shiny", "shading": "flat",
+         "transform": [{"scale": 0.3}, {"rotate_y": 30}, {"translate": [0.9, 0.3, -0.8]}]},
+    ],
+}
+
+
+def test_live_mitsuba_scalar_matches_ours():
+    from raytrace.reference import render_reference
+    from raytrace.render import render
+
+    sc = scene_from_dict(copy.deepcopy(TINY), ROOT / "tiny.toml")
+    ref = render_reference(sc, spp=16, variant="scalar_rgb", batches=4)
+    assert ref.variant == "scalar_rgb" and ref.mean.shape == (18, 24, 3)
+    ours = render(sc, spp=64).image
+    m = compare_images(ours, ref.mean)
+    # 16 spp of pixel-position noise only (the scalar integrator walks the whole tree):
+    assert m["rel_mse"] < 0.02, m["rel_mse"]
+    assert abs(ours.mean() - ref.mean.mean()) < 0.02 * ours.mean()
+    assert np.all(ref.variance >= 0)
+
+
+def test_cull_backfaces_open_mesh_is_refused():
+    from raytrace import geometry
+    import mitsuba as mi
+
+    from raytrace.reference.convert import to_mitsuba_dict
+
+    d = copy.deepcopy(TINY)
+    d["objects"][0]["cull_backfaces"] = True
+    sc = scene_from_dict(d, ROOT / "tiny.toml")
+    mi.set_variant("scalar_rgb")
+    with pytest.raises(UserError, match=r"tiny.toml.*cull_backfaces.*open mesh"):
+        to_mitsuba_dict(sc, geometry.build(sc), 24, 18)
+
+
+def test_choose_variant_without_llvm(monkeypatch):
+    from raytrace.reference import variant as V
+
+    monkeypatch.setenv("DRJIT_LIBLLVM_PATH", "/nonexistent/libLLVM.so")
+    assert V.choose_variant("auto") == "scalar_rgb"
+    assert V.choose_variant("scalar_rgb") == "scalar_rgb"
+    with pytest.raises(UserError):
+        V.choose_variant("llvm_ad_rgb")
+    with pytest.raises(UserError):
+        V.choose_variant("cuda_rgb")
+
+
+def test_write_reference_refuses_overwrite_and_detects_stale(tmp_path):
+    from raytrace.reference import read_sidecar, write_reference
+
+    sp = tmp_path / "tiny.toml"
+    import json
+
+    def toml(d):  # tiny TOML writer for this dict shape
+        lines = []
+
+        def val(v):
+            if isinstance(v, bool):
+                return "true" if v else "false"
+            if isinstance(v, (int, float)):
+                return repr(v)
+            if isinstance(v, str):
+                return json.dumps(v)
+            if isinstance(v, list):
+                return "[" + ", ".join(val(x) for x in v) + "]"
+            if isinstance(v, dict):
+                return "{" + ", ".join(f"{k} = {val(x)}" for k, x in v.items()) + "}"
+        for sec in ("render", "camera"):
+            lines.append(f"[{sec}]")
+            lines += [f"{k} = {val(v)}" for k, v in d[sec].items()]
+        for name, m in d["materials"].items():
+            lines.append(f"[materials.{name}]")
+            lines += [f"{k} = {val(v)}" for k, v in m.items()]
+        for arr in ("lights", "objects"):
+            for item in d[arr]:
+                lines.append(f"[[{arr}]]")
+                lines += [f"{k} = {val(v)}" for k, v in item.items()]
+        return "\n".join(lines) + "\n"
+
+    d = copy.deepcopy(TINY)
+    d["render"]["width"], d["render"]["height"] = 12, 9
+    sp.write_text(toml(d))
+    out = tmp_path / "tiny.exr"
+    assert reference_status(sp, out) == "missing"
+    write_reference(sp, out, spp=2, variant="scalar_rgb", batches=2, width=12, height=9)
+    assert (tmp_path / "tiny.var.exr").is_file()
+    meta = read_sidecar(out)
+    assert meta["spp"] == 2 and meta["variant"] == "scalar_rgb" and meta["width"] == 12
+    assert len(meta["scene_sha256"]) == 64
+    assert reference_status(sp, out) == "ok"
+    with pytest.raises(UserError, match="already exists.*--force"):
+        write_reference(sp, out, spp=2, variant="scalar_rgb", batches=2)
+    sp.write_text(sp.read_text() + "\n# changed\n")
+    assert reference_status(sp, out) == "stale"

@@ -1,0 +1,120 @@
+"""Ray-object hits through Embree, sidedness, culling, sampling, AOVs, every demo scene."""
+
+import math
+
+import numpy as np
+import pytest
+
+from raytrace import geometry
+from raytrace.geometry import shapes
+from raytrace.render import render
+from raytrace.scene import load_scene, scene_from_dict
+
+from conftest import SCENES
+
+
+def _scene(objects, materials=None, camera=None, lights=None, **ro):
+    return scene_from_dict({
+        "render": {"width": 16, "height": 16, "spp": 1, "jitter": False, **ro},
+        "camera": camera or {"type": "orthographic", "position": [0, 0, 10], "look_at": [0, 0, 0],
+                             "view_height": 4.0},
+        "materials": materials or {"m": {"diffuse": 0.5}},
+        "lights": lights or [{"type": "directional", "direction": [0, 0, -1], "irradiance": math.pi}],
+        "objects": objects,
+    }, "t.toml")
+
+
+def test01_ray_sphere_distance_is_exact():
+    s = _scene([{"type": "sphere", "center": [0.3, -0.2, 1.0], "radius": 1.5, "material": "m"}])
+    z = render(s).aovs["Z"]
+    # orthographic rays start at z = 10 and travel along -z
+    h, w = z.shape
+    xs = (np.arange(w) + 0.5) / w * 4 - 2
+    ys = 2 - (np.arange(h) + 0.5) / h * 4
+    X, Y = np.meshgrid(xs, ys)
+    d2 = (X - 0.3) ** 2 + (Y + 0.2) ** 2
+    inside = d2 < 1.5**2
+    expected = 10 - (1.0 + np.sqrt(np.maximum(0, 1.5**2 - d2)))
+    assert np.allclose(z[inside], expected[inside], rtol=1e-6)
+    assert np.all(z[~inside] == 0)
+
+
+def test02_ray_mesh_hits_a_box_face():
+    s = _scene([{"type": "box", "material": "m", "transform": [{"scale": 0.5}, {"rotate_z": 10}]}])
+    res = render(s)
+    assert np.allclose(res.aovs["Z"][8, 8], 9.5, rtol=1e-6)
+    assert np.allclose(res.aovs["N"][8, 8], [0, 0, 1], atol=1e-6)
+    # lit head-on by E = pi: radiance k_d = 0.5
+    assert np.allclose(res.image[8, 8], 0.5, rtol=1e-6)
+
+
+def test03_canonical_shapes_face_outward():
+    for name, fn in [("rectangle", shapes.rectangle), ("box", shapes.box), ("disk", shapes.disk),
+                     ("cylinder", shapes.cylinder)]:
+        v, f, uv = fn()
+        p0, p1, p2 = (v[f[:, k]] for k in range(3))
+        n = np.cross(p1 - p0, p2 - p0)
+        c = (p0 + p1 + p2) / 3
+        if name in ("rectangle", "disk"):
+            assert np.all(n[:, 2] > 0), name
+        elif name == "box":
+            assert np.all(np.einsum("ij,ij->i", n, c) > 0), name
+        else:
+            assert np.all(np.einsum("ij,ij->i", n[:, :2], c[:, :2]) > 0), name
+        assert uv.shape == (len(v), 2)
+
+
+def test04_vertex_normals_are_the_normalised_sum_of_face_normals():
+    v = np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1]], float)
+    f = np.array([[0, 2, 1], [0, 1, 3], [0, 3, 2]])  # three faces around vertex 0
+    n = geometry.vertex_normals(v, f)
+    assert np.allclose(n[0], -np.ones(3) / math.sqrt(3))
+    assert np.all(np.isfinite(n))
+
+
+def test05_one_sided_back_faces_are_black_twosided_are_shaded():
+    flipped = {"type": "rectangle", "material": "m", "transform": [{"rotate_x": 180}]}
+    one = render(_scene([flipped]))
+    two = render(_scene([flipped], materials={"m": {"diffuse": 0.5, "twosided": True}},
+                        lights=[{"type": "directional", "direction": [0, 0, -1], "irradiance": math.pi}]))
+    assert np.all(one.image[8, 8] == 0) and one.aovs["alpha"][8, 8] == 1
+    assert np.allclose(two.image[8, 8], 0.5, rtol=1e-6)
+
+
+def test06_cull_backfaces_lets_rays_through():
+    back = {"type": "rectangle", "material": "m", "transform": [{"rotate_x": 180}, {"translate": [0, 0, 1]}],
+            "cull_backfaces": True}
+    front = {"type": "rectangle", "material": "m"}
+    res = render(_scene([back, front]))
+    assert np.isclose(res.aovs["Z"][8, 8], 10.0, rtol=1e-6)  # the culled face at z = 1 is skipped
+    # the shadow ray towards the light meets the culled face from its front: it still shadows
+    assert np.all(res.image[8, 8] == 0)
+    res_nocull = render(_scene([{**back, "cull_backfaces": False}, front]))
+    assert np.isclose(res_nocull.aovs["Z"][8, 8], 9.0, rtol=1e-6)
+
+
+def test07_deterministic_for_a_seed_and_stratified():
+    s = load_scene(SCENES / "whitted.toml")
+    a = render(s, width=48, height=48, spp=4).image
+    b = render(s, width=48, height=48, spp=4).image
+    assert np.array_equal(a, b)
+    from dataclasses import replace
+    c = render(replace(s, render=replace(s.render, seed=99)), width=48, height=48, spp=4).image
+    assert not np.array_equal(a, c)
+
+
+def test08_glass_refracts_and_mirror_reflects():
+    s = load_scene(SCENES / "whitted.toml")
+    res = render(s, width=64, height=64, spp=1)
+    c = res.counts
+    assert c["camera"] == 64 * 64
+    assert c["reflection"] > 0 and c["refraction"] > 0 and c["shadow"] > 0
+    assert res.aovs["depth"].max() >= 3
+
+
+@pytest.mark.parametrize("path", sorted(SCENES.glob("*.toml")), ids=lambda p: p.stem)
+def test09_every_scene_renders_finite(path):
+    res = render(load_scene(path), width=40, height=30, spp=1)
+    assert np.all(np.isfinite(res.film))
+    assert res.image.shape == (30, 40, 3) and res.image.dtype == np.float32
+    assert res.image.max() > 0
