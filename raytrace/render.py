@@ -39,6 +39,7 @@ class RenderResult:
     timings: dict = field(default_factory=dict)
     rays_per_row: np.ndarray | None = None   #: (H,) int64 rays traced per image row
     rays_traced: np.ndarray | None = None    #: (n, 8) float32 when rendered with ``record``
+    depth_counts: np.ndarray | None = None   #: (max_depth + 2, N_COUNTERS) int64 with ``profile``
 
     @property
     def rays(self) -> int:
@@ -97,13 +98,15 @@ class Prepared:
 
 def render(scene, width: int | None = None, height: int | None = None, spp: int | None = None,
            max_depth: int | None = None, progress=None, prepared: Prepared | None = None,
-           record: np.ndarray | None = None) -> RenderResult:
+           record: np.ndarray | None = None, profile: bool = False) -> RenderResult:
     """Render a scene (a :class:`Scene` or a path to a TOML file).
 
     Overrides replace the scene's ``[render]`` values.  ``progress(done_rows, total_rows)``
     is called between kernel chunks.  ``record``: (H,) int64 rays per row from an
     earlier identical render; every ray traced is then stored in ``result.rays_traced``
-    ((n, 8) float32: origin, direction, tfar, kind), for benchmarks.  Returns a :class:`RenderResult`;
+    ((n, 8) float32: origin, direction, tfar, kind), for benchmarks.  ``profile``: also
+    count rays by tree depth into ``result.depth_counts`` ((max_depth + 2, N_COUNTERS)
+    int64, columns camera, shadow, reflection, refraction, pruned).  Returns a :class:`RenderResult`;
     ``result.image`` is the (H, W, 3) float32 linear image.
     """
     t_start = time.perf_counter()
@@ -141,8 +144,9 @@ def render(scene, width: int | None = None, height: int | None = None, spp: int 
     else:
         rec = np.zeros((0, 8), np.float32)
         rec_idx = np.zeros(H, np.int64)
+    dcounts = np.zeros((H, rs.max_depth + 2, W.N_COUNTERS) if profile else (0, 0, 0), np.int64)
     args = (nx_s, ny_s, rs.seed, rs.jitter, rs.max_depth, cam, bg, amb, prep.has_cull,
-            prep.geo_args(), prep.mats, prep.lights, film, counts, rec, rec_idx)
+            prep.geo_args(), prep.mats, prep.lights, film, counts, rec, rec_idx, dcounts)
     # Compile, or load from numba's cache, before the clock for tracing starts.
     t_compile = time.perf_counter()
     W._render_rows(prep.embree.handle, np.zeros(0, np.int64), Wd, H, *args)
@@ -172,4 +176,5 @@ def render(scene, width: int | None = None, height: int | None = None, spp: int 
     return RenderResult(image=film[..., :3], aovs=aovs, film=film, seconds=t_end - t_start,
                         counts=counts_d, spp=rs.spp, scene=scene, timings=timings,
                         rays_per_row=counts[:, :W.K_PRUNED].sum(axis=1),
-                        rays_traced=rec if record is not None else None)
+                        rays_traced=rec if record is not None else None,
+                        depth_counts=dcounts.sum(axis=0) if profile else None)

@@ -242,17 +242,20 @@ def _record(rec, rec_idx, row, ox, oy, oz, dx, dy, dz, tfar, kind):
 
 @njit(cache=True, inline="always", error_model="numpy")
 def _trace_sample(scene, f, u, ox, oy, oz, dx, dy, dz, max_depth, bg, amb, has_cull,
-                  geo, mats, lights, stack, istack, counts, row, aov, rec, rec_idx):
+                  geo, mats, lights, stack, istack, counts, row, aov, rec, rec_idx, dcounts):
     """Radiance along one camera ray.  ``aov`` (8,) receives: hit flag, Z, N xyz, albedo rgb.
 
     stack : (max_depth + 3, 9) float64 scratch (origin, direction, throughput);
     istack : (max_depth + 3, 2) int64 scratch (depth, kind: 0 camera, 1 reflection,
     2 refraction).  ``rec`` (n, 8) float32, when not empty, receives every ray traced
     (origin, direction, tfar, kind) at row ``rec_idx[row]`` (benchmarks replay them
-    through Embree alone).  Returns (r, g, b, deepest depth reached, rays traced).
+    through Embree alone).  ``dcounts`` (H, max_depth + 2, N_COUNTERS) int64, when not
+    empty, counts rays by tree depth and kind (profiling; pruned branches at the depth
+    they would have had).  Returns (r, g, b, deepest depth reached, rays traced).
     """
     kind, face0, uvmode, omat, oflags, verts, vnormals, uvs, faces, fnormals, spheres = geo
     recording = rec.shape[0] > 0
+    profiling = dcounts.shape[0] > 0
     lr = 0.0
     lg = 0.0
     lb = 0.0
@@ -273,6 +276,8 @@ def _trace_sample(scene, f, u, ox, oy, oz, dx, dy, dz, max_depth, bg, amb, has_c
         wr, wg, wb = stack[sp, 6], stack[sp, 7], stack[sp, 8]
         depth, rkind = istack[sp, 0], istack[sp, 1]
         counts[row, K_CAMERA if rkind == 0 else rkind + 1] += 1
+        if profiling:
+            dcounts[row, depth, K_CAMERA if rkind == 0 else rkind + 1] += 1
         rays += 1
         if depth > deepest:
             deepest = depth
@@ -340,6 +345,8 @@ def _trace_sample(scene, f, u, ox, oy, oz, dx, dy, dz, max_depth, bg, amb, has_c
                 if cos_i <= 0.0 or gx * lx + gy * ly + gz * lz <= 0.0:
                     continue
                 counts[row, K_SHADOW] += 1
+                if profiling:
+                    dcounts[row, depth, K_SHADOW] += 1
                 rays += 1
                 tmax = dist - 2.0 * eps if dist < np.inf else np.inf
                 if recording:
@@ -403,6 +410,8 @@ def _trace_sample(scene, f, u, ox, oy, oz, dx, dy, dz, max_depth, bg, amb, has_c
                 continue
             if wmax < WEIGHT_CUTOFF:
                 counts[row, K_PRUNED] += 1
+                if profiling:
+                    dcounts[row, depth + 1, K_PRUNED] += 1
                 continue
             ln = 1.0 / math.sqrt(cdx * cdx + cdy * cdy + cdz * cdz)
             stack[sp, 0] = px + sgn * eps * gx
@@ -418,7 +427,7 @@ def _trace_sample(scene, f, u, ox, oy, oz, dx, dy, dz, max_depth, bg, amb, has_c
 
 @njit(cache=True, error_model="numpy")
 def _render_row(scene, j, width, height, nx_s, ny_s, seed, jitter, max_depth, cam, bg, amb,
-                has_cull, geo, mats, lights, film, counts, rec, rec_idx):
+                has_cull, geo, mats, lights, film, counts, rec, rec_idx, dcounts):
     """Render image row ``j`` into ``film[j]`` (see :func:`_render_rows`).
 
     The ray tree is inlined here, in a plain (not parallel) function: inlined into the
@@ -450,7 +459,7 @@ def _render_row(scene, j, width, height, nx_s, ny_s, seed, jitter, max_depth, ca
                                                 width, height)
             r, g, b, dpt, nr = _trace_sample(
                 scene, f, u, ox, oy, oz, dx, dy, dz, max_depth, bg, amb, has_cull,
-                geo, mats, lights, stack, istack, counts, j, aov, rec, rec_idx)
+                geo, mats, lights, stack, istack, counts, j, aov, rec, rec_idx, dcounts)
             # No NaN or Inf reaches the film.
             if not (math.isfinite(r) and math.isfinite(g) and math.isfinite(b)):
                 r = g = b = 0.0
@@ -489,7 +498,7 @@ def _render_row(scene, j, width, height, nx_s, ny_s, seed, jitter, max_depth, ca
 
 @njit(cache=True, parallel=True, error_model="numpy")
 def _render_rows(scene, rows, width, height, nx_s, ny_s, seed, jitter, max_depth, cam, bg, amb,
-                 has_cull, geo, mats, lights, film, counts, rec, rec_idx):
+                 has_cull, geo, mats, lights, film, counts, rec, rec_idx, dcounts):
     """Render the given rows into ``film`` (height, width, N_CHANNELS) float32.
 
     Samples: an ``nx_s x ny_s`` stratified grid per pixel (jittered unless ``jitter`` is
@@ -498,7 +507,7 @@ def _render_rows(scene, rows, width, height, nx_s, ny_s, seed, jitter, max_depth
     """
     for k in prange(rows.shape[0]):
         _render_row(scene, rows[k], width, height, nx_s, ny_s, seed, jitter, max_depth, cam, bg,
-                    amb, has_cull, geo, mats, lights, film, counts, rec, rec_idx)
+                    amb, has_cull, geo, mats, lights, film, counts, rec, rec_idx, dcounts)
 
 
 @njit(cache=True, parallel=True, error_model="numpy")
