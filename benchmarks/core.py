@@ -27,7 +27,7 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
 from raytrace.integrators.whitted import replay_embree  # noqa: E402
-from raytrace.render import Prepared, render  # noqa: E402
+from raytrace.renderer import Prepared, render  # noqa: E402
 from raytrace.scene import load_scene  # noqa: E402
 
 

@@ -4,9 +4,9 @@ Python API::
 
     import raytrace
     scene = raytrace.load_scene("scenes/whitted.toml")
-    result = raytrace.render(scene)          # RenderResult
-    result.image                             # (H, W, 3) float32 linear radiance
-    result.aovs["Z"], result.aovs["N"]       # AOVs
+    image = raytrace.render(scene)           # (H, W, 3) float32 linear radiance
+    image.aovs["Z"], image.aovs["N"]         # AOVs
+    image.result                             # the full RenderResult (counts, timings)
 
 Heavy modules (numba kernels, Embree) load on first use, not on ``import raytrace``.
 """
@@ -22,10 +22,19 @@ def load_scene(path):
 
 
 def render(scene, **overrides):
-    """Render a scene (or a scene file path); returns a :class:`raytrace.render.RenderResult`."""
-    from .render import render as _render
+    """Render a scene: a :class:`raytrace.scene.Scene`, a path to a TOML file, or a dict
+    shaped like one.  Keyword overrides: width, height, spp, max_depth.
 
-    return _render(scene, **overrides)
+    Returns the (H, W, 3) float32 linear image, a numpy array that also carries ``.aovs``
+    (alpha, Z, N, albedo, depth, rays) and ``.result`` (the :class:`RenderResult`).
+    """
+    from .renderer import RenderImage, render as _render
+
+    if isinstance(scene, dict):
+        from .scene import scene_from_dict
+
+        scene = scene_from_dict(scene, "<dict>")
+    return RenderImage.of(_render(scene, **overrides))
 
 
 __all__ = ["__version__", "load_scene", "render"]

@@ -59,7 +59,7 @@ def summary_line(scene_path, result) -> str:
 
 def cmd_render(args) -> int:
     from .output import write_render
-    from .render import render
+    from .renderer import render
     from .scene import load_scene
 
     scene = load_scene(args.scene)

@@ -1,4 +1,4 @@
-"""Writing a :class:`raytrace.render.RenderResult` to disk: EXR with AOVs + metadata, PNG."""
+"""Writing a :class:`raytrace.renderer.RenderResult` to disk: EXR with AOVs + metadata, PNG."""
 
 from __future__ import annotations
 

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from raytrace import camera as C
-from raytrace.render import render
+from raytrace.renderer import render
 from raytrace.scene import scene_from_dict
 
 

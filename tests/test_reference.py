@@ -119,7 +119,7 @@ TINY = {
 
 def test_live_mitsuba_scalar_matches_ours():
     from raytrace.reference import render_reference
-    from raytrace.render import render
+    from raytrace.renderer import render
 
     sc = scene_from_dict(copy.deepcopy(TINY), ROOT / "tiny.toml")
     ref = render_reference(sc, spp=16, variant="scalar_rgb", batches=4)

@@ -7,7 +7,7 @@ import pytest
 
 from raytrace import geometry
 from raytrace.geometry import shapes
-from raytrace.render import render
+from raytrace.renderer import render
 from raytrace.scene import load_scene, scene_from_dict
 
 from conftest import SCENES
@@ -118,3 +118,15 @@ def test09_every_scene_renders_finite(path):
     assert np.all(np.isfinite(res.film))
     assert res.image.shape == (30, 40, 3) and res.image.dtype == np.float32
     assert res.image.max() > 0
+
+
+def test10_public_api_returns_the_image_array():
+    import raytrace
+
+    img = raytrace.render(SCENES / "whitted.toml", width=20, height=10, spp=1)
+    assert isinstance(img, np.ndarray) and img.shape == (10, 20, 3) and img.dtype == np.float32
+    assert img.aovs["Z"].shape == (10, 20) and img.aovs["N"].shape == (10, 20, 3)
+    assert img.result.counts["camera"] == 200
+    data = {"camera": {"type": "orthographic", "position": [0, 0, 5], "look_at": [0, 0, 0], "view_height": 2},
+            "render": {"width": 4, "height": 4, "spp": 1, "background": [0.25, 0.5, 1.0]}}
+    assert np.allclose(raytrace.render(data), [0.25, 0.5, 1.0])

@@ -11,7 +11,7 @@ sha256 of the scene file and of every mesh file it uses); ``reference_status`` s
 whether a stored reference is ``missing``, ``stale`` (the scene or a mesh changed) or
 ``ok``.
 
-The resolution rule is the one of :func:`raytrace.render.render`: overriding the size
+The resolution rule is the one of :func:`raytrace.renderer.render`: overriding the size
 keeps the vertical extent of a ``fov`` / ``view_height`` camera and refits x.
 """
 
@@ -72,7 +72,7 @@ def ref_size(scene: Scene, width: int | None = None, height: int | None = None) 
 
 
 def at_resolution(scene: Scene, width: int, height: int) -> Scene:
-    """The scene as :func:`raytrace.render.render` renders it at ``width x height``."""
+    """The scene as :func:`raytrace.renderer.render` renders it at ``width x height``."""
     rs = scene.render
     if (width, height) == (rs.width, rs.height):
         return scene

@@ -42,7 +42,7 @@ def validate_scene(scene_or_path, ref_exr, test_spp: int | None = None) -> Scene
     """Render ``scene`` at the reference's size and compare.  A missing reference raises."""
     from ..film import read_rgb
     from ..reference import read_sidecar, reference_status, sidecar_paths
-    from ..render import render
+    from ..renderer import render
     from ..scene import Scene, load_scene
 
     scene = scene_or_path if isinstance(scene_or_path, Scene) else load_scene(Path(scene_or_path))

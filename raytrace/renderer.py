@@ -51,6 +51,23 @@ class RenderResult:
         return self.rays / self.timings.get("trace", self.seconds) if self.seconds > 0 else 0.0
 
 
+class RenderImage(np.ndarray):
+    """(H, W, 3) float32 image that carries its AOVs and the full :class:`RenderResult`."""
+
+    aovs: dict
+    result: RenderResult
+
+    @classmethod
+    def of(cls, result: RenderResult) -> "RenderImage":
+        img = np.asarray(result.image).view(cls)
+        img.aovs, img.result = result.aovs, result
+        return img
+
+    def __array_finalize__(self, obj):
+        self.aovs = getattr(obj, "aovs", {})
+        self.result = getattr(obj, "result", None)
+
+
 class Prepared:
     """A scene turned into kernel inputs (Embree scene built, arrays packed)."""
 
