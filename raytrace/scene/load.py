@@ -21,7 +21,7 @@ import numpy as np
 from .. import transform as tf
 from ..colour import ColourError, parse_colour
 from ..errors import SceneError
-from .model import Camera, Checker, Light, Material, Object, RenderSettings, Scene
+from .model import Animation, Camera, Checker, Light, Material, Object, RenderSettings, Scene
 
 _REQUIRED = object()
 
@@ -34,7 +34,7 @@ OBJECT_KEYS = {
     "disk": {"segments"},
     "cylinder": {"segments"},
 }
-COMMON_OBJECT_KEYS = {"type", "material", "transform", "shading", "cull_backfaces", "name"}
+COMMON_OBJECT_KEYS = {"type", "material", "transform", "shading", "cull_backfaces", "name", "path"}
 SHADINGS = ("flat", "phong", "gouraud")
 #: Extension point: other modules (curved surfaces) register object types here as
 #: ``type -> (extra keys, parse(table) -> params dict)``.
@@ -231,6 +231,10 @@ def _camera(file, data, aspect: float) -> Camera:
             else:
                 alpha = t.number("alpha", 45.0, lo=0.0, lo_open=True, hi=90.0)
             cam.update(alpha=alpha, phi=t.number("phi", 45.0))
+    if t.has("path"):
+        from ..animation import parse_path
+
+        cam["path"] = parse_path(t, "path")
     t.finish()
     return Camera(**cam)
 
@@ -372,6 +376,10 @@ def _object(file, i, data, materials, base: Path) -> Object:
     elif kind in EXTRA_OBJECT_TYPES:
         _keys, parse = EXTRA_OBJECT_TYPES[kind]
         obj.params = parse(t, base)
+    if t.has("path"):
+        from ..animation import parse_path
+
+        obj.params["path"] = parse_path(t, "path")
     t.finish()
     return obj
 
@@ -414,6 +422,9 @@ def scene_from_dict(data: dict, path, sha256: str = "") -> Scene:
     if not isinstance(objs_raw, list):
         raise SceneError(file, "objects", "expected an array of tables [[objects]]")
     objects = [_object(file, i, d, materials, path.parent) for i, d in enumerate(objs_raw)]
+    anim = _Table(file, top.raw("animation", {}), "animation")
+    animation = Animation(frames=anim.integer("frames", 1, 1, 10**6), fps=anim.number("fps", 24.0, lo=0.0, lo_open=True))
+    anim.finish()
     top.finish()
     return Scene(path=path, render=render, camera=camera, materials=materials,
-                 lights=lights, objects=objects, sha256=sha256)
+                 lights=lights, objects=objects, sha256=sha256, animation=animation)

@@ -59,6 +59,7 @@ class Camera:
     phi: float = 45.0
     distance: float = 0.0      #: parallel cameras: |position - look_at|
     preset: str | None = None
+    path: object = None        #: raytrace.animation.Path the position follows, or None
 
     @property
     def l1(self) -> float:
@@ -122,6 +123,12 @@ class Object:
 
 
 @dataclass
+class Animation:
+    frames: int = 1            #: frame count; animation time runs 0..1 over frames 0..frames-1
+    fps: float = 24.0
+
+
+@dataclass
 class Scene:
     path: Path
     render: RenderSettings
@@ -130,6 +137,7 @@ class Scene:
     lights: list[Light]
     objects: list[Object]
     sha256: str = ""                     #: hash of the scene file's bytes
+    animation: Animation = field(default_factory=Animation)
 
     @property
     def directory(self) -> Path:
