@@ -63,6 +63,8 @@ def cmd_render(args) -> int:
     from .scene import load_scene
 
     scene = load_scene(args.scene)
+    if args.frames is not None:
+        return _render_frames(args, scene)
     out = Path(args.output) if args.output else Path(Path(args.scene).stem + ".exr")
     if out.suffix.lower() not in (".exr", ".png"):
         raise UserError(f"-o {out}: expected a .exr or .png file name")
@@ -84,14 +86,79 @@ def cmd_render(args) -> int:
             bar.refresh()
 
     t0 = time.perf_counter()
-    result = render(scene, width=args.width, height=args.height, spp=args.spp,
-                    max_depth=args.max_depth, progress=progress)
+    engine = getattr(args, "engine", "raytrace")
+    if engine == "raster":
+        from .integrators.raster import render_raster
+
+        result = render_raster(scene, width=args.width, height=args.height,
+                               visibility=args.visibility, progress=progress)
+    else:
+        result = render(scene, width=args.width, height=args.height, spp=args.spp,
+                        max_depth=args.max_depth, progress=progress)
     if bar is not None:
         bar.close()
     write_render(result, out, png=args.png, exposure=args.exposure, half=args.half,
                  channels=args.channels)
     result.timings["output"] = time.perf_counter() - t0 - result.seconds
-    print(summary_line(args.scene, result), file=sys.stderr)
+    if engine == "raster":
+        rs, st = result.scene.render, result.raster
+        print(f"{args.scene}: {rs.width}x{rs.height}, raster ({st['visibility']}, 1 sample at pixel "
+              f"centres) in {result.seconds:.2f} s; {_fmt_count(st['scan_converted'])} triangles "
+              f"scan-converted ({_fmt_count(st['culled'])} back faces culled, "
+              f"{_fmt_count(st.get('splits', 0))} painter's splits)", file=sys.stderr)
+    else:
+        print(summary_line(args.scene, result), file=sys.stderr)
+    return 0
+
+
+def _render_frames(args, scene) -> int:
+    """``--frames A:B``: numbered frames of an animated scene; frames whose files exist
+    are kept (a rerun resumes where an interrupted one stopped), unless ``--force``."""
+    from .animation import frame_path, parse_frames, scene_at
+    from .output import write_render
+    from .renderer import render
+
+    try:
+        frames = parse_frames(args.frames, scene.animation.frames)
+    except ValueError as e:
+        raise UserError(str(e)) from None
+    pattern = args.output or f"{Path(args.scene).stem}_####.exr"
+    try:
+        outs = {f: Path(frame_path(pattern, f)) for f in frames}
+        pngs = {f: Path(frame_path(args.png, f)) for f in frames} if args.png else {}
+    except ValueError as e:
+        raise UserError(f"-o/--png {e}") from None
+    for p in list(outs.values())[:1] + list(pngs.values())[:1]:
+        if str(p.parent) and not p.parent.is_dir():
+            p.parent.mkdir(parents=True, exist_ok=True)
+    todo = [f for f in frames if args.force or not outs[f].exists() or (pngs and not pngs[f].exists())]
+    skipped = len(frames) - len(todo)
+    bar = None
+    if not args.quiet:
+        from tqdm import tqdm
+
+        bar = tqdm(total=len(frames), initial=skipped, unit="frame", desc="frames", file=sys.stderr,
+                   dynamic_ncols=True, mininterval=0.25)
+    t0 = time.perf_counter()
+    rays = 0
+    for f in todo:
+        sc = scene_at(scene, f)
+        if args.engine == "raster":
+            from .integrators.raster import render_raster
+
+            result = render_raster(sc, width=args.width, height=args.height, visibility=args.visibility)
+        else:
+            result = render(sc, width=args.width, height=args.height, spp=args.spp, max_depth=args.max_depth)
+            rays += result.rays
+        write_render(result, outs[f], png=pngs.get(f), exposure=args.exposure, half=args.half,
+                     channels=args.channels)
+        if bar is not None:
+            bar.update(1)
+    if bar is not None:
+        bar.close()
+    dt = time.perf_counter() - t0
+    print(f"{args.scene}: frames {frames.start}..{frames.stop - 1}: {len(todo)} rendered, {skipped} already done, "
+          f"in {dt:.2f} s; {rays:,} rays", file=sys.stderr)
     return 0
 
 
@@ -112,8 +179,20 @@ def build_parser() -> argparse.ArgumentParser:
     r.add_argument("--half", action="store_true", help="write half-float EXR channels")
     r.add_argument("--channels", choices=("yiq", "hsv", "cmy"), action="append", default=[],
                    help="also write the image in this colour model as extra EXR channels")
+    r.add_argument("--engine", choices=("raytrace", "raster"), default="raytrace",
+                   help="raytrace (Whitted, default) or raster (scan-conversion preview: local "
+                        "illumination, no shadows, 1 sample per pixel; --spp/--max-depth ignored)")
+    r.add_argument("--visibility", choices=("zbuffer", "painter"), default="zbuffer",
+                   help="raster engine's visible-surface algorithm (default zbuffer)")
+    r.add_argument("--frames", metavar="A:B",
+                   help="render frames A..B-1 of an animated scene; -o/--png then hold a run of '#' "
+                        "for the frame number (out/frame_####.exr); existing frames are kept")
+    r.add_argument("--force", action="store_true", help="with --frames: re-render frames that exist")
     r.add_argument("-q", "--quiet", action="store_true", help="no progress bar")
     r.set_defaults(func=cmd_render)
+
+    from .profile import add_command as add_profile_command
+    add_profile_command(sub)
 
     try:
         from .validation_cli import add_commands

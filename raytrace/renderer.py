@@ -96,6 +96,7 @@ class Prepared:
             fl = 0
             if o.shading in ("phong", "gouraud"):
                 fl |= W.OF_PHONG
+            fl |= W.OF_GOURAUD if o.shading == "gouraud" else 0
             if o.cull_backfaces:
                 fl |= W.OF_CULL
             flags.append(fl)

@@ -12,7 +12,9 @@ import pytest
 
 from raytrace.compare import THRESHOLDS, compare_images
 from raytrace.errors import UserError
-from raytrace.reference import default_ref_path, reference_status
+from raytrace.errors import UserError
+from raytrace.reference import default_ref_path, reference_status, write_reference
+from raytrace.reference.convert import unsupported
 from raytrace.report import validate_scene
 from raytrace.scene import load_scene
 from raytrace.scene.load import scene_from_dict
@@ -29,7 +31,16 @@ def _ref(path: Path) -> Path:
 @pytest.mark.parametrize("scene_path", SCENES, ids=[p.stem for p in SCENES])
 def test_scene_matches_reference(scene_path):
     ref = _ref(scene_path)
-    status = reference_status(load_scene(scene_path), ref)
+    scene = load_scene(scene_path)
+    reason = unsupported(scene)
+    if reason is not None:
+        # Not a skip: such a scene must be refused loudly, and have no stand-in reference.
+        assert "gouraud" in reason
+        assert not ref.exists(), f"{ref}: a reference for a scene Mitsuba cannot render"
+        with pytest.raises(UserError, match="no Mitsuba equivalent"):
+            write_reference(scene, ref, spp=8, variant="scalar_rgb", width=8, height=8)
+        return
+    status = reference_status(scene, ref)
     assert status != "missing", f"{scene_path.name}: no reference (run: raytrace reference {scene_path})"
     assert status == "ok", f"{scene_path.name}: reference is stale (scene or mesh changed): re-render it"
     v = validate_scene(scene_path, ref)

@@ -18,6 +18,17 @@ The illumination model (written out for users in README.md, "Illumination model"
 * A branch whose throughput falls below ``config.WEIGHT_CUTOFF`` is pruned, and no
   branch goes deeper than ``max_depth`` bounces.
 
+Gouraud shading (``shading = "gouraud"`` on a mesh): the ambient-free direct part of the
+model (per-light diffuse + Phong, with a shadow ray from each vertex, offset along the face
+normal) is evaluated at the triangle's three vertices with the vertex normals and the
+shaded ray's view direction, and interpolated at the hit by the barycentrics; the material
+(k_d, possibly textured, and k_s) multiplies the interpolated light at the hit, ambient is
+evaluated at the hit, and reflection and refraction still trace from the hit.  Shadows
+are therefore vertex-sampled (a shadow edge smears across a triangle).  As the course
+notes say, Gouraud shows Mach bands along edges (the intensity is only C0) and misplaces
+or misses highlights that fall inside a triangle.  Mitsuba cannot render it: such scenes
+have no exact reference.
+
 Surfaces are one-sided (Mitsuba's convention): an opaque surface seen from the side its
 shading normal points away from is black, unless the material is ``twosided``; a
 dielectric (``transmission > 0`` or ``fresnel``) is an interface and has two sides.
@@ -240,6 +251,63 @@ def _record(rec, rec_idx, row, ox, oy, oz, dx, dy, dz, tfar, kind):
     rec_idx[row] = i + 1
 
 
+
+# ------------------------------------------------------------------ Gouraud
+@njit(cache=True, error_model="numpy")
+def _gouraud_direct(scene, f, u, has_cull, kind, face0, oflags, verts, vnormals, faces,
+                    fnormals, spheres, lights, fi, bu, bv, nsgn, gx, gy, gz, wox, woy, woz,
+                    shin, has_spec, counts, row, depth, dcounts, rec, rec_idx):
+    """Direct light of a Gouraud hit on face ``fi``: the illumination model evaluated at
+    the three vertices (vertex normal times ``nsgn``, the hit's side; geometric normal
+    (gx, gy, gz) towards the incoming ray; view direction ``wo`` the shaded ray's, the same
+    for the three vertices) with a shadow ray from each vertex, then interpolated by the
+    barycentrics (1 - bu - bv, bu, bv).  Returns (D rgb, S rgb, shadow rays) with the
+    radiance ``k_d D + k_s S`` (the material is applied at the hit, so textures stay sharp).
+    """
+    recording = rec.shape[0] > 0
+    profiling = dcounts.shape[0] > 0
+    dr = dg = db = sr = sg = sb = 0.0
+    nsh = 0
+    spec_norm = (shin + 2.0) * (0.5 * INV_PI)
+    for c in range(3):
+        wgt = 1.0 - bu - bv if c == 0 else (bu if c == 1 else bv)
+        vi = faces[fi, c]
+        px, py, pz = verts[vi, 0], verts[vi, 1], verts[vi, 2]
+        nx, ny, nz = nsgn * vnormals[vi, 0], nsgn * vnormals[vi, 1], nsgn * vnormals[vi, 2]
+        eps = RAY_EPSILON * (1.0 + max(abs(px), abs(py), abs(pz)))
+        sox, soy, soz = px + eps * gx, py + eps * gy, pz + eps * gz
+        for k in range(lights.shape[0]):
+            lx, ly, lz, dist, er, eg, eb = _light_sample(lights, k, px, py, pz)
+            if er <= 0.0 and eg <= 0.0 and eb <= 0.0:
+                continue
+            cos_i = nx * lx + ny * ly + nz * lz
+            if cos_i <= 0.0 or gx * lx + gy * ly + gz * lz <= 0.0:
+                continue
+            counts[row, K_SHADOW] += 1
+            if profiling:
+                dcounts[row, depth, K_SHADOW] += 1
+            nsh += 1
+            tmax = dist - 2.0 * eps if dist < np.inf else np.inf
+            if recording:
+                _record(rec, rec_idx, row, sox, soy, soz, lx, ly, lz, tmax, 3)
+            if _blocked(scene, f, u, sox, soy, soz, lx, ly, lz, tmax, has_cull,
+                        kind, face0, oflags, fnormals, spheres):
+                continue
+            e = wgt * cos_i
+            dr += INV_PI * er * e
+            dg += INV_PI * eg * e
+            db += INV_PI * eb * e
+            if has_spec:
+                rdot = (2.0 * cos_i * nx - lx) * wox + (2.0 * cos_i * ny - ly) * woy \
+                    + (2.0 * cos_i * nz - lz) * woz
+                if rdot > 0.0:
+                    fs = spec_norm * rdot ** shin
+                    sr += fs * er * e
+                    sg += fs * eg * e
+                    sb += fs * eb * e
+    return dr, dg, db, sr, sg, sb, nsh
+
+
 @njit(cache=True, inline="always", error_model="numpy")
 def _trace_sample(scene, f, u, ox, oy, oz, dx, dy, dz, max_depth, bg, amb, has_cull,
                   geo, mats, lights, stack, istack, counts, row, aov, rec, rec_idx, dcounts):
@@ -306,10 +374,12 @@ def _trace_sample(scene, f, u, ox, oy, oz, dx, dy, dz, max_depth, bg, amb, has_c
             gx, gy, gz = -gx, -gy, -gz
         cos_o = -(dx * nx + dy * ny + dz * nz)
         entering = cos_o > 0.0
+        nsgn = 1.0
         if not entering:
             if dielectric or (mflags & MF_TWOSIDED):
                 nx, ny, nz = -nx, -ny, -nz
                 cos_o = -cos_o
+                nsgn = -1.0
             else:
                 if depth == 0:
                     aov[0], aov[1] = 1.0, t
@@ -334,7 +404,17 @@ def _trace_sample(scene, f, u, ox, oy, oz, dx, dy, dz, max_depth, bg, amb, has_c
         shin = mats[m, M_N]
         has_diffuse = kdr > 0.0 or kdg > 0.0 or kdb > 0.0
         has_spec = ksr > 0.0 or ksg > 0.0 or ksb > 0.0
-        if has_diffuse or has_spec:
+        if (has_diffuse or has_spec) and (oflags[g] & OF_GOURAUD) and kind[g] != KIND_SPHERE:
+            # Gouraud: the model at the three vertices, interpolated by the barycentrics
+            gdr, gdg, gdb, gsr, gsg, gsb, nsh = _gouraud_direct(
+                scene, f, u, has_cull, kind, face0, oflags, verts, vnormals, faces, fnormals,
+                spheres, lights, face0[g] + prim, bu, bv, nsgn, gx, gy, gz, -dx, -dy, -dz,
+                mats[m, M_N], has_spec, counts, row, depth, dcounts, rec, rec_idx)
+            rays += nsh
+            lr += wr * (kdr * gdr + ksr * gsr)
+            lg += wg * (kdg * gdg + ksg * gsg)
+            lb += wb * (kdb * gdb + ksb * gsb)
+        elif has_diffuse or has_spec:
             sox, soy, soz = px + eps * gx, py + eps * gy, pz + eps * gz
             spec_norm = (shin + 2.0) * (0.5 * INV_PI)
             for k in range(n_lights):

@@ -132,6 +132,20 @@ def _mesh(name, md, phong: bool, bsdf):
     return mesh
 
 
+def unsupported(scene) -> str | None:
+    """Why Mitsuba cannot render this scene as we do (None when it can).
+
+    Gouraud shading interpolates lighting computed at the vertices: no Mitsuba BSDF or
+    integrator expresses that, and a Phong stand-in would be wrong in exactly the
+    highlight Gouraud is about.  Such scenes are cross-checked against the raster engine
+    instead (tests/test_gouraud.py)."""
+    for i, obj in enumerate(scene.objects):
+        if obj.shading == "gouraud":
+            return (f"objects[{i}] ({obj.name}): shading = \"gouraud\" has no Mitsuba equivalent "
+                    "(lighting interpolated from the vertices); it is validated against the raster engine")
+    return None
+
+
 def to_mitsuba_dict(scene, geometry, width: int, height: int, spp: int = 16, seed: int = 0) -> dict:
     """A ``mi.load_dict`` dictionary for ``scene`` (the :class:`raytrace.scene.Scene`) with
     ``geometry = raytrace.geometry.build(scene)``, rendered at ``width x height``.
@@ -154,6 +168,9 @@ def to_mitsuba_dict(scene, geometry, width: int, height: int, spp: int = 16, see
     bsdfs = {}
     for mname, m in scene.materials.items():
         bsdfs[mname] = mi.load_dict(material_dict(m))
+    reason = unsupported(scene)
+    if reason:
+        raise UserError(f"{name}: {reason}")
     for i, obj in enumerate(scene.objects):
         mat = scene.materials[obj.material]
         key = f"obj{i:04d}"
@@ -175,7 +192,7 @@ def to_mitsuba_dict(scene, geometry, width: int, height: int, spp: int = 16, see
             md = geometry.meshes[i]
             if len(md.faces) == 0:
                 continue
-            d[key] = _mesh(key, md, obj.shading in ("phong", "gouraud"), bsdfs[obj.material])
+            d[key] = _mesh(key, md, obj.shading == "phong", bsdfs[obj.material])
     for k, lt in enumerate(scene.lights):
         key = f"light{k:03d}"
         if lt.type == "point":

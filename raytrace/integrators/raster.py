@@ -1,0 +1,833 @@
+"""Raster preview engine: projection, scan conversion, z-buffer or painter's algorithm.
+
+``raytrace render SCENE.toml --engine raster [--visibility zbuffer|painter]`` renders the
+scene the ray tracer renders, by the course notes' raster pipeline, into the same film
+(:data:`raytrace.integrators.whitted.CHANNEL_NAMES`), so the same EXR/PNG writer works.
+
+Pipeline
+--------
+1. **Geometry**: the very triangles of :func:`raytrace.geometry.build`; spheres (exact in
+   the tracer) are tessellated here into a UV sphere of ``SPHERE_SEGMENTS`` (128 x 64:
+   chord error ``r (1 - cos(pi / 128)) = 3e-4 r``), shaded with the exact normal
+   ``(p - c) / r`` at the interpolated point.
+2. **Back faces** (notes, ERRATA "back faces"): the object-space test ``V . N > 0`` (V the
+   viewing direction, eye to vertex; the parallel cameras' ray direction) drops the
+   triangles of objects with ``cull_backfaces`` before scan conversion; after projection
+   ``C <= 0`` (the z component of the projected polygon's normal, view-plane axes)
+   is checked again for those objects.  Not culled, a one-sided back face is drawn black
+   (as the tracer draws it); ``twosided`` and dielectric materials shade both sides.
+3. **Clipping**: against the near plane of the view volume, ``z_v < z_prp - NEAR_CLIP``
+   (perspective), or the plane of the parallel cameras' ray origins, ``z_v <= distance``
+   (Sutherland-Hodgman on the one plane, in viewing coordinates).  The window sides need
+   no clipping: scan conversion only visits pixels inside the image.
+4. **Projection** by :func:`raytrace.camera.view_matrix` and
+   :func:`raytrace.camera.projection_matrix` (the notes' matrices, homogeneous divide by
+   ``h``), viewport mapping as :func:`raytrace.camera.to_raster`.  Depth is a quantity
+   that is linear in screen space, larger nearer (the notes' convention, depth buffer
+   initialised to 0): ``1 / h = dp / (z_prp - z_v)`` for perspective, ``z_v`` for
+   parallel projections (initialised to -inf).
+5. **Scan conversion** of each triangle scan line by scan line; one sample per pixel,
+   at the pixel centre ``(i + 1/2, j + 1/2)`` (the tracer's ``jitter = false, spp = 1``
+   rays); a pixel is inside when ``x_left <= x_c < x_right`` and
+   ``y_top <= y_c < y_bottom`` (shared edges are filled once, so split pieces and
+   adjacent triangles tile exactly).  Depth follows the notes' increments, with the
+   plane ``A x + B y + C z + D = 0`` of the projected triangle: along a scan line
+   ``z' = z - A / C``; down the left edge (raster y grows downward, so the sign of the
+   notes' formula flips) ``z' = z - (A dx/dy + B) / C``, restarted from the plane where
+   the left edge changes.
+6. **Visibility**: ``zbuffer`` keeps ``z > depth(x, y)``.  ``painter`` orders polygons
+   (see :func:`painter_order`) and paints them back to front without a depth test.
+7. **Shading**: ambient + direct diffuse + Phong from the tracer's BRDF
+   (:mod:`raytrace.integrators.whitted`), every light unshadowed; no reflection,
+   no refraction.  ``flat``: the face normal; ``phong``: interpolated vertex normals,
+   renormalised (notes, ERRATA "Phong normal interpolation"); ``gouraud``: the model is
+   evaluated at the triangle's vertices (per face corner, vertex normal, view direction
+   vertex-to-eye) and the diffuse and specular light are interpolated, then multiplied
+   by the material (so a checker texture stays sharp).
+
+Interpolation: screen-space weights ``s`` come from the edge/span increments.  Positions,
+normals and texture coordinates are interpolated **perspective-correctly** (``a / h`` and
+``1 / h`` are linear in screen space; screen-linear normals would visibly warp highlights
+and checkers on large polygons).  **Gouraud intensities are screen-linear**, exactly the
+notes' edge and span formulas; under a parallel projection the two coincide, which is why
+the raster and traced Gouraud images agree exactly there and differ slightly in perspective.
+Z is the distance along the primary ray from the camera ray origin, as the tracer defines
+it; ``rays`` and ``depth`` are 0.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import replace
+from pathlib import Path
+
+import numpy as np
+from numba import njit, prange
+
+from .. import camera as cam_mod
+from .. import geometry as geo_mod
+from ..errors import UserError
+from ..scene import Scene, load_scene
+from . import whitted as W
+from .whitted import (INV_PI, M_KD, M_KS, M_N, M_KA, M_FLAGS, MF_CHECKER, MF_KA_IS_KD,
+                      MF_TWOSIDED, MF_DIELECTRIC, OF_PHONG, OF_CULL, OF_GOURAUD,
+                      F_RGB, F_A, F_Z, F_N, F_ALBEDO, N_CHANNELS, _checker, _light_sample,
+                      _surface_uv)
+
+#: UV-sphere resolution (longitude, latitude segments) for exact spheres.
+SPHERE_SEGMENTS = (128, 64)
+#: Perspective near plane, world units in front of the eye: the tracer's rays start at the
+#: eye with t_near = 0, so this only removes what lies within 1e-6 of the eye.
+NEAR_CLIP = 1e-6
+#: Rows per parallel band of the scan converter (threads own disjoint bands).
+BAND_ROWS = 8
+#: Relative tolerance of the painter's plane-side and overlap tests (coordinates are
+#: rescaled to ~image size first, so 1e-7 of that is far below a pixel).
+PAINTER_EPS = 1e-7
+
+# Object flag for the raster kernel only (not a tracer flag).
+OF_SPHERE = 64
+# Raster triangle vertex layout: X, Y (raster), q (depth), w (1/h or 1), object-space
+# barycentrics ob0..2 (perspective-correct), screen-linear barycentrics sb0..2.
+V_X, V_Y, V_Q, V_W, V_OB, V_SB = 0, 1, 2, 3, 4, 7
+VERTEX_WORDS = 10
+# Packed camera for shading: perspective flag, eye, unit parallel ray direction, back,
+# look_at, distance, |unnormalised parallel direction|.
+CV_PERSP, CV_EYE, CV_DIR, CV_BACK, CV_LOOK, CV_DIST, CV_LEN = 0, 1, 4, 7, 10, 13, 14
+CAMV_WORDS = 15
+
+
+# ------------------------------------------------------------------ geometry
+def uv_sphere(center, radius, n_lon: int, n_lat: int):
+    """(V (n, 3), F (m, 3) int64, N (n, 3)) of a UV sphere, faces wound outward."""
+    theta = np.linspace(0.0, np.pi, n_lat + 1)[1:-1]
+    phi = np.linspace(0.0, 2 * np.pi, n_lon, endpoint=False)
+    th, ph = np.meshgrid(theta, phi, indexing="ij")
+    ring = np.stack([np.sin(th) * np.cos(ph), np.sin(th) * np.sin(ph), np.cos(th)], -1).reshape(-1, 3)
+    n = np.vstack([[0, 0, 1.0], ring, [0, 0, -1.0]])
+    north, south = 0, len(n) - 1
+    idx = lambda i, j: 1 + i * n_lon + (j % n_lon)  # noqa: E731
+    f = []
+    for j in range(n_lon):
+        f.append((north, idx(0, j), idx(0, j + 1)))
+        for i in range(n_lat - 2):
+            a, b, c, d = idx(i, j), idx(i + 1, j), idx(i + 1, j + 1), idx(i, j + 1)
+            f.append((a, b, c))
+            f.append((a, c, d))
+        f.append((idx(n_lat - 2, j), south, idx(n_lat - 2, j + 1)))
+    return np.asarray(center) + radius * n, np.asarray(f, np.int64), n
+
+
+class RasterGeometry:
+    """All triangles as flat world-space arrays: the tracer's meshes first (same face
+    indices as :class:`raytrace.geometry.SceneGeometry`), then tessellated spheres."""
+
+    def __init__(self, scene: Scene, geometry):
+        g = geometry
+        vs, ns, fs, fo = [g.vertices], [g.normals], [g.faces], []
+        n_obj = len(scene.objects)
+        face_obj = np.full(len(g.faces), -1, np.int64)
+        for i, md in g.meshes.items():
+            face_obj[g.face0[i]:g.face0[i] + len(md.faces)] = i
+        fo.append(face_obj)
+        nv = len(g.vertices)
+        for i in range(n_obj):
+            if g.kind[i] == geo_mod.KIND_SPHERE:
+                v, f, n = uv_sphere(g.spheres[i, :3], g.spheres[i, 3], *SPHERE_SEGMENTS)
+                vs.append(v)
+                ns.append(n)
+                fs.append(f + nv)
+                fo.append(np.full(len(f), i, np.int64))
+                nv += len(v)
+        self.vertices = np.concatenate(vs).astype(np.float64)
+        self.normals = np.concatenate(ns).astype(np.float64)
+        self.faces = np.concatenate(fs).astype(np.int64).reshape(-1, 3)
+        self.face_obj = np.concatenate(fo).astype(np.int64)
+        uvs = np.zeros((len(self.vertices), 2))
+        uvs[:len(g.uvs)] = g.uvs
+        self.uvs = uvs
+        p0, p1, p2 = (self.vertices[self.faces[:, k]] for k in range(3))
+        fn = np.cross(p1 - p0, p2 - p0)
+        ln = np.linalg.norm(fn, axis=1, keepdims=True)
+        self.face_normals = np.divide(fn, ln, out=np.tile([0.0, 0.0, 1.0], (len(fn), 1)), where=ln > 0)
+        self.geometry = g
+
+
+# ------------------------------------------------------------------ shading kernels
+@njit(cache=True, inline="always", error_model="numpy")
+def _local_light(lights, px, py, pz, nx, ny, nz, gx, gy, gz, wox, woy, woz, shin, has_spec):
+    """Unshadowed direct light at p: (D rgb, S rgb) with radiance = k_d D + k_s S.
+
+    D = sum E cos(theta_i) / pi, S = sum E cos(theta_i) (n + 2) / (2 pi) max(0, R.wo)^n,
+    the tracer's BRDF; a light counts where both N.L > 0 and N_g.L > 0 (as the tracer)."""
+    dr = dg = db = 0.0
+    sr = sg = sb = 0.0
+    spec_norm = (shin + 2.0) * (0.5 * INV_PI)
+    for k in range(lights.shape[0]):
+        lx, ly, lz, _dist, er, eg, eb = _light_sample(lights, k, px, py, pz)
+        if er <= 0.0 and eg <= 0.0 and eb <= 0.0:
+            continue
+        cos_i = nx * lx + ny * ly + nz * lz
+        if cos_i <= 0.0 or gx * lx + gy * ly + gz * lz <= 0.0:
+            continue
+        dr += INV_PI * er * cos_i
+        dg += INV_PI * eg * cos_i
+        db += INV_PI * eb * cos_i
+        if has_spec:
+            rdot = (2.0 * cos_i * nx - lx) * wox + (2.0 * cos_i * ny - ly) * woy \
+                + (2.0 * cos_i * nz - lz) * woz
+            if rdot > 0.0:
+                fs = spec_norm * rdot ** shin
+                sr += fs * er * cos_i
+                sg += fs * eg * cos_i
+                sb += fs * eb * cos_i
+    return dr, dg, db, sr, sg, sb
+
+
+@njit(cache=True, parallel=True, error_model="numpy")
+def _gouraud_corners(faces, face_obj, oflags, omat, mats, verts, vnormals, fnormals, lights,
+                     camv, out):
+    """out (nf, 3, 6): per face corner, the unshadowed (D rgb, S rgb) of Gouraud faces.
+
+    Vertex normal, view direction vertex-to-eye (parallel: against the rays); a back face of
+    a two-sided or dielectric material is lit on its back (normals flipped)."""
+    for fi in prange(faces.shape[0]):
+        o = face_obj[fi]
+        if not (oflags[o] & OF_GOURAUD) or (oflags[o] & OF_SPHERE):
+            continue
+        m = omat[o]
+        mflags = int(mats[m, M_FLAGS])
+        has_spec = mats[m, M_KS] > 0.0 or mats[m, M_KS + 1] > 0.0 or mats[m, M_KS + 2] > 0.0
+        gx, gy, gz = fnormals[fi, 0], fnormals[fi, 1], fnormals[fi, 2]
+        v0 = faces[fi, 0]
+        if camv[CV_PERSP] > 0.0:
+            vx, vy, vz = verts[v0, 0] - camv[CV_EYE], verts[v0, 1] - camv[CV_EYE + 1], verts[v0, 2] - camv[CV_EYE + 2]
+        else:
+            vx, vy, vz = camv[CV_DIR], camv[CV_DIR + 1], camv[CV_DIR + 2]
+        sgn = 1.0
+        if vx * gx + vy * gy + vz * gz > 0.0:
+            gx, gy, gz = -gx, -gy, -gz
+            if mflags & (MF_TWOSIDED | MF_DIELECTRIC):
+                sgn = -1.0
+        for c in range(3):
+            vi = faces[fi, c]
+            px, py, pz = verts[vi, 0], verts[vi, 1], verts[vi, 2]
+            if camv[CV_PERSP] > 0.0:
+                wx, wy, wz = camv[CV_EYE] - px, camv[CV_EYE + 1] - py, camv[CV_EYE + 2] - pz
+                ln = 1.0 / math.sqrt(wx * wx + wy * wy + wz * wz)
+                wx, wy, wz = wx * ln, wy * ln, wz * ln
+            else:
+                wx, wy, wz = -camv[CV_DIR], -camv[CV_DIR + 1], -camv[CV_DIR + 2]
+            r = _local_light(lights, px, py, pz, sgn * vnormals[vi, 0], sgn * vnormals[vi, 1],
+                             sgn * vnormals[vi, 2], gx, gy, gz, wx, wy, wz, mats[m, M_N], has_spec)
+            for k in range(6):
+                out[fi, c, k] = r[k]
+
+
+@njit(cache=True, inline="always", error_model="numpy")
+def _shade(film, objid, j, i, t, s1, s2, tri, src, faces, verts, vnormals, fnormals, face_obj,
+           oflags, omat, sph, mats, lights, amb, gcorner, face0, uvmode, uvs, spheres, camv):
+    """Shade pixel (i, j) seen on raster triangle t at screen-space weights (s0, s1, s2)."""
+    s0 = 1.0 - s1 - s2
+    a0, a1, a2 = s0 * tri[t, 0, V_W], s1 * tri[t, 1, V_W], s2 * tri[t, 2, V_W]
+    inv = 1.0 / (a0 + a1 + a2)
+    a0, a1, a2 = a0 * inv, a1 * inv, a2 * inv          # perspective-correct weights
+    b0 = a0 * tri[t, 0, V_OB] + a1 * tri[t, 1, V_OB] + a2 * tri[t, 2, V_OB]
+    b1 = a0 * tri[t, 0, V_OB + 1] + a1 * tri[t, 1, V_OB + 1] + a2 * tri[t, 2, V_OB + 1]
+    b2 = a0 * tri[t, 0, V_OB + 2] + a1 * tri[t, 1, V_OB + 2] + a2 * tri[t, 2, V_OB + 2]
+    i0, i1, i2 = faces[src, 0], faces[src, 1], faces[src, 2]
+    px = b0 * verts[i0, 0] + b1 * verts[i1, 0] + b2 * verts[i2, 0]
+    py = b0 * verts[i0, 1] + b1 * verts[i1, 1] + b2 * verts[i2, 1]
+    pz = b0 * verts[i0, 2] + b1 * verts[i1, 2] + b2 * verts[i2, 2]
+    o = face_obj[src]
+    fl = oflags[o]
+    gx, gy, gz = fnormals[src, 0], fnormals[src, 1], fnormals[src, 2]
+    if fl & OF_SPHERE:
+        qx, qy, qz = px - sph[o, 0], py - sph[o, 1], pz - sph[o, 2]
+        ln = 1.0 / math.sqrt(qx * qx + qy * qy + qz * qz)
+        nx, ny, nz = qx * ln, qy * ln, qz * ln
+        gx, gy, gz = nx, ny, nz
+    elif fl & OF_PHONG:
+        nx = b0 * vnormals[i0, 0] + b1 * vnormals[i1, 0] + b2 * vnormals[i2, 0]
+        ny = b0 * vnormals[i0, 1] + b1 * vnormals[i1, 1] + b2 * vnormals[i2, 1]
+        nz = b0 * vnormals[i0, 2] + b1 * vnormals[i1, 2] + b2 * vnormals[i2, 2]
+        ln = math.sqrt(nx * nx + ny * ny + nz * nz)
+        if ln > 1e-12:
+            nx, ny, nz = nx / ln, ny / ln, nz / ln
+        else:
+            nx, ny, nz = gx, gy, gz
+    else:
+        nx, ny, nz = gx, gy, gz
+    # the primary ray: direction and distance from its origin
+    if camv[CV_PERSP] > 0.0:
+        dx, dy, dz = px - camv[CV_EYE], py - camv[CV_EYE + 1], pz - camv[CV_EYE + 2]
+        z = math.sqrt(dx * dx + dy * dy + dz * dz)
+        dx, dy, dz = dx / z, dy / z, dz / z
+    else:
+        dx, dy, dz = camv[CV_DIR], camv[CV_DIR + 1], camv[CV_DIR + 2]
+        zv = ((px - camv[CV_LOOK]) * camv[CV_BACK] + (py - camv[CV_LOOK + 1]) * camv[CV_BACK + 1]
+              + (pz - camv[CV_LOOK + 2]) * camv[CV_BACK + 2])
+        z = (camv[CV_DIST] - zv) * camv[CV_LEN]
+    objid[j, i] = o
+    film[j, i, F_A] = 1.0
+    film[j, i, F_Z] = z
+    m = omat[o]
+    mflags = int(mats[m, M_FLAGS])
+    cos_o = -(dx * nx + dy * ny + dz * nz)
+    if cos_o <= 0.0:
+        if mflags & (MF_TWOSIDED | MF_DIELECTRIC):
+            nx, ny, nz = -nx, -ny, -nz
+        else:  # the back of a one-sided surface: black, as in the tracer
+            film[j, i, F_N], film[j, i, F_N + 1], film[j, i, F_N + 2] = nx, ny, nz
+            for c in range(3):
+                film[j, i, F_RGB + c] = 0.0
+                film[j, i, F_ALBEDO + c] = 0.0
+            return
+    if dx * gx + dy * gy + dz * gz > 0.0:
+        gx, gy, gz = -gx, -gy, -gz
+    film[j, i, F_N], film[j, i, F_N + 1], film[j, i, F_N + 2] = nx, ny, nz
+    if mflags & MF_CHECKER:
+        uu, vv = _surface_uv(o, src - face0[o], b1, b2, nx, ny, nz, face0, uvmode, uvs, faces, spheres)
+        kdr, kdg, kdb = _checker(mats, m, uu, vv)
+    else:
+        kdr, kdg, kdb = mats[m, M_KD], mats[m, M_KD + 1], mats[m, M_KD + 2]
+    film[j, i, F_ALBEDO], film[j, i, F_ALBEDO + 1], film[j, i, F_ALBEDO + 2] = kdr, kdg, kdb
+    if mflags & MF_KA_IS_KD:
+        kar, kag, kab = kdr, kdg, kdb
+    else:
+        kar, kag, kab = mats[m, M_KA], mats[m, M_KA + 1], mats[m, M_KA + 2]
+    ksr, ksg, ksb = mats[m, M_KS], mats[m, M_KS + 1], mats[m, M_KS + 2]
+    r, g, b = kar * amb[0], kag * amb[1], kab * amb[2]
+    has_diffuse = kdr > 0.0 or kdg > 0.0 or kdb > 0.0
+    has_spec = ksr > 0.0 or ksg > 0.0 or ksb > 0.0
+    if has_diffuse or has_spec:
+        if (fl & OF_GOURAUD) and not (fl & OF_SPHERE):
+            # screen-linear interpolation of the corner intensities (notes' edge/span formulas)
+            L = np.zeros(6)
+            for v in range(3):
+                sv = s0 if v == 0 else (s1 if v == 1 else s2)
+                for c in range(3):
+                    wvc = sv * tri[t, v, V_SB + c]
+                    for k in range(6):
+                        L[k] += wvc * gcorner[src, c, k]
+            r += kdr * L[0] + ksr * L[3]
+            g += kdg * L[1] + ksg * L[4]
+            b += kdb * L[2] + ksb * L[5]
+        else:
+            dr, dg, db, sr, sg, sb = _local_light(lights, px, py, pz, nx, ny, nz, gx, gy, gz,
+                                                  -dx, -dy, -dz, mats[m, M_N], has_spec)
+            r += kdr * dr + ksr * sr
+            g += kdg * dg + ksg * sg
+            b += kdb * db + ksb * sb
+    film[j, i, F_RGB], film[j, i, F_RGB + 1], film[j, i, F_RGB + 2] = r, g, b
+
+
+@njit(cache=True, inline="always", error_model="numpy")
+def _edge_x(xa, ya, xb, yb, yc):
+    """x of the edge from the upper endpoint (xa, ya) to (xb, yb) on scan line yc."""
+    return xa + (yc - ya) * (xb - xa) / (yb - ya)
+
+
+@njit(cache=True, parallel=True, error_model="numpy")
+def _scan_convert(tri, tri_src, width, height, use_depth, faces, verts, vnormals, fnormals,
+                  face_obj, oflags, omat, sph, mats, lights, amb, gcorner, face0, uvmode, uvs,
+                  spheres, camv, film, zbuf, objid):
+    """Scan-convert raster triangles ``tri`` (n, 3, VERTEX_WORDS) in order into ``film``.
+
+    use_depth: z-buffer test ``z > zbuf``; otherwise paint over (painter's).  Threads own
+    bands of BAND_ROWS rows and walk all triangles in order, so painting order holds."""
+    n_bands = (height + BAND_ROWS - 1) // BAND_ROWS
+    n = tri.shape[0]
+    for band in prange(n_bands):
+        r0 = band * BAND_ROWS
+        r1 = min(height, r0 + BAND_ROWS)
+        for t in range(n):
+            X0, Y0, q0 = tri[t, 0, V_X], tri[t, 0, V_Y], tri[t, 0, V_Q]
+            X1, Y1, q1 = tri[t, 1, V_X], tri[t, 1, V_Y], tri[t, 1, V_Q]
+            X2, Y2, q2 = tri[t, 2, V_X], tri[t, 2, V_Y], tri[t, 2, V_Q]
+            ylo = min(Y0, Y1, Y2)
+            yhi = max(Y0, Y1, Y2)
+            jf0 = max(float(r0), math.ceil(ylo - 0.5))
+            jf1 = min(float(r1), math.ceil(yhi - 0.5))
+            if jf0 >= jf1:
+                continue
+            # plane A x + B y + C z + D = 0 of the projected triangle (raster x, y; z = q)
+            A = (Y1 - Y0) * (q2 - q0) - (q1 - q0) * (Y2 - Y0)
+            B = (q1 - q0) * (X2 - X0) - (X1 - X0) * (q2 - q0)
+            C = (X1 - X0) * (Y2 - Y0) - (Y1 - Y0) * (X2 - X0)
+            if C == 0.0:
+                continue
+            dzdx = -A / C
+            ds1x, ds1y = (Y2 - Y0) / C, -(X2 - X0) / C
+            ds2x, ds2y = -(Y1 - Y0) / C, (X1 - X0) / C
+            # vertices sorted by (y, x): top, middle, bottom (canonical edge parametrisation)
+            ta, tb, tc = 0, 1, 2
+            if (tri[t, tb, V_Y], tri[t, tb, V_X]) < (tri[t, ta, V_Y], tri[t, ta, V_X]):
+                ta, tb = tb, ta
+            if (tri[t, tc, V_Y], tri[t, tc, V_X]) < (tri[t, tb, V_Y], tri[t, tb, V_X]):
+                tb, tc = tc, tb
+                if (tri[t, tb, V_Y], tri[t, tb, V_X]) < (tri[t, ta, V_Y], tri[t, ta, V_X]):
+                    ta, tb = tb, ta
+            xa, ya = tri[t, ta, V_X], tri[t, ta, V_Y]
+            xb, yb = tri[t, tb, V_X], tri[t, tb, V_Y]
+            xc_, yc_ = tri[t, tc, V_X], tri[t, tc, V_Y]
+            prev_left = -1
+            zl = 0.0
+            for j in range(int(jf0), int(jf1)):
+                yc = j + 0.5
+                x_long = _edge_x(xa, ya, xc_, yc_, yc)
+                if yc < yb:
+                    x_short = _edge_x(xa, ya, xb, yb, yc)
+                    short_id, slope_short = 0, (xb - xa) / (yb - ya)
+                else:
+                    x_short = _edge_x(xb, yb, xc_, yc_, yc)
+                    short_id, slope_short = 1, (xc_ - xb) / (yc_ - yb)
+                if x_long <= x_short:
+                    xl, xr, left, slope = x_long, x_short, 2, (xc_ - xa) / (yc_ - ya)
+                else:
+                    xl, xr, left, slope = x_short, x_long, short_id, slope_short
+                if left != prev_left:   # a new left edge: depth from the plane
+                    zl = q0 - (A * (xl - X0) + B * (yc - Y0)) / C
+                else:                   # down the edge: z' = z - (A dx/dy + B) / C
+                    zl = zl - (A * slope + B) / C
+                prev_left = left
+                if1 = min(float(width), math.ceil(xr - 0.5))
+                if0 = max(0.0, math.ceil(xl - 0.5))
+                if if0 >= if1:
+                    continue
+                i0 = int(if0)
+                xc = i0 + 0.5
+                z = zl + dzdx * (xc - xl)
+                s1 = ((xc - X0) * (Y2 - Y0) - (yc - Y0) * (X2 - X0)) / C
+                s2 = ((X1 - X0) * (yc - Y0) - (Y1 - Y0) * (xc - X0)) / C
+                for i in range(i0, int(if1)):
+                    if (not use_depth) or z > zbuf[j, i]:
+                        zbuf[j, i] = z
+                        _shade(film, objid, j, i, t, s1, s2, tri, tri_src[t], faces, verts,
+                               vnormals, fnormals, face_obj, oflags, omat, sph, mats, lights,
+                               amb, gcorner, face0, uvmode, uvs, spheres, camv)
+                    z += dzdx           # along the scan line: z' = z - A / C
+                    s1 += ds1x
+                    s2 += ds2x
+
+
+# ------------------------------------------------------------------ setup (numpy)
+def _fit(scene: Scene, width, height) -> Scene:
+    """Apply width/height overrides exactly as :func:`raytrace.renderer.render` does."""
+    over = {k: v for k, v in dict(width=width, height=height).items() if v is not None}
+    for k, v in over.items():
+        if not isinstance(v, int) or v < 1:
+            raise UserError(f"--{k}: expected a positive integer, got {v}")
+    if not over:
+        return scene
+    rs = replace(scene.render, **over)
+    scene = replace(scene, render=rs)
+    cam = scene.camera
+    if cam.fov is not None or cam.view_height is not None:
+        aspect = rs.width / rs.height
+        _, _, ymin, ymax = cam.window
+        scene = replace(scene, camera=replace(cam, window=(ymin * aspect, ymax * aspect, ymin, ymax)))
+    return scene
+
+
+def _pack_camera(cam) -> np.ndarray:
+    camv = np.zeros(CAMV_WORDS)
+    back = -np.asarray(cam.forward, float)
+    if cam.type == "perspective":
+        camv[CV_PERSP] = 1.0
+        camv[CV_EYE:CV_EYE + 3] = cam.position + cam.z_prp * back
+    else:
+        l1, phi = cam.l1, np.radians(cam.phi)
+        d = l1 * np.cos(phi) * cam.right + l1 * np.sin(phi) * cam.true_up - back
+        camv[CV_LEN] = np.linalg.norm(d)
+        camv[CV_DIR:CV_DIR + 3] = d / camv[CV_LEN]
+    camv[CV_BACK:CV_BACK + 3] = back
+    camv[CV_LOOK:CV_LOOK + 3] = cam.look_at
+    camv[CV_DIST] = cam.distance
+    return camv
+
+
+def _clip_polygon(P, zc):
+    """Sutherland-Hodgman of polygon P (k, 3 + 3) [view xyz, barycentrics] against z_v = zc,
+    keeping z_v < zc (perspective) / z_v <= zc (parallel)."""
+    out = []
+    k = len(P)
+    for a in range(k):
+        A, Bv = P[a], P[(a + 1) % k]
+        ina, inb = A[2] < zc, Bv[2] < zc
+        if ina:
+            out.append(A)
+        if ina != inb:
+            t = (zc - A[2]) / (Bv[2] - A[2])
+            out.append(A + t * (Bv - A))
+    return out
+
+
+def raster_triangles(scene: Scene, rg: RasterGeometry, oflags, stats):
+    """Back-face culling, near clipping, projection: (tri (n, 3, VERTEX_WORDS), src (n,))."""
+    cam = scene.camera
+    rs = scene.render
+    persp = cam.type == "perspective"
+    V, F = rg.vertices, rg.faces
+    view = cam_mod.view_matrix(cam)
+    proj = cam_mod.projection_matrix(cam)
+    vh = np.hstack([V, np.ones((len(V), 1))]) @ view.T
+    camv = _pack_camera(cam)
+    # -- object-space back-face test V . N > 0 (before scan conversion)
+    if persp:
+        vdir = V[F[:, 0]] - camv[CV_EYE:CV_EYE + 3]
+    else:
+        vdir = np.broadcast_to(camv[CV_DIR:CV_DIR + 3], (len(F), 3))
+    back = np.einsum("ij,ij->i", vdir, rg.face_normals) > 0.0
+    cull = (oflags[rg.face_obj] & OF_CULL) != 0
+    keep = ~(back & cull)
+    stats["triangles"] = int(len(F))
+    stats["culled"] = int(np.count_nonzero(~keep))
+    # -- clipping against the near plane / the ray-origin plane
+    zc = (cam.z_prp - NEAR_CLIP) if persp else cam.distance * (1 + 1e-12) + 1e-12
+    zf = vh[F, 2]                                    # (nf, 3)
+    inside = (zf < zc).all(axis=1)
+    outside = (zf >= zc).all(axis=1)
+    full = np.nonzero(keep & inside)[0]
+    part = np.nonzero(keep & ~inside & ~outside)[0]
+    stats["clipped"] = int(len(part) + np.count_nonzero(keep & outside))
+    eye3 = np.eye(3)
+    polys_view = [np.hstack([vh[F[f], :3], eye3]) for f in part]
+    extra_v, extra_src = [], []
+    for f, P in zip(part, polys_view):
+        Q = _clip_polygon(P, zc)
+        for k in range(1, len(Q) - 1):
+            extra_v.append(np.stack([Q[0], Q[k], Q[k + 1]]))
+            extra_src.append(f)
+    tv = np.concatenate([np.concatenate([vh[F[full], :3], np.broadcast_to(eye3, (len(full), 3, 3))], axis=2),
+                         np.asarray(extra_v).reshape(-1, 3, 6)])
+    src = np.concatenate([full, np.asarray(extra_src, np.int64)]).astype(np.int64)
+    # -- projection (the notes' matrices) and viewport mapping
+    pts = tv[:, :, :3].reshape(-1, 3)
+    hom = np.hstack([pts, np.ones((len(pts), 1))]) @ proj.T
+    h = hom[:, 3]
+    xy = np.stack([hom[:, 0] / h, hom[:, 1] / h], axis=1)
+    rc = cam_mod.to_raster(cam, rs.width, rs.height, xy)
+    tri = np.zeros((len(src), 3, VERTEX_WORDS))
+    tri[:, :, V_X] = rc[:, 0].reshape(-1, 3)
+    tri[:, :, V_Y] = rc[:, 1].reshape(-1, 3)
+    if persp:
+        tri[:, :, V_Q] = (1.0 / h).reshape(-1, 3)   # 1/h: linear in screen space, larger nearer
+        tri[:, :, V_W] = tri[:, :, V_Q]
+    else:
+        tri[:, :, V_Q] = pts[:, 2].reshape(-1, 3)
+        tri[:, :, V_W] = 1.0
+    tri[:, :, V_OB:V_OB + 3] = tv[:, :, 3:6]
+    tri[:, :, V_SB:V_SB + 3] = tv[:, :, 3:6]
+    # -- C <= 0 after projection (view-plane axes; raster y points down, hence the sign)
+    ex1 = tri[:, 1, :2] - tri[:, 0, :2]
+    ex2 = tri[:, 2, :2] - tri[:, 0, :2]
+    c_view = -(ex1[:, 0] * ex2[:, 1] - ex1[:, 1] * ex2[:, 0])
+    keep2 = ~((c_view <= 0.0) & ((oflags[rg.face_obj[src]] & OF_CULL) != 0)) & (c_view != 0.0)
+    stats["culled_after_projection"] = int(np.count_nonzero(~keep2 & (c_view != 0.0)))
+    return np.ascontiguousarray(tri[keep2]), np.ascontiguousarray(src[keep2]), camv
+
+
+# ------------------------------------------------------------------ painter's algorithm
+class _Poly:
+    __slots__ = ("v", "src", "marked", "qmin", "qmax", "box", "n", "d", "eps")
+
+    def __init__(self, v, src, scale):
+        self.v = v
+        self.src = src
+        self.marked = False
+        p = v[:, :3]
+        self.qmin, self.qmax = p[:, 2].min(), p[:, 2].max()
+        self.box = (p[:, 0].min(), p[:, 0].max(), p[:, 1].min(), p[:, 1].max())
+        # Newell's polygon normal, oriented towards the viewer (+q)
+        nxt = np.roll(p, -1, axis=0)
+        n = np.array([np.sum((p[:, 1] - nxt[:, 1]) * (p[:, 2] + nxt[:, 2])),
+                      np.sum((p[:, 2] - nxt[:, 2]) * (p[:, 0] + nxt[:, 0])),
+                      np.sum((p[:, 0] - nxt[:, 0]) * (p[:, 1] + nxt[:, 1]))])
+        if n[2] < 0:
+            n = -n
+        ln = np.linalg.norm(n)
+        self.n = n / ln if ln > 0 else n
+        self.d = float(self.n @ p.mean(axis=0))
+        self.eps = PAINTER_EPS * scale
+
+    def side(self, pts):
+        """Signed distances of (k, 3) points from this plane; > 0 nearer the viewer."""
+        return pts @ self.n - self.d
+
+
+def _behind(S, P):
+    """Test 2: S completely behind the plane of P."""
+    return bool(np.all(P.side(S.v[:, :3]) <= P.eps))
+
+
+def _in_front(P, S):
+    """Test 3: P completely in front of the plane of S."""
+    return bool(np.all(S.side(P.v[:, :3]) >= -S.eps))
+
+
+def _overlap_2d(S, P):
+    """Test 4: do the projections (convex polygons) overlap?  Separating-axis test."""
+    for poly in (S.v, P.v):
+        e = np.roll(poly[:, :2], -1, axis=0) - poly[:, :2]
+        axes = np.stack([-e[:, 1], e[:, 0]], axis=1)
+        a = S.v[:, :2] @ axes.T
+        b = P.v[:, :2] @ axes.T
+        tol = S.eps * (1.0 + np.abs(axes).sum(axis=1))
+        if np.any((a.max(axis=0) <= b.min(axis=0) + tol) | (b.max(axis=0) <= a.min(axis=0) + tol)):
+            return False
+    return True
+
+
+def _split(P, n, d, eps):
+    """Split polygon vertices P (k, VERTEX_WORDS) by the plane n.x = d: (front, back).
+
+    New vertices: X, Y, q, w and the screen-linear barycentrics interpolate linearly along
+    the edge; the object-space barycentrics perspective-correctly (weighted by w)."""
+    s = P[:, :3] @ n - d
+    front, back = [], []
+    k = len(P)
+    for a in range(k):
+        b = (a + 1) % k
+        A, Bv, sa, sb = P[a], P[b], s[a], s[b]
+        if sa >= -eps:
+            front.append(A)
+        if sa <= eps:
+            back.append(A)
+        if (sa > eps and sb < -eps) or (sa < -eps and sb > eps):
+            t = sa / (sa - sb)
+            v = A + t * (Bv - A)
+            wa, wb = (1 - t) * A[V_W], t * Bv[V_W]
+            v[V_OB:V_OB + 3] = (wa * A[V_OB:V_OB + 3] + wb * Bv[V_OB:V_OB + 3]) / (wa + wb)
+            front.append(v)
+            back.append(v.copy())
+    return [np.array(x) for x in (front, back) if len(x) >= 3]
+
+
+def _straddles(P, S):
+    s = S.side(P.v[:, :3])
+    return bool(s.max() > S.eps and s.min() < -S.eps)
+
+
+def painter_order(tri, src, width, height, stats):
+    """Depth sort with the notes' tests; returns (tri, src) in painting order (far first).
+
+    Polygons live in screen space (X, Y raster, depth q rescaled to the image size):
+    the projection maps planes to planes, so each stays planar with the viewer at q = +inf.
+    S = the farthest polygon (smallest q_min) still to be painted.  For every S' whose depth
+    extent overlaps S's, the notes' tests in order of cost -- (1) bounding rectangles
+    disjoint, (2) S completely behind the plane of S', (3) S' completely in front of the
+    plane of S, (4) projections disjoint -- and if one holds S' cannot be hidden by S.  If
+    S passes against all, S is painted.  Otherwise S' moves to the front of the list (it is
+    "swapped" with S) and is marked; meeting a marked S' again is a cyclic overlap (or an
+    interpenetration): S' is split by the plane of S (or S by the plane of S' when S' does
+    not straddle it; in halves through its centroid if neither straddles) and the pieces
+    replace it.  Correctness rests only on the test passed before painting each polygon.
+    """
+    q = tri[:, :, V_Q]
+    qlo, qhi = q.min(), q.max()
+    kq = max(width, height) / (qhi - qlo) if qhi > qlo else 1.0
+    t2 = tri.copy()
+    t2[:, :, V_Q] = (q - qlo) * kq
+    scale = float(max(width, height, np.abs(t2[:, :, :2]).max(initial=0.0)))
+    polys = [_Poly(t2[k], int(src[k]), scale) for k in range(len(t2))]
+    n0 = len(polys)
+    order = np.argsort([p.qmin for p in polys], kind="stable")
+    pool_pos = np.empty(n0, np.int64)
+    pool_pos[order] = np.arange(n0)
+    P_qmin = np.array([polys[k].qmin for k in order])
+    P_box = np.array([polys[k].box for k in order]).reshape(-1, 4)
+    alive = np.ones(n0, bool)
+    head = 0
+    front: list[int] = []
+    out: list[int] = []
+    swaps = splits = 0
+    budget = 200 * n0 + 10000
+    while True:
+        budget -= 1
+        if budget < 0:
+            raise RuntimeError("painter's algorithm did not converge")
+        if front:
+            sid = front[-1]
+        else:
+            while head < n0 and not alive[head]:
+                head += 1
+            if head == n0:
+                break
+            sid = int(order[head])
+        S = polys[sid]
+        # candidates: moved polygons, then the pool whose q_min < S.q_max (cheap tests first)
+        cands = [c for c in front if c != sid]
+        k = int(np.searchsorted(P_qmin, S.qmax - S.eps, side="left"))
+        if k > head:
+            sl = slice(head, k)
+            b = P_box[sl]
+            m = alive[sl] & ~((b[:, 1] <= S.box[0]) | (b[:, 0] >= S.box[1])
+                              | (b[:, 3] <= S.box[2]) | (b[:, 2] >= S.box[3]))
+            cands.extend(int(order[head + i]) for i in np.nonzero(m)[0] if int(order[head + i]) != sid)
+        conflict = -1
+        for c in cands:
+            P = polys[c]
+            if P.qmin >= S.qmax - S.eps:                          # no depth overlap
+                continue
+            if (P.box[1] <= S.box[0] or P.box[0] >= S.box[1]
+                    or P.box[3] <= S.box[2] or P.box[2] >= S.box[3]):   # test 1
+                continue
+            if _behind(S, P) or _in_front(P, S) or not _overlap_2d(S, P):  # tests 2, 3, 4
+                continue
+            conflict = c
+            break
+        if conflict < 0:
+            out.append(sid)
+            if front:
+                front.pop()
+            else:
+                alive[head] = False
+            continue
+        P = polys[conflict]
+        if not P.marked:
+            # swap: S' goes to the front of the list and is retested as S
+            P.marked = True
+            swaps += 1
+            if conflict in front:
+                front.remove(conflict)
+            else:
+                alive[pool_pos[conflict]] = False
+            front.append(conflict)
+            continue
+        # cyclic overlap / interpenetration: split
+        splits += 1
+        if _straddles(P, S):
+            victim, plane = conflict, S
+            n, d = plane.n, plane.d
+        elif _straddles(S, P):
+            victim, plane = sid, P
+            n, d = plane.n, plane.d
+        else:
+            victim = conflict
+            V2 = P.v[:, :2]
+            e = V2.max(axis=0) - V2.min(axis=0)
+            ax = int(np.argmax(e))
+            n = np.zeros(3)
+            n[ax] = 1.0
+            d = float(P.v[:, ax].mean())
+        vp = polys[victim]
+        pieces = _split(vp.v, n, d, vp.eps)
+        if victim in front:
+            front.remove(victim)
+        elif victim < n0 and alive[pool_pos[victim]]:
+            alive[pool_pos[victim]] = False
+        for pc in pieces:
+            polys.append(_Poly(pc, vp.src, scale))
+            front.append(len(polys) - 1)
+    stats["swaps"], stats["splits"] = swaps, splits
+    tris, srcs = [], []
+    for pid in out:
+        P = polys[pid]
+        v = P.v.copy()
+        v[:, V_Q] = v[:, V_Q] / kq + qlo
+        for k in range(1, len(v) - 1):
+            tris.append(np.stack([v[0], v[k], v[k + 1]]))
+            srcs.append(P.src)
+    stats["painted_polygons"] = len(out)
+    return (np.asarray(tris, np.float64).reshape(-1, 3, VERTEX_WORDS),
+            np.asarray(srcs, np.int64))
+
+
+# ------------------------------------------------------------------ public entry point
+def render_raster(scene, width: int | None = None, height: int | None = None,
+                  visibility: str = "zbuffer", progress=None):
+    """Render ``scene`` (a :class:`Scene` or a TOML path) by scan conversion.
+
+    visibility : ``"zbuffer"`` or ``"painter"``.  Returns a
+    :class:`raytrace.renderer.RenderResult` whose film has the tracer's layout;
+    ``result.aovs["object"]`` (H, W) int64 is the visible object (-1: none) and
+    ``result.raster`` a dict of counts (triangles, culled, clipped, swaps, splits).
+    """
+    from ..renderer import RenderResult
+
+    if visibility not in ("zbuffer", "painter"):
+        raise UserError(f"--visibility: expected zbuffer or painter, got {visibility!r}")
+    t_start = time.perf_counter()
+    if not isinstance(scene, Scene):
+        scene = load_scene(Path(scene))
+    scene = _fit(scene, width, height)
+    rs = scene.render
+    H, Wd = rs.height, rs.width
+    geometry = geo_mod.build(scene)
+    rg = RasterGeometry(scene, geometry)
+    n_obj = max(1, len(scene.objects))
+    mats, mat_index = W.pack_materials(scene)
+    omat = np.array([mat_index[o.material] for o in scene.objects] or [0], np.int64)
+    oflags = np.zeros(n_obj, np.int64)
+    sph = np.zeros((n_obj, 4))
+    for i, o in enumerate(scene.objects):
+        fl = 0
+        if o.shading in ("phong", "gouraud"):
+            fl |= OF_PHONG
+        if o.shading == "gouraud":
+            fl |= OF_GOURAUD
+        if o.cull_backfaces:
+            fl |= OF_CULL
+        if geometry.kind[i] == geo_mod.KIND_SPHERE:
+            fl |= OF_SPHERE
+            sph[i] = geometry.spheres[i, :4]
+        oflags[i] = fl
+    lights = W.pack_lights(scene)
+    if len(lights) == 0:
+        lights = np.zeros((0, W.LIGHT_WORDS))
+    stats: dict = {}
+    t0 = time.perf_counter()
+    tri, src, camv = raster_triangles(scene, rg, oflags, stats)
+    t1 = time.perf_counter()
+    if visibility == "painter":
+        tri, src = painter_order(tri, src, Wd, H, stats)
+    t2 = time.perf_counter()
+    gcorner = np.zeros((max(1, len(rg.faces)), 3, 6))
+    if any(o.shading == "gouraud" for o in scene.objects):
+        _gouraud_corners(rg.faces, rg.face_obj, oflags, omat, mats, rg.vertices, rg.normals,
+                         rg.face_normals, lights, camv, gcorner)
+    film = np.zeros((H, Wd, N_CHANNELS), np.float32)
+    persp = scene.camera.type == "perspective"
+    zbuf = np.full((H, Wd), 0.0 if persp else -np.inf)
+    objid = np.full((H, Wd), -1, np.int64)
+    bgc = np.asarray(rs.background, np.float32)
+    film[..., F_RGB:F_RGB + 3] = bgc
+    g = geometry
+    face0 = g.face0 if len(g.face0) else np.zeros(1, np.int64)
+    uvmode = g.uvmode if len(g.uvmode) else np.zeros(1, np.int32)
+    spheres = g.spheres if len(g.spheres) else np.zeros((1, 13))
+    amb = np.asarray(rs.ambient, float)
+    faces = rg.faces if len(rg.faces) else np.zeros((1, 3), np.int64)
+    verts = rg.vertices if len(rg.vertices) else np.zeros((1, 3))
+    vn = rg.normals if len(rg.normals) else np.zeros((1, 3))
+    fn = rg.face_normals if len(rg.face_normals) else np.zeros((1, 3))
+    fobj = rg.face_obj if len(rg.face_obj) else np.zeros(1, np.int64)
+    uvs = rg.uvs if len(rg.uvs) else np.zeros((1, 2))
+    tri = np.ascontiguousarray(tri, np.float64).reshape(-1, 3, VERTEX_WORDS)
+    src = np.ascontiguousarray(src, np.int64)
+    _scan_convert(tri, src, Wd, H, visibility == "zbuffer", faces, verts, vn, fn, fobj,
+                  oflags, omat, sph, mats, lights, amb, gcorner, face0, uvmode, uvs, spheres,
+                  camv, film, zbuf, objid)
+    t3 = time.perf_counter()
+    if progress is not None:
+        progress(H, H)
+    stats["scan_converted"] = int(len(tri))
+    aovs = {
+        "alpha": film[..., F_A],
+        "Z": film[..., F_Z],
+        "N": film[..., F_N:F_N + 3],
+        "albedo": film[..., F_ALBEDO:F_ALBEDO + 3],
+        "depth": film[..., W.F_DEPTH],
+        "rays": film[..., W.F_RAYS],
+        "object": objid,
+    }
+    timings = {"geometry": t0 - t_start, "setup": t1 - t0, "sort": t2 - t1,
+               "trace": t3 - t2, "raster": t3 - t2}
+    counts = {"camera": 0, "shadow": 0, "reflection": 0, "refraction": 0, "pruned": 0}
+    result = RenderResult(image=film[..., :3], aovs=aovs, film=film, seconds=t3 - t_start,
+                          counts=counts, spp=1, scene=scene, timings=timings,
+                          rays_per_row=np.zeros(H, np.int64))
+    result.raster = dict(stats, visibility=visibility)
+    return result

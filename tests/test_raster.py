@@ -1,0 +1,192 @@
+"""Raster preview engine: depth and visibility against the tracer, painter's = z-buffer,
+back-face culling, flat shading against the tracer, near-plane clipping."""
+
+import math
+from dataclasses import replace
+
+import numpy as np
+import pytest
+
+from raytrace.integrators.raster import render_raster
+from raytrace.renderer import render
+from raytrace.scene import load_scene, scene_from_dict
+
+from conftest import SCENES
+
+ICO = str(SCENES / "meshes" / "icosphere.obj")
+
+
+def _scene(objects, materials=None, camera=None, lights=None, path="t.toml", **ro):
+    return scene_from_dict({
+        "render": {"width": 48, "height": 48, "spp": 1, "jitter": False, **ro},
+        "camera": camera or {"type": "perspective", "position": [0, 0, 6], "look_at": [0, 0, 0], "fov": 40},
+        "materials": materials or {"m": {"diffuse": 0.5}},
+        "lights": lights if lights is not None else [{"type": "directional", "direction": [0, 0, -1],
+                                                      "irradiance": math.pi}],
+        "objects": objects,
+    }, path)
+
+
+def _interior(obj):
+    """Pixels whose 3x3 neighbourhood shows one object (or nothing) throughout."""
+    p = np.pad(obj, 1, mode="edge")
+    same = np.ones(obj.shape, bool)
+    for dy in (-1, 0, 1):
+        for dx in (-1, 0, 1):
+            same &= p[1 + dy:1 + dy + obj.shape[0], 1 + dx:1 + dx + obj.shape[1]] == obj
+    return same
+
+
+def _opaque(scene):
+    return all(max(m.transmission) == 0 and not m.fresnel for m in scene.materials.values())
+
+
+OPAQUE = [p for p in sorted(SCENES.glob("*.toml")) if _opaque(load_scene(p))]
+
+
+def test01_opaque_scene_list_is_not_empty():
+    assert len(OPAQUE) >= 5 and not any(p.name == "whitted.toml" for p in OPAQUE)
+
+
+@pytest.mark.parametrize("path", OPAQUE, ids=lambda p: p.stem)
+def test02_raster_depth_and_visible_object_equal_the_tracers(path):
+    s = load_scene(path)
+    s = replace(s, render=replace(s.render, spp=1, jitter=False, max_depth=0))
+    ras = render_raster(s, width=120, height=90)
+    trc = render(s, width=120, height=90)
+    obj = ras.aovs["object"]
+    mask = _interior(obj) & _interior(trc.aovs["alpha"] > 0)
+    assert mask.mean() > 0.5
+    ha, ta = ras.aovs["alpha"] > 0, trc.aovs["alpha"] > 0
+    assert np.mean(ha[mask] == ta[mask]) >= 0.99
+    hit = mask & ha & ta
+    zr, zt = ras.aovs["Z"][hit], trc.aovs["Z"][hit]
+    z_ok = np.abs(zr - zt) <= 1e-3 * zt          # spheres are tessellated: 3e-4 r chord error
+    # the same object: same normal and same (textured) albedo as the tracer's hit
+    n_ok = np.sum(ras.aovs["N"][hit] * trc.aovs["N"][hit], axis=1) > 0.999
+    a_ok = np.all(np.abs(ras.aovs["albedo"][hit] - trc.aovs["albedo"][hit]) < 1e-4, axis=1)
+    assert np.mean(z_ok & n_ok & a_ok) >= 0.99, (z_ok.mean(), n_ok.mean(), a_ok.mean())
+
+
+def _quad_obj(tmp_path, name, quads):
+    lines, faces = [], []
+    for q in quads:
+        b = len(lines)
+        lines += [f"v {x} {y} {z}" for x, y, z in q]
+        faces += [f"f {b + 1} {b + 2} {b + 3}", f"f {b + 1} {b + 3} {b + 4}"]
+    p = tmp_path / name
+    p.write_text("\n".join(lines + faces) + "\n")
+    return str(p)
+
+
+def _assert_painter_equals_zbuffer(s):
+    a = render_raster(s, visibility="zbuffer")
+    b = render_raster(s, visibility="painter")
+    assert np.array_equal(a.aovs["object"], b.aovs["object"])
+    assert np.allclose(a.film, b.film, atol=1e-5)
+    return b.raster
+
+
+def test03_painter_equals_zbuffer_on_interpenetrating_polygons(tmp_path):
+    # two rectangles crossing in an X seen from the front: each pierces the other
+    quads = [[(-1.5, -1, -1), (1.5, -1, 1), (1.5, 1, 1), (-1.5, 1, -1)],
+             [(-1.5, -0.8, 1), (1.5, -0.8, -1), (1.5, 0.8, -1), (-1.5, 0.8, 1)]]
+    objs = [{"type": "mesh", "file": _quad_obj(tmp_path, f"q{k}.obj", [quads[k]]), "material": f"m{k}"}
+            for k in range(2)]
+    mats = {"m0": {"diffuse": [0.8, 0.2, 0.1], "twosided": True},
+            "m1": {"diffuse": [0.1, 0.3, 0.8], "twosided": True}}
+    st = _assert_painter_equals_zbuffer(_scene(objs, mats, ambient=[0.2, 0.2, 0.2]))
+    assert st["splits"] > 0
+
+
+def test04_painter_equals_zbuffer_on_a_cyclic_triple(tmp_path):
+    # three sticks in a pinwheel, each tilted in depth: 0 over 1 over 2 over 0
+    objs, mats = [], {}
+    for k in range(3):
+        th = 2 * math.pi * k / 3
+        u = np.array([math.cos(th), math.sin(th), 0.0])
+        n = np.array([-math.sin(th), math.cos(th), 0.0])
+        quad = []
+        for a, b in [(-1.5, -0.25), (1.5, -0.25), (1.5, 0.25), (-1.5, 0.25)]:
+            p = 0.55 * n + a * u + b * n
+            p[2] = 0.25 * a
+            quad.append(tuple(p))
+        objs.append({"type": "mesh", "file": _quad_obj(tmp_path, f"s{k}.obj", [quad]), "material": f"m{k}"})
+        mats[f"m{k}"] = {"diffuse": [0.2 + 0.6 * (k == 0), 0.2 + 0.6 * (k == 1), 0.2 + 0.6 * (k == 2)],
+                         "twosided": True}
+    s = _scene(objs, mats, camera={"type": "perspective", "position": [0, 0, 8], "look_at": [0, 0, 0],
+                                   "fov": 40}, width=64, height=64, ambient=[0.2, 0.2, 0.2])
+    st = _assert_painter_equals_zbuffer(s)
+    assert st["swaps"] > 0 and st["splits"] > 0
+    # all three overlaps are visible: each stick is seen in front somewhere
+    assert set(np.unique(render_raster(s).aovs["object"])) == {-1, 0, 1, 2}
+
+
+def test05_painter_equals_zbuffer_on_a_closed_mesh_and_a_floor():
+    objs = [{"type": "mesh", "file": ICO, "material": "m", "shading": "phong"},
+            {"type": "rectangle", "material": "m", "transform": [{"scale": 4}, {"rotate_x": -90},
+                                                                 {"translate": [0, -1, 0]}]}]
+    s = _scene(objs, camera={"type": "perspective", "position": [0, 2, 5], "look_at": [0, 0, 0], "fov": 45})
+    _assert_painter_equals_zbuffer(s)
+
+
+def test06_backface_culling_halves_a_closed_mesh_and_changes_no_pixel():
+    objs = [{"type": "mesh", "file": ICO, "material": "m", "cull_backfaces": cull} for cull in (False, True)]
+    a = render_raster(_scene(objs[:1]))
+    b = render_raster(_scene(objs[1:]))
+    assert 0.35 < b.raster["culled"] / b.raster["triangles"] < 0.65
+    assert b.raster["scan_converted"] == b.raster["triangles"] - b.raster["culled"]
+    assert np.array_equal(a.film, b.film)
+
+
+def test07_one_sided_back_faces_are_black_twosided_shaded_culled_invisible():
+    rect = {"type": "rectangle", "material": "m", "transform": [{"rotate_y": 180}]}  # faces away
+    for twosided, cull in ((False, False), (True, False), (False, True)):
+        s = _scene([dict(rect, cull_backfaces=cull)], {"m": {"diffuse": 0.5, "twosided": twosided}},
+                   background=[0.1, 0.1, 0.1])
+        r, t = render_raster(s), render(s)
+        c = r.film.shape[0] // 2
+        assert np.allclose(r.film[c, c, :8], t.film[c, c, :8], atol=1e-5)
+        if cull:
+            assert r.film[c, c, 3] == 0 and np.allclose(r.film[c, c, :3], 0.1)
+        else:
+            assert r.film[c, c, 3] == 1 and (r.film[c, c, 0] > 0) == twosided
+
+
+def test08_flat_raster_equals_flat_traced_without_shadows():
+    # one convex object, one point light: nothing can cast a shadow on it
+    s = _scene([{"type": "mesh", "file": ICO, "material": "p", "transform": [{"rotate_y": 20}]}],
+               {"p": {"diffuse": [0.6, 0.3, 0.2], "specular": [0.4, 0.4, 0.4], "shininess": 30}},
+               lights=[{"type": "point", "position": [-2, 3, 5], "intensity": [20, 20, 20]}],
+               width=96, height=96, ambient=[0.05, 0.05, 0.05])
+    r, t = render_raster(s), render(s)
+    m = _interior(r.aovs["object"]) & _interior(t.aovs["alpha"] > 0)
+    # interior of each facet: the tracer's face ids are not in the film; normals stand in
+    n = r.aovs["N"]
+    flat = np.ones(m.shape, bool)
+    for dy in (-1, 0, 1):
+        for dx in (-1, 0, 1):
+            flat &= np.all(np.abs(np.roll(n, (dy, dx), (0, 1)) - n) < 1e-9, axis=2)
+    m &= flat
+    assert m.sum() > 1000
+    assert np.allclose(r.image[m], t.image[m], rtol=1e-4, atol=1e-5)
+
+
+def test09_near_plane_clipping_matches_the_tracer():
+    # a floor reaching far behind a low camera: its triangles cross the eye plane
+    s = _scene([{"type": "rectangle", "material": "m", "transform": [{"scale": 50}, {"rotate_x": -90}]}],
+               {"m": {"diffuse": 0.5, "checker": {"colors": [[0.8, 0.8, 0.8], [0.2, 0.2, 0.2]], "scale": 20}}},
+               camera={"type": "perspective", "position": [0, 0.5, 0], "look_at": [0, 0.3, -3], "fov": 60},
+               width=64, height=48)
+    r, t = render_raster(s), render(s)
+    assert r.raster["clipped"] > 0
+    hit = (r.aovs["alpha"] > 0) & (t.aovs["alpha"] > 0)
+    assert np.array_equal(r.aovs["alpha"] > 0, t.aovs["alpha"] > 0)
+    assert np.allclose(r.aovs["Z"][hit], t.aovs["Z"][hit], rtol=1e-4)  # Embree: float32 t
+    assert np.mean(np.abs(r.aovs["albedo"] - t.aovs["albedo"]).max(axis=2) < 1e-6) > 0.97
+
+
+def test10_film_layout_and_zero_ray_counts():
+    r = render_raster(_scene([{"type": "sphere", "center": [0, 0, 0], "radius": 1, "material": "m"}]))
+    assert r.film.shape == (48, 48, 13) and r.film.dtype == np.float32
+    assert r.rays == 0 and np.all(r.aovs["rays"] == 0) and np.all(r.aovs["depth"] == 0)
