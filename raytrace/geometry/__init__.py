@@ -33,6 +33,12 @@ TESSELLATORS = {
 }
 
 
+def _curved(obj, scene_file):
+    from ..scene.curved import tessellate
+
+    return tessellate(obj, scene_file)
+
+
 @dataclass
 class MeshData:
     """One object's triangles in world space."""
@@ -98,8 +104,10 @@ def object_mesh(obj, scene_file: str = "scene") -> MeshData:
         except ValueError as e:
             raise SceneError(scene_file, f"objects[{obj.index}].file", f'{obj.params["file"]}: {e}') from None
         n = None
-    else:
+    elif obj.type in TESSELLATORS:
         v, f, uv, n = TESSELLATORS[obj.type](obj)
+    else:
+        v, f, uv, n = _curved(obj, scene_file)
     if n is None:
         n = vertex_normals(v, f)
     m = obj.transform

@@ -21,6 +21,7 @@ import numpy as np
 from .. import transform as tf
 from ..colour import ColourError, parse_colour
 from ..errors import SceneError
+from .curved import CURVED_OBJECTS
 from .model import Animation, Camera, Checker, Light, Material, Object, RenderSettings, Scene
 
 _REQUIRED = object()
@@ -36,9 +37,10 @@ OBJECT_KEYS = {
 }
 COMMON_OBJECT_KEYS = {"type", "material", "transform", "shading", "cull_backfaces", "name", "path"}
 SHADINGS = ("flat", "phong", "gouraud")
-#: Extension point: other modules (curved surfaces) register object types here as
-#: ``type -> (extra keys, parse(table) -> params dict)``.
-EXTRA_OBJECT_TYPES: dict = {}
+#: Object types validated elsewhere: ``type -> (extra keys, parse(table, base) -> params)``.
+EXTRA_OBJECT_TYPES: dict = dict(CURVED_OBJECTS)
+#: Types that default to smooth (interpolated-normal) shading.
+SMOOTH_BY_DEFAULT = {"cylinder", *CURVED_OBJECTS}
 
 
 def _fmt(v) -> str:
@@ -352,7 +354,7 @@ def _object(file, i, data, materials, base: Path) -> Object:
                       + f" (defined: {', '.join(materials) or 'none'})")
     obj = Object(index=i, type=kind, material=mat, name=t.string("name", f"{kind}{i}"))
     obj.transform = _transform(t)
-    default_shading = "phong" if kind == "cylinder" else "flat"
+    default_shading = "phong" if kind in SMOOTH_BY_DEFAULT else "flat"
     obj.shading = t.string("shading", default_shading, SHADINGS)
     obj.cull_backfaces = t.boolean("cull_backfaces", False)
     if kind == "sphere":
