@@ -638,7 +638,8 @@ class NurbsCurve(NamedTuple):
     k: int  #: order (3: quadratic)
 
 
-def nurbs_arc(radius: float = 1.0, start: float = 0.0, end: float = 2.0 * np.pi, center=(0.0, 0.0)) -> NurbsCurve:
+def nurbs_arc(radius: float = 1.0, start: float = 0.0, end: float = 2.0 * np.pi,
+              center=(0.0, 0.0)) -> NurbsCurve:
     """Exact circular arc as a quadratic (order 3) NURBS curve in the plane.
 
     The arc from angle ``start`` to ``end`` (radians, counter-clockwise when ``end > start``)

@@ -48,20 +48,32 @@ on derivatives", CAGD 3, 1986): on a cell of size ``δu x δv``
     |P - L| <= (δu² M_uu + 2 δu δv M_uv + δv² M_vv) / 8
             <= (δu² (M_uu + M_uv) + δv² (M_vv + M_uv)) / 8,
 
-where ``M_xy`` bounds ``|∂²P/∂x∂y|`` on the cell.  The bounds come from the convex-hull
-property of the second-derivative control nets (``k(k-1)`` times second differences for a
-Bézier patch, the B-spline derivative nets of :func:`~raytrace.geometry.curves.bspline_derivative_ctrl`
-for B-splines), and each knot span gets ``ceil(length * sqrt((M_uu + M_uv) / (4 tol)))``
-segments.  Rational surfaces and tubes start from the knot lines alone.
+where ``M_xy`` bounds ``|∂²P/∂x∂y|`` on the cell (``L`` is the triangle's linear
+interpolation, so this also bounds the distance between surface and mesh both ways).  The
+bounds come from the convex-hull property of the second-derivative control nets
+(``k(k-1)`` times second differences for a Bézier patch, the B-spline derivative nets of
+:func:`~raytrace.geometry.curves.bspline_derivative_ctrl` for B-splines), taken per knot
+span, and each span gets ``ceil(length * sqrt((M_uu + M_uv) / (4 tol)))`` segments.
+Rational surfaces and tubes have no such a priori bound; for them the same bound is used
+with the *normal* part of the second derivatives (the second fundamental form
+``L = P_uu.n``, ``M = P_uv.n``, ``N = P_vv.n``: the tangential part only slides points
+along the surface), sampled inside every cell by finite differences of the analytic first
+derivatives.  Starting from ``max(2, k - 1)`` segments per knot span, each span gets the
+density its sampled curvature asks for, and this repeats on the denser grid until no span
+asks for more.
 
-Then the grid is **verified**: the surface is evaluated at the parameter images of 7
-points per cell (the midpoints of the cell's edges and diagonal and the two triangles'
-centroids) and compared with the corresponding points of the triangles.  ``|P(u,v) - L(u,v)|``
-bounds the distance from the surface point to the mesh *and* from the mesh point to the
-surface.  Cells above the tolerance split their ``u`` and/or ``v`` interval (the direction
-whose edge midpoints carry the error; both when the error sits on the diagonal) into
-``ceil(sqrt(1.1 err / tol))`` pieces, and the check repeats until every cell passes.
-Splitting whole parameter intervals keeps the grid conforming (no T-junctions).
+Then the grid is **verified** by measurement: the surface is evaluated at 7 points per cell
+(the parameter images of the midpoints of the cell's edges and diagonal and of the two
+triangles' centroids) and the distance of each surface point to its own triangle is
+computed exactly; where that is too large the point is also measured against the 18
+triangles of the neighbouring cells (a parametrisation can slide sideways: on a flat disc
+every surface point lies on the mesh, just not in "its" triangle).  Each value is an upper
+bound of the distance from that surface point to the mesh.  Cells above ``0.9 tol`` (a
+margin for maxima between samples) split their ``u`` and/or ``v`` interval (the direction
+whose edge midpoints carry the error; both when it sits on the diagonal or inside) into
+``ceil(sqrt(1.1 err / (0.9 tol)))`` pieces, since the error falls like the square of the
+cell size, and the check repeats until every cell passes.  Splitting whole parameter
+intervals keeps the grid conforming (no T-junctions).
 
 Bézier patches that share an edge (same control points along it, in either direction) are
 made to share the parameter lines across that edge (a union–find over the patches' ``u``
@@ -75,6 +87,15 @@ Where ``dP/du x dP/dv`` vanishes — a pole where a whole patch edge collapses t
 cusp — the normal is taken from the surface evaluated a small parameter step (1e-7 of the
 domain, then larger if needed) towards the middle of the domain, which is the limit normal
 along that parameter line up to O(step).  Triangles of zero area at such points are dropped.
+
+Creases
+-------
+Inner knots of multiplicity ``>= k - 1`` (a polyline profile's corners, a tube along a
+path with a kink) may make the surface only ``C0``.  The grid is cut into blocks at those
+lines; a vertex on a crease exists once per side, at the same position, each with the
+normal of its own side, so smooth shading does not round the edge off.  (Where the
+surface is in fact tangent-continuous there, as at the knots of the NURBS circle, the two
+normals agree and the copies are merged again.)
 """
 
 from __future__ import annotations
@@ -122,6 +143,12 @@ _MIN_RELATIVE_TOLERANCE = 1e-9
 # Refinement: the error falls like h^2, so an interval with error e is split into
 # ceil(sqrt(_SPLIT_SAFETY * e / tol)) pieces, at least 2 and at most _MAX_SPLIT.
 _SPLIT_SAFETY = 1.1
+# Cells must measure below this fraction of the tolerance at the samples, leaving room
+# for a maximum that falls between samples.
+_VERIFY_MARGIN = 0.9
+# Normals on a crease line (a knot where the surface is only C0) are evaluated this far
+# (fraction of the domain) inside each side, so that both sides keep their own normal.
+_CREASE_STEP = 1e-9
 _MAX_SPLIT = 16
 _MAX_ROUNDS = 40
 _MAX_GRID_POINTS = 4_000_000
@@ -165,6 +192,11 @@ class _TensorSurface:
     @property
     def v_range(self) -> tuple[float, float]:
         return float(self.knots_v[self.kv - 1]), float(self.knots_v[self.ctrl.shape[1]])
+
+    def creases(self) -> tuple[np.ndarray, np.ndarray]:
+        """Inner knot values of multiplicity >= k - 1, where the surface may be only C0."""
+        return (_crease_knots(self.knots_u, self.ku, *self.u_range),
+                _crease_knots(self.knots_v, self.kv, *self.v_range))
 
     def breaks(self) -> tuple[np.ndarray, np.ndarray]:
         """Distinct knot values inside the valid ranges (the polynomial pieces' edges)."""
@@ -228,6 +260,11 @@ def _inner_breaks(knots: np.ndarray, lo: float, hi: float) -> np.ndarray:
     return t[(t >= lo) & (t <= hi)]
 
 
+def _crease_knots(knots: np.ndarray, k: int, lo: float, hi: float) -> np.ndarray:
+    values, counts = np.unique(knots, return_counts=True)
+    return values[(values > lo) & (values < hi) & (counts >= k - 1)]
+
+
 # ---------------------------------------------------------------------------------------
 # Grid refinement engine
 # ---------------------------------------------------------------------------------------
@@ -258,28 +295,30 @@ def _lines_from_counts(breaks: np.ndarray, counts) -> np.ndarray:
     return _subdivide_lines(breaks, np.asarray(counts))
 
 
-def _sample_table() -> tuple[np.ndarray, np.ndarray]:
-    """Verification samples of a grid cell: corner weights ``(7, 4)`` and tags.
+def _sample_table() -> tuple[np.ndarray, np.ndarray, list[tuple[tuple[int, int, int], ...]]]:
+    """Verification samples of a grid cell: corner weights ``(7, 4)``, tags, triangles.
 
     Corners are ordered ``00, 10, 11, 01`` (``u`` first); the triangles are ``(00, 10, 11)``
     and ``(00, 11, 01)``.  The samples are the midpoints of the four cell edges (tag ``u``:
-    an edge along ``u``; ``v``: along ``v``), of the diagonal (``d``) and the two centroids
-    (``c``): where the interpolation error of a smooth surface peaks on a small triangle.
+    an edge along ``u``; ``v``: along ``v``), of the diagonal (``d``, shared by both
+    triangles) and the two centroids (``c``): where the error of a smooth surface against a
+    small triangle peaks.  Each sample is measured against the triangle(s) it belongs to.
     """
     third = 1.0 / 3.0
+    t1, t2 = (0, 1, 2), (0, 2, 3)
     rows = [
-        ((0.5, 0.5, 0.0, 0.0), "u"),  # 00-10
-        ((0.0, 0.0, 0.5, 0.5), "u"),  # 11-01
-        ((0.0, 0.5, 0.5, 0.0), "v"),  # 10-11
-        ((0.5, 0.0, 0.0, 0.5), "v"),  # 00-01
-        ((0.5, 0.0, 0.5, 0.0), "d"),  # 00-11
-        ((third, third, third, 0.0), "c"),  # centroid of (00, 10, 11)
-        ((third, 0.0, third, third), "c"),  # centroid of (00, 11, 01)
+        ((0.5, 0.5, 0.0, 0.0), "u", (t1,)),  # 00-10
+        ((0.0, 0.0, 0.5, 0.5), "u", (t2,)),  # 11-01
+        ((0.0, 0.5, 0.5, 0.0), "v", (t1,)),  # 10-11
+        ((0.5, 0.0, 0.0, 0.5), "v", (t2,)),  # 00-01
+        ((0.5, 0.0, 0.5, 0.0), "d", (t1, t2)),  # 00-11
+        ((third, third, third, 0.0), "c", (t1,)),  # centroid of (00, 10, 11)
+        ((third, 0.0, third, third), "c", (t2,)),  # centroid of (00, 11, 01)
     ]
-    return np.array([w for w, _ in rows]), np.array([t for _, t in rows])
+    return np.array([w for w, _, _ in rows]), np.array([t for _, t, _ in rows]), [r for _, _, r in rows]
 
 
-_SAMPLE_W, _SAMPLE_TAG = _sample_table()
+_SAMPLE_W, _SAMPLE_TAG, _SAMPLE_TRI = _sample_table()
 
 
 def _grid_points(surface, u_lines, v_lines, derivs=False):
@@ -287,27 +326,151 @@ def _grid_points(surface, u_lines, v_lines, derivs=False):
     return surface.evaluate_grid(u_lines, v_lines, derivs)
 
 
-def _cell_errors(surface, u_lines, v_lines) -> np.ndarray:
-    """Parametric interpolation error ``|P - L|`` at the samples of every cell: ``(7, cu, cv)``.
+def _dot(x: np.ndarray, y: np.ndarray) -> np.ndarray:
+    return np.sum(x * y, axis=-1)
+
+
+def _segment_distance(p, a, b):
+    ab = b - a
+    L = _dot(ab, ab)
+    t = np.clip(np.divide(_dot(p - a, ab), L, out=np.zeros_like(L), where=L > 0), 0.0, 1.0)
+    return np.linalg.norm(p - (a + t[..., None] * ab), axis=-1)
+
+
+def _point_triangle_distance(p, a, b, c):
+    """Distance from points ``p`` to triangles ``(a, b, c)`` (arrays ``(..., 3)``).
+
+    The distance to the plane where the projection falls inside the triangle, else to the
+    nearest edge; zero-area triangles (poles) reduce to their edges.
+    """
+    n = np.cross(b - a, c - a)
+    nn = _dot(n, n)
+    ap = p - a
+    wc = np.divide(_dot(np.cross(b - a, ap), n), nn, out=np.full_like(nn, -1.0), where=nn > 0)
+    wb = np.divide(_dot(np.cross(ap, c - a), n), nn, out=np.full_like(nn, -1.0), where=nn > 0)
+    inside = (wb >= 0) & (wc >= 0) & (wb + wc <= 1)
+    plane = np.abs(np.divide(_dot(ap, n), np.sqrt(nn), out=np.zeros_like(nn), where=nn > 0))
+    edges = np.minimum(np.minimum(_segment_distance(p, a, b), _segment_distance(p, b, c)),
+                       _segment_distance(p, c, a))
+    return np.where(inside, plane, edges)
+
+
+def _cell_errors(surface, u_lines, v_lines, threshold: float = 0.0) -> np.ndarray:
+    """Distance from surface samples to the mesh near them, for every cell: ``(7, cu, cv)``.
 
     A sample at local cell coordinates ``(s, t)`` sits at ``u0 + s du``, ``v0 + t dv`` in
-    every cell, so each sample kind is one tensor grid of the surface.
+    every cell, so each sample kind is one tensor grid of the surface.  First the distance
+    to the sample's own triangle is taken; where that exceeds ``threshold``, the sample is
+    measured against the 18 triangles of the surrounding 3 x 3 cells as well (a surface
+    whose parametrisation slides sideways, like a flat disc, lands in a neighbour).  Either
+    way the value bounds the distance from the surface point to the mesh from above.
     """
     P = _grid_points(surface, u_lines, v_lines)
     corners = np.stack([P[:-1, :-1], P[1:, :-1], P[1:, 1:], P[:-1, 1:]])  # (4, cu, cv, 3)
     u0, du = u_lines[:-1], np.diff(u_lines)
     v0, dv = v_lines[:-1], np.diff(v_lines)
     err = np.empty((_SAMPLE_W.shape[0],) + corners.shape[1:3])
-    for q, w in enumerate(_SAMPLE_W):
+    samples = []
+    for q, (w, tris) in enumerate(zip(_SAMPLE_W, _SAMPLE_TRI)):
         s, t = w[1] + w[2], w[2] + w[3]
-        lin = np.tensordot(w, corners, axes=(0, 0))
-        err[q] = np.linalg.norm(_grid_points(surface, u0 + s * du, v0 + t * dv) - lin, axis=-1)
+        S = _grid_points(surface, u0 + s * du, v0 + t * dv)
+        samples.append(S)
+        err[q] = np.min([_point_triangle_distance(S, *(corners[i] for i in tri)) for tri in tris], axis=0)
+    q, i, j = np.nonzero(err > threshold)
+    if q.size:
+        cu, cv = corners.shape[1:3]
+        S = np.stack(samples)[q, i, j]  # (n, 3)
+        best = err[q, i, j]
+        for di in (-1, 0, 1):
+            for dj in (-1, 0, 1):
+                ii, jj = np.clip(i + di, 0, cu - 1), np.clip(j + dj, 0, cv - 1)
+                for tri in ((0, 1, 2), (0, 2, 3)):
+                    a, b, c = (corners[k, ii, jj] for k in tri)
+                    best = np.minimum(best, _point_triangle_distance(S, a, b, c))
+        err[q, i, j] = best
     return err
 
 
+# Second fundamental form samples of a cell, in local (s, t) coordinates: the centre and
+# points just inside the corners (finite differences then never cross a knot line).
+_CURVATURE_SAMPLES = ((0.5, 0.5), (0.02, 0.02), (0.98, 0.02), (0.98, 0.98), (0.02, 0.98))
+_FD_STEP = 1e-3  # finite-difference step, as a fraction of the cell
+
+
+def _curvature_terms(surface, u_lines, v_lines) -> tuple[np.ndarray, np.ndarray]:
+    """Filip-type estimate of each cell's deviation from its triangles, split by direction.
+
+    With ``L = P_uu.n``, ``M = P_uv.n``, ``N = P_vv.n`` (second fundamental form; only the
+    normal part of the second derivatives moves the surface off its triangles) the
+    deviation is about ``(δu² |L| + 2 δu δv |M| + δv² |N|) / 8``.  Returns
+    ``a_u = δu² (|L| + |M|)`` and ``a_v = δv² (|N| + |M|)`` ``(cu, cv)``, maxima over
+    ``_CURVATURE_SAMPLES``; the second derivatives are central differences of the analytic
+    first derivatives inside the cell.
+    """
+    u0, du = u_lines[:-1], np.diff(u_lines)
+    v0, dv = v_lines[:-1], np.diff(v_lines)
+    hu, hv = _FD_STEP * du, _FD_STEP * dv
+    a_u = np.zeros((du.size, dv.size))
+    a_v = np.zeros_like(a_u)
+    for s, t in _CURVATURE_SAMPLES:
+        uq, vq = u0 + s * du, v0 + t * dv
+        _, Pu, Pv = _grid_points(surface, uq, vq, derivs=True)
+        n, _ = _normalise_rows(np.cross(Pu, Pv))  # zero at degenerate points: no estimate
+        _, Pu_p, _ = _grid_points(surface, uq + hu, vq, derivs=True)
+        _, Pu_m, _ = _grid_points(surface, uq - hu, vq, derivs=True)
+        _, Pu_vp, Pv_p = _grid_points(surface, uq, vq + hv, derivs=True)
+        _, Pu_vm, Pv_m = _grid_points(surface, uq, vq - hv, derivs=True)
+        L = np.abs(_dot(Pu_p - Pu_m, n)) / (2 * hu[:, None])
+        M = np.abs(_dot(Pu_vp - Pu_vm, n)) / (2 * hv[None, :])
+        N = np.abs(_dot(Pv_p - Pv_m, n)) / (2 * hv[None, :])
+        a_u = np.maximum(a_u, du[:, None] ** 2 * (L + M))
+        a_v = np.maximum(a_v, dv[None, :] ** 2 * (N + M))
+    return a_u, a_v
+
+
+def _curvature_lines(surface, tol, bu, bv, ku: int, kv: int) -> tuple[np.ndarray, np.ndarray]:
+    """Parameter lines, uniform within each knot span, from the sampled curvature bound.
+
+    For surfaces without an a priori bound (rational ones, tubes): starting from
+    ``max(2, k - 1)`` segments per span, the second fundamental form is sampled in every
+    cell (:func:`_curvature_terms`) and each span gets
+    ``ceil(length * sqrt(max(|L| + |M|) / (4 * 0.9 tol)))`` segments in ``u`` (likewise in
+    ``v``), so that ``(δu² (|L| + |M|) + δv² (|N| + |M|)) / 8 <= 0.9 tol``.  Denser grids
+    sample the curvature more densely, so this repeats until no span asks for more.
+    """
+    t = _VERIFY_MARGIN * tol
+    cu = np.full(bu.size - 1, max(2, ku - 1), dtype=np.int64)
+    cv = np.full(bv.size - 1, max(2, kv - 1), dtype=np.int64)
+    for _ in range(_MAX_ROUNDS):
+        u_lines, v_lines = _lines_from_counts(bu, cu), _lines_from_counts(bv, cv)
+        _check_grid_size(u_lines, v_lines)
+        a_u, a_v = _curvature_terms(surface, u_lines, v_lines)
+        new_cu = np.maximum(cu, _span_counts(u_lines, bu, a_u.max(axis=1), t))
+        new_cv = np.maximum(cv, _span_counts(v_lines, bv, a_v.max(axis=0), t))
+        if np.array_equal(new_cu, cu) and np.array_equal(new_cv, cv):
+            return u_lines, v_lines
+        cu, cv = new_cu, new_cv
+    raise RuntimeError("curvature-based tessellation density did not settle")
+
+
+def _span_counts(lines: np.ndarray, breaks: np.ndarray, a: np.ndarray, tol: float) -> np.ndarray:
+    """Segments per span so that every interval ``i`` of the span has ``δ² K <= 4 tol``,
+    with ``K = a_i / δ_i²`` the curvature sampled on the current interval."""
+    d = np.diff(lines)
+    span = np.clip(np.searchsorted(breaks, lines[:-1], side="right") - 1, 0, breaks.size - 2)
+    K = np.zeros(breaks.size - 1)
+    np.maximum.at(K, span, a / (d * d))
+    return np.ceil(np.diff(breaks) * np.sqrt(K / (4.0 * tol))).astype(np.int64)
+
+
 def _refine_step(surface, u_lines, v_lines, tol):
-    """Verify one grid; return ``(u_lines, v_lines, passed)`` with failing intervals split."""
-    err = _cell_errors(surface, u_lines, v_lines)
+    """Verify one grid; return ``(u_lines, v_lines, passed)`` with failing intervals split.
+
+    A cell fails when one of its surface samples lies farther than ``0.9 tol`` from the
+    mesh (:func:`_cell_errors`).
+    """
+    tol = _VERIFY_MARGIN * tol
+    err = _cell_errors(surface, u_lines, v_lines, threshold=tol)
     e_all = err.max(axis=0)
     fail = e_all > tol
     if not fail.any():
@@ -399,11 +562,6 @@ def _bound_lines(s: _TensorSurface, tol: float) -> tuple[np.ndarray, np.ndarray]
     return _lines_from_counts(bu, need_u), _lines_from_counts(bv, need_v)
 
 
-def _start_lines(breaks: np.ndarray, order: int) -> np.ndarray:
-    """Knot lines with ``max(2, order - 1)`` segments per span (start of pure refinement)."""
-    return _lines_from_counts(breaks, np.full(breaks.size - 1, max(2, order - 1)))
-
-
 # ---------------------------------------------------------------------------------------
 # Mesh assembly
 # ---------------------------------------------------------------------------------------
@@ -415,15 +573,51 @@ def _normalise_rows(n: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return n / safe[..., None], length
 
 
-def _grid_mesh(surface, u_lines, v_lines, scale: float) -> Mesh:
-    """Vertices, faces and normals of the grid triangulation of one surface."""
-    P, Pu, Pv = (a.reshape(-1, 3) for a in _grid_points(surface, u_lines, v_lines, derivs=True))
+def _grid_mesh(surface, u_lines, v_lines, scale: float) -> list[Mesh]:
+    """Triangulated grid of one surface, one block per smooth piece between crease lines.
+
+    Every knot line where the surface may be only C0 (see ``creases``) is a block boundary;
+    the vertices on it appear in both blocks with the same position and the normal of
+    their own side (the partial derivatives are taken a step ``_CREASE_STEP`` inside).
+    """
+    cu, cv = surface.creases()
+    (u0, u1), (v0, v1) = surface.u_range, surface.v_range
+    meshes = []
+    for ui in _blocks(u_lines, cu):
+        for vi in _blocks(v_lines, cv):
+            ul, vl = u_lines[ui[0]: ui[1] + 1], v_lines[vi[0]: vi[1] + 1]
+            ud = _inset(ul, ui, u_lines.size, _CREASE_STEP * (u1 - u0))
+            vd = _inset(vl, vi, v_lines.size, _CREASE_STEP * (v1 - v0))
+            meshes.append(_block_mesh(surface, ul, vl, ud, vd, scale))
+    return meshes
+
+
+def _blocks(lines: np.ndarray, creases: np.ndarray) -> list[tuple[int, int]]:
+    """Index ranges ``(first, last)`` of ``lines`` between consecutive crease values."""
+    cuts = [0] + [int(i) for i in np.nonzero(np.isin(lines, creases))[0] if 0 < i < lines.size - 1]
+    cuts.append(lines.size - 1)
+    return list(zip(cuts[:-1], cuts[1:]))
+
+
+def _inset(block: np.ndarray, idx: tuple[int, int], n_lines: int, step: float) -> np.ndarray:
+    """Block lines with the ends that sit on a crease moved ``step`` into the block."""
+    out = block.copy()
+    if idx[0] > 0:
+        out[0] += step
+    if idx[1] < n_lines - 1:
+        out[-1] -= step
+    return out
+
+
+def _block_mesh(surface, ul, vl, ud, vd, scale) -> Mesh:
+    P = _grid_points(surface, ul, vl).reshape(-1, 3)
+    _, Pu, Pv = (a.reshape(-1, 3) for a in _grid_points(surface, ud, vd, derivs=True))
     normals, length = _normalise_rows(np.cross(Pu, Pv))
     bad = ~(length > _DEGENERATE_NORMAL * scale * scale)
     if bad.any():
-        U, V = (g.ravel() for g in np.meshgrid(u_lines, v_lines, indexing="ij"))
+        U, V = (g.ravel() for g in np.meshgrid(ud, vd, indexing="ij"))
         normals[bad] = _nearby_normals(surface, U[bad], V[bad], scale)
-    nu, nv = u_lines.size, v_lines.size
+    nu, nv = ul.size, vl.size
     idx = np.arange(nu * nv, dtype=np.int64).reshape(nu, nv)
     a, b, c, d = idx[:-1, :-1], idx[1:, :-1], idx[1:, 1:], idx[:-1, 1:]
     faces = np.concatenate(
@@ -631,7 +825,7 @@ def bezier_patches(patches, tolerance: float = 1e-3) -> Mesh:
             break
     else:
         raise RuntimeError("Bézier patch tessellation did not converge")
-    meshes = [_grid_mesh(s, lines[2 * q], lines[2 * q + 1], scale) for q, s in enumerate(surfaces)]
+    meshes = [m for q, s in enumerate(surfaces) for m in _grid_mesh(s, lines[2 * q], lines[2 * q + 1], scale)]
     return _weld(meshes, scale)
 
 
@@ -699,9 +893,9 @@ def _tensor_mesh(surface: _TensorSurface, tol_in: float, scale: float) -> Mesh:
         u_lines, v_lines = _bound_lines(surface, tol)
     else:
         bu, bv = surface.breaks()
-        u_lines, v_lines = _start_lines(bu, surface.ku), _start_lines(bv, surface.kv)
+        u_lines, v_lines = _curvature_lines(surface, tol, bu, bv, surface.ku, surface.kv)
     u_lines, v_lines = _adaptive_lines(surface, u_lines, v_lines, tol)
-    return _weld([_grid_mesh(surface, u_lines, v_lines, scale)], scale)
+    return _weld(_grid_mesh(surface, u_lines, v_lines, scale), scale)
 
 
 def bspline_surface(ctrl, ku: int, kv: int, knots_u=None, knots_v=None, weights=None,
@@ -926,6 +1120,10 @@ class _TubeSurface:
     def v_range(self) -> tuple[float, float]:
         return self.path.range
 
+    def creases(self) -> tuple[np.ndarray, np.ndarray]:
+        """Path knots where the tangent may jump are creases of the tube."""
+        return np.empty(0), _crease_knots(self.path.knots, self.path.k, *self.v_range)
+
     def frame(self, s: np.ndarray):
         """Point, derivatives and frame ``(C, C', C'', t, r, b)`` at path parameters ``s``."""
         C, C1, C2 = self.path.point(s), self.path.first(s), self.path.second(s)
@@ -1027,10 +1225,9 @@ def sweep(path_ctrl, kind: str = "bezier", k: int | None = None, knots=None, rad
         omega = mismatch / (hi - lo)
     tube = _TubeSurface(path, radius, samples, x, t, r, omega, speed_floor)
 
-    u_lines = _start_lines(np.linspace(0.0, 2.0 * np.pi, 5), 3)
-    v_lines = _start_lines(breaks, kp)
+    u_lines, v_lines = _curvature_lines(tube, tol, np.linspace(0.0, 2.0 * np.pi, 5), breaks, 3, kp)
     u_lines, v_lines = _adaptive_lines(tube, u_lines, v_lines, tol)
-    meshes = [_grid_mesh(tube, u_lines, v_lines, scale)]
+    meshes = _grid_mesh(tube, u_lines, v_lines, scale)
     if caps and not closed:
         for s_end, sign in ((lo, -1.0), (hi, 1.0)):
             meshes.append(_cap(tube, u_lines, s_end, sign))
