@@ -309,9 +309,19 @@ def _gouraud_direct(scene, f, u, has_cull, kind, face0, oflags, verts, vnormals,
 
 
 @njit(cache=True, inline="always", error_model="numpy")
-def _trace_sample(scene, f, u, ox, oy, oz, dx, dy, dz, max_depth, bg, amb, has_cull,
-                  geo, mats, lights, stack, istack, counts, row, aov, rec, rec_idx, dcounts):
-    """Radiance along one camera ray.  ``aov`` (8,) receives: hit flag, Z, N xyz, albedo rgb.
+def _trace_sample(scene, f, u, prays, phits, k, max_depth, env, has_cull,
+                  kind, face0, uvmode, omat, oflags, verts, vnormals, uvs, faces, fnormals, spheres,
+                  mats, lights, stack, istack, counts, row, aov, rec, rec_idx, dcounts):
+    """Radiance along camera ray ``prays[k]`` (origin xyz, direction xyz), whose closest
+    hit ``phits[k]`` (t, u, v, geomID, primID as float64) the caller has already traced
+    (camera rays go to Embree as one batch per row; the ray is counted and recorded
+    there).  ``env`` (6,): background and ambient radiance.  ``aov`` (8,) receives: hit
+    flag, Z, N xyz, albedo rgb.
+
+    The geometry arrays are separate arguments, not a tuple: unpacking a tuple of arrays
+    here costs an atomic reference-count increment and decrement per array per sample,
+    which profiling showed was a third of the render time.  (Keep the argument count at
+    30 or below: CPython passes longer calls as *args, which numba cannot inline.)
 
     stack : (max_depth + 3, 9) float64 scratch (origin, direction, throughput);
     istack : (max_depth + 3, 2) int64 scratch (depth, kind: 0 camera, 1 reflection,
@@ -321,9 +331,12 @@ def _trace_sample(scene, f, u, ox, oy, oz, dx, dy, dz, max_depth, bg, amb, has_c
     empty, counts rays by tree depth and kind (profiling; pruned branches at the depth
     they would have had).  Returns (r, g, b, deepest depth reached, rays traced).
     """
-    kind, face0, uvmode, omat, oflags, verts, vnormals, uvs, faces, fnormals, spheres = geo
     recording = rec.shape[0] > 0
     profiling = dcounts.shape[0] > 0
+    ox, oy, oz, dx, dy, dz = prays[k, 0], prays[k, 1], prays[k, 2], prays[k, 3], prays[k, 4], prays[k, 5]
+    t0, bu0, bv0 = phits[k, 0], phits[k, 1], phits[k, 2]
+    g0, prim0 = np.uint32(phits[k, 3]), np.uint32(phits[k, 4])
+    bg0, bg1, bg2, amb0, amb1, amb2 = env[0], env[1], env[2], env[3], env[4], env[5]
     lr = 0.0
     lg = 0.0
     lb = 0.0
@@ -343,20 +356,23 @@ def _trace_sample(scene, f, u, ox, oy, oz, dx, dy, dz, max_depth, bg, amb, has_c
         dx, dy, dz = stack[sp, 3], stack[sp, 4], stack[sp, 5]
         wr, wg, wb = stack[sp, 6], stack[sp, 7], stack[sp, 8]
         depth, rkind = istack[sp, 0], istack[sp, 1]
-        counts[row, K_CAMERA if rkind == 0 else rkind + 1] += 1
-        if profiling:
-            dcounts[row, depth, K_CAMERA if rkind == 0 else rkind + 1] += 1
         rays += 1
         if depth > deepest:
             deepest = depth
-        if recording:
-            _record(rec, rec_idx, row, ox, oy, oz, dx, dy, dz, np.inf, rkind)
-        g, t, prim, bu, bv = _closest(scene, f, u, ox, oy, oz, dx, dy, dz, np.inf, has_cull,
-                                      kind, face0, oflags, fnormals, spheres)
+        if rkind == 0:
+            g, t, prim, bu, bv = g0, t0, prim0, bu0, bv0
+        else:
+            counts[row, rkind + 1] += 1
+            if profiling:
+                dcounts[row, depth, rkind + 1] += 1
+            if recording:
+                _record(rec, rec_idx, row, ox, oy, oz, dx, dy, dz, np.inf, rkind)
+            g, t, prim, bu, bv = _closest(scene, f, u, ox, oy, oz, dx, dy, dz, np.inf, has_cull,
+                                          kind, face0, oflags, fnormals, spheres)
         if g == INVALID_GEOMETRY_ID:
-            lr += wr * bg[0]
-            lg += wg * bg[1]
-            lb += wb * bg[2]
+            lr += wr * bg0
+            lg += wg * bg1
+            lb += wb * bg2
             continue
         px, py, pz, gx, gy, gz, nx, ny, nz = _surface(
             g, prim, bu, bv, ox, oy, oz, dx, dy, dz, t,
@@ -396,9 +412,9 @@ def _trace_sample(scene, f, u, ox, oy, oz, dx, dy, dz, max_depth, bg, amb, has_c
             kar, kag, kab = kdr, kdg, kdb
         else:
             kar, kag, kab = mats[m, M_KA], mats[m, M_KA + 1], mats[m, M_KA + 2]
-        lr += wr * kar * amb[0]
-        lg += wg * kag * amb[1]
-        lb += wb * kab * amb[2]
+        lr += wr * kar * amb0
+        lg += wg * kag * amb1
+        lb += wb * kab * amb2
         # ---------------------------------------------------------- direct light
         ksr, ksg, ksb = mats[m, M_KS], mats[m, M_KS + 1], mats[m, M_KS + 2]
         shin = mats[m, M_N]
@@ -505,22 +521,55 @@ def _trace_sample(scene, f, u, ox, oy, oz, dx, dy, dz, max_depth, bg, amb, has_c
     return lr, lg, lb, deepest, rays
 
 
-@njit(cache=True, error_model="numpy")
-def _render_row(scene, j, width, height, nx_s, ny_s, seed, jitter, max_depth, cam, bg, amb,
-                has_cull, geo, mats, lights, film, counts, rec, rec_idx, dcounts):
-    """Render image row ``j`` into ``film[j]`` (see :func:`_render_rows`).
+@njit(cache=True, error_model="numpy", _nrt=False)
+def _render_row(scene, j, width, height, nx_s, ny_s, seed, jitter, max_depth, cam, env, has_cull,
+                geo, mats, lights, film, counts, rec, rec_idx, dcounts, f, u, stack, istack, aov,
+                prays, phits):
+    """Render image row ``j`` into ``film[j]`` (see :func:`_render_rows`), with the
+    caller's scratch arrays (f, u: an RTCRayHit; stack, istack: the ray tree; aov;
+    prays (W spp, 6), phits (W spp, 5): the row's camera rays and their hits).
 
-    The ray tree is inlined here, in a plain (not parallel) function: inlined into the
-    parallel loop body it made numba's compile 3x slower for no gain at run time.
+    Compiled without numba's reference counting (``_nrt=False``): every array this
+    function and the ray tree inlined into it touch is allocated by the caller, and the
+    atomic increments and decrements numba emits for each array handed to an inlined
+    function were, measured with perf, a third of the render time.  The ray tree is
+    inlined here, in a plain function: inlined into the parallel loop body it made
+    numba's compile 3x slower for no gain at run time.
     """
     spp = nx_s * ny_s
     inv_spp = 1.0 / spp
-    f, u = ray_buffer()
-    stack = np.empty((max_depth + 3, 9))
-    istack = np.empty((max_depth + 3, 2), np.int64)
-    aov = np.empty(8)
+    kind, face0, uvmode, omat, oflags, verts, vnormals, uvs, faces, fnormals, spheres = geo
+    # ---------------------------------------------------------- camera rays, one batch
+    # Generating and tracing the row's camera rays in a tight loop, before any shading,
+    # runs Embree much faster than interleaving it with the ray tree (measured: the
+    # primary-only render went from 0.19 s to 0.11 s on whitted.toml, 1 thread).
+    n = width * spp
+    recording = rec.shape[0] > 0
     for i in range(width):
         pixel = j * width + i
+        for s in range(spp):
+            ix, iy = s % nx_s, s // nx_s
+            if jitter:
+                jx = _uniform(seed, pixel, s, 0)
+                jy = _uniform(seed, pixel, s, 1)
+            else:
+                jx = jy = 0.5
+            k = i * spp + s
+            prays[k, 0], prays[k, 1], prays[k, 2], prays[k, 3], prays[k, 4], prays[k, 5] = camera_ray(
+                cam, i, j, (ix + jx) / nx_s, (iy + jy) / ny_s, width, height)
+    for k in range(n):
+        if recording:
+            _record(rec, rec_idx, j, prays[k, 0], prays[k, 1], prays[k, 2], prays[k, 3], prays[k, 4],
+                    prays[k, 5], np.inf, 0)
+        g, t, prim, bu, bv = _closest(scene, f, u, prays[k, 0], prays[k, 1], prays[k, 2], prays[k, 3],
+                                      prays[k, 4], prays[k, 5], np.inf, has_cull,
+                                      kind, face0, oflags, fnormals, spheres)
+        phits[k, 0], phits[k, 1], phits[k, 2], phits[k, 3], phits[k, 4] = t, bu, bv, g, prim
+    counts[j, K_CAMERA] += n
+    if dcounts.shape[0] > 0:
+        dcounts[j, 0, K_CAMERA] += n
+    # ---------------------------------------------------------- shading and the ray tree
+    for i in range(width):
         sr = sg = sb = 0.0
         hits = 0
         zsum = 0.0
@@ -529,17 +578,11 @@ def _render_row(scene, j, width, height, nx_s, ny_s, seed, jitter, max_depth, ca
         deepest = 0
         rays = 0
         for s in range(spp):
-            ix, iy = s % nx_s, s // nx_s
-            if jitter:
-                jx = _uniform(seed, pixel, s, 0)
-                jy = _uniform(seed, pixel, s, 1)
-            else:
-                jx = jy = 0.5
-            ox, oy, oz, dx, dy, dz = camera_ray(cam, i, j, (ix + jx) / nx_s, (iy + jy) / ny_s,
-                                                width, height)
+            k = i * spp + s
             r, g, b, dpt, nr = _trace_sample(
-                scene, f, u, ox, oy, oz, dx, dy, dz, max_depth, bg, amb, has_cull,
-                geo, mats, lights, stack, istack, counts, j, aov, rec, rec_idx, dcounts)
+                scene, f, u, prays, phits, k, max_depth, env, has_cull,
+                kind, face0, uvmode, omat, oflags, verts, vnormals, uvs, faces, fnormals, spheres,
+                mats, lights, stack, istack, counts, j, aov, rec, rec_idx, dcounts)
             # No NaN or Inf reaches the film.
             if not (math.isfinite(r) and math.isfinite(g) and math.isfinite(b)):
                 r = g = b = 0.0
@@ -585,9 +628,19 @@ def _render_rows(scene, rows, width, height, nx_s, ny_s, seed, jitter, max_depth
     False), box filter.  Rows are independent; each writes only its own film row and
     counter row, so threads never share memory.
     """
+    env = np.empty(6)
+    env[0], env[1], env[2], env[3], env[4], env[5] = bg[0], bg[1], bg[2], amb[0], amb[1], amb[2]
+    n = width * nx_s * ny_s
     for k in prange(rows.shape[0]):
-        _render_row(scene, rows[k], width, height, nx_s, ny_s, seed, jitter, max_depth, cam, bg,
-                    amb, has_cull, geo, mats, lights, film, counts, rec, rec_idx, dcounts)
+        f, u = ray_buffer()
+        stack = np.empty((max_depth + 3, 9))
+        istack = np.empty((max_depth + 3, 2), np.int64)
+        aov = np.empty(8)
+        prays = np.empty((n, 6))
+        phits = np.empty((n, 5))
+        _render_row(scene, rows[k], width, height, nx_s, ny_s, seed, jitter, max_depth, cam, env,
+                    has_cull, geo, mats, lights, film, counts, rec, rec_idx, dcounts, f, u, stack,
+                    istack, aov, prays, phits)
 
 
 @njit(cache=True, parallel=True, error_model="numpy")
