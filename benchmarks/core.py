@@ -5,8 +5,9 @@
 For each scene (default: scenes/whitted.toml and scenes/cornell.toml) it prints, from one
 run: render seconds, rays by kind, renderer rays/s; then Embree-alone rays/s for the
 recorded rays (closest hit for camera/secondary rays, occlusion for shadow rays, no
-shading) and the ratio renderer / Embree-alone.  Best of ``--repeat`` runs for each, with
-kernels compiled (or loaded from cache) beforehand, so the figures are steady state.
+shading) and the ratio renderer / Embree-alone.  Best of ``--repeat`` runs for each, the two
+measured alternately, with kernels compiled (or loaded from cache) beforehand, so the
+figures are steady state.
 Then the whole ``raytrace render`` process, timed with warm numba caches.
 """
 
@@ -35,16 +36,18 @@ def bench_scene(path, width, height, spp, repeat):
     scene = load_scene(path)
     res = render(scene, width=width, height=height, spp=spp)  # warm-up (compile / cache load)
     prep = Prepared(res.scene)
-    best = None
-    for _ in range(repeat):
-        r = render(res.scene, prepared=prep)
-        if best is None or r.timings["trace"] < best.timings["trace"]:
-            best = r
-    rec = render(res.scene, prepared=prep, record=best.rays_per_row).rays_traced
-    assert len(rec) == best.rays, (len(rec), best.rays)
+    first = render(res.scene, prepared=prep)
+    rec = render(res.scene, prepared=prep, record=first.rays_per_row).rays_traced
+    assert len(rec) == first.rays, (len(rec), first.rays)
     chunks = np.zeros(64, np.int64)
     replay_embree(prep.embree.handle, rec[:1], chunks)  # compile
-    t_embree = min(_timed(replay_embree, prep.embree.handle, rec, chunks) for _ in range(repeat))
+    # Alternate the two measurements so that drift in machine speed hits both alike.
+    best, t_embree = first, float("inf")
+    for _ in range(repeat):
+        r = render(res.scene, prepared=prep)
+        if r.timings["trace"] < best.timings["trace"]:
+            best = r
+        t_embree = min(t_embree, _timed(replay_embree, prep.embree.handle, rec, chunks))
     rps = best.rays / best.timings["trace"]
     eps = len(rec) / t_embree
     c = best.counts
@@ -85,7 +88,7 @@ def main():
     ap.add_argument("--width", type=int, default=512)
     ap.add_argument("--height", type=int, default=512)
     ap.add_argument("--spp", type=int, default=4)
-    ap.add_argument("--repeat", type=int, default=3)
+    ap.add_argument("--repeat", type=int, default=10)
     a = ap.parse_args()
     import numba
 

@@ -283,7 +283,7 @@ def _gouraud_direct(scene, f, u, has_cull, kind, face0, oflags, verts, vnormals,
             cos_i = nx * lx + ny * ly + nz * lz
             if cos_i <= 0.0 or gx * lx + gy * ly + gz * lz <= 0.0:
                 continue
-            counts[row, K_SHADOW] += 1
+            counts[K_SHADOW] += 1
             if profiling:
                 dcounts[row, depth, K_SHADOW] += 1
             nsh += 1
@@ -362,7 +362,7 @@ def _trace_sample(scene, f, u, prays, phits, k, max_depth, env, has_cull,
         if rkind == 0:
             g, t, prim, bu, bv = g0, t0, prim0, bu0, bv0
         else:
-            counts[row, rkind + 1] += 1
+            counts[rkind + 1] += 1
             if profiling:
                 dcounts[row, depth, rkind + 1] += 1
             if recording:
@@ -440,7 +440,7 @@ def _trace_sample(scene, f, u, prays, phits, k, max_depth, env, has_cull,
                 cos_i = nx * lx + ny * ly + nz * lz
                 if cos_i <= 0.0 or gx * lx + gy * ly + gz * lz <= 0.0:
                     continue
-                counts[row, K_SHADOW] += 1
+                counts[K_SHADOW] += 1
                 if profiling:
                     dcounts[row, depth, K_SHADOW] += 1
                 rays += 1
@@ -505,7 +505,7 @@ def _trace_sample(scene, f, u, prays, phits, k, max_depth, env, has_cull,
             if wmax <= 0.0:
                 continue
             if wmax < WEIGHT_CUTOFF:
-                counts[row, K_PRUNED] += 1
+                counts[K_PRUNED] += 1
                 if profiling:
                     dcounts[row, depth + 1, K_PRUNED] += 1
                 continue
@@ -524,10 +524,12 @@ def _trace_sample(scene, f, u, prays, phits, k, max_depth, env, has_cull,
 @njit(cache=True, error_model="numpy", _nrt=False)
 def _render_row(scene, j, width, height, nx_s, ny_s, seed, jitter, max_depth, cam, env, has_cull,
                 geo, mats, lights, film, counts, rec, rec_idx, dcounts, f, u, stack, istack, aov,
-                prays, phits):
+                prays, phits, rowc):
     """Render image row ``j`` into ``film[j]`` (see :func:`_render_rows`), with the
     caller's scratch arrays (f, u: an RTCRayHit; stack, istack: the ray tree; aov;
-    prays (W spp, 6), phits (W spp, 5): the row's camera rays and their hits).
+    prays (W spp, 6), phits (W spp, 5): the row's camera rays and their hits; rowc
+    (N_COUNTERS,): the row's ray counters, private to the thread until the row is done,
+    so that threads never write to the same cache line per ray).
 
     Compiled without numba's reference counting (``_nrt=False``): every array this
     function and the ray tree inlined into it touch is allocated by the caller, and the
@@ -565,7 +567,8 @@ def _render_row(scene, j, width, height, nx_s, ny_s, seed, jitter, max_depth, ca
                                       prays[k, 4], prays[k, 5], np.inf, has_cull,
                                       kind, face0, oflags, fnormals, spheres)
         phits[k, 0], phits[k, 1], phits[k, 2], phits[k, 3], phits[k, 4] = t, bu, bv, g, prim
-    counts[j, K_CAMERA] += n
+    rowc[:] = 0
+    rowc[K_CAMERA] = n
     if dcounts.shape[0] > 0:
         dcounts[j, 0, K_CAMERA] += n
     # ---------------------------------------------------------- shading and the ray tree
@@ -582,7 +585,7 @@ def _render_row(scene, j, width, height, nx_s, ny_s, seed, jitter, max_depth, ca
             r, g, b, dpt, nr = _trace_sample(
                 scene, f, u, prays, phits, k, max_depth, env, has_cull,
                 kind, face0, uvmode, omat, oflags, verts, vnormals, uvs, faces, fnormals, spheres,
-                mats, lights, stack, istack, counts, j, aov, rec, rec_idx, dcounts)
+                mats, lights, stack, istack, rowc, j, aov, rec, rec_idx, dcounts)
             # No NaN or Inf reaches the film.
             if not (math.isfinite(r) and math.isfinite(g) and math.isfinite(b)):
                 r = g = b = 0.0
@@ -617,6 +620,8 @@ def _render_row(scene, j, width, height, nx_s, ny_s, seed, jitter, max_depth, ca
         film[j, i, F_ALBEDO + 2] = alb * inv_spp
         film[j, i, F_DEPTH] = deepest
         film[j, i, F_RAYS] = rays
+    for c in range(N_COUNTERS):
+        counts[j, c] += rowc[c]
 
 
 @njit(cache=True, parallel=True, error_model="numpy")
@@ -638,9 +643,10 @@ def _render_rows(scene, rows, width, height, nx_s, ny_s, seed, jitter, max_depth
         aov = np.empty(8)
         prays = np.empty((n, 6))
         phits = np.empty((n, 5))
+        rowc = np.zeros(N_COUNTERS, np.int64)
         _render_row(scene, rows[k], width, height, nx_s, ny_s, seed, jitter, max_depth, cam, env,
                     has_cull, geo, mats, lights, film, counts, rec, rec_idx, dcounts, f, u, stack,
-                    istack, aov, prays, phits)
+                    istack, aov, prays, phits, rowc)
 
 
 @njit(cache=True, parallel=True, error_model="numpy")
