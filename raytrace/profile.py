@@ -46,7 +46,6 @@ import json
 import os
 import platform
 import resource
-import sys
 import time
 import tracemalloc
 from pathlib import Path

@@ -114,6 +114,34 @@ class Prepared:
                 g.spheres if len(g.spheres) else np.zeros((1, 13)))
 
 
+def with_settings(scene: Scene, width: int | None = None, height: int | None = None,
+                  spp: int | None = None, max_depth: int | None = None) -> Scene:
+    """``scene`` with ``[render]`` values replaced (None keeps the scene's).
+
+    A new aspect ratio keeps the camera's vertical extent (``fov`` or ``view_height``) and
+    refits the window in x; an explicit view-plane ``window`` is kept as written.  Every
+    renderer (tracer, raster preview, Mitsuba reference) sizes scenes through this.
+    Raises UserError for a non-positive size or spp, or a max_depth out of range.
+    """
+    over = {k: v for k, v in dict(width=width, height=height, spp=spp, max_depth=max_depth).items()
+            if v is not None}
+    for k, v in over.items():
+        if not isinstance(v, int) or isinstance(v, bool) or v < (0 if k == "max_depth" else 1):
+            raise UserError(f"--{k.replace('_', '-')}: expected a positive integer, got {v}")
+    if over.get("max_depth", 0) > config.MAX_DEPTH_LIMIT:
+        raise UserError(f"--max-depth: at most {config.MAX_DEPTH_LIMIT}")
+    if not over:
+        return scene
+    rs = replace(scene.render, **over)
+    scene = replace(scene, render=rs)
+    cam = scene.camera
+    if cam.fov is not None or cam.view_height is not None:
+        aspect = rs.width / rs.height
+        _, _, ymin, ymax = cam.window
+        scene = replace(scene, camera=replace(cam, window=(ymin * aspect, ymax * aspect, ymin, ymax)))
+    return scene
+
+
 def render(scene, width: int | None = None, height: int | None = None, spp: int | None = None,
            max_depth: int | None = None, progress=None, prepared: Prepared | None = None,
            record: np.ndarray | None = None, profile: bool = False) -> RenderResult:
@@ -130,23 +158,8 @@ def render(scene, width: int | None = None, height: int | None = None, spp: int 
     t_start = time.perf_counter()
     if not isinstance(scene, Scene):
         scene = load_scene(Path(scene))
+    scene = with_settings(scene, width=width, height=height, spp=spp, max_depth=max_depth)
     rs = scene.render
-    over = {k: v for k, v in dict(width=width, height=height, spp=spp, max_depth=max_depth).items()
-            if v is not None}
-    for k, v in over.items():
-        if not isinstance(v, int) or v < (0 if k == "max_depth" else 1):
-            raise UserError(f"--{k.replace('_', '-')}: expected a positive integer, got {v}")
-    if over.get("max_depth", 0) > config.MAX_DEPTH_LIMIT:
-        raise UserError(f"--max-depth: at most {config.MAX_DEPTH_LIMIT}")
-    if over:
-        rs = replace(rs, **over)
-        scene = replace(scene, render=rs)
-        cam = scene.camera
-        if cam.fov is not None or cam.view_height is not None:
-            # Keep the vertical extent (fov or view_height); refit x to the new aspect.
-            aspect = rs.width / rs.height
-            _, _, ymin, ymax = cam.window
-            scene = replace(scene, camera=replace(cam, window=(ymin * aspect, ymax * aspect, ymin, ymax)))
     prep = prepared if prepared is not None else Prepared(scene)
     H, Wd = rs.height, rs.width
     nx_s, ny_s = W.sample_grid(rs.spp)

@@ -1,7 +1,6 @@
 """Gouraud shading in the tracer (vertex-evaluated model, barycentric interpolation) and
 its agreement with the raster engine's Gouraud."""
 
-import math
 
 import numpy as np
 

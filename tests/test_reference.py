@@ -10,8 +10,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from raytrace.compare import THRESHOLDS, compare_images
-from raytrace.errors import UserError
+from raytrace.compare import compare_images
 from raytrace.errors import UserError
 from raytrace.reference import default_ref_path, reference_status, write_reference
 from raytrace.reference.convert import unsupported

@@ -59,7 +59,6 @@ from __future__ import annotations
 
 import math
 import time
-from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -359,8 +358,8 @@ def _scan_convert(tri, tri_src, width, height, use_depth, faces, verts, vnormals
             if C == 0.0:
                 continue
             dzdx = -A / C
-            ds1x, ds1y = (Y2 - Y0) / C, -(X2 - X0) / C
-            ds2x, ds2y = -(Y1 - Y0) / C, (X1 - X0) / C
+            ds1x = (Y2 - Y0) / C     # d(s1)/dx, d(s2)/dx: barycentric steps along a scan line
+            ds2x = -(Y1 - Y0) / C
             # vertices sorted by (y, x): top, middle, bottom (canonical edge parametrisation)
             ta, tb, tc = 0, 1, 2
             if (tri[t, tb, V_Y], tri[t, tb, V_X]) < (tri[t, ta, V_Y], tri[t, ta, V_X]):
@@ -415,20 +414,9 @@ def _scan_convert(tri, tri_src, width, height, use_depth, faces, verts, vnormals
 # ------------------------------------------------------------------ setup (numpy)
 def _fit(scene: Scene, width, height) -> Scene:
     """Apply width/height overrides exactly as :func:`raytrace.renderer.render` does."""
-    over = {k: v for k, v in dict(width=width, height=height).items() if v is not None}
-    for k, v in over.items():
-        if not isinstance(v, int) or v < 1:
-            raise UserError(f"--{k}: expected a positive integer, got {v}")
-    if not over:
-        return scene
-    rs = replace(scene.render, **over)
-    scene = replace(scene, render=rs)
-    cam = scene.camera
-    if cam.fov is not None or cam.view_height is not None:
-        aspect = rs.width / rs.height
-        _, _, ymin, ymax = cam.window
-        scene = replace(scene, camera=replace(cam, window=(ymin * aspect, ymax * aspect, ymin, ymax)))
-    return scene
+    from ..renderer import with_settings
+
+    return with_settings(scene, width=width, height=height)
 
 
 def _pack_camera(cam) -> np.ndarray:

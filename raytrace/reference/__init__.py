@@ -25,7 +25,7 @@ import subprocess
 import sys
 import tempfile
 import time
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
@@ -73,16 +73,9 @@ def ref_size(scene: Scene, width: int | None = None, height: int | None = None) 
 
 def at_resolution(scene: Scene, width: int, height: int) -> Scene:
     """The scene as :func:`raytrace.renderer.render` renders it at ``width x height``."""
-    rs = scene.render
-    if (width, height) == (rs.width, rs.height):
-        return scene
-    scene = replace(scene, render=replace(rs, width=width, height=height))
-    cam = scene.camera
-    if cam.fov is not None or cam.view_height is not None:
-        aspect = width / height
-        _, _, ymin, ymax = cam.window
-        scene = replace(scene, camera=replace(cam, window=(ymin * aspect, ymax * aspect, ymin, ymax)))
-    return scene
+    from ..renderer import with_settings
+
+    return with_settings(scene, width=width, height=height)
 
 
 def _render_in_process(scene: Scene, spp: int, variant: str, width: int, height: int,

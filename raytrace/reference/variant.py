@@ -84,7 +84,7 @@ def choose_variant(requested: str = "auto") -> str:
     if requested == "llvm_ad_rgb":
         if not probe_llvm():
             raise UserError("variant llvm_ad_rgb does not work on this machine (no working libLLVM: "
-                            f"install libllvm19 or set DRJIT_LIBLLVM_PATH); use --variant scalar_rgb")
+                            "install libllvm19 or set DRJIT_LIBLLVM_PATH); use --variant scalar_rgb")
     elif not probe_llvm():
         return "scalar_rgb"
     lib = libllvm_path()
