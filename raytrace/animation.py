@@ -1,7 +1,8 @@
 """Keyframed motion along Bézier and B-spline paths, and frame numbering.
 
 A scene animates when it has an ``[animation]`` table (``frames``, the frame count,
-default 1; ``fps``, frames per second, default 24) and paths on the camera or on objects::
+default 1, or ``duration`` in seconds at ``fps`` frames per second, default 24) and paths
+on the camera or on objects::
 
     [camera]
     path = { curve = "bspline", points = [[...], ...], order = 3, orient = "look_at" }

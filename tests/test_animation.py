@@ -107,3 +107,12 @@ path = { curve = "bezier", points = [[-1, 0, 0], [1, 0, 0]] }
     assert (tmp_path / "out" / "f_00.exr").stat().st_mtime_ns == first
     assert sorted(p.name for p in (tmp_path / "out").iterdir()) == ["f_00.exr", "f_01.exr", "f_02.exr", "f_03.exr"]
     assert main(["render", str(scene), "--frames", "0:2", "-o", str(tmp_path / "nohash.exr"), "-q"]) == 2
+
+
+def test07_duration_gives_the_frame_count():
+    s = scene_from_dict({"camera": {"type": "perspective", "position": [0, 0, 5], "look_at": [0, 0, 0]},
+                         "animation": {"duration": 2.0, "fps": 12}}, "d.toml")
+    assert s.animation.frames == 25
+    with pytest.raises(SceneError, match=r"animation\.duration: give either frames"):
+        scene_from_dict({"camera": {"type": "perspective", "position": [0, 0, 5], "look_at": [0, 0, 0]},
+                         "animation": {"duration": 2.0, "frames": 3}}, "d.toml")

@@ -425,7 +425,15 @@ def scene_from_dict(data: dict, path, sha256: str = "") -> Scene:
         raise SceneError(file, "objects", "expected an array of tables [[objects]]")
     objects = [_object(file, i, d, materials, path.parent) for i, d in enumerate(objs_raw)]
     anim = _Table(file, top.raw("animation", {}), "animation")
-    animation = Animation(frames=anim.integer("frames", 1, 1, 10**6), fps=anim.number("fps", 24.0, lo=0.0, lo_open=True))
+    fps = anim.number("fps", 24.0, lo=0.0, lo_open=True)
+    if anim.has("frames") and anim.has("duration"):
+        raise anim.error("duration", "give either frames (a count) or duration (seconds, with fps), not both")
+    if anim.has("duration"):
+        duration = anim.number("duration", lo=0.0, lo_open=True)
+        frames = max(1, round(duration * fps) + 1)  # frames at t = 0, 1/fps, ..., duration
+    else:
+        frames = anim.integer("frames", 1, 1, 10**6)
+    animation = Animation(frames=frames, fps=fps)
     anim.finish()
     top.finish()
     return Scene(path=path, render=render, camera=camera, materials=materials,
