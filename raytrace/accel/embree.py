@@ -232,10 +232,8 @@ def ray_buffer():
 
 
 @njit(cache=True, inline="always")
-def intersect(scene, f, u, ox, oy, oz, dx, dy, dz, tnear, tfar):
-    """Closest hit along a ray.  Returns the geometry ID (INVALID_GEOMETRY_ID on a miss);
-    ``f[W_TFAR]`` then holds the distance, ``f[W_U]``, ``f[W_V]`` the barycentrics and
-    ``u[W_PRIM]`` the primitive."""
+def _set_ray(f, u, ox, oy, oz, dx, dy, dz, tnear, tfar):
+    """Write the 12 ray words of an RTCRay(Hit) buffer (mask all ones, id and flags 0)."""
     f[0] = ox
     f[1] = oy
     f[2] = oz
@@ -248,6 +246,14 @@ def intersect(scene, f, u, ox, oy, oz, dx, dy, dz, tnear, tfar):
     u[9] = 0xFFFFFFFF
     u[10] = 0
     u[11] = 0
+
+
+@njit(cache=True, inline="always")
+def intersect(scene, f, u, ox, oy, oz, dx, dy, dz, tnear, tfar):
+    """Closest hit along a ray.  Returns the geometry ID (INVALID_GEOMETRY_ID on a miss);
+    ``f[W_TFAR]`` then holds the distance, ``f[W_U]``, ``f[W_V]`` the barycentrics and
+    ``u[W_PRIM]`` the primitive."""
+    _set_ray(f, u, ox, oy, oz, dx, dy, dz, tnear, tfar)
     u[17] = 0xFFFFFFFF
     u[18] = 0xFFFFFFFF
     u[19] = 0xFFFFFFFF
@@ -258,17 +264,6 @@ def intersect(scene, f, u, ox, oy, oz, dx, dy, dz, tnear, tfar):
 @njit(cache=True, inline="always")
 def occluded(scene, f, u, ox, oy, oz, dx, dy, dz, tnear, tfar):
     """True when anything lies on the segment ``o + t d``, ``tnear < t < tfar``."""
-    f[0] = ox
-    f[1] = oy
-    f[2] = oz
-    f[3] = tnear
-    f[4] = dx
-    f[5] = dy
-    f[6] = dz
-    f[7] = 0.0
-    f[8] = tfar
-    u[9] = 0xFFFFFFFF
-    u[10] = 0
-    u[11] = 0
+    _set_ray(f, u, ox, oy, oz, dx, dy, dz, tnear, tfar)
     _rtc_occluded1(scene, f.ctypes.data, 0)
     return f[8] < 0.0
