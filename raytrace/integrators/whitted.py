@@ -252,59 +252,86 @@ def _record(rec, rec_idx, row, ox, oy, oz, dx, dy, dz, tfar, kind):
 
 
 
-# ------------------------------------------------------------------ Gouraud
-@njit(cache=True, error_model="numpy")
-def _gouraud_direct(scene, f, u, has_cull, kind, face0, oflags, verts, vnormals, faces,
-                    fnormals, spheres, lights, fi, bu, bv, nsgn, gx, gy, gz, wox, woy, woz,
-                    shin, has_spec, counts, row, depth, dcounts, rec, rec_idx):
-    """Direct light of a Gouraud hit on face ``fi``: the illumination model evaluated at
-    the three vertices (vertex normal times ``nsgn``, the hit's side; geometric normal
-    (gx, gy, gz) towards the incoming ray; view direction ``wo`` the shaded ray's, the same
-    for the three vertices) with a shadow ray from each vertex, then interpolated by the
-    barycentrics (1 - bu - bv, bu, bv).  Returns (D rgb, S rgb, shadow rays) with the
-    radiance ``k_d D + k_s S`` (the material is applied at the hit, so textures stay sharp).
+# ------------------------------------------------------------------ direct light
+@njit(cache=True, inline="always", error_model="numpy")
+def _direct_light(scene, f, u, has_cull, kind, face0, oflags, fnormals, spheres, lights,
+                  px, py, pz, nx, ny, nz, gx, gy, gz, wox, woy, woz, shin, has_spec,
+                  counts, row, depth, dcounts, rec, rec_idx):
+    """Direct light at point p with unit shading normal n and geometric normal g (both on
+    the viewer's side), seen from direction wo: one shadow ray per light.
+
+    Returns (D rgb, S rgb, shadow rays) such that the reflected radiance is
+    ``k_d D + k_s S``: ``D = sum E cos(theta_i) / pi`` and
+    ``S = sum (n + 2) / (2 pi) max(0, R . wo)^n E cos(theta_i)`` over the unoccluded lights.
+    A light below either normal does not light the point.
     """
     recording = rec.shape[0] > 0
     profiling = dcounts.shape[0] > 0
     dr = dg = db = sr = sg = sb = 0.0
     nsh = 0
     spec_norm = (shin + 2.0) * (0.5 * INV_PI)
+    eps = RAY_EPSILON * (1.0 + max(abs(px), abs(py), abs(pz)))
+    sox, soy, soz = px + eps * gx, py + eps * gy, pz + eps * gz
+    for k in range(lights.shape[0]):
+        lx, ly, lz, dist, er, eg, eb = _light_sample(lights, k, px, py, pz)
+        if er <= 0.0 and eg <= 0.0 and eb <= 0.0:
+            continue
+        cos_i = nx * lx + ny * ly + nz * lz
+        if cos_i <= 0.0 or gx * lx + gy * ly + gz * lz <= 0.0:
+            continue
+        counts[K_SHADOW] += 1
+        if profiling:
+            dcounts[row, depth, K_SHADOW] += 1
+        nsh += 1
+        tmax = dist - 2.0 * eps if dist < np.inf else np.inf
+        if recording:
+            _record(rec, rec_idx, row, sox, soy, soz, lx, ly, lz, tmax, 3)
+        if _blocked(scene, f, u, sox, soy, soz, lx, ly, lz, tmax, has_cull,
+                    kind, face0, oflags, fnormals, spheres):
+            continue
+        dr += INV_PI * er * cos_i
+        dg += INV_PI * eg * cos_i
+        db += INV_PI * eb * cos_i
+        if has_spec:
+            rdot = (2.0 * cos_i * nx - lx) * wox + (2.0 * cos_i * ny - ly) * woy \
+                + (2.0 * cos_i * nz - lz) * woz
+            if rdot > 0.0:
+                fs = spec_norm * rdot ** shin
+                sr += fs * er * cos_i
+                sg += fs * eg * cos_i
+                sb += fs * eb * cos_i
+    return dr, dg, db, sr, sg, sb, nsh
+
+
+# ------------------------------------------------------------------ Gouraud
+@njit(cache=True, error_model="numpy")
+def _gouraud_direct(scene, f, u, has_cull, kind, face0, oflags, verts, vnormals, faces,
+                    fnormals, spheres, lights, fi, bu, bv, nsgn, gx, gy, gz, wox, woy, woz,
+                    shin, has_spec, counts, row, depth, dcounts, rec, rec_idx):
+    """Direct light of a Gouraud hit on face ``fi``: :func:`_direct_light` evaluated at
+    the three vertices (vertex normal times ``nsgn``, the hit's side; geometric normal
+    (gx, gy, gz) towards the incoming ray; view direction ``wo`` the shaded ray's, the same
+    for the three vertices), each with its own shadow rays, then interpolated by the
+    barycentrics (1 - bu - bv, bu, bv).  Returns (D rgb, S rgb, shadow rays) with the
+    radiance ``k_d D + k_s S`` (the material is applied at the hit, so textures stay sharp).
+    """
+    dr = dg = db = sr = sg = sb = 0.0
+    nsh = 0
     for c in range(3):
         wgt = 1.0 - bu - bv if c == 0 else (bu if c == 1 else bv)
         vi = faces[fi, c]
-        px, py, pz = verts[vi, 0], verts[vi, 1], verts[vi, 2]
-        nx, ny, nz = nsgn * vnormals[vi, 0], nsgn * vnormals[vi, 1], nsgn * vnormals[vi, 2]
-        eps = RAY_EPSILON * (1.0 + max(abs(px), abs(py), abs(pz)))
-        sox, soy, soz = px + eps * gx, py + eps * gy, pz + eps * gz
-        for k in range(lights.shape[0]):
-            lx, ly, lz, dist, er, eg, eb = _light_sample(lights, k, px, py, pz)
-            if er <= 0.0 and eg <= 0.0 and eb <= 0.0:
-                continue
-            cos_i = nx * lx + ny * ly + nz * lz
-            if cos_i <= 0.0 or gx * lx + gy * ly + gz * lz <= 0.0:
-                continue
-            counts[K_SHADOW] += 1
-            if profiling:
-                dcounts[row, depth, K_SHADOW] += 1
-            nsh += 1
-            tmax = dist - 2.0 * eps if dist < np.inf else np.inf
-            if recording:
-                _record(rec, rec_idx, row, sox, soy, soz, lx, ly, lz, tmax, 3)
-            if _blocked(scene, f, u, sox, soy, soz, lx, ly, lz, tmax, has_cull,
-                        kind, face0, oflags, fnormals, spheres):
-                continue
-            e = wgt * cos_i
-            dr += INV_PI * er * e
-            dg += INV_PI * eg * e
-            db += INV_PI * eb * e
-            if has_spec:
-                rdot = (2.0 * cos_i * nx - lx) * wox + (2.0 * cos_i * ny - ly) * woy \
-                    + (2.0 * cos_i * nz - lz) * woz
-                if rdot > 0.0:
-                    fs = spec_norm * rdot ** shin
-                    sr += fs * er * e
-                    sg += fs * eg * e
-                    sb += fs * eb * e
+        vdr, vdg, vdb, vsr, vsg, vsb, vn = _direct_light(
+            scene, f, u, has_cull, kind, face0, oflags, fnormals, spheres, lights,
+            verts[vi, 0], verts[vi, 1], verts[vi, 2],
+            nsgn * vnormals[vi, 0], nsgn * vnormals[vi, 1], nsgn * vnormals[vi, 2],
+            gx, gy, gz, wox, woy, woz, shin, has_spec, counts, row, depth, dcounts, rec, rec_idx)
+        dr += wgt * vdr
+        dg += wgt * vdg
+        db += wgt * vdb
+        sr += wgt * vsr
+        sg += wgt * vsg
+        sb += wgt * vsb
+        nsh += vn
     return dr, dg, db, sr, sg, sb, nsh
 
 
@@ -349,7 +376,6 @@ def _trace_sample(scene, f, u, prays, phits, k, max_depth, env, has_cull,
     istack[0, 0], istack[0, 1] = 0, 0
     sp = 1
     aov[:] = 0.0
-    n_lights = lights.shape[0]
     while sp > 0:
         sp -= 1
         ox, oy, oz = stack[sp, 0], stack[sp, 1], stack[sp, 2]
@@ -431,35 +457,14 @@ def _trace_sample(scene, f, u, prays, phits, k, max_depth, env, has_cull,
             lg += wg * (kdg * gdg + ksg * gsg)
             lb += wb * (kdb * gdb + ksb * gsb)
         elif has_diffuse or has_spec:
-            sox, soy, soz = px + eps * gx, py + eps * gy, pz + eps * gz
-            spec_norm = (shin + 2.0) * (0.5 * INV_PI)
-            for k in range(n_lights):
-                lx, ly, lz, dist, er, eg, eb = _light_sample(lights, k, px, py, pz)
-                if er <= 0.0 and eg <= 0.0 and eb <= 0.0:
-                    continue
-                cos_i = nx * lx + ny * ly + nz * lz
-                if cos_i <= 0.0 or gx * lx + gy * ly + gz * lz <= 0.0:
-                    continue
-                counts[K_SHADOW] += 1
-                if profiling:
-                    dcounts[row, depth, K_SHADOW] += 1
-                rays += 1
-                tmax = dist - 2.0 * eps if dist < np.inf else np.inf
-                if recording:
-                    _record(rec, rec_idx, row, sox, soy, soz, lx, ly, lz, tmax, 3)
-                if _blocked(scene, f, u, sox, soy, soz, lx, ly, lz, tmax, has_cull,
-                            kind, face0, oflags, fnormals, spheres):
-                    continue
-                fd = INV_PI
-                fs = 0.0
-                if has_spec:
-                    rdot = (2.0 * cos_i * nx - lx) * -dx + (2.0 * cos_i * ny - ly) * -dy \
-                        + (2.0 * cos_i * nz - lz) * -dz
-                    if rdot > 0.0:
-                        fs = spec_norm * rdot ** shin
-                lr += wr * (kdr * fd + ksr * fs) * er * cos_i
-                lg += wg * (kdg * fd + ksg * fs) * eg * cos_i
-                lb += wb * (kdb * fd + ksb * fs) * eb * cos_i
+            ddr, ddg, ddb, dsr, dsg, dsb, nsh = _direct_light(
+                scene, f, u, has_cull, kind, face0, oflags, fnormals, spheres, lights,
+                px, py, pz, nx, ny, nz, gx, gy, gz, -dx, -dy, -dz, shin, has_spec,
+                counts, row, depth, dcounts, rec, rec_idx)
+            rays += nsh
+            lr += wr * (kdr * ddr + ksr * dsr)
+            lg += wg * (kdg * ddg + ksg * dsg)
+            lb += wb * (kdb * ddb + ksb * dsb)
         # ---------------------------------------------------------- secondary rays
         if depth >= max_depth:
             continue
