@@ -1,5 +1,6 @@
-"""Every scene passes against its committed Mitsuba reference; negative controls fail;
-a tiny scene goes through Mitsuba live (scalar_rgb) so converter and integrator run."""
+"""Every scene passes against its committed Mitsuba reference (shading.toml's Gouraud sphere
+included); negative controls fail; tiny scenes go through Mitsuba live (scalar_rgb) so
+converter and integrator run, Gouraud path included."""
 
 from __future__ import annotations
 
@@ -31,14 +32,7 @@ def _ref(path: Path) -> Path:
 def test_scene_matches_reference(scene_path):
     ref = _ref(scene_path)
     scene = load_scene(scene_path)
-    reason = unsupported(scene)
-    if reason is not None:
-        # Not a skip: such a scene must be refused loudly, and have no stand-in reference.
-        assert "gouraud" in reason
-        assert not ref.exists(), f"{ref}: a reference for a scene Mitsuba cannot render"
-        with pytest.raises(UserError, match="no Mitsuba equivalent"):
-            write_reference(scene, ref, spp=8, variant="scalar_rgb", width=8, height=8)
-        return
+    assert unsupported(scene) is None, f"{scene_path.name}: {unsupported(scene)}"
     status = reference_status(scene, ref)
     assert status != "missing", f"{scene_path.name}: no reference (run: raytrace reference {scene_path})"
     assert status == "ok", f"{scene_path.name}: reference is stale (scene or mesh changed): re-render it"
@@ -103,6 +97,19 @@ def test_dataclass_replace_control():
     assert not v.metrics["passed"]
 
 
+SHADING = ROOT / "scenes" / "shading.toml"
+
+
+def test_negative_control_gouraud_as_phong_fails():
+    """The shading.toml reference really is Gouraud: Phong shading in its place fails."""
+    data = tomllib.loads(SHADING.read_text())
+    for o in data["objects"]:
+        if o.get("shading") == "gouraud":
+            o["shading"] = "phong"
+    v = validate_scene(scene_from_dict(data, SHADING), _ref(SHADING))
+    assert not v.metrics["passed"], f"control passed: {v.metrics['flip']:.4f}"
+
+
 # ----------------------------------------------------------------------------- live Mitsuba
 TINY = {
     "render": {"width": 24, "height": 18, "spp": 4, "max_depth": 3, "background": [0.2, 0.3, 0.5],
@@ -140,6 +147,67 @@ def test_live_mitsuba_scalar_matches_ours():
     assert m["rel_mse"] < 0.02, m["rel_mse"]
     assert abs(ours.mean() - ref.mean.mean()) < 0.02 * ours.mean()
     assert np.all(ref.variance >= 0)
+
+
+GOURAUD_TINY = {
+    "render": {"width": 24, "height": 16, "spp": 4, "max_depth": 2, "background": [0.1, 0.1, 0.1],
+               "ambient": [0.05, 0.05, 0.05]},
+    "camera": {"type": "perspective", "position": [0.0, 0.8, 5.0], "look_at": [0.0, 0.0, 0.0], "fov": 40},
+    "materials": {
+        "tex": {"checker": {"colors": [[0.7, 0.2, 0.1], [0.2, 0.5, 0.8]], "scale": 3}, "specular": 0.4,
+                "shininess": 30, "mirror": 0.2},
+        "floor": {"diffuse": 0.5},
+    },
+    "lights": [{"type": "point", "position": [-2.0, 3.0, 3.0], "intensity": 20.0},
+               {"type": "directional", "direction": [0.5, -1.0, -0.3], "irradiance": 0.4},
+               {"type": "spot", "position": [2.0, 3.0, 2.0], "look_at": [0.0, 0.0, 0.0], "intensity": 15.0,
+                "cutoff_angle": 30, "beam_width": 20}],
+    "objects": [
+        {"type": "mesh", "file": "meshes/icosphere.obj", "material": "tex", "shading": "gouraud",
+         "transform": [{"rotate_y": 15}]},
+        {"type": "rectangle", "material": "floor", "shading": "gouraud",
+         "transform": [{"scale": 3.0}, {"rotate_x": -90}, {"translate": [0.0, -1.0, 0.0]}]},
+    ],
+}
+
+
+def test_live_mitsuba_gouraud_matches_ours():
+    """Gouraud through the scalar integrator: ``auto`` picks scalar_rgb, and the result is ours."""
+    from raytrace.reference import render_reference
+    from raytrace.renderer import render
+
+    sc = scene_from_dict(copy.deepcopy(GOURAUD_TINY), ROOT / "scenes" / "tiny.toml")
+    ref = render_reference(sc, spp=32, variant="auto", batches=4)
+    assert ref.variant == "scalar_rgb" and ref.mean.shape == (16, 24, 3)
+    ours = render(sc, spp=256).image
+    m = compare_images(ours, ref.mean)
+    # measured: 1.3e-3 (pixel-position noise of 32 spp; it halves with each doubling)
+    assert m["rel_mse"] < 3e-3, m["rel_mse"]
+    assert abs(ours.mean() - ref.mean.mean()) < 0.02 * ours.mean()
+    # and it is not the Phong-shaded image (measured: 5.2e-3)
+    d = copy.deepcopy(GOURAUD_TINY)
+    d["objects"][0]["shading"] = "phong"
+    phong = render(scene_from_dict(d, ROOT / "scenes" / "tiny.toml"), spp=256).image
+    assert compare_images(phong, ref.mean)["rel_mse"] > 2 * m["rel_mse"]
+
+
+def test_gouraud_refuses_llvm_variant():
+    from raytrace.reference import render_reference
+
+    sc = scene_from_dict(copy.deepcopy(GOURAUD_TINY), ROOT / "scenes" / "tiny.toml")
+    with pytest.raises(UserError, match="Gouraud.*scalar_rgb"):
+        render_reference(sc, spp=8, variant="llvm_ad_rgb")
+
+
+def test_cull_backfaces_dielectric_is_unsupported():
+    d = copy.deepcopy(TINY)
+    d["objects"][2]["cull_backfaces"] = True
+    sc = scene_from_dict(d, ROOT / "tiny.toml")
+    assert "cull_backfaces on a dielectric" in unsupported(sc)
+    from raytrace.reference import render_reference
+
+    with pytest.raises(UserError, match="tiny.toml.*dielectric.*no exact Mitsuba equivalent"):
+        render_reference(sc, spp=2, variant="scalar_rgb", width=8, height=6, batches=1)
 
 
 def test_cull_backfaces_open_mesh_is_refused():

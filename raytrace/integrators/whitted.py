@@ -26,8 +26,9 @@ shaded ray's view direction, and interpolated at the hit by the barycentrics; th
 evaluated at the hit, and reflection and refraction still trace from the hit.  Shadows
 are therefore vertex-sampled (a shadow edge smears across a triangle).  As the course
 notes say, Gouraud shows Mach bands along edges (the intensity is only C0) and misplaces
-or misses highlights that fall inside a triangle.  Mitsuba cannot render it: such scenes
-have no exact reference.
+or misses highlights that fall inside a triangle.  No Mitsuba BSDF expresses it; the
+reference integrator (raytrace/reference/integrator.py, scalar_rgb) evaluates the same
+vertex lighting with Mitsuba's own emitters and shadow rays.
 
 Surfaces are one-sided (Mitsuba's convention): an opaque surface seen from the side its
 shading normal points away from is black, unless the material is ``twosided``; a

@@ -133,6 +133,16 @@ def render_reference(scene, spp: int = REF_SPP, variant: str = "auto", width: in
         raise UserError(f"batches: expected an integer in [1, spp = {spp}], got {batches}")
     width = scene.render.width if width is None and height is None else width
     width, height = ref_size(scene, width, height)
+    from .convert import has_gouraud
+
+    if has_gouraud(scene):
+        # Only the scalar integrator renders Gouraud meshes (see .integrator).
+        if variant == "llvm_ad_rgb":
+            raise UserError(f"{scene.path.name}: Gouraud-shaded objects are only rendered by the "
+                            "scalar_rgb variant of the reference integrator; use --variant scalar_rgb "
+                            "(or auto)")
+        if variant == "auto":
+            variant = "scalar_rgb"
     variant = choose_variant(variant)
     if not _needs_child(variant):
         return _render_in_process(scene, spp, variant, width, height, batches)

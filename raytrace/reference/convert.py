@@ -6,7 +6,8 @@ Everything is handed over as our tracer sees it, never re-derived:
   as ``mi.Mesh`` objects from the arrays; flat-shaded objects get no vertex normals (so
   Mitsuba shades with the face normal ``cross(p1 - p0, p2 - p0)``, as we do), phong /
   gouraud objects get our vertex normals; our uvs when the mesh has them (otherwise
-  both renderers use the barycentrics as uv);
+  both renderers use the barycentrics as uv); Gouraud meshes are named to the integrator
+  (its ``gouraud`` property), which evaluates their direct light at the vertices;
 * spheres are Mitsuba's exact ``sphere`` with ``to_world = T(c) R s`` (R the same
   rotation our uv mapping uses);
 * cameras are a Mitsuba sensor whose ``to_world`` maps its canonical frustum (or, for
@@ -132,17 +133,27 @@ def _mesh(name, md, phong: bool, bsdf):
     return mesh
 
 
-def unsupported(scene) -> str | None:
-    """Why Mitsuba cannot render this scene as we do (None when it can).
+def has_gouraud(scene) -> bool:
+    """True when some object has ``shading = "gouraud"``: only the scalar_rgb path of the
+    integrator renders those (see :mod:`.integrator`), so the reference uses scalar_rgb."""
+    return any(obj.shading == "gouraud" for obj in scene.objects)
 
-    Gouraud shading interpolates lighting computed at the vertices: no Mitsuba BSDF or
-    integrator expresses that, and a Phong stand-in would be wrong in exactly the
-    highlight Gouraud is about.  Such scenes are cross-checked against the raster engine
-    instead (tests/test_gouraud.py)."""
+
+def unsupported(scene) -> str | None:
+    """Why Mitsuba cannot render this scene as we do (None when it can), from the scene
+    alone; :func:`to_mitsuba_dict` also refuses what needs the geometry to decide
+    (``cull_backfaces`` on an open mesh).
+
+    Refused: ``cull_backfaces`` on a dielectric (rays inside it would pass its back faces;
+    Mitsuba does not cull).  Gouraud shading is *not* refused: the converter gives Gouraud
+    meshes our vertex normals and names them to the integrator, whose scalar_rgb path
+    evaluates the direct light at the vertices and interpolates it as our tracer does
+    (the llvm path refuses them, so references of such scenes are rendered with
+    scalar_rgb)."""
     for i, obj in enumerate(scene.objects):
-        if obj.shading == "gouraud":
-            return (f"objects[{i}] ({obj.name}): shading = \"gouraud\" has no Mitsuba equivalent "
-                    "(lighting interpolated from the vertices); it is validated against the raster engine")
+        if obj.cull_backfaces and scene.materials[obj.material].is_dielectric:
+            return (f"objects[{i}] ({obj.name}): cull_backfaces on a dielectric "
+                    "(rays inside it would pass its back faces) has no exact Mitsuba equivalent")
     return None
 
 
@@ -171,13 +182,10 @@ def to_mitsuba_dict(scene, geometry, width: int, height: int, spp: int = 16, see
     reason = unsupported(scene)
     if reason:
         raise UserError(f"{name}: {reason}")
+    gouraud = []  # shape ids of the Gouraud meshes, for the integrator
     for i, obj in enumerate(scene.objects):
-        mat = scene.materials[obj.material]
         key = f"obj{i:04d}"
         if obj.cull_backfaces:
-            if mat.is_dielectric:
-                raise UserError(f"{name}: objects[{i}] ({obj.name}): cull_backfaces on a dielectric "
-                                "(rays inside it would pass its back faces) has no exact Mitsuba equivalent")
             if geometry.kind[i] != KIND_SPHERE and not _closed(geometry.meshes[i].faces):
                 raise UserError(f"{name}: objects[{i}] ({obj.name}): cull_backfaces on an open mesh "
                                 "has no exact Mitsuba equivalent (Mitsuba does not cull back faces)")
@@ -192,7 +200,9 @@ def to_mitsuba_dict(scene, geometry, width: int, height: int, spp: int = 16, see
             md = geometry.meshes[i]
             if len(md.faces) == 0:
                 continue
-            d[key] = _mesh(key, md, obj.shading == "phong", bsdfs[obj.material])
+            d[key] = _mesh(key, md, obj.shading in ("phong", "gouraud"), bsdfs[obj.material])
+            if obj.shading == "gouraud":
+                gouraud.append(key)
     for k, lt in enumerate(scene.lights):
         key = f"light{k:03d}"
         if lt.type == "point":
@@ -211,6 +221,8 @@ def to_mitsuba_dict(scene, geometry, width: int, height: int, spp: int = 16, see
                                                                  up=up.tolist())}
         else:
             raise UserError(f"{name}: lights[{k}]: light type {lt.type!r} has no Mitsuba equivalent")
+    if gouraud:
+        d["integrator"]["gouraud"] = ",".join(gouraud)
     if not scene.lights:
         pass  # ambient and background only: the integrator handles no emitters
     return d

@@ -18,12 +18,26 @@ deterministically per camera ray).  JIT variants (``llvm_ad_rgb``): a vectorised
 estimator that follows one lobe, chosen in proportion to its weight (unbiased for the
 same tree).  Only the pixel position is random in scalar mode: the box-filtered pixel
 integral is the same one our stratified sampler estimates.
+
+Gouraud meshes (their shape ids in the ``gouraud`` property, comma separated, as the
+converter sets it) are rendered by the scalar path only, exactly as our tracer does: at a
+hit, the direct light is evaluated at the triangle's three vertices (``mesh.face_indices``,
+``vertex_position``, ``vertex_normal`` times the hit's side sign; the light kept when above
+that normal and the viewer-facing geometric normal), each with Mitsuba's emitter sampling
+from an interaction at the vertex and a shadow ray from the vertex offset along the face
+normal, with the shaded ray's view direction for all three; the diffuse part ``D`` and
+the Phong part ``S`` are interpolated by the barycentrics of the hit and the radiance is
+``k_d(hit) D + k_s S``.  Ambient and the delta lobes are evaluated at the hit as usual.
+The vectorised path refuses Gouraud shapes (the reference chooses ``scalar_rgb``).
 """
 
 from __future__ import annotations
 
+import math
+
 import drjit as dr
 import mitsuba as mi
+import numpy as np
 
 from .. import config
 from .bsdf import NAME as BSDF_NAME
@@ -46,6 +60,11 @@ class WhittedIntegrator(mi.SamplingIntegrator):
         self.ambient = _vec3(props, "ambient")
         self.cutoff = float(props.get("weight_cutoff", config.WEIGHT_CUTOFF))
         self.scalar = not dr.is_jit_v(mi.Float)
+        g = str(props.get("gouraud", "")) if ("gouraud" in props) else ""
+        self.gouraud = frozenset(x for x in g.split(",") if x)
+        if self.gouraud and not self.scalar:
+            raise RuntimeError(f"{NAME}: Gouraud shapes ({', '.join(sorted(self.gouraud))}) are "
+                               f"only rendered by the scalar_rgb variant, not {mi.variant()}")
 
     # ---------------------------------------------------------------- scalar_rgb
     def _direct_scalar(self, scene, si, bsdf, ray_d):
@@ -65,6 +84,66 @@ class WhittedIntegrator(mi.SamplingIntegrator):
             out += f * e
         return out
 
+    def _gouraud_scalar(self, scene, si, bsdf, ray_d):
+        """Direct light at a Gouraud hit: the model at the triangle's vertices, interpolated
+        (see the module docstring and ``whitted._gouraud_direct``)."""
+        mesh = si.shape
+        idx = mesh.face_indices(si.prim_index)
+        P = [mesh.vertex_position(idx[c]) for c in range(3)]
+        N = [mesh.vertex_normal(idx[c]) for c in range(3)]
+        # barycentrics of the hit point (float64, from the stored float32 positions)
+        p0, p1, p2 = (np.array([q[0], q[1], q[2]], np.float64) for q in P)
+        hp = np.array([si.p[0], si.p[1], si.p[2]], np.float64)
+        e1, e2, ep = p1 - p0, p2 - p0, hp - p0
+        d11, d12, d22 = e1 @ e1, e1 @ e2, e2 @ e2
+        d1p, d2p = e1 @ ep, e2 @ ep
+        den = d11 * d22 - d12 * d12
+        bu = (d22 * d1p - d12 * d2p) / den
+        bv = (d11 * d2p - d12 * d1p) / den
+        wts = (1.0 - bu - bv, bu, bv)
+        # the hit's side of the shading normal, and the geometric normal towards the ray
+        nsgn = 1.0 if mi.Frame3f.cos_theta(si.wi) > 0.0 else -1.0
+        rd = np.array([ray_d[0], ray_d[1], ray_d[2]], np.float64)
+        ng = np.array([si.n[0], si.n[1], si.n[2]], np.float64)
+        if ng @ rd > 0.0:
+            ng = -ng
+        wo = -rd
+        n_exp = bsdf.n
+        spec_norm = (n_exp + 2.0) / (2.0 * math.pi)
+        D = np.zeros(3)
+        S = np.zeros(3)
+        emitters = scene.emitters()
+        for c in range(3):
+            pv = np.array([P[c][0], P[c][1], P[c][2]], np.float64)
+            nv = nsgn * np.array([N[c][0], N[c][1], N[c][2]], np.float64)
+            eps = config.RAY_EPSILON * (1.0 + float(np.max(np.abs(pv))))
+            so = pv + eps * ng
+            it = mi.Interaction3f()
+            it.p = P[c]
+            for em in emitters:
+                ds, e = em.sample_direction(it, mi.Point2f(0.5, 0.5), True)
+                E = np.array([e[0], e[1], e[2]], np.float64)
+                if E.max() <= 0.0:
+                    continue
+                l = np.array([ds.d[0], ds.d[1], ds.d[2]], np.float64)
+                l /= np.linalg.norm(l)
+                cos_i = float(nv @ l)
+                if cos_i <= 0.0 or ng @ l <= 0.0:
+                    continue
+                r = mi.Ray3f(mi.Point3f(*so), mi.Vector3f(*l))
+                if math.isfinite(ds.dist) and ds.dist < 1e30:
+                    r.maxt = float(ds.dist) - 2.0 * eps
+                if scene.ray_test(r, True):
+                    continue
+                w = wts[c] * cos_i
+                D += (w / math.pi) * E
+                rdot = float((2.0 * cos_i * nv - l) @ wo)
+                if rdot > 0.0:
+                    S += (w * spec_norm * rdot ** n_exp) * E
+        kd = bsdf.eval_kd(si, True)
+        ks = bsdf.ks
+        return mi.Color3f(*(float(kd[i]) * D[i] + float(ks[i]) * S[i] for i in range(3)))
+
     def _trace_scalar(self, scene, ray, depth, weight):
         si = scene.ray_intersect(ray, True)
         if not si.is_valid():
@@ -75,7 +154,10 @@ class WhittedIntegrator(mi.SamplingIntegrator):
         if mi.Frame3f.cos_theta(si.wi) <= 0.0 and not bsdf.backside:
             return mi.Color3f(0.0)
         L = bsdf.eval_attribute_3("ambient", si, True) * mi.Color3f(self.ambient)
-        L += self._direct_scalar(scene, si, bsdf, ray.d)
+        if self.gouraud and si.shape.id() in self.gouraud:
+            L += self._gouraud_scalar(scene, si, bsdf, ray.d)
+        else:
+            L += self._direct_scalar(scene, si, bsdf, ray.d)
         if depth >= self.max_depth or not (bsdf.has_kr or bsdf.has_kt):
             return L
         ctx = mi.BSDFContext()
