@@ -168,7 +168,15 @@ def check_mesh_basics(V, F, N):
     fn = np.cross(V[F[:, 1]] - V[F[:, 0]], V[F[:, 2]] - V[F[:, 0]])
     assert np.all(np.linalg.norm(fn, axis=1) > 0)  # no zero-area triangles
     agree = np.einsum("ij,ij->i", fn, N[F].sum(axis=1)) > 0
-    assert agree.mean() > 0.995
+    # Where a random control net folds the surface over itself, dP/du x dP/dv changes
+    # sign, and a triangle straddling the fold has corner normals on both sides (seen:
+    # (0,0,1), (0,0,1), (0,0,-1)); no winding can agree with those.  The winding property
+    # is asserted on the triangles whose three corner normals point to one side.
+    nf = N[F]
+    one_side = ((np.einsum("ij,ij->i", nf[:, 0], nf[:, 1]) > 0)
+                & (np.einsum("ij,ij->i", nf[:, 1], nf[:, 2]) > 0)
+                & (np.einsum("ij,ij->i", nf[:, 0], nf[:, 2]) > 0))
+    assert agree[one_side].mean() > 0.995
 
 
 def boundary_edges(V, F, decimals=9):
