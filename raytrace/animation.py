@@ -136,8 +136,14 @@ def frame_time(scene, frame: int) -> float:
     return 0.0 if n <= 1 else frame / (n - 1)
 
 
+def has_paths(scene) -> bool:
+    """True when the camera or an object moves along a path."""
+    return scene.camera.path is not None or any("path" in o.params for o in scene.objects)
+
+
 def scene_at(scene, frame: int):
-    """The scene as it stands at ``frame``: paths applied to the camera and objects."""
+    """The still scene at ``frame``: paths applied to the camera and objects, then removed
+    (so the result renders as it is and animating it again is a no-op)."""
     s = frame_time(scene, frame)
     cam = scene.camera
     if cam.path is not None:
@@ -148,7 +154,7 @@ def scene_at(scene, frame: int):
         right, true_up, fwd = tf.look_at_frame(pos, look, cam.up)
         dist = float(np.linalg.norm(look - pos)) if cam.type != "perspective" else cam.distance
         cam = replace(cam, position=pos, look_at=look, right=right, true_up=true_up, forward=fwd,
-                      distance=dist if cam.type != "perspective" else cam.distance)
+                      distance=dist if cam.type != "perspective" else cam.distance, path=None)
     objects = []
     for obj in scene.objects:
         p = obj.params.get("path")
@@ -159,7 +165,8 @@ def scene_at(scene, frame: int):
                 if np.linalg.norm(t) > 0:
                     m = _align_z(t) @ m
             m = tf.translate(p.position(s)) @ m
-            obj = replace(obj, transform=m)
+            params = {k: v for k, v in obj.params.items() if k != "path"}
+            obj = replace(obj, transform=m, params=params)
         objects.append(obj)
     return replace(scene, camera=cam, objects=objects)
 

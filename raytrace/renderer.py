@@ -119,10 +119,15 @@ def with_settings(scene: Scene, width: int | None = None, height: int | None = N
     """``scene`` with ``[render]`` values replaced (None keeps the scene's).
 
     A new aspect ratio keeps the camera's vertical extent (``fov`` or ``view_height``) and
-    refits the window in x; an explicit view-plane ``window`` is kept as written.  Every
-    renderer (tracer, raster preview, Mitsuba reference) sizes scenes through this.
+    refits the window in x; an explicit view-plane ``window`` is kept as written.  An
+    animated scene is taken at frame 0 (``--frames`` renders the others).  Every renderer
+    (tracer, raster preview, Mitsuba reference) prepares scenes through this.
     Raises UserError for a non-positive size or spp, or a max_depth out of range.
     """
+    from .animation import has_paths, scene_at
+
+    if has_paths(scene):
+        scene = scene_at(scene, 0)
     over = {k: v for k, v in dict(width=width, height=height, spp=spp, max_depth=max_depth).items()
             if v is not None}
     for k, v in over.items():

@@ -116,3 +116,19 @@ def test07_duration_gives_the_frame_count():
     with pytest.raises(SceneError, match=r"animation\.duration: give either frames"):
         scene_from_dict({"camera": {"type": "perspective", "position": [0, 0, 5], "look_at": [0, 0, 0]},
                          "animation": {"duration": 2.0, "frames": 3}}, "d.toml")
+
+
+def test08_an_animated_scene_renders_as_frame_0():
+    from conftest import SCENES
+    from raytrace.renderer import render
+    from raytrace.scene import load_scene
+
+    s = load_scene(SCENES / "animation.toml")
+    assert A.has_paths(s) and s.animation.frames == 49
+    still = A.scene_at(s, 0)
+    assert not A.has_paths(still)
+    a = render(s, width=32, height=24, spp=1).image
+    b = render(still, width=32, height=24, spp=1).image
+    c = render(A.scene_at(s, 30), width=32, height=24, spp=1).image
+    again = render(A.scene_at(still, 30), width=32, height=24, spp=1).image  # a still stays still
+    assert np.array_equal(a, b) and np.array_equal(a, again) and not np.array_equal(a, c)
