@@ -149,7 +149,7 @@ def parse_sweep(t, base):
     params = _curve_keys(t, len(path), "spine")
     if params["weights"] is not None:
         raise t.error("weights", "a sweep path is not rational; remove weights")
-    return {"path": path, **params, "radius": t.number("radius", lo=0.0, lo_open=True),
+    return {"spine": path, **params, "radius": t.number("radius", lo=0.0, lo_open=True),
             "caps": t.boolean("caps", False), "tolerance": _tolerance(t)}
 
 
@@ -195,8 +195,8 @@ def tessellate(obj, scene_file: str = "scene"):
                                      tolerance=_object_tolerance(obj, ctrl3), weights=p["weights"],
                                      angle=math.radians(p["angle"]))
         else:
-            v, f, n = surfaces.sweep(p["path"], kind=p["kind"], k=p["k"], knots=p["knots"], radius=p["radius"],
-                                     tolerance=_object_tolerance(obj, p["path"]), caps=p["caps"])
+            v, f, n = surfaces.sweep(p["spine"], kind=p["kind"], k=p["k"], knots=p["knots"], radius=p["radius"],
+                                     tolerance=_object_tolerance(obj, p["spine"]), caps=p["caps"])
     except ValueError as e:
         raise SceneError(scene_file, f"objects[{obj.index}]", str(e)) from None
     return v, f, None, n
