@@ -71,7 +71,7 @@ from ..scene import Scene, load_scene
 from . import whitted as W
 from .whitted import (INV_PI, M_KD, M_KS, M_N, M_KA, M_FLAGS, MF_CHECKER, MF_KA_IS_KD,
                       MF_TWOSIDED, MF_DIELECTRIC, OF_PHONG, OF_CULL, OF_GOURAUD,
-                      F_RGB, F_A, F_Z, F_N, F_ALBEDO, N_CHANNELS, _checker, _light_sample,
+                      F_RGB, F_A, F_Z, F_N, F_ALBEDO, N_CHANNELS, _checker, light_facing, phong_lobe,
                       _surface_uv)
 
 #: UV-sphere resolution (longitude, latitude segments) for exact spheres.
@@ -162,25 +162,19 @@ def _local_light(lights, px, py, pz, nx, ny, nz, gx, gy, gz, wox, woy, woz, shin
     the tracer's BRDF; a light counts where both N.L > 0 and N_g.L > 0 (as the tracer)."""
     dr = dg = db = 0.0
     sr = sg = sb = 0.0
-    spec_norm = (shin + 2.0) * (0.5 * INV_PI)
     for k in range(lights.shape[0]):
-        lx, ly, lz, _dist, er, eg, eb = _light_sample(lights, k, px, py, pz)
-        if er <= 0.0 and eg <= 0.0 and eb <= 0.0:
-            continue
-        cos_i = nx * lx + ny * ly + nz * lz
-        if cos_i <= 0.0 or gx * lx + gy * ly + gz * lz <= 0.0:
+        ok, lx, ly, lz, _dist, er, eg, eb, cos_i = light_facing(lights, k, px, py, pz, nx, ny, nz,
+                                                                gx, gy, gz)
+        if not ok:
             continue
         dr += INV_PI * er * cos_i
         dg += INV_PI * eg * cos_i
         db += INV_PI * eb * cos_i
         if has_spec:
-            rdot = (2.0 * cos_i * nx - lx) * wox + (2.0 * cos_i * ny - ly) * woy \
-                + (2.0 * cos_i * nz - lz) * woz
-            if rdot > 0.0:
-                fs = spec_norm * rdot ** shin
-                sr += fs * er * cos_i
-                sg += fs * eg * cos_i
-                sb += fs * eb * cos_i
+            fs = phong_lobe(cos_i, nx, ny, nz, lx, ly, lz, wox, woy, woz, shin)
+            sr += fs * er * cos_i
+            sg += fs * eg * cos_i
+            sb += fs * eb * cos_i
     return dr, dg, db, sr, sg, sb
 
 

@@ -255,6 +255,26 @@ def _record(rec, rec_idx, row, ox, oy, oz, dx, dy, dz, tfar, kind):
 
 # ------------------------------------------------------------------ direct light
 @njit(cache=True, inline="always", error_model="numpy")
+def light_facing(lights, k, px, py, pz, nx, ny, nz, gx, gy, gz):
+    """Light k as seen from p with unit shading normal n and geometric normal g (viewer's
+    side): (lights p, lx, ly, lz, dist, E rgb, cos_i).  ``lights p`` is False when the light
+    sends nothing or lies below either normal (then no shadow ray is needed)."""
+    lx, ly, lz, dist, er, eg, eb = _light_sample(lights, k, px, py, pz)
+    cos_i = nx * lx + ny * ly + nz * lz
+    ok = (er > 0.0 or eg > 0.0 or eb > 0.0) and cos_i > 0.0 and gx * lx + gy * ly + gz * lz > 0.0
+    return ok, lx, ly, lz, dist, er, eg, eb, cos_i
+
+
+@njit(cache=True, inline="always", error_model="numpy")
+def phong_lobe(cos_i, nx, ny, nz, lx, ly, lz, wox, woy, woz, shin):
+    """The normalised Phong lobe (n + 2) / (2 pi) max(0, R . wo)^n, R = 2 (N.L) N - L."""
+    rdot = (2.0 * cos_i * nx - lx) * wox + (2.0 * cos_i * ny - ly) * woy + (2.0 * cos_i * nz - lz) * woz
+    if rdot > 0.0:
+        return (shin + 2.0) * (0.5 * INV_PI) * rdot ** shin
+    return 0.0
+
+
+@njit(cache=True, inline="always", error_model="numpy")
 def _direct_light(scene, f, u, has_cull, kind, face0, oflags, fnormals, spheres, lights,
                   px, py, pz, nx, ny, nz, gx, gy, gz, wox, woy, woz, shin, has_spec,
                   counts, row, depth, dcounts, rec, rec_idx):
@@ -270,15 +290,12 @@ def _direct_light(scene, f, u, has_cull, kind, face0, oflags, fnormals, spheres,
     profiling = dcounts.shape[0] > 0
     dr = dg = db = sr = sg = sb = 0.0
     nsh = 0
-    spec_norm = (shin + 2.0) * (0.5 * INV_PI)
     eps = RAY_EPSILON * (1.0 + max(abs(px), abs(py), abs(pz)))
     sox, soy, soz = px + eps * gx, py + eps * gy, pz + eps * gz
     for k in range(lights.shape[0]):
-        lx, ly, lz, dist, er, eg, eb = _light_sample(lights, k, px, py, pz)
-        if er <= 0.0 and eg <= 0.0 and eb <= 0.0:
-            continue
-        cos_i = nx * lx + ny * ly + nz * lz
-        if cos_i <= 0.0 or gx * lx + gy * ly + gz * lz <= 0.0:
+        ok, lx, ly, lz, dist, er, eg, eb, cos_i = light_facing(lights, k, px, py, pz, nx, ny, nz,
+                                                               gx, gy, gz)
+        if not ok:
             continue
         counts[K_SHADOW] += 1
         if profiling:
@@ -294,13 +311,10 @@ def _direct_light(scene, f, u, has_cull, kind, face0, oflags, fnormals, spheres,
         dg += INV_PI * eg * cos_i
         db += INV_PI * eb * cos_i
         if has_spec:
-            rdot = (2.0 * cos_i * nx - lx) * wox + (2.0 * cos_i * ny - ly) * woy \
-                + (2.0 * cos_i * nz - lz) * woz
-            if rdot > 0.0:
-                fs = spec_norm * rdot ** shin
-                sr += fs * er * cos_i
-                sg += fs * eg * cos_i
-                sb += fs * eb * cos_i
+            fs = phong_lobe(cos_i, nx, ny, nz, lx, ly, lz, wox, woy, woz, shin)
+            sr += fs * er * cos_i
+            sg += fs * eg * cos_i
+            sb += fs * eb * cos_i
     return dr, dg, db, sr, sg, sb, nsh
 
 
