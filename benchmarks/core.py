@@ -22,6 +22,7 @@ import tempfile
 import time
 from pathlib import Path
 
+import numba
 import numpy as np
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -40,14 +41,14 @@ def bench_scene(path, width, height, spp, repeat):
     rec = render(res.scene, prepared=prep, record=first.rays_per_row).rays_traced
     assert len(rec) == first.rays, (len(rec), first.rays)
     chunks = np.zeros(64, np.int64)
-    replay_embree(prep.embree.handle, rec[:1], chunks)  # compile
+    replay_embree(prep.embree.handle, rec[:1], chunks, numba.get_num_threads())  # compile
     # Alternate the two measurements so that drift in machine speed hits both alike.
     best, t_embree = first, float("inf")
     for _ in range(repeat):
         r = render(res.scene, prepared=prep)
         if r.timings["trace"] < best.timings["trace"]:
             best = r
-        t_embree = min(t_embree, _timed(replay_embree, prep.embree.handle, rec, chunks))
+        t_embree = min(t_embree, _timed(replay_embree, prep.embree.handle, rec, chunks, numba.get_num_threads()))
     rps = best.rays / best.timings["trace"]
     eps = len(rec) / t_embree
     c = best.counts
@@ -90,8 +91,6 @@ def main():
     ap.add_argument("--spp", type=int, default=4)
     ap.add_argument("--repeat", type=int, default=10)
     a = ap.parse_args()
-    import numba
-
     print(f"machine: {platform.processor() or platform.machine()}, {os.cpu_count()} cores, "
           f"numba {numba.__version__} ({numba.config.NUMBA_NUM_THREADS} threads), python {platform.python_version()}")
     for s in a.scenes:

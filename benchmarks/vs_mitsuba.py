@@ -172,6 +172,7 @@ def quality(args):
 
 
 def throughput(args):
+    import numba
     import trimesh
 
     from raytrace.integrators.whitted import replay_embree
@@ -206,11 +207,11 @@ def throughput(args):
             hit = float(warm.aovs["alpha"].mean())
             rec = render(warm.scene, prepared=prep, record=warm.rays_per_row).rays_traced
             chunks = np.zeros(64, np.int64)
-            replay_embree(prep.embree.handle, rec[:1], chunks)
+            replay_embree(prep.embree.handle, rec[:1], chunks, numba.get_num_threads())
             t_e = float("inf")
             for _ in range(args.repeat):
                 t0 = time.perf_counter()
-                replay_embree(prep.embree.handle, rec, chunks)
+                replay_embree(prep.embree.handle, rec, chunks, numba.get_num_threads())
                 t_e = min(t_e, time.perf_counter() - t0)
             del rec
             m = mi_res[str(spp)]

@@ -17,5 +17,7 @@ WEIGHT_CUTOFF = 1e-4
 MAX_DEPTH_LIMIT = 64
 
 #: Rows per kernel call: the progress bar advances between calls.  Each call costs
-#: one thread-pool dispatch (~20 us); 16 rows keep that far below 1 % of a render.
-ROWS_PER_CHUNK = 16
+#: one thread-pool dispatch (~20 us) and ends with the threads waiting for the slowest;
+#: the rows of a call are dealt to the threads in turn (see renderer.render), which
+#: balances them, so 64 rows lose little to either.
+ROWS_PER_CHUNK = 64

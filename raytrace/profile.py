@@ -245,14 +245,16 @@ def _machine() -> dict:
 
 
 def _replay(handle, rec: np.ndarray, repeat: int) -> float:
+    import numba
+
     from .integrators.whitted import replay_embree
 
     chunks = np.zeros(64, np.int64)
-    replay_embree(handle, rec[:1], chunks)  # compile or cache load, untimed
+    replay_embree(handle, rec[:1], chunks, numba.get_num_threads())  # compile or cache load, untimed
     best = float("inf")
     for _ in range(max(1, repeat)):
         t = time.perf_counter()
-        replay_embree(handle, rec, chunks)
+        replay_embree(handle, rec, chunks, numba.get_num_threads())
         best = min(best, time.perf_counter() - t)
     return best
 

@@ -10,6 +10,7 @@ import time
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 
+import numba
 import numpy as np
 
 from . import camera as cam_mod
@@ -102,6 +103,7 @@ class Prepared:
             flags.append(fl)
         self.oflags = np.array(flags or [0], np.int64)
         self.has_cull = bool(any(o.cull_backfaces for o in scene.objects))
+        self.has_gouraud = bool(any(o.shading == "gouraud" for o in scene.objects))
         self.lights = W.pack_lights(scene)
         self.timings = {"geometry": t1 - t0, "accel": t2 - t1}
 
@@ -181,18 +183,27 @@ def render(scene, width: int | None = None, height: int | None = None, spp: int 
         rec = np.zeros((0, 8), np.float32)
         rec_idx = np.zeros(H, np.int64)
     dcounts = np.zeros((H, rs.max_depth + 2, W.N_COUNTERS) if profile else (0, 0, 0), np.int64)
-    args = (nx_s, ny_s, rs.seed, rs.jitter, rs.max_depth, cam, bg, amb, prep.has_cull,
+    # the code paths this render needs, compiled in as a constant (see W._render_rows)
+    variant = W.KernelVariant(
+        (W.V_RECORD if record is not None else 0) | (W.V_PROFILE if profile else 0)
+        | (W.V_CULL if prep.has_cull else 0) | (W.V_GOURAUD if prep.has_gouraud else 0))
+    args = (nx_s, ny_s, rs.seed, rs.jitter, rs.max_depth, cam, bg, amb, variant,
             prep.geo_args(), prep.mats, prep.lights, film, counts, rec, rec_idx, dcounts)
     # Compile, or load from numba's cache, before the clock for tracing starts.
     t_compile = time.perf_counter()
     W._render_rows(prep.embree.handle, np.zeros(0, np.int64), Wd, H, *args)
     t_trace = time.perf_counter()
     chunk = config.ROWS_PER_CHUNK
+    n_threads = numba.get_num_threads()
     for r0 in range(0, H, chunk):
         rows = np.arange(r0, min(H, r0 + chunk), dtype=np.int64)
+        # prange gives each thread a contiguous block of the array: deal the rows out in
+        # turn instead (thread t gets rows r0 + t, r0 + t + n_threads, ...), so that every
+        # thread gets a like share of a costly image region (measured: 2-3 % faster).
+        rows = np.concatenate([rows[t::n_threads] for t in range(n_threads)])
         W._render_rows(prep.embree.handle, rows, Wd, H, *args)
         if progress is not None:
-            progress(int(rows[-1]) + 1, H)
+            progress(min(H, r0 + chunk), H)
     t_end = time.perf_counter()
     tot = counts.sum(axis=0)
     counts_d = {"camera": int(tot[W.K_CAMERA]), "shadow": int(tot[W.K_SHADOW]),

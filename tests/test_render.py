@@ -130,3 +130,29 @@ def test10_public_api_returns_the_image_array():
     data = {"camera": {"type": "orthographic", "position": [0, 0, 5], "look_at": [0, 0, 0], "view_height": 2},
             "render": {"width": 4, "height": 4, "spp": 1, "background": [0.25, 0.5, 1.0]}}
     assert np.allclose(raytrace.render(data), [0.25, 0.5, 1.0])
+
+
+def test11_kernel_variants_and_thread_dealing_change_nothing_but_speed():
+    """The recording and profiling kernels (compiled variants) trace the same rays and make
+    the same film as a plain render, and dealing rows to one thread or two gives the same
+    film, so no row is lost or rendered twice."""
+    import numba
+
+    s = load_scene(SCENES / "whitted.toml")
+    kw = dict(width=40, height=70, spp=4)  # 70 rows: two kernel calls, an odd last chunk
+    plain = render(s, **kw)
+    rec = render(s, record=plain.rays_per_row, **kw)
+    prof = render(s, profile=True, **kw)
+    assert plain.counts["camera"] == 40 * 70 * 4
+    assert np.all(plain.aovs["rays"] >= 4)  # every pixel of every row traced its camera rays
+    assert np.array_equal(plain.film, rec.film) and np.array_equal(plain.film, prof.film)
+    assert len(rec.rays_traced) == plain.rays  # every ray recorded, once
+    assert int(prof.depth_counts[:, :4].sum()) == plain.rays
+    n = numba.get_num_threads()
+    try:
+        numba.set_num_threads(1)
+        one = render(s, **kw)
+    finally:
+        numba.set_num_threads(n)
+    assert np.array_equal(plain.film, one.film)
+    assert plain.counts == one.counts

@@ -44,7 +44,8 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from numba import njit, prange
+from numba import njit, prange, types
+from numba.extending import typeof_impl
 
 from .. import config
 from ..accel.embree import INVALID_GEOMETRY_ID, intersect, occluded, ray_buffer
@@ -53,8 +54,9 @@ from ..geometry import KIND_SPHERE, UV_BARYCENTRIC, UV_SPHERE
 
 # ------------------------------------------------------------------ packed layouts
 # materials: (n_mat, MAT_WORDS) float64
-M_KD, M_KS, M_N, M_KA, M_KR, M_KT, M_IOR, M_FLAGS, M_C0, M_C1, M_CS = 0, 3, 6, 7, 10, 13, 16, 17, 18, 21, 24
-MAT_WORDS = 25
+M_KD, M_KS, M_N, M_KA, M_KR, M_KT, M_IOR, M_FLAGS, M_C0, M_C1, M_CS, M_INV_IOR = (
+    0, 3, 6, 7, 10, 13, 16, 17, 18, 21, 24, 25)
+MAT_WORDS = 26
 MF_FRESNEL, MF_TWOSIDED, MF_DIELECTRIC, MF_CHECKER, MF_KA_IS_KD = 1, 2, 4, 8, 16
 # lights: (n_light, LIGHT_WORDS) float64
 L_TYPE, L_POS, L_I, L_DIR, L_COSCUT, L_CUT, L_INVTRANS, L_COSBEAM = 0, 1, 4, 7, 10, 11, 12, 13
@@ -65,6 +67,8 @@ OF_PHONG, OF_CULL, OF_GOURAUD = 1, 2, 4
 # per-row counters: (height, N_COUNTERS) int64
 K_CAMERA, K_SHADOW, K_REFLECT, K_REFRACT, K_PRUNED = 0, 1, 2, 3, 4
 N_COUNTERS = 5
+# kernel variants: a bit mask, compiled as a constant (see _render_rows and KernelVariant)
+V_RECORD, V_PROFILE, V_CULL, V_GOURAUD = 1, 2, 4, 8
 # film channels: (height, width, N_CHANNELS) float32
 F_RGB, F_A, F_Z, F_N, F_ALBEDO, F_DEPTH, F_RAYS = 0, 3, 4, 5, 8, 11, 12
 N_CHANNELS = 13
@@ -74,6 +78,18 @@ CHANNEL_NAMES = ("R", "G", "B", "A", "Z", "N.X", "N.Y", "N.Z",
 INV_PI = 1.0 / math.pi
 RAY_EPSILON = config.RAY_EPSILON
 WEIGHT_CUTOFF = config.WEIGHT_CUTOFF
+
+
+class KernelVariant(int):
+    """A kernel-variant bit mask (V_RECORD | V_PROFILE | V_CULL | V_GOURAUD) that numba
+    types as its literal value, so each mask compiles (and caches) its own kernel with
+    the unused code paths removed as dead code.  A plain ``int`` would be a run-time
+    value, and every path would be compiled into every render."""
+
+
+@typeof_impl.register(KernelVariant)
+def _typeof_kernel_variant(val, c):
+    return types.IntegerLiteral(int(val))
 
 
 # ------------------------------------------------------------------ small kernels
@@ -87,11 +103,19 @@ def _hash(x):
 
 
 @njit(cache=True, inline="always", error_model="numpy")
-def _uniform(seed, pixel, sample, dim):
-    """Deterministic uniform [0, 1) for (seed, pixel, sample, dimension)."""
-    h = _hash(np.uint64(seed) ^ _hash(np.uint64(pixel) * np.uint64(0x100000001B3)
-                                     ^ _hash(np.uint64(sample) * np.uint64(4) + np.uint64(dim))))
-    return (h >> np.uint64(11)) * (1.0 / 9007199254740992.0)
+def _pixel_key(seed, pixel):
+    """The random stream key of one pixel, for :func:`_jitter`."""
+    return _hash(np.uint64(seed) ^ _hash(np.uint64(pixel) * np.uint64(0x100000001B3)))
+
+
+@njit(cache=True, inline="always", error_model="numpy")
+def _jitter(key, sample):
+    """Two deterministic uniforms in [0, 1) for sample ``sample`` of the pixel whose
+    :func:`_pixel_key` is ``key``: the high and low 32 bits of output ``sample`` of the
+    SplitMix64 stream started at ``key`` (one hash per sample, not one per dimension)."""
+    h = _hash(key + np.uint64(sample) * np.uint64(0x9E3779B97F4A7C15))
+    return ((h >> np.uint64(32)) * (1.0 / 4294967296.0),
+            (h & np.uint64(0xFFFFFFFF)) * (1.0 / 4294967296.0))
 
 
 @njit(cache=True, inline="always", error_model="numpy")
@@ -101,13 +125,23 @@ def fresnel_dielectric(cos_i, eta):
     cos_i : cosine of the incident angle, in (0, 1].  eta : n_t / n_i.
     Returns (F, cos_t); cos_t = 0 and F = 1 under total internal reflection.
     """
-    sin2_t = (1.0 - cos_i * cos_i) / (eta * eta)
+    return _fresnel(cos_i, eta, 1.0 / eta)
+
+
+@njit(cache=True, inline="always", error_model="numpy")
+def _fresnel(cos_i, eta, inv_eta):
+    """:func:`fresnel_dielectric` given ``inv_eta = 1 / eta`` too (the ray tree keeps
+    both, so that a glass hit costs one division, not five)."""
+    sin2_t = (1.0 - cos_i * cos_i) * (inv_eta * inv_eta)
     if sin2_t >= 1.0:
         return 1.0, 0.0
     cos_t = math.sqrt(1.0 - sin2_t)
-    rs = (cos_i - eta * cos_t) / (cos_i + eta * cos_t)
-    rp = (eta * cos_i - cos_t) / (eta * cos_i + cos_t)
-    return 0.5 * (rs * rs + rp * rp), cos_t
+    # rs = (cos_i - eta cos_t) / (cos_i + eta cos_t), rp = (eta cos_i - cos_t) / (eta cos_i
+    # + cos_t), over their common denominator: one division instead of two.
+    a, b = cos_i + eta * cos_t, eta * cos_i + cos_t
+    ns, np_ = (cos_i - eta * cos_t) * b, (eta * cos_i - cos_t) * a
+    den = a * b
+    return 0.5 * (ns * ns + np_ * np_) / (den * den), cos_t
 
 
 @njit(cache=True, inline="always", error_model="numpy")
@@ -115,7 +149,12 @@ def refract_direction(dx, dy, dz, nx, ny, nz, cos_i, cos_t, eta):
     """Snell refraction of unit direction d at unit normal n (n on the incident side,
     cos_i = -d.n > 0), with eta = n_t / n_i and cos_t from :func:`fresnel_dielectric`:
     ``t = d / eta + (cos_i / eta - cos_t) n`` (unit length)."""
-    inv_eta = 1.0 / eta
+    return _refract(dx, dy, dz, nx, ny, nz, cos_i, cos_t, 1.0 / eta)
+
+
+@njit(cache=True, inline="always", error_model="numpy")
+def _refract(dx, dy, dz, nx, ny, nz, cos_i, cos_t, inv_eta):
+    """:func:`refract_direction` given ``inv_eta = 1 / eta``."""
     k = cos_i * inv_eta - cos_t
     return dx * inv_eta + k * nx, dy * inv_eta + k * ny, dz * inv_eta + k * nz
 
@@ -123,10 +162,20 @@ def refract_direction(dx, dy, dz, nx, ny, nz, cos_i, cos_t, eta):
 @njit(cache=True, inline="always", error_model="numpy")
 def _checker(mats, m, u, v):
     s = mats[m, M_CS]
-    a = (u * s - math.floor(u * s)) > 0.5
-    b = (v * s - math.floor(v * s)) > 0.5
+    # np.floor, not math.floor: numba's math.floor returns an int64 (a round trip).
+    a = (u * s - np.floor(u * s)) > 0.5
+    b = (v * s - np.floor(v * s)) > 0.5
     o = M_C0 if a == b else M_C1
     return mats[m, o], mats[m, o + 1], mats[m, o + 2]
+
+
+@njit(cache=True, inline="always", error_model="numpy")
+def _face(face0, faces, g, prim):
+    """Row of hit triangle ``prim`` of object ``g`` in the flat face arrays, and its three
+    vertex rows, as unsigned integers (numba then skips the negative-index wraparound
+    on every array load that uses them)."""
+    fi = np.uint64(face0[g]) + np.uint64(prim)
+    return fi, np.uint64(faces[fi, 0]), np.uint64(faces[fi, 1]), np.uint64(faces[fi, 2])
 
 
 @njit(cache=True, inline="always", error_model="numpy")
@@ -135,12 +184,13 @@ def _surface(g, prim, bu, bv, ox, oy, oz, dx, dy, dz, t,
     """Hit point, unit geometric normal and unit shading normal of a hit."""
     if kind[g] == KIND_SPHERE:
         cx, cy, cz, r = spheres[g, 0], spheres[g, 1], spheres[g, 2], spheres[g, 3]
-        qx, qy, qz = ox + t * dx - cx, oy + t * dy - cy, oz + t * dz - cz
-        inv = 1.0 / math.sqrt(qx * qx + qy * qy + qz * qz)
-        nx, ny, nz = qx * inv, qy * inv, qz * inv
-        return cx + r * nx, cy + r * ny, cz + r * nz, nx, ny, nz, nx, ny, nz
-    fi = face0[g] + prim
-    i0, i1, i2 = faces[fi, 0], faces[fi, 1], faces[fi, 2]
+        # p = o + t d from Embree's float32 t is within ~1e-7 relative of the sphere, so
+        # (p - c) / r is unit to that accuracy (no square root on the critical path).
+        px, py, pz = ox + t * dx, oy + t * dy, oz + t * dz
+        inv = 1.0 / r
+        nx, ny, nz = (px - cx) * inv, (py - cy) * inv, (pz - cz) * inv
+        return px, py, pz, nx, ny, nz, nx, ny, nz
+    fi, i0, i1, i2 = _face(face0, faces, g, prim)
     w0 = 1.0 - bu - bv
     px = w0 * verts[i0, 0] + bu * verts[i1, 0] + bv * verts[i2, 0]
     py = w0 * verts[i0, 1] + bu * verts[i1, 1] + bv * verts[i2, 1]
@@ -173,8 +223,7 @@ def _surface_uv(g, prim, bu, bv, nx, ny, nz, face0, uvmode, uvs, faces, spheres)
         return phi * (0.5 * INV_PI), math.acos(min(1.0, max(-1.0, lz))) * INV_PI
     if uvmode[g] == UV_BARYCENTRIC:
         return bu, bv
-    fi = face0[g] + prim
-    i0, i1, i2 = faces[fi, 0], faces[fi, 1], faces[fi, 2]
+    fi, i0, i1, i2 = _face(face0, faces, g, prim)
     w0 = 1.0 - bu - bv
     return (w0 * uvs[i0, 0] + bu * uvs[i1, 0] + bv * uvs[i2, 0],
             w0 * uvs[i0, 1] + bu * uvs[i1, 1] + bv * uvs[i2, 1])
@@ -200,7 +249,7 @@ def _closest(scene, f, u, ox, oy, oz, dx, dy, dz, tfar, has_cull,
                 ndy = oy + t * dy - spheres[g, 1]
                 ndz = oz + t * dz - spheres[g, 2]
             else:
-                fi = face0[g] + prim
+                fi = np.uint64(face0[g]) + np.uint64(prim)
                 ndx, ndy, ndz = fnormals[fi, 0], fnormals[fi, 1], fnormals[fi, 2]
             if dx * ndx + dy * ndy + dz * ndz > 0.0:
                 tnear = t + RAY_EPSILON * (1.0 + t)
@@ -219,29 +268,6 @@ def _blocked(scene, f, u, ox, oy, oz, dx, dy, dz, tfar, has_cull,
     return g != INVALID_GEOMETRY_ID
 
 
-@njit(cache=True, inline="always", error_model="numpy")
-def _light_sample(lights, k, px, py, pz):
-    """Direction to light k (unit), distance (inf for directional), incident (E_r, E_g, E_b)."""
-    lt = lights[k, L_TYPE]
-    if lt == LT_DIRECTIONAL:
-        return (-lights[k, L_DIR], -lights[k, L_DIR + 1], -lights[k, L_DIR + 2], np.inf,
-                lights[k, L_I], lights[k, L_I + 1], lights[k, L_I + 2])
-    wx, wy, wz = lights[k, L_POS] - px, lights[k, L_POS + 1] - py, lights[k, L_POS + 2] - pz
-    d2 = wx * wx + wy * wy + wz * wz
-    dist = math.sqrt(d2)
-    wx, wy, wz = wx / dist, wy / dist, wz / dist
-    scale = 1.0 / d2
-    if lt == LT_SPOT:
-        # Mitsuba 3 spot: full inside beam_width, linear in angle to 0 at cutoff_angle.
-        cos_t = -(wx * lights[k, L_DIR] + wy * lights[k, L_DIR + 1] + wz * lights[k, L_DIR + 2])
-        if cos_t <= lights[k, L_COSCUT]:
-            scale = 0.0
-        elif cos_t < lights[k, L_COSBEAM]:
-            scale *= (lights[k, L_CUT] - math.acos(min(1.0, cos_t))) * lights[k, L_INVTRANS]
-    return (wx, wy, wz, dist, lights[k, L_I] * scale, lights[k, L_I + 1] * scale,
-            lights[k, L_I + 2] * scale)
-
-
 # ------------------------------------------------------------------ the ray tree
 @njit(cache=True, inline="always", error_model="numpy")
 def _record(rec, rec_idx, row, ox, oy, oz, dx, dy, dz, tfar, kind):
@@ -257,12 +283,40 @@ def _record(rec, rec_idx, row, ox, oy, oz, dx, dy, dz, tfar, kind):
 @njit(cache=True, inline="always", error_model="numpy")
 def light_facing(lights, k, px, py, pz, nx, ny, nz, gx, gy, gz):
     """Light k as seen from p with unit shading normal n and geometric normal g (viewer's
-    side): (lights p, lx, ly, lz, dist, E rgb, cos_i).  ``lights p`` is False when the light
-    sends nothing or lies below either normal (then no shadow ray is needed)."""
-    lx, ly, lz, dist, er, eg, eb = _light_sample(lights, k, px, py, pz)
-    cos_i = nx * lx + ny * ly + nz * lz
-    ok = (er > 0.0 or eg > 0.0 or eb > 0.0) and cos_i > 0.0 and gx * lx + gy * ly + gz * lz > 0.0
-    return ok, lx, ly, lz, dist, er, eg, eb, cos_i
+    side): (lights p, lx, ly, lz, dist, E rgb, cos_i) with (lx, ly, lz) the unit direction
+    to the light, dist its distance (inf for directional) and E the irradiance it sends
+    at normal incidence: point ``I / r^2``, spot ``I falloff / r^2`` (Mitsuba 3's falloff),
+    directional ``E``.  ``lights p`` is False when the light sends nothing or lies below
+    either normal (then no shadow ray is needed, and the other values are meaningless).
+
+    The two facing tests use the unnormalised direction (the same signs), so the branch
+    on them does not wait for the square root and the division.
+    """
+    lt = lights[k, L_TYPE]
+    er, eg, eb = lights[k, L_I], lights[k, L_I + 1], lights[k, L_I + 2]
+    if lt == LT_DIRECTIONAL:
+        lx, ly, lz = -lights[k, L_DIR], -lights[k, L_DIR + 1], -lights[k, L_DIR + 2]
+        cos_i = nx * lx + ny * ly + nz * lz
+        ok = (er > 0.0 or eg > 0.0 or eb > 0.0) and cos_i > 0.0 and gx * lx + gy * ly + gz * lz > 0.0
+        return ok, lx, ly, lz, np.inf, er, eg, eb, cos_i
+    wx, wy, wz = lights[k, L_POS] - px, lights[k, L_POS + 1] - py, lights[k, L_POS + 2] - pz
+    nw = nx * wx + ny * wy + nz * wz
+    if not (nw > 0.0 and gx * wx + gy * wy + gz * wz > 0.0):
+        return False, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0
+    dist = math.sqrt(wx * wx + wy * wy + wz * wz)
+    inv = 1.0 / dist
+    lx, ly, lz = wx * inv, wy * inv, wz * inv
+    scale = inv * inv
+    if lt == LT_SPOT:
+        # Mitsuba 3 spot: full inside beam_width, linear in angle to 0 at cutoff_angle.
+        cos_t = -(lx * lights[k, L_DIR] + ly * lights[k, L_DIR + 1] + lz * lights[k, L_DIR + 2])
+        if cos_t <= lights[k, L_COSCUT]:
+            scale = 0.0
+        elif cos_t < lights[k, L_COSBEAM]:
+            scale *= (lights[k, L_CUT] - math.acos(min(1.0, cos_t))) * lights[k, L_INVTRANS]
+    er, eg, eb = er * scale, eg * scale, eb * scale
+    ok = er > 0.0 or eg > 0.0 or eb > 0.0
+    return ok, lx, ly, lz, dist, er, eg, eb, nw * inv
 
 
 @njit(cache=True, inline="always", error_model="numpy")
@@ -275,7 +329,7 @@ def phong_lobe(cos_i, nx, ny, nz, lx, ly, lz, wox, woy, woz, shin):
 
 
 @njit(cache=True, inline="always", error_model="numpy")
-def _direct_light(scene, f, u, has_cull, kind, face0, oflags, fnormals, spheres, lights,
+def _direct_light(scene, f, u, variant, kind, face0, oflags, fnormals, spheres, lights,
                   px, py, pz, nx, ny, nz, gx, gy, gz, wox, woy, woz, shin, has_spec,
                   counts, row, depth, dcounts, rec, rec_idx):
     """Direct light at point p with unit shading normal n and geometric normal g (both on
@@ -284,10 +338,12 @@ def _direct_light(scene, f, u, has_cull, kind, face0, oflags, fnormals, spheres,
     Returns (D rgb, S rgb, shadow rays) such that the reflected radiance is
     ``k_d D + k_s S``: ``D = sum E cos(theta_i) / pi`` and
     ``S = sum (n + 2) / (2 pi) max(0, R . wo)^n E cos(theta_i)`` over the unoccluded lights.
-    A light below either normal does not light the point.
+    A light below either normal does not light the point.  ``variant``: as in
+    :func:`_render_rows`.
     """
-    recording = rec.shape[0] > 0
-    profiling = dcounts.shape[0] > 0
+    recording = (variant & V_RECORD) != 0
+    profiling = (variant & V_PROFILE) != 0
+    has_cull = (variant & V_CULL) != 0
     dr = dg = db = sr = sg = sb = 0.0
     nsh = 0
     eps = RAY_EPSILON * (1.0 + max(abs(px), abs(py), abs(pz)))
@@ -320,7 +376,7 @@ def _direct_light(scene, f, u, has_cull, kind, face0, oflags, fnormals, spheres,
 
 # ------------------------------------------------------------------ Gouraud
 @njit(cache=True, error_model="numpy")
-def _gouraud_direct(scene, f, u, has_cull, kind, face0, oflags, verts, vnormals, faces,
+def _gouraud_direct(scene, f, u, variant, kind, face0, oflags, verts, vnormals, faces,
                     fnormals, spheres, lights, fi, bu, bv, nsgn, gx, gy, gz, wox, woy, woz,
                     shin, has_spec, counts, row, depth, dcounts, rec, rec_idx):
     """Direct light of a Gouraud hit on face ``fi``: :func:`_direct_light` evaluated at
@@ -336,7 +392,7 @@ def _gouraud_direct(scene, f, u, has_cull, kind, face0, oflags, verts, vnormals,
         wgt = 1.0 - bu - bv if c == 0 else (bu if c == 1 else bv)
         vi = faces[fi, c]
         vdr, vdg, vdb, vsr, vsg, vsb, vn = _direct_light(
-            scene, f, u, has_cull, kind, face0, oflags, fnormals, spheres, lights,
+            scene, f, u, variant, kind, face0, oflags, fnormals, spheres, lights,
             verts[vi, 0], verts[vi, 1], verts[vi, 2],
             nsgn * vnormals[vi, 0], nsgn * vnormals[vi, 1], nsgn * vnormals[vi, 2],
             gx, gy, gz, wox, woy, woz, shin, has_spec, counts, row, depth, dcounts, rec, rec_idx)
@@ -351,7 +407,7 @@ def _gouraud_direct(scene, f, u, has_cull, kind, face0, oflags, verts, vnormals,
 
 
 @njit(cache=True, inline="always", error_model="numpy")
-def _trace_sample(scene, f, u, prays, phits, k, max_depth, env, has_cull,
+def _trace_sample(scene, f, u, prays, phits, k, max_depth, env, variant,
                   kind, face0, uvmode, omat, oflags, verts, vnormals, uvs, faces, fnormals, spheres,
                   mats, lights, stack, istack, counts, row, aov, rec, rec_idx, dcounts):
     """Radiance along camera ray ``prays[k]`` (origin xyz, direction xyz), whose closest
@@ -373,8 +429,9 @@ def _trace_sample(scene, f, u, prays, phits, k, max_depth, env, has_cull,
     empty, counts rays by tree depth and kind (profiling; pruned branches at the depth
     they would have had).  Returns (r, g, b, deepest depth reached, rays traced).
     """
-    recording = rec.shape[0] > 0
-    profiling = dcounts.shape[0] > 0
+    recording = (variant & V_RECORD) != 0
+    profiling = (variant & V_PROFILE) != 0
+    has_cull = (variant & V_CULL) != 0
     ox, oy, oz, dx, dy, dz = prays[k, 0], prays[k, 1], prays[k, 2], prays[k, 3], prays[k, 4], prays[k, 5]
     t0, bu0, bv0 = phits[k, 0], phits[k, 1], phits[k, 2]
     g0, prim0 = np.uint32(phits[k, 3]), np.uint32(phits[k, 4])
@@ -418,7 +475,7 @@ def _trace_sample(scene, f, u, prays, phits, k, max_depth, env, has_cull,
         px, py, pz, gx, gy, gz, nx, ny, nz = _surface(
             g, prim, bu, bv, ox, oy, oz, dx, dy, dz, t,
             kind, face0, oflags, verts, vnormals, faces, fnormals, spheres)
-        m = omat[g]
+        m = np.uint64(omat[g])
         mflags = int(mats[m, M_FLAGS])
         dielectric = (mflags & MF_DIELECTRIC) != 0
         if mflags & MF_CHECKER:
@@ -461,10 +518,11 @@ def _trace_sample(scene, f, u, prays, phits, k, max_depth, env, has_cull,
         shin = mats[m, M_N]
         has_diffuse = kdr > 0.0 or kdg > 0.0 or kdb > 0.0
         has_spec = ksr > 0.0 or ksg > 0.0 or ksb > 0.0
-        if (has_diffuse or has_spec) and (oflags[g] & OF_GOURAUD) and kind[g] != KIND_SPHERE:
+        if ((variant & V_GOURAUD) and (has_diffuse or has_spec) and (oflags[g] & OF_GOURAUD)
+                and kind[g] != KIND_SPHERE):
             # Gouraud: the model at the three vertices, interpolated by the barycentrics
             gdr, gdg, gdb, gsr, gsg, gsb, nsh = _gouraud_direct(
-                scene, f, u, has_cull, kind, face0, oflags, verts, vnormals, faces, fnormals,
+                scene, f, u, variant, kind, face0, oflags, verts, vnormals, faces, fnormals,
                 spheres, lights, face0[g] + prim, bu, bv, nsgn, gx, gy, gz, -dx, -dy, -dz,
                 mats[m, M_N], has_spec, counts, row, depth, dcounts, rec, rec_idx)
             rays += nsh
@@ -473,7 +531,7 @@ def _trace_sample(scene, f, u, prays, phits, k, max_depth, env, has_cull,
             lb += wb * (kdb * gdb + ksb * gsb)
         elif has_diffuse or has_spec:
             ddr, ddg, ddb, dsr, dsg, dsb, nsh = _direct_light(
-                scene, f, u, has_cull, kind, face0, oflags, fnormals, spheres, lights,
+                scene, f, u, variant, kind, face0, oflags, fnormals, spheres, lights,
                 px, py, pz, nx, ny, nz, gx, gy, gz, -dx, -dy, -dz, shin, has_spec,
                 counts, row, depth, dcounts, rec, rec_idx)
             rays += nsh
@@ -495,12 +553,15 @@ def _trace_sample(scene, f, u, prays, phits, k, max_depth, env, has_cull,
         fr = 1.0
         radiance_scale = 1.0
         if ktr > 0.0 or ktg > 0.0 or ktb > 0.0:
-            eta = mats[m, M_IOR] if entering else 1.0 / mats[m, M_IOR]
-            fr, cos_t = fresnel_dielectric(cos_i, eta)
+            if entering:
+                eta, inv_eta = mats[m, M_IOR], mats[m, M_INV_IOR]
+            else:
+                eta, inv_eta = mats[m, M_INV_IOR], mats[m, M_IOR]
+            fr, cos_t = _fresnel(cos_i, eta, inv_eta)
             if cos_t > 0.0:
                 refract = True
-                tx, ty, tz = refract_direction(dx, dy, dz, nx, ny, nz, cos_i, cos_t, eta)
-                radiance_scale = 1.0 / (eta * eta)
+                tx, ty, tz = _refract(dx, dy, dz, nx, ny, nz, cos_i, cos_t, inv_eta)
+                radiance_scale = inv_eta * inv_eta
         if mflags & MF_FRESNEL:
             cr, cg, cb = krr * fr, krg * fr, krb * fr
             ft = (1.0 - fr) * radiance_scale
@@ -541,8 +602,8 @@ def _trace_sample(scene, f, u, prays, phits, k, max_depth, env, has_cull,
     return lr, lg, lb, deepest, rays
 
 
-@njit(cache=True, error_model="numpy", _nrt=False)
-def _render_row(scene, j, width, height, nx_s, ny_s, seed, jitter, max_depth, cam, env, has_cull,
+@njit(cache=True, error_model="numpy", _nrt=False, fastmath={"nsz", "arcp", "contract", "afn", "reassoc"})
+def _render_row(scene, j, width, height, nx_s, ny_s, seed, jitter, max_depth, cam, env, variant,
                 geo, mats, lights, film, counts, rec, rec_idx, dcounts, f, u, stack, istack, aov,
                 prays, phits, rowc):
     """Render image row ``j`` into ``film[j]`` (see :func:`_render_rows`), with the
@@ -558,6 +619,7 @@ def _render_row(scene, j, width, height, nx_s, ny_s, seed, jitter, max_depth, ca
     inlined here, in a plain function: inlined into the parallel loop body it made
     numba's compile 3x slower for no gain at run time.
     """
+    has_cull = (variant & V_CULL) != 0
     spp = nx_s * ny_s
     inv_spp = 1.0 / spp
     kind, face0, uvmode, omat, oflags, verts, vnormals, uvs, faces, fnormals, spheres = geo
@@ -566,19 +628,20 @@ def _render_row(scene, j, width, height, nx_s, ny_s, seed, jitter, max_depth, ca
     # runs Embree much faster than interleaving it with the ray tree (measured: the
     # primary-only render went from 0.19 s to 0.11 s on whitted.toml, 1 thread).
     n = width * spp
-    recording = rec.shape[0] > 0
+    recording = (variant & V_RECORD) != 0
     for i in range(width):
-        pixel = j * width + i
-        for s in range(spp):
-            ix, iy = s % nx_s, s // nx_s
-            if jitter:
-                jx = _uniform(seed, pixel, s, 0)
-                jy = _uniform(seed, pixel, s, 1)
-            else:
-                jx = jy = 0.5
-            k = i * spp + s
-            prays[k, 0], prays[k, 1], prays[k, 2], prays[k, 3], prays[k, 4], prays[k, 5] = camera_ray(
-                cam, i, j, (ix + jx) / nx_s, (iy + jy) / ny_s, width, height)
+        key = _pixel_key(seed, j * width + i)
+        for iy in range(ny_s):
+            for ix in range(nx_s):
+                s = iy * nx_s + ix  # sample s lies in stratum (ix, iy)
+                if jitter:
+                    jx, jy = _jitter(key, s)
+                else:
+                    jx = jy = 0.5
+                k = i * spp + s
+                (prays[k, 0], prays[k, 1], prays[k, 2],
+                 prays[k, 3], prays[k, 4], prays[k, 5]) = camera_ray(
+                    cam, i, j, (ix + jx) / nx_s, (iy + jy) / ny_s, width, height)
     for k in range(n):
         if recording:
             _record(rec, rec_idx, j, prays[k, 0], prays[k, 1], prays[k, 2], prays[k, 3], prays[k, 4],
@@ -589,7 +652,7 @@ def _render_row(scene, j, width, height, nx_s, ny_s, seed, jitter, max_depth, ca
         phits[k, 0], phits[k, 1], phits[k, 2], phits[k, 3], phits[k, 4] = t, bu, bv, g, prim
     rowc[:] = 0
     rowc[K_CAMERA] = n
-    if dcounts.shape[0] > 0:
+    if variant & V_PROFILE:
         dcounts[j, 0, K_CAMERA] += n
     # ---------------------------------------------------------- shading and the ray tree
     for i in range(width):
@@ -603,7 +666,7 @@ def _render_row(scene, j, width, height, nx_s, ny_s, seed, jitter, max_depth, ca
         for s in range(spp):
             k = i * spp + s
             r, g, b, dpt, nr = _trace_sample(
-                scene, f, u, prays, phits, k, max_depth, env, has_cull,
+                scene, f, u, prays, phits, k, max_depth, env, variant,
                 kind, face0, uvmode, omat, oflags, verts, vnormals, uvs, faces, fnormals, spheres,
                 mats, lights, stack, istack, rowc, j, aov, rec, rec_idx, dcounts)
             # No NaN or Inf reaches the film.
@@ -646,12 +709,19 @@ def _render_row(scene, j, width, height, nx_s, ny_s, seed, jitter, max_depth, ca
 
 @njit(cache=True, parallel=True, error_model="numpy")
 def _render_rows(scene, rows, width, height, nx_s, ny_s, seed, jitter, max_depth, cam, bg, amb,
-                 has_cull, geo, mats, lights, film, counts, rec, rec_idx, dcounts):
+                 variant, geo, mats, lights, film, counts, rec, rec_idx, dcounts):
     """Render the given rows into ``film`` (height, width, N_CHANNELS) float32.
 
     Samples: an ``nx_s x ny_s`` stratified grid per pixel (jittered unless ``jitter`` is
     False), box filter.  Rows are independent; each writes only its own film row and
     counter row, so threads never share memory.
+
+    ``variant`` is a bit mask of the code paths a render needs: V_RECORD (store every ray
+    in ``rec``), V_PROFILE (count rays by depth into ``dcounts``), V_CULL (some object
+    culls back faces), V_GOURAUD (some mesh is Gouraud shaded).  It is compiled in as a
+    constant (pass a :class:`KernelVariant`: one cached kernel per mask), so a plain
+    render carries none of the others' code; measured on whitted.toml, leaving those
+    paths out makes the render 6-9 % faster.
     """
     env = np.empty(6)
     env[0], env[1], env[2], env[3], env[4], env[5] = bg[0], bg[1], bg[2], amb[0], amb[1], amb[2]
@@ -665,30 +735,35 @@ def _render_rows(scene, rows, width, height, nx_s, ny_s, seed, jitter, max_depth
         phits = np.empty((n, 5))
         rowc = np.zeros(N_COUNTERS, np.int64)
         _render_row(scene, rows[k], width, height, nx_s, ny_s, seed, jitter, max_depth, cam, env,
-                    has_cull, geo, mats, lights, film, counts, rec, rec_idx, dcounts, f, u, stack,
+                    variant, geo, mats, lights, film, counts, rec, rec_idx, dcounts, f, u, stack,
                     istack, aov, prays, phits, rowc)
 
 
 @njit(cache=True, parallel=True, error_model="numpy")
-def replay_embree(scene, rec, counts):
+def replay_embree(scene, rec, counts, n_threads):
     """Trace recorded rays with Embree alone (no shading): closest hit for camera and
     secondary rays, occlusion for shadow rays (kind 3).  counts (n_threads_chunks,) int64
-    receives hits per chunk, so the work cannot be optimised away."""
+    receives hits per chunk, so the work cannot be optimised away.
+
+    The chunks are dealt to the ``n_threads`` threads (``numba.get_num_threads()``) in
+    turn, thread t tracing chunks t, t + n_threads, ..., as the renderer deals its rows,
+    so that neither side loses time to one thread finishing early."""
     n = rec.shape[0]
     chunks = counts.shape[0]
-    for c in prange(chunks):
+    for t in prange(n_threads):
         f, u = ray_buffer()
-        hits = 0
-        for i in range(c * n // chunks, (c + 1) * n // chunks):
-            if rec[i, 7] == 3:
-                if occluded(scene, f, u, rec[i, 0], rec[i, 1], rec[i, 2], rec[i, 3], rec[i, 4],
-                            rec[i, 5], 0.0, rec[i, 6]):
-                    hits += 1
-            else:
-                if intersect(scene, f, u, rec[i, 0], rec[i, 1], rec[i, 2], rec[i, 3], rec[i, 4],
-                             rec[i, 5], 0.0, np.inf) != INVALID_GEOMETRY_ID:
-                    hits += 1
-        counts[c] = hits
+        for c in range(t, chunks, n_threads):
+            hits = 0
+            for i in range(c * n // chunks, (c + 1) * n // chunks):
+                if rec[i, 7] == 3:
+                    if occluded(scene, f, u, rec[i, 0], rec[i, 1], rec[i, 2], rec[i, 3],
+                                rec[i, 4], rec[i, 5], 0.0, rec[i, 6]):
+                        hits += 1
+                else:
+                    if intersect(scene, f, u, rec[i, 0], rec[i, 1], rec[i, 2], rec[i, 3],
+                                 rec[i, 4], rec[i, 5], 0.0, np.inf) != INVALID_GEOMETRY_ID:
+                        hits += 1
+            counts[c] = hits
 
 
 # ------------------------------------------------------------------ packing
@@ -705,6 +780,7 @@ def pack_materials(scene) -> tuple[np.ndarray, dict]:
         out[r, M_KR:M_KR + 3] = m.mirror
         out[r, M_KT:M_KT + 3] = m.transmission
         out[r, M_IOR] = m.ior
+        out[r, M_INV_IOR] = 1.0 / m.ior
         flags = (MF_FRESNEL * m.fresnel) | (MF_TWOSIDED * m.twosided) | (MF_DIELECTRIC * m.is_dielectric)
         if m.checker is not None:
             flags |= MF_CHECKER
