@@ -1,7 +1,7 @@
 """Performance profile of one render: ``raytrace profile SCENE.toml [--json] [--html]``.
 
-:func:`profile_scene` renders the scene once with the kernels' per-depth counters on
-(``render(..., profile=True)``) and reports, in a JSON document whose layout is
+:func:`profile_scene` renders the scene with the kernels' per-depth counters on
+(``render(..., profile=True)``) and once plainly (for the time), and reports, in a JSON document whose layout is
 :data:`SCHEMA` (documented in docs/profile-schema.md, version :data:`SCHEMA_VERSION`):
 
 * wall time per stage: ``import`` (numba, Embree and the renderer's modules, when not
@@ -18,14 +18,18 @@
   branches the weight cutoff pruned (``config.WEIGHT_CUTOFF``), at the depth they would
   have had;
 * rays/s overall (all rays / render seconds) and per kind (rays of that kind / render
-  seconds: each kind's share of the rate; the renderer does not time kinds apart);
+  seconds: each kind's share of the rate; the renderer does not time kinds apart).  The
+  render stage is timed on a plain render: counting rays by depth is a separately
+  compiled kernel variant (see ``whitted.KernelVariant``), up to ~13 % slower
+  (benchmarks/profile_overhead.py), which traces the same rays and makes the same image;
+  it gives the counts, and its compile time is added to the compile stage;
 * the share of render time spent inside Embree.  Method: every ray the render traced is
   recorded (a second, identical render with ``record=``), then the recorded rays are
   traced again by :func:`raytrace.integrators.whitted.replay_embree` -- Embree alone, the
   same closest-hit / occlusion queries, same threads, no shading, no ray generation --
   best of ``repeat`` runs.  ``embree.share_of_render = replay seconds / render seconds``;
   the rest (``shading_share``) is everything else the kernels do: camera rays, the ray
-  stack, shading, Fresnel, counters.  The replay is an estimate: it runs the rays in
+  stack, shading, Fresnel.  The replay is an estimate: it runs the rays in
   the renderer's order (row by row) but without the shading between them, so caches
   are warmer than inside the renderer, and back-face-culled objects cost the renderer
   extra intersect calls that the replay does not make; both make the share a lower bound
@@ -296,11 +300,12 @@ def profile_scene(scene_path, width: int | None = None, height: int | None = Non
     h0, m0 = _cache_counts(W._render_rows)
     prep = Prepared(scene)  # geometry and Embree do not depend on the render overrides
     res = render(scene, width=width, height=height, spp=spp, max_depth=max_depth,
-                 prepared=prep, profile=True)
+                 prepared=prep, profile=True)  # the counts
+    plain = render(res.scene, prepared=prep)  # the timing: the kernel a render runs
     h1, m1 = _cache_counts(W._render_rows)
-    for k_out, k_in in (("geometry", "geometry"), ("accel", "accel"), ("compile", "compile"),
-                        ("render", "trace")):
-        stages[k_out] = float(res.timings[k_in])
+    for k_out, k_in in (("geometry", "geometry"), ("accel", "accel"), ("render", "trace")):
+        stages[k_out] = float(plain.timings[k_in])
+    stages["compile"] = float(res.timings["compile"] + plain.timings["compile"])
     rss["render"] = _peak_rss()
     py_peak = 0
     if memory:
@@ -318,7 +323,7 @@ def profile_scene(scene_path, width: int | None = None, height: int | None = Non
     rs = res.scene.render
     c = res.counts
     total = res.rays
-    trace_s = max(float(res.timings["trace"]), 1e-12)
+    trace_s = max(float(plain.timings["trace"]), 1e-12)
     dc = res.depth_counts
     cols = {"camera": W.K_CAMERA, "shadow": W.K_SHADOW, "reflection": W.K_REFLECT,
             "refraction": W.K_REFRACT}
