@@ -199,7 +199,8 @@ def render(scene, width: int | None = None, height: int | None = None, spp: int 
         rows = np.arange(r0, min(H, r0 + chunk), dtype=np.int64)
         # prange gives each thread a contiguous block of the array: deal the rows out in
         # turn instead (thread t gets rows r0 + t, r0 + t + n_threads, ...), so that every
-        # thread gets a like share of a costly image region (measured: 2-3 % faster).
+        # thread gets a like share of a costly image region (benchmarks/kernel_ab.py
+        # dealing: contiguous blocks are 11 % slower on whitted.toml).
         rows = np.concatenate([rows[t::n_threads] for t in range(n_threads)])
         W._render_rows(prep.embree.handle, rows, Wd, H, *args)
         if progress is not None:

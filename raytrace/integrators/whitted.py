@@ -720,8 +720,8 @@ def _render_rows(scene, rows, width, height, nx_s, ny_s, seed, jitter, max_depth
     in ``rec``), V_PROFILE (count rays by depth into ``dcounts``), V_CULL (some object
     culls back faces), V_GOURAUD (some mesh is Gouraud shaded).  It is compiled in as a
     constant (pass a :class:`KernelVariant`: one cached kernel per mask), so a plain
-    render carries none of the others' code; measured on whitted.toml, leaving those
-    paths out makes the render 6-9 % faster.
+    render carries none of the others' code: compiling culling and Gouraud shading in,
+    unused, costs 7-8 % on whitted.toml (``benchmarks/kernel_ab.py variants``).
     """
     env = np.empty(6)
     env[0], env[1], env[2], env[3], env[4], env[5] = bg[0], bg[1], bg[2], amb[0], amb[1], amb[2]
