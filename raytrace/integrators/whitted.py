@@ -447,7 +447,6 @@ def _trace_sample(scene, f, u, prays, phits, k, max_depth, env, variant,
     stack[0, 6], stack[0, 7], stack[0, 8] = 1.0, 1.0, 1.0
     istack[0, 0], istack[0, 1] = 0, 0
     sp = 1
-    aov[:] = 0.0
     while sp > 0:
         sp -= 1
         ox, oy, oz = stack[sp, 0], stack[sp, 1], stack[sp, 2]
@@ -471,6 +470,8 @@ def _trace_sample(scene, f, u, prays, phits, k, max_depth, env, variant,
             lr += wr * bg0
             lg += wg * bg1
             lb += wb * bg2
+            if depth == 0:  # every depth-0 path writes all of aov
+                aov[:] = 0.0
             continue
         px, py, pz, gx, gy, gz, nx, ny, nz = _surface(
             g, prim, bu, bv, ox, oy, oz, dx, dy, dz, t,
