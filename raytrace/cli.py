@@ -51,10 +51,12 @@ def summary_line(scene_path, result) -> str:
     """The one-line summary printed after a render."""
     rs = result.scene.render
     c = result.counts
-    return (f"{scene_path}: {rs.width}x{rs.height}, {result.spp} spp in {result.seconds:.2f} s; "
+    trace = max(result.timings["trace"], 1e-9)
+    return (f"{scene_path}: {rs.width}x{rs.height}, {result.spp} spp in {result.seconds:.2f} s "
+            f"(tracing {trace:.2f} s); "
             f"{_fmt_count(result.rays)} rays (camera {_fmt_count(c['camera'])}, shadow {_fmt_count(c['shadow'])}, "
             f"reflection {_fmt_count(c['reflection'])}, refraction {_fmt_count(c['refraction'])}); "
-            f"{result.rays / max(result.timings['trace'], 1e-9) / 1e6:.2f} M rays/s")
+            f"{result.rays / trace / 1e6:.2f} M rays/s while tracing")
 
 
 def cmd_render(args) -> int:
