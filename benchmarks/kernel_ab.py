@@ -38,7 +38,7 @@ sys.path.insert(0, str(ROOT))
 
 from raytrace import camera as cam_mod  # noqa: E402
 from raytrace.integrators import whitted as W  # noqa: E402
-from raytrace.renderer import Prepared, with_settings  # noqa: E402
+from raytrace.renderer import Prepared, dealt_rows, with_settings  # noqa: E402
 from raytrace.scene import load_scene  # noqa: E402
 
 KERNEL = "raytrace/integrators/whitted.py"
@@ -73,12 +73,10 @@ class Setup:
                 np.array(rs.background, float), np.array(rs.ambient, float), variant,
                 p.geo_args(), p.mats, p.lights, film, counts, np.zeros((0, 8), np.float32),
                 np.zeros(H, np.int64), np.zeros((0, 0, 0), np.int64))
-        nt = numba.get_num_threads()
         t = time.perf_counter()
         for r0 in range(0, H, chunk):
-            rows = np.arange(r0, min(H, r0 + chunk), dtype=np.int64)
-            if deal:
-                rows = np.concatenate([rows[k::nt] for k in range(nt)])
+            r1 = min(H, r0 + chunk)
+            rows = dealt_rows(r0, r1) if deal else np.arange(r0, r1, dtype=np.int64)
             mod._render_rows(p.embree.handle, rows, Wd, H, *args)
         return time.perf_counter() - t, film
 

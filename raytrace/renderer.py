@@ -149,6 +149,17 @@ def with_settings(scene: Scene, width: int | None = None, height: int | None = N
     return scene
 
 
+def dealt_rows(r0: int, r1: int, n_threads: int | None = None) -> np.ndarray:
+    """Rows ``r0 .. r1 - 1`` as one kernel call's (n,) int64 array, ordered so that numba's
+    ``prange``, which gives each of ``n_threads`` (default: numba's) threads a contiguous
+    block of the array, deals them out in turn: thread t gets rows r0 + t,
+    r0 + t + n_threads, ..., so every thread gets a like share of a costly image region
+    (benchmarks/kernel_ab.py dealing: contiguous blocks are 11 % slower on whitted.toml)."""
+    n = n_threads or numba.get_num_threads()
+    rows = np.arange(r0, r1, dtype=np.int64)
+    return np.concatenate([rows[t::n] for t in range(n)])
+
+
 def render(scene, width: int | None = None, height: int | None = None, spp: int | None = None,
            max_depth: int | None = None, progress=None, prepared: Prepared | None = None,
            record: np.ndarray | None = None, profile: bool = False) -> RenderResult:
@@ -194,15 +205,8 @@ def render(scene, width: int | None = None, height: int | None = None, spp: int 
     W._render_rows(prep.embree.handle, np.zeros(0, np.int64), Wd, H, *args)
     t_trace = time.perf_counter()
     chunk = config.ROWS_PER_CHUNK
-    n_threads = numba.get_num_threads()
     for r0 in range(0, H, chunk):
-        rows = np.arange(r0, min(H, r0 + chunk), dtype=np.int64)
-        # prange gives each thread a contiguous block of the array: deal the rows out in
-        # turn instead (thread t gets rows r0 + t, r0 + t + n_threads, ...), so that every
-        # thread gets a like share of a costly image region (benchmarks/kernel_ab.py
-        # dealing: contiguous blocks are 11 % slower on whitted.toml).
-        rows = np.concatenate([rows[t::n_threads] for t in range(n_threads)])
-        W._render_rows(prep.embree.handle, rows, Wd, H, *args)
+        W._render_rows(prep.embree.handle, dealt_rows(r0, min(H, r0 + chunk)), Wd, H, *args)
         if progress is not None:
             progress(min(H, r0 + chunk), H)
     t_end = time.perf_counter()

@@ -94,6 +94,13 @@ def _typeof_kernel_variant(val, c):
 
 # ------------------------------------------------------------------ small kernels
 @njit(cache=True, inline="always", error_model="numpy")
+def _variant_flags(variant):
+    """(recording, profiling, has_cull) of a kernel-variant mask: constants in a kernel
+    compiled for a :class:`KernelVariant`."""
+    return (variant & V_RECORD) != 0, (variant & V_PROFILE) != 0, (variant & V_CULL) != 0
+
+
+@njit(cache=True, inline="always", error_model="numpy")
 def _hash(x):
     """splitmix64 finaliser: a well-mixed uint64 from a uint64."""
     x = (x + np.uint64(0x9E3779B97F4A7C15))
@@ -170,11 +177,16 @@ def _checker(mats, m, u, v):
 
 
 @njit(cache=True, inline="always", error_model="numpy")
+def _face_row(face0, g, prim):
+    """Row of hit triangle ``prim`` of object ``g`` in the flat face arrays, unsigned
+    (numba then skips the negative-index wraparound on every load that uses it)."""
+    return np.uint64(face0[g]) + np.uint64(prim)
+
+
+@njit(cache=True, inline="always", error_model="numpy")
 def _face(face0, faces, g, prim):
-    """Row of hit triangle ``prim`` of object ``g`` in the flat face arrays, and its three
-    vertex rows, as unsigned integers (numba then skips the negative-index wraparound
-    on every array load that uses them)."""
-    fi = np.uint64(face0[g]) + np.uint64(prim)
+    """:func:`_face_row` and the triangle's three vertex rows, unsigned."""
+    fi = _face_row(face0, g, prim)
     return fi, np.uint64(faces[fi, 0]), np.uint64(faces[fi, 1]), np.uint64(faces[fi, 2])
 
 
@@ -249,7 +261,7 @@ def _closest(scene, f, u, ox, oy, oz, dx, dy, dz, tfar, has_cull,
                 ndy = oy + t * dy - spheres[g, 1]
                 ndz = oz + t * dz - spheres[g, 2]
             else:
-                fi = np.uint64(face0[g]) + np.uint64(prim)
+                fi = _face_row(face0, g, prim)
                 ndx, ndy, ndz = fnormals[fi, 0], fnormals[fi, 1], fnormals[fi, 2]
             if dx * ndx + dy * ndy + dz * ndz > 0.0:
                 tnear = t + RAY_EPSILON * (1.0 + t)
@@ -341,9 +353,7 @@ def _direct_light(scene, f, u, variant, kind, face0, oflags, fnormals, spheres, 
     A light below either normal does not light the point.  ``variant``: as in
     :func:`_render_rows`.
     """
-    recording = (variant & V_RECORD) != 0
-    profiling = (variant & V_PROFILE) != 0
-    has_cull = (variant & V_CULL) != 0
+    recording, profiling, has_cull = _variant_flags(variant)
     dr = dg = db = sr = sg = sb = 0.0
     nsh = 0
     eps = RAY_EPSILON * (1.0 + max(abs(px), abs(py), abs(pz)))
@@ -423,15 +433,14 @@ def _trace_sample(scene, f, u, prays, phits, k, max_depth, env, variant,
 
     stack : (max_depth + 3, 9) float64 scratch (origin, direction, throughput);
     istack : (max_depth + 3, 2) int64 scratch (depth, kind: 0 camera, 1 reflection,
-    2 refraction).  ``rec`` (n, 8) float32, when not empty, receives every ray traced
-    (origin, direction, tfar, kind) at row ``rec_idx[row]`` (benchmarks replay them
-    through Embree alone).  ``dcounts`` (H, max_depth + 2, N_COUNTERS) int64, when not
-    empty, counts rays by tree depth and kind (profiling; pruned branches at the depth
+    2 refraction).  ``variant``: the kernel's mask (:func:`_render_rows`).  ``rec``
+    (n, 8) float32, with V_RECORD, receives every ray traced (origin, direction, tfar,
+    kind) at row ``rec_idx[row]`` (benchmarks replay them through Embree alone).
+    ``dcounts`` (H, max_depth + 2, N_COUNTERS) int64, with V_PROFILE, counts rays by
+    tree depth and kind (profiling; pruned branches at the depth
     they would have had).  Returns (r, g, b, deepest depth reached, rays traced).
     """
-    recording = (variant & V_RECORD) != 0
-    profiling = (variant & V_PROFILE) != 0
-    has_cull = (variant & V_CULL) != 0
+    recording, profiling, has_cull = _variant_flags(variant)
     ox, oy, oz, dx, dy, dz = prays[k, 0], prays[k, 1], prays[k, 2], prays[k, 3], prays[k, 4], prays[k, 5]
     t0, bu0, bv0 = phits[k, 0], phits[k, 1], phits[k, 2]
     g0, prim0 = np.uint32(phits[k, 3]), np.uint32(phits[k, 4])
@@ -620,7 +629,7 @@ def _render_row(scene, j, width, height, nx_s, ny_s, seed, jitter, max_depth, ca
     inlined here, in a plain function: inlined into the parallel loop body it made
     numba's compile 3x slower for no gain at run time.
     """
-    has_cull = (variant & V_CULL) != 0
+    recording, profiling, has_cull = _variant_flags(variant)
     spp = nx_s * ny_s
     inv_spp = 1.0 / spp
     kind, face0, uvmode, omat, oflags, verts, vnormals, uvs, faces, fnormals, spheres = geo
@@ -629,7 +638,6 @@ def _render_row(scene, j, width, height, nx_s, ny_s, seed, jitter, max_depth, ca
     # runs Embree much faster than interleaving it with the ray tree (measured: the
     # primary-only render went from 0.19 s to 0.11 s on whitted.toml, 1 thread).
     n = width * spp
-    recording = (variant & V_RECORD) != 0
     for i in range(width):
         key = _pixel_key(seed, j * width + i)
         for iy in range(ny_s):
@@ -653,7 +661,7 @@ def _render_row(scene, j, width, height, nx_s, ny_s, seed, jitter, max_depth, ca
         phits[k, 0], phits[k, 1], phits[k, 2], phits[k, 3], phits[k, 4] = t, bu, bv, g, prim
     rowc[:] = 0
     rowc[K_CAMERA] = n
-    if variant & V_PROFILE:
+    if profiling:
         dcounts[j, 0, K_CAMERA] += n
     # ---------------------------------------------------------- shading and the ray tree
     for i in range(width):
