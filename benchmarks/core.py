@@ -28,7 +28,7 @@ import numpy as np
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from raytrace.integrators.whitted import replay_embree  # noqa: E402
+from raytrace.profiling.replay import replay_embree  # noqa: E402
 from raytrace.renderer import Prepared, render  # noqa: E402
 from raytrace.scene import load_scene  # noqa: E402
 

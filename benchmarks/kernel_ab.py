@@ -8,7 +8,7 @@ threads), for the claims in docs/benchmarks.md section 3.
 Common options: SCENE (default scenes/whitted.toml), --width/--height/--spp, --repeat N
 (default 20: N alternating rounds; min and median of each side are printed, and new / old).
 
-``revisions`` loads ``raytrace/integrators/whitted.py`` as it was at each revision (``git
+``revisions`` (with the variant mask the scene needs) loads ``raytrace/integrators/whitted.py`` as it was at each revision (``git
 show``; ``--new`` defaults to the working tree) as two modules and runs each one's
 ``_render_rows`` with the same scene arrays and the same rows (64 per call, dealt to the
 threads), uncached, so only the kernel differs.  Both revisions must take the scene
@@ -38,8 +38,10 @@ sys.path.insert(0, str(ROOT))
 
 from raytrace import camera as cam_mod  # noqa: E402
 from raytrace.integrators import whitted as W  # noqa: E402
-from raytrace.renderer import Prepared, dealt_rows, with_settings  # noqa: E402
+from raytrace.film import N_CHANNELS  # noqa: E402
+from raytrace.renderer import Prepared, dealt_rows  # noqa: E402
 from raytrace.scene import load_scene  # noqa: E402
+from raytrace.scene.settings import with_settings  # noqa: E402
 
 KERNEL = "raytrace/integrators/whitted.py"
 
@@ -67,7 +69,7 @@ class Setup:
         rs, p = self.rs, self.prep
         H, Wd = rs.height, rs.width
         nx, ny = W.sample_grid(rs.spp)
-        film = np.zeros((H, Wd, W.N_CHANNELS), np.float32)
+        film = np.zeros((H, Wd, N_CHANNELS), np.float32)
         counts = np.zeros((H, W.N_COUNTERS), np.int64)
         args = (nx, ny, rs.seed, rs.jitter, rs.max_depth, cam_mod.pack(self.scene.camera),
                 np.array(rs.background, float), np.array(rs.ambient, float), variant,
@@ -77,6 +79,7 @@ class Setup:
         for r0 in range(0, H, chunk):
             r1 = min(H, r0 + chunk)
             rows = dealt_rows(r0, r1) if deal else np.arange(r0, r1, dtype=np.int64)
+            # the kernel itself (not trace_rows), which every revision has under this name
             mod._render_rows(p.embree.handle, rows, Wd, H, *args)
         return time.perf_counter() - t, film
 
@@ -112,6 +115,9 @@ def main():
           f"rounds, {numba.get_num_threads()} threads")
     plain = W.KernelVariant(0)
     if a.mode == "revisions":
+        # the code paths this scene needs (culling, Gouraud), as the renderer compiles them
+        p = setup.prep
+        plain = W.KernelVariant((W.V_CULL if p.has_cull else 0) | (W.V_GOURAUD if p.has_gouraud else 0))
         def source(rev):
             if rev is None:
                 return (ROOT / KERNEL).read_text()
@@ -121,7 +127,7 @@ def main():
             old = _module(source(a.old), "kernel_old", Path(tmp))
             new = _module(source(a.new), "kernel_new", Path(tmp))
             variant_old = plain if hasattr(old, "KernelVariant") else setup.prep.has_cull
-            variant_new = new.KernelVariant(0) if hasattr(new, "KernelVariant") else setup.prep.has_cull
+            variant_new = plain if hasattr(new, "KernelVariant") else setup.prep.has_cull
             compare(setup, [(f"whitted.py at {a.old}", lambda: setup.run(old, variant_old)),
                             (f"whitted.py at {a.new or 'working tree'}",
                              lambda: setup.run(new, variant_new))], a.repeat)

@@ -27,7 +27,7 @@ no lights and ``max_depth = 0`` (one camera ray per sample, kernel time only, be
 ``repeat``); Mitsuba: the ``depth`` integrator on the same PLY and camera, ``mi.render``
 wall time after a warm-up render (JIT done), best of ``repeat``.  Rays/s = size^2 * spp
 / seconds.  A third column replays our recorded rays through Embree alone
-(:func:`raytrace.integrators.whitted.replay_embree`), separating Embree's share from ours.
+(:func:`raytrace.profiling.replay.replay_embree`), separating Embree's share from ours.
 """
 
 from __future__ import annotations
@@ -47,7 +47,7 @@ import numpy as np
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from raytrace.reference.variant import choose_variant, llvm_env  # noqa: E402
+from raytrace.validation.reference.variant import choose_variant, llvm_env  # noqa: E402
 
 _MI_RENDER = r"""
 import sys, time
@@ -56,8 +56,8 @@ scene_path, w, h, spp, seed, out, variant = sys.argv[1:8]
 import mitsuba as mi
 mi.set_variant(variant)
 from raytrace import geometry
-from raytrace.reference import at_resolution
-from raytrace.reference.convert import to_mitsuba_dict
+from raytrace.validation.reference import at_resolution
+from raytrace.validation.reference.convert import to_mitsuba_dict
 from raytrace.scene import load_scene
 from raytrace.film import write_image
 import numpy as np
@@ -128,8 +128,8 @@ def _interp_time(points, target):
 
 
 def quality(args):
-    from raytrace.compare import flip
-    from raytrace.reference import ref_size, render_reference
+    from raytrace.validation.compare import flip
+    from raytrace.validation.reference import ref_size, render_reference
     from raytrace.scene import load_scene
 
     variant = choose_variant("auto")
@@ -175,7 +175,7 @@ def throughput(args):
     import numba
     import trimesh
 
-    from raytrace.integrators.whitted import replay_embree
+    from raytrace.profiling.replay import replay_embree
     from raytrace.renderer import Prepared, render
     from raytrace.scene import scene_from_dict
 

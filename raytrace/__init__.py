@@ -23,7 +23,8 @@ def load_scene(path):
 
 def render(scene, **overrides):
     """Render a scene: a :class:`raytrace.scene.Scene`, a path to a TOML file, or a dict
-    shaped like one.  Keyword overrides: width, height, spp, max_depth.
+    shaped like one.  Keyword overrides: width, height, spp, max_depth, engine ("raytrace" or
+    "raster"), visibility ("zbuffer" or "painter", for the raster engine).
 
     Returns the (H, W, 3) float32 linear image, a numpy array that also carries ``.aovs``
     (alpha, Z, N, albedo, depth, rays) and ``.result`` (the :class:`RenderResult`).

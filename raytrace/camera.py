@@ -1,10 +1,10 @@
-"""Cameras: projection matrices of the course notes and the rays they imply.
+"""Cameras: the course's projection matrices and the rays they imply (docs/course-notes.md).
 
 All three projections share one viewing frame (see :class:`raytrace.scene.model.Camera`):
 ``x_v = right``, ``y_v = up``, ``z_v = back`` (towards the viewer), origin ``position``
 for perspective and ``look_at`` for parallel projections.  In that frame:
 
-Perspective (notes, unit 3; ERRATA "perspective")::
+Perspective (docs/course-notes.md, "Projections")::
 
     dp = z_prp - z_vp,   h = (z_prp - z) / dp,   x_p = x / h,   y_p = y / h
 
@@ -19,13 +19,13 @@ Perspective (notes, unit 3; ERRATA "perspective")::
   The ray through view-plane point ``(x_p, y_p)`` starts at the viewer with direction
   ``(x_p, y_p, z_vp - z_prp)``.
 
-Parallel, oblique (notes, ERRATA "oblique projection")::
+Parallel, oblique (docs/course-notes.md, "Projections")::
 
     x_p = x + z L1 cos(phi),   y_p = y + z L1 sin(phi),   L1 = 1 / tan(alpha)
 
     M_parallel = [[1, 0, L1 cos(phi), 0],
                   [0, 1, L1 sin(phi), 0],
-                  [0, 0, 1,           0],   <- the notes' row of zeros would discard
+                  [0, 0, 1,           0],   <- a row of zeros (as the course's notes print it) would discard
                   [0, 0, 0,           1]]      depth; a renderer keeps z
 
   Orthographic is ``L1 = 0`` (alpha = 90 degrees).  Cavalier: alpha = 45 (L1 = 1);
@@ -80,7 +80,7 @@ def view_matrix(cam: Camera) -> np.ndarray:
 
 
 def projection_matrix(cam: Camera) -> np.ndarray:
-    """(4, 4) projection in viewing coordinates, exactly the notes' matrices (see module doc).
+    """(4, 4) projection in viewing coordinates, exactly the course's matrices (see module doc).
 
     Perspective returns the homogeneous form (divide x, y by the 4th row ``h``); the
     oblique/orthographic form keeps z for depth tests.

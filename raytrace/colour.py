@@ -27,7 +27,7 @@ YIQ (NTSC television: Y is luma, I and Q carry chroma)::
 Coefficient source: the FCC 1953 NTSC colour television standard (United
 States, 47 CFR § 73.682), in the customary three-decimal form also given by
 Foley, van Dam, Feiner & Hughes and by Hearn & Baker, *Computer Graphics*, and
-fixed for this project in ``ERRATA.md``. Each row of I and Q sums to 0 and the
+written down for this project in docs/course-notes.md. Each row of I and Q sums to 0 and the
 Y row to 1, so grey ``[g, g, g]`` has Y = g and I = Q = 0 (to rounding), and
 white has Y = 1. The decoding matrix is the exact numerical inverse of the
 encoding one (``numpy.linalg.inv``, computed once at import), so that

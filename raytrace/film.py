@@ -1,4 +1,5 @@
-"""Film output: EXR (with AOVs and metadata) and PNG through OpenImageIO, written atomically.
+"""The film: its channel layout, the :class:`RenderResult` every engine returns, and its
+files -- EXR (all channels and metadata) and PNG through OpenImageIO, written atomically.
 
 Every file is written to a temporary name in the destination folder and renamed over
 the target only once it is complete, so an interrupted render never leaves a truncated
@@ -10,11 +11,71 @@ from __future__ import annotations
 
 import os
 import tempfile
+from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
 
+from . import __version__
+from .colour import linear_to_srgb
 from .errors import UserError
+
+# ------------------------------------------------------------------ channel layout
+#: Film channels, (height, width, N_CHANNELS) float32: linear RGB radiance, alpha
+#: (coverage), Z (distance along the primary ray, 0 where nothing is hit), N (unit shading
+#: normal), albedo (k_d at the first hit), depth (deepest bounce), rays (rays traced).
+F_RGB, F_A, F_Z, F_N, F_ALBEDO, F_DEPTH, F_RAYS = 0, 3, 4, 5, 8, 11, 12
+N_CHANNELS = 13
+#: The EXR channel names of the film, in film order.
+CHANNEL_NAMES = ("R", "G", "B", "A", "Z", "N.X", "N.Y", "N.Z",
+                 "albedo.R", "albedo.G", "albedo.B", "depth", "rays")
+
+
+def film_aovs(film: np.ndarray) -> dict:
+    """The AOVs of an (H, W, N_CHANNELS) film as views: name -> (H, W) or (H, W, 3)."""
+    return {
+        "alpha": film[..., F_A],
+        "Z": film[..., F_Z],
+        "N": film[..., F_N:F_N + 3],
+        "albedo": film[..., F_ALBEDO:F_ALBEDO + 3],
+        "depth": film[..., F_DEPTH],
+        "rays": film[..., F_RAYS],
+    }
+
+
+@dataclass
+class RenderResult:
+    """What a render produced (every engine returns one).
+
+    image : (H, W, 3) float32 linear radiance.  aovs : name -> (H, W) or (H, W, 3) float32
+    (``alpha`` coverage, ``Z`` distance along the primary ray (0 where nothing is hit),
+    ``N`` unit shading normal, ``albedo``, ``depth`` deepest bounce, ``rays`` rays traced).
+    """
+
+    image: np.ndarray
+    aovs: dict
+    film: np.ndarray                 #: (H, W, N_CHANNELS) float32, all channels
+    seconds: float
+    counts: dict                     #: camera, shadow, reflection, refraction, pruned
+    spp: int
+    scene: object                    #: the :class:`raytrace.scene.Scene` rendered
+    timings: dict = field(default_factory=dict)
+    rays_per_row: np.ndarray | None = None   #: (H,) int64 rays traced per image row
+    rays_traced: np.ndarray | None = None    #: (n, 8) float32 when rendered with ``record``
+    depth_counts: np.ndarray | None = None   #: (max_depth + 2, N_COUNTERS) int64 with ``profile``
+    raster: dict | None = None       #: the raster engine's counts (triangles, culled, ...)
+
+    @property
+    def rays(self) -> int:
+        c = self.counts
+        return c["camera"] + c["shadow"] + c["reflection"] + c["refraction"]
+
+    @property
+    def rays_per_second(self) -> float:
+        return self.rays / self.timings.get("trace", self.seconds) if self.seconds > 0 else 0.0
+
+
+# ------------------------------------------------------------------ files
 
 
 def _oiio():
@@ -112,16 +173,10 @@ def read_rgb(path) -> np.ndarray:
     return px[..., idx]
 
 
-def srgb_encode(linear: np.ndarray) -> np.ndarray:
-    """The sRGB transfer function (IEC 61966-2-1) of linear values in [0, 1]."""
-    x = np.clip(linear, 0.0, 1.0)
-    return np.where(x <= 0.0031308, 12.92 * x, 1.055 * np.power(x, 1 / 2.4) - 0.055)
-
-
 def to_display(rgb: np.ndarray, exposure: float = 0.0) -> np.ndarray:
     """(H, W, 3) linear radiance -> (H, W, 3) float display values in [0, 1]:
-    scale by 2^exposure, clamp, sRGB-encode."""
-    return srgb_encode(_finite(rgb) * (2.0 ** exposure))
+    scale by 2^exposure, clamp, sRGB-encode (:func:`raytrace.colour.linear_to_srgb`)."""
+    return linear_to_srgb(np.clip(_finite(rgb) * (2.0 ** exposure), 0.0, 1.0))
 
 
 def write_png(path, rgb: np.ndarray, exposure: float = 0.0, alpha: np.ndarray | None = None):
@@ -132,3 +187,60 @@ def write_png(path, rgb: np.ndarray, exposure: float = 0.0, alpha: np.ndarray | 
         disp = np.concatenate([disp, np.clip(alpha, 0, 1)[..., None]], axis=2)
         names.append("A")
     write_image(path, disp, names)
+
+
+def write_heatmap(path, values: np.ndarray, cmap: str = "magma", vmin: float | None = None,
+                  vmax: float | None = None) -> None:
+    """An (H, W) array as a false-colour 8-bit PNG, one pixel per pixel, written atomically.
+
+    Values are mapped linearly from [vmin, vmax] (default: the array's own range) onto the
+    matplotlib colour map ``cmap`` and clamped; NaN and Inf count as ``vmin``.
+    """
+    from matplotlib import colormaps
+
+    v = np.nan_to_num(np.asarray(values, np.float64), nan=0.0, posinf=0.0, neginf=0.0)
+    lo = float(v.min()) if vmin is None else float(vmin)
+    hi = max(float(v.max()), lo + 1e-9) if vmax is None else float(vmax)
+    e = np.clip((v - lo) / max(hi - lo, 1e-300), 0.0, 1.0)
+    rgb = colormaps[cmap](e)[..., :3]
+    write_image(path, np.ascontiguousarray(rgb, np.float32), ["R", "G", "B"])
+
+
+def metadata(result: RenderResult) -> dict:
+    """EXR header attributes describing how an image was made."""
+    s = result.scene
+    return {
+        "raytrace:version": __version__,
+        "raytrace:scene": str(s.path),
+        "raytrace:scene_sha256": s.sha256,
+        "raytrace:spp": int(result.spp),
+        "raytrace:max_depth": int(s.render.max_depth),
+        "raytrace:seed": int(s.render.seed),
+        "raytrace:seconds": float(result.seconds),
+        "raytrace:rays": int(result.rays),
+        "Software": f"raytrace {__version__}",
+    }
+
+
+def write_render(result: RenderResult, out, png=None, exposure: float = 0.0, half: bool = False,
+                 channels=()) -> None:
+    """Write ``result`` to ``out`` (.exr: all channels; .png: display image) and optionally
+    a PNG beside it.  ``channels``: extra colour models ("yiq", "hsv", "cmy") for the EXR."""
+    out = Path(out)
+    if out.suffix.lower() == ".exr":
+        pixels = result.film
+        names = list(CHANNEL_NAMES)
+        if channels:
+            from .colour import extra_channels
+
+            extra = []
+            for model in dict.fromkeys(channels):
+                n, px = extra_channels(result.image.astype(np.float64), model)
+                names.extend(n)
+                extra.append(px.astype(np.float32))
+            pixels = np.concatenate([pixels, *extra], axis=2)
+        write_image(out, pixels, names, metadata(result), half=half)
+    else:
+        write_png(out, result.image, exposure)
+    if png:
+        write_png(png, result.image, exposure)

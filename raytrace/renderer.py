@@ -1,13 +1,13 @@
 """Rendering a scene: geometry -> Embree -> Whitted kernels -> film arrays.
 
-The public entry point :func:`render` validates and orchestrates; all per-ray work is in
-the jitted kernels of :mod:`raytrace.integrators.whitted`.
+The public entry point :func:`render` validates and orchestrates (and hands
+``engine="raster"`` to the scan converter); all per-ray work is in the jitted kernels of
+:mod:`raytrace.integrators.whitted`.
 """
 
 from __future__ import annotations
 
 import time
-from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 import numba
@@ -17,39 +17,14 @@ from . import camera as cam_mod
 from . import config
 from . import geometry as geo_mod
 from .errors import UserError
+from .film import N_CHANNELS, RenderResult, film_aovs
 from .integrators import whitted as W
 from .scene import Scene, load_scene
+from .scene.settings import with_settings
+from .shading.layout import pack_lights, pack_materials, pack_objects
 
-
-@dataclass
-class RenderResult:
-    """What a render produced.
-
-    image : (H, W, 3) float32 linear radiance.  aovs : name -> (H, W) or (H, W, 3) float32
-    (``alpha`` coverage, ``Z`` distance along the primary ray (0 where nothing is hit),
-    ``N`` unit shading normal, ``albedo``, ``depth`` deepest bounce, ``rays`` rays traced).
-    """
-
-    image: np.ndarray
-    aovs: dict
-    film: np.ndarray                 #: (H, W, N_CHANNELS) float32, all channels
-    seconds: float
-    counts: dict                     #: camera, shadow, reflection, refraction, pruned
-    spp: int
-    scene: Scene
-    timings: dict = field(default_factory=dict)
-    rays_per_row: np.ndarray | None = None   #: (H,) int64 rays traced per image row
-    rays_traced: np.ndarray | None = None    #: (n, 8) float32 when rendered with ``record``
-    depth_counts: np.ndarray | None = None   #: (max_depth + 2, N_COUNTERS) int64 with ``profile``
-
-    @property
-    def rays(self) -> int:
-        c = self.counts
-        return c["camera"] + c["shadow"] + c["reflection"] + c["refraction"]
-
-    @property
-    def rays_per_second(self) -> float:
-        return self.rays / self.timings.get("trace", self.seconds) if self.seconds > 0 else 0.0
+#: The engines :func:`render` offers.
+ENGINES = ("raytrace", "raster")
 
 
 class RenderImage(np.ndarray):
@@ -59,7 +34,7 @@ class RenderImage(np.ndarray):
     result: RenderResult
 
     @classmethod
-    def of(cls, result: RenderResult) -> "RenderImage":
+    def of(cls, result: RenderResult) -> RenderImage:
         img = np.asarray(result.image).view(cls)
         img.aovs, img.result = result.aovs, result
         return img
@@ -81,7 +56,7 @@ class Prepared:
 
         g = self.geometry
         self.embree = EmbreeScene()
-        for i, obj in enumerate(scene.objects):
+        for i in range(len(scene.objects)):
             if g.kind[i] == geo_mod.KIND_SPHERE:
                 gid = self.embree.add_spheres(g.spheres[i:i + 1, :3], g.spheres[i:i + 1, 3])
             else:
@@ -90,21 +65,12 @@ class Prepared:
             assert gid == i
         self.embree.commit()
         t2 = time.perf_counter()
-        self.mats, mat_index = W.pack_materials(scene)
-        self.omat = np.array([mat_index[o.material] for o in scene.objects] or [0], np.int64)
-        flags = []
-        for o in scene.objects:
-            fl = 0
-            if o.shading in ("phong", "gouraud"):
-                fl |= W.OF_PHONG
-            fl |= W.OF_GOURAUD if o.shading == "gouraud" else 0
-            if o.cull_backfaces:
-                fl |= W.OF_CULL
-            flags.append(fl)
-        self.oflags = np.array(flags or [0], np.int64)
+        self.mats, mat_index = pack_materials(scene.materials)
+        self.omat, self.oflags = pack_objects(scene.objects, mat_index,
+                                              g.kind == geo_mod.KIND_SPHERE)
         self.has_cull = bool(any(o.cull_backfaces for o in scene.objects))
         self.has_gouraud = bool(any(o.shading == "gouraud" for o in scene.objects))
-        self.lights = W.pack_lights(scene)
+        self.lights = pack_lights(scene.lights)
         self.timings = {"geometry": t1 - t0, "accel": t2 - t1}
 
     def geo_args(self):
@@ -114,39 +80,6 @@ class Prepared:
                 g.uvmode if len(g.uvmode) else np.zeros(1, np.int32), self.omat, self.oflags,
                 g.vertices, g.normals, g.uvs, g.faces, g.face_normals,
                 g.spheres if len(g.spheres) else np.zeros((1, 13)))
-
-
-def with_settings(scene: Scene, width: int | None = None, height: int | None = None,
-                  spp: int | None = None, max_depth: int | None = None) -> Scene:
-    """``scene`` with ``[render]`` values replaced (None keeps the scene's).
-
-    A new aspect ratio keeps the camera's vertical extent (``fov`` or ``view_height``) and
-    refits the window in x; an explicit view-plane ``window`` is kept as written.  An
-    animated scene is taken at frame 0 (``--frames`` renders the others).  Every renderer
-    (tracer, raster preview, Mitsuba reference) prepares scenes through this.
-    Raises UserError for a non-positive size or spp, or a max_depth out of range.
-    """
-    from .animation import has_paths, scene_at
-
-    if has_paths(scene):
-        scene = scene_at(scene, 0)
-    over = {k: v for k, v in dict(width=width, height=height, spp=spp, max_depth=max_depth).items()
-            if v is not None}
-    for k, v in over.items():
-        if not isinstance(v, int) or isinstance(v, bool) or v < (0 if k == "max_depth" else 1):
-            raise UserError(f"--{k.replace('_', '-')}: expected a positive integer, got {v}")
-    if over.get("max_depth", 0) > config.MAX_DEPTH_LIMIT:
-        raise UserError(f"--max-depth: at most {config.MAX_DEPTH_LIMIT}")
-    if not over:
-        return scene
-    rs = replace(scene.render, **over)
-    scene = replace(scene, render=rs)
-    cam = scene.camera
-    if cam.fov is not None or cam.view_height is not None:
-        aspect = rs.width / rs.height
-        _, _, ymin, ymax = cam.window
-        scene = replace(scene, camera=replace(cam, window=(ymin * aspect, ymax * aspect, ymin, ymax)))
-    return scene
 
 
 def dealt_rows(r0: int, r1: int, n_threads: int | None = None) -> np.ndarray:
@@ -162,7 +95,8 @@ def dealt_rows(r0: int, r1: int, n_threads: int | None = None) -> np.ndarray:
 
 def render(scene, width: int | None = None, height: int | None = None, spp: int | None = None,
            max_depth: int | None = None, progress=None, prepared: Prepared | None = None,
-           record: np.ndarray | None = None, profile: bool = False) -> RenderResult:
+           record: np.ndarray | None = None, profile: bool = False, engine: str = "raytrace",
+           visibility: str = "zbuffer") -> RenderResult:
     """Render a scene (a :class:`Scene` or a path to a TOML file).
 
     Overrides replace the scene's ``[render]`` values.  ``progress(done_rows, total_rows)``
@@ -170,9 +104,19 @@ def render(scene, width: int | None = None, height: int | None = None, spp: int 
     earlier identical render; every ray traced is then stored in ``result.rays_traced``
     ((n, 8) float32: origin, direction, tfar, kind), for benchmarks.  ``profile``: also
     count rays by tree depth into ``result.depth_counts`` ((max_depth + 2, N_COUNTERS)
-    int64, columns camera, shadow, reflection, refraction, pruned).  Returns a :class:`RenderResult`;
-    ``result.image`` is the (H, W, 3) float32 linear image.
+    int64, columns camera, shadow, reflection, refraction, pruned).  ``engine``:
+    ``"raytrace"`` (Whitted) or ``"raster"`` (the scan-conversion preview of
+    :func:`raytrace.integrators.raster.render_raster`, with ``visibility`` ``"zbuffer"``
+    or ``"painter"``; spp, max_depth, record and profile do not apply).  Returns a
+    :class:`RenderResult`; ``result.image`` is the (H, W, 3) float32 linear image.
     """
+    if engine not in ENGINES:
+        raise UserError(f"--engine: expected one of {', '.join(ENGINES)}, got {engine!r}")
+    if engine == "raster":
+        from .integrators.raster import render_raster
+
+        return render_raster(scene, width=width, height=height, visibility=visibility,
+                             progress=progress)
     t_start = time.perf_counter()
     if not isinstance(scene, Scene):
         scene = load_scene(Path(scene))
@@ -181,7 +125,7 @@ def render(scene, width: int | None = None, height: int | None = None, spp: int 
     prep = prepared if prepared is not None else Prepared(scene)
     H, Wd = rs.height, rs.width
     nx_s, ny_s = W.sample_grid(rs.spp)
-    film = np.zeros((H, Wd, W.N_CHANNELS), np.float32)
+    film = np.zeros((H, Wd, N_CHANNELS), np.float32)
     counts = np.zeros((H, W.N_COUNTERS), np.int64)
     cam = cam_mod.pack(scene.camera)
     bg = np.array(rs.background, float)
@@ -194,7 +138,7 @@ def render(scene, width: int | None = None, height: int | None = None, spp: int 
         rec = np.zeros((0, 8), np.float32)
         rec_idx = np.zeros(H, np.int64)
     dcounts = np.zeros((H, rs.max_depth + 2, W.N_COUNTERS) if profile else (0, 0, 0), np.int64)
-    # the code paths this render needs, compiled in as a constant (see W._render_rows)
+    # the code paths this render needs, compiled in as a constant (see W.trace_rows)
     variant = W.KernelVariant(
         (W.V_RECORD if record is not None else 0) | (W.V_PROFILE if profile else 0)
         | (W.V_CULL if prep.has_cull else 0) | (W.V_GOURAUD if prep.has_gouraud else 0))
@@ -202,11 +146,11 @@ def render(scene, width: int | None = None, height: int | None = None, spp: int 
             prep.geo_args(), prep.mats, prep.lights, film, counts, rec, rec_idx, dcounts)
     # Compile, or load from numba's cache, before the clock for tracing starts.
     t_compile = time.perf_counter()
-    W._render_rows(prep.embree.handle, np.zeros(0, np.int64), Wd, H, *args)
+    W.trace_rows(prep.embree.handle, np.zeros(0, np.int64), Wd, H, args)
     t_trace = time.perf_counter()
     chunk = config.ROWS_PER_CHUNK
     for r0 in range(0, H, chunk):
-        W._render_rows(prep.embree.handle, dealt_rows(r0, min(H, r0 + chunk)), Wd, H, *args)
+        W.trace_rows(prep.embree.handle, dealt_rows(r0, min(H, r0 + chunk)), Wd, H, args)
         if progress is not None:
             progress(min(H, r0 + chunk), H)
     t_end = time.perf_counter()
@@ -214,14 +158,7 @@ def render(scene, width: int | None = None, height: int | None = None, spp: int 
     counts_d = {"camera": int(tot[W.K_CAMERA]), "shadow": int(tot[W.K_SHADOW]),
                 "reflection": int(tot[W.K_REFLECT]), "refraction": int(tot[W.K_REFRACT]),
                 "pruned": int(tot[W.K_PRUNED])}
-    aovs = {
-        "alpha": film[..., W.F_A],
-        "Z": film[..., W.F_Z],
-        "N": film[..., W.F_N:W.F_N + 3],
-        "albedo": film[..., W.F_ALBEDO:W.F_ALBEDO + 3],
-        "depth": film[..., W.F_DEPTH],
-        "rays": film[..., W.F_RAYS],
-    }
+    aovs = film_aovs(film)
     timings = dict(prep.timings)
     timings["compile"] = t_trace - t_compile
     timings["trace"] = t_end - t_trace

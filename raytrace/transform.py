@@ -1,4 +1,4 @@
-"""4x4 homogeneous transforms of the course notes (unit 3, "3-D Transformation").
+"""4x4 homogeneous transforms of the course (docs/course-notes.md, "Transforms").
 
 Points are column vectors ``P = [x y z 1]^T`` and a transform acts as ``P' = M . P``.
 Composing steps "in the order written" (scene files) means the first step is applied
@@ -9,8 +9,8 @@ Matrices (angles in degrees at the API, as in scene files):
 * translation  ``T = [[1,0,0,tx],[0,1,0,ty],[0,0,1,tz],[0,0,0,1]]``
 * about z      ``x' = x cos - y sin,  y' = x sin + y cos,  z' = z``
 * about x      ``y' = y cos - z sin,  z' = y sin + z cos,  x' = x``
-* about y      ``x' = x cos + z sin,  z' = -x sin + z cos, y' = y`` (the matrix the notes
-  print; their written equations are a slip, see ``shared/seed/ERRATA.md``)
+* about y      ``x' = x cos + z sin,  z' = -x sin + z cos, y' = y`` (the matrix the course's
+  notes print; their written equations are a slip, see docs/course-notes.md)
 * scaling      ``diag(sx, sy, sz, 1)``
 
 Normals transform by the inverse transpose of the upper 3x3 block

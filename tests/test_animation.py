@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from raytrace import animation as A
+from raytrace.scene import animate as A
 from raytrace.cli import main
 from raytrace.errors import SceneError
 from raytrace.scene import scene_from_dict

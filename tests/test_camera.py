@@ -53,7 +53,7 @@ def test02_oblique_presets(preset, l1):
         xp, yp, zp, w = m @ [x, y, z, 1]
         assert np.isclose(xp, x + z * l1 * math.cos(phi))
         assert np.isclose(yp, y + z * l1 * math.sin(phi))
-        assert zp == z  # depth is kept (ERRATA: the notes' zero row would discard it)
+        assert zp == z  # depth is kept (docs/course-notes.md: a zero row would discard it)
 
 
 def test03_orthographic_is_oblique_with_alpha_90():

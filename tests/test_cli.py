@@ -49,7 +49,7 @@ def test02_python_dash_m_and_scene_error_exit_code(tmp_path):
 
 @pytest.mark.parametrize("args, fragment", [
     (["render", "nothere.toml"], "nothere.toml: file not found"),
-    (["render", "scenes/whitted.toml", "--spp", "0"], "--spp: expected a positive integer"),
+    (["render", "scenes/whitted.toml", "--spp", "0"], "--spp: expected an integer in [1, 65536]"),
     (["render", "scenes/whitted.toml", "-o", "/nonexistent/dir/x.exr"], "does not exist"),
     (["render", "scenes/whitted.toml", "-o", "x.jpg"], "expected a .exr or .png"),
     (["frobnicate"], "invalid choice"),

@@ -8,7 +8,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from raytrace.compare import THRESHOLDS, compare_images, write_heatmap, z_test
+from raytrace.film import write_heatmap
+from raytrace.validation.compare import THRESHOLDS, compare_images, z_test
 from raytrace.film import write_image
 
 ROOT = Path(__file__).resolve().parents[1]

@@ -1,6 +1,6 @@
-"""Tests of raytrace.geometry.curves against the properties listed in the course notes
-("Curve Generation": Bézier properties 1-9, B-spline properties 1-10) and the errata
-(open-uniform knots, half-open order-1 spans, 0/0 = 0, the cubic matrix M_B)."""
+"""Tests of raytrace.geometry.curves against the properties of Bézier, B-spline and NURBS
+curves listed in docs/curves.md (open-uniform knots, half-open order-1 spans, 0/0 = 0, the
+cubic matrix M_B, local control, convex hull, continuity of joins)."""
 
 from __future__ import annotations
 
@@ -84,7 +84,7 @@ def test_bernstein_partition_of_unity_and_non_negative(n, u):
     np.testing.assert_allclose(B.sum(axis=1), 1.0, atol=1e-12)
 
 
-def test_bernstein_cubic_matches_notes():
+def test_bernstein_cubic_matches_the_expanded_polynomials():
     u = np.linspace(0, 1, 11)
     expected = [(1 - u) ** 3, 3 * u * (1 - u) ** 2, 3 * u**2 * (1 - u), u**3]
     for i in range(4):
@@ -92,7 +92,7 @@ def test_bernstein_cubic_matches_notes():
     assert np.all(cv.bernstein(3, 4, u) == 0) and np.all(cv.bernstein(3, -1, u) == 0)
 
 
-def test_M_B_is_the_notes_matrix():
+def test_M_B_is_the_cubic_bezier_basis_matrix():
     np.testing.assert_array_equal(
         cv.M_B, [[-1, 3, -3, 1], [3, -6, 3, 0], [-3, 3, 0, 0], [1, 0, 0, 0]]
     )
@@ -198,16 +198,16 @@ def test_bezier_degree_is_number_of_vertices_minus_one(ctrl):
 # --------------------------------------------------------------------------------------
 
 
-def test_open_uniform_example_of_the_notes():
+def test_open_uniform_example_k2_four_points():
     np.testing.assert_array_equal(cv.open_uniform_knots(4, 2), [0, 0, 1, 2, 3, 3])
 
 
 @pytest.mark.parametrize("n_ctrl,k", [(4, 2), (4, 4), (5, 3), (7, 4), (9, 2), (3, 3)])
-def test_open_uniform_follows_the_errata_formula(n_ctrl, k):
+def test_open_uniform_follows_the_1_based_formula(n_ctrl, k):
     n = n_ctrl - 1
     t = cv.open_uniform_knots(n_ctrl, k)
     assert t.size == n + k + 1
-    for i in range(1, n + k + 2):  # 1-based, as the errata write it
+    for i in range(1, n + k + 2):  # 1-based, as docs/curves.md writes it
         expected = 0 if i <= k else (i - k if i <= n + 1 else n - k + 2)
         assert t[i - 1] == expected
     assert cv.bspline_param_range(t, k) == (0.0, n - k + 2)
@@ -241,7 +241,7 @@ def test_bad_knot_vectors_are_rejected_with_a_clear_message(knots, n_ctrl, k, me
         cv.bspline_eval(ctrl, k, knots, 0.5)
 
 
-def test_order_outside_the_notes_range_is_rejected():
+def test_order_outside_the_allowed_range_is_rejected():
     ctrl = np.random.default_rng(1).normal(size=(4, 2))
     with pytest.raises(ValueError, match="exceeds the number of control points"):
         cv.bspline_eval(ctrl, 5, None, 0.5)
@@ -262,7 +262,7 @@ def test_parameters_outside_the_valid_range_are_rejected():
 
 
 # --------------------------------------------------------------------------------------
-# B-spline basis (Cox–de Boor with the errata)
+# B-spline basis (Cox–de Boor, half-open spans, 0/0 = 0)
 # --------------------------------------------------------------------------------------
 
 
@@ -308,8 +308,8 @@ def test_bspline_partition_of_unity_and_non_negative(data):
     np.testing.assert_allclose(N.sum(axis=1), 1.0, atol=1e-12)
     # the derivatives of a partition of unity sum to zero
     if k >= 2:
-        np.testing.assert_allclose(cv.bspline_basis_derivative(t, k, u).sum(axis=1), 0.0,
-                                   atol=1e-9 * (1 + np.abs(cv.bspline_basis_derivative(t, k, u)).max()))
+        dN = cv.bspline_basis_derivative(t, k, u)
+        np.testing.assert_allclose(dN.sum(axis=1), 0.0, atol=1e-9 * (1 + np.abs(dN).max()))
 
 
 @SETTINGS
@@ -435,7 +435,7 @@ def test_bspline_and_nurbs_derivatives_match_finite_differences(spline):
     h = 1e-6
     scale = 1 + np.abs(ctrl).max()
     for weights in (None, w):
-        f = lambda x: cv.bspline_eval(ctrl, k, t, x, weights)  # noqa: E731
+        f = lambda x, weights=weights: cv.bspline_eval(ctrl, k, t, x, weights)  # noqa: E731
         fd1 = (f(u + h) - f(u - h)) / (2 * h)
         d1 = cv.bspline_derivative(ctrl, k, t, u, weights)
         np.testing.assert_allclose(d1, fd1, atol=1e-4 * scale * (1 + np.abs(d1).max()))
@@ -478,7 +478,8 @@ def test_nurbs_circle_is_exact(radius):
     assert np.all(np.diff(ang) > 0) and ang[-1] - ang[0] == pytest.approx(2 * np.pi)
 
 
-@pytest.mark.parametrize("start,end", [(0.0, 1.0), (-np.pi / 2, np.pi / 2), (0.3, 5.0), (2.0, -1.0)])
+@pytest.mark.parametrize("start,end",
+                         [(0.0, 1.0), (-np.pi / 2, np.pi / 2), (0.3, 5.0), (2.0, -1.0)])
 def test_nurbs_arcs_are_exact(start, end):
     arc = cv.nurbs_arc(2.0, start, end)
     lo, hi = cv.bspline_param_range(arc.knots, arc.k)

@@ -6,7 +6,7 @@ import numpy as np
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from raytrace.integrators.whitted import fresnel_dielectric, refract_direction
+from raytrace.shading.brdf import fresnel_dielectric, refract_direction
 
 
 def test01_fresnel_normal_incidence():

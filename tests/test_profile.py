@@ -3,16 +3,17 @@ schema, the ``raytrace profile`` command."""
 
 import json
 import math
+import subprocess
+import sys
 
 import numpy as np
 import pytest
+from conftest import SCENES
 
 from raytrace.cli import main
-from raytrace.profile import SCHEMA, SCHEMA_VERSION, profile_scene, validate, write_outputs
+from raytrace.profiling import SCHEMA, SCHEMA_VERSION, profile_scene, validate, write_outputs
 from raytrace.renderer import render
 from raytrace.scene import scene_from_dict
-
-from conftest import SCENES
 
 # One glass sphere (radius 1 at the origin), one tilted mirror at x = 1.65, one light.
 # Orthographic camera looking down -z, jitter off, spp 1: every camera ray is known.
@@ -61,7 +62,8 @@ def _glass_tree(max_depth, cutoff=1e-4, ior=1.5):
         if not hits or d >= max_depth:
             continue
         scale = 1 / ior**2 if not inside else ior**2
-        for ck, cw, c_inside in (("reflection", w * f, inside), ("refraction", w * (1 - f) * scale, not inside)):
+        children = (("reflection", w * f, inside), ("refraction", w * (1 - f) * scale, not inside))
+        for ck, cw, c_inside in children:
             if cw < cutoff:
                 tree.setdefault(d + 1, {"camera": 0, "reflection": 0, "refraction": 0, "pruned": 0})
                 tree[d + 1]["pruned"] += 1
@@ -119,7 +121,8 @@ def test04_image_wide_counts_add_up():
     assert res.aovs["rays"][0, 0] == 1          # top left: background
     dc = res.depth_counts
     c = res.counts
-    assert list(dc.sum(axis=0)) == [c["camera"], c["shadow"], c["reflection"], c["refraction"], c["pruned"]]
+    assert list(dc.sum(axis=0)) == [c["camera"], c["shadow"], c["reflection"], c["refraction"],
+                                    c["pruned"]]
     assert dc[:, :4].sum() == res.rays == int(res.aovs["rays"].sum())
     assert c["camera"] == 81
 
@@ -150,10 +153,11 @@ def test06_profile_document_validates_and_reads_back(tmp_path):
     assert e["measured"] and 0 < e["share_of_render"] and math.isclose(
         e["share_of_render"] + e["shading_share"], 1.0)
     assert sum(k["rays"] for k in e["by_kind"].values()) == r["total"]
-    assert set(back["stages"]) == {"import", "scene_load", "geometry", "accel", "compile", "render", "output"}
+    assert set(back["stages"]) == {"import", "scene_load", "geometry", "accel", "compile", "render",
+                                   "output"}
     assert back["kernel_cache"]["state"] in ("compiled", "loaded", "in_memory")
     assert sum(back["aovs"]["depth_histogram"]) == 48 * 40
-    # the validator catches mistakes
+    # the validator catches mistakes (negative control)
     bad = json.loads(js.read_text())
     bad["rays"]["total"] = -1
     del bad["stages"]["render"]
@@ -162,6 +166,47 @@ def test06_profile_document_validates_and_reads_back(tmp_path):
     assert any("rays.total" in e for e in errs) and any("'render'" in e for e in errs)
     assert any("'extra'" in e for e in errs)
     assert SCHEMA["properties"]["schema_version"]["const"] == SCHEMA_VERSION
+
+
+def test06b_schema_is_draft_2020_12_and_refuses_broken_documents(tmp_path):
+    jsonschema = pytest.importorskip("jsonschema")
+    jsonschema.Draft202012Validator.check_schema(SCHEMA)  # a well-formed draft 2020-12 schema
+    prof = profile_scene(SCENES / "whitted.toml", width=8, height=8, spp=1, embree=False,
+                         memory=False)
+    doc = json.loads(json.dumps(write_outputs(prof)))
+    assert validate(doc) == []
+    jsonschema.validate(doc, SCHEMA, cls=jsonschema.Draft202012Validator)  # the package agrees
+    assert doc["embree"]["measured"] is False and doc["embree"]["share_of_render"] is None
+    # each kind of mistake, alone, is an error
+    breakages = {
+        "$.schema_version": lambda d: d.update(schema_version=SCHEMA_VERSION + 1),
+        "$.rays.by_kind": lambda d: d["rays"]["by_kind"].pop("shadow"),
+        "$.rays.by_depth[0].camera": lambda d: d["rays"]["by_depth"][0].update(camera=1.5),
+        "$.kernel_cache.state": lambda d: d["kernel_cache"].update(state="warm"),
+        "$.stages.render": lambda d: d["stages"].update(render="fast"),
+        "$.memory.peak_rss_after_stage.render": lambda d: d["memory"]["peak_rss_after_stage"]
+        .update(render=-1),
+        "$.embree.measured": lambda d: d["embree"].update(measured=1),
+        "$.files.exr": lambda d: d["files"].update(exr=3),
+        "$.scene": lambda d: d["scene"].update(colour="red"),
+    }
+    for where, breaks in breakages.items():
+        bad = json.loads(json.dumps(doc))
+        breaks(bad)
+        errs = validate(bad)
+        assert errs and all(e.startswith(where) for e in errs), (where, errs)
+        with pytest.raises(jsonschema.ValidationError):
+            jsonschema.validate(bad, SCHEMA, cls=jsonschema.Draft202012Validator)
+    assert validate([]) and validate(None)
+
+
+def test06c_importing_the_package_loads_no_kernels():
+    # profile_scene times the import of numba, Embree and the renderer (stage "import")
+    code = ("import sys, raytrace.profiling; "
+            "print(sorted(m for m in ('numba', 'raytrace.accel.embree', 'raytrace.renderer', "
+            "'raytrace.integrators.whitted', 'matplotlib') if m in sys.modules))")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert out.stdout.strip() == "[]"
 
 
 def test07_cli_writes_json_html_and_pngs(tmp_path, capsys):
@@ -181,3 +226,26 @@ def test07_cli_writes_json_html_and_pngs(tmp_path, capsys):
     # a missing output folder is a one-line user error
     assert main(["profile", str(SCENES / "cornell.toml"), "--json", str(tmp_path / "no" / "p.json"),
                  "--width", "8", "--height", "8", "--no-embree"]) == 2
+
+
+@pytest.mark.parametrize("opts, message", [
+    (["--json", "{tmp}/no/p.json"], "--json {tmp}/no/p.json: folder {tmp}/no does not exist"),
+    (["-o", "{tmp}/p.tif"], "-o {tmp}/p.tif: expected a .exr or .png file name"),
+    (["--html", "{tmp}/p.txt"], "--html {tmp}/p.txt: expected a .html or .htm file name"),
+])
+def test08_cli_output_paths_are_checked_before_rendering(tmp_path, capsys, opts, message):
+    argv = ["profile", str(SCENES / "cornell.toml"), *(o.format(tmp=tmp_path) for o in opts)]
+    assert main(argv) == 2
+    err = capsys.readouterr().err.strip()
+    assert message.format(tmp=tmp_path) in err and "\n" not in err
+    assert not list(tmp_path.iterdir())  # nothing rendered, nothing written
+
+
+@pytest.mark.parametrize("opt, value", [("--spp", "0"), ("--width", "x"), ("--repeat", "0"),
+                                        ("--max-depth", "-1")])
+def test09_cli_bad_option_is_an_argparse_error(tmp_path, capsys, opt, value):
+    with pytest.raises(SystemExit) as e:
+        main(["profile", str(SCENES / "cornell.toml"), opt, value])
+    assert e.value.code == 2
+    err = capsys.readouterr().err
+    assert f"argument {opt}: " in err.strip().splitlines()[-1] and "Traceback" not in err

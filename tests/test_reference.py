@@ -11,11 +11,11 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from raytrace.compare import compare_images
+from raytrace.validation.compare import compare_images
 from raytrace.errors import UserError
-from raytrace.reference import default_ref_path, reference_status, write_reference
-from raytrace.reference.convert import unsupported
-from raytrace.report import validate_scene
+from raytrace.validation.reference import default_ref_path, reference_status, write_reference
+from raytrace.validation.reference.convert import unsupported
+from raytrace.validation.report import validate_scene
 from raytrace.scene import load_scene
 from raytrace.scene.load import scene_from_dict
 
@@ -135,7 +135,7 @@ TINY = {
 
 
 def test_live_mitsuba_scalar_matches_ours():
-    from raytrace.reference import render_reference
+    from raytrace.validation.reference import render_reference
     from raytrace.renderer import render
 
     sc = scene_from_dict(copy.deepcopy(TINY), ROOT / "tiny.toml")
@@ -173,7 +173,7 @@ GOURAUD_TINY = {
 
 def test_live_mitsuba_gouraud_matches_ours():
     """Gouraud through the scalar integrator: ``auto`` picks scalar_rgb, and the result is ours."""
-    from raytrace.reference import render_reference
+    from raytrace.validation.reference import render_reference
     from raytrace.renderer import render
 
     sc = scene_from_dict(copy.deepcopy(GOURAUD_TINY), ROOT / "scenes" / "tiny.toml")
@@ -192,7 +192,7 @@ def test_live_mitsuba_gouraud_matches_ours():
 
 
 def test_gouraud_refuses_llvm_variant():
-    from raytrace.reference import render_reference
+    from raytrace.validation.reference import render_reference
 
     sc = scene_from_dict(copy.deepcopy(GOURAUD_TINY), ROOT / "scenes" / "tiny.toml")
     with pytest.raises(UserError, match="Gouraud.*scalar_rgb"):
@@ -204,7 +204,7 @@ def test_cull_backfaces_dielectric_is_unsupported():
     d["objects"][2]["cull_backfaces"] = True
     sc = scene_from_dict(d, ROOT / "tiny.toml")
     assert "cull_backfaces on a dielectric" in unsupported(sc)
-    from raytrace.reference import render_reference
+    from raytrace.validation.reference import render_reference
 
     with pytest.raises(UserError, match="tiny.toml.*dielectric.*no exact Mitsuba equivalent"):
         render_reference(sc, spp=2, variant="scalar_rgb", width=8, height=6, batches=1)
@@ -214,7 +214,7 @@ def test_cull_backfaces_open_mesh_is_refused():
     from raytrace import geometry
     import mitsuba as mi
 
-    from raytrace.reference.convert import to_mitsuba_dict
+    from raytrace.validation.reference.convert import to_mitsuba_dict
 
     d = copy.deepcopy(TINY)
     d["objects"][0]["cull_backfaces"] = True
@@ -225,7 +225,7 @@ def test_cull_backfaces_open_mesh_is_refused():
 
 
 def test_choose_variant_without_llvm(monkeypatch):
-    from raytrace.reference import variant as V
+    from raytrace.validation.reference import variant as V
 
     monkeypatch.setenv("DRJIT_LIBLLVM_PATH", "/nonexistent/libLLVM.so")
     assert V.choose_variant("auto") == "scalar_rgb"
@@ -237,7 +237,7 @@ def test_choose_variant_without_llvm(monkeypatch):
 
 
 def test_write_reference_refuses_overwrite_and_detects_stale(tmp_path):
-    from raytrace.reference import read_sidecar, write_reference
+    from raytrace.validation.reference import read_sidecar, write_reference
 
     sp = tmp_path / "tiny.toml"
     import json

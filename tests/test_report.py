@@ -6,7 +6,7 @@ import re
 import shutil
 from pathlib import Path
 
-from raytrace.report import write_report
+from raytrace.validation.report import write_report
 
 ROOT = Path(__file__).resolve().parents[1]
 

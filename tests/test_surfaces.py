@@ -1,7 +1,10 @@
-"""Tests of raytrace.geometry.surfaces: tessellation error measured against the exact
-surfaces, normals, winding, watertightness, the Utah teapot, lathes and swept tubes."""
+"""Tests of the curved-surface tessellation (raytrace.geometry.bezier, tensor, lathe, sweep;
+docs/surfaces.md): tessellation error measured against the exact surfaces, normals,
+winding, watertightness, the Utah teapot, lathes and swept tubes."""
 
 from __future__ import annotations
+
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -10,7 +13,15 @@ from hypothesis import strategies as st
 from hypothesis.extra.numpy import arrays
 
 from raytrace.geometry import curves as cv
-from raytrace.geometry import surfaces as sf
+from raytrace.geometry.bezier import (
+    TEAPOT_BPT,
+    bezier_patches,
+    load_bpt,
+    teapot_patches,
+)
+from raytrace.geometry.lathe import lathe
+from raytrace.geometry.sweep import rotation_minimising_frames, sweep
+from raytrace.geometry.tensor import bspline_surface
 
 FEW = settings(max_examples=8, deadline=None)
 
@@ -97,7 +108,8 @@ def distance_to_polyline(points, line, window=24):
         i = np.clip(c[:, None] + offs[None], 0, line.shape[0] - 2)  # segment starts
         a, b = line[i], line[i + 1]
         ab = b - a
-        t = np.clip(np.sum((p[:, None] - a) * ab, axis=2) / np.maximum(np.sum(ab * ab, axis=2), 1e-300), 0, 1)
+        t = np.sum((p[:, None] - a) * ab, axis=2) / np.maximum(np.sum(ab * ab, axis=2), 1e-300)
+        t = np.clip(t, 0, 1)
         out[s:s + 2048] = np.linalg.norm(p[:, None] - (a + t[..., None] * ab), axis=2).min(axis=1)
     return out
 
@@ -198,14 +210,16 @@ patch_coords = st.floats(-2.0, 2.0, allow_nan=False, width=64)
 
 
 @FEW
-@given(P=arrays(np.float64, (4, 4, 3), elements=patch_coords), tol=st.sampled_from([0.05, 0.02, 0.01]))
+@given(P=arrays(np.float64, (4, 4, 3), elements=patch_coords),
+       tol=st.sampled_from([0.05, 0.02, 0.01]))
 def test_bicubic_patch_meets_the_tolerance_both_ways(P, tol):
     # a unit grid with small random x, y offsets (|offset| <= 0.15 keeps the patch a graph
     # over the xy plane, so the closest-point search below is well posed) and heights in
     # [-2, 2]: strongly curved, but not folded onto itself
-    base = np.stack([*np.meshgrid(np.arange(4.0), np.arange(4.0), indexing="ij"), np.zeros((4, 4))], axis=2)
+    base = np.stack([*np.meshgrid(np.arange(4.0), np.arange(4.0), indexing="ij"),
+                     np.zeros((4, 4))], axis=2)
     P = base + P * [0.075, 0.075, 1.0]
-    V, F, N = sf.bezier_patches(P[None], tol)
+    V, F, N = bezier_patches(P[None], tol)
     check_mesh_basics(V, F, N)
     # surface -> mesh: exact point-triangle distance of dense surface samples
     g = np.concatenate([np.linspace(0, 1, 41), np.random.default_rng(1).random(20)])
@@ -230,7 +244,8 @@ def test_patches_of_other_degrees():
     P = np.stack([*np.meshgrid(g3, g4, indexing="ij"), np.zeros((3, 5))], axis=2)
     P = P + 0.3 * rng.normal(size=(3, 5, 3))
     tol = 5e-3
-    V, F, N = sf.bezier_patches(np.stack([P, P + [0, 0, 1.0]]), tol)  # two biquadratic x quartic patches
+    # two biquadratic x quartic patches
+    V, F, N = bezier_patches(np.stack([P, P + [0, 0, 1.0]]), tol)
     check_mesh_basics(V, F, N)
     g = np.linspace(0, 1, 41)
     for Q in (P, P + [0, 0, 1.0]):
@@ -239,24 +254,24 @@ def test_patches_of_other_degrees():
 
 
 def test_coarser_tolerance_gives_fewer_triangles():
-    P = sf.teapot_patches()[4:8]
-    sizes = [sf.bezier_patches(P, tol)[1].shape[0] for tol in (0.1, 0.01, 0.001)]
+    P = teapot_patches()[4:8]
+    sizes = [bezier_patches(P, tol)[1].shape[0] for tol in (0.1, 0.01, 0.001)]
     assert sizes[0] < sizes[1] < sizes[2]
 
 
 def test_flat_patch_needs_two_triangles_and_has_the_plane_normal():
     g = np.linspace(0.0, 3.0, 4)
     P = np.stack([*np.meshgrid(g, g, indexing="ij"), np.full((4, 4), 2.0)], axis=2)
-    V, F, N = sf.bezier_patches(P, 1e-3)
+    V, F, N = bezier_patches(P, 1e-3)
     assert F.shape[0] == 2
     np.testing.assert_allclose(N, np.tile([0.0, 0.0, 1.0], (V.shape[0], 1)))
 
 
 def test_bad_patch_input_is_rejected():
     with pytest.raises(ValueError, match="tolerance"):
-        sf.bezier_patches(np.random.rand(1, 4, 4, 3), 0.0)
+        bezier_patches(np.random.rand(1, 4, 4, 3), 0.0)
     with pytest.raises(ValueError, match="patches"):
-        sf.bezier_patches(np.random.rand(2, 4, 4, 2), 0.1)
+        bezier_patches(np.random.rand(2, 4, 4, 2), 0.1)
 
 
 # --------------------------------------------------------------------------------------
@@ -266,16 +281,23 @@ def test_bad_patch_input_is_rejected():
 
 @pytest.fixture(scope="module")
 def teapot():
-    return sf.teapot_patches()
+    return teapot_patches()
 
 
 @pytest.fixture(scope="module")
 def teapot_mesh(teapot):
-    return sf.bezier_patches(teapot, 5e-3)
+    return bezier_patches(teapot, 5e-3)
+
+
+def test_scene_copy_of_the_teapot_is_the_package_data():
+    # scenes/teapot.toml reads scenes/data/teapot.bpt by path; the built-in teapot is the
+    # package data file raytrace/geometry/data/teapot.bpt.  The two must not drift apart.
+    scene_copy = Path(__file__).resolve().parents[1] / "scenes" / "data" / "teapot.bpt"
+    assert scene_copy.read_bytes() == TEAPOT_BPT.read_bytes()
 
 
 def test_teapot_file_has_32_patches_on_306_vertices(teapot):
-    rows = [r for r in sf.TEAPOT_BPT.read_text().splitlines() if r and not r.startswith("#")]
+    rows = [r for r in TEAPOT_BPT.read_text().splitlines() if r and not r.startswith("#")]
     assert int(rows[0]) == 32 and int(rows[33]) == 306 and len(rows) == 1 + 32 + 1 + 306
     idx = np.array([[int(x) for x in r.split(",")] for r in rows[1:33]])
     assert idx.min() == 1 and idx.max() == 306
@@ -302,17 +324,17 @@ def test_teapot_mesh_is_valid(teapot_mesh):
 
 
 def test_teapot_normals_point_outward_on_the_body(teapot):
-    V, F, N = sf.bezier_patches(teapot[4:12], 5e-3)
+    V, F, N = bezier_patches(teapot[4:12], 5e-3)
     radial = V * [1.0, 1.0, 0.0]
     outward = np.einsum("ij,ij->i", N, radial) > 0
     assert outward.mean() > 0.99
     # the rim is an arch over the circle r = 1.45, z = 2.4: normals point away from it
-    Vr, _, Nr = sf.bezier_patches(teapot[0:4], 5e-3)
+    Vr, _, Nr = bezier_patches(teapot[0:4], 5e-3)
     r = np.hypot(Vr[:, 0], Vr[:, 1])
     away = np.stack([Vr[:, 0] / r * (r - 1.45), Vr[:, 1] / r * (r - 1.45), Vr[:, 2] - 2.4], axis=1)
     assert np.mean(np.einsum("ij,ij->i", Nr, away) > 0) > 0.99
     # the bottom faces down
-    Vb, _, Nb = sf.bezier_patches(teapot[28:32], 5e-3)
+    Vb, _, Nb = bezier_patches(teapot[28:32], 5e-3)
     assert np.all(Nb[:, 2] <= 1e-9)  # horizontal where it turns up into the body at r = 1.5
     assert np.all(Nb[np.hypot(Vb[:, 0], Vb[:, 1]) < 1.4, 2] < -0.5)
 
@@ -330,14 +352,14 @@ def test_teapot_poles_have_axis_normals(teapot_mesh):
 def test_teapot_patches_meet_without_cracks(teapot):
     # rim + body + bottom are one surface whose only boundary is the rim's inner circle
     sel = list(range(0, 12)) + list(range(28, 32))
-    V, F, _ = sf.bezier_patches(teapot[sel], 1e-2)
+    V, F, _ = bezier_patches(teapot[sel], 1e-2)
     pos, edges, counts = boundary_edges(V, F)
     assert counts.max() == 2
     ends = pos[edges.ravel()]
     np.testing.assert_allclose(ends[:, 2], 2.4, atol=1e-12)
     assert np.all(np.abs(np.hypot(ends[:, 0], ends[:, 1]) - 1.4) < 0.01)
     # the lid alone: its only boundary is its rim at z = 2.4
-    V, F, _ = sf.bezier_patches(teapot[20:28], 1e-2)
+    V, F, _ = bezier_patches(teapot[20:28], 1e-2)
     pos, edges, counts = boundary_edges(V, F)
     assert counts.max() == 2
     np.testing.assert_allclose(pos[edges.ravel(), 2], 2.4, atol=1e-12)
@@ -359,11 +381,11 @@ def test_load_bpt_reads_the_bpt_layout_too(tmp_path, teapot):
         lines += [" ".join(repr(float(x)) for x in P[i, j]) for j in range(4) for i in range(4)]
     path = tmp_path / "two.bpt"
     path.write_text("\n".join(lines) + "\n")
-    np.testing.assert_array_equal(sf.load_bpt(path), teapot[:2])
+    np.testing.assert_array_equal(load_bpt(path), teapot[:2])
     bad = tmp_path / "bad.bpt"
     bad.write_text("2\n1,2,3\n")
     with pytest.raises(ValueError, match="not a Bézier patch file"):
-        sf.load_bpt(bad)
+        load_bpt(bad)
 
 
 # --------------------------------------------------------------------------------------
@@ -386,14 +408,15 @@ def test_bspline_surface_meets_the_tolerance(data):
     ku, kv = data.draw(st.integers(2, min(nu, 4))), data.draw(st.integers(2, min(nv, 4)))
     rational = data.draw(st.booleans())
     noise = data.draw(arrays(np.float64, (nu, nv, 3), elements=patch_coords))
-    base = np.stack([*np.meshgrid(np.arange(nu, dtype=float), np.arange(nv, dtype=float), indexing="ij"),
-                     np.zeros((nu, nv))], axis=2)
+    grid = np.meshgrid(np.arange(nu, dtype=float), np.arange(nv, dtype=float), indexing="ij")
+    base = np.stack([*grid, np.zeros((nu, nv))], axis=2)
     ctrl = base + 0.4 * noise
-    w = data.draw(arrays(np.float64, (nu, nv), elements=st.floats(0.3, 3.0, width=64))) if rational else None
+    w = (data.draw(arrays(np.float64, (nu, nv), elements=st.floats(0.3, 3.0, width=64)))
+         if rational else None)
     tu = cv.uniform_knots(nu, ku) if data.draw(st.booleans()) else cv.open_uniform_knots(nu, ku)
     tv = cv.open_uniform_knots(nv, kv)
     tol = 0.02
-    V, F, N = sf.bspline_surface(ctrl, ku, kv, tu, tv, w, tol)
+    V, F, N = bspline_surface(ctrl, ku, kv, tu, tv, w, tol)
     check_mesh_basics(V, F, N)
     (u0, u1), (v0, v1) = cv.bspline_param_range(tu, ku), cv.bspline_param_range(tv, kv)
     samples = bspline_surface_points(ctrl, ku, kv, tu, tv, np.linspace(u0, u1, 37),
@@ -404,11 +427,11 @@ def test_bspline_surface_meets_the_tolerance(data):
 def test_bspline_surface_validates_its_input():
     ctrl = np.random.rand(4, 5, 3)
     with pytest.raises(ValueError, match="non-decreasing"):
-        sf.bspline_surface(ctrl, 3, 3, knots_u=[0, 0, 0, 2, 1, 1, 1])
+        bspline_surface(ctrl, 3, 3, knots_u=[0, 0, 0, 2, 1, 1, 1])
     with pytest.raises(ValueError, match="exceeds"):
-        sf.bspline_surface(ctrl, 5, 3)
+        bspline_surface(ctrl, 5, 3)
     with pytest.raises(ValueError, match="weights"):
-        sf.bspline_surface(ctrl, 3, 3, weights=np.ones((4, 4)))
+        bspline_surface(ctrl, 3, 3, weights=np.ones((4, 4)))
 
 
 # --------------------------------------------------------------------------------------
@@ -419,7 +442,7 @@ def test_bspline_surface_validates_its_input():
 def test_lathe_of_a_nurbs_semicircle_is_an_exact_sphere():
     arc = cv.nurbs_arc(1.5, -np.pi / 2, np.pi / 2)  # (r, z) from the south to the north pole
     tol = 1e-3
-    V, F, N = sf.lathe(arc.ctrl, "bspline", arc.k, arc.knots, tol, weights=arc.weights)
+    V, F, N = lathe(arc.ctrl, "bspline", arc.k, arc.knots, tol, weights=arc.weights)
     check_mesh_basics(V, F, N)
     np.testing.assert_allclose(np.linalg.norm(V, axis=1), 1.5, atol=1e-12)  # every vertex on it
     np.testing.assert_allclose(N, V / 1.5, atol=1e-6)  # outward, analytic, poles included
@@ -433,7 +456,7 @@ def test_lathe_of_a_nurbs_semicircle_is_an_exact_sphere():
 def test_lathe_of_a_bezier_profile_meets_the_tolerance():
     profile = np.array([[0.0, 0.0], [1.2, 0.0], [0.2, 1.0], [1.5, 2.0], [0.8, 3.0]])  # (r, z)
     tol = 2e-3
-    V, F, N = sf.lathe(profile, "bezier", tolerance=tol)
+    V, F, N = lathe(profile, "bezier", tolerance=tol)
     check_mesh_basics(V, F, N)
     # distance to a surface of revolution = 2-D distance from (hypot(x, y), z) to the profile
     curve = cv.bezier_eval(profile, np.linspace(0, 1, 20001))
@@ -456,7 +479,7 @@ def test_lathe_of_a_bezier_profile_meets_the_tolerance():
 
 def test_lathe_cone_tip_gets_the_limit_normal_of_its_meridian():
     profile = np.array([[0.0, 1.0], [1.0, 0.0]])  # a cone with its tip at (0, 0, 1)
-    V, F, N = sf.lathe(profile, "bezier", tolerance=1e-3)
+    V, F, N = lathe(profile, "bezier", tolerance=1e-3)
     check_mesh_basics(V, F, N)
     tip = np.hypot(V[:, 0], V[:, 1]) < 1e-12
     assert tip.any()
@@ -466,7 +489,7 @@ def test_lathe_cone_tip_gets_the_limit_normal_of_its_meridian():
 def test_lathe_polyline_profile_keeps_sharp_edges():
     # k = 2: a closed cylinder from the polyline (0,0) -> (1,0) -> (1,1) -> (0,1)
     profile = np.array([[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]])
-    V, F, N = sf.lathe(profile, "bspline", 2, tolerance=1e-3)
+    V, F, N = lathe(profile, "bspline", 2, tolerance=1e-3)
     check_mesh_basics(V, F, N)
     pos, edges, counts = boundary_edges(V, F)
     assert edges.shape[0] == 0  # watertight
@@ -484,18 +507,18 @@ def test_lathe_polyline_profile_keeps_sharp_edges():
 
 def test_partial_lathe_and_bspline_profile():
     profile = np.array([[1.0, 0.0], [2.0, 0.5], [2.0, 1.5], [1.0, 2.0], [1.5, 3.0]])
-    V, F, N = sf.lathe(profile, "bspline", 3, None, 1e-3, angle=np.pi / 2)
+    V, F, N = lathe(profile, "bspline", 3, None, 1e-3, angle=np.pi / 2)
     check_mesh_basics(V, F, N)
     assert V[:, 0].min() > -1e-12 and V[:, 1].min() > -1e-12  # first quadrant only
 
 
 def test_lathe_validates_its_input():
     with pytest.raises(ValueError, match="r must be >= 0"):
-        sf.lathe(np.array([[-1.0, 0.0], [1.0, 1.0]]))
+        lathe(np.array([[-1.0, 0.0], [1.0, 1.0]]))
     with pytest.raises(ValueError, match="kind"):
-        sf.lathe(np.array([[1.0, 0.0], [1.0, 1.0]]), kind="spline")
+        lathe(np.array([[1.0, 0.0], [1.0, 1.0]]), kind="spline")
     with pytest.raises(ValueError, match="knot vector"):
-        sf.lathe(np.array([[1.0, 0.0], [1.0, 1.0]]), knots=[0, 0, 1, 1])
+        lathe(np.array([[1.0, 0.0], [1.0, 1.0]]), knots=[0, 0, 1, 1])
 
 
 # --------------------------------------------------------------------------------------
@@ -506,7 +529,7 @@ def test_lathe_validates_its_input():
 def test_sweep_of_a_straight_path_is_a_cylinder():
     path = np.array([[0.0, 0.0, -1.0], [0.0, 0.0, 0.2], [0.0, 0.0, 3.0]])
     tol = 1e-3
-    V, F, N = sf.sweep(path, "bezier", radius=0.5, tolerance=tol)
+    V, F, N = sweep(path, "bezier", radius=0.5, tolerance=tol)
     check_mesh_basics(V, F, N)
     np.testing.assert_allclose(np.hypot(V[:, 0], V[:, 1]), 0.5, atol=1e-12)
     np.testing.assert_allclose(N, V * [2, 2, 0], atol=1e-9)  # radial, outward
@@ -518,7 +541,7 @@ def test_sweep_of_a_helix_meets_the_tolerance():
     s = np.linspace(0, 3 * np.pi, 10)
     path = np.stack([2 * np.cos(s), 2 * np.sin(s), 0.5 * s], axis=1)
     R, tol = 0.3, 2e-3
-    V, F, N = sf.sweep(path, "bspline", 4, None, R, tol)
+    V, F, N = sweep(path, "bspline", 4, None, R, tol)
     check_mesh_basics(V, F, N)
     line = cv.bspline_eval(path, 4, None, np.linspace(0, 7, 20001))
     # distance to a tube = |distance to the path - R|: vertices lie on it, mesh points within tol
@@ -534,7 +557,7 @@ def test_sweep_of_a_helix_meets_the_tolerance():
 def test_sweep_caps_close_the_tube():
     path = np.array([[0.0, 0.0, 0.0], [1.0, 0.0, 0.5], [1.0, 1.0, 1.0], [0.0, 1.0, 2.0]])
     R = 0.2
-    V, F, N = sf.sweep(path, "bezier", radius=R, tolerance=1e-3, caps=True)
+    V, F, N = sweep(path, "bezier", radius=R, tolerance=1e-3, caps=True)
     check_mesh_basics(V, F, N)
     pos, edges, counts = boundary_edges(V, F)
     assert edges.shape[0] == 0 and counts.max() == 2  # watertight
@@ -551,7 +574,7 @@ def test_closed_path_gives_a_seamless_tube():
     ang = np.linspace(0, 2 * np.pi, 9)[:-1]
     loop = np.stack([2 * np.cos(ang), np.sin(ang), 0.5 * np.sin(2 * ang)], axis=1)
     ctrl = np.concatenate([loop, loop[:3]])  # periodic cubic: wrap three vertices
-    V, F, N = sf.sweep(ctrl, "bspline", 4, cv.uniform_knots(ctrl.shape[0], 4), 0.25, 2e-3)
+    V, F, N = sweep(ctrl, "bspline", 4, cv.uniform_knots(ctrl.shape[0], 4), 0.25, 2e-3)
     check_mesh_basics(V, F, N)
     pos, edges, counts = boundary_edges(V, F)
     assert edges.shape[0] == 0 and counts.max() == 2  # the frame closes up: no seam, no gap
@@ -563,10 +586,10 @@ def test_rotation_minimising_frame_of_a_planar_curve_keeps_the_plane_normal():
     x = cv.bezier_eval(ctrl, s)
     d = cv.bezier_eval(cv.bezier_derivative(ctrl), s)
     t = d / np.linalg.norm(d, axis=1, keepdims=True)
-    r = sf.rotation_minimising_frames(x, t, r0=[0, 0, 1])
+    r = rotation_minimising_frames(x, t, r0=[0, 0, 1])
     np.testing.assert_allclose(r, np.tile([0, 0, 1.0], (s.size, 1)), atol=1e-12)
     # started in the plane, it stays in the plane
-    r = sf.rotation_minimising_frames(x, t, r0=np.cross([0, 0, 1.0], t[0]))
+    r = rotation_minimising_frames(x, t, r0=np.cross([0, 0, 1.0], t[0]))
     np.testing.assert_allclose(r[:, 2], 0.0, atol=1e-12)
     np.testing.assert_allclose(np.einsum("ij,ij->i", r, t), 0.0, atol=1e-12)
 
@@ -582,7 +605,7 @@ def test_rotation_minimising_frame_does_not_twist_on_a_helix():
     t = np.stack([-np.sin(s), np.cos(s), np.full_like(s, c)], axis=1) / np.sqrt(1 + c * c)
     N = np.stack([-np.cos(s), -np.sin(s), np.zeros_like(s)], axis=1)
     B = np.cross(t, N)
-    r = sf.rotation_minimising_frames(x, t)
+    r = rotation_minimising_frames(x, t)
     np.testing.assert_allclose(np.linalg.norm(r, axis=1), 1.0, atol=1e-12)
     np.testing.assert_allclose(np.einsum("ij,ij->i", r, t), 0.0, atol=1e-12)
     phi = np.unwrap(np.arctan2(np.einsum("ij,ij->i", r, B), np.einsum("ij,ij->i", r, N)))
@@ -591,6 +614,6 @@ def test_rotation_minimising_frame_does_not_twist_on_a_helix():
 
 def test_sweep_validates_its_input():
     with pytest.raises(ValueError, match="radius"):
-        sf.sweep(np.random.rand(4, 3), radius=0.0)
+        sweep(np.random.rand(4, 3), radius=0.0)
     with pytest.raises(ValueError, match=r"\(n, 3\)"):
-        sf.sweep(np.random.rand(4, 2), radius=0.1)
+        sweep(np.random.rand(4, 2), radius=0.1)

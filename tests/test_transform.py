@@ -29,7 +29,7 @@ def test02_rotations_match_the_equations(deg, x, y, z):
     assert np.allclose(_apply(tf.rotate_z(deg), [x, y, z]), [x * c - y * s, x * s + y * c, z], atol=1e-9)
     # about x: y' = y cos - z sin, z' = y sin + z cos
     assert np.allclose(_apply(tf.rotate_x(deg), [x, y, z]), [x, y * c - z * s, y * s + z * c], atol=1e-9)
-    # about y (ERRATA): x' = x cos + z sin, z' = -x sin + z cos
+    # about y (docs/course-notes.md): x' = x cos + z sin, z' = -x sin + z cos
     assert np.allclose(_apply(tf.rotate_y(deg), [x, y, z]), [x * c + z * s, y, -x * s + z * c], atol=1e-9)
 
 

@@ -2,7 +2,7 @@
 
 Why this route
 --------------
-``../shared/FIELD-NOTES.md`` measured three ways of calling Embree on the 2-core build
+docs/platform-notes.md records three ways of calling Embree, measured on the 2-core build
 machine (81,920-triangle icosphere, 1024x1024 primary rays):
 
 =====================================================================  ============

@@ -1,11 +1,13 @@
 """Scene geometry as flat world-space arrays, the input of the acceleration structure and
 the shading kernels.
 
-Objects become either an exact sphere or a triangle mesh.  Mesh normals follow the
-course notes: a vertex normal is the normalised sum of the unit normals of the faces
-around it (vertices at the same position are merged for this sum, so uv seams do not
-crease the shading), computed in object space and carried to world space by the
-inverse transpose of the object's transform.  A transform with negative determinant
+Objects become either an exact sphere or a triangle mesh.  Curved surfaces are
+tessellated at a tolerance by :mod:`raytrace.geometry.curved` (see ``docs/surfaces.md``)
+and keep their analytic normals.  Other meshes get averaged vertex normals, as in Gouraud
+shading: a vertex normal is the normalised sum of the unit normals of the faces around it
+(vertices at the same position are merged for this sum, so uv seams do not crease the
+shading), computed in object space and carried to world space by the inverse transpose
+of the object's transform.  A transform with negative determinant
 (a mirror) reverses the triangle winding, so the geometric normal
 ``cross(p1 - p0, p2 - p0)`` keeps pointing to the outside, as in pbrt.
 """
@@ -18,25 +20,19 @@ import numpy as np
 
 from .. import transform as tf
 from ..errors import SceneError
-from . import shapes
+from . import curved, shapes
 
 KIND_MESH, KIND_SPHERE = 0, 1
 UV_VERTEX, UV_BARYCENTRIC, UV_SPHERE = 0, 1, 2
 
 #: Object types that tessellate to meshes: ``type -> fn(obj) -> (V, F, UV|None, N|None)``,
-#: in object space.  Curved surfaces register themselves here.
+#: in object space.  Curved surfaces go to :func:`raytrace.geometry.curved.tessellate`.
 TESSELLATORS = {
     "rectangle": lambda o: (*shapes.rectangle(), None),
     "box": lambda o: (*shapes.box(), None),
     "disk": lambda o: (*shapes.disk(o.params["segments"]), None),
     "cylinder": lambda o: (*shapes.cylinder(o.params["segments"]), None),
 }
-
-
-def _curved(obj, scene_file):
-    from ..scene.curved import tessellate
-
-    return tessellate(obj, scene_file)
 
 
 @dataclass
@@ -102,12 +98,13 @@ def object_mesh(obj, scene_file: str = "scene") -> MeshData:
         try:
             v, f, uv = shapes.load_mesh_file(obj.params["file"])
         except ValueError as e:
-            raise SceneError(scene_file, f"objects[{obj.index}].file", f'{obj.params["file"]}: {e}') from None
+            raise SceneError(scene_file, f"objects[{obj.index}].file",
+                             f'{obj.params["file"]}: {e}') from None
         n = None
     elif obj.type in TESSELLATORS:
         v, f, uv, n = TESSELLATORS[obj.type](obj)
     else:
-        v, f, uv, n = _curved(obj, scene_file)
+        v, f, uv, n = curved.tessellate(obj, scene_file)
     if n is None:
         n = vertex_normals(v, f)
     m = obj.transform

@@ -1,84 +1,10 @@
 """Parametric curves: Bézier, B-spline (Cox–de Boor) and NURBS curves, and joining curves.
 
-Everything here is plain vectorised NumPy.  A curve lives in ``d`` dimensions (2-D and 3-D
-in practice); control points are ``(n_ctrl, d)`` float64 arrays in the caller's units
-(world or object units: the maths is unit free), parameters are dimensionless.  Every
-evaluator takes ``u`` as a scalar or any array and flattens it to ``(m,)``; results are
-``(m, d)``.
-
-Source: course notes ``000_b2c7cbdf8a9ae189.txt`` ("Curve Generation"), corrected by
-``ERRATA.md`` (the errata win where they disagree).
-
-Bézier curves (notes §2)
-------------------------
-A Bézier curve of degree ``n`` has ``n + 1`` control points (property 3: degree = control
-points - 1) and is the Bernstein combination
-
-    P(u) = sum_{i=0}^{n} B_{n,i}(u) P_i,    B_{n,i}(u) = C(n, i) u^i (1 - u)^(n - i),
-    0 <= u <= 1.
-
-For the cubic the notes also give the matrix form, which the errata name simply the cubic
-Bézier basis matrix ``M_B``::
-
-    P(u) = [u^3 u^2 u 1] . M_B . [P1 P2 P3 P4]^T,   M_B = [[-1,  3, -3, 1],
-                                                         [ 3, -6,  3, 0],
-                                                         [-3,  3,  0, 0],
-                                                         [ 1,  0,  0, 0]]
-
-De Casteljau's algorithm (repeated linear interpolation of the control polygon) evaluates
-the same curve stably and, read off along the way, splits it into two Bézier curves.  The
-derivative of a degree-``n`` curve is the degree-``n-1`` Bézier curve on the control points
-``n (P_{i+1} - P_i)``, so the end tangents are ``n (P_1 - P_0)`` and ``n (P_n - P_{n-1})``
-(property 5).  Degree elevation rewrites the same curve with one more control point.
-
-B-spline curves (notes §3, errata)
-----------------------------------
-The notes number things from 1: vertices ``B_1 .. B_{n+1}``, knots ``x_1 .. x_{n+k+1}``,
-order ``k`` (degree ``k - 1``) with ``2 <= k <= n + 1``::
-
-    P(u) = sum_{i=1}^{n+1} B_i N_{i,k}(u),   u_min <= u <= u_max
-
-    N_{i,1}(u) = 1 if x_i <= u < x_{i+1} else 0        (errata: half-open span; the last
-                                                        non-empty span is closed at u_max)
-    N_{i,k}(u) = (u - x_i) N_{i,k-1}(u) / (x_{i+k-1} - x_i)
-               + (x_{i+k} - u) N_{i+1,k-1}(u) / (x_{i+k} - x_{i+1})
-                                                       (errata: a term whose denominator is
-                                                        0 is taken as 0)
-
-**This module is 0-based.**  With ``n_ctrl = n + 1`` control points ``ctrl[0 .. n]`` and
-knots ``knots[0 .. n_ctrl + k - 1]``, code index ``i`` is the notes' index ``i + 1``:
-``ctrl[i] = B_{i+1}``, ``knots[i] = x_{i+1}`` and column ``i`` of :func:`bspline_basis` is
-``N_{i+1,k}``.  The knot vector has ``n_ctrl + k`` entries and the curve is defined on the
-valid range ``[knots[k-1], knots[n_ctrl]]`` (notes: ``[x_k, x_{n+2}]``), where the basis
-functions sum to one.  The order-1 functions are evaluated *within that range*: ``u`` picks
-the half-open span ``knots[j] <= u < knots[j+1]`` (``k-1 <= j <= n_ctrl-1``) and ``u_max``
-itself belongs to the last non-empty span, exactly the errata's rule.  Parameters outside
-the valid range are rejected.
-
-Knot vectors (notes and errata): *uniform* ``[0, 1, 2, ...]`` (the notes' ``[0 1 2 3 4]``;
-basis functions are translates, ``N_{i,k}(u) = N_{i-1,k}(u - 1)``), *open uniform*
-(errata formula, 1-based ``i``)::
-
-    x_i = 0          for 1 <= i <= k
-    x_i = i - k      for k + 1 <= i <= n + 1
-    x_i = n - k + 2  for n + 2 <= i <= n + k + 1      (k = 2, 4 vertices: [0 0 1 2 3 3])
-
-and *non-uniform* (any non-decreasing vector of the right length, checked by
-:func:`validate_knots`).  An open-uniform B-spline of order ``n + 1`` is the Bézier curve of
-the same polygon.  B-splines are local (errata: the notes' "nonlocal" is a slip): ``N_{i,k}``
-is non-zero only on ``[x_i, x_{i+k})``, so moving one vertex changes at most ``k`` spans.
-Rational B-splines (NURBS) attach a positive weight ``w_i`` to each vertex:
-``P(u) = sum w_i N_{i,k} B_i / sum w_i N_{i,k}``; they represent conics exactly
-(:func:`nurbs_circle`).
-
-Joining curves (notes "Order of continuity")
---------------------------------------------
-The notes' zero, first and second order continuity are checked here as **parametric**
-continuity ``C0``, ``C1``, ``C2`` of two Bézier curves each parametrised on ``[0, 1]``: the
-end of ``a`` and the start of ``b`` share the point, then also the first derivative vector,
-then also the second derivative vector.  (Geometric continuity ``G1``/``G2`` — same tangent
-direction / same curvature with any speeds — is weaker and is not what
-:func:`join_continuity` reports.)
+Plain vectorised NumPy.  Control points are ``(n_ctrl, d)`` float64 arrays in the caller's
+units; every evaluator takes ``u`` as a scalar or any array, flattens it to ``(m,)`` and
+returns ``(m, d)``.  Indices are 0-based: ``knots`` has ``n_ctrl + k`` entries and the valid
+range is ``[knots[k-1], knots[n_ctrl]]``.  Conventions, properties and sources (Piegl &
+Tiller, *The NURBS Book*; Rogers & Adams; Farin) are in ``docs/curves.md``.
 """
 
 from __future__ import annotations
@@ -91,32 +17,40 @@ import numpy as np
 __all__ = [
     "M_B",
     "NurbsCurve",
+    "as_ctrl",
+    "basis_with_derivative",
     "bernstein",
     "bernstein_basis",
-    "bezier_eval",
-    "de_casteljau",
-    "bezier_subdivide",
     "bezier_cubic_matrix_eval",
     "bezier_derivative",
     "bezier_elevate",
-    "uniform_knots",
-    "open_uniform_knots",
-    "validate_knots",
-    "bspline_param_range",
+    "bezier_eval",
+    "bezier_subdivide",
     "bspline_basis",
     "bspline_basis_derivative",
-    "bspline_eval",
     "bspline_derivative",
     "bspline_derivative_ctrl",
-    "nurbs_arc",
-    "nurbs_circle",
+    "bspline_eval",
+    "bspline_param_range",
+    "check_order",
+    "check_weights",
+    "clamp_to_range",
+    "crease_knots",
+    "de_casteljau",
     "join_continuity",
-    "make_join",
+    "knot_breaks",
     "make_c1_join",
     "make_c2_join",
+    "make_join",
+    "nurbs_arc",
+    "nurbs_circle",
+    "open_uniform_knots",
+    "order_and_knots",
+    "uniform_knots",
+    "validate_knots",
 ]
 
-#: Cubic Bézier basis matrix of the notes / errata: ``P(u) = [u^3 u^2 u 1] . M_B . G_B``.
+#: Cubic Bézier basis matrix: ``P(u) = [u^3 u^2 u 1] . M_B . G_B`` (see docs/curves.md).
 M_B = np.array(
     [
         [-1.0, 3.0, -3.0, 1.0],
@@ -145,7 +79,7 @@ def _as_params(u) -> np.ndarray:
     return u
 
 
-def _as_ctrl(ctrl, min_points: int = 1, name: str = "ctrl") -> np.ndarray:
+def as_ctrl(ctrl, min_points: int = 1, name: str = "ctrl") -> np.ndarray:
     """Control points as a ``(n, d)`` float64 array with ``n >= min_points``."""
     ctrl = np.asarray(ctrl, dtype=np.float64)
     if ctrl.ndim != 2:
@@ -157,8 +91,9 @@ def _as_ctrl(ctrl, min_points: int = 1, name: str = "ctrl") -> np.ndarray:
     return ctrl
 
 
-def _check_order(n_ctrl: int, k, min_order: int = 1) -> int:
-    """Check the B-spline order: ``min_order <= k <= n_ctrl`` (notes: max order = vertices)."""
+def check_order(n_ctrl: int, k, min_order: int = 1) -> int:
+    """Check the B-spline order: ``min_order <= k <= n_ctrl`` (the maximum order is the number
+    of control points); returns ``k`` as an int."""
     if isinstance(k, bool) or int(k) != k:
         raise ValueError(f"B-spline order k must be an integer, got {k!r}")
     k = int(k)
@@ -172,7 +107,8 @@ def _check_order(n_ctrl: int, k, min_order: int = 1) -> int:
     return k
 
 
-def _check_weights(weights, n_ctrl: int) -> np.ndarray:
+def check_weights(weights, n_ctrl: int) -> np.ndarray:
+    """NURBS weights as a ``(n_ctrl,)`` float64 array, finite and strictly positive."""
     w = np.asarray(weights, dtype=np.float64).ravel()
     if w.shape != (n_ctrl,):
         raise ValueError(f"weights must have one entry per control point ({n_ctrl}), got {w.size}")
@@ -228,7 +164,7 @@ def bezier_eval(ctrl, u) -> np.ndarray:
     -------
     (m, d) float64 points.  For very high degrees prefer :func:`de_casteljau`.
     """
-    ctrl = _as_ctrl(ctrl)
+    ctrl = as_ctrl(ctrl)
     return bernstein_basis(ctrl.shape[0] - 1, u) @ ctrl
 
 
@@ -249,7 +185,7 @@ def de_casteljau(ctrl, u) -> np.ndarray:
     ``ctrl`` is ``(n + 1, d)``, ``u`` a scalar or ``(m,)``; returns ``(m, d)``.  Same curve as
     :func:`bezier_eval`, numerically stable for any degree.
     """
-    ctrl = _as_ctrl(ctrl)
+    ctrl = as_ctrl(ctrl)
     return _de_casteljau_levels(ctrl, _as_params(u))[-1][:, 0]
 
 
@@ -267,7 +203,7 @@ def bezier_subdivide(ctrl, u: float = 0.5) -> tuple[np.ndarray, np.ndarray]:
         Control polygons of the pieces ``P([0, u])`` and ``P([u, 1])``, each reparametrised to
         ``[0, 1]``: ``left(s) = P(u s)``, ``right(s) = P(u + (1 - u) s)``.
     """
-    ctrl = _as_ctrl(ctrl)
+    ctrl = as_ctrl(ctrl)
     u = float(u)
     if not 0.0 <= u <= 1.0:
         raise ValueError(f"subdivision parameter must be in [0, 1], got {u}")
@@ -278,12 +214,12 @@ def bezier_subdivide(ctrl, u: float = 0.5) -> tuple[np.ndarray, np.ndarray]:
 
 
 def bezier_cubic_matrix_eval(ctrl, u) -> np.ndarray:
-    """Cubic Bézier curve in the notes' matrix form ``P(u) = U . M_B . G_B``.
+    """Cubic Bézier curve in the matrix form ``P(u) = U . M_B . G_B``.
 
     ``ctrl`` is the geometry matrix ``G_B`` ``(4, d)``; ``U = [u^3, u^2, u, 1]`` per row;
     returns ``(m, d)``.  Equals :func:`bezier_eval` on the same four points.
     """
-    ctrl = _as_ctrl(ctrl)
+    ctrl = as_ctrl(ctrl)
     if ctrl.shape[0] != 4:
         raise ValueError(f"the matrix form needs exactly 4 control points, got {ctrl.shape[0]}")
     u = _as_params(u)
@@ -299,7 +235,7 @@ def bezier_derivative(ctrl) -> np.ndarray:
     ``u``).  A degree-0 curve (one point) has the zero derivative, returned as ``(1, d)``
     zeros.
     """
-    ctrl = _as_ctrl(ctrl)
+    ctrl = as_ctrl(ctrl)
     n = ctrl.shape[0] - 1
     if n == 0:
         return np.zeros_like(ctrl)
@@ -312,7 +248,7 @@ def bezier_elevate(ctrl) -> np.ndarray:
     For ``ctrl`` ``(n + 1, d)`` returns ``(n + 2, d)``:
     ``Q_i = i/(n+1) P_{i-1} + (1 - i/(n+1)) P_i`` (``Q_0 = P_0``, ``Q_{n+1} = P_n``).
     """
-    ctrl = _as_ctrl(ctrl)
+    ctrl = as_ctrl(ctrl)
     n = ctrl.shape[0] - 1
     a = (np.arange(1, n + 1) / (n + 1))[:, None]
     inner = a * ctrl[:-1] + (1.0 - a) * ctrl[1:]
@@ -325,17 +261,17 @@ def bezier_elevate(ctrl) -> np.ndarray:
 
 
 def uniform_knots(n_ctrl: int, k: int) -> np.ndarray:
-    """Uniform (periodic) knot vector ``[0, 1, ..., n_ctrl + k - 1]`` (notes: ``[0 1 2 3 4]``).
+    """Uniform (periodic) knot vector ``[0, 1, ..., n_ctrl + k - 1]`` (e.g. ``[0 1 2 3 4]``).
 
     The valid parameter range is ``[k - 1, n_ctrl]``; the curve does not reach the end
     vertices.  Returns ``(n_ctrl + k,)`` float64.
     """
-    k = _check_order(int(n_ctrl), k)
+    k = check_order(int(n_ctrl), k)
     return np.arange(n_ctrl + k, dtype=np.float64)
 
 
 def open_uniform_knots(n_ctrl: int, k: int) -> np.ndarray:
-    """Open-uniform knot vector of the errata (curve interpolates the end vertices).
+    """Open-uniform knot vector (curve interpolates the end vertices; docs/curves.md).
 
     With ``n + 1 = n_ctrl`` vertices and order ``k`` (1-based ``i``): ``x_i = 0`` for
     ``i <= k``, ``x_i = i - k`` for ``k + 1 <= i <= n + 1``, ``x_i = n - k + 2`` for
@@ -343,9 +279,9 @@ def open_uniform_knots(n_ctrl: int, k: int) -> np.ndarray:
     ``[0, n_ctrl - k + 1]``.  Returns ``(n_ctrl + k,)`` float64.
     """
     n_ctrl = int(n_ctrl)
-    k = _check_order(n_ctrl, k)
+    k = check_order(n_ctrl, k)
     n = n_ctrl - 1
-    i = np.arange(1, n + k + 2)  # 1-based, as in the notes
+    i = np.arange(1, n + k + 2)  # 1-based, as the formula is written in docs/curves.md
     knots = np.where(i <= k, 0, np.where(i <= n + 1, i - k, n - k + 2))
     return knots.astype(np.float64)
 
@@ -358,7 +294,7 @@ def validate_knots(knots, n_ctrl: int, k: int) -> np.ndarray:
     than ``k`` times, or leaves an empty valid range ``[knots[k-1], knots[n_ctrl]]``.
     """
     n_ctrl = int(n_ctrl)
-    k = _check_order(n_ctrl, k)
+    k = check_order(n_ctrl, k)
     t = np.asarray(knots, dtype=np.float64)
     if t.ndim != 1:
         raise ValueError(f"knot vector must be 1-D, got shape {t.shape}")
@@ -378,7 +314,9 @@ def validate_knots(knots, n_ctrl: int, k: int) -> np.ndarray:
     values, counts = np.unique(t, return_counts=True)
     if np.any(counts > k):
         v = values[np.argmax(counts > k)]
-        raise ValueError(f"knot value {v} is repeated {counts.max()} times; at most k = {k} allowed")
+        raise ValueError(
+            f"knot value {v} is repeated {counts.max()} times; at most k = {k} allowed"
+        )
     if not t[k - 1] < t[n_ctrl]:
         raise ValueError(
             f"empty valid parameter range [knots[{k - 1}], knots[{n_ctrl}]] = "
@@ -387,10 +325,48 @@ def validate_knots(knots, n_ctrl: int, k: int) -> np.ndarray:
     return t
 
 
+def order_and_knots(n_ctrl: int, kind: str, k=None, knots=None,
+                    what: str = "curve") -> tuple[int, np.ndarray]:
+    """Order and knot vector of a control polygon of ``n_ctrl`` points given as a Bézier
+    (``kind = "bezier"``: order ``n_ctrl``, no knots) or B-spline (``"bspline"``: order ``k``,
+    default ``min(4, n_ctrl)``, knots default open uniform) curve.
+
+    ``what`` names the curve in error messages (e.g. ``"profile"``, ``"path"``).
+    """
+    n = n_ctrl
+    if kind == "bezier":
+        if knots is not None:
+            raise ValueError(f"a Bézier {what} takes no knot vector")
+        if k is not None and int(k) != n:
+            raise ValueError(f"a Bézier {what} of {n} points has order {n}, not {k}")
+        if n < 2:
+            raise ValueError(f"a Bézier {what} needs at least 2 control points")
+        return n, open_uniform_knots(n, n)
+    if kind == "bspline":
+        k = min(4, n) if k is None else k
+        k = check_order(n, k, min_order=2)
+        t = open_uniform_knots(n, k) if knots is None else validate_knots(knots, n, k)
+        return k, t
+    raise ValueError(f"{what} kind must be 'bezier' or 'bspline', got {kind!r}")
+
+
+def knot_breaks(knots: np.ndarray, lo: float, hi: float) -> np.ndarray:
+    """Distinct knot values in ``[lo, hi]``: the ends of the curve's polynomial pieces."""
+    t = np.unique(knots)
+    return t[(t >= lo) & (t <= hi)]
+
+
+def crease_knots(knots: np.ndarray, k: int, lo: float, hi: float) -> np.ndarray:
+    """Knot values strictly inside ``(lo, hi)`` of multiplicity ``>= k - 1``, where a curve
+    of order ``k`` (and a tensor surface along it) may be only ``C0``."""
+    values, counts = np.unique(knots, return_counts=True)
+    return values[(values > lo) & (values < hi) & (counts >= k - 1)]
+
+
 def bspline_param_range(knots, k: int) -> tuple[float, float]:
     """Valid parameter range ``(u_min, u_max) = (knots[k-1], knots[n_ctrl])``.
 
-    ``n_ctrl = len(knots) - k``; in the notes' 1-based numbering this is ``[x_k, x_{n+2}]``,
+    ``n_ctrl = len(knots) - k``; in 1-based textbook numbering this is ``[x_k, x_{n+2}]``,
     the interval on which the basis functions sum to one.
     """
     t = np.asarray(knots, dtype=np.float64).ravel()
@@ -405,13 +381,13 @@ def bspline_param_range(knots, k: int) -> tuple[float, float]:
 
 
 def _safe_reciprocal(den: np.ndarray) -> np.ndarray:
-    """``1 / den`` with 0 where ``den == 0``: the errata's rule that a term of the recurrence
-    whose denominator is 0 is taken as 0."""
+    """``1 / den`` with 0 where ``den == 0``: a term of the recurrence whose denominator is 0
+    is taken as 0 (the 0/0 = 0 rule of docs/curves.md)."""
     return np.divide(1.0, den, out=np.zeros(den.shape), where=den != 0.0)
 
 
 def _spans(t: np.ndarray, k: int, u: np.ndarray) -> np.ndarray:
-    """Index ``j`` of the order-1 function equal to 1 at each ``u`` (the errata's rule).
+    """Index ``j`` of the order-1 function equal to 1 at each ``u`` (half-open spans).
 
     ``u`` must already lie in the valid range.  Half-open spans ``t[j] <= u < t[j+1]``,
     restricted to ``k-1 <= j <= n_ctrl-1``; ``u_max`` falls in the last non-empty span.
@@ -423,7 +399,12 @@ def _spans(t: np.ndarray, k: int, u: np.ndarray) -> np.ndarray:
     return np.clip(span, nonempty[0], nonempty[-1])
 
 
-def _clamp_to_range(t: np.ndarray, k: int, u: np.ndarray) -> np.ndarray:
+def clamp_to_range(t: np.ndarray, k: int, u: np.ndarray) -> np.ndarray:
+    """Parameters ``u`` clamped to the valid range of the validated knots ``t`` (order ``k``).
+
+    Round-off up to ``1e-12`` of the range's length outside it is clamped; anything further
+    out raises ``ValueError``.
+    """
     n_ctrl = t.size - k
     u_min, u_max = t[k - 1], t[n_ctrl]
     slack = _RANGE_SLACK * (u_max - u_min)
@@ -439,7 +420,7 @@ def _cox_de_boor(t: np.ndarray, k: int, u: np.ndarray) -> list[np.ndarray]:
     """Cox–de Boor for validated knots and parameters: ``[N_1, N_2, ..., N_k]``.
 
     ``N_r`` is ``(m, len(t) - r)``: the order-``r`` functions on the same knots.  Order 1
-    follows the errata (half-open spans, ``u_max`` in the last non-empty span) and every
+    uses half-open spans with ``u_max`` in the last non-empty span (docs/curves.md) and every
     term with a zero denominator is dropped (0/0 = 0).
     """
     m, L = u.size, t.size
@@ -485,8 +466,12 @@ def _basis_derivatives(t: np.ndarray, k: int, u: np.ndarray, order: int) -> list
     return out
 
 
-def _basis_with_derivative(t: np.ndarray, k: int, u: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """``N_{i,k}(u)`` and ``dN_{i,k}/du`` (two ``(m, n_ctrl)`` arrays), validated input."""
+def basis_with_derivative(t: np.ndarray, k: int, u: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """``N_{i,k}(u)`` and ``dN_{i,k}/du`` (two ``(m, n_ctrl)`` arrays).
+
+    Fast path without checks: ``t`` must be a validated knot vector and ``u`` lie in the
+    valid range (see :func:`validate_knots`, :func:`clamp_to_range`).
+    """
     N, dN = _basis_derivatives(t, k, u, 1)
     return N, dN
 
@@ -503,7 +488,7 @@ def _prepare(knots, k, u) -> tuple[np.ndarray, int, np.ndarray]:
             f"at least k = {k} are needed"
         )
     t = validate_knots(t, n_ctrl, k)
-    return t, k, _clamp_to_range(t, k, _as_params(u))
+    return t, k, clamp_to_range(t, k, _as_params(u))
 
 
 def bspline_basis(knots, k: int, u) -> np.ndarray:
@@ -512,7 +497,7 @@ def bspline_basis(knots, k: int, u) -> np.ndarray:
     Parameters
     ----------
     knots : (n_ctrl + k,) array_like
-        Non-decreasing knot vector (0-based; ``knots[i]`` is the notes' ``x_{i+1}``).
+        Non-decreasing knot vector (0-based; ``knots[i]`` is the 1-based ``x_{i+1}``).
     k : int
         Order (degree ``k - 1``), ``k >= 1``.
     u : float or (m,) array_like
@@ -520,7 +505,7 @@ def bspline_basis(knots, k: int, u) -> np.ndarray:
 
     Returns
     -------
-    (m, n_ctrl) float64; column ``i`` is the notes' ``N_{i+1,k}``.  Rows are non-negative and
+    (m, n_ctrl) float64; column ``i`` is the 1-based ``N_{i+1,k}``.  Rows are non-negative and
     sum to 1.
     """
     t, k, u = _prepare(knots, k, u)
@@ -544,9 +529,9 @@ def _check_derivative_order(order) -> int:
 
 
 def _curve_setup(ctrl, k, knots):
-    ctrl = _as_ctrl(ctrl)
+    ctrl = as_ctrl(ctrl)
     n_ctrl = ctrl.shape[0]
-    k = _check_order(n_ctrl, k)
+    k = check_order(n_ctrl, k)
     t = open_uniform_knots(n_ctrl, k) if knots is None else validate_knots(knots, n_ctrl, k)
     return ctrl, k, t
 
@@ -559,7 +544,7 @@ def bspline_eval(ctrl, k: int, knots, u, weights=None) -> np.ndarray:
     ctrl : (n_ctrl, d) array_like
         Defining polygon ``B_i``.
     k : int
-        Order, ``1 <= k <= n_ctrl`` (the notes' curves have ``k >= 2``; order 1, piecewise
+        Order, ``1 <= k <= n_ctrl`` (curves normally have ``k >= 2``; order 1, piecewise
         constant, is accepted because derivatives of order-2 curves are of that kind).
     knots : (n_ctrl + k,) array_like or None
         Knot vector; ``None`` means :func:`open_uniform_knots`.
@@ -573,11 +558,11 @@ def bspline_eval(ctrl, k: int, knots, u, weights=None) -> np.ndarray:
     (m, d) float64 points.
     """
     ctrl, k, t = _curve_setup(ctrl, k, knots)
-    u = _clamp_to_range(t, k, _as_params(u))
+    u = clamp_to_range(t, k, _as_params(u))
     N = _cox_de_boor(t, k, u)[-1]
     if weights is None:
         return N @ ctrl
-    w = _check_weights(weights, ctrl.shape[0])
+    w = check_weights(weights, ctrl.shape[0])
     Nw = N * w
     return (Nw @ ctrl) / Nw.sum(axis=1, keepdims=True)
 
@@ -594,11 +579,11 @@ def bspline_derivative(ctrl, k: int, knots, u, weights=None, order: int = 1) -> 
     """
     ctrl, k, t = _curve_setup(ctrl, k, knots)
     order = _check_derivative_order(order)
-    u = _clamp_to_range(t, k, _as_params(u))
+    u = clamp_to_range(t, k, _as_params(u))
     Ns = _basis_derivatives(t, k, u, order)
     if weights is None:
         return Ns[order] @ ctrl
-    w = _check_weights(weights, ctrl.shape[0])
+    w = check_weights(weights, ctrl.shape[0])
     W = [(N @ w)[:, None] for N in Ns]
     P = [((Ns[0] * w) @ ctrl) / W[0]]
     for d in range(1, order + 1):
@@ -662,7 +647,8 @@ def nurbs_arc(radius: float = 1.0, start: float = 0.0, end: float = 2.0 * np.pi,
     ctrl = np.stack([np.cos(theta), np.sin(theta)], axis=1) * dist[:, None]
     ctrl = ctrl + np.asarray(center, dtype=np.float64)
     weights = np.where(np.arange(theta.size) % 2 == 1, math.cos(0.5 * delta), 1.0)
-    knots = np.concatenate([[0.0], np.repeat(np.arange(n_seg + 1, dtype=np.float64), 2), [float(n_seg)]])
+    inner = np.repeat(np.arange(n_seg + 1, dtype=np.float64), 2)
+    knots = np.concatenate([[0.0], inner, [float(n_seg)]])
     return NurbsCurve(ctrl, weights, knots, 3)
 
 
@@ -718,7 +704,7 @@ def join_continuity(curve_a, curve_b, tol: float = 1e-9, max_order: int = 2) -> 
     tol : float
         Comparison tolerance (see above).
     max_order : int
-        Highest order tested (2 for the notes' zero/first/second order continuity).
+        Highest order tested (2: zero, first and second order continuity).
 
     Returns
     -------
@@ -727,8 +713,8 @@ def join_continuity(curve_a, curve_b, tol: float = 1e-9, max_order: int = 2) -> 
         This is parametric continuity, not geometric (``G1`` tangents that are parallel but
         of different length report ``0``).
     """
-    a = _as_ctrl(curve_a, name="curve_a")
-    b = _as_ctrl(curve_b, name="curve_b")
+    a = as_ctrl(curve_a, name="curve_a")
+    b = as_ctrl(curve_b, name="curve_b")
     if a.shape[1] != b.shape[1]:
         raise ValueError(f"curves live in different dimensions: {a.shape[1]} and {b.shape[1]}")
     for r in range(max_order + 1):
@@ -753,8 +739,8 @@ def make_join(curve_a, curve_b, order: int) -> np.ndarray:
     ``curve_b`` needs degree ``n_b >= order``; if ``n_b < 2 order + 1`` the moved points
     reach the far half of ``b`` (elevate its degree first to keep its shape there).
     """
-    a = _as_ctrl(curve_a, name="curve_a")
-    b = _as_ctrl(curve_b, name="curve_b").copy()
+    a = as_ctrl(curve_a, name="curve_a")
+    b = as_ctrl(curve_b, name="curve_b").copy()
     if a.shape[1] != b.shape[1]:
         raise ValueError(f"curves live in different dimensions: {a.shape[1]} and {b.shape[1]}")
     order = int(order)
@@ -762,7 +748,9 @@ def make_join(curve_a, curve_b, order: int) -> np.ndarray:
     if order < 0:
         raise ValueError(f"continuity order must be >= 0, got {order}")
     if n_b < order:
-        raise ValueError(f"a C{order} join needs curve_b of degree >= {order}, got {n_b} (elevate it)")
+        raise ValueError(
+            f"a C{order} join needs curve_b of degree >= {order}, got {n_b} (elevate it)"
+        )
     for r in range(order + 1):
         target = _end_derivative(a, r, at_end=True) * math.factorial(n_b - r) / math.factorial(n_b)
         known = sum(math.comb(r, j) * (-1) ** (r - j) * b[j] for j in range(r))
@@ -771,10 +759,11 @@ def make_join(curve_a, curve_b, order: int) -> np.ndarray:
 
 
 def make_c1_join(curve_a, curve_b) -> np.ndarray:
-    """``curve_b`` with ``b_0, b_1`` moved so that ``a`` → ``b`` is ``C1`` (see :func:`make_join`)."""
+    """``curve_b`` with ``b_0, b_1`` moved so that ``a`` → ``b`` is ``C1`` (:func:`make_join`)."""
     return make_join(curve_a, curve_b, 1)
 
 
 def make_c2_join(curve_a, curve_b) -> np.ndarray:
-    """``curve_b`` with ``b_0, b_1, b_2`` moved so that ``a`` → ``b`` is ``C2`` (see :func:`make_join`)."""
+    """``curve_b`` with ``b_0, b_1, b_2`` moved so that ``a`` → ``b`` is ``C2``
+    (:func:`make_join`)."""
     return make_join(curve_a, curve_b, 2)

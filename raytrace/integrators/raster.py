@@ -1,8 +1,8 @@
 """Raster preview engine: projection, scan conversion, z-buffer or painter's algorithm.
 
 ``raytrace render SCENE.toml --engine raster [--visibility zbuffer|painter]`` renders the
-scene the ray tracer renders, by the course notes' raster pipeline, into the same film
-(:data:`raytrace.integrators.whitted.CHANNEL_NAMES`), so the same EXR/PNG writer works.
+scene the ray tracer renders, by the course's raster pipeline (docs/course-notes.md), into the same film
+(:data:`raytrace.film.CHANNEL_NAMES`), so the same EXR/PNG writer works.
 
 Pipeline
 --------
@@ -10,7 +10,7 @@ Pipeline
    the tracer) are tessellated here into a UV sphere of ``SPHERE_SEGMENTS`` (128 x 64:
    chord error ``r (1 - cos(pi / 128)) = 3e-4 r``), shaded with the exact normal
    ``(p - c) / r`` at the interpolated point.
-2. **Back faces** (notes, ERRATA "back faces"): the object-space test ``V . N > 0`` (V the
+2. **Back faces** (docs/course-notes.md, "Visible surfaces"): the object-space test ``V . N > 0`` (V the
    viewing direction, eye to vertex; the parallel cameras' ray direction) drops the
    triangles of objects with ``cull_backfaces`` before scan conversion; after projection
    ``C <= 0`` (the z component of the projected polygon's normal, view-plane axes)
@@ -38,9 +38,9 @@ Pipeline
 6. **Visibility**: ``zbuffer`` keeps ``z > depth(x, y)``.  ``painter`` orders polygons
    (see :func:`painter_order`) and paints them back to front without a depth test.
 7. **Shading**: ambient + direct diffuse + Phong from the tracer's BRDF
-   (:mod:`raytrace.integrators.whitted`), every light unshadowed; no reflection,
+   (:func:`raytrace.shading.lights.direct_light`, the tracer's sum), every light unshadowed; no reflection,
    no refraction.  ``flat``: the face normal; ``phong``: interpolated vertex normals,
-   renormalised (notes, ERRATA "Phong normal interpolation"); ``gouraud``: the model is
+   renormalised (docs/course-notes.md, "Shading"); ``gouraud``: the model is
    evaluated at the triangle's vertices (per face corner, vertex normal, view direction
    vertex-to-eye) and the diffuse and specular light are interpolated, then multiplied
    by the material (so a checker texture stays sharp).
@@ -67,12 +67,17 @@ from numba import njit, prange
 from .. import camera as cam_mod
 from .. import geometry as geo_mod
 from ..errors import UserError
+from ..film import F_A, F_ALBEDO, F_N, F_RGB, F_Z, N_CHANNELS, RenderResult, film_aovs
 from ..scene import Scene, load_scene
-from . import whitted as W
-from .whitted import (INV_PI, M_KD, M_KS, M_N, M_KA, M_FLAGS, MF_CHECKER, MF_KA_IS_KD,
-                      MF_TWOSIDED, MF_DIELECTRIC, OF_PHONG, OF_CULL, OF_GOURAUD,
-                      F_RGB, F_A, F_Z, F_N, F_ALBEDO, N_CHANNELS, _checker, light_facing, phong_lobe,
-                      _surface_uv)
+from ..scene.settings import with_settings
+from ..shading.layout import (LIGHT_WORDS, M_FLAGS, M_KA, M_KD, M_KS, M_N, MF_CHECKER,
+                              MF_DIELECTRIC, MF_KA_IS_KD, MF_TWOSIDED, OF_CULL, OF_GOURAUD,
+                              OF_PHONG, OF_SPHERE, pack_lights, pack_materials, pack_objects)
+from ..shading.lights import direct_light
+from ..shading.texture import checker, surface_uv
+from .painter import painter_order
+from .screen import (CAMV_WORDS, CV_BACK, CV_DIR, CV_DIST, CV_EYE, CV_LEN, CV_LOOK, CV_PERSP,
+                     V_OB, V_Q, V_SB, V_W, V_X, V_Y, VERTEX_WORDS)
 
 #: UV-sphere resolution (longitude, latitude segments) for exact spheres.
 SPHERE_SEGMENTS = (128, 64)
@@ -81,22 +86,6 @@ SPHERE_SEGMENTS = (128, 64)
 NEAR_CLIP = 1e-6
 #: Rows per parallel band of the scan converter (threads own disjoint bands).
 BAND_ROWS = 8
-#: Relative tolerance of the painter's plane-side and overlap tests (coordinates are
-#: rescaled to ~image size first, so 1e-7 of that is far below a pixel).
-PAINTER_EPS = 1e-7
-
-# Object flag for the raster kernel only (not a tracer flag).
-OF_SPHERE = 64
-# Raster triangle vertex layout: X, Y (raster), q (depth), w (1/h or 1), object-space
-# barycentrics ob0..2 (perspective-correct), screen-linear barycentrics sb0..2.
-V_X, V_Y, V_Q, V_W, V_OB, V_SB = 0, 1, 2, 3, 4, 7
-VERTEX_WORDS = 10
-# Packed camera for shading: perspective flag, eye, unit parallel ray direction, back,
-# look_at, distance, |unnormalised parallel direction|.
-CV_PERSP, CV_EYE, CV_DIR, CV_BACK, CV_LOOK, CV_DIST, CV_LEN = 0, 1, 4, 7, 10, 13, 14
-CAMV_WORDS = 15
-
-
 # ------------------------------------------------------------------ geometry
 def uv_sphere(center, radius, n_lon: int, n_lat: int):
     """(V (n, 3), F (m, 3) int64, N (n, 3)) of a UV sphere, faces wound outward."""
@@ -154,30 +143,6 @@ class RasterGeometry:
 
 
 # ------------------------------------------------------------------ shading kernels
-@njit(cache=True, inline="always", error_model="numpy")
-def _local_light(lights, px, py, pz, nx, ny, nz, gx, gy, gz, wox, woy, woz, shin, has_spec):
-    """Unshadowed direct light at p: (D rgb, S rgb) with radiance = k_d D + k_s S.
-
-    D = sum E cos(theta_i) / pi, S = sum E cos(theta_i) (n + 2) / (2 pi) max(0, R.wo)^n,
-    the tracer's BRDF; a light counts where both N.L > 0 and N_g.L > 0 (as the tracer)."""
-    dr = dg = db = 0.0
-    sr = sg = sb = 0.0
-    for k in range(lights.shape[0]):
-        ok, lx, ly, lz, _dist, er, eg, eb, cos_i = light_facing(lights, k, px, py, pz, nx, ny, nz,
-                                                                gx, gy, gz)
-        if not ok:
-            continue
-        dr += INV_PI * er * cos_i
-        dg += INV_PI * eg * cos_i
-        db += INV_PI * eb * cos_i
-        if has_spec:
-            fs = phong_lobe(cos_i, nx, ny, nz, lx, ly, lz, wox, woy, woz, shin)
-            sr += fs * er * cos_i
-            sg += fs * eg * cos_i
-            sb += fs * eb * cos_i
-    return dr, dg, db, sr, sg, sb
-
-
 @njit(cache=True, parallel=True, error_model="numpy")
 def _gouraud_corners(faces, face_obj, oflags, omat, mats, verts, vnormals, fnormals, lights,
                      camv, out):
@@ -212,10 +177,11 @@ def _gouraud_corners(faces, face_obj, oflags, omat, mats, verts, vnormals, fnorm
                 wx, wy, wz = wx * ln, wy * ln, wz * ln
             else:
                 wx, wy, wz = -camv[CV_DIR], -camv[CV_DIR + 1], -camv[CV_DIR + 2]
-            r = _local_light(lights, px, py, pz, sgn * vnormals[vi, 0], sgn * vnormals[vi, 1],
-                             sgn * vnormals[vi, 2], gx, gy, gz, wx, wy, wz, mats[m, M_N], has_spec)
-            for k in range(6):
-                out[fi, c, k] = r[k]
+            dr, dg, db, sr, sg, sb, _ = direct_light(
+                lights, 0, None, px, py, pz, sgn * vnormals[vi, 0], sgn * vnormals[vi, 1],
+                sgn * vnormals[vi, 2], gx, gy, gz, wx, wy, wz, mats[m, M_N], has_spec)
+            out[fi, c, 0], out[fi, c, 1], out[fi, c, 2] = dr, dg, db
+            out[fi, c, 3], out[fi, c, 4], out[fi, c, 5] = sr, sg, sb
 
 
 @njit(cache=True, inline="always", error_model="numpy")
@@ -281,8 +247,9 @@ def _shade(film, objid, j, i, t, s1, s2, tri, src, faces, verts, vnormals, fnorm
         gx, gy, gz = -gx, -gy, -gz
     film[j, i, F_N], film[j, i, F_N + 1], film[j, i, F_N + 2] = nx, ny, nz
     if mflags & MF_CHECKER:
-        uu, vv = _surface_uv(o, src - face0[o], b1, b2, nx, ny, nz, face0, uvmode, uvs, faces, spheres)
-        kdr, kdg, kdb = _checker(mats, m, uu, vv)
+        uu, vv = surface_uv(o, src - face0[o], b1, b2, nx, ny, nz, face0, uvmode, uvs, faces,
+                            spheres)
+        kdr, kdg, kdb = checker(mats, m, uu, vv)
     else:
         kdr, kdg, kdb = mats[m, M_KD], mats[m, M_KD + 1], mats[m, M_KD + 2]
     film[j, i, F_ALBEDO], film[j, i, F_ALBEDO + 1], film[j, i, F_ALBEDO + 2] = kdr, kdg, kdb
@@ -308,8 +275,9 @@ def _shade(film, objid, j, i, t, s1, s2, tri, src, faces, verts, vnormals, fnorm
             g += kdg * L[1] + ksg * L[4]
             b += kdb * L[2] + ksb * L[5]
         else:
-            dr, dg, db, sr, sg, sb = _local_light(lights, px, py, pz, nx, ny, nz, gx, gy, gz,
-                                                  -dx, -dy, -dz, mats[m, M_N], has_spec)
+            dr, dg, db, sr, sg, sb, _ = direct_light(lights, 0, None, px, py, pz, nx, ny, nz,
+                                                     gx, gy, gz, -dx, -dy, -dz, mats[m, M_N],
+                                                     has_spec)
             r += kdr * dr + ksr * sr
             g += kdg * dg + ksg * sg
             b += kdb * db + ksb * sb
@@ -406,13 +374,6 @@ def _scan_convert(tri, tri_src, width, height, use_depth, faces, verts, vnormals
 
 
 # ------------------------------------------------------------------ setup (numpy)
-def _fit(scene: Scene, width, height) -> Scene:
-    """Apply width/height overrides exactly as :func:`raytrace.renderer.render` does."""
-    from ..renderer import with_settings
-
-    return with_settings(scene, width=width, height=height)
-
-
 def _pack_camera(cam) -> np.ndarray:
     camv = np.zeros(CAMV_WORDS)
     back = -np.asarray(cam.forward, float)
@@ -511,254 +472,36 @@ def raster_triangles(scene: Scene, rg: RasterGeometry, oflags, stats):
     return np.ascontiguousarray(tri[keep2]), np.ascontiguousarray(src[keep2]), camv
 
 
-# ------------------------------------------------------------------ painter's algorithm
-class _Poly:
-    __slots__ = ("v", "src", "marked", "qmin", "qmax", "box", "n", "d", "eps")
-
-    def __init__(self, v, src, scale):
-        self.v = v
-        self.src = src
-        self.marked = False
-        p = v[:, :3]
-        self.qmin, self.qmax = p[:, 2].min(), p[:, 2].max()
-        self.box = (p[:, 0].min(), p[:, 0].max(), p[:, 1].min(), p[:, 1].max())
-        # Newell's polygon normal, oriented towards the viewer (+q)
-        nxt = np.roll(p, -1, axis=0)
-        n = np.array([np.sum((p[:, 1] - nxt[:, 1]) * (p[:, 2] + nxt[:, 2])),
-                      np.sum((p[:, 2] - nxt[:, 2]) * (p[:, 0] + nxt[:, 0])),
-                      np.sum((p[:, 0] - nxt[:, 0]) * (p[:, 1] + nxt[:, 1]))])
-        if n[2] < 0:
-            n = -n
-        ln = np.linalg.norm(n)
-        self.n = n / ln if ln > 0 else n
-        self.d = float(self.n @ p.mean(axis=0))
-        self.eps = PAINTER_EPS * scale
-
-    def side(self, pts):
-        """Signed distances of (k, 3) points from this plane; > 0 nearer the viewer."""
-        return pts @ self.n - self.d
-
-
-def _behind(S, P):
-    """Test 2: S completely behind the plane of P."""
-    return bool(np.all(P.side(S.v[:, :3]) <= P.eps))
-
-
-def _in_front(P, S):
-    """Test 3: P completely in front of the plane of S."""
-    return bool(np.all(S.side(P.v[:, :3]) >= -S.eps))
-
-
-def _overlap_2d(S, P):
-    """Test 4: do the projections (convex polygons) overlap?  Separating-axis test."""
-    for poly in (S.v, P.v):
-        e = np.roll(poly[:, :2], -1, axis=0) - poly[:, :2]
-        axes = np.stack([-e[:, 1], e[:, 0]], axis=1)
-        a = S.v[:, :2] @ axes.T
-        b = P.v[:, :2] @ axes.T
-        tol = S.eps * (1.0 + np.abs(axes).sum(axis=1))
-        if np.any((a.max(axis=0) <= b.min(axis=0) + tol) | (b.max(axis=0) <= a.min(axis=0) + tol)):
-            return False
-    return True
-
-
-def _split(P, n, d, eps):
-    """Split polygon vertices P (k, VERTEX_WORDS) by the plane n.x = d: (front, back).
-
-    New vertices: X, Y, q, w and the screen-linear barycentrics interpolate linearly along
-    the edge; the object-space barycentrics perspective-correctly (weighted by w)."""
-    s = P[:, :3] @ n - d
-    front, back = [], []
-    k = len(P)
-    for a in range(k):
-        b = (a + 1) % k
-        A, Bv, sa, sb = P[a], P[b], s[a], s[b]
-        if sa >= -eps:
-            front.append(A)
-        if sa <= eps:
-            back.append(A)
-        if (sa > eps and sb < -eps) or (sa < -eps and sb > eps):
-            t = sa / (sa - sb)
-            v = A + t * (Bv - A)
-            wa, wb = (1 - t) * A[V_W], t * Bv[V_W]
-            v[V_OB:V_OB + 3] = (wa * A[V_OB:V_OB + 3] + wb * Bv[V_OB:V_OB + 3]) / (wa + wb)
-            front.append(v)
-            back.append(v.copy())
-    return [np.array(x) for x in (front, back) if len(x) >= 3]
-
-
-def _straddles(P, S):
-    s = S.side(P.v[:, :3])
-    return bool(s.max() > S.eps and s.min() < -S.eps)
-
-
-def painter_order(tri, src, width, height, stats):
-    """Depth sort with the notes' tests; returns (tri, src) in painting order (far first).
-
-    Polygons live in screen space (X, Y raster, depth q rescaled to the image size):
-    the projection maps planes to planes, so each stays planar with the viewer at q = +inf.
-    S = the farthest polygon (smallest q_min) still to be painted.  For every S' whose depth
-    extent overlaps S's, the notes' tests in order of cost -- (1) bounding rectangles
-    disjoint, (2) S completely behind the plane of S', (3) S' completely in front of the
-    plane of S, (4) projections disjoint -- and if one holds S' cannot be hidden by S.  If
-    S passes against all, S is painted.  Otherwise S' moves to the front of the list (it is
-    "swapped" with S) and is marked; meeting a marked S' again is a cyclic overlap (or an
-    interpenetration): S' is split by the plane of S (or S by the plane of S' when S' does
-    not straddle it; in halves through its centroid if neither straddles) and the pieces
-    replace it.  Correctness rests only on the test passed before painting each polygon.
-    """
-    q = tri[:, :, V_Q]
-    qlo, qhi = q.min(), q.max()
-    kq = max(width, height) / (qhi - qlo) if qhi > qlo else 1.0
-    t2 = tri.copy()
-    t2[:, :, V_Q] = (q - qlo) * kq
-    scale = float(max(width, height, np.abs(t2[:, :, :2]).max(initial=0.0)))
-    polys = [_Poly(t2[k], int(src[k]), scale) for k in range(len(t2))]
-    n0 = len(polys)
-    order = np.argsort([p.qmin for p in polys], kind="stable")
-    pool_pos = np.empty(n0, np.int64)
-    pool_pos[order] = np.arange(n0)
-    P_qmin = np.array([polys[k].qmin for k in order])
-    P_box = np.array([polys[k].box for k in order]).reshape(-1, 4)
-    alive = np.ones(n0, bool)
-    head = 0
-    front: list[int] = []
-    out: list[int] = []
-    swaps = splits = 0
-    budget = 200 * n0 + 10000
-    while True:
-        budget -= 1
-        if budget < 0:
-            raise RuntimeError("painter's algorithm did not converge")
-        if front:
-            sid = front[-1]
-        else:
-            while head < n0 and not alive[head]:
-                head += 1
-            if head == n0:
-                break
-            sid = int(order[head])
-        S = polys[sid]
-        # candidates: moved polygons, then the pool whose q_min < S.q_max (cheap tests first)
-        cands = [c for c in front if c != sid]
-        k = int(np.searchsorted(P_qmin, S.qmax - S.eps, side="left"))
-        if k > head:
-            sl = slice(head, k)
-            b = P_box[sl]
-            m = alive[sl] & ~((b[:, 1] <= S.box[0]) | (b[:, 0] >= S.box[1])
-                              | (b[:, 3] <= S.box[2]) | (b[:, 2] >= S.box[3]))
-            cands.extend(int(order[head + i]) for i in np.nonzero(m)[0] if int(order[head + i]) != sid)
-        conflict = -1
-        for c in cands:
-            P = polys[c]
-            if P.qmin >= S.qmax - S.eps:                          # no depth overlap
-                continue
-            if (P.box[1] <= S.box[0] or P.box[0] >= S.box[1]
-                    or P.box[3] <= S.box[2] or P.box[2] >= S.box[3]):   # test 1
-                continue
-            if _behind(S, P) or _in_front(P, S) or not _overlap_2d(S, P):  # tests 2, 3, 4
-                continue
-            conflict = c
-            break
-        if conflict < 0:
-            out.append(sid)
-            if front:
-                front.pop()
-            else:
-                alive[head] = False
-            continue
-        P = polys[conflict]
-        if not P.marked:
-            # swap: S' goes to the front of the list and is retested as S
-            P.marked = True
-            swaps += 1
-            if conflict in front:
-                front.remove(conflict)
-            else:
-                alive[pool_pos[conflict]] = False
-            front.append(conflict)
-            continue
-        # cyclic overlap / interpenetration: split
-        splits += 1
-        if _straddles(P, S):
-            victim, plane = conflict, S
-            n, d = plane.n, plane.d
-        elif _straddles(S, P):
-            victim, plane = sid, P
-            n, d = plane.n, plane.d
-        else:
-            victim = conflict
-            V2 = P.v[:, :2]
-            e = V2.max(axis=0) - V2.min(axis=0)
-            ax = int(np.argmax(e))
-            n = np.zeros(3)
-            n[ax] = 1.0
-            d = float(P.v[:, ax].mean())
-        vp = polys[victim]
-        pieces = _split(vp.v, n, d, vp.eps)
-        if victim in front:
-            front.remove(victim)
-        elif victim < n0 and alive[pool_pos[victim]]:
-            alive[pool_pos[victim]] = False
-        for pc in pieces:
-            polys.append(_Poly(pc, vp.src, scale))
-            front.append(len(polys) - 1)
-    stats["swaps"], stats["splits"] = swaps, splits
-    tris, srcs = [], []
-    for pid in out:
-        P = polys[pid]
-        v = P.v.copy()
-        v[:, V_Q] = v[:, V_Q] / kq + qlo
-        for k in range(1, len(v) - 1):
-            tris.append(np.stack([v[0], v[k], v[k + 1]]))
-            srcs.append(P.src)
-    stats["painted_polygons"] = len(out)
-    return (np.asarray(tris, np.float64).reshape(-1, 3, VERTEX_WORDS),
-            np.asarray(srcs, np.int64))
-
-
 # ------------------------------------------------------------------ public entry point
 def render_raster(scene, width: int | None = None, height: int | None = None,
                   visibility: str = "zbuffer", progress=None):
     """Render ``scene`` (a :class:`Scene` or a TOML path) by scan conversion.
 
     visibility : ``"zbuffer"`` or ``"painter"``.  Returns a
-    :class:`raytrace.renderer.RenderResult` whose film has the tracer's layout;
+    :class:`raytrace.film.RenderResult` whose film has the tracer's layout;
     ``result.aovs["object"]`` (H, W) int64 is the visible object (-1: none) and
     ``result.raster`` a dict of counts (triangles, culled, clipped, swaps, splits).
     """
-    from ..renderer import RenderResult
-
     if visibility not in ("zbuffer", "painter"):
         raise UserError(f"--visibility: expected zbuffer or painter, got {visibility!r}")
     t_start = time.perf_counter()
     if not isinstance(scene, Scene):
         scene = load_scene(Path(scene))
-    scene = _fit(scene, width, height)
+    scene = with_settings(scene, width=width, height=height)
     rs = scene.render
     H, Wd = rs.height, rs.width
     geometry = geo_mod.build(scene)
     rg = RasterGeometry(scene, geometry)
     n_obj = max(1, len(scene.objects))
-    mats, mat_index = W.pack_materials(scene)
-    omat = np.array([mat_index[o.material] for o in scene.objects] or [0], np.int64)
-    oflags = np.zeros(n_obj, np.int64)
+    mats, mat_index = pack_materials(scene.materials)
+    is_sphere = geometry.kind == geo_mod.KIND_SPHERE
+    omat, oflags = pack_objects(scene.objects, mat_index, is_sphere)
     sph = np.zeros((n_obj, 4))
-    for i, o in enumerate(scene.objects):
-        fl = 0
-        if o.shading in ("phong", "gouraud"):
-            fl |= OF_PHONG
-        if o.shading == "gouraud":
-            fl |= OF_GOURAUD
-        if o.cull_backfaces:
-            fl |= OF_CULL
-        if geometry.kind[i] == geo_mod.KIND_SPHERE:
-            fl |= OF_SPHERE
-            sph[i] = geometry.spheres[i, :4]
-        oflags[i] = fl
-    lights = W.pack_lights(scene)
+    for i in np.nonzero(is_sphere)[0]:
+        sph[i] = geometry.spheres[i, :4]
+    lights = pack_lights(scene.lights)
     if len(lights) == 0:
-        lights = np.zeros((0, W.LIGHT_WORDS))
+        lights = np.zeros((0, LIGHT_WORDS))
     stats: dict = {}
     t0 = time.perf_counter()
     tri, src, camv = raster_triangles(scene, rg, oflags, stats)
@@ -796,20 +539,12 @@ def render_raster(scene, width: int | None = None, height: int | None = None,
     if progress is not None:
         progress(H, H)
     stats["scan_converted"] = int(len(tri))
-    aovs = {
-        "alpha": film[..., F_A],
-        "Z": film[..., F_Z],
-        "N": film[..., F_N:F_N + 3],
-        "albedo": film[..., F_ALBEDO:F_ALBEDO + 3],
-        "depth": film[..., W.F_DEPTH],
-        "rays": film[..., W.F_RAYS],
-        "object": objid,
-    }
+    aovs = dict(film_aovs(film), object=objid)
     timings = {"geometry": t0 - t_start, "setup": t1 - t0, "sort": t2 - t1,
                "trace": t3 - t2, "raster": t3 - t2}
     counts = {"camera": 0, "shadow": 0, "reflection": 0, "refraction": 0, "pruned": 0}
     result = RenderResult(image=film[..., :3], aovs=aovs, film=film, seconds=t3 - t_start,
                           counts=counts, spp=1, scene=scene, timings=timings,
-                          rays_per_row=np.zeros(H, np.int64))
-    result.raster = dict(stats, visibility=visibility)
+                          rays_per_row=np.zeros(H, np.int64),
+                          raster=dict(stats, visibility=visibility))
     return result

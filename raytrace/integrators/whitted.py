@@ -35,7 +35,7 @@ shading normal points away from is black, unless the material is ``twosided``; a
 dielectric (``transmission > 0`` or ``fresnel``) is an interface and has two sides.
 
 The tree is walked with an explicit stack (no recursion: numba's cached recursive
-functions crash on reload, see FIELD-NOTES), depth-first, accumulating
+functions crash on reload, see docs/platform-notes.md), depth-first, accumulating
 ``throughput * local radiance`` into the sample.
 """
 
@@ -45,37 +45,26 @@ import math
 
 import numpy as np
 from numba import njit, prange, types
-from numba.extending import typeof_impl
+from numba.extending import overload, typeof_impl
 
 from .. import config
 from ..accel.embree import INVALID_GEOMETRY_ID, intersect, occluded, ray_buffer
 from ..camera import camera_ray
-from ..geometry import KIND_SPHERE, UV_BARYCENTRIC, UV_SPHERE
+from ..film import F_A, F_ALBEDO, F_DEPTH, F_N, F_RAYS, F_RGB, F_Z
+from ..geometry import KIND_SPHERE
+from ..shading.brdf import fresnel, refract
+from ..shading.layout import (M_FLAGS, M_INV_IOR, M_IOR, M_KA, M_KD, M_KR, M_KS, M_KT, M_N,
+                              MF_CHECKER, MF_DIELECTRIC, MF_FRESNEL, MF_KA_IS_KD, MF_TWOSIDED,
+                              OF_CULL, OF_GOURAUD, OF_PHONG)
+from ..shading.lights import direct_light, ray_offset, visible
+from ..shading.texture import checker, surface_uv
 
-# ------------------------------------------------------------------ packed layouts
-# materials: (n_mat, MAT_WORDS) float64
-M_KD, M_KS, M_N, M_KA, M_KR, M_KT, M_IOR, M_FLAGS, M_C0, M_C1, M_CS, M_INV_IOR = (
-    0, 3, 6, 7, 10, 13, 16, 17, 18, 21, 24, 25)
-MAT_WORDS = 26
-MF_FRESNEL, MF_TWOSIDED, MF_DIELECTRIC, MF_CHECKER, MF_KA_IS_KD = 1, 2, 4, 8, 16
-# lights: (n_light, LIGHT_WORDS) float64
-L_TYPE, L_POS, L_I, L_DIR, L_COSCUT, L_CUT, L_INVTRANS, L_COSBEAM = 0, 1, 4, 7, 10, 11, 12, 13
-LIGHT_WORDS = 14
-LT_POINT, LT_DIRECTIONAL, LT_SPOT = 0, 1, 2
-# object flags
-OF_PHONG, OF_CULL, OF_GOURAUD = 1, 2, 4
 # per-row counters: (height, N_COUNTERS) int64
 K_CAMERA, K_SHADOW, K_REFLECT, K_REFRACT, K_PRUNED = 0, 1, 2, 3, 4
 N_COUNTERS = 5
 # kernel variants: a bit mask, compiled as a constant (see _render_rows and KernelVariant)
 V_RECORD, V_PROFILE, V_CULL, V_GOURAUD = 1, 2, 4, 8
-# film channels: (height, width, N_CHANNELS) float32
-F_RGB, F_A, F_Z, F_N, F_ALBEDO, F_DEPTH, F_RAYS = 0, 3, 4, 5, 8, 11, 12
-N_CHANNELS = 13
-CHANNEL_NAMES = ("R", "G", "B", "A", "Z", "N.X", "N.Y", "N.Z",
-                 "albedo.R", "albedo.G", "albedo.B", "depth", "rays")
 
-INV_PI = 1.0 / math.pi
 RAY_EPSILON = config.RAY_EPSILON
 WEIGHT_CUTOFF = config.WEIGHT_CUTOFF
 
@@ -126,57 +115,6 @@ def _jitter(key, sample):
 
 
 @njit(cache=True, inline="always", error_model="numpy")
-def fresnel_dielectric(cos_i, eta):
-    """Unpolarised Fresnel reflectance of a smooth dielectric interface.
-
-    cos_i : cosine of the incident angle, in (0, 1].  eta : n_t / n_i.
-    Returns (F, cos_t); cos_t = 0 and F = 1 under total internal reflection.
-    """
-    return _fresnel(cos_i, eta, 1.0 / eta)
-
-
-@njit(cache=True, inline="always", error_model="numpy")
-def _fresnel(cos_i, eta, inv_eta):
-    """:func:`fresnel_dielectric` given ``inv_eta = 1 / eta`` too (the ray tree keeps
-    both, so that a glass hit costs one division, not five)."""
-    sin2_t = (1.0 - cos_i * cos_i) * (inv_eta * inv_eta)
-    if sin2_t >= 1.0:
-        return 1.0, 0.0
-    cos_t = math.sqrt(1.0 - sin2_t)
-    # rs = (cos_i - eta cos_t) / (cos_i + eta cos_t), rp = (eta cos_i - cos_t) / (eta cos_i
-    # + cos_t), over their common denominator: one division instead of two.
-    a, b = cos_i + eta * cos_t, eta * cos_i + cos_t
-    ns, np_ = (cos_i - eta * cos_t) * b, (eta * cos_i - cos_t) * a
-    den = a * b
-    return 0.5 * (ns * ns + np_ * np_) / (den * den), cos_t
-
-
-@njit(cache=True, inline="always", error_model="numpy")
-def refract_direction(dx, dy, dz, nx, ny, nz, cos_i, cos_t, eta):
-    """Snell refraction of unit direction d at unit normal n (n on the incident side,
-    cos_i = -d.n > 0), with eta = n_t / n_i and cos_t from :func:`fresnel_dielectric`:
-    ``t = d / eta + (cos_i / eta - cos_t) n`` (unit length)."""
-    return _refract(dx, dy, dz, nx, ny, nz, cos_i, cos_t, 1.0 / eta)
-
-
-@njit(cache=True, inline="always", error_model="numpy")
-def _refract(dx, dy, dz, nx, ny, nz, cos_i, cos_t, inv_eta):
-    """:func:`refract_direction` given ``inv_eta = 1 / eta``."""
-    k = cos_i * inv_eta - cos_t
-    return dx * inv_eta + k * nx, dy * inv_eta + k * ny, dz * inv_eta + k * nz
-
-
-@njit(cache=True, inline="always", error_model="numpy")
-def _checker(mats, m, u, v):
-    s = mats[m, M_CS]
-    # np.floor, not math.floor: numba's math.floor returns an int64 (a round trip).
-    a = (u * s - np.floor(u * s)) > 0.5
-    b = (v * s - np.floor(v * s)) > 0.5
-    o = M_C0 if a == b else M_C1
-    return mats[m, o], mats[m, o + 1], mats[m, o + 2]
-
-
-@njit(cache=True, inline="always", error_model="numpy")
 def _face_row(face0, g, prim):
     """Row of hit triangle ``prim`` of object ``g`` in the flat face arrays, unsigned
     (numba then skips the negative-index wraparound on every load that uses it)."""
@@ -216,29 +154,6 @@ def _surface(g, prim, bu, bv, ox, oy, oz, dx, dy, dz, t,
         if ln > 1e-12:
             return px, py, pz, gx, gy, gz, sx / ln, sy / ln, sz / ln
     return px, py, pz, gx, gy, gz, gx, gy, gz
-
-
-@njit(cache=True, inline="always", error_model="numpy")
-def _surface_uv(g, prim, bu, bv, nx, ny, nz, face0, uvmode, uvs, faces, spheres):
-    """Texture coordinates of a hit (only computed for textured materials).
-
-    Spheres as Mitsuba's ``sphere``: (phi / 2 pi, theta / pi) of the object-space normal
-    (nx, ny, nz: the world-space unit normal).  Meshes: interpolated vertex uvs, or the
-    barycentrics (u, v) when the mesh has none (Mitsuba's convention)."""
-    if uvmode[g] == UV_SPHERE:
-        lx = spheres[g, 4] * nx + spheres[g, 5] * ny + spheres[g, 6] * nz
-        ly = spheres[g, 7] * nx + spheres[g, 8] * ny + spheres[g, 9] * nz
-        lz = spheres[g, 10] * nx + spheres[g, 11] * ny + spheres[g, 12] * nz
-        phi = math.atan2(ly, lx)
-        if phi < 0.0:
-            phi += 2.0 * math.pi
-        return phi * (0.5 * INV_PI), math.acos(min(1.0, max(-1.0, lz))) * INV_PI
-    if uvmode[g] == UV_BARYCENTRIC:
-        return bu, bv
-    fi, i0, i1, i2 = _face(face0, faces, g, prim)
-    w0 = 1.0 - bu - bv
-    return (w0 * uvs[i0, 0] + bu * uvs[i1, 0] + bv * uvs[i2, 0],
-            w0 * uvs[i0, 1] + bu * uvs[i1, 1] + bv * uvs[i2, 1])
 
 
 @njit(cache=True, inline="always", error_model="numpy")
@@ -291,105 +206,36 @@ def _record(rec, rec_idx, row, ox, oy, oz, dx, dy, dz, tfar, kind):
 
 
 
-# ------------------------------------------------------------------ direct light
-@njit(cache=True, inline="always", error_model="numpy")
-def light_facing(lights, k, px, py, pz, nx, ny, nz, gx, gy, gz):
-    """Light k as seen from p with unit shading normal n and geometric normal g (viewer's
-    side): (lights p, lx, ly, lz, dist, E rgb, cos_i) with (lx, ly, lz) the unit direction
-    to the light, dist its distance (inf for directional) and E the irradiance it sends
-    at normal incidence: point ``I / r^2``, spot ``I falloff / r^2`` (Mitsuba 3's falloff),
-    directional ``E``.  ``lights p`` is False when the light sends nothing or lies below
-    either normal (then no shadow ray is needed, and the other values are meaningless).
+# ------------------------------------------------------------------ Gouraud
+@overload(visible, inline="always", prefer_literal=True)
+def _visible_traced(shadow, variant, ox, oy, oz, dx, dy, dz, tmax):
+    """:func:`raytrace.shading.lights.visible` for the tracer: ``shadow`` is the tuple
+    (scene, f, u, kind, face0, oflags, fnormals, spheres, counts, row, depth, dcounts, rec,
+    rec_idx) of the ray tree's call sites; the shadow ray is counted (and, by variant,
+    counted by depth and recorded) and traced."""
+    if not isinstance(shadow, types.BaseTuple):
+        return None
 
-    The two facing tests use the unnormalised direction (the same signs), so the branch
-    on them does not wait for the square root and the division.
-    """
-    lt = lights[k, L_TYPE]
-    er, eg, eb = lights[k, L_I], lights[k, L_I + 1], lights[k, L_I + 2]
-    if lt == LT_DIRECTIONAL:
-        lx, ly, lz = -lights[k, L_DIR], -lights[k, L_DIR + 1], -lights[k, L_DIR + 2]
-        cos_i = nx * lx + ny * ly + nz * lz
-        ok = (er > 0.0 or eg > 0.0 or eb > 0.0) and cos_i > 0.0 and gx * lx + gy * ly + gz * lz > 0.0
-        return ok, lx, ly, lz, np.inf, er, eg, eb, cos_i
-    wx, wy, wz = lights[k, L_POS] - px, lights[k, L_POS + 1] - py, lights[k, L_POS + 2] - pz
-    nw = nx * wx + ny * wy + nz * wz
-    if not (nw > 0.0 and gx * wx + gy * wy + gz * wz > 0.0):
-        return False, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0
-    dist = math.sqrt(wx * wx + wy * wy + wz * wz)
-    inv = 1.0 / dist
-    lx, ly, lz = wx * inv, wy * inv, wz * inv
-    scale = inv * inv
-    if lt == LT_SPOT:
-        # Mitsuba 3 spot: full inside beam_width, linear in angle to 0 at cutoff_angle.
-        cos_t = -(lx * lights[k, L_DIR] + ly * lights[k, L_DIR + 1] + lz * lights[k, L_DIR + 2])
-        if cos_t <= lights[k, L_COSCUT]:
-            scale = 0.0
-        elif cos_t < lights[k, L_COSBEAM]:
-            scale *= (lights[k, L_CUT] - math.acos(min(1.0, cos_t))) * lights[k, L_INVTRANS]
-    er, eg, eb = er * scale, eg * scale, eb * scale
-    ok = er > 0.0 or eg > 0.0 or eb > 0.0
-    return ok, lx, ly, lz, dist, er, eg, eb, nw * inv
-
-
-@njit(cache=True, inline="always", error_model="numpy")
-def phong_lobe(cos_i, nx, ny, nz, lx, ly, lz, wox, woy, woz, shin):
-    """The normalised Phong lobe (n + 2) / (2 pi) max(0, R . wo)^n, R = 2 (N.L) N - L."""
-    rdot = (2.0 * cos_i * nx - lx) * wox + (2.0 * cos_i * ny - ly) * woy + (2.0 * cos_i * nz - lz) * woz
-    if rdot > 0.0:
-        return (shin + 2.0) * (0.5 * INV_PI) * rdot ** shin
-    return 0.0
-
-
-@njit(cache=True, inline="always", error_model="numpy")
-def _direct_light(scene, f, u, variant, kind, face0, oflags, fnormals, spheres, lights,
-                  px, py, pz, nx, ny, nz, gx, gy, gz, wox, woy, woz, shin, has_spec,
-                  counts, row, depth, dcounts, rec, rec_idx):
-    """Direct light at point p with unit shading normal n and geometric normal g (both on
-    the viewer's side), seen from direction wo: one shadow ray per light.
-
-    Returns (D rgb, S rgb, shadow rays) such that the reflected radiance is
-    ``k_d D + k_s S``: ``D = sum E cos(theta_i) / pi`` and
-    ``S = sum (n + 2) / (2 pi) max(0, R . wo)^n E cos(theta_i)`` over the unoccluded lights.
-    A light below either normal does not light the point.  ``variant``: as in
-    :func:`_render_rows`.
-    """
-    recording, profiling, has_cull = _variant_flags(variant)
-    dr = dg = db = sr = sg = sb = 0.0
-    nsh = 0
-    eps = RAY_EPSILON * (1.0 + max(abs(px), abs(py), abs(pz)))
-    sox, soy, soz = px + eps * gx, py + eps * gy, pz + eps * gz
-    for k in range(lights.shape[0]):
-        ok, lx, ly, lz, dist, er, eg, eb, cos_i = light_facing(lights, k, px, py, pz, nx, ny, nz,
-                                                               gx, gy, gz)
-        if not ok:
-            continue
+    def impl(shadow, variant, ox, oy, oz, dx, dy, dz, tmax):
+        recording, profiling, has_cull = _variant_flags(variant)
+        (scene, f, u, kind, face0, oflags, fnormals, spheres, counts, row, depth, dcounts,
+         rec, rec_idx) = shadow
         counts[K_SHADOW] += 1
         if profiling:
             dcounts[row, depth, K_SHADOW] += 1
-        nsh += 1
-        tmax = dist - 2.0 * eps if dist < np.inf else np.inf
         if recording:
-            _record(rec, rec_idx, row, sox, soy, soz, lx, ly, lz, tmax, 3)
-        if _blocked(scene, f, u, sox, soy, soz, lx, ly, lz, tmax, has_cull,
-                    kind, face0, oflags, fnormals, spheres):
-            continue
-        dr += INV_PI * er * cos_i
-        dg += INV_PI * eg * cos_i
-        db += INV_PI * eb * cos_i
-        if has_spec:
-            fs = phong_lobe(cos_i, nx, ny, nz, lx, ly, lz, wox, woy, woz, shin)
-            sr += fs * er * cos_i
-            sg += fs * eg * cos_i
-            sb += fs * eb * cos_i
-    return dr, dg, db, sr, sg, sb, nsh
+            _record(rec, rec_idx, row, ox, oy, oz, dx, dy, dz, tmax, 3)
+        return not _blocked(scene, f, u, ox, oy, oz, dx, dy, dz, tmax, has_cull,
+                            kind, face0, oflags, fnormals, spheres)
+
+    return impl
 
 
 # ------------------------------------------------------------------ Gouraud
 @njit(cache=True, error_model="numpy")
-def _gouraud_direct(scene, f, u, variant, kind, face0, oflags, verts, vnormals, faces,
-                    fnormals, spheres, lights, fi, bu, bv, nsgn, gx, gy, gz, wox, woy, woz,
-                    shin, has_spec, counts, row, depth, dcounts, rec, rec_idx):
-    """Direct light of a Gouraud hit on face ``fi``: :func:`_direct_light` evaluated at
+def _gouraud_direct(lights, variant, shadow, verts, vnormals, faces, fi, bu, bv, nsgn,
+                    gx, gy, gz, wox, woy, woz, shin, has_spec):
+    """Direct light of a Gouraud hit on face ``fi``: :func:`direct_light` evaluated at
     the three vertices (vertex normal times ``nsgn``, the hit's side; geometric normal
     (gx, gy, gz) towards the incoming ray; view direction ``wo`` the shaded ray's, the same
     for the three vertices), each with its own shadow rays, then interpolated by the
@@ -401,11 +247,10 @@ def _gouraud_direct(scene, f, u, variant, kind, face0, oflags, verts, vnormals, 
     for c in range(3):
         wgt = 1.0 - bu - bv if c == 0 else (bu if c == 1 else bv)
         vi = faces[fi, c]
-        vdr, vdg, vdb, vsr, vsg, vsb, vn = _direct_light(
-            scene, f, u, variant, kind, face0, oflags, fnormals, spheres, lights,
-            verts[vi, 0], verts[vi, 1], verts[vi, 2],
+        vdr, vdg, vdb, vsr, vsg, vsb, vn = direct_light(
+            lights, variant, shadow, verts[vi, 0], verts[vi, 1], verts[vi, 2],
             nsgn * vnormals[vi, 0], nsgn * vnormals[vi, 1], nsgn * vnormals[vi, 2],
-            gx, gy, gz, wox, woy, woz, shin, has_spec, counts, row, depth, dcounts, rec, rec_idx)
+            gx, gy, gz, wox, woy, woz, shin, has_spec)
         dr += wgt * vdr
         dg += wgt * vdg
         db += wgt * vdb
@@ -489,8 +334,8 @@ def _trace_sample(scene, f, u, prays, phits, k, max_depth, env, variant,
         mflags = int(mats[m, M_FLAGS])
         dielectric = (mflags & MF_DIELECTRIC) != 0
         if mflags & MF_CHECKER:
-            uu, vv = _surface_uv(g, prim, bu, bv, nx, ny, nz, face0, uvmode, uvs, faces, spheres)
-            kdr, kdg, kdb = _checker(mats, m, uu, vv)
+            uu, vv = surface_uv(g, prim, bu, bv, nx, ny, nz, face0, uvmode, uvs, faces, spheres)
+            kdr, kdg, kdb = checker(mats, m, uu, vv)
         else:
             kdr, kdg, kdb = mats[m, M_KD], mats[m, M_KD + 1], mats[m, M_KD + 2]
         # Orient: geometric normal towards the incoming side, for ray offsets.
@@ -514,7 +359,7 @@ def _trace_sample(scene, f, u, prays, phits, k, max_depth, env, variant,
             aov[0], aov[1] = 1.0, t
             aov[2], aov[3], aov[4] = nx, ny, nz
             aov[5], aov[6], aov[7] = kdr, kdg, kdb
-        eps = RAY_EPSILON * (1.0 + max(abs(px), abs(py), abs(pz)))
+        eps = ray_offset(px, py, pz)
         # ---------------------------------------------------------- ambient
         if mflags & MF_KA_IS_KD:
             kar, kag, kab = kdr, kdg, kdb
@@ -532,18 +377,19 @@ def _trace_sample(scene, f, u, prays, phits, k, max_depth, env, variant,
                 and kind[g] != KIND_SPHERE):
             # Gouraud: the model at the three vertices, interpolated by the barycentrics
             gdr, gdg, gdb, gsr, gsg, gsb, nsh = _gouraud_direct(
-                scene, f, u, variant, kind, face0, oflags, verts, vnormals, faces, fnormals,
-                spheres, lights, face0[g] + prim, bu, bv, nsgn, gx, gy, gz, -dx, -dy, -dz,
-                mats[m, M_N], has_spec, counts, row, depth, dcounts, rec, rec_idx)
+                lights, variant, (scene, f, u, kind, face0, oflags, fnormals, spheres, counts,
+                                  row, depth, dcounts, rec, rec_idx),
+                verts, vnormals, faces, face0[g] + prim, bu, bv, nsgn, gx, gy, gz,
+                -dx, -dy, -dz, mats[m, M_N], has_spec)
             rays += nsh
             lr += wr * (kdr * gdr + ksr * gsr)
             lg += wg * (kdg * gdg + ksg * gsg)
             lb += wb * (kdb * gdb + ksb * gsb)
         elif has_diffuse or has_spec:
-            ddr, ddg, ddb, dsr, dsg, dsb, nsh = _direct_light(
-                scene, f, u, variant, kind, face0, oflags, fnormals, spheres, lights,
-                px, py, pz, nx, ny, nz, gx, gy, gz, -dx, -dy, -dz, shin, has_spec,
-                counts, row, depth, dcounts, rec, rec_idx)
+            ddr, ddg, ddb, dsr, dsg, dsb, nsh = direct_light(
+                lights, variant, (scene, f, u, kind, face0, oflags, fnormals, spheres, counts,
+                                  row, depth, dcounts, rec, rec_idx),
+                px, py, pz, nx, ny, nz, gx, gy, gz, -dx, -dy, -dz, shin, has_spec)
             rays += nsh
             lr += wr * (kdr * ddr + ksr * dsr)
             lg += wg * (kdg * ddg + ksg * dsg)
@@ -559,7 +405,7 @@ def _trace_sample(scene, f, u, prays, phits, k, max_depth, env, variant,
         # reflection direction about the shading normal
         rx, ry, rz = dx + 2.0 * cos_i * nx, dy + 2.0 * cos_i * ny, dz + 2.0 * cos_i * nz
         tx = ty = tz = 0.0
-        refract = False
+        refracts = False
         fr = 1.0
         radiance_scale = 1.0
         if ktr > 0.0 or ktg > 0.0 or ktb > 0.0:
@@ -567,10 +413,10 @@ def _trace_sample(scene, f, u, prays, phits, k, max_depth, env, variant,
                 eta, inv_eta = mats[m, M_IOR], mats[m, M_INV_IOR]
             else:
                 eta, inv_eta = mats[m, M_INV_IOR], mats[m, M_IOR]
-            fr, cos_t = _fresnel(cos_i, eta, inv_eta)
+            fr, cos_t = fresnel(cos_i, eta, inv_eta)
             if cos_t > 0.0:
-                refract = True
-                tx, ty, tz = _refract(dx, dy, dz, nx, ny, nz, cos_i, cos_t, inv_eta)
+                refracts = True
+                tx, ty, tz = refract(dx, dy, dz, nx, ny, nz, cos_i, cos_t, inv_eta)
                 radiance_scale = inv_eta * inv_eta
         if mflags & MF_FRESNEL:
             cr, cg, cb = krr * fr, krg * fr, krb * fr
@@ -579,7 +425,7 @@ def _trace_sample(scene, f, u, prays, phits, k, max_depth, env, variant,
         else:
             cr, cg, cb = krr, krg, krb
             tr, tg, tb = ktr * radiance_scale, ktg * radiance_scale, ktb * radiance_scale
-            if not refract:  # total internal reflection: the transmitted share reflects
+            if not refracts:  # total internal reflection: the transmitted share reflects
                 cr, cg, cb = cr + ktr, cg + ktg, cb + ktb
         for child in range(2):
             if child == 0:
@@ -587,7 +433,7 @@ def _trace_sample(scene, f, u, prays, phits, k, max_depth, env, variant,
                 cdx, cdy, cdz = rx, ry, rz
                 sgn = 1.0
             else:
-                if not refract:
+                if not refracts:
                     break
                 cwr, cwg, cwb = wr * tr, wg * tg, wb * tb
                 cdx, cdy, cdz = tx, ty, tz
@@ -748,81 +594,17 @@ def _render_rows(scene, rows, width, height, nx_s, ny_s, seed, jitter, max_depth
                     istack, aov, prays, phits, rowc)
 
 
-@njit(cache=True, parallel=True, error_model="numpy")
-def replay_embree(scene, rec, counts, n_threads):
-    """Trace recorded rays with Embree alone (no shading): closest hit for camera and
-    secondary rays, occlusion for shadow rays (kind 3).  counts (n_threads_chunks,) int64
-    receives hits per chunk, so the work cannot be optimised away.
-
-    The chunks are dealt to the ``n_threads`` threads (``numba.get_num_threads()``) in
-    turn, thread t tracing chunks t, t + n_threads, ..., as the renderer deals its rows,
-    so that neither side loses time to one thread finishing early."""
-    n = rec.shape[0]
-    chunks = counts.shape[0]
-    for t in prange(n_threads):
-        f, u = ray_buffer()
-        for c in range(t, chunks, n_threads):
-            hits = 0
-            for i in range(c * n // chunks, (c + 1) * n // chunks):
-                if rec[i, 7] == 3:
-                    if occluded(scene, f, u, rec[i, 0], rec[i, 1], rec[i, 2], rec[i, 3],
-                                rec[i, 4], rec[i, 5], 0.0, rec[i, 6]):
-                        hits += 1
-                else:
-                    if intersect(scene, f, u, rec[i, 0], rec[i, 1], rec[i, 2], rec[i, 3],
-                                 rec[i, 4], rec[i, 5], 0.0, np.inf) != INVALID_GEOMETRY_ID:
-                        hits += 1
-            counts[c] = hits
+def kernel():
+    """The numba dispatcher of the render kernel (for its cache statistics)."""
+    return _render_rows
 
 
-# ------------------------------------------------------------------ packing
-def pack_materials(scene) -> tuple[np.ndarray, dict]:
-    """(n_mat, MAT_WORDS) float64 and name -> row."""
-    names = list(scene.materials)
-    out = np.zeros((max(1, len(names)), MAT_WORDS))
-    for r, name in enumerate(names):
-        m = scene.materials[name]
-        out[r, M_KD:M_KD + 3] = m.diffuse
-        out[r, M_KS:M_KS + 3] = m.specular
-        out[r, M_N] = m.shininess
-        out[r, M_KA:M_KA + 3] = m.ambient if m.ambient is not None else m.diffuse
-        out[r, M_KR:M_KR + 3] = m.mirror
-        out[r, M_KT:M_KT + 3] = m.transmission
-        out[r, M_IOR] = m.ior
-        out[r, M_INV_IOR] = 1.0 / m.ior
-        flags = (MF_FRESNEL * m.fresnel) | (MF_TWOSIDED * m.twosided) | (MF_DIELECTRIC * m.is_dielectric)
-        if m.checker is not None:
-            flags |= MF_CHECKER
-            out[r, M_C0:M_C0 + 3] = m.checker.color0
-            out[r, M_C1:M_C1 + 3] = m.checker.color1
-            out[r, M_CS] = m.checker.scale
-        if m.ambient is None:
-            flags |= MF_KA_IS_KD
-        out[r, M_FLAGS] = flags
-    return out, {n: i for i, n in enumerate(names)}
-
-
-def pack_lights(scene) -> np.ndarray:
-    """(n_light, LIGHT_WORDS) float64."""
-    out = np.zeros((len(scene.lights), LIGHT_WORDS))
-    for r, lt in enumerate(scene.lights):
-        if lt.type == "directional":
-            out[r, L_TYPE] = LT_DIRECTIONAL
-            out[r, L_DIR:L_DIR + 3] = lt.direction
-            out[r, L_I:L_I + 3] = lt.irradiance
-            continue
-        out[r, L_TYPE] = LT_POINT if lt.type == "point" else LT_SPOT
-        out[r, L_POS:L_POS + 3] = lt.position
-        out[r, L_I:L_I + 3] = lt.intensity
-        if lt.type == "spot":
-            axis = np.subtract(lt.look_at, lt.position)
-            out[r, L_DIR:L_DIR + 3] = axis / np.linalg.norm(axis)
-            cut, beam = np.radians(lt.cutoff_angle), np.radians(lt.beam_width)
-            out[r, L_COSCUT] = np.cos(cut)
-            out[r, L_CUT] = cut
-            out[r, L_COSBEAM] = np.cos(beam)
-            out[r, L_INVTRANS] = 1.0 / (cut - beam) if cut > beam else 0.0
-    return out
+def trace_rows(scene_handle: int, rows: np.ndarray, width: int, height: int, args: tuple) -> None:
+    """Trace image rows ``rows`` ((n,) int64) of a ``width`` x ``height`` film into the
+    arrays of ``args`` (the tail of :func:`_render_rows`'s arguments, from ``nx_s`` on),
+    on the Embree scene ``scene_handle``.  An empty ``rows`` only compiles the kernel
+    (or loads it from numba's cache)."""
+    _render_rows(scene_handle, rows, width, height, *args)
 
 
 def sample_grid(spp: int) -> tuple[int, int]:

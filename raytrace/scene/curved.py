@@ -1,4 +1,6 @@
-"""Scene keys of the curved-surface objects (validated here, tessellated in geometry).
+"""Scene keys of the curved-surface objects, validated into ``obj.params`` (plain data:
+arrays, numbers, strings, paths; ``tolerance`` as given or None).  They are tessellated by
+:mod:`raytrace.geometry.curved` when the scene's geometry is built (``docs/surfaces.md``).
 
 ==================  ==========================================================================
 type                keys
@@ -9,8 +11,8 @@ bspline_surface     ``points`` (rows of [x, y, z]: ``nu`` rows of ``nv``), ``ord
                     (default 4, 4 or less), optional ``knots_u``, ``knots_v``, ``weights``
 lathe               ``profile`` ([[r, z], ...]), ``curve = "bezier" | "bspline"``, ``order``,
                     ``knots``, ``weights``, ``angle`` (degrees, default 360)
-sweep               ``points`` (the spine, [[x, y, z], ...]), ``curve``, ``order``, ``knots``, ``radius``,
-                    ``caps`` (default false)
+sweep               ``points`` (the spine, [[x, y, z], ...]), ``curve``, ``order``, ``knots``,
+                    ``radius``, ``caps`` (default false)
 ==================  ==========================================================================
 
 All take ``tolerance``: the largest distance between the surface and its triangles, in
@@ -24,8 +26,6 @@ from __future__ import annotations
 import math
 
 import numpy as np
-
-from ..errors import SceneError
 
 
 def _numbers(x) -> bool:
@@ -42,24 +42,31 @@ def _points(t, key, dim, min_n=2):
     return np.array(v, dtype=float)
 
 
+def _validate_knots(t, key, n, k):
+    """The knot vector under ``key`` for ``n`` control points of order ``k``, validated by
+    :func:`raytrace.geometry.curves.validate_knots` (imported here, when needed)."""
+    from ..geometry.curves import validate_knots
+
+    try:
+        return validate_knots(t.raw(key), n, k)
+    except (ValueError, TypeError) as e:
+        raise t.error(key, str(e)) from None
+
+
 def _curve_keys(t, n, what):
     """curve / order / knots / weights of a control polygon with n points."""
-    from ..geometry import curves
-
     curve = t.string("curve", "bspline", ("bezier", "bspline"))
     params = {"kind": curve, "k": None, "knots": None, "weights": None}
     if curve == "bezier":
         if t.has("order") or t.has("knots"):
             raise t.error("order" if t.has("order") else "knots",
-                          f'a Bézier {what} has order = number of points ({n}); use curve = "bspline"')
+                          f'a Bézier {what} has order = number of points ({n}); '
+                          'use curve = "bspline"')
     else:
         k = t.integer("order", min(4, n), 2, n)
         params["k"] = k
         if t.has("knots"):
-            try:
-                params["knots"] = curves.validate_knots(t.raw("knots"), n, k)
-            except (ValueError, TypeError) as e:
-                raise t.error("knots", str(e)) from None
+            params["knots"] = _validate_knots(t, "knots", n, k)
     if t.has("weights"):
         w = t.raw("weights")
         if not isinstance(w, list) or len(w) != n or not all(_numbers(x) and x > 0 for x in w):
@@ -73,17 +80,18 @@ def _tolerance(t):
 
 
 def parse_bezier_patches(t, base):
-    from ..geometry import surfaces
-
     if t.has("file") == t.has("patches"):
-        raise t.error("file", "give either file (a .bpt patch table) or patches (inline), exactly one")
+        raise t.error("file",
+                      "give either file (a .bpt patch table) or patches (inline), exactly one")
     if t.has("file"):
         f = t.string("file")
         p = (base / f).resolve()
         if not p.is_file():
             raise t.error("file", f'patch file "{f}" not found (looked for {p})')
+        from ..geometry.bezier import load_bpt
+
         try:
-            patches = surfaces.load_bpt(p)
+            patches = load_bpt(p)
         except (ValueError, OSError) as e:
             raise t.error("file", f"{p}: {e}") from None
         source = p
@@ -93,8 +101,10 @@ def parse_bezier_patches(t, base):
             patches = np.array(raw, dtype=float)
         except (ValueError, TypeError):
             patches = None
-        if patches is None or patches.ndim != 4 or patches.shape[1:] != (4, 4, 3) or not np.all(np.isfinite(patches)):
-            raise t.error("patches", "expected a list of bicubic patches, each 4 rows of 4 points [x, y, z]")
+        if (patches is None or patches.ndim != 4 or patches.shape[1:] != (4, 4, 3)
+                or not np.all(np.isfinite(patches))):
+            raise t.error("patches",
+                          "expected a list of bicubic patches, each 4 rows of 4 points [x, y, z]")
         source = None
     return {"patches": patches, "source": source, "tolerance": _tolerance(t)}
 
@@ -105,24 +115,20 @@ def parse_bspline_surface(t, base):
         net = np.array(v, dtype=float)
     except (ValueError, TypeError):
         net = None
-    if net is None or net.ndim != 3 or net.shape[2] != 3 or min(net.shape[:2]) < 2 or not np.all(np.isfinite(net)):
-        raise t.error("points", "expected a grid of control points: nu rows, each of nv points [x, y, z] (nu, nv >= 2)")
+    if (net is None or net.ndim != 3 or net.shape[2] != 3 or min(net.shape[:2]) < 2
+            or not np.all(np.isfinite(net))):
+        raise t.error("points", "expected a grid of control points: nu rows, each of nv points "
+                                "[x, y, z] (nu, nv >= 2)")
     nu, nv = net.shape[:2]
     order = t.raw("order", [min(4, nu), min(4, nv)])
-    if (not isinstance(order, list) or len(order) != 2 or not all(isinstance(k, int) and not isinstance(k, bool) for k in order)
+    if (not isinstance(order, list) or len(order) != 2
+            or not all(isinstance(k, int) and not isinstance(k, bool) for k in order)
             or not (2 <= order[0] <= nu and 2 <= order[1] <= nv)):
-        raise t.error("order", f"expected [ku, kv] with 2 <= ku <= {nu} and 2 <= kv <= {nv}, got {order!r}")
-    from ..geometry import curves
-
+        raise t.error("order", f"expected [ku, kv] with 2 <= ku <= {nu} and 2 <= kv <= {nv}, "
+                               f"got {order!r}")
     knots = {}
     for key, n, k in (("knots_u", nu, order[0]), ("knots_v", nv, order[1])):
-        if t.has(key):
-            try:
-                knots[key] = curves.validate_knots(t.raw(key), n, k)
-            except (ValueError, TypeError) as e:
-                raise t.error(key, str(e)) from None
-        else:
-            knots[key] = None
+        knots[key] = _validate_knots(t, key, n, k) if t.has(key) else None
     weights = None
     if t.has("weights"):
         try:
@@ -156,47 +162,11 @@ def parse_sweep(t, base):
 #: type -> (keys, parser); merged into the loader's object types.
 CURVED_OBJECTS = {
     "bezier_patches": ({"file", "patches", "tolerance"}, parse_bezier_patches),
-    "bspline_surface": ({"points", "order", "knots_u", "knots_v", "weights", "tolerance"}, parse_bspline_surface),
-    "lathe": ({"profile", "curve", "order", "knots", "weights", "angle", "tolerance"}, parse_lathe),
-    "sweep": ({"points", "curve", "order", "knots", "radius", "caps", "tolerance"}, parse_sweep),
+    "bspline_surface": ({"points", "order", "knots_u", "knots_v", "weights", "tolerance"},
+                        parse_bspline_surface),
+    "lathe": ({"profile", "curve", "order", "knots", "weights", "angle", "tolerance"},
+              parse_lathe),
+    "sweep": ({"points", "curve", "order", "knots", "radius", "caps", "tolerance"},
+              parse_sweep),
 }
 
-
-def _object_tolerance(obj, ctrl_points: np.ndarray) -> float:
-    """Tolerance in object space for the user's world-space tolerance (or the default)."""
-    from .. import transform as tf
-
-    m = obj.transform
-    stretch = float(np.linalg.svd(m[:3, :3], compute_uv=False)[0])
-    tol = obj.params.get("tolerance")
-    if tol is None:
-        world = tf.apply_points(m, ctrl_points.reshape(-1, 3))
-        diag = float(np.linalg.norm(world.max(axis=0) - world.min(axis=0)))
-        tol = 1e-3 * max(diag, 1e-9)
-    return tol / stretch
-
-
-def tessellate(obj, scene_file: str = "scene"):
-    """(V, F, None, N) in object space for a curved object (see module table)."""
-    from ..geometry import surfaces
-
-    p = obj.params
-    try:
-        if obj.type == "bezier_patches":
-            v, f, n = surfaces.bezier_patches(p["patches"], tolerance=_object_tolerance(obj, p["patches"]))
-        elif obj.type == "bspline_surface":
-            v, f, n = surfaces.bspline_surface(p["ctrl"], p["ku"], p["kv"], p["knots_u"], p["knots_v"],
-                                               p["weights"], tolerance=_object_tolerance(obj, p["ctrl"]))
-        elif obj.type == "lathe":
-            prof = p["profile"]
-            ctrl3 = np.concatenate([np.stack([prof[:, 0], np.zeros(len(prof)), prof[:, 1]], 1),
-                                    np.stack([-prof[:, 0], prof[:, 0], prof[:, 1]], 1)])
-            v, f, n = surfaces.lathe(prof, kind=p["kind"], k=p["k"], knots=p["knots"],
-                                     tolerance=_object_tolerance(obj, ctrl3), weights=p["weights"],
-                                     angle=math.radians(p["angle"]))
-        else:
-            v, f, n = surfaces.sweep(p["spine"], kind=p["kind"], k=p["k"], knots=p["knots"], radius=p["radius"],
-                                     tolerance=_object_tolerance(obj, p["spine"]), caps=p["caps"])
-    except ValueError as e:
-        raise SceneError(scene_file, f"objects[{obj.index}]", str(e)) from None
-    return v, f, None, n

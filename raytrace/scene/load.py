@@ -21,10 +21,12 @@ import numpy as np
 from .. import transform as tf
 from ..colour import ColourError, parse_colour
 from ..errors import SceneError
+from .animate import parse_path
 from .curved import CURVED_OBJECTS
 from .model import Animation, Camera, Checker, Light, Material, Object, RenderSettings, Scene
+from .settings import LIMITS
+from .table import Table, fmt
 
-_REQUIRED = object()
 
 #: Keys each object type accepts besides the common ones.
 OBJECT_KEYS = {
@@ -43,113 +45,15 @@ EXTRA_OBJECT_TYPES: dict = dict(CURVED_OBJECTS)
 SMOOTH_BY_DEFAULT = {"cylinder", *CURVED_OBJECTS}
 
 
-def _fmt(v) -> str:
-    return f'"{v}"' if isinstance(v, str) else repr(v)
-
-
-class _Table:
-    """One TOML table being validated: typed getters and an unknown-key check."""
-
-    def __init__(self, file: str, data, path: str):
-        self.file, self.path = file, path
-        if not isinstance(data, dict):
-            raise SceneError(file, path, f"expected a table, got {_fmt(data)}")
-        self.data = data
-        self.used: set[str] = set()
-
-    def key(self, k: str) -> str:
-        return f"{self.path}.{k}" if self.path else k
-
-    def error(self, k: str, message: str) -> SceneError:
-        return SceneError(self.file, self.key(k), message)
-
-    def has(self, k: str) -> bool:
-        return k in self.data
-
-    def raw(self, k: str, default=_REQUIRED):
-        self.used.add(k)
-        if k not in self.data:
-            if default is _REQUIRED:
-                raise SceneError(self.file, self.key(k), "missing required key")
-            return default
-        return self.data[k]
-
-    def number(self, k, default=_REQUIRED, lo=None, hi=None, lo_open=False):
-        v = self.raw(k, default)
-        if v is default and k not in self.data:
-            return v
-        if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
-            raise self.error(k, f"expected a finite number, got {_fmt(v)}")
-        if lo is not None and (v < lo or (lo_open and v == lo)):
-            raise self.error(k, f"expected a number {'>' if lo_open else '>='} {lo}, got {v}")
-        if hi is not None and v > hi:
-            raise self.error(k, f"expected a number <= {hi}, got {v}")
-        return float(v)
-
-    def integer(self, k, default=_REQUIRED, lo=None, hi=None):
-        v = self.raw(k, default)
-        if v is default and k not in self.data:
-            return v
-        if isinstance(v, bool) or not isinstance(v, int):
-            raise self.error(k, f"expected an integer, got {_fmt(v)}")
-        if (lo is not None and v < lo) or (hi is not None and v > hi):
-            raise self.error(k, f"expected an integer in [{lo}, {hi}], got {v}")
-        return v
-
-    def boolean(self, k, default=_REQUIRED):
-        v = self.raw(k, default)
-        if not isinstance(v, bool):
-            raise self.error(k, f"expected true or false, got {_fmt(v)}")
-        return v
-
-    def string(self, k, default=_REQUIRED, choices=None):
-        v = self.raw(k, default)
-        if v is default and k not in self.data:
-            return v
-        if not isinstance(v, str):
-            raise self.error(k, f"expected a string, got {_fmt(v)}")
-        if choices is not None and v not in choices:
-            raise self.error(k, f"expected one of {', '.join(_fmt(c) for c in choices)}, got {_fmt(v)}")
-        return v
-
-    def vec3(self, k, default=_REQUIRED):
-        v = self.raw(k, default)
-        if v is default and k not in self.data:
-            return v
-        if (not isinstance(v, list) or len(v) != 3
-                or any(isinstance(x, bool) or not isinstance(x, (int, float)) or not math.isfinite(x) for x in v)):
-            raise self.error(k, f"expected [x, y, z] (3 finite numbers), got {_fmt(v)}")
-        return tuple(float(x) for x in v)
-
-    def colour(self, k, default=_REQUIRED):
-        v = self.raw(k, default)
-        if v is default and k not in self.data:
-            return v
-        try:
-            return tuple(float(c) for c in parse_colour(v, ""))
-        except ColourError as e:
-            msg = str(e)
-            raise self.error(k, msg[2:] if msg.startswith(": ") else msg) from None
-
-    def finish(self):
-        unknown = [k for k in self.data if k not in self.used]
-        if unknown:
-            k = unknown[0]
-            allowed = sorted(self.used)
-            hint = difflib.get_close_matches(k, allowed, n=1)
-            extra = f' (did you mean "{hint[0]}"?)' if hint else ""
-            raise self.error(k, f"unknown key{extra}; expected one of: {', '.join(allowed)}")
-
-
 # ----------------------------------------------------------------------------- sections
 def _render(file, data) -> RenderSettings:
-    t = _Table(file, data, "render")
+    t = Table(file, data, "render")
     d = RenderSettings()
     r = RenderSettings(
-        width=t.integer("width", d.width, 1, 16384),
-        height=t.integer("height", d.height, 1, 16384),
-        spp=t.integer("spp", d.spp, 1, 65536),
-        max_depth=t.integer("max_depth", d.max_depth, 0, 64),
+        width=t.integer("width", d.width, *LIMITS["width"]),
+        height=t.integer("height", d.height, *LIMITS["height"]),
+        spp=t.integer("spp", d.spp, *LIMITS["spp"]),
+        max_depth=t.integer("max_depth", d.max_depth, *LIMITS["max_depth"]),
         background=t.colour("background", d.background),
         ambient=t.colour("ambient", d.ambient),
         seed=t.integer("seed", d.seed, 0, 2**63 - 1),
@@ -175,7 +79,7 @@ OBLIQUE_PRESETS = {"cavalier": 45.0, "cabinet": math.degrees(math.atan(2.0))}
 
 
 def _camera(file, data, aspect: float) -> Camera:
-    t = _Table(file, data, "camera")
+    t = Table(file, data, "camera")
     kind = t.string("type", "perspective", ("perspective", "orthographic", "oblique"))
     preset = None
     if kind == "orthographic" and t.has("preset"):
@@ -212,7 +116,7 @@ def _camera(file, data, aspect: float) -> Camera:
             if (not isinstance(w, list) or len(w) != 4 or any(
                     isinstance(x, bool) or not isinstance(x, (int, float)) for x in w)
                     or not (w[0] < w[1] and w[2] < w[3])):
-                raise t.error("window", f"expected [xmin, xmax, ymin, ymax] with xmin < xmax and ymin < ymax, got {_fmt(w)}")
+                raise t.error("window", f"expected [xmin, xmax, ymin, ymax] with xmin < xmax and ymin < ymax, got {fmt(w)}")
             cam.update(z_prp=z_prp, z_vp=z_vp, window=tuple(float(x) for x in w))
         else:
             fov = t.number("fov", 45.0, lo=0.0, lo_open=True, hi=179.0)
@@ -234,15 +138,13 @@ def _camera(file, data, aspect: float) -> Camera:
                 alpha = t.number("alpha", 45.0, lo=0.0, lo_open=True, hi=90.0)
             cam.update(alpha=alpha, phi=t.number("phi", 45.0))
     if t.has("path"):
-        from ..animation import parse_path
-
         cam["path"] = parse_path(t, "path")
     t.finish()
     return Camera(**cam)
 
 
 def _material(file, name, data) -> Material:
-    t = _Table(file, data, f"materials.{name}")
+    t = Table(file, data, f"materials.{name}")
     d = Material(name)
     fresnel = t.boolean("fresnel", False)
     # With Fresnel on, k_r and k_t scale the Fresnel split and default to 1.
@@ -265,10 +167,10 @@ def _material(file, name, data) -> Material:
             raise t.error("diffuse", "a checker texture goes in its own key: checker = {colors = [a, b], scale = s}")
         m.diffuse = t.colour("diffuse")
     if t.has("checker"):
-        c = _Table(file, t.raw("checker"), t.key("checker"))
+        c = Table(file, t.raw("checker"), t.key("checker"))
         cols = c.raw("colors")
         if not isinstance(cols, list) or len(cols) != 2:
-            raise c.error("colors", f"expected two colours [colour0, colour1], got {_fmt(cols)}")
+            raise c.error("colors", f"expected two colours [colour0, colour1], got {fmt(cols)}")
         try:
             c0, c1 = (tuple(parse_colour(x, "")) for x in cols)
         except ColourError as e:
@@ -280,7 +182,7 @@ def _material(file, name, data) -> Material:
 
 
 def _light(file, i, data) -> Light:
-    t = _Table(file, data, f"lights[{i}]")
+    t = Table(file, data, f"lights[{i}]")
     kind = t.string("type", choices=("point", "directional", "spot"))
     if kind == "point":
         lt = Light(kind, position=t.vec3("position"), intensity=t.colour("intensity"))
@@ -302,7 +204,7 @@ def _light(file, i, data) -> Light:
     return lt
 
 
-def _transform(t: _Table) -> np.ndarray:
+def _transform(t: Table) -> np.ndarray:
     steps = t.raw("transform", [])
     if not isinstance(steps, list):
         raise t.error("transform", "expected a list of steps like [{translate = [x, y, z]}, {rotate_y = 30}]")
@@ -311,9 +213,9 @@ def _transform(t: _Table) -> np.ndarray:
     for j, step in enumerate(steps):
         key = f"transform[{j}]"
         if not isinstance(step, dict) or len(step) != 1:
-            raise t.error(key, f"expected a table with exactly one of {', '.join(names)}, got {_fmt(step)}")
+            raise t.error(key, f"expected a table with exactly one of {', '.join(names)}, got {fmt(step)}")
         (op, val), = step.items()
-        s = _Table(t.file, step, t.key(key))
+        s = Table(t.file, step, t.key(key))
         if op == "translate":
             mats.append(tf.translate(s.vec3(op)))
         elif op in ("rotate_x", "rotate_y", "rotate_z"):
@@ -324,7 +226,7 @@ def _transform(t: _Table) -> np.ndarray:
             else:
                 v = s.number(op)
             if np.any(np.asarray(v) == 0):
-                raise s.error(op, f"expected non-zero scale factors, got {_fmt(val)}")
+                raise s.error(op, f"expected non-zero scale factors, got {fmt(val)}")
             mats.append(tf.scale(v))
         elif op == "matrix":
             a = np.asarray(val, dtype=object)
@@ -344,7 +246,7 @@ def _transform(t: _Table) -> np.ndarray:
 
 
 def _object(file, i, data, materials, base: Path) -> Object:
-    t = _Table(file, data, f"objects[{i}]")
+    t = Table(file, data, f"objects[{i}]")
     types = {**{k: None for k in OBJECT_KEYS}, **EXTRA_OBJECT_TYPES}
     kind = t.string("type", choices=tuple(types))
     mat = t.string("material")
@@ -379,8 +281,6 @@ def _object(file, i, data, materials, base: Path) -> Object:
         _keys, parse = EXTRA_OBJECT_TYPES[kind]
         obj.params = parse(t, base)
     if t.has("path"):
-        from ..animation import parse_path
-
         obj.params["path"] = parse_path(t, "path")
     t.finish()
     return obj
@@ -409,7 +309,7 @@ def scene_from_dict(data: dict, path, sha256: str = "") -> Scene:
     """Validate an already-parsed scene (a dict as tomllib returns it)."""
     path = Path(path)
     file = str(path)
-    top = _Table(file, data, "")
+    top = Table(file, data, "")
     render = _render(file, top.raw("render", {}))
     camera = _camera(file, top.raw("camera"), render.width / render.height)
     mats_raw = top.raw("materials", {})
@@ -424,7 +324,7 @@ def scene_from_dict(data: dict, path, sha256: str = "") -> Scene:
     if not isinstance(objs_raw, list):
         raise SceneError(file, "objects", "expected an array of tables [[objects]]")
     objects = [_object(file, i, d, materials, path.parent) for i, d in enumerate(objs_raw)]
-    anim = _Table(file, top.raw("animation", {}), "animation")
+    anim = Table(file, top.raw("animation", {}), "animation")
     fps = anim.number("fps", 24.0, lo=0.0, lo_open=True)
     if anim.has("frames") and anim.has("duration"):
         raise anim.error("duration", "give either frames (a count) or duration (seconds, with fps), not both")

@@ -59,7 +59,7 @@ class Camera:
     phi: float = 45.0
     distance: float = 0.0      #: parallel cameras: |position - look_at|
     preset: str | None = None
-    path: object = None        #: raytrace.animation.Path the position follows, or None
+    path: object = None        #: raytrace.scene.animate.Path the position follows, or None
 
     @property
     def l1(self) -> float:

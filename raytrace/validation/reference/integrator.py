@@ -39,11 +39,11 @@ import drjit as dr
 import mitsuba as mi
 import numpy as np
 
-from .. import config
-from .bsdf import NAME as BSDF_NAME
+from ... import config
 from .bsdf import WhittedBSDF
+from .names import BSDF_NAME, INTEGRATOR_NAME
 
-NAME = "raytrace_whitted_integrator"
+NAME = INTEGRATOR_NAME
 _registered: set[str] = set()
 
 
@@ -86,7 +86,7 @@ class WhittedIntegrator(mi.SamplingIntegrator):
 
     def _gouraud_scalar(self, scene, si, bsdf, ray_d):
         """Direct light at a Gouraud hit: the model at the triangle's vertices, interpolated
-        (see the module docstring and ``whitted._gouraud_direct``)."""
+        (see the module docstring and the tracer's Gouraud shading in ``raytrace.integrators.whitted``)."""
         mesh = si.shape
         idx = mesh.face_indices(si.prim_index)
         P = [mesh.vertex_position(idx[c]) for c in range(3)]

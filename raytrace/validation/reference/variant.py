@@ -1,7 +1,7 @@
 """Choosing the Mitsuba 3 variant that renders references on this machine.
 
 ``llvm_ad_rgb`` is fast but needs a working shared libLLVM: with the system's LLVM 14/15
-the first render *aborts the process* (FIELD-NOTES), which Python cannot catch.  So the
+the first render *aborts the process* (docs/platform-notes.md), which Python cannot catch.  So the
 variant is probed in a child process, with ``DRJIT_LIBLLVM_PATH`` pointing at the
 library we intend to use, and the answer is cached for the life of this process.
 ``scalar_rgb`` always works and is the fallback.
@@ -14,7 +14,7 @@ import subprocess
 import sys
 from pathlib import Path
 
-from ..errors import UserError
+from ...errors import UserError
 
 VARIANTS = ("auto", "scalar_rgb", "llvm_ad_rgb")
 DEFAULT_LIBLLVM = "/usr/lib/x86_64-linux-gnu/libLLVM-19.so"

@@ -109,12 +109,12 @@ def compare_images(test, ref, ref_var=None, test_spp: int | None = None, ref_spp
     Z-test runs.  Returns plain numbers under their names, ``passed`` (bool),
     ``failures`` (list of str) and ``maps`` ({"flip": (H, W), "ztest_ok": (H, W) bool}).
     """
-    from .colour import luminance
+    from ..colour import luminance
 
     test = np.nan_to_num(np.asarray(test, np.float32)[..., :3])
     ref = np.nan_to_num(np.asarray(ref, np.float32)[..., :3])
     if test.shape != ref.shape:
-        from .errors import UserError
+        from ..errors import UserError
 
         raise UserError(f"image sizes differ: test {test.shape[1]}x{test.shape[0]}, "
                         f"reference {ref.shape[1]}x{ref.shape[0]}")
@@ -154,14 +154,3 @@ def compare_images(test, ref, ref_var=None, test_spp: int | None = None, ref_spp
 def json_metrics(m: dict) -> dict:
     """The metrics without the maps (JSON-serialisable)."""
     return {k: v for k, v in m.items() if k != "maps"}
-
-
-def write_heatmap(path, error_map: np.ndarray, vmax: float = 1.0):
-    """A PNG of an (H, W) error map in [0, vmax] with the magma colour map (FLIP's)."""
-    from matplotlib import colormaps
-
-    from .film import write_image
-
-    e = np.clip(np.asarray(error_map, np.float64) / vmax, 0.0, 1.0)
-    rgb = colormaps["magma"](e)[..., :3]
-    write_image(path, np.ascontiguousarray(rgb, np.float32), ["R", "G", "B"])

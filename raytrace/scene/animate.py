@@ -30,8 +30,9 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
-from . import transform as tf
-from .geometry import curves
+from .. import transform as tf
+from ..geometry import curves
+from .table import Table
 
 
 @dataclass(frozen=True)
@@ -75,10 +76,9 @@ class Path:
 
 
 def parse_path(table, key: str) -> Path:
-    """Validate a path table (a :class:`raytrace.scene.load._Table` child) into a Path."""
-    from .scene.load import _Table
-
-    t = _Table(table.file, table.raw(key), table.key(key))
+    """Validate the path table ``table[key]`` (``table`` a :class:`raytrace.scene.table.Table`)
+    into a Path."""
+    t = Table(table.file, table.raw(key), table.key(key))
     curve = t.string("curve", "bspline", ("bezier", "bspline"))
     pts = t.raw("points")
     ok = isinstance(pts, list) and len(pts) >= 2 and all(

@@ -1,40 +1,21 @@
-"""The validation subcommands of the ``raytrace`` CLI: reference, compare, report."""
+"""``raytrace reference | compare | report``: Mitsuba references and the checks against them."""
 
 from __future__ import annotations
 
 import json
 from pathlib import Path
 
-from .errors import UserError
+from ..errors import UserError
+from . import args as A
 
 
-def _positive(name):
-    def parse(text):
-        try:
-            v = int(text)
-        except ValueError:
-            raise UserError(f"{name}: expected a positive integer, got {text!r}") from None
-        if v < 1:
-            raise UserError(f"{name}: expected a positive integer, got {v}")
-        return v
-    return parse
+def run_reference(args) -> int:
+    from ..validation.reference import REF_SPP, default_ref_path, reference_status, write_reference
+    from ..scene import load_scene
 
-
-def _float(text):
-    try:
-        return float(text)
-    except ValueError:
-        raise UserError(f"expected a number, got {text!r}") from None
-
-
-def cmd_reference(args) -> int:
-    from .reference import REF_SPP, default_ref_path, reference_status, write_reference
-    from .scene import load_scene
-
-    scene = load_scene(Path(args.scene))
     out = Path(args.output) if args.output else default_ref_path(args.scene)
-    if not out.name.lower().endswith(".exr"):
-        raise UserError(f"-o {out}: expected a .exr file name")
+    A.check_outputs([("-o", out, (".exr",))])
+    scene = load_scene(Path(args.scene))
     if out.exists() and not args.force:
         st = reference_status(scene, out)
         if st == "stale":
@@ -47,11 +28,13 @@ def cmd_reference(args) -> int:
     return 0
 
 
-def cmd_compare(args) -> int:
-    from .compare import THRESHOLDS, compare_images, json_metrics, write_heatmap
-    from .film import read_image, read_rgb
-    from .reference import read_sidecar, sidecar_paths
+def run_compare(args) -> int:
+    from ..film import write_heatmap
+    from ..validation.compare import THRESHOLDS, compare_images, json_metrics
+    from ..film import read_image, read_rgb
+    from ..validation.reference import read_sidecar, sidecar_paths
 
+    A.check_outputs([("--json", args.json, (".json",)), ("--heatmap", args.heatmap, (".png",))])
     test = read_rgb(args.test)
     ref = read_rgb(args.ref)
     var_p, _ = sidecar_paths(args.ref)
@@ -80,12 +63,12 @@ def cmd_compare(args) -> int:
     if args.json:
         Path(args.json).write_text(json.dumps(json_metrics(m), indent=2, default=float) + "\n")
     if args.heatmap:
-        write_heatmap(args.heatmap, m["maps"]["flip"])
+        write_heatmap(args.heatmap, m["maps"]["flip"], "magma", 0.0, 1.0)
     return 0 if m["passed"] else 1
 
 
-def cmd_report(args) -> int:
-    from .report import write_report
+def run_report(args) -> int:
+    from ..validation.report import write_report
 
     scenes = args.scenes or sorted(str(p) for p in Path("scenes").glob("*.toml"))
     if not scenes:
@@ -93,6 +76,7 @@ def cmd_report(args) -> int:
     for s in scenes:
         if not Path(s).is_file():
             raise UserError(f"{s}: file not found")
+    A.check_outputs([("-o", Path(args.output) / "index.html", (".html",))], create_folders=True)
     results = write_report(scenes, args.output, refs_dir=args.refs, spp=args.spp, variant=args.variant)
     n_pass = sum(r.passed for r in results)
     for r in results:
@@ -102,32 +86,33 @@ def cmd_report(args) -> int:
     return 0 if n_pass == len(results) else 1
 
 
-def add_commands(subparsers) -> None:
-    from .reference.variant import VARIANTS
+def add_parsers(subparsers) -> None:
+    from ..validation.reference.variant import VARIANTS
 
     r = subparsers.add_parser("reference", help="render a Mitsuba 3 reference for a scene")
     r.add_argument("scene", help="scene file (TOML)")
     r.add_argument("-o", "--output", help="reference .exr (default refs/SCENE_NAME.exr)")
-    r.add_argument("--spp", type=_positive("--spp"), help="samples per pixel (default 1024)")
+    r.add_argument("--spp", type=A.setting("spp"), help="samples per pixel (default 1024)")
     r.add_argument("--variant", choices=VARIANTS, default="auto")
     r.add_argument("--force", action="store_true", help="overwrite an existing reference")
-    r.add_argument("--width", type=_positive("--width"), help="default: 160, keeping the aspect")
-    r.add_argument("--height", type=_positive("--height"))
-    r.set_defaults(func=cmd_reference)
+    r.add_argument("--width", type=A.setting("width"), help="default: 160, keeping the aspect")
+    r.add_argument("--height", type=A.setting("height"))
+    r.set_defaults(func=run_reference)
 
     c = subparsers.add_parser("compare", help="compare a render with a reference (exit 1 on failure)")
     c.add_argument("test", help="our render (.exr)")
     c.add_argument("ref", help="reference (.exr); REF.var.exr and REF.json beside it are used")
     c.add_argument("--json", help="write the metrics here")
     c.add_argument("--heatmap", help="write the FLIP error map here (.png)")
-    c.add_argument("--max-flip", type=_float, help="mean HDR-FLIP threshold (default from THRESHOLDS)")
-    c.add_argument("--spp", type=_positive("--spp"), help="samples per pixel of TEST (for the Z-test)")
-    c.set_defaults(func=cmd_compare)
+    c.add_argument("--max-flip", type=A.number("max-flip", 0.0, 1.0),
+                   help="mean HDR-FLIP threshold in [0, 1] (default from THRESHOLDS)")
+    c.add_argument("--spp", type=A.setting("spp"), help="samples per pixel of TEST (for the Z-test)")
+    c.set_defaults(func=run_compare)
 
     p = subparsers.add_parser("report", help="validate scenes against references; write an HTML report")
     p.add_argument("scenes", nargs="*", help="scene files (default: scenes/*.toml)")
     p.add_argument("-o", "--output", default="report", help="report folder (default report/)")
     p.add_argument("--refs", default="refs", help="reference folder (default refs/)")
-    p.add_argument("--spp", type=_positive("--spp"), help="spp for references that must be rendered")
+    p.add_argument("--spp", type=A.setting("spp"), help="spp for references that must be rendered")
     p.add_argument("--variant", choices=VARIANTS, default="auto")
-    p.set_defaults(func=cmd_report)
+    p.set_defaults(func=run_report)

@@ -16,7 +16,8 @@ from pathlib import Path
 
 import numpy as np
 
-from ..compare import THRESHOLDS, compare_images, json_metrics, write_heatmap
+from ..film import write_heatmap
+from .compare import THRESHOLDS, compare_images, json_metrics
 from ..errors import UserError
 
 
@@ -41,7 +42,7 @@ class SceneValidation:
 def validate_scene(scene_or_path, ref_exr, test_spp: int | None = None) -> SceneValidation:
     """Render ``scene`` at the reference's size and compare.  A missing reference raises."""
     from ..film import read_rgb
-    from ..reference import read_sidecar, reference_status, sidecar_paths
+    from .reference import read_sidecar, reference_status, sidecar_paths
     from ..renderer import render
     from ..scene import Scene, load_scene
 
@@ -151,7 +152,7 @@ def write_report(scene_paths, out_dir, refs_dir="refs", render_missing: bool = T
     """Validate every scene (rendering missing references into ``refs_dir``) and write
     ``out_dir/index.html`` plus PNGs and ``metrics.json``."""
     from ..film import write_png
-    from ..reference import REF_SPP, default_ref_path, reference_status, write_reference
+    from .reference import REF_SPP, default_ref_path, reference_status, write_reference
     from ..scene import load_scene
 
     out_dir = Path(out_dir)
@@ -173,7 +174,7 @@ def write_report(scene_paths, out_dir, refs_dir="refs", render_missing: bool = T
         im = {"ours": f"{stem}.ours.png", "ref": f"{stem}.ref.png", "flip": f"{stem}.flip.png"}
         write_png(out_dir / im["ours"], v.ours)
         write_png(out_dir / im["ref"], v.ref)
-        write_heatmap(out_dir / im["flip"], v.metrics["maps"]["flip"])
+        write_heatmap(out_dir / im["flip"], v.metrics["maps"]["flip"], "magma", 0.0, 1.0)
         images[sp.name] = im
         results.append(v)
     (out_dir / "index.html").write_text(render_html(results, out_dir, images), encoding="utf-8")

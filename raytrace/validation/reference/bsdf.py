@@ -15,7 +15,7 @@ this plugin implements exactly that, in Mitsuba's local shading frame (z = shadi
 * ``eval_attribute_3("ambient")`` : ``k_a`` (the textured ``k_d`` unless given);
   ``eval_attribute_1("backside")`` : 1 where the back side is valid (twosided or dielectric).
 
-Formulas mirror :mod:`raytrace.integrators.whitted`; the code is written independently on
+Formulas mirror :mod:`raytrace.shading` (as the tracer uses them); the code is written independently on
 Dr.Jit types so it runs in ``scalar_rgb`` and in ``llvm_ad_rgb``.
 """
 
@@ -26,32 +26,33 @@ import math
 import drjit as dr
 import mitsuba as mi
 
-NAME = "raytrace_whitted"
 
 
-def _c3(props, key, default):
-    v = props.get(key, None) if (key in props) else None
-    if v is None:
-        return mi.ScalarColor3f(*default)
+def _c3(props, key):
+    v = props.get(key)
     return mi.ScalarColor3f(v[0], v[1], v[2])
 
 
 class WhittedBSDF(mi.BSDF):
+    """Parameters: those of :func:`raytrace.shading.layout.material_params`, all given
+    (the defaults are the scene model's, applied before conversion); ``diffuse`` an RGB
+    or a texture, ``ambient`` absent when it follows ``diffuse``."""
+
     def __init__(self, props):
         mi.BSDF.__init__(self, props)
-        kd = props.get("kd") if ("kd" in props) else None
+        kd = props.get("diffuse")
         self.kd_tex = kd if isinstance(kd, mi.Texture) else None
-        self.kd = mi.ScalarColor3f(0.0) if kd is None or self.kd_tex is not None else mi.ScalarColor3f(kd[0], kd[1], kd[2])
-        self.ks = _c3(props, "ks", (0, 0, 0))
-        self.n = float(props.get("n", 32.0))
-        self.has_ka = ("ka" in props)
-        self.ka = _c3(props, "ka", (0, 0, 0))
-        self.kr = _c3(props, "kr", (0, 0, 0))
-        self.kt = _c3(props, "kt", (0, 0, 0))
-        self.ior = float(props.get("ior", 1.5))
-        self.fresnel = bool(props.get("fresnel", False))
-        self.twosided = bool(props.get("twosided", False))
-        self.dielectric = bool(props.get("dielectric", False))
+        self.kd = mi.ScalarColor3f(0.0) if self.kd_tex is not None else _c3(props, "diffuse")
+        self.ks = _c3(props, "specular")
+        self.n = float(props.get("shininess"))
+        self.has_ka = "ambient" in props
+        self.ka = _c3(props, "ambient") if self.has_ka else mi.ScalarColor3f(0.0)
+        self.kr = _c3(props, "mirror")
+        self.kt = _c3(props, "transmission")
+        self.ior = float(props.get("ior"))
+        self.fresnel = bool(props.get("fresnel"))
+        self.twosided = bool(props.get("twosided"))
+        self.dielectric = bool(props.get("dielectric"))
         self.backside = self.twosided or self.dielectric
         self.has_kt = max(self.kt) > 0.0
         self.has_kr = max(self.kr) > 0.0

@@ -30,8 +30,10 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..errors import UserError
-from ..geometry import KIND_SPHERE
+from ...errors import UserError
+from ...geometry import KIND_SPHERE
+from ...shading.layout import material_params
+from .names import BSDF_NAME
 
 #: Mitsuba's near clip: our rays start at the eye with t_near = 0.  Mitsuba moves the
 #: origin by near_clip along the ray; 1e-6 world units is far below any feature size.
@@ -53,21 +55,19 @@ def _closed(faces: np.ndarray) -> bool:
 
 
 def material_dict(m) -> dict:
-    """Our material as the parameters of the ``raytrace_whitted`` BSDF."""
+    """Our material as the ``raytrace_whitted`` BSDF: the parameters of
+    :func:`raytrace.shading.layout.material_params` (the model's own field names), with a
+    Mitsuba ``checkerboard`` texture as ``diffuse`` for checkered materials."""
+    d = {"type": BSDF_NAME}
+    for k, v in material_params(m).items():
+        if v is not None:
+            d[k] = v
     if m.checker is not None:
         import mitsuba as mi
 
-        kd = {"type": "checkerboard", "color0": _rgb(m.checker.color0), "color1": _rgb(m.checker.color1),
-              "to_uv": mi.ScalarTransform3f().scale(m.checker.scale)}
-    else:
-        kd = [float(x) for x in m.diffuse]
-    d = {"type": "raytrace_whitted", "kd": kd,
-         "ks": [float(x) for x in m.specular], "n": float(m.shininess),
-         "kr": [float(x) for x in m.mirror], "kt": [float(x) for x in m.transmission],
-         "ior": float(m.ior), "fresnel": bool(m.fresnel), "twosided": bool(m.twosided),
-         "dielectric": bool(m.is_dielectric)}
-    if m.ambient is not None:
-        d["ka"] = [float(x) for x in m.ambient]
+        d["diffuse"] = {"type": "checkerboard", "color0": _rgb(m.checker.color0),
+                        "color1": _rgb(m.checker.color1),
+                        "to_uv": mi.ScalarTransform3f().scale(m.checker.scale)}
     return d
 
 

@@ -30,8 +30,10 @@ from pathlib import Path
 
 import numpy as np
 
-from ..errors import UserError
-from ..scene import Scene, load_scene
+from ...errors import UserError
+from ...scene import Scene, load_scene
+from ...scene.settings import with_settings
+from .names import INTEGRATOR_NAME
 from .variant import choose_variant, llvm_env, libllvm_path
 
 #: Reference resolution used for refs/: this many pixels wide, keeping the scene's aspect.
@@ -72,9 +74,7 @@ def ref_size(scene: Scene, width: int | None = None, height: int | None = None) 
 
 
 def at_resolution(scene: Scene, width: int, height: int) -> Scene:
-    """The scene as :func:`raytrace.renderer.render` renders it at ``width x height``."""
-    from ..renderer import with_settings
-
+    """The scene as :func:`raytrace.renderer.render` renders it (:func:`raytrace.scene.settings.with_settings`) at ``width x height``."""
     return with_settings(scene, width=width, height=height)
 
 
@@ -82,7 +82,7 @@ def _render_in_process(scene: Scene, spp: int, variant: str, width: int, height:
                        batches: int) -> ReferenceResult:
     import mitsuba as mi
 
-    from .. import geometry
+    from ... import geometry
     from .convert import to_mitsuba_dict
 
     t0 = time.perf_counter()
@@ -114,7 +114,7 @@ def _needs_child(variant: str) -> bool:
 
 _CHILD = r"""
 import pickle, sys
-from raytrace.reference import _render_in_process
+from raytrace.validation.reference import _render_in_process
 args = pickle.load(open(sys.argv[1], "rb"))
 res = _render_in_process(*args)
 pickle.dump(res, open(sys.argv[2], "wb"))
@@ -127,8 +127,7 @@ def render_reference(scene, spp: int = REF_SPP, variant: str = "auto", width: in
     (default: the scene's own size) with ``spp`` samples per pixel in ``batches`` batches."""
     if not isinstance(scene, Scene):
         scene = load_scene(Path(scene))
-    if not isinstance(spp, int) or spp < 1:
-        raise UserError(f"--spp: expected a positive integer, got {spp}")
+    with_settings(scene, spp=spp)  # the one range check of spp (raises UserError)
     if not isinstance(batches, int) or batches < 1 or batches > spp:
         raise UserError(f"batches: expected an integer in [1, spp = {spp}], got {batches}")
     width = scene.render.width if width is None and height is None else width
@@ -230,7 +229,7 @@ def write_reference(scene, out_exr=None, spp: int = REF_SPP, variant: str = "aut
 
     Refuses to overwrite an existing reference unless ``force``.
     """
-    from ..film import write_image
+    from ...film import write_image
 
     if not isinstance(scene, Scene):
         scene = load_scene(Path(scene))
@@ -246,7 +245,7 @@ def write_reference(scene, out_exr=None, spp: int = REF_SPP, variant: str = "aut
     hashes = input_hashes(scene)
     meta = {"scene": scene.path.name, "mitsuba_version": res.mitsuba_version, "variant": res.variant,
             "spp": res.spp, "batches": res.batches, "seconds": round(res.seconds, 3),
-            "width": w, "height": h, "integrator": "raytrace_whitted_integrator",
+            "width": w, "height": h, "integrator": INTEGRATOR_NAME,
             "scene_sha256": hashes["scene"], "mesh_sha256": hashes["meshes"]}
     exr_meta = {"raytrace:reference": json.dumps({k: v for k, v in meta.items() if k != "mesh_sha256"}),
                 "raytrace:spp": res.spp}

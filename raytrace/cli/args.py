@@ -1,0 +1,106 @@
+"""One set of command-line checks, shared by every command.
+
+Number checks are argparse ``type`` functions that raise ``argparse.ArgumentTypeError``,
+which argparse reports as one line (``raytrace render: error: argument --spp: ...``) with
+exit status 2, like every other user error.  (A ``UserError`` raised inside a type
+function would escape argparse as a traceback.)
+
+Output paths are checked together, before anything is rendered, by
+:func:`check_outputs`: a known suffix, an existing writable folder (or one that may be
+created), not an existing directory, and no two outputs resolving to the same file
+(through symlinks too).
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import os
+from pathlib import Path
+
+from ..errors import UserError
+from ..scene.settings import LIMITS
+
+
+def integer(name: str, lo: int = 1, hi: int | None = None):
+    """An argparse type: an integer in [lo, hi]."""
+
+    def parse(text: str) -> int:
+        try:
+            v = int(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"expected an integer, got {text!r}") from None
+        if v < lo or (hi is not None and v > hi):
+            span = f"in [{lo}, {hi}]" if hi is not None else f">= {lo}"
+            raise argparse.ArgumentTypeError(f"expected an integer {span}, got {v}")
+        return v
+
+    parse.__name__ = name  # argparse names the type in its messages
+    return parse
+
+
+def setting(key: str):
+    """An argparse type for a ``[render]`` override (width, height, spp, max_depth),
+    bounded exactly as the scene file bounds it (:data:`raytrace.scene.settings.LIMITS`)."""
+    lo, hi = LIMITS[key]
+    return integer(key, lo, hi)
+
+
+def number(name: str, lo: float | None = None, hi: float | None = None):
+    """An argparse type: a finite float in [lo, hi] (NaN and infinities refused)."""
+
+    def parse(text: str) -> float:
+        try:
+            v = float(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"expected a number, got {text!r}") from None
+        if not math.isfinite(v):
+            raise argparse.ArgumentTypeError(f"expected a finite number, got {text!r}")
+        if (lo is not None and v < lo) or (hi is not None and v > hi):
+            raise argparse.ArgumentTypeError(f"expected a number in [{lo}, {hi}], got {v:g}")
+        return v
+
+    parse.__name__ = name
+    return parse
+
+
+#: Image suffixes every command accepts for images it writes.
+IMAGE_SUFFIXES = (".exr", ".png")
+
+
+def check_outputs(outputs, create_folders: bool = False) -> list[Path]:
+    """Check output paths before any work is done; raise :class:`UserError` (one line,
+    naming the option and the path) on the first problem.
+
+    outputs : iterable of ``(option, path, suffixes)``; ``path`` None is skipped and
+    ``suffixes`` None accepts any suffix.  create_folders : create a missing folder
+    (``--frames`` sequences) instead of refusing it.  Returns the resolved paths.
+    """
+    seen: dict[str, str] = {}
+    resolved = []
+    for option, path, suffixes in outputs:
+        if path is None:
+            continue
+        p = Path(path)
+        if p.is_dir():
+            raise UserError(f"{option} {p}: is a directory, expected a file name")
+        if suffixes is not None and p.suffix.lower() not in suffixes:
+            raise UserError(f"{option} {p}: expected a {' or '.join(suffixes)} file name")
+        folder = p.parent
+        if folder.exists() and not folder.is_dir():
+            raise UserError(f"{option} {p}: {folder} is not a folder")
+        if not folder.exists():
+            if not create_folders:
+                raise UserError(f"{option} {p}: folder {folder} does not exist")
+            try:
+                folder.mkdir(parents=True, exist_ok=True)
+            except OSError as e:
+                raise UserError(f"{option} {p}: cannot create folder {folder}: {e.strerror}") from None
+        if not os.access(folder, os.W_OK | os.X_OK):
+            raise UserError(f"{option} {p}: folder {folder} is not writable")
+        real = os.path.realpath(p)
+        if real in seen:
+            raise UserError(f"{option} {p}: the same file as {seen[real]}; give each output its own name")
+        seen[real] = f"{option} {p}"
+        resolved.append(Path(real))
+    return resolved

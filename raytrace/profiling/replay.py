@@ -1,0 +1,60 @@
+"""Embree alone on recorded rays: the baseline the profile (and benchmarks/) measure the
+renderer against.
+
+``render(..., record=rays_per_row)`` records every ray a render traces, ``(n, 8)``
+float32 rows of origin, direction, tfar and kind (0 camera, 1 reflection, 2 refraction,
+3 shadow).  :func:`replay_embree` traces them again with the same Embree queries the
+renderer makes, on the same numba threads, with no ray generation and no shading;
+:func:`best_replay_seconds` times it.
+"""
+
+from __future__ import annotations
+
+import time
+
+import numba
+import numpy as np
+from numba import njit, prange
+
+from ..accel.embree import INVALID_GEOMETRY_ID, intersect, occluded, ray_buffer
+
+
+@njit(cache=True, parallel=True, error_model="numpy")
+def replay_embree(scene, rec, counts, n_threads):
+    """Trace recorded rays with Embree alone (no shading): closest hit for camera and
+    secondary rays, occlusion for shadow rays (kind 3).  counts (n_threads_chunks,) int64
+    receives hits per chunk, so the work cannot be optimised away.
+
+    The chunks are dealt to the ``n_threads`` threads (``numba.get_num_threads()``) in
+    turn, thread t tracing chunks t, t + n_threads, ..., as the renderer deals its rows,
+    so that neither side loses time to one thread finishing early."""
+    n = rec.shape[0]
+    chunks = counts.shape[0]
+    for t in prange(n_threads):
+        f, u = ray_buffer()
+        for c in range(t, chunks, n_threads):
+            hits = 0
+            for i in range(c * n // chunks, (c + 1) * n // chunks):
+                if rec[i, 7] == 3:
+                    if occluded(scene, f, u, rec[i, 0], rec[i, 1], rec[i, 2], rec[i, 3],
+                                rec[i, 4], rec[i, 5], 0.0, rec[i, 6]):
+                        hits += 1
+                else:
+                    if intersect(scene, f, u, rec[i, 0], rec[i, 1], rec[i, 2], rec[i, 3],
+                                 rec[i, 4], rec[i, 5], 0.0, np.inf) != INVALID_GEOMETRY_ID:
+                        hits += 1
+            counts[c] = hits
+
+
+def best_replay_seconds(handle, rec: np.ndarray, repeat: int, chunks: int = 64) -> float:
+    """Best of ``repeat`` (at least 1) wall times of :func:`replay_embree` over the
+    recorded rays ``rec`` on the Embree scene ``handle``, with all numba threads; the
+    kernel is compiled (or loaded from numba's cache) first, untimed."""
+    counts = np.zeros(chunks, np.int64)
+    replay_embree(handle, rec[:1], counts, numba.get_num_threads())  # compile / cache load
+    best = float("inf")
+    for _ in range(max(1, repeat)):
+        t = time.perf_counter()
+        replay_embree(handle, rec, counts, numba.get_num_threads())
+        best = min(best, time.perf_counter() - t)
+    return best

@@ -1,0 +1,55 @@
+"""Render settings: the ``[render]`` bounds, and a scene sized for a render.
+
+:data:`LIMITS` is the one statement of what width, height, spp and max_depth may be: the
+scene loader and every command-line override check against it.
+"""
+
+from __future__ import annotations
+
+from dataclasses import replace
+
+from .. import config
+from ..errors import UserError
+from .animate import has_paths, scene_at
+from .model import Scene
+
+#: Inclusive (lo, hi) bounds of the ``[render]`` integers, for the scene file and the CLI.
+#: 16384 pixels a side is OpenEXR's practical limit for one untiled image here; 65536 spp
+#: keeps ``spp * width`` camera rays of one row in memory; the ray stack is sized from
+#: max_depth (``config.MAX_DEPTH_LIMIT``).
+LIMITS = {
+    "width": (1, 16384),
+    "height": (1, 16384),
+    "spp": (1, 65536),
+    "max_depth": (0, config.MAX_DEPTH_LIMIT),
+}
+
+
+def with_settings(scene: Scene, width: int | None = None, height: int | None = None,
+                  spp: int | None = None, max_depth: int | None = None) -> Scene:
+    """``scene`` with ``[render]`` values replaced (None keeps the scene's).
+
+    A new aspect ratio keeps the camera's vertical extent (``fov`` or ``view_height``) and
+    refits the window in x; an explicit view-plane ``window`` is kept as written.  An
+    animated scene is taken at frame 0 (``--frames`` renders the others).  Every renderer
+    (tracer, raster preview, Mitsuba reference) prepares scenes through this.
+    Raises UserError for a value outside :data:`LIMITS`.
+    """
+    if has_paths(scene):
+        scene = scene_at(scene, 0)
+    over = {k: v for k, v in dict(width=width, height=height, spp=spp, max_depth=max_depth).items()
+            if v is not None}
+    for k, v in over.items():
+        lo, hi = LIMITS[k]
+        if not isinstance(v, int) or isinstance(v, bool) or not lo <= v <= hi:
+            raise UserError(f"--{k.replace('_', '-')}: expected an integer in [{lo}, {hi}], got {v!r}")
+    if not over:
+        return scene
+    rs = replace(scene.render, **over)
+    scene = replace(scene, render=rs)
+    cam = scene.camera
+    if cam.fov is not None or cam.view_height is not None:
+        aspect = rs.width / rs.height
+        _, _, ymin, ymax = cam.window
+        scene = replace(scene, camera=replace(cam, window=(ymin * aspect, ymax * aspect, ymin, ymax)))
+    return scene

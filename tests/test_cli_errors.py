@@ -1,0 +1,146 @@
+"""Every command's user errors: one line naming what was wrong, exit 2, no traceback, and
+nothing written.  In-process through ``raytrace.cli.main`` (an exception escaping it
+would fail the test); test06 runs a few through ``python -m raytrace`` end to end."""
+
+import os
+import subprocess
+import sys
+
+import pytest
+
+from raytrace.cli import main
+
+from conftest import ROOT, SCENES
+
+WHITTED = str(SCENES / "whitted.toml")
+
+
+def _main(argv, capsys):
+    try:
+        rc = main(argv)
+    except SystemExit as e:  # argparse's own exit
+        rc = e.code
+    err = capsys.readouterr().err
+    return rc, err
+
+
+def _check(argv, fragment, capsys, tmp_path):
+    before = sorted(p.name for p in tmp_path.rglob("*"))
+    rc, err = _main(argv, capsys)
+    assert rc == 2, err
+    assert fragment in err, err
+    assert len(err.strip().splitlines()) == 1, err
+    assert sorted(p.name for p in tmp_path.rglob("*")) == before  # nothing written
+
+
+@pytest.fixture
+def paths(tmp_path):
+    (tmp_path / "adir").mkdir()
+    (tmp_path / "dir.exr").mkdir()
+    (tmp_path / "plainfile").write_text("x")
+    (tmp_path / "a.png").write_bytes(b"")
+    (tmp_path / "link.png").symlink_to(tmp_path / "a.png")
+    return tmp_path
+
+
+def test01_render(paths, capsys):
+    t = paths
+    cases = [
+        (["--spp", "abc"], "argument --spp: expected an integer, got 'abc'"),
+        (["--spp", "0"], "argument --spp: expected an integer in [1, 65536], got 0"),
+        (["--spp", "1000000000000"], "argument --spp: expected an integer in [1, 65536]"),
+        (["--width", "1000000"], "argument --width: expected an integer in [1, 16384]"),
+        (["--max-depth", "65"], "argument --max-depth: expected an integer in [0, 64]"),
+        (["--exposure", "nan"], "argument --exposure: expected a finite number, got 'nan'"),
+        (["--exposure", "x"], "argument --exposure: expected a number, got 'x'"),
+        (["--exposure", "100000"], "argument --exposure: expected a number in [-64.0, 64.0]"),
+        (["-o", str(t / "missing" / "x.exr")], "does not exist"),
+        (["-o", str(t / "adir")], "is a directory"),
+        (["-o", str(t / "dir.exr")], "is a directory"),
+        (["-o", str(t / "x.jpg")], "-o " + str(t / "x.jpg") + ": expected a .exr or .png"),
+        (["-o", str(t / "x.exr"), "--png", str(t / "x.txt")], "--png " + str(t / "x.txt")),
+        (["-o", str(t / "x.exr"), "--png", str(t / "x.jpg")], "expected a .png file name"),
+        (["-o", str(t / "a.png"), "--png", str(t / "a.png")], "the same file as -o"),
+        (["-o", str(t / "a.png"), "--png", str(t / "link.png")], "the same file as -o"),
+        (["-o", str(t / "plainfile" / "x.exr")], "is not a folder"),
+        (["--frames", "0:1", "-o", str(t / "plainfile" / "f_##.exr")], "is not a folder"),
+        (["--frames", "0:1", "-o", str(t / "f_##.tiff")], "expected a .exr or .png"),
+        (["--engine", "scanline"], "invalid choice"),
+    ]
+    for extra, fragment in cases:
+        _check(["render", WHITTED, "-q", *extra], fragment, capsys, t)
+    _check(["render", str(t / "nothere.toml"), "-o", str(t / "x.exr")], "nothere.toml: file not found",
+           capsys, t)
+
+
+def test02_profile(paths, capsys):
+    t = paths
+    for extra, fragment in [
+        (["--spp", "abc"], "argument --spp: expected an integer"),
+        (["--repeat", "0"], "argument --repeat"),
+        (["--json", str(t / "no" / "dir" / "p.json")], "does not exist"),
+        (["--html", str(t / "p.txt")], "expected a .html"),
+        (["--json", str(t / "adir")], "is a directory"),
+        (["-o", str(t / "p.jpg")], "expected a .exr or .png"),
+    ]:
+        _check(["profile", WHITTED, *extra], fragment, capsys, t)
+
+
+def test03_reference(paths, capsys):
+    t = paths
+    for extra, fragment in [
+        (["--spp", "0"], "argument --spp: expected an integer in [1, 65536], got 0"),
+        (["--spp", "abc"], "argument --spp: expected an integer, got 'abc'"),
+        (["--width", "-3"], "argument --width"),
+        (["-o", str(t / "r.png")], "expected a .exr file name"),
+        (["-o", str(t / "no" / "r.exr")], "does not exist"),
+        (["-o", str(t / "adir")], "is a directory"),
+        (["--variant", "cuda"], "invalid choice"),
+    ]:
+        _check(["reference", WHITTED, *extra], fragment, capsys, t)
+
+
+def test04_compare(paths, capsys):
+    t = paths
+    ref = str(ROOT / "refs" / "whitted.exr")
+    for extra, fragment in [
+        (["--max-flip", "x"], "argument --max-flip: expected a number, got 'x'"),
+        (["--max-flip", "nan"], "argument --max-flip: expected a finite number"),
+        (["--max-flip", "2"], "argument --max-flip: expected a number in [0.0, 1.0]"),
+        (["--spp", "abc"], "argument --spp: expected an integer"),
+        (["--json", str(t / "no" / "dir" / "m.json")], "does not exist"),
+        (["--heatmap", str(t / "h.exr")], "expected a .png file name"),
+    ]:
+        _check(["compare", ref, ref, *extra], fragment, capsys, t)
+    _check(["compare", str(t / "missing.exr"), ref], "missing.exr: file not found", capsys, t)
+
+
+def test05_report(paths, capsys):
+    t = paths
+    for argv, fragment in [
+        (["report", WHITTED, "--spp", "0"], "argument --spp"),
+        (["report", str(t / "none.toml")], "none.toml: file not found"),
+        (["report", WHITTED, "-o", str(t / "plainfile")], "is not a folder"),
+    ]:
+        _check(argv, fragment, capsys, t)
+
+
+@pytest.mark.skipif(os.geteuid() == 0, reason="root may write into read-only folders")
+def test05b_read_only_folder(tmp_path, capsys):
+    ro = tmp_path / "ro"
+    ro.mkdir()
+    ro.chmod(0o555)
+    _check(["render", WHITTED, "-o", str(ro / "x.exr")], "is not writable", capsys, tmp_path)
+
+
+@pytest.mark.parametrize("argv, fragment", [
+    (["compare", "a.exr", "b.exr", "--max-flip", "x"], "--max-flip: expected a number"),
+    (["reference", WHITTED, "--spp", "abc"], "--spp: expected an integer"),
+    (["render", WHITTED, "--spp", "1000000000000"], "--spp: expected an integer in"),
+])
+def test06_end_to_end_no_traceback(argv, fragment):
+    r = subprocess.run([sys.executable, "-m", "raytrace", *argv], capture_output=True, text=True,
+                       cwd=ROOT)
+    assert r.returncode == 2
+    assert fragment in r.stderr and "Traceback" not in r.stderr
+    assert len(r.stderr.strip().splitlines()) == 1
