@@ -39,8 +39,22 @@ def main():
     a = ap.parse_args()
     cold, warm = [], []
     with tempfile.TemporaryDirectory() as tmp:
-        cmd = [sys.executable, "-m", "raytrace", "render", a.scene, "--width", str(a.width), "--height",
-               str(a.height), "--spp", str(a.spp), "-q", "-o", os.path.join(tmp, "o.exr")]
+        cmd = [
+            sys.executable,
+            "-m",
+            "raytrace",
+            "render",
+            a.scene,
+            "--width",
+            str(a.width),
+            "--height",
+            str(a.height),
+            "--spp",
+            str(a.spp),
+            "-q",
+            "-o",
+            os.path.join(tmp, "o.exr"),
+        ]
         for i in range(a.repeat):
             cache = os.path.join(tmp, f"cache{i}")
             os.mkdir(cache)
@@ -49,8 +63,14 @@ def main():
         for _ in range(a.repeat):
             warm.append(_run(cmd, cache))
     print(f"{a.scene} {a.width}x{a.height} {a.spp} spp, whole process, EXR written")
-    print(f"  cold (empty NUMBA_CACHE_DIR): best {min(cold):.2f} s, worst {max(cold):.2f} s ({len(cold)} runs)")
-    print(f"  warm (cached kernels):        best {min(warm):.2f} s, worst {max(warm):.2f} s ({len(warm)} runs)")
+    print(
+        f"  cold (empty NUMBA_CACHE_DIR): best {min(cold):.2f} s, worst {max(cold):.2f} s "
+        f"({len(cold)} runs)"
+    )
+    print(
+        f"  warm (cached kernels):        best {min(warm):.2f} s, worst {max(warm):.2f} s "
+        f"({len(warm)} runs)"
+    )
     print(f"  ratio cold / warm (best) = {min(cold) / min(warm):.2f}")
 
 

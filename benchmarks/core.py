@@ -48,13 +48,19 @@ def bench_scene(path, width, height, spp, repeat):
         r = render(res.scene, prepared=prep)
         if r.timings["trace"] < best.timings["trace"]:
             best = r
-        t_embree = min(t_embree, _timed(replay_embree, prep.embree.handle, rec, chunks, numba.get_num_threads()))
+        t_embree = min(
+            t_embree,
+            _timed(replay_embree, prep.embree.handle, rec, chunks, numba.get_num_threads()),
+        )
     rps = best.rays / best.timings["trace"]
     eps = len(rec) / t_embree
     c = best.counts
     print(f"{path} {res.scene.render.width}x{res.scene.render.height} {spp} spp")
-    print(f"  render      {best.timings['trace']:.3f} s   rays {best.rays:,} (camera {c['camera']:,}, "
-          f"shadow {c['shadow']:,}, secondary {c['reflection'] + c['refraction']:,})")
+    print(
+        f"  render      {best.timings['trace']:.3f} s   rays {best.rays:,} "
+        f"(camera {c['camera']:,}, "
+        f"shadow {c['shadow']:,}, secondary {c['reflection'] + c['refraction']:,})"
+    )
     print(f"  renderer    {rps / 1e6:6.2f} M rays/s")
     print(f"  embree only {eps / 1e6:6.2f} M rays/s   ({t_embree:.3f} s for the same rays)")
     print(f"  ratio renderer / embree-alone = {rps / eps:.2f}")
@@ -68,8 +74,20 @@ def _timed(fn, *args):
 
 
 def bench_process(path, width, height, spp, repeat):
-    exe = [sys.executable, "-m", "raytrace", "render", str(path), "--width", str(width),
-           "--height", str(height), "--spp", str(spp), "-q"]
+    exe = [
+        sys.executable,
+        "-m",
+        "raytrace",
+        "render",
+        str(path),
+        "--width",
+        str(width),
+        "--height",
+        str(height),
+        "--spp",
+        str(spp),
+        "-q",
+    ]
     with tempfile.TemporaryDirectory() as tmp:
         out = ["-o", os.path.join(tmp, "o.exr"), "--png", os.path.join(tmp, "o.png")]
         subprocess.run(exe + out, check=True, capture_output=True, cwd=ROOT)  # warm the caches
@@ -78,8 +96,10 @@ def bench_process(path, width, height, spp, repeat):
             t = time.perf_counter()
             subprocess.run(exe + out, check=True, capture_output=True, cwd=ROOT)
             times.append(time.perf_counter() - t)
-    print(f"  whole `raytrace render` process (warm caches, EXR + PNG): best {min(times):.2f} s, "
-          f"median {sorted(times)[len(times) // 2]:.2f} s")
+    print(
+        f"  whole `raytrace render` process (warm caches, EXR + PNG): best {min(times):.2f} s, "
+        f"median {sorted(times)[len(times) // 2]:.2f} s"
+    )
     return min(times)
 
 
@@ -91,8 +111,11 @@ def main():
     ap.add_argument("--spp", type=int, default=4)
     ap.add_argument("--repeat", type=int, default=10)
     a = ap.parse_args()
-    print(f"machine: {platform.processor() or platform.machine()}, {os.cpu_count()} cores, "
-          f"numba {numba.__version__} ({numba.config.NUMBA_NUM_THREADS} threads), python {platform.python_version()}")
+    print(
+        f"machine: {platform.processor() or platform.machine()}, {os.cpu_count()} cores, "
+        f"numba {numba.__version__} ({numba.config.NUMBA_NUM_THREADS} threads), "
+        f"python {platform.python_version()}"
+    )
     for s in a.scenes:
         bench_scene(ROOT / s if not os.path.isabs(s) else s, a.width, a.height, a.spp, a.repeat)
         bench_process(s, a.width, a.height, a.spp, a.repeat)

@@ -25,8 +25,11 @@ from pathlib import Path
 import numpy as np
 
 ROOT = Path(__file__).resolve().parents[1]
-ENGINES = {"trace": [], "zbuffer": ["--engine", "raster"],
-           "painter": ["--engine", "raster", "--visibility", "painter"]}
+ENGINES = {
+    "trace": [],
+    "zbuffer": ["--engine", "raster"],
+    "painter": ["--engine", "raster", "--visibility", "painter"],
+}
 
 
 def render_all(out: Path, tree: Path, size: str, spp: int) -> int:
@@ -37,8 +40,23 @@ def render_all(out: Path, tree: Path, size: str, spp: int) -> int:
     for scene in sorted((ROOT / "scenes").glob("*.toml")):
         for name, extra in ENGINES.items():
             stem = out / f"{scene.stem}.{name}"
-            cmd = [sys.executable, "-m", "raytrace", "render", str(scene), "-o", f"{stem}.exr",
-                   "--png", f"{stem}.png", "--width", w, "--height", h, "-q", *extra]
+            cmd = [
+                sys.executable,
+                "-m",
+                "raytrace",
+                "render",
+                str(scene),
+                "-o",
+                f"{stem}.exr",
+                "--png",
+                f"{stem}.png",
+                "--width",
+                w,
+                "--height",
+                h,
+                "-q",
+                *extra,
+            ]
             if name == "trace":
                 cmd += ["--spp", str(spp)]
             r = subprocess.run(cmd, env=env, cwd=str(tree), capture_output=True, text=True)
@@ -81,8 +99,10 @@ def compare(a: Path, b: Path) -> int:
             if diff.any():
                 worst = np.abs(xa.astype(np.float64) - xb.astype(np.float64)).max()
                 chans = sorted({na[c] for c in np.nonzero(diff.any(axis=(0, 1)))[0]})
-                print(f"{pa.name}: {int(diff.any(axis=2).sum())} pixels differ "
-                      f"(channels {', '.join(chans)}; largest difference {worst:g})")
+                print(
+                    f"{pa.name}: {int(diff.any(axis=2).sum())} pixels differ "
+                    f"(channels {', '.join(chans)}; largest difference {worst:g})"
+                )
                 bad_exr += suffix == ".exr"
                 bad_png += suffix == ".png"
     print(f"compared {n} files: {bad_exr} EXR and {bad_png} PNG files differ")

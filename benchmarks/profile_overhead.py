@@ -1,7 +1,8 @@
 """What the per-depth profiling counters cost: render with ``profile=False`` and ``True``
 alternately in one process, best of N each, and print the ratio.
 
-    python benchmarks/profile_overhead.py [SCENE.toml ...] [--width 512 --height 512 --spp 4] [--repeat 7]
+    python benchmarks/profile_overhead.py [SCENE.toml ...] [--width 512 --height 512 --spp 4]
+                                          [--repeat 7]
 
 Kernels are compiled (or loaded from cache) and the scene prepared once beforehand;
 only the kernel time (``timings["trace"]``) is compared.  Alternating on/off in the same
@@ -35,11 +36,22 @@ def measure(path, width, height, spp, repeat):
             r = render(warm.scene, prepared=prep, profile=p)
             (on if p else off).append(r.timings["trace"])
     b_off, b_on = min(off), min(on)
-    print(f"{path} {warm.scene.render.width}x{warm.scene.render.height} {spp} spp, {repeat} x each, alternating")
-    print(f"  profile=False  best {b_off:.4f} s  median {sorted(off)[len(off) // 2]:.4f} s  spread {max(off) / b_off:.2f}")
-    print(f"  profile=True   best {b_on:.4f} s  median {sorted(on)[len(on) // 2]:.4f} s  spread {max(on) / b_on:.2f}")
-    print(f"  ratio on / off (best of {repeat}) = {b_on / b_off:.3f}   "
-          f"(medians {sorted(on)[len(on) // 2] / sorted(off)[len(off) // 2]:.3f})")
+    print(
+        f"{path} {warm.scene.render.width}x{warm.scene.render.height} {spp} spp, "
+        f"{repeat} x each, alternating"
+    )
+    print(
+        f"  profile=False  best {b_off:.4f} s  median {sorted(off)[len(off) // 2]:.4f} s  "
+        f"spread {max(off) / b_off:.2f}"
+    )
+    print(
+        f"  profile=True   best {b_on:.4f} s  median {sorted(on)[len(on) // 2]:.4f} s  "
+        f"spread {max(on) / b_on:.2f}"
+    )
+    print(
+        f"  ratio on / off (best of {repeat}) = {b_on / b_off:.3f}   "
+        f"(medians {sorted(on)[len(on) // 2] / sorted(off)[len(off) // 2]:.3f})"
+    )
     return b_on / b_off
 
 

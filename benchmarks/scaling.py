@@ -58,7 +58,10 @@ def main():
         print(f"{name}: slope {_slope(xs, ts):.2f} (log time / log {xlabel})")
         for i, (x, t, n) in enumerate(zip(xs, ts, rays)):
             e = "" if not extra else "  " + ", ".join(f"{k} {v[i]:.3f}" for k, v in extra.items())
-            print(f"  {xlabel} {x:>9,}: {t:.4f} s  x{t / ts[0]:7.2f}  {n / t / 1e6:6.2f} M rays/s{e}", flush=True)
+            print(
+                f"  {xlabel} {x:>9,}: {t:.4f} s  x{t / ts[0]:7.2f}  {n / t / 1e6:6.2f} M rays/s{e}",
+                flush=True,
+            )
 
     xs, ts, ns = [], [], []
     for s in (128, 256, 512, 1024):
@@ -86,16 +89,44 @@ def main():
             ply = Path(tmp) / f"ico{sub}.ply"
             mesh = trimesh.creation.icosphere(subdivisions=sub)
             mesh.export(ply)
-            sc = scene_from_dict({
-                "render": {"width": 256, "height": 256, "spp": 4, "max_depth": 0,
-                           "background": [0.3, 0.5, 0.85], "ambient": [0.05, 0.05, 0.05]},
-                "camera": {"type": "perspective", "position": [0, 1.3, 4.5], "look_at": [0, 0.8, 0], "fov": 40},
-                "materials": {"m": {"diffuse": 0.6, "specular": 0.3, "shininess": 50}, "floor": {"diffuse": 0.8}},
-                "lights": [{"type": "point", "position": [-4, 7, 6], "intensity": 90}],
-                "objects": [{"type": "mesh", "file": str(ply), "material": "m", "shading": "phong",
-                             "transform": [{"translate": [0, 1, 0]}]},
-                            {"type": "rectangle", "material": "floor",
-                             "transform": [{"scale": 4.0}, {"rotate_x": -90}]}]}, Path(tmp) / "s.toml")
+            sc = scene_from_dict(
+                {
+                    "render": {
+                        "width": 256,
+                        "height": 256,
+                        "spp": 4,
+                        "max_depth": 0,
+                        "background": [0.3, 0.5, 0.85],
+                        "ambient": [0.05, 0.05, 0.05],
+                    },
+                    "camera": {
+                        "type": "perspective",
+                        "position": [0, 1.3, 4.5],
+                        "look_at": [0, 0.8, 0],
+                        "fov": 40,
+                    },
+                    "materials": {
+                        "m": {"diffuse": 0.6, "specular": 0.3, "shininess": 50},
+                        "floor": {"diffuse": 0.8},
+                    },
+                    "lights": [{"type": "point", "position": [-4, 7, 6], "intensity": 90}],
+                    "objects": [
+                        {
+                            "type": "mesh",
+                            "file": str(ply),
+                            "material": "m",
+                            "shading": "phong",
+                            "transform": [{"translate": [0, 1, 0]}],
+                        },
+                        {
+                            "type": "rectangle",
+                            "material": "floor",
+                            "transform": [{"scale": 4.0}, {"rotate_x": -90}],
+                        },
+                    ],
+                },
+                Path(tmp) / "s.toml",
+            )
             t, n, pt = _best(sc, a.repeat)
             xs.append(len(mesh.faces) + 2), ts.append(t), ns.append(n)
             build.append(pt["geometry"] + pt["accel"])
@@ -121,7 +152,7 @@ def main():
         ax.set_title(f"{name}: slope {_slope(x, t):.2f}")
         ax.grid(True, which="both", alpha=0.3)
         ax.legend(fontsize=8)
-    fig.suptitle("raytrace render time scaling (log-log, best of %d)" % a.repeat)
+    fig.suptitle(f"raytrace render time scaling (log-log, best of {a.repeat})")
     fig.tight_layout()
     Path(a.plot).parent.mkdir(parents=True, exist_ok=True)
     fig.savefig(a.plot, dpi=90)

@@ -4,7 +4,8 @@
 
     python benchmarks/vs_mitsuba.py quality    [--scenes scenes/whitted.toml scenes/cornell.toml]
                                             [--size 256] [--ref-spp 2048] [--repeat 2]
-    python benchmarks/vs_mitsuba.py throughput [--size 1024] [--subdiv 6] [--spp 1 4 16] [--repeat 3]
+    python benchmarks/vs_mitsuba.py throughput [--size 1024] [--subdiv 6] [--spp 1 4 16]
+                                               [--repeat 3]
 
 Mitsuba's variant is ``llvm_ad_rgb`` when a working libLLVM is found
 (:func:`raytrace.reference.variant.choose_variant`; Debian's ``libllvm19`` with
@@ -69,7 +70,8 @@ write_image(out, img, ["R", "G", "B"])
 
 _MI_THROUGHPUT = r"""
 import json, sys, time
-ply, size, spps, repeat, variant = sys.argv[1], int(sys.argv[2]), json.loads(sys.argv[3]), int(sys.argv[4]), sys.argv[5]
+ply, size, variant = sys.argv[1], int(sys.argv[2]), sys.argv[5]
+spps, repeat = json.loads(sys.argv[3]), int(sys.argv[4])
 import mitsuba as mi
 import numpy as np
 mi.set_variant(variant)
@@ -80,7 +82,8 @@ for spp in spps:
         "sensor": {"type": "perspective", "fov": 45.0, "to_world": mi.ScalarTransform4f().look_at(
             origin=[0, 0, 2.6], target=[0, 0, 0], up=[0, 1, 0]),
             "sampler": {"type": "independent", "sample_count": spp},
-            "film": {"type": "hdrfilm", "width": size, "height": size, "rfilter": {"type": "box"}}}})
+            "film": {"type": "hdrfilm", "width": size, "height": size,
+                     "rfilter": {"type": "box"}}}})
     img = np.array(mi.render(scene, spp=spp))  # JIT compile
     best = 1e30
     for r in range(repeat):
@@ -128,13 +131,19 @@ def _interp_time(points, target):
 
 
 def quality(args):
+    from raytrace.scene import load_scene
     from raytrace.validation.compare import flip
     from raytrace.validation.reference import ref_size, render_reference
-    from raytrace.scene import load_scene
 
     variant = choose_variant("auto")
-    print(f"Mitsuba variant: {variant}" + (f" (DRJIT_LIBLLVM_PATH={llvm_env().get('DRJIT_LIBLLVM_PATH')})"
-                                          if variant == "llvm_ad_rgb" else ""))
+    print(
+        f"Mitsuba variant: {variant}"
+        + (
+            f" (DRJIT_LIBLLVM_PATH={llvm_env().get('DRJIT_LIBLLVM_PATH')})"
+            if variant == "llvm_ad_rgb"
+            else ""
+        )
+    )
     results = {}
     for s in args.scenes:
         scene = load_scene(ROOT / s)
@@ -146,15 +155,39 @@ def quality(args):
         with tempfile.TemporaryDirectory() as tmp:
             out = Path(tmp) / "o.exr"
             for spp in args.ours_spp:
-                cmd = [sys.executable, "-m", "raytrace", "render", str(ROOT / s), "--width", str(w),
-                       "--height", str(h), "--spp", str(spp), "-q", "-o", str(out)]
+                cmd = [
+                    sys.executable,
+                    "-m",
+                    "raytrace",
+                    "render",
+                    str(ROOT / s),
+                    "--width",
+                    str(w),
+                    "--height",
+                    str(h),
+                    "--spp",
+                    str(spp),
+                    "-q",
+                    "-o",
+                    str(out),
+                ]
                 sec = _timed_run(cmd, _env("scalar_rgb"), args.repeat)
                 f = flip(_read_exr(out), ref)[0]
                 ours.append((sec, f, spp))
                 print(f"  ours    {spp:5d} spp  {sec:6.2f} s  FLIP {f:.4f}", flush=True)
             for spp in args.mitsuba_spp:
-                cmd = [sys.executable, "-c", _MI_RENDER, str(ROOT / s), str(w), str(h), str(spp),
-                       "1000", str(out), variant]
+                cmd = [
+                    sys.executable,
+                    "-c",
+                    _MI_RENDER,
+                    str(ROOT / s),
+                    str(w),
+                    str(h),
+                    str(spp),
+                    "1000",
+                    str(out),
+                    variant,
+                ]
                 sec = _timed_run(cmd, _env(variant), args.repeat)
                 f = flip(_read_exr(out), ref)[0]
                 mits.append((sec, f, spp))
@@ -165,7 +198,10 @@ def quality(args):
             t_m = _interp_time(sorted((a, b) for a, b, _ in mits), f_target)
             if t_o and t_m:
                 rows.append((f_target, t_o, t_m, t_m / t_o))
-                print(f"  FLIP {f_target:.4f}: ours {t_o:.2f} s, Mitsuba {t_m:.2f} s, Mitsuba / ours = {t_m / t_o:.2f}")
+                print(
+                    f"  FLIP {f_target:.4f}: ours {t_o:.2f} s, Mitsuba {t_m:.2f} s, "
+                    f"Mitsuba / ours = {t_m / t_o:.2f}"
+                )
         results[s] = {"size": [w, h], "ours": ours, "mitsuba": mits, "equal_quality": rows}
     if args.json:
         Path(args.json).write_text(json.dumps({"variant": variant, **results}, indent=1))
@@ -184,15 +220,39 @@ def throughput(args):
         ply = Path(tmp) / "ico.ply"
         mesh = trimesh.creation.icosphere(subdivisions=args.subdiv)
         mesh.export(ply)
-        print(f"icosphere: {len(mesh.faces):,} triangles, {args.size}x{args.size}, Mitsuba {variant}")
-        scene = scene_from_dict({
-            "render": {"width": args.size, "height": args.size, "spp": 1, "max_depth": 0},
-            "camera": {"type": "perspective", "position": [0, 0, 2.6], "look_at": [0, 0, 0], "fov": 45},
-            "materials": {"m": {"diffuse": 0.5}}, "lights": [],
-            "objects": [{"type": "mesh", "file": str(ply), "material": "m"}]}, Path(tmp) / "t.toml")
-        r = subprocess.run([sys.executable, "-c", _MI_THROUGHPUT, str(ply), str(args.size),
-                            json.dumps(args.spp), str(args.repeat), variant],
-                           env=_env(variant), capture_output=True, text=True)
+        print(
+            f"icosphere: {len(mesh.faces):,} triangles, {args.size}x{args.size}, Mitsuba {variant}"
+        )
+        scene = scene_from_dict(
+            {
+                "render": {"width": args.size, "height": args.size, "spp": 1, "max_depth": 0},
+                "camera": {
+                    "type": "perspective",
+                    "position": [0, 0, 2.6],
+                    "look_at": [0, 0, 0],
+                    "fov": 45,
+                },
+                "materials": {"m": {"diffuse": 0.5}},
+                "lights": [],
+                "objects": [{"type": "mesh", "file": str(ply), "material": "m"}],
+            },
+            Path(tmp) / "t.toml",
+        )
+        r = subprocess.run(
+            [
+                sys.executable,
+                "-c",
+                _MI_THROUGHPUT,
+                str(ply),
+                str(args.size),
+                json.dumps(args.spp),
+                str(args.repeat),
+                variant,
+            ],
+            env=_env(variant),
+            capture_output=True,
+            text=True,
+        )
         line = [x for x in r.stdout.splitlines() if x.startswith("RESULT ")]
         if not line:
             raise RuntimeError(r.stderr[-2000:])
@@ -201,7 +261,9 @@ def throughput(args):
         for spp in args.spp:
             warm = render(scene, spp=spp)
             prep = prep or Prepared(warm.scene)
-            best = min(render(warm.scene, prepared=prep).timings["trace"] for _ in range(args.repeat))
+            best = min(
+                render(warm.scene, prepared=prep).timings["trace"] for _ in range(args.repeat)
+            )
             n = args.size * args.size * spp
             assert warm.rays == n, (warm.rays, n)
             hit = float(warm.aovs["alpha"].mean())
@@ -216,10 +278,16 @@ def throughput(args):
             del rec
             m = mi_res[str(spp)]
             ours_rps, mi_rps, e_rps = n / best, n / m["seconds"], n / t_e
-            print(f"  {spp:3d} spp: ours {ours_rps / 1e6:6.1f} M rays/s ({best:.3f} s, hits {hit:.2f}); "
-                  f"Mitsuba depth {mi_rps / 1e6:6.1f} M rays/s ({m['seconds']:.3f} s, hits {m['hit_fraction']:.2f}); "
-                  f"Embree alone on our rays {e_rps / 1e6:6.1f} M rays/s; "
-                  f"ours / Mitsuba = {ours_rps / mi_rps:.2f}, Embree-alone / Mitsuba = {e_rps / mi_rps:.2f}", flush=True)
+            print(
+                f"  {spp:3d} spp: ours {ours_rps / 1e6:6.1f} M rays/s "
+                f"({best:.3f} s, hits {hit:.2f}); "
+                f"Mitsuba depth {mi_rps / 1e6:6.1f} M rays/s "
+                f"({m['seconds']:.3f} s, hits {m['hit_fraction']:.2f}); "
+                f"Embree alone on our rays {e_rps / 1e6:6.1f} M rays/s; "
+                f"ours / Mitsuba = {ours_rps / mi_rps:.2f}, "
+                f"Embree-alone / Mitsuba = {e_rps / mi_rps:.2f}",
+                flush=True,
+            )
 
 
 def main():

@@ -29,7 +29,8 @@ def render(scene, **overrides):
     Returns the (H, W, 3) float32 linear image, a numpy array that also carries ``.aovs``
     (alpha, Z, N, albedo, depth, rays) and ``.result`` (the :class:`RenderResult`).
     """
-    from .renderer import RenderImage, render as _render
+    from .renderer import RenderImage
+    from .renderer import render as _render
 
     if isinstance(scene, dict):
         from .scene import scene_from_dict

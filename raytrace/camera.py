@@ -25,7 +25,7 @@ Parallel, oblique (docs/course-notes.md, "Projections")::
 
     M_parallel = [[1, 0, L1 cos(phi), 0],
                   [0, 1, L1 sin(phi), 0],
-                  [0, 0, 1,           0],   <- a row of zeros (as the course's notes print it) would discard
+                  [0, 0, 1,           0],   <- a row of zeros (the notes' print) would discard
                   [0, 0, 0,           1]]      depth; a renderer keeps z
 
   Orthographic is ``L1 = 0`` (alpha = 90 degrees).  Cavalier: alpha = 45 (L1 = 1);
@@ -55,17 +55,17 @@ def pack(cam: Camera) -> np.ndarray:
     """(CAMERA_WORDS,) float64 parameters for :func:`camera_ray`."""
     p = np.zeros(CAMERA_WORDS)
     p[C_TYPE] = TYPE_PERSPECTIVE if cam.type == "perspective" else TYPE_PARALLEL
-    p[C_POS:C_POS + 3] = cam.position
-    p[C_RIGHT:C_RIGHT + 3] = cam.right
-    p[C_UP:C_UP + 3] = cam.true_up
-    p[C_BACK:C_BACK + 3] = -cam.forward
-    p[C_WINDOW:C_WINDOW + 4] = cam.window
+    p[C_POS : C_POS + 3] = cam.position
+    p[C_RIGHT : C_RIGHT + 3] = cam.right
+    p[C_UP : C_UP + 3] = cam.true_up
+    p[C_BACK : C_BACK + 3] = -cam.forward
+    p[C_WINDOW : C_WINDOW + 4] = cam.window
     p[C_ZPRP], p[C_ZVP] = cam.z_prp, cam.z_vp
     l1 = cam.l1
     p[C_SHEARX] = l1 * np.cos(np.radians(cam.phi))
     p[C_SHEARY] = l1 * np.sin(np.radians(cam.phi))
     p[C_DIST] = cam.distance
-    p[C_LOOKAT:C_LOOKAT + 3] = cam.look_at
+    p[C_LOOKAT : C_LOOKAT + 3] = cam.look_at
     return p
 
 
@@ -87,15 +87,20 @@ def projection_matrix(cam: Camera) -> np.ndarray:
     """
     if cam.type == "perspective":
         dp = cam.z_prp - cam.z_vp
-        return np.array([[1, 0, 0, 0],
-                         [0, 1, 0, 0],
-                         [0, 0, -cam.z_vp / dp, cam.z_vp * cam.z_prp / dp],
-                         [0, 0, -1 / dp, cam.z_prp / dp]], float)
+        return np.array(
+            [
+                [1, 0, 0, 0],
+                [0, 1, 0, 0],
+                [0, 0, -cam.z_vp / dp, cam.z_vp * cam.z_prp / dp],
+                [0, 0, -1 / dp, cam.z_prp / dp],
+            ],
+            float,
+        )
     l1, phi = cam.l1, np.radians(cam.phi)
-    return np.array([[1, 0, l1 * np.cos(phi), 0],
-                     [0, 1, l1 * np.sin(phi), 0],
-                     [0, 0, 1, 0],
-                     [0, 0, 0, 1]], float)
+    return np.array(
+        [[1, 0, l1 * np.cos(phi), 0], [0, 1, l1 * np.sin(phi), 0], [0, 0, 1, 0], [0, 0, 0, 1]],
+        float,
+    )
 
 
 def project(cam: Camera, points: np.ndarray) -> np.ndarray:
@@ -131,9 +136,24 @@ def camera_ray(cam, i, j, sx, sy, width, height):
     else:
         a, b, dist = cam[C_SHEARX], cam[C_SHEARY], cam[C_DIST]
         # Origin: the view-plane point, moved back along the ray by `dist` in z.
-        ox = cam[C_LOOKAT] + (xp - dist * a) * cam[C_RIGHT] + (yp - dist * b) * cam[C_UP] + dist * cam[C_BACK]
-        oy = cam[C_LOOKAT + 1] + (xp - dist * a) * cam[C_RIGHT + 1] + (yp - dist * b) * cam[C_UP + 1] + dist * cam[C_BACK + 1]
-        oz = cam[C_LOOKAT + 2] + (xp - dist * a) * cam[C_RIGHT + 2] + (yp - dist * b) * cam[C_UP + 2] + dist * cam[C_BACK + 2]
+        ox = (
+            cam[C_LOOKAT]
+            + (xp - dist * a) * cam[C_RIGHT]
+            + (yp - dist * b) * cam[C_UP]
+            + dist * cam[C_BACK]
+        )
+        oy = (
+            cam[C_LOOKAT + 1]
+            + (xp - dist * a) * cam[C_RIGHT + 1]
+            + (yp - dist * b) * cam[C_UP + 1]
+            + dist * cam[C_BACK + 1]
+        )
+        oz = (
+            cam[C_LOOKAT + 2]
+            + (xp - dist * a) * cam[C_RIGHT + 2]
+            + (yp - dist * b) * cam[C_UP + 2]
+            + dist * cam[C_BACK + 2]
+        )
         dx = a * cam[C_RIGHT] + b * cam[C_UP] - cam[C_BACK]
         dy = a * cam[C_RIGHT + 1] + b * cam[C_UP + 1] - cam[C_BACK + 1]
         dzz = a * cam[C_RIGHT + 2] + b * cam[C_UP + 2] - cam[C_BACK + 2]

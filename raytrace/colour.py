@@ -158,6 +158,7 @@ YIQ_FROM_RGB.setflags(write=False)
 RGB_FROM_YIQ = np.linalg.inv(YIQ_FROM_RGB)
 RGB_FROM_YIQ.setflags(write=False)
 
+
 def _linear_map(matrix: np.ndarray, colours: Any) -> np.ndarray:
     """``matrix @ c`` for each colour ``c`` along the last axis.
 
@@ -236,9 +237,7 @@ def hsv_to_rgb(hsv: Any) -> np.ndarray:
 def srgb_to_linear(encoded: Any) -> np.ndarray:
     """The exact sRGB EOTF (IEC 61966-2-1), element-wise, for values in [0, 1]."""
     c = np.asarray(encoded, dtype=np.float64)
-    return np.where(
-        c <= 0.04045, c / 12.92, ((np.maximum(c, 0.04045) + 0.055) / 1.055) ** 2.4
-    )
+    return np.where(c <= 0.04045, c / 12.92, ((np.maximum(c, 0.04045) + 0.055) / 1.055) ** 2.4)
 
 
 def linear_to_srgb(linear: Any) -> np.ndarray:
@@ -345,7 +344,9 @@ def _parse_name(text: str, where: str) -> tuple[float, float, float]:
     if hex_code is None:
         close = difflib.get_close_matches(key, CSS_COLOURS, n=3, cutoff=0.6)
         if close:
-            detail = "unknown CSS colour name; did you mean " + ", ".join(f'"{c}"' for c in close) + "?"
+            detail = (
+                "unknown CSS colour name; did you mean " + ", ".join(f'"{c}"' for c in close) + "?"
+            )
         else:
             detail = "unknown CSS colour name"
         raise _fail(where, _ANY_COLOUR, text, detail)
@@ -363,8 +364,12 @@ def _parse_model(value: dict, where: str) -> tuple[float, float, float]:
     ((key, components),) = value.items()
     model = key.lower() if isinstance(key, str) else key
     if model not in _MODELS:
-        raise _fail(where, "{hsv = [h, s, v]}, {cmy = [c, m, y]} or {yiq = [y, i, q]}", value,
-                    f"unknown colour model {_show(key)}")
+        raise _fail(
+            where,
+            "{hsv = [h, s, v]}, {cmy = [c, m, y]} or {yiq = [y, i, q]}",
+            value,
+            f"unknown colour model {_show(key)}",
+        )
     sub = f"{where}.{key}"
 
     if model == "hsv":
@@ -384,8 +389,12 @@ def _parse_model(value: dict, where: str) -> tuple[float, float, float]:
         tolerance = 1e-9 * max(1.0, abs(yiq[0]))
         if np.any(rgb < -tolerance):
             decoded = ", ".join(f"{x:.4g}" for x in rgb)
-            raise _fail(sub, "[y, i, q] inside the RGB gamut (decoding to r, g, b ≥ 0)", components,
-                        f"decodes to [{decoded}]")
+            raise _fail(
+                sub,
+                "[y, i, q] inside the RGB gamut (decoding to r, g, b ≥ 0)",
+                components,
+                f"decodes to [{decoded}]",
+            )
         rgb = np.maximum(rgb, 0.0)
     r, g, b = (float(x) for x in rgb)
     return (r, g, b)
@@ -452,7 +461,9 @@ def extra_channels(rgb: Any, model: str) -> tuple[tuple[str, str, str], np.ndarr
     """
     key = model.lower() if isinstance(model, str) else model
     if key not in _TO_MODEL:
-        raise ValueError(f"unknown colour model {model!r}; expected one of {', '.join(COLOUR_CHANNELS)}")
+        raise ValueError(
+            f"unknown colour model {model!r}; expected one of {', '.join(COLOUR_CHANNELS)}"
+        )
     names = tuple(f"{key}.{letter}" for letter in COLOUR_CHANNELS[key])
     converted = _TO_MODEL[key](rgb).astype(np.float32)
     return names, converted  # type: ignore[return-value]

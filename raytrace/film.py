@@ -27,8 +27,21 @@ from .errors import UserError
 F_RGB, F_A, F_Z, F_N, F_ALBEDO, F_DEPTH, F_RAYS = 0, 3, 4, 5, 8, 11, 12
 N_CHANNELS = 13
 #: The EXR channel names of the film, in film order.
-CHANNEL_NAMES = ("R", "G", "B", "A", "Z", "N.X", "N.Y", "N.Z",
-                 "albedo.R", "albedo.G", "albedo.B", "depth", "rays")
+CHANNEL_NAMES = (
+    "R",
+    "G",
+    "B",
+    "A",
+    "Z",
+    "N.X",
+    "N.Y",
+    "N.Z",
+    "albedo.R",
+    "albedo.G",
+    "albedo.B",
+    "depth",
+    "rays",
+)
 
 
 def film_aovs(film: np.ndarray) -> dict:
@@ -36,8 +49,8 @@ def film_aovs(film: np.ndarray) -> dict:
     return {
         "alpha": film[..., F_A],
         "Z": film[..., F_Z],
-        "N": film[..., F_N:F_N + 3],
-        "albedo": film[..., F_ALBEDO:F_ALBEDO + 3],
+        "N": film[..., F_N : F_N + 3],
+        "albedo": film[..., F_ALBEDO : F_ALBEDO + 3],
         "depth": film[..., F_DEPTH],
         "rays": film[..., F_RAYS],
     }
@@ -54,16 +67,16 @@ class RenderResult:
 
     image: np.ndarray
     aovs: dict
-    film: np.ndarray                 #: (H, W, N_CHANNELS) float32, all channels
+    film: np.ndarray  #: (H, W, N_CHANNELS) float32, all channels
     seconds: float
-    counts: dict                     #: camera, shadow, reflection, refraction, pruned
+    counts: dict  #: camera, shadow, reflection, refraction, pruned
     spp: int
-    scene: object                    #: the :class:`raytrace.scene.Scene` rendered
+    scene: object  #: the :class:`raytrace.scene.Scene` rendered
     timings: dict = field(default_factory=dict)
-    rays_per_row: np.ndarray | None = None   #: (H,) int64 rays traced per image row
-    rays_traced: np.ndarray | None = None    #: (n, 8) float32 when rendered with ``record``
-    depth_counts: np.ndarray | None = None   #: (max_depth + 2, N_COUNTERS) int64 with ``profile``
-    raster: dict | None = None       #: the raster engine's counts (triangles, culled, ...)
+    rays_per_row: np.ndarray | None = None  #: (H,) int64 rays traced per image row
+    rays_traced: np.ndarray | None = None  #: (n, 8) float32 when rendered with ``record``
+    depth_counts: np.ndarray | None = None  #: (max_depth + 2, N_COUNTERS) int64 with ``profile``
+    raster: dict | None = None  #: the raster engine's counts (triangles, culled, ...)
 
     @property
     def rays(self) -> int:
@@ -98,11 +111,19 @@ def _atomic_target(path: Path):
 
 
 def _finite(a: np.ndarray) -> np.ndarray:
-    return np.ascontiguousarray(np.nan_to_num(np.asarray(a, np.float32), nan=0.0, posinf=0.0, neginf=0.0))
+    return np.ascontiguousarray(
+        np.nan_to_num(np.asarray(a, np.float32), nan=0.0, posinf=0.0, neginf=0.0)
+    )
 
 
-def write_image(path, pixels: np.ndarray, channel_names, metadata: dict | None = None,
-                half: bool = False, compression: str = "zip"):
+def write_image(
+    path,
+    pixels: np.ndarray,
+    channel_names,
+    metadata: dict | None = None,
+    half: bool = False,
+    compression: str = "zip",
+):
     """Write (H, W, C) float pixels with the given channel names, atomically.
 
     EXR keeps the values as float32 (or half) with ``compression``; ``metadata`` entries
@@ -154,8 +175,11 @@ def read_image(path) -> tuple[np.ndarray, list[str], dict]:
         if px is None:
             raise UserError(f"{path}: cannot read image: {inp.geterror()}")
         meta = {a.name: a.value for a in spec.extra_attribs}
-        return np.asarray(px, np.float32).reshape(spec.height, spec.width, spec.nchannels), \
-            list(spec.channelnames), meta
+        return (
+            np.asarray(px, np.float32).reshape(spec.height, spec.width, spec.nchannels),
+            list(spec.channelnames),
+            meta,
+        )
     finally:
         inp.close()
 
@@ -176,7 +200,7 @@ def read_rgb(path) -> np.ndarray:
 def to_display(rgb: np.ndarray, exposure: float = 0.0) -> np.ndarray:
     """(H, W, 3) linear radiance -> (H, W, 3) float display values in [0, 1]:
     scale by 2^exposure, clamp, sRGB-encode (:func:`raytrace.colour.linear_to_srgb`)."""
-    return linear_to_srgb(np.clip(_finite(rgb) * (2.0 ** exposure), 0.0, 1.0))
+    return linear_to_srgb(np.clip(_finite(rgb) * (2.0**exposure), 0.0, 1.0))
 
 
 def write_png(path, rgb: np.ndarray, exposure: float = 0.0, alpha: np.ndarray | None = None):
@@ -189,8 +213,13 @@ def write_png(path, rgb: np.ndarray, exposure: float = 0.0, alpha: np.ndarray | 
     write_image(path, disp, names)
 
 
-def write_heatmap(path, values: np.ndarray, cmap: str = "magma", vmin: float | None = None,
-                  vmax: float | None = None) -> None:
+def write_heatmap(
+    path,
+    values: np.ndarray,
+    cmap: str = "magma",
+    vmin: float | None = None,
+    vmax: float | None = None,
+) -> None:
     """An (H, W) array as a false-colour 8-bit PNG, one pixel per pixel, written atomically.
 
     Values are mapped linearly from [vmin, vmax] (default: the array's own range) onto the
@@ -222,8 +251,9 @@ def metadata(result: RenderResult) -> dict:
     }
 
 
-def write_render(result: RenderResult, out, png=None, exposure: float = 0.0, half: bool = False,
-                 channels=()) -> None:
+def write_render(
+    result: RenderResult, out, png=None, exposure: float = 0.0, half: bool = False, channels=()
+) -> None:
     """Write ``result`` to ``out`` (.exr: all channels; .png: display image) and optionally
     a PNG beside it.  ``channels``: extra colour models ("yiq", "hsv", "cmy") for the EXR."""
     out = Path(out)

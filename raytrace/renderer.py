@@ -58,7 +58,7 @@ class Prepared:
         self.embree = EmbreeScene()
         for i in range(len(scene.objects)):
             if g.kind[i] == geo_mod.KIND_SPHERE:
-                gid = self.embree.add_spheres(g.spheres[i:i + 1, :3], g.spheres[i:i + 1, 3])
+                gid = self.embree.add_spheres(g.spheres[i : i + 1, :3], g.spheres[i : i + 1, 3])
             else:
                 mesh = g.meshes[i]
                 gid = self.embree.add_triangles(mesh.vertices, mesh.faces)
@@ -66,8 +66,9 @@ class Prepared:
         self.embree.commit()
         t2 = time.perf_counter()
         self.mats, mat_index = pack_materials(scene.materials)
-        self.omat, self.oflags = pack_objects(scene.objects, mat_index,
-                                              g.kind == geo_mod.KIND_SPHERE)
+        self.omat, self.oflags = pack_objects(
+            scene.objects, mat_index, g.kind == geo_mod.KIND_SPHERE
+        )
         self.has_cull = bool(any(o.cull_backfaces for o in scene.objects))
         self.has_gouraud = bool(any(o.shading == "gouraud" for o in scene.objects))
         self.lights = pack_lights(scene.lights)
@@ -76,10 +77,19 @@ class Prepared:
     def geo_args(self):
         g = self.geometry
         kind = g.kind if len(g.kind) else np.zeros(1, np.int32)
-        return (kind, g.face0 if len(g.face0) else np.zeros(1, np.int64),
-                g.uvmode if len(g.uvmode) else np.zeros(1, np.int32), self.omat, self.oflags,
-                g.vertices, g.normals, g.uvs, g.faces, g.face_normals,
-                g.spheres if len(g.spheres) else np.zeros((1, 13)))
+        return (
+            kind,
+            g.face0 if len(g.face0) else np.zeros(1, np.int64),
+            g.uvmode if len(g.uvmode) else np.zeros(1, np.int32),
+            self.omat,
+            self.oflags,
+            g.vertices,
+            g.normals,
+            g.uvs,
+            g.faces,
+            g.face_normals,
+            g.spheres if len(g.spheres) else np.zeros((1, 13)),
+        )
 
 
 def dealt_rows(r0: int, r1: int, n_threads: int | None = None) -> np.ndarray:
@@ -93,10 +103,19 @@ def dealt_rows(r0: int, r1: int, n_threads: int | None = None) -> np.ndarray:
     return np.concatenate([rows[t::n] for t in range(n)])
 
 
-def render(scene, width: int | None = None, height: int | None = None, spp: int | None = None,
-           max_depth: int | None = None, progress=None, prepared: Prepared | None = None,
-           record: np.ndarray | None = None, profile: bool = False, engine: str = "raytrace",
-           visibility: str = "zbuffer") -> RenderResult:
+def render(
+    scene,
+    width: int | None = None,
+    height: int | None = None,
+    spp: int | None = None,
+    max_depth: int | None = None,
+    progress=None,
+    prepared: Prepared | None = None,
+    record: np.ndarray | None = None,
+    profile: bool = False,
+    engine: str = "raytrace",
+    visibility: str = "zbuffer",
+) -> RenderResult:
     """Render a scene (a :class:`Scene` or a path to a TOML file).
 
     Overrides replace the scene's ``[render]`` values.  ``progress(done_rows, total_rows)``
@@ -115,8 +134,9 @@ def render(scene, width: int | None = None, height: int | None = None, spp: int 
     if engine == "raster":
         from .integrators.raster import render_raster
 
-        return render_raster(scene, width=width, height=height, visibility=visibility,
-                             progress=progress)
+        return render_raster(
+            scene, width=width, height=height, visibility=visibility, progress=progress
+        )
     t_start = time.perf_counter()
     if not isinstance(scene, Scene):
         scene = load_scene(Path(scene))
@@ -140,10 +160,30 @@ def render(scene, width: int | None = None, height: int | None = None, spp: int 
     dcounts = np.zeros((H, rs.max_depth + 2, W.N_COUNTERS) if profile else (0, 0, 0), np.int64)
     # the code paths this render needs, compiled in as a constant (see W.trace_rows)
     variant = W.KernelVariant(
-        (W.V_RECORD if record is not None else 0) | (W.V_PROFILE if profile else 0)
-        | (W.V_CULL if prep.has_cull else 0) | (W.V_GOURAUD if prep.has_gouraud else 0))
-    args = (nx_s, ny_s, rs.seed, rs.jitter, rs.max_depth, cam, bg, amb, variant,
-            prep.geo_args(), prep.mats, prep.lights, film, counts, rec, rec_idx, dcounts)
+        (W.V_RECORD if record is not None else 0)
+        | (W.V_PROFILE if profile else 0)
+        | (W.V_CULL if prep.has_cull else 0)
+        | (W.V_GOURAUD if prep.has_gouraud else 0)
+    )
+    args = (
+        nx_s,
+        ny_s,
+        rs.seed,
+        rs.jitter,
+        rs.max_depth,
+        cam,
+        bg,
+        amb,
+        variant,
+        prep.geo_args(),
+        prep.mats,
+        prep.lights,
+        film,
+        counts,
+        rec,
+        rec_idx,
+        dcounts,
+    )
     # Compile, or load from numba's cache, before the clock for tracing starts.
     t_compile = time.perf_counter()
     W.trace_rows(prep.embree.handle, np.zeros(0, np.int64), Wd, H, args)
@@ -155,15 +195,27 @@ def render(scene, width: int | None = None, height: int | None = None, spp: int 
             progress(min(H, r0 + chunk), H)
     t_end = time.perf_counter()
     tot = counts.sum(axis=0)
-    counts_d = {"camera": int(tot[W.K_CAMERA]), "shadow": int(tot[W.K_SHADOW]),
-                "reflection": int(tot[W.K_REFLECT]), "refraction": int(tot[W.K_REFRACT]),
-                "pruned": int(tot[W.K_PRUNED])}
+    counts_d = {
+        "camera": int(tot[W.K_CAMERA]),
+        "shadow": int(tot[W.K_SHADOW]),
+        "reflection": int(tot[W.K_REFLECT]),
+        "refraction": int(tot[W.K_REFRACT]),
+        "pruned": int(tot[W.K_PRUNED]),
+    }
     aovs = film_aovs(film)
     timings = dict(prep.timings)
     timings["compile"] = t_trace - t_compile
     timings["trace"] = t_end - t_trace
-    return RenderResult(image=film[..., :3], aovs=aovs, film=film, seconds=t_end - t_start,
-                        counts=counts_d, spp=rs.spp, scene=scene, timings=timings,
-                        rays_per_row=counts[:, :W.K_PRUNED].sum(axis=1),
-                        rays_traced=rec if record is not None else None,
-                        depth_counts=dcounts.sum(axis=0) if profile else None)
+    return RenderResult(
+        image=film[..., :3],
+        aovs=aovs,
+        film=film,
+        seconds=t_end - t_start,
+        counts=counts_d,
+        spp=rs.spp,
+        scene=scene,
+        timings=timings,
+        rays_per_row=counts[:, : W.K_PRUNED].sum(axis=1),
+        rays_traced=rec if record is not None else None,
+        depth_counts=dcounts.sum(axis=0) if profile else None,
+    )

@@ -3,9 +3,9 @@
 import numpy as np
 import pytest
 
-from raytrace.scene import animate as A
 from raytrace.cli import main
 from raytrace.errors import SceneError
+from raytrace.scene import animate as A
 from raytrace.scene import scene_from_dict
 
 
@@ -16,10 +16,17 @@ def _scene(camera_path=None, object_path=None, frames=5):
     obj = {"type": "box", "material": "m"}
     if object_path:
         obj["path"] = object_path
-    return scene_from_dict({"render": {"width": 24, "height": 16, "spp": 1}, "animation": {"frames": frames},
-                            "camera": cam, "materials": {"m": {"diffuse": 0.5}},
-                            "lights": [{"type": "point", "position": [0, 4, 4], "intensity": 20}],
-                            "objects": [obj]}, "anim.toml")
+    return scene_from_dict(
+        {
+            "render": {"width": 24, "height": 16, "spp": 1},
+            "animation": {"frames": frames},
+            "camera": cam,
+            "materials": {"m": {"diffuse": 0.5}},
+            "lights": [{"type": "point", "position": [0, 4, 4], "intensity": 20}],
+            "objects": [obj],
+        },
+        "anim.toml",
+    )
 
 
 PTS = [[-2.0, 0.0, 0.0], [0.0, 2.0, 0.0], [2.0, 0.0, 1.0], [3.0, 1.0, -1.0]]
@@ -36,18 +43,24 @@ def test01_paths_start_and_end_at_their_end_points(curve):
 
 
 def test02_tangent_orientation_follows_the_direction_of_travel():
-    s = _scene(camera_path={"curve": "bezier", "points": PTS[:2], "orient": "tangent"},
-               object_path={"curve": "bezier", "points": [[0, 0, 0], [1, 1, 0]], "orient": "tangent"})
+    s = _scene(
+        camera_path={"curve": "bezier", "points": PTS[:2], "orient": "tangent"},
+        object_path={"curve": "bezier", "points": [[0, 0, 0], [1, 1, 0]], "orient": "tangent"},
+    )
     f = A.scene_at(s, 2)
     d = np.array(PTS[1]) - PTS[0]
     assert np.allclose(f.camera.forward, d / np.linalg.norm(d))
     m = f.objects[0].transform
-    assert np.allclose(m[:3, :3] @ [0, 0, 1], np.array([1, 1, 0]) / np.sqrt(2))   # local +z along travel
+    assert np.allclose(
+        m[:3, :3] @ [0, 0, 1], np.array([1, 1, 0]) / np.sqrt(2)
+    )  # local +z along travel
     assert np.allclose(m[:3, 3], [0.5, 0.5, 0])
 
 
 def test03_start_end_hold_the_path():
-    s = _scene(object_path={"curve": "bezier", "points": [[0, 0, 0], [4, 0, 0]], "start": 0.5, "end": 1.0})
+    s = _scene(
+        object_path={"curve": "bezier", "points": [[0, 0, 0], [4, 0, 0]], "start": 0.5, "end": 1.0}
+    )
     assert np.allclose(A.scene_at(s, 1).objects[0].transform[:3, 3], [0, 0, 0])
     assert np.allclose(A.scene_at(s, 3).objects[0].transform[:3, 3], [2, 0, 0])
 
@@ -105,21 +118,40 @@ path = { curve = "bezier", points = [[-1, 0, 0], [1, 0, 0]] }
     assert main(["render", str(scene), "--frames", "0:", "-o", out, "-q"]) == 0
     assert "2 rendered, 2 already done" in capsys.readouterr().err
     assert (tmp_path / "out" / "f_00.exr").stat().st_mtime_ns == first
-    assert sorted(p.name for p in (tmp_path / "out").iterdir()) == ["f_00.exr", "f_01.exr", "f_02.exr", "f_03.exr"]
-    assert main(["render", str(scene), "--frames", "0:2", "-o", str(tmp_path / "nohash.exr"), "-q"]) == 2
+    assert sorted(p.name for p in (tmp_path / "out").iterdir()) == [
+        "f_00.exr",
+        "f_01.exr",
+        "f_02.exr",
+        "f_03.exr",
+    ]
+    assert (
+        main(["render", str(scene), "--frames", "0:2", "-o", str(tmp_path / "nohash.exr"), "-q"])
+        == 2
+    )
 
 
 def test07_duration_gives_the_frame_count():
-    s = scene_from_dict({"camera": {"type": "perspective", "position": [0, 0, 5], "look_at": [0, 0, 0]},
-                         "animation": {"duration": 2.0, "fps": 12}}, "d.toml")
+    s = scene_from_dict(
+        {
+            "camera": {"type": "perspective", "position": [0, 0, 5], "look_at": [0, 0, 0]},
+            "animation": {"duration": 2.0, "fps": 12},
+        },
+        "d.toml",
+    )
     assert s.animation.frames == 25
     with pytest.raises(SceneError, match=r"animation\.duration: give either frames"):
-        scene_from_dict({"camera": {"type": "perspective", "position": [0, 0, 5], "look_at": [0, 0, 0]},
-                         "animation": {"duration": 2.0, "frames": 3}}, "d.toml")
+        scene_from_dict(
+            {
+                "camera": {"type": "perspective", "position": [0, 0, 5], "look_at": [0, 0, 0]},
+                "animation": {"duration": 2.0, "frames": 3},
+            },
+            "d.toml",
+        )
 
 
 def test08_an_animated_scene_renders_as_frame_0():
     from conftest import SCENES
+
     from raytrace.renderer import render
     from raytrace.scene import load_scene
 

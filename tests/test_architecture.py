@@ -29,7 +29,7 @@ def _imports():
         for node in ast.walk(ast.parse(path.read_text())):
             if isinstance(node, ast.ImportFrom):
                 if node.level:
-                    anchor = base[:len(base) - node.level + 1]
+                    anchor = base[: len(base) - node.level + 1]
                     target = ".".join(anchor + ([node.module] if node.module else []))
                 else:
                     target = node.module or ""
@@ -54,7 +54,7 @@ def test01_no_import_circles():
         stack.append(m)
         for t in sorted(graph[m]):
             if state.get(t) == 1:
-                cycles.append(stack[stack.index(t):] + [t])
+                cycles.append(stack[stack.index(t) :] + [t])
             elif t not in state:
                 visit(t)
         stack.pop()
@@ -67,17 +67,28 @@ def test01_no_import_circles():
 
 
 def test02_no_private_names_across_modules():
-    bad = [f"{m} imports {n} from {t}" for m, deps in _imports().items() for t, n in deps
-           if n and n.startswith("_") and not n.startswith("__")]
+    bad = [
+        f"{m} imports {n} from {t}"
+        for m, deps in _imports().items()
+        for t, n in deps
+        if n and n.startswith("_") and not n.startswith("__")
+    ]
     assert not bad, bad
 
 
 def test03_the_repository_stands_alone():
     pattern = re.compile(r"\.\./shared|shared/seed|ERRATA|FIELD-NOTES|000_b2c7cbdf")
-    hits = [f"{p.relative_to(ROOT)}:{i}" for d in ("raytrace", "tests", "benchmarks", "docs")
-            for p in (ROOT / d).rglob("*") if p.suffix in (".py", ".md", ".toml")
-            and p.name != "test_architecture.py"
-            for i, line in enumerate(p.read_text().splitlines(), 1) if pattern.search(line)]
-    hits += [f"README.md:{i}" for i, line in enumerate((ROOT / "README.md").read_text().splitlines(), 1)
-             if pattern.search(line)]
+    hits = [
+        f"{p.relative_to(ROOT)}:{i}"
+        for d in ("raytrace", "tests", "benchmarks", "docs")
+        for p in (ROOT / d).rglob("*")
+        if p.suffix in (".py", ".md", ".toml") and p.name != "test_architecture.py"
+        for i, line in enumerate(p.read_text().splitlines(), 1)
+        if pattern.search(line)
+    ]
+    hits += [
+        f"README.md:{i}"
+        for i, line in enumerate((ROOT / "README.md").read_text().splitlines(), 1)
+        if pattern.search(line)
+    ]
     assert not hits, hits

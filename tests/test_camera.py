@@ -15,22 +15,50 @@ def _scene_camera(cam: dict, width=64, height=48):
 
 
 CAMERAS = {
-    "perspective-fov": {"type": "perspective", "position": [1, 2, 6], "look_at": [0, 0, 0], "fov": 40},
-    "perspective-viewplane": {"type": "perspective", "position": [0, 0, 4], "look_at": [0, 0, 0],
-                              "z_prp": 3.0, "z_vp": 1.0, "window": [-1.0, 1.5, -0.8, 1.0]},
-    "orthographic": {"type": "orthographic", "position": [0, 1, 7], "look_at": [0, 0, 0], "view_height": 4},
+    "perspective-fov": {
+        "type": "perspective",
+        "position": [1, 2, 6],
+        "look_at": [0, 0, 0],
+        "fov": 40,
+    },
+    "perspective-viewplane": {
+        "type": "perspective",
+        "position": [0, 0, 4],
+        "look_at": [0, 0, 0],
+        "z_prp": 3.0,
+        "z_vp": 1.0,
+        "window": [-1.0, 1.5, -0.8, 1.0],
+    },
+    "orthographic": {
+        "type": "orthographic",
+        "position": [0, 1, 7],
+        "look_at": [0, 0, 0],
+        "view_height": 4,
+    },
     "isometric": {"type": "orthographic", "preset": "isometric", "view_height": 4},
-    "cavalier": {"type": "oblique", "preset": "cavalier", "phi": 45, "position": [0, 0, 9],
-                 "look_at": [0, 0, 0], "view_height": 5},
-    "cabinet": {"type": "oblique", "preset": "cabinet", "phi": 30, "position": [0, 0, 9],
-                "look_at": [0, 0, 0], "view_height": 5},
+    "cavalier": {
+        "type": "oblique",
+        "preset": "cavalier",
+        "phi": 45,
+        "position": [0, 0, 9],
+        "look_at": [0, 0, 0],
+        "view_height": 5,
+    },
+    "cabinet": {
+        "type": "oblique",
+        "preset": "cabinet",
+        "phi": 30,
+        "position": [0, 0, 9],
+        "look_at": [0, 0, 0],
+        "view_height": 5,
+    },
 }
 
 
 def test01_perspective_matrix_is_the_notes_formula():
     cam = _scene_camera(CAMERAS["perspective-viewplane"])
     rng = np.random.default_rng(1)
-    pts_view = rng.uniform(-2, 2, (50, 3)) + [0, 0, -1]   # in front of the viewer (z < z_prp)
+    pts_view = rng.uniform(-2, 2, (50, 3)) + [0, 0, -1]  # in front of the viewer (z < z_prp)
     m = C.projection_matrix(cam)
     dp = cam.z_prp - cam.z_vp
     for x, y, z in pts_view:
@@ -84,8 +112,8 @@ def test05_rays_pass_through_projected_points(name):
         i, j = math.floor(px), math.floor(py)
         o = np.empty(3)
         d = np.empty(3)
-        *o[:], = C.camera_ray(packed, i, j, px - i, py - j, width, height)[:3]
-        *d[:], = C.camera_ray(packed, i, j, px - i, py - j, width, height)[3:]
+        (*o[:],) = C.camera_ray(packed, i, j, px - i, py - j, width, height)[:3]
+        (*d[:],) = C.camera_ray(packed, i, j, px - i, py - j, width, height)[3:]
         assert np.isclose(np.linalg.norm(d), 1.0)
         t = np.dot(p - o, d)
         assert t > 0, "the point is in front of the camera"

@@ -5,18 +5,36 @@ import sys
 
 import numpy as np
 import pytest
+from conftest import ROOT, SCENES
 
 from raytrace.cli import main
 from raytrace.film import read_image
 
-from conftest import ROOT, SCENES
-
 
 def test01_render_exr_and_png(tmp_path, capsys):
     exr, png = tmp_path / "w.exr", tmp_path / "w.png"
-    rc = main(["render", str(SCENES / "whitted.toml"), "-o", str(exr), "--png", str(png),
-               "--width", "40", "--height", "30", "--spp", "2", "--max-depth", "3", "--exposure", "1",
-               "--channels", "yiq"])
+    rc = main(
+        [
+            "render",
+            str(SCENES / "whitted.toml"),
+            "-o",
+            str(exr),
+            "--png",
+            str(png),
+            "--width",
+            "40",
+            "--height",
+            "30",
+            "--spp",
+            "2",
+            "--max-depth",
+            "3",
+            "--exposure",
+            "1",
+            "--channels",
+            "yiq",
+        ]
+    )
     assert rc == 0
     err = capsys.readouterr().err
     assert "40x30, 2 spp" in err and "rays/s" in err and "camera 2,400" in err
@@ -32,28 +50,40 @@ def test01_render_exr_and_png(tmp_path, capsys):
 
 
 def _run(*args, cwd=ROOT):
-    return subprocess.run([sys.executable, "-m", "raytrace", *args], capture_output=True, text=True, cwd=cwd)
+    return subprocess.run(
+        [sys.executable, "-m", "raytrace", *args], capture_output=True, text=True, cwd=cwd
+    )
 
 
 def test02_python_dash_m_and_scene_error_exit_code(tmp_path):
     bad = tmp_path / "bad.toml"
-    bad.write_text((SCENES / "whitted.toml").read_text().replace('material = "glass"', 'material = "glas"'))
+    bad.write_text(
+        (SCENES / "whitted.toml").read_text().replace('material = "glass"', 'material = "glas"')
+    )
     r = _run("render", str(bad), "-o", str(tmp_path / "x.exr"))
     assert r.returncode == 2
     lines = r.stderr.strip().splitlines()
-    assert lines == [f'{bad}: objects[2].material: unknown material "glas" (did you mean "glass"?) '
-                     f'(defined: floor, mirror, glass)']
+    assert lines == [
+        f'{bad}: objects[2].material: unknown material "glas" (did you mean "glass"?) '
+        f"(defined: floor, mirror, glass)"
+    ]
     assert "Traceback" not in r.stderr
     assert not (tmp_path / "x.exr").exists()
 
 
-@pytest.mark.parametrize("args, fragment", [
-    (["render", "nothere.toml"], "nothere.toml: file not found"),
-    (["render", "scenes/whitted.toml", "--spp", "0"], "--spp: expected an integer in [1, 65536]"),
-    (["render", "scenes/whitted.toml", "-o", "/nonexistent/dir/x.exr"], "does not exist"),
-    (["render", "scenes/whitted.toml", "-o", "x.jpg"], "expected a .exr or .png"),
-    (["frobnicate"], "invalid choice"),
-])
+@pytest.mark.parametrize(
+    "args, fragment",
+    [
+        (["render", "nothere.toml"], "nothere.toml: file not found"),
+        (
+            ["render", "scenes/whitted.toml", "--spp", "0"],
+            "--spp: expected an integer in [1, 65536]",
+        ),
+        (["render", "scenes/whitted.toml", "-o", "/nonexistent/dir/x.exr"], "does not exist"),
+        (["render", "scenes/whitted.toml", "-o", "x.jpg"], "expected a .exr or .png"),
+        (["frobnicate"], "invalid choice"),
+    ],
+)
 def test03_user_errors_are_one_line_exit_2(args, fragment):
     r = _run(*args)
     assert r.returncode == 2, r.stderr

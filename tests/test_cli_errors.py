@@ -7,10 +7,9 @@ import subprocess
 import sys
 
 import pytest
+from conftest import ROOT, SCENES
 
 from raytrace.cli import main
-
-from conftest import ROOT, SCENES
 
 WHITTED = str(SCENES / "whitted.toml")
 
@@ -69,8 +68,12 @@ def test01_render(paths, capsys):
     ]
     for extra, fragment in cases:
         _check(["render", WHITTED, "-q", *extra], fragment, capsys, t)
-    _check(["render", str(t / "nothere.toml"), "-o", str(t / "x.exr")], "nothere.toml: file not found",
-           capsys, t)
+    _check(
+        ["render", str(t / "nothere.toml"), "-o", str(t / "x.exr")],
+        "nothere.toml: file not found",
+        capsys,
+        t,
+    )
 
 
 def test02_profile(paths, capsys):
@@ -133,14 +136,18 @@ def test05b_read_only_folder(tmp_path, capsys):
     _check(["render", WHITTED, "-o", str(ro / "x.exr")], "is not writable", capsys, tmp_path)
 
 
-@pytest.mark.parametrize("argv, fragment", [
-    (["compare", "a.exr", "b.exr", "--max-flip", "x"], "--max-flip: expected a number"),
-    (["reference", WHITTED, "--spp", "abc"], "--spp: expected an integer"),
-    (["render", WHITTED, "--spp", "1000000000000"], "--spp: expected an integer in"),
-])
+@pytest.mark.parametrize(
+    "argv, fragment",
+    [
+        (["compare", "a.exr", "b.exr", "--max-flip", "x"], "--max-flip: expected a number"),
+        (["reference", WHITTED, "--spp", "abc"], "--spp: expected an integer"),
+        (["render", WHITTED, "--spp", "1000000000000"], "--spp: expected an integer in"),
+    ],
+)
 def test06_end_to_end_no_traceback(argv, fragment):
-    r = subprocess.run([sys.executable, "-m", "raytrace", *argv], capture_output=True, text=True,
-                       cwd=ROOT)
+    r = subprocess.run(
+        [sys.executable, "-m", "raytrace", *argv], capture_output=True, text=True, cwd=ROOT
+    )
     assert r.returncode == 2
     assert fragment in r.stderr and "Traceback" not in r.stderr
     assert len(r.stderr.strip().splitlines()) == 1

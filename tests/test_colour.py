@@ -69,7 +69,9 @@ COMPLEMENT = {
 
 
 def close(a, b, tol=1e-6):
-    np.testing.assert_allclose(np.asarray(a, dtype=float), np.asarray(b, dtype=float), rtol=tol, atol=tol)
+    np.testing.assert_allclose(
+        np.asarray(a, dtype=float), np.asarray(b, dtype=float), rtol=tol, atol=tol
+    )
 
 
 def hue_distance(a: float, b: float) -> float:
@@ -158,7 +160,9 @@ def test_rgb_round_trip_from_yiq(yiq):
 @given(hdr_rgb)
 def test_luminance_is_y_of_yiq(rgb):
     assert float(luminance(rgb)) == rgb_to_yiq(rgb)[0]
-    assert float(luminance(rgb)) == pytest.approx(0.299 * rgb[0] + 0.587 * rgb[1] + 0.114 * rgb[2], rel=1e-12, abs=1e-300)
+    assert float(luminance(rgb)) == pytest.approx(
+        0.299 * rgb[0] + 0.587 * rgb[1] + 0.114 * rgb[2], rel=1e-12, abs=1e-300
+    )
 
 
 def test_luminance_shape():
@@ -289,7 +293,11 @@ def test_functions_reject_wrong_last_axis(fn):
 
 
 def test_colour_channels_table():
-    assert COLOUR_CHANNELS == {"yiq": ("Y", "I", "Q"), "hsv": ("H", "S", "V"), "cmy": ("C", "M", "Y")}
+    assert COLOUR_CHANNELS == {
+        "yiq": ("Y", "I", "Q"),
+        "hsv": ("H", "S", "V"),
+        "cmy": ("C", "M", "Y"),
+    }
 
 
 @pytest.mark.parametrize(
@@ -495,7 +503,7 @@ def test_unknown_name_message_and_suggestions():
         parse_colour("reddish", WHERE)
     message = str(info.value)
     assert message.startswith(
-        f'{WHERE}: expected a colour ([r, g, b], a number, {{hsv|cmy|yiq = [...]}}, '
+        f"{WHERE}: expected a colour ([r, g, b], a number, {{hsv|cmy|yiq = [...]}}, "
         f'"#rrggbb" or a CSS colour name), got "reddish"'
     )
     assert 'did you mean "red"' in message
@@ -517,7 +525,10 @@ def test_model_errors_name_the_model_in_where():
 def test_wrong_length_message_says_what_was_expected():
     with pytest.raises(ColourError) as info:
         parse_colour([1, 2], WHERE)
-    assert str(info.value) == f"{WHERE}: expected [r, g, b] with exactly 3 numbers, got [1, 2] (2 items)"
+    assert (
+        str(info.value)
+        == f"{WHERE}: expected [r, g, b] with exactly 3 numbers, got [1, 2] (2 items)"
+    )
 
 
 def test_colour_error_is_exported():

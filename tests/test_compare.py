@@ -8,9 +8,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from raytrace.film import write_heatmap
+from raytrace.film import write_heatmap, write_image
 from raytrace.validation.compare import THRESHOLDS, compare_images, z_test
-from raytrace.film import write_image
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -35,7 +34,9 @@ def test_metrics_match_definitions():
     d = a.astype(np.float64) - b
     assert m["mae"] == pytest.approx(np.abs(d).mean(), rel=1e-4)
     assert m["rmse"] == pytest.approx(np.sqrt((d * d).mean()), rel=1e-4)
-    assert m["rel_mse"] == pytest.approx(np.mean(d * d / (b.astype(np.float64) ** 2 + 1e-2)), rel=1e-5)
+    assert m["rel_mse"] == pytest.approx(
+        np.mean(d * d / (b.astype(np.float64) ** 2 + 1e-2)), rel=1e-5
+    )
     y = lambda x: 0.299 * x[..., 0] + 0.587 * x[..., 1] + 0.114 * x[..., 2]  # noqa: E731
     assert m["mae_Y"] == pytest.approx(np.abs(y(a) - y(b)).mean(), rel=1e-5)
     assert m["ztest_pass"] is None  # no variance given
@@ -78,7 +79,13 @@ def test_heatmap_png(tmp_path):
 
 
 def test_thresholds_in_one_place():
-    assert set(THRESHOLDS) >= {"max_flip", "max_rel_mse", "z_alpha", "z_pass_fraction", "z_var_floor"}
+    assert set(THRESHOLDS) >= {
+        "max_flip",
+        "max_rel_mse",
+        "z_alpha",
+        "z_pass_fraction",
+        "z_var_floor",
+    }
 
 
 # ----------------------------------------------------------------------------- CLI
@@ -101,14 +108,21 @@ def test_compare_cli_exit_codes(tmp_path, capsys):
     _write(good, a + 1e-4)
     _write(bad, a * 1.3)
     js, hm = tmp_path / "m.json", tmp_path / "m.png"
-    assert _cli(["compare", str(good), str(ref), "--json", str(js), "--heatmap", str(hm), "--spp", "64"]) == 0
+    assert (
+        _cli(
+            ["compare", str(good), str(ref), "--json", str(js), "--heatmap", str(hm), "--spp", "64"]
+        )
+        == 0
+    )
     assert "PASS" in capsys.readouterr().out
     assert json.loads(js.read_text())["passed"] is True and hm.is_file()
     assert _cli(["compare", str(bad), str(ref), "--spp", "64"]) == 1
     assert "FAIL" in capsys.readouterr().out
     # --max-flip: a tiny threshold fails the good image too
     assert _cli(["compare", str(good), str(ref), "--max-flip", "0"]) in (0, 1)
-    assert _cli(["compare", str(bad), str(ref), "--max-flip", "1.0", "--spp", "64"]) == 1  # Z-test still fails
+    assert (
+        _cli(["compare", str(bad), str(ref), "--max-flip", "1.0", "--spp", "64"]) == 1
+    )  # Z-test still fails
 
 
 def test_compare_cli_user_errors(tmp_path, capsys):

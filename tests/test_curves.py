@@ -36,8 +36,11 @@ def params(draw, lo=0.0, hi=1.0, size=(1, 40)):
 @st.composite
 def knot_vectors(draw, n_ctrl, k):
     """Random valid non-decreasing knot vector with multiplicities <= k."""
-    steps = draw(arrays(np.float64, n_ctrl + k - 1,
-                        elements=st.sampled_from([0.0, 0.25, 0.5, 1.0, 1.7, 3.0])))
+    steps = draw(
+        arrays(
+            np.float64, n_ctrl + k - 1, elements=st.sampled_from([0.0, 0.25, 0.5, 1.0, 1.7, 3.0])
+        )
+    )
     t = np.concatenate([[0.0], np.cumsum(steps)]) - draw(st.floats(-5, 5, width=64))
     try:
         return cv.validate_knots(t, n_ctrl, k)
@@ -103,8 +106,9 @@ def test_M_B_is_the_cubic_bezier_basis_matrix():
 @SETTINGS
 @given(ctrl=polygons(4, 4), u=params())
 def test_cubic_matrix_form_equals_bernstein_form(ctrl, u):
-    np.testing.assert_allclose(cv.bezier_cubic_matrix_eval(ctrl, u), cv.bezier_eval(ctrl, u),
-                               atol=1e-10)
+    np.testing.assert_allclose(
+        cv.bezier_cubic_matrix_eval(ctrl, u), cv.bezier_eval(ctrl, u), atol=1e-10
+    )
 
 
 @SETTINGS
@@ -151,9 +155,12 @@ def test_bezier_convex_hull(ctrl, u, seed):
 
 
 @SETTINGS
-@given(ctrl=polygons(2, 10, dims=(3,)), u=params(),
-       A=arrays(np.float64, (3, 3), elements=st.floats(-3, 3, width=64)),
-       b=arrays(np.float64, 3, elements=coords))
+@given(
+    ctrl=polygons(2, 10, dims=(3,)),
+    u=params(),
+    A=arrays(np.float64, (3, 3), elements=st.floats(-3, 3, width=64)),
+    b=arrays(np.float64, 3, elements=coords),
+)
 def test_bezier_affine_invariance(ctrl, u, A, b):
     transformed_curve = cv.bezier_eval(ctrl, u) @ A.T + b
     curve_of_transformed = cv.bezier_eval(ctrl @ A.T + b, u)
@@ -166,8 +173,9 @@ def test_subdivision_reproduces_both_halves(ctrl, split, s):
     left, right = cv.bezier_subdivide(ctrl, split)
     assert left.shape == right.shape == ctrl.shape
     np.testing.assert_allclose(cv.bezier_eval(left, s), cv.bezier_eval(ctrl, split * s), atol=1e-9)
-    np.testing.assert_allclose(cv.bezier_eval(right, s),
-                               cv.bezier_eval(ctrl, split + (1 - split) * s), atol=1e-9)
+    np.testing.assert_allclose(
+        cv.bezier_eval(right, s), cv.bezier_eval(ctrl, split + (1 - split) * s), atol=1e-9
+    )
 
 
 @SETTINGS
@@ -188,8 +196,9 @@ def test_bezier_degree_is_number_of_vertices_minus_one(ctrl):
     h = 1.0 / (n + 1)
     samples = cv.bezier_eval(ctrl, h * np.arange(n + 2))
     lead = np.diff(ctrl, n, axis=0)[0]
-    np.testing.assert_allclose(np.diff(samples, n, axis=0)[0], math.factorial(n) * h**n * lead,
-                               atol=1e-8 * 2**n)
+    np.testing.assert_allclose(
+        np.diff(samples, n, axis=0)[0], math.factorial(n) * h**n * lead, atol=1e-8 * 2**n
+    )
     np.testing.assert_allclose(np.diff(samples, n + 1, axis=0), 0.0, atol=1e-8 * 2**n)
 
 
@@ -290,8 +299,15 @@ def test_zero_over_zero_terms_vanish():
 def test_open_uniform_k2_basis_is_the_hat_functions():
     t = cv.open_uniform_knots(4, 2)  # [0 0 1 2 3 3]
     u = np.array([0.0, 0.5, 1.0, 1.25, 2.0, 2.75, 3.0])
-    expected = [[1, 0, 0, 0], [0.5, 0.5, 0, 0], [0, 1, 0, 0], [0, 0.75, 0.25, 0],
-                [0, 0, 1, 0], [0, 0, 0.25, 0.75], [0, 0, 0, 1]]
+    expected = [
+        [1, 0, 0, 0],
+        [0.5, 0.5, 0, 0],
+        [0, 1, 0, 0],
+        [0, 0.75, 0.25, 0],
+        [0, 0, 1, 0],
+        [0, 0, 0.25, 0.75],
+        [0, 0, 0, 1],
+    ]
     np.testing.assert_allclose(cv.bspline_basis(t, 2, u), expected, atol=1e-15)
 
 
@@ -366,8 +382,11 @@ def test_open_uniform_bspline_of_order_n_plus_1_is_the_bezier_curve(ctrl, u):
     t = cv.open_uniform_knots(n1, n1)
     np.testing.assert_array_equal(t, [0] * n1 + [1] * n1)
     np.testing.assert_allclose(cv.bspline_eval(ctrl, n1, t, u), cv.bezier_eval(ctrl, u), atol=1e-9)
-    np.testing.assert_allclose(cv.bspline_derivative(ctrl, n1, t, u),
-                               cv.bezier_eval(cv.bezier_derivative(ctrl), u), atol=1e-8)
+    np.testing.assert_allclose(
+        cv.bspline_derivative(ctrl, n1, t, u),
+        cv.bezier_eval(cv.bezier_derivative(ctrl), u),
+        atol=1e-8,
+    )
 
 
 @SETTINGS
@@ -382,8 +401,9 @@ def test_open_uniform_bspline_interpolates_ends_tangent_to_end_legs(ctrl, data):
     d = cv.bspline_derivative(ctrl, k, t, [lo, hi])
     # end derivatives are (k-1) (B_1 - B_0) / (t_k - t_1) and the mirror image
     np.testing.assert_allclose(d[0], (k - 1) * (ctrl[1] - ctrl[0]) / (t[k] - t[1]), atol=1e-9)
-    np.testing.assert_allclose(d[1], (k - 1) * (ctrl[-1] - ctrl[-2]) / (t[n + k - 2] - t[n - 1]),
-                               atol=1e-9)
+    np.testing.assert_allclose(
+        d[1], (k - 1) * (ctrl[-1] - ctrl[-2]) / (t[n + k - 2] - t[n - 1]), atol=1e-9
+    )
 
 
 @SETTINGS
@@ -404,14 +424,16 @@ def test_bspline_and_nurbs_convex_hull(spline, seed):
         span = np.searchsorted(t, u, side="right") - 1
         span = np.clip(span, k - 1, ctrl.shape[0] - 1)
         for row, j in enumerate(span):
-            active = N[row, max(j - k + 1, 0): j + 1].sum()
+            active = N[row, max(j - k + 1, 0) : j + 1].sum()
             assert active == pytest.approx(1.0, abs=1e-12)
 
 
 @SETTINGS
-@given(spline=bsplines(dims=(3,), rational=True),
-       A=arrays(np.float64, (3, 3), elements=st.floats(-3, 3, width=64)),
-       b=arrays(np.float64, 3, elements=coords))
+@given(
+    spline=bsplines(dims=(3,), rational=True),
+    A=arrays(np.float64, (3, 3), elements=st.floats(-3, 3, width=64)),
+    b=arrays(np.float64, 3, elements=coords),
+)
 def test_bspline_and_nurbs_affine_invariance(spline, A, b):
     ctrl, k, t, w = spline
     u = random_params(t, k)
@@ -449,8 +471,11 @@ def test_bspline_and_nurbs_derivatives_match_finite_differences(spline):
     assert k1 == k - 1 and c1.shape[0] == ctrl.shape[0] - 1
     if k1 >= 1:
         try:
-            np.testing.assert_allclose(cv.bspline_eval(c1, k1, t1, u),
-                                       cv.bspline_derivative(ctrl, k, t, u), atol=1e-9 * scale)
+            np.testing.assert_allclose(
+                cv.bspline_eval(c1, k1, t1, u),
+                cv.bspline_derivative(ctrl, k, t, u),
+                atol=1e-9 * scale,
+            )
         except ValueError:  # an interior knot of multiplicity k has no derivative B-spline
             pass
 
@@ -478,8 +503,9 @@ def test_nurbs_circle_is_exact(radius):
     assert np.all(np.diff(ang) > 0) and ang[-1] - ang[0] == pytest.approx(2 * np.pi)
 
 
-@pytest.mark.parametrize("start,end",
-                         [(0.0, 1.0), (-np.pi / 2, np.pi / 2), (0.3, 5.0), (2.0, -1.0)])
+@pytest.mark.parametrize(
+    "start,end", [(0.0, 1.0), (-np.pi / 2, np.pi / 2), (0.3, 5.0), (2.0, -1.0)]
+)
 def test_nurbs_arcs_are_exact(start, end):
     arc = cv.nurbs_arc(2.0, start, end)
     lo, hi = cv.bspline_param_range(arc.knots, arc.k)
@@ -503,8 +529,9 @@ def test_join_helpers_reach_the_requested_parametric_continuity(a, b):
     assert cv.join_continuity(a, b2) == 2
     na, nb = a.shape[0] - 1, b.shape[0] - 1
     # C1: the same first derivative vector n_a (a_n - a_{n-1}) = n_b (b_1 - b_0)
-    np.testing.assert_allclose(nb * (b1[1] - b1[0]), na * (a[-1] - a[-2]),
-                               atol=1e-9 * (1 + np.abs(a).max()) * na)
+    np.testing.assert_allclose(
+        nb * (b1[1] - b1[0]), na * (a[-1] - a[-2]), atol=1e-9 * (1 + np.abs(a).max()) * na
+    )
     # check against the curves themselves, not just the control points
     ea = cv.bezier_eval(cv.bezier_derivative(cv.bezier_derivative(a)), 1.0)
     eb = cv.bezier_eval(cv.bezier_derivative(cv.bezier_derivative(b2)), 0.0)
@@ -516,7 +543,7 @@ def test_join_helpers_reach_the_requested_parametric_continuity(a, b):
 def test_make_join_matches_derivatives_up_to_order(a, b, order):
     bj = cv.make_join(a, b, order)
     assert cv.join_continuity(a, bj, max_order=order) == order
-    np.testing.assert_array_equal(bj[order + 1:], b[order + 1:])
+    np.testing.assert_array_equal(bj[order + 1 :], b[order + 1 :])
 
 
 def test_join_continuity_levels():

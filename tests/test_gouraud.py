@@ -1,34 +1,56 @@
 """Gouraud shading in the tracer (vertex-evaluated model, barycentric interpolation) and
 its agreement with the raster engine's Gouraud."""
 
-
 import numpy as np
+from conftest import SCENES
 
 from raytrace.integrators.raster import render_raster
 from raytrace.renderer import render
 from raytrace.scene import scene_from_dict
-
-from conftest import SCENES
 
 ICO = str(SCENES / "meshes" / "icosphere.obj")
 PLASTIC = {"p": {"diffuse": [0.6, 0.3, 0.2], "specular": [0.5, 0.5, 0.5], "shininess": 20}}
 
 
 def _scene(objects, camera=None, lights=None, materials=None, **ro):
-    return scene_from_dict({
-        "render": {"width": 64, "height": 64, "spp": 1, "jitter": False, "ambient": [0.05, 0.05, 0.05], **ro},
-        "camera": camera or {"type": "orthographic", "position": [0, 0, 10], "look_at": [0, 0, 0],
-                             "view_height": 2.6},
-        "materials": materials or PLASTIC,
-        "lights": lights or [{"type": "point", "position": [-2, 3, 5], "intensity": [25, 25, 25]},
-                             {"type": "directional", "direction": [1, -0.5, -1], "irradiance": [1, 1, 1]}],
-        "objects": objects,
-    }, "g.toml")
+    return scene_from_dict(
+        {
+            "render": {
+                "width": 64,
+                "height": 64,
+                "spp": 1,
+                "jitter": False,
+                "ambient": [0.05, 0.05, 0.05],
+                **ro,
+            },
+            "camera": camera
+            or {
+                "type": "orthographic",
+                "position": [0, 0, 10],
+                "look_at": [0, 0, 0],
+                "view_height": 2.6,
+            },
+            "materials": materials or PLASTIC,
+            "lights": lights
+            or [
+                {"type": "point", "position": [-2, 3, 5], "intensity": [25, 25, 25]},
+                {"type": "directional", "direction": [1, -0.5, -1], "irradiance": [1, 1, 1]},
+            ],
+            "objects": objects,
+        },
+        "g.toml",
+    )
 
 
 def _ico(shading, **kw):
-    return {"type": "mesh", "file": ICO, "material": "p", "shading": shading,
-            "transform": [{"rotate_y": 20}, {"rotate_x": 10}], **kw}
+    return {
+        "type": "mesh",
+        "file": ICO,
+        "material": "p",
+        "shading": shading,
+        "transform": [{"rotate_y": 20}, {"rotate_x": 10}],
+        **kw,
+    }
 
 
 def _inside(alpha):
@@ -81,14 +103,28 @@ def test04_gouraud_on_a_plane_with_equal_normals_equals_flat():
 def test05_shadow_rays_leave_from_the_vertices():
     # a 2-triangle floor; a small blocker over one corner shadows that vertex only: Gouraud
     # smears the shadow over the triangles (no sharp edge), with 3 shadow rays per hit
-    floor = {"type": "rectangle", "material": "p", "shading": "gouraud",
-             "transform": [{"scale": 1.0}, {"rotate_x": -90}]}
-    blocker = {"type": "rectangle", "material": "p", "transform": [{"scale": 0.1}, {"rotate_x": -90},
-                                                                    {"translate": [1.0, 0.5, 1.0]}]}
-    cam = {"type": "orthographic", "position": [0, 10, 0.001], "look_at": [0, 0, 0], "view_height": 1.7}
+    floor = {
+        "type": "rectangle",
+        "material": "p",
+        "shading": "gouraud",
+        "transform": [{"scale": 1.0}, {"rotate_x": -90}],
+    }
+    blocker = {
+        "type": "rectangle",
+        "material": "p",
+        "transform": [{"scale": 0.1}, {"rotate_x": -90}, {"translate": [1.0, 0.5, 1.0]}],
+    }
+    cam = {
+        "type": "orthographic",
+        "position": [0, 10, 0.001],
+        "look_at": [0, 0, 0],
+        "view_height": 1.7,
+    }
     lights = [{"type": "point", "position": [1.0, 3.0, 1.0], "intensity": [10, 10, 10]}]
     mats = {"p": {"diffuse": [0.5, 0.5, 0.5]}}
-    res = render(_scene([floor, blocker], camera=cam, lights=lights, materials=mats, ambient=[0, 0, 0]))
+    res = render(
+        _scene([floor, blocker], camera=cam, lights=lights, materials=mats, ambient=[0, 0, 0])
+    )
     assert res.counts["shadow"] >= 3 * res.counts["camera"] * 0.9
     img = res.image[..., 0]
     # along the diagonal toward the shadowed corner the intensity falls smoothly to ~0

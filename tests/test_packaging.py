@@ -15,7 +15,8 @@ from pathlib import Path
 import raytrace, raytrace.geometry as g
 from raytrace.geometry.bezier import teapot_patches
 from raytrace.scene import load_scene
-assert Path(raytrace.__file__).resolve().is_relative_to(Path(sys.argv[1]).resolve()), raytrace.__file__
+here = Path(raytrace.__file__).resolve()
+assert here.is_relative_to(Path(sys.argv[1]).resolve()), here
 assert teapot_patches().shape == (32, 4, 4, 3)
 geo = g.build(load_scene(sys.argv[2]))
 assert len(geo.faces) > 1000
@@ -25,22 +26,43 @@ print("ok", len(geo.faces))
 
 def test01_wheel_installs_and_finds_its_data(tmp_path):
     wheels = tmp_path / "wheels"
-    r = subprocess.run([sys.executable, "-m", "pip", "wheel", "--no-deps", "-q", "-w", str(wheels),
-                        str(ROOT)], capture_output=True, text=True)
+    r = subprocess.run(
+        [sys.executable, "-m", "pip", "wheel", "--no-deps", "-q", "-w", str(wheels), str(ROOT)],
+        capture_output=True,
+        text=True,
+    )
     assert r.returncode == 0, r.stderr[-2000:]
     (whl,) = wheels.glob("raytrace-*.whl")
     names = zipfile.ZipFile(whl).namelist()
     assert "raytrace/geometry/data/teapot.bpt" in names
     assert not any(n.startswith(("tests/", "scenes/", "benchmarks/")) for n in names)
     target = tmp_path / "site"
-    r = subprocess.run([sys.executable, "-m", "pip", "install", "--no-deps", "-q", "--target",
-                        str(target), str(whl)], capture_output=True, text=True)
+    r = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "pip",
+            "install",
+            "--no-deps",
+            "-q",
+            "--target",
+            str(target),
+            str(whl),
+        ],
+        capture_output=True,
+        text=True,
+    )
     assert r.returncode == 0, r.stderr[-2000:]
     elsewhere = tmp_path / "elsewhere"
     elsewhere.mkdir()
     import shutil
+
     shutil.copytree(SCENES, elsewhere / "scenes")
-    r = subprocess.run([sys.executable, "-c", CHECK, str(target), str(elsewhere / "scenes" / "teapot.toml")],
-                       capture_output=True, text=True, cwd=elsewhere,
-                       env={"PYTHONPATH": str(target), "PATH": "/usr/bin:/bin"})
+    r = subprocess.run(
+        [sys.executable, "-c", CHECK, str(target), str(elsewhere / "scenes" / "teapot.toml")],
+        capture_output=True,
+        text=True,
+        cwd=elsewhere,
+        env={"PYTHONPATH": str(target), "PATH": "/usr/bin:/bin"},
+    )
     assert r.returncode == 0 and r.stdout.startswith("ok"), r.stderr[-2000:]

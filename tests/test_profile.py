@@ -17,27 +17,47 @@ from raytrace.scene import scene_from_dict
 
 # One glass sphere (radius 1 at the origin), one tilted mirror at x = 1.65, one light.
 # Orthographic camera looking down -z, jitter off, spp 1: every camera ray is known.
-_GLASS = {"mirror": 1.0, "transmission": 1.0, "ior": 1.5, "fresnel": True}   # no k_d, k_s
-_MIRROR = {"diffuse": 0.2, "mirror": 0.9}                                      # k_d: shadow rays
+_GLASS = {"mirror": 1.0, "transmission": 1.0, "ior": 1.5, "fresnel": True}  # no k_d, k_s
+_MIRROR = {"diffuse": 0.2, "mirror": 0.9}  # k_d: shadow rays
 _OBJECTS = [
     {"type": "sphere", "center": [0, 0, 0], "radius": 1.0, "material": "glass"},
     # a 0.6 x 4 strip rotated 45 deg about y: normal (1, 0, 1)/sqrt 2, x in [1.44, 1.86]
-    {"type": "rectangle", "material": "mirror",
-     "transform": [{"scale": [0.3, 2.0, 1.0]}, {"rotate_y": 45}, {"translate": [1.65, 0.0, 0.0]}]},
+    {
+        "type": "rectangle",
+        "material": "mirror",
+        "transform": [
+            {"scale": [0.3, 2.0, 1.0]},
+            {"rotate_y": 45},
+            {"translate": [1.65, 0.0, 0.0]},
+        ],
+    },
 ]
 
 
 def _scene(x=0.0, y=0.0, size=1, view_height=1e-3, max_depth=6):
     """Pixel (or size x size pixels) looking down -z at (x, y)."""
-    return scene_from_dict({
-        "render": {"width": size, "height": size, "spp": 1, "jitter": False, "max_depth": max_depth,
-                   "background": [0.2, 0.3, 0.4]},
-        "camera": {"type": "orthographic", "position": [x, y, 10], "look_at": [x, y, 0],
-                   "view_height": view_height},
-        "materials": {"glass": _GLASS, "mirror": _MIRROR},
-        "lights": [{"type": "directional", "direction": [0, 0, -1], "irradiance": 1.0}],
-        "objects": _OBJECTS,
-    }, "tree.toml")
+    return scene_from_dict(
+        {
+            "render": {
+                "width": size,
+                "height": size,
+                "spp": 1,
+                "jitter": False,
+                "max_depth": max_depth,
+                "background": [0.2, 0.3, 0.4],
+            },
+            "camera": {
+                "type": "orthographic",
+                "position": [x, y, 10],
+                "look_at": [x, y, 0],
+                "view_height": view_height,
+            },
+            "materials": {"glass": _GLASS, "mirror": _MIRROR},
+            "lights": [{"type": "directional", "direction": [0, 0, -1], "irradiance": 1.0}],
+            "objects": _OBJECTS,
+        },
+        "tree.toml",
+    )
 
 
 def _glass_tree(max_depth, cutoff=1e-4, ior=1.5):
@@ -76,11 +96,13 @@ def test01_hand_counted_tree_by_hand():
     # The hand model itself, written out: weights 1 -> (0.04 out, 0.4267 in) -> inside:
     # (0.01707 in, 0.9216 out) -> (6.8e-4 in, 0.0369 out) -> (2.7e-5 pruned, 1.47e-3 out).
     t = _glass_tree(6)
-    assert t == {0: {"camera": 1, "reflection": 0, "refraction": 0, "pruned": 0},
-                 1: {"camera": 0, "reflection": 1, "refraction": 1, "pruned": 0},
-                 2: {"camera": 0, "reflection": 1, "refraction": 1, "pruned": 0},
-                 3: {"camera": 0, "reflection": 1, "refraction": 1, "pruned": 0},
-                 4: {"camera": 0, "reflection": 0, "refraction": 1, "pruned": 1}}
+    assert t == {
+        0: {"camera": 1, "reflection": 0, "refraction": 0, "pruned": 0},
+        1: {"camera": 0, "reflection": 1, "refraction": 1, "pruned": 0},
+        2: {"camera": 0, "reflection": 1, "refraction": 1, "pruned": 0},
+        3: {"camera": 0, "reflection": 1, "refraction": 1, "pruned": 0},
+        4: {"camera": 0, "reflection": 0, "refraction": 1, "pruned": 1},
+    }
 
 
 @pytest.mark.parametrize("max_depth", [2, 6])
@@ -117,12 +139,17 @@ def test04_image_wide_counts_add_up():
     # counts sum to the per-kind totals and to the per-pixel ``rays`` AOV.
     res = render(_scene(0.0, 0.0, size=9, view_height=4.0), profile=True)
     assert res.aovs["rays"][4, 4] == 8
-    assert res.aovs["rays"][0, 8] == 3          # top right: the mirror, x = 1.78, y = 1.78
-    assert res.aovs["rays"][0, 0] == 1          # top left: background
+    assert res.aovs["rays"][0, 8] == 3  # top right: the mirror, x = 1.78, y = 1.78
+    assert res.aovs["rays"][0, 0] == 1  # top left: background
     dc = res.depth_counts
     c = res.counts
-    assert list(dc.sum(axis=0)) == [c["camera"], c["shadow"], c["reflection"], c["refraction"],
-                                    c["pruned"]]
+    assert list(dc.sum(axis=0)) == [
+        c["camera"],
+        c["shadow"],
+        c["reflection"],
+        c["refraction"],
+        c["pruned"],
+    ]
     assert dc[:, :4].sum() == res.rays == int(res.aovs["rays"].sum())
     assert c["camera"] == 81
 
@@ -150,11 +177,21 @@ def test06_profile_document_validates_and_reads_back(tmp_path):
     assert r["pruned"] == sum(x["pruned"] for x in r["by_depth"])
     assert r["by_kind"]["camera"] == 48 * 40 * 2
     e = back["embree"]
-    assert e["measured"] and 0 < e["share_of_render"] and math.isclose(
-        e["share_of_render"] + e["shading_share"], 1.0)
+    assert (
+        e["measured"]
+        and 0 < e["share_of_render"]
+        and math.isclose(e["share_of_render"] + e["shading_share"], 1.0)
+    )
     assert sum(k["rays"] for k in e["by_kind"].values()) == r["total"]
-    assert set(back["stages"]) == {"import", "scene_load", "geometry", "accel", "compile", "render",
-                                   "output"}
+    assert set(back["stages"]) == {
+        "import",
+        "scene_load",
+        "geometry",
+        "accel",
+        "compile",
+        "render",
+        "output",
+    }
     assert back["kernel_cache"]["state"] in ("compiled", "loaded", "in_memory")
     assert sum(back["aovs"]["depth_histogram"]) == 48 * 40
     # the validator catches mistakes (negative control)
@@ -171,8 +208,9 @@ def test06_profile_document_validates_and_reads_back(tmp_path):
 def test06b_schema_is_draft_2020_12_and_refuses_broken_documents(tmp_path):
     jsonschema = pytest.importorskip("jsonschema")
     jsonschema.Draft202012Validator.check_schema(SCHEMA)  # a well-formed draft 2020-12 schema
-    prof = profile_scene(SCENES / "whitted.toml", width=8, height=8, spp=1, embree=False,
-                         memory=False)
+    prof = profile_scene(
+        SCENES / "whitted.toml", width=8, height=8, spp=1, embree=False, memory=False
+    )
     doc = json.loads(json.dumps(write_outputs(prof)))
     assert validate(doc) == []
     jsonschema.validate(doc, SCHEMA, cls=jsonschema.Draft202012Validator)  # the package agrees
@@ -184,8 +222,9 @@ def test06b_schema_is_draft_2020_12_and_refuses_broken_documents(tmp_path):
         "$.rays.by_depth[0].camera": lambda d: d["rays"]["by_depth"][0].update(camera=1.5),
         "$.kernel_cache.state": lambda d: d["kernel_cache"].update(state="warm"),
         "$.stages.render": lambda d: d["stages"].update(render="fast"),
-        "$.memory.peak_rss_after_stage.render": lambda d: d["memory"]["peak_rss_after_stage"]
-        .update(render=-1),
+        "$.memory.peak_rss_after_stage.render": lambda d: d["memory"][
+            "peak_rss_after_stage"
+        ].update(render=-1),
         "$.embree.measured": lambda d: d["embree"].update(measured=1),
         "$.files.exr": lambda d: d["files"].update(exr=3),
         "$.scene": lambda d: d["scene"].update(colour="red"),
@@ -202,17 +241,35 @@ def test06b_schema_is_draft_2020_12_and_refuses_broken_documents(tmp_path):
 
 def test06c_importing_the_package_loads_no_kernels():
     # profile_scene times the import of numba, Embree and the renderer (stage "import")
-    code = ("import sys, raytrace.profiling; "
-            "print(sorted(m for m in ('numba', 'raytrace.accel.embree', 'raytrace.renderer', "
-            "'raytrace.integrators.whitted', 'matplotlib') if m in sys.modules))")
+    code = (
+        "import sys, raytrace.profiling; "
+        "print(sorted(m for m in ('numba', 'raytrace.accel.embree', 'raytrace.renderer', "
+        "'raytrace.integrators.whitted', 'matplotlib') if m in sys.modules))"
+    )
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert out.stdout.strip() == "[]"
 
 
 def test07_cli_writes_json_html_and_pngs(tmp_path, capsys):
     js, html = tmp_path / "p.json", tmp_path / "p.html"
-    rc = main(["profile", str(SCENES / "cornell.toml"), "--json", str(js), "--html", str(html),
-               "--width", "40", "--height", "32", "--spp", "1", "--repeat", "1"])
+    rc = main(
+        [
+            "profile",
+            str(SCENES / "cornell.toml"),
+            "--json",
+            str(js),
+            "--html",
+            str(html),
+            "--width",
+            "40",
+            "--height",
+            "32",
+            "--spp",
+            "1",
+            "--repeat",
+            "1",
+        ]
+    )
     assert rc == 0
     doc = json.loads(js.read_text())
     assert validate(doc) == []
@@ -224,15 +281,32 @@ def test07_cli_writes_json_html_and_pngs(tmp_path, capsys):
     assert "http://" not in page and "https://" not in page  # no network
     assert "M rays/s" in capsys.readouterr().out
     # a missing output folder is a one-line user error
-    assert main(["profile", str(SCENES / "cornell.toml"), "--json", str(tmp_path / "no" / "p.json"),
-                 "--width", "8", "--height", "8", "--no-embree"]) == 2
+    assert (
+        main(
+            [
+                "profile",
+                str(SCENES / "cornell.toml"),
+                "--json",
+                str(tmp_path / "no" / "p.json"),
+                "--width",
+                "8",
+                "--height",
+                "8",
+                "--no-embree",
+            ]
+        )
+        == 2
+    )
 
 
-@pytest.mark.parametrize("opts, message", [
-    (["--json", "{tmp}/no/p.json"], "--json {tmp}/no/p.json: folder {tmp}/no does not exist"),
-    (["-o", "{tmp}/p.tif"], "-o {tmp}/p.tif: expected a .exr or .png file name"),
-    (["--html", "{tmp}/p.txt"], "--html {tmp}/p.txt: expected a .html or .htm file name"),
-])
+@pytest.mark.parametrize(
+    "opts, message",
+    [
+        (["--json", "{tmp}/no/p.json"], "--json {tmp}/no/p.json: folder {tmp}/no does not exist"),
+        (["-o", "{tmp}/p.tif"], "-o {tmp}/p.tif: expected a .exr or .png file name"),
+        (["--html", "{tmp}/p.txt"], "--html {tmp}/p.txt: expected a .html or .htm file name"),
+    ],
+)
 def test08_cli_output_paths_are_checked_before_rendering(tmp_path, capsys, opts, message):
     argv = ["profile", str(SCENES / "cornell.toml"), *(o.format(tmp=tmp_path) for o in opts)]
     assert main(argv) == 2
@@ -241,8 +315,9 @@ def test08_cli_output_paths_are_checked_before_rendering(tmp_path, capsys, opts,
     assert not list(tmp_path.iterdir())  # nothing rendered, nothing written
 
 
-@pytest.mark.parametrize("opt, value", [("--spp", "0"), ("--width", "x"), ("--repeat", "0"),
-                                        ("--max-depth", "-1")])
+@pytest.mark.parametrize(
+    "opt, value", [("--spp", "0"), ("--width", "x"), ("--repeat", "0"), ("--max-depth", "-1")]
+)
 def test09_cli_bad_option_is_an_argparse_error(tmp_path, capsys, opt, value):
     with pytest.raises(SystemExit) as e:
         main(["profile", str(SCENES / "cornell.toml"), opt, value])

@@ -12,8 +12,14 @@ from raytrace.scene import scene_from_dict
 
 def _scene(materials, lights, objects, camera, width=9, height=9, **render_opts):
     data = {
-        "render": {"width": width, "height": height, "spp": 1, "jitter": False, "max_depth": 3,
-                   **render_opts},
+        "render": {
+            "width": width,
+            "height": height,
+            "spp": 1,
+            "jitter": False,
+            "max_depth": 3,
+            **render_opts,
+        },
         "camera": camera,
         "materials": materials,
         "lights": lights,
@@ -41,9 +47,12 @@ def _hit_points(scene):
 
 def test01_diffuse_plane_under_a_point_light():
     kd, intensity, height = 0.5, 10.0, 2.0
-    s = _scene({"m": {"diffuse": [kd, kd, kd]}},
-               [{"type": "point", "position": [0, height, 0], "intensity": [intensity] * 3}],
-               [FLOOR], TOP)
+    s = _scene(
+        {"m": {"diffuse": [kd, kd, kd]}},
+        [{"type": "point", "position": [0, height, 0], "intensity": [intensity] * 3}],
+        [FLOOR],
+        TOP,
+    )
     img = render(s).image
     centre = img[4, 4, 0]
     assert abs(centre / (kd / math.pi * intensity / height**2) - 1) < 0.005
@@ -57,41 +66,70 @@ def test01_diffuse_plane_under_a_point_light():
 def test02_directional_light_irradiance():
     kd, e = 0.8, 3.0
     d = np.array([1.0, -2.0, 0.5])
-    s = _scene({"m": {"diffuse": kd}}, [{"type": "directional", "direction": d.tolist(), "irradiance": e}],
-               [FLOOR], TOP)
+    s = _scene(
+        {"m": {"diffuse": kd}},
+        [{"type": "directional", "direction": d.tolist(), "irradiance": e}],
+        [FLOOR],
+        TOP,
+    )
     cos = -d[1] / np.linalg.norm(d)
     assert np.allclose(render(s).image, kd / math.pi * e * cos, rtol=1e-6)
 
 
 def test03_normalised_phong_peak():
     ks, n, intensity, height = 0.6, 20.0, 5.0, 3.0
-    s = _scene({"m": {"specular": ks, "shininess": n}},
-               [{"type": "point", "position": [0, height, 0], "intensity": intensity}],
-               [FLOOR], TOP)
+    s = _scene(
+        {"m": {"specular": ks, "shininess": n}},
+        [{"type": "point", "position": [0, height, 0], "intensity": intensity}],
+        [FLOOR],
+        TOP,
+    )
     centre = render(s).image[4, 4, 2]
     assert np.isclose(centre, ks * (n + 2) / (2 * math.pi) * intensity / height**2, rtol=1e-5)
 
 
 def test04_ambient_and_background():
-    s = _scene({"m": {"diffuse": [0.2, 0.4, 0.6]}, "k": {"diffuse": 0.5, "ambient": [0.1, 0.0, 1.0]}},
-               [], [{**FLOOR, "transform": [{"scale": 1.0}, {"rotate_x": -90}]}], TOP,
-               ambient=[0.5, 0.5, 0.5], background=[0.0, 0.25, 1.0])
+    s = _scene(
+        {"m": {"diffuse": [0.2, 0.4, 0.6]}, "k": {"diffuse": 0.5, "ambient": [0.1, 0.0, 1.0]}},
+        [],
+        [{**FLOOR, "transform": [{"scale": 1.0}, {"rotate_x": -90}]}],
+        TOP,
+        ambient=[0.5, 0.5, 0.5],
+        background=[0.0, 0.25, 1.0],
+    )
     img = render(s).image
-    assert np.allclose(img[4, 4], [0.1, 0.2, 0.3])          # k_a defaults to k_d
-    assert np.allclose(img[0, 0], [0.0, 0.25, 1.0])         # outside the 2x2 plane
-    s2 = _scene({"m": {"diffuse": 0.5, "ambient": [0.1, 0.0, 1.0]}}, [],
-                [FLOOR], TOP, ambient=[0.5, 0.5, 0.5])
+    assert np.allclose(img[4, 4], [0.1, 0.2, 0.3])  # k_a defaults to k_d
+    assert np.allclose(img[0, 0], [0.0, 0.25, 1.0])  # outside the 2x2 plane
+    s2 = _scene(
+        {"m": {"diffuse": 0.5, "ambient": [0.1, 0.0, 1.0]}},
+        [],
+        [FLOOR],
+        TOP,
+        ambient=[0.5, 0.5, 0.5],
+    )
     assert np.allclose(render(s2).image[4, 4], [0.05, 0.0, 0.5])
 
 
 def test05_spot_light_falloff_as_mitsuba():
     intensity, height, cutoff, beam = 10.0, 2.0, 30.0, 10.0
-    s = _scene({"m": {"diffuse": 1.0}},
-               [{"type": "spot", "position": [0, height, 0], "look_at": [0, 0, 0], "intensity": intensity,
-                 "cutoff_angle": cutoff, "beam_width": beam}],
-               # a small floor: Embree's float32 barycentrics limit hit points to ~1e-7 of its size
-               [{**FLOOR, "transform": [{"scale": 3.0}, {"rotate_x": -90}]}],
-               {**TOP, "view_height": 4 * height * math.tan(math.radians(cutoff))}, width=41, height=41)
+    s = _scene(
+        {"m": {"diffuse": 1.0}},
+        [
+            {
+                "type": "spot",
+                "position": [0, height, 0],
+                "look_at": [0, 0, 0],
+                "intensity": intensity,
+                "cutoff_angle": cutoff,
+                "beam_width": beam,
+            }
+        ],
+        # a small floor: Embree's float32 barycentrics limit hit points to ~1e-7 of its size
+        [{**FLOOR, "transform": [{"scale": 3.0}, {"rotate_x": -90}]}],
+        {**TOP, "view_height": 4 * height * math.tan(math.radians(cutoff))},
+        width=41,
+        height=41,
+    )
     img = render(s).image[..., 0]
     p = _hit_points(s)
     r = np.sqrt(p[..., 0] ** 2 + p[..., 2] ** 2 + height**2)
@@ -109,11 +147,16 @@ def test06_furnace_inside_a_sphere(twosided):
     """Camera and a point light at the centre of a diffuse sphere: every pixel sees
     k_d / pi * I / R^2.  The inside is the back of the sphere's surface: one-sided it is black."""
     kd, intensity, radius = 0.7, 4.0, 3.0
-    s = _scene({"m": {"diffuse": kd, "twosided": twosided}},
-               [{"type": "point", "position": [0, 0, 0], "intensity": intensity}],
-               [{"type": "sphere", "center": [0, 0, 0], "radius": radius, "material": "m"}],
-               {"type": "perspective", "position": [0, 0, 0], "look_at": [0, 0, -1], "fov": 90},
-               width=16, height=16, jitter=True, spp=4)
+    s = _scene(
+        {"m": {"diffuse": kd, "twosided": twosided}},
+        [{"type": "point", "position": [0, 0, 0], "intensity": intensity}],
+        [{"type": "sphere", "center": [0, 0, 0], "radius": radius, "material": "m"}],
+        {"type": "perspective", "position": [0, 0, 0], "look_at": [0, 0, -1], "fov": 90},
+        width=16,
+        height=16,
+        jitter=True,
+        spp=4,
+    )
     res = render(s)
     expected = kd / math.pi * intensity / radius**2 if twosided else 0.0
     assert np.allclose(res.image, expected, rtol=1e-5, atol=1e-9)
@@ -124,4 +167,4 @@ def test07_mirror_weight_and_depth_limit():
     # a mirror floor seen from above reflects the background with weight k_r
     s = _scene({"m": {"mirror": [0.5, 0.25, 1.0]}}, [], [FLOOR], TOP, background=[0.4, 0.4, 0.4])
     assert np.allclose(render(s).image, [0.2, 0.1, 0.4])
-    assert np.allclose(render(s, max_depth=0).image, 0.0)   # no bounce allowed: black
+    assert np.allclose(render(s, max_depth=0).image, 0.0)  # no bounce allowed: black

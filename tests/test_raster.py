@@ -6,25 +6,29 @@ from dataclasses import replace
 
 import numpy as np
 import pytest
+from conftest import SCENES
 
 from raytrace.integrators.raster import render_raster
 from raytrace.renderer import render
 from raytrace.scene import load_scene, scene_from_dict
 
-from conftest import SCENES
-
 ICO = str(SCENES / "meshes" / "icosphere.obj")
 
 
 def _scene(objects, materials=None, camera=None, lights=None, path="t.toml", **ro):
-    return scene_from_dict({
-        "render": {"width": 48, "height": 48, "spp": 1, "jitter": False, **ro},
-        "camera": camera or {"type": "perspective", "position": [0, 0, 6], "look_at": [0, 0, 0], "fov": 40},
-        "materials": materials or {"m": {"diffuse": 0.5}},
-        "lights": lights if lights is not None else [{"type": "directional", "direction": [0, 0, -1],
-                                                      "irradiance": math.pi}],
-        "objects": objects,
-    }, path)
+    return scene_from_dict(
+        {
+            "render": {"width": 48, "height": 48, "spp": 1, "jitter": False, **ro},
+            "camera": camera
+            or {"type": "perspective", "position": [0, 0, 6], "look_at": [0, 0, 0], "fov": 40},
+            "materials": materials or {"m": {"diffuse": 0.5}},
+            "lights": lights
+            if lights is not None
+            else [{"type": "directional", "direction": [0, 0, -1], "irradiance": math.pi}],
+            "objects": objects,
+        },
+        path,
+    )
 
 
 def _interior(obj):
@@ -33,7 +37,7 @@ def _interior(obj):
     same = np.ones(obj.shape, bool)
     for dy in (-1, 0, 1):
         for dx in (-1, 0, 1):
-            same &= p[1 + dy:1 + dy + obj.shape[0], 1 + dx:1 + dx + obj.shape[1]] == obj
+            same &= p[1 + dy : 1 + dy + obj.shape[0], 1 + dx : 1 + dx + obj.shape[1]] == obj
     return same
 
 
@@ -61,7 +65,7 @@ def test02_raster_depth_and_visible_object_equal_the_tracers(path):
     assert np.mean(ha[mask] == ta[mask]) >= 0.99
     hit = mask & ha & ta
     zr, zt = ras.aovs["Z"][hit], trc.aovs["Z"][hit]
-    z_ok = np.abs(zr - zt) <= 1e-3 * zt          # spheres are tessellated: 3e-4 r chord error
+    z_ok = np.abs(zr - zt) <= 1e-3 * zt  # spheres are tessellated: 3e-4 r chord error
     # the same object: same normal and same (textured) albedo as the tracer's hit
     n_ok = np.sum(ras.aovs["N"][hit] * trc.aovs["N"][hit], axis=1) > 0.999
     a_ok = np.all(np.abs(ras.aovs["albedo"][hit] - trc.aovs["albedo"][hit]) < 1e-4, axis=1)
@@ -89,12 +93,18 @@ def _assert_painter_equals_zbuffer(s):
 
 def test03_painter_equals_zbuffer_on_interpenetrating_polygons(tmp_path):
     # two rectangles crossing in an X seen from the front: each pierces the other
-    quads = [[(-1.5, -1, -1), (1.5, -1, 1), (1.5, 1, 1), (-1.5, 1, -1)],
-             [(-1.5, -0.8, 1), (1.5, -0.8, -1), (1.5, 0.8, -1), (-1.5, 0.8, 1)]]
-    objs = [{"type": "mesh", "file": _quad_obj(tmp_path, f"q{k}.obj", [quads[k]]), "material": f"m{k}"}
-            for k in range(2)]
-    mats = {"m0": {"diffuse": [0.8, 0.2, 0.1], "twosided": True},
-            "m1": {"diffuse": [0.1, 0.3, 0.8], "twosided": True}}
+    quads = [
+        [(-1.5, -1, -1), (1.5, -1, 1), (1.5, 1, 1), (-1.5, 1, -1)],
+        [(-1.5, -0.8, 1), (1.5, -0.8, -1), (1.5, 0.8, -1), (-1.5, 0.8, 1)],
+    ]
+    objs = [
+        {"type": "mesh", "file": _quad_obj(tmp_path, f"q{k}.obj", [quads[k]]), "material": f"m{k}"}
+        for k in range(2)
+    ]
+    mats = {
+        "m0": {"diffuse": [0.8, 0.2, 0.1], "twosided": True},
+        "m1": {"diffuse": [0.1, 0.3, 0.8], "twosided": True},
+    }
     st = _assert_painter_equals_zbuffer(_scene(objs, mats, ambient=[0.2, 0.2, 0.2]))
     assert st["splits"] > 0
 
@@ -111,11 +121,21 @@ def test04_painter_equals_zbuffer_on_a_cyclic_triple(tmp_path):
             p = 0.55 * n + a * u + b * n
             p[2] = 0.25 * a
             quad.append(tuple(p))
-        objs.append({"type": "mesh", "file": _quad_obj(tmp_path, f"s{k}.obj", [quad]), "material": f"m{k}"})
-        mats[f"m{k}"] = {"diffuse": [0.2 + 0.6 * (k == 0), 0.2 + 0.6 * (k == 1), 0.2 + 0.6 * (k == 2)],
-                         "twosided": True}
-    s = _scene(objs, mats, camera={"type": "perspective", "position": [0, 0, 8], "look_at": [0, 0, 0],
-                                   "fov": 40}, width=64, height=64, ambient=[0.2, 0.2, 0.2])
+        objs.append(
+            {"type": "mesh", "file": _quad_obj(tmp_path, f"s{k}.obj", [quad]), "material": f"m{k}"}
+        )
+        mats[f"m{k}"] = {
+            "diffuse": [0.2 + 0.6 * (k == 0), 0.2 + 0.6 * (k == 1), 0.2 + 0.6 * (k == 2)],
+            "twosided": True,
+        }
+    s = _scene(
+        objs,
+        mats,
+        camera={"type": "perspective", "position": [0, 0, 8], "look_at": [0, 0, 0], "fov": 40},
+        width=64,
+        height=64,
+        ambient=[0.2, 0.2, 0.2],
+    )
     st = _assert_painter_equals_zbuffer(s)
     assert st["swaps"] > 0 and st["splits"] > 0
     # all three overlaps are visible: each stick is seen in front somewhere
@@ -123,15 +143,25 @@ def test04_painter_equals_zbuffer_on_a_cyclic_triple(tmp_path):
 
 
 def test05_painter_equals_zbuffer_on_a_closed_mesh_and_a_floor():
-    objs = [{"type": "mesh", "file": ICO, "material": "m", "shading": "phong"},
-            {"type": "rectangle", "material": "m", "transform": [{"scale": 4}, {"rotate_x": -90},
-                                                                 {"translate": [0, -1, 0]}]}]
-    s = _scene(objs, camera={"type": "perspective", "position": [0, 2, 5], "look_at": [0, 0, 0], "fov": 45})
+    objs = [
+        {"type": "mesh", "file": ICO, "material": "m", "shading": "phong"},
+        {
+            "type": "rectangle",
+            "material": "m",
+            "transform": [{"scale": 4}, {"rotate_x": -90}, {"translate": [0, -1, 0]}],
+        },
+    ]
+    s = _scene(
+        objs, camera={"type": "perspective", "position": [0, 2, 5], "look_at": [0, 0, 0], "fov": 45}
+    )
     _assert_painter_equals_zbuffer(s)
 
 
 def test06_backface_culling_halves_a_closed_mesh_and_changes_no_pixel():
-    objs = [{"type": "mesh", "file": ICO, "material": "m", "cull_backfaces": cull} for cull in (False, True)]
+    objs = [
+        {"type": "mesh", "file": ICO, "material": "m", "cull_backfaces": cull}
+        for cull in (False, True)
+    ]
     a = render_raster(_scene(objs[:1]))
     b = render_raster(_scene(objs[1:]))
     assert 0.35 < b.raster["culled"] / b.raster["triangles"] < 0.65
@@ -142,8 +172,11 @@ def test06_backface_culling_halves_a_closed_mesh_and_changes_no_pixel():
 def test07_one_sided_back_faces_are_black_twosided_shaded_culled_invisible():
     rect = {"type": "rectangle", "material": "m", "transform": [{"rotate_y": 180}]}  # faces away
     for twosided, cull in ((False, False), (True, False), (False, True)):
-        s = _scene([dict(rect, cull_backfaces=cull)], {"m": {"diffuse": 0.5, "twosided": twosided}},
-                   background=[0.1, 0.1, 0.1])
+        s = _scene(
+            [dict(rect, cull_backfaces=cull)],
+            {"m": {"diffuse": 0.5, "twosided": twosided}},
+            background=[0.1, 0.1, 0.1],
+        )
         r, t = render_raster(s), render(s)
         c = r.film.shape[0] // 2
         assert np.allclose(r.film[c, c, :8], t.film[c, c, :8], atol=1e-5)
@@ -155,10 +188,14 @@ def test07_one_sided_back_faces_are_black_twosided_shaded_culled_invisible():
 
 def test08_flat_raster_equals_flat_traced_without_shadows():
     # one convex object, one point light: nothing can cast a shadow on it
-    s = _scene([{"type": "mesh", "file": ICO, "material": "p", "transform": [{"rotate_y": 20}]}],
-               {"p": {"diffuse": [0.6, 0.3, 0.2], "specular": [0.4, 0.4, 0.4], "shininess": 30}},
-               lights=[{"type": "point", "position": [-2, 3, 5], "intensity": [20, 20, 20]}],
-               width=96, height=96, ambient=[0.05, 0.05, 0.05])
+    s = _scene(
+        [{"type": "mesh", "file": ICO, "material": "p", "transform": [{"rotate_y": 20}]}],
+        {"p": {"diffuse": [0.6, 0.3, 0.2], "specular": [0.4, 0.4, 0.4], "shininess": 30}},
+        lights=[{"type": "point", "position": [-2, 3, 5], "intensity": [20, 20, 20]}],
+        width=96,
+        height=96,
+        ambient=[0.05, 0.05, 0.05],
+    )
     r, t = render_raster(s), render(s)
     m = _interior(r.aovs["object"]) & _interior(t.aovs["alpha"] > 0)
     # interior of each facet: the tracer's face ids are not in the film; normals stand in
@@ -174,10 +211,18 @@ def test08_flat_raster_equals_flat_traced_without_shadows():
 
 def test09_near_plane_clipping_matches_the_tracer():
     # a floor reaching far behind a low camera: its triangles cross the eye plane
-    s = _scene([{"type": "rectangle", "material": "m", "transform": [{"scale": 50}, {"rotate_x": -90}]}],
-               {"m": {"diffuse": 0.5, "checker": {"colors": [[0.8, 0.8, 0.8], [0.2, 0.2, 0.2]], "scale": 20}}},
-               camera={"type": "perspective", "position": [0, 0.5, 0], "look_at": [0, 0.3, -3], "fov": 60},
-               width=64, height=48)
+    s = _scene(
+        [{"type": "rectangle", "material": "m", "transform": [{"scale": 50}, {"rotate_x": -90}]}],
+        {
+            "m": {
+                "diffuse": 0.5,
+                "checker": {"colors": [[0.8, 0.8, 0.8], [0.2, 0.2, 0.2]], "scale": 20},
+            }
+        },
+        camera={"type": "perspective", "position": [0, 0.5, 0], "look_at": [0, 0.3, -3], "fov": 60},
+        width=64,
+        height=48,
+    )
     r, t = render_raster(s), render(s)
     assert r.raster["clipped"] > 0
     hit = (r.aovs["alpha"] > 0) & (t.aovs["alpha"] > 0)
@@ -187,6 +232,8 @@ def test09_near_plane_clipping_matches_the_tracer():
 
 
 def test10_film_layout_and_zero_ray_counts():
-    r = render_raster(_scene([{"type": "sphere", "center": [0, 0, 0], "radius": 1, "material": "m"}]))
+    r = render_raster(
+        _scene([{"type": "sphere", "center": [0, 0, 0], "radius": 1, "material": "m"}])
+    )
     assert r.film.shape == (48, 48, 13) and r.film.dtype == np.float32
     assert r.rays == 0 and np.all(r.aovs["rays"] == 0) and np.all(r.aovs["depth"] == 0)

@@ -11,13 +11,13 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from raytrace.validation.compare import compare_images
 from raytrace.errors import UserError
+from raytrace.scene import load_scene
+from raytrace.scene.load import scene_from_dict
+from raytrace.validation.compare import compare_images
 from raytrace.validation.reference import default_ref_path, reference_status, write_reference
 from raytrace.validation.reference.convert import unsupported
 from raytrace.validation.report import validate_scene
-from raytrace.scene import load_scene
-from raytrace.scene.load import scene_from_dict
 
 ROOT = Path(__file__).resolve().parents[1]
 SCENES = sorted((ROOT / "scenes").glob("*.toml"))
@@ -34,8 +34,12 @@ def test_scene_matches_reference(scene_path):
     scene = load_scene(scene_path)
     assert unsupported(scene) is None, f"{scene_path.name}: {unsupported(scene)}"
     status = reference_status(scene, ref)
-    assert status != "missing", f"{scene_path.name}: no reference (run: raytrace reference {scene_path})"
-    assert status == "ok", f"{scene_path.name}: reference is stale (scene or mesh changed): re-render it"
+    assert status != "missing", (
+        f"{scene_path.name}: no reference (run: raytrace reference {scene_path})"
+    )
+    assert status == "ok", (
+        f"{scene_path.name}: reference is stale (scene or mesh changed): re-render it"
+    )
     v = validate_scene(scene_path, ref)
     m = v.metrics
     assert m["passed"], f"{scene_path.name}: {'; '.join(m['failures'])} (flip={m['flip']:.4f})"
@@ -67,7 +71,9 @@ def _phong(d):
             m["shininess"] = m.get("shininess", 32.0) / 2
 
 
-@pytest.mark.parametrize("change", [_ior, _light, _phong], ids=["ior+0.05", "light*1.05", "phong_n/2"])
+@pytest.mark.parametrize(
+    "change", [_ior, _light, _phong], ids=["ior+0.05", "light*1.05", "phong_n/2"]
+)
 def test_negative_controls_fail(change):
     ref = _ref(WHITTED)
     assert ref.is_file(), "whitted reference missing"
@@ -112,31 +118,61 @@ def test_negative_control_gouraud_as_phong_fails():
 
 # ----------------------------------------------------------------------------- live Mitsuba
 TINY = {
-    "render": {"width": 24, "height": 18, "spp": 4, "max_depth": 3, "background": [0.2, 0.3, 0.5],
-               "ambient": [0.05, 0.05, 0.05]},
-    "camera": {"type": "perspective", "position": [0.0, 1.0, 4.0], "look_at": [0.0, 0.5, 0.0], "fov": 45},
+    "render": {
+        "width": 24,
+        "height": 18,
+        "spp": 4,
+        "max_depth": 3,
+        "background": [0.2, 0.3, 0.5],
+        "ambient": [0.05, 0.05, 0.05],
+    },
+    "camera": {
+        "type": "perspective",
+        "position": [0.0, 1.0, 4.0],
+        "look_at": [0.0, 0.5, 0.0],
+        "fov": 45,
+    },
     "materials": {
-        "floor": {"checker": {"colors": [[0.8, 0.1, 0.1], [0.9, 0.9, 0.2]], "scale": 4}, "diffuse": 0.5},
+        "floor": {
+            "checker": {"colors": [[0.8, 0.1, 0.1], [0.9, 0.9, 0.2]], "scale": 4},
+            "diffuse": 0.5,
+        },
         "shiny": {"diffuse": [0.2, 0.4, 0.8], "specular": 0.5, "shininess": 20, "mirror": 0.3},
         "glass": {"transmission": 1.0, "ior": 1.5, "fresnel": True},
     },
-    "lights": [{"type": "point", "position": [-2.0, 4.0, 3.0], "intensity": 30.0},
-               {"type": "directional", "direction": [0.3, -1.0, -0.2], "irradiance": 0.5},
-               {"type": "spot", "position": [2.0, 3.0, 2.0], "look_at": [0.0, 0.0, 0.0], "intensity": 20.0,
-                "cutoff_angle": 25, "beam_width": 15}],
+    "lights": [
+        {"type": "point", "position": [-2.0, 4.0, 3.0], "intensity": 30.0},
+        {"type": "directional", "direction": [0.3, -1.0, -0.2], "irradiance": 0.5},
+        {
+            "type": "spot",
+            "position": [2.0, 3.0, 2.0],
+            "look_at": [0.0, 0.0, 0.0],
+            "intensity": 20.0,
+            "cutoff_angle": 25,
+            "beam_width": 15,
+        },
+    ],
     "objects": [
-        {"type": "rectangle", "material": "floor", "transform": [{"scale": 3.0}, {"rotate_x": -90}]},
+        {
+            "type": "rectangle",
+            "material": "floor",
+            "transform": [{"scale": 3.0}, {"rotate_x": -90}],
+        },
         {"type": "sphere", "material": "shiny", "center": [-0.6, 0.5, 0.0], "radius": 0.5},
         {"type": "sphere", "material": "glass", "center": [0.6, 0.45, 0.6], "radius": 0.45},
-        {"type": "box", "material": "shiny", "shading": "flat",
-         "transform": [{"scale": 0.3}, {"rotate_y": 30}, {"translate": [0.9, 0.3, -0.8]}]},
+        {
+            "type": "box",
+            "material": "shiny",
+            "shading": "flat",
+            "transform": [{"scale": 0.3}, {"rotate_y": 30}, {"translate": [0.9, 0.3, -0.8]}],
+        },
     ],
 }
 
 
 def test_live_mitsuba_scalar_matches_ours():
-    from raytrace.validation.reference import render_reference
     from raytrace.renderer import render
+    from raytrace.validation.reference import render_reference
 
     sc = scene_from_dict(copy.deepcopy(TINY), ROOT / "tiny.toml")
     ref = render_reference(sc, spp=16, variant="scalar_rgb", batches=4)
@@ -150,31 +186,63 @@ def test_live_mitsuba_scalar_matches_ours():
 
 
 GOURAUD_TINY = {
-    "render": {"width": 24, "height": 16, "spp": 4, "max_depth": 2, "background": [0.1, 0.1, 0.1],
-               "ambient": [0.05, 0.05, 0.05]},
-    "camera": {"type": "perspective", "position": [0.0, 0.8, 5.0], "look_at": [0.0, 0.0, 0.0], "fov": 40},
+    "render": {
+        "width": 24,
+        "height": 16,
+        "spp": 4,
+        "max_depth": 2,
+        "background": [0.1, 0.1, 0.1],
+        "ambient": [0.05, 0.05, 0.05],
+    },
+    "camera": {
+        "type": "perspective",
+        "position": [0.0, 0.8, 5.0],
+        "look_at": [0.0, 0.0, 0.0],
+        "fov": 40,
+    },
     "materials": {
-        "tex": {"checker": {"colors": [[0.7, 0.2, 0.1], [0.2, 0.5, 0.8]], "scale": 3}, "specular": 0.4,
-                "shininess": 30, "mirror": 0.2},
+        "tex": {
+            "checker": {"colors": [[0.7, 0.2, 0.1], [0.2, 0.5, 0.8]], "scale": 3},
+            "specular": 0.4,
+            "shininess": 30,
+            "mirror": 0.2,
+        },
         "floor": {"diffuse": 0.5},
     },
-    "lights": [{"type": "point", "position": [-2.0, 3.0, 3.0], "intensity": 20.0},
-               {"type": "directional", "direction": [0.5, -1.0, -0.3], "irradiance": 0.4},
-               {"type": "spot", "position": [2.0, 3.0, 2.0], "look_at": [0.0, 0.0, 0.0], "intensity": 15.0,
-                "cutoff_angle": 30, "beam_width": 20}],
+    "lights": [
+        {"type": "point", "position": [-2.0, 3.0, 3.0], "intensity": 20.0},
+        {"type": "directional", "direction": [0.5, -1.0, -0.3], "irradiance": 0.4},
+        {
+            "type": "spot",
+            "position": [2.0, 3.0, 2.0],
+            "look_at": [0.0, 0.0, 0.0],
+            "intensity": 15.0,
+            "cutoff_angle": 30,
+            "beam_width": 20,
+        },
+    ],
     "objects": [
-        {"type": "mesh", "file": "meshes/icosphere.obj", "material": "tex", "shading": "gouraud",
-         "transform": [{"rotate_y": 15}]},
-        {"type": "rectangle", "material": "floor", "shading": "gouraud",
-         "transform": [{"scale": 3.0}, {"rotate_x": -90}, {"translate": [0.0, -1.0, 0.0]}]},
+        {
+            "type": "mesh",
+            "file": "meshes/icosphere.obj",
+            "material": "tex",
+            "shading": "gouraud",
+            "transform": [{"rotate_y": 15}],
+        },
+        {
+            "type": "rectangle",
+            "material": "floor",
+            "shading": "gouraud",
+            "transform": [{"scale": 3.0}, {"rotate_x": -90}, {"translate": [0.0, -1.0, 0.0]}],
+        },
     ],
 }
 
 
 def test_live_mitsuba_gouraud_matches_ours():
     """Gouraud through the scalar integrator: ``auto`` picks scalar_rgb, and the result is ours."""
-    from raytrace.validation.reference import render_reference
     from raytrace.renderer import render
+    from raytrace.validation.reference import render_reference
 
     sc = scene_from_dict(copy.deepcopy(GOURAUD_TINY), ROOT / "scenes" / "tiny.toml")
     ref = render_reference(sc, spp=32, variant="auto", batches=4)
@@ -211,9 +279,9 @@ def test_cull_backfaces_dielectric_is_unsupported():
 
 
 def test_cull_backfaces_open_mesh_is_refused():
-    from raytrace import geometry
     import mitsuba as mi
 
+    from raytrace import geometry
     from raytrace.validation.reference.convert import to_mitsuba_dict
 
     d = copy.deepcopy(TINY)
@@ -237,7 +305,7 @@ def test_choose_variant_without_llvm(monkeypatch):
 
 
 def test_write_reference_refuses_overwrite_and_detects_stale(tmp_path):
-    from raytrace.validation.reference import read_sidecar, write_reference
+    from raytrace.validation.reference import read_sidecar
 
     sp = tmp_path / "tiny.toml"
     import json
@@ -256,6 +324,7 @@ def test_write_reference_refuses_overwrite_and_detects_stale(tmp_path):
                 return "[" + ", ".join(val(x) for x in v) + "]"
             if isinstance(v, dict):
                 return "{" + ", ".join(f"{k} = {val(x)}" for k, x in v.items()) + "}"
+
         for sec in ("render", "camera"):
             lines.append(f"[{sec}]")
             lines += [f"{k} = {val(v)}" for k, v in d[sec].items()]

@@ -4,24 +4,32 @@ import math
 
 import numpy as np
 import pytest
+from conftest import SCENES
 
 from raytrace import geometry
 from raytrace.geometry import shapes
 from raytrace.renderer import render
 from raytrace.scene import load_scene, scene_from_dict
 
-from conftest import SCENES
-
 
 def _scene(objects, materials=None, camera=None, lights=None, **ro):
-    return scene_from_dict({
-        "render": {"width": 16, "height": 16, "spp": 1, "jitter": False, **ro},
-        "camera": camera or {"type": "orthographic", "position": [0, 0, 10], "look_at": [0, 0, 0],
-                             "view_height": 4.0},
-        "materials": materials or {"m": {"diffuse": 0.5}},
-        "lights": lights or [{"type": "directional", "direction": [0, 0, -1], "irradiance": math.pi}],
-        "objects": objects,
-    }, "t.toml")
+    return scene_from_dict(
+        {
+            "render": {"width": 16, "height": 16, "spp": 1, "jitter": False, **ro},
+            "camera": camera
+            or {
+                "type": "orthographic",
+                "position": [0, 0, 10],
+                "look_at": [0, 0, 0],
+                "view_height": 4.0,
+            },
+            "materials": materials or {"m": {"diffuse": 0.5}},
+            "lights": lights
+            or [{"type": "directional", "direction": [0, 0, -1], "irradiance": math.pi}],
+            "objects": objects,
+        },
+        "t.toml",
+    )
 
 
 def test01_ray_sphere_distance_is_exact():
@@ -49,8 +57,12 @@ def test02_ray_mesh_hits_a_box_face():
 
 
 def test03_canonical_shapes_face_outward():
-    for name, fn in [("rectangle", shapes.rectangle), ("box", shapes.box), ("disk", shapes.disk),
-                     ("cylinder", shapes.cylinder)]:
+    for name, fn in [
+        ("rectangle", shapes.rectangle),
+        ("box", shapes.box),
+        ("disk", shapes.disk),
+        ("cylinder", shapes.cylinder),
+    ]:
         v, f, uv = fn()
         p0, p1, p2 = (v[f[:, k]] for k in range(3))
         n = np.cross(p1 - p0, p2 - p0)
@@ -75,15 +87,24 @@ def test04_vertex_normals_are_the_normalised_sum_of_face_normals():
 def test05_one_sided_back_faces_are_black_twosided_are_shaded():
     flipped = {"type": "rectangle", "material": "m", "transform": [{"rotate_x": 180}]}
     one = render(_scene([flipped]))
-    two = render(_scene([flipped], materials={"m": {"diffuse": 0.5, "twosided": True}},
-                        lights=[{"type": "directional", "direction": [0, 0, -1], "irradiance": math.pi}]))
+    two = render(
+        _scene(
+            [flipped],
+            materials={"m": {"diffuse": 0.5, "twosided": True}},
+            lights=[{"type": "directional", "direction": [0, 0, -1], "irradiance": math.pi}],
+        )
+    )
     assert np.all(one.image[8, 8] == 0) and one.aovs["alpha"][8, 8] == 1
     assert np.allclose(two.image[8, 8], 0.5, rtol=1e-6)
 
 
 def test06_cull_backfaces_lets_rays_through():
-    back = {"type": "rectangle", "material": "m", "transform": [{"rotate_x": 180}, {"translate": [0, 0, 1]}],
-            "cull_backfaces": True}
+    back = {
+        "type": "rectangle",
+        "material": "m",
+        "transform": [{"rotate_x": 180}, {"translate": [0, 0, 1]}],
+        "cull_backfaces": True,
+    }
     front = {"type": "rectangle", "material": "m"}
     res = render(_scene([back, front]))
     assert np.isclose(res.aovs["Z"][8, 8], 10.0, rtol=1e-6)  # the culled face at z = 1 is skipped
@@ -99,6 +120,7 @@ def test07_deterministic_for_a_seed_and_stratified():
     b = render(s, width=48, height=48, spp=4).image
     assert np.array_equal(a, b)
     from dataclasses import replace
+
     c = render(replace(s, render=replace(s.render, seed=99)), width=48, height=48, spp=4).image
     assert not np.array_equal(a, c)
 
@@ -127,8 +149,15 @@ def test10_public_api_returns_the_image_array():
     assert isinstance(img, np.ndarray) and img.shape == (10, 20, 3) and img.dtype == np.float32
     assert img.aovs["Z"].shape == (10, 20) and img.aovs["N"].shape == (10, 20, 3)
     assert img.result.counts["camera"] == 200
-    data = {"camera": {"type": "orthographic", "position": [0, 0, 5], "look_at": [0, 0, 0], "view_height": 2},
-            "render": {"width": 4, "height": 4, "spp": 1, "background": [0.25, 0.5, 1.0]}}
+    data = {
+        "camera": {
+            "type": "orthographic",
+            "position": [0, 0, 5],
+            "look_at": [0, 0, 0],
+            "view_height": 2,
+        },
+        "render": {"width": 4, "height": 4, "spp": 1, "background": [0.25, 0.5, 1.0]},
+    }
     assert np.allclose(raytrace.render(data), [0.25, 0.5, 1.0])
 
 

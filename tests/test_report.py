@@ -36,7 +36,9 @@ def test_report_html(tmp_path):
 
 def test_report_marks_missing_reference_as_failure(tmp_path):
     out = tmp_path / "report"
-    results = write_report([ROOT / "scenes" / "whitted.toml"], out, refs_dir=tmp_path, render_missing=False)
+    results = write_report(
+        [ROOT / "scenes" / "whitted.toml"], out, refs_dir=tmp_path, render_missing=False
+    )
     assert not results[0].passed and "no reference" in results[0].error
     html = (out / "index.html").read_text()
     assert "0 of 1 scenes pass" in html and "class='fail'" in html

@@ -52,30 +52,61 @@ def test01_good_scene_and_defaults(write_scene):
     assert len(s.sha256) == 64
 
 
-@pytest.mark.parametrize("edit, key, fragment", [
-    (("material = \"glass\"", "material = \"glas\""), "objects[1].material",
-     'unknown material "glas" (did you mean "glass"?) (defined: floor, glass)'),
-    (("fov = 40", "fov = 40\nfvo = 3"), "camera.fvo", "unknown key"),
-    (("width = 32", "width = \"wide\""), "render.width", "expected an integer"),
-    (("width = 32", "width = 0"), "render.width", "expected an integer in [1"),
-    (("radius = 1", "radius = -1"), "objects[1].radius", "expected a number > 0"),
-    (("diffuse = [0.5, 0.5, 0.5]", "diffuse = [0.5, 0.5]"), "materials.floor.diffuse", "expected"),
-    (("diffuse = [0.5, 0.5, 0.5]", "diffuse = \"reddish\""), "materials.floor.diffuse", "reddish"),
-    (("type = \"rectangle\"", "type = \"rectangel\""), "objects[0].type", "expected one of"),
-    (("type = \"point\"", "type = \"area\""), "lights[0].type", "expected one of"),
-    (("position = [0, 5, 0]", "position = [0, 5]"), "lights[0].position", "expected [x, y, z]"),
-    (("material = \"floor\"", "material = \"floor\"\ntransform = [{ spin = 3 }]"), "objects[0].transform[0]",
-     'unknown transform step "spin"'),
-    (("material = \"floor\"", "material = \"floor\"\ntransform = [{ scale = 0 }]"), "objects[0].transform[0].scale",
-     "non-zero"),
-    (("material = \"glass\"", "material = \"glass\"\ntransform = [{ scale = [1, 2, 1] }]"), "objects[1].transform",
-     "uniform"),
-    (("fov = 40", "fov = 40\nz_vp = -1"), "camera.fov", "not both"),
-    (("look_at = [0, 0, 0]", "look_at = [0, 1, 5]"), "camera.look_at", "coincide"),
-    (("type = \"rectangle\"", "type = \"mesh\"\nfile = \"nothere.obj\""), "objects[0].file", "not found"),
-    (("type = \"rectangle\"", "type = \"rectangle\"\nshading = \"smooth\""), "objects[0].shading", "expected one of"),
-    (("[render]", "[rendr]"), "rendr", "unknown key"),
-])
+@pytest.mark.parametrize(
+    "edit, key, fragment",
+    [
+        (
+            ('material = "glass"', 'material = "glas"'),
+            "objects[1].material",
+            'unknown material "glas" (did you mean "glass"?) (defined: floor, glass)',
+        ),
+        (("fov = 40", "fov = 40\nfvo = 3"), "camera.fvo", "unknown key"),
+        (("width = 32", 'width = "wide"'), "render.width", "expected an integer"),
+        (("width = 32", "width = 0"), "render.width", "expected an integer in [1"),
+        (("radius = 1", "radius = -1"), "objects[1].radius", "expected a number > 0"),
+        (
+            ("diffuse = [0.5, 0.5, 0.5]", "diffuse = [0.5, 0.5]"),
+            "materials.floor.diffuse",
+            "expected",
+        ),
+        (
+            ("diffuse = [0.5, 0.5, 0.5]", 'diffuse = "reddish"'),
+            "materials.floor.diffuse",
+            "reddish",
+        ),
+        (('type = "rectangle"', 'type = "rectangel"'), "objects[0].type", "expected one of"),
+        (('type = "point"', 'type = "area"'), "lights[0].type", "expected one of"),
+        (("position = [0, 5, 0]", "position = [0, 5]"), "lights[0].position", "expected [x, y, z]"),
+        (
+            ('material = "floor"', 'material = "floor"\ntransform = [{ spin = 3 }]'),
+            "objects[0].transform[0]",
+            'unknown transform step "spin"',
+        ),
+        (
+            ('material = "floor"', 'material = "floor"\ntransform = [{ scale = 0 }]'),
+            "objects[0].transform[0].scale",
+            "non-zero",
+        ),
+        (
+            ('material = "glass"', 'material = "glass"\ntransform = [{ scale = [1, 2, 1] }]'),
+            "objects[1].transform",
+            "uniform",
+        ),
+        (("fov = 40", "fov = 40\nz_vp = -1"), "camera.fov", "not both"),
+        (("look_at = [0, 0, 0]", "look_at = [0, 1, 5]"), "camera.look_at", "coincide"),
+        (
+            ('type = "rectangle"', 'type = "mesh"\nfile = "nothere.obj"'),
+            "objects[0].file",
+            "not found",
+        ),
+        (
+            ('type = "rectangle"', 'type = "rectangle"\nshading = "smooth"'),
+            "objects[0].shading",
+            "expected one of",
+        ),
+        (("[render]", "[rendr]"), "rendr", "unknown key"),
+    ],
+)
 def test02_each_mistake_names_file_key_and_expectation(write_scene, edit, key, fragment):
     path = write_scene(GOOD.replace(*edit, 1))
     with pytest.raises(SceneError) as e:
@@ -95,13 +126,18 @@ def test03_toml_syntax_error_and_missing_file(write_scene, tmp_path):
 
 
 def test04_colour_forms_in_scenes(write_scene):
-    text = GOOD.replace("diffuse = [0.5, 0.5, 0.5]", 'diffuse = "#ff0000"\nspecular = { hsv = [120, 1, 0.5] }')
+    text = GOOD.replace(
+        "diffuse = [0.5, 0.5, 0.5]", 'diffuse = "#ff0000"\nspecular = { hsv = [120, 1, 0.5] }'
+    )
     m = load_scene(write_scene(text)).materials["floor"]
     assert np.allclose(m.diffuse, [1, 0, 0]) and np.allclose(m.specular, [0, 0.5, 0])
 
 
 def test05_transform_steps_compose_in_order(write_scene):
-    text = GOOD.replace('type = "rectangle"\nmaterial = "floor"',
-                        'type = "rectangle"\nmaterial = "floor"\ntransform = [{ rotate_z = 90 }, { translate = [1, 0, 0] }]')
+    text = GOOD.replace(
+        'type = "rectangle"\nmaterial = "floor"',
+        'type = "rectangle"\nmaterial = "floor"\n'
+        "transform = [{ rotate_z = 90 }, { translate = [1, 0, 0] }]",
+    )
     m = load_scene(write_scene(text)).objects[0].transform
     assert np.allclose(m @ [1, 0, 0, 1], [1, 1, 0, 1])

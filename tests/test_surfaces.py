@@ -85,14 +85,14 @@ def point_mesh_distance(points, V, F, reach):
     tri, centre, rad = tri[near], centre[near], rad[near]
     out = np.empty(points.shape[0])
     for s in range(0, points.shape[0], 128):
-        p = points[s:s + 128]
+        p = points[s : s + 128]
         dc = np.sqrt(sq_dist(p, centre))
         upper = dc.min(axis=1, keepdims=True)  # the centroid lies on its triangle
         pi, ti = np.nonzero(dc - rad[None] <= upper + 1e-12)
         q = closest_points_on_triangles(p[pi], tri[ti, 0], tri[ti, 1], tri[ti, 2])
         best = np.full(p.shape[0], np.inf)
         np.minimum.at(best, pi, np.linalg.norm(q - p[pi], axis=1))
-        out[s:s + 128] = best
+        out[s : s + 128] = best
     return out
 
 
@@ -103,14 +103,14 @@ def distance_to_polyline(points, line, window=24):
     out = np.empty(points.shape[0])
     offs = np.arange(-window - 1, window + 1)
     for s in range(0, points.shape[0], 2048):
-        p = points[s:s + 2048]
+        p = points[s : s + 2048]
         c = coarse[np.argmin(sq_dist(p, line[coarse]), axis=1)]
         i = np.clip(c[:, None] + offs[None], 0, line.shape[0] - 2)  # segment starts
         a, b = line[i], line[i + 1]
         ab = b - a
         t = np.sum((p[:, None] - a) * ab, axis=2) / np.maximum(np.sum(ab * ab, axis=2), 1e-300)
         t = np.clip(t, 0, 1)
-        out[s:s + 2048] = np.linalg.norm(p[:, None] - (a + t[..., None] * ab), axis=2).min(axis=1)
+        out[s : s + 2048] = np.linalg.norm(p[:, None] - (a + t[..., None] * ab), axis=2).min(axis=1)
     return out
 
 
@@ -185,9 +185,11 @@ def check_mesh_basics(V, F, N):
     # (0,0,1), (0,0,1), (0,0,-1)); no winding can agree with those.  The winding property
     # is asserted on the triangles whose three corner normals point to one side.
     nf = N[F]
-    one_side = ((np.einsum("ij,ij->i", nf[:, 0], nf[:, 1]) > 0)
-                & (np.einsum("ij,ij->i", nf[:, 1], nf[:, 2]) > 0)
-                & (np.einsum("ij,ij->i", nf[:, 0], nf[:, 2]) > 0))
+    one_side = (
+        (np.einsum("ij,ij->i", nf[:, 0], nf[:, 1]) > 0)
+        & (np.einsum("ij,ij->i", nf[:, 1], nf[:, 2]) > 0)
+        & (np.einsum("ij,ij->i", nf[:, 0], nf[:, 2]) > 0)
+    )
     assert agree[one_side].mean() > 0.995
 
 
@@ -210,14 +212,16 @@ patch_coords = st.floats(-2.0, 2.0, allow_nan=False, width=64)
 
 
 @FEW
-@given(P=arrays(np.float64, (4, 4, 3), elements=patch_coords),
-       tol=st.sampled_from([0.05, 0.02, 0.01]))
+@given(
+    P=arrays(np.float64, (4, 4, 3), elements=patch_coords), tol=st.sampled_from([0.05, 0.02, 0.01])
+)
 def test_bicubic_patch_meets_the_tolerance_both_ways(P, tol):
     # a unit grid with small random x, y offsets (|offset| <= 0.15 keeps the patch a graph
     # over the xy plane, so the closest-point search below is well posed) and heights in
     # [-2, 2]: strongly curved, but not folded onto itself
-    base = np.stack([*np.meshgrid(np.arange(4.0), np.arange(4.0), indexing="ij"),
-                     np.zeros((4, 4))], axis=2)
+    base = np.stack(
+        [*np.meshgrid(np.arange(4.0), np.arange(4.0), indexing="ij"), np.zeros((4, 4))], axis=2
+    )
     P = base + P * [0.075, 0.075, 1.0]
     V, F, N = bezier_patches(P[None], tol)
     check_mesh_basics(V, F, N)
@@ -411,16 +415,20 @@ def test_bspline_surface_meets_the_tolerance(data):
     grid = np.meshgrid(np.arange(nu, dtype=float), np.arange(nv, dtype=float), indexing="ij")
     base = np.stack([*grid, np.zeros((nu, nv))], axis=2)
     ctrl = base + 0.4 * noise
-    w = (data.draw(arrays(np.float64, (nu, nv), elements=st.floats(0.3, 3.0, width=64)))
-         if rational else None)
+    w = (
+        data.draw(arrays(np.float64, (nu, nv), elements=st.floats(0.3, 3.0, width=64)))
+        if rational
+        else None
+    )
     tu = cv.uniform_knots(nu, ku) if data.draw(st.booleans()) else cv.open_uniform_knots(nu, ku)
     tv = cv.open_uniform_knots(nv, kv)
     tol = 0.02
     V, F, N = bspline_surface(ctrl, ku, kv, tu, tv, w, tol)
     check_mesh_basics(V, F, N)
     (u0, u1), (v0, v1) = cv.bspline_param_range(tu, ku), cv.bspline_param_range(tv, kv)
-    samples = bspline_surface_points(ctrl, ku, kv, tu, tv, np.linspace(u0, u1, 37),
-                                     np.linspace(v0, v1, 37), w).reshape(-1, 3)
+    samples = bspline_surface_points(
+        ctrl, ku, kv, tu, tv, np.linspace(u0, u1, 37), np.linspace(v0, v1, 37), w
+    ).reshape(-1, 3)
     assert point_mesh_distance(samples, V, F, 10 * tol).max() <= tol * (1 + 1e-9)
 
 

@@ -26,11 +26,17 @@ def test01_translation(x, y, z, tx, ty, tz):
 def test02_rotations_match_the_equations(deg, x, y, z):
     c, s = np.cos(np.radians(deg)), np.sin(np.radians(deg))
     # about z: x' = x cos - y sin, y' = x sin + y cos
-    assert np.allclose(_apply(tf.rotate_z(deg), [x, y, z]), [x * c - y * s, x * s + y * c, z], atol=1e-9)
+    assert np.allclose(
+        _apply(tf.rotate_z(deg), [x, y, z]), [x * c - y * s, x * s + y * c, z], atol=1e-9
+    )
     # about x: y' = y cos - z sin, z' = y sin + z cos
-    assert np.allclose(_apply(tf.rotate_x(deg), [x, y, z]), [x, y * c - z * s, y * s + z * c], atol=1e-9)
+    assert np.allclose(
+        _apply(tf.rotate_x(deg), [x, y, z]), [x, y * c - z * s, y * s + z * c], atol=1e-9
+    )
     # about y (docs/course-notes.md): x' = x cos + z sin, z' = -x sin + z cos
-    assert np.allclose(_apply(tf.rotate_y(deg), [x, y, z]), [x * c + z * s, y, -x * s + z * c], atol=1e-9)
+    assert np.allclose(
+        _apply(tf.rotate_y(deg), [x, y, z]), [x * c + z * s, y, -x * s + z * c], atol=1e-9
+    )
 
 
 def test03_rotations_are_right_handed():
@@ -59,8 +65,8 @@ def test06_normals_by_inverse_transpose_stay_perpendicular(vals):
     m[:3, :3] = np.array(vals).reshape(3, 3) + 4 * np.eye(3)  # keep it invertible
     if abs(np.linalg.det(m[:3, :3])) < 1e-3:
         return
-    t = np.array([[1.0, 2.0, -0.5]])          # a tangent ...
-    n = np.array([[2.0, -1.0, 0.0]])          # ... and a normal perpendicular to it
+    t = np.array([[1.0, 2.0, -0.5]])  # a tangent ...
+    n = np.array([[2.0, -1.0, 0.0]])  # ... and a normal perpendicular to it
     t2 = tf.apply_vectors(m, t)
     n2 = tf.apply_normals(m, n)
     assert abs((t2 @ n2.T).item()) < 1e-9 * max(1, np.abs(t2).max())

@@ -129,9 +129,11 @@ _LIB = _load()
 # Kernel-callable entry points: (scene handle, RTCRayHit*, arguments*) -> void.
 # Pointers travel as uintp, which is the same register on x86-64 / aarch64.
 _rtc_intersect1 = types.ExternalFunction(
-    "rtcIntersect1", types.void(types.uintp, types.uintp, types.uintp))
+    "rtcIntersect1", types.void(types.uintp, types.uintp, types.uintp)
+)
 _rtc_occluded1 = types.ExternalFunction(
-    "rtcOccluded1", types.void(types.uintp, types.uintp, types.uintp))
+    "rtcOccluded1", types.void(types.uintp, types.uintp, types.uintp)
+)
 
 
 class EmbreeError(RuntimeError):
@@ -191,8 +193,12 @@ class EmbreeScene:
     def add_spheres(self, centers: np.ndarray, radii: np.ndarray) -> int:
         """Add exact spheres. centers : (n, 3) float, radii : (n,) float. Returns the ID."""
         geom = _LIB.rtcNewGeometry(self._device, GEOMETRY_TYPE_SPHERE_POINT)
-        xyzr = np.hstack([np.asarray(centers, np.float32).reshape(-1, 3),
-                          np.asarray(radii, np.float32).reshape(-1, 1)])
+        xyzr = np.hstack(
+            [
+                np.asarray(centers, np.float32).reshape(-1, 3),
+                np.asarray(radii, np.float32).reshape(-1, 1),
+            ]
+        )
         self._buffer(geom, BUFFER_TYPE_VERTEX, FORMAT_FLOAT4, xyzr)
         return self._attach(geom)
 
@@ -227,7 +233,7 @@ def ray_buffer():
     """A 16-byte aligned ``RTCRayHit`` buffer: (f, u) float32 and uint32 views, 24 words."""
     raw = np.empty(RAYHIT_WORDS + 4, dtype=np.float32)
     off = ((16 - (raw.ctypes.data & 15)) & 15) >> 2
-    f = raw[off:off + RAYHIT_WORDS]
+    f = raw[off : off + RAYHIT_WORDS]
     return f, f.view(np.uint32)
 
 

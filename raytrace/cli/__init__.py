@@ -26,8 +26,10 @@ def build_parser() -> argparse.ArgumentParser:
     """The ``raytrace`` argument parser with every command registered."""
     from . import profile, render, validate
 
-    p = _Parser(prog="raytrace",
-                description="A validated Whitted ray tracer (numba + Embree, checked against Mitsuba 3).")
+    p = _Parser(
+        prog="raytrace",
+        description="A validated Whitted ray tracer (numba + Embree, checked against Mitsuba 3).",
+    )
     p.add_argument("--version", action="version", version=f"raytrace {__version__}")
     sub = p.add_subparsers(dest="command", required=True, parser_class=_Parser)
     render.add_parser(sub)

@@ -95,12 +95,16 @@ def check_outputs(outputs, create_folders: bool = False) -> list[Path]:
             try:
                 folder.mkdir(parents=True, exist_ok=True)
             except OSError as e:
-                raise UserError(f"{option} {p}: cannot create folder {folder}: {e.strerror}") from None
+                raise UserError(
+                    f"{option} {p}: cannot create folder {folder}: {e.strerror}"
+                ) from None
         if not os.access(folder, os.W_OK | os.X_OK):
             raise UserError(f"{option} {p}: folder {folder} is not writable")
         real = os.path.realpath(p)
         if real in seen:
-            raise UserError(f"{option} {p}: the same file as {seen[real]}; give each output its own name")
+            raise UserError(
+                f"{option} {p}: the same file as {seen[real]}; give each output its own name"
+            )
         seen[real] = f"{option} {p}"
         resolved.append(Path(real))
     return resolved

@@ -8,8 +8,9 @@ from . import args
 
 def add_parser(subparsers):
     """Register ``raytrace profile`` on the CLI's subparsers; its ``func`` is :func:`run`."""
-    p = subparsers.add_parser("profile",
-                              help="profile a render: stages, rays, Embree share, heatmaps")
+    p = subparsers.add_parser(
+        "profile", help="profile a render: stages, rays, Embree share, heatmaps"
+    )
     p.add_argument("scene", help="scene file (TOML)")
     p.add_argument("--json", help="write the profile as JSON here (schema: docs/profile-schema.md)")
     p.add_argument("--html", help="write a self-contained HTML report here (PNGs beside it)")
@@ -18,22 +19,41 @@ def add_parser(subparsers):
     p.add_argument("--height", type=args.setting("height"))
     p.add_argument("--spp", type=args.setting("spp"))
     p.add_argument("--max-depth", type=args.setting("max_depth"))
-    p.add_argument("--repeat", type=args.integer("--repeat", 1, 1000), default=3,
-                   help="Embree-alone replays, best of N (default 3)")
-    p.add_argument("--no-embree", action="store_true",
-                   help="skip the Embree-alone measurement (saves a render and the replays)")
+    p.add_argument(
+        "--repeat",
+        type=args.integer("--repeat", 1, 1000),
+        default=3,
+        help="Embree-alone replays, best of N (default 3)",
+    )
+    p.add_argument(
+        "--no-embree",
+        action="store_true",
+        help="skip the Embree-alone measurement (saves a render and the replays)",
+    )
     p.set_defaults(func=run)
     return p
 
 
 def run(a) -> int:
     """Profile ``a.scene``, write the files asked for, print the summary and the files."""
-    args.check_outputs([("--json", a.json, (".json",)), ("--html", a.html, (".html", ".htm")),
-                        ("-o", a.output, args.IMAGE_SUFFIXES)])
+    args.check_outputs(
+        [
+            ("--json", a.json, (".json",)),
+            ("--html", a.html, (".html", ".htm")),
+            ("-o", a.output, args.IMAGE_SUFFIXES),
+        ]
+    )
     from ..profiling import profile_scene, write_outputs
 
-    prof = profile_scene(a.scene, width=a.width, height=a.height, spp=a.spp,
-                         max_depth=a.max_depth, embree=not a.no_embree, repeat=a.repeat)
+    prof = profile_scene(
+        a.scene,
+        width=a.width,
+        height=a.height,
+        spp=a.spp,
+        max_depth=a.max_depth,
+        embree=not a.no_embree,
+        repeat=a.repeat,
+    )
     write_outputs(prof, json_path=a.json, html_path=a.html, exr_path=a.output)
     print(prof.summary())
     for k, v in prof.doc["files"].items():

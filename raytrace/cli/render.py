@@ -18,23 +18,43 @@ def add_parser(subparsers) -> None:
     r.add_argument("--width", type=A.setting("width"))
     r.add_argument("--height", type=A.setting("height"))
     r.add_argument("--spp", type=A.setting("spp"), help="samples per pixel (stratified)")
-    r.add_argument("--max-depth", type=A.setting("max_depth"),
-                   help="reflection/refraction bounces")
-    r.add_argument("--exposure", type=A.number("exposure", -64.0, 64.0), default=0.0,
-                   help="PNG exposure in stops (EV), in [-64, 64]")
+    r.add_argument("--max-depth", type=A.setting("max_depth"), help="reflection/refraction bounces")
+    r.add_argument(
+        "--exposure",
+        type=A.number("exposure", -64.0, 64.0),
+        default=0.0,
+        help="PNG exposure in stops (EV), in [-64, 64]",
+    )
     r.add_argument("--half", action="store_true", help="write half-float EXR channels")
-    r.add_argument("--channels", choices=("yiq", "hsv", "cmy"), action="append", default=[],
-                   help="also write the image in this colour model as extra EXR channels")
-    r.add_argument("--engine", choices=("raytrace", "raster"), default="raytrace",
-                   help="raytrace (Whitted, default) or raster (scan-conversion preview: local "
-                        "illumination, no shadows, 1 sample per pixel; --spp/--max-depth ignored)")
-    r.add_argument("--visibility", choices=("zbuffer", "painter"), default="zbuffer",
-                   help="raster engine's visible-surface algorithm (default zbuffer)")
-    r.add_argument("--frames", metavar="A:B",
-                   help="render frames A..B-1 of an animated scene; -o/--png then hold a run of "
-                        "'#' for the frame number (out/frame_####.exr); existing frames are kept")
-    r.add_argument("--force", action="store_true",
-                   help="with --frames: re-render frames that exist")
+    r.add_argument(
+        "--channels",
+        choices=("yiq", "hsv", "cmy"),
+        action="append",
+        default=[],
+        help="also write the image in this colour model as extra EXR channels",
+    )
+    r.add_argument(
+        "--engine",
+        choices=("raytrace", "raster"),
+        default="raytrace",
+        help="raytrace (Whitted, default) or raster (scan-conversion preview: local "
+        "illumination, no shadows, 1 sample per pixel; --spp/--max-depth ignored)",
+    )
+    r.add_argument(
+        "--visibility",
+        choices=("zbuffer", "painter"),
+        default="zbuffer",
+        help="raster engine's visible-surface algorithm (default zbuffer)",
+    )
+    r.add_argument(
+        "--frames",
+        metavar="A:B",
+        help="render frames A..B-1 of an animated scene; -o/--png then hold a run of "
+        "'#' for the frame number (out/frame_####.exr); existing frames are kept",
+    )
+    r.add_argument(
+        "--force", action="store_true", help="with --frames: re-render frames that exist"
+    )
     r.add_argument("-q", "--quiet", action="store_true", help="no progress bar")
     r.set_defaults(func=run)
 
@@ -48,26 +68,37 @@ def summary_line(scene_path, result) -> str:
     rs = result.scene.render
     if result.raster is not None:
         st = result.raster
-        return (f"{scene_path}: {rs.width}x{rs.height}, raster ({st['visibility']}, 1 sample at "
-                f"pixel centres) in {result.seconds:.2f} s; {_fmt_count(st['scan_converted'])} "
-                f"triangles scan-converted ({_fmt_count(st['culled'])} back faces culled, "
-                f"{_fmt_count(st.get('splits', 0))} painter's splits)")
+        return (
+            f"{scene_path}: {rs.width}x{rs.height}, raster ({st['visibility']}, 1 sample at "
+            f"pixel centres) in {result.seconds:.2f} s; {_fmt_count(st['scan_converted'])} "
+            f"triangles scan-converted ({_fmt_count(st['culled'])} back faces culled, "
+            f"{_fmt_count(st.get('splits', 0))} painter's splits)"
+        )
     c = result.counts
     trace = max(result.timings["trace"], 1e-9)
-    return (f"{scene_path}: {rs.width}x{rs.height}, {result.spp} spp in {result.seconds:.2f} s "
-            f"(tracing {trace:.2f} s); "
-            f"{_fmt_count(result.rays)} rays (camera {_fmt_count(c['camera'])}, "
-            f"shadow {_fmt_count(c['shadow'])}, reflection {_fmt_count(c['reflection'])}, "
-            f"refraction {_fmt_count(c['refraction'])}); "
-            f"{result.rays / trace / 1e6:.2f} M rays/s while tracing")
+    return (
+        f"{scene_path}: {rs.width}x{rs.height}, {result.spp} spp in {result.seconds:.2f} s "
+        f"(tracing {trace:.2f} s); "
+        f"{_fmt_count(result.rays)} rays (camera {_fmt_count(c['camera'])}, "
+        f"shadow {_fmt_count(c['shadow'])}, reflection {_fmt_count(c['reflection'])}, "
+        f"refraction {_fmt_count(c['refraction'])}); "
+        f"{result.rays / trace / 1e6:.2f} M rays/s while tracing"
+    )
 
 
 def _render_one(args, scene, progress=None):
     from ..renderer import render
 
-    return render(scene, width=args.width, height=args.height, spp=args.spp,
-                  max_depth=args.max_depth, progress=progress, engine=args.engine,
-                  visibility=args.visibility)
+    return render(
+        scene,
+        width=args.width,
+        height=args.height,
+        spp=args.spp,
+        max_depth=args.max_depth,
+        progress=progress,
+        engine=args.engine,
+        visibility=args.visibility,
+    )
 
 
 def run(args) -> int:
@@ -84,8 +115,15 @@ def run(args) -> int:
     if not args.quiet:
         from tqdm import tqdm
 
-        bar = tqdm(total=args.height or scene.render.height, unit="row", desc="render",
-                   file=sys.stderr, leave=False, dynamic_ncols=True, mininterval=0.25)
+        bar = tqdm(
+            total=args.height or scene.render.height,
+            unit="row",
+            desc="render",
+            file=sys.stderr,
+            leave=False,
+            dynamic_ncols=True,
+            mininterval=0.25,
+        )
 
     def progress(done, total):
         if bar is not None:
@@ -99,8 +137,9 @@ def run(args) -> int:
     finally:
         if bar is not None:
             bar.close()
-    write_render(result, out, png=args.png, exposure=args.exposure, half=args.half,
-                 channels=args.channels)
+    write_render(
+        result, out, png=args.png, exposure=args.exposure, half=args.half, channels=args.channels
+    )
     result.timings["output"] = time.perf_counter() - t0 - result.seconds
     print(summary_line(args.scene, result), file=sys.stderr)
     return 0
@@ -122,31 +161,51 @@ def _render_frames(args, scene) -> int:
         pngs = {f: Path(frame_path(args.png, f)) for f in frames} if args.png else {}
     except ValueError as e:
         raise UserError(f"-o/--png {e}") from None
-    A.check_outputs([("-o", outs[f], A.IMAGE_SUFFIXES) for f in frames]
-                    + [("--png", pngs[f], (".png",)) for f in pngs], create_folders=True)
-    todo = [f for f in frames
-            if args.force or not outs[f].exists() or (pngs and not pngs[f].exists())]
+    A.check_outputs(
+        [("-o", outs[f], A.IMAGE_SUFFIXES) for f in frames]
+        + [("--png", pngs[f], (".png",)) for f in pngs],
+        create_folders=True,
+    )
+    todo = [
+        f for f in frames if args.force or not outs[f].exists() or (pngs and not pngs[f].exists())
+    ]
     skipped = len(frames) - len(todo)
     bar = None
     if not args.quiet:
         from tqdm import tqdm
 
-        bar = tqdm(total=len(frames), initial=skipped, unit="frame", desc="frames",
-                   file=sys.stderr, dynamic_ncols=True, mininterval=0.25)
+        bar = tqdm(
+            total=len(frames),
+            initial=skipped,
+            unit="frame",
+            desc="frames",
+            file=sys.stderr,
+            dynamic_ncols=True,
+            mininterval=0.25,
+        )
     t0 = time.perf_counter()
     rays = 0
     try:
         for f in todo:
             result = _render_one(args, scene_at(scene, f))
             rays += result.rays
-            write_render(result, outs[f], png=pngs.get(f), exposure=args.exposure,
-                         half=args.half, channels=args.channels)
+            write_render(
+                result,
+                outs[f],
+                png=pngs.get(f),
+                exposure=args.exposure,
+                half=args.half,
+                channels=args.channels,
+            )
             if bar is not None:
                 bar.update(1)
     finally:
         if bar is not None:
             bar.close()
     dt = time.perf_counter() - t0
-    print(f"{args.scene}: frames {frames.start}..{frames.stop - 1}: {len(todo)} rendered, "
-          f"{skipped} already done, in {dt:.2f} s; {rays:,} rays", file=sys.stderr)
+    print(
+        f"{args.scene}: frames {frames.start}..{frames.stop - 1}: {len(todo)} rendered, "
+        f"{skipped} already done, in {dt:.2f} s; {rays:,} rays",
+        file=sys.stderr,
+    )
     return 0

@@ -10,8 +10,8 @@ from . import args as A
 
 
 def run_reference(args) -> int:
-    from ..validation.reference import REF_SPP, default_ref_path, reference_status, write_reference
     from ..scene import load_scene
+    from ..validation.reference import REF_SPP, default_ref_path, reference_status, write_reference
 
     out = Path(args.output) if args.output else default_ref_path(args.scene)
     A.check_outputs([("-o", out, (".exr",))])
@@ -19,19 +19,30 @@ def run_reference(args) -> int:
     if out.exists() and not args.force:
         st = reference_status(scene, out)
         if st == "stale":
-            raise UserError(f"{out}: the existing reference is STALE (the scene or a mesh changed); "
-                            "use --force to re-render it")
-    res = write_reference(scene, out, spp=args.spp or REF_SPP, variant=args.variant, force=args.force,
-                          width=args.width, height=args.height)
+            raise UserError(
+                f"{out}: the existing reference is STALE (the scene or a mesh changed); "
+                "use --force to re-render it"
+            )
+    res = write_reference(
+        scene,
+        out,
+        spp=args.spp or REF_SPP,
+        variant=args.variant,
+        force=args.force,
+        width=args.width,
+        height=args.height,
+    )
     h, w = res.mean.shape[:2]
-    print(f"{out}: {w}x{h}, {res.spp} spp, Mitsuba {res.mitsuba_version} {res.variant}, {res.seconds:.1f} s")
+    print(
+        f"{out}: {w}x{h}, {res.spp} spp, Mitsuba {res.mitsuba_version} {res.variant}, "
+        f"{res.seconds:.1f} s"
+    )
     return 0
 
 
 def run_compare(args) -> int:
-    from ..film import write_heatmap
+    from ..film import read_image, read_rgb, write_heatmap
     from ..validation.compare import THRESHOLDS, compare_images, json_metrics
-    from ..film import read_image, read_rgb
     from ..validation.reference import read_sidecar, sidecar_paths
 
     A.check_outputs([("--json", args.json, (".json",)), ("--heatmap", args.heatmap, (".png",))])
@@ -53,13 +64,28 @@ def run_compare(args) -> int:
                 break
     if ref_var is not None and ref_spp and not test_spp:
         test_spp = THRESHOLDS["test_spp"]
-    m = compare_images(test, ref, ref_var, test_spp=test_spp, ref_spp=ref_spp, max_flip=args.max_flip)
-    for k in ("flip", "rel_mse", "mae", "rmse", "psnr", "max_error", "mae_Y", "rmse_Y", "rel_mse_Y",
-              "ztest_fraction", "ztest_failed_pixels"):
+    m = compare_images(
+        test, ref, ref_var, test_spp=test_spp, ref_spp=ref_spp, max_flip=args.max_flip
+    )
+    for k in (
+        "flip",
+        "rel_mse",
+        "mae",
+        "rmse",
+        "psnr",
+        "max_error",
+        "mae_Y",
+        "rmse_Y",
+        "rel_mse_Y",
+        "ztest_fraction",
+        "ztest_failed_pixels",
+    ):
         if k in m:
             print(f"{k:20s} {m[k]:.6g}")
-    print(f"{'result':20s} {'PASS' if m['passed'] else 'FAIL'}" +
-          ("" if m["passed"] else ": " + "; ".join(m["failures"])))
+    print(
+        f"{'result':20s} {'PASS' if m['passed'] else 'FAIL'}"
+        + ("" if m["passed"] else ": " + "; ".join(m["failures"]))
+    )
     if args.json:
         Path(args.json).write_text(json.dumps(json_metrics(m), indent=2, default=float) + "\n")
     if args.heatmap:
@@ -77,11 +103,15 @@ def run_report(args) -> int:
         if not Path(s).is_file():
             raise UserError(f"{s}: file not found")
     A.check_outputs([("-o", Path(args.output) / "index.html", (".html",))], create_folders=True)
-    results = write_report(scenes, args.output, refs_dir=args.refs, spp=args.spp, variant=args.variant)
+    results = write_report(
+        scenes, args.output, refs_dir=args.refs, spp=args.spp, variant=args.variant
+    )
     n_pass = sum(r.passed for r in results)
     for r in results:
-        print(f"{'PASS' if r.passed else 'FAIL'}  {r.scene_path.name}"
-              + (f"  {r.error}" if r.error else f"  flip={r.metrics['flip']:.4f}"))
+        print(
+            f"{'PASS' if r.passed else 'FAIL'}  {r.scene_path.name}"
+            + (f"  {r.error}" if r.error else f"  flip={r.metrics['flip']:.4f}")
+        )
     print(f"{n_pass}/{len(results)} scenes pass; report: {Path(args.output) / 'index.html'}")
     return 0 if n_pass == len(results) else 1
 
@@ -99,17 +129,26 @@ def add_parsers(subparsers) -> None:
     r.add_argument("--height", type=A.setting("height"))
     r.set_defaults(func=run_reference)
 
-    c = subparsers.add_parser("compare", help="compare a render with a reference (exit 1 on failure)")
+    c = subparsers.add_parser(
+        "compare", help="compare a render with a reference (exit 1 on failure)"
+    )
     c.add_argument("test", help="our render (.exr)")
     c.add_argument("ref", help="reference (.exr); REF.var.exr and REF.json beside it are used")
     c.add_argument("--json", help="write the metrics here")
     c.add_argument("--heatmap", help="write the FLIP error map here (.png)")
-    c.add_argument("--max-flip", type=A.number("max-flip", 0.0, 1.0),
-                   help="mean HDR-FLIP threshold in [0, 1] (default from THRESHOLDS)")
-    c.add_argument("--spp", type=A.setting("spp"), help="samples per pixel of TEST (for the Z-test)")
+    c.add_argument(
+        "--max-flip",
+        type=A.number("max-flip", 0.0, 1.0),
+        help="mean HDR-FLIP threshold in [0, 1] (default from THRESHOLDS)",
+    )
+    c.add_argument(
+        "--spp", type=A.setting("spp"), help="samples per pixel of TEST (for the Z-test)"
+    )
     c.set_defaults(func=run_compare)
 
-    p = subparsers.add_parser("report", help="validate scenes against references; write an HTML report")
+    p = subparsers.add_parser(
+        "report", help="validate scenes against references; write an HTML report"
+    )
     p.add_argument("scenes", nargs="*", help="scene files (default: scenes/*.toml)")
     p.add_argument("-o", "--output", default="report", help="report folder (default report/)")
     p.add_argument("--refs", default="refs", help="reference folder (default refs/)")

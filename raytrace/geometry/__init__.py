@@ -39,10 +39,10 @@ TESSELLATORS = {
 class MeshData:
     """One object's triangles in world space."""
 
-    vertices: np.ndarray      #: (n, 3) float64, world units
-    faces: np.ndarray         #: (m, 3) int64, indices into vertices
-    normals: np.ndarray       #: (n, 3) float64 unit vertex normals (world)
-    uvs: np.ndarray | None    #: (n, 2) float64 or None (then uv = barycentrics)
+    vertices: np.ndarray  #: (n, 3) float64, world units
+    faces: np.ndarray  #: (m, 3) int64, indices into vertices
+    normals: np.ndarray  #: (n, 3) float64 unit vertex normals (world)
+    uvs: np.ndarray | None  #: (n, 2) float64 or None (then uv = barycentrics)
 
 
 @dataclass
@@ -52,15 +52,15 @@ class SceneGeometry:
     Object ``i`` is Embree geometry ``i``.
     """
 
-    kind: np.ndarray          #: (n_obj,) int32: KIND_MESH | KIND_SPHERE
-    face0: np.ndarray         #: (n_obj,) int64: first row in ``faces`` (meshes)
-    uvmode: np.ndarray        #: (n_obj,) int32: UV_*
-    vertices: np.ndarray      #: (nv, 3) float64 world
-    normals: np.ndarray       #: (nv, 3) float64 vertex normals
-    uvs: np.ndarray           #: (nv, 2) float64 (zeros where an object has none)
-    faces: np.ndarray         #: (nf, 3) int64 global vertex indices
+    kind: np.ndarray  #: (n_obj,) int32: KIND_MESH | KIND_SPHERE
+    face0: np.ndarray  #: (n_obj,) int64: first row in ``faces`` (meshes)
+    uvmode: np.ndarray  #: (n_obj,) int32: UV_*
+    vertices: np.ndarray  #: (nv, 3) float64 world
+    normals: np.ndarray  #: (nv, 3) float64 vertex normals
+    uvs: np.ndarray  #: (nv, 2) float64 (zeros where an object has none)
+    faces: np.ndarray  #: (nf, 3) int64 global vertex indices
     face_normals: np.ndarray  #: (nf, 3) float64 unit geometric normals
-    spheres: np.ndarray       #: (n_obj, 13) float64: centre xyz, radius, object-from-world 3x3
+    spheres: np.ndarray  #: (n_obj, 13) float64: centre xyz, radius, object-from-world 3x3
     meshes: dict = field(default_factory=dict)  #: object index -> MeshData
 
     @property
@@ -87,8 +87,9 @@ def vertex_normals(vertices: np.ndarray, faces: np.ndarray) -> np.ndarray:
     length = np.linalg.norm(n, axis=1, keepdims=True)
     fallback = np.tile([0.0, 0.0, 1.0], (len(vertices), 1))
     for k in range(3):
-        fallback[faces[:, k]] = np.where(np.linalg.norm(fn, axis=1, keepdims=True) > 0, fn,
-                                         fallback[faces[:, k]])
+        fallback[faces[:, k]] = np.where(
+            np.linalg.norm(fn, axis=1, keepdims=True) > 0, fn, fallback[faces[:, k]]
+        )
     return np.where(length > 1e-12, n / np.where(length > 0, length, 1.0), fallback)
 
 
@@ -98,8 +99,9 @@ def object_mesh(obj, scene_file: str = "scene") -> MeshData:
         try:
             v, f, uv = shapes.load_mesh_file(obj.params["file"])
         except ValueError as e:
-            raise SceneError(scene_file, f"objects[{obj.index}].file",
-                             f'{obj.params["file"]}: {e}') from None
+            raise SceneError(
+                scene_file, f"objects[{obj.index}].file", f"{obj.params['file']}: {e}"
+            ) from None
         n = None
     elif obj.type in TESSELLATORS:
         v, f, uv, n = TESSELLATORS[obj.type](obj)
@@ -159,6 +161,15 @@ def build(scene) -> SceneGeometry:
         fn = np.divide(fn, length, out=np.tile([0.0, 0.0, 1.0], (len(fn), 1)), where=length > 0)
     else:
         fn = np.zeros((0, 3))
-    return SceneGeometry(kind=kind, face0=face0, uvmode=uvmode, vertices=verts,
-                         normals=cat(ns, 3, np.float64), uvs=cat(uvs, 2, np.float64),
-                         faces=faces, face_normals=fn, spheres=spheres, meshes=meshes)
+    return SceneGeometry(
+        kind=kind,
+        face0=face0,
+        uvmode=uvmode,
+        vertices=verts,
+        normals=cat(ns, 3, np.float64),
+        uvs=cat(uvs, 2, np.float64),
+        faces=faces,
+        face_normals=fn,
+        spheres=spheres,
+        meshes=meshes,
+    )

@@ -182,8 +182,11 @@ def bezier_patches(patches, tolerance: float = 1e-3) -> Mesh:
             break
     else:
         raise RuntimeError("Bézier patch tessellation did not converge")
-    meshes = [m for q, s in enumerate(surfaces)
-              for m in grid_mesh(s, lines[2 * q], lines[2 * q + 1], scale)]
+    meshes = [
+        m
+        for q, s in enumerate(surfaces)
+        for m in grid_mesh(s, lines[2 * q], lines[2 * q + 1], scale)
+    ]
     return weld(meshes, scale)
 
 
@@ -246,4 +249,3 @@ def teapot_patches() -> np.ndarray:
     """The shipped Utah teapot, ``(32, 4, 4, 3)`` (z up, standing on ``z = 0``), read from
     the package data file :data:`TEAPOT_BPT`."""
     return load_bpt(TEAPOT_BPT)
-

@@ -48,8 +48,12 @@ def _lathe_reference_points(profile: np.ndarray) -> np.ndarray:
     """The points whose world bounding box sets a lathe's default tolerance: each profile
     point ``(r, z)`` as ``(r, 0, z)`` and ``(-r, r, z)``."""
     zeros = np.zeros(len(profile))
-    return np.concatenate([np.stack([profile[:, 0], zeros, profile[:, 1]], 1),
-                           np.stack([-profile[:, 0], profile[:, 0], profile[:, 1]], 1)])
+    return np.concatenate(
+        [
+            np.stack([profile[:, 0], zeros, profile[:, 1]], 1),
+            np.stack([-profile[:, 0], profile[:, 0], profile[:, 1]], 1),
+        ]
+    )
 
 
 def tessellate(obj, scene_file: str = "scene"):
@@ -61,20 +65,38 @@ def tessellate(obj, scene_file: str = "scene"):
     p = obj.params
     try:
         if obj.type == "bezier_patches":
-            v, f, n = bezier_patches(p["patches"],
-                                     tolerance=object_tolerance(obj, p["patches"]))
+            v, f, n = bezier_patches(p["patches"], tolerance=object_tolerance(obj, p["patches"]))
         elif obj.type == "bspline_surface":
-            v, f, n = bspline_surface(p["ctrl"], p["ku"], p["kv"], p["knots_u"], p["knots_v"],
-                                      p["weights"], tolerance=object_tolerance(obj, p["ctrl"]))
+            v, f, n = bspline_surface(
+                p["ctrl"],
+                p["ku"],
+                p["kv"],
+                p["knots_u"],
+                p["knots_v"],
+                p["weights"],
+                tolerance=object_tolerance(obj, p["ctrl"]),
+            )
         elif obj.type == "lathe":
             prof = p["profile"]
-            v, f, n = lathe(prof, kind=p["kind"], k=p["k"], knots=p["knots"],
-                            tolerance=object_tolerance(obj, _lathe_reference_points(prof)),
-                            weights=p["weights"], angle=math.radians(p["angle"]))
+            v, f, n = lathe(
+                prof,
+                kind=p["kind"],
+                k=p["k"],
+                knots=p["knots"],
+                tolerance=object_tolerance(obj, _lathe_reference_points(prof)),
+                weights=p["weights"],
+                angle=math.radians(p["angle"]),
+            )
         else:
-            v, f, n = sweep(p["spine"], kind=p["kind"], k=p["k"], knots=p["knots"],
-                            radius=p["radius"], tolerance=object_tolerance(obj, p["spine"]),
-                            caps=p["caps"])
+            v, f, n = sweep(
+                p["spine"],
+                kind=p["kind"],
+                k=p["k"],
+                knots=p["knots"],
+                radius=p["radius"],
+                tolerance=object_tolerance(obj, p["spine"]),
+                caps=p["caps"],
+            )
     except ValueError as e:
         raise SceneError(scene_file, f"objects[{obj.index}]", str(e)) from None
     return v, f, None, n

@@ -325,8 +325,9 @@ def validate_knots(knots, n_ctrl: int, k: int) -> np.ndarray:
     return t
 
 
-def order_and_knots(n_ctrl: int, kind: str, k=None, knots=None,
-                    what: str = "curve") -> tuple[int, np.ndarray]:
+def order_and_knots(
+    n_ctrl: int, kind: str, k=None, knots=None, what: str = "curve"
+) -> tuple[int, np.ndarray]:
     """Order and knot vector of a control polygon of ``n_ctrl`` points given as a Bézier
     (``kind = "bezier"``: order ``n_ctrl``, no knots) or B-spline (``"bspline"``: order ``k``,
     default ``min(4, n_ctrl)``, knots default open uniform) curve.
@@ -623,8 +624,9 @@ class NurbsCurve(NamedTuple):
     k: int  #: order (3: quadratic)
 
 
-def nurbs_arc(radius: float = 1.0, start: float = 0.0, end: float = 2.0 * np.pi,
-              center=(0.0, 0.0)) -> NurbsCurve:
+def nurbs_arc(
+    radius: float = 1.0, start: float = 0.0, end: float = 2.0 * np.pi, center=(0.0, 0.0)
+) -> NurbsCurve:
     """Exact circular arc as a quadratic (order 3) NURBS curve in the plane.
 
     The arc from angle ``start`` to ``end`` (radians, counter-clockwise when ``end > start``)

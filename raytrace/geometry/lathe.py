@@ -17,8 +17,15 @@ from raytrace.geometry.tessellation import Mesh, scale_of
 __all__ = ["lathe"]
 
 
-def lathe(profile_ctrl, kind: str = "bezier", k: int | None = None, knots=None,
-          tolerance: float = 1e-3, weights=None, angle: float = 2.0 * np.pi) -> Mesh:
+def lathe(
+    profile_ctrl,
+    kind: str = "bezier",
+    k: int | None = None,
+    knots=None,
+    tolerance: float = 1e-3,
+    weights=None,
+    angle: float = 2.0 * np.pi,
+) -> Mesh:
     """Surface of revolution of an ``(r, z)`` profile about the z axis.
 
     Parameters
@@ -64,4 +71,3 @@ def lathe(profile_ctrl, kind: str = "bezier", k: int | None = None, knots=None,
     surface = TensorSurface(net, arc.k, kp, arc.knots, tp, W)
     scale = scale_of(np.concatenate([net.reshape(-1, 3), -net.reshape(-1, 3)]))
     return tensor_mesh(surface, tolerance, scale)
-

@@ -52,8 +52,12 @@ def disk(segments: int = 128):
     # One centre vertex per segment, so uv = (r, phi / 2pi) has no wrap-around seam.
     centre = np.zeros((segments, 3))
     v = np.vstack([rim, centre])
-    uv = np.vstack([np.stack([np.ones_like(phi), phi / (2 * np.pi)], axis=1),
-                    np.stack([np.zeros(segments), (phi[:-1] + phi[1:]) / (4 * np.pi)], axis=1)])
+    uv = np.vstack(
+        [
+            np.stack([np.ones_like(phi), phi / (2 * np.pi)], axis=1),
+            np.stack([np.zeros(segments), (phi[:-1] + phi[1:]) / (4 * np.pi)], axis=1),
+        ]
+    )
     k = np.arange(segments)
     f = np.stack([segments + 1 + k, k, k + 1], axis=1)
     return v, f, uv
@@ -65,8 +69,12 @@ def cylinder(segments: int = 128):
     bottom = np.hstack([ring, np.zeros((segments + 1, 1))])
     top = np.hstack([ring, np.ones((segments + 1, 1))])
     v = np.vstack([bottom, top])
-    uv = np.vstack([np.stack([phi / (2 * np.pi), np.zeros_like(phi)], 1),
-                    np.stack([phi / (2 * np.pi), np.ones_like(phi)], 1)])
+    uv = np.vstack(
+        [
+            np.stack([phi / (2 * np.pi), np.zeros_like(phi)], 1),
+            np.stack([phi / (2 * np.pi), np.ones_like(phi)], 1),
+        ]
+    )
     k = np.arange(segments)
     t = segments + 1
     f = np.vstack([np.stack([k, k + 1, t + k + 1], 1), np.stack([k, t + k + 1, t + k], 1)])

@@ -181,8 +181,12 @@ class _TubeSurface:
             return P
         speed = np.linalg.norm(C1, axis=-1, keepdims=True)
         # t' = (C'' - (C''.t) t) / |C'|; rotation-minimising: r' = -(r.t') t (+ twist term)
-        dt = np.divide(C2 - np.sum(C2 * t, axis=-1, keepdims=True) * t, speed,
-                       out=np.zeros_like(C2), where=speed > 0)
+        dt = np.divide(
+            C2 - np.sum(C2 * t, axis=-1, keepdims=True) * t,
+            speed,
+            out=np.zeros_like(C2),
+            where=speed > 0,
+        )
         dr = -np.sum(r * dt, axis=-1, keepdims=True) * t + self.omega * b
         db = -np.sum(b * dt, axis=-1, keepdims=True) * t - self.omega * r
         P_theta = R * (-sin * r + cos * b)
@@ -190,8 +194,15 @@ class _TubeSurface:
         return P, P_theta, P_s
 
 
-def sweep(path_ctrl, kind: str = "bezier", k: int | None = None, knots=None, radius: float = 1.0,
-          tolerance: float = 1e-3, caps: bool = False) -> Mesh:
+def sweep(
+    path_ctrl,
+    kind: str = "bezier",
+    k: int | None = None,
+    knots=None,
+    radius: float = 1.0,
+    tolerance: float = 1e-3,
+    caps: bool = False,
+) -> Mesh:
     """Tube of constant ``radius`` along a 3-D path, framed without twist.
 
     Parameters
@@ -245,8 +256,9 @@ def sweep(path_ctrl, kind: str = "bezier", k: int | None = None, knots=None, rad
     closed = np.linalg.norm(x[-1] - x[0]) <= SNAP * scale and np.dot(t[-1], t[0]) > 1.0 - 1e-12
     omega = 0.0
     if closed:
-        mismatch = math.atan2(float(np.dot(np.cross(r[-1], r[0]), t[0])),
-                              float(np.dot(r[-1], r[0])))
+        mismatch = math.atan2(
+            float(np.dot(np.cross(r[-1], r[0]), t[0])), float(np.dot(r[-1], r[0]))
+        )
         omega = mismatch / (hi - lo)
     tube = _TubeSurface(path, radius, samples, x, t, r, omega, speed_floor)
 

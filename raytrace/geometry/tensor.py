@@ -63,20 +63,26 @@ class TensorSurface:
 
     def creases(self) -> tuple[np.ndarray, np.ndarray]:
         """Inner knot values of multiplicity >= k - 1, where the surface may be only C0."""
-        return (curves.crease_knots(self.knots_u, self.ku, *self.u_range),
-                curves.crease_knots(self.knots_v, self.kv, *self.v_range))
+        return (
+            curves.crease_knots(self.knots_u, self.ku, *self.u_range),
+            curves.crease_knots(self.knots_v, self.kv, *self.v_range),
+        )
 
     def breaks(self) -> tuple[np.ndarray, np.ndarray]:
         """Distinct knot values inside the valid ranges (the polynomial pieces' edges)."""
-        return (curves.knot_breaks(self.knots_u, *self.u_range),
-                curves.knot_breaks(self.knots_v, *self.v_range))
+        return (
+            curves.knot_breaks(self.knots_u, *self.u_range),
+            curves.knot_breaks(self.knots_v, *self.v_range),
+        )
 
     def evaluate(self, u, v, derivs: bool = False):
         """Points ``(m, 3)`` (and ``dP/du``, ``dP/dv`` ``(m, 3)``) at ``u, v`` ``(m,)``."""
         u = np.asarray(u, dtype=np.float64).ravel()
         v = np.asarray(v, dtype=np.float64).ravel()
-        outs = [self._evaluate_block(u[s : s + _EVAL_BLOCK], v[s : s + _EVAL_BLOCK], derivs)
-                for s in range(0, max(u.size, 1), _EVAL_BLOCK)]
+        outs = [
+            self._evaluate_block(u[s : s + _EVAL_BLOCK], v[s : s + _EVAL_BLOCK], derivs)
+            for s in range(0, max(u.size, 1), _EVAL_BLOCK)
+        ]
         if not derivs:
             return np.concatenate(outs, axis=0)
         return tuple(np.concatenate([o[c] for o in outs], axis=0) for c in range(3))
@@ -201,8 +207,9 @@ def tensor_mesh(surface: TensorSurface, tol_in: float, scale: float) -> Mesh:
     return weld(grid_mesh(surface, u_lines, v_lines, scale), scale)
 
 
-def bspline_surface(ctrl, ku: int, kv: int, knots_u=None, knots_v=None, weights=None,
-                    tolerance: float = 1e-3) -> Mesh:
+def bspline_surface(
+    ctrl, ku: int, kv: int, knots_u=None, knots_v=None, weights=None, tolerance: float = 1e-3
+) -> Mesh:
     """Tessellate a tensor-product B-spline (NURBS with ``weights``) surface.
 
     Parameters
@@ -246,4 +253,3 @@ def bspline_surface(ctrl, ku: int, kv: int, knots_u=None, knots_v=None, weights=
         if not np.all(np.isfinite(W)) or np.any(W <= 0):
             raise ValueError("NURBS weights must be finite and strictly positive")
     return tensor_mesh(TensorSurface(C, ku, kv, tu, tv, W), tolerance, scale_of(C))
-

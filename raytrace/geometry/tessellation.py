@@ -92,9 +92,7 @@ def check_tolerance(tolerance: float, scale: float) -> float:
     on a model of size ``scale`` (at least ``1e-9 scale``)."""
     tol = float(tolerance)
     if not (np.isfinite(tol) and tol > 0.0):
-        raise ValueError(
-            f"tolerance must be a positive number of world units, got {tolerance!r}"
-        )
+        raise ValueError(f"tolerance must be a positive number of world units, got {tolerance!r}")
     if tol < _MIN_RELATIVE_TOLERANCE * scale:
         raise ValueError(
             f"tolerance {tol} is below what float64 can resolve on a model of size "
@@ -169,8 +167,10 @@ def _point_triangle_distance(p, a, b, c):
     wb = np.divide(_dot(np.cross(ap, c - a), n), nn, out=np.full_like(nn, -1.0), where=nn > 0)
     inside = (wb >= 0) & (wc >= 0) & (wb + wc <= 1)
     plane = np.abs(np.divide(_dot(ap, n), np.sqrt(nn), out=np.zeros_like(nn), where=nn > 0))
-    edges = np.minimum(np.minimum(_segment_distance(p, a, b), _segment_distance(p, b, c)),
-                       _segment_distance(p, c, a))
+    edges = np.minimum(
+        np.minimum(_segment_distance(p, a, b), _segment_distance(p, b, c)),
+        _segment_distance(p, c, a),
+    )
     return np.where(inside, plane, edges)
 
 
@@ -194,8 +194,9 @@ def _cell_errors(surface, u_lines, v_lines, threshold: float = 0.0) -> np.ndarra
         s, t = w[1] + w[2], w[2] + w[3]
         S = _grid_points(surface, u0 + s * du, v0 + t * dv)
         samples.append(S)
-        err[q] = np.min([_point_triangle_distance(S, *(corners[i] for i in tri))
-                         for tri in tris], axis=0)
+        err[q] = np.min(
+            [_point_triangle_distance(S, *(corners[i] for i in tri)) for tri in tris], axis=0
+        )
     q, i, j = np.nonzero(err > threshold)
     if q.size:
         cu, cv = corners.shape[1:3]
@@ -350,7 +351,7 @@ def grid_mesh(surface, u_lines, v_lines, scale: float) -> list[Mesh]:
     meshes = []
     for ui in _blocks(u_lines, cu):
         for vi in _blocks(v_lines, cv):
-            ul, vl = u_lines[ui[0]: ui[1] + 1], v_lines[vi[0]: vi[1] + 1]
+            ul, vl = u_lines[ui[0] : ui[1] + 1], v_lines[vi[0] : vi[1] + 1]
             ud = _inset(ul, ui, u_lines.size, _CREASE_STEP * (u1 - u0))
             vd = _inset(vl, vi, v_lines.size, _CREASE_STEP * (v1 - v0))
             meshes.append(_block_mesh(surface, ul, vl, ud, vd, scale))
@@ -402,8 +403,11 @@ def _nearby_normals(surface, u, v, scale) -> np.ndarray:
     for step in _NORMAL_NUDGES:
         if not todo.any():
             break
-        _, Pu, Pv = surface.evaluate(u[todo] + su[todo] * step * (u1 - u0),
-                                     v[todo] + sv[todo] * step * (v1 - v0), derivs=True)
+        _, Pu, Pv = surface.evaluate(
+            u[todo] + su[todo] * step * (u1 - u0),
+            v[todo] + sv[todo] * step * (v1 - v0),
+            derivs=True,
+        )
         n, length = normalise_rows(np.cross(Pu, Pv))
         good = length > _DEGENERATE_NORMAL * scale * scale
         where = np.nonzero(todo)[0]
@@ -441,4 +445,3 @@ def scale_of(points: np.ndarray) -> float:
     """Size of a model: the diagonal of the bounding box of ``points`` (``(..., 3)``)."""
     pts = points.reshape(-1, 3)
     return max(float(np.linalg.norm(pts.max(axis=0) - pts.min(axis=0))), 1e-300)
-

@@ -27,9 +27,13 @@ class _Poly:
         self.box = (p[:, 0].min(), p[:, 0].max(), p[:, 1].min(), p[:, 1].max())
         # Newell's polygon normal, oriented towards the viewer (+q)
         nxt = np.roll(p, -1, axis=0)
-        n = np.array([np.sum((p[:, 1] - nxt[:, 1]) * (p[:, 2] + nxt[:, 2])),
-                      np.sum((p[:, 2] - nxt[:, 2]) * (p[:, 0] + nxt[:, 0])),
-                      np.sum((p[:, 0] - nxt[:, 0]) * (p[:, 1] + nxt[:, 1]))])
+        n = np.array(
+            [
+                np.sum((p[:, 1] - nxt[:, 1]) * (p[:, 2] + nxt[:, 2])),
+                np.sum((p[:, 2] - nxt[:, 2]) * (p[:, 0] + nxt[:, 0])),
+                np.sum((p[:, 0] - nxt[:, 0]) * (p[:, 1] + nxt[:, 1])),
+            ]
+        )
         if n[2] < 0:
             n = -n
         ln = np.linalg.norm(n)
@@ -84,7 +88,7 @@ def _split(P, n, d, eps):
             t = sa / (sa - sb)
             v = A + t * (Bv - A)
             wa, wb = (1 - t) * A[V_W], t * Bv[V_W]
-            v[V_OB:V_OB + 3] = (wa * A[V_OB:V_OB + 3] + wb * Bv[V_OB:V_OB + 3]) / (wa + wb)
+            v[V_OB : V_OB + 3] = (wa * A[V_OB : V_OB + 3] + wb * Bv[V_OB : V_OB + 3]) / (wa + wb)
             front.append(v)
             back.append(v.copy())
     return [np.array(x) for x in (front, back) if len(x) >= 3]
@@ -96,7 +100,8 @@ def _straddles(P, S):
 
 
 def painter_order(tri, src, width, height, stats):
-    """Depth sort with Newell, Newell & Sancha's tests; returns (tri, src) in painting order (far first).
+    """Depth sort with Newell, Newell & Sancha's tests; returns (tri, src) in painting order
+    (far first).
 
     Polygons live in screen space (X, Y raster, depth q rescaled to the image size):
     the projection maps planes to planes, so each stays planar with the viewer at q = +inf.
@@ -148,16 +153,26 @@ def painter_order(tri, src, width, height, stats):
         if k > head:
             sl = slice(head, k)
             b = P_box[sl]
-            m = alive[sl] & ~((b[:, 1] <= S.box[0]) | (b[:, 0] >= S.box[1])
-                              | (b[:, 3] <= S.box[2]) | (b[:, 2] >= S.box[3]))
-            cands.extend(int(order[head + i]) for i in np.nonzero(m)[0] if int(order[head + i]) != sid)
+            m = alive[sl] & ~(
+                (b[:, 1] <= S.box[0])
+                | (b[:, 0] >= S.box[1])
+                | (b[:, 3] <= S.box[2])
+                | (b[:, 2] >= S.box[3])
+            )
+            cands.extend(
+                int(order[head + i]) for i in np.nonzero(m)[0] if int(order[head + i]) != sid
+            )
         conflict = -1
         for c in cands:
             P = polys[c]
-            if P.qmin >= S.qmax - S.eps:                          # no depth overlap
+            if P.qmin >= S.qmax - S.eps:  # no depth overlap
                 continue
-            if (P.box[1] <= S.box[0] or P.box[0] >= S.box[1]
-                    or P.box[3] <= S.box[2] or P.box[2] >= S.box[3]):   # test 1
+            if (
+                P.box[1] <= S.box[0]
+                or P.box[0] >= S.box[1]
+                or P.box[3] <= S.box[2]
+                or P.box[2] >= S.box[3]
+            ):  # test 1
                 continue
             if _behind(S, P) or _in_front(P, S) or not _overlap_2d(S, P):  # tests 2, 3, 4
                 continue
@@ -216,7 +231,4 @@ def painter_order(tri, src, width, height, stats):
             tris.append(np.stack([v[0], v[k], v[k + 1]]))
             srcs.append(P.src)
     stats["painted_polygons"] = len(out)
-    return (np.asarray(tris, np.float64).reshape(-1, 3, VERTEX_WORDS),
-            np.asarray(srcs, np.int64))
-
-
+    return (np.asarray(tris, np.float64).reshape(-1, 3, VERTEX_WORDS), np.asarray(srcs, np.int64))

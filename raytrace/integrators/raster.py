@@ -1,7 +1,8 @@
 """Raster preview engine: projection, scan conversion, z-buffer or painter's algorithm.
 
 ``raytrace render SCENE.toml --engine raster [--visibility zbuffer|painter]`` renders the
-scene the ray tracer renders, by the course's raster pipeline (docs/course-notes.md), into the same film
+scene the ray tracer renders, by the course's raster pipeline (docs/course-notes.md), into the
+same film
 (:data:`raytrace.film.CHANNEL_NAMES`), so the same EXR/PNG writer works.
 
 Pipeline
@@ -10,7 +11,8 @@ Pipeline
    the tracer) are tessellated here into a UV sphere of ``SPHERE_SEGMENTS`` (128 x 64:
    chord error ``r (1 - cos(pi / 128)) = 3e-4 r``), shaded with the exact normal
    ``(p - c) / r`` at the interpolated point.
-2. **Back faces** (docs/course-notes.md, "Visible surfaces"): the object-space test ``V . N > 0`` (V the
+2. **Back faces** (docs/course-notes.md, "Visible surfaces"): the object-space test
+   ``V . N > 0`` (V the
    viewing direction, eye to vertex; the parallel cameras' ray direction) drops the
    triangles of objects with ``cull_backfaces`` before scan conversion; after projection
    ``C <= 0`` (the z component of the projected polygon's normal, view-plane axes)
@@ -38,7 +40,8 @@ Pipeline
 6. **Visibility**: ``zbuffer`` keeps ``z > depth(x, y)``.  ``painter`` orders polygons
    (see :func:`painter_order`) and paints them back to front without a depth test.
 7. **Shading**: ambient + direct diffuse + Phong from the tracer's BRDF
-   (:func:`raytrace.shading.lights.direct_light`, the tracer's sum), every light unshadowed; no reflection,
+   (:func:`raytrace.shading.lights.direct_light`, the tracer's sum), every light unshadowed;
+   no reflection,
    no refraction.  ``flat``: the face normal; ``phong``: interpolated vertex normals,
    renormalised (docs/course-notes.md, "Shading"); ``gouraud``: the model is
    evaluated at the triangle's vertices (per face corner, vertex normal, view direction
@@ -70,14 +73,45 @@ from ..errors import UserError
 from ..film import F_A, F_ALBEDO, F_N, F_RGB, F_Z, N_CHANNELS, RenderResult, film_aovs
 from ..scene import Scene, load_scene
 from ..scene.settings import with_settings
-from ..shading.layout import (LIGHT_WORDS, M_FLAGS, M_KA, M_KD, M_KS, M_N, MF_CHECKER,
-                              MF_DIELECTRIC, MF_KA_IS_KD, MF_TWOSIDED, OF_CULL, OF_GOURAUD,
-                              OF_PHONG, OF_SPHERE, pack_lights, pack_materials, pack_objects)
+from ..shading.layout import (
+    LIGHT_WORDS,
+    M_FLAGS,
+    M_KA,
+    M_KD,
+    M_KS,
+    M_N,
+    MF_CHECKER,
+    MF_DIELECTRIC,
+    MF_KA_IS_KD,
+    MF_TWOSIDED,
+    OF_CULL,
+    OF_GOURAUD,
+    OF_PHONG,
+    OF_SPHERE,
+    pack_lights,
+    pack_materials,
+    pack_objects,
+)
 from ..shading.lights import direct_light
 from ..shading.texture import checker, surface_uv
 from .painter import painter_order
-from .screen import (CAMV_WORDS, CV_BACK, CV_DIR, CV_DIST, CV_EYE, CV_LEN, CV_LOOK, CV_PERSP,
-                     V_OB, V_Q, V_SB, V_W, V_X, V_Y, VERTEX_WORDS)
+from .screen import (
+    CAMV_WORDS,
+    CV_BACK,
+    CV_DIR,
+    CV_DIST,
+    CV_EYE,
+    CV_LEN,
+    CV_LOOK,
+    CV_PERSP,
+    V_OB,
+    V_Q,
+    V_SB,
+    V_W,
+    V_X,
+    V_Y,
+    VERTEX_WORDS,
+)
 
 #: UV-sphere resolution (longitude, latitude segments) for exact spheres.
 SPHERE_SEGMENTS = (128, 64)
@@ -86,13 +120,17 @@ SPHERE_SEGMENTS = (128, 64)
 NEAR_CLIP = 1e-6
 #: Rows per parallel band of the scan converter (threads own disjoint bands).
 BAND_ROWS = 8
+
+
 # ------------------------------------------------------------------ geometry
 def uv_sphere(center, radius, n_lon: int, n_lat: int):
     """(V (n, 3), F (m, 3) int64, N (n, 3)) of a UV sphere, faces wound outward."""
     theta = np.linspace(0.0, np.pi, n_lat + 1)[1:-1]
     phi = np.linspace(0.0, 2 * np.pi, n_lon, endpoint=False)
     th, ph = np.meshgrid(theta, phi, indexing="ij")
-    ring = np.stack([np.sin(th) * np.cos(ph), np.sin(th) * np.sin(ph), np.cos(th)], -1).reshape(-1, 3)
+    ring = np.stack([np.sin(th) * np.cos(ph), np.sin(th) * np.sin(ph), np.cos(th)], -1).reshape(
+        -1, 3
+    )
     n = np.vstack([[0, 0, 1.0], ring, [0, 0, -1.0]])
     north, south = 0, len(n) - 1
     idx = lambda i, j: 1 + i * n_lon + (j % n_lon)  # noqa: E731
@@ -117,7 +155,7 @@ class RasterGeometry:
         n_obj = len(scene.objects)
         face_obj = np.full(len(g.faces), -1, np.int64)
         for i, md in g.meshes.items():
-            face_obj[g.face0[i]:g.face0[i] + len(md.faces)] = i
+            face_obj[g.face0[i] : g.face0[i] + len(md.faces)] = i
         fo.append(face_obj)
         nv = len(g.vertices)
         for i in range(n_obj):
@@ -133,19 +171,22 @@ class RasterGeometry:
         self.faces = np.concatenate(fs).astype(np.int64).reshape(-1, 3)
         self.face_obj = np.concatenate(fo).astype(np.int64)
         uvs = np.zeros((len(self.vertices), 2))
-        uvs[:len(g.uvs)] = g.uvs
+        uvs[: len(g.uvs)] = g.uvs
         self.uvs = uvs
         p0, p1, p2 = (self.vertices[self.faces[:, k]] for k in range(3))
         fn = np.cross(p1 - p0, p2 - p0)
         ln = np.linalg.norm(fn, axis=1, keepdims=True)
-        self.face_normals = np.divide(fn, ln, out=np.tile([0.0, 0.0, 1.0], (len(fn), 1)), where=ln > 0)
+        self.face_normals = np.divide(
+            fn, ln, out=np.tile([0.0, 0.0, 1.0], (len(fn), 1)), where=ln > 0
+        )
         self.geometry = g
 
 
 # ------------------------------------------------------------------ shading kernels
 @njit(cache=True, parallel=True, error_model="numpy")
-def _gouraud_corners(faces, face_obj, oflags, omat, mats, verts, vnormals, fnormals, lights,
-                     camv, out):
+def _gouraud_corners(
+    faces, face_obj, oflags, omat, mats, verts, vnormals, fnormals, lights, camv, out
+):
     """out (nf, 3, 6): per face corner, the unshadowed (D rgb, S rgb) of Gouraud faces.
 
     Vertex normal, view direction vertex-to-eye (parallel: against the rays); a back face of
@@ -160,7 +201,11 @@ def _gouraud_corners(faces, face_obj, oflags, omat, mats, verts, vnormals, fnorm
         gx, gy, gz = fnormals[fi, 0], fnormals[fi, 1], fnormals[fi, 2]
         v0 = faces[fi, 0]
         if camv[CV_PERSP] > 0.0:
-            vx, vy, vz = verts[v0, 0] - camv[CV_EYE], verts[v0, 1] - camv[CV_EYE + 1], verts[v0, 2] - camv[CV_EYE + 2]
+            vx, vy, vz = (
+                verts[v0, 0] - camv[CV_EYE],
+                verts[v0, 1] - camv[CV_EYE + 1],
+                verts[v0, 2] - camv[CV_EYE + 2],
+            )
         else:
             vx, vy, vz = camv[CV_DIR], camv[CV_DIR + 1], camv[CV_DIR + 2]
         sgn = 1.0
@@ -178,20 +223,62 @@ def _gouraud_corners(faces, face_obj, oflags, omat, mats, verts, vnormals, fnorm
             else:
                 wx, wy, wz = -camv[CV_DIR], -camv[CV_DIR + 1], -camv[CV_DIR + 2]
             dr, dg, db, sr, sg, sb, _ = direct_light(
-                lights, 0, None, px, py, pz, sgn * vnormals[vi, 0], sgn * vnormals[vi, 1],
-                sgn * vnormals[vi, 2], gx, gy, gz, wx, wy, wz, mats[m, M_N], has_spec)
+                lights,
+                0,
+                None,
+                px,
+                py,
+                pz,
+                sgn * vnormals[vi, 0],
+                sgn * vnormals[vi, 1],
+                sgn * vnormals[vi, 2],
+                gx,
+                gy,
+                gz,
+                wx,
+                wy,
+                wz,
+                mats[m, M_N],
+                has_spec,
+            )
             out[fi, c, 0], out[fi, c, 1], out[fi, c, 2] = dr, dg, db
             out[fi, c, 3], out[fi, c, 4], out[fi, c, 5] = sr, sg, sb
 
 
 @njit(cache=True, inline="always", error_model="numpy")
-def _shade(film, objid, j, i, t, s1, s2, tri, src, faces, verts, vnormals, fnormals, face_obj,
-           oflags, omat, sph, mats, lights, amb, gcorner, face0, uvmode, uvs, spheres, camv):
+def _shade(
+    film,
+    objid,
+    j,
+    i,
+    t,
+    s1,
+    s2,
+    tri,
+    src,
+    faces,
+    verts,
+    vnormals,
+    fnormals,
+    face_obj,
+    oflags,
+    omat,
+    sph,
+    mats,
+    lights,
+    amb,
+    gcorner,
+    face0,
+    uvmode,
+    uvs,
+    spheres,
+    camv,
+):
     """Shade pixel (i, j) seen on raster triangle t at screen-space weights (s0, s1, s2)."""
     s0 = 1.0 - s1 - s2
     a0, a1, a2 = s0 * tri[t, 0, V_W], s1 * tri[t, 1, V_W], s2 * tri[t, 2, V_W]
     inv = 1.0 / (a0 + a1 + a2)
-    a0, a1, a2 = a0 * inv, a1 * inv, a2 * inv          # perspective-correct weights
+    a0, a1, a2 = a0 * inv, a1 * inv, a2 * inv  # perspective-correct weights
     b0 = a0 * tri[t, 0, V_OB] + a1 * tri[t, 1, V_OB] + a2 * tri[t, 2, V_OB]
     b1 = a0 * tri[t, 0, V_OB + 1] + a1 * tri[t, 1, V_OB + 1] + a2 * tri[t, 2, V_OB + 1]
     b2 = a0 * tri[t, 0, V_OB + 2] + a1 * tri[t, 1, V_OB + 2] + a2 * tri[t, 2, V_OB + 2]
@@ -225,8 +312,11 @@ def _shade(film, objid, j, i, t, s1, s2, tri, src, faces, verts, vnormals, fnorm
         dx, dy, dz = dx / z, dy / z, dz / z
     else:
         dx, dy, dz = camv[CV_DIR], camv[CV_DIR + 1], camv[CV_DIR + 2]
-        zv = ((px - camv[CV_LOOK]) * camv[CV_BACK] + (py - camv[CV_LOOK + 1]) * camv[CV_BACK + 1]
-              + (pz - camv[CV_LOOK + 2]) * camv[CV_BACK + 2])
+        zv = (
+            (px - camv[CV_LOOK]) * camv[CV_BACK]
+            + (py - camv[CV_LOOK + 1]) * camv[CV_BACK + 1]
+            + (pz - camv[CV_LOOK + 2]) * camv[CV_BACK + 2]
+        )
         z = (camv[CV_DIST] - zv) * camv[CV_LEN]
     objid[j, i] = o
     film[j, i, F_A] = 1.0
@@ -247,8 +337,9 @@ def _shade(film, objid, j, i, t, s1, s2, tri, src, faces, verts, vnormals, fnorm
         gx, gy, gz = -gx, -gy, -gz
     film[j, i, F_N], film[j, i, F_N + 1], film[j, i, F_N + 2] = nx, ny, nz
     if mflags & MF_CHECKER:
-        uu, vv = surface_uv(o, src - face0[o], b1, b2, nx, ny, nz, face0, uvmode, uvs, faces,
-                            spheres)
+        uu, vv = surface_uv(
+            o, src - face0[o], b1, b2, nx, ny, nz, face0, uvmode, uvs, faces, spheres
+        )
         kdr, kdg, kdb = checker(mats, m, uu, vv)
     else:
         kdr, kdg, kdb = mats[m, M_KD], mats[m, M_KD + 1], mats[m, M_KD + 2]
@@ -275,9 +366,25 @@ def _shade(film, objid, j, i, t, s1, s2, tri, src, faces, verts, vnormals, fnorm
             g += kdg * L[1] + ksg * L[4]
             b += kdb * L[2] + ksb * L[5]
         else:
-            dr, dg, db, sr, sg, sb, _ = direct_light(lights, 0, None, px, py, pz, nx, ny, nz,
-                                                     gx, gy, gz, -dx, -dy, -dz, mats[m, M_N],
-                                                     has_spec)
+            dr, dg, db, sr, sg, sb, _ = direct_light(
+                lights,
+                0,
+                None,
+                px,
+                py,
+                pz,
+                nx,
+                ny,
+                nz,
+                gx,
+                gy,
+                gz,
+                -dx,
+                -dy,
+                -dz,
+                mats[m, M_N],
+                has_spec,
+            )
             r += kdr * dr + ksr * sr
             g += kdg * dg + ksg * sg
             b += kdb * db + ksb * sb
@@ -291,9 +398,33 @@ def _edge_x(xa, ya, xb, yb, yc):
 
 
 @njit(cache=True, parallel=True, error_model="numpy")
-def _scan_convert(tri, tri_src, width, height, use_depth, faces, verts, vnormals, fnormals,
-                  face_obj, oflags, omat, sph, mats, lights, amb, gcorner, face0, uvmode, uvs,
-                  spheres, camv, film, zbuf, objid):
+def _scan_convert(
+    tri,
+    tri_src,
+    width,
+    height,
+    use_depth,
+    faces,
+    verts,
+    vnormals,
+    fnormals,
+    face_obj,
+    oflags,
+    omat,
+    sph,
+    mats,
+    lights,
+    amb,
+    gcorner,
+    face0,
+    uvmode,
+    uvs,
+    spheres,
+    camv,
+    film,
+    zbuf,
+    objid,
+):
     """Scan-convert raster triangles ``tri`` (n, 3, VERTEX_WORDS) in order into ``film``.
 
     use_depth: z-buffer test ``z > zbuf``; otherwise paint over (painter's).  Threads own
@@ -320,7 +451,7 @@ def _scan_convert(tri, tri_src, width, height, use_depth, faces, verts, vnormals
             if C == 0.0:
                 continue
             dzdx = -A / C
-            ds1x = (Y2 - Y0) / C     # d(s1)/dx, d(s2)/dx: barycentric steps along a scan line
+            ds1x = (Y2 - Y0) / C  # d(s1)/dx, d(s2)/dx: barycentric steps along a scan line
             ds2x = -(Y1 - Y0) / C
             # vertices sorted by (y, x): top, middle, bottom (canonical edge parametrisation)
             ta, tb, tc = 0, 1, 2
@@ -348,9 +479,9 @@ def _scan_convert(tri, tri_src, width, height, use_depth, faces, verts, vnormals
                     xl, xr, left, slope = x_long, x_short, 2, (xc_ - xa) / (yc_ - ya)
                 else:
                     xl, xr, left, slope = x_short, x_long, short_id, slope_short
-                if left != prev_left:   # a new left edge: depth from the plane
+                if left != prev_left:  # a new left edge: depth from the plane
                     zl = q0 - (A * (xl - X0) + B * (yc - Y0)) / C
-                else:                   # down the edge: z' = z - (A dx/dy + B) / C
+                else:  # down the edge: z' = z - (A dx/dy + B) / C
                     zl = zl - (A * slope + B) / C
                 prev_left = left
                 if1 = min(float(width), math.ceil(xr - 0.5))
@@ -365,10 +496,35 @@ def _scan_convert(tri, tri_src, width, height, use_depth, faces, verts, vnormals
                 for i in range(i0, int(if1)):
                     if (not use_depth) or z > zbuf[j, i]:
                         zbuf[j, i] = z
-                        _shade(film, objid, j, i, t, s1, s2, tri, tri_src[t], faces, verts,
-                               vnormals, fnormals, face_obj, oflags, omat, sph, mats, lights,
-                               amb, gcorner, face0, uvmode, uvs, spheres, camv)
-                    z += dzdx           # along the scan line: z' = z - A / C
+                        _shade(
+                            film,
+                            objid,
+                            j,
+                            i,
+                            t,
+                            s1,
+                            s2,
+                            tri,
+                            tri_src[t],
+                            faces,
+                            verts,
+                            vnormals,
+                            fnormals,
+                            face_obj,
+                            oflags,
+                            omat,
+                            sph,
+                            mats,
+                            lights,
+                            amb,
+                            gcorner,
+                            face0,
+                            uvmode,
+                            uvs,
+                            spheres,
+                            camv,
+                        )
+                    z += dzdx  # along the scan line: z' = z - A / C
                     s1 += ds1x
                     s2 += ds2x
 
@@ -379,14 +535,14 @@ def _pack_camera(cam) -> np.ndarray:
     back = -np.asarray(cam.forward, float)
     if cam.type == "perspective":
         camv[CV_PERSP] = 1.0
-        camv[CV_EYE:CV_EYE + 3] = cam.position + cam.z_prp * back
+        camv[CV_EYE : CV_EYE + 3] = cam.position + cam.z_prp * back
     else:
         l1, phi = cam.l1, np.radians(cam.phi)
         d = l1 * np.cos(phi) * cam.right + l1 * np.sin(phi) * cam.true_up - back
         camv[CV_LEN] = np.linalg.norm(d)
-        camv[CV_DIR:CV_DIR + 3] = d / camv[CV_LEN]
-    camv[CV_BACK:CV_BACK + 3] = back
-    camv[CV_LOOK:CV_LOOK + 3] = cam.look_at
+        camv[CV_DIR : CV_DIR + 3] = d / camv[CV_LEN]
+    camv[CV_BACK : CV_BACK + 3] = back
+    camv[CV_LOOK : CV_LOOK + 3] = cam.look_at
     camv[CV_DIST] = cam.distance
     return camv
 
@@ -419,9 +575,9 @@ def raster_triangles(scene: Scene, rg: RasterGeometry, oflags, stats):
     camv = _pack_camera(cam)
     # -- object-space back-face test V . N > 0 (before scan conversion)
     if persp:
-        vdir = V[F[:, 0]] - camv[CV_EYE:CV_EYE + 3]
+        vdir = V[F[:, 0]] - camv[CV_EYE : CV_EYE + 3]
     else:
-        vdir = np.broadcast_to(camv[CV_DIR:CV_DIR + 3], (len(F), 3))
+        vdir = np.broadcast_to(camv[CV_DIR : CV_DIR + 3], (len(F), 3))
     back = np.einsum("ij,ij->i", vdir, rg.face_normals) > 0.0
     cull = (oflags[rg.face_obj] & OF_CULL) != 0
     keep = ~(back & cull)
@@ -429,7 +585,7 @@ def raster_triangles(scene: Scene, rg: RasterGeometry, oflags, stats):
     stats["culled"] = int(np.count_nonzero(~keep))
     # -- clipping against the near plane / the ray-origin plane
     zc = (cam.z_prp - NEAR_CLIP) if persp else cam.distance * (1 + 1e-12) + 1e-12
-    zf = vh[F, 2]                                    # (nf, 3)
+    zf = vh[F, 2]  # (nf, 3)
     inside = (zf < zc).all(axis=1)
     outside = (zf >= zc).all(axis=1)
     full = np.nonzero(keep & inside)[0]
@@ -443,8 +599,12 @@ def raster_triangles(scene: Scene, rg: RasterGeometry, oflags, stats):
         for k in range(1, len(Q) - 1):
             extra_v.append(np.stack([Q[0], Q[k], Q[k + 1]]))
             extra_src.append(f)
-    tv = np.concatenate([np.concatenate([vh[F[full], :3], np.broadcast_to(eye3, (len(full), 3, 3))], axis=2),
-                         np.asarray(extra_v).reshape(-1, 3, 6)])
+    tv = np.concatenate(
+        [
+            np.concatenate([vh[F[full], :3], np.broadcast_to(eye3, (len(full), 3, 3))], axis=2),
+            np.asarray(extra_v).reshape(-1, 3, 6),
+        ]
+    )
     src = np.concatenate([full, np.asarray(extra_src, np.int64)]).astype(np.int64)
     # -- projection (the notes' matrices) and viewport mapping
     pts = tv[:, :, :3].reshape(-1, 3)
@@ -456,13 +616,13 @@ def raster_triangles(scene: Scene, rg: RasterGeometry, oflags, stats):
     tri[:, :, V_X] = rc[:, 0].reshape(-1, 3)
     tri[:, :, V_Y] = rc[:, 1].reshape(-1, 3)
     if persp:
-        tri[:, :, V_Q] = (1.0 / h).reshape(-1, 3)   # 1/h: linear in screen space, larger nearer
+        tri[:, :, V_Q] = (1.0 / h).reshape(-1, 3)  # 1/h: linear in screen space, larger nearer
         tri[:, :, V_W] = tri[:, :, V_Q]
     else:
         tri[:, :, V_Q] = pts[:, 2].reshape(-1, 3)
         tri[:, :, V_W] = 1.0
-    tri[:, :, V_OB:V_OB + 3] = tv[:, :, 3:6]
-    tri[:, :, V_SB:V_SB + 3] = tv[:, :, 3:6]
+    tri[:, :, V_OB : V_OB + 3] = tv[:, :, 3:6]
+    tri[:, :, V_SB : V_SB + 3] = tv[:, :, 3:6]
     # -- C <= 0 after projection (view-plane axes; raster y points down, hence the sign)
     ex1 = tri[:, 1, :2] - tri[:, 0, :2]
     ex2 = tri[:, 2, :2] - tri[:, 0, :2]
@@ -473,8 +633,13 @@ def raster_triangles(scene: Scene, rg: RasterGeometry, oflags, stats):
 
 
 # ------------------------------------------------------------------ public entry point
-def render_raster(scene, width: int | None = None, height: int | None = None,
-                  visibility: str = "zbuffer", progress=None):
+def render_raster(
+    scene,
+    width: int | None = None,
+    height: int | None = None,
+    visibility: str = "zbuffer",
+    progress=None,
+):
     """Render ``scene`` (a :class:`Scene` or a TOML path) by scan conversion.
 
     visibility : ``"zbuffer"`` or ``"painter"``.  Returns a
@@ -511,14 +676,25 @@ def render_raster(scene, width: int | None = None, height: int | None = None,
     t2 = time.perf_counter()
     gcorner = np.zeros((max(1, len(rg.faces)), 3, 6))
     if any(o.shading == "gouraud" for o in scene.objects):
-        _gouraud_corners(rg.faces, rg.face_obj, oflags, omat, mats, rg.vertices, rg.normals,
-                         rg.face_normals, lights, camv, gcorner)
+        _gouraud_corners(
+            rg.faces,
+            rg.face_obj,
+            oflags,
+            omat,
+            mats,
+            rg.vertices,
+            rg.normals,
+            rg.face_normals,
+            lights,
+            camv,
+            gcorner,
+        )
     film = np.zeros((H, Wd, N_CHANNELS), np.float32)
     persp = scene.camera.type == "perspective"
     zbuf = np.full((H, Wd), 0.0 if persp else -np.inf)
     objid = np.full((H, Wd), -1, np.int64)
     bgc = np.asarray(rs.background, np.float32)
-    film[..., F_RGB:F_RGB + 3] = bgc
+    film[..., F_RGB : F_RGB + 3] = bgc
     g = geometry
     face0 = g.face0 if len(g.face0) else np.zeros(1, np.int64)
     uvmode = g.uvmode if len(g.uvmode) else np.zeros(1, np.int32)
@@ -532,19 +708,56 @@ def render_raster(scene, width: int | None = None, height: int | None = None,
     uvs = rg.uvs if len(rg.uvs) else np.zeros((1, 2))
     tri = np.ascontiguousarray(tri, np.float64).reshape(-1, 3, VERTEX_WORDS)
     src = np.ascontiguousarray(src, np.int64)
-    _scan_convert(tri, src, Wd, H, visibility == "zbuffer", faces, verts, vn, fn, fobj,
-                  oflags, omat, sph, mats, lights, amb, gcorner, face0, uvmode, uvs, spheres,
-                  camv, film, zbuf, objid)
+    _scan_convert(
+        tri,
+        src,
+        Wd,
+        H,
+        visibility == "zbuffer",
+        faces,
+        verts,
+        vn,
+        fn,
+        fobj,
+        oflags,
+        omat,
+        sph,
+        mats,
+        lights,
+        amb,
+        gcorner,
+        face0,
+        uvmode,
+        uvs,
+        spheres,
+        camv,
+        film,
+        zbuf,
+        objid,
+    )
     t3 = time.perf_counter()
     if progress is not None:
         progress(H, H)
     stats["scan_converted"] = int(len(tri))
     aovs = dict(film_aovs(film), object=objid)
-    timings = {"geometry": t0 - t_start, "setup": t1 - t0, "sort": t2 - t1,
-               "trace": t3 - t2, "raster": t3 - t2}
+    timings = {
+        "geometry": t0 - t_start,
+        "setup": t1 - t0,
+        "sort": t2 - t1,
+        "trace": t3 - t2,
+        "raster": t3 - t2,
+    }
     counts = {"camera": 0, "shadow": 0, "reflection": 0, "refraction": 0, "pruned": 0}
-    result = RenderResult(image=film[..., :3], aovs=aovs, film=film, seconds=t3 - t_start,
-                          counts=counts, spp=1, scene=scene, timings=timings,
-                          rays_per_row=np.zeros(H, np.int64),
-                          raster=dict(stats, visibility=visibility))
+    result = RenderResult(
+        image=film[..., :3],
+        aovs=aovs,
+        film=film,
+        seconds=t3 - t_start,
+        counts=counts,
+        spp=1,
+        scene=scene,
+        timings=timings,
+        rays_per_row=np.zeros(H, np.int64),
+        raster=dict(stats, visibility=visibility),
+    )
     return result

@@ -53,9 +53,25 @@ from ..camera import camera_ray
 from ..film import F_A, F_ALBEDO, F_DEPTH, F_N, F_RAYS, F_RGB, F_Z
 from ..geometry import KIND_SPHERE
 from ..shading.brdf import fresnel, refract
-from ..shading.layout import (M_FLAGS, M_INV_IOR, M_IOR, M_KA, M_KD, M_KR, M_KS, M_KT, M_N,
-                              MF_CHECKER, MF_DIELECTRIC, MF_FRESNEL, MF_KA_IS_KD, MF_TWOSIDED,
-                              OF_CULL, OF_GOURAUD, OF_PHONG)
+from ..shading.layout import (
+    M_FLAGS,
+    M_INV_IOR,
+    M_IOR,
+    M_KA,
+    M_KD,
+    M_KR,
+    M_KS,
+    M_KT,
+    M_N,
+    MF_CHECKER,
+    MF_DIELECTRIC,
+    MF_FRESNEL,
+    MF_KA_IS_KD,
+    MF_TWOSIDED,
+    OF_CULL,
+    OF_GOURAUD,
+    OF_PHONG,
+)
 from ..shading.lights import direct_light, ray_offset, visible
 from ..shading.texture import checker, surface_uv
 
@@ -92,7 +108,7 @@ def _variant_flags(variant):
 @njit(cache=True, inline="always", error_model="numpy")
 def _hash(x):
     """splitmix64 finaliser: a well-mixed uint64 from a uint64."""
-    x = (x + np.uint64(0x9E3779B97F4A7C15))
+    x = x + np.uint64(0x9E3779B97F4A7C15)
     x = (x ^ (x >> np.uint64(30))) * np.uint64(0xBF58476D1CE4E5B9)
     x = (x ^ (x >> np.uint64(27))) * np.uint64(0x94D049BB133111EB)
     return x ^ (x >> np.uint64(31))
@@ -110,8 +126,10 @@ def _jitter(key, sample):
     :func:`_pixel_key` is ``key``: the high and low 32 bits of output ``sample`` of the
     SplitMix64 stream started at ``key`` (one hash per sample, not one per dimension)."""
     h = _hash(key + np.uint64(sample) * np.uint64(0x9E3779B97F4A7C15))
-    return ((h >> np.uint64(32)) * (1.0 / 4294967296.0),
-            (h & np.uint64(0xFFFFFFFF)) * (1.0 / 4294967296.0))
+    return (
+        (h >> np.uint64(32)) * (1.0 / 4294967296.0),
+        (h & np.uint64(0xFFFFFFFF)) * (1.0 / 4294967296.0),
+    )
 
 
 @njit(cache=True, inline="always", error_model="numpy")
@@ -129,8 +147,27 @@ def _face(face0, faces, g, prim):
 
 
 @njit(cache=True, inline="always", error_model="numpy")
-def _surface(g, prim, bu, bv, ox, oy, oz, dx, dy, dz, t,
-             kind, face0, oflags, verts, vnormals, faces, fnormals, spheres):
+def _surface(
+    g,
+    prim,
+    bu,
+    bv,
+    ox,
+    oy,
+    oz,
+    dx,
+    dy,
+    dz,
+    t,
+    kind,
+    face0,
+    oflags,
+    verts,
+    vnormals,
+    faces,
+    fnormals,
+    spheres,
+):
     """Hit point, unit geometric normal and unit shading normal of a hit."""
     if kind[g] == KIND_SPHERE:
         cx, cy, cz, r = spheres[g, 0], spheres[g, 1], spheres[g, 2], spheres[g, 3]
@@ -157,8 +194,9 @@ def _surface(g, prim, bu, bv, ox, oy, oz, dx, dy, dz, t,
 
 
 @njit(cache=True, inline="always", error_model="numpy")
-def _closest(scene, f, u, ox, oy, oz, dx, dy, dz, tfar, has_cull,
-             kind, face0, oflags, fnormals, spheres):
+def _closest(
+    scene, f, u, ox, oy, oz, dx, dy, dz, tfar, has_cull, kind, face0, oflags, fnormals, spheres
+):
     """Closest hit, skipping back faces of objects with ``cull_backfaces``.
 
     Returns (geomID, t, prim, u, v); geomID = INVALID_GEOMETRY_ID on a miss.
@@ -185,13 +223,15 @@ def _closest(scene, f, u, ox, oy, oz, dx, dy, dz, tfar, has_cull,
 
 
 @njit(cache=True, inline="always", error_model="numpy")
-def _blocked(scene, f, u, ox, oy, oz, dx, dy, dz, tfar, has_cull,
-             kind, face0, oflags, fnormals, spheres):
+def _blocked(
+    scene, f, u, ox, oy, oz, dx, dy, dz, tfar, has_cull, kind, face0, oflags, fnormals, spheres
+):
     """Shadow test on the segment (0, tfar)."""
     if not has_cull:
         return occluded(scene, f, u, ox, oy, oz, dx, dy, dz, 0.0, tfar)
-    g, _t, _p, _u, _v = _closest(scene, f, u, ox, oy, oz, dx, dy, dz, tfar, has_cull,
-                                 kind, face0, oflags, fnormals, spheres)
+    g, _t, _p, _u, _v = _closest(
+        scene, f, u, ox, oy, oz, dx, dy, dz, tfar, has_cull, kind, face0, oflags, fnormals, spheres
+    )
     return g != INVALID_GEOMETRY_ID
 
 
@@ -203,7 +243,6 @@ def _record(rec, rec_idx, row, ox, oy, oz, dx, dy, dz, tfar, kind):
     rec[i, 3], rec[i, 4], rec[i, 5] = dx, dy, dz
     rec[i, 6], rec[i, 7] = tfar, kind
     rec_idx[row] = i + 1
-
 
 
 # ------------------------------------------------------------------ Gouraud
@@ -218,23 +257,71 @@ def _visible_traced(shadow, variant, ox, oy, oz, dx, dy, dz, tmax):
 
     def impl(shadow, variant, ox, oy, oz, dx, dy, dz, tmax):
         recording, profiling, has_cull = _variant_flags(variant)
-        (scene, f, u, kind, face0, oflags, fnormals, spheres, counts, row, depth, dcounts,
-         rec, rec_idx) = shadow
+        (
+            scene,
+            f,
+            u,
+            kind,
+            face0,
+            oflags,
+            fnormals,
+            spheres,
+            counts,
+            row,
+            depth,
+            dcounts,
+            rec,
+            rec_idx,
+        ) = shadow
         counts[K_SHADOW] += 1
         if profiling:
             dcounts[row, depth, K_SHADOW] += 1
         if recording:
             _record(rec, rec_idx, row, ox, oy, oz, dx, dy, dz, tmax, 3)
-        return not _blocked(scene, f, u, ox, oy, oz, dx, dy, dz, tmax, has_cull,
-                            kind, face0, oflags, fnormals, spheres)
+        return not _blocked(
+            scene,
+            f,
+            u,
+            ox,
+            oy,
+            oz,
+            dx,
+            dy,
+            dz,
+            tmax,
+            has_cull,
+            kind,
+            face0,
+            oflags,
+            fnormals,
+            spheres,
+        )
 
     return impl
 
 
 # ------------------------------------------------------------------ Gouraud
 @njit(cache=True, error_model="numpy")
-def _gouraud_direct(lights, variant, shadow, verts, vnormals, faces, fi, bu, bv, nsgn,
-                    gx, gy, gz, wox, woy, woz, shin, has_spec):
+def _gouraud_direct(
+    lights,
+    variant,
+    shadow,
+    verts,
+    vnormals,
+    faces,
+    fi,
+    bu,
+    bv,
+    nsgn,
+    gx,
+    gy,
+    gz,
+    wox,
+    woy,
+    woz,
+    shin,
+    has_spec,
+):
     """Direct light of a Gouraud hit on face ``fi``: :func:`direct_light` evaluated at
     the three vertices (vertex normal times ``nsgn``, the hit's side; geometric normal
     (gx, gy, gz) towards the incoming ray; view direction ``wo`` the shaded ray's, the same
@@ -248,9 +335,24 @@ def _gouraud_direct(lights, variant, shadow, verts, vnormals, faces, fi, bu, bv,
         wgt = 1.0 - bu - bv if c == 0 else (bu if c == 1 else bv)
         vi = faces[fi, c]
         vdr, vdg, vdb, vsr, vsg, vsb, vn = direct_light(
-            lights, variant, shadow, verts[vi, 0], verts[vi, 1], verts[vi, 2],
-            nsgn * vnormals[vi, 0], nsgn * vnormals[vi, 1], nsgn * vnormals[vi, 2],
-            gx, gy, gz, wox, woy, woz, shin, has_spec)
+            lights,
+            variant,
+            shadow,
+            verts[vi, 0],
+            verts[vi, 1],
+            verts[vi, 2],
+            nsgn * vnormals[vi, 0],
+            nsgn * vnormals[vi, 1],
+            nsgn * vnormals[vi, 2],
+            gx,
+            gy,
+            gz,
+            wox,
+            woy,
+            woz,
+            shin,
+            has_spec,
+        )
         dr += wgt * vdr
         dg += wgt * vdg
         db += wgt * vdb
@@ -262,9 +364,38 @@ def _gouraud_direct(lights, variant, shadow, verts, vnormals, faces, fi, bu, bv,
 
 
 @njit(cache=True, inline="always", error_model="numpy")
-def _trace_sample(scene, f, u, prays, phits, k, max_depth, env, variant,
-                  kind, face0, uvmode, omat, oflags, verts, vnormals, uvs, faces, fnormals, spheres,
-                  mats, lights, stack, istack, counts, row, aov, rec, rec_idx, dcounts):
+def _trace_sample(
+    scene,
+    f,
+    u,
+    prays,
+    phits,
+    k,
+    max_depth,
+    env,
+    variant,
+    kind,
+    face0,
+    uvmode,
+    omat,
+    oflags,
+    verts,
+    vnormals,
+    uvs,
+    faces,
+    fnormals,
+    spheres,
+    mats,
+    lights,
+    stack,
+    istack,
+    counts,
+    row,
+    aov,
+    rec,
+    rec_idx,
+    dcounts,
+):
     """Radiance along camera ray ``prays[k]`` (origin xyz, direction xyz), whose closest
     hit ``phits[k]`` (t, u, v, geomID, primID as float64) the caller has already traced
     (camera rays go to Embree as one batch per row; the ray is counted and recorded
@@ -286,7 +417,14 @@ def _trace_sample(scene, f, u, prays, phits, k, max_depth, env, variant,
     they would have had).  Returns (r, g, b, deepest depth reached, rays traced).
     """
     recording, profiling, has_cull = _variant_flags(variant)
-    ox, oy, oz, dx, dy, dz = prays[k, 0], prays[k, 1], prays[k, 2], prays[k, 3], prays[k, 4], prays[k, 5]
+    ox, oy, oz, dx, dy, dz = (
+        prays[k, 0],
+        prays[k, 1],
+        prays[k, 2],
+        prays[k, 3],
+        prays[k, 4],
+        prays[k, 5],
+    )
     t0, bu0, bv0 = phits[k, 0], phits[k, 1], phits[k, 2]
     g0, prim0 = np.uint32(phits[k, 3]), np.uint32(phits[k, 4])
     bg0, bg1, bg2, amb0, amb1, amb2 = env[0], env[1], env[2], env[3], env[4], env[5]
@@ -318,8 +456,24 @@ def _trace_sample(scene, f, u, prays, phits, k, max_depth, env, variant,
                 dcounts[row, depth, rkind + 1] += 1
             if recording:
                 _record(rec, rec_idx, row, ox, oy, oz, dx, dy, dz, np.inf, rkind)
-            g, t, prim, bu, bv = _closest(scene, f, u, ox, oy, oz, dx, dy, dz, np.inf, has_cull,
-                                          kind, face0, oflags, fnormals, spheres)
+            g, t, prim, bu, bv = _closest(
+                scene,
+                f,
+                u,
+                ox,
+                oy,
+                oz,
+                dx,
+                dy,
+                dz,
+                np.inf,
+                has_cull,
+                kind,
+                face0,
+                oflags,
+                fnormals,
+                spheres,
+            )
         if g == INVALID_GEOMETRY_ID:
             lr += wr * bg0
             lg += wg * bg1
@@ -328,8 +482,26 @@ def _trace_sample(scene, f, u, prays, phits, k, max_depth, env, variant,
                 aov[:] = 0.0
             continue
         px, py, pz, gx, gy, gz, nx, ny, nz = _surface(
-            g, prim, bu, bv, ox, oy, oz, dx, dy, dz, t,
-            kind, face0, oflags, verts, vnormals, faces, fnormals, spheres)
+            g,
+            prim,
+            bu,
+            bv,
+            ox,
+            oy,
+            oz,
+            dx,
+            dy,
+            dz,
+            t,
+            kind,
+            face0,
+            oflags,
+            verts,
+            vnormals,
+            faces,
+            fnormals,
+            spheres,
+        )
         m = np.uint64(omat[g])
         mflags = int(mats[m, M_FLAGS])
         dielectric = (mflags & MF_DIELECTRIC) != 0
@@ -373,23 +545,87 @@ def _trace_sample(scene, f, u, prays, phits, k, max_depth, env, variant,
         shin = mats[m, M_N]
         has_diffuse = kdr > 0.0 or kdg > 0.0 or kdb > 0.0
         has_spec = ksr > 0.0 or ksg > 0.0 or ksb > 0.0
-        if ((variant & V_GOURAUD) and (has_diffuse or has_spec) and (oflags[g] & OF_GOURAUD)
-                and kind[g] != KIND_SPHERE):
+        if (
+            (variant & V_GOURAUD)
+            and (has_diffuse or has_spec)
+            and (oflags[g] & OF_GOURAUD)
+            and kind[g] != KIND_SPHERE
+        ):
             # Gouraud: the model at the three vertices, interpolated by the barycentrics
             gdr, gdg, gdb, gsr, gsg, gsb, nsh = _gouraud_direct(
-                lights, variant, (scene, f, u, kind, face0, oflags, fnormals, spheres, counts,
-                                  row, depth, dcounts, rec, rec_idx),
-                verts, vnormals, faces, face0[g] + prim, bu, bv, nsgn, gx, gy, gz,
-                -dx, -dy, -dz, mats[m, M_N], has_spec)
+                lights,
+                variant,
+                (
+                    scene,
+                    f,
+                    u,
+                    kind,
+                    face0,
+                    oflags,
+                    fnormals,
+                    spheres,
+                    counts,
+                    row,
+                    depth,
+                    dcounts,
+                    rec,
+                    rec_idx,
+                ),
+                verts,
+                vnormals,
+                faces,
+                face0[g] + prim,
+                bu,
+                bv,
+                nsgn,
+                gx,
+                gy,
+                gz,
+                -dx,
+                -dy,
+                -dz,
+                mats[m, M_N],
+                has_spec,
+            )
             rays += nsh
             lr += wr * (kdr * gdr + ksr * gsr)
             lg += wg * (kdg * gdg + ksg * gsg)
             lb += wb * (kdb * gdb + ksb * gsb)
         elif has_diffuse or has_spec:
             ddr, ddg, ddb, dsr, dsg, dsb, nsh = direct_light(
-                lights, variant, (scene, f, u, kind, face0, oflags, fnormals, spheres, counts,
-                                  row, depth, dcounts, rec, rec_idx),
-                px, py, pz, nx, ny, nz, gx, gy, gz, -dx, -dy, -dz, shin, has_spec)
+                lights,
+                variant,
+                (
+                    scene,
+                    f,
+                    u,
+                    kind,
+                    face0,
+                    oflags,
+                    fnormals,
+                    spheres,
+                    counts,
+                    row,
+                    depth,
+                    dcounts,
+                    rec,
+                    rec_idx,
+                ),
+                px,
+                py,
+                pz,
+                nx,
+                ny,
+                nz,
+                gx,
+                gy,
+                gz,
+                -dx,
+                -dy,
+                -dz,
+                shin,
+                has_spec,
+            )
             rays += nsh
             lr += wr * (kdr * ddr + ksr * dsr)
             lg += wg * (kdg * ddg + ksg * dsg)
@@ -458,10 +694,42 @@ def _trace_sample(scene, f, u, prays, phits, k, max_depth, env, variant,
     return lr, lg, lb, deepest, rays
 
 
-@njit(cache=True, error_model="numpy", _nrt=False, fastmath={"nsz", "arcp", "contract", "afn", "reassoc"})
-def _render_row(scene, j, width, height, nx_s, ny_s, seed, jitter, max_depth, cam, env, variant,
-                geo, mats, lights, film, counts, rec, rec_idx, dcounts, f, u, stack, istack, aov,
-                prays, phits, rowc):
+@njit(
+    cache=True,
+    error_model="numpy",
+    _nrt=False,
+    fastmath={"nsz", "arcp", "contract", "afn", "reassoc"},
+)
+def _render_row(
+    scene,
+    j,
+    width,
+    height,
+    nx_s,
+    ny_s,
+    seed,
+    jitter,
+    max_depth,
+    cam,
+    env,
+    variant,
+    geo,
+    mats,
+    lights,
+    film,
+    counts,
+    rec,
+    rec_idx,
+    dcounts,
+    f,
+    u,
+    stack,
+    istack,
+    aov,
+    prays,
+    phits,
+    rowc,
+):
     """Render image row ``j`` into ``film[j]`` (see :func:`_render_rows`), with the
     caller's scratch arrays (f, u: an RTCRayHit; stack, istack: the ray tree; aov;
     prays (W spp, 6), phits (W spp, 5): the row's camera rays and their hits; rowc
@@ -494,16 +762,42 @@ def _render_row(scene, j, width, height, nx_s, ny_s, seed, jitter, max_depth, ca
                 else:
                     jx = jy = 0.5
                 k = i * spp + s
-                (prays[k, 0], prays[k, 1], prays[k, 2],
-                 prays[k, 3], prays[k, 4], prays[k, 5]) = camera_ray(
-                    cam, i, j, (ix + jx) / nx_s, (iy + jy) / ny_s, width, height)
+                (prays[k, 0], prays[k, 1], prays[k, 2], prays[k, 3], prays[k, 4], prays[k, 5]) = (
+                    camera_ray(cam, i, j, (ix + jx) / nx_s, (iy + jy) / ny_s, width, height)
+                )
     for k in range(n):
         if recording:
-            _record(rec, rec_idx, j, prays[k, 0], prays[k, 1], prays[k, 2], prays[k, 3], prays[k, 4],
-                    prays[k, 5], np.inf, 0)
-        g, t, prim, bu, bv = _closest(scene, f, u, prays[k, 0], prays[k, 1], prays[k, 2], prays[k, 3],
-                                      prays[k, 4], prays[k, 5], np.inf, has_cull,
-                                      kind, face0, oflags, fnormals, spheres)
+            _record(
+                rec,
+                rec_idx,
+                j,
+                prays[k, 0],
+                prays[k, 1],
+                prays[k, 2],
+                prays[k, 3],
+                prays[k, 4],
+                prays[k, 5],
+                np.inf,
+                0,
+            )
+        g, t, prim, bu, bv = _closest(
+            scene,
+            f,
+            u,
+            prays[k, 0],
+            prays[k, 1],
+            prays[k, 2],
+            prays[k, 3],
+            prays[k, 4],
+            prays[k, 5],
+            np.inf,
+            has_cull,
+            kind,
+            face0,
+            oflags,
+            fnormals,
+            spheres,
+        )
         phits[k, 0], phits[k, 1], phits[k, 2], phits[k, 3], phits[k, 4] = t, bu, bv, g, prim
     rowc[:] = 0
     rowc[K_CAMERA] = n
@@ -521,9 +815,37 @@ def _render_row(scene, j, width, height, nx_s, ny_s, seed, jitter, max_depth, ca
         for s in range(spp):
             k = i * spp + s
             r, g, b, dpt, nr = _trace_sample(
-                scene, f, u, prays, phits, k, max_depth, env, variant,
-                kind, face0, uvmode, omat, oflags, verts, vnormals, uvs, faces, fnormals, spheres,
-                mats, lights, stack, istack, rowc, j, aov, rec, rec_idx, dcounts)
+                scene,
+                f,
+                u,
+                prays,
+                phits,
+                k,
+                max_depth,
+                env,
+                variant,
+                kind,
+                face0,
+                uvmode,
+                omat,
+                oflags,
+                verts,
+                vnormals,
+                uvs,
+                faces,
+                fnormals,
+                spheres,
+                mats,
+                lights,
+                stack,
+                istack,
+                rowc,
+                j,
+                aov,
+                rec,
+                rec_idx,
+                dcounts,
+            )
             # No NaN or Inf reaches the film.
             if not (math.isfinite(r) and math.isfinite(g) and math.isfinite(b)):
                 r = g = b = 0.0
@@ -563,8 +885,29 @@ def _render_row(scene, j, width, height, nx_s, ny_s, seed, jitter, max_depth, ca
 
 
 @njit(cache=True, parallel=True, error_model="numpy")
-def _render_rows(scene, rows, width, height, nx_s, ny_s, seed, jitter, max_depth, cam, bg, amb,
-                 variant, geo, mats, lights, film, counts, rec, rec_idx, dcounts):
+def _render_rows(
+    scene,
+    rows,
+    width,
+    height,
+    nx_s,
+    ny_s,
+    seed,
+    jitter,
+    max_depth,
+    cam,
+    bg,
+    amb,
+    variant,
+    geo,
+    mats,
+    lights,
+    film,
+    counts,
+    rec,
+    rec_idx,
+    dcounts,
+):
     """Render the given rows into ``film`` (height, width, N_CHANNELS) float32.
 
     Samples: an ``nx_s x ny_s`` stratified grid per pixel (jittered unless ``jitter`` is
@@ -589,9 +932,36 @@ def _render_rows(scene, rows, width, height, nx_s, ny_s, seed, jitter, max_depth
         prays = np.empty((n, 6))
         phits = np.empty((n, 5))
         rowc = np.zeros(N_COUNTERS, np.int64)
-        _render_row(scene, rows[k], width, height, nx_s, ny_s, seed, jitter, max_depth, cam, env,
-                    variant, geo, mats, lights, film, counts, rec, rec_idx, dcounts, f, u, stack,
-                    istack, aov, prays, phits, rowc)
+        _render_row(
+            scene,
+            rows[k],
+            width,
+            height,
+            nx_s,
+            ny_s,
+            seed,
+            jitter,
+            max_depth,
+            cam,
+            env,
+            variant,
+            geo,
+            mats,
+            lights,
+            film,
+            counts,
+            rec,
+            rec_idx,
+            dcounts,
+            f,
+            u,
+            stack,
+            istack,
+            aov,
+            prays,
+            phits,
+            rowc,
+        )
 
 
 def kernel():

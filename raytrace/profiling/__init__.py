@@ -25,7 +25,18 @@ from .page import html_page, plots, summary_text
 from .schema import FILES, KINDS, SCHEMA, SCHEMA_VERSION, STAGES, validate, validator
 
 __all__ = [
-    "EMBREE_METHOD", "FILES", "KINDS", "SCHEMA", "SCHEMA_VERSION", "STAGES", "Profile",
-    "html_page", "plots", "profile_scene", "summary_text", "validate", "validator",
+    "EMBREE_METHOD",
+    "FILES",
+    "KINDS",
+    "SCHEMA",
+    "SCHEMA_VERSION",
+    "STAGES",
+    "Profile",
+    "html_page",
+    "plots",
+    "profile_scene",
+    "summary_text",
+    "validate",
+    "validator",
     "write_outputs",
 ]

@@ -23,10 +23,12 @@ from .page import summary_text
 from .schema import FILES, KINDS, SCHEMA_VERSION, STAGES
 
 #: ``embree.method`` in the document.
-EMBREE_METHOD = ("every ray of the render recorded, then traced again by Embree alone "
-                 "(replay_embree: closest hit for camera/reflection/refraction rays, occlusion "
-                 "for shadow rays, no shading), best of `repeat`; share_of_render = "
-                 "replay_seconds / render seconds")
+EMBREE_METHOD = (
+    "every ray of the render recorded, then traced again by Embree alone "
+    "(replay_embree: closest hit for camera/reflection/refraction rays, occlusion "
+    "for shadow rays, no shading), best of `repeat`; share_of_render = "
+    "replay_seconds / render seconds"
+)
 
 #: Ray kind codes in a recorded ray's column 7 (``render(..., record=...)``).
 RECORD_KINDS = {"camera": 0, "reflection": 1, "refraction": 2, "shadow": 3}
@@ -50,11 +52,16 @@ def machine() -> dict:
         layer = numba.threading_layer()
     except ValueError:  # no parallel kernel has run yet
         layer = "unknown"
-    return {"platform": platform.platform(),
-            "processor": platform.processor() or platform.machine(),
-            "cpu_count": os.cpu_count() or 0, "python": platform.python_version(),
-            "numpy": np.__version__, "numba": numba.__version__,
-            "numba_threads": int(numba.config.NUMBA_NUM_THREADS), "threading_layer": layer}
+    return {
+        "platform": platform.platform(),
+        "processor": platform.processor() or platform.machine(),
+        "cpu_count": os.cpu_count() or 0,
+        "python": platform.python_version(),
+        "numpy": np.__version__,
+        "numba": numba.__version__,
+        "numba_threads": int(numba.config.NUMBA_NUM_THREADS),
+        "threading_layer": layer,
+    }
 
 
 class Profile:
@@ -69,9 +76,16 @@ class Profile:
         return summary_text(self.doc)
 
 
-def profile_scene(scene_path, width: int | None = None, height: int | None = None,
-                  spp: int | None = None, max_depth: int | None = None, embree: bool = True,
-                  repeat: int = 3, memory: bool = True) -> Profile:
+def profile_scene(
+    scene_path,
+    width: int | None = None,
+    height: int | None = None,
+    spp: int | None = None,
+    max_depth: int | None = None,
+    embree: bool = True,
+    repeat: int = 3,
+    memory: bool = True,
+) -> Profile:
     """Profile one render of ``scene_path``; the overrides are those of ``render``.
 
     The scene is rendered with the kernels' per-depth counters on
@@ -117,8 +131,9 @@ def profile_scene(scene_path, width: int | None = None, height: int | None = Non
     rss["scene_load"] = peak_rss()
     h0, m0 = _cache_counts(kernel)
     prep = Prepared(scene)  # geometry and Embree do not depend on the render overrides
-    res = render(scene, width=width, height=height, spp=spp, max_depth=max_depth,
-                 prepared=prep, profile=True)  # the counts
+    res = render(
+        scene, width=width, height=height, spp=spp, max_depth=max_depth, prepared=prep, profile=True
+    )  # the counts
     plain = render(res.scene, prepared=prep)  # the timing: the kernel a render runs
     h1, m1 = _cache_counts(kernel)
     for k_out, k_in in (("geometry", "geometry"), ("accel", "accel"), ("render", "trace")):
@@ -131,8 +146,15 @@ def profile_scene(scene_path, width: int | None = None, height: int | None = Non
         # stages (imports, cache loads) severalfold, so the timed pass above runs without it.
         tracemalloc.start()
         try:
-            render(scene, width=width, height=height, spp=spp, max_depth=max_depth,
-                   prepared=Prepared(scene), profile=True)
+            render(
+                scene,
+                width=width,
+                height=height,
+                spp=spp,
+                max_depth=max_depth,
+                prepared=Prepared(scene),
+                profile=True,
+            )
             py_peak = tracemalloc.get_traced_memory()[1]
         finally:
             tracemalloc.stop()
@@ -143,12 +165,19 @@ def profile_scene(scene_path, width: int | None = None, height: int | None = Non
     total = res.rays
     trace_s = max(float(plain.timings["trace"]), 1e-12)
     dc = res.depth_counts
-    cols = {"camera": W.K_CAMERA, "shadow": W.K_SHADOW, "reflection": W.K_REFLECT,
-            "refraction": W.K_REFRACT}
+    cols = {
+        "camera": W.K_CAMERA,
+        "shadow": W.K_SHADOW,
+        "reflection": W.K_REFLECT,
+        "refraction": W.K_REFRACT,
+    }
     by_depth = []
     for d in range(dc.shape[0]):
-        row = {"depth": d, **{k: int(dc[d, j]) for k, j in cols.items()},
-               "pruned": int(dc[d, W.K_PRUNED])}
+        row = {
+            "depth": d,
+            **{k: int(dc[d, j]) for k, j in cols.items()},
+            "pruned": int(dc[d, W.K_PRUNED]),
+        }
         row["total"] = sum(row[k] for k in KINDS)
         by_depth.append(row)
     while len(by_depth) > 1 and by_depth[-1]["total"] == 0 and by_depth[-1]["pruned"] == 0:
@@ -156,24 +185,36 @@ def profile_scene(scene_path, width: int | None = None, height: int | None = Non
     rays_px = res.aovs["rays"]
     depth_px = res.aovs["depth"].astype(np.int64)
 
-    emb = {"measured": False, "method": EMBREE_METHOD, "repeat": int(repeat),
-           "replay_seconds": None, "rays_per_second": None, "share_of_render": None,
-           "shading_share": None, "renderer_over_embree": None, "by_kind": {}}
+    emb = {
+        "measured": False,
+        "method": EMBREE_METHOD,
+        "repeat": int(repeat),
+        "replay_seconds": None,
+        "rays_per_second": None,
+        "share_of_render": None,
+        "shading_share": None,
+        "renderer_over_embree": None,
+        "by_kind": {},
+    }
     if embree and total > 0:
         rec = render(res.scene, prepared=prep, record=res.rays_per_row).rays_traced
         if len(rec) != total:
             raise RuntimeError(f"recorded {len(rec)} rays, counted {total}")
         t_all = best_replay_seconds(prep.embree.handle, rec, repeat)
-        emb.update(measured=True, replay_seconds=t_all, rays_per_second=total / t_all,
-                   share_of_render=t_all / trace_s, shading_share=1.0 - t_all / trace_s,
-                   renderer_over_embree=(total / trace_s) / (total / t_all))
+        emb.update(
+            measured=True,
+            replay_seconds=t_all,
+            rays_per_second=total / t_all,
+            share_of_render=t_all / trace_s,
+            shading_share=1.0 - t_all / trace_s,
+            renderer_over_embree=(total / trace_s) / (total / t_all),
+        )
         for name, code in RECORD_KINDS.items():
             sub = np.ascontiguousarray(rec[rec[:, 7] == code])
             if len(sub) == 0:
                 continue
             t = best_replay_seconds(prep.embree.handle, sub, repeat)
-            emb["by_kind"][name] = {"rays": len(sub), "seconds": t,
-                                    "rays_per_second": len(sub) / t}
+            emb["by_kind"][name] = {"rays": len(sub), "seconds": t, "rays_per_second": len(sub) / t}
         del rec
         rss["embree_replay"] = peak_rss()
     geo = res.scene.objects
@@ -182,25 +223,47 @@ def profile_scene(scene_path, width: int | None = None, height: int | None = Non
         "schema_version": SCHEMA_VERSION,
         "tool": f"raytrace {__version__}",
         "created": _dt.datetime.now(_dt.UTC).isoformat(timespec="seconds"),
-        "scene": {"path": str(scene_path), "sha256": res.scene.sha256, "width": rs.width,
-                  "height": rs.height, "spp": res.spp, "max_depth": rs.max_depth,
-                  "objects": len(geo), "triangles": len(prep.geometry.faces),
-                  "spheres": n_sph, "lights": len(res.scene.lights)},
+        "scene": {
+            "path": str(scene_path),
+            "sha256": res.scene.sha256,
+            "width": rs.width,
+            "height": rs.height,
+            "spp": res.spp,
+            "max_depth": rs.max_depth,
+            "objects": len(geo),
+            "triangles": len(prep.geometry.faces),
+            "spheres": n_sph,
+            "lights": len(res.scene.lights),
+        },
         "machine": machine(),
         "stages": stages,
         "total_seconds": 0.0,
         "kernel_cache": {"state": cache_state, "hits": h1 - h0, "misses": m1 - m0},
-        "memory": {"peak_rss_bytes": peak_rss(), "peak_rss_after_stage": rss,
-                   "python_peak_bytes": int(py_peak)},
-        "rays": {"total": int(total), "by_kind": {k: int(c[k]) for k in KINDS},
-                 "pruned": int(c["pruned"]), "by_depth": by_depth,
-                 "per_pixel": {"mean": float(rays_px.mean()), "min": float(rays_px.min()),
-                               "max": float(rays_px.max())}},
-        "throughput": {"rays_per_second": total / trace_s,
-                       "by_kind": {k: c[k] / trace_s for k in KINDS}},
+        "memory": {
+            "peak_rss_bytes": peak_rss(),
+            "peak_rss_after_stage": rss,
+            "python_peak_bytes": int(py_peak),
+        },
+        "rays": {
+            "total": int(total),
+            "by_kind": {k: int(c[k]) for k in KINDS},
+            "pruned": int(c["pruned"]),
+            "by_depth": by_depth,
+            "per_pixel": {
+                "mean": float(rays_px.mean()),
+                "min": float(rays_px.min()),
+                "max": float(rays_px.max()),
+            },
+        },
+        "throughput": {
+            "rays_per_second": total / trace_s,
+            "by_kind": {k: c[k] / trace_s for k in KINDS},
+        },
         "embree": emb,
-        "aovs": {"depth_histogram": [int(x) for x in np.bincount(depth_px.ravel())],
-                 "max_depth_reached": int(depth_px.max()) if depth_px.size else 0},
+        "aovs": {
+            "depth_histogram": [int(x) for x in np.bincount(depth_px.ravel())],
+            "max_depth_reached": int(depth_px.max()) if depth_px.size else 0,
+        },
         "files": {k: None for k in FILES},
     }
     doc["total_seconds"] = sum(stages.values())

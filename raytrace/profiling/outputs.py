@@ -36,8 +36,9 @@ def write_outputs(prof: Profile, json_path=None, html_path=None, exr_path=None) 
         depth = Path(f"{stem}.depth.png")
         write_png(img, res.image)
         write_heatmap(rays, res.aovs["rays"], "viridis")
-        write_heatmap(depth, res.aovs["depth"], "magma", vmin=0,
-                      vmax=max(1, doc["scene"]["max_depth"]))
+        write_heatmap(
+            depth, res.aovs["depth"], "magma", vmin=0, vmax=max(1, doc["scene"]["max_depth"])
+        )
         files.update(image_png=str(img), rays_png=str(rays), depth_png=str(depth))
     if exr_path is not None:
         write_render(res, exr_path)

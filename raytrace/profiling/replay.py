@@ -36,12 +36,37 @@ def replay_embree(scene, rec, counts, n_threads):
             hits = 0
             for i in range(c * n // chunks, (c + 1) * n // chunks):
                 if rec[i, 7] == 3:
-                    if occluded(scene, f, u, rec[i, 0], rec[i, 1], rec[i, 2], rec[i, 3],
-                                rec[i, 4], rec[i, 5], 0.0, rec[i, 6]):
+                    if occluded(
+                        scene,
+                        f,
+                        u,
+                        rec[i, 0],
+                        rec[i, 1],
+                        rec[i, 2],
+                        rec[i, 3],
+                        rec[i, 4],
+                        rec[i, 5],
+                        0.0,
+                        rec[i, 6],
+                    ):
                         hits += 1
                 else:
-                    if intersect(scene, f, u, rec[i, 0], rec[i, 1], rec[i, 2], rec[i, 3],
-                                 rec[i, 4], rec[i, 5], 0.0, np.inf) != INVALID_GEOMETRY_ID:
+                    if (
+                        intersect(
+                            scene,
+                            f,
+                            u,
+                            rec[i, 0],
+                            rec[i, 1],
+                            rec[i, 2],
+                            rec[i, 3],
+                            rec[i, 4],
+                            rec[i, 5],
+                            0.0,
+                            np.inf,
+                        )
+                        != INVALID_GEOMETRY_ID
+                    ):
                         hits += 1
             counts[c] = hits
 

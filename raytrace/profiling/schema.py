@@ -29,9 +29,12 @@ def _ref(name: str) -> dict:
 
 def _obj(properties: dict, required=None) -> dict:
     """A closed object: these properties (all required unless ``required`` says which)."""
-    return {"type": "object", "additionalProperties": False,
-            "required": list(properties) if required is None else list(required),
-            "properties": properties}
+    return {
+        "type": "object",
+        "additionalProperties": False,
+        "required": list(properties) if required is None else list(required),
+        "properties": properties,
+    }
 
 
 _NUMBER = _ref("number")
@@ -49,50 +52,97 @@ SCHEMA = {
         "count_by_kind": _obj({k: _COUNT for k in KINDS}),
         "rate_by_kind": _obj({k: _NUMBER for k in KINDS}),
     },
-    **_obj({
-        "schema_version": {"const": SCHEMA_VERSION},
-        "tool": _STRING,
-        "created": _STRING,
-        "scene": _obj({"path": _STRING, "sha256": _STRING, "width": _COUNT, "height": _COUNT,
-                       "spp": _COUNT, "max_depth": _COUNT, "objects": _COUNT,
-                       "triangles": _COUNT, "spheres": _COUNT, "lights": _COUNT}),
-        "machine": _obj({"platform": _STRING, "processor": _STRING, "cpu_count": _COUNT,
-                         "python": _STRING, "numpy": _STRING, "numba": _STRING,
-                         "numba_threads": _COUNT, "threading_layer": _STRING}),
-        "stages": _obj({s: _NUMBER for s in STAGES}),
-        "total_seconds": _NUMBER,
-        "kernel_cache": _obj({"state": {"enum": ["compiled", "loaded", "in_memory"]},
-                              "hits": _COUNT, "misses": _COUNT}),
-        "memory": _obj({"peak_rss_bytes": _COUNT,
-                        "peak_rss_after_stage": {"type": "object",
-                                                 "additionalProperties": _COUNT},
-                        "python_peak_bytes": _COUNT}),
-        "rays": _obj({
-            "total": _COUNT,
-            "by_kind": _ref("count_by_kind"),
-            "pruned": _COUNT,
-            "by_depth": {"type": "array", "items": _obj(
-                {"depth": _COUNT, **{k: _COUNT for k in KINDS}, "pruned": _COUNT,
-                 "total": _COUNT})},
-            "per_pixel": _obj({"mean": _NUMBER, "min": _NUMBER, "max": _NUMBER}),
-        }),
-        "throughput": _obj({"rays_per_second": _NUMBER, "by_kind": _ref("rate_by_kind")}),
-        "embree": _obj({
-            "measured": {"type": "boolean"},
-            "method": _STRING,
-            "repeat": _COUNT,
-            "replay_seconds": _NUMBER_OR_NULL,
-            "rays_per_second": _NUMBER_OR_NULL,
-            "share_of_render": _NUMBER_OR_NULL,
-            "shading_share": {"type": ["number", "null"]},
-            "renderer_over_embree": _NUMBER_OR_NULL,
-            "by_kind": {"type": "object", "additionalProperties": _obj(
-                {"rays": _COUNT, "seconds": _NUMBER, "rays_per_second": _NUMBER})},
-        }),
-        "aovs": _obj({"depth_histogram": {"type": "array", "items": _COUNT},
-                      "max_depth_reached": _COUNT}),
-        "files": _obj({k: {"type": ["string", "null"]} for k in FILES}),
-    }),
+    **_obj(
+        {
+            "schema_version": {"const": SCHEMA_VERSION},
+            "tool": _STRING,
+            "created": _STRING,
+            "scene": _obj(
+                {
+                    "path": _STRING,
+                    "sha256": _STRING,
+                    "width": _COUNT,
+                    "height": _COUNT,
+                    "spp": _COUNT,
+                    "max_depth": _COUNT,
+                    "objects": _COUNT,
+                    "triangles": _COUNT,
+                    "spheres": _COUNT,
+                    "lights": _COUNT,
+                }
+            ),
+            "machine": _obj(
+                {
+                    "platform": _STRING,
+                    "processor": _STRING,
+                    "cpu_count": _COUNT,
+                    "python": _STRING,
+                    "numpy": _STRING,
+                    "numba": _STRING,
+                    "numba_threads": _COUNT,
+                    "threading_layer": _STRING,
+                }
+            ),
+            "stages": _obj({s: _NUMBER for s in STAGES}),
+            "total_seconds": _NUMBER,
+            "kernel_cache": _obj(
+                {
+                    "state": {"enum": ["compiled", "loaded", "in_memory"]},
+                    "hits": _COUNT,
+                    "misses": _COUNT,
+                }
+            ),
+            "memory": _obj(
+                {
+                    "peak_rss_bytes": _COUNT,
+                    "peak_rss_after_stage": {"type": "object", "additionalProperties": _COUNT},
+                    "python_peak_bytes": _COUNT,
+                }
+            ),
+            "rays": _obj(
+                {
+                    "total": _COUNT,
+                    "by_kind": _ref("count_by_kind"),
+                    "pruned": _COUNT,
+                    "by_depth": {
+                        "type": "array",
+                        "items": _obj(
+                            {
+                                "depth": _COUNT,
+                                **{k: _COUNT for k in KINDS},
+                                "pruned": _COUNT,
+                                "total": _COUNT,
+                            }
+                        ),
+                    },
+                    "per_pixel": _obj({"mean": _NUMBER, "min": _NUMBER, "max": _NUMBER}),
+                }
+            ),
+            "throughput": _obj({"rays_per_second": _NUMBER, "by_kind": _ref("rate_by_kind")}),
+            "embree": _obj(
+                {
+                    "measured": {"type": "boolean"},
+                    "method": _STRING,
+                    "repeat": _COUNT,
+                    "replay_seconds": _NUMBER_OR_NULL,
+                    "rays_per_second": _NUMBER_OR_NULL,
+                    "share_of_render": _NUMBER_OR_NULL,
+                    "shading_share": {"type": ["number", "null"]},
+                    "renderer_over_embree": _NUMBER_OR_NULL,
+                    "by_kind": {
+                        "type": "object",
+                        "additionalProperties": _obj(
+                            {"rays": _COUNT, "seconds": _NUMBER, "rays_per_second": _NUMBER}
+                        ),
+                    },
+                }
+            ),
+            "aovs": _obj(
+                {"depth_histogram": {"type": "array", "items": _COUNT}, "max_depth_reached": _COUNT}
+            ),
+            "files": _obj({k: {"type": ["string", "null"]} for k in FILES}),
+        }
+    ),
 }
 
 

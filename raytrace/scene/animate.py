@@ -68,7 +68,11 @@ class Path:
         u = self._u(s)
         if self.curve == "bezier":
             d = self.points.shape[0] - 1
-            t = curves.bezier_eval(curves.bezier_derivative(self.points), [u])[0] if d > 0 else np.zeros(3)
+            t = (
+                curves.bezier_eval(curves.bezier_derivative(self.points), [u])[0]
+                if d > 0
+                else np.zeros(3)
+            )
         else:
             t = curves.bspline_derivative(self.points, self.order, self.knots, [u], self.weights)[0]
         n = np.linalg.norm(t)
@@ -81,30 +85,52 @@ def parse_path(table, key: str) -> Path:
     t = Table(table.file, table.raw(key), table.key(key))
     curve = t.string("curve", "bspline", ("bezier", "bspline"))
     pts = t.raw("points")
-    ok = isinstance(pts, list) and len(pts) >= 2 and all(
-        isinstance(p, list) and len(p) == 3 and all(isinstance(x, (int, float)) and not isinstance(x, bool) for x in p)
-        for p in pts)
+    ok = (
+        isinstance(pts, list)
+        and len(pts) >= 2
+        and all(
+            isinstance(p, list)
+            and len(p) == 3
+            and all(isinstance(x, (int, float)) and not isinstance(x, bool) for x in p)
+            for p in pts
+        )
+    )
     if not ok:
         raise t.error("points", "expected a list of at least 2 points [[x, y, z], ...]")
     points = np.array(pts, dtype=float)
     n = len(points)
     order = t.integer("order", min(4, n), 2, n) if curve == "bspline" else n
     if curve == "bezier" and t.has("order"):
-        raise t.error("order", f"a Bézier path has order = number of points ({n}); remove order or use curve = \"bspline\"")
+        raise t.error(
+            "order",
+            f"a Bézier path has order = number of points ({n}); "
+            'remove order or use curve = "bspline"',
+        )
     knots = weights = None
     if curve == "bspline":
         knots = t.raw("knots", None)
         try:
-            knots = curves.open_uniform_knots(n, order) if knots is None else curves.validate_knots(knots, n, order)
+            knots = (
+                curves.open_uniform_knots(n, order)
+                if knots is None
+                else curves.validate_knots(knots, n, order)
+            )
         except (ValueError, TypeError) as e:
             raise t.error("knots", str(e)) from None
         if t.has("weights"):
             w = t.raw("weights")
-            if not isinstance(w, list) or len(w) != n or any(not isinstance(x, (int, float)) or x <= 0 for x in w):
+            if (
+                not isinstance(w, list)
+                or len(w) != n
+                or any(not isinstance(x, (int, float)) or x <= 0 for x in w)
+            ):
                 raise t.error("weights", f"expected {n} positive numbers")
             weights = np.array(w, float)
-    orient = t.string("orient", "look_at" if table.path == "camera" else "fixed",
-                      ("look_at", "tangent") if table.path == "camera" else ("fixed", "tangent"))
+    orient = t.string(
+        "orient",
+        "look_at" if table.path == "camera" else "fixed",
+        ("look_at", "tangent") if table.path == "camera" else ("fixed", "tangent"),
+    )
     start = t.number("start", 0.0, lo=0.0, hi=1.0)
     end = t.number("end", 1.0, lo=0.0, hi=1.0)
     if end < start:
@@ -148,13 +174,23 @@ def scene_at(scene, frame: int):
     cam = scene.camera
     if cam.path is not None:
         pos = cam.path.position(s)
-        look = pos + cam.path.tangent(s) if cam.path.orient == "tangent" else np.asarray(cam.look_at)
+        look = (
+            pos + cam.path.tangent(s) if cam.path.orient == "tangent" else np.asarray(cam.look_at)
+        )
         if np.linalg.norm(look - pos) < 1e-12:
             look = pos + cam.forward
         right, true_up, fwd = tf.look_at_frame(pos, look, cam.up)
         dist = float(np.linalg.norm(look - pos)) if cam.type != "perspective" else cam.distance
-        cam = replace(cam, position=pos, look_at=look, right=right, true_up=true_up, forward=fwd,
-                      distance=dist if cam.type != "perspective" else cam.distance, path=None)
+        cam = replace(
+            cam,
+            position=pos,
+            look_at=look,
+            right=right,
+            true_up=true_up,
+            forward=fwd,
+            distance=dist if cam.type != "perspective" else cam.distance,
+            path=None,
+        )
     objects = []
     for obj in scene.objects:
         p = obj.params.get("path")
@@ -193,6 +229,8 @@ def frame_path(pattern: str, frame: int) -> str:
     (``out/frame_####.exr`` -> ``out/frame_0007.exr``)."""
     m = list(re.finditer(r"#+", pattern))
     if len(m) != 1:
-        raise ValueError(f"{pattern}: expected one run of '#' for the frame number (e.g. frame_####.exr)")
+        raise ValueError(
+            f"{pattern}: expected one run of '#' for the frame number (e.g. frame_####.exr)"
+        )
     run = m[0]
-    return pattern[:run.start()] + str(frame).zfill(len(run.group())) + pattern[run.end():]
+    return pattern[: run.start()] + str(frame).zfill(len(run.group())) + pattern[run.end() :]

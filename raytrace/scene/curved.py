@@ -34,8 +34,11 @@ def _numbers(x) -> bool:
 
 def _points(t, key, dim, min_n=2):
     v = t.raw(key)
-    ok = isinstance(v, list) and len(v) >= min_n and all(
-        isinstance(p, list) and len(p) == dim and all(_numbers(x) for x in p) for p in v)
+    ok = (
+        isinstance(v, list)
+        and len(v) >= min_n
+        and all(isinstance(p, list) and len(p) == dim and all(_numbers(x) for x in p) for p in v)
+    )
     if not ok:
         shape = "[x, y, z]" if dim == 3 else "[r, z]"
         raise t.error(key, f"expected a list of at least {min_n} points {shape}")
@@ -59,9 +62,10 @@ def _curve_keys(t, n, what):
     params = {"kind": curve, "k": None, "knots": None, "weights": None}
     if curve == "bezier":
         if t.has("order") or t.has("knots"):
-            raise t.error("order" if t.has("order") else "knots",
-                          f'a Bézier {what} has order = number of points ({n}); '
-                          'use curve = "bspline"')
+            raise t.error(
+                "order" if t.has("order") else "knots",
+                f'a Bézier {what} has order = number of points ({n}); use curve = "bspline"',
+            )
     else:
         k = t.integer("order", min(4, n), 2, n)
         params["k"] = k
@@ -81,8 +85,9 @@ def _tolerance(t):
 
 def parse_bezier_patches(t, base):
     if t.has("file") == t.has("patches"):
-        raise t.error("file",
-                      "give either file (a .bpt patch table) or patches (inline), exactly one")
+        raise t.error(
+            "file", "give either file (a .bpt patch table) or patches (inline), exactly one"
+        )
     if t.has("file"):
         f = t.string("file")
         p = (base / f).resolve()
@@ -101,10 +106,15 @@ def parse_bezier_patches(t, base):
             patches = np.array(raw, dtype=float)
         except (ValueError, TypeError):
             patches = None
-        if (patches is None or patches.ndim != 4 or patches.shape[1:] != (4, 4, 3)
-                or not np.all(np.isfinite(patches))):
-            raise t.error("patches",
-                          "expected a list of bicubic patches, each 4 rows of 4 points [x, y, z]")
+        if (
+            patches is None
+            or patches.ndim != 4
+            or patches.shape[1:] != (4, 4, 3)
+            or not np.all(np.isfinite(patches))
+        ):
+            raise t.error(
+                "patches", "expected a list of bicubic patches, each 4 rows of 4 points [x, y, z]"
+            )
         source = None
     return {"patches": patches, "source": source, "tolerance": _tolerance(t)}
 
@@ -115,17 +125,28 @@ def parse_bspline_surface(t, base):
         net = np.array(v, dtype=float)
     except (ValueError, TypeError):
         net = None
-    if (net is None or net.ndim != 3 or net.shape[2] != 3 or min(net.shape[:2]) < 2
-            or not np.all(np.isfinite(net))):
-        raise t.error("points", "expected a grid of control points: nu rows, each of nv points "
-                                "[x, y, z] (nu, nv >= 2)")
+    if (
+        net is None
+        or net.ndim != 3
+        or net.shape[2] != 3
+        or min(net.shape[:2]) < 2
+        or not np.all(np.isfinite(net))
+    ):
+        raise t.error(
+            "points",
+            "expected a grid of control points: nu rows, each of nv points [x, y, z] (nu, nv >= 2)",
+        )
     nu, nv = net.shape[:2]
     order = t.raw("order", [min(4, nu), min(4, nv)])
-    if (not isinstance(order, list) or len(order) != 2
-            or not all(isinstance(k, int) and not isinstance(k, bool) for k in order)
-            or not (2 <= order[0] <= nu and 2 <= order[1] <= nv)):
-        raise t.error("order", f"expected [ku, kv] with 2 <= ku <= {nu} and 2 <= kv <= {nv}, "
-                               f"got {order!r}")
+    if (
+        not isinstance(order, list)
+        or len(order) != 2
+        or not all(isinstance(k, int) and not isinstance(k, bool) for k in order)
+        or not (2 <= order[0] <= nu and 2 <= order[1] <= nv)
+    ):
+        raise t.error(
+            "order", f"expected [ku, kv] with 2 <= ku <= {nu} and 2 <= kv <= {nv}, got {order!r}"
+        )
     knots = {}
     for key, n, k in (("knots_u", nu, order[0]), ("knots_v", nv, order[1])):
         knots[key] = _validate_knots(t, key, n, k) if t.has(key) else None
@@ -137,8 +158,14 @@ def parse_bspline_surface(t, base):
             weights = None
         if weights is None or weights.shape != (nu, nv) or not np.all(weights > 0):
             raise t.error("weights", f"expected {nu} rows of {nv} positive numbers")
-    return {"ctrl": net, "ku": order[0], "kv": order[1], **knots, "weights": weights,
-            "tolerance": _tolerance(t)}
+    return {
+        "ctrl": net,
+        "ku": order[0],
+        "kv": order[1],
+        **knots,
+        "weights": weights,
+        "tolerance": _tolerance(t),
+    }
 
 
 def parse_lathe(t, base):
@@ -155,18 +182,22 @@ def parse_sweep(t, base):
     params = _curve_keys(t, len(path), "spine")
     if params["weights"] is not None:
         raise t.error("weights", "a sweep path is not rational; remove weights")
-    return {"spine": path, **params, "radius": t.number("radius", lo=0.0, lo_open=True),
-            "caps": t.boolean("caps", False), "tolerance": _tolerance(t)}
+    return {
+        "spine": path,
+        **params,
+        "radius": t.number("radius", lo=0.0, lo_open=True),
+        "caps": t.boolean("caps", False),
+        "tolerance": _tolerance(t),
+    }
 
 
 #: type -> (keys, parser); merged into the loader's object types.
 CURVED_OBJECTS = {
     "bezier_patches": ({"file", "patches", "tolerance"}, parse_bezier_patches),
-    "bspline_surface": ({"points", "order", "knots_u", "knots_v", "weights", "tolerance"},
-                        parse_bspline_surface),
-    "lathe": ({"profile", "curve", "order", "knots", "weights", "angle", "tolerance"},
-              parse_lathe),
-    "sweep": ({"points", "curve", "order", "knots", "radius", "caps", "tolerance"},
-              parse_sweep),
+    "bspline_surface": (
+        {"points", "order", "knots_u", "knots_v", "weights", "tolerance"},
+        parse_bspline_surface,
+    ),
+    "lathe": ({"profile", "curve", "order", "knots", "weights", "angle", "tolerance"}, parse_lathe),
+    "sweep": ({"points", "curve", "order", "knots", "radius", "caps", "tolerance"}, parse_sweep),
 }
-

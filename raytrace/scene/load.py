@@ -27,7 +27,6 @@ from .model import Animation, Camera, Checker, Light, Material, Object, RenderSe
 from .settings import LIMITS
 from .table import Table, fmt
 
-
 #: Keys each object type accepts besides the common ones.
 OBJECT_KEYS = {
     "sphere": {"center", "radius"},
@@ -85,8 +84,11 @@ def _camera(file, data, aspect: float) -> Camera:
     if kind == "orthographic" and t.has("preset"):
         preset = t.string("preset", choices=tuple(ORTHO_PRESETS))
         if t.has("position") or t.has("up"):
-            raise t.error("position" if t.has("position") else "up",
-                          f'not allowed with preset "{preset}" (the preset sets the view; use look_at and distance)')
+            raise t.error(
+                "position" if t.has("position") else "up",
+                f'not allowed with preset "{preset}" '
+                "(the preset sets the view; use look_at and distance)",
+            )
         look_at = np.array(t.vec3("look_at", (0.0, 0.0, 0.0)))
         distance = t.number("distance", 100.0, lo=0.0, lo_open=True)
         direction, up = (np.array(x) for x in ORTHO_PRESETS[preset])
@@ -101,22 +103,45 @@ def _camera(file, data, aspect: float) -> Camera:
     except ValueError as e:
         raise t.error("look_at" if "coincide" in str(e) else "up", str(e)) from None
 
-    cam = dict(type=kind, position=position, look_at=look_at, up=up, right=right,
-               true_up=true_up, forward=fwd, preset=preset)
+    cam = dict(
+        type=kind,
+        position=position,
+        look_at=look_at,
+        up=up,
+        right=right,
+        true_up=true_up,
+        forward=fwd,
+        preset=preset,
+    )
     if kind == "perspective":
         plane = [k for k in ("z_prp", "z_vp", "window") if t.has(k)]
         if t.has("fov") and plane:
-            raise t.error("fov", f"give either fov or the view-plane form (z_prp, z_vp, window), not both (found {plane[0]})")
+            raise t.error(
+                "fov",
+                "give either fov or the view-plane form (z_prp, z_vp, window), not both "
+                f"(found {plane[0]})",
+            )
         if plane:
             z_prp = t.number("z_prp", 0.0)
             z_vp = t.number("z_vp")
             if z_vp >= z_prp:
-                raise t.error("z_vp", f"expected the view plane in front of the viewer (z_vp < z_prp = {z_prp}), got {z_vp}")
+                raise t.error(
+                    "z_vp",
+                    "expected the view plane in front of the viewer "
+                    f"(z_vp < z_prp = {z_prp}), got {z_vp}",
+                )
             w = t.raw("window")
-            if (not isinstance(w, list) or len(w) != 4 or any(
-                    isinstance(x, bool) or not isinstance(x, (int, float)) for x in w)
-                    or not (w[0] < w[1] and w[2] < w[3])):
-                raise t.error("window", f"expected [xmin, xmax, ymin, ymax] with xmin < xmax and ymin < ymax, got {fmt(w)}")
+            if (
+                not isinstance(w, list)
+                or len(w) != 4
+                or any(isinstance(x, bool) or not isinstance(x, (int, float)) for x in w)
+                or not (w[0] < w[1] and w[2] < w[3])
+            ):
+                raise t.error(
+                    "window",
+                    "expected [xmin, xmax, ymin, ymax] with xmin < xmax and ymin < ymax, "
+                    f"got {fmt(w)}",
+                )
             cam.update(z_prp=z_prp, z_vp=z_vp, window=tuple(float(x) for x in w))
         else:
             fov = t.number("fov", 45.0, lo=0.0, lo_open=True, hi=179.0)
@@ -126,8 +151,11 @@ def _camera(file, data, aspect: float) -> Camera:
         vh = t.number("view_height", lo=0.0, lo_open=True)
         if preset is None:
             distance = float(np.linalg.norm(look_at - position))
-        cam.update(view_height=vh, distance=distance,
-                   window=(-vh * aspect / 2, vh * aspect / 2, -vh / 2, vh / 2))
+        cam.update(
+            view_height=vh,
+            distance=distance,
+            window=(-vh * aspect / 2, vh * aspect / 2, -vh / 2, vh / 2),
+        )
         if kind == "oblique":
             if t.has("preset") and t.has("alpha"):
                 raise t.error("alpha", "give either alpha or preset, not both")
@@ -164,7 +192,10 @@ def _material(file, name, data) -> Material:
     if t.has("diffuse"):
         v = t.raw("diffuse")
         if isinstance(v, dict) and "checker" in v:
-            raise t.error("diffuse", "a checker texture goes in its own key: checker = {colors = [a, b], scale = s}")
+            raise t.error(
+                "diffuse",
+                "a checker texture goes in its own key: checker = {colors = [a, b], scale = s}",
+            )
         m.diffuse = t.colour("diffuse")
     if t.has("checker"):
         c = Table(file, t.raw("checker"), t.key("checker"))
@@ -190,16 +221,25 @@ def _light(file, i, data) -> Light:
         direction = t.vec3("direction")
         if np.linalg.norm(direction) == 0:
             raise t.error("direction", "expected a non-zero vector")
-        lt = Light(kind, direction=tuple(np.array(direction) / np.linalg.norm(direction)),
-                   irradiance=t.colour("irradiance"))
+        lt = Light(
+            kind,
+            direction=tuple(np.array(direction) / np.linalg.norm(direction)),
+            irradiance=t.colour("irradiance"),
+        )
     else:
         position, look_at = t.vec3("position"), t.vec3("look_at")
         if np.allclose(position, look_at):
             raise t.error("look_at", "expected a point different from position")
         cutoff = t.number("cutoff_angle", 20.0, lo=0.0, lo_open=True, hi=90.0)
         beam = t.number("beam_width", cutoff * 0.75, lo=0.0, hi=cutoff)
-        lt = Light(kind, position=position, look_at=look_at, intensity=t.colour("intensity"),
-                   cutoff_angle=cutoff, beam_width=beam)
+        lt = Light(
+            kind,
+            position=position,
+            look_at=look_at,
+            intensity=t.colour("intensity"),
+            cutoff_angle=cutoff,
+            beam_width=beam,
+        )
     t.finish()
     return lt
 
@@ -207,14 +247,18 @@ def _light(file, i, data) -> Light:
 def _transform(t: Table) -> np.ndarray:
     steps = t.raw("transform", [])
     if not isinstance(steps, list):
-        raise t.error("transform", "expected a list of steps like [{translate = [x, y, z]}, {rotate_y = 30}]")
+        raise t.error(
+            "transform", "expected a list of steps like [{translate = [x, y, z]}, {rotate_y = 30}]"
+        )
     mats = []
     names = ("translate", "rotate_x", "rotate_y", "rotate_z", "scale", "matrix")
     for j, step in enumerate(steps):
         key = f"transform[{j}]"
         if not isinstance(step, dict) or len(step) != 1:
-            raise t.error(key, f"expected a table with exactly one of {', '.join(names)}, got {fmt(step)}")
-        (op, val), = step.items()
+            raise t.error(
+                key, f"expected a table with exactly one of {', '.join(names)}, got {fmt(step)}"
+            )
+        ((op, val),) = step.items()
         s = Table(t.file, step, t.key(key))
         if op == "translate":
             mats.append(tf.translate(s.vec3(op)))
@@ -230,8 +274,14 @@ def _transform(t: Table) -> np.ndarray:
             mats.append(tf.scale(v))
         elif op == "matrix":
             a = np.asarray(val, dtype=object)
-            ok = (isinstance(val, list) and a.shape == (4, 4)
-                  and all(isinstance(x, (int, float)) and not isinstance(x, bool) and math.isfinite(x) for x in a.ravel()))
+            ok = (
+                isinstance(val, list)
+                and a.shape == (4, 4)
+                and all(
+                    isinstance(x, (int, float)) and not isinstance(x, bool) and math.isfinite(x)
+                    for x in a.ravel()
+                )
+            )
             if not ok:
                 raise s.error(op, "expected a 4x4 list of finite numbers (rows)")
             m = np.array(val, dtype=float)
@@ -240,8 +290,12 @@ def _transform(t: Table) -> np.ndarray:
             mats.append(m)
         else:
             hint = difflib.get_close_matches(op, names, n=1)
-            raise t.error(key, f'unknown transform step "{op}"' + (f' (did you mean "{hint[0]}"?)' if hint else "")
-                          + f"; expected one of {', '.join(names)}")
+            raise t.error(
+                key,
+                f'unknown transform step "{op}"'
+                + (f' (did you mean "{hint[0]}"?)' if hint else "")
+                + f"; expected one of {', '.join(names)}",
+            )
     return tf.compose(*mats)
 
 
@@ -252,28 +306,39 @@ def _object(file, i, data, materials, base: Path) -> Object:
     mat = t.string("material")
     if mat not in materials:
         hint = difflib.get_close_matches(mat, list(materials), n=1)
-        raise t.error("material", f'unknown material "{mat}"' + (f' (did you mean "{hint[0]}"?)' if hint else "")
-                      + f" (defined: {', '.join(materials) or 'none'})")
+        raise t.error(
+            "material",
+            f'unknown material "{mat}"'
+            + (f' (did you mean "{hint[0]}"?)' if hint else "")
+            + f" (defined: {', '.join(materials) or 'none'})",
+        )
     obj = Object(index=i, type=kind, material=mat, name=t.string("name", f"{kind}{i}"))
     obj.transform = _transform(t)
     default_shading = "phong" if kind in SMOOTH_BY_DEFAULT else "flat"
     obj.shading = t.string("shading", default_shading, SHADINGS)
     obj.cull_backfaces = t.boolean("cull_backfaces", False)
     if kind == "sphere":
-        obj.params = {"center": t.vec3("center", (0.0, 0.0, 0.0)),
-                      "radius": t.number("radius", 1.0, lo=0.0, lo_open=True)}
+        obj.params = {
+            "center": t.vec3("center", (0.0, 0.0, 0.0)),
+            "radius": t.number("radius", 1.0, lo=0.0, lo_open=True),
+        }
         lin = obj.transform[:3, :3]
         sv = np.linalg.svd(lin, compute_uv=False)
         if not np.allclose(sv, sv[0], rtol=1e-6) or np.linalg.det(lin) < 0:
-            raise t.error("transform", "a sphere accepts only rotations, translations and uniform positive "
-                          "scales (it stays an exact sphere); use a mesh for an ellipsoid")
+            raise t.error(
+                "transform",
+                "a sphere accepts only rotations, translations and uniform positive "
+                "scales (it stays an exact sphere); use a mesh for an ellipsoid",
+            )
     elif kind == "mesh":
         f = t.string("file")
         p = (base / f).resolve()
         if not p.is_file():
             raise t.error("file", f'mesh file "{f}" not found (looked for {p})')
         if p.suffix.lower() not in (".obj", ".ply", ".stl", ".glb", ".gltf", ".off"):
-            raise t.error("file", f'unsupported mesh format "{p.suffix}"; expected .obj, .ply, .stl or .glb')
+            raise t.error(
+                "file", f'unsupported mesh format "{p.suffix}"; expected .obj, .ply, .stl or .glb'
+            )
         obj.params = {"file": p}
     elif kind in ("disk", "cylinder"):
         obj.params = {"segments": t.integer("segments", 128, 3, 1 << 16)}
@@ -327,7 +392,9 @@ def scene_from_dict(data: dict, path, sha256: str = "") -> Scene:
     anim = Table(file, top.raw("animation", {}), "animation")
     fps = anim.number("fps", 24.0, lo=0.0, lo_open=True)
     if anim.has("frames") and anim.has("duration"):
-        raise anim.error("duration", "give either frames (a count) or duration (seconds, with fps), not both")
+        raise anim.error(
+            "duration", "give either frames (a count) or duration (seconds, with fps), not both"
+        )
     if anim.has("duration"):
         duration = anim.number("duration", lo=0.0, lo_open=True)
         frames = max(1, round(duration * fps) + 1)  # frames at t = 0, 1/fps, ..., duration
@@ -336,5 +403,13 @@ def scene_from_dict(data: dict, path, sha256: str = "") -> Scene:
     animation = Animation(frames=frames, fps=fps)
     anim.finish()
     top.finish()
-    return Scene(path=path, render=render, camera=camera, materials=materials,
-                 lights=lights, objects=objects, sha256=sha256, animation=animation)
+    return Scene(
+        path=path,
+        render=render,
+        camera=camera,
+        materials=materials,
+        lights=lights,
+        objects=objects,
+        sha256=sha256,
+        animation=animation,
+    )

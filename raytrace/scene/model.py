@@ -20,12 +20,12 @@ RGB = tuple[float, float, float]
 class RenderSettings:
     width: int = 640
     height: int = 480
-    spp: int = 4               #: samples per pixel, stratified
-    max_depth: int = 5         #: reflection/refraction bounces after the first hit
+    spp: int = 4  #: samples per pixel, stratified
+    max_depth: int = 5  #: reflection/refraction bounces after the first hit
     background: RGB = (0.0, 0.0, 0.0)  #: radiance of rays that escape
-    ambient: RGB = (0.0, 0.0, 0.0)     #: ambient light I_a (radiance)
+    ambient: RGB = (0.0, 0.0, 0.0)  #: ambient light I_a (radiance)
     seed: int = 0
-    jitter: bool = True        #: False: samples at stratum centres (spp = 1: pixel centre)
+    jitter: bool = True  #: False: samples at stratum centres (spp = 1: pixel centre)
 
 
 @dataclass
@@ -40,7 +40,8 @@ class Camera:
       camera is the special case ``z_prp = 0, z_vp = -1``, ``window = +-tan(fov/2)``.
     * ``orthographic`` / ``oblique``: parallel rays; the projection plane passes through
       ``look_at``, the window is ``view_height`` high, rays start ``distance`` in front of it.
-      Oblique shear: ``x_p = x + z L1 cos(phi)``, ``y_p = y + z L1 sin(phi)``, ``L1 = 1/tan(alpha)``.
+      Oblique shear: ``x_p = x + z L1 cos(phi)``, ``y_p = y + z L1 sin(phi)``,
+      ``L1 = 1/tan(alpha)``.
     """
 
     type: str
@@ -55,11 +56,11 @@ class Camera:
     z_vp: float = -1.0
     fov: float | None = None
     view_height: float | None = None
-    alpha: float = 90.0        #: oblique angle, degrees (90 = orthographic)
+    alpha: float = 90.0  #: oblique angle, degrees (90 = orthographic)
     phi: float = 45.0
-    distance: float = 0.0      #: parallel cameras: |position - look_at|
+    distance: float = 0.0  #: parallel cameras: |position - look_at|
     preset: str | None = None
-    path: object = None        #: raytrace.scene.animate.Path the position follows, or None
+    path: object = None  #: raytrace.scene.animate.Path the position follows, or None
 
     @property
     def l1(self) -> float:
@@ -78,11 +79,11 @@ class Checker:
 @dataclass
 class Material:
     name: str
-    diffuse: RGB = (0.0, 0.0, 0.0)       #: k_d, albedo of the Lambertian lobe k_d / pi
-    specular: RGB = (0.0, 0.0, 0.0)      #: k_s of the normalised Phong lobe
-    shininess: float = 32.0              #: Phong exponent n
-    ambient: RGB | None = None           #: k_a; None means "same as diffuse (and its texture)"
-    mirror: RGB = (0.0, 0.0, 0.0)        #: k_r, weight of the mirror ray
+    diffuse: RGB = (0.0, 0.0, 0.0)  #: k_d, albedo of the Lambertian lobe k_d / pi
+    specular: RGB = (0.0, 0.0, 0.0)  #: k_s of the normalised Phong lobe
+    shininess: float = 32.0  #: Phong exponent n
+    ambient: RGB | None = None  #: k_a; None means "same as diffuse (and its texture)"
+    mirror: RGB = (0.0, 0.0, 0.0)  #: k_r, weight of the mirror ray
     transmission: RGB = (0.0, 0.0, 0.0)  #: k_t, weight of the refracted ray
     ior: float = 1.5
     fresnel: bool = False
@@ -97,14 +98,14 @@ class Material:
 
 @dataclass
 class Light:
-    type: str                            #: point | directional | spot
+    type: str  #: point | directional | spot
     position: Vec3 = (0.0, 0.0, 0.0)
-    intensity: RGB = (0.0, 0.0, 0.0)     #: point / spot, W/sr per channel
-    direction: Vec3 = (0.0, 0.0, -1.0)   #: directional: direction the light travels
-    irradiance: RGB = (0.0, 0.0, 0.0)    #: directional, W/m^2 on a surface facing it
-    look_at: Vec3 = (0.0, 0.0, 0.0)      #: spot
-    cutoff_angle: float = 20.0           #: spot, degrees
-    beam_width: float = 15.0             #: spot, degrees (default 3/4 of cutoff)
+    intensity: RGB = (0.0, 0.0, 0.0)  #: point / spot, W/sr per channel
+    direction: Vec3 = (0.0, 0.0, -1.0)  #: directional: direction the light travels
+    irradiance: RGB = (0.0, 0.0, 0.0)  #: directional, W/m^2 on a surface facing it
+    look_at: Vec3 = (0.0, 0.0, 0.0)  #: spot
+    cutoff_angle: float = 20.0  #: spot, degrees
+    beam_width: float = 15.0  #: spot, degrees (default 3/4 of cutoff)
 
 
 @dataclass
@@ -116,7 +117,7 @@ class Object:
     type: str
     material: str
     transform: np.ndarray = field(default_factory=lambda: np.eye(4))
-    shading: str = "flat"                #: flat | phong | gouraud
+    shading: str = "flat"  #: flat | phong | gouraud
     cull_backfaces: bool = False
     params: dict = field(default_factory=dict)
     name: str = ""
@@ -124,7 +125,7 @@ class Object:
 
 @dataclass
 class Animation:
-    frames: int = 1            #: frame count; animation time runs 0..1 over frames 0..frames-1
+    frames: int = 1  #: frame count; animation time runs 0..1 over frames 0..frames-1
     fps: float = 24.0
 
 
@@ -136,7 +137,7 @@ class Scene:
     materials: dict[str, Material]
     lights: list[Light]
     objects: list[Object]
-    sha256: str = ""                     #: hash of the scene file's bytes
+    sha256: str = ""  #: hash of the scene file's bytes
     animation: Animation = field(default_factory=Animation)
 
     @property

@@ -25,8 +25,13 @@ LIMITS = {
 }
 
 
-def with_settings(scene: Scene, width: int | None = None, height: int | None = None,
-                  spp: int | None = None, max_depth: int | None = None) -> Scene:
+def with_settings(
+    scene: Scene,
+    width: int | None = None,
+    height: int | None = None,
+    spp: int | None = None,
+    max_depth: int | None = None,
+) -> Scene:
     """``scene`` with ``[render]`` values replaced (None keeps the scene's).
 
     A new aspect ratio keeps the camera's vertical extent (``fov`` or ``view_height``) and
@@ -37,12 +42,17 @@ def with_settings(scene: Scene, width: int | None = None, height: int | None = N
     """
     if has_paths(scene):
         scene = scene_at(scene, 0)
-    over = {k: v for k, v in dict(width=width, height=height, spp=spp, max_depth=max_depth).items()
-            if v is not None}
+    over = {
+        k: v
+        for k, v in dict(width=width, height=height, spp=spp, max_depth=max_depth).items()
+        if v is not None
+    }
     for k, v in over.items():
         lo, hi = LIMITS[k]
         if not isinstance(v, int) or isinstance(v, bool) or not lo <= v <= hi:
-            raise UserError(f"--{k.replace('_', '-')}: expected an integer in [{lo}, {hi}], got {v!r}")
+            raise UserError(
+                f"--{k.replace('_', '-')}: expected an integer in [{lo}, {hi}], got {v!r}"
+            )
     if not over:
         return scene
     rs = replace(scene.render, **over)
@@ -51,5 +61,7 @@ def with_settings(scene: Scene, width: int | None = None, height: int | None = N
     if cam.fov is not None or cam.view_height is not None:
         aspect = rs.width / rs.height
         _, _, ymin, ymax = cam.window
-        scene = replace(scene, camera=replace(cam, window=(ymin * aspect, ymax * aspect, ymin, ymax)))
+        scene = replace(
+            scene, camera=replace(cam, window=(ymin * aspect, ymax * aspect, ymin, ymax))
+        )
     return scene

@@ -81,15 +81,23 @@ class Table:
         if not isinstance(v, str):
             raise self.error(k, f"expected a string, got {fmt(v)}")
         if choices is not None and v not in choices:
-            raise self.error(k, f"expected one of {', '.join(fmt(c) for c in choices)}, got {fmt(v)}")
+            raise self.error(
+                k, f"expected one of {', '.join(fmt(c) for c in choices)}, got {fmt(v)}"
+            )
         return v
 
     def vec3(self, k, default=REQUIRED):
         v = self.raw(k, default)
         if v is default and k not in self.data:
             return v
-        if (not isinstance(v, list) or len(v) != 3
-                or any(isinstance(x, bool) or not isinstance(x, (int, float)) or not math.isfinite(x) for x in v)):
+        if (
+            not isinstance(v, list)
+            or len(v) != 3
+            or any(
+                isinstance(x, bool) or not isinstance(x, (int, float)) or not math.isfinite(x)
+                for x in v
+            )
+        ):
             raise self.error(k, f"expected [x, y, z] (3 finite numbers), got {fmt(v)}")
         return tuple(float(x) for x in v)
 

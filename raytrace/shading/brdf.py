@@ -22,10 +22,13 @@ def phong_lobe(cos_i, nx, ny, nz, lx, ly, lz, wox, woy, woz, shin):
     cos_i = N . L; (nx, ny, nz) the unit shading normal N, (lx, ly, lz) the unit direction
     L to the light, (wox, woy, woz) the unit direction to the viewer, shin the exponent n.
     """
-    rdot = ((2.0 * cos_i * nx - lx) * wox + (2.0 * cos_i * ny - ly) * woy
-            + (2.0 * cos_i * nz - lz) * woz)
+    rdot = (
+        (2.0 * cos_i * nx - lx) * wox
+        + (2.0 * cos_i * ny - ly) * woy
+        + (2.0 * cos_i * nz - lz) * woz
+    )
     if rdot > 0.0:
-        return (shin + 2.0) * (0.5 * INV_PI) * rdot ** shin
+        return (shin + 2.0) * (0.5 * INV_PI) * rdot**shin
     return 0.0
 
 

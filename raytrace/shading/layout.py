@@ -21,7 +21,19 @@ import numpy as np
 #: exponent n, k_a rgb, k_r rgb, k_t rgb, ior, flags, checker colour0 rgb, colour1 rgb,
 #: checker scale, 1 / ior.
 M_KD, M_KS, M_N, M_KA, M_KR, M_KT, M_IOR, M_FLAGS, M_C0, M_C1, M_CS, M_INV_IOR = (
-    0, 3, 6, 7, 10, 13, 16, 17, 18, 21, 24, 25)
+    0,
+    3,
+    6,
+    7,
+    10,
+    13,
+    16,
+    17,
+    18,
+    21,
+    24,
+    25,
+)
 MAT_WORDS = 26
 #: Material flag bits (word M_FLAGS).
 MF_FRESNEL, MF_TWOSIDED, MF_DIELECTRIC, MF_CHECKER, MF_KA_IS_KD = 1, 2, 4, 8, 16
@@ -51,20 +63,23 @@ def pack_materials(materials: dict) -> tuple[np.ndarray, dict]:
     out = np.zeros((max(1, len(names)), MAT_WORDS))
     for r, name in enumerate(names):
         m = materials[name]
-        out[r, M_KD:M_KD + 3] = m.diffuse
-        out[r, M_KS:M_KS + 3] = m.specular
+        out[r, M_KD : M_KD + 3] = m.diffuse
+        out[r, M_KS : M_KS + 3] = m.specular
         out[r, M_N] = m.shininess
-        out[r, M_KA:M_KA + 3] = m.ambient if m.ambient is not None else m.diffuse
-        out[r, M_KR:M_KR + 3] = m.mirror
-        out[r, M_KT:M_KT + 3] = m.transmission
+        out[r, M_KA : M_KA + 3] = m.ambient if m.ambient is not None else m.diffuse
+        out[r, M_KR : M_KR + 3] = m.mirror
+        out[r, M_KT : M_KT + 3] = m.transmission
         out[r, M_IOR] = m.ior
         out[r, M_INV_IOR] = 1.0 / m.ior
-        flags = ((MF_FRESNEL * m.fresnel) | (MF_TWOSIDED * m.twosided)
-                 | (MF_DIELECTRIC * m.is_dielectric))
+        flags = (
+            (MF_FRESNEL * m.fresnel)
+            | (MF_TWOSIDED * m.twosided)
+            | (MF_DIELECTRIC * m.is_dielectric)
+        )
         if m.checker is not None:
             flags |= MF_CHECKER
-            out[r, M_C0:M_C0 + 3] = m.checker.color0
-            out[r, M_C1:M_C1 + 3] = m.checker.color1
+            out[r, M_C0 : M_C0 + 3] = m.checker.color0
+            out[r, M_C1 : M_C1 + 3] = m.checker.color1
             out[r, M_CS] = m.checker.scale
         if m.ambient is None:
             flags |= MF_KA_IS_KD
@@ -78,15 +93,15 @@ def pack_lights(lights) -> np.ndarray:
     for r, lt in enumerate(lights):
         if lt.type == "directional":
             out[r, L_TYPE] = LT_DIRECTIONAL
-            out[r, L_DIR:L_DIR + 3] = lt.direction
-            out[r, L_I:L_I + 3] = lt.irradiance
+            out[r, L_DIR : L_DIR + 3] = lt.direction
+            out[r, L_I : L_I + 3] = lt.irradiance
             continue
         out[r, L_TYPE] = LT_POINT if lt.type == "point" else LT_SPOT
-        out[r, L_POS:L_POS + 3] = lt.position
-        out[r, L_I:L_I + 3] = lt.intensity
+        out[r, L_POS : L_POS + 3] = lt.position
+        out[r, L_I : L_I + 3] = lt.intensity
         if lt.type == "spot":
             axis = np.subtract(lt.look_at, lt.position)
-            out[r, L_DIR:L_DIR + 3] = axis / np.linalg.norm(axis)
+            out[r, L_DIR : L_DIR + 3] = axis / np.linalg.norm(axis)
             cut, beam = np.radians(lt.cutoff_angle), np.radians(lt.beam_width)
             out[r, L_COSCUT] = np.cos(cut)
             out[r, L_CUT] = cut

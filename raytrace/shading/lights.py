@@ -18,8 +18,18 @@ from numba.extending import overload
 
 from ..config import RAY_EPSILON
 from .brdf import INV_PI, phong_lobe
-from .layout import L_COSBEAM, L_COSCUT, L_CUT, L_DIR, L_I, L_INVTRANS, L_POS, L_TYPE
-from .layout import LT_DIRECTIONAL, LT_SPOT
+from .layout import (
+    L_COSBEAM,
+    L_COSCUT,
+    L_CUT,
+    L_DIR,
+    L_I,
+    L_INVTRANS,
+    L_POS,
+    L_TYPE,
+    LT_DIRECTIONAL,
+    LT_SPOT,
+)
 
 
 @njit(cache=True, inline="always", error_model="numpy")
@@ -39,8 +49,9 @@ def light_facing(lights, k, px, py, pz, nx, ny, nz, gx, gy, gz):
     if lt == LT_DIRECTIONAL:
         lx, ly, lz = -lights[k, L_DIR], -lights[k, L_DIR + 1], -lights[k, L_DIR + 2]
         cos_i = nx * lx + ny * ly + nz * lz
-        ok = ((er > 0.0 or eg > 0.0 or eb > 0.0) and cos_i > 0.0
-              and gx * lx + gy * ly + gz * lz > 0.0)
+        ok = (
+            (er > 0.0 or eg > 0.0 or eb > 0.0) and cos_i > 0.0 and gx * lx + gy * ly + gz * lz > 0.0
+        )
         return ok, lx, ly, lz, np.inf, er, eg, eb, cos_i
     wx, wy, wz = lights[k, L_POS] - px, lights[k, L_POS + 1] - py, lights[k, L_POS + 2] - pz
     nw = nx * wx + ny * wy + nz * wz
@@ -74,15 +85,18 @@ def visible(shadow, variant, ox, oy, oz, dx, dy, dz, tmax):
 @overload(visible, inline="always", prefer_literal=True)
 def _visible_unshadowed(shadow, variant, ox, oy, oz, dx, dy, dz, tmax):
     if isinstance(shadow, (types.NoneType, types.Omitted)):
+
         def impl(shadow, variant, ox, oy, oz, dx, dy, dz, tmax):
             return True
+
         return impl
     return None
 
 
 @njit(cache=True, inline="always", error_model="numpy")
-def direct_light(lights, variant, shadow, px, py, pz, nx, ny, nz, gx, gy, gz, wox, woy, woz,
-                 shin, has_spec):
+def direct_light(
+    lights, variant, shadow, px, py, pz, nx, ny, nz, gx, gy, gz, wox, woy, woz, shin, has_spec
+):
     """Direct light at point p with unit shading normal n and geometric normal g (both on
     the viewer's side), seen from unit direction wo, over all lights
     ((n_light, LIGHT_WORDS) float64, :mod:`raytrace.shading.layout`).
@@ -99,8 +113,9 @@ def direct_light(lights, variant, shadow, px, py, pz, nx, ny, nz, gx, gy, gz, wo
     eps = ray_offset(px, py, pz)
     sox, soy, soz = px + eps * gx, py + eps * gy, pz + eps * gz
     for k in range(lights.shape[0]):
-        ok, lx, ly, lz, dist, er, eg, eb, cos_i = light_facing(lights, k, px, py, pz,
-                                                               nx, ny, nz, gx, gy, gz)
+        ok, lx, ly, lz, dist, er, eg, eb, cos_i = light_facing(
+            lights, k, px, py, pz, nx, ny, nz, gx, gy, gz
+        )
         if not ok:
             continue
         nsh += 1

@@ -50,5 +50,7 @@ def surface_uv(g, prim, bu, bv, nx, ny, nz, face0, uvmode, uvs, faces, spheres):
     fi = np.uint64(face0[g]) + np.uint64(prim)
     i0, i1, i2 = np.uint64(faces[fi, 0]), np.uint64(faces[fi, 1]), np.uint64(faces[fi, 2])
     w0 = 1.0 - bu - bv
-    return (w0 * uvs[i0, 0] + bu * uvs[i1, 0] + bv * uvs[i2, 0],
-            w0 * uvs[i0, 1] + bu * uvs[i1, 1] + bv * uvs[i2, 1])
+    return (
+        w0 * uvs[i0, 0] + bu * uvs[i1, 0] + bv * uvs[i2, 0],
+        w0 * uvs[i0, 1] + bu * uvs[i1, 1] + bv * uvs[i2, 1],
+    )

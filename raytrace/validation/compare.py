@@ -43,12 +43,12 @@ import numpy as np
 #: below every control; the Z-test parameters are Mitsuba's own.  Renders are compared
 #: at ``test_spp`` (at 4 spp our own edge noise alone gives FLIP 0.029).
 THRESHOLDS = {
-    "max_flip": 0.02,            # mean HDR-FLIP above this fails
-    "max_rel_mse": 5e-4,         # relative MSE above this fails
-    "z_alpha": 0.01,             # Mitsuba: significance level before the Sidak correction
-    "z_pass_fraction": 0.9975,   # Mitsuba: fraction of pixel tests that must pass
-    "z_var_floor": 1e-4,         # Mitsuba: floor on the reference's per-sample variance
-    "test_spp": 64,              # our samples per pixel when validating against a reference
+    "max_flip": 0.02,  # mean HDR-FLIP above this fails
+    "max_rel_mse": 5e-4,  # relative MSE above this fails
+    "z_alpha": 0.01,  # Mitsuba: significance level before the Sidak correction
+    "z_pass_fraction": 0.9975,  # Mitsuba: fraction of pixel tests that must pass
+    "z_var_floor": 1e-4,  # Mitsuba: floor on the reference's per-sample variance
+    "test_spp": 64,  # our samples per pixel when validating against a reference
 }
 
 
@@ -59,8 +59,12 @@ def _oiio_compare(test: np.ndarray, ref: np.ndarray) -> dict:
     b = oiio.ImageBuf(np.ascontiguousarray(ref, np.float32))
     c = oiio.ImageBufAlgo.compare(a, b, 1e30, 1e30)
     psnr = float(c.PSNR)
-    return {"mae": float(c.meanerror), "rmse": float(c.rms_error),
-            "psnr": psnr if math.isfinite(psnr) else float("inf"), "max_error": float(c.maxerror)}
+    return {
+        "mae": float(c.meanerror),
+        "rmse": float(c.rms_error),
+        "psnr": psnr if math.isfinite(psnr) else float("inf"),
+        "max_error": float(c.maxerror),
+    }
 
 
 def flip(test: np.ndarray, ref: np.ndarray) -> tuple[float, np.ndarray]:
@@ -83,8 +87,14 @@ def _norm_sf2(z: np.ndarray) -> np.ndarray:
     return np.vectorize(lambda x: erfc(x / math.sqrt(2.0)), otypes=[np.float64])(z)
 
 
-def z_test(test: np.ndarray, ref: np.ndarray, ref_sample_var: np.ndarray, test_spp: int,
-           alpha: float | None = None, pass_fraction: float | None = None) -> dict:
+def z_test(
+    test: np.ndarray,
+    ref: np.ndarray,
+    ref_sample_var: np.ndarray,
+    test_spp: int,
+    alpha: float | None = None,
+    pass_fraction: float | None = None,
+) -> dict:
     """Mitsuba's render-test Z-test (see the module docstring)."""
     alpha = THRESHOLDS["z_alpha"] if alpha is None else alpha
     pass_fraction = THRESHOLDS["z_pass_fraction"] if pass_fraction is None else pass_fraction
@@ -95,13 +105,24 @@ def z_test(test: np.ndarray, ref: np.ndarray, ref_sample_var: np.ndarray, test_s
     sidak = 1.0 - (1.0 - alpha) ** (1.0 / pixels)
     ok = p > sidak
     frac = np.count_nonzero(ok) / 3.0 / pixels
-    return {"ztest_pass": bool(frac >= pass_fraction), "ztest_fraction": float(frac),
-            "ztest_alpha": float(sidak), "ztest_min_p": float(p.min()),
-            "ztest_failed_pixels": int(np.count_nonzero(~ok.all(axis=2))), "_ok": ok}
+    return {
+        "ztest_pass": bool(frac >= pass_fraction),
+        "ztest_fraction": float(frac),
+        "ztest_alpha": float(sidak),
+        "ztest_min_p": float(p.min()),
+        "ztest_failed_pixels": int(np.count_nonzero(~ok.all(axis=2))),
+        "_ok": ok,
+    }
 
 
-def compare_images(test, ref, ref_var=None, test_spp: int | None = None, ref_spp: int | None = None,
-                   max_flip: float | None = None) -> dict:
+def compare_images(
+    test,
+    ref,
+    ref_var=None,
+    test_spp: int | None = None,
+    ref_spp: int | None = None,
+    max_flip: float | None = None,
+) -> dict:
     """Metrics of ``test`` (H, W, 3) against ``ref`` (H, W, 3).
 
     ``ref_var`` is the per-pixel variance of the reference mean (our ``NAME.var.exr``),
@@ -116,8 +137,10 @@ def compare_images(test, ref, ref_var=None, test_spp: int | None = None, ref_spp
     if test.shape != ref.shape:
         from ..errors import UserError
 
-        raise UserError(f"image sizes differ: test {test.shape[1]}x{test.shape[0]}, "
-                        f"reference {ref.shape[1]}x{ref.shape[0]}")
+        raise UserError(
+            f"image sizes differ: test {test.shape[1]}x{test.shape[0]}, "
+            f"reference {ref.shape[1]}x{ref.shape[0]}"
+        )
     max_flip = THRESHOLDS["max_flip"] if max_flip is None else float(max_flip)
     out = _oiio_compare(test, ref)
     d = test.astype(np.float64) - ref
@@ -140,8 +163,10 @@ def compare_images(test, ref, ref_var=None, test_spp: int | None = None, ref_spp
         maps["ztest_ok"] = zt.pop("_ok").all(axis=2)
         out.update(zt)
         if not zt["ztest_pass"]:
-            failures.append(f"Z-test: {100 * zt['ztest_fraction']:.2f} % of pixel tests pass "
-                            f"< {100 * THRESHOLDS['z_pass_fraction']:.2f} %")
+            failures.append(
+                f"Z-test: {100 * zt['ztest_fraction']:.2f} % of pixel tests pass "
+                f"< {100 * THRESHOLDS['z_pass_fraction']:.2f} %"
+            )
     else:
         out["ztest_pass"] = None
     out["max_flip"] = max_flip

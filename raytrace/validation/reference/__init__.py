@@ -34,7 +34,7 @@ from ...errors import UserError
 from ...scene import Scene, load_scene
 from ...scene.settings import with_settings
 from .names import INTEGRATOR_NAME
-from .variant import choose_variant, llvm_env, libllvm_path
+from .variant import choose_variant, libllvm_path, llvm_env
 
 #: Reference resolution used for refs/: this many pixels wide, keeping the scene's aspect.
 REF_WIDTH = 160
@@ -44,8 +44,8 @@ REF_SPP = 1024
 
 @dataclass
 class ReferenceResult:
-    mean: np.ndarray          #: (H, W, 3) float32
-    variance: np.ndarray      #: (H, W, 3) float32, variance of ``mean`` (from the batches)
+    mean: np.ndarray  #: (H, W, 3) float32
+    variance: np.ndarray  #: (H, W, 3) float32, variance of ``mean`` (from the batches)
     seconds: float
     variant: str
     mitsuba_version: str
@@ -74,12 +74,14 @@ def ref_size(scene: Scene, width: int | None = None, height: int | None = None) 
 
 
 def at_resolution(scene: Scene, width: int, height: int) -> Scene:
-    """The scene as :func:`raytrace.renderer.render` renders it (:func:`raytrace.scene.settings.with_settings`) at ``width x height``."""
+    """The scene as :func:`raytrace.renderer.render` renders it at ``width x height``
+    (:func:`raytrace.scene.settings.with_settings`)."""
     return with_settings(scene, width=width, height=height)
 
 
-def _render_in_process(scene: Scene, spp: int, variant: str, width: int, height: int,
-                       batches: int) -> ReferenceResult:
+def _render_in_process(
+    scene: Scene, spp: int, variant: str, width: int, height: int, batches: int
+) -> ReferenceResult:
     import mitsuba as mi
 
     from ... import geometry
@@ -99,9 +101,15 @@ def _render_in_process(scene: Scene, spp: int, variant: str, width: int, height:
     stack = np.stack(imgs)
     mean = stack.mean(axis=0)
     var = stack.var(axis=0, ddof=1) / batches if batches > 1 else np.zeros_like(mean)
-    return ReferenceResult(mean=mean.astype(np.float32), variance=var.astype(np.float32),
-                           seconds=time.perf_counter() - t0, variant=variant,
-                           mitsuba_version=mi.__version__, spp=per * batches, batches=batches)
+    return ReferenceResult(
+        mean=mean.astype(np.float32),
+        variance=var.astype(np.float32),
+        seconds=time.perf_counter() - t0,
+        variant=variant,
+        mitsuba_version=mi.__version__,
+        spp=per * batches,
+        batches=batches,
+    )
 
 
 def _needs_child(variant: str) -> bool:
@@ -121,8 +129,14 @@ pickle.dump(res, open(sys.argv[2], "wb"))
 """
 
 
-def render_reference(scene, spp: int = REF_SPP, variant: str = "auto", width: int | None = None,
-                     height: int | None = None, batches: int = 8) -> ReferenceResult:
+def render_reference(
+    scene,
+    spp: int = REF_SPP,
+    variant: str = "auto",
+    width: int | None = None,
+    height: int | None = None,
+    batches: int = 8,
+) -> ReferenceResult:
     """Render the Mitsuba reference of ``scene`` (a Scene or a path) at ``width x height``
     (default: the scene's own size) with ``spp`` samples per pixel in ``batches`` batches."""
     if not isinstance(scene, Scene):
@@ -137,9 +151,11 @@ def render_reference(scene, spp: int = REF_SPP, variant: str = "auto", width: in
     if has_gouraud(scene):
         # Only the scalar integrator renders Gouraud meshes (see .integrator).
         if variant == "llvm_ad_rgb":
-            raise UserError(f"{scene.path.name}: Gouraud-shaded objects are only rendered by the "
-                            "scalar_rgb variant of the reference integrator; use --variant scalar_rgb "
-                            "(or auto)")
+            raise UserError(
+                f"{scene.path.name}: Gouraud-shaded objects are only rendered by the "
+                "scalar_rgb variant of the reference integrator; use --variant scalar_rgb "
+                "(or auto)"
+            )
         if variant == "auto":
             variant = "scalar_rgb"
     variant = choose_variant(variant)
@@ -151,11 +167,14 @@ def render_reference(scene, spp: int = REF_SPP, variant: str = "auto", width: in
         env = llvm_env()
         root = str(Path(__file__).resolve().parents[2])
         env["PYTHONPATH"] = root + os.pathsep + env.get("PYTHONPATH", "")
-        r = subprocess.run([sys.executable, "-c", _CHILD, str(a), str(b)], env=env,
-                           capture_output=True, text=True)
+        r = subprocess.run(
+            [sys.executable, "-c", _CHILD, str(a), str(b)], env=env, capture_output=True, text=True
+        )
         if r.returncode != 0:
-            raise UserError(f"{scene.path.name}: Mitsuba reference render failed: "
-                            + (r.stderr.strip().splitlines() or ["(no output)"])[-1])
+            raise UserError(
+                f"{scene.path.name}: Mitsuba reference render failed: "
+                + (r.stderr.strip().splitlines() or ["(no output)"])[-1]
+            )
         return pickle.loads(b.read_bytes())
 
 
@@ -205,7 +224,7 @@ def read_sidecar(ref_exr) -> dict | None:
 
 
 def reference_status(scene, ref_exr) -> str:
-    """"missing" (no EXR or sidecar), "stale" (scene or mesh hashes differ) or "ok"."""
+    """ "missing" (no EXR or sidecar), "stale" (scene or mesh hashes differ) or "ok"."""
     if not isinstance(scene, Scene):
         scene = load_scene(Path(scene))
     ref_exr = Path(ref_exr)
@@ -223,8 +242,16 @@ def default_ref_path(scene_path, refs_dir="refs") -> Path:
     return Path(refs_dir) / (Path(scene_path).stem + ".exr")
 
 
-def write_reference(scene, out_exr=None, spp: int = REF_SPP, variant: str = "auto", force: bool = False,
-                    width: int | None = None, height: int | None = None, batches: int = 8) -> ReferenceResult:
+def write_reference(
+    scene,
+    out_exr=None,
+    spp: int = REF_SPP,
+    variant: str = "auto",
+    force: bool = False,
+    width: int | None = None,
+    height: int | None = None,
+    batches: int = 8,
+) -> ReferenceResult:
     """Render and store a reference (default size: REF_WIDTH wide, keeping the aspect).
 
     Refuses to overwrite an existing reference unless ``force``.
@@ -237,18 +264,31 @@ def write_reference(scene, out_exr=None, spp: int = REF_SPP, variant: str = "aut
     var_p, js_p = sidecar_paths(out)
     if not force and (out.exists() or var_p.exists() or js_p.exists()):
         status = reference_status(scene, out)
-        raise UserError(f"{out}: a reference already exists ({status}); use --force to overwrite it")
+        raise UserError(
+            f"{out}: a reference already exists ({status}); use --force to overwrite it"
+        )
     if not out.parent.is_dir():
         raise UserError(f"{out}: folder {out.parent} does not exist")
     w, h = ref_size(scene, width, height)
     res = render_reference(scene, spp=spp, variant=variant, width=w, height=h, batches=batches)
     hashes = input_hashes(scene)
-    meta = {"scene": scene.path.name, "mitsuba_version": res.mitsuba_version, "variant": res.variant,
-            "spp": res.spp, "batches": res.batches, "seconds": round(res.seconds, 3),
-            "width": w, "height": h, "integrator": INTEGRATOR_NAME,
-            "scene_sha256": hashes["scene"], "mesh_sha256": hashes["meshes"]}
-    exr_meta = {"raytrace:reference": json.dumps({k: v for k, v in meta.items() if k != "mesh_sha256"}),
-                "raytrace:spp": res.spp}
+    meta = {
+        "scene": scene.path.name,
+        "mitsuba_version": res.mitsuba_version,
+        "variant": res.variant,
+        "spp": res.spp,
+        "batches": res.batches,
+        "seconds": round(res.seconds, 3),
+        "width": w,
+        "height": h,
+        "integrator": INTEGRATOR_NAME,
+        "scene_sha256": hashes["scene"],
+        "mesh_sha256": hashes["meshes"],
+    }
+    exr_meta = {
+        "raytrace:reference": json.dumps({k: v for k, v in meta.items() if k != "mesh_sha256"}),
+        "raytrace:spp": res.spp,
+    }
     write_image(out, res.mean, ["R", "G", "B"], metadata=exr_meta)
     write_image(var_p, res.variance, ["R", "G", "B"], metadata={"raytrace:spp": res.spp}, half=True)
     fd, tmp = tempfile.mkstemp(prefix=f".{js_p.stem}.", suffix=".json", dir=js_p.parent)

@@ -15,7 +15,8 @@ this plugin implements exactly that, in Mitsuba's local shading frame (z = shadi
 * ``eval_attribute_3("ambient")`` : ``k_a`` (the textured ``k_d`` unless given);
   ``eval_attribute_1("backside")`` : 1 where the back side is valid (twosided or dielectric).
 
-Formulas mirror :mod:`raytrace.shading` (as the tracer uses them); the code is written independently on
+Formulas mirror :mod:`raytrace.shading` (as the tracer uses them); the code is written
+independently on
 Dr.Jit types so it runs in ``scalar_rgb`` and in ``llvm_ad_rgb``.
 """
 
@@ -25,7 +26,6 @@ import math
 
 import drjit as dr
 import mitsuba as mi
-
 
 
 def _c3(props, key):
@@ -56,9 +56,14 @@ class WhittedBSDF(mi.BSDF):
         self.backside = self.twosided or self.dielectric
         self.has_kt = max(self.kt) > 0.0
         self.has_kr = max(self.kr) > 0.0
-        side = mi.BSDFFlags.FrontSide | (mi.BSDFFlags.BackSide if self.backside else mi.BSDFFlags(0))
-        comps = [mi.BSDFFlags.DeltaReflection | side, mi.BSDFFlags.DeltaTransmission | side,
-                 mi.BSDFFlags.DiffuseReflection | mi.BSDFFlags.GlossyReflection | side]
+        side = mi.BSDFFlags.FrontSide | (
+            mi.BSDFFlags.BackSide if self.backside else mi.BSDFFlags(0)
+        )
+        comps = [
+            mi.BSDFFlags.DeltaReflection | side,
+            mi.BSDFFlags.DeltaTransmission | side,
+            mi.BSDFFlags.DiffuseReflection | mi.BSDFFlags.GlossyReflection | side,
+        ]
         self.m_components = comps
         self.m_flags = comps[0] | comps[1] | comps[2]
 
@@ -146,8 +151,11 @@ class WhittedBSDF(mi.BSDF):
         bs.wo = dr.select(pick_r, wr, wt)
         bs.pdf = dr.select(valid, p, 0.0)
         bs.eta = dr.select(pick_r, 1.0, eta)
-        bs.sampled_type = dr.select(pick_r, mi.UInt32(+mi.BSDFFlags.DeltaReflection),
-                                    mi.UInt32(+mi.BSDFFlags.DeltaTransmission))
+        bs.sampled_type = dr.select(
+            pick_r,
+            mi.UInt32(+mi.BSDFFlags.DeltaReflection),
+            mi.UInt32(+mi.BSDFFlags.DeltaTransmission),
+        )
         bs.sampled_component = dr.select(pick_r, mi.UInt32(0), mi.UInt32(1))
         weight = dr.select(valid, w / dr.maximum(p, 1e-30), 0.0)
         return bs, weight
@@ -174,5 +182,7 @@ class WhittedBSDF(mi.BSDF):
         pass
 
     def to_string(self):
-        return (f"WhittedBSDF[ks={list(self.ks)}, n={self.n}, kr={list(self.kr)}, kt={list(self.kt)}, "
-                f"ior={self.ior}, fresnel={self.fresnel}, twosided={self.twosided}]")
+        return (
+            f"WhittedBSDF[ks={list(self.ks)}, n={self.n}, kr={list(self.kr)}, kt={list(self.kt)}, "
+            f"ior={self.ior}, fresnel={self.fresnel}, twosided={self.twosided}]"
+        )

@@ -65,13 +65,18 @@ def material_dict(m) -> dict:
     if m.checker is not None:
         import mitsuba as mi
 
-        d["diffuse"] = {"type": "checkerboard", "color0": _rgb(m.checker.color0),
-                        "color1": _rgb(m.checker.color1),
-                        "to_uv": mi.ScalarTransform3f().scale(m.checker.scale)}
+        d["diffuse"] = {
+            "type": "checkerboard",
+            "color0": _rgb(m.checker.color0),
+            "color1": _rgb(m.checker.color1),
+            "to_uv": mi.ScalarTransform3f().scale(m.checker.scale),
+        }
     return d
 
 
-def camera_dict(cam, width: int, height: int, spp: int, seed: int = 0, scene_name: str = "scene") -> dict:
+def camera_dict(
+    cam, width: int, height: int, spp: int, seed: int = 0, scene_name: str = "scene"
+) -> dict:
     """The Mitsuba sensor whose rays are our ``camera.camera_ray`` for the same film position."""
     import mitsuba as mi
 
@@ -80,8 +85,14 @@ def camera_dict(cam, width: int, height: int, spp: int, seed: int = 0, scene_nam
     wx, wy = xmax - xmin, ymax - ymin
     right, up, fwd = (np.asarray(v, float) for v in (cam.right, cam.true_up, cam.forward))
     aspect = width / height
-    film = {"type": "hdrfilm", "width": int(width), "height": int(height), "rfilter": {"type": "box"},
-            "pixel_format": "rgb", "component_format": "float32"}
+    film = {
+        "type": "hdrfilm",
+        "width": int(width),
+        "height": int(height),
+        "rfilter": {"type": "box"},
+        "pixel_format": "rgb",
+        "component_format": "float32",
+    }
     sampler = {"type": "independent", "sample_count": int(spp), "seed": int(seed)}
     if cam.type == "perspective":
         # Mitsuba's perspective sensor allows no scale in to_world: a rotation to our
@@ -90,16 +101,27 @@ def camera_dict(cam, width: int, height: int, spp: int, seed: int = 0, scene_nam
         # right by offset_x film widths, offset_y shifts it down by offset_y heights).
         dp = cam.z_prp - cam.z_vp
         if abs((wx / wy) / aspect - 1.0) > 1e-6:
-            raise UserError(f"{scene_name}: camera.window: aspect {wx / wy:.6g} differs from the film's "
-                            f"{width}x{height} ({aspect:.6g}): non-square pixels have no exact Mitsuba sensor")
+            raise UserError(
+                f"{scene_name}: camera.window: aspect {wx / wy:.6g} differs from the film's "
+                f"{width}x{height} ({aspect:.6g}): non-square pixels have no exact Mitsuba sensor"
+            )
         eye = np.asarray(cam.position, float) + cam.z_prp * (-fwd)
         fov = float(np.degrees(2.0 * np.arctan((wy / 2) / dp)))
-        to_world = mi.ScalarTransform4f().look_at(origin=eye.tolist(), target=(eye + fwd).tolist(),
-                                                  up=up.tolist())
-        return {"type": "perspective", "fov": fov, "fov_axis": "y", "near_clip": NEAR_CLIP,
-                "far_clip": 1e7, "principal_point_offset_x": float(cx / wx),
-                "principal_point_offset_y": float(-cy / wy),
-                "to_world": to_world, "film": film, "sampler": sampler}
+        to_world = mi.ScalarTransform4f().look_at(
+            origin=eye.tolist(), target=(eye + fwd).tolist(), up=up.tolist()
+        )
+        return {
+            "type": "perspective",
+            "fov": fov,
+            "fov_axis": "y",
+            "near_clip": NEAR_CLIP,
+            "far_clip": 1e7,
+            "principal_point_offset_x": float(cx / wx),
+            "principal_point_offset_y": float(-cy / wy),
+            "to_world": to_world,
+            "film": film,
+            "sampler": sampler,
+        }
     # Parallel: Mitsuba's orthographic camera space has x in [-1, 1] (left), y in
     # [-1/aspect, 1/aspect], rays along +z from z = 0.
     phi = np.radians(cam.phi)
@@ -111,8 +133,14 @@ def camera_dict(cam, width: int, height: int, spp: int, seed: int = 0, scene_nam
     m[:3, 1] = (aspect * wy / 2) * up
     m[:3, 2] = a * right + b * up + fwd
     m[:3, 3] = look + (cx - dist * a) * right + (cy - dist * b) * up - dist * fwd
-    return {"type": "orthographic", "near_clip": NEAR_CLIP, "far_clip": 1e7,
-            "to_world": mi.ScalarTransform4f(m), "film": film, "sampler": sampler}
+    return {
+        "type": "orthographic",
+        "near_clip": NEAR_CLIP,
+        "far_clip": 1e7,
+        "to_world": mi.ScalarTransform4f(m),
+        "film": film,
+        "sampler": sampler,
+    }
 
 
 def _mesh(name, md, phong: bool, bsdf):
@@ -152,8 +180,10 @@ def unsupported(scene) -> str | None:
     scalar_rgb)."""
     for i, obj in enumerate(scene.objects):
         if obj.cull_backfaces and scene.materials[obj.material].is_dielectric:
-            return (f"objects[{i}] ({obj.name}): cull_backfaces on a dielectric "
-                    "(rays inside it would pass its back faces) has no exact Mitsuba equivalent")
+            return (
+                f"objects[{i}] ({obj.name}): cull_backfaces on a dielectric "
+                "(rays inside it would pass its back faces) has no exact Mitsuba equivalent"
+            )
     return None
 
 
@@ -171,11 +201,16 @@ def to_mitsuba_dict(scene, geometry, width: int, height: int, spp: int = 16, see
     register()
     name = scene.path.name
     rs = scene.render
-    d = {"type": "scene",
-         "integrator": {"type": "raytrace_whitted_integrator", "max_depth": int(rs.max_depth),
-                        "background": [float(x) for x in rs.background],
-                        "ambient": [float(x) for x in rs.ambient]},
-         "sensor": camera_dict(scene.camera, width, height, spp, seed, name)}
+    d = {
+        "type": "scene",
+        "integrator": {
+            "type": "raytrace_whitted_integrator",
+            "max_depth": int(rs.max_depth),
+            "background": [float(x) for x in rs.background],
+            "ambient": [float(x) for x in rs.ambient],
+        },
+        "sensor": camera_dict(scene.camera, width, height, spp, seed, name),
+    }
     bsdfs = {}
     for mname, m in scene.materials.items():
         bsdfs[mname] = mi.load_dict(material_dict(m))
@@ -187,15 +222,21 @@ def to_mitsuba_dict(scene, geometry, width: int, height: int, spp: int = 16, see
         key = f"obj{i:04d}"
         if obj.cull_backfaces:
             if geometry.kind[i] != KIND_SPHERE and not _closed(geometry.meshes[i].faces):
-                raise UserError(f"{name}: objects[{i}] ({obj.name}): cull_backfaces on an open mesh "
-                                "has no exact Mitsuba equivalent (Mitsuba does not cull back faces)")
+                raise UserError(
+                    f"{name}: objects[{i}] ({obj.name}): cull_backfaces on an open mesh "
+                    "has no exact Mitsuba equivalent (Mitsuba does not cull back faces)"
+                )
         if geometry.kind[i] == KIND_SPHERE:
             s = geometry.spheres[i]
             rot = s[4:].reshape(3, 3).T  # world-from-object
             t = np.eye(4)
             t[:3, :3] = rot * s[3]
             t[:3, 3] = s[:3]
-            d[key] = {"type": "sphere", "to_world": mi.ScalarTransform4f(t), "bsdf": bsdfs[obj.material]}
+            d[key] = {
+                "type": "sphere",
+                "to_world": mi.ScalarTransform4f(t),
+                "bsdf": bsdfs[obj.material],
+            }
         else:
             md = geometry.meshes[i]
             if len(md.faces) == 0:
@@ -206,21 +247,36 @@ def to_mitsuba_dict(scene, geometry, width: int, height: int, spp: int = 16, see
     for k, lt in enumerate(scene.lights):
         key = f"light{k:03d}"
         if lt.type == "point":
-            d[key] = {"type": "point", "position": [float(x) for x in lt.position], "intensity": _rgb(lt.intensity)}
+            d[key] = {
+                "type": "point",
+                "position": [float(x) for x in lt.position],
+                "intensity": _rgb(lt.intensity),
+            }
         elif lt.type == "directional":
-            d[key] = {"type": "directional", "direction": [float(x) for x in lt.direction],
-                      "irradiance": _rgb(lt.irradiance)}
+            d[key] = {
+                "type": "directional",
+                "direction": [float(x) for x in lt.direction],
+                "irradiance": _rgb(lt.irradiance),
+            }
         elif lt.type == "spot":
             axis = np.subtract(lt.look_at, lt.position)
             axis = axis / np.linalg.norm(axis)
             up = np.array([0.0, 1.0, 0.0]) if abs(axis[1]) < 0.9 else np.array([1.0, 0.0, 0.0])
-            d[key] = {"type": "spot", "intensity": _rgb(lt.intensity),
-                      "cutoff_angle": float(lt.cutoff_angle), "beam_width": float(lt.beam_width),
-                      "to_world": mi.ScalarTransform4f().look_at(origin=[float(x) for x in lt.position],
-                                                                 target=[float(x) for x in lt.look_at],
-                                                                 up=up.tolist())}
+            d[key] = {
+                "type": "spot",
+                "intensity": _rgb(lt.intensity),
+                "cutoff_angle": float(lt.cutoff_angle),
+                "beam_width": float(lt.beam_width),
+                "to_world": mi.ScalarTransform4f().look_at(
+                    origin=[float(x) for x in lt.position],
+                    target=[float(x) for x in lt.look_at],
+                    up=up.tolist(),
+                ),
+            }
         else:
-            raise UserError(f"{name}: lights[{k}]: light type {lt.type!r} has no Mitsuba equivalent")
+            raise UserError(
+                f"{name}: lights[{k}]: light type {lt.type!r} has no Mitsuba equivalent"
+            )
     if gouraud:
         d["integrator"]["gouraud"] = ",".join(gouraud)
     if not scene.lights:

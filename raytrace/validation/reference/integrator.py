@@ -63,8 +63,10 @@ class WhittedIntegrator(mi.SamplingIntegrator):
         g = str(props.get("gouraud", "")) if ("gouraud" in props) else ""
         self.gouraud = frozenset(x for x in g.split(",") if x)
         if self.gouraud and not self.scalar:
-            raise RuntimeError(f"{NAME}: Gouraud shapes ({', '.join(sorted(self.gouraud))}) are "
-                               f"only rendered by the scalar_rgb variant, not {mi.variant()}")
+            raise RuntimeError(
+                f"{NAME}: Gouraud shapes ({', '.join(sorted(self.gouraud))}) are "
+                f"only rendered by the scalar_rgb variant, not {mi.variant()}"
+            )
 
     # ---------------------------------------------------------------- scalar_rgb
     def _direct_scalar(self, scene, si, bsdf, ray_d):
@@ -86,7 +88,8 @@ class WhittedIntegrator(mi.SamplingIntegrator):
 
     def _gouraud_scalar(self, scene, si, bsdf, ray_d):
         """Direct light at a Gouraud hit: the model at the triangle's vertices, interpolated
-        (see the module docstring and the tracer's Gouraud shading in ``raytrace.integrators.whitted``)."""
+        (see the module docstring and the tracer's Gouraud shading in
+        ``raytrace.integrators.whitted``)."""
         mesh = si.shape
         idx = mesh.face_indices(si.prim_index)
         P = [mesh.vertex_position(idx[c]) for c in range(3)]
@@ -139,7 +142,7 @@ class WhittedIntegrator(mi.SamplingIntegrator):
                 D += (w / math.pi) * E
                 rdot = float((2.0 * cos_i * nv - l) @ wo)
                 if rdot > 0.0:
-                    S += (w * spec_norm * rdot ** n_exp) * E
+                    S += (w * spec_norm * rdot**n_exp) * E
         kd = bsdf.eval_kd(si, True)
         ks = bsdf.ks
         return mi.Color3f(*(float(kd[i]) * D[i] + float(ks[i]) * S[i] for i in range(3)))
@@ -176,8 +179,8 @@ class WhittedIntegrator(mi.SamplingIntegrator):
     # ---------------------------------------------------------------- JIT variants
     def _sample_vector(self, scene, sampler, ray, active):
         L = mi.Spectrum(0.0)
-        beta = mi.Spectrum(1.0)     # estimator throughput (weight / selection pdf)
-        tree = mi.Spectrum(1.0)     # the tree's own weight, for the pruning rule
+        beta = mi.Spectrum(1.0)  # estimator throughput (weight / selection pdf)
+        tree = mi.Spectrum(1.0)  # the tree's own weight, for the pruning rule
         active = mi.Bool(active)
         ray = mi.Ray3f(ray)
         ctx = mi.BSDFContext()

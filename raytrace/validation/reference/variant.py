@@ -61,8 +61,13 @@ def probe_llvm(timeout: float = 120.0) -> bool:
     if lib in _cache:
         return _cache[lib]
     try:
-        r = subprocess.run([sys.executable, "-c", _PROBE], env=llvm_env(), capture_output=True,
-                           text=True, timeout=timeout)
+        r = subprocess.run(
+            [sys.executable, "-c", _PROBE],
+            env=llvm_env(),
+            capture_output=True,
+            text=True,
+            timeout=timeout,
+        )
         ok = r.returncode == 0 and "OK" in r.stdout
     except (subprocess.TimeoutExpired, OSError):
         ok = False
@@ -83,8 +88,10 @@ def choose_variant(requested: str = "auto") -> str:
         return requested
     if requested == "llvm_ad_rgb":
         if not probe_llvm():
-            raise UserError("variant llvm_ad_rgb does not work on this machine (no working libLLVM: "
-                            "install libllvm19 or set DRJIT_LIBLLVM_PATH); use --variant scalar_rgb")
+            raise UserError(
+                "variant llvm_ad_rgb does not work on this machine (no working libLLVM: "
+                "install libllvm19 or set DRJIT_LIBLLVM_PATH); use --variant scalar_rgb"
+            )
     elif not probe_llvm():
         return "scalar_rgb"
     lib = libllvm_path()
