@@ -10,7 +10,6 @@ anything is written.
 from __future__ import annotations
 
 import os
-import tempfile
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -19,6 +18,7 @@ import numpy as np
 from . import __version__
 from .colour import linear_to_srgb
 from .errors import UserError
+from .files import atomic_target
 
 # ------------------------------------------------------------------ channel layout
 #: Film channels, (height, width, N_CHANNELS) float32: linear RGB radiance, alpha
@@ -88,6 +88,44 @@ class RenderResult:
         return self.rays / self.timings.get("trace", self.seconds) if self.seconds > 0 else 0.0
 
 
+# ------------------------------------------------------------------ memory
+def film_bytes(height: int, width: int, channels: int = N_CHANNELS) -> int:
+    """Bytes of an (height, width, channels) float32 film."""
+    return int(height) * int(width) * int(channels) * 4
+
+
+def available_memory() -> int | None:
+    """Bytes of memory available to a new allocation (Linux ``MemAvailable``), or None
+    where the system does not say."""
+    try:
+        with open("/proc/meminfo") as f:
+            for line in f:
+                if line.startswith("MemAvailable:"):
+                    return int(line.split()[1]) * 1024
+    except (OSError, ValueError, IndexError):
+        pass
+    return None
+
+
+def _fmt_bytes(n: float) -> str:
+    for unit in ("B", "KiB", "MiB", "GiB", "TiB"):
+        if n < 1024 or unit == "TiB":
+            return f"{n:.1f} {unit}"
+        n /= 1024
+    return f"{n:.1f} TiB"
+
+
+def check_memory(need: int, what: str) -> None:
+    """Raise UserError before allocating when ``need`` bytes exceed the memory available;
+    ``what`` (e.g. ``"scene.toml: 16384x16384"``) starts the message."""
+    avail = available_memory()
+    if avail is not None and need > avail:
+        raise UserError(
+            f"{what}: needs about {_fmt_bytes(need)} of memory, {_fmt_bytes(avail)} is "
+            "available; render a smaller image (--width/--height)"
+        )
+
+
 # ------------------------------------------------------------------ files
 
 
@@ -97,23 +135,45 @@ def _oiio():
     return oiio
 
 
-def _atomic_target(path: Path):
-    path = Path(path)
-    folder = path.parent if str(path.parent) else Path(".")
-    if not folder.is_dir():
-        raise UserError(f"{path}: folder {folder} does not exist")
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.stem}.", suffix=path.suffix, dir=folder)
-    os.close(fd)
-    umask = os.umask(0)
-    os.umask(umask)
-    os.chmod(tmp, 0o666 & ~umask)  # mkstemp makes 0600; outputs get the usual mode
-    return Path(tmp)
+#: EXR compression written by default.  ``zips`` (zlib, one scanline per block) is
+#: lossless, compresses renders about as well as ``zip`` (16-line blocks; 201 vs 199 MB for
+#: a 4096^2 whitted film) and writes a little faster with OpenEXR's threads; ``none`` and
+#: ``rle`` write 2.5x / 1.4x faster and 4.3x / 2.5x bigger (benchmarks/exr_write.py codecs).
+EXR_COMPRESSION = "zips"
+#: The OpenEXR compressions offered (``pxr24``, ``b44`` and ``dwaa`` are lossy).
+EXR_COMPRESSIONS = ("zips", "zip", "piz", "rle", "none", "pxr24", "b44", "dwaa")
+#: Largest finite half-float value: ``--half`` clamps to +-HALF_MAX rather than write Inf.
+HALF_MAX = 65504.0
+#: Bytes of pixels converted and handed to the writer at a time: the film is never copied
+#: whole (a copy of an 8192^2 film is 3.5 GB).
+CHUNK_BYTES = 16 << 20
+_INT32 = (-(2**31), 2**31 - 1)
+
+
+def _header_value(v):
+    """A metadata value as an EXR header attribute: str, int (int32 range) or float;
+    other values, and integers beyond int32 (seeds up to 2^63 - 1), as text."""
+    if isinstance(v, bool):
+        return int(v)
+    if isinstance(v, int):
+        return v if _INT32[0] <= v <= _INT32[1] else str(v)
+    if isinstance(v, (float, str)):
+        return v
+    return str(v)
 
 
 def _finite(a: np.ndarray) -> np.ndarray:
-    return np.ascontiguousarray(
-        np.nan_to_num(np.asarray(a, np.float32), nan=0.0, posinf=0.0, neginf=0.0)
-    )
+    """``a`` as float32 with NaN and Inf replaced by 0 (a copy only when needed)."""
+    a = np.asarray(a, np.float32)
+    if np.isfinite(a).all():
+        return np.ascontiguousarray(a)
+    return np.ascontiguousarray(np.nan_to_num(a, nan=0.0, posinf=0.0, neginf=0.0))
+
+
+def _oiio_threads(oiio) -> None:
+    n = os.cpu_count() or 1
+    oiio.attribute("threads", n)
+    oiio.attribute("exr_threads", n)
 
 
 def write_image(
@@ -122,42 +182,73 @@ def write_image(
     channel_names,
     metadata: dict | None = None,
     half: bool = False,
-    compression: str = "zip",
-):
+    compression: str = EXR_COMPRESSION,
+    encode=None,
+) -> list[str]:
     """Write (H, W, C) float pixels with the given channel names, atomically.
 
-    EXR keeps the values as float32 (or half) with ``compression``; ``metadata`` entries
-    become header attributes (str, int, float).  Other formats (PNG) get 8-bit values.
+    EXR keeps the values as float32 (or half, clamped to +-HALF_MAX) with
+    ``compression``; ``metadata`` entries become header attributes.  Other formats (PNG)
+    get 8-bit values.  NaN and Inf are written as 0.  The pixels are converted and
+    written CHUNK_BYTES at a time, never copied whole; ``encode(block) -> block``, if given,
+    maps each (rows, W, C_in) block of ``pixels`` to the (rows, W, C) values written (the PNG
+    writer's display transform), C being the number of channel names.  Returns the names of
+    the channels
+    that ``half`` clamped (also recorded in the header as ``raytrace:half_clamped``).
     """
     oiio = _oiio()
     path = Path(path)
-    pixels = _finite(pixels)
-    h, w, c = pixels.shape
+    pixels = np.asarray(pixels)
+    h, w = pixels.shape[:2]
+    c = len(channel_names)
+    if encode is None and pixels.shape[2] != c:
+        raise ValueError(f"{c} channel names for {pixels.shape[2]} channels")
     is_exr = path.suffix.lower() == ".exr"
     fmt = (oiio.HALF if half else oiio.FLOAT) if is_exr else oiio.UINT8
+    names = list(channel_names)
+    clamped = []
+    if half and is_exr:
+        peak = np.zeros(c)
+        for y0, y1 in _chunks(h, w * c * 4):
+            blk = _finite(pixels[y0:y1])
+            peak = np.maximum(peak, np.abs(blk).max(axis=(0, 1), initial=0.0))
+        clamped = [names[k] for k in range(c) if peak[k] > HALF_MAX]
     spec = oiio.ImageSpec(w, h, c, fmt)
-    spec.channelnames = tuple(channel_names)
-    if "A" in channel_names:
-        spec.alpha_channel = list(channel_names).index("A")
-    if "Z" in channel_names:
-        spec.z_channel = list(channel_names).index("Z")
+    spec.channelnames = tuple(names)
+    if "A" in names:
+        spec.alpha_channel = names.index("A")
+    if "Z" in names:
+        spec.z_channel = names.index("Z")
     if is_exr:
         spec.attribute("compression", compression)
     for k, v in (metadata or {}).items():
-        spec.attribute(k, v if isinstance(v, (int, float, str)) else str(v))
-    tmp = _atomic_target(path)
-    try:
+        spec.attribute(k, _header_value(v))
+    if clamped:
+        spec.attribute("raytrace:half_clamped", ",".join(clamped))
+    _oiio_threads(oiio)
+    with atomic_target(path) as tmp:
         out = oiio.ImageOutput.create(str(tmp))
         if out is None or not out.open(str(tmp), spec):
             raise UserError(f"{path}: cannot write image: {oiio.geterror()}")
-        ok = out.write_image(pixels)
-        out.close()
+        ok = True
+        try:
+            for y0, y1 in _chunks(h, w * c * 4):
+                blk = _finite(pixels[y0:y1] if encode is None else encode(pixels[y0:y1]))
+                if clamped:
+                    blk = np.clip(blk, -HALF_MAX, HALF_MAX)
+                ok = out.write_scanlines(y0, y1, 0, blk) and ok
+        finally:
+            ok = out.close() and ok
         if not ok:
-            raise UserError(f"{path}: cannot write image: {oiio.geterror()}")
-        os.replace(tmp, path)
-    finally:
-        if tmp.exists():
-            tmp.unlink()
+            raise UserError(f"{path}: cannot write image: {oiio.geterror() or 'write failed'}")
+    return clamped
+
+
+def _chunks(h: int, row_bytes: int):
+    """(y0, y1) row ranges of about CHUNK_BYTES each."""
+    rows = max(1, CHUNK_BYTES // max(1, row_bytes))
+    for y0 in range(0, h, rows):
+        yield y0, min(h, y0 + rows)
 
 
 def read_image(path) -> tuple[np.ndarray, list[str], dict]:
@@ -204,13 +295,18 @@ def to_display(rgb: np.ndarray, exposure: float = 0.0) -> np.ndarray:
 
 
 def write_png(path, rgb: np.ndarray, exposure: float = 0.0, alpha: np.ndarray | None = None):
-    """Write an 8-bit sRGB PNG of a linear image, atomically."""
-    disp = to_display(rgb, exposure)
-    names = ["R", "G", "B"]
-    if alpha is not None:
-        disp = np.concatenate([disp, np.clip(alpha, 0, 1)[..., None]], axis=2)
-        names.append("A")
-    write_image(path, disp, names)
+    """Write an 8-bit sRGB PNG of an (H, W, 3) linear image (and optional (H, W) alpha),
+    atomically, converting it a block of rows at a time."""
+    rgb = np.asarray(rgb)
+    if alpha is None:
+        write_image(path, rgb, ["R", "G", "B"], encode=lambda b: to_display(b, exposure))
+        return
+    both = np.concatenate([rgb, np.asarray(alpha, rgb.dtype)[..., None]], axis=2)
+
+    def encode(b):
+        return np.concatenate([to_display(b[..., :3], exposure), np.clip(b[..., 3:], 0, 1)], 2)
+
+    write_image(path, both, ["R", "G", "B", "A"], encode=encode)
 
 
 def write_heatmap(
@@ -252,10 +348,17 @@ def metadata(result: RenderResult) -> dict:
 
 
 def write_render(
-    result: RenderResult, out, png=None, exposure: float = 0.0, half: bool = False, channels=()
-) -> None:
+    result: RenderResult,
+    out,
+    png=None,
+    exposure: float = 0.0,
+    half: bool = False,
+    channels=(),
+    compression: str = EXR_COMPRESSION,
+) -> list[str]:
     """Write ``result`` to ``out`` (.exr: all channels; .png: display image) and optionally
-    a PNG beside it.  ``channels``: extra colour models ("yiq", "hsv", "cmy") for the EXR."""
+    a PNG beside it.  ``channels``: extra colour models ("yiq", "hsv", "cmy") for the EXR.
+    Returns the channels ``half`` clamped to the half-float range (see :func:`write_image`)."""
     out = Path(out)
     if out.suffix.lower() == ".exr":
         pixels = result.film
@@ -269,8 +372,12 @@ def write_render(
                 names.extend(n)
                 extra.append(px.astype(np.float32))
             pixels = np.concatenate([pixels, *extra], axis=2)
-        write_image(out, pixels, names, metadata(result), half=half)
+        clamped = write_image(
+            out, pixels, names, metadata(result), half=half, compression=compression
+        )
     else:
         write_png(out, result.image, exposure)
+        clamped = []
     if png:
         write_png(png, result.image, exposure)
+    return clamped

@@ -17,7 +17,7 @@ from . import camera as cam_mod
 from . import config
 from . import geometry as geo_mod
 from .errors import UserError
-from .film import N_CHANNELS, RenderResult, film_aovs
+from .film import N_CHANNELS, RenderResult, check_memory, film_aovs, film_bytes
 from .integrators import whitted as W
 from .scene import Scene, load_scene
 from .scene.settings import with_settings
@@ -103,6 +103,18 @@ def dealt_rows(r0: int, r1: int, n_threads: int | None = None) -> np.ndarray:
     return np.concatenate([rows[t::n] for t in range(n)])
 
 
+def _trace_bytes(h: int, w: int, rs, record, profile: bool) -> int:
+    """Bytes a trace allocates: the film, per-row counters, per-thread camera-ray buffers
+    and, when asked, the ray record and the per-depth counters (geometry not counted)."""
+    n = film_bytes(h, w) + h * W.N_COUNTERS * 8
+    n += numba.get_num_threads() * w * rs.spp * 11 * 8
+    if record is not None:
+        n += int(np.sum(record)) * 8 * 4
+    if profile:
+        n += h * (rs.max_depth + 2) * W.N_COUNTERS * 8
+    return n
+
+
 def render(
     scene,
     width: int | None = None,
@@ -142,8 +154,9 @@ def render(
         scene = load_scene(Path(scene))
     scene = with_settings(scene, width=width, height=height, spp=spp, max_depth=max_depth)
     rs = scene.render
-    prep = prepared if prepared is not None else Prepared(scene)
     H, Wd = rs.height, rs.width
+    check_memory(_trace_bytes(H, Wd, rs, record, profile), f"{scene.path}: {Wd}x{H}")
+    prep = prepared if prepared is not None else Prepared(scene)
     nx_s, ny_s = W.sample_grid(rs.spp)
     film = np.zeros((H, Wd, N_CHANNELS), np.float32)
     counts = np.zeros((H, W.N_COUNTERS), np.int64)

@@ -85,6 +85,7 @@ def test02_profile(paths, capsys):
         (["--html", str(t / "p.txt")], "expected a .html"),
         (["--json", str(t / "adir")], "is a directory"),
         (["-o", str(t / "p.jpg")], "expected a .exr or .png"),
+        (["--html", str(t / "p.html"), "-o", str(t / "p.image.png")], "the same file as -o"),
     ]:
         _check(["profile", WHITTED, *extra], fragment, capsys, t)
 

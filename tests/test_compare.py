@@ -132,4 +132,5 @@ def test_compare_cli_user_errors(tmp_path, capsys):
     assert _cli(["compare", str(tmp_path / "nope.exr"), str(tmp_path / "a.exr")]) == 2
     assert "file not found" in capsys.readouterr().err
     assert _cli(["compare", str(tmp_path / "a.exr"), str(tmp_path / "b.exr")]) == 2
-    assert "sizes differ" in capsys.readouterr().err
+    err = capsys.readouterr().err
+    assert "the test image is" in err and str(tmp_path / "b.exr") in err

@@ -11,10 +11,14 @@ a kernel.
 from __future__ import annotations
 
 import argparse
+import os
+import signal
 import sys
+import threading
 
-from .. import __version__
+from .. import __version__, files
 from ..errors import UserError
+from . import progress
 
 
 class _Parser(argparse.ArgumentParser):
@@ -38,16 +42,111 @@ def build_parser() -> argparse.ArgumentParser:
     return p
 
 
+_finished = False  # the command is over: signals from now on only let the process exit
+
+
+def _importing(frame) -> bool:
+    """Whether the interrupted code is inside an import (Python's import machinery is on
+    the stack): raising there can leave a C extension half initialised (seen: OpenImageIO's
+    bindings aborting the process), so the interrupt is deferred to the next check."""
+    while frame is not None:
+        if frame.f_code.co_filename.startswith("<frozen importlib"):
+            return True
+        frame = frame.f_back
+    return False
+
+
+def _on_signal(signum, frame):
+    """SIGINT / SIGTERM: record the interrupt (so no output is committed after it) and,
+    the first time, unwind by KeyboardInterrupt, so temporaries are removed on the way out
+    -- except inside an import or a critical section of :mod:`raytrace.files`, where the
+    interrupt is deferred to the next ``files.check_interrupt`` (after the imports, between
+    row chunks, before an output is committed).  Once the command has finished, a late
+    signal changes nothing (the outputs are complete)."""
+    if _finished:
+        return
+    first = files.interrupted() is None
+    files.interrupt(signum)
+    if first and not files.in_critical() and not _importing(frame):
+        raise KeyboardInterrupt
+
+
+def _unraisable(unraisable) -> None:
+    """Our KeyboardInterrupt raised where Python can only print it (a ctypes callback of
+    numba's compiler, a finaliser) is already recorded: say nothing there; the command
+    stops at its next check (between row chunks, or before an output is committed)."""
+    if isinstance(unraisable.exc_value, KeyboardInterrupt) and files.interrupted() is not None:
+        return
+    sys.__unraisablehook__(unraisable)
+
+
+def _install_signal_handlers() -> dict:
+    """Install :func:`_on_signal` for SIGINT and SIGTERM (main thread only), and
+    :func:`_unraisable`; returns the previous handlers."""
+    sys.unraisablehook = _unraisable
+    previous = {}
+    if threading.current_thread() is threading.main_thread():
+        for sig in (signal.SIGINT, signal.SIGTERM):
+            previous[sig] = signal.signal(sig, _on_signal)
+    return previous
+
+
+def _interrupted_exit(program: bool) -> int:
+    """Say so in one line; as the program, exit at once (an interrupt may have stopped a
+    native library half way, whose teardown at interpreter exit could then crash)."""
+    progress.fresh_line()
+    signum = files.interrupted() or signal.SIGINT
+    name = signal.Signals(signum).name
+    print(f"raytrace: interrupted ({name}); no output was replaced", file=sys.stderr)
+    if program:
+        sys.stdout.flush()
+        sys.stderr.flush()
+        os._exit(128 + signum)
+    return 128 + signum
+
+
 def main(argv=None) -> int:
     """Run the command line; returns the exit status (0 ok, 1 a failed check, 2 a user
-    error, 130 interrupted)."""
-    parser = build_parser()
-    args = parser.parse_args(argv)
+    error, 130 / 143 interrupted by SIGINT / SIGTERM).
+
+    The signal handlers are installed before the heavy imports (numpy, numba, Embree), so
+    an interrupt at any moment ends in one line; an output is either the old file or a
+    complete new one (see :mod:`raytrace.files`).  Called with ``argv`` (in-process, as the
+    tests do) the previous handlers are restored on return; as the program (``argv`` None)
+    they stay, so a signal during interpreter shutdown cannot print a traceback."""
+    global _finished
+    _finished = False
+    files.clear_interrupt()
+    previous = _install_signal_handlers()
     try:
-        return int(args.func(args) or 0)
+        parser = build_parser()
+        args = parser.parse_args(argv)
+        files.check_interrupt()
+        status = int(args.func(args) or 0)
+        files.check_interrupt()
+        return status
     except UserError as e:
-        print(str(e), file=sys.stderr)
+        if files.interrupted() is not None:
+            return _interrupted_exit(argv is None)
+        progress.fresh_line()
+        print(f"{e}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:
-        print("raytrace: interrupted (no partial output was written)", file=sys.stderr)
-        return 130
+        return _interrupted_exit(argv is None)
+    except BaseException:
+        # a library that turned our KeyboardInterrupt into its own error (an extension
+        # module interrupted while importing raises ImportError, for one)
+        if files.interrupted() is not None:
+            return _interrupted_exit(argv is None)
+        raise
+    finally:
+        if argv is None:
+            # The program is ending with its outputs complete: ignore late signals (for every
+            # thread; interpreter shutdown would put back the default action, which kills).
+            _finished = True
+            if threading.current_thread() is threading.main_thread():
+                for sig in (signal.SIGINT, signal.SIGTERM):
+                    signal.signal(sig, signal.SIG_IGN)
+        else:
+            for sig, handler in previous.items():
+                signal.signal(sig, handler)

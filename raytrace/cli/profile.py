@@ -36,15 +36,16 @@ def add_parser(subparsers):
 
 def run(a) -> int:
     """Profile ``a.scene``, write the files asked for, print the summary and the files."""
+    from ..profiling import image_paths, profile_scene, write_outputs
+
     args.check_outputs(
         [
             ("--json", a.json, (".json",)),
             ("--html", a.html, (".html", ".htm")),
             ("-o", a.output, args.IMAGE_SUFFIXES),
         ]
+        + [(f"({k} PNG)", p, (".png",)) for k, p in image_paths(a.json, a.html).items()]
     )
-    from ..profiling import profile_scene, write_outputs
-
     prof = profile_scene(
         a.scene,
         width=a.width,

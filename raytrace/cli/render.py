@@ -6,8 +6,11 @@ import sys
 import time
 from pathlib import Path
 
+from .. import files
 from ..errors import UserError
+from ..film import EXR_COMPRESSION, EXR_COMPRESSIONS, HALF_MAX
 from . import args as A
+from . import progress
 
 
 def add_parser(subparsers) -> None:
@@ -26,6 +29,13 @@ def add_parser(subparsers) -> None:
         help="PNG exposure in stops (EV), in [-64, 64]",
     )
     r.add_argument("--half", action="store_true", help="write half-float EXR channels")
+    r.add_argument(
+        "--compression",
+        choices=EXR_COMPRESSIONS,
+        default=EXR_COMPRESSION,
+        help=f"EXR compression (default {EXR_COMPRESSION}, lossless; none and rle write "
+        "faster and bigger; pxr24, b44, dwaa are lossy)",
+    )
     r.add_argument(
         "--channels",
         choices=("yiq", "hsv", "cmy"),
@@ -86,7 +96,7 @@ def summary_line(scene_path, result) -> str:
     )
 
 
-def _render_one(args, scene, progress=None):
+def _render_one(args, scene, on_rows=None):
     from ..renderer import render
 
     return render(
@@ -95,7 +105,7 @@ def _render_one(args, scene, progress=None):
         height=args.height,
         spp=args.spp,
         max_depth=args.max_depth,
-        progress=progress,
+        progress=on_rows,
         engine=args.engine,
         visibility=args.visibility,
     )
@@ -111,21 +121,10 @@ def run(args) -> int:
     scene = load_scene(args.scene)
     from ..film import write_render
 
-    bar = None
-    if not args.quiet:
-        from tqdm import tqdm
+    bar = progress.bar(args.height or scene.render.height, "row", "render", args.quiet)
 
-        bar = tqdm(
-            total=args.height or scene.render.height,
-            unit="row",
-            desc="render",
-            file=sys.stderr,
-            leave=False,
-            dynamic_ncols=True,
-            mininterval=0.25,
-        )
-
-    def progress(done, total):
+    def on_rows(done, total):
+        files.check_interrupt()
         if bar is not None:
             bar.total = total
             bar.n = done
@@ -133,16 +132,32 @@ def run(args) -> int:
 
     t0 = time.perf_counter()
     try:
-        result = _render_one(args, scene, progress)
+        result = _render_one(args, scene, on_rows)
     finally:
         if bar is not None:
             bar.close()
-    write_render(
-        result, out, png=args.png, exposure=args.exposure, half=args.half, channels=args.channels
+    clamped = write_render(
+        result,
+        out,
+        png=args.png,
+        exposure=args.exposure,
+        half=args.half,
+        channels=args.channels,
+        compression=args.compression,
     )
+    _warn_clamped(out, clamped)
     result.timings["output"] = time.perf_counter() - t0 - result.seconds
     print(summary_line(args.scene, result), file=sys.stderr)
     return 0
+
+
+def _warn_clamped(out, clamped) -> None:
+    if clamped:
+        print(
+            f"{out}: warning: {', '.join(clamped)} exceeded the half-float range and were "
+            f"clamped to +-{HALF_MAX:g} (header attribute raytrace:half_clamped)",
+            file=sys.stderr,
+        )
 
 
 def _render_frames(args, scene) -> int:
@@ -170,33 +185,26 @@ def _render_frames(args, scene) -> int:
         f for f in frames if args.force or not outs[f].exists() or (pngs and not pngs[f].exists())
     ]
     skipped = len(frames) - len(todo)
-    bar = None
-    if not args.quiet:
-        from tqdm import tqdm
-
-        bar = tqdm(
-            total=len(frames),
-            initial=skipped,
-            unit="frame",
-            desc="frames",
-            file=sys.stderr,
-            dynamic_ncols=True,
-            mininterval=0.25,
-        )
+    bar = progress.bar(len(frames), "frame", "frames", args.quiet, initial=skipped, leave=True)
     t0 = time.perf_counter()
     rays = 0
     try:
         for f in todo:
-            result = _render_one(args, scene_at(scene, f))
+            files.check_interrupt()
+            result = _render_one(
+                args, scene_at(scene, f), lambda done, total: files.check_interrupt()
+            )
             rays += result.rays
-            write_render(
+            clamped = write_render(
                 result,
                 outs[f],
                 png=pngs.get(f),
                 exposure=args.exposure,
                 half=args.half,
                 channels=args.channels,
+                compression=args.compression,
             )
+            _warn_clamped(outs[f], clamped)
             if bar is not None:
                 bar.update(1)
     finally:

@@ -41,15 +41,22 @@ def run_reference(args) -> int:
 
 
 def run_compare(args) -> int:
-    from ..film import read_image, read_rgb, write_heatmap
-    from ..validation.compare import THRESHOLDS, compare_images, json_metrics
+    from ..film import read_image, write_heatmap
+    from ..validation.compare import (
+        THRESHOLDS,
+        check_same_size,
+        compare_images,
+        json_metrics,
+        read_linear,
+    )
     from ..validation.reference import read_sidecar, sidecar_paths
 
     A.check_outputs([("--json", args.json, (".json",)), ("--heatmap", args.heatmap, (".png",))])
-    test = read_rgb(args.test)
-    ref = read_rgb(args.ref)
+    test = read_linear(args.test, "test")
+    ref = read_linear(args.ref, "reference")
+    check_same_size(args.test, test, args.ref, ref)
     var_p, _ = sidecar_paths(args.ref)
-    ref_var = read_rgb(var_p) if var_p.is_file() else None
+    ref_var = read_linear(var_p, "reference variance") if var_p.is_file() else None
     meta = read_sidecar(args.ref) or {}
     ref_spp = meta.get("spp")
     test_spp = args.spp
@@ -87,7 +94,9 @@ def run_compare(args) -> int:
         + ("" if m["passed"] else ": " + "; ".join(m["failures"]))
     )
     if args.json:
-        Path(args.json).write_text(json.dumps(json_metrics(m), indent=2, default=float) + "\n")
+        from ..files import write_text
+
+        write_text(args.json, json.dumps(json_metrics(m), indent=2, default=float) + "\n")
     if args.heatmap:
         write_heatmap(args.heatmap, m["maps"]["flip"], "magma", 0.0, 1.0)
     return 0 if m["passed"] else 1

@@ -70,7 +70,18 @@ from numba import njit, prange
 from .. import camera as cam_mod
 from .. import geometry as geo_mod
 from ..errors import UserError
-from ..film import F_A, F_ALBEDO, F_N, F_RGB, F_Z, N_CHANNELS, RenderResult, film_aovs
+from ..film import (
+    F_A,
+    F_ALBEDO,
+    F_N,
+    F_RGB,
+    F_Z,
+    N_CHANNELS,
+    RenderResult,
+    check_memory,
+    film_aovs,
+    film_bytes,
+)
 from ..scene import Scene, load_scene
 from ..scene.settings import with_settings
 from ..shading.layout import (
@@ -655,6 +666,8 @@ def render_raster(
     scene = with_settings(scene, width=width, height=height)
     rs = scene.render
     H, Wd = rs.height, rs.width
+    # the film, the depth buffer and the object ids
+    check_memory(film_bytes(H, Wd) + H * Wd * 16, f"{scene.path}: {Wd}x{H}")
     geometry = geo_mod.build(scene)
     rg = RasterGeometry(scene, geometry)
     n_obj = max(1, len(scene.objects))

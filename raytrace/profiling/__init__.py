@@ -20,11 +20,12 @@ times their import); :mod:`.replay` does.
 from __future__ import annotations
 
 from .measure import EMBREE_METHOD, Profile, profile_scene
-from .outputs import write_outputs
+from .outputs import image_paths, write_outputs
 from .page import html_page, plots, summary_text
 from .schema import FILES, KINDS, SCHEMA, SCHEMA_VERSION, STAGES, validate, validator
 
 __all__ = [
+    "image_paths",
     "EMBREE_METHOD",
     "FILES",
     "KINDS",

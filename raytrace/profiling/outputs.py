@@ -7,8 +7,19 @@ import json
 import time
 from pathlib import Path
 
+from ..files import write_text
 from .measure import Profile, peak_rss
 from .page import html_page, plots, png_data_uri
+
+
+def image_paths(json_path=None, html_path=None) -> dict[str, Path]:
+    """The PNGs written beside the HTML (or else the JSON): ``image``, ``rays``, ``depth``
+    -> ``STEM.image.png`` ... ; empty without either."""
+    base = Path(html_path) if html_path else Path(json_path) if json_path else None
+    if base is None:
+        return {}
+    stem = base.with_suffix("")
+    return {k: Path(f"{stem}.{k}.png") for k in ("image", "rays", "depth")}
 
 
 def write_outputs(prof: Profile, json_path=None, html_path=None, exr_path=None) -> dict:
@@ -28,12 +39,9 @@ def write_outputs(prof: Profile, json_path=None, html_path=None, exr_path=None) 
     t0 = time.perf_counter()
     doc, res = prof.doc, prof.result
     files = doc["files"]
-    base = Path(html_path) if html_path else Path(json_path) if json_path else None
-    if base is not None:
-        stem = base.with_suffix("")
-        img = Path(f"{stem}.image.png")
-        rays = Path(f"{stem}.rays.png")
-        depth = Path(f"{stem}.depth.png")
+    pngs = image_paths(json_path, html_path)
+    if pngs:
+        img, rays, depth = pngs["image"], pngs["rays"], pngs["depth"]
         write_png(img, res.image)
         write_heatmap(rays, res.aovs["rays"], "viridis")
         write_heatmap(
@@ -48,12 +56,12 @@ def write_outputs(prof: Profile, json_path=None, html_path=None, exr_path=None) 
         if json_path is not None:
             files["json"] = str(json_path)
         figs = plots(doc, res)
-        Path(html_path).write_text(html_page(doc, figs, png_data_uri(files["image_png"])))
+        write_text(html_path, html_page(doc, figs, png_data_uri(files["image_png"])))
     doc["stages"]["output"] = time.perf_counter() - t0
     doc["total_seconds"] = sum(doc["stages"].values())
     doc["memory"]["peak_rss_bytes"] = peak_rss()
     doc["memory"]["peak_rss_after_stage"]["output"] = peak_rss()
     if json_path is not None:
         files["json"] = str(json_path)
-        Path(json_path).write_text(json.dumps(doc, indent=2) + "\n")
+        write_text(json_path, json.dumps(doc, indent=2) + "\n")
     return doc

@@ -179,3 +179,42 @@ def compare_images(
 def json_metrics(m: dict) -> dict:
     """The metrics without the maps (JSON-serialisable)."""
     return {k: v for k, v in m.items() if k != "maps"}
+
+
+def read_linear(path, what: str = "image") -> np.ndarray:
+    """The R, G, B channels of an EXR of linear radiance, as (H, W, 3) float32.
+
+    Raises UserError (naming ``path``) for anything else a comparison would silently get
+    wrong: a display-encoded format (PNG, JPEG: 8-bit sRGB, not radiance), or pixels that
+    are NaN or infinite (a metric over them is meaningless).  ``what`` names the role
+    ("test", "reference") in the message.
+    """
+    from pathlib import Path
+
+    from ..errors import UserError
+    from ..film import read_rgb
+
+    path = Path(path)
+    if path.suffix.lower() != ".exr":
+        raise UserError(
+            f"{path}: expected an OpenEXR file of linear radiance as the {what} "
+            f"({path.suffix or 'no suffix'} images are display-encoded, not radiance)"
+        )
+    rgb = read_rgb(path)
+    bad = int(np.count_nonzero(~np.isfinite(rgb).all(axis=2)))
+    if bad:
+        raise UserError(f"{path}: {bad} pixels of the {what} are NaN or infinite")
+    return rgb
+
+
+def check_same_size(test_path, test: np.ndarray, ref_path, ref: np.ndarray) -> None:
+    """UserError naming both files when the images differ in size."""
+    from ..errors import UserError
+
+    if test.shape[:2] != ref.shape[:2]:
+        th, tw = test.shape[:2]
+        rh, rw = ref.shape[:2]
+        raise UserError(
+            f"{test_path}: the test image is {tw}x{th} but the reference {ref_path} is "
+            f"{rw}x{rh}; render at the reference's size (--width {rw} --height {rh})"
+        )

@@ -17,6 +17,7 @@ from pathlib import Path
 import numpy as np
 
 from ..errors import UserError
+from ..files import write_text
 from ..film import write_heatmap
 from .compare import THRESHOLDS, compare_images, json_metrics
 
@@ -218,7 +219,7 @@ def write_report(
         write_heatmap(out_dir / im["flip"], v.metrics["maps"]["flip"], "magma", 0.0, 1.0)
         images[sp.name] = im
         results.append(v)
-    (out_dir / "index.html").write_text(render_html(results, out_dir, images), encoding="utf-8")
+    write_text(out_dir / "index.html", render_html(results, out_dir, images))
     summary = {
         r.scene_path.name: {
             "passed": r.passed,
@@ -230,7 +231,5 @@ def write_report(
         }
         for r in results
     }
-    (out_dir / "metrics.json").write_text(
-        json.dumps(summary, indent=2, default=float), encoding="utf-8"
-    )
+    write_text(out_dir / "metrics.json", json.dumps(summary, indent=2, default=float))
     return results

@@ -31,6 +31,7 @@ from pathlib import Path
 import numpy as np
 
 from ...errors import UserError
+from ...files import write_text
 from ...scene import Scene, load_scene
 from ...scene.settings import with_settings
 from .names import INTEGRATOR_NAME
@@ -291,11 +292,7 @@ def write_reference(
     }
     write_image(out, res.mean, ["R", "G", "B"], metadata=exr_meta)
     write_image(var_p, res.variance, ["R", "G", "B"], metadata={"raytrace:spp": res.spp}, half=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{js_p.stem}.", suffix=".json", dir=js_p.parent)
-    with os.fdopen(fd, "w") as f:
-        json.dump(meta, f, indent=2, sort_keys=True)
-        f.write("\n")
-    os.replace(tmp, js_p)
+    write_text(js_p, json.dumps(meta, indent=2, sort_keys=True) + "\n")
     for p in (out, var_p, js_p):
         os.chmod(p, 0o644)
     return res

@@ -1,0 +1,149 @@
+"""Faults: SIGINT, SIGTERM and SIGKILL at random moments of renders and frame sequences.
+
+Every output must afterwards be the old file or a complete new one (bit-identical to an
+uninterrupted render of the same settings), an interrupted run exits 130 / 143 with one
+line, and no temporary file survives the next run to the same target.  Moments are drawn
+uniformly over a measured uninterrupted run (seeded, so a failure can be replayed)."""
+
+import os
+import random
+import signal
+import subprocess
+import sys
+import time
+
+import numpy as np
+from conftest import ROOT, SCENES
+
+from raytrace.film import read_image
+
+ARGS = ["--width", "320", "--height", "240", "--spp", "1", "-q"]
+#: The campaign: RAYTRACE_FAULT_SEED picks the moments, RAYTRACE_FAULT_ROUNDS repeats the
+#: 14-signal plan (the suite runs one round; see tests/fuzz/README.md for a long one).
+SEED = int(os.environ.get("RAYTRACE_FAULT_SEED", "1234"))
+ROUNDS = int(os.environ.get("RAYTRACE_FAULT_ROUNDS", "1"))
+
+
+def _start(*args, cwd):
+    return subprocess.Popen(
+        [sys.executable, "-m", "raytrace", "render", str(SCENES / "whitted.toml"), *args],
+        cwd=cwd,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
+
+
+def _temporaries(folder):
+    return sorted(p.name for p in folder.iterdir() if ".raytrace-tmp" in p.name)
+
+
+def _pixels(path):
+    px, names, _ = read_image(path)
+    return px, names
+
+
+def _startup_window():
+    """Seconds until raytrace's main can run: the interpreter's start and ``import
+    raytrace.cli`` (best of 3), times 1.5.  A signal before that meets Python's own
+    start-up (nothing has been opened or written then); the promise starts with main."""
+    best = float("inf")
+    for _ in range(3):
+        t = time.perf_counter()
+        subprocess.run([sys.executable, "-c", "import raytrace.cli"], check=True, cwd=ROOT)
+        best = min(best, time.perf_counter() - t)
+    return 1.5 * best
+
+
+def _timed_reference(tmp_path):
+    ref = tmp_path / "reference.exr"
+    t = time.perf_counter()
+    p = _start("-o", str(ref), *ARGS, cwd=tmp_path)
+    assert p.wait() == 0, p.stderr.read()
+    return ref, time.perf_counter() - t
+
+
+def test01_signals_leave_old_or_complete_outputs(tmp_path):
+    ref, duration = _timed_reference(tmp_path)
+    ref_px, ref_names = _pixels(ref)
+    out = tmp_path / "out.exr"
+    old = b"the previous output"
+    rng = random.Random(SEED)
+    start = _startup_window()
+    plan = ([signal.SIGINT] * 4 + [signal.SIGTERM] * 4 + [signal.SIGKILL] * 6) * ROUNDS
+    outcomes = []
+    for sig in plan:
+        out.write_bytes(old)
+        p = _start("-o", str(out), *ARGS, cwd=tmp_path)
+        time.sleep(rng.uniform(start, duration * 1.1))
+        p.send_signal(sig)
+        rc = p.wait()
+        err = p.stderr.read()
+        if out.read_bytes() == old:
+            outcomes.append("old")
+        else:
+            px, names = _pixels(out)  # a complete image, the same as uninterrupted
+            assert names == ref_names and np.array_equal(px, ref_px)
+            outcomes.append("new")
+        if sig != signal.SIGKILL:
+            assert rc in (0, 128 + sig), (sig, rc, err)
+            if rc:
+                assert err.strip().splitlines() == [
+                    f"raytrace: interrupted ({signal.Signals(sig).name}); no output was replaced"
+                ]
+                assert _temporaries(tmp_path) == [], "a signalled run left its temporary"
+    # the next run to the same target removes what SIGKILL left, and completes
+    p = _start("-o", str(out), *ARGS, cwd=tmp_path)
+    assert p.wait() == 0
+    assert _temporaries(tmp_path) == []
+    assert np.array_equal(_pixels(out)[0], ref_px)
+    assert "old" in outcomes  # the draws did interrupt some runs
+
+
+def test02_stale_temporaries_of_live_or_foreign_files_are_kept(tmp_path):
+    """Only our own temporaries of dead processes, older than the run, are removed."""
+    out = tmp_path / "x.exr"
+    dead = subprocess.Popen([sys.executable, "-c", "pass"])
+    dead.wait()
+    stale = tmp_path / f".x.exr.{dead.pid}.abcdefgh.raytrace-tmp.exr"
+    live = tmp_path / f".x.exr.{os.getpid()}.abcdefgh.raytrace-tmp.exr"
+    foreign = tmp_path / ".x.exr.12345.someone-else.exr"
+    other = tmp_path / f".y.exr.{dead.pid}.abcdefgh.raytrace-tmp.exr"
+    for f in (stale, live, foreign, other):
+        f.write_bytes(b"x")
+        os.utime(f, (time.time() - 3600, time.time() - 3600))
+    p = _start("-o", str(out), *ARGS, cwd=tmp_path)
+    assert p.wait() == 0
+    assert not stale.exists()
+    assert live.exists() and foreign.exists() and other.exists()
+
+
+def test03_frame_sequences_resume_after_kills(tmp_path):
+    scene = SCENES / "animation.toml"
+    pattern = tmp_path / "frames" / "f_###.exr"
+    args = ["--frames", "0:4", "-o", str(pattern), "--width", "64", "--height", "48",
+            "--spp", "1", "-q"]  # fmt: skip
+    cmd = [sys.executable, "-m", "raytrace", "render", str(scene), *args]
+    t = time.perf_counter()
+    assert subprocess.run(cmd, cwd=tmp_path, capture_output=True).returncode == 0
+    duration = time.perf_counter() - t
+    done = {f: _pixels(tmp_path / "frames" / f"f_{f:03d}.exr")[0] for f in range(4)}
+    rng = random.Random(SEED + 1)
+    for sig in (signal.SIGKILL, signal.SIGTERM, signal.SIGKILL) * ROUNDS:
+        for f in range(4):
+            (tmp_path / "frames" / f"f_{f:03d}.exr").unlink()
+        p = subprocess.Popen(cmd, cwd=tmp_path, stderr=subprocess.DEVNULL)
+        time.sleep(rng.uniform(0.2, duration))
+        p.send_signal(sig)
+        p.wait()
+        for f in range(4):  # each frame is missing or complete
+            path = tmp_path / "frames" / f"f_{f:03d}.exr"
+            if path.exists():
+                assert np.array_equal(_pixels(path)[0], done[f])
+        assert subprocess.run(cmd, cwd=tmp_path, capture_output=True).returncode == 0
+        for f in range(4):
+            assert np.array_equal(_pixels(tmp_path / "frames" / f"f_{f:03d}.exr")[0], done[f])
+        assert _temporaries(tmp_path / "frames") == []
+
+
+def test04_root_is_importable_for_the_subprocesses():
+    assert (ROOT / "raytrace" / "__init__.py").is_file()

@@ -1,0 +1,138 @@
+"""Hostile inputs at the film, the command line and the comparison: nothing is lost, no
+non-finite value reaches a file, and every mistake is one line with exit 2."""
+
+import numpy as np
+import pytest
+
+import raytrace.film as film
+from raytrace.cli import main
+from raytrace.film import read_image, write_image
+
+from conftest import ROOT, SCENES
+
+SCENE = """
+[render]
+width = 24
+height = 16
+spp = 1
+seed = {seed}
+[camera]
+type = "perspective"
+position = [0, 0, {z}]
+look_at = [0, 0, 0]
+fov = {fov}
+[materials.m]
+diffuse = 0.8
+[[lights]]
+type = "point"
+position = [0, 3, 4]
+intensity = {intensity}
+[[objects]]
+type = "sphere"
+center = [0, 0, 0]
+radius = {radius}
+material = "m"
+"""
+
+
+def _scene(write_scene, seed=0, z=4.0, fov=40, intensity=10.0, radius=1.0):
+    return write_scene(
+        SCENE.format(seed=seed, z=z, fov=fov, intensity=intensity, radius=radius)
+    )
+
+
+def _run(argv, capsys):
+    try:
+        rc = main(argv)
+    except SystemExit as e:
+        rc = e.code
+    return rc, capsys.readouterr().err
+
+
+def test01_half_never_writes_inf(write_scene, tmp_path, capsys):
+    """A light of 1e9 W/sr and a camera 1e6 away: R, G, B and Z beyond the half range are
+    clamped to +-65504 (and said so), never written as Inf."""
+    out = tmp_path / "h.exr"
+    sc = _scene(write_scene, z=1e6, fov=0.0002, intensity=1e9, radius=1.0)
+    rc, err = _run(["render", str(sc), "-o", str(out), "--half", "-q"], capsys)
+    assert rc == 0, err
+    px, names, meta = read_image(out)
+    assert np.isfinite(px).all()
+    assert np.abs(px).max() <= film.HALF_MAX
+    clamped = meta["raytrace:half_clamped"].split(",")
+    assert "Z" in clamped and "R" in clamped
+    assert px[..., names.index("Z")].max() == film.HALF_MAX
+    assert "warning" in err and "clamped" in err
+
+
+def test02_write_image_replaces_non_finite_values(tmp_path):
+    px = np.ones((40, 30, 2), np.float32)
+    px[3, 4, 0], px[5, 6, 1], px[7, 8, 0] = np.nan, np.inf, -np.inf
+    write_image(tmp_path / "x.exr", px, ["R", "Z"])
+    back, _, _ = read_image(tmp_path / "x.exr")
+    assert np.isfinite(back).all() and back[3, 4, 0] == 0 and back[5, 6, 1] == 0
+    assert np.array_equal(back[px == 1], px[px == 1])
+
+
+def test03_chunked_write_is_exact(tmp_path, monkeypatch):
+    """Writing a block of rows at a time gives the image written whole, every row."""
+    rng = np.random.default_rng(5)
+    px = rng.normal(size=(101, 37, 5)).astype(np.float32)
+    monkeypatch.setattr(film, "CHUNK_BYTES", 37 * 5 * 4 * 7)  # 7 rows a block
+    write_image(tmp_path / "c.exr", px, list("RGBAZ"))
+    back, _, _ = read_image(tmp_path / "c.exr")
+    assert np.array_equal(back, px)
+
+
+@pytest.mark.parametrize("seed", [2147483648, 2**63 - 1])
+def test04_any_accepted_seed_writes(write_scene, tmp_path, capsys, seed):
+    out = tmp_path / "s.exr"
+    rc, err = _run(["render", str(_scene(write_scene, seed=seed)), "-o", str(out), "-q"], capsys)
+    assert rc == 0, err
+    assert read_image(out)[2]["raytrace:seed"] == str(seed)
+
+
+def test05_memory_is_estimated_before_allocating(write_scene, tmp_path, capsys, monkeypatch):
+    monkeypatch.setattr(film, "available_memory", lambda: 1 << 30)
+    sc = _scene(write_scene)
+    out = tmp_path / "m.exr"
+    for engine in ("raytrace", "raster"):
+        argv = ["render", str(sc), "-o", str(out), "-q", "--width", "8192", "--height", "8192"]
+        rc, err = _run([*argv, "--engine", engine], capsys)
+        assert rc == 2 and "needs about" in err and "GiB of memory, 1.0 GiB is available" in err
+        assert len(err.strip().splitlines()) == 1 and not out.exists()
+
+
+def test06_compare_refuses_what_it_would_get_wrong(write_scene, tmp_path, capsys):
+    ref = ROOT / "refs" / "whitted.exr"
+    png = tmp_path / "t.png"
+    film.write_png(png, np.full((4, 4, 3), 0.5, np.float32))
+    rc, err = _run(["compare", str(png), str(ref)], capsys)
+    assert rc == 2 and "expected an OpenEXR file of linear radiance" in err and str(png) in err
+    nan = tmp_path / "nan.exr"
+    px, names, _ = read_image(ref)
+    px[2, 3, 0] = np.nan
+    # read_image -> write through OIIO directly, bypassing our writer's NaN filter
+    import OpenImageIO as oiio
+
+    spec = oiio.ImageSpec(px.shape[1], px.shape[0], px.shape[2], oiio.FLOAT)
+    spec.channelnames = tuple(names)
+    o = oiio.ImageOutput.create(str(nan))
+    o.open(str(nan), spec)
+    o.write_image(px)
+    o.close()
+    rc, err = _run(["compare", str(nan), str(ref)], capsys)
+    assert rc == 2 and f"{nan}: 1 pixels of the test are NaN or infinite" in err
+    small = tmp_path / "small.exr"
+    write_image(small, np.zeros((18, 24, 3), np.float32), ["R", "G", "B"])
+    rc, err = _run(["compare", str(small), str(ref)], capsys)
+    assert rc == 2 and str(small) in err and str(ref) in err and "24x18" in err
+
+
+def test07_errors_start_a_fresh_line_after_a_progress_bar(tmp_path, capsys):
+    bad = tmp_path / "bad.toml"
+    text = (SCENES / "whitted.toml").read_text()
+    bad.write_text(text + '\n[[objects]]\ntype = "mesh"\nfile = "nothere.ply"\nmaterial = "floor"\n')
+    rc, err = _run(["render", str(bad), "-o", str(tmp_path / "x.exr")], capsys)
+    assert rc == 2
+    assert err.splitlines()[-1].startswith(str(bad))
