@@ -3,12 +3,11 @@ non-finite value reaches a file, and every mistake is one line with exit 2."""
 
 import numpy as np
 import pytest
+from conftest import ROOT, SCENES
 
 import raytrace.film as film
 from raytrace.cli import main
 from raytrace.film import read_image, write_image
-
-from conftest import ROOT, SCENES
 
 SCENE = """
 [render]
@@ -36,9 +35,7 @@ material = "m"
 
 
 def _scene(write_scene, seed=0, z=4.0, fov=40, intensity=10.0, radius=1.0):
-    return write_scene(
-        SCENE.format(seed=seed, z=z, fov=fov, intensity=intensity, radius=radius)
-    )
+    return write_scene(SCENE.format(seed=seed, z=z, fov=fov, intensity=intensity, radius=radius))
 
 
 def _run(argv, capsys):
@@ -132,7 +129,8 @@ def test06_compare_refuses_what_it_would_get_wrong(write_scene, tmp_path, capsys
 def test07_errors_start_a_fresh_line_after_a_progress_bar(tmp_path, capsys):
     bad = tmp_path / "bad.toml"
     text = (SCENES / "whitted.toml").read_text()
-    bad.write_text(text + '\n[[objects]]\ntype = "mesh"\nfile = "nothere.ply"\nmaterial = "floor"\n')
+    mesh = '\n[[objects]]\ntype = "mesh"\nfile = "nothere.ply"\nmaterial = "floor"\n'
+    bad.write_text(text + mesh)
     rc, err = _run(["render", str(bad), "-o", str(tmp_path / "x.exr")], capsys)
     assert rc == 2
     assert err.splitlines()[-1].startswith(str(bad))

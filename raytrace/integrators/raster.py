@@ -195,9 +195,8 @@ class RasterGeometry:
 
 # ------------------------------------------------------------------ shading kernels
 @njit(cache=True, parallel=True, error_model="numpy")
-def _gouraud_corners(
-    faces, face_obj, oflags, omat, mats, verts, vnormals, fnormals, lights, camv, out
-):
+def _gouraud_corners(faces, face_obj, oflags, omat, mats, verts, vnormals, fnormals, lights, camv,
+                     out):  # fmt: skip
     """out (nf, 3, 6): per face corner, the unshadowed (D rgb, S rgb) of Gouraud faces.
 
     Vertex normal, view direction vertex-to-eye (parallel: against the rays); a back face of
@@ -233,58 +232,18 @@ def _gouraud_corners(
                 wx, wy, wz = wx * ln, wy * ln, wz * ln
             else:
                 wx, wy, wz = -camv[CV_DIR], -camv[CV_DIR + 1], -camv[CV_DIR + 2]
-            dr, dg, db, sr, sg, sb, _ = direct_light(
-                lights,
-                0,
-                None,
-                px,
-                py,
-                pz,
-                sgn * vnormals[vi, 0],
-                sgn * vnormals[vi, 1],
-                sgn * vnormals[vi, 2],
-                gx,
-                gy,
-                gz,
-                wx,
-                wy,
-                wz,
-                mats[m, M_N],
-                has_spec,
-            )
+            dr, dg, db, sr, sg, sb, _ = direct_light(lights, 0, None, px, py, pz,
+                                                     sgn * vnormals[vi, 0], sgn * vnormals[vi, 1],
+                                                     sgn * vnormals[vi, 2], gx, gy, gz, wx, wy,
+                                                     wz, mats[m, M_N], has_spec)  # fmt: skip
             out[fi, c, 0], out[fi, c, 1], out[fi, c, 2] = dr, dg, db
             out[fi, c, 3], out[fi, c, 4], out[fi, c, 5] = sr, sg, sb
 
 
 @njit(cache=True, inline="always", error_model="numpy")
-def _shade(
-    film,
-    objid,
-    j,
-    i,
-    t,
-    s1,
-    s2,
-    tri,
-    src,
-    faces,
-    verts,
-    vnormals,
-    fnormals,
-    face_obj,
-    oflags,
-    omat,
-    sph,
-    mats,
-    lights,
-    amb,
-    gcorner,
-    face0,
-    uvmode,
-    uvs,
-    spheres,
-    camv,
-):
+def _shade(film, objid, j, i, t, s1, s2, tri, src, faces, verts, vnormals, fnormals,
+           face_obj, oflags, omat, sph, mats, lights, amb, gcorner, face0, uvmode, uvs,
+           spheres, camv):  # fmt: skip
     """Shade pixel (i, j) seen on raster triangle t at screen-space weights (s0, s1, s2)."""
     s0 = 1.0 - s1 - s2
     a0, a1, a2 = s0 * tri[t, 0, V_W], s1 * tri[t, 1, V_W], s2 * tri[t, 2, V_W]
@@ -348,9 +307,8 @@ def _shade(
         gx, gy, gz = -gx, -gy, -gz
     film[j, i, F_N], film[j, i, F_N + 1], film[j, i, F_N + 2] = nx, ny, nz
     if mflags & MF_CHECKER:
-        uu, vv = surface_uv(
-            o, src - face0[o], b1, b2, nx, ny, nz, face0, uvmode, uvs, faces, spheres
-        )
+        uu, vv = surface_uv(o, src - face0[o], b1, b2, nx, ny, nz, face0, uvmode, uvs, faces,
+                            spheres)  # fmt: skip
         kdr, kdg, kdb = checker(mats, m, uu, vv)
     else:
         kdr, kdg, kdb = mats[m, M_KD], mats[m, M_KD + 1], mats[m, M_KD + 2]
@@ -378,24 +336,8 @@ def _shade(
             b += kdb * L[2] + ksb * L[5]
         else:
             dr, dg, db, sr, sg, sb, _ = direct_light(
-                lights,
-                0,
-                None,
-                px,
-                py,
-                pz,
-                nx,
-                ny,
-                nz,
-                gx,
-                gy,
-                gz,
-                -dx,
-                -dy,
-                -dz,
-                mats[m, M_N],
-                has_spec,
-            )
+                lights, 0, None, px, py, pz, nx, ny, nz, gx, gy, gz, -dx, -dy, -dz,
+                mats[m, M_N], has_spec)  # fmt: skip
             r += kdr * dr + ksr * sr
             g += kdg * dg + ksg * sg
             b += kdb * db + ksb * sb
@@ -409,33 +351,9 @@ def _edge_x(xa, ya, xb, yb, yc):
 
 
 @njit(cache=True, parallel=True, error_model="numpy")
-def _scan_convert(
-    tri,
-    tri_src,
-    width,
-    height,
-    use_depth,
-    faces,
-    verts,
-    vnormals,
-    fnormals,
-    face_obj,
-    oflags,
-    omat,
-    sph,
-    mats,
-    lights,
-    amb,
-    gcorner,
-    face0,
-    uvmode,
-    uvs,
-    spheres,
-    camv,
-    film,
-    zbuf,
-    objid,
-):
+def _scan_convert(tri, tri_src, width, height, use_depth, faces, verts, vnormals, fnormals,
+                  face_obj, oflags, omat, sph, mats, lights, amb, gcorner, face0, uvmode, uvs,
+                  spheres, camv, film, zbuf, objid):  # fmt: skip
     """Scan-convert raster triangles ``tri`` (n, 3, VERTEX_WORDS) in order into ``film``.
 
     use_depth: z-buffer test ``z > zbuf``; otherwise paint over (painter's).  Threads own
@@ -507,34 +425,9 @@ def _scan_convert(
                 for i in range(i0, int(if1)):
                     if (not use_depth) or z > zbuf[j, i]:
                         zbuf[j, i] = z
-                        _shade(
-                            film,
-                            objid,
-                            j,
-                            i,
-                            t,
-                            s1,
-                            s2,
-                            tri,
-                            tri_src[t],
-                            faces,
-                            verts,
-                            vnormals,
-                            fnormals,
-                            face_obj,
-                            oflags,
-                            omat,
-                            sph,
-                            mats,
-                            lights,
-                            amb,
-                            gcorner,
-                            face0,
-                            uvmode,
-                            uvs,
-                            spheres,
-                            camv,
-                        )
+                        _shade(film, objid, j, i, t, s1, s2, tri, tri_src[t], faces, verts,
+                               vnormals, fnormals, face_obj, oflags, omat, sph, mats, lights, amb,
+                               gcorner, face0, uvmode, uvs, spheres, camv)  # fmt: skip
                     z += dzdx  # along the scan line: z' = z - A / C
                     s1 += ds1x
                     s2 += ds2x
@@ -689,19 +582,8 @@ def render_raster(
     t2 = time.perf_counter()
     gcorner = np.zeros((max(1, len(rg.faces)), 3, 6))
     if any(o.shading == "gouraud" for o in scene.objects):
-        _gouraud_corners(
-            rg.faces,
-            rg.face_obj,
-            oflags,
-            omat,
-            mats,
-            rg.vertices,
-            rg.normals,
-            rg.face_normals,
-            lights,
-            camv,
-            gcorner,
-        )
+        _gouraud_corners(rg.faces, rg.face_obj, oflags, omat, mats, rg.vertices, rg.normals,
+                         rg.face_normals, lights, camv, gcorner)  # fmt: skip
     film = np.zeros((H, Wd, N_CHANNELS), np.float32)
     persp = scene.camera.type == "perspective"
     zbuf = np.full((H, Wd), 0.0 if persp else -np.inf)
@@ -721,33 +603,9 @@ def render_raster(
     uvs = rg.uvs if len(rg.uvs) else np.zeros((1, 2))
     tri = np.ascontiguousarray(tri, np.float64).reshape(-1, 3, VERTEX_WORDS)
     src = np.ascontiguousarray(src, np.int64)
-    _scan_convert(
-        tri,
-        src,
-        Wd,
-        H,
-        visibility == "zbuffer",
-        faces,
-        verts,
-        vn,
-        fn,
-        fobj,
-        oflags,
-        omat,
-        sph,
-        mats,
-        lights,
-        amb,
-        gcorner,
-        face0,
-        uvmode,
-        uvs,
-        spheres,
-        camv,
-        film,
-        zbuf,
-        objid,
-    )
+    _scan_convert(tri, src, Wd, H, visibility == "zbuffer", faces, verts, vn, fn, fobj, oflags,
+                  omat, sph, mats, lights, amb, gcorner, face0, uvmode, uvs, spheres, camv, film,
+                  zbuf, objid)  # fmt: skip
     t3 = time.perf_counter()
     if progress is not None:
         progress(H, H)

@@ -147,27 +147,8 @@ def _face(face0, faces, g, prim):
 
 
 @njit(cache=True, inline="always", error_model="numpy")
-def _surface(
-    g,
-    prim,
-    bu,
-    bv,
-    ox,
-    oy,
-    oz,
-    dx,
-    dy,
-    dz,
-    t,
-    kind,
-    face0,
-    oflags,
-    verts,
-    vnormals,
-    faces,
-    fnormals,
-    spheres,
-):
+def _surface(g, prim, bu, bv, ox, oy, oz, dx, dy, dz, t, kind, face0, oflags, verts, vnormals,
+             faces, fnormals, spheres):  # fmt: skip
     """Hit point, unit geometric normal and unit shading normal of a hit."""
     if kind[g] == KIND_SPHERE:
         cx, cy, cz, r = spheres[g, 0], spheres[g, 1], spheres[g, 2], spheres[g, 3]
@@ -194,9 +175,8 @@ def _surface(
 
 
 @njit(cache=True, inline="always", error_model="numpy")
-def _closest(
-    scene, f, u, ox, oy, oz, dx, dy, dz, tfar, has_cull, kind, face0, oflags, fnormals, spheres
-):
+def _closest(scene, f, u, ox, oy, oz, dx, dy, dz, tfar, has_cull, kind, face0, oflags, fnormals,
+             spheres):  # fmt: skip
     """Closest hit, skipping back faces of objects with ``cull_backfaces``.
 
     Returns (geomID, t, prim, u, v); geomID = INVALID_GEOMETRY_ID on a miss.
@@ -223,15 +203,13 @@ def _closest(
 
 
 @njit(cache=True, inline="always", error_model="numpy")
-def _blocked(
-    scene, f, u, ox, oy, oz, dx, dy, dz, tfar, has_cull, kind, face0, oflags, fnormals, spheres
-):
+def _blocked(scene, f, u, ox, oy, oz, dx, dy, dz, tfar, has_cull, kind, face0, oflags, fnormals,
+             spheres):  # fmt: skip
     """Shadow test on the segment (0, tfar)."""
     if not has_cull:
         return occluded(scene, f, u, ox, oy, oz, dx, dy, dz, 0.0, tfar)
-    g, _t, _p, _u, _v = _closest(
-        scene, f, u, ox, oy, oz, dx, dy, dz, tfar, has_cull, kind, face0, oflags, fnormals, spheres
-    )
+    g, _t, _p, _u, _v = _closest(scene, f, u, ox, oy, oz, dx, dy, dz, tfar, has_cull, kind, face0,
+                                 oflags, fnormals, spheres)  # fmt: skip
     return g != INVALID_GEOMETRY_ID
 
 
@@ -302,26 +280,8 @@ def _visible_traced(shadow, variant, ox, oy, oz, dx, dy, dz, tmax):
 
 # ------------------------------------------------------------------ Gouraud
 @njit(cache=True, error_model="numpy")
-def _gouraud_direct(
-    lights,
-    variant,
-    shadow,
-    verts,
-    vnormals,
-    faces,
-    fi,
-    bu,
-    bv,
-    nsgn,
-    gx,
-    gy,
-    gz,
-    wox,
-    woy,
-    woz,
-    shin,
-    has_spec,
-):
+def _gouraud_direct(lights, variant, shadow, verts, vnormals, faces, fi, bu, bv, nsgn, gx, gy, gz,
+                    wox, woy, woz, shin, has_spec):  # fmt: skip
     """Direct light of a Gouraud hit on face ``fi``: :func:`direct_light` evaluated at
     the three vertices (vertex normal times ``nsgn``, the hit's side; geometric normal
     (gx, gy, gz) towards the incoming ray; view direction ``wo`` the shaded ray's, the same
@@ -334,25 +294,12 @@ def _gouraud_direct(
     for c in range(3):
         wgt = 1.0 - bu - bv if c == 0 else (bu if c == 1 else bv)
         vi = faces[fi, c]
-        vdr, vdg, vdb, vsr, vsg, vsb, vn = direct_light(
-            lights,
-            variant,
-            shadow,
-            verts[vi, 0],
-            verts[vi, 1],
-            verts[vi, 2],
-            nsgn * vnormals[vi, 0],
-            nsgn * vnormals[vi, 1],
-            nsgn * vnormals[vi, 2],
-            gx,
-            gy,
-            gz,
-            wox,
-            woy,
-            woz,
-            shin,
-            has_spec,
-        )
+        vdr, vdg, vdb, vsr, vsg, vsb, vn = direct_light(lights, variant, shadow, verts[vi, 0],
+                                                        verts[vi, 1], verts[vi, 2],
+                                                        nsgn * vnormals[vi, 0],
+                                                        nsgn * vnormals[vi, 1],
+                                                        nsgn * vnormals[vi, 2], gx, gy, gz, wox,
+                                                        woy, woz, shin, has_spec)  # fmt: skip
         dr += wgt * vdr
         dg += wgt * vdg
         db += wgt * vdb
@@ -364,38 +311,9 @@ def _gouraud_direct(
 
 
 @njit(cache=True, inline="always", error_model="numpy")
-def _trace_sample(
-    scene,
-    f,
-    u,
-    prays,
-    phits,
-    k,
-    max_depth,
-    env,
-    variant,
-    kind,
-    face0,
-    uvmode,
-    omat,
-    oflags,
-    verts,
-    vnormals,
-    uvs,
-    faces,
-    fnormals,
-    spheres,
-    mats,
-    lights,
-    stack,
-    istack,
-    counts,
-    row,
-    aov,
-    rec,
-    rec_idx,
-    dcounts,
-):
+def _trace_sample(scene, f, u, prays, phits, k, max_depth, env, variant, kind, face0, uvmode,
+                  omat, oflags, verts, vnormals, uvs, faces, fnormals, spheres, mats, lights,
+                  stack, istack, counts, row, aov, rec, rec_idx, dcounts):  # fmt: skip
     """Radiance along camera ray ``prays[k]`` (origin xyz, direction xyz), whose closest
     hit ``phits[k]`` (t, u, v, geomID, primID as float64) the caller has already traced
     (camera rays go to Embree as one batch per row; the ray is counted and recorded
@@ -456,24 +374,8 @@ def _trace_sample(
                 dcounts[row, depth, rkind + 1] += 1
             if recording:
                 _record(rec, rec_idx, row, ox, oy, oz, dx, dy, dz, np.inf, rkind)
-            g, t, prim, bu, bv = _closest(
-                scene,
-                f,
-                u,
-                ox,
-                oy,
-                oz,
-                dx,
-                dy,
-                dz,
-                np.inf,
-                has_cull,
-                kind,
-                face0,
-                oflags,
-                fnormals,
-                spheres,
-            )
+            g, t, prim, bu, bv = _closest(scene, f, u, ox, oy, oz, dx, dy, dz, np.inf, has_cull,
+                                          kind, face0, oflags, fnormals, spheres)  # fmt: skip
         if g == INVALID_GEOMETRY_ID:
             lr += wr * bg0
             lg += wg * bg1
@@ -481,27 +383,9 @@ def _trace_sample(
             if depth == 0:  # every depth-0 path writes all of aov
                 aov[:] = 0.0
             continue
-        px, py, pz, gx, gy, gz, nx, ny, nz = _surface(
-            g,
-            prim,
-            bu,
-            bv,
-            ox,
-            oy,
-            oz,
-            dx,
-            dy,
-            dz,
-            t,
-            kind,
-            face0,
-            oflags,
-            verts,
-            vnormals,
-            faces,
-            fnormals,
-            spheres,
-        )
+        px, py, pz, gx, gy, gz, nx, ny, nz = _surface(g, prim, bu, bv, ox, oy, oz, dx, dy, dz, t,
+                                                      kind, face0, oflags, verts, vnormals, faces,
+                                                      fnormals, spheres)  # fmt: skip
         m = np.uint64(omat[g])
         mflags = int(mats[m, M_FLAGS])
         dielectric = (mflags & MF_DIELECTRIC) != 0
@@ -552,80 +436,21 @@ def _trace_sample(
             and kind[g] != KIND_SPHERE
         ):
             # Gouraud: the model at the three vertices, interpolated by the barycentrics
+            shadow = (scene, f, u, kind, face0, oflags, fnormals, spheres, counts, row, depth,
+                      dcounts, rec, rec_idx)  # fmt: skip
             gdr, gdg, gdb, gsr, gsg, gsb, nsh = _gouraud_direct(
-                lights,
-                variant,
-                (
-                    scene,
-                    f,
-                    u,
-                    kind,
-                    face0,
-                    oflags,
-                    fnormals,
-                    spheres,
-                    counts,
-                    row,
-                    depth,
-                    dcounts,
-                    rec,
-                    rec_idx,
-                ),
-                verts,
-                vnormals,
-                faces,
-                face0[g] + prim,
-                bu,
-                bv,
-                nsgn,
-                gx,
-                gy,
-                gz,
-                -dx,
-                -dy,
-                -dz,
-                mats[m, M_N],
-                has_spec,
-            )
+                lights, variant, shadow, verts, vnormals, faces, face0[g] + prim, bu, bv, nsgn,
+                gx, gy, gz, -dx, -dy, -dz, mats[m, M_N], has_spec)  # fmt: skip
             rays += nsh
             lr += wr * (kdr * gdr + ksr * gsr)
             lg += wg * (kdg * gdg + ksg * gsg)
             lb += wb * (kdb * gdb + ksb * gsb)
         elif has_diffuse or has_spec:
+            shadow = (scene, f, u, kind, face0, oflags, fnormals, spheres, counts, row, depth,
+                      dcounts, rec, rec_idx)  # fmt: skip
             ddr, ddg, ddb, dsr, dsg, dsb, nsh = direct_light(
-                lights,
-                variant,
-                (
-                    scene,
-                    f,
-                    u,
-                    kind,
-                    face0,
-                    oflags,
-                    fnormals,
-                    spheres,
-                    counts,
-                    row,
-                    depth,
-                    dcounts,
-                    rec,
-                    rec_idx,
-                ),
-                px,
-                py,
-                pz,
-                nx,
-                ny,
-                nz,
-                gx,
-                gy,
-                gz,
-                -dx,
-                -dy,
-                -dz,
-                shin,
-                has_spec,
-            )
+                lights, variant, shadow, px, py, pz, nx, ny, nz, gx, gy, gz, -dx, -dy, -dz,
+                shin, has_spec)  # fmt: skip
             rays += nsh
             lr += wr * (kdr * ddr + ksr * dsr)
             lg += wg * (kdg * ddg + ksg * dsg)
@@ -700,36 +525,9 @@ def _trace_sample(
     _nrt=False,
     fastmath={"nsz", "arcp", "contract", "afn", "reassoc"},
 )
-def _render_row(
-    scene,
-    j,
-    width,
-    height,
-    nx_s,
-    ny_s,
-    seed,
-    jitter,
-    max_depth,
-    cam,
-    env,
-    variant,
-    geo,
-    mats,
-    lights,
-    film,
-    counts,
-    rec,
-    rec_idx,
-    dcounts,
-    f,
-    u,
-    stack,
-    istack,
-    aov,
-    prays,
-    phits,
-    rowc,
-):
+def _render_row(scene, j, width, height, nx_s, ny_s, seed, jitter, max_depth, cam, env, variant,
+                geo, mats, lights, film, counts, rec, rec_idx, dcounts, f, u, stack, istack, aov,
+                prays, phits, rowc):  # fmt: skip
     """Render image row ``j`` into ``film[j]`` (see :func:`_render_rows`), with the
     caller's scratch arrays (f, u: an RTCRayHit; stack, istack: the ray tree; aov;
     prays (W spp, 6), phits (W spp, 5): the row's camera rays and their hits; rowc
@@ -767,37 +565,11 @@ def _render_row(
                 )
     for k in range(n):
         if recording:
-            _record(
-                rec,
-                rec_idx,
-                j,
-                prays[k, 0],
-                prays[k, 1],
-                prays[k, 2],
-                prays[k, 3],
-                prays[k, 4],
-                prays[k, 5],
-                np.inf,
-                0,
-            )
-        g, t, prim, bu, bv = _closest(
-            scene,
-            f,
-            u,
-            prays[k, 0],
-            prays[k, 1],
-            prays[k, 2],
-            prays[k, 3],
-            prays[k, 4],
-            prays[k, 5],
-            np.inf,
-            has_cull,
-            kind,
-            face0,
-            oflags,
-            fnormals,
-            spheres,
-        )
+            _record(rec, rec_idx, j, prays[k, 0], prays[k, 1], prays[k, 2], prays[k, 3],
+                    prays[k, 4], prays[k, 5], np.inf, 0)  # fmt: skip
+        g, t, prim, bu, bv = _closest(scene, f, u, prays[k, 0], prays[k, 1], prays[k, 2],
+                                      prays[k, 3], prays[k, 4], prays[k, 5], np.inf, has_cull,
+                                      kind, face0, oflags, fnormals, spheres)  # fmt: skip
         phits[k, 0], phits[k, 1], phits[k, 2], phits[k, 3], phits[k, 4] = t, bu, bv, g, prim
     rowc[:] = 0
     rowc[K_CAMERA] = n
@@ -814,38 +586,11 @@ def _render_row(
         rays = 0
         for s in range(spp):
             k = i * spp + s
-            r, g, b, dpt, nr = _trace_sample(
-                scene,
-                f,
-                u,
-                prays,
-                phits,
-                k,
-                max_depth,
-                env,
-                variant,
-                kind,
-                face0,
-                uvmode,
-                omat,
-                oflags,
-                verts,
-                vnormals,
-                uvs,
-                faces,
-                fnormals,
-                spheres,
-                mats,
-                lights,
-                stack,
-                istack,
-                rowc,
-                j,
-                aov,
-                rec,
-                rec_idx,
-                dcounts,
-            )
+            r, g, b, dpt, nr = _trace_sample(scene, f, u, prays, phits, k, max_depth, env,
+                                             variant, kind, face0, uvmode, omat, oflags, verts,
+                                             vnormals, uvs, faces, fnormals, spheres, mats,
+                                             lights, stack, istack, rowc, j, aov, rec, rec_idx,
+                                             dcounts)  # fmt: skip
             # No NaN or Inf reaches the film.
             if not (math.isfinite(r) and math.isfinite(g) and math.isfinite(b)):
                 r = g = b = 0.0
@@ -885,29 +630,8 @@ def _render_row(
 
 
 @njit(cache=True, parallel=True, error_model="numpy")
-def _render_rows(
-    scene,
-    rows,
-    width,
-    height,
-    nx_s,
-    ny_s,
-    seed,
-    jitter,
-    max_depth,
-    cam,
-    bg,
-    amb,
-    variant,
-    geo,
-    mats,
-    lights,
-    film,
-    counts,
-    rec,
-    rec_idx,
-    dcounts,
-):
+def _render_rows(scene, rows, width, height, nx_s, ny_s, seed, jitter, max_depth, cam, bg, amb,
+                 variant, geo, mats, lights, film, counts, rec, rec_idx, dcounts):  # fmt: skip
     """Render the given rows into ``film`` (height, width, N_CHANNELS) float32.
 
     Samples: an ``nx_s x ny_s`` stratified grid per pixel (jittered unless ``jitter`` is
@@ -932,36 +656,9 @@ def _render_rows(
         prays = np.empty((n, 6))
         phits = np.empty((n, 5))
         rowc = np.zeros(N_COUNTERS, np.int64)
-        _render_row(
-            scene,
-            rows[k],
-            width,
-            height,
-            nx_s,
-            ny_s,
-            seed,
-            jitter,
-            max_depth,
-            cam,
-            env,
-            variant,
-            geo,
-            mats,
-            lights,
-            film,
-            counts,
-            rec,
-            rec_idx,
-            dcounts,
-            f,
-            u,
-            stack,
-            istack,
-            aov,
-            prays,
-            phits,
-            rowc,
-        )
+        _render_row(scene, rows[k], width, height, nx_s, ny_s, seed, jitter, max_depth, cam, env,
+                    variant, geo, mats, lights, film, counts, rec, rec_idx, dcounts, f, u, stack,
+                    istack, aov, prays, phits, rowc)  # fmt: skip
 
 
 def kernel():

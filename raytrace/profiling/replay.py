@@ -16,7 +16,8 @@ import numba
 import numpy as np
 from numba import njit, prange
 
-from ..accel.embree import INVALID_GEOMETRY_ID, intersect, occluded, ray_buffer
+from ..accel.embree import INVALID_GEOMETRY_ID as INVALID_ID
+from ..accel.embree import intersect, occluded, ray_buffer
 
 
 @njit(cache=True, parallel=True, error_model="numpy")
@@ -35,39 +36,13 @@ def replay_embree(scene, rec, counts, n_threads):
         for c in range(t, chunks, n_threads):
             hits = 0
             for i in range(c * n // chunks, (c + 1) * n // chunks):
+                ox, oy, oz = rec[i, 0], rec[i, 1], rec[i, 2]
+                dx, dy, dz = rec[i, 3], rec[i, 4], rec[i, 5]
                 if rec[i, 7] == 3:
-                    if occluded(
-                        scene,
-                        f,
-                        u,
-                        rec[i, 0],
-                        rec[i, 1],
-                        rec[i, 2],
-                        rec[i, 3],
-                        rec[i, 4],
-                        rec[i, 5],
-                        0.0,
-                        rec[i, 6],
-                    ):
+                    if occluded(scene, f, u, ox, oy, oz, dx, dy, dz, 0.0, rec[i, 6]):
                         hits += 1
-                else:
-                    if (
-                        intersect(
-                            scene,
-                            f,
-                            u,
-                            rec[i, 0],
-                            rec[i, 1],
-                            rec[i, 2],
-                            rec[i, 3],
-                            rec[i, 4],
-                            rec[i, 5],
-                            0.0,
-                            np.inf,
-                        )
-                        != INVALID_GEOMETRY_ID
-                    ):
-                        hits += 1
+                elif intersect(scene, f, u, ox, oy, oz, dx, dy, dz, 0.0, np.inf) != INVALID_ID:
+                    hits += 1
             counts[c] = hits
 
 

@@ -94,9 +94,8 @@ def _visible_unshadowed(shadow, variant, ox, oy, oz, dx, dy, dz, tmax):
 
 
 @njit(cache=True, inline="always", error_model="numpy")
-def direct_light(
-    lights, variant, shadow, px, py, pz, nx, ny, nz, gx, gy, gz, wox, woy, woz, shin, has_spec
-):
+def direct_light(lights, variant, shadow, px, py, pz, nx, ny, nz, gx, gy, gz, wox, woy, woz, shin,
+                 has_spec):  # fmt: skip
     """Direct light at point p with unit shading normal n and geometric normal g (both on
     the viewer's side), seen from unit direction wo, over all lights
     ((n_light, LIGHT_WORDS) float64, :mod:`raytrace.shading.layout`).
@@ -113,9 +112,8 @@ def direct_light(
     eps = ray_offset(px, py, pz)
     sox, soy, soz = px + eps * gx, py + eps * gy, pz + eps * gz
     for k in range(lights.shape[0]):
-        ok, lx, ly, lz, dist, er, eg, eb, cos_i = light_facing(
-            lights, k, px, py, pz, nx, ny, nz, gx, gy, gz
-        )
+        ok, lx, ly, lz, dist, er, eg, eb, cos_i = light_facing(lights, k, px, py, pz, nx, ny, nz,
+                                                               gx, gy, gz)  # fmt: skip
         if not ok:
             continue
         nsh += 1
