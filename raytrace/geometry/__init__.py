@@ -21,6 +21,7 @@ import numpy as np
 from .. import transform as tf
 from ..errors import SceneError
 from . import curved, shapes
+from .limits import COORD_LIMIT, all_within
 
 KIND_MESH, KIND_SPHERE = 0, 1
 UV_VERTEX, UV_BARYCENTRIC, UV_SPHERE = 0, 1, 2
@@ -74,7 +75,11 @@ def vertex_normals(vertices: np.ndarray, faces: np.ndarray) -> np.ndarray:
     Vertices sharing a position share the sum.  A vertex whose sum vanishes (or that
     no face uses) gets the normal of one of its faces, or +z, never NaN.
     """
-    p0, p1, p2 = (vertices[faces[:, k]] for k in range(3))
+    # Face normals from positions scaled by a power of two (exact), so that the cross
+    # products cannot overflow however large the file's coordinates are.
+    big = float(np.max(np.abs(vertices))) if len(vertices) else 0.0
+    unit = 2.0 ** -np.frexp(big)[1] if np.isfinite(big) and big > 0 else 1.0
+    p0, p1, p2 = (vertices[faces[:, k]] * unit for k in range(3))
     fn = np.cross(p1 - p0, p2 - p0)
     length = np.linalg.norm(fn, axis=1, keepdims=True)
     fn = np.divide(fn, length, out=np.zeros_like(fn), where=length > 0)
@@ -118,8 +123,60 @@ def object_mesh(obj, scene_file: str = "scene") -> MeshData:
     return MeshData(vw, f, nw, uv)
 
 
+#: What can go wrong while an object's geometry is made from validated keys: a builder
+#: refusing (ValueError, RuntimeError: a tolerance too small, a grid too large), float
+#: trouble (ArithmeticError covers FloatingPointError and OverflowError; LinAlgError is a
+#: ValueError) and absurd sizes (MemoryError).
+BUILD_ERRORS = (ValueError, RuntimeError, ArithmeticError, np.linalg.LinAlgError, MemoryError)
+
+
+def _one_line(text: str, limit: int = 1000) -> str:
+    text = " ".join(str(text).split()) or "failed"
+    return text if len(text) <= limit else text[: limit - 3] + "..."
+
+
+def _build_error(scene_file: str, obj, e: BaseException) -> SceneError:
+    """The SceneError for an error raised while building ``obj``: on ``objects[i]``, or on
+    its ``tolerance`` when the scene gives one and the message is about it."""
+    key = f"objects[{obj.index}]"
+    if isinstance(e, MemoryError):
+        why = "out of memory while building it (absurd size? raise the tolerance or lower segments)"
+    else:
+        why = str(e) or type(e).__name__
+    if "tolerance" in why and obj.params.get("tolerance") is not None:
+        key += ".tolerance"
+    return SceneError(scene_file, key, _one_line(why))
+
+
+def _check_world(scene_file: str, i: int, what: str, a: np.ndarray) -> None:
+    """SceneError unless every coordinate of ``a`` is finite and within COORD_LIMIT."""
+    if not all_within(a):
+        bad = a[~(np.isfinite(a) & (np.abs(a) <= COORD_LIMIT))]
+        raise SceneError(
+            scene_file,
+            f"objects[{i}]",
+            f"{what} reaches {bad.flat[0]:.3g} in world space after its transform (and path); "
+            f"coordinates must be finite with |x| <= {COORD_LIMIT:g}, so that float32 ray "
+            "arithmetic cannot overflow",
+        )
+
+
+def _sphere(obj):
+    """(centre (3,), radius, object-from-world rotation (3, 3)) of a sphere, world space."""
+    m = obj.transform
+    c = tf.apply_points(m, np.array([obj.params["center"]]))[0]
+    s = np.linalg.svd(m[:3, :3], compute_uv=False)[0]
+    rot = m[:3, :3] / s  # world-from-object rotation
+    return c, obj.params["radius"] * s, rot.T
+
+
 def build(scene) -> SceneGeometry:
-    """World-space geometry of every object in ``scene`` (a :class:`raytrace.scene.Scene`)."""
+    """World-space geometry of every object in ``scene`` (a :class:`raytrace.scene.Scene`).
+
+    Raises SceneError naming the scene file and ``objects[i]`` (or a deeper key) when an
+    object cannot be built or ends up with coordinates beyond :data:`COORD_LIMIT`.
+    """
+    scene_file = str(scene.path)
     n_obj = len(scene.objects)
     kind = np.zeros(n_obj, np.int32)
     face0 = np.zeros(n_obj, np.int64)
@@ -129,18 +186,34 @@ def build(scene) -> SceneGeometry:
     meshes = {}
     nv = nf = 0
     for i, obj in enumerate(scene.objects):
+        try:
+            with np.errstate(all="ignore"):  # results are checked below
+                if obj.type == "sphere":
+                    c, r, rot_t = _sphere(obj)
+                else:
+                    mesh = object_mesh(obj, scene_file)
+        except SceneError:
+            raise
+        except BUILD_ERRORS as e:
+            raise _build_error(scene_file, obj, e) from None
         if obj.type == "sphere":
+            _check_world(scene_file, i, "the sphere's centre", c)
+            _check_world(scene_file, i, "the sphere's radius", np.array([r]))
+            if not (r > 0 and np.all(np.isfinite(rot_t))):
+                raise SceneError(scene_file, f"objects[{i}]", "the sphere's transform is singular")
             kind[i] = KIND_SPHERE
             uvmode[i] = UV_SPHERE
-            m = obj.transform
-            c = tf.apply_points(m, np.array([obj.params["center"]]))[0]
-            s = np.linalg.svd(m[:3, :3], compute_uv=False)[0]
-            rot = m[:3, :3] / s  # world-from-object rotation
             spheres[i, :3] = c
-            spheres[i, 3] = obj.params["radius"] * s
-            spheres[i, 4:] = rot.T.ravel()  # object-from-world, for uv
+            spheres[i, 3] = r
+            spheres[i, 4:] = rot_t.ravel()  # object-from-world, for uv
             continue
-        mesh = object_mesh(obj, str(scene.path))
+        _check_world(scene_file, i, "a vertex", mesh.vertices)
+        if not (np.all(np.isfinite(mesh.normals)) and np.all(np.abs(mesh.normals) <= 1.0 + 1e-6)):
+            raise SceneError(
+                scene_file, f"objects[{i}]", "its normals are not finite after its transform"
+            )
+        if mesh.uvs is not None and not np.all(np.isfinite(mesh.uvs)):
+            mesh.uvs = None  # uv from barycentrics instead
         meshes[i] = mesh
         kind[i] = KIND_MESH
         face0[i] = nf

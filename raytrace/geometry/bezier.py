@@ -160,12 +160,14 @@ def bezier_patches(patches, tolerance: float = 1e-3) -> Mesh:
     passed: list[tuple[np.ndarray, np.ndarray] | None] = [None] * len(surfaces)
     for _ in range(MAX_ROUNDS):
         refined = False
+        sizes = [lines[2 * q].size * lines[2 * q + 1].size for q in range(len(surfaces))]
+        total = sum(sizes)
         for q, s in enumerate(surfaces):
             cur = (lines[2 * q], lines[2 * q + 1])
             done = passed[q]
             if done is not None and all(np.array_equal(x, y) for x, y in zip(done, cur)):
                 continue
-            check_grid_size(*cur)
+            check_grid_size(*cur, others=total - sizes[q])
             u_new, v_new, ok = refine_step(s, cur[0], cur[1], tol)
             if ok:
                 passed[q] = cur

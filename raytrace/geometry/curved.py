@@ -98,5 +98,8 @@ def tessellate(obj, scene_file: str = "scene"):
                 caps=p["caps"],
             )
     except ValueError as e:
-        raise SceneError(scene_file, f"objects[{obj.index}]", str(e)) from None
+        key = f"objects[{obj.index}]"
+        if "tolerance" in str(e) and p.get("tolerance") is not None:
+            key += ".tolerance"
+        raise SceneError(scene_file, key, str(e)) from None
     return v, f, None, n

@@ -417,12 +417,13 @@ def clamp_to_range(t: np.ndarray, k: int, u: np.ndarray) -> np.ndarray:
     return np.clip(u, u_min, u_max)
 
 
-def _cox_de_boor(t: np.ndarray, k: int, u: np.ndarray) -> list[np.ndarray]:
+def _cox_de_boor(t: np.ndarray, k: int, u: np.ndarray, keep: int | None = None) -> list:
     """Cox–de Boor for validated knots and parameters: ``[N_1, N_2, ..., N_k]``.
 
     ``N_r`` is ``(m, len(t) - r)``: the order-``r`` functions on the same knots.  Order 1
     uses half-open spans with ``u_max`` in the last non-empty span (docs/curves.md) and every
-    term with a zero denominator is dropped (0/0 = 0).
+    term with a zero denominator is dropped (0/0 = 0).  ``keep``: only the last ``keep``
+    levels are kept (the others are None), so memory does not grow with the order.
     """
     m, L = u.size, t.size
     N = np.zeros((m, L - 1))
@@ -435,6 +436,8 @@ def _cox_de_boor(t: np.ndarray, k: int, u: np.ndarray) -> list[np.ndarray]:
         right = (t[i + r] - uu) * _safe_reciprocal(t[i + r] - t[i + 1])
         N = left * N[:, :-1] + right * N[:, 1:]
         levels.append(N)
+        if keep is not None and len(levels) > keep:
+            levels[-keep - 1] = None
     return levels
 
 
@@ -454,7 +457,7 @@ def _basis_derivatives(t: np.ndarray, k: int, u: np.ndarray, order: int) -> list
     The ``d``-th derivative starts from the order ``k - d`` functions and applies
     :func:`_raise_order_derivative` ``d`` times (derivatives of order >= k vanish).
     """
-    levels = _cox_de_boor(t, k, u)
+    levels = _cox_de_boor(t, k, u, keep=order + 1)
     out = [levels[k - 1]]
     for d in range(1, order + 1):
         if d >= k:
@@ -510,7 +513,7 @@ def bspline_basis(knots, k: int, u) -> np.ndarray:
     sum to 1.
     """
     t, k, u = _prepare(knots, k, u)
-    return _cox_de_boor(t, k, u)[-1]
+    return _cox_de_boor(t, k, u, keep=1)[-1]
 
 
 def bspline_basis_derivative(knots, k: int, u, order: int = 1) -> np.ndarray:
@@ -560,7 +563,7 @@ def bspline_eval(ctrl, k: int, knots, u, weights=None) -> np.ndarray:
     """
     ctrl, k, t = _curve_setup(ctrl, k, knots)
     u = clamp_to_range(t, k, _as_params(u))
-    N = _cox_de_boor(t, k, u)[-1]
+    N = _cox_de_boor(t, k, u, keep=1)[-1]
     if weights is None:
         return N @ ctrl
     w = check_weights(weights, ctrl.shape[0])

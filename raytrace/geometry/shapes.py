@@ -19,6 +19,9 @@ reference receives these very triangles, so both renderers see the same surface.
 
 from __future__ import annotations
 
+import logging
+from pathlib import Path
+
 import numpy as np
 
 
@@ -84,23 +87,116 @@ def cylinder(segments: int = 128):
 def load_mesh_file(path):
     """Read OBJ / PLY / STL / GLB through trimesh (imported lazily: it is slow to import).
 
-    Returns ``(vertices, faces, uvs or None)``.  Raises ValueError with a readable reason.
+    Returns ``(vertices, faces, uvs or None)``.  Raises ValueError with a readable
+    one-line reason: an empty or unreadable file, a file that is not of the format its
+    suffix names, a truncated PLY, faces referring to vertices that do not exist,
+    non-finite vertex coordinates, no triangles.
     """
     import trimesh
 
+    log = logging.getLogger("trimesh")
+    if not log.handlers:  # trimesh's warnings must not reach stderr
+        log.addHandler(logging.NullHandler())
+    path = Path(path)
     try:
-        mesh = trimesh.load(str(path), force="mesh")
+        data = path.read_bytes()
+    except OSError as e:
+        raise ValueError(f"cannot read the file: {e.strerror or e}") from None
+    if not data.strip():
+        raise ValueError("the file is empty")
+    suffix = path.suffix.lower()
+    _check_format(suffix, data)
+    try:
+        mesh = trimesh.load(str(path), force="mesh", process=False)
+    except IndexError as e:
+        raise ValueError(f"a face refers to a vertex that does not exist ({_line(e)})") from None
     except Exception as e:  # trimesh raises many types for unreadable files
-        raise ValueError(f"cannot read mesh: {e}") from None
-    if not isinstance(mesh, trimesh.Trimesh) or len(mesh.faces) == 0:
+        raise ValueError(f"cannot read mesh: {_line(e)}") from None
+    if not isinstance(mesh, trimesh.Trimesh):
         raise ValueError("the file holds no triangles")
     v = np.asarray(mesh.vertices, dtype=float)
     f = np.asarray(mesh.faces, dtype=np.int64)
+    if suffix == ".ply":
+        _check_ply_counts(data, len(v), len(f))
+    if len(f) == 0:
+        raise ValueError("the file holds no triangles")
+    if f.min() < 0 or f.max() >= len(v):
+        j = int(np.argmax((f < 0).any(axis=1) | (f >= len(v)).any(axis=1)))
+        raise ValueError(
+            f"face {j} refers to vertex {f[j].tolist()}, but the file has {len(v)} vertices"
+        )
     if not np.all(np.isfinite(v)):
-        raise ValueError("the mesh has non-finite vertex coordinates")
+        j = int(np.argmax(~np.isfinite(v).all(axis=1)))
+        raise ValueError(f"non-finite vertex coordinates: vertex {j} is {v[j].tolist()}")
+    try:
+        mesh.process()  # merge duplicate vertices, drop degenerate faces (trimesh's default)
+    except Exception as e:
+        raise ValueError(f"cannot read mesh: {_line(e)}") from None
+    v = np.asarray(mesh.vertices, dtype=float)
+    f = np.asarray(mesh.faces, dtype=np.int64)
+    if len(f) == 0:
+        raise ValueError("the file holds no triangles (all of them are degenerate)")
     uv = getattr(mesh.visual, "uv", None)
     if uv is not None and len(uv) == len(v):
         uv = np.asarray(uv, dtype=float)
     else:
         uv = None
     return v, f, uv
+
+
+def _line(e: BaseException) -> str:
+    text = " ".join(str(e).split()) or type(e).__name__
+    return text if len(text) <= 300 else text[:297] + "..."
+
+
+def _is_text(data: bytes) -> bool:
+    if b"\0" in data:
+        return False
+    try:
+        data.decode("utf-8")
+    except UnicodeDecodeError:
+        return False
+    return True
+
+
+def _check_format(suffix: str, data: bytes) -> None:
+    """ValueError when ``data`` cannot be a file of the format named by ``suffix``."""
+    if suffix in (".obj", ".off", ".gltf") and not _is_text(data):
+        name = suffix[1:].upper()
+        article = "an" if name[0] in "AEIOU" else "a"
+        raise ValueError(
+            f"not {article} {name} file: it holds binary data, and {name} is UTF-8 text"
+        )
+    if suffix == ".stl":
+        n = int.from_bytes(data[80:84], "little") if len(data) >= 84 else None
+        binary = n is not None and len(data) == 84 + 50 * n
+        ascii_ = data.lstrip()[:5].lower() == b"solid" and _is_text(data)
+        if not (binary or ascii_):
+            said = f"; its header says {n} triangles" if n is not None else ""
+            raise ValueError(
+                'not an STL file: neither ASCII (text starting with "solid") nor binary '
+                f"(84 + 50 n bytes for n triangles; it has {len(data)} bytes{said})"
+            )
+    if suffix == ".ply" and not (data.startswith(b"ply\n") or data.startswith(b"ply\r\n")):
+        raise ValueError('not a PLY file: it does not start with the line "ply"')
+    if suffix == ".glb" and not data.startswith(b"glTF"):
+        raise ValueError('not a GLB file: it does not start with "glTF"')
+
+
+def _check_ply_counts(data: bytes, n_vertices: int, n_faces: int) -> None:
+    """ValueError when the PLY header declares other vertex/face counts than were read."""
+    end = data.find(b"end_header")
+    if end < 0:
+        raise ValueError('not a PLY file: its header has no "end_header" line')
+    declared = {}
+    for line in data[:end].decode("ascii", "replace").splitlines():
+        words = line.split()
+        if len(words) == 3 and words[0] == "element" and words[2].isdigit():
+            declared[words[1]] = int(words[2])
+    want_v, want_f = declared.get("vertex", n_vertices), declared.get("face", 0)
+    # polygons are split into triangles, so there may be more faces than declared
+    if want_v != n_vertices or n_faces < want_f:
+        raise ValueError(
+            f"truncated or malformed PLY: its header declares {want_v} vertices and "
+            f"{want_f} faces, the file holds {n_vertices} vertices and {n_faces} triangles"
+        )

@@ -235,6 +235,8 @@ def sweep(
     ctrl = curves.as_ctrl(path_ctrl, min_points=2, name="path_ctrl")
     if ctrl.shape[1] != 3:
         raise ValueError(f"path_ctrl must be (n, 3), got shape {ctrl.shape}")
+    if not np.ptp(ctrl, axis=0).max() > 0:
+        raise ValueError("the path's points all coincide; a tube needs a path of non-zero length")
     radius = float(radius)
     if not (np.isfinite(radius) and radius > 0):
         raise ValueError(f"tube radius must be positive, got {radius}")

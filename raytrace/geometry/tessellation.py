@@ -308,12 +308,17 @@ def refine_step(surface, u_lines, v_lines, tol):
     return subdivide_lines(u_lines, qu), subdivide_lines(v_lines, qv), False
 
 
-def check_grid_size(u_lines, v_lines) -> None:
-    """``RuntimeError`` when the grid ``u_lines x v_lines`` exceeds the size limit."""
-    if u_lines.size * v_lines.size > _MAX_GRID_POINTS:
+def check_grid_size(u_lines, v_lines, others: int = 0) -> None:
+    """``RuntimeError`` when the grid ``u_lines x v_lines`` (plus ``others`` grid points of
+    the object's other pieces, e.g. the other patches of a patch set) exceeds the size
+    limit."""
+    if u_lines.size * v_lines.size + others > _MAX_GRID_POINTS:
+        what = f"{u_lines.size} x {v_lines.size}" + (
+            f" and {others} in the other patches" if others else ""
+        )
         raise RuntimeError(
-            f"tessellation needs more than {_MAX_GRID_POINTS} grid points "
-            f"({u_lines.size} x {v_lines.size}); raise the tolerance"
+            f"tessellation needs more than {_MAX_GRID_POINTS} grid points ({what}); "
+            "raise the tolerance"
         )
 
 

@@ -31,8 +31,11 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from .. import transform as tf
+from ..errors import SceneError
 from ..geometry import curves
-from .table import Table
+from ..geometry.limits import COORD_LIMIT
+from .curved import MAX_CURVE_POINTS, WEIGHTS_EXPECTED, check_order, is_weight, validate_knots
+from .table import Table, number_grid
 
 
 @dataclass(frozen=True)
@@ -85,21 +88,17 @@ def parse_path(table, key: str) -> Path:
     t = Table(table.file, table.raw(key), table.key(key))
     curve = t.string("curve", "bspline", ("bezier", "bspline"))
     pts = t.raw("points")
-    ok = (
-        isinstance(pts, list)
-        and len(pts) >= 2
-        and all(
-            isinstance(p, list)
-            and len(p) == 3
-            and all(isinstance(x, (int, float)) and not isinstance(x, bool) for x in p)
-            for p in pts
+    if isinstance(pts, list) and len(pts) > MAX_CURVE_POINTS:
+        raise t.error("points", f"expected at most {MAX_CURVE_POINTS} points, got {len(pts)}")
+    if not number_grid(pts, (None, 3)) or len(pts) < 2:
+        raise t.error(
+            "points",
+            "expected a list of at least 2 points [[x, y, z], ...] of finite numbers, "
+            f"each |x| <= {COORD_LIMIT:g}",
         )
-    )
-    if not ok:
-        raise t.error("points", "expected a list of at least 2 points [[x, y, z], ...]")
     points = np.array(pts, dtype=float)
     n = len(points)
-    order = t.integer("order", min(4, n), 2, n) if curve == "bspline" else n
+    order = check_order(t, curve, n, "path")
     if curve == "bezier" and t.has("order"):
         raise t.error(
             "order",
@@ -108,24 +107,21 @@ def parse_path(table, key: str) -> Path:
         )
     knots = weights = None
     if curve == "bspline":
-        knots = t.raw("knots", None)
-        try:
-            knots = (
-                curves.open_uniform_knots(n, order)
-                if knots is None
-                else curves.validate_knots(knots, n, order)
-            )
-        except (ValueError, TypeError) as e:
-            raise t.error("knots", str(e)) from None
+        knots = (
+            validate_knots(t, "knots", n, order)
+            if t.has("knots")
+            else curves.open_uniform_knots(n, order)
+        )
         if t.has("weights"):
             w = t.raw("weights")
-            if (
-                not isinstance(w, list)
-                or len(w) != n
-                or any(not isinstance(x, (int, float)) or x <= 0 for x in w)
-            ):
-                raise t.error("weights", f"expected {n} positive numbers")
+            if not isinstance(w, list) or len(w) != n or not all(is_weight(x) for x in w):
+                raise t.error("weights", f"expected {n} {WEIGHTS_EXPECTED}")
             weights = np.array(w, float)
+    elif t.has("knots") or t.has("weights"):
+        raise t.error(
+            "knots" if t.has("knots") else "weights",
+            'a Bézier path takes no knots or weights; use curve = "bspline"',
+        )
     orient = t.string(
         "orient",
         "look_at" if table.path == "camera" else "fixed",
@@ -156,6 +152,10 @@ def _align_z(direction: np.ndarray) -> np.ndarray:
     return m
 
 
+def _point(p) -> str:
+    return "[" + ", ".join(f"{x:.6g}" for x in p) + "]"
+
+
 def frame_time(scene, frame: int) -> float:
     """Animation time s in [0, 1] of a frame (0 for a one-frame scene)."""
     n = scene.animation.frames
@@ -179,7 +179,14 @@ def scene_at(scene, frame: int):
         )
         if np.linalg.norm(look - pos) < 1e-12:
             look = pos + cam.forward
-        right, true_up, fwd = tf.look_at_frame(pos, look, cam.up)
+        try:
+            right, true_up, fwd = tf.look_at_frame(pos, look, cam.up)
+        except ValueError as e:
+            raise SceneError(
+                str(scene.path),
+                "camera.path",
+                f"at frame {frame} the camera is at {_point(pos)}: {e}",
+            ) from None
         dist = float(np.linalg.norm(look - pos)) if cam.type != "perspective" else cam.distance
         cam = replace(
             cam,

@@ -23,37 +23,93 @@ surface's analytic partial derivatives.
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 
+from ..geometry.limits import COORD_LIMIT, WEIGHT_LIMIT
+from .table import fmt, is_coordinate, is_number, number_grid, resolve_file
 
-def _numbers(x) -> bool:
-    return isinstance(x, (int, float)) and not isinstance(x, bool) and math.isfinite(x)
+#: Knot values are bounded like coordinates.
+KNOT_LIMIT = COORD_LIMIT
+#: Distinct knots must be at least this fraction of the knot vector's extent apart: the
+#: curve's derivatives grow as 1 / (knot gap), and the tessellator steps a fixed fraction
+#: of the parameter range into the spans (docs/surfaces.md).
+KNOT_RESOLUTION = 1e-6
+
+
+#: Highest B-spline order, and most points of a Bézier curve (whose order is its number of
+#: points): the tessellator's Cox-de Boor tables grow with the square of the order.
+MAX_ORDER = 16
+#: Most control points of one curve (a profile, a spine, a path) and of one surface
+#: (``nu * nv``), and most Bézier patches of one object: the cost of tessellating grows
+#: with them, and these are far beyond what a scene file is written with.
+MAX_CURVE_POINTS = 256
+MAX_SURFACE_POINTS = 64 * 64
+MAX_PATCHES = 1024
 
 
 def _points(t, key, dim, min_n=2):
     v = t.raw(key)
-    ok = (
-        isinstance(v, list)
-        and len(v) >= min_n
-        and all(isinstance(p, list) and len(p) == dim and all(_numbers(x) for x in p) for p in v)
-    )
-    if not ok:
+    if isinstance(v, list) and len(v) > MAX_CURVE_POINTS:
+        raise t.error(key, f"expected at most {MAX_CURVE_POINTS} points, got {len(v)}")
+    if not number_grid(v, (None, dim)) or len(v) < min_n:
         shape = "[x, y, z]" if dim == 3 else "[r, z]"
-        raise t.error(key, f"expected a list of at least {min_n} points {shape}")
+        raise t.error(
+            key,
+            f"expected a list of at least {min_n} points {shape} of finite numbers, "
+            f"each |x| <= {COORD_LIMIT:g}",
+        )
     return np.array(v, dtype=float)
 
 
-def _validate_knots(t, key, n, k):
-    """The knot vector under ``key`` for ``n`` control points of order ``k``, validated by
-    :func:`raytrace.geometry.curves.validate_knots` (imported here, when needed)."""
-    from ..geometry.curves import validate_knots
+def check_order(t, curve: str, n: int, what: str) -> int:
+    """The order of a curve of ``n`` control points: ``n`` for a Bézier curve (at most
+    :data:`MAX_ORDER` points), else the ``order`` key (default ``min(4, n)``)."""
+    if curve == "bezier":
+        if n > MAX_ORDER:
+            raise t.error(
+                "points" if t.has("points") else "profile",
+                f"a Bézier {what} has order = number of points, at most {MAX_ORDER}; got "
+                f'{n} points (use curve = "bspline")',
+            )
+        return n
+    return t.integer("order", min(4, n), 2, min(n, MAX_ORDER))
 
+
+def is_weight(x) -> bool:
+    """A NURBS weight: a finite number in [1 / WEIGHT_LIMIT, WEIGHT_LIMIT]."""
+    return is_number(x) and 1.0 / WEIGHT_LIMIT <= float(x) <= WEIGHT_LIMIT
+
+
+WEIGHTS_EXPECTED = f"positive finite numbers in [{1 / WEIGHT_LIMIT:g}, {WEIGHT_LIMIT:g}]"
+
+
+def validate_knots(t, key, n, k):
+    """The knot vector under ``key`` for ``n`` control points of order ``k``: a list of
+    numbers (``|x| <= KNOT_LIMIT``) that :func:`raytrace.geometry.curves.validate_knots`
+    accepts (imported here, when needed), with distinct values at least
+    :data:`KNOT_RESOLUTION` of its extent apart.  Returned mapped onto ``[0, 1]`` (an
+    affine change of parameter leaves the curve as it is)."""
+    from ..geometry.curves import validate_knots as check
+
+    v = t.raw(key)
+    if not isinstance(v, list) or not all(is_coordinate(x, KNOT_LIMIT) for x in v):
+        raise t.error(key, f"expected a list of {n + k} finite numbers, each |x| <= {KNOT_LIMIT:g}")
     try:
-        return validate_knots(t.raw(key), n, k)
+        knots = check(np.array(v, dtype=float), n, k)
     except (ValueError, TypeError) as e:
         raise t.error(key, str(e)) from None
+    extent = float(knots[-1] - knots[0])
+    gaps = np.diff(knots)
+    close = (gaps > 0) & (gaps < KNOT_RESOLUTION * extent)
+    if close.any():
+        j = int(np.argmax(close))
+        raise t.error(
+            key,
+            f"knots[{j}] and knots[{j + 1}] are {gaps[j]:.3g} apart, less than "
+            f"{KNOT_RESOLUTION:g} of the knot vector's extent ({extent:.3g}); make them "
+            "equal or move them apart",
+        )
+    return check((knots - knots[0]) / extent, n, k)
 
 
 def _curve_keys(t, n, what):
@@ -66,21 +122,22 @@ def _curve_keys(t, n, what):
                 "order" if t.has("order") else "knots",
                 f'a Bézier {what} has order = number of points ({n}); use curve = "bspline"',
             )
+        check_order(t, curve, n, what)
     else:
-        k = t.integer("order", min(4, n), 2, n)
+        k = check_order(t, curve, n, what)
         params["k"] = k
         if t.has("knots"):
-            params["knots"] = _validate_knots(t, "knots", n, k)
+            params["knots"] = validate_knots(t, "knots", n, k)
     if t.has("weights"):
         w = t.raw("weights")
-        if not isinstance(w, list) or len(w) != n or not all(_numbers(x) and x > 0 for x in w):
-            raise t.error("weights", f"expected {n} positive numbers (one per point)")
+        if not isinstance(w, list) or len(w) != n or not all(is_weight(x) for x in w):
+            raise t.error("weights", f"expected {n} {WEIGHTS_EXPECTED} (one per point)")
         params["weights"] = np.array(w, float)
     return params
 
 
 def _tolerance(t):
-    return t.number("tolerance", None, lo=0.0, lo_open=True) if t.has("tolerance") else None
+    return t.coordinate("tolerance", None, lo=0.0, lo_open=True) if t.has("tolerance") else None
 
 
 def parse_bezier_patches(t, base):
@@ -90,74 +147,84 @@ def parse_bezier_patches(t, base):
         )
     if t.has("file"):
         f = t.string("file")
-        p = (base / f).resolve()
-        if not p.is_file():
-            raise t.error("file", f'patch file "{f}" not found (looked for {p})')
+        p = resolve_file(t, "file", base, f, "patch file")
         from ..geometry.bezier import load_bpt
 
         try:
             patches = load_bpt(p)
-        except (ValueError, OSError) as e:
+        except UnicodeDecodeError:
+            raise t.error("file", f"{p}: not a patch table (it is not UTF-8 text)") from None
+        except (ValueError, OSError, OverflowError, MemoryError) as e:
             raise t.error("file", f"{p}: {e}") from None
+        if len(patches) > MAX_PATCHES:
+            raise t.error(
+                "file", f"{p}: expected at most {MAX_PATCHES} patches, got {len(patches)}"
+            )
+        if not (np.all(np.isfinite(patches)) and np.max(np.abs(patches)) <= COORD_LIMIT):
+            raise t.error(
+                "file",
+                f"{p}: expected finite control points, each |x| <= {COORD_LIMIT:g}",
+            )
         source = p
     else:
         raw = t.raw("patches")
-        try:
-            patches = np.array(raw, dtype=float)
-        except (ValueError, TypeError):
-            patches = None
-        if (
-            patches is None
-            or patches.ndim != 4
-            or patches.shape[1:] != (4, 4, 3)
-            or not np.all(np.isfinite(patches))
-        ):
+        if isinstance(raw, list) and len(raw) > MAX_PATCHES:
+            raise t.error("patches", f"expected at most {MAX_PATCHES} patches, got {len(raw)}")
+        if not number_grid(raw, (None, 4, 4, 3)):
             raise t.error(
-                "patches", "expected a list of bicubic patches, each 4 rows of 4 points [x, y, z]"
+                "patches",
+                "expected a list of bicubic patches, each 4 rows of 4 points [x, y, z] "
+                f"(finite numbers, each |x| <= {COORD_LIMIT:g})",
             )
+        patches = np.array(raw, dtype=float)
         source = None
     return {"patches": patches, "source": source, "tolerance": _tolerance(t)}
 
 
 def parse_bspline_surface(t, base):
     v = t.raw("points")
-    try:
-        net = np.array(v, dtype=float)
-    except (ValueError, TypeError):
-        net = None
-    if (
-        net is None
-        or net.ndim != 3
-        or net.shape[2] != 3
-        or min(net.shape[:2]) < 2
-        or not np.all(np.isfinite(net))
+    if isinstance(v, list) and sum(len(r) if isinstance(r, list) else 1 for r in v) > (
+        MAX_SURFACE_POINTS
     ):
+        raise t.error("points", f"expected at most {MAX_SURFACE_POINTS} control points")
+    if not number_grid(v, (None, None, 3)) or len({len(row) for row in v}) != 1:
+        net = None
+    else:
+        net = np.array(v, dtype=float)
+    if net is None or min(net.shape[:2]) < 2:
         raise t.error(
             "points",
-            "expected a grid of control points: nu rows, each of nv points [x, y, z] (nu, nv >= 2)",
+            "expected a grid of control points: nu rows, each of nv points [x, y, z] "
+            f"(nu, nv >= 2; finite numbers, each |x| <= {COORD_LIMIT:g})",
         )
     nu, nv = net.shape[:2]
+    if nu * nv > MAX_SURFACE_POINTS:
+        raise t.error(
+            "points", f"expected at most {MAX_SURFACE_POINTS} control points, got {nu} x {nv}"
+        )
     order = t.raw("order", [min(4, nu), min(4, nv)])
     if (
         not isinstance(order, list)
         or len(order) != 2
         or not all(isinstance(k, int) and not isinstance(k, bool) for k in order)
-        or not (2 <= order[0] <= nu and 2 <= order[1] <= nv)
+        or not (2 <= order[0] <= min(nu, MAX_ORDER) and 2 <= order[1] <= min(nv, MAX_ORDER))
     ):
         raise t.error(
-            "order", f"expected [ku, kv] with 2 <= ku <= {nu} and 2 <= kv <= {nv}, got {order!r}"
+            "order",
+            f"expected [ku, kv] with 2 <= ku <= {min(nu, MAX_ORDER)} and "
+            f"2 <= kv <= {min(nv, MAX_ORDER)}, got {fmt(order)}",
         )
     knots = {}
     for key, n, k in (("knots_u", nu, order[0]), ("knots_v", nv, order[1])):
-        knots[key] = _validate_knots(t, key, n, k) if t.has(key) else None
+        knots[key] = validate_knots(t, key, n, k) if t.has(key) else None
     weights = None
     if t.has("weights"):
-        try:
-            weights = np.array(t.raw("weights"), dtype=float)
-        except (ValueError, TypeError):
-            weights = None
-        if weights is None or weights.shape != (nu, nv) or not np.all(weights > 0):
-            raise t.error("weights", f"expected {nu} rows of {nv} positive numbers")
+        w = t.raw("weights")
+        if not (
+            number_grid(w, (nu, nv), WEIGHT_LIMIT) and all(is_weight(x) for row in w for x in row)
+        ):
+            raise t.error("weights", f"expected {nu} rows of {nv} {WEIGHTS_EXPECTED}")
+        weights = np.array(w, dtype=float)
     return {
         "ctrl": net,
         "ku": order[0],
@@ -185,7 +252,7 @@ def parse_sweep(t, base):
     return {
         "spine": path,
         **params,
-        "radius": t.number("radius", lo=0.0, lo_open=True),
+        "radius": t.coordinate("radius", lo=0.0, lo_open=True),
         "caps": t.boolean("caps", False),
         "tolerance": _tolerance(t),
     }

@@ -19,13 +19,13 @@ from pathlib import Path
 import numpy as np
 
 from .. import transform as tf
-from ..colour import ColourError, parse_colour
 from ..errors import SceneError
+from ..geometry.limits import COORD_LIMIT, MIN_LENGTH, check_transform
 from .animate import parse_path
 from .curved import CURVED_OBJECTS
 from .model import Animation, Camera, Checker, Light, Material, Object, RenderSettings, Scene
 from .settings import LIMITS
-from .table import Table, fmt
+from .table import Table, fmt, is_coordinate, number_grid, one_line, resolve_file
 
 #: Keys each object type accepts besides the common ones.
 OBJECT_KEYS = {
@@ -42,6 +42,21 @@ SHADINGS = ("flat", "phong", "gouraud")
 EXTRA_OBJECT_TYPES: dict = dict(CURVED_OBJECTS)
 #: Types that default to smooth (interpolated-normal) shading.
 SMOOTH_BY_DEFAULT = {"cylinder", *CURVED_OBJECTS}
+#: Deepest nesting of arrays and tables a scene may use.  The deepest the format needs is
+#: 7 (``objects[i].patches[p][row][col][xyz]``); the cap keeps every walk over the values
+#: (and Python's recursion, in the TOML parser and in error messages) far from its limits.
+MAX_NESTING = 32
+#: Largest Phong exponent: the normalised lobe peaks at (n + 2) / 2 pi, which times the
+#: largest colours must stay within the float32 film; at 1e6 the lobe is already far
+#: narrower than any pixel.
+SHININESS_LIMIT = 1e6
+#: Indices of refraction: the kernels use eta, 1 / eta and eta^2; no material is outside.
+IOR_RANGE = (1e-3, 1e3)
+#: Smallest difference (radians) between a spot's cutoff_angle and beam_width when they
+#: differ: the falloff divides by it.
+MIN_FALLOFF = 1e-100
+#: Most frames an animation may have (``frames``, or ``duration * fps``).
+MAX_FRAMES = 10**6
 
 
 # ----------------------------------------------------------------------------- sections
@@ -90,9 +105,15 @@ def _camera(file, data, aspect: float) -> Camera:
                 "(the preset sets the view; use look_at and distance)",
             )
         look_at = np.array(t.vec3("look_at", (0.0, 0.0, 0.0)))
-        distance = t.number("distance", 100.0, lo=0.0, lo_open=True)
+        distance = t.coordinate("distance", 100.0, lo=0.0, lo_open=True)
         direction, up = (np.array(x) for x in ORTHO_PRESETS[preset])
         position = look_at + distance * direction / np.linalg.norm(direction)
+        if not np.all(np.abs(position) <= COORD_LIMIT):
+            raise t.error(
+                "distance",
+                f"the camera ends up at {fmt(position.tolist())}, beyond the coordinate "
+                f"limit {COORD_LIMIT:g}",
+            )
         up = np.array(up)
     else:
         position = np.array(t.vec3("position"))
@@ -122,33 +143,57 @@ def _camera(file, data, aspect: float) -> Camera:
                 f"(found {plane[0]})",
             )
         if plane:
-            z_prp = t.number("z_prp", 0.0)
-            z_vp = t.number("z_vp")
+            z_prp = t.coordinate("z_prp", 0.0)
+            z_vp = t.coordinate("z_vp")
             if z_vp >= z_prp:
                 raise t.error(
                     "z_vp",
                     "expected the view plane in front of the viewer "
                     f"(z_vp < z_prp = {z_prp}), got {z_vp}",
                 )
+            if z_prp - z_vp < MIN_LENGTH:
+                raise t.error(
+                    "z_vp",
+                    f"expected the view plane at least {MIN_LENGTH:g} from the viewer "
+                    f"(z_prp - z_vp), got {z_prp - z_vp:g}",
+                )
+            eye = position - z_prp * fwd  # the viewer, position + z_prp * back
+            if not np.all(np.abs(eye) <= COORD_LIMIT):
+                raise t.error(
+                    "z_prp",
+                    f"the eye (position + z_prp * back) is beyond the coordinate limit "
+                    f"{COORD_LIMIT:g}",
+                )
             w = t.raw("window")
             if (
                 not isinstance(w, list)
                 or len(w) != 4
-                or any(isinstance(x, bool) or not isinstance(x, (int, float)) for x in w)
+                or not all(is_coordinate(x) for x in w)
                 or not (w[0] < w[1] and w[2] < w[3])
             ):
                 raise t.error(
                     "window",
-                    "expected [xmin, xmax, ymin, ymax] with xmin < xmax and ymin < ymax, "
-                    f"got {fmt(w)}",
+                    "expected [xmin, xmax, ymin, ymax] (finite numbers, each |x| <= "
+                    f"{COORD_LIMIT:g}) with xmin < xmax and ymin < ymax, got {fmt(w)}",
+                )
+            if min(w[1] - w[0], w[3] - w[2]) < MIN_LENGTH:
+                raise t.error(
+                    "window",
+                    f"expected a window at least {MIN_LENGTH:g} wide and high, got {fmt(w)}",
                 )
             cam.update(z_prp=z_prp, z_vp=z_vp, window=tuple(float(x) for x in w))
         else:
             fov = t.number("fov", 45.0, lo=0.0, lo_open=True, hi=179.0)
             h = math.tan(math.radians(fov) / 2)
+            if not 2 * h >= MIN_LENGTH:
+                raise t.error(
+                    "fov",
+                    f"expected a field of view whose window (2 tan(fov / 2) = {2 * h:.3g}) is "
+                    f"at least {MIN_LENGTH:g}, got {fov:g}",
+                )
             cam.update(fov=fov, z_prp=0.0, z_vp=-1.0, window=(-h * aspect, h * aspect, -h, h))
     else:
-        vh = t.number("view_height", lo=0.0, lo_open=True)
+        vh = t.coordinate("view_height", lo=MIN_LENGTH)
         if preset is None:
             distance = float(np.linalg.norm(look_at - position))
         cam.update(
@@ -164,6 +209,15 @@ def _camera(file, data, aspect: float) -> Camera:
                 alpha = OBLIQUE_PRESETS[cam["preset"]]
             else:
                 alpha = t.number("alpha", 45.0, lo=0.0, lo_open=True, hi=90.0)
+            # Rays start `distance` in front of the plane, sheared by L1 = 1 / tan(alpha).
+            tan_a = math.tan(math.radians(alpha))
+            if not (tan_a > 0 and max(1.0, distance) <= COORD_LIMIT * tan_a):
+                raise t.error(
+                    "alpha",
+                    f"expected a larger angle: the shear 1 / tan(alpha) times the distance "
+                    f"{distance:g} puts the rays' origins beyond the coordinate limit "
+                    f"{COORD_LIMIT:g}, got {alpha:g}",
+                )
             cam.update(alpha=alpha, phi=t.number("phi", 45.0))
     if t.has("path"):
         cam["path"] = parse_path(t, "path")
@@ -181,11 +235,11 @@ def _material(file, name, data) -> Material:
         name=name,
         diffuse=d.diffuse,
         specular=t.colour("specular", d.specular),
-        shininess=t.number("shininess", d.shininess, lo=0.0),
+        shininess=t.number("shininess", d.shininess, lo=0.0, hi=SHININESS_LIMIT),
         ambient=t.colour("ambient", None),
         mirror=t.colour("mirror", one if fresnel else d.mirror),
         transmission=t.colour("transmission", one if fresnel else d.transmission),
-        ior=t.number("ior", d.ior, lo=0.0, lo_open=True),
+        ior=t.number("ior", d.ior, lo=IOR_RANGE[0], hi=IOR_RANGE[1]),
         fresnel=fresnel,
         twosided=t.boolean("twosided", False),
     )
@@ -202,10 +256,7 @@ def _material(file, name, data) -> Material:
         cols = c.raw("colors")
         if not isinstance(cols, list) or len(cols) != 2:
             raise c.error("colors", f"expected two colours [colour0, colour1], got {fmt(cols)}")
-        try:
-            c0, c1 = (tuple(parse_colour(x, "")) for x in cols)
-        except ColourError as e:
-            raise c.error("colors", str(e).lstrip(": ")) from None
+        c0, c1 = (c.colour_value(f"colors[{j}]", x) for j, x in enumerate(cols))
         m.checker = Checker(c0, c1, c.number("scale", 1.0, lo=0.0, lo_open=True))
         c.finish()
     t.finish()
@@ -232,6 +283,13 @@ def _light(file, i, data) -> Light:
             raise t.error("look_at", "expected a point different from position")
         cutoff = t.number("cutoff_angle", 20.0, lo=0.0, lo_open=True, hi=90.0)
         beam = t.number("beam_width", cutoff * 0.75, lo=0.0, hi=cutoff)
+        if 0 < math.radians(cutoff) - math.radians(beam) < MIN_FALLOFF:
+            raise t.error(
+                "beam_width" if t.has("beam_width") else "cutoff_angle",
+                "expected beam_width equal to cutoff_angle or clearly below it (the falloff "
+                f"divides by their difference, at least {MIN_FALLOFF:g} rad), got "
+                f"cutoff_angle = {cutoff:g}, beam_width = {beam:g}",
+            )
         lt = Light(
             kind,
             position=position,
@@ -273,19 +331,12 @@ def _transform(t: Table) -> np.ndarray:
                 raise s.error(op, f"expected non-zero scale factors, got {fmt(val)}")
             mats.append(tf.scale(v))
         elif op == "matrix":
-            a = np.asarray(val, dtype=object)
-            ok = (
-                isinstance(val, list)
-                and a.shape == (4, 4)
-                and all(
-                    isinstance(x, (int, float)) and not isinstance(x, bool) and math.isfinite(x)
-                    for x in a.ravel()
-                )
-            )
-            if not ok:
+            if not number_grid(val, (4, 4), math.inf):
                 raise s.error(op, "expected a 4x4 list of finite numbers (rows)")
             m = np.array(val, dtype=float)
-            if abs(np.linalg.det(m[:3, :3])) < 1e-12 or not np.allclose(m[3], [0, 0, 0, 1]):
+            with np.errstate(all="ignore"):
+                det = np.linalg.det(m[:3, :3])
+            if not abs(det) >= 1e-12 or not np.allclose(m[3], [0, 0, 0, 1]):
                 raise s.error(op, "expected an invertible affine matrix (last row [0, 0, 0, 1])")
             mats.append(m)
         else:
@@ -296,7 +347,20 @@ def _transform(t: Table) -> np.ndarray:
                 + (f' (did you mean "{hint[0]}"?)' if hint else "")
                 + f"; expected one of {', '.join(names)}",
             )
-    return tf.compose(*mats)
+    with np.errstate(all="ignore"):  # overflow is looked for just below
+        m = tf.compose(*mats)
+    why = check_transform(m)
+    if why is not None:
+        raise t.error("transform", why)
+    return m
+
+
+def _names(names, most: int = 20) -> str:
+    """Up to ``most`` names, comma-separated ("none" for none)."""
+    names = [one_line(n, 40) for n in names]
+    if len(names) > most:
+        return ", ".join(names[:most]) + f", ... ({len(names)} in all)"
+    return ", ".join(names) or "none"
 
 
 def _object(file, i, data, materials, base: Path) -> Object:
@@ -310,7 +374,7 @@ def _object(file, i, data, materials, base: Path) -> Object:
             "material",
             f'unknown material "{mat}"'
             + (f' (did you mean "{hint[0]}"?)' if hint else "")
-            + f" (defined: {', '.join(materials) or 'none'})",
+            + f" (defined: {_names(materials)})",
         )
     obj = Object(index=i, type=kind, material=mat, name=t.string("name", f"{kind}{i}"))
     obj.transform = _transform(t)
@@ -320,7 +384,7 @@ def _object(file, i, data, materials, base: Path) -> Object:
     if kind == "sphere":
         obj.params = {
             "center": t.vec3("center", (0.0, 0.0, 0.0)),
-            "radius": t.number("radius", 1.0, lo=0.0, lo_open=True),
+            "radius": t.coordinate("radius", 1.0, lo=0.0, lo_open=True),
         }
         lin = obj.transform[:3, :3]
         sv = np.linalg.svd(lin, compute_uv=False)
@@ -332,9 +396,7 @@ def _object(file, i, data, materials, base: Path) -> Object:
             )
     elif kind == "mesh":
         f = t.string("file")
-        p = (base / f).resolve()
-        if not p.is_file():
-            raise t.error("file", f'mesh file "{f}" not found (looked for {p})')
+        p = resolve_file(t, "file", base, f, "mesh file")
         if p.suffix.lower() not in (".obj", ".ply", ".stl", ".glb", ".gltf", ".off"):
             raise t.error(
                 "file", f'unsupported mesh format "{p.suffix}"; expected .obj, .ply, .stl or .glb'
@@ -359,21 +421,55 @@ def load_scene(path) -> Scene:
         raw_bytes = path.read_bytes()
     except FileNotFoundError:
         raise SceneError(file, "", "file not found") from None
+    except IsADirectoryError:
+        raise SceneError(file, "", "is a directory, expected a TOML file") from None
     except OSError as e:
-        raise SceneError(file, "", f"cannot read: {e.strerror}") from None
+        raise SceneError(file, "", f"cannot read: {e.strerror or e}") from None
     try:
         data = tomllib.loads(raw_bytes.decode("utf-8"))
     except UnicodeDecodeError:
         raise SceneError(file, "", "expected UTF-8 text (a TOML file)") from None
     except tomllib.TOMLDecodeError as e:
-        raise SceneError(file, "", f"invalid TOML: {e}") from None
+        raise SceneError(file, "", one_line(f"invalid TOML: {e}")) from None
+    except RecursionError:
+        raise SceneError(
+            file,
+            "",
+            f"nesting too deep: arrays or inline tables nested beyond {MAX_NESTING} levels",
+        ) from None
+    except ValueError as e:  # e.g. an integer of more digits than Python converts
+        raise SceneError(file, "", one_line(f"invalid TOML: {e}")) from None
     return scene_from_dict(data, path, hashlib.sha256(raw_bytes).hexdigest())
+
+
+def _check_nesting(file, data) -> None:
+    """SceneError when arrays/tables nest deeper than MAX_NESTING (walked iteratively; the
+    key path is spelled out only for the error)."""
+    stack = [(data, 0, None)]
+    while stack:
+        v, depth, node = stack.pop()
+        if depth > MAX_NESTING:
+            parts = []
+            while node is not None:
+                node, k = node
+                parts.append(f"[{k}]" if isinstance(k, int) else f".{k}")
+            key = "".join(reversed(parts)).lstrip(".")
+            raise SceneError(
+                file,
+                one_line(key, 200),
+                f"nesting too deep: arrays or tables nested beyond {MAX_NESTING} levels",
+            )
+        if isinstance(v, dict):
+            stack.extend((x, depth + 1, (node, str(k))) for k, x in v.items())
+        elif isinstance(v, list):
+            stack.extend((x, depth + 1, (node, j)) for j, x in enumerate(v))
 
 
 def scene_from_dict(data: dict, path, sha256: str = "") -> Scene:
     """Validate an already-parsed scene (a dict as tomllib returns it)."""
     path = Path(path)
     file = str(path)
+    _check_nesting(file, data)
     top = Table(file, data, "")
     render = _render(file, top.raw("render", {}))
     camera = _camera(file, top.raw("camera"), render.width / render.height)
@@ -397,9 +493,15 @@ def scene_from_dict(data: dict, path, sha256: str = "") -> Scene:
         )
     if anim.has("duration"):
         duration = anim.number("duration", lo=0.0, lo_open=True)
-        frames = max(1, round(duration * fps) + 1)  # frames at t = 0, 1/fps, ..., duration
+        n = duration * fps  # frames at t = 0, 1/fps, ..., duration: round(n) + 1 of them
+        if not n < MAX_FRAMES - 1:
+            raise anim.error(
+                "duration",
+                f"expected at most {MAX_FRAMES} frames, got duration * fps = {n:g}",
+            )
+        frames = max(1, round(n) + 1)
     else:
-        frames = anim.integer("frames", 1, 1, 10**6)
+        frames = anim.integer("frames", 1, 1, MAX_FRAMES)
     animation = Animation(frames=frames, fps=fps)
     anim.finish()
     top.finish()

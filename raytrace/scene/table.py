@@ -1,22 +1,89 @@
 """One TOML table being validated: typed getters that raise SceneError naming the file
 and the key, and an unknown-key check with "did you mean".  Every scene parser (the
 loader, the curved objects, the animation paths) reads its tables through :class:`Table`.
+
+Numbers are finite floats (TOML allows ``nan`` and ``inf``; integers of any size parse,
+so one too large for a float is refused as well); coordinates are bounded by
+:data:`raytrace.geometry.limits.COORD_LIMIT`.  Messages are one line: values quoted in
+them are shortened and control characters escaped (:func:`fmt`, :func:`one_line`).
 """
 
 from __future__ import annotations
 
 import difflib
 import math
+import reprlib
+from pathlib import Path
 
 from ..colour import ColourError, parse_colour
 from ..errors import SceneError
+from ..geometry.limits import COORD_LIMIT
 
 #: Sentinel default: the key is required.
 REQUIRED = object()
 
+#: Largest colour component (reflectances, intensities, irradiance, background): products
+#: of a few colours with the shading factors must stay within the float32 film (3.4e38).
+COLOUR_LIMIT = 1e9
+
+#: Longest message part (key path, message) a SceneError carries; longer text is cut.
+MAX_TEXT = 1000
+
+_repr = reprlib.Repr()
+_repr.maxlevel, _repr.maxlist, _repr.maxdict, _repr.maxstring = 3, 6, 4, 40
+_repr.maxother, _repr.maxlong = 40, 40
+
+
+def one_line(text: str, limit: int = MAX_TEXT) -> str:
+    """``text`` with control and other unprintable characters escaped (so a message stays
+    one line) and cut to ``limit`` characters."""
+    text = str(text)
+    if not text.isprintable():
+        text = "".join(
+            c if c.isprintable() else c.encode("unicode_escape").decode("ascii") for c in text
+        )
+    return text if len(text) <= limit else text[: limit - 3] + "..."
+
 
 def fmt(v) -> str:
-    return f'"{v}"' if isinstance(v, str) else repr(v)
+    """A value as quoted in a message: strings in double quotes, all of it short."""
+    if isinstance(v, str):
+        return f'"{one_line(v, 60)}"'
+    try:
+        return one_line(_repr.repr(v), 80)
+    except ValueError:  # an integer with more digits than Python converts to text
+        return "<an integer of thousands of digits>"
+
+
+def is_number(x) -> bool:
+    """A TOML number (int or float, not bool) whose float value is finite."""
+    if isinstance(x, bool) or not isinstance(x, (int, float)):
+        return False
+    try:
+        return math.isfinite(float(x))
+    except OverflowError:  # an integer beyond float range
+        return False
+
+
+def is_coordinate(x, limit: float = COORD_LIMIT) -> bool:
+    """A finite number with ``|x| <= limit``."""
+    return is_number(x) and abs(float(x)) <= limit
+
+
+def number_grid(v, shape: tuple, limit: float = COORD_LIMIT) -> bool:
+    """True when ``v`` is nested lists of exactly ``shape`` (None: any length >= 1) whose
+    leaves are numbers with ``|x| <= limit`` (walked without recursion)."""
+    stack = [(v, 0)]
+    while stack:
+        x, d = stack.pop()
+        if d == len(shape):
+            if not is_coordinate(x, limit):
+                return False
+            continue
+        if not isinstance(x, list) or not x or (shape[d] is not None and len(x) != shape[d]):
+            return False
+        stack.extend((y, d + 1) for y in x)
+    return True
 
 
 class Table:
@@ -25,7 +92,7 @@ class Table:
     def __init__(self, file: str, data, path: str):
         self.file, self.path = file, path
         if not isinstance(data, dict):
-            raise SceneError(file, path, f"expected a table, got {fmt(data)}")
+            raise SceneError(file, one_line(path), f"expected a table, got {fmt(data)}")
         self.data = data
         self.used: set[str] = set()
 
@@ -33,7 +100,7 @@ class Table:
         return f"{self.path}.{k}" if self.path else k
 
     def error(self, k: str, message: str) -> SceneError:
-        return SceneError(self.file, self.key(k), message)
+        return SceneError(self.file, one_line(self.key(k)), one_line(message))
 
     def has(self, k: str) -> bool:
         return k in self.data
@@ -42,7 +109,7 @@ class Table:
         self.used.add(k)
         if k not in self.data:
             if default is REQUIRED:
-                raise SceneError(self.file, self.key(k), "missing required key")
+                raise self.error(k, "missing required key")
             return default
         return self.data[k]
 
@@ -50,13 +117,26 @@ class Table:
         v = self.raw(k, default)
         if v is default and k not in self.data:
             return v
-        if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
+        if not is_number(v):
             raise self.error(k, f"expected a finite number, got {fmt(v)}")
+        v = float(v)
         if lo is not None and (v < lo or (lo_open and v == lo)):
             raise self.error(k, f"expected a number {'>' if lo_open else '>='} {lo}, got {v}")
         if hi is not None and v > hi:
-            raise self.error(k, f"expected a number <= {hi}, got {v}")
-        return float(v)
+            raise self.error(k, f"expected a number <= {hi:g}, got {v:g}")
+        return v
+
+    def coordinate(self, k, default=REQUIRED, lo=None, lo_open=False):
+        """A length or position in world units: a finite number with
+        ``|x| <= COORD_LIMIT`` (and ``>= lo``)."""
+        v = self.number(k, default, lo=lo, lo_open=lo_open)
+        if v is not default and abs(v) > COORD_LIMIT:
+            raise self.error(
+                k,
+                f"expected |x| <= {COORD_LIMIT:g} (world coordinates are bounded so that "
+                f"float32 ray arithmetic cannot overflow), got {v:g}",
+            )
+        return v
 
     def integer(self, k, default=REQUIRED, lo=None, hi=None):
         v = self.raw(k, default)
@@ -65,7 +145,7 @@ class Table:
         if isinstance(v, bool) or not isinstance(v, int):
             raise self.error(k, f"expected an integer, got {fmt(v)}")
         if (lo is not None and v < lo) or (hi is not None and v > hi):
-            raise self.error(k, f"expected an integer in [{lo}, {hi}], got {v}")
+            raise self.error(k, f"expected an integer in [{lo}, {hi}], got {fmt(v)}")
         return v
 
     def boolean(self, k, default=REQUIRED):
@@ -86,30 +166,44 @@ class Table:
             )
         return v
 
-    def vec3(self, k, default=REQUIRED):
+    def vec3(self, k, default=REQUIRED, limit=COORD_LIMIT):
+        """Three finite numbers, each ``|x| <= limit`` (positions, directions, scales)."""
         v = self.raw(k, default)
         if v is default and k not in self.data:
             return v
-        if (
-            not isinstance(v, list)
-            or len(v) != 3
-            or any(
-                isinstance(x, bool) or not isinstance(x, (int, float)) or not math.isfinite(x)
-                for x in v
-            )
-        ):
+        if not isinstance(v, list) or len(v) != 3 or not all(is_number(x) for x in v):
             raise self.error(k, f"expected [x, y, z] (3 finite numbers), got {fmt(v)}")
+        if not all(abs(float(x)) <= limit for x in v):
+            raise self.error(
+                k,
+                f"expected [x, y, z] with every |x| <= {limit:g} (world coordinates are "
+                f"bounded so that float32 ray arithmetic cannot overflow), got {fmt(v)}",
+            )
         return tuple(float(x) for x in v)
 
     def colour(self, k, default=REQUIRED):
         v = self.raw(k, default)
         if v is default and k not in self.data:
             return v
+        return self.colour_value(k, v)
+
+    def colour_value(self, k, v):
+        """The colour value ``v`` (found under key ``k``) as linear RGB."""
+        big = _oversized_integer(v)
+        if big is not None:
+            raise self.error(k, f"expected a colour of finite numbers, got the integer {fmt(big)}")
         try:
-            return tuple(float(c) for c in parse_colour(v, ""))
+            rgb = tuple(float(c) for c in parse_colour(v, ""))
         except ColourError as e:
             msg = str(e)
             raise self.error(k, msg[2:] if msg.startswith(": ") else msg) from None
+        if not all(0.0 <= c <= COLOUR_LIMIT for c in rgb):
+            raise self.error(
+                k,
+                f"expected colour components in [0, {COLOUR_LIMIT:g}] (so that shaded radiance "
+                f"stays within the float32 image), got {fmt(v)}",
+            )
+        return rgb
 
     def finish(self):
         unknown = [k for k in self.data if k not in self.used]
@@ -119,3 +213,45 @@ class Table:
             hint = difflib.get_close_matches(k, allowed, n=1)
             extra = f' (did you mean "{hint[0]}"?)' if hint else ""
             raise self.error(k, f"unknown key{extra}; expected one of: {', '.join(allowed)}")
+
+
+def _oversized_integer(v):
+    """An integer inside ``v`` (a colour value: number, list or table) too large for a
+    float, or None."""
+    stack = [v]
+    while stack:
+        x = stack.pop()
+        if isinstance(x, int) and not isinstance(x, bool) and not is_number(x):
+            return x
+        if isinstance(x, list):
+            stack.extend(x[:16])
+        elif isinstance(x, dict):
+            stack.extend(list(x.values())[:16])
+    return None
+
+    def finish(self):
+        unknown = [k for k in self.data if k not in self.used]
+        if unknown:
+            k = unknown[0]
+            allowed = sorted(self.used)
+            hint = difflib.get_close_matches(k, allowed, n=1)
+            extra = f' (did you mean "{hint[0]}"?)' if hint else ""
+            raise self.error(k, f"unknown key{extra}; expected one of: {', '.join(allowed)}")
+
+
+def resolve_file(t: Table, k: str, base, name: str, what: str):
+    """The file ``name`` (relative to the scene's folder ``base``) as an absolute Path;
+    SceneError on ``k`` unless it is an existing regular file."""
+    if not name or "\0" in name:
+        raise t.error(k, f"expected a file name, got {fmt(name)}")
+    try:
+        p = (Path(base) / name).resolve()
+        if p.is_dir():
+            raise t.error(k, f'{what} "{name}" is a directory, expected a file ({p})')
+        if not p.is_file():
+            why = "is not a regular file" if p.exists() else "not found"
+            raise t.error(k, f'{what} "{name}" {why} (looked for {p})')
+    except (OSError, RuntimeError, ValueError) as e:  # too long, a symlink loop, ...
+        reason = getattr(e, "strerror", None) or str(e)
+        raise t.error(k, f'{what} "{name}": cannot look it up: {reason}') from None
+    return p

@@ -1,0 +1,452 @@
+"""Hostile scene files: each must end as one SceneError line naming the file and the key
+(never a traceback, never a non-finite number in the geometry).  One test per input found
+by probing (tests/fuzz keeps them fixed at random)."""
+
+from __future__ import annotations
+
+import struct
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from raytrace import geometry
+from raytrace.errors import SceneError
+from raytrace.geometry.limits import COORD_LIMIT
+from raytrace.scene import load_scene, scene_from_dict
+from raytrace.scene.animate import scene_at
+
+BASE = """
+[render]
+width = 8
+height = 6
+
+[camera]
+position = [0, 1, 5]
+look_at = [0, 0, 0]
+
+[materials.m]
+diffuse = 0.5
+
+[[lights]]
+type = "point"
+position = [0, 5, 5]
+intensity = 10
+"""
+
+
+def box(extra: str = "") -> str:
+    return f'\n[[objects]]\ntype = "box"\nmaterial = "m"\n{extra}\n'
+
+
+def obj(kind: str, extra: str) -> str:
+    return f'\n[[objects]]\ntype = "{kind}"\nmaterial = "m"\n{extra}\n'
+
+
+def build(path):
+    """Load and build the geometry: every check a render makes before its kernels."""
+    scene = load_scene(path)
+    return geometry.build(scene_at(scene, 0))
+
+
+def expect(path, key: str, fragment: str, build_too: bool = False) -> str:
+    with pytest.raises(SceneError) as e:
+        build(path) if build_too else load_scene(path)
+    msg = str(e.value)
+    assert msg.startswith(f"{path}: {key}: " if key else f"{path}: "), msg
+    assert fragment in msg, msg
+    assert "\n" not in msg and len(msg) < 1500, msg
+    return msg
+
+
+# ----------------------------------------------------------------------- 1. nesting
+@pytest.mark.parametrize(
+    "value",
+    ["[" * 5000 + "]" * 5000, "{a = " * 3000 + "1" + "}" * 3000],
+    ids=["arrays-5000-deep", "inline-tables-3000-deep"],
+)
+def test01_deep_nesting_in_the_toml_parser(write_scene, value):
+    expect(write_scene(BASE + f"x = {value}\n"), "", "nesting too deep")
+
+
+def test01b_deep_nesting_in_the_validator(write_scene, tmp_path):
+    deep = 0.5
+    for _ in range(40):
+        deep = [deep]
+    data = {"camera": {"position": [0, 0, 5], "look_at": [0, 0, 0]}}
+    data["materials"] = {"m": {"diffuse": deep}}
+    with pytest.raises(SceneError, match=r"^x\.toml: materials\.m\.diffuse(\[0\])+: nesting"):
+        scene_from_dict(data, "x.toml")
+
+
+# ----------------------------------------------------------------------- 2. build errors
+def test02_lathe_tolerance_too_fine_is_a_scene_error(write_scene):
+    p = write_scene(BASE + obj("lathe", "profile = [[1, 0], [2, 1], [0.5, 2]]\ntolerance = 1e-8"))
+    expect(p, "objects[0].tolerance", "raise the tolerance", build_too=True)
+
+
+@pytest.mark.parametrize(
+    "error",
+    [
+        ValueError("bad"),
+        RuntimeError("did not converge"),
+        FloatingPointError("overflow"),
+        OverflowError("too big"),
+        ZeroDivisionError("x / 0"),
+        np.linalg.LinAlgError("Singular matrix"),
+        MemoryError(),
+    ],
+    ids=lambda e: type(e).__name__,
+)
+def test02b_any_error_while_building_an_object_names_it(write_scene, monkeypatch, error):
+    def broken(o):
+        raise error
+
+    monkeypatch.setitem(geometry.TESSELLATORS, "disk", broken)
+    p = write_scene(BASE + box() + obj("disk", ""))
+    expect(p, "objects[1]", str(error) or "out of memory", build_too=True)
+
+
+# ----------------------------------------------------------------------- 3. paths, weights
+@pytest.mark.parametrize("bad", ["nan", "inf", "-inf", "1e13"])
+def test03_camera_path_points_must_be_finite_and_bounded(write_scene, bad):
+    cam = f"path = {{ points = [[0, 0, 5], [{bad}, 0, 5]] }}\n"
+    p = write_scene(BASE.replace("look_at = [0, 0, 0]\n", "look_at = [0, 0, 0]\n" + cam) + box())
+    expect(p, "camera.path.points", "finite numbers")
+
+
+def test03b_object_path_points_must_be_finite(write_scene):
+    p = write_scene(BASE + box("path = { points = [[0, 0, 0], [inf, 0, 0]] }"))
+    expect(p, "objects[0].path.points", "finite numbers")
+
+
+@pytest.mark.parametrize("w", ["inf", "nan", "0", "-1", "1e101", "true"])
+@pytest.mark.parametrize(
+    "kind, keys, key",
+    [
+        ("lathe", "profile = [[1, 0], [1, 1], [0.5, 2]]\nweights = [1, W, 1]", "weights"),
+        (
+            "bspline_surface",
+            "points = [[[0, 0, 0], [1, 0, 0]], [[0, 1, 0], [1, 1, 0]]]\nweights = [[1, W], [1, 1]]",
+            "weights",
+        ),
+        ("box", "path = { points = [[0, 0, 0], [1, 0, 0]], weights = [1, W] }", "path.weights"),
+    ],
+)
+def test03c_nurbs_weights_are_checked_at_parse_time(write_scene, kind, keys, key, w):
+    p = write_scene(BASE + obj(kind, keys.replace("W", w)))
+    expect(p, f"objects[0].{key}", "positive finite numbers")
+
+
+# ----------------------------------------------------------------------- 4. composed transforms
+@pytest.mark.parametrize("kind", ["box", "sphere"])
+@pytest.mark.parametrize(
+    "s, fragment", [("1e-200", "singular"), ("1e200", "overflows"), ("1e-110", "singular")]
+)
+def test04_the_composed_transform_is_checked(write_scene, kind, s, fragment):
+    p = write_scene(BASE + obj(kind, f"transform = [{{scale = {s}}}, {{scale = {s}}}]"))
+    expect(p, "objects[0].transform", fragment)
+
+
+# ----------------------------------------------------------------------- 5. every number finite
+LOOK, POS, BOX = "look_at = [0, 0, 0]", "position = [0, 1, 5]", 'type = "box"'
+PLANE = "z_vp = -1\nwindow = [-1, 1, -1, 1]"
+ROWS = [[f"[{i}, {j}, 0]" for i in range(4)] for j in range(4)]
+ROWS[3][3] = "[3, 3, X]"
+PATCH = "[" + ", ".join("[" + ", ".join(r) + "]" for r in ROWS) + "]"
+NUMERIC_KEYS = [
+    # (text in BASE + a box, its replacement with X for the number, the key path)
+    ("width = 8", "ambient = X", "render.ambient"),
+    ("width = 8", "background = [0, X, 0]", "render.background"),
+    (LOOK, "look_at = [0, X, 0]", "camera.look_at"),
+    (POS, "position = [X, 1, 5]", "camera.position"),
+    (LOOK, LOOK + "\nup = [0, X, 0]", "camera.up"),
+    (LOOK, LOOK + "\nfov = X", "camera.fov"),
+    (LOOK, LOOK + "\nz_vp = X\nwindow = [-1, 1, -1, 1]", "camera.z_vp"),
+    (LOOK, LOOK + "\nz_vp = -1\nwindow = [-1, X, -1, 1]", "camera.window"),
+    (LOOK, LOOK + "\nz_prp = X\n" + PLANE, "camera.z_prp"),
+    (POS, POS + '\ntype = "orthographic"\nview_height = X', "camera.view_height"),
+    (POS, POS + '\ntype = "oblique"\nview_height = 2\nalpha = X', "camera.alpha"),
+    (POS, POS + '\ntype = "oblique"\nview_height = 2\nphi = X', "camera.phi"),
+    ("diffuse = 0.5", "shininess = X", "materials.m.shininess"),
+    ("diffuse = 0.5", "ior = X", "materials.m.ior"),
+    ("diffuse = 0.5", "diffuse = {hsv = [X, 1, 1]}", "materials.m.diffuse"),
+    ("diffuse = 0.5", "checker = {colors = [1, 0], scale = X}", "materials.m.checker.scale"),
+    ("diffuse = 0.5", "checker = {colors = [X, 0]}", "materials.m.checker.colors[0]"),
+    ("intensity = 10", "intensity = [X, 1, 1]", "lights[0].intensity"),
+    ("position = [0, 5, 5]", "position = [0, X, 5]", "lights[0].position"),
+    (BOX, BOX + "\ntransform = [{rotate_y = X}]", "objects[0].transform[0].rotate_y"),
+    (BOX, BOX + "\ntransform = [{translate = [X, 0, 0]}]", "objects[0].transform[0].translate"),
+    (BOX, BOX + "\ntransform = [{scale = X}]", "objects[0].transform[0].scale"),
+    (
+        BOX,
+        BOX + "\ntransform = [{matrix = [[1, 0, 0, X], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]}]",
+        "objects[0].transform[0].matrix",
+    ),
+    (BOX, 'type = "sphere"\nradius = X', "objects[0].radius"),
+    (BOX, 'type = "sphere"\ncenter = [X, 0, 0]', "objects[0].center"),
+    (BOX, BOX + "\npath = {points = [[0, 0, 0], [1, 1, 1]], start = X}", "objects[0].path.start"),
+    (BOX, 'type = "lathe"\nprofile = [[1, 0], [1, X]]', "objects[0].profile"),
+    (BOX, 'type = "lathe"\nprofile = [[1, 0], [1, 1]]\nangle = X', "objects[0].angle"),
+    (BOX, 'type = "lathe"\nprofile = [[1, 0], [1, 1]]\ntolerance = X', "objects[0].tolerance"),
+    (BOX, 'type = "sweep"\npoints = [[0, 0, 0], [0, 0, 1]]\nradius = X', "objects[0].radius"),
+    (
+        BOX,
+        'type = "lathe"\nprofile = [[1, 0], [1, 1], [1, 2]]\norder = 2\nknots = [0, 0, X, 2, 2]',
+        "objects[0].knots",
+    ),
+    (BOX, f'type = "bezier_patches"\npatches = [{PATCH}]', "objects[0].patches"),
+]
+
+
+@pytest.mark.parametrize("x", ["nan", "inf", "-inf", "1" + "0" * 400])
+@pytest.mark.parametrize("old, new, key", NUMERIC_KEYS, ids=[k for _, _, k in NUMERIC_KEYS])
+def test05_every_number_is_finite(write_scene, old, new, key, x):
+    text = (BASE + box()).replace(old, new.replace("X", x), 1)
+    expect(write_scene(text), key, "")
+
+
+def test05b_window_of_infinities(write_scene):
+    cam = "z_vp = -1\nwindow = [-inf, inf, -inf, inf]\n"
+    p = write_scene(BASE.replace("look_at = [0, 0, 0]\n", "look_at = [0, 0, 0]\n" + cam) + box())
+    expect(p, "camera.window", "finite numbers")
+
+
+def test05c_an_integer_too_long_for_python_is_invalid_toml(write_scene):
+    p = write_scene(BASE + box().replace('type = "box"', "x = " + "9" * 5000 + '\ntype = "box"'))
+    expect(p, "", "invalid TOML")
+
+
+# ----------------------------------------------------------------------- 6. coordinate bounds
+@pytest.mark.parametrize(
+    "text, key",
+    [
+        (BASE.replace("[0, 1, 5]", "[0, 1, 1e308]") + box(), "camera.position"),
+        (BASE.replace("[0, 1, 5]", "[0, 1, -1e13]") + box(), "camera.position"),
+        (BASE + obj("sphere", "radius = 1e308"), "objects[0].radius"),
+        (BASE + obj("sphere", "center = [1e200, 0, 0]"), "objects[0].center"),
+        (
+            BASE + box("transform = [{translate = [0, 0, 1e13]}]"),
+            "objects[0].transform[0].translate",
+        ),
+        (BASE + box("path = { points = [[0, 0, 0], [2e12, 0, 0]] }"), "objects[0].path.points"),
+    ],
+)
+def test06_coordinates_are_bounded(write_scene, text, key):
+    expect(write_scene(text), key, f"{COORD_LIMIT:g}")
+
+
+def test06b_world_space_results_are_bounded(write_scene, tmp_path):
+    (tmp_path / "far.obj").write_text("v 0 0 0\nv 1e308 0 0\nv 0 1e308 0\nf 1 2 3\n")
+    p = write_scene(BASE + obj("mesh", 'file = "far.obj"'))
+    expect(p, "objects[0]", "world space", build_too=True)
+    # a translation within bounds on a box scaled to the bound still leaves it
+    p = write_scene(BASE + box("transform = [{scale = 9e11}, {translate = [9e11, 0, 0]}]"))
+    expect(p, "objects[0]", "world space", build_too=True)
+    # a path that carries a bounded sphere out of bounds
+    far = "center = [9e11, 0, 0]\npath = {points = [[9e11, 0, 0], [0, 0, 0]]}"
+    p = write_scene(BASE + obj("sphere", far))
+    expect(p, "objects[0]", "world space", build_too=True)
+
+
+def test06c_extreme_but_valid_scenes_build_finite_geometry(write_scene):
+    text = BASE.replace("[0, 1, 5]", "[1e12, 1e12, 1e12]") + obj("sphere", "radius = 1e11")
+    text += box("transform = [{scale = [1e11, 1e-100, 1]}]")
+    g = build(write_scene(text))
+    assert np.all(np.isfinite(g.vertices)) and np.all(np.isfinite(g.normals))
+    assert np.all(np.isfinite(g.face_normals)) and np.all(np.isfinite(g.spheres))
+
+
+# ----------------------------------------------------------------------- 7. mesh files
+def _stl(n_declared: int, n_real: int) -> bytes:
+    tri = struct.pack("<12fH", 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0)
+    return b"\0" * 80 + struct.pack("<I", n_declared) + tri * n_real
+
+
+PLY_HEAD = (
+    "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+    "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n"
+)
+MESHES = [
+    ("garbage.stl", bytes(range(256)) * 3, "not an STL file"),
+    ("short.stl", _stl(5, 2), "not an STL file"),
+    ("garbage.obj", bytes(range(256)) * 3, "not an OBJ file"),
+    ("garbage.ply", bytes(range(256)) * 3, "not a PLY file"),
+    ("garbage.glb", bytes(range(256)) * 3, "not a GLB file"),
+    ("empty.obj", b"", "the file is empty"),
+    ("empty.stl", b"", "the file is empty"),
+    ("nan.obj", b"v 0 0 0\nv nan 0 0\nv 0 1 0\nf 1 2 3\n", "non-finite vertex coordinates"),
+    ("inf.ply", (PLY_HEAD + "0 0 0\ninf 0 0\n0 1 0\n3 0 1 2\n").encode(), "non-finite vertex"),
+    ("truncated.ply", (PLY_HEAD + "0 0 0\n1 0 0\n").encode(), "truncated"),
+    ("index.ply", (PLY_HEAD + "0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n").encode(), "face 0 refers"),
+    ("index.obj", b"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n", "a face refers to a vertex"),
+    ("points.obj", b"v 0 0 0\nv 1 0 0\n", "no triangles"),
+]
+
+
+@pytest.mark.parametrize("name, data, fragment", MESHES, ids=[m[0] for m in MESHES])
+def test07_broken_mesh_files_say_what_is_wrong(write_scene, tmp_path, name, data, fragment):
+    (tmp_path / name).write_bytes(data)
+    p = write_scene(BASE + obj("mesh", f'file = "{name}"'))
+    msg = expect(p, "objects[0].file", fragment, build_too=True)
+    assert "charset_normalizer" not in msg and "No module" not in msg
+
+
+def test07b_a_directory_is_not_a_mesh(write_scene, tmp_path):
+    (tmp_path / "dir.obj").mkdir()
+    p = write_scene(BASE + obj("mesh", 'file = "dir.obj"'))
+    expect(p, "objects[0].file", "is a directory")
+
+
+@pytest.mark.parametrize("name", ["a\\u0000b.obj", "", "x" * 5000 + ".obj"])
+def test07c_impossible_file_names(write_scene, name):
+    expect(write_scene(BASE + obj("mesh", f'file = "{name}"')), "objects[0].file", "")
+
+
+def test07d_a_binary_patch_file(write_scene, tmp_path):
+    (tmp_path / "t.bpt").write_bytes(bytes(range(256)))
+    p = write_scene(BASE + obj("bezier_patches", 'file = "t.bpt"'))
+    expect(p, "objects[0].file", "not UTF-8 text")
+
+
+# ----------------------------------------------------------------------- 8. seed
+def test08_the_largest_seed_loads_builds_and_renders(write_scene):
+    import raytrace
+
+    scene = load_scene(write_scene(BASE.replace("width = 8", "seed = 9223372036854775807") + box()))
+    assert scene.render.seed == 2**63 - 1
+    geometry.build(scene)
+    image = raytrace.render(scene, width=4, height=3, spp=1)
+    assert np.all(np.isfinite(image))
+
+
+# ----------------------------------------------------------------------- found by probing
+def test09_messages_stay_one_line(write_scene):
+    p = write_scene(BASE + box('"a\\nb" = 1'))
+    assert "a\\nb" in expect(p, "objects[0].a\\nb", "unknown key")
+    p = write_scene(BASE + box().replace('type = "box"', 'type = "bo\\nx"'))
+    expect(p, "objects[0].type", '"bo\\nx"')
+    mats = "".join(f"[materials.m{i}]\ndiffuse = 0\n" for i in range(500))
+    p = write_scene(BASE + mats + obj("box", "").replace('"m"', '"nope"'))
+    expect(p, "objects[0].material", "(501 in all)")
+
+
+@pytest.mark.parametrize(
+    "extra, key, fragment",
+    [
+        ('type = "oblique"\nview_height = 2\nalpha = 5e-324', "camera.alpha", "larger angle"),
+        ("fov = 1e-300", "camera.fov", "field of view"),
+        ('type = "orthographic"\nview_height = 5e-324', "camera.view_height", "expected"),
+        ("z_vp = -1e-300\nwindow = [-1, 1, -1, 1]", "camera.z_vp", "at least"),
+        ("z_vp = -1\nwindow = [0, 5e-324, 0, 1]", "camera.window", "wide and high"),
+    ],
+)
+def test10_degenerate_views(write_scene, extra, key, fragment):
+    p = write_scene(
+        BASE.replace("look_at = [0, 0, 0]\n", f"look_at = [0, 0, 0]\n{extra}\n") + box()
+    )
+    expect(p, key, fragment)
+
+
+@pytest.mark.parametrize(
+    "old, new, key, fragment",
+    [
+        ("diffuse = 0.5", "diffuse = [1e10, 0, 0]", "materials.m.diffuse", "colour components"),
+        ("intensity = 10", "intensity = 1e300", "lights[0].intensity", "colour components"),
+        ("diffuse = 0.5", "shininess = 1e7", "materials.m.shininess", "<= 1e+06"),
+        ("diffuse = 0.5", "ior = 5e-324", "materials.m.ior", ">= 0.001"),
+        (
+            'type = "point"',
+            'type = "spot"\nlook_at = [0, 0, 0]\ncutoff_angle = 1e-300',
+            "lights[0].cutoff_angle",
+            "falloff",
+        ),
+    ],
+)
+def test11_shading_values_that_would_overflow_the_film(write_scene, old, new, key, fragment):
+    expect(write_scene((BASE + box()).replace(old, new, 1)), key, fragment)
+
+
+@pytest.mark.parametrize(
+    "text, key, fragment",
+    [
+        ("[animation]\nduration = 1e308", "animation.duration", "at most 1000000 frames"),
+        ("[animation]\nduration = 1e5\nfps = 1e5", "animation.duration", "at most"),
+        ("[animation]\nframes = 1180591620717411303424", "animation.frames", "expected an integer"),
+    ],
+)
+def test12_animation_sizes(write_scene, text, key, fragment):
+    expect(write_scene(BASE + box() + text), key, fragment)
+
+
+NET = "[[[X, 0, 0], [1, 0, 0]], [[0, 1, 0], [1, 1, 0]]]"
+PROFILE = "profile = [[1, 0], [1, 1], [1, 2]]\norder = 2"
+
+
+@pytest.mark.parametrize(
+    "kind, keys, key, fragment",
+    [
+        ("lathe", "profile = [" + "[1, 0], " * 299 + "[1, 1]]", "profile", "at most 256"),
+        ("lathe", "curve = 'bezier'\nprofile = [" + "[1, 0], " * 19 + "[1, 1]]", "profile", "16"),
+        (
+            "sweep",
+            "radius = 1\norder = 20\npoints = [" + "[0, 0, 0], " * 24 + "[1, 1, 1]]",
+            "order",
+            "[2, 16]",
+        ),
+        (
+            "bspline_surface",
+            "points = [" + ", ".join(["[" + "[0, 0, 0], " * 69 + "[1, 1, 1]]"] * 70) + "]",
+            "points",
+            "at most 4096",
+        ),
+        (
+            "bspline_surface",
+            f"points = {NET.replace('X', chr(34) + '0' + chr(34))}",
+            "points",
+            "finite",
+        ),
+        ("bspline_surface", f"points = {NET.replace('X', 'true')}", "points", "finite numbers"),
+        ("lathe", f"{PROFILE}\nknots = ['0', 0, 1, 2, 2]", "knots", "finite numbers"),
+        ("lathe", f"{PROFILE}\nknots = [0, 0, 1e-9, 2, 2]", "knots", "apart"),
+        (
+            "box",
+            "path = {curve = 'bezier', points = [[0, 0, 0], [1, 0, 0]], weights = [1, 1]}",
+            "path.weights",
+            "Bézier path",
+        ),
+        ("bezier_patches", "patches = []", "patches", "bicubic"),
+    ],
+)
+def test13_sizes_and_types_of_curves(write_scene, kind, keys, key, fragment):
+    expect(write_scene(BASE + obj(kind, keys)), f"objects[0].{key}", fragment)
+
+
+def test14_knots_far_from_the_unit_range_make_the_same_curve(write_scene):
+    prof = "profile = [[1, 0], [1.5, 1], [0.5, 2]]\ncurve = 'bspline'\norder = 2\n"
+    a = build(write_scene(BASE + obj("lathe", prof + "knots = [0, 0, 1, 2, 2]")))
+    b = build(write_scene(BASE + obj("lathe", prof + "knots = [0, 0, 1e-300, 2e-300, 2e-300]")))
+    assert a.n_triangles == b.n_triangles
+    assert np.allclose(np.sort(a.vertices, axis=0), np.sort(b.vertices, axis=0))
+
+
+def test15_a_camera_path_that_breaks_the_view_at_some_frame(write_scene):
+    cam = 'path = {curve = "bezier", points = [[0, 5, 0], [0, 5, 5]]}\n'
+    p = write_scene(BASE.replace("look_at = [0, 0, 0]\n", "look_at = [0, 0, 0]\n" + cam) + box())
+    with pytest.raises(SceneError, match=rf"^{p}: camera\.path: at frame 0 .* up is parallel"):
+        scene_at(load_scene(p), 0)
+
+
+def test16_a_sweep_along_one_point(write_scene):
+    p = write_scene(BASE + obj("sweep", "radius = 0.1\npoints = [[1, 1, 1], [1, 1, 1]]"))
+    expect(p, "objects[0]", "all coincide", build_too=True)
+
+
+def test17_the_cli_prints_one_line_and_exits_2(write_scene, tmp_path, capsys):
+    from raytrace.cli import main
+
+    p = write_scene(BASE + box("transform = [{scale = 1e-200}, {scale = 1e-200}]"))
+    rc = main(["render", str(p), "-o", str(tmp_path / "o.exr"), "-q"])
+    err = capsys.readouterr().err
+    assert rc == 2 and err.count("\n") == 1 and err.startswith(f"{p}: objects[0].transform: ")
+    assert not Path(tmp_path / "o.exr").exists()
