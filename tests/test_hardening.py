@@ -134,3 +134,46 @@ def test07_errors_start_a_fresh_line_after_a_progress_bar(tmp_path, capsys):
     rc, err = _run(["render", str(bad), "-o", str(tmp_path / "x.exr")], capsys)
     assert rc == 2
     assert err.splitlines()[-1].startswith(str(bad))
+
+
+def test08_raster_clipping_with_huge_coordinates(write_scene, tmp_path, recwarn):
+    """Found by the long fuzz run: a camera inside a sphere of radius 3.5e11, a mesh vertex
+    at the eye.  Clipping an edge from -3.5e11 to +3.5e11 at the near plane put the new
+    vertex behind the eye by rounding: divisions by zero, NaN in the projection."""
+    (tmp_path / "t.obj").write_text("v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\n")
+    sc = write_scene(
+        """
+        [render]
+        width = 16
+        height = 12
+        [camera]
+        type = "perspective"
+        position = [0, 0, 0]
+        look_at = [0, 0, 8.1]
+        up = [0, 1, 0]
+        z_prp = 0.0
+        z_vp = -3.0
+        window = [-2.0, 1.0, -2.0, 1.0]
+        [materials.m]
+        diffuse = 0.5
+        [[lights]]
+        type = "point"
+        position = [0, 0, 5]
+        intensity = 1
+        [[objects]]
+        type = "mesh"
+        file = "t.obj"
+        material = "m"
+        [[objects]]
+        type = "sphere"
+        center = [0, 0, 0]
+        radius = 350126013093.0
+        material = "m"
+        twosided = true
+        """.replace("        twosided = true\n", "")
+    )
+    from raytrace.renderer import render
+
+    res = render(sc, engine="raster")
+    assert np.isfinite(res.film).all()
+    assert not [w for w in recwarn if issubclass(w.category, RuntimeWarning)]

@@ -463,7 +463,11 @@ def _clip_polygon(P, zc):
             out.append(A)
         if ina != inb:
             t = (zc - A[2]) / (Bv[2] - A[2])
-            out.append(A + t * (Bv - A))
+            C = A + t * (Bv - A)
+            # on the plane by construction: set z exactly, or with huge coordinates the
+            # rounding of A + t (B - A) can put it behind the eye (h <= 0, a division by 0)
+            C[2] = zc
+            out.append(C)
     return out
 
 

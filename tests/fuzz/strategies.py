@@ -54,6 +54,8 @@ class RawToml:
 
 
 HOSTILE_FLOATS = [
+    1e100,
+    1e-100,
     math.nan,
     math.inf,
     -math.inf,
@@ -305,6 +307,13 @@ def _transform(d: Draw) -> list:
     return steps
 
 
+#: Surface weights: moderate, as extreme ratios make a valid surface slow to tessellate
+#: (tens of seconds; the loader's bounds, 1e-100 and 1e100, are drawn as hostile values).
+WEIGHT = st.one_of(wide(0.5, 2.0), st.sampled_from([1, 0.7071067811865476]))
+#: Tolerances: sensible ones, the coordinate bound, and one below what float64 resolves
+#: (refused at once); tolerances just above that are valid but can take minutes.
+TOLERANCES = [0.001, 0.01, 0.05, 0.3, 1e12, 1e-12]
+
 MESH_NAMES = ["mesh0.obj", "mesh1.ply", "mesh2.stl", "mesh3.obj"]
 
 
@@ -405,9 +414,7 @@ def _object(d: Draw, materials: list, files: dict, i: int) -> dict:
         order = o.get("order", [min(4, nu), min(4, nv)])
         d.maybe(o, "knots_u", lambda: _knots(d, nu, order[0]), 0.2)
         d.maybe(o, "knots_v", lambda: _knots(d, nv, order[1]), 0.2)
-        d.maybe(
-            o, "weights", lambda: [[d.v(wide(1e-2, 1e2)) for _ in range(nv)] for _ in range(nu)]
-        )
+        d.maybe(o, "weights", lambda: [[d.v(WEIGHT) for _ in range(nv)] for _ in range(nu)])
     elif kind == "lathe":
         n = d(st.integers(2, 6))
         o["profile"] = [[d.v(small(0, 2)), d.v(small(-1, 2))] for _ in range(n)]
@@ -423,7 +430,7 @@ def _object(d: Draw, materials: list, files: dict, i: int) -> dict:
         d.maybe(
             o,
             "tolerance",
-            lambda: d.v(st.sampled_from([0.001, 0.01, 0.05, 0.3, 1e308, 1e-12, 1e-8])),
+            lambda: d.v(st.sampled_from(TOLERANCES)),
             0.3,
         )
     d.maybe(o, "transform", lambda: _transform(d), 0.5)
@@ -442,7 +449,7 @@ def _curve_keys(d: Draw, o: dict, n: int, weights: bool) -> None:
         d.maybe(o, "order", lambda: d.v(st.integers(2, n)), 0.4)
         d.maybe(o, "knots", lambda: _knots(d, n, o.get("order", min(4, n))), 0.2)
     if weights:
-        d.maybe(o, "weights", lambda: [d.v(wide(1e-2, 1e2)) for _ in range(n)], 0.3)
+        d.maybe(o, "weights", lambda: [d.v(WEIGHT) for _ in range(n)], 0.3)
 
 
 @st.composite
@@ -528,22 +535,29 @@ MUTATIONS = [
 ]
 
 
+#: Where a mutation lands: an index drawn with fixed bounds and taken modulo the number of
+#: places, so that the choices hypothesis records keep their shape when it replays a case
+#: (a ``sampled_from`` over the places made its bounds depend on the document, and the long
+#: run stopped on FlakyStrategyDefinition).
+_index = st.integers(0, 9999)
+
+
 @st.composite
 def mutated(draw, base):
     """``(document, files)`` from ``base`` (a strategy of ``(document, files)``) with one to
     four mutations applied at random places."""
     doc, files = draw(base)
     doc = copy.deepcopy(doc)
-    for _ in range(draw(st.integers(1, 4))):
+    for _ in range(draw(st.sampled_from([1, 1, 1, 2, 3, 4]))):
         locs = _locations(doc)
         op = draw(st.sampled_from(MUTATIONS))
         if op == "unknown_key" or not locs:
             dicts = [doc] + [c[k] for c, k in locs if isinstance(c[k], dict)]
-            target = draw(st.sampled_from(dicts))
+            target = dicts[draw(_index) % len(dicts)]
             key = draw(st.one_of(st.sampled_from(["colour", "radus", "fvo", "x"]), st.text()))
             target[key] = draw(st.one_of(hostile, small()))
             continue
-        c, k = draw(st.sampled_from(locs))
+        c, k = locs[draw(_index) % len(locs)]
         v = c[k]
         if op == "delete":
             if isinstance(c, dict):
