@@ -353,6 +353,12 @@ def test10_degenerate_views(write_scene, extra, key, fragment):
     [
         ("diffuse = 0.5", "diffuse = [1e10, 0, 0]", "materials.m.diffuse", "colour components"),
         ("intensity = 10", "intensity = 1e300", "lights[0].intensity", "colour components"),
+        (
+            "diffuse = 0.5",
+            "diffuse = {yiq = [1e308, 1e308, 1e308]}",
+            "materials.m.diffuse",
+            "colour components",
+        ),
         ("diffuse = 0.5", "shininess = 1e7", "materials.m.shininess", "<= 1e+06"),
         ("diffuse = 0.5", "ior = 5e-324", "materials.m.ior", ">= 0.001"),
         (
@@ -450,3 +456,10 @@ def test17_the_cli_prints_one_line_and_exits_2(write_scene, tmp_path, capsys):
     err = capsys.readouterr().err
     assert rc == 2 and err.count("\n") == 1 and err.startswith(f"{p}: objects[0].transform: ")
     assert not Path(tmp_path / "o.exr").exists()
+
+
+def test18_a_patch_set_shares_one_grid_budget(write_scene):
+    from raytrace.geometry.bezier import TEAPOT_BPT
+
+    p = write_scene(BASE + obj("bezier_patches", f'file = "{TEAPOT_BPT}"\ntolerance = 1e-5'))
+    expect(p, "objects[0].tolerance", "in the other patches", build_too=True)

@@ -15,6 +15,8 @@ import math
 import reprlib
 from pathlib import Path
 
+import numpy as np
+
 from ..colour import ColourError, parse_colour
 from ..errors import SceneError
 from ..geometry.limits import COORD_LIMIT
@@ -193,11 +195,12 @@ class Table:
         if big is not None:
             raise self.error(k, f"expected a colour of finite numbers, got the integer {fmt(big)}")
         try:
-            rgb = tuple(float(c) for c in parse_colour(v, ""))
+            with np.errstate(all="ignore"):  # an overflow shows as inf, refused below
+                rgb = tuple(float(c) for c in parse_colour(v, ""))
         except ColourError as e:
             msg = str(e)
             raise self.error(k, msg[2:] if msg.startswith(": ") else msg) from None
-        if not all(0.0 <= c <= COLOUR_LIMIT for c in rgb):
+        if not all(0.0 <= c <= COLOUR_LIMIT for c in rgb):  # NaN fails too
             raise self.error(
                 k,
                 f"expected colour components in [0, {COLOUR_LIMIT:g}] (so that shaded radiance "

@@ -143,6 +143,11 @@ class Draw:
             ),
             st.builds(lambda *c: {"cmy": list(c)}, small(0, 1), small(0, 1), small(0, 1)),
             st.builds(lambda y: {"yiq": [y, 0.0, 0.0]}, small(0, 1)),
+            st.builds(
+                lambda model, *c: {model: list(c)},
+                st.sampled_from(["yiq", "hsv", "cmy"]),
+                *[wide(-1e308, 1e308)] * 3,
+            ),
             st.sampled_from(["#ff8800", "#abc", "cornflowerblue", "white", "black"]),
             st.sampled_from([0.0, -0.0, 1e-300, 5e-324, 1e6, 1e9]),
         )
