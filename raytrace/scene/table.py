@@ -232,15 +232,6 @@ def _oversized_integer(v):
             stack.extend(list(x.values())[:16])
     return None
 
-    def finish(self):
-        unknown = [k for k in self.data if k not in self.used]
-        if unknown:
-            k = unknown[0]
-            allowed = sorted(self.used)
-            hint = difflib.get_close_matches(k, allowed, n=1)
-            extra = f' (did you mean "{hint[0]}"?)' if hint else ""
-            raise self.error(k, f"unknown key{extra}; expected one of: {', '.join(allowed)}")
-
 
 def resolve_file(t: Table, k: str, base, name: str, what: str):
     """The file ``name`` (relative to the scene's folder ``base``) as an absolute Path;
