@@ -140,8 +140,15 @@ def _oiio():
 #: a 4096^2 whitted film) and writes a little faster with OpenEXR's threads; ``none`` and
 #: ``rle`` write 2.5x / 1.4x faster and 4.3x / 2.5x bigger (benchmarks/exr_write.py codecs).
 EXR_COMPRESSION = "zips"
-#: The OpenEXR compressions offered (``pxr24``, ``b44`` and ``dwaa`` are lossy).
-EXR_COMPRESSIONS = ("zips", "zip", "piz", "rle", "none", "pxr24", "b44", "dwaa")
+#: The OpenEXR compressions offered (``pxr24``, ``b44`` and ``dwaa`` are lossy).  ``zstd``
+#: (OpenEXR 3.4+, written at level 1) is lossless, writes as fast as ``none`` and about
+#: 7x smaller (a 1536^2 whitted film: 0.53 s / 18 MB against zips 1.17 s / 30 MB and none
+#: 0.55 s / 122 MB; 4096^2 at the default level: ``benchmarks/exr_write.py codecs``), but
+#: readers built on an older OpenEXR, Mitsuba 3.9's among them, cannot open it: hence
+#: not the default.
+EXR_COMPRESSIONS = ("zips", "zip", "zstd", "piz", "rle", "none", "pxr24", "b44", "dwaa")
+#: What each offered name is handed to OpenImageIO as (a level where ours differs).
+_OIIO_COMPRESSION = {"zstd": "zstd:1"}
 #: Largest finite half-float value: ``--half`` clamps to +-HALF_MAX rather than write Inf.
 HALF_MAX = 65504.0
 #: Bytes of pixels converted and handed to the writer at a time: the film is never copied
@@ -220,7 +227,7 @@ def write_image(
     if "Z" in names:
         spec.z_channel = names.index("Z")
     if is_exr:
-        spec.attribute("compression", compression)
+        spec.attribute("compression", _OIIO_COMPRESSION.get(compression, compression))
     for k, v in (metadata or {}).items():
         spec.attribute(k, _header_value(v))
     if clamped:

@@ -81,6 +81,23 @@ def test03_chunked_write_is_exact(tmp_path, monkeypatch):
     assert np.array_equal(back, px)
 
 
+@pytest.mark.parametrize("codec", [c for c in film.EXR_COMPRESSIONS if c in ("zips", "zip",
+                                   "zstd", "piz", "rle", "none")])  # fmt: skip
+def test03b_lossless_codecs_round_trip(tmp_path, codec):
+    """Every lossless codec offered writes an EXR that reads back bit for bit, and says
+    which codec it holds (zstd through OpenImageIO's level-1 spelling)."""
+    import OpenImageIO as oiio
+
+    rng = np.random.default_rng(7)
+    px = rng.normal(size=(33, 21, 4)).astype(np.float32)
+    write_image(tmp_path / "c.exr", px, list("RGBA"), compression=codec)
+    back, _, _ = read_image(tmp_path / "c.exr")
+    assert np.array_equal(back, px)
+    inp = oiio.ImageInput.open(str(tmp_path / "c.exr"))
+    assert inp.spec().get_string_attribute("compression") == codec
+    inp.close()
+
+
 @pytest.mark.parametrize("seed", [2147483648, 2**63 - 1])
 def test04_any_accepted_seed_writes(write_scene, tmp_path, capsys, seed):
     out = tmp_path / "s.exr"

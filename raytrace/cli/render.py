@@ -33,7 +33,8 @@ def add_parser(subparsers) -> None:
         "--compression",
         choices=EXR_COMPRESSIONS,
         default=EXR_COMPRESSION,
-        help=f"EXR compression (default {EXR_COMPRESSION}, lossless; none and rle write "
+        help=f"EXR compression (default {EXR_COMPRESSION}, lossless; zstd is lossless, as fast "
+        "as none and smaller than zips, but needs OpenEXR 3.4+ to read; none and rle write "
         "faster and bigger; pxr24, b44, dwaa are lossy)",
     )
     r.add_argument(
