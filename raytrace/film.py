@@ -77,6 +77,7 @@ class RenderResult:
     rays_traced: np.ndarray | None = None  #: (n, 8) float32 when rendered with ``record``
     depth_counts: np.ndarray | None = None  #: (max_depth + 2, N_COUNTERS) int64 with ``profile``
     raster: dict | None = None  #: the raster engine's counts (triangles, culled, ...)
+    eye_hits: int | None = None  #: camera rays that hit an object, where counted (SPD)
 
     @property
     def rays(self) -> int:

@@ -58,7 +58,8 @@ class Prepared:
         self.embree = EmbreeScene()
         for i in range(len(scene.objects)):
             if g.kind[i] == geo_mod.KIND_SPHERE:
-                gid = self.embree.add_spheres(g.spheres[i : i + 1, :3], g.spheres[i : i + 1, 3])
+                rows = g.spheres[g.face0[i] : g.face0[i] + g.nprims[i]]
+                gid = self.embree.add_spheres(rows[:, :3], np.abs(rows[:, 3]))
             else:
                 mesh = g.meshes[i]
                 gid = self.embree.add_triangles(mesh.vertices, mesh.faces)
@@ -127,6 +128,7 @@ def render(
     profile: bool = False,
     engine: str = "raytrace",
     visibility: str = "zbuffer",
+    adaptive: bool = True,
 ) -> RenderResult:
     """Render a scene (a :class:`Scene` or a path to a TOML file).
 
@@ -138,7 +140,9 @@ def render(
     int64, columns camera, shadow, reflection, refraction, pruned).  ``engine``:
     ``"raytrace"`` (Whitted) or ``"raster"`` (the scan-conversion preview of
     :func:`raytrace.integrators.raster.render_raster`, with ``visibility`` ``"zbuffer"``
-    or ``"painter"``; spp, max_depth, record and profile do not apply).  Returns a
+    or ``"painter"``; spp, max_depth, record and profile do not apply).  ``adaptive``
+    False: no adaptive tree cutoff, every reflection and refraction ray is spawned whatever
+    its weight (the SPD protocol, :mod:`raytrace.spd`).  Returns a
     :class:`RenderResult`; ``result.image`` is the (H, W, 3) float32 linear image.
     """
     if engine not in ENGINES:
@@ -177,6 +181,7 @@ def render(
         | (W.V_PROFILE if profile else 0)
         | (W.V_CULL if prep.has_cull else 0)
         | (W.V_GOURAUD if prep.has_gouraud else 0)
+        | (0 if adaptive else W.V_SPD)
     )
     args = (
         nx_s,

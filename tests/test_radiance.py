@@ -168,3 +168,68 @@ def test07_mirror_weight_and_depth_limit():
     s = _scene({"m": {"mirror": [0.5, 0.25, 1.0]}}, [], [FLOOR], TOP, background=[0.4, 0.4, 0.4])
     assert np.allclose(render(s).image, [0.2, 0.1, 0.4])
     assert np.allclose(render(s, max_depth=0).image, 0.0)  # no bounce allowed: black
+
+
+def _classic_expected(p, light, kd, ks, n, e, eye_dir):
+    """k_d E cos / pi + k_s max(0, R . wo)^n E / pi at the plane points p (y = 0, normal +y),
+    E constant (no falloff), seen along the unit direction eye_dir (towards the viewer)."""
+    w = light - p
+    r = np.linalg.norm(w, axis=-1, keepdims=True)
+    l = w / r
+    cos = l[..., 1]
+    nrm = np.array([0.0, 1.0, 0.0])
+    refl = 2 * cos[..., None] * nrm - l
+    rdot = np.maximum(refl @ eye_dir, 0.0)
+    return kd * e * cos / math.pi + ks * rdot**n * e / math.pi
+
+
+def test08_classic_phong_and_no_falloff_every_pixel():
+    kd, ks, n, e = 0.4, 0.7, 12.0, 2.5
+    light = np.array([0.3, 1.5, -0.2])
+    s = _scene(
+        {"m": {"diffuse": kd, "specular": ks, "shininess": n, "phong": "classic"}},
+        [{"type": "point", "position": light.tolist(), "intensity": e, "falloff": False}],
+        [FLOOR],
+        TOP,
+        width=15,
+        height=15,
+    )
+    img = render(s).image
+    expected = _classic_expected(_hit_points(s), light, kd, ks, n, e, np.array([0.0, 1.0, 0.0]))
+    assert np.allclose(img[..., 0], expected, rtol=1e-5, atol=1e-7)
+    # negative controls: the normalised lobe, or a light with 1 / r^2, give other images
+    s2 = _scene(
+        {"m": {"diffuse": kd, "specular": ks, "shininess": n}},
+        [{"type": "point", "position": light.tolist(), "intensity": e, "falloff": False}],
+        [FLOOR],
+        TOP,
+        width=15,
+        height=15,
+    )
+    assert np.max(np.abs(render(s2).image[..., 0] / expected - 1)) > 0.05
+    s3 = _scene(
+        {"m": {"diffuse": kd, "specular": ks, "shininess": n, "phong": "classic"}},
+        [{"type": "point", "position": light.tolist(), "intensity": e}],
+        [FLOOR],
+        TOP,
+        width=15,
+        height=15,
+    )
+    assert np.max(np.abs(render(s3).image[..., 0] / expected - 1)) > 0.05
+
+
+def test09_no_falloff_is_independent_of_distance():
+    """A light without falloff delivers E = intensity at any distance: moving it away along
+    the same direction leaves the image unchanged (the cosines are those of the direction)."""
+    base = {"m": {"diffuse": 0.5}}
+    imgs = []
+    for height in (1.0, 7.0):
+        s = _scene(
+            base,
+            [{"type": "point", "position": [0, height, 0], "intensity": 3.0, "falloff": False}],
+            [FLOOR],
+            TOP,
+        )
+        imgs.append(render(s).image)
+    assert np.allclose(imgs[0][4, 4], 0.5 * 3.0 / math.pi, rtol=1e-6)
+    assert np.allclose(imgs[0][4, 4], imgs[1][4, 4], rtol=1e-6)

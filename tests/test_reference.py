@@ -20,7 +20,7 @@ from raytrace.validation.reference.convert import unsupported
 from raytrace.validation.report import validate_scene
 
 ROOT = Path(__file__).resolve().parents[1]
-SCENES = sorted((ROOT / "scenes").glob("*.toml"))
+SCENES = sorted([*(ROOT / "scenes").glob("*.toml"), *(ROOT / "scenes").glob("*.nff")])
 REFS = ROOT / "refs"
 
 
@@ -352,3 +352,76 @@ def test_write_reference_refuses_overwrite_and_detects_stale(tmp_path):
         write_reference(sp, out, spp=2, variant="scalar_rgb", batches=2)
     sp.write_text(sp.read_text() + "\n# changed\n")
     assert reference_status(sp, out) == "stale"
+
+
+BULK_TINY = {
+    "render": {"width": 24, "height": 18, "spp": 4, "max_depth": 3, "ambient": 0.1},
+    "camera": {
+        "type": "perspective",
+        "position": [0.0, 1.2, 4.0],
+        "look_at": [0, 0.4, 0],
+        "fov": 45,
+    },  # fmt: skip
+    "materials": {
+        "classic": {
+            "diffuse": [0.6, 0.3, 0.2],
+            "specular": 0.8,
+            "shininess": 8,
+            "phong": "classic",
+            "mirror": 0.3,
+        },  # fmt: skip
+        "floor": {"diffuse": 0.5, "specular": 0.3, "shininess": 4, "phong": "classic"},
+        "glass": {"diffuse": 0.1, "transmission": 0.8, "ior": 1.3},
+    },
+    "lights": [
+        {"type": "point", "position": [-2.0, 3.0, 3.0], "intensity": 2.0, "falloff": False},
+        {"type": "point", "position": [2.0, 2.0, 1.0], "intensity": 6.0},
+    ],
+    "objects": [
+        {
+            "type": "triangles",
+            "material": "floor",
+            "vertices": [[-3, 0, -3], [3, 0, -3], [3, 0, 3], [-3, 0, 3]],
+            "indices": [[0, 2, 1], [0, 3, 2]],
+        },  # fmt: skip
+        {
+            "type": "spheres",
+            "material": "classic",
+            "centers": [[-0.8, 0.4, 0], [0.0, 0.3, -0.5], [0.8, 0.5, 0.2]],
+            "radii": [0.4, 0.3, 0.5],
+        },  # fmt: skip
+        {"type": "spheres", "material": "glass", "centers": [[0.2, 0.9, 1.2]], "radii": [-0.35]},
+        {
+            "type": "cones",
+            "material": "classic",
+            "base": [[-1.5, 0, 1], [1.6, 0, -0.5]],
+            "apex": [[-1.5, 1.2, 1], [1.6, 1.0, -0.5]],
+            "base_radius": [0.25, -0.3],
+            "apex_radius": [0.1, -0.3],
+        },  # fmt: skip
+    ],
+}
+
+
+def test_live_mitsuba_bulk_classic_no_falloff_matches_ours():
+    """Sphere sets (one inside-visible), triangles, cones (one inside-visible), the classic
+    Phong highlight and a light without falloff: Mitsuba (scalar_rgb) renders what we do;
+    the normalised lobe or a falloff light in our render would not match."""
+    from raytrace.renderer import render
+    from raytrace.validation.reference import render_reference
+
+    sc = scene_from_dict(copy.deepcopy(BULK_TINY), ROOT / "bulk.toml")
+    ref = render_reference(sc, spp=16, variant="scalar_rgb", batches=4)
+    ours = render(sc, spp=64).image
+    m = compare_images(ours, ref.mean)
+    assert m["rel_mse"] < 0.02, m["rel_mse"]
+    assert abs(ours.mean() - ref.mean.mean()) < 0.02 * ours.mean()
+    for change in ("phong", "falloff"):
+        d = copy.deepcopy(BULK_TINY)
+        if change == "phong":
+            d["materials"]["classic"]["phong"] = "normalized"
+            d["materials"]["floor"]["phong"] = "normalized"
+        else:
+            d["lights"][0]["falloff"] = True
+        wrong = render(scene_from_dict(d, ROOT / "bulk.toml"), spp=64).image
+        assert compare_images(wrong, ref.mean)["rel_mse"] > 3 * m["rel_mse"], change

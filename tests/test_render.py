@@ -134,7 +134,9 @@ def test08_glass_refracts_and_mirror_reflects():
     assert res.aovs["depth"].max() >= 3
 
 
-@pytest.mark.parametrize("path", sorted(SCENES.glob("*.toml")), ids=lambda p: p.stem)
+@pytest.mark.parametrize(
+    "path", sorted([*SCENES.glob("*.toml"), *SCENES.glob("*.nff")]), ids=lambda p: p.stem
+)
 def test09_every_scene_renders_finite(path):
     res = render(load_scene(path), width=40, height=30, spp=1)
     assert np.all(np.isfinite(res.film))

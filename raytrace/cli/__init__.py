@@ -1,8 +1,8 @@
-"""Command line: ``raytrace render | profile | reference | compare | report``.
+"""Command line: ``raytrace render | profile | reference | compare | report | convert``.
 
 One module per command (:mod:`.render`, :mod:`.profile`, :mod:`.validate` for reference,
-compare and report), each with ``add_parser(subparsers)`` registering its options and a
-``run(args) -> int``; one set of argument checks (:mod:`.args`).  User mistakes (a
+compare and report, :mod:`.convert`), each with ``add_parser(subparsers)`` registering its
+options and a ``run(args) -> int``; one set of argument checks (:mod:`.args`).  User mistakes (a
 malformed scene, a missing file, a bad option) print one line and exit with status 2,
 never a traceback.  The CLI only parses arguments and calls the library; it never touches
 a kernel.
@@ -28,7 +28,7 @@ class _Parser(argparse.ArgumentParser):
 
 def build_parser() -> argparse.ArgumentParser:
     """The ``raytrace`` argument parser with every command registered."""
-    from . import profile, render, validate
+    from . import convert, profile, render, validate
 
     p = _Parser(
         prog="raytrace",
@@ -39,6 +39,7 @@ def build_parser() -> argparse.ArgumentParser:
     render.add_parser(sub)
     profile.add_parser(sub)
     validate.add_parsers(sub)
+    convert.add_parser(sub)
     return p
 
 

@@ -2,20 +2,22 @@
 
 from __future__ import annotations
 
+import json
 import sys
 import time
 from pathlib import Path
 
-from .. import files
+from .. import files, spd
 from ..errors import UserError
 from ..film import EXR_COMPRESSION, EXR_COMPRESSIONS, HALF_MAX
+from ..spd import PROTOCOLS
 from . import args as A
 from . import progress
 
 
 def add_parser(subparsers) -> None:
     r = subparsers.add_parser("render", help="render a scene to EXR (and PNG)")
-    r.add_argument("scene", help="scene file (TOML)")
+    r.add_argument("scene", help="scene file (TOML, or NFF by its .nff extension)")
     r.add_argument("-o", "--output", help="output .exr (or .png); default: SCENE_NAME.exr")
     r.add_argument("--png", help="also write an 8-bit sRGB PNG here")
     r.add_argument("--width", type=A.setting("width"))
@@ -66,6 +68,19 @@ def add_parser(subparsers) -> None:
     r.add_argument(
         "--force", action="store_true", help="with --frames: re-render frames that exist"
     )
+    r.add_argument(
+        "--protocol",
+        choices=PROTOCOLS,
+        help="spd: the Standard Procedural Databases' testing protocol (512x512 from "
+        "513x513 corner rays, tree depth 5, no adaptive cutoff; --width/--height/--spp/"
+        "--max-depth do not apply)",
+    )
+    r.add_argument(
+        "--stats",
+        metavar="FILE.json",
+        help="write the ray counts (eye, eye hit, reflect, refract, shadow) and the input/"
+        "setup/trace seconds as JSON",
+    )
     r.add_argument("-q", "--quiet", action="store_true", help="no progress bar")
     r.set_defaults(func=run)
 
@@ -112,17 +127,41 @@ def _render_one(args, scene, on_rows=None):
     )
 
 
+def _check_protocol(args) -> None:
+    """Options that a protocol fixes itself are refused rather than ignored."""
+    if args.protocol is None:
+        return
+    for opt in ("width", "height", "spp", "max_depth", "frames"):
+        if getattr(args, opt) is not None:
+            flag = "--" + opt.replace("_", "-")
+            raise UserError(f"{flag}: the {args.protocol} protocol fixes it; leave it out")
+    if args.engine != "raytrace":
+        raise UserError(f"--engine {args.engine}: the {args.protocol} protocol traces rays")
+
+
 def run(args) -> int:
     from ..scene import load_scene
 
+    _check_protocol(args)
     if args.frames is not None:
+        if args.stats:
+            raise UserError("--stats: not with --frames (one file per render)")
         return _render_frames(args, load_scene(args.scene))
     out = Path(args.output) if args.output else Path(Path(args.scene).stem + ".exr")
-    A.check_outputs([("-o", out, A.IMAGE_SUFFIXES), ("--png", args.png, (".png",))])
-    scene = load_scene(args.scene)
+    A.check_outputs(
+        [
+            ("-o", out, A.IMAGE_SUFFIXES),
+            ("--png", args.png, (".png",)),
+            ("--stats", args.stats, (".json",)),
+        ]
+    )
+    t_load = time.perf_counter()
+    scene = None if args.protocol else load_scene(args.scene)
+    t_load = time.perf_counter() - t_load
     from ..film import write_render
 
-    bar = progress.bar(args.height or scene.render.height, "row", "render", args.quiet)
+    rows = spd.SIZE + 1 if args.protocol else args.height or scene.render.height
+    bar = progress.bar(rows, "row", "render", args.quiet)
 
     def on_rows(done, total):
         files.check_interrupt()
@@ -133,7 +172,11 @@ def run(args) -> int:
 
     t0 = time.perf_counter()
     try:
-        result = _render_one(args, scene, on_rows)
+        if args.protocol == "spd":
+            result = spd.render_spd(args.scene, progress=on_rows)
+        else:
+            result = _render_one(args, scene, on_rows)
+            result.timings["input"] = t_load
     finally:
         if bar is not None:
             bar.close()
@@ -148,6 +191,9 @@ def run(args) -> int:
     )
     _warn_clamped(out, clamped)
     result.timings["output"] = time.perf_counter() - t0 - result.seconds
+    if args.stats:
+        doc = spd.stats(result, args.scene, args.protocol)
+        files.write_text(args.stats, json.dumps(doc, indent=2) + "\n")
     print(summary_line(args.scene, result), file=sys.stderr)
     return 0
 

@@ -103,11 +103,14 @@ def run_compare(args) -> int:
 
 
 def run_report(args) -> int:
+    from ..scene.read import SCENE_SUFFIXES
     from ..validation.report import write_report
 
-    scenes = args.scenes or sorted(str(p) for p in Path("scenes").glob("*.toml"))
+    scenes = args.scenes or sorted(
+        str(p) for suffix in SCENE_SUFFIXES for p in Path("scenes").glob(f"*{suffix}")
+    )
     if not scenes:
-        raise UserError("no scenes given and none in scenes/*.toml")
+        raise UserError("no scenes given and none in scenes/ (*.toml, *.nff)")
     for s in scenes:
         if not Path(s).is_file():
             raise UserError(f"{s}: file not found")
@@ -129,7 +132,7 @@ def add_parsers(subparsers) -> None:
     from ..validation.reference.variant import VARIANTS
 
     r = subparsers.add_parser("reference", help="render a Mitsuba 3 reference for a scene")
-    r.add_argument("scene", help="scene file (TOML)")
+    r.add_argument("scene", help="scene file (TOML or NFF)")
     r.add_argument("-o", "--output", help="reference .exr (default refs/SCENE_NAME.exr)")
     r.add_argument("--spp", type=A.setting("spp"), help="samples per pixel (default 1024)")
     r.add_argument("--variant", choices=VARIANTS, default="auto")
@@ -158,7 +161,9 @@ def add_parsers(subparsers) -> None:
     p = subparsers.add_parser(
         "report", help="validate scenes against references; write an HTML report"
     )
-    p.add_argument("scenes", nargs="*", help="scene files (default: scenes/*.toml)")
+    p.add_argument(
+        "scenes", nargs="*", help="scene files (default: scenes/*.toml and scenes/*.nff)"
+    )
     p.add_argument("-o", "--output", default="report", help="report folder (default report/)")
     p.add_argument("--refs", default="refs", help="reference folder (default refs/)")
     p.add_argument("--spp", type=A.setting("spp"), help="spp for references that must be rendered")

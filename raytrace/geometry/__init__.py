@@ -20,10 +20,11 @@ import numpy as np
 
 from .. import transform as tf
 from ..errors import SceneError
-from . import curved, shapes
+from . import cones, curved, shapes
 from .limits import COORD_LIMIT, all_within
 
 KIND_MESH, KIND_SPHERE = 0, 1
+_IDENTITY = np.eye(4)
 UV_VERTEX, UV_BARYCENTRIC, UV_SPHERE = 0, 1, 2
 
 #: Object types that tessellate to meshes: ``type -> fn(obj) -> (V, F, UV|None, N|None)``,
@@ -50,18 +51,23 @@ class MeshData:
 class SceneGeometry:
     """Everything the kernels need about shapes, as flat arrays.
 
-    Object ``i`` is Embree geometry ``i``.
+    Object ``i`` is Embree geometry ``i``; its primitive ``prim`` (Embree's primID) is row
+    ``face0[i] + prim`` of ``faces`` (a mesh) or of ``spheres`` (a sphere object: one
+    ``sphere`` or a ``spheres`` set).
     """
 
     kind: np.ndarray  #: (n_obj,) int32: KIND_MESH | KIND_SPHERE
-    face0: np.ndarray  #: (n_obj,) int64: first row in ``faces`` (meshes)
+    face0: np.ndarray  #: (n_obj,) int64: first row in ``faces`` (meshes) or ``spheres``
+    nprims: np.ndarray  #: (n_obj,) int64: the object's triangles or spheres
     uvmode: np.ndarray  #: (n_obj,) int32: UV_*
     vertices: np.ndarray  #: (nv, 3) float64 world
     normals: np.ndarray  #: (nv, 3) float64 vertex normals
     uvs: np.ndarray  #: (nv, 2) float64 (zeros where an object has none)
     faces: np.ndarray  #: (nf, 3) int64 global vertex indices
     face_normals: np.ndarray  #: (nf, 3) float64 unit geometric normals
-    spheres: np.ndarray  #: (n_obj, 13) float64: centre xyz, radius, object-from-world 3x3
+    #: (n_sphere, 13) float64: centre xyz, signed radius (negative: the inside is the
+    #: visible side, normals point inward), object-from-world rotation 3x3 (for uv)
+    spheres: np.ndarray
     meshes: dict = field(default_factory=dict)  #: object index -> MeshData
 
     @property
@@ -98,6 +104,20 @@ def vertex_normals(vertices: np.ndarray, faces: np.ndarray) -> np.ndarray:
     return np.where(length > 1e-12, n / np.where(length > 0, length, 1.0), fallback)
 
 
+def _face_normals_at_vertices(vertices: np.ndarray, faces: np.ndarray) -> np.ndarray:
+    """(n, 3) normals giving each vertex the unit normal of one face that uses it (+z for
+    unused vertices or degenerate faces): O(n), for flat-shaded meshes whose vertex normals
+    are never interpolated."""
+    p0, p1, p2 = (vertices[faces[:, k]] for k in range(3))
+    fn = np.cross(p1 - p0, p2 - p0)
+    length = np.linalg.norm(fn, axis=1, keepdims=True)
+    fn = np.divide(fn, length, out=np.tile([0.0, 0.0, 1.0], (len(fn), 1)), where=length > 0)
+    out = np.tile([0.0, 0.0, 1.0], (len(vertices), 1))
+    for k in range(3):
+        out[faces[:, k]] = fn
+    return out
+
+
 def object_mesh(obj, scene_file: str = "scene") -> MeshData:
     """Tessellate/load one non-sphere object and carry it to world space."""
     if obj.type == "mesh":
@@ -108,6 +128,17 @@ def object_mesh(obj, scene_file: str = "scene") -> MeshData:
                 scene_file, f"objects[{obj.index}].file", f"{obj.params['file']}: {e}"
             ) from None
         n = None
+    elif obj.type == "triangles":
+        v, f, uv = obj.params["vertices"], obj.params["indices"], None
+        n = obj.params.get("normals")
+        if n is None and obj.shading == "flat":
+            n = _face_normals_at_vertices(v, f)  # not used by flat shading; cheap
+    elif obj.type == "cones":
+        p = obj.params
+        v, f, n = cones.cone_mesh(
+            p["base"], p["apex"], p["base_radius"], p["apex_radius"], p.get("tolerance")
+        )
+        uv = None
     elif obj.type in TESSELLATORS:
         v, f, uv, n = TESSELLATORS[obj.type](obj)
     else:
@@ -115,8 +146,11 @@ def object_mesh(obj, scene_file: str = "scene") -> MeshData:
     if n is None:
         n = vertex_normals(v, f)
     m = obj.transform
-    vw = tf.apply_points(m, v)
-    nw = tf.apply_normals(m, n)
+    if np.array_equal(m, _IDENTITY):  # (NFF objects, most bulk ones): nothing to carry
+        vw, nw = np.asarray(v, np.float64), np.asarray(n, np.float64)
+    else:
+        vw = tf.apply_points(m, v)
+        nw = tf.apply_normals(m, n)
     f = np.asarray(f, dtype=np.int64)
     if np.linalg.det(m[:3, :3]) < 0:
         f = f[:, ::-1].copy()
@@ -161,13 +195,18 @@ def _check_world(scene_file: str, i: int, what: str, a: np.ndarray) -> None:
         )
 
 
-def _sphere(obj):
-    """(centre (3,), radius, object-from-world rotation (3, 3)) of a sphere, world space."""
+def _spheres(obj):
+    """(centres (n, 3), signed radii (n,), object-from-world rotation (3, 3)) of a
+    ``sphere`` (n = 1) or a ``spheres`` set, in world space."""
     m = obj.transform
-    c = tf.apply_points(m, np.array([obj.params["center"]]))[0]
+    if obj.type == "sphere":
+        centers, radii = np.array([obj.params["center"]]), np.array([obj.params["radius"]])
+    else:
+        centers, radii = obj.params["centers"], obj.params["radii"]
+    c = tf.apply_points(m, np.asarray(centers, np.float64).reshape(-1, 3))
     s = np.linalg.svd(m[:3, :3], compute_uv=False)[0]
     rot = m[:3, :3] / s  # world-from-object rotation
-    return c, obj.params["radius"] * s, rot.T
+    return c, np.asarray(radii, np.float64) * s, rot.T
 
 
 def build(scene) -> SceneGeometry:
@@ -181,31 +220,38 @@ def build(scene) -> SceneGeometry:
     kind = np.zeros(n_obj, np.int32)
     face0 = np.zeros(n_obj, np.int64)
     uvmode = np.zeros(n_obj, np.int32)
-    spheres = np.zeros((n_obj, 13))
+    nprims = np.zeros(n_obj, np.int64)
+    sph = []
     vs, ns, uvs, fs = [], [], [], []
     meshes = {}
-    nv = nf = 0
+    nv = nf = ns_rows = 0
     for i, obj in enumerate(scene.objects):
+        is_sphere = obj.type in ("sphere", "spheres")
         try:
             with np.errstate(all="ignore"):  # results are checked below
-                if obj.type == "sphere":
-                    c, r, rot_t = _sphere(obj)
+                if is_sphere:
+                    c, r, rot_t = _spheres(obj)
                 else:
                     mesh = object_mesh(obj, scene_file)
         except SceneError:
             raise
         except BUILD_ERRORS as e:
             raise _build_error(scene_file, obj, e) from None
-        if obj.type == "sphere":
-            _check_world(scene_file, i, "the sphere's centre", c)
-            _check_world(scene_file, i, "the sphere's radius", np.array([r]))
-            if not (r > 0 and np.all(np.isfinite(rot_t))):
+        if is_sphere:
+            _check_world(scene_file, i, "a sphere's centre", c)
+            _check_world(scene_file, i, "a sphere's radius", r)
+            if not (np.all(r != 0) and np.all(np.isfinite(rot_t))):
                 raise SceneError(scene_file, f"objects[{i}]", "the sphere's transform is singular")
+            rows = np.empty((len(c), 13))
+            rows[:, :3] = c
+            rows[:, 3] = r
+            rows[:, 4:] = rot_t.ravel()  # object-from-world, for uv
+            sph.append(rows)
             kind[i] = KIND_SPHERE
             uvmode[i] = UV_SPHERE
-            spheres[i, :3] = c
-            spheres[i, 3] = r
-            spheres[i, 4:] = rot_t.ravel()  # object-from-world, for uv
+            face0[i] = ns_rows
+            nprims[i] = len(rows)
+            ns_rows += len(rows)
             continue
         _check_world(scene_file, i, "a vertex", mesh.vertices)
         if not (np.all(np.isfinite(mesh.normals)) and np.all(np.abs(mesh.normals) <= 1.0 + 1e-6)):
@@ -217,6 +263,7 @@ def build(scene) -> SceneGeometry:
         meshes[i] = mesh
         kind[i] = KIND_MESH
         face0[i] = nf
+        nprims[i] = len(mesh.faces)
         uvmode[i] = UV_VERTEX if mesh.uvs is not None else UV_BARYCENTRIC
         vs.append(mesh.vertices)
         ns.append(mesh.normals)
@@ -237,12 +284,13 @@ def build(scene) -> SceneGeometry:
     return SceneGeometry(
         kind=kind,
         face0=face0,
+        nprims=nprims,
         uvmode=uvmode,
         vertices=verts,
         normals=cat(ns, 3, np.float64),
         uvs=cat(uvs, 2, np.float64),
         faces=faces,
         face_normals=fn,
-        spheres=spheres,
+        spheres=cat(sph, 13, np.float64),
         meshes=meshes,
     )

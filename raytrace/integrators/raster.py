@@ -92,6 +92,7 @@ from ..shading.layout import (
     M_KS,
     M_N,
     MF_CHECKER,
+    MF_CLASSIC,
     MF_DIELECTRIC,
     MF_KA_IS_KD,
     MF_TWOSIDED,
@@ -126,6 +127,9 @@ from .screen import (
 
 #: UV-sphere resolution (longitude, latitude segments) for exact spheres.
 SPHERE_SEGMENTS = (128, 64)
+#: The same for each sphere of a ``spheres`` set (thousands of them): the shading normal is
+#: still the exact one at each pixel, only the silhouettes are coarser.
+SET_SPHERE_SEGMENTS = (16, 8)
 #: Perspective near plane, world units in front of the eye: the tracer's rays start at the
 #: eye with t_near = 0, so this only removes what lies within 1e-6 of the eye.
 NEAR_CLIP = 1e-6
@@ -168,19 +172,31 @@ class RasterGeometry:
         for i, md in g.meshes.items():
             face_obj[g.face0[i] : g.face0[i] + len(md.faces)] = i
         fo.append(face_obj)
+        fsph = [np.full(len(g.faces), -1, np.int64)]
         nv = len(g.vertices)
         for i in range(n_obj):
             if g.kind[i] == geo_mod.KIND_SPHERE:
-                v, f, n = uv_sphere(g.spheres[i, :3], g.spheres[i, 3], *SPHERE_SEGMENTS)
+                r0, k = int(g.face0[i]), int(g.nprims[i])
+                segs = SPHERE_SEGMENTS if k == 1 else SET_SPHERE_SEGMENTS
+                v1, f1, n1 = uv_sphere((0.0, 0.0, 0.0), 1.0, *segs)
+                rows = g.spheres[r0 : r0 + k]
+                # every sphere of the object at once: unit sphere scaled and moved; a negative
+                # radius mirrors it through its centre, which turns its faces inward
+                v = (rows[:, None, :3] + rows[:, 3, None, None] * v1).reshape(-1, 3)
+                n = (np.sign(rows[:, 3])[:, None, None] * n1).reshape(-1, 3)
+                f = (f1[None] + (np.arange(k) * len(v1))[:, None, None]).reshape(-1, 3)
                 vs.append(v)
-                ns.append(n)
+                ns.append(np.broadcast_to(n, v.shape))
                 fs.append(f + nv)
                 fo.append(np.full(len(f), i, np.int64))
+                fsph.append(np.repeat(np.arange(r0, r0 + k, dtype=np.int64), len(f1)))
                 nv += len(v)
         self.vertices = np.concatenate(vs).astype(np.float64)
         self.normals = np.concatenate(ns).astype(np.float64)
         self.faces = np.concatenate(fs).astype(np.int64).reshape(-1, 3)
         self.face_obj = np.concatenate(fo).astype(np.int64)
+        #: (n_faces,) int64: the row of ``geometry.spheres`` a sphere's face belongs to, -1
+        self.face_sphere = np.concatenate(fsph)
         uvs = np.zeros((len(self.vertices), 2))
         uvs[: len(g.uvs)] = g.uvs
         self.uvs = uvs
@@ -207,6 +223,7 @@ def _gouraud_corners(faces, face_obj, oflags, omat, mats, verts, vnormals, fnorm
             continue
         m = omat[o]
         mflags = int(mats[m, M_FLAGS])
+        classic = (mflags & MF_CLASSIC) != 0
         has_spec = mats[m, M_KS] > 0.0 or mats[m, M_KS + 1] > 0.0 or mats[m, M_KS + 2] > 0.0
         gx, gy, gz = fnormals[fi, 0], fnormals[fi, 1], fnormals[fi, 2]
         v0 = faces[fi, 0]
@@ -235,14 +252,15 @@ def _gouraud_corners(faces, face_obj, oflags, omat, mats, verts, vnormals, fnorm
             dr, dg, db, sr, sg, sb, _ = direct_light(lights, 0, None, px, py, pz,
                                                      sgn * vnormals[vi, 0], sgn * vnormals[vi, 1],
                                                      sgn * vnormals[vi, 2], gx, gy, gz, wx, wy,
-                                                     wz, mats[m, M_N], has_spec)  # fmt: skip
+                                                     wz, mats[m, M_N], has_spec,
+                                                     classic)  # fmt: skip
             out[fi, c, 0], out[fi, c, 1], out[fi, c, 2] = dr, dg, db
             out[fi, c, 3], out[fi, c, 4], out[fi, c, 5] = sr, sg, sb
 
 
 @njit(cache=True, inline="always", error_model="numpy")
 def _shade(film, objid, j, i, t, s1, s2, tri, src, faces, verts, vnormals, fnormals,
-           face_obj, oflags, omat, sph, mats, lights, amb, gcorner, face0, uvmode, uvs,
+           face_obj, oflags, omat, sph, face_sph, mats, lights, amb, gcorner, face0, uvmode, uvs,
            spheres, camv):  # fmt: skip
     """Shade pixel (i, j) seen on raster triangle t at screen-space weights (s0, s1, s2)."""
     s0 = 1.0 - s1 - s2
@@ -260,8 +278,11 @@ def _shade(film, objid, j, i, t, s1, s2, tri, src, faces, verts, vnormals, fnorm
     fl = oflags[o]
     gx, gy, gz = fnormals[src, 0], fnormals[src, 1], fnormals[src, 2]
     if fl & OF_SPHERE:
-        qx, qy, qz = px - sph[o, 0], py - sph[o, 1], pz - sph[o, 2]
+        si = face_sph[src]
+        qx, qy, qz = px - sph[si, 0], py - sph[si, 1], pz - sph[si, 2]
         ln = 1.0 / math.sqrt(qx * qx + qy * qy + qz * qz)
+        if sph[si, 3] < 0.0:  # only the inside visible: the normal points inward
+            ln = -ln
         nx, ny, nz = qx * ln, qy * ln, qz * ln
         gx, gy, gz = nx, ny, nz
     elif fl & OF_PHONG:
@@ -307,7 +328,8 @@ def _shade(film, objid, j, i, t, s1, s2, tri, src, faces, verts, vnormals, fnorm
         gx, gy, gz = -gx, -gy, -gz
     film[j, i, F_N], film[j, i, F_N + 1], film[j, i, F_N + 2] = nx, ny, nz
     if mflags & MF_CHECKER:
-        uu, vv = surface_uv(o, src - face0[o], b1, b2, nx, ny, nz, face0, uvmode, uvs, faces,
+        prim = face_sph[src] - face0[o] if fl & OF_SPHERE else src - face0[o]
+        uu, vv = surface_uv(o, prim, b1, b2, nx, ny, nz, face0, uvmode, uvs, faces,
                             spheres)  # fmt: skip
         kdr, kdg, kdb = checker(mats, m, uu, vv)
     else:
@@ -337,7 +359,7 @@ def _shade(film, objid, j, i, t, s1, s2, tri, src, faces, verts, vnormals, fnorm
         else:
             dr, dg, db, sr, sg, sb, _ = direct_light(
                 lights, 0, None, px, py, pz, nx, ny, nz, gx, gy, gz, -dx, -dy, -dz,
-                mats[m, M_N], has_spec)  # fmt: skip
+                mats[m, M_N], has_spec, (mflags & MF_CLASSIC) != 0)  # fmt: skip
             r += kdr * dr + ksr * sr
             g += kdg * dg + ksg * sg
             b += kdb * db + ksb * sb
@@ -352,8 +374,8 @@ def _edge_x(xa, ya, xb, yb, yc):
 
 @njit(cache=True, parallel=True, error_model="numpy")
 def _scan_convert(tri, tri_src, width, height, use_depth, faces, verts, vnormals, fnormals,
-                  face_obj, oflags, omat, sph, mats, lights, amb, gcorner, face0, uvmode, uvs,
-                  spheres, camv, film, zbuf, objid):  # fmt: skip
+                  face_obj, oflags, omat, sph, face_sph, mats, lights, amb, gcorner, face0, uvmode,
+                  uvs, spheres, camv, film, zbuf, objid):  # fmt: skip
     """Scan-convert raster triangles ``tri`` (n, 3, VERTEX_WORDS) in order into ``film``.
 
     use_depth: z-buffer test ``z > zbuf``; otherwise paint over (painter's).  Threads own
@@ -426,7 +448,8 @@ def _scan_convert(tri, tri_src, width, height, use_depth, faces, verts, vnormals
                     if (not use_depth) or z > zbuf[j, i]:
                         zbuf[j, i] = z
                         _shade(film, objid, j, i, t, s1, s2, tri, tri_src[t], faces, verts,
-                               vnormals, fnormals, face_obj, oflags, omat, sph, mats, lights, amb,
+                               vnormals, fnormals, face_obj, oflags, omat, sph, face_sph, mats,
+                               lights, amb,
                                gcorner, face0, uvmode, uvs, spheres, camv)  # fmt: skip
                     z += dzdx  # along the scan line: z' = z - A / C
                     s1 += ds1x
@@ -567,13 +590,10 @@ def render_raster(
     check_memory(film_bytes(H, Wd) + H * Wd * 16, f"{scene.path}: {Wd}x{H}")
     geometry = geo_mod.build(scene)
     rg = RasterGeometry(scene, geometry)
-    n_obj = max(1, len(scene.objects))
     mats, mat_index = pack_materials(scene.materials)
     is_sphere = geometry.kind == geo_mod.KIND_SPHERE
     omat, oflags = pack_objects(scene.objects, mat_index, is_sphere)
-    sph = np.zeros((n_obj, 4))
-    for i in np.nonzero(is_sphere)[0]:
-        sph[i] = geometry.spheres[i, :4]
+    sph = geometry.spheres[:, :4] if len(geometry.spheres) else np.zeros((1, 4))
     lights = pack_lights(scene.lights)
     if len(lights) == 0:
         lights = np.zeros((0, LIGHT_WORDS))
@@ -608,7 +628,8 @@ def render_raster(
     tri = np.ascontiguousarray(tri, np.float64).reshape(-1, 3, VERTEX_WORDS)
     src = np.ascontiguousarray(src, np.int64)
     _scan_convert(tri, src, Wd, H, visibility == "zbuffer", faces, verts, vn, fn, fobj, oflags,
-                  omat, sph, mats, lights, amb, gcorner, face0, uvmode, uvs, spheres, camv, film,
+                  omat, sph, rg.face_sphere if len(rg.face_sphere) else np.zeros(1, np.int64), mats,
+                  lights, amb, gcorner, face0, uvmode, uvs, spheres, camv, film,
                   zbuf, objid)  # fmt: skip
     t3 = time.perf_counter()
     if progress is not None:

@@ -64,6 +64,7 @@ from ..shading.layout import (
     M_KT,
     M_N,
     MF_CHECKER,
+    MF_CLASSIC,
     MF_DIELECTRIC,
     MF_FRESNEL,
     MF_KA_IS_KD,
@@ -80,6 +81,12 @@ K_CAMERA, K_SHADOW, K_REFLECT, K_REFRACT, K_PRUNED = 0, 1, 2, 3, 4
 N_COUNTERS = 5
 # kernel variants: a bit mask, compiled as a constant (see _render_rows and KernelVariant)
 V_RECORD, V_PROFILE, V_CULL, V_GOURAUD = 1, 2, 4, 8
+#: The SPD testing protocol's ray tree (Haines' Readme, rules 8 and 9): no adaptive cutoff;
+#: every hit on a reflective or transmitting surface spawns a reflection ray and every
+#: transmitting hit a refraction ray (unless total internal reflection), whatever their
+#: weights, up to max_depth; and shadow rays at every hit (towards the lights the normal
+#: faces, rule 10), also where the material has neither k_d nor k_s.
+V_SPD = 16
 
 RAY_EPSILON = config.RAY_EPSILON
 WEIGHT_CUTOFF = config.WEIGHT_CUTOFF
@@ -151,9 +158,11 @@ def _surface(g, prim, bu, bv, ox, oy, oz, dx, dy, dz, t, kind, face0, oflags, ve
              faces, fnormals, spheres):  # fmt: skip
     """Hit point, unit geometric normal and unit shading normal of a hit."""
     if kind[g] == KIND_SPHERE:
-        cx, cy, cz, r = spheres[g, 0], spheres[g, 1], spheres[g, 2], spheres[g, 3]
+        si = _face_row(face0, g, prim)
+        cx, cy, cz, r = spheres[si, 0], spheres[si, 1], spheres[si, 2], spheres[si, 3]
         # p = o + t d from Embree's float32 t is within ~1e-7 relative of the sphere, so
-        # (p - c) / r is unit to that accuracy (no square root on the critical path).
+        # (p - c) / r is unit to that accuracy (no square root on the critical path); a
+        # negative r (only the inside visible) turns the normal inward.
         px, py, pz = ox + t * dx, oy + t * dy, oz + t * dz
         inv = 1.0 / r
         nx, ny, nz = (px - cx) * inv, (py - cy) * inv, (pz - cz) * inv
@@ -190,9 +199,11 @@ def _closest(scene, f, u, ox, oy, oz, dx, dy, dz, tfar, has_cull, kind, face0, o
         prim = u[17]
         if has_cull and (oflags[g] & OF_CULL):
             if kind[g] == KIND_SPHERE:
-                ndx = ox + t * dx - spheres[g, 0]
-                ndy = oy + t * dy - spheres[g, 1]
-                ndz = oz + t * dz - spheres[g, 2]
+                si = _face_row(face0, g, prim)
+                r = spheres[si, 3]
+                ndx = (ox + t * dx - spheres[si, 0]) * r
+                ndy = (oy + t * dy - spheres[si, 1]) * r
+                ndz = (oz + t * dz - spheres[si, 2]) * r
             else:
                 fi = _face_row(face0, g, prim)
                 ndx, ndy, ndz = fnormals[fi, 0], fnormals[fi, 1], fnormals[fi, 2]
@@ -281,7 +292,7 @@ def _visible_traced(shadow, variant, ox, oy, oz, dx, dy, dz, tmax):
 # ------------------------------------------------------------------ Gouraud
 @njit(cache=True, error_model="numpy")
 def _gouraud_direct(lights, variant, shadow, verts, vnormals, faces, fi, bu, bv, nsgn, gx, gy, gz,
-                    wox, woy, woz, shin, has_spec):  # fmt: skip
+                    wox, woy, woz, shin, has_spec, classic):  # fmt: skip
     """Direct light of a Gouraud hit on face ``fi``: :func:`direct_light` evaluated at
     the three vertices (vertex normal times ``nsgn``, the hit's side; geometric normal
     (gx, gy, gz) towards the incoming ray; view direction ``wo`` the shaded ray's, the same
@@ -299,7 +310,8 @@ def _gouraud_direct(lights, variant, shadow, verts, vnormals, faces, fi, bu, bv,
                                                         nsgn * vnormals[vi, 0],
                                                         nsgn * vnormals[vi, 1],
                                                         nsgn * vnormals[vi, 2], gx, gy, gz, wox,
-                                                        woy, woz, shin, has_spec)  # fmt: skip
+                                                        woy, woz, shin, has_spec,
+                                                        classic)  # fmt: skip
         dr += wgt * vdr
         dg += wgt * vdg
         db += wgt * vdb
@@ -440,17 +452,18 @@ def _trace_sample(scene, f, u, prays, phits, k, max_depth, env, variant, kind, f
                       dcounts, rec, rec_idx)  # fmt: skip
             gdr, gdg, gdb, gsr, gsg, gsb, nsh = _gouraud_direct(
                 lights, variant, shadow, verts, vnormals, faces, face0[g] + prim, bu, bv, nsgn,
-                gx, gy, gz, -dx, -dy, -dz, mats[m, M_N], has_spec)  # fmt: skip
+                gx, gy, gz, -dx, -dy, -dz, mats[m, M_N], has_spec,
+                (mflags & MF_CLASSIC) != 0)  # fmt: skip
             rays += nsh
             lr += wr * (kdr * gdr + ksr * gsr)
             lg += wg * (kdg * gdg + ksg * gsg)
             lb += wb * (kdb * gdb + ksb * gsb)
-        elif has_diffuse or has_spec:
+        elif has_diffuse or has_spec or (variant & V_SPD):  # SPD: shadow rays at every hit
             shadow = (scene, f, u, kind, face0, oflags, fnormals, spheres, counts, row, depth,
                       dcounts, rec, rec_idx)  # fmt: skip
             ddr, ddg, ddb, dsr, dsg, dsb, nsh = direct_light(
                 lights, variant, shadow, px, py, pz, nx, ny, nz, gx, gy, gz, -dx, -dy, -dz,
-                shin, has_spec)  # fmt: skip
+                shin, has_spec, (mflags & MF_CLASSIC) != 0)  # fmt: skip
             rays += nsh
             lr += wr * (kdr * ddr + ksr * dsr)
             lg += wg * (kdg * ddg + ksg * dsg)
@@ -500,9 +513,11 @@ def _trace_sample(scene, f, u, prays, phits, k, max_depth, env, variant, kind, f
                 cdx, cdy, cdz = tx, ty, tz
                 sgn = -1.0
             wmax = max(cwr, cwg, cwb)
-            if wmax <= 0.0:
+            if variant & V_SPD:
+                pass  # every ray is spawned, zero weights included (rules 8, 9)
+            elif wmax <= 0.0:
                 continue
-            if wmax < WEIGHT_CUTOFF:
+            elif wmax < WEIGHT_CUTOFF:
                 counts[K_PRUNED] += 1
                 if profiling:
                     dcounts[row, depth + 1, K_PRUNED] += 1

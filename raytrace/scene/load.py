@@ -22,6 +22,7 @@ from .. import transform as tf
 from ..errors import SceneError
 from ..geometry.limits import COORD_LIMIT, MIN_LENGTH, check_transform
 from .animate import parse_path
+from .bulk import BULK_OBJECTS, SMOOTH_BULK
 from .curved import CURVED_OBJECTS
 from .model import Animation, Camera, Checker, Light, Material, Object, RenderSettings, Scene
 from .settings import LIMITS
@@ -38,10 +39,14 @@ OBJECT_KEYS = {
 }
 COMMON_OBJECT_KEYS = {"type", "material", "transform", "shading", "cull_backfaces", "name", "path"}
 SHADINGS = ("flat", "phong", "gouraud")
+#: Values of a material's ``phong`` key (see :class:`raytrace.scene.model.Material`).
+PHONG_MODELS = ("normalized", "classic")
 #: Object types validated elsewhere: ``type -> (extra keys, parse(table, base) -> params)``.
-EXTRA_OBJECT_TYPES: dict = dict(CURVED_OBJECTS)
+EXTRA_OBJECT_TYPES: dict = {**CURVED_OBJECTS, **BULK_OBJECTS}
 #: Types that default to smooth (interpolated-normal) shading.
-SMOOTH_BY_DEFAULT = {"cylinder", *CURVED_OBJECTS}
+SMOOTH_BY_DEFAULT = {"cylinder", *CURVED_OBJECTS, *SMOOTH_BULK}
+#: Object types made of exact spheres: their transform must keep spheres spheres.
+SPHERE_TYPES = ("sphere", "spheres")
 #: Deepest nesting of arrays and tables a scene may use.  The deepest the format needs is
 #: 7 (``objects[i].patches[p][row][col][xyz]``); the cap keeps every walk over the values
 #: (and Python's recursion, in the TOML parser and in error messages) far from its limits.
@@ -242,6 +247,7 @@ def _material(file, name, data) -> Material:
         ior=t.number("ior", d.ior, lo=IOR_RANGE[0], hi=IOR_RANGE[1]),
         fresnel=fresnel,
         twosided=t.boolean("twosided", False),
+        phong=t.string("phong", d.phong, PHONG_MODELS),
     )
     if t.has("diffuse"):
         v = t.raw("diffuse")
@@ -267,7 +273,12 @@ def _light(file, i, data) -> Light:
     t = Table(file, data, f"lights[{i}]")
     kind = t.string("type", choices=("point", "directional", "spot"))
     if kind == "point":
-        lt = Light(kind, position=t.vec3("position"), intensity=t.colour("intensity"))
+        lt = Light(
+            kind,
+            position=t.vec3("position"),
+            intensity=t.colour("intensity"),
+            falloff=t.boolean("falloff", True),
+        )
     elif kind == "directional":
         direction = t.vec3("direction")
         if np.linalg.norm(direction) == 0:
@@ -297,6 +308,7 @@ def _light(file, i, data) -> Light:
             intensity=t.colour("intensity"),
             cutoff_angle=cutoff,
             beam_width=beam,
+            falloff=t.boolean("falloff", True),
         )
     t.finish()
     return lt
@@ -381,11 +393,14 @@ def _object(file, i, data, materials, base: Path) -> Object:
     default_shading = "phong" if kind in SMOOTH_BY_DEFAULT else "flat"
     obj.shading = t.string("shading", default_shading, SHADINGS)
     obj.cull_backfaces = t.boolean("cull_backfaces", False)
-    if kind == "sphere":
-        obj.params = {
-            "center": t.vec3("center", (0.0, 0.0, 0.0)),
-            "radius": t.coordinate("radius", 1.0, lo=0.0, lo_open=True),
-        }
+    if kind in SPHERE_TYPES:
+        if kind == "sphere":
+            obj.params = {
+                "center": t.vec3("center", (0.0, 0.0, 0.0)),
+                "radius": t.coordinate("radius", 1.0, lo=0.0, lo_open=True),
+            }
+        else:
+            obj.params = EXTRA_OBJECT_TYPES[kind][1](t, base)
         lin = obj.transform[:3, :3]
         sv = np.linalg.svd(lin, compute_uv=False)
         if not np.allclose(sv, sv[0], rtol=1e-6) or np.linalg.det(lin) < 0:
@@ -413,8 +428,9 @@ def _object(file, i, data, materials, base: Path) -> Object:
     return obj
 
 
-def load_scene(path) -> Scene:
-    """Read and validate a scene file.  Raises SceneError on any mistake."""
+def load_toml(path) -> Scene:
+    """Read and validate a TOML scene file (:func:`raytrace.scene.load_scene` reads any
+    scene file).  Raises SceneError on any mistake."""
     path = Path(path)
     file = str(path)
     try:

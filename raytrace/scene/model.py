@@ -89,6 +89,10 @@ class Material:
     fresnel: bool = False
     twosided: bool = False
     checker: Checker | None = None
+    #: ``normalized``: the energy-normalised Phong lobe ``k_s (n + 2) / (2 pi) (R . wo)^n``
+    #: times ``E cos(theta_i)``; ``classic``: Phong's own highlight ``k_s (R . wo)^n`` times
+    #: ``E / pi`` (no cosine, no normalisation: Foley et al. 16.1.5, NFF's model).
+    phong: str = "normalized"
 
     @property
     def is_dielectric(self) -> bool:
@@ -106,6 +110,9 @@ class Light:
     look_at: Vec3 = (0.0, 0.0, 0.0)  #: spot
     cutoff_angle: float = 20.0  #: spot, degrees
     beam_width: float = 15.0  #: spot, degrees (default 3/4 of cutoff)
+    #: point / spot: False delivers at every distance what the light delivers at distance 1
+    #: (``E = I``, no ``1 / r^2``; NFF's positional lights)
+    falloff: bool = True
 
 
 @dataclass

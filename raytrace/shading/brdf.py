@@ -1,7 +1,8 @@
 """The illumination model's local pieces, as small inlined numba kernels over scalars.
 
 ``f(wi, wo) = k_d / pi + k_s (n + 2) / (2 pi) max(0, R(wi) . wo)^n`` (Lambert plus the
-energy-normalised Phong lobe, ``R(wi) = 2 (N . wi) N - wi``); mirror and refraction
+energy-normalised Phong lobe, ``R(wi) = 2 (N . wi) N - wi``; or Phong's classic highlight);
+mirror and refraction
 weights split by the exact unpolarised dielectric Fresnel reflectance; Snell refraction.
 See README.md, "Illumination model".  All directions are unit vectors given as scalars.
 """
@@ -29,6 +30,21 @@ def phong_lobe(cos_i, nx, ny, nz, lx, ly, lz, wox, woy, woz, shin):
     )
     if rdot > 0.0:
         return (shin + 2.0) * (0.5 * INV_PI) * rdot**shin
+    return 0.0
+
+
+@njit(cache=True, inline="always", error_model="numpy")
+def classic_highlight(cos_i, nx, ny, nz, lx, ly, lz, wox, woy, woz, shin):
+    """Phong's own highlight ``max(0, R . wo)^n / pi`` (arguments as :func:`phong_lobe`):
+    times ``k_s E`` it is the specular term of a ``phong = "classic"`` material, which is
+    not multiplied by ``cos(theta_i)`` (Foley et al., eq. 16.14, with ``I_p = E / pi``)."""
+    rdot = (
+        (2.0 * cos_i * nx - lx) * wox
+        + (2.0 * cos_i * ny - ly) * woy
+        + (2.0 * cos_i * nz - lz) * woz
+    )
+    if rdot > 0.0:
+        return INV_PI * rdot**shin
     return 0.0
 
 

@@ -37,14 +37,17 @@ M_KD, M_KS, M_N, M_KA, M_KR, M_KT, M_IOR, M_FLAGS, M_C0, M_C1, M_CS, M_INV_IOR =
 MAT_WORDS = 26
 #: Material flag bits (word M_FLAGS).
 MF_FRESNEL, MF_TWOSIDED, MF_DIELECTRIC, MF_CHECKER, MF_KA_IS_KD = 1, 2, 4, 8, 16
+#: ``phong = "classic"``: the unnormalised highlight without the cosine (brdf.classic_highlight)
+MF_CLASSIC = 32
 
 # ------------------------------------------------------------------ lights
 #: Word offsets of a light row, (n_light, LIGHT_WORDS) float64: type, position xyz,
 #: intensity (point, spot: W/sr) or irradiance (directional: W/m^2) rgb, unit direction
 #: xyz (spot axis; directional: the direction light travels), cos(cutoff), cutoff
-#: (radians), 1 / (cutoff - beam width), cos(beam width).
+#: (radians), 1 / (cutoff - beam width), cos(beam width), falloff (1: ``1 / r^2``, 0: none).
 L_TYPE, L_POS, L_I, L_DIR, L_COSCUT, L_CUT, L_INVTRANS, L_COSBEAM = 0, 1, 4, 7, 10, 11, 12, 13
-LIGHT_WORDS = 14
+L_FALLOFF = 14
+LIGHT_WORDS = 15
 #: Light type codes (word L_TYPE).
 LT_POINT, LT_DIRECTIONAL, LT_SPOT = 0, 1, 2
 
@@ -83,6 +86,8 @@ def pack_materials(materials: dict) -> tuple[np.ndarray, dict]:
             out[r, M_CS] = m.checker.scale
         if m.ambient is None:
             flags |= MF_KA_IS_KD
+        if m.phong == "classic":
+            flags |= MF_CLASSIC
         out[r, M_FLAGS] = flags
     return out, {n: i for i, n in enumerate(names)}
 
@@ -99,6 +104,7 @@ def pack_lights(lights) -> np.ndarray:
         out[r, L_TYPE] = LT_POINT if lt.type == "point" else LT_SPOT
         out[r, L_POS : L_POS + 3] = lt.position
         out[r, L_I : L_I + 3] = lt.intensity
+        out[r, L_FALLOFF] = 1.0 if lt.falloff else 0.0
         if lt.type == "spot":
             axis = np.subtract(lt.look_at, lt.position)
             out[r, L_DIR : L_DIR + 3] = axis / np.linalg.norm(axis)
@@ -150,4 +156,5 @@ def material_params(m) -> dict:
         "fresnel": bool(m.fresnel),
         "twosided": bool(m.twosided),
         "dielectric": bool(m.is_dielectric),
+        "phong": str(m.phong),
     }

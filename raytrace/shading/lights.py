@@ -17,12 +17,13 @@ from numba import njit, types
 from numba.extending import overload
 
 from ..config import RAY_EPSILON
-from .brdf import INV_PI, phong_lobe
+from .brdf import INV_PI, classic_highlight, phong_lobe
 from .layout import (
     L_COSBEAM,
     L_COSCUT,
     L_CUT,
     L_DIR,
+    L_FALLOFF,
     L_I,
     L_INVTRANS,
     L_POS,
@@ -38,7 +39,8 @@ def light_facing(lights, k, px, py, pz, nx, ny, nz, gx, gy, gz):
     side): (lights p, lx, ly, lz, dist, E rgb, cos_i) with (lx, ly, lz) the unit direction
     to the light, dist its distance (inf for directional) and E the irradiance it sends
     at normal incidence: point ``I / r^2``, spot ``I falloff / r^2`` (Mitsuba 3's falloff),
-    directional ``E``.  ``lights p`` is False when the light sends nothing or lies below
+    directional ``E``; a point or spot light without distance falloff (``falloff = false``)
+    drops the ``1 / r^2``.  ``lights p`` is False when the light sends nothing or lies below
     either normal (then no shadow ray is needed, and the other values are meaningless).
 
     The two facing tests use the unnormalised direction (the same signs), so the branch
@@ -60,7 +62,7 @@ def light_facing(lights, k, px, py, pz, nx, ny, nz, gx, gy, gz):
     dist = math.sqrt(wx * wx + wy * wy + wz * wz)
     inv = 1.0 / dist
     lx, ly, lz = wx * inv, wy * inv, wz * inv
-    scale = inv * inv
+    scale = inv * inv if lights[k, L_FALLOFF] != 0.0 else 1.0
     if lt == LT_SPOT:
         # Mitsuba 3 spot: full inside beam_width, linear in angle to 0 at cutoff_angle.
         cos_t = -(lx * lights[k, L_DIR] + ly * lights[k, L_DIR + 1] + lz * lights[k, L_DIR + 2])
@@ -95,14 +97,15 @@ def _visible_unshadowed(shadow, variant, ox, oy, oz, dx, dy, dz, tmax):
 
 @njit(cache=True, inline="always", error_model="numpy")
 def direct_light(lights, variant, shadow, px, py, pz, nx, ny, nz, gx, gy, gz, wox, woy, woz, shin,
-                 has_spec):  # fmt: skip
+                 has_spec, classic):  # fmt: skip
     """Direct light at point p with unit shading normal n and geometric normal g (both on
     the viewer's side), seen from unit direction wo, over all lights
     ((n_light, LIGHT_WORDS) float64, :mod:`raytrace.shading.layout`).
 
     Returns (D rgb, S rgb, shadow rays) such that the reflected radiance is
     ``k_d D + k_s S``: ``D = sum E cos(theta_i) / pi`` and
-    ``S = sum (n + 2) / (2 pi) max(0, R . wo)^n E cos(theta_i)`` over the lights that face
+    ``S = sum (n + 2) / (2 pi) max(0, R . wo)^n E cos(theta_i)`` (``classic``:
+    ``S = sum max(0, R . wo)^n E / pi``, Phong's own highlight) over the lights that face
     the point and are :func:`visible` (``shadow`` None: all that face it; otherwise one
     shadow ray each, from p offset along g, stopping short of the light).  ``variant``:
     the tracer's kernel-variant mask, handed to :func:`visible`.
@@ -124,10 +127,13 @@ def direct_light(lights, variant, shadow, px, py, pz, nx, ny, nz, gx, gy, gz, wo
         dg += INV_PI * eg * cos_i
         db += INV_PI * eb * cos_i
         if has_spec:
-            fs = phong_lobe(cos_i, nx, ny, nz, lx, ly, lz, wox, woy, woz, shin)
-            sr += fs * er * cos_i
-            sg += fs * eg * cos_i
-            sb += fs * eb * cos_i
+            if classic:
+                fs = classic_highlight(cos_i, nx, ny, nz, lx, ly, lz, wox, woy, woz, shin)
+            else:
+                fs = phong_lobe(cos_i, nx, ny, nz, lx, ly, lz, wox, woy, woz, shin) * cos_i
+            sr += fs * er
+            sg += fs * eg
+            sb += fs * eb
     return dr, dg, db, sr, sg, sb, nsh
 
 

@@ -2,7 +2,8 @@
 
 Geometry arrays are those of :class:`raytrace.geometry.SceneGeometry`: face0 (n_obj,)
 first face row per object, uvmode (n_obj,) int32, uvs (n_v, 2), faces (n_f, 3),
-spheres (n_obj, 13) (centre, radius, object-to-world rotation rows).
+spheres (n_sphere, 13) (centre, radius, object-to-world rotation rows; object g's
+spheres from row face0[g]).
 """
 
 from __future__ import annotations
@@ -38,9 +39,10 @@ def surface_uv(g, prim, bu, bv, nx, ny, nz, face0, uvmode, uvs, faces, spheres):
     (nx, ny, nz: the world-space unit normal).  Meshes: interpolated vertex uvs, or the
     barycentrics (u, v) when the mesh has none (Mitsuba's convention)."""
     if uvmode[g] == UV_SPHERE:
-        lx = spheres[g, 4] * nx + spheres[g, 5] * ny + spheres[g, 6] * nz
-        ly = spheres[g, 7] * nx + spheres[g, 8] * ny + spheres[g, 9] * nz
-        lz = spheres[g, 10] * nx + spheres[g, 11] * ny + spheres[g, 12] * nz
+        si = np.uint64(face0[g]) + np.uint64(prim)
+        lx = spheres[si, 4] * nx + spheres[si, 5] * ny + spheres[si, 6] * nz
+        ly = spheres[si, 7] * nx + spheres[si, 8] * ny + spheres[si, 9] * nz
+        lz = spheres[si, 10] * nx + spheres[si, 11] * ny + spheres[si, 12] * nz
         phi = math.atan2(ly, lx)
         if phi < 0.0:
             phi += 2.0 * math.pi

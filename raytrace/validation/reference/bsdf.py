@@ -7,7 +7,9 @@ this plugin implements exactly that, in Mitsuba's local shading frame (z = shadi
 ``si.wi`` towards the viewer):
 
 * ``eval`` : the non-delta part (Lambert + normalised Phong) times ``cos(theta_o)``,
-  zero below the surface; an opaque one-sided surface seen from behind is black.
+  zero below the surface; an opaque one-sided surface seen from behind is black.  With
+  ``phong = "classic"`` the highlight is ``k_s max(0, R . wo)^n / pi``, not multiplied by
+  the cosine (as :func:`raytrace.shading.brdf.classic_highlight`).
 * ``sample`` : only the delta lobes.  ``ctx.component = 0`` gives the mirror lobe,
   ``1`` the refracted lobe, each with its full weight (pdf 1), which is how the scalar
   integrator walks the whole Whitted tree; ``ctx.component = -1`` picks one lobe with
@@ -54,6 +56,8 @@ class WhittedBSDF(mi.BSDF):
         self.twosided = bool(props.get("twosided"))
         self.dielectric = bool(props.get("dielectric"))
         self.backside = self.twosided or self.dielectric
+        #: phong = "classic": k_s max(0, R . wo)^n / pi without the cosine
+        self.classic = str(props.get("phong")) == "classic"
         self.has_kt = max(self.kt) > 0.0
         self.has_kr = max(self.kr) > 0.0
         side = mi.BSDFFlags.FrontSide | (
@@ -88,8 +92,12 @@ class WhittedBSDF(mi.BSDF):
         # R(wo) . wi with R the mirror about the (possibly flipped) normal
         rdot = -wo.x * wi.x - wo.y * wi.y + wo.z * wi.z
         spec = dr.select(rdot > 0, dr.power(dr.maximum(rdot, 1e-30), self.n), 0.0)
-        f = kd * (1.0 / math.pi) + mi.Color3f(self.ks) * ((self.n + 2.0) / (2.0 * math.pi) * spec)
-        return dr.select(active & ok & (cos_i > 0), f * cos_i, 0.0)
+        if self.classic:  # Phong's own highlight carries no cos(theta_i)
+            f = kd * (cos_i / math.pi) + mi.Color3f(self.ks) * (spec / math.pi)
+        else:
+            lobe = (self.n + 2.0) / (2.0 * math.pi) * spec
+            f = (kd * (1.0 / math.pi) + mi.Color3f(self.ks) * lobe) * cos_i
+        return dr.select(active & ok & (cos_i > 0), f, 0.0)
 
     def pdf(self, ctx, si, wo, active=True):
         return mi.Float(0.0)

@@ -8,8 +8,9 @@ Everything is handed over as our tracer sees it, never re-derived:
   gouraud objects get our vertex normals; our uvs when the mesh has them (otherwise
   both renderers use the barycentrics as uv); Gouraud meshes are named to the integrator
   (its ``gouraud`` property), which evaluates their direct light at the vertices;
-* spheres are Mitsuba's exact ``sphere`` with ``to_world = T(c) R s`` (R the same
-  rotation our uv mapping uses);
+* spheres (one ``sphere``, or each of a ``spheres`` set) are Mitsuba's exact ``sphere``
+  with ``to_world = T(c) R s`` (R the same rotation our uv mapping uses), with
+  ``flip_normals`` for a negative radius (only the inside visible);
 * cameras are a Mitsuba sensor whose ``to_world`` maps its canonical frustum (or, for
   parallel projections, its canonical ray slab) onto our view window, so every film
   position gets the ray our ``camera_ray`` makes for it.  Perspective: a 90 degree
@@ -18,7 +19,8 @@ Everything is handed over as our tracer sees it, never re-derived:
   Orthographic / oblique: an ``orthographic`` sensor with a sheared ``to_world``;
 * lights map to ``point`` (``intensity`` W/sr), ``directional`` (``irradiance``) and
   ``spot`` (``cutoff_angle`` / ``beam_width`` in degrees, Mitsuba's linear falloff,
-  which our tracer implements);
+  which our tracer implements); lights with ``falloff = false`` are named to the
+  integrator (its ``no_falloff`` property), which multiplies Mitsuba's ``1 / r^2`` back;
 * every material becomes our own ``raytrace_whitted`` BSDF (see :mod:`.bsdf`), whose
   diffuse texture is Mitsuba's ``checkerboard`` with ``to_uv = scale(s)`` for checkers.
 
@@ -227,16 +229,18 @@ def to_mitsuba_dict(scene, geometry, width: int, height: int, spp: int = 16, see
                     "has no exact Mitsuba equivalent (Mitsuba does not cull back faces)"
                 )
         if geometry.kind[i] == KIND_SPHERE:
-            s = geometry.spheres[i]
-            rot = s[4:].reshape(3, 3).T  # world-from-object
-            t = np.eye(4)
-            t[:3, :3] = rot * s[3]
-            t[:3, 3] = s[:3]
-            d[key] = {
-                "type": "sphere",
-                "to_world": mi.ScalarTransform4f(t),
-                "bsdf": bsdfs[obj.material],
-            }
+            r0, n = int(geometry.face0[i]), int(geometry.nprims[i])
+            for k, s in enumerate(geometry.spheres[r0 : r0 + n]):
+                rot = s[4:].reshape(3, 3).T  # world-from-object
+                t = np.eye(4)
+                t[:3, :3] = rot * abs(s[3])
+                t[:3, 3] = s[:3]
+                d[key if n == 1 else f"{key}_{k:07d}"] = {
+                    "type": "sphere",
+                    "to_world": mi.ScalarTransform4f(t),
+                    "flip_normals": bool(s[3] < 0),  # only the inside visible
+                    "bsdf": bsdfs[obj.material],
+                }
         else:
             md = geometry.meshes[i]
             if len(md.faces) == 0:
@@ -244,8 +248,11 @@ def to_mitsuba_dict(scene, geometry, width: int, height: int, spp: int = 16, see
             d[key] = _mesh(key, md, obj.shading in ("phong", "gouraud"), bsdfs[obj.material])
             if obj.shading == "gouraud":
                 gouraud.append(key)
+    no_falloff = []  # emitter ids of lights without 1 / r^2, for the integrator
     for k, lt in enumerate(scene.lights):
         key = f"light{k:03d}"
+        if lt.type != "directional" and not lt.falloff:
+            no_falloff.append(key)
         if lt.type == "point":
             d[key] = {
                 "type": "point",
@@ -279,6 +286,8 @@ def to_mitsuba_dict(scene, geometry, width: int, height: int, spp: int = 16, see
             )
     if gouraud:
         d["integrator"]["gouraud"] = ",".join(gouraud)
+    if no_falloff:
+        d["integrator"]["no_falloff"] = ",".join(no_falloff)
     if not scene.lights:
         pass  # ambient and background only: the integrator handles no emitters
     return d

@@ -62,6 +62,10 @@ class WhittedIntegrator(mi.SamplingIntegrator):
         self.scalar = not dr.is_jit_v(mi.Float)
         g = str(props.get("gouraud", "")) if ("gouraud" in props) else ""
         self.gouraud = frozenset(x for x in g.split(",") if x)
+        nf = str(props.get("no_falloff", "")) if ("no_falloff" in props) else ""
+        #: ids of the point / spot emitters without distance falloff (``falloff = false``):
+        #: Mitsuba's emitters divide by r^2, which these multiply back
+        self.no_falloff = frozenset(x for x in nf.split(",") if x)
         if self.gouraud and not self.scalar:
             raise RuntimeError(
                 f"{NAME}: Gouraud shapes ({', '.join(sorted(self.gouraud))}) are "
@@ -75,6 +79,8 @@ class WhittedIntegrator(mi.SamplingIntegrator):
         out = mi.Color3f(0.0)
         for em in scene.emitters():
             ds, e = em.sample_direction(si, mi.Point2f(0.5, 0.5), True)
+            if em.id() in self.no_falloff:
+                e = e * (ds.dist * ds.dist)
             if max(e[0], e[1], e[2]) <= 0.0 or dr.dot(ng, ds.d) <= 0.0:
                 continue
             wo = si.to_local(ds.d)
@@ -125,6 +131,8 @@ class WhittedIntegrator(mi.SamplingIntegrator):
             it.p = P[c]
             for em in emitters:
                 ds, e = em.sample_direction(it, mi.Point2f(0.5, 0.5), True)
+                if em.id() in self.no_falloff:
+                    e = e * (ds.dist * ds.dist)
                 E = np.array([e[0], e[1], e[2]], np.float64)
                 if E.max() <= 0.0:
                     continue
@@ -141,7 +149,9 @@ class WhittedIntegrator(mi.SamplingIntegrator):
                 w = wts[c] * cos_i
                 D += (w / math.pi) * E
                 rdot = float((2.0 * cos_i * nv - l) @ wo)
-                if rdot > 0.0:
+                if rdot > 0.0 and bsdf.classic:  # no cosine on the classic highlight
+                    S += (wts[c] * rdot**n_exp / math.pi) * E
+                elif rdot > 0.0:
                     S += (w * spec_norm * rdot**n_exp) * E
         kd = bsdf.eval_kd(si, True)
         ks = bsdf.ks
@@ -198,6 +208,8 @@ class WhittedIntegrator(mi.SamplingIntegrator):
             ng = dr.select(dr.dot(si.n, ray.d) < 0, si.n, -si.n)
             for em in emitters:
                 ds, e = em.sample_direction(si, mi.Point2f(0.5, 0.5), ok)
+                if em.id() in self.no_falloff:
+                    e = e * dr.square(ds.dist)
                 m = ok & (dr.max(e) > 0) & (dr.dot(ng, ds.d) > 0)
                 f = bsdf.eval(ctx, si, si.to_local(ds.d), m)
                 m &= dr.max(f) > 0
