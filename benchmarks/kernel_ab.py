@@ -87,7 +87,8 @@ class Setup:
             np.array(rs.background, float),
             np.array(rs.ambient, float),
             variant,
-            p.geo_args(),
+            # revisions before image textures take the geometry tuple without the texels
+            p.geo_args() if hasattr(mod, "texture_kd") else p.geo_args()[:11],
             p.mats,
             p.lights,
             film,

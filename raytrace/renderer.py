@@ -60,13 +60,16 @@ class Prepared:
             if g.kind[i] == geo_mod.KIND_SPHERE:
                 rows = g.spheres[g.face0[i] : g.face0[i] + g.nprims[i]]
                 gid = self.embree.add_spheres(rows[:, :3], np.abs(rows[:, 3]))
+            elif g.kind[i] == geo_mod.KIND_CONE:
+                rows = g.spheres[g.face0[i] : g.face0[i] + g.nprims[i]]
+                gid = self.embree.add_cones(rows[:, 0:3], rows[:, 3:6], rows[:, 6], rows[:, 7])
             else:
                 mesh = g.meshes[i]
                 gid = self.embree.add_triangles(mesh.vertices, mesh.faces)
             assert gid == i
         self.embree.commit()
         t2 = time.perf_counter()
-        self.mats, mat_index = pack_materials(scene.materials)
+        self.mats, mat_index, self.texels = pack_materials(scene.materials)
         self.omat, self.oflags = pack_objects(
             scene.objects, mat_index, g.kind == geo_mod.KIND_SPHERE
         )
@@ -76,6 +79,9 @@ class Prepared:
         self.timings = {"geometry": t1 - t0, "accel": t2 - t1}
 
     def geo_args(self):
+        """The kernel's scene arrays besides materials and lights (the ``geo`` tuple of
+        :func:`raytrace.integrators.whitted._render_rows`): geometry, object-to-material rows
+        and flags, and last the texels of the image textures (``pack_materials``)."""
         g = self.geometry
         kind = g.kind if len(g.kind) else np.zeros(1, np.int32)
         return (
@@ -90,6 +96,7 @@ class Prepared:
             g.faces,
             g.face_normals,
             g.spheres if len(g.spheres) else np.zeros((1, 13)),
+            self.texels,
         )
 
 

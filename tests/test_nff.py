@@ -835,3 +835,78 @@ def test21_speed_is_linear(tmp_path):
     assert t_big < 1.0, t_big
     assert t_big / 40_000 < 3 * t_small / 4_000, (t_small, t_big)
     assert _best(lambda: load_nff(SPD / "balls.nff")) < 0.1
+
+
+# ----------------------------------------------------------------------------- exact cones
+def _cone_scene(cones, camera, width=41, height=41):
+    from raytrace.scene import scene_from_dict
+
+    return scene_from_dict(
+        {
+            "render": {
+                "width": width,
+                "height": height,
+                "spp": 1,
+                "jitter": False,
+                "max_depth": 0,
+                "ambient": 1.0,
+            },  # fmt: skip
+            "camera": camera,
+            "materials": {"m": {"diffuse": 0.5}},
+            "objects": [{"type": "cones", "material": "m", **cones}],
+        },
+        "cones.toml",
+    )
+
+
+def test_cones_are_exact_in_the_tracer():
+    """An untransformed cones object is Embree's exact cone curve: side-on and orthographic,
+    a pixel is covered exactly where its centre lies within the frustum's outline, and the
+    normal AOV is the analytic one (radial, tilted by the slope) at every covered pixel."""
+    from raytrace import geometry
+    from raytrace.renderer import render
+
+    r0, r1, h = 0.8, 0.3, 2.0
+    cam = {"type": "orthographic", "position": [0, 0, 10], "look_at": [0, 0, 0],
+           "view_height": 4.0}  # fmt: skip
+    sc = _cone_scene({"base": [[0, -1, 0]], "apex": [[0, 1, 0]], "base_radius": [r0],
+                      "apex_radius": [r1]}, cam)  # fmt: skip
+    assert geometry.build(sc).kind[0] == geometry.KIND_CONE
+    res = render(sc)
+    n = 41
+    c = (np.arange(n) + 0.5) / n * 4.0 - 2.0  # pixel centres, world units
+    x, y = np.meshgrid(c, -c)  # row 0 is the top
+    radius = r0 + (y + 1.0) / h * (r1 - r0)
+    inside = (np.abs(y) < 1.0) & (np.abs(x) < radius)
+    edge = np.abs(np.abs(x) - radius) < 1e-6
+    covered = res.aovs["alpha"] > 0
+    assert np.array_equal(covered[~edge], inside[~edge])
+    z = np.sqrt(np.maximum(radius**2 - x**2, 0.0))
+    k = (r0 - r1) / h
+    normal = np.stack([x / radius, np.full_like(x, k), z / radius], axis=-1)
+    normal /= np.linalg.norm(normal, axis=-1, keepdims=True)
+    sel = inside & ~edge & (z > 1e-3)
+    assert np.max(np.abs(res.aovs["N"][sel] - normal[sel])) < 1e-4
+
+
+def test_cones_inside_visible_and_tessellated_under_shear():
+    """Negative radii: the camera inside sees the inner wall, its normals pointing at the
+    axis; a non-uniform transform makes the cones triangles (still correct, not exact)."""
+    from raytrace import geometry
+    from raytrace.renderer import render
+
+    cam = {"type": "perspective", "position": [0, 0, 0], "look_at": [1, 0, 0], "fov": 30}
+    sc = _cone_scene({"base": [[0, -5, 0]], "apex": [[0, 5, 0]], "base_radius": [-2.0],
+                      "apex_radius": [-2.0]}, cam, width=9, height=9)  # fmt: skip
+    res = render(sc)
+    assert np.all(res.aovs["alpha"] == 1)
+    centre = res.aovs["N"][4, 4]
+    assert np.allclose(centre, [-1, 0, 0], atol=1e-4)  # facing the eye, towards the axis
+    assert np.all(res.image > 0)  # lit (ambient), not the black back of a one-sided wall
+    d = {"base": [[0, -1, 0]], "apex": [[0, 1, 0]], "base_radius": [0.5], "apex_radius": [0.5],
+         "transform": [{"scale": [1.0, 2.0, 1.0]}]}  # fmt: skip
+    cam2 = {"type": "orthographic", "position": [0, 0, 10], "look_at": [0, 0, 0],
+            "view_height": 6.0}  # fmt: skip
+    g = geometry.build(_cone_scene(d, cam2))
+    assert g.kind[0] == geometry.KIND_MESH
+    assert np.abs(g.vertices[:, 1]).max() == pytest.approx(2.0)

@@ -59,6 +59,13 @@ from numba import njit, types
 # Values of Embree 4's C enums (rtcore_common.h, rtcore_geometry.h, rtcore_scene.h).
 GEOMETRY_TYPE_TRIANGLE = 0
 GEOMETRY_TYPE_SPHERE_POINT = 50
+GEOMETRY_TYPE_CONE_LINEAR_CURVE = 15
+BUFFER_TYPE_FLAGS = 32
+FORMAT_UCHAR = 0x1001
+FORMAT_UINT = 0x5001
+#: RTC_CURVE_FLAG_NEIGHBOR_LEFT | RIGHT: a cone curve segment has no end caps where it
+#: has neighbours, so claiming both makes each segment an open frustum
+CURVE_FLAGS_OPEN = 3
 BUFFER_TYPE_INDEX = 0
 BUFFER_TYPE_VERTEX = 1
 FORMAT_UINT3 = 0x5003
@@ -200,6 +207,24 @@ class EmbreeScene:
             ]
         )
         self._buffer(geom, BUFFER_TYPE_VERTEX, FORMAT_FLOAT4, xyzr)
+        return self._attach(geom)
+
+    def add_cones(self, base: np.ndarray, apex: np.ndarray, r0: np.ndarray, r1: np.ndarray) -> int:
+        """Add exact open cone frusta (no end caps; hit from outside and inside), as
+        Embree's cone linear curves: one two-vertex segment per cone.  base, apex : (n, 3)
+        float; r0, r1 : (n,) radii >= 0 (not both 0).  Returns the geometry ID."""
+        n = len(base)
+        geom = _LIB.rtcNewGeometry(self._device, GEOMETRY_TYPE_CONE_LINEAR_CURVE)
+        xyzr = np.empty((2 * n, 4), np.float32)
+        xyzr[0::2, :3], xyzr[0::2, 3] = base, r0
+        xyzr[1::2, :3], xyzr[1::2, 3] = apex, r1
+        self._buffer(geom, BUFFER_TYPE_VERTEX, FORMAT_FLOAT4, xyzr)
+        self._buffer(geom, BUFFER_TYPE_INDEX, FORMAT_UINT,
+                     (2 * np.arange(n, dtype=np.uint32)).reshape(-1, 1))  # fmt: skip
+        flags = np.full(n, CURVE_FLAGS_OPEN, np.uint8)
+        ptr = _LIB.rtcSetNewGeometryBuffer(geom, BUFFER_TYPE_FLAGS, 0, FORMAT_UCHAR, 1, n)
+        self._check("rtcSetNewGeometryBuffer (curve flags)")
+        ctypes.memmove(ptr, flags.ctypes.data, n)
         return self._attach(geom)
 
     def commit(self):

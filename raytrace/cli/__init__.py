@@ -29,6 +29,7 @@ class _Parser(argparse.ArgumentParser):
 def build_parser() -> argparse.ArgumentParser:
     """The ``raytrace`` argument parser with every command registered."""
     from . import convert, profile, render, validate
+    from . import export as export_cmd
 
     p = _Parser(
         prog="raytrace",
@@ -40,6 +41,7 @@ def build_parser() -> argparse.ArgumentParser:
     profile.add_parser(sub)
     validate.add_parsers(sub)
     convert.add_parser(sub)
+    export_cmd.add_parser(sub)
     return p
 
 

@@ -23,7 +23,7 @@ from ..errors import SceneError
 from . import cones, curved, shapes
 from .limits import COORD_LIMIT, all_within
 
-KIND_MESH, KIND_SPHERE = 0, 1
+KIND_MESH, KIND_SPHERE, KIND_CONE = 0, 1, 2
 _IDENTITY = np.eye(4)
 UV_VERTEX, UV_BARYCENTRIC, UV_SPHERE = 0, 1, 2
 
@@ -53,7 +53,10 @@ class SceneGeometry:
 
     Object ``i`` is Embree geometry ``i``; its primitive ``prim`` (Embree's primID) is row
     ``face0[i] + prim`` of ``faces`` (a mesh) or of ``spheres`` (a sphere object: one
-    ``sphere`` or a ``spheres`` set).
+    ``sphere`` or a ``spheres`` set; a ``cones`` object, whose cones Embree intersects
+    exactly as cone curves).  :meth:`mesh` gives any non-sphere object's triangles (for a
+    cones object its tessellation, made when first asked for: the raster preview and the
+    Mitsuba converters use it, the tracer does not).
     """
 
     kind: np.ndarray  #: (n_obj,) int32: KIND_MESH | KIND_SPHERE
@@ -65,14 +68,43 @@ class SceneGeometry:
     uvs: np.ndarray  #: (nv, 2) float64 (zeros where an object has none)
     faces: np.ndarray  #: (nf, 3) int64 global vertex indices
     face_normals: np.ndarray  #: (nf, 3) float64 unit geometric normals
-    #: (n_sphere, 13) float64: centre xyz, signed radius (negative: the inside is the
-    #: visible side, normals point inward), object-from-world rotation 3x3 (for uv)
+    #: (n_rows, 13) float64 analytic primitives.  Spheres: centre xyz, signed radius
+    #: (negative: the inside is the visible side, normals point inward), object-from-world
+    #: rotation 3x3 (for uv).  Cones: base xyz, apex xyz, |base radius|, |apex radius|,
+    #: side (+1 outside visible, -1 inside), 0 x 4.
     spheres: np.ndarray
     meshes: dict = field(default_factory=dict)  #: object index -> MeshData
+    #: object index -> the scene Object of a cones object whose triangles :meth:`mesh`
+    #: makes on demand
+    lazy: dict = field(default_factory=dict)
+
+    def mesh(self, i: int) -> MeshData:
+        """Object ``i``'s triangles in world space (not for spheres)."""
+        if i not in self.meshes and i in self.lazy:
+            self.meshes[i] = object_mesh(self.lazy.pop(i))
+        return self.meshes[i]
 
     @property
     def n_triangles(self) -> int:
         return len(self.faces)
+
+
+def _position_keys(vertices: np.ndarray) -> tuple[np.ndarray, int]:
+    """((n,) int64 key, number of keys): vertices whose positions agree to 9 decimals share
+    a key.  One lexsort of the three columns (``np.unique(axis=0)`` compares rows as
+    bytes and was 4x slower on a 650k-vertex mesh)."""
+    n = len(vertices)
+    if n == 0:
+        return np.zeros(0, np.int64), 0
+    r = np.round(vertices, 9) + 0.0  # + 0.0: -0.0 and 0.0 are one position
+    order = np.lexsort((r[:, 2], r[:, 1], r[:, 0]))
+    rs = r[order]
+    new = np.empty(n, bool)
+    new[0] = True
+    np.any(rs[1:] != rs[:-1], axis=1, out=new[1:])
+    key = np.empty(n, np.int64)
+    key[order] = np.cumsum(new) - 1
+    return key, int(np.count_nonzero(new))
 
 
 def vertex_normals(vertices: np.ndarray, faces: np.ndarray) -> np.ndarray:
@@ -87,21 +119,25 @@ def vertex_normals(vertices: np.ndarray, faces: np.ndarray) -> np.ndarray:
     unit = 2.0 ** -np.frexp(big)[1] if np.isfinite(big) and big > 0 else 1.0
     p0, p1, p2 = (vertices[faces[:, k]] * unit for k in range(3))
     fn = np.cross(p1 - p0, p2 - p0)
-    length = np.linalg.norm(fn, axis=1, keepdims=True)
-    fn = np.divide(fn, length, out=np.zeros_like(fn), where=length > 0)
-    _, key = np.unique(np.round(vertices, 9), axis=0, return_inverse=True)
-    key = key.ravel()
-    acc = np.zeros((key.max() + 1, 3))
+    length_fn = np.linalg.norm(fn, axis=1, keepdims=True)
+    fn = np.divide(fn, length_fn, out=np.zeros_like(fn), where=length_fn > 0)
+    key, n_keys = _position_keys(vertices)
+    acc = np.zeros((n_keys, 3))
     for k in range(3):
-        np.add.at(acc, key[faces[:, k]], fn)
+        idx = key[faces[:, k]]
+        for c in range(3):
+            acc[:, c] += np.bincount(idx, weights=fn[:, c], minlength=n_keys)
     n = acc[key]
-    length = np.linalg.norm(n, axis=1, keepdims=True)
-    fallback = np.tile([0.0, 0.0, 1.0], (len(vertices), 1))
-    for k in range(3):
-        fallback[faces[:, k]] = np.where(
-            np.linalg.norm(fn, axis=1, keepdims=True) > 0, fn, fallback[faces[:, k]]
-        )
-    return np.where(length > 1e-12, n / np.where(length > 0, length, 1.0), fallback)
+    length = np.sqrt(np.einsum("ij,ij->i", n, n))
+    bad = length <= 1e-12
+    n /= np.where(bad, 1.0, length)[:, None]
+    if bad.any():  # rare: the normal of one of its (non-degenerate) faces, or +z
+        fallback = np.tile([0.0, 0.0, 1.0], (len(vertices), 1))
+        good = length_fn[:, 0] > 0
+        for k in range(3):
+            fallback[faces[good, k]] = fn[good]
+        n[bad] = fallback[bad]
+    return n
 
 
 def _face_normals_at_vertices(vertices: np.ndarray, faces: np.ndarray) -> np.ndarray:
@@ -118,16 +154,11 @@ def _face_normals_at_vertices(vertices: np.ndarray, faces: np.ndarray) -> np.nda
     return out
 
 
-def object_mesh(obj, scene_file: str = "scene") -> MeshData:
-    """Tessellate/load one non-sphere object and carry it to world space."""
+def object_mesh(obj, scene_file: str = "scene", cache: dict | None = None) -> MeshData:
+    """Tessellate/load one non-sphere object and carry it to world space.  ``cache`` (one
+    build's dict) holds the mesh files already read, so that each is read once."""
     if obj.type == "mesh":
-        try:
-            v, f, uv = shapes.load_mesh_file(obj.params["file"])
-        except ValueError as e:
-            raise SceneError(
-                scene_file, f"objects[{obj.index}].file", f"{obj.params['file']}: {e}"
-            ) from None
-        n = None
+        v, f, uv, n = _mesh_file_part(obj, scene_file, cache)
     elif obj.type == "triangles":
         v, f, uv = obj.params["vertices"], obj.params["indices"], None
         n = obj.params.get("normals")
@@ -155,6 +186,31 @@ def object_mesh(obj, scene_file: str = "scene") -> MeshData:
     if np.linalg.det(m[:3, :3]) < 0:
         f = f[:, ::-1].copy()
     return MeshData(vw, f, nw, uv)
+
+
+def _mesh_file_part(obj, scene_file: str, cache):
+    """``(vertices, faces, uvs, normals)`` of a ``mesh`` object: its file's faces (those of
+    its ``file_material`` group, or all), the file's vertex normals where it has them, else
+    (for smooth shading) the whole file's made from its faces, so that face groups share
+    them along their borders; flat shading needs none (one face's normal per vertex)."""
+    try:
+        mf = shapes.read_mesh_file(obj.params["file"], cache)
+        v0, v1, f0, f1 = mf.span(obj.params.get("file_material"))
+    except ValueError as e:
+        raise SceneError(
+            scene_file, f"objects[{obj.index}].file", f"{obj.params['file']}: {e}"
+        ) from None
+    v, f = mf.vertices[v0:v1], mf.faces[f0:f1] - v0
+    uv = mf.uvs[v0:v1] if mf.uvs is not None else None
+    n = mf.normals[v0:v1] if mf.normals is not None else None
+    if n is not None and np.all(np.isfinite(n)):
+        return v, f, uv, n
+    if obj.shading == "flat":
+        return v, f, uv, _face_normals_at_vertices(v, f)  # not used by flat shading; cheap
+    if mf.smooth is None:
+        mf.smooth = vertex_normals(mf.vertices, mf.faces)
+    smooth = mf.smooth[v0:v1]
+    return v, f, uv, smooth if n is None else np.where(np.isfinite(n), n, smooth)
 
 
 #: What can go wrong while an object's geometry is made from validated keys: a builder
@@ -195,6 +251,26 @@ def _check_world(scene_file: str, i: int, what: str, a: np.ndarray) -> None:
         )
 
 
+def _similarity_scale(m: np.ndarray) -> float | None:
+    """The scale of the (4, 4) affine ``m`` when its 3x3 part is a rotation (or mirror)
+    times a uniform scale, else None."""
+    sv = np.linalg.svd(m[:3, :3], compute_uv=False)
+    return float(sv[0]) if np.allclose(sv, sv[0], rtol=1e-9) else None
+
+
+def _cone_rows(obj, scale: float) -> np.ndarray:
+    """(n, 13) analytic rows (see :class:`SceneGeometry`) of a ``cones`` object, world space."""
+    p = obj.params
+    m = obj.transform
+    rows = np.zeros((len(p["base"]), 13))
+    rows[:, 0:3] = tf.apply_points(m, np.asarray(p["base"], np.float64).reshape(-1, 3))
+    rows[:, 3:6] = tf.apply_points(m, np.asarray(p["apex"], np.float64).reshape(-1, 3))
+    r0, r1 = np.asarray(p["base_radius"], float), np.asarray(p["apex_radius"], float)
+    rows[:, 6], rows[:, 7] = np.abs(r0) * scale, np.abs(r1) * scale
+    rows[:, 8] = np.where((r0 < 0) | (r1 < 0), -1.0, 1.0)
+    return rows
+
+
 def _spheres(obj):
     """(centres (n, 3), signed radii (n,), object-from-world rotation (3, 3)) of a
     ``sphere`` (n = 1) or a ``spheres`` set, in world space."""
@@ -224,15 +300,21 @@ def build(scene) -> SceneGeometry:
     sph = []
     vs, ns, uvs, fs = [], [], [], []
     meshes = {}
+    mesh_files: dict = {}  # each mesh file is read once
     nv = nf = ns_rows = 0
+    lazy = {}
     for i, obj in enumerate(scene.objects):
         is_sphere = obj.type in ("sphere", "spheres")
+        # cones are exact (Embree cone curves) under a similarity; tessellated otherwise
+        cone_scale = _similarity_scale(obj.transform) if obj.type == "cones" else None
         try:
             with np.errstate(all="ignore"):  # results are checked below
                 if is_sphere:
                     c, r, rot_t = _spheres(obj)
+                elif cone_scale is not None:
+                    rows = _cone_rows(obj, cone_scale)
                 else:
-                    mesh = object_mesh(obj, scene_file)
+                    mesh = object_mesh(obj, scene_file, mesh_files)
         except SceneError:
             raise
         except BUILD_ERRORS as e:
@@ -253,10 +335,22 @@ def build(scene) -> SceneGeometry:
             nprims[i] = len(rows)
             ns_rows += len(rows)
             continue
-        _check_world(scene_file, i, "a vertex", mesh.vertices)
+        if cone_scale is not None:
+            _check_world(scene_file, i, "a cone's end or radius", rows[:, :8])
+            sph.append(rows)
+            lazy[i] = obj
+            kind[i] = KIND_CONE
+            uvmode[i] = UV_BARYCENTRIC  # (Embree's u along the axis, v = 0)
+            face0[i] = ns_rows
+            nprims[i] = len(rows)
+            ns_rows += len(rows)
+            continue
+        _check_world(scene_file, obj.index, "a vertex", mesh.vertices)  # index: in the file
         if not (np.all(np.isfinite(mesh.normals)) and np.all(np.abs(mesh.normals) <= 1.0 + 1e-6)):
             raise SceneError(
-                scene_file, f"objects[{i}]", "its normals are not finite after its transform"
+                scene_file,
+                f"objects[{obj.index}]",
+                "its normals are not finite after its transform",
             )
         if mesh.uvs is not None and not np.all(np.isfinite(mesh.uvs)):
             mesh.uvs = None  # uv from barycentrics instead
@@ -293,4 +387,5 @@ def build(scene) -> SceneGeometry:
         face_normals=fn,
         spheres=cat(sph, 13, np.float64),
         meshes=meshes,
+        lazy=lazy,
     )

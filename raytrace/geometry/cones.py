@@ -1,5 +1,8 @@
 """Open cone frusta (NFF's ``c`` primitive: cylinders and cones without end caps) as
-triangles with their exact normals, all cones of an object at once.
+triangles with their exact normals, all cones of an object at once.  (The tracer
+intersects a ``cones`` object exactly, as Embree cone curves, when its transform is a
+similarity; these triangles serve the raster preview, the Mitsuba converters and
+non-uniform transforms.)
 
 A frustum runs from ``base`` (radius ``base_radius``) to ``apex`` (radius
 ``apex_radius``); either radius may be 0 (a true cone), not both.  Both radii negative

@@ -19,7 +19,11 @@ reference receives these very triangles, so both renderers see the same surface.
 
 from __future__ import annotations
 
+import hashlib
+import io
+import json
 import logging
+from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
@@ -84,64 +88,446 @@ def cylinder(segments: int = 128):
     return v, f, uv
 
 
-def load_mesh_file(path):
-    """Read OBJ / PLY / STL / GLB through trimesh (imported lazily: it is slow to import).
+class MeshFileError(ValueError):
+    """Why a mesh file cannot be read, in one readable line."""
 
-    Returns ``(vertices, faces, uvs or None)``.  Raises ValueError with a readable
-    one-line reason: an empty or unreadable file, a file that is not of the format its
-    suffix names, a truncated PLY, faces referring to vertices that do not exist,
-    non-finite vertex coordinates, no triangles.
+
+#: Mesh file suffixes read through trimesh (``load_scene`` gives them a quick-look scene).
+MESH_SUFFIXES = (".obj", ".ply", ".stl", ".off", ".glb", ".gltf")
+
+
+@dataclass(eq=False)
+class MeshFile:
+    """One mesh file, read once: the triangles of each of its face groups, concatenated
+    group after group, in the file's own coordinates (glTF nodes' transforms applied).
+
+    A face group is the faces that share one material of the file: an OBJ's ``usemtl``
+    name, a glTF material's name (:func:`gltf_group_names`); ``""`` holds the faces the
+    file gives no material (all faces of PLY, STL and OFF files).  Group ``g`` is
+    ``vertices[v0:v1]`` and ``faces[f0:f1] - v0`` with ``(v0, v1, f0, f1) = spans[g]``.
     """
+
+    path: Path
+    groups: list  #: group names, in file order
+    vertices: np.ndarray  #: (n, 3) float64
+    faces: np.ndarray  #: (m, 3) int64, indices into ``vertices``
+    #: (n, 2) float64 texture coordinates, NaN rows where a group has none; None: none at all
+    uvs: np.ndarray | None
+    #: (n, 3) float64 the file's unit vertex normals, NaN rows where it has none; None: none
+    normals: np.ndarray | None
+    spans: dict  #: group -> (v0, v1, f0, f1)
+    #: vertex normals of the whole file, made from its faces when first needed (by
+    #: :func:`raytrace.geometry.object_mesh`), so groups share them along their borders
+    smooth: np.ndarray | None = None
+
+    def span(self, group: str | None = None) -> tuple[int, int, int, int]:
+        """``(v0, v1, f0, f1)`` of ``group`` (None: the whole file); ValueError when the
+        file has no faces of it."""
+        if group is None:
+            return 0, len(self.vertices), 0, len(self.faces)
+        if group not in self.spans:
+            have = ", ".join(f'"{g}"' for g in self.spans) or "none"
+            what = "without a material" if group == "" else f'of material "{group}"'
+            raise MeshFileError(f"the file holds no triangles {what} (its face groups: {have})")
+        return self.spans[group]
+
+
+#: The last mesh file read, ``((resolved path, sha256 of its bytes), MeshFile)``: the quick
+#: look frames a mesh on its bounds and the build that follows reads it from here, once.
+_LAST: tuple | None = None
+
+
+def read_mesh_file(path, cache: dict | None = None) -> MeshFile:
+    """Read a mesh file (:data:`MESH_SUFFIXES`) through trimesh (imported lazily: it is
+    slow to import) into a :class:`MeshFile`.
+
+    ``cache`` (a dict the caller keeps, e.g. for one build) maps resolved paths to files
+    already read; besides, the last file read is kept and reused while its bytes are the
+    same.  Raises ValueError with a readable one-line reason: an empty or unreadable file,
+    a file that is not of the format its suffix names, a truncated PLY, faces referring to
+    vertices that do not exist, non-finite vertex coordinates, no triangles.
+    """
+    global _LAST
+    path = Path(path)
+    key = str(path.resolve())
+    if cache is not None and key in cache:
+        return cache[key]
+    data = read_mesh_bytes(path)
+    digest = hashlib.sha256(data).hexdigest()
+    if _LAST is not None and _LAST[0] == (key, digest):
+        mesh = _LAST[1]
+    else:
+        _LAST = None  # release the previous file before reading the next
+        mesh = _read(path, data)
+        _LAST = ((key, digest), mesh)
+    if cache is not None:
+        cache[key] = mesh
+    return mesh
+
+
+def load_mesh_file(path):
+    """``(vertices, faces, uvs or None)`` of a whole mesh file (see :func:`read_mesh_file`)."""
+    m = read_mesh_file(path)
+    uv = m.uvs if m.uvs is not None and np.all(np.isfinite(m.uvs)) else None
+    return m.vertices, m.faces, uv
+
+
+def read_mesh_bytes(path) -> bytes:
+    """The bytes of mesh file ``path``; ValueError when it cannot be read, is empty, or
+    cannot be a file of the format its suffix names."""
+    path = Path(path)
+    try:
+        data = path.read_bytes()
+    except OSError as e:
+        raise MeshFileError(f"cannot read the file: {e.strerror or e}") from None
+    if not data.strip():
+        raise MeshFileError("the file is empty")
+    _check_format(path.suffix.lower(), data)
+    return data
+
+
+def _trimesh():
     import trimesh
 
     log = logging.getLogger("trimesh")
     if not log.handlers:  # trimesh's warnings must not reach stderr
         log.addHandler(logging.NullHandler())
-    path = Path(path)
-    try:
-        data = path.read_bytes()
-    except OSError as e:
-        raise ValueError(f"cannot read the file: {e.strerror or e}") from None
-    if not data.strip():
-        raise ValueError("the file is empty")
+    return trimesh
+
+
+def _read(path: Path, data: bytes) -> MeshFile:
+    trimesh = _trimesh()
     suffix = path.suffix.lower()
-    _check_format(suffix, data)
     try:
-        mesh = trimesh.load(str(path), force="mesh", process=False)
+        if suffix == ".obj":
+            parts = _obj_parts(trimesh, data)
+        elif suffix in (".glb", ".gltf"):
+            parts = _gltf_parts(trimesh, path, data)
+        else:
+            loaded = trimesh.load(str(path), process=False)  # force="mesh" drops normals
+            if isinstance(loaded, trimesh.Scene):
+                parts = _scene_parts(trimesh, loaded, lambda mesh: "")
+            else:
+                parts = [("", loaded)]
     except IndexError as e:
-        raise ValueError(f"a face refers to a vertex that does not exist ({_line(e)})") from None
+        raise MeshFileError(f"a face refers to a vertex that does not exist ({_line(e)})") from None
+    except MeshFileError:
+        raise
     except Exception as e:  # trimesh raises many types for unreadable files
-        raise ValueError(f"cannot read mesh: {_line(e)}") from None
+        raise MeshFileError(f"cannot read mesh: {_line(e)}") from None
+    groups, vs, fs, uvs, ns, spans = [], [], [], [], [], {}
+    nv = nf = 0
+    has_uv = has_n = False
+    by_group: dict = {}
+    for group, mesh in parts:
+        by_group.setdefault(group, []).append(mesh)
+    for group, meshes in by_group.items():
+        v0, f0 = nv, nf
+        for mesh in meshes:
+            got = _checked_part(trimesh, mesh, data if suffix == ".ply" else None)
+            if got is None:
+                continue
+            v, f, uv, n = got
+            vs.append(v)
+            fs.append(f + nv)
+            uvs.append(uv if uv is not None else np.full((len(v), 2), np.nan))
+            ns.append(n if n is not None else np.full((len(v), 3), np.nan))
+            has_uv |= uv is not None
+            has_n |= n is not None
+            nv += len(v)
+            nf += len(f)
+        if nf > f0:
+            groups.append(group)
+            spans[group] = (v0, nv, f0, nf)
+    if nf == 0:
+        raise MeshFileError("the file holds no triangles")
+    return MeshFile(
+        path=path,
+        groups=groups,
+        vertices=np.concatenate(vs),
+        faces=np.concatenate(fs),
+        uvs=np.concatenate(uvs) if has_uv else None,
+        normals=np.concatenate(ns) if has_n else None,
+        spans=spans,
+    )
+
+
+def _checked_part(trimesh, mesh, ply_data):
+    """``(vertices, faces, uvs or None, unit normals or None)`` of one trimesh part, after
+    trimesh's processing (duplicate vertices merged); None for a part without triangles."""
     if not isinstance(mesh, trimesh.Trimesh):
-        raise ValueError("the file holds no triangles")
+        return None  # points or lines
     v = np.asarray(mesh.vertices, dtype=float)
-    f = np.asarray(mesh.faces, dtype=np.int64)
-    if suffix == ".ply":
-        _check_ply_counts(data, len(v), len(f))
+    f = np.asarray(mesh.faces, dtype=np.int64).reshape(-1, 3)
+    if ply_data is not None:
+        _check_ply_counts(ply_data, len(v), len(f))
     if len(f) == 0:
-        raise ValueError("the file holds no triangles")
+        return None
     if f.min() < 0 or f.max() >= len(v):
         j = int(np.argmax((f < 0).any(axis=1) | (f >= len(v)).any(axis=1)))
-        raise ValueError(
+        raise MeshFileError(
             f"face {j} refers to vertex {f[j].tolist()}, but the file has {len(v)} vertices"
         )
     if not np.all(np.isfinite(v)):
         j = int(np.argmax(~np.isfinite(v).all(axis=1)))
-        raise ValueError(f"non-finite vertex coordinates: vertex {j} is {v[j].tolist()}")
+        raise MeshFileError(f"non-finite vertex coordinates: vertex {j} is {v[j].tolist()}")
     try:
-        mesh.process()  # merge duplicate vertices, drop degenerate faces (trimesh's default)
+        mesh.process()  # merge duplicate vertices (trimesh's default)
     except Exception as e:
-        raise ValueError(f"cannot read mesh: {_line(e)}") from None
+        raise MeshFileError(f"cannot read mesh: {_line(e)}") from None
     v = np.asarray(mesh.vertices, dtype=float)
-    f = np.asarray(mesh.faces, dtype=np.int64)
+    f = np.asarray(mesh.faces, dtype=np.int64).reshape(-1, 3)
     if len(f) == 0:
-        raise ValueError("the file holds no triangles (all of them are degenerate)")
+        return None
     uv = getattr(mesh.visual, "uv", None)
-    if uv is not None and len(uv) == len(v):
-        uv = np.asarray(uv, dtype=float)
-    else:
-        uv = None
-    return v, f, uv
+    uv = np.asarray(uv, dtype=float) if uv is not None and len(uv) == len(v) else None
+    n = None
+    if "vertex_normals" in mesh._cache:  # the file's own (trimesh computes them otherwise)
+        n = np.array(mesh.vertex_normals, dtype=float)
+        if n.shape != v.shape:
+            n = None
+        else:
+            with np.errstate(all="ignore"):
+                length = np.linalg.norm(n, axis=1, keepdims=True)
+                n = n / length
+            n[~np.all(np.isfinite(n), axis=1)] = np.nan  # zero or broken: made from faces
+    return v, f, uv, n
+
+
+# ------------------------------------------------------------------------- OBJ
+#: Marks each face group of an OBJ for trimesh: an ``o`` statement of this name (+ number).
+_GROUP_MARK = b"raytrace_face_group_"
+
+
+@dataclass
+class ObjStatements:
+    """What an OBJ says about materials, from a light scan of its text (not its numbers)."""
+
+    #: (line, the text after ``mtllib``) of each ``mtllib`` statement
+    mtllibs: list
+    #: material names of the face groups in order of first appearance, each with at least
+    #: one face line; ``""`` first when faces come before any ``usemtl``
+    groups: list
+    #: name -> line of its first ``usemtl``
+    usemtl_lines: dict
+    #: (byte offset of the line, its end, keyword, name) of every ``usemtl``/``mtllib``/``o``
+    statements: list = field(default_factory=list, repr=False)
+
+
+def scan_obj(data: bytes) -> ObjStatements:
+    """Find the ``usemtl``, ``mtllib`` and ``o`` statements of OBJ text (``bytes.find``,
+    not a parse of every line: a million-face file is scanned in tens of milliseconds)."""
+    found = []
+    for word in (b"usemtl", b"mtllib", b"o"):
+        pos = data.find(word)
+        while pos >= 0:
+            line0 = data.rfind(b"\n", 0, pos) + 1
+            after = data[pos + len(word) : pos + len(word) + 1]
+            if not data[line0:pos].strip() and after in (b" ", b"\t", b"\r", b"\n", b""):
+                end = data.find(b"\n", pos)
+                end = len(data) if end < 0 else end
+                name = data[pos + len(word) : end].strip().decode("utf-8", "replace")
+                found.append((line0, end, word.decode(), name))
+            pos = data.find(word if word != b"o" else b"\no", pos + 1)
+            if word == b"o" and pos >= 0:
+                pos += 1
+    found.sort()
+    mtllibs, groups, usemtl_lines = [], [], {}
+    line, last = 1, 0
+    current, seg = "", 0
+    for start, _end, word, name in found:
+        line += data.count(b"\n", last, start)
+        last = start
+        if word == "mtllib":
+            mtllibs.append((line, name))
+        elif word == "usemtl":
+            if current not in groups and _has_faces(data, seg, start):
+                groups.append(current)
+            usemtl_lines.setdefault(name, line)
+            current, seg = name, start
+    if current not in groups and _has_faces(data, seg, len(data)):
+        groups.append(current)
+    if "" in groups:
+        groups.remove("")
+        groups.insert(0, "")
+    return ObjStatements(mtllibs, groups, usemtl_lines, found)
+
+
+def _has_faces(data: bytes, start: int, end: int) -> bool:
+    """Whether a face line (``f`` at the start of a line, as trimesh reads them) lies in
+    ``data[start:end]``."""
+    if start == 0 and data[:2] in (b"f ", b"f\t"):
+        return True
+    return data.find(b"\nf ", start, end) >= 0 or data.find(b"\nf\t", start, end) >= 0
+
+
+def _obj_parts(trimesh, data: bytes) -> list:
+    """``(group, trimesh.Trimesh)`` of each face group of an OBJ.  trimesh reads the
+    geometry; to learn which faces each ``usemtl`` covers, each ``usemtl`` line is
+    replaced by an ``o`` statement naming its group and the file's own ``o`` and
+    ``mtllib`` lines are commented out, so that trimesh (``split_objects``) returns one
+    mesh per group (it keeps only one ``mtllib`` and names groups only when it could read
+    their materials, so its own grouping cannot be relied on)."""
+    scan = scan_obj(data)
+    names = list(dict.fromkeys(["", *(n for _, _, w, n in scan.statements if w == "usemtl")]))
+    number = {n: k for k, n in enumerate(names)}
+    out = [b"o " + _GROUP_MARK + b"0\n"]
+    last = 0
+    for start, end, word, name in scan.statements:
+        out.append(data[last:start])
+        if word == "usemtl":
+            out.append(b"o " + _GROUP_MARK + str(number[name]).encode())
+        else:
+            out.append(b"#" + data[start:end])
+        last = end
+    out.append(data[last:])
+    scene = trimesh.load(
+        io.BytesIO(b"".join(out)),
+        file_type="obj",
+        force="scene",
+        process=False,
+        split_objects=True,
+        group_material=False,
+        skip_materials=True,
+    )
+    parts = []
+    mark = _GROUP_MARK.decode()
+    for gname, mesh in scene.geometry.items():
+        if not isinstance(mesh, trimesh.Trimesh):
+            continue  # points or lines
+        if not gname.startswith(mark) or not gname[len(mark) :].isdigit():
+            raise MeshFileError(f"cannot tell which material the faces of {gname!r} have")
+        parts.append((names[int(gname[len(mark) :])], mesh))
+    order = {n: k for k, n in enumerate(scan.groups)}
+    parts.sort(key=lambda p: order.get(p[0], len(order)))
+    return parts
+
+
+def _scene_parts(trimesh, scene, group_of) -> list:
+    """``(group_of(mesh), trimesh.Trimesh)`` of every instance of a trimesh Scene's meshes
+    in the scene's coordinates: node transforms applied (points by the matrix, normals by
+    its inverse transpose, the winding reversed by a mirror)."""
+    parts = []
+    for node in scene.graph.nodes_geometry:
+        m, gname = scene.graph[node]
+        mesh = scene.geometry[gname]
+        if not isinstance(mesh, trimesh.Trimesh):
+            continue
+        group = group_of(mesh)
+        m = np.asarray(m, float)
+        if not np.array_equal(m, np.eye(4)):
+            normals = mesh.vertex_normals if "vertex_normals" in mesh._cache else None
+            v = np.asarray(mesh.vertices, float) @ m[:3, :3].T + m[:3, 3]
+            f = np.asarray(mesh.faces)
+            if np.linalg.det(m[:3, :3]) < 0:
+                f = f[:, ::-1]
+            uv = getattr(mesh.visual, "uv", None)
+            kwargs = {}
+            if normals is not None:
+                with np.errstate(all="ignore"):
+                    kwargs["vertex_normals"] = normals @ np.linalg.inv(m[:3, :3])
+            mesh = trimesh.Trimesh(v, f, process=False, **kwargs)
+            if uv is not None and len(uv) == len(v):
+                mesh.visual = trimesh.visual.TextureVisuals(uv=uv)
+        parts.append((group, mesh))
+    return parts
+
+
+# ------------------------------------------------------------------------- glTF
+def gltf_header(path, data: bytes) -> dict:
+    """The JSON of a glTF (``.gltf``) or its first chunk (``.glb``); ValueError if malformed."""
+    if Path(path).suffix.lower() == ".glb":
+        if len(data) < 20 or data[16:20] != b"JSON":
+            raise MeshFileError("not a GLB file: its first chunk is not JSON")
+        n = int.from_bytes(data[12:16], "little")
+        data = data[20 : 20 + n]
+    try:
+        header = json.loads(data.decode("utf-8"))
+    except (UnicodeDecodeError, ValueError) as e:
+        raise MeshFileError(f"not a glTF file: its JSON does not parse ({_line(e)})") from None
+    if not isinstance(header, dict):
+        raise MeshFileError("not a glTF file: its JSON is not an object")
+    return header
+
+
+def _gltf_list(header: dict, key: str) -> list:
+    v = header.get(key) or []
+    if not isinstance(v, list):
+        raise MeshFileError(f'not a glTF file: its "{key}" is not a list')
+    return v
+
+
+def _primitives(header: dict):
+    """The glTF's mesh primitives (dicts), mesh by mesh."""
+    for mesh in _gltf_list(header, "meshes"):
+        prims = mesh.get("primitives") if isinstance(mesh, dict) else None
+        if not isinstance(prims, list) or not all(isinstance(p, dict) for p in prims):
+            raise MeshFileError('not a glTF file: a mesh without a list of "primitives"')
+        yield from prims
+
+
+def gltf_group_names(header: dict) -> list:
+    """The face group name of each of the glTF's materials (by index): its ``name``, or
+    ``materialK`` without one; a name already taken gets ``#K``."""
+    names, seen = [], set()
+    for k, m in enumerate(_gltf_list(header, "materials")):
+        name = m.get("name") if isinstance(m, dict) else None
+        name = name if isinstance(name, str) and name else f"material{k}"
+        if name in seen:
+            name = f"{name}#{k}"
+        seen.add(name)
+        names.append(name)
+    return names
+
+
+def gltf_groups(header: dict) -> list:
+    """Face groups of a glTF in order of first appearance among its triangle primitives
+    (``""``: primitives without a material)."""
+    names = gltf_group_names(header)
+    out: dict = {}
+    for p in _primitives(header):
+        if p.get("mode", 4) not in (4, 5):
+            continue
+        k = p.get("material")
+        out[names[k] if isinstance(k, int) and 0 <= k < len(names) else ""] = None
+    return list(out)
+
+
+def _gltf_parts(trimesh, path: Path, data: bytes) -> list:
+    """``(group, trimesh.Trimesh)`` of every instance of a glTF's meshes, in the glTF's
+    scene coordinates (node transforms applied: points by the matrix, normals by its
+    inverse transpose, the winding reversed by a mirror)."""
+    header = gltf_header(path, data)
+    scene = trimesh.load(str(path), force="scene", process=False)
+    # trimesh gives every primitive of material k the same material object; match them to
+    # the indices in order of first appearance
+    names = gltf_group_names(header)
+    order = []
+    for p in _primitives(header):
+        k = p.get("material")
+        if p.get("mode", 4) in (4, 5) and isinstance(k, int) and 0 <= k < len(names):
+            if k not in order:
+                order.append(k)
+    objects = []
+    for mesh in scene.geometry.values():
+        mat = getattr(getattr(mesh, "visual", None), "material", None)
+        if mat is not None and not any(mat is o for o in objects):
+            objects.append(mat)
+    if len(objects) != len(order):
+        raise MeshFileError(
+            f"cannot tell which of its {len(names)} materials each primitive has (trimesh "
+            f"read {len(objects)} of the {len(order)} its triangles use)"
+        )
+
+    def group_of(mesh) -> str:
+        mat = getattr(getattr(mesh, "visual", None), "material", None)
+        k = next((j for j, o in enumerate(objects) if o is mat), None)
+        return names[order[k]] if k is not None else ""
+
+    parts = _scene_parts(trimesh, scene, group_of)
+    rank = {g: k for k, g in enumerate(gltf_groups(header))}
+    parts.sort(key=lambda p: rank.get(p[0], len(rank)))
+    return parts
 
 
 def _line(e: BaseException) -> str:
@@ -164,7 +550,7 @@ def _check_format(suffix: str, data: bytes) -> None:
     if suffix in (".obj", ".off", ".gltf") and not _is_text(data):
         name = suffix[1:].upper()
         article = "an" if name[0] in "AEIOU" else "a"
-        raise ValueError(
+        raise MeshFileError(
             f"not {article} {name} file: it holds binary data, and {name} is UTF-8 text"
         )
     if suffix == ".stl":
@@ -173,21 +559,21 @@ def _check_format(suffix: str, data: bytes) -> None:
         ascii_ = data.lstrip()[:5].lower() == b"solid" and _is_text(data)
         if not (binary or ascii_):
             said = f"; its header says {n} triangles" if n is not None else ""
-            raise ValueError(
+            raise MeshFileError(
                 'not an STL file: neither ASCII (text starting with "solid") nor binary '
                 f"(84 + 50 n bytes for n triangles; it has {len(data)} bytes{said})"
             )
     if suffix == ".ply" and not (data.startswith(b"ply\n") or data.startswith(b"ply\r\n")):
-        raise ValueError('not a PLY file: it does not start with the line "ply"')
+        raise MeshFileError('not a PLY file: it does not start with the line "ply"')
     if suffix == ".glb" and not data.startswith(b"glTF"):
-        raise ValueError('not a GLB file: it does not start with "glTF"')
+        raise MeshFileError('not a GLB file: it does not start with "glTF"')
 
 
 def _check_ply_counts(data: bytes, n_vertices: int, n_faces: int) -> None:
     """ValueError when the PLY header declares other vertex/face counts than were read."""
     end = data.find(b"end_header")
     if end < 0:
-        raise ValueError('not a PLY file: its header has no "end_header" line')
+        raise MeshFileError('not a PLY file: its header has no "end_header" line')
     declared = {}
     for line in data[:end].decode("ascii", "replace").splitlines():
         words = line.split()
@@ -196,7 +582,7 @@ def _check_ply_counts(data: bytes, n_vertices: int, n_faces: int) -> None:
     want_v, want_f = declared.get("vertex", n_vertices), declared.get("face", 0)
     # polygons are split into triangles, so there may be more faces than declared
     if want_v != n_vertices or n_faces < want_f:
-        raise ValueError(
+        raise MeshFileError(
             f"truncated or malformed PLY: its header declares {want_v} vertices and "
             f"{want_f} faces, the file holds {n_vertices} vertices and {n_faces} triangles"
         )

@@ -91,10 +91,10 @@ from ..shading.layout import (
     M_KD,
     M_KS,
     M_N,
-    MF_CHECKER,
     MF_CLASSIC,
     MF_DIELECTRIC,
     MF_KA_IS_KD,
+    MF_TEXTURE,
     MF_TWOSIDED,
     OF_CULL,
     OF_GOURAUD,
@@ -105,7 +105,7 @@ from ..shading.layout import (
     pack_objects,
 )
 from ..shading.lights import direct_light
-from ..shading.texture import checker, surface_uv
+from ..shading.texture import surface_uv, texture_kd
 from .painter import painter_order
 from .screen import (
     CAMV_WORDS,
@@ -170,12 +170,21 @@ class RasterGeometry:
         n_obj = len(scene.objects)
         face_obj = np.full(len(g.faces), -1, np.int64)
         for i, md in g.meshes.items():
-            face_obj[g.face0[i] : g.face0[i] + len(md.faces)] = i
+            if g.kind[i] == geo_mod.KIND_MESH:  # (cones' triangles are not in g.faces)
+                face_obj[g.face0[i] : g.face0[i] + len(md.faces)] = i
         fo.append(face_obj)
         fsph = [np.full(len(g.faces), -1, np.int64)]
         nv = len(g.vertices)
         for i in range(n_obj):
-            if g.kind[i] == geo_mod.KIND_SPHERE:
+            if g.kind[i] == geo_mod.KIND_CONE:  # exact in the tracer: its tessellation here
+                md = g.mesh(i)
+                vs.append(md.vertices)
+                ns.append(md.normals)
+                fs.append(md.faces + nv)
+                fo.append(np.full(len(md.faces), i, np.int64))
+                fsph.append(np.full(len(md.faces), -1, np.int64))
+                nv += len(md.vertices)
+            elif g.kind[i] == geo_mod.KIND_SPHERE:
                 r0, k = int(g.face0[i]), int(g.nprims[i])
                 segs = SPHERE_SEGMENTS if k == 1 else SET_SPHERE_SEGMENTS
                 v1, f1, n1 = uv_sphere((0.0, 0.0, 0.0), 1.0, *segs)
@@ -261,8 +270,9 @@ def _gouraud_corners(faces, face_obj, oflags, omat, mats, verts, vnormals, fnorm
 @njit(cache=True, inline="always", error_model="numpy")
 def _shade(film, objid, j, i, t, s1, s2, tri, src, faces, verts, vnormals, fnormals,
            face_obj, oflags, omat, sph, face_sph, mats, lights, amb, gcorner, face0, uvmode, uvs,
-           spheres, camv):  # fmt: skip
-    """Shade pixel (i, j) seen on raster triangle t at screen-space weights (s0, s1, s2)."""
+           spheres, camv, texels):  # fmt: skip
+    """Shade pixel (i, j) seen on raster triangle t at screen-space weights (s0, s1, s2);
+    ``texels`` those of :func:`raytrace.shading.layout.pack_materials`."""
     s0 = 1.0 - s1 - s2
     a0, a1, a2 = s0 * tri[t, 0, V_W], s1 * tri[t, 1, V_W], s2 * tri[t, 2, V_W]
     inv = 1.0 / (a0 + a1 + a2)
@@ -327,11 +337,11 @@ def _shade(film, objid, j, i, t, s1, s2, tri, src, faces, verts, vnormals, fnorm
     if dx * gx + dy * gy + dz * gz > 0.0:
         gx, gy, gz = -gx, -gy, -gz
     film[j, i, F_N], film[j, i, F_N + 1], film[j, i, F_N + 2] = nx, ny, nz
-    if mflags & MF_CHECKER:
+    if mflags & MF_TEXTURE:
         prim = face_sph[src] - face0[o] if fl & OF_SPHERE else src - face0[o]
         uu, vv = surface_uv(o, prim, b1, b2, nx, ny, nz, face0, uvmode, uvs, faces,
                             spheres)  # fmt: skip
-        kdr, kdg, kdb = checker(mats, m, uu, vv)
+        kdr, kdg, kdb = texture_kd(mats, texels, m, mflags, uu, vv)
     else:
         kdr, kdg, kdb = mats[m, M_KD], mats[m, M_KD + 1], mats[m, M_KD + 2]
     film[j, i, F_ALBEDO], film[j, i, F_ALBEDO + 1], film[j, i, F_ALBEDO + 2] = kdr, kdg, kdb
@@ -375,7 +385,7 @@ def _edge_x(xa, ya, xb, yb, yc):
 @njit(cache=True, parallel=True, error_model="numpy")
 def _scan_convert(tri, tri_src, width, height, use_depth, faces, verts, vnormals, fnormals,
                   face_obj, oflags, omat, sph, face_sph, mats, lights, amb, gcorner, face0, uvmode,
-                  uvs, spheres, camv, film, zbuf, objid):  # fmt: skip
+                  uvs, spheres, camv, film, zbuf, objid, texels):  # fmt: skip
     """Scan-convert raster triangles ``tri`` (n, 3, VERTEX_WORDS) in order into ``film``.
 
     use_depth: z-buffer test ``z > zbuf``; otherwise paint over (painter's).  Threads own
@@ -450,7 +460,8 @@ def _scan_convert(tri, tri_src, width, height, use_depth, faces, verts, vnormals
                         _shade(film, objid, j, i, t, s1, s2, tri, tri_src[t], faces, verts,
                                vnormals, fnormals, face_obj, oflags, omat, sph, face_sph, mats,
                                lights, amb,
-                               gcorner, face0, uvmode, uvs, spheres, camv)  # fmt: skip
+                               gcorner, face0, uvmode, uvs, spheres, camv,
+                               texels)  # fmt: skip
                     z += dzdx  # along the scan line: z' = z - A / C
                     s1 += ds1x
                     s2 += ds2x
@@ -590,7 +601,7 @@ def render_raster(
     check_memory(film_bytes(H, Wd) + H * Wd * 16, f"{scene.path}: {Wd}x{H}")
     geometry = geo_mod.build(scene)
     rg = RasterGeometry(scene, geometry)
-    mats, mat_index = pack_materials(scene.materials)
+    mats, mat_index, texels = pack_materials(scene.materials)
     is_sphere = geometry.kind == geo_mod.KIND_SPHERE
     omat, oflags = pack_objects(scene.objects, mat_index, is_sphere)
     sph = geometry.spheres[:, :4] if len(geometry.spheres) else np.zeros((1, 4))
@@ -630,7 +641,7 @@ def render_raster(
     _scan_convert(tri, src, Wd, H, visibility == "zbuffer", faces, verts, vn, fn, fobj, oflags,
                   omat, sph, rg.face_sphere if len(rg.face_sphere) else np.zeros(1, np.int64), mats,
                   lights, amb, gcorner, face0, uvmode, uvs, spheres, camv, film,
-                  zbuf, objid)  # fmt: skip
+                  zbuf, objid, texels)  # fmt: skip
     t3 = time.perf_counter()
     if progress is not None:
         progress(H, H)

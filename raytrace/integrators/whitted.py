@@ -51,7 +51,7 @@ from .. import config
 from ..accel.embree import INVALID_GEOMETRY_ID, intersect, occluded, ray_buffer
 from ..camera import camera_ray
 from ..film import F_A, F_ALBEDO, F_DEPTH, F_N, F_RAYS, F_RGB, F_Z
-from ..geometry import KIND_SPHERE
+from ..geometry import KIND_CONE, KIND_MESH, KIND_SPHERE
 from ..shading.brdf import fresnel, refract
 from ..shading.layout import (
     M_FLAGS,
@@ -63,18 +63,18 @@ from ..shading.layout import (
     M_KS,
     M_KT,
     M_N,
-    MF_CHECKER,
     MF_CLASSIC,
     MF_DIELECTRIC,
     MF_FRESNEL,
     MF_KA_IS_KD,
+    MF_TEXTURE,
     MF_TWOSIDED,
     OF_CULL,
     OF_GOURAUD,
     OF_PHONG,
 )
 from ..shading.lights import direct_light, ray_offset, visible
-from ..shading.texture import checker, surface_uv
+from ..shading.texture import surface_uv, texture_kd
 
 # per-row counters: (height, N_COUNTERS) int64
 K_CAMERA, K_SHADOW, K_REFLECT, K_REFRACT, K_PRUNED = 0, 1, 2, 3, 4
@@ -154,6 +154,28 @@ def _face(face0, faces, g, prim):
 
 
 @njit(cache=True, inline="always", error_model="numpy")
+def _cone_normal(spheres, si, px, py, pz):
+    """Unit normal of cone row ``si`` (base, apex, |r0|, |r1|, side: see
+    :class:`raytrace.geometry.SceneGeometry`) at its surface point p: the radial direction
+    ``rhat`` tilted by the slope, ``rhat + (r0 - r1) / L * axis_hat`` (perpendicular to the
+    generator ``axis + (r1 - r0) rhat``), times the side (-1: only the inside visible)."""
+    bx, by, bz = spheres[si, 0], spheres[si, 1], spheres[si, 2]
+    ax, ay, az = spheres[si, 3] - bx, spheres[si, 4] - by, spheres[si, 5] - bz
+    inv_l2 = 1.0 / (ax * ax + ay * ay + az * az)
+    qx, qy, qz = px - bx, py - by, pz - bz
+    s = (qx * ax + qy * ay + qz * az) * inv_l2
+    rx, ry, rz = qx - s * ax, qy - s * ay, qz - s * az
+    rl = math.sqrt(rx * rx + ry * ry + rz * rz)
+    if rl < 1e-300:  # on the axis (a cone's tip): any radial direction
+        rx, ry, rz = (ay, -ax, 0.0) if abs(az) < abs(ax) + abs(ay) else (0.0, az, -ay)
+        rl = math.sqrt(rx * rx + ry * ry + rz * rz)
+    k = (spheres[si, 6] - spheres[si, 7]) * math.sqrt(inv_l2) * math.sqrt(inv_l2)
+    nx, ny, nz = rx / rl + k * ax, ry / rl + k * ay, rz / rl + k * az
+    inv = spheres[si, 8] / math.sqrt(nx * nx + ny * ny + nz * nz)
+    return nx * inv, ny * inv, nz * inv
+
+
+@njit(cache=True, inline="always", error_model="numpy")
 def _surface(g, prim, bu, bv, ox, oy, oz, dx, dy, dz, t, kind, face0, oflags, verts, vnormals,
              faces, fnormals, spheres):  # fmt: skip
     """Hit point, unit geometric normal and unit shading normal of a hit."""
@@ -166,6 +188,10 @@ def _surface(g, prim, bu, bv, ox, oy, oz, dx, dy, dz, t, kind, face0, oflags, ve
         px, py, pz = ox + t * dx, oy + t * dy, oz + t * dz
         inv = 1.0 / r
         nx, ny, nz = (px - cx) * inv, (py - cy) * inv, (pz - cz) * inv
+        return px, py, pz, nx, ny, nz, nx, ny, nz
+    if kind[g] == KIND_CONE:  # exact (Embree cone curve): the analytic normal
+        px, py, pz = ox + t * dx, oy + t * dy, oz + t * dz
+        nx, ny, nz = _cone_normal(spheres, _face_row(face0, g, prim), px, py, pz)
         return px, py, pz, nx, ny, nz, nx, ny, nz
     fi, i0, i1, i2 = _face(face0, faces, g, prim)
     w0 = 1.0 - bu - bv
@@ -204,6 +230,9 @@ def _closest(scene, f, u, ox, oy, oz, dx, dy, dz, tfar, has_cull, kind, face0, o
                 ndx = (ox + t * dx - spheres[si, 0]) * r
                 ndy = (oy + t * dy - spheres[si, 1]) * r
                 ndz = (oz + t * dz - spheres[si, 2]) * r
+            elif kind[g] == KIND_CONE:
+                ndx, ndy, ndz = _cone_normal(spheres, _face_row(face0, g, prim), ox + t * dx,
+                                             oy + t * dy, oz + t * dz)  # fmt: skip
             else:
                 fi = _face_row(face0, g, prim)
                 ndx, ndy, ndz = fnormals[fi, 0], fnormals[fi, 1], fnormals[fi, 2]
@@ -323,9 +352,9 @@ def _gouraud_direct(lights, variant, shadow, verts, vnormals, faces, fi, bu, bv,
 
 
 @njit(cache=True, inline="always", error_model="numpy")
-def _trace_sample(scene, f, u, prays, phits, k, max_depth, env, variant, kind, face0, uvmode,
-                  omat, oflags, verts, vnormals, uvs, faces, fnormals, spheres, mats, lights,
-                  stack, istack, counts, row, aov, rec, rec_idx, dcounts):  # fmt: skip
+def _trace_sample(scene, f, u, prays, phits, k, max_depth, env, variant, kind, face0, tex, omat,
+                  oflags, verts, vnormals, faces, fnormals, spheres, mats, lights, stack, istack,
+                  counts, row, aov, rec, rec_idx, dcounts):  # fmt: skip
     """Radiance along camera ray ``prays[k]`` (origin xyz, direction xyz), whose closest
     hit ``phits[k]`` (t, u, v, geomID, primID as float64) the caller has already traced
     (camera rays go to Embree as one batch per row; the ray is counted and recorded
@@ -335,7 +364,10 @@ def _trace_sample(scene, f, u, prays, phits, k, max_depth, env, variant, kind, f
     The geometry arrays are separate arguments, not a tuple: unpacking a tuple of arrays
     here costs an atomic reference-count increment and decrement per array per sample,
     which profiling showed was a third of the render time.  (Keep the argument count at
-    30 or below: CPython passes longer calls as *args, which numba cannot inline.)
+    30 or below: CPython passes longer calls as *args, which numba cannot inline.)  ``tex``
+    is the tuple (uvmode, uvs, texels) that only textured hits read (the texels of
+    :func:`raytrace.shading.layout.pack_materials`); the caller is compiled without
+    reference counting, so the tuple costs nothing per sample.
 
     stack : (max_depth + 3, 9) float64 scratch (origin, direction, throughput);
     istack : (max_depth + 3, 2) int64 scratch (depth, kind: 0 camera, 1 reflection,
@@ -401,9 +433,10 @@ def _trace_sample(scene, f, u, prays, phits, k, max_depth, env, variant, kind, f
         m = np.uint64(omat[g])
         mflags = int(mats[m, M_FLAGS])
         dielectric = (mflags & MF_DIELECTRIC) != 0
-        if mflags & MF_CHECKER:
+        if mflags & MF_TEXTURE:
+            uvmode, uvs, texels = tex
             uu, vv = surface_uv(g, prim, bu, bv, nx, ny, nz, face0, uvmode, uvs, faces, spheres)
-            kdr, kdg, kdb = checker(mats, m, uu, vv)
+            kdr, kdg, kdb = texture_kd(mats, texels, m, mflags, uu, vv)
         else:
             kdr, kdg, kdb = mats[m, M_KD], mats[m, M_KD + 1], mats[m, M_KD + 2]
         # Orient: geometric normal towards the incoming side, for ray offsets.
@@ -445,7 +478,7 @@ def _trace_sample(scene, f, u, prays, phits, k, max_depth, env, variant, kind, f
             (variant & V_GOURAUD)
             and (has_diffuse or has_spec)
             and (oflags[g] & OF_GOURAUD)
-            and kind[g] != KIND_SPHERE
+            and kind[g] == KIND_MESH
         ):
             # Gouraud: the model at the three vertices, interpolated by the barycentrics
             shadow = (scene, f, u, kind, face0, oflags, fnormals, spheres, counts, row, depth,
@@ -559,7 +592,8 @@ def _render_row(scene, j, width, height, nx_s, ny_s, seed, jitter, max_depth, ca
     recording, profiling, has_cull = _variant_flags(variant)
     spp = nx_s * ny_s
     inv_spp = 1.0 / spp
-    kind, face0, uvmode, omat, oflags, verts, vnormals, uvs, faces, fnormals, spheres = geo
+    kind, face0, uvmode, omat, oflags, verts, vnormals, uvs, faces, fnormals, spheres, texels = geo
+    tex = (uvmode, uvs, texels)
     # ---------------------------------------------------------- camera rays, one batch
     # Generating and tracing the row's camera rays in a tight loop, before any shading,
     # runs Embree much faster than interleaving it with the ray tree (measured: the
@@ -602,9 +636,9 @@ def _render_row(scene, j, width, height, nx_s, ny_s, seed, jitter, max_depth, ca
         for s in range(spp):
             k = i * spp + s
             r, g, b, dpt, nr = _trace_sample(scene, f, u, prays, phits, k, max_depth, env,
-                                             variant, kind, face0, uvmode, omat, oflags, verts,
-                                             vnormals, uvs, faces, fnormals, spheres, mats,
-                                             lights, stack, istack, rowc, j, aov, rec, rec_idx,
+                                             variant, kind, face0, tex, omat, oflags, verts,
+                                             vnormals, faces, fnormals, spheres, mats, lights,
+                                             stack, istack, rowc, j, aov, rec, rec_idx,
                                              dcounts)  # fmt: skip
             # No NaN or Inf reaches the film.
             if not (math.isfinite(r) and math.isfinite(g) and math.isfinite(b)):

@@ -19,19 +19,32 @@ from pathlib import Path
 import numpy as np
 
 from .. import transform as tf
+from ..colour import srgb_to_linear
 from ..errors import SceneError
 from ..geometry.limits import COORD_LIMIT, MIN_LENGTH, check_transform
+from ..geometry.shapes import MESH_SUFFIXES
+from . import mtl
 from .animate import parse_path
 from .bulk import BULK_OBJECTS, SMOOTH_BULK
 from .curved import CURVED_OBJECTS
-from .model import Animation, Camera, Checker, Light, Material, Object, RenderSettings, Scene
+from .model import (
+    Animation,
+    Camera,
+    Checker,
+    ImageTexture,
+    Light,
+    Material,
+    Object,
+    RenderSettings,
+    Scene,
+)
 from .settings import LIMITS
-from .table import Table, fmt, is_coordinate, number_grid, one_line, resolve_file
+from .table import COLOUR_LIMIT, Table, fmt, is_coordinate, number_grid, one_line, resolve_file
 
 #: Keys each object type accepts besides the common ones.
 OBJECT_KEYS = {
     "sphere": {"center", "radius"},
-    "mesh": {"file"},
+    "mesh": {"file", "file_material"},
     "rectangle": set(),
     "box": set(),
     "disk": {"segments"},
@@ -62,6 +75,11 @@ IOR_RANGE = (1e-3, 1e3)
 MIN_FALLOFF = 1e-100
 #: Most frames an animation may have (``frames``, or ``duration * fps``).
 MAX_FRAMES = 10**6
+#: Image textures: at most 16384 texels a side (the film's own bound, ``LIMITS``), and at
+#: most 2^28 texels (3 GiB of float32 RGB, what one 16384^2 image holds) in all of a
+#: scene's images together, checked from the headers before any pixel is decoded.
+MAX_TEXTURE_SIDE = 16384
+MAX_TEXELS = 1 << 28
 
 
 # ----------------------------------------------------------------------------- sections
@@ -251,22 +269,124 @@ def _material(file, name, data) -> Material:
     )
     if t.has("diffuse"):
         v = t.raw("diffuse")
-        if isinstance(v, dict) and "checker" in v:
+        if isinstance(v, dict) and {"checker", "texture", "file"} & set(v):
             raise t.error(
                 "diffuse",
-                "a checker texture goes in its own key: checker = {colors = [a, b], scale = s}",
+                "a texture goes in its own key: checker = {colors = [a, b], scale = s} or "
+                'texture = {file = "image.png", scale = s}',
             )
         m.diffuse = t.colour("diffuse")
+    if t.has("checker") and t.has("texture"):
+        raise t.error("texture", "give either checker or texture, not both")
     if t.has("checker"):
         c = Table(file, t.raw("checker"), t.key("checker"))
         cols = c.raw("colors")
         if not isinstance(cols, list) or len(cols) != 2:
             raise c.error("colors", f"expected two colours [colour0, colour1], got {fmt(cols)}")
         c0, c1 = (c.colour_value(f"colors[{j}]", x) for j, x in enumerate(cols))
-        m.checker = Checker(c0, c1, c.number("scale", 1.0, lo=0.0, lo_open=True))
+        m.texture = Checker(c0, c1, c.number("scale", 1.0, lo=0.0, lo_open=True))
         c.finish()
+    if t.has("texture"):
+        m.texture = _image_texture(Table(file, t.raw("texture"), t.key("texture")))
     t.finish()
     return m
+
+
+# ----------------------------------------------------------------------------- image textures
+def _image_texture(c: Table) -> ImageTexture:
+    """``texture = {file, scale}``: the file resolved and its header read (size checked);
+    the texels are decoded by :func:`_read_textures`, once the scene's total is known."""
+    import OpenImageIO as oiio
+
+    name = c.string("file")
+    p = resolve_file(c, "file", Path(c.file).parent, name, "texture image")
+    inp = oiio.ImageInput.open(str(p))
+    if inp is None:
+        raise c.error("file", f"cannot read image {p}: {one_line(oiio.geterror(), 200)}")
+    try:
+        spec = inp.spec()
+        w, h = spec.width, spec.height
+    finally:
+        inp.close()
+    side = MAX_TEXTURE_SIDE
+    if not (1 <= w <= side and 1 <= h <= side and w * h <= MAX_TEXELS):
+        raise c.error("file", f"image {p} is {w}x{h} texels; at most {side}x{side} are allowed")
+    tex = ImageTexture(p, c.number("scale", 1.0, lo=0.0, lo_open=True), w, h)
+    c.finish()
+    return tex
+
+
+def _decode_image(p: Path) -> np.ndarray:
+    """Image ``p`` as (height, width, 3) float32 linear RGB, bottom row first.  Integer
+    pixels (8/16-bit PNG, JPEG, TIFF) are sRGB-encoded and decoded with the exact EOTF;
+    float pixels (EXR, HDR, float TIFF) are linear.  Grey images give R = G = B; alpha and
+    other channels are ignored.  Raises ValueError with the reason."""
+    import OpenImageIO as oiio
+
+    config = oiio.ImageSpec()
+    config.attribute("oiio:UnassociatedAlpha", 1)  # the colours as stored, not times alpha
+    inp = oiio.ImageInput.open(str(p), config)
+    if inp is None:
+        raise ValueError(one_line(oiio.geterror(), 200))
+    try:
+        spec = inp.spec()
+        names = list(spec.channelnames)
+        n = spec.nchannels
+        idx = [names.index(k) for k in "RGB"] if set("RGB") <= set(names) else [0, 1, 2]
+        if n < 3:
+            idx = [0, 0, 0]
+        base = spec.format.basetype
+        linear = base in (oiio.BASETYPE.HALF, oiio.BASETYPE.FLOAT, oiio.BASETYPE.DOUBLE)
+        if linear:
+            fmt_, lut = oiio.FLOAT, None
+        elif base in (oiio.BASETYPE.UINT8, oiio.BASETYPE.INT8):
+            fmt_, lut = oiio.UINT8, srgb_to_linear(np.arange(256) / 255.0)
+        else:
+            fmt_, lut = oiio.UINT16, srgb_to_linear(np.arange(65536) / 65535.0)
+        px = inp.read_image(0, 0, 0, n, fmt_)
+        if px is None:
+            raise ValueError(one_line(inp.geterror() or "cannot read the pixels", 200))
+    finally:
+        inp.close()
+    px = np.asarray(px).reshape(spec.height, spec.width, n)[::-1]
+    if lut is None:
+        out = np.ascontiguousarray(px[..., idx], np.float32)
+        if not np.all(np.isfinite(out)) or out.min() < 0.0 or out.max() > COLOUR_LIMIT:
+            raise ValueError(
+                f"expected texel values in [0, {COLOUR_LIMIT:g}] (linear colours), "
+                f"got [{np.nanmin(out):g}, {np.nanmax(out):g}]"
+                + ("" if np.all(np.isfinite(out)) else " and non-finite values")
+            )
+        return out
+    return lut.astype(np.float32)[px[..., idx]]
+
+
+def _read_textures(file, materials: dict) -> None:
+    """Decode every material's image texture (each file once), after checking that the
+    scene's images together hold at most MAX_TEXELS texels."""
+    seen: dict = {}
+    total = 0
+    for name, m in materials.items():
+        tex = m.texture
+        if not isinstance(tex, ImageTexture):
+            continue
+        key = f"materials.{name}.texture.file"
+        if tex.file not in seen:
+            total += tex.width * tex.height
+            if total > MAX_TEXELS:
+                raise SceneError(
+                    file,
+                    key,
+                    f"the scene's images hold more than {MAX_TEXELS} texels together "
+                    f"({tex.file} brings the total to {total})",
+                )
+            try:
+                seen[tex.file] = _decode_image(tex.file)
+            except (ValueError, MemoryError, OSError) as e:
+                raise SceneError(file, key, f"cannot read image {tex.file}: {e}") from None
+            if seen[tex.file].shape[:2] != (tex.height, tex.width):
+                raise SceneError(file, key, f"image {tex.file} changed while it was read")
+        tex.texels = seen[tex.file]
 
 
 def _light(file, i, data) -> Light:
@@ -375,7 +495,74 @@ def _names(names, most: int = 20) -> str:
     return ", ".join(names) or "none"
 
 
-def _object(file, i, data, materials, base: Path) -> Object:
+def _mesh_file(t: Table, base: Path) -> Path:
+    """A mesh object's ``file``, resolved and of a format we read."""
+    p = resolve_file(t, "file", base, t.string("file"), "mesh file")
+    if p.suffix.lower() not in MESH_SUFFIXES:
+        raise t.error(
+            "file",
+            f'unsupported mesh format "{p.suffix}"; expected {", ".join(MESH_SUFFIXES)}',
+        )
+    return p
+
+
+def _file_material(t: Table, p: Path, reader) -> str:
+    """A mesh object's ``file_material``: one of the file's face groups."""
+    g = t.string("file_material")
+    try:
+        groups = reader.groups(p)
+    except ValueError as e:
+        raise t.error("file", f"{p}: {e}") from None
+    if g not in groups:
+        have = ", ".join(f'"{x}"' for x in groups)
+        what = f'no faces of material "{g}"' if g else "no faces without a material"
+        raise t.error("file_material", f"{p.name} has {what} (its face groups: {have})")
+    return g
+
+
+def _mesh_objects(file, i, data, materials, base: Path, reader) -> list:
+    """A ``mesh`` object without ``material``: one object per face group of its file (or
+    of its ``file_material`` group), each with the file's material of that group, added to
+    ``materials`` as ``FILE:NAME`` (``FILE`` for faces the file gives no material)."""
+    t = Table(file, data, f"objects[{i}]")
+    p = _mesh_file(t, base)
+    try:
+        mm = reader.read(p)
+    except ValueError as e:
+        raise t.error("file", f"{p}: {e}") from None
+    if not mm.own:
+        raise t.error(
+            "material",
+            f"missing required key: {p.name} gives its faces no materials of its own (an "
+            "OBJ's usemtl with its mtllib, a glTF's materials); give the object a material",
+        )
+    groups = [_file_material(t, p, reader)] if t.has("file_material") else mm.groups
+    prefix = reader.prefix(p, t.raw("file"))
+    out = []
+    for g in groups:
+        name = mm.name(g, prefix)
+        if name not in materials:
+            try:
+                materials[name] = _material(file, name, mm.materials[g])
+            except SceneError as e:
+                raise mm.locate(e, g, name) from None
+            reader.added.add(name)
+        elif name not in reader.added:
+            raise t.error(
+                "file",
+                f'its material "{g or "(none)"}" is named "{name}" in the scene, and the '
+                "scene defines a material of that name too; rename one",
+            )
+        obj = _object(
+            file, i, {**data, "material": name, "file_material": g}, materials, base, reader
+        )
+        if g:
+            obj.name = f"{obj.name}:{g}"
+        out.append(obj)
+    return out
+
+
+def _object(file, i, data, materials, base: Path, reader=None) -> Object:
     t = Table(file, data, f"objects[{i}]")
     types = {**{k: None for k in OBJECT_KEYS}, **EXTRA_OBJECT_TYPES}
     kind = t.string("type", choices=tuple(types))
@@ -410,13 +597,10 @@ def _object(file, i, data, materials, base: Path) -> Object:
                 "scales (it stays an exact sphere); use a mesh for an ellipsoid",
             )
     elif kind == "mesh":
-        f = t.string("file")
-        p = resolve_file(t, "file", base, f, "mesh file")
-        if p.suffix.lower() not in (".obj", ".ply", ".stl", ".glb", ".gltf", ".off"):
-            raise t.error(
-                "file", f'unsupported mesh format "{p.suffix}"; expected .obj, .ply, .stl or .glb'
-            )
+        p = _mesh_file(t, base)
         obj.params = {"file": p}
+        if t.has("file_material"):
+            obj.params["file_material"] = _file_material(t, p, reader or mtl.MaterialReader())
     elif kind in ("disk", "cylinder"):
         obj.params = {"segments": t.integer("segments", 128, 3, 1 << 16)}
     elif kind in EXTRA_OBJECT_TYPES:
@@ -500,7 +684,14 @@ def scene_from_dict(data: dict, path, sha256: str = "") -> Scene:
     objs_raw = top.raw("objects", [])
     if not isinstance(objs_raw, list):
         raise SceneError(file, "objects", "expected an array of tables [[objects]]")
-    objects = [_object(file, i, d, materials, path.parent) for i, d in enumerate(objs_raw)]
+    reader = mtl.MaterialReader()  # mesh files' face groups and materials, each read once
+    objects = []
+    for i, d in enumerate(objs_raw):
+        if isinstance(d, dict) and d.get("type") == "mesh" and "material" not in d:
+            objects += _mesh_objects(file, i, d, materials, path.parent, reader)
+        else:
+            objects.append(_object(file, i, d, materials, path.parent, reader))
+    _read_textures(file, materials)  # after the objects: mesh files add materials
     anim = Table(file, top.raw("animation", {}), "animation")
     fps = anim.number("fps", 24.0, lo=0.0, lo_open=True)
     if anim.has("frames") and anim.has("duration"):

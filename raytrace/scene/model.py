@@ -77,6 +77,24 @@ class Checker:
 
 
 @dataclass
+class ImageTexture:
+    """An image as k_d: ``texel(scale u, scale v)``, bilinear between texel centres, repeated.
+
+    uv (0, 0) is the image's bottom-left corner and (1, 1) its top-right (OBJ's ``vt``;
+    Mitsuba's ``bitmap`` reads its rows top first, and its OBJ loader flips ``vt`` to
+    match).  ``texels[j, i]`` is the linear RGB of the texel whose centre is at
+    uv ((i + 1/2) / width, (j + 1/2) / height): row 0 is the image's bottom row.
+    """
+
+    file: Path  #: the image, absolute
+    scale: float = 1.0
+    width: int = 0
+    height: int = 0
+    #: (height, width, 3) float32 linear RGB, bottom row first (the loader decodes it)
+    texels: np.ndarray | None = field(default=None, repr=False, compare=False)
+
+
+@dataclass
 class Material:
     name: str
     diffuse: RGB = (0.0, 0.0, 0.0)  #: k_d, albedo of the Lambertian lobe k_d / pi
@@ -88,7 +106,8 @@ class Material:
     ior: float = 1.5
     fresnel: bool = False
     twosided: bool = False
-    checker: Checker | None = None
+    #: what replaces ``diffuse`` (and the ambient that follows it): a checker or an image
+    texture: Checker | ImageTexture | None = None
     #: ``normalized``: the energy-normalised Phong lobe ``k_s (n + 2) / (2 pi) (R . wo)^n``
     #: times ``E cos(theta_i)``; ``classic``: Phong's own highlight ``k_s (R . wo)^n`` times
     #: ``E / pi`` (no cosine, no normalisation: Foley et al. 16.1.5, NFF's model).

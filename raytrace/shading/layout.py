@@ -16,11 +16,13 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..scene.model import Checker, ImageTexture
+
 # ------------------------------------------------------------------ materials
 #: Word offsets of a material row, (n_mat, MAT_WORDS) float64: k_d rgb, k_s rgb, Phong
 #: exponent n, k_a rgb, k_r rgb, k_t rgb, ior, flags, checker colour0 rgb, colour1 rgb,
-#: checker scale, 1 / ior.
-M_KD, M_KS, M_N, M_KA, M_KR, M_KT, M_IOR, M_FLAGS, M_C0, M_C1, M_CS, M_INV_IOR = (
+#: texture uv scale (checker and image), 1 / ior, image: first texel row, width, height.
+M_KD, M_KS, M_N, M_KA, M_KR, M_KT, M_IOR, M_FLAGS, M_C0, M_C1, M_TS, M_INV_IOR = (
     0,
     3,
     6,
@@ -34,11 +36,16 @@ M_KD, M_KS, M_N, M_KA, M_KR, M_KT, M_IOR, M_FLAGS, M_C0, M_C1, M_CS, M_INV_IOR =
     24,
     25,
 )
-MAT_WORDS = 26
+M_TEX_OFF, M_TEX_W, M_TEX_H = 26, 27, 28
+MAT_WORDS = 29
 #: Material flag bits (word M_FLAGS).
 MF_FRESNEL, MF_TWOSIDED, MF_DIELECTRIC, MF_CHECKER, MF_KA_IS_KD = 1, 2, 4, 8, 16
 #: ``phong = "classic"``: the unnormalised highlight without the cosine (brdf.classic_highlight)
 MF_CLASSIC = 32
+#: k_d is an image texture (its texels in the texel array, see :func:`pack_materials`)
+MF_IMAGE = 64
+#: k_d is textured (by a checker or an image): the kernels compute the hit's uv
+MF_TEXTURE = MF_CHECKER | MF_IMAGE
 
 # ------------------------------------------------------------------ lights
 #: Word offsets of a light row, (n_light, LIGHT_WORDS) float64: type, position xyz,
@@ -57,13 +64,18 @@ LT_POINT, LT_DIRECTIONAL, LT_SPOT = 0, 1, 2
 OF_PHONG, OF_CULL, OF_GOURAUD, OF_SPHERE = 1, 2, 4, 64
 
 
-def pack_materials(materials: dict) -> tuple[np.ndarray, dict]:
+def pack_materials(materials: dict) -> tuple[np.ndarray, dict, np.ndarray]:
     """materials : name -> :class:`raytrace.scene.model.Material`.
 
-    Returns ((max(1, n), MAT_WORDS) float64, name -> row).
+    Returns ((max(1, n), MAT_WORDS) float64, name -> row, texels).  ``texels``
+    (max(1, n_texels), 3) float32 holds every image texture's texels (each image once),
+    one after the other, each image bottom row first: texel (i, j) of a material's image
+    (i from the left, j from the bottom) is row ``M_TEX_OFF + j * M_TEX_W + i``.
     """
     names = list(materials)
     out = np.zeros((max(1, len(names)), MAT_WORDS))
+    images: dict = {}  # id(texels) -> (first row, texels)
+    n_texels = 0
     for r, name in enumerate(names):
         m = materials[name]
         out[r, M_KD : M_KD + 3] = m.diffuse
@@ -79,17 +91,34 @@ def pack_materials(materials: dict) -> tuple[np.ndarray, dict]:
             | (MF_TWOSIDED * m.twosided)
             | (MF_DIELECTRIC * m.is_dielectric)
         )
-        if m.checker is not None:
+        tex = m.texture
+        if isinstance(tex, Checker):
             flags |= MF_CHECKER
-            out[r, M_C0 : M_C0 + 3] = m.checker.color0
-            out[r, M_C1 : M_C1 + 3] = m.checker.color1
-            out[r, M_CS] = m.checker.scale
+            out[r, M_C0 : M_C0 + 3] = tex.color0
+            out[r, M_C1 : M_C1 + 3] = tex.color1
+            out[r, M_TS] = tex.scale
+        elif isinstance(tex, ImageTexture):
+            flags |= MF_IMAGE
+            h, w = tex.texels.shape[:2]
+            if id(tex.texels) not in images:
+                images[id(tex.texels)] = (n_texels, tex.texels)
+                n_texels += w * h
+            out[r, M_TS] = tex.scale
+            out[r, M_TEX_OFF] = images[id(tex.texels)][0]
+            out[r, M_TEX_W], out[r, M_TEX_H] = w, h
         if m.ambient is None:
             flags |= MF_KA_IS_KD
         if m.phong == "classic":
             flags |= MF_CLASSIC
         out[r, M_FLAGS] = flags
-    return out, {n: i for i, n in enumerate(names)}
+    if len(images) == 1:  # no copy: the model's own (contiguous) array, seen as rows
+        ((_, t),) = images.values()
+        texels = np.ascontiguousarray(t, np.float32).reshape(-1, 3)
+    elif images:
+        texels = np.concatenate([t.reshape(-1, 3) for _, t in images.values()], dtype=np.float32)
+    else:
+        texels = np.zeros((1, 3), np.float32)
+    return out, {n: i for i, n in enumerate(names)}, texels
 
 
 def pack_lights(lights) -> np.ndarray:
@@ -142,11 +171,11 @@ def pack_objects(objects, mat_index: dict, is_sphere) -> tuple[np.ndarray, np.nd
 def material_params(m) -> dict:
     """A material as the plain parameters of the Mitsuba plugin, under the model's own field
     names (the plugin has no defaults of its own).  ``diffuse`` is an RGB list, or None
-    when the material is checkered (the plugin then gets a texture); ``ambient`` is None
+    when the material is textured (the plugin then gets a texture); ``ambient`` is None
     when it follows the (possibly textured) diffuse colour."""
     rgb = lambda c: [float(x) for x in c]  # noqa: E731
     return {
-        "diffuse": None if m.checker is not None else rgb(m.diffuse),
+        "diffuse": None if m.texture is not None else rgb(m.diffuse),
         "specular": rgb(m.specular),
         "shininess": float(m.shininess),
         "ambient": None if m.ambient is None else rgb(m.ambient),

@@ -22,7 +22,12 @@ Everything is handed over as our tracer sees it, never re-derived:
   which our tracer implements); lights with ``falloff = false`` are named to the
   integrator (its ``no_falloff`` property), which multiplies Mitsuba's ``1 / r^2`` back;
 * every material becomes our own ``raytrace_whitted`` BSDF (see :mod:`.bsdf`), whose
-  diffuse texture is Mitsuba's ``checkerboard`` with ``to_uv = scale(s)`` for checkers.
+  diffuse texture is Mitsuba's ``checkerboard`` with ``to_uv = scale(s)`` for checkers,
+  and for image textures Mitsuba's ``bitmap`` (bilinear, repeat, float32) holding our own
+  decoded linear texels (``raw``: no second sRGB decoding) bottom row first, so that its
+  uv lookup (rows from v = 0) is ours; ``to_uv = scale(s)``.  An image 1 texel wide or
+  high (Mitsuba resamples those to 2) is handed over tiled twice along that axis with
+  its uv halved there, which is the same repeated bilinear lookup.
 
 What cannot be expressed exactly raises :class:`raytrace.errors.UserError` naming the
 scene and the feature.
@@ -34,6 +39,7 @@ import numpy as np
 
 from ...errors import UserError
 from ...geometry import KIND_SPHERE
+from ...scene.model import Checker, ImageTexture
 from ...shading.layout import material_params
 from .names import BSDF_NAME
 
@@ -56,23 +62,50 @@ def _closed(faces: np.ndarray) -> bool:
     return all((b, a) in fwd for a, b in fwd)
 
 
+def image_dict(tex, filter_type: str = "bilinear") -> dict:
+    """Our :class:`raytrace.scene.model.ImageTexture` as a Mitsuba ``bitmap`` texture with
+    the very texels our kernels read (see the module docstring); ``filter_type`` only for
+    tests (``"nearest"``, a negative control)."""
+    import mitsuba as mi
+
+    t = np.asarray(tex.texels, np.float32)
+    su = sv = 1.0
+    if t.shape[1] < 2:
+        t, su = np.concatenate([t, t], axis=1), 0.5
+    if t.shape[0] < 2:
+        t, sv = np.concatenate([t, t], axis=0), 0.5
+    bitmap = mi.Bitmap(np.ascontiguousarray(t), mi.Bitmap.PixelFormat.RGB)
+    return {
+        "type": "bitmap",
+        "bitmap": bitmap,
+        "raw": True,
+        "filter_type": filter_type,
+        "wrap_mode": "repeat",
+        "format": "variant",
+        "to_uv": mi.ScalarTransform3f().scale([tex.scale * su, tex.scale * sv]),
+    }
+
+
 def material_dict(m) -> dict:
     """Our material as the ``raytrace_whitted`` BSDF: the parameters of
     :func:`raytrace.shading.layout.material_params` (the model's own field names), with a
-    Mitsuba ``checkerboard`` texture as ``diffuse`` for checkered materials."""
+    Mitsuba ``checkerboard`` or ``bitmap`` texture as ``diffuse`` for textured materials."""
     d = {"type": BSDF_NAME}
     for k, v in material_params(m).items():
         if v is not None:
             d[k] = v
-    if m.checker is not None:
+    tex = m.texture
+    if isinstance(tex, Checker):
         import mitsuba as mi
 
         d["diffuse"] = {
             "type": "checkerboard",
-            "color0": _rgb(m.checker.color0),
-            "color1": _rgb(m.checker.color1),
-            "to_uv": mi.ScalarTransform3f().scale(m.checker.scale),
+            "color0": _rgb(tex.color0),
+            "color1": _rgb(tex.color1),
+            "to_uv": mi.ScalarTransform3f().scale(tex.scale),
         }
+    elif isinstance(tex, ImageTexture):
+        d["diffuse"] = image_dict(tex)
     return d
 
 
@@ -223,7 +256,7 @@ def to_mitsuba_dict(scene, geometry, width: int, height: int, spp: int = 16, see
     for i, obj in enumerate(scene.objects):
         key = f"obj{i:04d}"
         if obj.cull_backfaces:
-            if geometry.kind[i] != KIND_SPHERE and not _closed(geometry.meshes[i].faces):
+            if geometry.kind[i] != KIND_SPHERE and not _closed(geometry.mesh(i).faces):
                 raise UserError(
                     f"{name}: objects[{i}] ({obj.name}): cull_backfaces on an open mesh "
                     "has no exact Mitsuba equivalent (Mitsuba does not cull back faces)"
@@ -242,7 +275,7 @@ def to_mitsuba_dict(scene, geometry, width: int, height: int, spp: int = 16, see
                     "bsdf": bsdfs[obj.material],
                 }
         else:
-            md = geometry.meshes[i]
+            md = geometry.mesh(i)
             if len(md.faces) == 0:
                 continue
             d[key] = _mesh(key, md, obj.shading in ("phong", "gouraud"), bsdfs[obj.material])

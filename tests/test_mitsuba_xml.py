@@ -1,0 +1,717 @@
+"""Mitsuba 3 XML both ways: ``raytrace export --format mitsuba`` (raytrace/exporters/mitsuba.py:
+Mitsuba's own plugins, rendered by ``mi.load_file``) and reading Mitsuba 3 XML scenes within
+the subset we render exactly (raytrace/scene/mitsuba_xml.py), and the round trip.
+
+Bounds against Mitsuba (scalar_rgb, 64 x 48 pixels, ours 64 stratified spp, Mitsuba 256
+independent spp, one light per scene so that Mitsuba's emitter choice adds no noise).  What
+differs is the sampling of each pixel's footprint (edges, texture and shadow boundaries):
+it halves when Mitsuba's spp is quadrupled, so it is noise, not bias.  Measured here (the
+worst case over the scenes below) and the bounds, about twice that:
+
+=========================================  ========  =====
+statistic                                   measured  bound
+=========================================  ========  =====
+image mean, ``|mitsuba / ours - 1|``        7e-4      3e-3
+mean ``|diff|`` / mean of ours              0.014     0.03
+median pixel ``|diff|`` (largest channel)   4e-5      5e-4
+99th percentile pixel ``|diff|``            0.015     0.03
+largest pixel ``|diff|`` (peaks ~0.4)       0.032     0.08
+=========================================  ========  =====
+
+Round trip (export, import, our render of both): at most 3e-8 per pixel (float32 rounding:
+the PLY files hold float32 vertices), on under 1 % of the pixels.
+"""
+
+from __future__ import annotations
+
+import re
+import textwrap
+
+import numpy as np
+import pytest
+from conftest import ROOT
+
+from raytrace import render
+from raytrace.cli import main
+from raytrace.errors import SceneError, UserError
+from raytrace.exporters.mitsuba import export_mitsuba
+from raytrace.scene import load_scene
+from raytrace.scene.mitsuba_xml import (
+    IOR_TABLE,
+    SEGMENTS,
+    frame_of,
+    load_mitsuba_xml,
+    read_mitsuba_xml,
+    rotation,
+)
+
+DATA = ROOT / "tests" / "data" / "mitsuba"
+SUBSET = DATA / "subset.xml"
+W, H = 64, 48
+OURS_SPP, MITSUBA_SPP = 64, 256
+BOUNDS = dict(ratio=3e-3, rel=0.03, median=5e-4, p99=0.03, max=0.08)
+
+
+@pytest.fixture(scope="module")
+def mi():
+    import mitsuba
+
+    mitsuba.set_variant("scalar_rgb")
+    return mitsuba
+
+
+def _stats(ours, theirs) -> dict:
+    ours, theirs = np.asarray(ours, np.float64), np.asarray(theirs, np.float64)[..., :3]
+    assert ours.shape == theirs.shape
+    d = np.abs(ours - theirs)
+    px = d.max(axis=2)
+    return dict(
+        ratio=abs(theirs.mean() / ours.mean() - 1),
+        rel=d.mean() / ours.mean(),
+        median=float(np.median(px)),
+        p99=float(np.quantile(px, 0.99)),
+        max=float(px.max()),
+    )
+
+
+def _within(stats) -> None:
+    bad = {k: v for k, v in stats.items() if not v <= BOUNDS[k]}
+    assert not bad, f"beyond the bounds {BOUNDS}: {bad} (all: {stats})"
+
+
+SCENE = """\
+[render]
+width = 64
+height = 48
+spp = 64
+max_depth = 0
+
+[camera]
+position = [0.5, 2.0, 6.0]
+look_at = [0.0, 0.6, 0.0]
+{camera}
+
+[materials.floor]
+checker = {{ colors = [[0.8, 0.8, 0.75], [0.2, 0.3, 0.5]], scale = 4 }}
+
+[materials.red]
+diffuse = [0.7, 0.15, 0.1]
+
+[materials.white]
+diffuse = 0.6
+twosided = true
+
+[[lights]]
+{light}
+
+[[objects]]
+type = "rectangle"
+material = "floor"
+transform = [{{rotate_x = -90}}, {{scale = 4}}]
+
+[[objects]]
+type = "sphere"
+material = "red"
+center = [-0.8, 0.7, 0.0]
+radius = 0.7
+
+[[objects]]
+type = "box"
+material = "white"
+transform = [{{scale = 0.5}}, {{rotate_y = 30}}, {{translate = [1.0, 0.5, 0.3]}}]
+
+[[objects]]
+type = "cylinder"
+material = "red"
+transform = [{{rotate_x = -90}}, {{scale = [0.3, 0.3, 1.2]}}, {{translate = [0.2, 0.0, -1.2]}}]
+"""
+POINT = 'type = "point"\nposition = [-2.0, 5.0, 3.0]\nintensity = [40.0, 40.0, 40.0]'
+CAMERAS = {
+    "fov": "fov = 40",
+    "window": "z_prp = 1.0\nz_vp = -0.5\nwindow = [-0.4, 0.8, -0.35, 0.55]",
+    "oblique": 'type = "oblique"\nview_height = 4.0\nalpha = 60\nphi = 30',
+}
+
+
+def _scene(write_scene, camera="fov", light=POINT, name="scene.toml"):
+    return write_scene(SCENE.format(camera=CAMERAS[camera], light=light), name)
+
+
+# ============================================================================= export
+@pytest.mark.parametrize("camera", sorted(CAMERAS))
+def test01_export_renders_in_mitsuba_as_ours(mi, write_scene, tmp_path, camera):
+    """Lambert (with a checker), a point light, max_depth 0 -> Mitsuba's direct integrator:
+    the same image up to pixel sampling, for perspective (fov and an off-centre view-plane
+    window: principal point offsets) and oblique (a sheared orthographic to_world)."""
+    scene = load_scene(_scene(write_scene, camera))
+    exp, paths = export_mitsuba(scene, tmp_path / "out")
+    assert exp.notes == [], exp.notes  # all of it exact
+    assert '<integrator type="direct"/>' in exp.xml
+    ms = mi.load_file(str(paths[0]))
+    img = np.array(mi.render(ms, spp=MITSUBA_SPP))
+    assert img.shape[:2] == (H, W)
+    _within(_stats(render(scene, spp=OURS_SPP), img))
+
+
+SPECULAR = """\
+[render]
+width = 64
+height = 48
+spp = 64
+max_depth = 1
+
+[camera]
+position = [0.0, 1.6, 5.5]
+look_at = [0.0, 0.6, 0.0]
+fov = 40
+
+[materials.floor]
+checker = { colors = [[0.8, 0.8, 0.75], [0.2, 0.3, 0.5]], scale = 4 }
+
+[materials.chrome]
+mirror = [0.9, 0.85, 0.8]
+
+[materials.glass]
+fresnel = true
+ior = 1.5
+
+[[lights]]
+type = "point"
+position = [-2.0, 5.0, 3.0]
+intensity = [40.0, 40.0, 40.0]
+
+[[objects]]
+type = "rectangle"
+material = "floor"
+transform = [{rotate_x = -90}, {scale = 4}]
+
+[[objects]]
+type = "sphere"
+material = "chrome"
+center = [-0.8, 0.7, 0.0]
+radius = 0.7
+
+[[objects]]
+type = "sphere"
+material = "glass"
+center = [0.9, 0.6, 0.6]
+radius = 0.6
+"""
+
+
+def test02_export_mirror_and_dielectric_path_depth(mi, write_scene, tmp_path):
+    """A conductor and a Fresnel dielectric at our max_depth 1 -> path with max_depth 3
+    (Mitsuba counts path vertices; measured: 2 is direct light only).  On a diffuse plane
+    no light reaches a surface by way of a diffuse one, so even Mitsuba's path tracer
+    renders our image; the one note says why that is not so in general."""
+    scene = load_scene(write_scene(SPECULAR))
+    exp, paths = export_mitsuba(scene, tmp_path / "out")
+    assert [n.split(":")[0] for n in exp.notes] == ["render.max_depth"]
+    assert '<integer name="max_depth" value="3"/>' in exp.xml
+    assert '<bsdf type="conductor" id="chrome">' in exp.xml
+    assert '<bsdf type="dielectric" id="glass">' in exp.xml
+    img = np.array(mi.render(mi.load_file(str(paths[0])), spp=MITSUBA_SPP))
+    _within(_stats(render(scene, spp=OURS_SPP), img))
+
+
+def test03_export_files_force_and_meshes(write_scene, tmp_path):
+    """STEM.xml and one PLY per mesh object (vertex normals for phong objects only); the
+    folder is created; existing files are replaced only with force."""
+    text = SCENE.format(camera=CAMERAS["fov"], light=POINT).replace(
+        'type = "cylinder"', 'type = "cylinder"\nshading = "phong"'
+    )
+    scene = load_scene(write_scene(text, "my scene.toml"))
+    out = tmp_path / "a" / "b"
+    exp, paths = export_mitsuba(scene, out)
+    assert paths[0] == out / "my_scene.xml" and paths[0].is_file()
+    plys = sorted((out / "meshes").glob("*.ply"))
+    assert [p.name for p in plys] == ["my_scene_0000.ply", "my_scene_0002.ply", "my_scene_0003.ply"]
+    headers = [p.read_bytes().split(b"end_header")[0].decode() for p in plys]
+    assert ["property float nx" in h for h in headers] == [False, False, True]
+    assert all("property double s" in h for h in headers)  # uv for the checker
+    assert exp.xml.count('<shape type="sphere">') == 1
+    assert exp.xml.count('<boolean name="face_normals" value="true"/>') == 2
+    with pytest.raises(UserError, match=r"my_scene\.xml: exists \(and 3 more.*use --force"):
+        export_mitsuba(scene, out)
+    export_mitsuba(scene, out, force=True)
+    assert not list(out.rglob("*raytrace-tmp*"))
+    (tmp_path / "file").write_text("x")
+    with pytest.raises(UserError, match="exists and is not a folder"):
+        export_mitsuba(scene, tmp_path / "file")
+
+
+NEAREST = """\
+[render]
+width = 32
+height = 24
+max_depth = 2
+ambient = [0.1, 0.1, 0.1]
+background = [0.3, 0.4, 0.5]
+
+[camera]
+position = [0.0, 1.0, 5.0]
+look_at = [0.0, 0.5, 0.0]
+fov = 45
+
+[materials.plastic]
+diffuse = [0.6, 0.2, 0.2]
+specular = 0.5
+shininess = 50
+phong = "classic"
+ambient = 0.3
+
+[materials.tinted]
+transmission = [0.8, 0.9, 0.9]
+ior = 1.3
+
+[materials.bright]
+diffuse = 0.9
+mirror = 0.6
+twosided = true
+
+[[lights]]
+type = "point"
+position = [2.0, 4.0, 3.0]
+intensity = [5.0, 5.0, 5.0]
+falloff = false
+
+[[lights]]
+type = "spot"
+position = [-2.0, 4.0, 2.0]
+look_at = [0.0, 0.0, 0.0]
+intensity = [20.0, 20.0, 20.0]
+
+[[objects]]
+type = "sphere"
+material = "plastic"
+center = [-1.0, 0.5, 0.0]
+radius = 0.5
+
+[[objects]]
+type = "spheres"
+material = "tinted"
+centers = [[1.0, 0.5, 0.0]]
+radii = [-0.5]
+
+[[objects]]
+type = "disk"
+material = "bright"
+shading = "gouraud"
+cull_backfaces = true
+transform = [{rotate_x = -90}, {scale = 3}]
+"""
+
+
+def test04_export_nearest_is_said(mi, write_scene, tmp_path, capsys):
+    """What has no exact counterpart is written as the nearest, said in an XML comment at
+    the element and in one summary line each (``raytrace export`` prints them to stderr);
+    Mitsuba loads every nearest plugin written."""
+    path = write_scene(NEAREST)
+    exp, paths = export_mitsuba(load_scene(path), tmp_path / "out")
+    keys = sorted({n.split(":")[0] for n in exp.notes})
+    assert keys == [
+        "lights[0]",
+        "materials.bright",
+        "materials.plastic",
+        "materials.tinted",
+        "objects[2]",
+        "render.ambient",
+        "render.background",
+        "render.max_depth",
+    ]
+    text = "\n".join(exp.notes)
+    for what in (
+        "roughconductor",
+        'phong = "classic"',
+        "own ambient",
+        "falloff = false",
+        "(1 - F)",
+        "Gouraud",
+        "cull_backfaces",
+        "add up to 1.5 > 1",
+        "constant emitter",
+        "max_depth 4",
+    ):
+        assert what in text, what
+    for line in exp.notes:  # each also at its element
+        assert line.split(": ", 1)[1][:40] in exp.xml
+    assert '<emitter type="constant">' in exp.xml and "hide_emitters" not in exp.xml
+    assert '<boolean name="flip_normals" value="true"/>' in exp.xml
+    assert '<bsdf type="twosided" id="bright">' in exp.xml
+    img = np.array(mi.render(mi.load_file(str(paths[0])), spp=4))
+    assert img.shape[:2] == (24, 32) and np.all(np.isfinite(img))
+    # the command line: the summary and one line per item on stderr, exit 0
+    assert main(["export", str(path), "--format", "mitsuba", "-o", str(tmp_path / "cli")]) == 0
+    err = capsys.readouterr().err.splitlines()
+    assert err[0].startswith(f"{path} -> {tmp_path / 'cli' / 'scene.xml'}: 3 shapes")
+    assert err[1:] == [f"  nearest: {n}" for n in exp.notes]
+
+
+def test05_cli_errors_are_one_line(write_scene, tmp_path, capsys):
+    path = _scene(write_scene)
+    out = tmp_path / "out"
+    assert main(["export", str(path), "-o", str(out)]) == 0
+    capsys.readouterr()
+    cases = [
+        (
+            ["export", str(path), "-o", str(out)],
+            "exists (and 3 more of this export's files); use --force",
+        ),
+        (["export", str(tmp_path / "nope.toml"), "-o", str(out)], "nope.toml: file not found"),
+        (["export", str(path), "-o", str(path)], "exists and is not a folder"),
+        (["export", str(path), "--format", "pbrt", "-o", str(out)], "invalid choice: 'pbrt'"),
+        (["export", str(path)], "required: -o/--output"),
+    ]
+    for argv, msg in cases:
+        try:
+            status = main(argv)
+        except SystemExit as e:  # argparse's own errors exit
+            status = e.code
+        assert status == 2, argv
+        err = capsys.readouterr().err
+        assert msg in err and err.count("\n") == 1 and "Traceback" not in err, err
+    assert main(["export", str(path), "-o", str(out), "--force"]) == 0
+
+
+# ============================================================================= import
+@pytest.mark.parametrize(
+    "params",
+    [
+        {},
+        {"light": "spot"},
+        {"light": "directional"},
+        {"cam": "orthographic", "light": "spot"},
+    ],
+    ids=["perspective-point", "spot", "directional", "orthographic"],
+)
+def test06_import_renders_as_mitsuba(mi, params):
+    """tests/data/mitsuba/subset.xml (defaults, $name, includes chosen by $name, refs, every
+    supported shape -- a sphere rotated under a checker, a flipped sphere, a cube, a
+    cylinder from p0 to p1 under a checker, a flipped disk, a PLY and an OBJ mesh --,
+    diffuse / checkerboard / twosided / blendbsdf, and one emitter of each kind): our render
+    of it is Mitsuba's."""
+    scene = load_mitsuba_xml(SUBSET, params)
+    assert (scene.render.width, scene.render.height, scene.render.spp) == (W, H, 16)
+    theirs = np.array(mi.render(mi.load_file(str(SUBSET), **params), spp=MITSUBA_SPP))
+    _within(_stats(render(scene, spp=OURS_SPP), theirs))
+
+
+def test07_import_mapping():
+    data, scene = read_mitsuba_xml(SUBSET)
+    assert data["render"] == {"max_depth": 0, "width": W, "height": H, "spp": 16}
+    assert scene.camera.fov == pytest.approx(
+        np.degrees(2 * np.arctan(np.tan(np.radians(52 / 2)) / (W / H)))
+    )  # fov_axis x
+    assert scene.camera.position.tolist() == [0.5, 2.2, 6.0]  # the lookat itself
+    m = scene.materials
+    assert m["mix"].diffuse == pytest.approx((0.75 * 0.2 + 0.25 * 0.9, 0.675, 0.75 * 0.3 + 0.225))
+    assert m["white"].twosided and m["white"].diffuse == (0.6, 0.6, 0.6)
+    checker = getattr(m["floor"], "texture", None) or getattr(m["floor"], "checker", None)
+    assert checker.scale == 4
+    kinds = [(o.type, o.name) for o in scene.objects]
+    assert kinds[:2] == [("rectangle", "floor_shape"), ("sphere", "sphere1")]
+    assert [k for k, _ in kinds[2:]] == ["spheres", "box", "cylinder", "disk", "mesh", "mesh"]
+    assert scene.objects[2].params["radii"].tolist() == [-0.25]  # flip_normals
+    assert [o.shading for o in scene.objects[6:]] == ["phong", "flat"]
+    assert scene.objects[4].params["segments"] == SEGMENTS
+    # orthographic: view_height from the to_world scale, the film's aspect
+    ortho = load_mitsuba_xml(SUBSET, {"cam": "orthographic"}).camera
+    assert ortho.type == "orthographic" and ortho.view_height == pytest.approx(2 * 3.2 / (W / H))
+
+
+def test08_import_matches_mitsuba_conventions(mi, doc):
+    """Our rotation, Mitsuba's frame of a direction and the cylinder's to_world are
+    Mitsuba's own (compared with its Python API): rotate does not normalise its axis
+    (measured, 3.9), so neither do we."""
+    for axis, angle in (([0, 1, 0], 40), ([1, 1, 0], 25), ([0.2, -0.3, 0.9], -70)):
+        want = np.array(mi.ScalarTransform4f().rotate(axis, angle).matrix)
+        assert np.allclose(rotation(axis, angle), want, atol=1e-6)
+    for d in ([0, 0, 1], [0.2, 0.3, 0.9], [0, 0, -1], [1, 0, 0], [-0.3, 0.1, -0.9]):
+        n = np.array(d, float) / np.linalg.norm(d)
+        f = mi.Frame3f(mi.Vector3f(n))
+        s, t = frame_of(n)
+        assert np.allclose(s, np.array(f.s), atol=1e-6)
+        assert np.allclose(t, np.array(f.t), atol=1e-6)
+    # the cylinder's to_world as Mitsuba builds it from p0, p1, radius and to_world
+    cyl = mi.load_dict(
+        {
+            "type": "cylinder",
+            "p0": [1, 2, 3],
+            "p1": [2, 4, 7],
+            "radius": 0.5,
+            "to_world": mi.ScalarTransform4f().rotate([0, 0, 1], 30),
+        }
+    )
+    want = np.array(mi.traverse(cyl)["to_world"].matrix)
+    xml = doc(
+        '<shape type="cylinder"><point name="p0" x="1" y="2" z="3"/>'
+        '<point name="p1" x="2" y="4" z="7"/><float name="radius" value="0.5"/>'
+        '<transform name="to_world"><rotate z="1" angle="30"/></transform></shape>'
+    )
+    got = load_mitsuba_xml(xml).objects[0].transform
+    assert np.allclose(got, want, atol=1e-5)
+
+
+@pytest.fixture
+def tmp_xml(tmp_path):
+    def _write(text, name="s.xml"):
+        p = tmp_path / name
+        p.write_text(textwrap.dedent(text))
+        return p
+
+    return _write
+
+
+@pytest.fixture
+def doc(tmp_path):
+    """A scene file (in tmp_path) of a perspective sensor (8 x 6 pixels, ``sensor`` its
+    extra parameters), ``integrator`` and ``body``."""
+    count = iter(range(10**6))
+
+    def _doc(body="", integrator='<integrator type="direct"/>', sensor=""):
+        p = tmp_path / f"doc{next(count)}.xml"
+        p.write_text(
+            '<scene version="3.0.0">\n'
+            f"{integrator}\n"
+            f'<sensor type="perspective"><float name="fov" value="40"/>{sensor}\n'
+            '<film type="hdrfilm"><integer name="width" value="8"/>'
+            '<integer name="height" value="6"/></film></sensor>\n'
+            f"{body}\n</scene>\n"
+        )
+        return p
+
+    return _doc
+
+
+def test09_import_mappings_of_values(doc):
+    # max_depth: direct 0, path M -> M - 2, -1 (and no integrator) -> our largest
+    path5 = '<integrator type="path"><integer name="max_depth" value="5"/></integrator>'
+    for integ, want in ((path5, 3), ('<integrator type="path"/>', 64), ("", 64)):
+        assert load_mitsuba_xml(doc("", integ)).render.max_depth == want
+    # fov_axis: each axis gives the vertical fov of an 8 x 6 film
+    a = 8 / 6
+    axes = (("x", 1 / a), ("y", 1), ("diagonal", 1 / np.hypot(1, a)), ("smaller", 1))
+    for axis, t in (*axes, ("larger", 1 / a)):
+        p = doc(sensor=f'<string name="fov_axis" value="{axis}"/>')
+        want = np.degrees(2 * np.arctan(np.tan(np.radians(20)) * t))
+        assert load_mitsuba_xml(p).camera.fov == pytest.approx(want), axis
+    # constant -> ambient and background (unless hidden)
+    s = load_mitsuba_xml(
+        doc('<emitter type="constant"><rgb name="radiance" value="0.2"/></emitter>')
+    )
+    assert s.render.ambient == s.render.background == (0.2, 0.2, 0.2)
+    hidden = '<integrator type="direct"><boolean name="hide_emitters" value="true"/></integrator>'
+    s = load_mitsuba_xml(doc('<emitter type="constant"/>', hidden))
+    assert s.render.ambient == (1.0, 1.0, 1.0) and s.render.background == (0.0, 0.0, 0.0)
+    # dielectrics: ior = int_ior / ext_ior (names from Mitsuba's table); conductors: mirrors
+    s = load_mitsuba_xml(
+        doc(
+            '<bsdf type="dielectric" id="g"><string name="int_ior" value="water"/></bsdf>'
+            '<bsdf type="dielectric" id="h"><float name="int_ior" value="1.5"/>'
+            '<float name="ext_ior" value="1.25"/></bsdf>'
+            '<bsdf type="conductor" id="m">'
+            '<rgb name="specular_reflectance" value="0.5, 0.6, 0.7"/></bsdf>'
+        )
+    )
+    g, h, m = (s.materials[k] for k in "ghm")
+    assert g.fresnel and g.ior == IOR_TABLE["water"] / IOR_TABLE["air"] and h.ior == 1.2
+    assert m.mirror == (0.5, 0.6, 0.7) and not m.fresnel and m.diffuse == (0, 0, 0)
+    # a principal point offset: an off-centre view-plane window
+    c = load_mitsuba_xml(doc(sensor='<float name="principal_point_offset_x" value="0.25"/>')).camera
+    t = np.tan(np.radians(20)) / a  # fov_axis x, Mitsuba's default
+    assert c.fov is None and c.window == pytest.approx((-0.5 * t * a, 1.5 * t * a, -t, t))
+
+
+CUBE_CHECKER = '<bsdf type="diffuse"><texture type="checkerboard" name="reflectance"/></bsdf>'
+ERRORS = [
+    # (body, the first text of the line named, what the message says)
+    ('<shape type="bsplinecurve"/>', "bsplinecurve", "subset (supported: sphere, rectangle, cube"),
+    ('<shape type="sphere"><bsdf type="roughplastic"/></shape>', "rough", "supported: diffuse, co"),
+    (
+        '<bsdf type="diffuse" id="x">\n<float name="alpha" value="0.1"/></bsdf>',
+        "<float",
+        '<float name="alpha"> in <bsdf type="diffuse">: not in the supported subset '
+        "(supported: reflectance)",
+    ),
+    ('<shape type="sphere"><float name="radius" value="$r"/></shape>', "$r", "$r is not defined"),
+    ('<shape type="sphere"><float name="radius" value="x"/></shape>', '"x"', 'numbers, got "x"'),
+    ('<bsdf type="conductor"><string name="material" value="Au"/></bsdf>', "Au", 'only "none"'),
+    ('<bsdf type="dielectric"><string name="int_ior" value="ice"/></bsdf>', "ice", "unknown mat"),
+    (f'<shape type="cube">{CUBE_CHECKER}</shape>', "cube", "other uv than our box"),
+    ('<shape type="cube"><boolean name="flip_normals" value="true"/></shape>', "flip", "sphere, r"),
+    ('<shape type="sphere"><emitter type="area"/></shape>', "area", "area emitters are not"),
+    ('<shape type="sphere"><ref id="nope"/></shape>', "nope", '<ref id="nope">: no element has'),
+    ('<bsdf type="diffuse" id="a"/>\n<bsdf type="diffuse" id="a"/>', "\n<bsdf", 'id "a" is alrea'),
+    (
+        '<shape type="sphere"><transform name="to_world"><scale x="1" y="2" z="1"/></transform>'
+        "</shape>",
+        "sphere",
+        '<shape type="sphere">: a sphere accepts only rotations',
+    ),
+    ('<shape type="ply"><string name="filename" value="no.ply"/></shape>', "ply", '"no.ply" not f'),
+    ('<emitter type="envmap"/>', "envmap", "supported: point, spot, directional, constant"),
+    ('<medium type="homogeneous"/>', "homo", "supported at the top level: default, include"),
+    ('<shape type="sphere"></shap>', "</shap>", "malformed XML: mismatched tag"),
+    ('<sensor type="perspective"><float name="fov" value="3"/></sensor>', '"3"', "a second <se"),
+]
+
+
+@pytest.mark.parametrize("body, needle, message", ERRORS, ids=[e[2][:24] for e in ERRORS])
+def test10_import_errors_name_the_line(doc, body, needle, message):
+    p = doc(body)
+    text = p.read_text()
+    line = text[: text.index(body) + body.index(needle) + 1].count("\n") + 1
+    with pytest.raises(SceneError) as e:
+        load_mitsuba_xml(p)
+    got = str(e.value)
+    assert got.startswith(f"{p}: line {line}: ") and message in got, got
+    assert "\n" not in got
+
+
+def test11_import_document_errors(tmp_xml):
+    cases = [
+        ('<scene version="2.1.0"/>', 1, "expected version 3.x"),
+        ("<scene/>", 1, "expected version 3.x"),
+        ('<!DOCTYPE scene>\n<scene version="3.0.0"/>', 1, "DTDs and entities are not supported"),
+        ('<scene version="3.0.0">\n<include filename="s.xml"/>\n</scene>', 2, "includes itself"),
+        ('<scene version="3.0.0">\n<include filename="no.xml"/>\n</scene>', 2, "not found"),
+        ('<scene version="3.0.0">\n</scene>', None, "no <sensor>"),
+        (
+            '<scene version="3.0.0">\n<integrator type="path">\n'
+            '<integer name="max_depth" value="1"/></integrator></scene>',
+            3,
+            "renders no lit surface",
+        ),
+    ]
+    for text, line, message in cases:
+        p = tmp_xml(text)
+        with pytest.raises(SceneError) as e:
+            load_mitsuba_xml(p)
+        where = f"{p}: line {line}: " if line else f"{p}: "
+        assert str(e.value).startswith(where) and message in str(e.value), str(e.value)
+    # an include cycle through two files, named at the line of the include that closes it
+    tmp_xml('<scene version="3.0.0">\n\n<include filename="a.xml"/>\n</scene>', "b.xml")
+    a = tmp_xml('<scene version="3.0.0">\n<include filename="b.xml"/>\n</scene>', "a.xml")
+    with pytest.raises(
+        SceneError, match=re.escape(f"{a.parent / 'b.xml'}: line 3: ") + ".*a cycle"
+    ):
+        load_mitsuba_xml(a)
+
+
+def test12_import_refuses_camera_transforms(doc):
+    scaled = doc(sensor='<transform name="to_world"><scale value="2"/></transform>')
+    with pytest.raises(SceneError, match="expected a rotation and translation"):
+        load_mitsuba_xml(scaled)
+    ortho = doc(sensor='<transform name="to_world"><scale x="2" y="1"/></transform>')
+    ortho.write_text(
+        ortho.read_text().replace(
+            'type="perspective"><float name="fov" value="40"/>', 'type="orthographic">'
+        )
+    )
+    with pytest.raises(SceneError, match="equal x and y factors"):
+        load_mitsuba_xml(ortho)
+
+
+# ============================================================================= round trip
+ROUND_TRIP = """\
+[render]
+width = 64
+height = 48
+spp = 4
+max_depth = 3
+
+[camera]
+position = [0.3, 1.6, 5.5]
+look_at = [0.0, 0.6, 0.0]
+{camera}
+
+[materials.floor]
+checker = {{ colors = [[0.8, 0.8, 0.75], [0.2, 0.3, 0.5]], scale = 4 }}
+
+[materials.chrome]
+mirror = [0.9, 0.85, 0.8]
+
+[materials.glass]
+fresnel = true
+ior = 1.5
+
+[materials.green]
+diffuse = [0.2, 0.6, 0.3]
+mirror = 0.2
+
+[[lights]]
+type = "point"
+position = [-2.0, 5.0, 3.0]
+intensity = [40.0, 40.0, 40.0]
+
+[[objects]]
+type = "rectangle"
+material = "floor"
+transform = [{{rotate_x = -90}}, {{scale = 4}}]
+
+[[objects]]
+type = "sphere"
+material = "chrome"
+center = [-0.8, 0.7, 0.0]
+radius = 0.7
+
+[[objects]]
+type = "sphere"
+material = "glass"
+center = [0.9, 0.6, 0.6]
+radius = 0.6
+
+[[objects]]
+type = "mesh"
+file = "{mesh}"
+material = "green"
+shading = "phong"
+transform = [{{scale = 0.4}}, {{rotate_y = 20}}, {{translate = [0.2, 0.4, 1.6]}}]
+"""
+
+
+@pytest.mark.parametrize("camera", ["fov = 40", 'type = "orthographic"\nview_height = 4.0'])
+def test13_round_trip(write_scene, tmp_path, camera):
+    """Diffuse + checker, a mirror (conductor), a Fresnel dielectric, a diffuse + mirror sum
+    (blendbsdf), a point light; a sphere, a rectangle and a phong mesh: exported, read back,
+    rendered by us: the same image within float32 rounding (the PLY's float32 vertices)."""
+    text = ROUND_TRIP.format(camera=camera, mesh=DATA / "octahedron.ply")
+    scene = load_scene(write_scene(text))
+    exp, paths = export_mitsuba(scene, tmp_path / "out")
+    assert exp.notes == [] or [n.split(":")[0] for n in exp.notes] == ["render.max_depth"]
+    back = load_mitsuba_xml(paths[0])
+    assert back.render.max_depth == 3 and back.render.spp == 4
+    for k, m in scene.materials.items():
+        b = back.materials[k]
+        assert np.allclose(b.diffuse, m.diffuse, atol=1e-15)
+        assert np.allclose(b.mirror, m.mirror, atol=1e-15)
+        assert (b.fresnel, b.ior, b.twosided) == (m.fresnel, m.ior, m.twosided)
+    a = np.asarray(render(scene))
+    b = np.asarray(render(back))
+    d = np.abs(a - b)
+    assert d.max() <= 3e-7 and (d > 0).mean() < 0.02, (d.max(), (d > 0).mean())
+
+
+def test14_export_image_texture(mi, write_scene, tmp_path):
+    """An image texture becomes Mitsuba's ``bitmap`` (copied into textures/) with
+    ``to_uv = scale(s, -s)``: our uv (0, 0) is the image's bottom-left, Mitsuba's top-left."""
+    from raytrace.scene import model
+
+    if not hasattr(model, "ImageTexture"):
+        pytest.skip("image textures are not in this tree")
+    import OpenImageIO as oiio
+
+    img = np.zeros((4, 6, 3), np.uint8)  # four coloured quadrants and a white corner texel
+    img[:2, :3], img[:2, 3:], img[2:, :3], img[2:, 3:] = (255, 0, 0), (0, 255, 0), (0, 0, 255), 255
+    img[0, 0] = 255
+    oiio.ImageBuf(img).write(str(tmp_path / "tex.png"))
+    checker = "checker = {{ colors = [[0.8, 0.8, 0.75], [0.2, 0.3, 0.5]], scale = 4 }}"
+    text = SCENE.replace(checker, 'texture = {{ file = "tex.png", scale = 1.5 }}')
+    scene = load_scene(write_scene(text.format(camera=CAMERAS["fov"], light=POINT)))
+    exp, paths = export_mitsuba(scene, tmp_path / "out")
+    assert (tmp_path / "out" / "textures" / "tex.png").read_bytes() == (
+        tmp_path / "tex.png"
+    ).read_bytes()
+    assert '<scale x="1.5" y="-1.5"/>' in exp.xml
+    img = np.array(mi.render(mi.load_file(str(paths[0])), spp=MITSUBA_SPP))
+    _within(_stats(render(scene, spp=OURS_SPP), img))

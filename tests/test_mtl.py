@@ -1,0 +1,889 @@
+"""Mesh files with their own materials (OBJ + MTL, glTF), the other mesh formats through
+trimesh, the quick look of any mesh file and its conversion to TOML.
+
+Every file is written by the tests themselves (OBJ and MTL as text, glTF as JSON with a
+data-URI buffer, PLY/STL/OFF/GLB by trimesh's exporters)."""
+
+from __future__ import annotations
+
+import base64
+import dataclasses
+import json
+import math
+import textwrap
+
+import numpy as np
+import pytest
+from conftest import SCENES
+
+from raytrace import geometry
+from raytrace.cli import main
+from raytrace.cli.convert import MESH_SUFFIXES as CONVERT_SUFFIXES
+from raytrace.colour import linear_to_srgb
+from raytrace.errors import SceneError
+from raytrace.geometry import shapes
+from raytrace.renderer import render
+from raytrace.scene import load_scene, scene_from_dict
+from raytrace.scene import model as scene_model
+from raytrace.scene.mtl import DEFAULT_MATERIAL
+from raytrace.scene.quicklook import LIGHTS, quicklook_dict
+
+HAS_IMAGE_TEXTURES = hasattr(scene_model, "ImageTexture")
+
+
+def write(path, text: str):
+    path.write_text(textwrap.dedent(text).lstrip())
+    return path
+
+
+# A camera on +z looking at the origin, a light in front: for the small renders below.
+VIEW = """
+[render]
+width = {w}
+height = {h}
+spp = 1
+jitter = false
+ambient = 0.25
+background = 0.1
+
+[camera]
+type = "orthographic"
+position = [0, 0, 10]
+look_at = [0, 0, 0]
+view_height = {vh}
+
+[[lights]]
+type = "point"
+position = [0.5, 1.5, 4]
+intensity = 40
+"""
+
+
+def quads_obj(names, y0=-0.5, width=1.0, gap=0.25, mtllib="x.mtl", height=1.0):
+    """An OBJ of one unit quad per name, side by side along x, each with its usemtl, with
+    texture coordinates and one vertex normal (+z)."""
+    lines = [f"mtllib {mtllib}"] if mtllib else []
+    x0 = -(len(names) * (width + gap) - gap) / 2
+    for k, _ in enumerate(names):
+        a = x0 + k * (width + gap)
+        for x, y in ((a, y0), (a + width, y0), (a + width, y0 + height), (a, y0 + height)):
+            lines.append(f"v {x!r} {y!r} 0")
+    lines += ["vt 0 0", "vt 1 0", "vt 1 1", "vt 0 1", "vn 0 0 1"]
+    for k, name in enumerate(names):
+        b = 4 * k + 1
+        lines.append(f"usemtl {name}")
+        lines.append(f"f {b}/1/1 {b + 1}/2/1 {b + 2}/3/1 {b + 3}/4/1")
+    return "\n".join(lines) + "\n"
+
+
+# ------------------------------------------------------------------------ 1. illum 0-7
+ILLUM_MTL = """
+# one material per illumination model
+newmtl i0
+Kd 0.8 0.4 0.2
+illum 0
+newmtl i1
+Ka 0.5 0.5 0.5
+Kd 0.8 0.4 0.2
+Ks 0.5 0.5 0.5
+illum 1
+newmtl i2
+Kd 0.8 0.4 0.2
+Ks 0.5 0.5 0.5
+Ns 64
+illum 2
+newmtl i3
+Kd 0.2 0.4 0.8
+Ks 0.5 0.5 0.5
+Ns 128
+illum 3
+newmtl i4
+Kd 0.2 0.4 0.8
+Ks 0.25 0.25 0.25
+Ns 128
+d 0.5
+Tf 1 0.5 0.5
+illum 4
+newmtl i5
+Kd 0.4 0.4 0.4
+Ks 0.5 0.5 0.5
+Ns 32
+Ni 1.5
+illum 5
+newmtl i6
+Kd 0.1 0.1 0.1
+Ks 0.5 0.5 0.5
+Ns 32
+Ni 1.25
+Tf 1 0.8 0.6
+illum 6
+newmtl i7
+Kd 0.1 0.1 0.1
+Ks 0.5 0.5 0.5
+Ns 32
+Ni 1.5
+Tf 0.5 1 1
+illum 7
+"""
+
+# The same materials written by hand from the README's table.
+ILLUM_TOML = """
+[materials.i0]
+ambient = [0.8, 0.4, 0.2]
+twosided = true
+
+[materials.i1]
+diffuse = [0.8, 0.4, 0.2]
+ambient = [0.5, 0.5, 0.5]
+twosided = true
+
+[materials.i2]
+diffuse = [0.8, 0.4, 0.2]
+specular = [0.5, 0.5, 0.5]
+shininess = 16
+phong = "classic"
+twosided = true
+
+[materials.i3]
+diffuse = [0.2, 0.4, 0.8]
+specular = [0.5, 0.5, 0.5]
+shininess = 32
+phong = "classic"
+mirror = [0.5, 0.5, 0.5]
+twosided = true
+
+[materials.i4]
+diffuse = [0.1, 0.2, 0.4]
+specular = [0.125, 0.125, 0.125]
+shininess = 32
+phong = "classic"
+mirror = [0.125, 0.125, 0.125]
+transmission = [0.5, 0.25, 0.25]
+ior = 1
+
+[materials.i5]
+diffuse = [0.4, 0.4, 0.4]
+specular = [0.5, 0.5, 0.5]
+shininess = 8
+phong = "classic"
+mirror = [0.5, 0.5, 0.5]
+fresnel = true
+transmission = 0
+ior = 1.5
+
+[materials.i6]
+diffuse = [0.1, 0.1, 0.1]
+specular = [0.5, 0.5, 0.5]
+shininess = 8
+phong = "classic"
+mirror = [0.5, 0.5, 0.5]
+transmission = [0.5, 0.4, 0.3]
+ior = 1.25
+
+[materials.i7]
+diffuse = [0.1, 0.1, 0.1]
+specular = [0.5, 0.5, 0.5]
+shininess = 8
+phong = "classic"
+mirror = [0.5, 0.5, 0.5]
+fresnel = true
+transmission = [0.25, 0.5, 0.5]
+ior = 1.5
+"""
+
+BACKDROP = """
+[materials.wall]
+checker = {colors = [0.9, 0.1], scale = 8}
+
+[[objects]]
+type = "rectangle"
+material = "wall"
+transform = [{scale = 6}, {translate = [0, 0, -2]}]
+"""
+
+
+def test01_every_illum_model_renders_as_its_hand_written_toml(tmp_path):
+    names = [f"i{k}" for k in range(8)]
+    write(tmp_path / "x.mtl", ILLUM_MTL)
+    (tmp_path / "x.obj").write_text(quads_obj(names))
+    view = VIEW.format(w=80, h=16, vh=2.0)
+    # the file's materials (no material key) ...
+    a = write(tmp_path / "a.toml", view + BACKDROP + '[[objects]]\ntype = "mesh"\nfile = "x.obj"\n')
+    # ... and the same faces with the hand-written materials
+    objs = "".join(
+        f'[[objects]]\ntype = "mesh"\nfile = "x.obj"\nfile_material = "{n}"\nmaterial = "{n}"\n'
+        for n in names
+    )
+    b = write(tmp_path / "b.toml", view + ILLUM_TOML + BACKDROP + objs)
+    sa, sb = load_scene(a), load_scene(b)
+    for n in names:
+        got = dataclasses.replace(sa.materials[f"x.obj:{n}"], name=n)
+        assert got == sb.materials[n], n
+    fa, fb = render(sa).film, render(sb).film
+    assert np.array_equal(fa, fb)
+    # every model shows something of its own: the eight quads differ from one another
+    img = render(sa).image
+    cols = [img[8, 4 + 10 * k : 6 + 10 * k].mean(axis=0) for k in range(8)]
+    assert len({tuple(np.round(c, 4)) for c in cols}) == 8
+
+
+def test01b_illum_0_is_kd_under_ambient_light_1(tmp_path):
+    write(tmp_path / "x.mtl", "newmtl flat\nKd 0.25 0.5 0.75\nillum 0\n")
+    (tmp_path / "x.obj").write_text(quads_obj(["flat"]))
+    view = VIEW.format(w=8, h=8, vh=0.5).replace("ambient = 0.25", "ambient = 1")
+    s = load_scene(
+        write(tmp_path / "s.toml", view + '[[objects]]\ntype = "mesh"\nfile = "x.obj"\n')
+    )
+    img = render(s).image
+    assert np.allclose(img, [0.25, 0.5, 0.75], rtol=1e-6)
+
+
+def test01c_dissolve_tr_and_defaults(tmp_path):
+    write(
+        tmp_path / "x.mtl",
+        """
+        newmtl tr
+        Kd 0.5 0.5 0.5
+        Tr 0.75
+        newmtl plain
+        Kd 0.5 0.5 0.5
+        newmtl bare
+        """,
+    )
+    (tmp_path / "x.obj").write_text(quads_obj(["tr", "plain", "bare"]))
+    s = load_scene(write(tmp_path / "s.toml", VIEW.format(w=4, h=4, vh=1) + MESH_OBJ))
+    tr, plain, bare = (s.materials[f"x.obj:{n}"] for n in ("tr", "plain", "bare"))
+    # Tr = 1 - d: d = 0.25 scales the surface terms, transmission 1 - d at ior 1
+    assert tr.diffuse == (0.125, 0.125, 0.125) and tr.transmission == (0.75, 0.75, 0.75)
+    assert tr.ior == 1.0 and tr.phong == "classic"
+    # illum left out: 2; keys left out: the scene's defaults; opaque: two-sided
+    assert plain.phong == "classic" and plain.specular == (0.0, 0.0, 0.0)
+    assert plain.shininess == 32.0 and plain.ambient is None and plain.twosided
+    assert bare.diffuse == (0.0, 0.0, 0.0) and bare.twosided
+
+
+MESH_OBJ = '[[objects]]\ntype = "mesh"\nfile = "x.obj"\n'
+
+
+# ------------------------------------------------------------------------ 2. face groups
+def test02_per_face_groups_keep_their_materials(tmp_path):
+    write(tmp_path / "x.mtl", "newmtl red\nKd 1 0 0\nillum 1\nnewmtl blue\nKd 0 0 1\nillum 1\n")
+    # two quads side by side, the left red, the right blue, in one OBJ
+    (tmp_path / "x.obj").write_text(quads_obj(["red", "blue"], y0=-1, width=2, gap=0, height=2))
+    view = VIEW.format(w=32, h=16, vh=2.0).replace("ambient = 0.25", "ambient = 0")
+    s = load_scene(write(tmp_path / "s.toml", view + MESH_OBJ))
+    assert [o.name for o in s.objects] == ["mesh0:red", "mesh0:blue"]
+    assert [o.material for o in s.objects] == ["x.obj:red", "x.obj:blue"]
+    img = render(s).image
+    left, right = img[:, :15], img[:, 17:]
+    assert np.all(left[..., 0] > 0.05) and np.all(left[..., 1:] == 0)
+    assert np.all(right[..., 2] > 0.05) and np.all(right[..., :2] == 0)
+
+
+def test02b_material_overrides_file_material_selects_and_names_are_unique(tmp_path):
+    write(tmp_path / "x.mtl", "newmtl red\nKd 1 0 0\nnewmtl blue\nKd 0 0 1\n")
+    (tmp_path / "x.obj").write_text(quads_obj(["red", "blue"]))
+    (tmp_path / "sub").mkdir()
+    write(tmp_path / "sub" / "x.mtl", "newmtl red\nKd 0 1 0\n")
+    (tmp_path / "sub" / "x.obj").write_text(quads_obj(["red"]))
+    text = VIEW.format(w=4, h=4, vh=1) + textwrap.dedent(
+        """
+        [materials.grey]
+        diffuse = 0.5
+
+        [[objects]]
+        type = "mesh"
+        file = "x.obj"
+        material = "grey"
+
+        [[objects]]
+        type = "mesh"
+        file = "x.obj"
+        file_material = "blue"
+        material = "grey"
+
+        [[objects]]
+        type = "mesh"
+        file = "x.obj"
+        file_material = "red"
+
+        [[objects]]
+        type = "mesh"
+        file = "sub/x.obj"
+        """
+    )
+    s = load_scene(write(tmp_path / "s.toml", text))
+    assert [o.material for o in s.objects] == ["grey", "grey", "x.obj:red", "sub/x.obj:red"]
+    assert "file_material" not in s.objects[0].params
+    assert s.objects[1].params["file_material"] == "blue"
+    assert s.materials["x.obj:red"].diffuse == (1.0, 0.0, 0.0)
+    assert s.materials["sub/x.obj:red"].diffuse == (0.0, 1.0, 0.0)
+    g = geometry.build(s)
+    assert g.nprims.tolist() == [4, 2, 2, 2]
+
+
+def test02c_each_mesh_file_is_read_once_per_build(tmp_path, monkeypatch):
+    write(tmp_path / "x.mtl", "newmtl a\nKd 1 0 0\nnewmtl b\nKd 0 1 0\nnewmtl c\nKd 0 0 1\n")
+    (tmp_path / "x.obj").write_text(quads_obj(["a", "b", "c"]))
+    s = load_scene(write(tmp_path / "s.toml", VIEW.format(w=4, h=4, vh=1) + MESH_OBJ * 2))
+    assert len(s.objects) == 6
+    calls = []
+    real = shapes._read
+    monkeypatch.setattr(shapes, "_read", lambda *a: calls.append(a) or real(*a))
+    monkeypatch.setattr(shapes, "_LAST", None)
+    geometry.build(s)
+    assert len(calls) == 1
+
+
+def test02d_faces_without_usemtl_get_the_default_material(tmp_path):
+    write(tmp_path / "x.mtl", "newmtl red\nKd 1 0 0\n")
+    text = "mtllib x.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nf 1 2 3\nusemtl red\nf 2 4 3\n"
+    (tmp_path / "x.obj").write_text(text)
+    s = load_scene(write(tmp_path / "s.toml", VIEW.format(w=4, h=4, vh=1) + MESH_OBJ))
+    assert [o.material for o in s.objects] == ["x.obj", "x.obj:red"]
+    assert s.objects[0].params["file_material"] == ""
+    m = s.materials["x.obj"]
+    assert m.diffuse == (DEFAULT_MATERIAL["diffuse"],) * 3 and m.twosided
+
+
+# ------------------------------------------------------------------------ 3. warnings
+def test03_unknown_keys_warn_once_per_key_naming_file_and_line(tmp_path, capsys):
+    write(
+        tmp_path / "x.mtl",
+        """
+        newmtl a
+        Kd 1 0 0
+        Ke 0.1 0.1 0.1
+        Pr 0.5
+        newmtl b
+        Kd 0 1 0
+        Ke 0.2 0.2 0.2
+        map_Bump bump.png
+        """,
+    )
+    (tmp_path / "x.obj").write_text(quads_obj(["a", "b"]))
+    text = VIEW.format(w=4, h=4, vh=1) + MESH_OBJ * 2  # the MTL is read once per scene
+    load_scene(write(tmp_path / "s.toml", text))
+    err = capsys.readouterr().err.strip().splitlines()
+    mtl = str(tmp_path / "x.mtl")
+    assert err == [
+        f'{mtl}: line 3: warning: "Ke" ignored (not in raytrace\'s MTL mapping: README, '
+        '"Mesh files")',
+        f'{mtl}: line 4: warning: "Pr" ignored (not in raytrace\'s MTL mapping: README, '
+        '"Mesh files")',
+        f'{mtl}: line 8: warning: "map_Bump" ignored (not in raytrace\'s MTL mapping: '
+        'README, "Mesh files")',
+    ]
+
+
+def test03b_map_kd_becomes_a_texture_and_options_warn(tmp_path, capsys):
+    write(
+        tmp_path / "x.mtl", "newmtl t\nKd 0.5 0.5 0.5\nmap_Kd -s 2 2 1 -clamp on wood grain.png\n"
+    )
+    (tmp_path / "x.obj").write_text(quads_obj(["t"]))
+    from raytrace.scene.mtl import MaterialReader
+
+    mm = MaterialReader().read(tmp_path / "x.obj")
+    assert mm.materials["t"] == {
+        "texture": {"file": str((tmp_path / "wood grain.png").resolve())},
+        "phong": "classic",
+        "twosided": True,
+    }
+    err = capsys.readouterr().err
+    assert 'line 3: warning: "map_Kd" option "-s" ignored' in err
+    assert 'option "-clamp" ignored' in err
+
+
+@pytest.mark.skipif(not HAS_IMAGE_TEXTURES, reason="image textures are not in the model yet")
+def test03c_map_kd_texture_renders_and_converts(tmp_path):
+    import OpenImageIO as oiio
+
+    img = np.zeros((4, 4, 3), np.uint8)
+    img[:, :2] = (255, 0, 0)
+    img[:, 2:] = (0, 0, 255)
+    out = oiio.ImageOutput.create(str(tmp_path / "tex.png"))
+    out.open(str(tmp_path / "tex.png"), oiio.ImageSpec(4, 4, 3, oiio.UINT8))
+    out.write_image(img)
+    out.close()
+    write(tmp_path / "x.mtl", "newmtl t\nmap_Kd tex.png\nillum 1\n")
+    (tmp_path / "x.obj").write_text(quads_obj(["t"]))
+    s = load_scene(write(tmp_path / "s.toml", VIEW.format(w=16, h=16, vh=1.0) + MESH_OBJ))
+    im = render(s).image
+    # texel centres at u = 1/8, 3/8 (red), 5/8, 7/8 (blue): pixels 3 and 12 (u = 7/32, 25/32)
+    assert im[8, 3, 0] > 0 and im[8, 3, 2] == 0  # the left half red
+    assert im[8, 12, 2] > 0 and im[8, 12, 0] == 0  # the right half blue
+    (tmp_path / "conv").mkdir()
+    assert main(["convert", str(tmp_path / "x.obj"), "-o", str(tmp_path / "conv/x.toml")]) == 0
+    text = (tmp_path / "conv/x.toml").read_text()
+    assert 'file = "../tex.png"' in text
+
+
+# ------------------------------------------------------------------------ 4. errors
+@pytest.mark.parametrize(
+    "mtl, line, fragment",
+    [
+        ("newmtl a\nKd 1 x 1\n", 2, '"Kd" expects a colour r [g b] (1 or 3 numbers), got "1 x 1"'),
+        ("newmtl a\nKd 1 1\n", 2, "1 or 3 numbers"),
+        ("newmtl a\nKs -1 0 0\n", 2, "colour components in [0, 1e+09]"),
+        ("newmtl a\nNs lots\n", 2, '"Ns" expects a number'),
+        ("newmtl a\nd 2\n", 2, '"d" expects a number in [0, 1]'),
+        ("newmtl a\nillum 11\n", 2, "illumination model 0 ... 10"),
+        ("newmtl a\nillum 2.5\n", 2, "illumination model"),
+        ("Kd 1 1 1\nnewmtl a\n", 1, '"Kd" before any "newmtl"'),
+        ("newmtl\n", 1, '"newmtl" expects a material name'),
+        ("newmtl a\nmap_Kd\n", 2, '"map_Kd" expects a file name'),
+        # out of the scene's own bounds: the loader's message, located in the MTL
+        ("# big\nnewmtl a\nKs 1 1 1\nNs 5e7\n", 4, '"Ns 5e7" gives shininess: expected'),
+        ("newmtl a\nNi 0.0001\nillum 6\n", 2, '"Ni 0.0001" gives ior: expected a number >='),
+    ],
+)
+def test04_malformed_mtl_values_name_the_file_and_line(tmp_path, mtl, line, fragment):
+    (tmp_path / "x.mtl").write_text(mtl)
+    (tmp_path / "x.obj").write_text(quads_obj(["a"]))
+    p = write(tmp_path / "s.toml", VIEW.format(w=4, h=4, vh=1) + MESH_OBJ)
+    with pytest.raises(SceneError) as e:
+        load_scene(p)
+    assert str(e.value).startswith(f"{tmp_path / 'x.mtl'}: line {line}: "), str(e.value)
+    assert fragment in str(e.value)
+
+
+def test04b_obj_references_that_do_not_resolve(tmp_path):
+    view = VIEW.format(w=4, h=4, vh=1)
+    (tmp_path / "x.obj").write_text(quads_obj(["a"], mtllib="nothere.mtl"))
+    p = write(tmp_path / "s.toml", view + MESH_OBJ)
+    with pytest.raises(SceneError, match=r"x\.obj: line 1: mtllib \"nothere\.mtl\": not found"):
+        load_scene(p)
+    write(tmp_path / "x.mtl", "newmtl b\nKd 1 1 1\n")
+    (tmp_path / "x.obj").write_text(quads_obj(["a"]))
+    with pytest.raises(SceneError) as e:
+        load_scene(p)
+    assert f"{tmp_path / 'x.obj'}: line 11: " in str(e.value)
+    assert 'usemtl "a": no material of that name in x.mtl (defined: "b")' in str(e.value)
+    # the quick look warns instead and uses the default material
+    s = load_scene(tmp_path / "x.obj")
+    assert s.materials["x.obj:a"].diffuse == (0.6, 0.6, 0.6)
+
+
+def test04c_mesh_objects_that_say_too_little_or_too_much(tmp_path, write_scene):
+    import trimesh
+
+    trimesh.creation.box().export(tmp_path / "box.ply")
+    view = VIEW.format(w=4, h=4, vh=1)
+    with pytest.raises(SceneError, match=r"objects\[0\]\.material: missing required key: box\.ply"):
+        load_scene(write(tmp_path / "s.toml", view + '[[objects]]\ntype="mesh"\nfile="box.ply"\n'))
+    write(tmp_path / "x.mtl", "newmtl a\nKd 1 1 1\n")
+    (tmp_path / "x.obj").write_text(quads_obj(["a"]))
+    obj = '[[objects]]\ntype = "mesh"\nfile = "x.obj"\nfile_material = "b"\n'
+    with pytest.raises(SceneError, match=r"objects\[0\]\.file_material: x\.obj has no faces of "):
+        load_scene(write(tmp_path / "s.toml", view + obj))
+    clash = '[materials."x.obj:a"]\ndiffuse = 1\n'
+    with pytest.raises(SceneError, match=r"objects\[0\]\.file: .*defines a material of that name"):
+        load_scene(write(tmp_path / "s.toml", view + clash + MESH_OBJ))
+    with pytest.raises(SceneError, match=r"objects\[0\]\.file: unsupported mesh format"):
+        (tmp_path / "x.dae").write_text("<x/>")
+        load_scene(write(tmp_path / "s.toml", view + MESH_OBJ.replace("x.obj", "x.dae")))
+
+
+def test04d_expanded_objects_keep_the_index_of_their_entry(tmp_path):
+    write(tmp_path / "x.mtl", "newmtl a\nKd 1 1 1\nnewmtl b\nKd 1 1 1\n")
+    (tmp_path / "x.obj").write_text(quads_obj(["a", "b"]))
+    far = "transform = [{scale = 1e12}, {translate = [9e11, 0, 0]}]\n"
+    s = load_scene(write(tmp_path / "s.toml", VIEW.format(w=4, h=4, vh=1) + MESH_OBJ * 2 + far))
+    assert [o.index for o in s.objects] == [0, 0, 1, 1]
+    with pytest.raises(SceneError, match=r"objects\[1\]: a vertex reaches"):
+        geometry.build(s)
+
+
+# ------------------------------------------------------------------------ 5. glTF
+def gltf(path, prims, materials=None, images=None, node_matrix=None, extra_textures=False):
+    """Write a glTF of triangle primitives ``(vertices (n, 3), faces (m, 3), material
+    index or None, normals or None)`` into one data-URI buffer."""
+    blob = b""
+    views, accessors, primitives = [], [], []
+
+    def add(array, ctype, kind):
+        nonlocal blob
+        data = np.ascontiguousarray(array).tobytes()
+        views.append({"buffer": 0, "byteOffset": len(blob), "byteLength": len(data)})
+        blob += data + b"\0" * (-len(data) % 4)
+        acc = {"bufferView": len(views) - 1, "componentType": ctype, "count": len(array)}
+        acc["type"] = kind
+        if kind == "VEC3" and ctype == 5126:
+            acc["min"] = np.min(array, axis=0).tolist()
+            acc["max"] = np.max(array, axis=0).tolist()
+        accessors.append(acc)
+        return len(accessors) - 1
+
+    for v, f, mat, n, uv in prims:
+        attrs = {"POSITION": add(np.asarray(v, "<f4"), 5126, "VEC3")}
+        if n is not None:
+            attrs["NORMAL"] = add(np.asarray(n, "<f4"), 5126, "VEC3")
+        if uv is not None:
+            attrs["TEXCOORD_0"] = add(np.asarray(uv, "<f4"), 5126, "VEC2")
+        p = {"attributes": attrs, "indices": add(np.asarray(f, "<u4").ravel(), 5125, "SCALAR")}
+        if mat is not None:
+            p["material"] = mat
+        primitives.append(p)
+    node = {"mesh": 0}
+    if node_matrix is not None:
+        node["matrix"] = np.asarray(node_matrix, float).T.ravel().tolist()  # column-major
+    doc = {
+        "asset": {"version": "2.0"},
+        "scene": 0,
+        "scenes": [{"nodes": [0]}],
+        "nodes": [node],
+        "meshes": [{"primitives": primitives}],
+        "buffers": [
+            {
+                "byteLength": len(blob),
+                "uri": "data:application/octet-stream;base64," + base64.b64encode(blob).decode(),
+            }
+        ],
+        "bufferViews": views,
+        "accessors": accessors,
+    }
+    if materials is not None:
+        doc["materials"] = materials
+    if images is not None:
+        doc["images"] = images
+        doc["textures"] = [{"source": k} for k in range(len(images))]
+    path.write_text(json.dumps(doc))
+    return path
+
+
+QUAD_V = np.array([[-1, -1, 0], [1, -1, 0], [1, 1, 0], [-1, 1, 0]], float)
+QUAD_F = np.array([[0, 1, 2], [0, 2, 3]])
+QUAD_UV = np.array([[0, 0], [1, 0], [1, 1], [0, 1]], float)
+
+
+def test05_gltf_pbr_maps_to_the_nearest_whitted_material(tmp_path, capsys):
+    mats = [
+        {
+            "name": "paint",
+            "pbrMetallicRoughness": {
+                "baseColorFactor": [0.8, 0.4, 0.2, 1.0],
+                "metallicFactor": 0.0,
+                "roughnessFactor": 0.5,
+            },
+        },
+        {
+            "name": "gold",
+            "pbrMetallicRoughness": {
+                "baseColorFactor": [1.0, 0.75, 0.25, 1.0],
+                "roughnessFactor": 0.25,
+            },
+            "doubleSided": True,
+            "emissiveFactor": [0, 0, 0],
+        },
+        {
+            "pbrMetallicRoughness": {"baseColorFactor": [0.5, 0.5, 0.5, 0.25], "metallicFactor": 0},
+            "alphaMode": "BLEND",
+            "normalTexture": {"index": 0},
+        },
+        {"name": "paint"},  # the name taken: "paint#3"; glTF's defaults: metal 1, rough 1
+    ]
+    prims = [(QUAD_V + [3 * k, 0, 0], QUAD_F, k, None, None) for k in range(4)] + [
+        (QUAD_V + [12, 0, 0], QUAD_F, None, None, None)
+    ]
+    p = gltf(tmp_path / "m.gltf", prims, mats)
+    text = VIEW.format(w=4, h=4, vh=1) + '[[objects]]\ntype = "mesh"\nfile = "m.gltf"\n'
+    s = load_scene(write(tmp_path / "s.toml", text))
+    assert [o.material for o in s.objects] == [
+        "m.gltf:paint",
+        "m.gltf:gold",
+        "m.gltf:material2",
+        "m.gltf:paint#3",
+        "m.gltf",
+    ]
+    paint, gold, glass, bare = (s.materials[o.material] for o in s.objects[:4])
+    # dielectric: F0 = 0.04 split by roughness between the highlight and the mirror
+    assert paint.diffuse == (0.8, 0.4, 0.2)
+    assert np.allclose(paint.specular, 0.02) and np.allclose(paint.mirror, 0.02)
+    alpha = 0.25
+    assert math.isclose(paint.shininess, (2 / alpha**2 - 2) / 4)
+    assert paint.phong == "normalized" and not paint.twosided
+    # metal: no diffuse, F0 = baseColor
+    assert gold.diffuse == (0.0, 0.0, 0.0) and gold.twosided
+    assert np.allclose(gold.specular, np.array([1, 0.75, 0.25]) * 0.25)
+    assert np.allclose(gold.mirror, np.array([1, 0.75, 0.25]) * 0.75)
+    # BLEND: see-through 1 - alpha at ior 1, the rest times alpha
+    assert np.allclose(glass.transmission, 0.75) and glass.ior == 1.0
+    assert np.allclose(glass.diffuse, 0.125)
+    assert bare.diffuse == (0.0, 0.0, 0.0) and np.allclose(bare.specular, 1.0)
+    assert np.allclose(bare.mirror, 0.0) and bare.shininess == 0.0
+    err = capsys.readouterr().err
+    assert f'{p}: materials[2]: warning: "normalTexture" ignored' in err
+    assert "emissiveFactor" not in err
+    assert geometry.build(s).nprims.tolist() == [2, 2, 2, 2, 2]
+
+
+def test05b_gltf_normals_uvs_node_transforms_and_textures(tmp_path):
+    n = np.tile([0.0, 0.0, 2.0], (4, 1))  # not unit: normalised
+    m = np.eye(4)
+    m[:3, :3] = [[0, -1, 0], [1, 0, 0], [0, 0, 1]]  # 90 degrees about z
+    m[:3, 3] = [5, 0, 0]
+    mats = [{"name": "t", "pbrMetallicRoughness": {"baseColorTexture": {"index": 0}}}]
+    p = gltf(
+        tmp_path / "m.gltf",
+        [(QUAD_V, QUAD_F, 0, n, QUAD_UV)],
+        mats,
+        images=[{"uri": "tex%20a.png"}],
+        node_matrix=m,
+    )
+    mf = shapes.read_mesh_file(p)
+    assert np.allclose(mf.vertices, QUAD_V @ m[:3, :3].T + [5, 0, 0])
+    assert np.allclose(mf.normals, [0, 0, 1]) and np.allclose(mf.uvs[:, 0], QUAD_UV[:, 0])
+    from raytrace.scene.mtl import MaterialReader
+
+    mm = MaterialReader().read(p)
+    assert mm.materials["t"]["texture"] == {"file": str((tmp_path / "tex a.png").resolve())}
+    assert "diffuse" not in mm.materials["t"]
+
+
+# ------------------------------------------------------------------------ 6. formats
+def _meshes(tmp_path):
+    """The same shape (an icosphere) in each format trimesh writes, plus files without
+    normals; name -> path."""
+    import trimesh
+
+    sphere = trimesh.creation.icosphere(subdivisions=2)
+    sphere.vertex_normals = sphere.vertices  # a unit sphere's, so that the PLY carries them
+    out = {}
+    for name in ("s.ply", "s.stl", "s.off", "s.glb"):
+        kwargs = {"vertex_normal": True} if name == "s.ply" else {}
+        sphere.export(tmp_path / name, **kwargs)
+        out[name] = tmp_path / name
+    return out
+
+
+def test06_formats_read_through_trimesh_with_their_normals(tmp_path):
+    files = _meshes(tmp_path)
+    for name, p in files.items():
+        mf = shapes.read_mesh_file(p)
+        assert len(mf.faces) == 320 and mf.groups == [""], name
+        r = np.linalg.norm(mf.vertices, axis=1)
+        assert np.allclose(r, 1.0, atol=1e-6), name
+        if name == "s.ply":  # the PLY holds vertex normals: they are the file's
+            assert mf.normals is not None
+            assert np.allclose(mf.normals, mf.vertices / r[:, None], atol=1e-3)
+        if name in ("s.stl", "s.off"):  # no vertex normals in these formats
+            assert mf.normals is None
+    assert CONVERT_SUFFIXES == shapes.MESH_SUFFIXES
+
+
+def test06b_the_files_normals_are_used_for_smooth_shading(tmp_path):
+    p = _meshes(tmp_path)["s.ply"]
+    scene = scene_from_dict(
+        {
+            "camera": {"position": [0, 0, 5], "look_at": [0, 0, 0]},
+            "materials": {"m": {"diffuse": 0.5}},
+            "objects": [
+                {"type": "mesh", "file": str(p), "material": "m", "shading": "phong"},
+                {"type": "mesh", "file": str(p), "material": "m", "shading": "flat"},
+            ],
+        },
+        tmp_path / "s.toml",
+    )
+    g = geometry.build(scene)
+    smooth = g.meshes[0]
+    assert np.allclose(smooth.normals, smooth.vertices, atol=1e-3)  # a unit sphere's
+    stl = shapes.read_mesh_file(_meshes(tmp_path)["s.stl"])
+    assert stl.normals is None  # then made from the faces, as before
+
+
+# ------------------------------------------------------------------------ 7. quick look
+def _exposure(scene, size=96):
+    """(median of the model's pixels after the sRGB transfer, image): the model's pixels
+    are those a render without the ground plane covers."""
+    model_only = dataclasses.replace(
+        scene, objects=[o for o in scene.objects if o.name != "ground"]
+    )
+    img = render(scene, width=size, height=size, spp=1).image
+    alpha = render(model_only, width=size, height=size, spp=1).aovs["alpha"]
+    assert np.all(np.isfinite(img))
+    mask = alpha > 0.5
+    assert mask.sum() > 0.05 * size * size  # the model fills a good part of the frame
+    return float(np.median(linear_to_srgb(np.clip(img[mask], 0, 1)))), img
+
+
+#: The model's median pixel (sRGB-encoded) must lie in this band: neither dark nor
+#: clipped.  The lights are set so that the default material facing the key encodes to
+#: 0.88 and facing only the fill to 0.48; the medians measured are 0.76 - 0.82 (icosphere,
+#: torus, the formats below, 96 px, 1 spp).  The band holds the median (0.77, linear 0.55)
+#: for lights from about 8x too dim (0.29) to 1.5x too bright (0.92): a light set not
+#: scaled to the model's size (a factor 100 for a 10x model) leaves it.
+EXPOSED = (0.3, 0.9)
+
+
+@pytest.mark.parametrize(
+    "name",
+    sorted(
+        p.name for p in (SCENES / "meshes").iterdir() if p.suffix.lower() in shapes.MESH_SUFFIXES
+    ),
+)
+def test07_quick_look_renders_every_demo_mesh_well_exposed(name):
+    scene = load_scene(SCENES / "meshes" / name)
+    assert (scene.render.width, scene.render.height) == (512, 512)
+    assert scene.camera.fov == 40.0 and len(scene.lights) == len(LIGHTS)
+    median, _ = _exposure(scene)
+    assert EXPOSED[0] <= median <= EXPOSED[1], median
+
+
+@pytest.mark.parametrize("name", ["s.ply", "s.stl", "s.off", "s.glb"])
+def test07b_quick_look_of_each_format_and_of_a_mesh_without_normals(tmp_path, name):
+    p = _meshes(tmp_path)[name]
+    scene = load_scene(p)
+    mesh = [o for o in scene.objects if o.type == "mesh"]
+    assert len(mesh) == 1
+    # smooth where the file has normals (the PLY), flat where it has none (STL, OFF)
+    if name in ("s.stl", "s.off"):
+        assert mesh[0].shading == "flat"
+    if name == "s.ply":
+        assert mesh[0].shading == "phong"
+    median, _ = _exposure(scene)
+    assert EXPOSED[0] <= median <= EXPOSED[1], median
+
+
+def test07c_quick_look_exposure_does_not_depend_on_the_models_size(tmp_path):
+    import trimesh
+
+    small = trimesh.creation.box(extents=[1, 2, 0.5])
+    big = small.copy()
+    big.apply_scale(1000.0)
+    big.apply_translation([5e4, -2e3, 7e3])
+    small.export(tmp_path / "small.stl")
+    big.export(tmp_path / "big.stl")
+    a = render(load_scene(tmp_path / "small.stl"), width=48, height=48, spp=1).image
+    b = render(load_scene(tmp_path / "big.stl"), width=48, height=48, spp=1).image
+    assert np.allclose(a, b, rtol=1e-3, atol=1e-4)
+
+
+def test07d_quick_look_geometry_the_stated_angles(tmp_path):
+    import trimesh
+
+    trimesh.creation.box(extents=[2, 2, 2]).export(tmp_path / "b.stl")
+    data, _ = quicklook_dict(tmp_path / "b.stl")
+    r = math.sqrt(3)
+    eye = np.array(data["camera"]["position"])
+    d = np.linalg.norm(eye)
+    assert math.isclose(d, 1.1 * r / math.sin(math.radians(20)))
+    assert math.isclose(math.degrees(math.asin(eye[1] / d)), 30.0)
+    assert math.isclose(math.degrees(math.atan2(eye[0], eye[2])), 45.0)
+    key = data["lights"][0]
+    assert math.isclose(np.linalg.norm(key["position"]), 6 * r)
+    assert math.isclose(key["intensity"], 3.0 * (6 * r) ** 2)
+    ground = data["objects"][0]
+    assert ground["transform"][2]["translate"][1] == pytest.approx(-1 - 1e-3 * r)
+
+
+def test07e_quick_look_uses_the_files_materials(tmp_path):
+    write(tmp_path / "x.mtl", "newmtl red\nKd 1 0 0\nillum 1\nnewmtl blue\nKd 0 0 1\nillum 1\n")
+    (tmp_path / "x.obj").write_text(quads_obj(["red", "blue"]))
+    scene = load_scene(tmp_path / "x.obj")
+    mats = [o.material for o in scene.objects if o.type == "mesh"]
+    assert mats == ["x.obj:red", "x.obj:blue"]
+    assert scene.materials["x.obj:red"].diffuse == (1.0, 0.0, 0.0)
+    assert len(scene.sha256) == 64
+
+
+# ------------------------------------------------------------------------ 8. convert
+def _same_scene(a, b):
+    assert a.render == b.render and a.lights == b.lights and a.materials == b.materials
+    for f in dataclasses.fields(a.camera):
+        x, y = getattr(a.camera, f.name), getattr(b.camera, f.name)
+        assert np.array_equal(x, y) if isinstance(x, np.ndarray) else x == y, f.name
+    assert len(a.objects) == len(b.objects)
+    for oa, ob in zip(a.objects, b.objects):
+        assert np.array_equal(oa.transform, ob.transform)
+        assert dataclasses.replace(oa, transform=None) == dataclasses.replace(ob, transform=None)
+
+
+def test08_convert_of_a_mesh_round_trips_to_the_same_scene(tmp_path, capsys):
+    write(tmp_path / "x.mtl", ILLUM_MTL)
+    (tmp_path / "x.obj").write_text(quads_obj([f"i{k}" for k in range(8)]))
+    meshes = _meshes(tmp_path)
+    gltf(tmp_path / "m.gltf", [(QUAD_V, QUAD_F, 0, None, None)], [{"name": "a"}])
+    (tmp_path / "out").mkdir()
+    for src in [tmp_path / "x.obj", tmp_path / "m.gltf", *meshes.values()]:
+        out = tmp_path / "out" / (src.stem + src.suffix[1:] + ".toml")
+        assert main(["convert", str(src), "-o", str(out)]) == 0
+        text = out.read_text()
+        assert f'file = "../{src.name}"' in text  # relative to the TOML's folder
+        _same_scene(load_scene(src), load_scene(out))
+    assert "-> " in capsys.readouterr().out
+
+
+def test08b_convert_refuses_what_it_cannot_convert(tmp_path, capsys):
+    (tmp_path / "x.dae").write_text("<x/>")
+    assert main(["convert", str(tmp_path / "x.dae"), "-o", str(tmp_path / "x.toml")]) == 2
+    assert "expected an NFF file (.nff) or a mesh file" in capsys.readouterr().err
+    p = _meshes(tmp_path)["s.stl"]
+    assert main(["convert", str(p), "-o", str(tmp_path / "s.toml"), "--twosided-patches"]) == 2
+    assert "NFF files only" in capsys.readouterr().err
+
+
+def test08c_render_a_mesh_file_from_the_command_line(tmp_path):
+    p = _meshes(tmp_path)["s.stl"]
+    out = tmp_path / "s.png"
+    assert main(["render", str(p), "-o", str(out), "--width", "32", "--height", "32", "-q"]) == 0
+    assert out.is_file()
+
+
+def test09_scan_obj_finds_statements_without_parsing_numbers():
+    data = (
+        b"# usemtl not this one\nmtllib a.mtl b.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\n"
+        b"  usemtl  red \nf 1 2 3\nusemtl empty\no thing\nusemtl red\nf 1 3 2\n"
+    )
+    scan = shapes.scan_obj(data)
+    assert scan.mtllibs == [(2, "a.mtl b.mtl")]
+    assert scan.groups == ["red"]  # "empty" has no faces
+    assert scan.usemtl_lines == {"red": 6, "empty": 8}
+
+
+@pytest.mark.parametrize(
+    "text, fragment",
+    [
+        ("[]", "its JSON is not an object"),
+        ('{"meshes": 3}', 'its "meshes" is not a list'),
+        ('{"meshes": [{"primitives": 1}]}', 'a mesh without a list of "primitives"'),
+        ('{"materials": 5}', 'its "materials" is not a list'),
+        ("{", "its JSON does not parse"),
+    ],
+)
+def test10_broken_gltf_files_say_what_is_wrong(tmp_path, text, fragment):
+    (tmp_path / "m.gltf").write_text(text)
+    view = VIEW.format(w=4, h=4, vh=1)
+    obj = '[[objects]]\ntype = "mesh"\nfile = "m.gltf"\n'
+    with pytest.raises(SceneError, match=r"objects\[0\]\.file: .*m\.gltf: ") as e:
+        load_scene(write(tmp_path / "s.toml", view + obj))
+    assert fragment in str(e.value)
+    s = load_scene(
+        write(
+            tmp_path / "t.toml",
+            view
+            + "[materials.m]\ndiffuse = 1\n"
+            + obj.replace('file = "m.gltf"', 'file = "m.gltf"\nmaterial = "m"'),
+        )
+    )
+    with pytest.raises(SceneError, match=r"objects\[0\]\.file: .*m\.gltf: "):
+        geometry.build(s)
+    with pytest.raises(SceneError, match=r"m\.gltf: "):
+        load_scene(tmp_path / "m.gltf")
+
+
+def test10b_illum_8_9_10_are_approximated_with_a_warning(tmp_path, capsys):
+    write(
+        tmp_path / "x.mtl",
+        "newmtl a\nKd 1 1 1\nKs 0.5 0.5 0.5\nillum 8\n"
+        "newmtl b\nKs 0.5 0.5 0.5\nd 0.5\nillum 9\nnewmtl c\nKs 0.5 0.5 0.5\nillum 10\n",
+    )
+    (tmp_path / "x.obj").write_text(quads_obj(["a", "b", "c"]))
+    s = load_scene(write(tmp_path / "s.toml", VIEW.format(w=4, h=4, vh=1) + MESH_OBJ))
+    a, b, c = (s.materials[f"x.obj:{n}"] for n in "abc")
+    assert a.specular == (0.5, 0.5, 0.5) and a.mirror == (0.0, 0.0, 0.0)
+    assert b.mirror == (0.0, 0.0, 0.0) and b.transmission == (0.5, 0.5, 0.5) and b.ior == 1.0
+    assert c.specular == (0.0, 0.0, 0.0)
+    err = capsys.readouterr().err
+    assert "line 4: warning: illum 8 is taken as illum 2" in err
+    assert "illum 9 is taken as illum 4 without the mirror ray" in err
+    assert "illum 10 is taken as illum 1" in err
