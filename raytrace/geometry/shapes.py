@@ -253,8 +253,8 @@ def _read(path: Path, data: bytes) -> MeshFile:
 
 
 def _checked_part(trimesh, mesh, ply_data):
-    """``(vertices, faces, uvs or None, unit normals or None)`` of one trimesh part, after
-    trimesh's processing (duplicate vertices merged); None for a part without triangles."""
+    """``(vertices, faces, uvs or None, unit normals or None)`` of one trimesh part, as the
+    file gives them (checked, not merged); None for a part without triangles."""
     if not isinstance(mesh, trimesh.Trimesh):
         return None  # points or lines
     v = np.asarray(mesh.vertices, dtype=float)
@@ -271,14 +271,9 @@ def _checked_part(trimesh, mesh, ply_data):
     if not np.all(np.isfinite(v)):
         j = int(np.argmax(~np.isfinite(v).all(axis=1)))
         raise MeshFileError(f"non-finite vertex coordinates: vertex {j} is {v[j].tolist()}")
-    try:
-        mesh.process()  # merge duplicate vertices (trimesh's default)
-    except Exception as e:
-        raise MeshFileError(f"cannot read mesh: {_line(e)}") from None
-    v = np.asarray(mesh.vertices, dtype=float)
-    f = np.asarray(mesh.faces, dtype=np.int64).reshape(-1, 3)
-    if len(f) == 0:
-        return None
+    # No trimesh process(): its vertex merge was a quarter of the load of a 1.3M-triangle
+    # PLY, and nothing needs it (vertex normals merge positions themselves, Embree and the
+    # raster engine take duplicate vertices and degenerate faces as they are).
     uv = getattr(mesh.visual, "uv", None)
     uv = np.asarray(uv, dtype=float) if uv is not None and len(uv) == len(v) else None
     n = None
