@@ -1,37 +1,192 @@
-"""The HTML report: generated from real references, checked for its content."""
+"""The HTML report: generated from real references, checked for its content.
+
+(What the page does in a browser is tests/test_report_browser.py.)"""
 
 from __future__ import annotations
 
+import json
 import re
 import shutil
+import tomllib
 from pathlib import Path
 
+import numpy as np
+import pytest
+
 from raytrace.validation.report import write_report
+from raytrace.validation.report_page import (
+    ASSETS,
+    asset,
+    decode_scene_data,
+    encode_scene_data,
+    nice_ceil,
+    z_critical,
+)
 
 ROOT = Path(__file__).resolve().parents[1]
 
 
-def test_report_html(tmp_path):
-    scene = ROOT / "scenes" / "whitted.toml"
-    refs = tmp_path / "refs"
+@pytest.fixture(scope="module")
+def whitted_report(tmp_path_factory):
+    tmp = tmp_path_factory.mktemp("report")
+    refs = tmp / "refs"
     refs.mkdir()
     for suffix in (".exr", ".var.exr", ".json"):
         shutil.copy(ROOT / "refs" / f"whitted{suffix}", refs / f"whitted{suffix}")
-    out = tmp_path / "report"
-    # a second, broken entry: a scene file without a reference and no rendering allowed
-    results = write_report([scene], out, refs_dir=refs, render_missing=False)
+    out = tmp / "report"
+    results = write_report(
+        [ROOT / "scenes" / "whitted.toml"],
+        out,
+        refs_dir=refs,
+        render_missing=False,
+        convergence_spp=(1, 4),
+    )
+    return out, results
+
+
+def _payload(html: str) -> dict:
+    m = re.search(r"<script type='application/json' id='rt-data'>(.*?)</script>", html, re.S)
+    assert m
+    return json.loads(m.group(1))
+
+
+def test_report_html(whitted_report):
+    out, results = whitted_report
     assert len(results) == 1 and results[0].passed
     html = (out / "index.html").read_text()
     assert "whitted.toml" in html
     assert "1 of 1 scenes pass" in html
-    srcs = re.findall(r"<img src='([^']+)'", html)
-    assert len(srcs) == 3
-    for s in srcs:
-        assert (out / s).is_file(), s
     assert "class='pass'" in html and "PASS" in html
     assert "HDR-FLIP" in html and "Z-test" in html and "Mitsuba" in html
-    assert "http://" not in html and "https://" not in html and "<script" not in html
+    # self-contained: no URL, no external script or style sheet
+    assert "http://" not in html and "https://" not in html
+    assert "<script src" not in html and "<link" not in html
+    for name in ASSETS:  # inlined whole
+        assert asset(name).strip()[:200] in html
+    # the PNG files are the no-script fallback, with alt text
+    srcs = re.findall(r"<img src='([^']+)' alt='([^']+)'", html)
+    assert len(srcs) == 3
+    for s, alt in srcs:
+        assert (out / s).is_file(), s
+        assert alt.strip()
+    # the viewer's controls are buttons, with the keys they answer to
+    for view, key in (("ours", "1"), ("ref", "2"), ("err", "3")):
+        pat = f"<button type='button' class='tb' data-view='{view}' aria-pressed='(true|false)' "
+        assert re.search(pat + f"aria-keyshortcuts='{key}'>", html), view
+    assert "data-ctl='flip' aria-keyshortcuts='f'" in html
     assert (out / "metrics.json").is_file()
+
+
+def test_report_payload_is_the_linear_data(whitted_report):
+    """The page carries ours, Mitsuba's mean and variance and the FLIP map as half floats
+    (exactly numpy's float16 rounding), and the Z-test verdict of compare.z_test."""
+    out, (v,) = whitted_report
+    data = _payload((out / "index.html").read_text())
+    (s,) = data["scenes"]
+    h, w = v.ref.shape[:2]
+    assert (s["w"], s["h"], s["test_spp"], s["ref_spp"]) == (w, h, 64, 1024)
+    d = decode_scene_data(s["data"], w, h)
+    for key, arr in (("ours", v.ours), ("ref", v.ref), ("var", v.ref_var)):
+        np.testing.assert_array_equal(d[key], arr.astype(np.float16).astype(np.float32), key)
+    np.testing.assert_array_equal(
+        d["flip"], v.metrics["maps"]["flip"].astype(np.float16).astype(np.float32)
+    )
+    np.testing.assert_array_equal(d["ztest_ok"], v.metrics["maps"]["ztest_ok"])
+    # the Z-test limit the page uses: a pixel channel passes when |z| < z_crit
+    assert s["z_crit"] == pytest.approx(z_critical(w * h))
+    assert 4.5 < s["z_crit"] < 6
+    # scales: nice numbers above the 99.5th percentile; colour maps of 256 entries
+    for k in ("flip", "rel"):
+        sc = s["scales"][k]
+        assert sc["p"] <= sc["auto"] <= 2.5 * sc["p"] + 1e-12 and sc["full"] == 1.0
+    assert len(bytes.fromhex(data["luts"]["magma"])) == 768
+    assert data["luma"] == [0.299, 0.587, 0.114]
+
+
+def test_report_size_bound(whitted_report):
+    """The README's measurement: 2.26 MB for the 15 scenes of scenes/ (318,400 pixels, 7.1
+    bytes a pixel on average, 12.5 for the noisiest).  The raw data is 21 bytes a pixel
+    (28 in base64); a page stays under 30 kB (script, style, colour maps) + 16 bytes a
+    pixel (whitted: 225 kB)."""
+    out, (v,) = whitted_report
+    h, w = v.ref.shape[:2]
+    size = (out / "index.html").stat().st_size
+    assert size < 30_000 + 16 * w * h, size
+
+
+def test_encoding_round_trip_and_clamping():
+    rng = np.random.default_rng(1)
+    h, w = 5, 7
+    ours = rng.random((h, w, 3), np.float32) * 10
+    ours[0, 0] = [np.nan, np.inf, 1e6]  # NaN -> 0, beyond half range -> 65504
+    ref = rng.random((h, w, 3), np.float32)
+    var = rng.random((h, w, 3), np.float32) * 1e-5
+    fm = rng.random((h, w), np.float32)
+    ok = rng.random((h, w)) > 0.5
+    d = decode_scene_data(encode_scene_data(ours, ref, var, fm, ok), w, h)
+    assert list(d["ours"][0, 0]) == [0.0, 65504.0, 65504.0]
+    np.testing.assert_array_equal(d["ref"], ref.astype(np.float16).astype(np.float32))
+    np.testing.assert_array_equal(d["var"], var.astype(np.float16).astype(np.float32))
+    np.testing.assert_array_equal(d["ztest_ok"], ok)
+
+
+def test_nice_ceil():
+    assert [nice_ceil(x) for x in (0.0633, 0.1, 0.011, 3e-4, 7.0)] == [0.1, 0.1, 0.02, 5e-4, 10]
+    assert nice_ceil(0.0) == 1.0
+
+
+def test_convergence_plot_and_metrics(whitted_report):
+    out, (v,) = whitted_report
+    c = v.convergence
+    assert [p[0] for p in c["ours"]] == [1, 4, 64]
+    assert c["ours"][-1][1] == v.metrics["rel_mse"]
+    errs = [p[1] for p in c["ours"]]
+    assert errs == sorted(errs, reverse=True)  # more samples, less error
+    # Mitsuba at s spp against this reference: var * ref_spp / s + var (relative)
+    den = v.ref.astype(np.float64) ** 2 + 1e-2
+    assert c["mitsuba_per_sample"] == pytest.approx(np.mean(v.ref_var * 1024.0 / den), rel=1e-6)
+    assert c["reference_floor"] == pytest.approx(np.mean(v.ref_var / den), rel=1e-6)
+    html = (out / "index.html").read_text()
+    svg = re.search(r"<svg role='img'.*?</svg>", html, re.S).group(0)
+    assert "<title id=" in svg and "<desc id=" in svg
+    assert svg.count("<circle") == 3  # our three renders
+    assert "pass threshold" in svg and "Mitsuba (expected" in svg
+    m = json.loads((out / "metrics.json").read_text())["whitted.toml"]
+    assert m["convergence"]["ours"][0][0] == 1 and "maps" not in m
+
+
+def test_benchmark_plot(tmp_path, whitted_report):
+    """A vs_mitsuba.py quality document adds a FLIP-against-spp plot to its scenes."""
+    from raytrace.validation.report_page import page
+
+    out, results = whitted_report
+    bench = {
+        "variant": "scalar_rgb",
+        "scenes/whitted.toml": {
+            "size": [256, 256],
+            "ours": [[0.9, 0.03, 1], [1.0, 0.02, 4], [1.2, 0.01, 16]],
+            "mitsuba": [[1.0, 0.05, 4], [2.0, 0.03, 16], [4.0, 0.02, 64]],
+            "equal_quality": [],
+        },
+    }
+    path = tmp_path / "bench.json"
+    path.write_text(json.dumps(bench))
+    html = page(results, {}, path)
+    assert "Benchmark: mean HDR-FLIP at 256x256" in html
+    assert html.count("<svg role='img'") == 2
+
+
+def test_assets_are_package_data():
+    """The wheel carries the viewer's files (tests/test_packaging.py builds the wheel)."""
+    import fnmatch
+
+    cfg = tomllib.loads((ROOT / "pyproject.toml").read_text())
+    pats = cfg["tool"]["setuptools"]["package-data"]["raytrace"]
+    for name in ASSETS:
+        rel = f"validation/{name}"
+        assert any(fnmatch.fnmatch(rel, p) for p in pats), (rel, pats)
+        assert (ROOT / "raytrace" / rel).is_file()
+    assert "</script" not in asset("viewer.js").lower()
 
 
 def test_report_marks_missing_reference_as_failure(tmp_path):
@@ -42,3 +197,4 @@ def test_report_marks_missing_reference_as_failure(tmp_path):
     assert not results[0].passed and "no reference" in results[0].error
     html = (out / "index.html").read_text()
     assert "0 of 1 scenes pass" in html and "class='fail'" in html
+    assert _payload(html)["scenes"] == []
