@@ -159,3 +159,27 @@ def camera_ray(cam, i, j, sx, sy, width, height):
         dzz = a * cam[C_RIGHT + 2] + b * cam[C_UP + 2] - cam[C_BACK + 2]
     inv = 1.0 / np.sqrt(dx * dx + dy * dy + dzz * dzz)
     return ox, oy, oz, dx * inv, dy * inv, dzz * inv
+
+
+def mitsuba_parallel_to_world(cam: Camera, aspect: float) -> np.ndarray:
+    """(4, 4) ``to_world`` of the Mitsuba 3 ``orthographic`` sensor whose rays are our
+    parallel (orthographic or oblique) camera's for the same film position, ``aspect`` the
+    film's width / height.  Mitsuba's orthographic camera space has x in [-1, 1] (to the
+    left), y in [-1/aspect, 1/aspect] and rays along +z from z = 0; the shear of an
+    oblique projection goes into the third column (rays along ``to_world (0, 0, 1)``), and
+    rays start ``cam.distance`` in front of the projection plane through ``look_at``.
+    Used by the reference converter and by the Mitsuba XML export."""
+    xmin, xmax, ymin, ymax = cam.window
+    cx, cy = (xmin + xmax) / 2, (ymin + ymax) / 2
+    wx, wy = xmax - xmin, ymax - ymin
+    right, up, fwd = (np.asarray(v, float) for v in (cam.right, cam.true_up, cam.forward))
+    phi = np.radians(cam.phi)
+    a, b = cam.l1 * np.cos(phi), cam.l1 * np.sin(phi)
+    dist = cam.distance
+    look = np.asarray(cam.look_at, float)
+    m = np.eye(4)
+    m[:3, 0] = -(wx / 2) * right
+    m[:3, 1] = (aspect * wy / 2) * up
+    m[:3, 2] = a * right + b * up + fwd
+    m[:3, 3] = look + (cx - dist * a) * right + (cy - dist * b) * up - dist * fwd
+    return m

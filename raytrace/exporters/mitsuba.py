@@ -72,8 +72,9 @@ from xml.sax.saxutils import quoteattr
 import numpy as np
 
 from .. import __version__, files
+from ..camera import mitsuba_parallel_to_world
 from ..errors import UserError
-from ..geometry import KIND_SPHERE, build
+from ..geometry import KIND_SPHERE, build, is_closed
 from ..scene.animate import has_paths
 from ..scene.model import Checker, Scene
 from ..scene.settings import with_settings
@@ -495,18 +496,8 @@ class _Builder:
                 film,
             ]
             return _E("sensor", {"type": "perspective"}, kids, comments or None)
-        # Parallel: Mitsuba's orthographic camera space has x in [-1, 1] (to the left), y in
-        # [-1/aspect, 1/aspect], rays along +z from z = 0; the shear of an oblique
-        # projection goes into the third column (rays along to_world (0, 0, 1)).
-        phi = math.radians(cam.phi)
-        a, b = cam.l1 * math.cos(phi), cam.l1 * math.sin(phi)
-        dist = cam.distance
-        look = np.asarray(cam.look_at, float)
-        m = np.eye(4)
-        m[:3, 0] = -(wx / 2) * right
-        m[:3, 1] = (aspect * wy / 2) * up
-        m[:3, 2] = a * right + b * up + fwd
-        m[:3, 3] = look + (cx - dist * a) * right + (cy - dist * b) * up - dist * fwd
+        # Parallel (orthographic or oblique): the shear goes into to_world's third column
+        m = mitsuba_parallel_to_world(cam, aspect)
         if abs((wx / wy) / aspect - 1.0) > 1e-6:
             comments.append(
                 self.note(
@@ -642,7 +633,7 @@ class _Builder:
                         "normals, not the lighting)",
                     )
                 )
-            if obj.cull_backfaces and (mat.is_dielectric or not _closed(md.faces)):
+            if obj.cull_backfaces and (mat.is_dielectric or not is_closed(md.faces)):
                 comments.append(
                     self.note(
                         key,
@@ -730,16 +721,6 @@ class _Builder:
 def _has_rough_lobe(m) -> bool:
     """A lobe that scatters light into many directions (Lambert, textured, Phong)."""
     return max(m.diffuse) > 0 or max(m.specular) > 0 or _texture(m) is not None
-
-
-def _closed(faces: np.ndarray) -> bool:
-    """Every directed edge has exactly one opposite partner: a closed, consistently
-    oriented 2-manifold."""
-    e = np.concatenate([faces[:, [0, 1]], faces[:, [1, 2]], faces[:, [2, 0]]])
-    fwd = {tuple(x) for x in e.tolist()}
-    if len(fwd) != len(e):
-        return False
-    return all((b, a) in fwd for a, b in fwd)
 
 
 def _bounds(geometry, scene) -> tuple[np.ndarray, np.ndarray]:

@@ -107,6 +107,17 @@ def _position_keys(vertices: np.ndarray) -> tuple[np.ndarray, int]:
     return key, int(np.count_nonzero(new))
 
 
+def is_closed(faces: np.ndarray) -> bool:
+    """Whether the (m, 3) triangles form a closed, consistently oriented 2-manifold: every
+    directed edge has exactly one opposite partner (then, seen from outside, a back face is
+    never the first hit)."""
+    e = np.concatenate([faces[:, [0, 1]], faces[:, [1, 2]], faces[:, [2, 0]]])
+    fwd = {tuple(x) for x in e.tolist()}
+    if len(fwd) != len(e):
+        return False
+    return all((b, a) in fwd for a, b in fwd)
+
+
 def vertex_normals(vertices: np.ndarray, faces: np.ndarray) -> np.ndarray:
     """(n, 3) unit vertex normals: normalised sum of adjacent unit face normals.
 

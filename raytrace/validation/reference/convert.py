@@ -37,8 +37,9 @@ from __future__ import annotations
 
 import numpy as np
 
+from ...camera import mitsuba_parallel_to_world
 from ...errors import UserError
-from ...geometry import KIND_SPHERE
+from ...geometry import KIND_SPHERE, is_closed
 from ...scene.model import Checker, ImageTexture
 from ...shading.layout import material_params
 from .names import BSDF_NAME
@@ -50,16 +51,6 @@ NEAR_CLIP = 1e-6
 
 def _rgb(c):
     return {"type": "rgb", "value": [float(x) for x in c]}
-
-
-def _closed(faces: np.ndarray) -> bool:
-    """Every directed edge has exactly one opposite partner: a closed, consistently
-    oriented 2-manifold (then back faces are never the first hit from outside)."""
-    e = np.concatenate([faces[:, [0, 1]], faces[:, [1, 2]], faces[:, [2, 0]]])
-    fwd = {tuple(x) for x in e.tolist()}
-    if len(fwd) != len(e):
-        return False
-    return all((b, a) in fwd for a, b in fwd)
 
 
 def image_dict(tex, filter_type: str = "bilinear") -> dict:
@@ -157,17 +148,7 @@ def camera_dict(
             "film": film,
             "sampler": sampler,
         }
-    # Parallel: Mitsuba's orthographic camera space has x in [-1, 1] (left), y in
-    # [-1/aspect, 1/aspect], rays along +z from z = 0.
-    phi = np.radians(cam.phi)
-    a, b = cam.l1 * np.cos(phi), cam.l1 * np.sin(phi)
-    dist = cam.distance
-    look = np.asarray(cam.look_at, float)
-    m = np.eye(4)
-    m[:3, 0] = -(wx / 2) * right
-    m[:3, 1] = (aspect * wy / 2) * up
-    m[:3, 2] = a * right + b * up + fwd
-    m[:3, 3] = look + (cx - dist * a) * right + (cy - dist * b) * up - dist * fwd
+    m = mitsuba_parallel_to_world(cam, aspect)
     return {
         "type": "orthographic",
         "near_clip": NEAR_CLIP,
@@ -256,7 +237,7 @@ def to_mitsuba_dict(scene, geometry, width: int, height: int, spp: int = 16, see
     for i, obj in enumerate(scene.objects):
         key = f"obj{i:04d}"
         if obj.cull_backfaces:
-            if geometry.kind[i] != KIND_SPHERE and not _closed(geometry.mesh(i).faces):
+            if geometry.kind[i] != KIND_SPHERE and not is_closed(geometry.mesh(i).faces):
                 raise UserError(
                     f"{name}: objects[{i}] ({obj.name}): cull_backfaces on an open mesh "
                     "has no exact Mitsuba equivalent (Mitsuba does not cull back faces)"
