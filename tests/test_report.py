@@ -198,3 +198,31 @@ def test_report_marks_missing_reference_as_failure(tmp_path):
     html = (out / "index.html").read_text()
     assert "0 of 1 scenes pass" in html and "class='fail'" in html
     assert _payload(html)["scenes"] == []
+
+
+def test_cli_benchmark_option(tmp_path, capsys):
+    """raytrace report --benchmark FILE adds the benchmark plot; an unreadable or non-object
+    file is one line, exit 2, before anything is rendered."""
+    from raytrace.cli import main
+
+    refs = tmp_path / "refs"
+    refs.mkdir()
+    for suffix in (".exr", ".var.exr", ".json"):
+        shutil.copy(ROOT / "refs" / f"whitted{suffix}", refs / f"whitted{suffix}")
+    scene = str(ROOT / "scenes" / "whitted.toml")
+    bad = tmp_path / "bad.json"
+    bad.write_text("[1, 2]")
+    for arg in (str(bad), str(tmp_path / "missing.json")):
+        rc = main(["report", scene, "-o", str(tmp_path / "r"), "--refs", str(refs),
+                   "--benchmark", arg])  # fmt: skip
+        err = capsys.readouterr().err
+        assert rc == 2 and "--benchmark" in err and "Traceback" not in err
+        assert not (tmp_path / "r" / "index.html").exists()
+    bench = tmp_path / "bench.json"
+    bench.write_text(json.dumps({"variant": "scalar_rgb", "scenes/whitted.toml": {
+        "size": [256, 256], "ours": [[0.9, 0.03, 1], [1.0, 0.02, 4]],
+        "mitsuba": [[1.0, 0.05, 4], [2.0, 0.03, 16]], "equal_quality": []}}))  # fmt: skip
+    rc = main(["report", scene, "-o", str(tmp_path / "r"), "--refs", str(refs), "--benchmark",
+               str(bench)])  # fmt: skip
+    assert rc == 0
+    assert "Benchmark: mean HDR-FLIP at 256x256" in (tmp_path / "r" / "index.html").read_text()

@@ -110,13 +110,32 @@ def run_report(args) -> int:
         str(p) for suffix in SCENE_SUFFIXES for p in Path("scenes").glob(f"*{suffix}")
     )
     if not scenes:
-        raise UserError("no scenes given and none in scenes/ (*.toml, *.nff)")
+        raise UserError("no scenes given and none in scenes/ (*.toml, *.nff, *.xml)")
     for s in scenes:
         if not Path(s).is_file():
             raise UserError(f"{s}: file not found")
+    bench = None
+    if args.benchmark:
+        try:
+            bench = json.loads(Path(args.benchmark).read_text(encoding="utf-8"))
+        except (OSError, UnicodeDecodeError, ValueError) as e:
+            why = getattr(e, "strerror", None) or str(e).splitlines()[0]
+            raise UserError(
+                f"--benchmark {args.benchmark}: cannot read it as JSON: {why}"
+            ) from None
+        if not isinstance(bench, dict):
+            raise UserError(
+                f"--benchmark {args.benchmark}: expected the JSON object that "
+                "benchmarks/vs_mitsuba.py quality --json writes"
+            )
     A.check_outputs([("-o", Path(args.output) / "index.html", (".html",))], create_folders=True)
     results = write_report(
-        scenes, args.output, refs_dir=args.refs, spp=args.spp, variant=args.variant
+        scenes,
+        args.output,
+        refs_dir=args.refs,
+        spp=args.spp,
+        variant=args.variant,
+        benchmark=bench,
     )
     n_pass = sum(r.passed for r in results)
     for r in results:
@@ -168,4 +187,10 @@ def add_parsers(subparsers) -> None:
     p.add_argument("--refs", default="refs", help="reference folder (default refs/)")
     p.add_argument("--spp", type=A.setting("spp"), help="spp for references that must be rendered")
     p.add_argument("--variant", choices=VARIANTS, default="auto")
+    p.add_argument(
+        "--benchmark",
+        metavar="FILE.json",
+        help="a benchmarks/vs_mitsuba.py quality --json document: adds each scene's FLIP "
+        "against spp plot of both renderers",
+    )
     p.set_defaults(func=run_report)
