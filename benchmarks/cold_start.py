@@ -7,6 +7,15 @@ kernel.  Warm: the same folder again, kernels loaded from the cache.  Each run i
 process (``python -m raytrace render ... -q -o OUT.exr``), timed from spawn to exit;
 cold is repeated ``repeat`` times with a new empty folder each time, best of each
 printed with the spread, and the ratio cold / warm.
+
+    python benchmarks/cold_start.py [SCENE] --ab BASE [--runs 10] [-- EXTRA RENDER ARGS]
+
+A/B of the warm process: the same command run alternately from BASE (another copy of the
+repository, e.g. ``git archive HEAD | tar -x -C /tmp/base``; run there with ``cwd=BASE``
+so its ``raytrace`` package is the one imported) and from this tree, ``runs`` times each
+after one warm-up run each (kernels loaded from the cache), and the medians, the best and
+the ratio new / base of the medians printed.  Extra arguments after ``--`` go to
+``raytrace render`` (``--protocol spd`` for an NFF database).
 """
 
 from __future__ import annotations
@@ -29,14 +38,50 @@ def _run(cmd, cache):
     return time.perf_counter() - t
 
 
+def _ab(a, extra):
+    """Alternate BASE and this tree, warm, ``a.runs`` times each."""
+    import statistics
+
+    base = Path(a.ab).resolve()
+    scene = str((ROOT / a.scene).resolve())
+    times = {"base": [], "new": []}
+    with tempfile.TemporaryDirectory() as tmp:
+        out = os.path.join(tmp, "o.exr")
+        cmd = [sys.executable, "-m", "raytrace", "render", scene, "-q", "-o", out, *extra]
+
+        def one(which):
+            t = time.perf_counter()
+            subprocess.run(
+                cmd, check=True, capture_output=True, cwd=base if which == "base" else ROOT
+            )
+            return time.perf_counter() - t
+
+        one("base"), one("new")  # warm-up: kernels compiled into each tree's cache
+        for i in range(a.runs):
+            for which in ("base", "new") if i % 2 == 0 else ("new", "base"):
+                times[which].append(one(which))
+    med = {k: statistics.median(v) for k, v in times.items()}
+    print(f"{a.scene} {' '.join(extra)}: warm whole process, {a.runs} runs each, alternating")
+    for k in ("base", "new"):
+        print(f"  {k}: median {med[k]:.3f} s, best {min(times[k]):.3f} s")
+    print(f"  ratio new / base (medians) = {med['new'] / med['base']:.3f}")
+
+
 def main():
+    argv = sys.argv[1:]
+    extra = argv[argv.index("--") + 1 :] if "--" in argv else []
+    argv = argv[: argv.index("--")] if "--" in argv else argv
     ap = argparse.ArgumentParser()
     ap.add_argument("scene", nargs="?", default="scenes/whitted.toml")
     ap.add_argument("--width", type=int, default=512)
     ap.add_argument("--height", type=int, default=512)
     ap.add_argument("--spp", type=int, default=4)
     ap.add_argument("--repeat", type=int, default=3)
-    a = ap.parse_args()
+    ap.add_argument("--ab", metavar="BASE", help="A/B the warm process against BASE")
+    ap.add_argument("--runs", type=int, default=10)
+    a = ap.parse_args(argv)
+    if a.ab:
+        return _ab(a, extra)
     cold, warm = [], []
     with tempfile.TemporaryDirectory() as tmp:
         cmd = [

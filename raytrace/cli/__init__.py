@@ -15,6 +15,7 @@ import os
 import signal
 import sys
 import threading
+from typing import NoReturn
 
 from .. import __version__, files
 from ..errors import UserError
@@ -108,6 +109,19 @@ def _interrupted_exit(program: bool) -> int:
     return 128 + signum
 
 
+def _finish_program(status: int) -> NoReturn:
+    """As the program, with the command over and its outputs complete (every file closed,
+    late signals ignored): flush stdout and stderr and leave at once, skipping the
+    interpreter's teardown, which after a numba kernel has run takes 0.25 - 0.35 s of a
+    warm ``raytrace render`` (docs/benchmarks.md, Start-up)."""
+    for stream in (sys.stdout, sys.stderr):
+        try:
+            stream.flush()
+        except (OSError, ValueError):  # a closed pipe or stream: nothing more to say
+            pass
+    os._exit(status)
+
+
 def main(argv=None) -> int:
     """Run the command line; returns the exit status (0 ok, 1 a failed check, 2 a user
     error, 130 / 143 interrupted by SIGINT / SIGTERM).
@@ -116,7 +130,15 @@ def main(argv=None) -> int:
     an interrupt at any moment ends in one line; an output is either the old file or a
     complete new one (see :mod:`raytrace.files`).  Called with ``argv`` (in-process, as the
     tests do) the previous handlers are restored on return; as the program (``argv`` None)
-    they stay, so a signal during interpreter shutdown cannot print a traceback."""
+    they stay, so a signal during interpreter shutdown cannot print a traceback, and a
+    command that returns a status exits at once (:func:`_finish_program`)."""
+    status = _main(argv)
+    if argv is None:
+        _finish_program(status)
+    return status
+
+
+def _main(argv) -> int:
     global _finished
     _finished = False
     files.clear_interrupt()
