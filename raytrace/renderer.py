@@ -100,6 +100,35 @@ class Prepared:
         )
 
 
+def _same_geometry(a: Scene, b: Scene) -> bool:
+    """Whether scenes ``a`` and ``b`` have the same objects where they are (the same list,
+    or objects of the same types, transforms and keys: a ``Prepared`` of one renders the
+    other)."""
+    if a.objects is b.objects:
+        return True
+    if len(a.objects) != len(b.objects):
+        return False
+    for x, y in zip(a.objects, b.objects, strict=True):
+        if x.type != y.type or not np.array_equal(x.transform, y.transform):
+            return False
+        if x.params.keys() != y.params.keys():
+            return False
+        for k, v in x.params.items():
+            w = y.params[k]
+            if v is not w and not (
+                np.array_equal(v, w) if isinstance(v, np.ndarray) else _equal(v, w)
+            ):
+                return False
+    return True
+
+
+def _equal(v, w) -> bool:
+    try:
+        return bool(v == w)
+    except (ValueError, TypeError):  # containers of arrays: compare what can be compared
+        return False
+
+
 def dealt_rows(r0: int, r1: int, n_threads: int | None = None) -> np.ndarray:
     """Rows ``r0 .. r1 - 1`` as one kernel call's (n,) int64 array, ordered so that numba's
     ``prange``, which gives each of ``n_threads`` (default: numba's) threads a contiguous
@@ -167,6 +196,11 @@ def render(
     rs = scene.render
     H, Wd = rs.height, rs.width
     check_memory(_trace_bytes(H, Wd, rs, record, profile), f"{scene.path}: {Wd}x{H}")
+    if prepared is not None and not _same_geometry(prepared.scene, scene):
+        raise ValueError(
+            "render(prepared=...): prepared for another scene or another animation frame "
+            "(prepare the scene as render takes it: with_settings(scene) gives frame 0)"
+        )
     prep = prepared if prepared is not None else Prepared(scene)
     nx_s, ny_s = W.sample_grid(rs.spp)
     film = np.zeros((H, Wd, N_CHANNELS), np.float32)

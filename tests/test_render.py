@@ -187,3 +187,17 @@ def test11_kernel_variants_and_thread_dealing_change_nothing_but_speed():
         numba.set_num_threads(n)
     assert np.array_equal(plain.film, one.film)
     assert plain.counts == one.counts
+
+
+def test_prepared_of_another_frame_is_refused():
+    """A Prepared of the path-less scene would render its geometry at the wrong place for
+    an animated scene (render takes frame 0): refused, while the prepared frame 0 works."""
+    from raytrace.renderer import Prepared
+    from raytrace.scene.settings import with_settings
+
+    scene = load_scene(SCENES / "animation.toml")
+    with pytest.raises(ValueError, match="another animation frame"):
+        render(scene, width=16, height=12, spp=1, prepared=Prepared(scene))
+    framed = with_settings(scene)
+    res = render(scene, width=16, height=12, spp=1, prepared=Prepared(framed))
+    assert np.array_equal(res.film, render(scene, width=16, height=12, spp=1).film)

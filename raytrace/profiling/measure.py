@@ -119,6 +119,7 @@ def profile_scene(
     from ..integrators import whitted as W
     from ..renderer import Prepared, render
     from ..scene import load_scene
+    from ..scene.settings import with_settings
     from .replay import best_replay_seconds
 
     kernel = W.kernel()  # the render kernel's numba dispatcher: its cache counters
@@ -130,7 +131,10 @@ def profile_scene(
     stages["scene_load"] = t2 - t1
     rss["scene_load"] = peak_rss()
     h0, m0 = _cache_counts(kernel)
-    prep = Prepared(scene)  # geometry and Embree do not depend on the render overrides
+    # geometry and Embree do not depend on the render overrides; an animated scene renders
+    # at frame 0, so that frame is prepared
+    scene = with_settings(scene)
+    prep = Prepared(scene)
     res = render(
         scene, width=width, height=height, spp=spp, max_depth=max_depth, prepared=prep, profile=True
     )  # the counts
