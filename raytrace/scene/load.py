@@ -39,7 +39,16 @@ from .model import (
     Scene,
 )
 from .settings import LIMITS
-from .table import COLOUR_LIMIT, Table, fmt, is_coordinate, number_grid, one_line, resolve_file
+from .table import (
+    COLOUR_LIMIT,
+    Table,
+    fmt,
+    is_coordinate,
+    number_grid,
+    one_line,
+    read_scene_bytes,
+    resolve_file,
+)
 
 #: Keys each object type accepts besides the common ones.
 OBJECT_KEYS = {
@@ -617,14 +626,7 @@ def load_toml(path) -> Scene:
     scene file).  Raises SceneError on any mistake."""
     path = Path(path)
     file = str(path)
-    try:
-        raw_bytes = path.read_bytes()
-    except FileNotFoundError:
-        raise SceneError(file, "", "file not found") from None
-    except IsADirectoryError:
-        raise SceneError(file, "", "is a directory, expected a TOML file") from None
-    except OSError as e:
-        raise SceneError(file, "", f"cannot read: {e.strerror or e}") from None
+    raw_bytes = read_scene_bytes(path, "a TOML file")
     try:
         data = tomllib.loads(raw_bytes.decode("utf-8"))
     except UnicodeDecodeError:

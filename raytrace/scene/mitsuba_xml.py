@@ -76,6 +76,7 @@ from ..errors import SceneError
 from .load import scene_from_dict
 from .model import Scene
 from .settings import LIMITS
+from .table import read_scene_bytes
 
 #: The shapes, BSDFs, emitters, sensors, integrators, films, samplers and filters read.
 SHAPES = ("sphere", "rectangle", "cube", "disk", "cylinder", "obj", "ply")
@@ -221,17 +222,6 @@ def _parse(file: str, data: bytes) -> _Node:
         raise SceneError(file, f"line {p.CurrentLineNumber}", f"malformed XML: {e}") from None
     (root,) = top.children
     return root
-
-
-def _read(path: Path, file: str, what: str) -> bytes:
-    try:
-        return path.read_bytes()
-    except FileNotFoundError:
-        raise SceneError(file, "", f"{what} not found") from None
-    except IsADirectoryError:
-        raise SceneError(file, "", f"is a directory, expected {what}") from None
-    except OSError as e:
-        raise SceneError(file, "", f"cannot read: {e.strerror or e}") from None
 
 
 def _numbers(node: _Node, text: str, counts, what: str) -> list[float]:
@@ -566,7 +556,7 @@ class _Reader:
 
     # ------------------------------------------------------------------- reading
     def read(self) -> None:
-        data = _read(self.path, self.file, "a Mitsuba XML file")
+        data = read_scene_bytes(self.path, "a Mitsuba XML file", "a Mitsuba XML file not found")
         self.digest.update(data)
         root = _parse(self.file, data)
         self.expand(root, [self.path.resolve()])
@@ -616,7 +606,9 @@ class _Reader:
             raise _error(c, f"<include>: more than {MAX_INCLUDES} includes in all")
         if not p.is_file():
             raise _error(c, f'<include filename="{_short(name)}">: not found (looked for {p})')
-        data = _read(p, str(p), "an included Mitsuba XML file")
+        data = read_scene_bytes(
+            p, "an included Mitsuba XML file", "an included Mitsuba XML file not found"
+        )
         self.digest.update(data)
         self.expand(_parse(str(p), data), [*stack, real])
 

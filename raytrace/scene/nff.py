@@ -62,7 +62,7 @@ from ..errors import SceneError
 from ..geometry.limits import COORD_LIMIT
 from .load import scene_from_dict
 from .model import Scene
-from .table import one_line
+from .table import one_line, read_scene_bytes
 
 # entity and v-keyword codes
 V, B, L, F, C, S, P, PP, FROM, AT, UP, ANGLE, HITHER, RES = range(14)
@@ -135,14 +135,7 @@ def read_nff(path, *, twosided_patches: bool = False):
     the validated :class:`raytrace.scene.model.Scene` built from it."""
     path = Path(path)
     file = str(path)
-    try:
-        raw = path.read_bytes()
-    except FileNotFoundError:
-        raise SceneError(file, "", "file not found") from None
-    except IsADirectoryError:
-        raise SceneError(file, "", "is a directory, expected an NFF file") from None
-    except OSError as e:
-        raise SceneError(file, "", f"cannot read: {e.strerror or e}") from None
+    raw = read_scene_bytes(path, "an NFF file")
     reader = _Reader(file, raw)
     data = reader.scene_dict(twosided_patches)
     try:

@@ -249,3 +249,18 @@ def resolve_file(t: Table, k: str, base, name: str, what: str):
         reason = getattr(e, "strerror", None) or str(e)
         raise t.error(k, f'{what} "{name}": cannot look it up: {reason}') from None
     return p
+
+
+def read_scene_bytes(path: Path, expected: str, missing: str = "file not found") -> bytes:
+    """The bytes of the scene file ``path``, or a SceneError naming it: ``missing`` when it
+    does not exist, "is a directory, expected ``expected``", or the reason it cannot be
+    read.  Every scene reader (TOML, NFF, Mitsuba XML and its includes) reads through this."""
+    file = str(path)
+    try:
+        return Path(path).read_bytes()
+    except FileNotFoundError:
+        raise SceneError(file, "", missing) from None
+    except IsADirectoryError:
+        raise SceneError(file, "", f"is a directory, expected {expected}") from None
+    except OSError as e:
+        raise SceneError(file, "", f"cannot read: {e.strerror or e}") from None
