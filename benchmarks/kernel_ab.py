@@ -1,5 +1,6 @@
 """A/B timings of the Whitted row kernel, alternating in one process (same data, same
-threads), for the claims in docs/benchmarks.md section 3.
+threads), for the claims in docs/benchmarks.md section 3.  (Revisions with camera packets
+render bands of rows, one packet tile high; the rows per call below are then rows.)
 
     python benchmarks/kernel_ab.py revisions [--old REV] [--new REV]  # whitted.py at 2 revisions
     python benchmarks/kernel_ab.py variants                  # unused code paths compiled in / out
@@ -97,9 +98,15 @@ class Setup:
             np.zeros(H, np.int64),
             np.zeros((0, 0, 0), np.int64),
         )
+        # revisions with camera packets render bands of tile[1] rows and take the tile last
+        th = 1
+        if hasattr(mod, "packet_tile"):
+            tile = mod.packet_tile(rs.spp)
+            args, th = args + (tile,), int(tile[1])
+        n_units, chunk = -(-H // th), max(1, chunk // th)
         t = time.perf_counter()
-        for r0 in range(0, H, chunk):
-            r1 = min(H, r0 + chunk)
+        for r0 in range(0, n_units, chunk):
+            r1 = min(n_units, r0 + chunk)
             rows = dealt_rows(r0, r1) if deal else np.arange(r0, r1, dtype=np.int64)
             # the kernel itself (not trace_rows), which every revision has under this name
             mod._render_rows(p.embree.handle, rows, Wd, H, *args)

@@ -20,7 +20,9 @@ JIT or kernel cache load, scene conversion, render, EXR write), best of ``repeat
 EXR write for Mitsuba (different seeds from the reference).  Mean HDR-FLIP of each image
 against the reference; the time each renderer needs to reach a given FLIP is
 interpolated log-log between the sweep points, and the ratio Mitsuba / ours printed at
-FLIP levels both sweeps cover.
+FLIP levels both sweeps cover.  Ours is swept twice: stratified spp, and Whitted's
+adaptive sampler (``--adaptive THRESHOLD,MAX_LEVEL`` points); both are compared with
+Mitsuba at the ``--targets`` FLIP levels (issue 11's 0.02 and 0.01).
 
 throughput: a ``trimesh`` icosphere (subdivision 6 = 81,920 triangles) written to PLY,
 a 45 degree pinhole, ``size x size`` pixels, primary rays only.  Ours: the renderer with
@@ -151,30 +153,21 @@ def quality(args):
         t = time.perf_counter()
         ref = render_reference(scene, spp=args.ref_spp, variant=variant, width=w, height=h).mean
         print(f"{s} {w}x{h}: reference {args.ref_spp} spp in {time.perf_counter() - t:.1f} s")
-        ours, mits = [], []
+        ours, mits, adapt = [], [], []
         with tempfile.TemporaryDirectory() as tmp:
             out = Path(tmp) / "o.exr"
+            base = [sys.executable, "-m", "raytrace", "render", str(ROOT / s), "--width",
+                    str(w), "--height", str(h), "-q", "-o", str(out)]  # fmt: skip
             for spp in args.ours_spp:
-                cmd = [
-                    sys.executable,
-                    "-m",
-                    "raytrace",
-                    "render",
-                    str(ROOT / s),
-                    "--width",
-                    str(w),
-                    "--height",
-                    str(h),
-                    "--spp",
-                    str(spp),
-                    "-q",
-                    "-o",
-                    str(out),
-                ]
-                sec = _timed_run(cmd, _env("scalar_rgb"), args.repeat)
+                sec = _timed_run(base + ["--spp", str(spp)], _env("scalar_rgb"), args.repeat)
                 f = flip(_read_exr(out), ref)[0]
                 ours.append((sec, f, spp))
                 print(f"  ours    {spp:5d} spp  {sec:6.2f} s  FLIP {f:.4f}", flush=True)
+            for spec in args.adaptive:
+                sec = _timed_run(base + ["--adaptive", spec], _env("scalar_rgb"), args.repeat)
+                f = flip(_read_exr(out), ref)[0]
+                adapt.append((sec, f, spec))
+                print(f"  ours adaptive {spec:9s} {sec:6.2f} s  FLIP {f:.4f}", flush=True)
             for spp in args.mitsuba_spp:
                 cmd = [
                     sys.executable,
@@ -202,7 +195,19 @@ def quality(args):
                     f"  FLIP {f_target:.4f}: ours {t_o:.2f} s, Mitsuba {t_m:.2f} s, "
                     f"Mitsuba / ours = {t_m / t_o:.2f}"
                 )
-        results[s] = {"size": [w, h], "ours": ours, "mitsuba": mits, "equal_quality": rows}
+        targets = []
+        m_pts = sorted((a, b) for a, b, _ in mits)
+        for f_target in args.targets:
+            t_m = _interp_time(m_pts, f_target)
+            row = {"flip": f_target, "mitsuba": t_m}
+            for name, pts in (("stratified", ours), ("adaptive", adapt)):
+                t_o = _interp_time(sorted((a, b) for a, b, _ in pts), f_target)
+                row[name] = t_o
+                ratio = f"{t_m / t_o:.2f}" if t_o and t_m else "n/a (outside the sweep)"
+                print(f"  target FLIP {f_target:.4f}, ours {name}: Mitsuba / ours = {ratio}")
+            targets.append(row)
+        results[s] = {"size": [w, h], "ours": ours, "adaptive": adapt, "mitsuba": mits,
+                      "equal_quality": rows, "targets": targets}  # fmt: skip
     if args.json:
         Path(args.json).write_text(json.dumps({"variant": variant, **results}, indent=1))
 
@@ -300,6 +305,13 @@ def main():
     q.add_argument("--ours-spp", type=int, nargs="*", default=[1, 2, 4, 8, 16, 32, 64])
     q.add_argument("--mitsuba-spp", type=int, nargs="*", default=[4, 8, 16, 32, 64, 128, 256, 512])
     q.add_argument("--repeat", type=int, default=2)
+    q.add_argument(
+        "--adaptive",
+        nargs="*",
+        default=["0.2,1", "0.1,2", "0.05,3", "0.02,3", "0.01,4", "0.005,4"],
+        help="our adaptive sampler's sweep (THRESHOLD,MAX_LEVEL each)",
+    )
+    q.add_argument("--targets", type=float, nargs="*", default=[0.02, 0.01])
     q.add_argument("--json")
     t = sub.add_parser("throughput")
     t.add_argument("--size", type=int, default=1024)

@@ -15,6 +15,9 @@ WEIGHT_CUTOFF = 1e-4
 
 #: Hard cap on ``max_depth`` (the explicit ray stack is sized from it).
 MAX_DEPTH_LIMIT = 64
+#: Deepest adaptive subdivision (``[render] adaptive.max_level``): squares of 2^-6 of a
+#: pixel a side, up to 65^2 = 4225 rays in a pixel
+ADAPTIVE_MAX_LEVEL = 6
 
 #: Rows per kernel call: the progress bar advances between calls.  Each call costs
 #: one thread-pool dispatch (~20 us) and ends with the threads waiting for the slowest;

@@ -73,7 +73,9 @@ class RenderResult:
     spp: int
     scene: object  #: the :class:`raytrace.scene.Scene` rendered
     timings: dict = field(default_factory=dict)
-    rays_per_row: np.ndarray | None = None  #: (H,) int64 rays traced per image row
+    #: (H,) int64 rays traced by the band of rows (one camera-packet tile high) that starts
+    #: at each row, 0 for the other rows of a band: the layout of ``render(record=...)``
+    rays_per_row: np.ndarray | None = None
     rays_traced: np.ndarray | None = None  #: (n, 8) float32 when rendered with ``record``
     depth_counts: np.ndarray | None = None  #: (max_depth + 2, N_COUNTERS) int64 with ``profile``
     raster: dict | None = None  #: the raster engine's counts (triangles, culled, ...)
@@ -342,7 +344,7 @@ def write_heatmap(
 def metadata(result: RenderResult) -> dict:
     """EXR header attributes describing how an image was made."""
     s = result.scene
-    return {
+    meta = {
         "raytrace:version": __version__,
         "raytrace:scene": str(s.path),
         "raytrace:scene_sha256": s.sha256,
@@ -353,6 +355,13 @@ def metadata(result: RenderResult) -> dict:
         "raytrace:rays": int(result.rays),
         "Software": f"raytrace {__version__}",
     }
+    ad = getattr(s.render, "adaptive", None)
+    if ad is not None:
+        # not spp samples of one estimator: no spp for the Z-test to scale by
+        del meta["raytrace:spp"]
+        meta["raytrace:adaptive"] = f"threshold {ad.threshold:g}, max_level {ad.max_level}"
+        meta["raytrace:camera_rays"] = int(result.counts["camera"])
+    return meta
 
 
 def write_render(

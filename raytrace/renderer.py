@@ -130,11 +130,12 @@ def _equal(v, w) -> bool:
 
 
 def dealt_rows(r0: int, r1: int, n_threads: int | None = None) -> np.ndarray:
-    """Rows ``r0 .. r1 - 1`` as one kernel call's (n,) int64 array, ordered so that numba's
-    ``prange``, which gives each of ``n_threads`` (default: numba's) threads a contiguous
-    block of the array, deals them out in turn: thread t gets rows r0 + t,
-    r0 + t + n_threads, ..., so every thread gets a like share of a costly image region
-    (benchmarks/kernel_ab.py dealing: contiguous blocks are 11 % slower on whitted.toml)."""
+    """Rows (or bands of rows) ``r0 .. r1 - 1`` as one kernel call's (n,) int64 array,
+    ordered so that numba's ``prange``, which gives each of ``n_threads`` (default:
+    numba's) threads a contiguous block of the array, deals them out in turn: thread t
+    gets r0 + t, r0 + t + n_threads, ..., so every thread gets a like share of a costly
+    image region (benchmarks/kernel_ab.py dealing: contiguous blocks are 11 % slower on
+    whitted.toml)."""
     n = n_threads or numba.get_num_threads()
     rows = np.arange(r0, r1, dtype=np.int64)
     return np.concatenate([rows[t::n] for t in range(n)])
@@ -144,7 +145,7 @@ def _trace_bytes(h: int, w: int, rs, record, profile: bool) -> int:
     """Bytes a trace allocates: the film, per-row counters, per-thread camera-ray buffers
     and, when asked, the ray record and the per-depth counters (geometry not counted)."""
     n = film_bytes(h, w) + h * W.N_COUNTERS * 8
-    n += numba.get_num_threads() * w * rs.spp * 11 * 8
+    n += numba.get_num_threads() * w * rs.spp * int(W.packet_tile(rs.spp)[1]) * 11 * 8
     if record is not None:
         n += int(np.sum(record)) * 8 * 4
     if profile:
@@ -164,7 +165,8 @@ def render(
     profile: bool = False,
     engine: str = "raytrace",
     visibility: str = "zbuffer",
-    adaptive: bool = True,
+    tree_cutoff: bool = True,
+    adaptive=None,
 ) -> RenderResult:
     """Render a scene (a :class:`Scene` or a path to a TOML file).
 
@@ -176,9 +178,12 @@ def render(
     int64, columns camera, shadow, reflection, refraction, pruned).  ``engine``:
     ``"raytrace"`` (Whitted) or ``"raster"`` (the scan-conversion preview of
     :func:`raytrace.integrators.raster.render_raster`, with ``visibility`` ``"zbuffer"``
-    or ``"painter"``; spp, max_depth, record and profile do not apply).  ``adaptive``
+    or ``"painter"``; spp, max_depth, record and profile do not apply).  ``tree_cutoff``
     False: no adaptive tree cutoff, every reflection and refraction ray is spawned whatever
-    its weight (the SPD protocol, :mod:`raytrace.spd`).  Returns a
+    its weight (the SPD protocol, :mod:`raytrace.spd`).  ``adaptive``: an
+    :class:`raytrace.scene.model.Adaptive` (Whitted's adaptive anti-aliasing instead of
+    spp stratified samples), False (off), or None (the scene's ``[render] adaptive``).
+    Returns a
     :class:`RenderResult`; ``result.image`` is the (H, W, 3) float32 linear image.
     """
     if engine not in ENGINES:
@@ -192,7 +197,9 @@ def render(
     t_start = time.perf_counter()
     if not isinstance(scene, Scene):
         scene = load_scene(Path(scene))
-    scene = with_settings(scene, width=width, height=height, spp=spp, max_depth=max_depth)
+    scene = with_settings(
+        scene, width=width, height=height, spp=spp, max_depth=max_depth, adaptive=adaptive
+    )
     rs = scene.render
     H, Wd = rs.height, rs.width
     check_memory(_trace_bytes(H, Wd, rs, record, profile), f"{scene.path}: {Wd}x{H}")
@@ -216,42 +223,36 @@ def render(
         rec = np.zeros((0, 8), np.float32)
         rec_idx = np.zeros(H, np.int64)
     dcounts = np.zeros((H, rs.max_depth + 2, W.N_COUNTERS) if profile else (0, 0, 0), np.int64)
-    # the code paths this render needs, compiled in as a constant (see W.trace_rows)
+    tile = W.packet_tile(rs.spp)
+    # the code paths this render needs, compiled in as a constant (see W.trace_bands)
     variant = W.KernelVariant(
         (W.V_RECORD if record is not None else 0)
         | (W.V_PROFILE if profile else 0)
         | (W.V_CULL if prep.has_cull else 0)
         | (W.V_GOURAUD if prep.has_gouraud else 0)
-        | (0 if adaptive else W.V_SPD)
+        | (0 if tree_cutoff else W.V_SPD)
     )
-    args = (
-        nx_s,
-        ny_s,
-        rs.seed,
-        rs.jitter,
-        rs.max_depth,
-        cam,
-        bg,
-        amb,
-        variant,
-        prep.geo_args(),
-        prep.mats,
-        prep.lights,
-        film,
-        counts,
-        rec,
-        rec_idx,
-        dcounts,
-    )
+    ad = rs.adaptive
+    if ad is not None:
+        args = (ad.threshold, ad.max_level, rs.max_depth, cam, bg, amb, variant, prep.geo_args(),
+                prep.mats, prep.lights, film, counts, rec, rec_idx, dcounts)  # fmt: skip
+        trace, th = W.trace_adaptive_bands, W.ADAPTIVE_BAND
+    else:
+        args = (nx_s, ny_s, rs.seed, rs.jitter, rs.max_depth, cam, bg, amb, variant,
+                prep.geo_args(), prep.mats, prep.lights, film, counts, rec, rec_idx, dcounts,
+                tile)  # fmt: skip
+        trace, th = W.trace_bands, int(tile[1])
     # Compile, or load from numba's cache, before the clock for tracing starts.
     t_compile = time.perf_counter()
-    W.trace_rows(prep.embree.handle, np.zeros(0, np.int64), Wd, H, args)
+    trace(prep.embree.handle, np.zeros(0, np.int64), Wd, H, args)
     t_trace = time.perf_counter()
-    chunk = config.ROWS_PER_CHUNK
-    for r0 in range(0, H, chunk):
-        W.trace_rows(prep.embree.handle, dealt_rows(r0, min(H, r0 + chunk)), Wd, H, args)
+    n_bands = -(-H // th)
+    chunk = max(1, config.ROWS_PER_CHUNK // th)
+    for b0 in range(0, n_bands, chunk):
+        b1 = min(n_bands, b0 + chunk)
+        trace(prep.embree.handle, dealt_rows(b0, b1), Wd, H, args)
         if progress is not None:
-            progress(min(H, r0 + chunk), H)
+            progress(min(H, b1 * th), H)
     t_end = time.perf_counter()
     tot = counts.sum(axis=0)
     counts_d = {

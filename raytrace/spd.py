@@ -14,7 +14,7 @@ renderers.  :func:`render_spd` follows its numbered rules:
   image whose pixel centres are the corners of the 512 x 512 image (its window is the
   512 x 512 window grown by half a pixel on each side), with one sample at each centre;
 * rule 7: tree depth 5 counting the eye ray as 1, i.e. ``max_depth = 4`` bounces;
-* rules 8 and 9: no adaptive tree cutoff (``render(..., adaptive=False)``): every hit on a
+* rules 8 and 9: no adaptive tree cutoff (``render(..., tree_cutoff=False)``): every hit on a
   reflective or transmitting surface spawns a reflection ray, every transmitting hit a
   refraction ray unless totally internally reflected, whatever their weights;
 * rule 10: no shadow ray towards a light the surface normal faces away from (always so in
@@ -99,7 +99,7 @@ def render_spd(path, progress=None) -> RenderResult:
     t_input = time.perf_counter() - t0
     corners = corner_scene(scene)
     prep = Prepared(corners)
-    res = render(corners, prepared=prep, progress=progress, adaptive=False)
+    res = render(corners, prepared=prep, progress=progress, tree_cutoff=False)
     eye_hits = int(np.count_nonzero(res.film[..., F_A] > 0))
     film = corner_average(res.film)
     timings = dict(res.timings)

@@ -163,19 +163,21 @@ def test10_public_api_returns_the_image_array():
     assert np.allclose(raytrace.render(data), [0.25, 0.5, 1.0])
 
 
-def test11_kernel_variants_and_thread_dealing_change_nothing_but_speed():
+@pytest.mark.parametrize("spp", [4, 1, 3])
+def test11_kernel_variants_and_thread_dealing_change_nothing_but_speed(spp):
     """The recording and profiling kernels (compiled variants) trace the same rays and make
     the same film as a plain render, and dealing rows to one thread or two gives the same
-    film, so no row is lost or rendered twice."""
+    film, so no row is lost or rendered twice.  spp 4, 1, 3: camera packets of 2x2, 4x4
+    and 1x1 pixels, bands of 2, 4 and 1 rows (70 rows: a short last band at 1 spp)."""
     import numba
 
     s = load_scene(SCENES / "whitted.toml")
-    kw = dict(width=40, height=70, spp=4)  # 70 rows: two kernel calls, an odd last chunk
+    kw = dict(width=38, height=70, spp=spp)  # 70 rows: two kernel calls, an odd last chunk
     plain = render(s, **kw)
     rec = render(s, record=plain.rays_per_row, **kw)
     prof = render(s, profile=True, **kw)
-    assert plain.counts["camera"] == 40 * 70 * 4
-    assert np.all(plain.aovs["rays"] >= 4)  # every pixel of every row traced its camera rays
+    assert plain.counts["camera"] == 38 * 70 * spp
+    assert np.all(plain.aovs["rays"] >= spp)  # every pixel of every row traced its camera rays
     assert np.array_equal(plain.film, rec.film) and np.array_equal(plain.film, prof.film)
     assert len(rec.rays_traced) == plain.rays  # every ray recorded, once
     assert int(prof.depth_counts[:, :4].sum()) == plain.rays

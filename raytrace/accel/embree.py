@@ -43,6 +43,15 @@ word  ray                                        word  hit
 ====  =========================================  ====  ==========================
 
 ``rtcOccluded1`` takes the first 12 words and sets ``tfar = -inf`` when occluded.
+
+Packets
+-------
+``RTCRayHit16`` is the same fields in structure-of-arrays form: field ``w`` of lane ``l``
+is 32-bit word ``16 w + l`` (21 fields, 64-byte aligned), with a ``valid`` mask of 16
+int32 (-1 traced, 0 not).  Packets are traced with ``RTCIntersectArguments.flags =
+RTC_RAY_QUERY_FLAG_COHERENT`` (``1 << 16`` in Embree 4): camera rays of neighbouring
+samples share most of their traversal, and the flag lets Embree trace the packet as one
+(``benchmarks/packets.py`` measures it: docs/benchmarks.md, "Packets").
 """
 
 from __future__ import annotations
@@ -72,6 +81,9 @@ FORMAT_UINT3 = 0x5003
 FORMAT_FLOAT3 = 0x9003
 FORMAT_FLOAT4 = 0x9004
 SCENE_FLAG_ROBUST = 1 << 2
+#: RTC_RAY_QUERY_FLAG_COHERENT of Embree 4 (rtcore_common.h; Embree 3's context flag
+#: had another value)
+RAY_QUERY_FLAG_COHERENT = 1 << 16
 BUILD_QUALITY_HIGH = 2
 INVALID_GEOMETRY_ID = 0xFFFFFFFF
 
@@ -79,6 +91,9 @@ INVALID_GEOMETRY_ID = 0xFFFFFFFF
 RAYHIT_WORDS = 24
 W_ORG, W_TNEAR, W_DIR, W_TFAR, W_MASK = 0, 3, 4, 8, 9
 W_NG, W_U, W_V, W_PRIM, W_GEOM = 12, 15, 16, 17, 18
+#: lanes of a packet, and 32-bit fields of ``RTCRayHit16`` (ray 12 + hit 9)
+PACKET = 16
+PACKET_FIELDS = 21
 
 
 def library_path() -> str:
@@ -140,6 +155,13 @@ _rtc_intersect1 = types.ExternalFunction(
 )
 _rtc_occluded1 = types.ExternalFunction(
     "rtcOccluded1", types.void(types.uintp, types.uintp, types.uintp)
+)
+# Packets: (int valid[16]*, scene handle, RTCRayHit16* / RTCRay16*, arguments*) -> void.
+_rtc_intersect16 = types.ExternalFunction(
+    "rtcIntersect16", types.void(types.uintp, types.uintp, types.uintp, types.uintp)
+)
+_rtc_occluded16 = types.ExternalFunction(
+    "rtcOccluded16", types.void(types.uintp, types.uintp, types.uintp, types.uintp)
 )
 
 
@@ -298,3 +320,63 @@ def occluded(scene, f, u, ox, oy, oz, dx, dy, dz, tnear, tfar):
     _set_ray(f, u, ox, oy, oz, dx, dy, dz, tnear, tfar)
     _rtc_occluded1(scene, f.ctypes.data, 0)
     return f[8] < 0.0
+
+
+@njit(cache=True, inline="always")
+def packet_buffer(coherent):
+    """One ``RTCRayHit16`` packet with its valid mask and ``RTCIntersectArguments``, all
+    64-byte aligned in one allocation.  Returns (f, u, valid, args): f, u (21 * 16,)
+    float32 / uint32 views of the packet (field w of lane l at ``16 w + l``), valid (16,)
+    int32, args (16,) uint32 (flags, feature mask, null pointers); ``coherent`` sets
+    RTC_RAY_QUERY_FLAG_COHERENT."""
+    words = PACKET_FIELDS * PACKET + 2 * PACKET
+    raw = np.zeros(words + 16, dtype=np.float32)
+    off = ((64 - (raw.ctypes.data & 63)) & 63) >> 2
+    f = raw[off : off + PACKET_FIELDS * PACKET]
+    u = f.view(np.uint32)
+    tail = raw[off + PACKET_FIELDS * PACKET : off + words].view(np.uint32)
+    valid = tail[:PACKET].view(np.int32)
+    args = tail[PACKET:]
+    args[0] = RAY_QUERY_FLAG_COHERENT if coherent else 0
+    args[1] = 0xFFFFFFFF  # RTC_FEATURE_FLAG_ALL
+    return f, u, valid, args
+
+
+@njit(cache=True, inline="always")
+def set_lane(f, u, lane, ox, oy, oz, dx, dy, dz, tnear, tfar):
+    """Write ray ``lane`` of a packet (mask all ones, id and flags 0, hit cleared)."""
+    f[lane] = ox
+    f[16 + lane] = oy
+    f[32 + lane] = oz
+    f[48 + lane] = tnear
+    f[64 + lane] = dx
+    f[80 + lane] = dy
+    f[96 + lane] = dz
+    f[112 + lane] = 0.0
+    f[128 + lane] = tfar
+    u[144 + lane] = 0xFFFFFFFF
+    u[160 + lane] = 0
+    u[176 + lane] = 0
+    u[16 * W_GEOM + lane] = 0xFFFFFFFF
+    u[16 * W_PRIM + lane] = 0xFFFFFFFF
+    u[16 * 19 + lane] = 0xFFFFFFFF
+
+
+@njit(cache=True, inline="always")
+def intersect16(scene, f, u, valid, args, n):
+    """Closest hits of lanes 0..n-1 (1 <= n <= 16) of a packet.  Afterwards lane l's
+    geometry ID is ``u[16 * W_GEOM + l]`` (INVALID_GEOMETRY_ID on a miss), its distance
+    ``f[16 * W_TFAR + l]``, barycentrics ``f[16 * W_U + l]``, ``f[16 * W_V + l]`` and
+    primitive ``u[16 * W_PRIM + l]``."""
+    for lane in range(PACKET):
+        valid[lane] = -1 if lane < n else 0
+    _rtc_intersect16(valid.ctypes.data, scene, f.ctypes.data, args.ctypes.data)
+
+
+@njit(cache=True, inline="always")
+def occluded16(scene, f, u, valid, args, n):
+    """Occlusion of lanes 0..n-1 of a packet: lane l is blocked when ``f[16 * W_TFAR +
+    l] < 0`` afterwards."""
+    for lane in range(PACKET):
+        valid[lane] = -1 if lane < n else 0
+    _rtc_occluded16(valid.ctypes.data, scene, f.ctypes.data, args.ctypes.data)

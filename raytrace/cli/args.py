@@ -64,6 +64,28 @@ def number(name: str, lo: float | None = None, hi: float | None = None):
     return parse
 
 
+def adaptive(text: str):
+    """An argparse type for ``--adaptive``: ``THRESHOLD[,MAX_LEVEL]`` (contrast in [0, 1],
+    level in [0, config.ADAPTIVE_MAX_LEVEL]; the level defaults to the scene format's) or
+    ``off``.  Returns an :class:`raytrace.scene.model.Adaptive` or False."""
+    from .. import config
+    from ..scene.model import Adaptive
+
+    if text.strip().lower() == "off":
+        return False
+    parts = text.split(",")
+    if len(parts) > 2:
+        raise argparse.ArgumentTypeError(f"expected THRESHOLD[,MAX_LEVEL] or off, got {text!r}")
+    threshold = number("threshold", 0.0, 1.0)(parts[0])
+    level = Adaptive().max_level
+    if len(parts) == 2:
+        level = integer("max_level", 0, config.ADAPTIVE_MAX_LEVEL)(parts[1])
+    return Adaptive(threshold=threshold, max_level=level)
+
+
+adaptive.__name__ = "adaptive"
+
+
 #: Image suffixes every command accepts for images it writes.
 IMAGE_SUFFIXES = (".exr", ".png")
 

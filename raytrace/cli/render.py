@@ -25,6 +25,14 @@ def add_parser(subparsers) -> None:
     r.add_argument("--spp", type=A.setting("spp"), help="samples per pixel (stratified)")
     r.add_argument("--max-depth", type=A.setting("max_depth"), help="reflection/refraction bounces")
     r.add_argument(
+        "--adaptive",
+        type=A.adaptive,
+        metavar="T[,L]|off",
+        help="Whitted's adaptive anti-aliasing instead of --spp: rays through pixel corners, "
+        "a square split in four while its corners differ by more than T (radiance clamped to "
+        "[0, 1]), at most L times (default 3); off: the scene's spp samples",
+    )
+    r.add_argument(
         "--exposure",
         type=A.number("exposure", -64.0, 64.0),
         default=0.0,
@@ -102,8 +110,16 @@ def summary_line(scene_path, result) -> str:
         )
     c = result.counts
     trace = max(result.timings["trace"], 1e-9)
+    if rs.adaptive is not None:
+        per = c["camera"] / (rs.width * rs.height)
+        sampling = (
+            f"adaptive (threshold {rs.adaptive.threshold:g}, max level "
+            f"{rs.adaptive.max_level}: {per:.2f} camera rays per pixel)"
+        )
+    else:
+        sampling = f"{result.spp} spp"
     return (
-        f"{scene_path}: {rs.width}x{rs.height}, {result.spp} spp in {result.seconds:.2f} s "
+        f"{scene_path}: {rs.width}x{rs.height}, {sampling} in {result.seconds:.2f} s "
         f"(tracing {trace:.2f} s); "
         f"{_fmt_count(result.rays)} rays (camera {_fmt_count(c['camera'])}, "
         f"shadow {_fmt_count(c['shadow'])}, reflection {_fmt_count(c['reflection'])}, "
@@ -121,6 +137,7 @@ def _render_one(args, scene, on_rows=None):
         height=args.height,
         spp=args.spp,
         max_depth=args.max_depth,
+        adaptive=args.adaptive,
         progress=on_rows,
         engine=args.engine,
         visibility=args.visibility,
@@ -131,7 +148,7 @@ def _check_protocol(args) -> None:
     """Options that a protocol fixes itself are refused rather than ignored."""
     if args.protocol is None:
         return
-    for opt in ("width", "height", "spp", "max_depth", "frames"):
+    for opt in ("width", "height", "spp", "max_depth", "frames", "adaptive"):
         if getattr(args, opt) is not None:
             flag = "--" + opt.replace("_", "-")
             raise UserError(f"{flag}: the {args.protocol} protocol fixes it; leave it out")

@@ -48,7 +48,20 @@ from numba import njit, prange, types
 from numba.extending import overload, typeof_impl
 
 from .. import config
-from ..accel.embree import INVALID_GEOMETRY_ID, intersect, occluded, ray_buffer
+from ..accel.embree import (
+    INVALID_GEOMETRY_ID,
+    PACKET,
+    W_GEOM,
+    W_PRIM,
+    W_TFAR,
+    W_U,
+    W_V,
+    intersect,
+    intersect16,
+    occluded,
+    packet_buffer,
+    set_lane,
+)
 from ..camera import camera_ray
 from ..film import F_A, F_ALBEDO, F_DEPTH, F_N, F_RAYS, F_RGB, F_Z
 from ..geometry import KIND_CONE, KIND_MESH, KIND_SPHERE
@@ -210,6 +223,27 @@ def _surface(g, prim, bu, bv, ox, oy, oz, dx, dy, dz, t, kind, face0, oflags, ve
 
 
 @njit(cache=True, inline="always", error_model="numpy")
+def _culled(g, prim, t, ox, oy, oz, dx, dy, dz, kind, face0, oflags, fnormals, spheres):
+    """Whether hit (g, prim) at distance t on ray o + t d is a back face of an object with
+    ``cull_backfaces`` (the ray then goes on through it)."""
+    if not (oflags[g] & OF_CULL):
+        return False
+    if kind[g] == KIND_SPHERE:
+        si = _face_row(face0, g, prim)
+        r = spheres[si, 3]
+        ndx = (ox + t * dx - spheres[si, 0]) * r
+        ndy = (oy + t * dy - spheres[si, 1]) * r
+        ndz = (oz + t * dz - spheres[si, 2]) * r
+    elif kind[g] == KIND_CONE:
+        ndx, ndy, ndz = _cone_normal(spheres, _face_row(face0, g, prim), ox + t * dx,
+                                     oy + t * dy, oz + t * dz)  # fmt: skip
+    else:
+        fi = _face_row(face0, g, prim)
+        ndx, ndy, ndz = fnormals[fi, 0], fnormals[fi, 1], fnormals[fi, 2]
+    return dx * ndx + dy * ndy + dz * ndz > 0.0
+
+
+@njit(cache=True, inline="always", error_model="numpy")
 def _closest(scene, f, u, ox, oy, oz, dx, dy, dz, tfar, has_cull, kind, face0, oflags, fnormals,
              spheres):  # fmt: skip
     """Closest hit, skipping back faces of objects with ``cull_backfaces``.
@@ -223,22 +257,10 @@ def _closest(scene, f, u, ox, oy, oz, dx, dy, dz, tfar, has_cull, kind, face0, o
             return g, 0.0, 0, 0.0, 0.0
         t = np.float64(f[8])
         prim = u[17]
-        if has_cull and (oflags[g] & OF_CULL):
-            if kind[g] == KIND_SPHERE:
-                si = _face_row(face0, g, prim)
-                r = spheres[si, 3]
-                ndx = (ox + t * dx - spheres[si, 0]) * r
-                ndy = (oy + t * dy - spheres[si, 1]) * r
-                ndz = (oz + t * dz - spheres[si, 2]) * r
-            elif kind[g] == KIND_CONE:
-                ndx, ndy, ndz = _cone_normal(spheres, _face_row(face0, g, prim), ox + t * dx,
-                                             oy + t * dy, oz + t * dz)  # fmt: skip
-            else:
-                fi = _face_row(face0, g, prim)
-                ndx, ndy, ndz = fnormals[fi, 0], fnormals[fi, 1], fnormals[fi, 2]
-            if dx * ndx + dy * ndy + dz * ndz > 0.0:
-                tnear = t + RAY_EPSILON * (1.0 + t)
-                continue
+        if has_cull and _culled(g, prim, t, ox, oy, oz, dx, dy, dz, kind, face0, oflags,
+                                fnormals, spheres):  # fmt: skip
+            tnear = t + RAY_EPSILON * (1.0 + t)
+            continue
         return g, t, prim, np.float64(f[15]), np.float64(f[16])
 
 
@@ -567,20 +589,60 @@ def _trace_sample(scene, f, u, prays, phits, k, max_depth, env, variant, kind, f
     return lr, lg, lb, deepest, rays
 
 
+@njit(cache=True, inline="always", error_model="numpy")
+def _camera_packet(scene, f, u, valid, args, lanes, m, prays, phits, has_cull, kind, face0,
+                   oflags, fnormals, spheres):  # fmt: skip
+    """Trace the m camera rays ``prays[lanes[:m]]`` loaded into packet (f, u) as one
+    coherent ``rtcIntersect16`` and store their hits in ``phits[lanes[:m]]`` (t, u, v,
+    geomID, primID).  A lane whose hit is a culled back face is traced again alone by
+    :func:`_closest`, which walks on past it (the single-ray buffer is the packet's own
+    first 24 words, free once the lane's results are read)."""
+    intersect16(scene, f, u, valid, args, m)
+    for lane in range(m):
+        k = lanes[lane]
+        g = u[16 * W_GEOM + lane]
+        t, prim = np.float64(f[16 * W_TFAR + lane]), u[16 * W_PRIM + lane]
+        phits[k, 0], phits[k, 1], phits[k, 2] = t, f[16 * W_U + lane], f[16 * W_V + lane]
+        phits[k, 3], phits[k, 4] = g, prim
+    if has_cull:
+        for lane in range(m):
+            k = lanes[lane]
+            g, prim = np.uint32(phits[k, 3]), np.uint32(phits[k, 4])
+            if g == INVALID_GEOMETRY_ID or not _culled(g, prim, phits[k, 0], prays[k, 0],
+                                                       prays[k, 1], prays[k, 2], prays[k, 3],
+                                                       prays[k, 4], prays[k, 5], kind, face0,
+                                                       oflags, fnormals, spheres):  # fmt: skip
+                continue
+            g, t, prim, bu, bv = _closest(scene, f, u, prays[k, 0], prays[k, 1], prays[k, 2],
+                                          prays[k, 3], prays[k, 4], prays[k, 5], np.inf, has_cull,
+                                          kind, face0, oflags, fnormals, spheres)  # fmt: skip
+            phits[k, 0], phits[k, 1], phits[k, 2], phits[k, 3], phits[k, 4] = t, bu, bv, g, prim
+
+
 @njit(
     cache=True,
     error_model="numpy",
     _nrt=False,
     fastmath={"nsz", "arcp", "contract", "afn", "reassoc"},
 )
-def _render_row(scene, j, width, height, nx_s, ny_s, seed, jitter, max_depth, cam, env, variant,
-                geo, mats, lights, film, counts, rec, rec_idx, dcounts, f, u, stack, istack, aov,
-                prays, phits, rowc):  # fmt: skip
-    """Render image row ``j`` into ``film[j]`` (see :func:`_render_rows`), with the
-    caller's scratch arrays (f, u: an RTCRayHit; stack, istack: the ray tree; aov;
-    prays (W spp, 6), phits (W spp, 5): the row's camera rays and their hits; rowc
-    (N_COUNTERS,): the row's ray counters, private to the thread until the row is done,
-    so that threads never write to the same cache line per ray).
+def _render_band(scene, b, width, height, nx_s, ny_s, seed, jitter, max_depth, cam, env, variant,
+                 geo, mats, lights, film, counts, rec, rec_idx, dcounts, f, u, valid, args, lanes,
+                 stack, istack, aov, prays, phits, rowc, tile):  # fmt: skip
+    """Render band ``b`` of the image, rows ``b * th`` to ``b * th + th - 1`` (th =
+    ``tile[1]``; fewer at the bottom), into ``film`` (see :func:`_render_rows`), with the
+    caller's scratch arrays (f, u, valid, args: an ``RTCRayHit16`` packet, also used as a
+    single RTCRayHit; lanes (16,) int64; stack, istack: the ray tree; aov; prays
+    (th W spp, 6), phits (th W spp, 5): the band's camera rays and their hits, ray k =
+    ((row - first row) W + column) spp + sample; rowc (N_COUNTERS,): the band's ray
+    counters, private to the thread until the band is done, so that threads never write
+    to the same cache line per ray).  The band's rays are counted (and recorded) at its
+    first row.
+
+    Camera rays go to Embree first, in coherent 16-ray packets of ``tile[0] x tile[1]``
+    pixels times their spp samples (:func:`packet_tile`): neighbouring samples share most
+    of their traversal (benchmarks/packets.py: 3-4x the rate of single rays from 4 spp,
+    2.9x for 4x4-pixel packets at 1 spp where a 16-pixel strip gains only 1.2x).  Then
+    the band is shaded, sample by sample, the ray tree depth-first.
 
     Compiled without numba's reference counting (``_nrt=False``): every array this
     function and the ray tree inlined into it touch is allocated by the caller, and the
@@ -594,97 +656,115 @@ def _render_row(scene, j, width, height, nx_s, ny_s, seed, jitter, max_depth, ca
     inv_spp = 1.0 / spp
     kind, face0, uvmode, omat, oflags, verts, vnormals, uvs, faces, fnormals, spheres, texels = geo
     tex = (uvmode, uvs, texels)
-    # ---------------------------------------------------------- camera rays, one batch
-    # Generating and tracing the row's camera rays in a tight loop, before any shading,
-    # runs Embree much faster than interleaving it with the ray tree (measured: the
-    # primary-only render went from 0.19 s to 0.11 s on whitted.toml, 1 thread).
-    n = width * spp
-    for i in range(width):
-        key = _pixel_key(seed, j * width + i)
-        for iy in range(ny_s):
-            for ix in range(nx_s):
-                s = iy * nx_s + ix  # sample s lies in stratum (ix, iy)
-                if jitter:
-                    jx, jy = _jitter(key, s)
-                else:
-                    jx = jy = 0.5
-                k = i * spp + s
-                (prays[k, 0], prays[k, 1], prays[k, 2], prays[k, 3], prays[k, 4], prays[k, 5]) = (
-                    camera_ray(cam, i, j, (ix + jx) / nx_s, (iy + jy) / ny_s, width, height)
-                )
-    for k in range(n):
-        if recording:
-            _record(rec, rec_idx, j, prays[k, 0], prays[k, 1], prays[k, 2], prays[k, 3],
-                    prays[k, 4], prays[k, 5], np.inf, 0)  # fmt: skip
-        g, t, prim, bu, bv = _closest(scene, f, u, prays[k, 0], prays[k, 1], prays[k, 2],
-                                      prays[k, 3], prays[k, 4], prays[k, 5], np.inf, has_cull,
-                                      kind, face0, oflags, fnormals, spheres)  # fmt: skip
-        phits[k, 0], phits[k, 1], phits[k, 2], phits[k, 3], phits[k, 4] = t, bu, bv, g, prim
+    tw, th = tile[0], tile[1]
+    j0 = b * th
+    j1 = min(height, j0 + th)
+    # ---------------------------------------------------------- camera rays, in packets
+    for j in range(j0, j1):
+        for i in range(width):
+            key = _pixel_key(seed, j * width + i)
+            for iy in range(ny_s):
+                for ix in range(nx_s):
+                    s = iy * nx_s + ix  # sample s lies in stratum (ix, iy)
+                    if jitter:
+                        jx, jy = _jitter(key, s)
+                    else:
+                        jx = jy = 0.5
+                    k = ((j - j0) * width + i) * spp + s
+                    (prays[k, 0], prays[k, 1], prays[k, 2], prays[k, 3], prays[k, 4],
+                     prays[k, 5]) = camera_ray(cam, i, j, (ix + jx) / nx_s, (iy + jy) / ny_s,
+                                               width, height)  # fmt: skip
+    m = 0
+    for i0 in range(0, width, tw):
+        for j in range(j0, j1):
+            for i in range(i0, min(width, i0 + tw)):
+                for s in range(spp):
+                    k = ((j - j0) * width + i) * spp + s
+                    if recording:
+                        _record(rec, rec_idx, j0, prays[k, 0], prays[k, 1], prays[k, 2],
+                                prays[k, 3], prays[k, 4], prays[k, 5], np.inf, 0)  # fmt: skip
+                    set_lane(f, u, m, prays[k, 0], prays[k, 1], prays[k, 2], prays[k, 3],
+                             prays[k, 4], prays[k, 5], 0.0, np.inf)  # fmt: skip
+                    lanes[m] = k
+                    m += 1
+                    if m == PACKET:
+                        _camera_packet(scene, f, u, valid, args, lanes, m, prays, phits,
+                                       has_cull, kind, face0, oflags, fnormals,
+                                       spheres)  # fmt: skip
+                        m = 0
+    if m > 0:
+        _camera_packet(scene, f, u, valid, args, lanes, m, prays, phits, has_cull, kind, face0,
+                       oflags, fnormals, spheres)  # fmt: skip
+    n = (j1 - j0) * width * spp
     rowc[:] = 0
     rowc[K_CAMERA] = n
     if profiling:
-        dcounts[j, 0, K_CAMERA] += n
+        dcounts[j0, 0, K_CAMERA] += n
     # ---------------------------------------------------------- shading and the ray tree
-    for i in range(width):
-        sr = sg = sb = 0.0
-        hits = 0
-        zsum = 0.0
-        nsx = nsy = nsz = 0.0
-        alr = alg = alb = 0.0
-        deepest = 0
-        rays = 0
-        for s in range(spp):
-            k = i * spp + s
-            r, g, b, dpt, nr = _trace_sample(scene, f, u, prays, phits, k, max_depth, env,
-                                             variant, kind, face0, tex, omat, oflags, verts,
-                                             vnormals, faces, fnormals, spheres, mats, lights,
-                                             stack, istack, rowc, j, aov, rec, rec_idx,
-                                             dcounts)  # fmt: skip
-            # No NaN or Inf reaches the film.
-            if not (math.isfinite(r) and math.isfinite(g) and math.isfinite(b)):
-                r = g = b = 0.0
-            sr += r
-            sg += g
-            sb += b
-            rays += nr
-            if dpt > deepest:
-                deepest = dpt
-            if aov[0] > 0.0:
-                hits += 1
-                zsum += aov[1]
-                nsx += aov[2]
-                nsy += aov[3]
-                nsz += aov[4]
-            alr += aov[5]
-            alg += aov[6]
-            alb += aov[7]
-        film[j, i, F_RGB] = sr * inv_spp
-        film[j, i, F_RGB + 1] = sg * inv_spp
-        film[j, i, F_RGB + 2] = sb * inv_spp
-        film[j, i, F_A] = hits * inv_spp
-        if hits > 0:
-            film[j, i, F_Z] = zsum / hits
-            ln = math.sqrt(nsx * nsx + nsy * nsy + nsz * nsz)
-            if ln > 0.0:
-                film[j, i, F_N] = nsx / ln
-                film[j, i, F_N + 1] = nsy / ln
-                film[j, i, F_N + 2] = nsz / ln
-        film[j, i, F_ALBEDO] = alr * inv_spp
-        film[j, i, F_ALBEDO + 1] = alg * inv_spp
-        film[j, i, F_ALBEDO + 2] = alb * inv_spp
-        film[j, i, F_DEPTH] = deepest
-        film[j, i, F_RAYS] = rays
+    for j in range(j0, j1):
+        for i in range(width):
+            sr = sg = sb = 0.0
+            hits = 0
+            zsum = 0.0
+            nsx = nsy = nsz = 0.0
+            alr = alg = alb = 0.0
+            deepest = 0
+            rays = 0
+            for s in range(spp):
+                k = ((j - j0) * width + i) * spp + s
+                r, g, b_, dpt, nr = _trace_sample(scene, f, u, prays, phits, k, max_depth, env,
+                                                  variant, kind, face0, tex, omat, oflags, verts,
+                                                  vnormals, faces, fnormals, spheres, mats,
+                                                  lights, stack, istack, rowc, j0, aov, rec,
+                                                  rec_idx, dcounts)  # fmt: skip
+                # No NaN or Inf reaches the film.
+                if not (math.isfinite(r) and math.isfinite(g) and math.isfinite(b_)):
+                    r = g = b_ = 0.0
+                sr += r
+                sg += g
+                sb += b_
+                rays += nr
+                if dpt > deepest:
+                    deepest = dpt
+                if aov[0] > 0.0:
+                    hits += 1
+                    zsum += aov[1]
+                    nsx += aov[2]
+                    nsy += aov[3]
+                    nsz += aov[4]
+                alr += aov[5]
+                alg += aov[6]
+                alb += aov[7]
+            film[j, i, F_RGB] = sr * inv_spp
+            film[j, i, F_RGB + 1] = sg * inv_spp
+            film[j, i, F_RGB + 2] = sb * inv_spp
+            film[j, i, F_A] = hits * inv_spp
+            if hits > 0:
+                film[j, i, F_Z] = zsum / hits
+                ln = math.sqrt(nsx * nsx + nsy * nsy + nsz * nsz)
+                if ln > 0.0:
+                    film[j, i, F_N] = nsx / ln
+                    film[j, i, F_N + 1] = nsy / ln
+                    film[j, i, F_N + 2] = nsz / ln
+            film[j, i, F_ALBEDO] = alr * inv_spp
+            film[j, i, F_ALBEDO + 1] = alg * inv_spp
+            film[j, i, F_ALBEDO + 2] = alb * inv_spp
+            film[j, i, F_DEPTH] = deepest
+            film[j, i, F_RAYS] = rays
     for c in range(N_COUNTERS):
-        counts[j, c] += rowc[c]
+        counts[j0, c] += rowc[c]
 
 
 @njit(cache=True, parallel=True, error_model="numpy")
-def _render_rows(scene, rows, width, height, nx_s, ny_s, seed, jitter, max_depth, cam, bg, amb,
-                 variant, geo, mats, lights, film, counts, rec, rec_idx, dcounts):  # fmt: skip
-    """Render the given rows into ``film`` (height, width, N_CHANNELS) float32.
+def _render_rows(scene, bands, width, height, nx_s, ny_s, seed, jitter, max_depth, cam, bg, amb,
+                 variant, geo, mats, lights, film, counts, rec, rec_idx, dcounts,
+                 tile):  # fmt: skip
+    """Render the given bands of rows into ``film`` (height, width, N_CHANNELS) float32:
+    band b is rows ``b * tile[1]`` to ``b * tile[1] + tile[1] - 1`` (``tile``: (2,) int64
+    packet width and height in pixels, :func:`packet_tile`).
 
     Samples: an ``nx_s x ny_s`` stratified grid per pixel (jittered unless ``jitter`` is
-    False), box filter.  Rows are independent; each writes only its own film row and
+    False), box filter.  Bands are independent; each writes only its own film rows and
     counter row, so threads never share memory.
 
     ``variant`` is a bit mask of the code paths a render needs: V_RECORD (store every ray
@@ -696,18 +776,279 @@ def _render_rows(scene, rows, width, height, nx_s, ny_s, seed, jitter, max_depth
     """
     env = np.empty(6)
     env[0], env[1], env[2], env[3], env[4], env[5] = bg[0], bg[1], bg[2], amb[0], amb[1], amb[2]
-    n = width * nx_s * ny_s
-    for k in prange(rows.shape[0]):
-        f, u = ray_buffer()
+    n = width * nx_s * ny_s * tile[1]
+    for k in prange(bands.shape[0]):
+        f, u, valid, args = packet_buffer(True)
+        lanes = np.empty(PACKET, np.int64)
         stack = np.empty((max_depth + 3, 9))
         istack = np.empty((max_depth + 3, 2), np.int64)
         aov = np.empty(8)
         prays = np.empty((n, 6))
         phits = np.empty((n, 5))
         rowc = np.zeros(N_COUNTERS, np.int64)
-        _render_row(scene, rows[k], width, height, nx_s, ny_s, seed, jitter, max_depth, cam, env,
-                    variant, geo, mats, lights, film, counts, rec, rec_idx, dcounts, f, u, stack,
-                    istack, aov, prays, phits, rowc)  # fmt: skip
+        _render_band(scene, bands[k], width, height, nx_s, ny_s, seed, jitter, max_depth, cam,
+                     env, variant, geo, mats, lights, film, counts, rec, rec_idx, dcounts, f, u,
+                     valid, args, lanes, stack, istack, aov, prays, phits, rowc,
+                     tile)  # fmt: skip
+
+
+# ------------------------------------------------------------------ adaptive sampling
+#: words of one adaptive sample: rgb, hit, Z, N xyz, albedo rgb, rays, deepest depth
+S_RGB, S_HIT, S_Z, S_N, S_ALBEDO, S_RAYS, S_DEPTH = 0, 3, 4, 5, 8, 11, 12
+SAMPLE_WORDS = 13
+#: rows of one adaptive band: its pixel corners are traced once, (B + 1) corner rows for
+#: B pixel rows (a band per row would trace every corner row twice)
+ADAPTIVE_BAND = 8
+
+
+@njit(
+    cache=True,
+    error_model="numpy",
+    _nrt=False,
+    fastmath={"nsz", "arcp", "contract", "afn", "reassoc"},
+)
+def _shade_camera_ray(scene, f, u, prays, phits, k, out, max_depth, env, variant, geo, tex,
+                      mats, lights, stack, istack, rowc, row, aov, rec, rec_idx,
+                      dcounts):  # fmt: skip
+    """Shade camera ray k (hit already in ``phits[k]``) into ``out`` (SAMPLE_WORDS,):
+    the ray tree's radiance (non-finite radiance becomes 0: no NaN or Inf reaches the
+    film) and the sample's AOVs, rays and depth.  A function of its own (not inlined) so
+    that the adaptive band's two call sites share one copy of the ray tree."""
+    kind, face0, uvmode, omat, oflags, verts, vnormals, uvs, faces, fnormals, spheres, texels = geo
+    r, g, b, dpt, nr = _trace_sample(scene, f, u, prays, phits, k, max_depth, env, variant, kind,
+                                     face0, tex, omat, oflags, verts, vnormals, faces, fnormals,
+                                     spheres, mats, lights, stack, istack, rowc, row, aov, rec,
+                                     rec_idx, dcounts)  # fmt: skip
+    if not (math.isfinite(r) and math.isfinite(g) and math.isfinite(b)):
+        r = g = b = 0.0
+    out[S_RGB], out[S_RGB + 1], out[S_RGB + 2] = r, g, b
+    for c in range(8):
+        out[S_HIT + c] = aov[c]
+    out[S_RAYS], out[S_DEPTH] = nr, dpt
+
+
+@njit(cache=True, inline="always", error_model="numpy")
+def _differ(grid, a0, b0, a1, b1, threshold):
+    """Whether the samples at the four corners (a0|a1, b0|b1) of a square differ by more
+    than ``threshold`` in some channel of their radiance clamped to [0, 1] (Whitted 1980:
+    subdivide where the corner intensities differ)."""
+    for c in range(3):
+        v00 = min(1.0, max(0.0, grid[b0, a0, c]))
+        v10 = min(1.0, max(0.0, grid[b0, a1, c]))
+        v01 = min(1.0, max(0.0, grid[b1, a0, c]))
+        v11 = min(1.0, max(0.0, grid[b1, a1, c]))
+        if max(v00, v10, v01, v11) - min(v00, v10, v01, v11) > threshold:
+            return True
+    return False
+
+
+@njit(
+    cache=True,
+    error_model="numpy",
+    _nrt=False,
+    fastmath={"nsz", "arcp", "contract", "afn", "reassoc"},
+)
+def _render_adaptive_band(scene, b, width, height, threshold, max_level, max_depth, cam, env,
+                          variant, geo, mats, lights, film, counts, rec, rec_idx, dcounts, f, u,
+                          valid, args, lanes, stack, istack, aov, prays, phits, rowc,
+                          work):  # fmt: skip
+    """Adaptive anti-aliasing as Whitted (1980) proposed it, for band ``b`` (rows ``b *
+    ADAPTIVE_BAND`` on): rays through the pixel corners (traced once per band, in coherent
+    packets, and shared by the pixels that meet there); a pixel whose four corners
+    :func:`_differ` by more than ``threshold`` is split into four squares, each split again
+    the same way, down to ``max_level`` (2^-max_level of a pixel a side), new rays through
+    the new corners (shared between the squares of the pixel).  The pixel's value is the
+    area-weighted mean of its squares' corner means (each square's four corners weigh a
+    quarter of its area each): a trapezoid-rule box filter that converges to the pixel's
+    integral as the threshold falls.
+
+    ``work`` is the tuple (corners, grid, stamp, squares) of scratch arrays: corners
+    ((B + 1) (W + 1), SAMPLE_WORDS) the band's corner samples; grid (G, G, SAMPLE_WORDS)
+    the samples of the pixel being split on its finest lattice (G = 2^max_level + 1, index
+    (b, a) for raster offset (a, b) / (G - 1)); stamp (G, G) int64 which lattice points hold
+    this pixel's samples; squares (4 max_level + 4, 3) int64 the stack of squares (a, b,
+    side).  prays / phits hold at least (B + 1) (W + 1) rays.  Film channels as
+    :func:`_render_band`; F_RAYS counts the pixel's own rays and a quarter of each corner's.
+    """
+    recording, profiling, has_cull = _variant_flags(variant)
+    corners, grid, stamp, squares = work
+    kind, face0, uvmode, omat, oflags, verts, vnormals, uvs, faces, fnormals, spheres, texels = geo
+    tex = (uvmode, uvs, texels)
+    j0 = b * ADAPTIVE_BAND
+    j1 = min(height, j0 + ADAPTIVE_BAND)
+    w1 = width + 1
+    n_lat = 1 << max_level
+    inv_lat = 1.0 / n_lat
+    # ---------------------------------------------------------- corner rays, in packets
+    n = (j1 - j0 + 1) * w1
+    m = 0
+    for k in range(n):
+        cj, ci = j0 + k // w1, k % w1
+        (prays[k, 0], prays[k, 1], prays[k, 2], prays[k, 3], prays[k, 4],
+         prays[k, 5]) = camera_ray(cam, ci, cj, 0.0, 0.0, width, height)  # fmt: skip
+        if recording:
+            _record(rec, rec_idx, j0, prays[k, 0], prays[k, 1], prays[k, 2], prays[k, 3],
+                    prays[k, 4], prays[k, 5], np.inf, 0)  # fmt: skip
+        set_lane(f, u, m, prays[k, 0], prays[k, 1], prays[k, 2], prays[k, 3], prays[k, 4],
+                 prays[k, 5], 0.0, np.inf)  # fmt: skip
+        lanes[m] = k
+        m += 1
+        if m == PACKET or k == n - 1:
+            _camera_packet(scene, f, u, valid, args, lanes, m, prays, phits, has_cull, kind,
+                           face0, oflags, fnormals, spheres)  # fmt: skip
+            m = 0
+    rowc[:] = 0
+    rowc[K_CAMERA] = n
+    if profiling:
+        dcounts[j0, 0, K_CAMERA] += n
+    for k in range(n):
+        _shade_camera_ray(scene, f, u, prays, phits, k, corners[k], max_depth, env, variant, geo,
+                          tex, mats, lights, stack, istack, rowc, j0, aov, rec, rec_idx,
+                          dcounts)  # fmt: skip
+    # ---------------------------------------------------------- pixels, split as needed
+    stamp[:, :] = -1
+    for j in range(j0, j1):
+        for i in range(width):
+            pix = j * width + i
+            kc = (j - j0) * w1 + i
+            for c in range(SAMPLE_WORDS):
+                grid[0, 0, c] = corners[kc, c]
+                grid[0, n_lat, c] = corners[kc + 1, c]
+                grid[n_lat, 0, c] = corners[kc + w1, c]
+                grid[n_lat, n_lat, c] = corners[kc + w1 + 1, c]
+            stamp[0, 0] = stamp[0, n_lat] = stamp[n_lat, 0] = stamp[n_lat, n_lat] = pix
+            acc_r = acc_g = acc_b = acc_hit = acc_z = acc_nx = acc_ny = acc_nz = 0.0
+            acc_ar = acc_ag = acc_ab = 0.0
+            own_rays = 0.0
+            deepest = 0.0
+            squares[0, 0], squares[0, 1], squares[0, 2] = 0, 0, n_lat
+            sp = 1
+            while sp > 0:
+                sp -= 1
+                a0, b0, side = squares[sp, 0], squares[sp, 1], squares[sp, 2]
+                a1, b1 = a0 + side, b0 + side
+                if side > 1 and _differ(grid, a0, b0, a1, b1, threshold):
+                    h = side >> 1
+                    # the five new lattice points: edge midpoints and the centre
+                    for q in range(5):
+                        if q == 0:
+                            qa, qb = a0 + h, b0
+                        elif q == 1:
+                            qa, qb = a0, b0 + h
+                        elif q == 2:
+                            qa, qb = a0 + h, b0 + h
+                        elif q == 3:
+                            qa, qb = a1, b0 + h
+                        else:
+                            qa, qb = a0 + h, b1
+                        if stamp[qb, qa] == pix:
+                            continue
+                        ox, oy, oz, dx, dy, dz = camera_ray(cam, i, j, qa * inv_lat,
+                                                            qb * inv_lat, width,
+                                                            height)  # fmt: skip
+                        prays[0, 0], prays[0, 1], prays[0, 2] = ox, oy, oz
+                        prays[0, 3], prays[0, 4], prays[0, 5] = dx, dy, dz
+                        if recording:  # kind 4: a camera ray traced alone
+                            _record(rec, rec_idx, j0, ox, oy, oz, dx, dy, dz, np.inf, 4)
+                        g, t, prim, bu, bv = _closest(scene, f, u, ox, oy, oz, dx, dy, dz, np.inf,
+                                                      has_cull, kind, face0, oflags, fnormals,
+                                                      spheres)  # fmt: skip
+                        phits[0, 0], phits[0, 1], phits[0, 2] = t, bu, bv
+                        phits[0, 3], phits[0, 4] = g, prim
+                        rowc[K_CAMERA] += 1
+                        if profiling:
+                            dcounts[j0, 0, K_CAMERA] += 1
+                        _shade_camera_ray(scene, f, u, prays, phits, 0, grid[qb, qa], max_depth,
+                                          env, variant, geo, tex, mats, lights, stack, istack,
+                                          rowc, j0, aov, rec, rec_idx, dcounts)  # fmt: skip
+                        stamp[qb, qa] = pix
+                        own_rays += grid[qb, qa, S_RAYS]
+                    for q in range(4):
+                        squares[sp, 0] = a0 + h * (q & 1)
+                        squares[sp, 1] = b0 + h * (q >> 1)
+                        squares[sp, 2] = h
+                        sp += 1
+                    continue
+                wq = 0.25 * (side * inv_lat) * (side * inv_lat)
+                for q in range(4):
+                    qa = a0 if (q & 1) == 0 else a1
+                    qb = b0 if (q >> 1) == 0 else b1
+                    s_ = grid[qb, qa]
+                    acc_r += wq * s_[S_RGB]
+                    acc_g += wq * s_[S_RGB + 1]
+                    acc_b += wq * s_[S_RGB + 2]
+                    wh = wq * s_[S_HIT]
+                    acc_hit += wh
+                    acc_z += wh * s_[S_Z]
+                    acc_nx += wh * s_[S_N]
+                    acc_ny += wh * s_[S_N + 1]
+                    acc_nz += wh * s_[S_N + 2]
+                    acc_ar += wq * s_[S_ALBEDO]
+                    acc_ag += wq * s_[S_ALBEDO + 1]
+                    acc_ab += wq * s_[S_ALBEDO + 2]
+                    deepest = max(deepest, s_[S_DEPTH])
+            film[j, i, F_RGB] = acc_r
+            film[j, i, F_RGB + 1] = acc_g
+            film[j, i, F_RGB + 2] = acc_b
+            film[j, i, F_A] = acc_hit
+            if acc_hit > 0.0:
+                film[j, i, F_Z] = acc_z / acc_hit
+                ln = math.sqrt(acc_nx * acc_nx + acc_ny * acc_ny + acc_nz * acc_nz)
+                if ln > 0.0:
+                    film[j, i, F_N] = acc_nx / ln
+                    film[j, i, F_N + 1] = acc_ny / ln
+                    film[j, i, F_N + 2] = acc_nz / ln
+            film[j, i, F_ALBEDO] = acc_ar
+            film[j, i, F_ALBEDO + 1] = acc_ag
+            film[j, i, F_ALBEDO + 2] = acc_ab
+            film[j, i, F_DEPTH] = deepest
+            film[j, i, F_RAYS] = own_rays + 0.25 * (
+                corners[kc, S_RAYS] + corners[kc + 1, S_RAYS] + corners[kc + w1, S_RAYS]
+                + corners[kc + w1 + 1, S_RAYS]
+            )  # fmt: skip
+    for c in range(N_COUNTERS):
+        counts[j0, c] += rowc[c]
+
+
+@njit(cache=True, parallel=True, error_model="numpy")
+def _render_adaptive_rows(scene, bands, width, height, threshold, max_level, max_depth, cam, bg,
+                          amb, variant, geo, mats, lights, film, counts, rec, rec_idx,
+                          dcounts):  # fmt: skip
+    """:func:`_render_adaptive_band` for each of ``bands`` (band b: rows ``b *
+    ADAPTIVE_BAND`` on), in parallel; arguments as :func:`_render_rows`, with ``threshold``
+    (contrast in [0, 1]) and ``max_level`` (0 .. config.ADAPTIVE_MAX_LEVEL) instead of the
+    sample grid, seed and jitter (the corner rays are deterministic)."""
+    env = np.empty(6)
+    env[0], env[1], env[2], env[3], env[4], env[5] = bg[0], bg[1], bg[2], amb[0], amb[1], amb[2]
+    n = (ADAPTIVE_BAND + 1) * (width + 1)
+    g = (1 << max_level) + 1
+    for k in prange(bands.shape[0]):
+        f, u, valid, args = packet_buffer(True)
+        lanes = np.empty(PACKET, np.int64)
+        stack = np.empty((max_depth + 3, 9))
+        istack = np.empty((max_depth + 3, 2), np.int64)
+        aov = np.empty(8)
+        prays = np.empty((n, 6))
+        phits = np.empty((n, 5))
+        rowc = np.zeros(N_COUNTERS, np.int64)
+        work = (
+            np.empty((n, SAMPLE_WORDS)),
+            np.empty((g, g, SAMPLE_WORDS)),
+            np.empty((g, g), np.int64),
+            np.empty((4 * max_level + 4, 3), np.int64),
+        )
+        _render_adaptive_band(scene, bands[k], width, height, threshold, max_level, max_depth,
+                              cam, env, variant, geo, mats, lights, film, counts, rec, rec_idx,
+                              dcounts, f, u, valid, args, lanes, stack, istack, aov, prays,
+                              phits, rowc, work)  # fmt: skip
+
+
+def trace_adaptive_bands(scene_handle: int, bands: np.ndarray, width: int, height: int,
+                         args: tuple) -> None:  # fmt: skip
+    """:func:`trace_bands` for adaptive sampling: ``args`` the tail of
+    :func:`_render_adaptive_rows`'s arguments, from ``threshold`` on; band b is rows
+    ``b * ADAPTIVE_BAND`` on."""
+    _render_adaptive_rows(scene_handle, bands, width, height, *args)
 
 
 def kernel():
@@ -715,12 +1056,23 @@ def kernel():
     return _render_rows
 
 
-def trace_rows(scene_handle: int, rows: np.ndarray, width: int, height: int, args: tuple) -> None:
-    """Trace image rows ``rows`` ((n,) int64) of a ``width`` x ``height`` film into the
-    arrays of ``args`` (the tail of :func:`_render_rows`'s arguments, from ``nx_s`` on),
-    on the Embree scene ``scene_handle``.  An empty ``rows`` only compiles the kernel
-    (or loads it from numba's cache)."""
-    _render_rows(scene_handle, rows, width, height, *args)
+def trace_bands(scene_handle: int, bands: np.ndarray, width: int, height: int, args: tuple) -> None:
+    """Trace bands ``bands`` ((n,) int64) of a ``width`` x ``height`` film into the
+    arrays of ``args`` (the tail of :func:`_render_rows`'s arguments, from ``nx_s`` on;
+    band b is rows ``b * tile[1]`` on, ``tile`` the last argument), on the Embree scene
+    ``scene_handle``.  An empty ``bands`` only compiles the kernel (or loads it from
+    numba's cache)."""
+    _render_rows(scene_handle, bands, width, height, *args)
+
+
+def packet_tile(spp: int) -> np.ndarray:
+    """(2,) int64 width and height in pixels of a 16-ray camera packet at ``spp`` samples
+    per pixel: 4x4 at 1 spp, 4x2 at 2, 2x2 at 4, 2x1 at 8, and one pixel (its samples in
+    consecutive packets) at 16 or more or where spp does not divide 16.  The height is the
+    band of rows one kernel task renders."""
+    per = PACKET // spp if spp < PACKET and PACKET % spp == 0 else 1
+    th = int(math.isqrt(per))
+    return np.array([per // th, th], np.int64)
 
 
 def sample_grid(spp: int) -> tuple[int, int]:

@@ -2,9 +2,11 @@
 renderer against.
 
 ``render(..., record=rays_per_row)`` records every ray a render traces, ``(n, 8)``
-float32 rows of origin, direction, tfar and kind (0 camera, 1 reflection, 2 refraction,
-3 shadow).  :func:`replay_embree` traces them again with the same Embree queries the
-renderer makes, on the same numba threads, with no ray generation and no shading;
+float32 rows of origin, direction, tfar and kind (0 camera ray traced in a packet,
+1 reflection, 2 refraction, 3 shadow, 4 camera ray traced alone: adaptive sampling's
+splits).  :func:`replay_embree` traces them again with the same Embree queries the
+renderer makes (camera rays in the same coherent 16-ray packets, the rest one by one), on
+the same numba threads, with no ray generation and no shading;
 :func:`best_replay_seconds` times it.
 """
 
@@ -17,14 +19,26 @@ import numpy as np
 from numba import njit, prange
 
 from ..accel.embree import INVALID_GEOMETRY_ID as INVALID_ID
-from ..accel.embree import intersect, occluded, ray_buffer
+from ..accel.embree import (
+    PACKET,
+    W_GEOM,
+    intersect,
+    intersect16,
+    occluded,
+    packet_buffer,
+    ray_buffer,
+    set_lane,
+)
 
 
 @njit(cache=True, parallel=True, error_model="numpy")
 def replay_embree(scene, rec, counts, n_threads):
-    """Trace recorded rays with Embree alone (no shading): closest hit for camera and
-    secondary rays, occlusion for shadow rays (kind 3).  counts (n_threads_chunks,) int64
-    receives hits per chunk, so the work cannot be optimised away.
+    """Trace recorded rays with Embree alone (no shading): runs of up to 16 consecutive
+    packet camera rays (kind 0) as one coherent ``rtcIntersect16``, as the renderer traced
+    them (a band's camera rays are recorded in packet order; a run is cut short only where
+    a chunk below begins, at most ``counts.shape[0]`` packets in all), closest hit for the
+    other camera and secondary rays, occlusion for shadow rays (kind 3).  counts
+    (n_chunks,) int64 receives hits per chunk, so the work cannot be optimised away.
 
     The chunks are dealt to the ``n_threads`` threads (``numba.get_num_threads()``) in
     turn, thread t tracing chunks t, t + n_threads, ..., as the renderer deals its rows,
@@ -33,16 +47,33 @@ def replay_embree(scene, rec, counts, n_threads):
     chunks = counts.shape[0]
     for t in prange(n_threads):
         f, u = ray_buffer()
+        pf, pu, valid, args = packet_buffer(True)
         for c in range(t, chunks, n_threads):
             hits = 0
-            for i in range(c * n // chunks, (c + 1) * n // chunks):
+            i, end = c * n // chunks, (c + 1) * n // chunks
+            while i < end:
+                kind = rec[i, 7]
+                if kind == 0:
+                    m = 0
+                    while m < PACKET and i + m < end and rec[i + m, 7] == 0:
+                        k = i + m
+                        set_lane(pf, pu, m, rec[k, 0], rec[k, 1], rec[k, 2], rec[k, 3],
+                                 rec[k, 4], rec[k, 5], 0.0, np.inf)  # fmt: skip
+                        m += 1
+                    intersect16(scene, pf, pu, valid, args, m)
+                    for lane in range(m):
+                        if pu[16 * W_GEOM + lane] != INVALID_ID:
+                            hits += 1
+                    i += m
+                    continue
                 ox, oy, oz = rec[i, 0], rec[i, 1], rec[i, 2]
                 dx, dy, dz = rec[i, 3], rec[i, 4], rec[i, 5]
-                if rec[i, 7] == 3:
+                if kind == 3:
                     if occluded(scene, f, u, ox, oy, oz, dx, dy, dz, 0.0, rec[i, 6]):
                         hits += 1
                 elif intersect(scene, f, u, ox, oy, oz, dx, dy, dz, 0.0, np.inf) != INVALID_ID:
                     hits += 1
+                i += 1
             counts[c] = hits
 
 

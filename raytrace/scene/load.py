@@ -18,6 +18,7 @@ from pathlib import Path
 
 import numpy as np
 
+from .. import config
 from .. import transform as tf
 from ..colour import srgb_to_linear
 from ..errors import SceneError
@@ -28,6 +29,7 @@ from .animate import parse_path
 from .bulk import BULK_OBJECTS, SMOOTH_BULK
 from .curved import CURVED_OBJECTS
 from .model import (
+    Adaptive,
     Animation,
     Camera,
     Checker,
@@ -104,9 +106,32 @@ def _render(file, data) -> RenderSettings:
         ambient=t.colour("ambient", d.ambient),
         seed=t.integer("seed", d.seed, 0, 2**63 - 1),
         jitter=t.boolean("jitter", d.jitter),
+        adaptive=_adaptive(file, t),
     )
     t.finish()
     return r
+
+
+def _adaptive(file, t) -> Adaptive | None:
+    """``[render] adaptive``: absent or false (off), true (the defaults) or a table
+    ``{ threshold = t, max_level = L }``."""
+    if not t.has("adaptive"):
+        return None
+    v = t.raw("adaptive")
+    if isinstance(v, bool):
+        return Adaptive() if v else None
+    if not isinstance(v, dict):
+        raise t.error(
+            "adaptive", f"expected true, false or {{ threshold = t, max_level = L }}, got {v!r}"
+        )
+    a = Table(file, v, t.key("adaptive"))
+    d = Adaptive()
+    out = Adaptive(
+        threshold=a.number("threshold", d.threshold, 0.0, 1.0),
+        max_level=a.integer("max_level", d.max_level, 0, config.ADAPTIVE_MAX_LEVEL),
+    )
+    a.finish()
+    return out
 
 
 ORTHO_PRESETS = {

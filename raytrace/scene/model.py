@@ -16,6 +16,16 @@ Vec3 = tuple[float, float, float]
 RGB = tuple[float, float, float]
 
 
+@dataclass(frozen=True)
+class Adaptive:
+    """Whitted's adaptive anti-aliasing (``[render] adaptive``): rays through the pixel
+    corners, a square split in four while its corners' radiance (clamped to [0, 1])
+    differs by more than ``threshold`` in some channel, at most ``max_level`` times."""
+
+    threshold: float = 0.05
+    max_level: int = 3
+
+
 @dataclass
 class RenderSettings:
     width: int = 640
@@ -26,6 +36,8 @@ class RenderSettings:
     ambient: RGB = (0.0, 0.0, 0.0)  #: ambient light I_a (radiance)
     seed: int = 0
     jitter: bool = True  #: False: samples at stratum centres (spp = 1: pixel centre)
+    #: adaptive anti-aliasing instead of spp stratified samples (None: off)
+    adaptive: Adaptive | None = None
 
 
 @dataclass

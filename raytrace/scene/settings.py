@@ -11,7 +11,7 @@ from dataclasses import replace
 from .. import config
 from ..errors import UserError
 from .animate import has_paths, scene_at
-from .model import Scene
+from .model import Adaptive, Scene
 
 #: Inclusive (lo, hi) bounds of the ``[render]`` integers, for the scene file and the CLI.
 #: 16384 pixels a side is OpenEXR's practical limit for one untiled image here; 65536 spp
@@ -31,8 +31,10 @@ def with_settings(
     height: int | None = None,
     spp: int | None = None,
     max_depth: int | None = None,
+    adaptive=None,
 ) -> Scene:
-    """``scene`` with ``[render]`` values replaced (None keeps the scene's).
+    """``scene`` with ``[render]`` values replaced (None keeps the scene's; ``adaptive``
+    an :class:`raytrace.scene.model.Adaptive`, or False to turn it off).
 
     A new aspect ratio keeps the camera's vertical extent (``fov`` or ``view_height``) and
     refits the window in x; an explicit view-plane ``window`` is kept as written.  An
@@ -53,6 +55,11 @@ def with_settings(
             raise UserError(
                 f"--{k.replace('_', '-')}: expected an integer in [{lo}, {hi}], got {v!r}"
             )
+    if adaptive is not None:
+        if adaptive is not False and not isinstance(adaptive, Adaptive):
+            raise TypeError(f"adaptive: expected an Adaptive or False, got {adaptive!r}")
+        if (adaptive or None) != scene.render.adaptive:
+            over["adaptive"] = adaptive or None
     if not over:
         return scene
     rs = replace(scene.render, **over)
