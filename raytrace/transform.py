@@ -12,6 +12,15 @@ Matrices (angles in degrees at the API, as in scene files):
 * about y      ``x' = x cos + z sin,  z' = -x sin + z cos, y' = y`` (the matrix the course's
   notes print; their written equations are a slip, see docs/course-notes.md)
 * scaling      ``diag(sx, sy, sz, 1)``
+* rotation by θ about an arbitrary axis with unit direction ``u`` through a point ``p``:
+  ``T(p) R_u(θ) T(-p)`` with ``R_u(θ) = cos θ I + sin θ [u]x + (1 - cos θ) u uᵀ``
+  (Rodrigues' formula; the same matrix as the course's composite of translating ``p`` to
+  the origin, rotating the axis onto z, rotating about z and undoing both; Hearn & Baker,
+  *Computer Graphics*, "General three-dimensional rotations")
+* reflection in the plane through ``q`` with unit normal ``n``: ``T(q) (I - 2 n nᵀ)
+  T(-q)`` (the xy plane: ``diag(1, 1, -1, 1)``)
+* shear: ``x' = x + sh_xy y + sh_xz z``, ``y' = y + sh_yx x + sh_yz z``, ``z' = z + sh_zx x
+  + sh_zy y``, optionally about a reference point ``p`` (``T(p) Sh T(-p)``)
 
 Normals transform by the inverse transpose of the upper 3x3 block
 (:func:`normal_matrix`).
@@ -51,6 +60,53 @@ def scale(s) -> np.ndarray:
     """(4, 4) scaling by a scalar or (sx, sy, sz)."""
     s = np.broadcast_to(np.asarray(s, dtype=float), (3,))
     return np.diag([s[0], s[1], s[2], 1.0])
+
+
+def rotate_axis(axis, deg: float, about=(0.0, 0.0, 0.0)) -> np.ndarray:
+    """(4, 4) rotation by ``deg`` degrees (right-handed) about the axis of direction
+    ``axis`` (3,) (any non-zero length) through the point ``about`` (3,), world units."""
+    u = np.asarray(axis, dtype=float)
+    u = u / np.linalg.norm(u)
+    c, s = np.cos(np.radians(deg)), np.sin(np.radians(deg))
+    ux = np.array([[0.0, -u[2], u[1]], [u[2], 0.0, -u[0]], [-u[1], u[0], 0.0]])
+    m = np.eye(4)
+    m[:3, :3] = c * np.eye(3) + s * ux + (1.0 - c) * np.outer(u, u)
+    return _about(m, about)
+
+
+#: The principal planes a ``reflect`` step names, by their unit normals.
+PLANES = {"xy": (0.0, 0.0, 1.0), "yz": (1.0, 0.0, 0.0), "xz": (0.0, 1.0, 0.0)}
+
+
+def reflect(normal, point=(0.0, 0.0, 0.0)) -> np.ndarray:
+    """(4, 4) reflection in the plane through ``point`` (3,) with normal ``normal`` (3,),
+    any non-zero length (determinant -1: it turns a mesh's faces inside out, which the
+    geometry undoes by reversing their winding)."""
+    n = np.asarray(normal, dtype=float)
+    n = n / np.linalg.norm(n)
+    m = np.eye(4)
+    m[:3, :3] -= 2.0 * np.outer(n, n)
+    return _about(m, point)
+
+
+#: Shear coefficients by name: ``"xy"`` moves x in proportion to y, and so on.
+SHEARS = {"xy": (0, 1), "xz": (0, 2), "yx": (1, 0), "yz": (1, 2), "zx": (2, 0), "zy": (2, 1)}
+
+
+def shear(coefficients: dict, about=(0.0, 0.0, 0.0)) -> np.ndarray:
+    """(4, 4) shear with the :data:`SHEARS` coefficients given (the rest 0), about the
+    reference point ``about`` (3,) (points on the planes through it that each term
+    measures from stay put)."""
+    m = np.eye(4)
+    for name, v in coefficients.items():
+        m[SHEARS[name]] = float(v)
+    return _about(m, about)
+
+
+def _about(m: np.ndarray, p) -> np.ndarray:
+    """``T(p) m T(-p)``: the linear transform m made to act about the point p."""
+    p = np.asarray(p, dtype=float)
+    return translate(p) @ m @ translate(-p)
 
 
 def compose(*steps: np.ndarray) -> np.ndarray:

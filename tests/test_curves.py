@@ -571,3 +571,38 @@ def test_join_rejects_mismatched_inputs():
         cv.join_continuity(np.zeros((3, 2)), np.zeros((3, 3)))
     with pytest.raises(ValueError, match="degree"):
         cv.make_c2_join(np.random.rand(4, 2), np.random.rand(2, 2))
+
+
+def test_named_knot_vectors_in_scene_files():
+    """``knots = "uniform" | "open-uniform"`` (and ``knots_u`` / ``knots_v``) name the two
+    standard vectors: the same surface as writing the numbers out; any other string is a
+    scene error naming the key and the choices (it used to reach numpy's float()."""
+    from raytrace import geometry
+    from raytrace.errors import SceneError
+    from raytrace.scene import scene_from_dict
+
+    pts = [[[x, y, 0.3 * ((x + y) % 2)] for y in range(5)] for x in range(4)]
+
+    def mesh(**knots):
+        obj = {"type": "bspline_surface", "points": pts, "order": [3, 3], "material": "m",
+               **knots}  # fmt: skip
+        s = scene_from_dict(
+            {
+                "camera": {"type": "perspective", "position": [0, 0, 9], "look_at": [0, 0, 0]},
+                "materials": {"m": {"diffuse": 0.5}},
+                "objects": [obj],
+            },
+            "t.toml",
+        )
+        return geometry.build(s).mesh(0).vertices
+
+    written = mesh(knots_u=cv.uniform_knots(4, 3).tolist(),
+                   knots_v=cv.open_uniform_knots(5, 3).tolist())  # fmt: skip
+    named = mesh(knots_u="uniform", knots_v="open-uniform")
+    assert np.array_equal(written, named)
+    # open-uniform interpolates the net's corners, uniform does not
+    ou = mesh(knots_u="open-uniform", knots_v="open-uniform")
+    assert np.abs(ou - [3.0, 4.0, 0.3]).sum(axis=1).min() < 1e-9
+    assert np.abs(mesh(knots_u="uniform") - [3.0, 4.0, 0.3]).sum(axis=1).min() > 1e-3
+    with pytest.raises(SceneError, match=r'objects\[0\]\.knots_v: expected "uniform", "open-un'):
+        mesh(knots_v="clamped")

@@ -71,16 +71,20 @@ def test01_traced_gouraud_equals_raster_gouraud_under_an_orthographic_camera():
 
 
 def test02_perspective_gouraud_agrees_up_to_interpolation():
-    # diffuse: only screen-linear (raster) vs perspective-correct (tracer) interpolation
-    # differs.  The specular also differs by its view direction: the raster's vertex-to-eye,
-    # the tracer's shaded-ray direction at all three vertices (see whitted's docstring).
+    """In perspective the engines differ only by interpolation (screen-linear in the
+    raster, perspective-correct in the tracer), at every pixel: each vertex is lit with
+    its own direction to the eye in both.  Bound on every interior pixel, 1 % of the
+    image's peak (measured: 0.27 % diffuse, 0.44 % with the highlight).  The tracer used to
+    light all three vertices with the shaded pixel's view direction: 8.7 % here, up to 63 %
+    of a highlight's peak elsewhere, which a median and a percentile had hidden."""
     cam = {"type": "perspective", "position": [0, 0, 5], "look_at": [0, 0, 0], "fov": 35}
-    for mats, tol in (({"p": {"diffuse": [0.6, 0.3, 0.2]}}, 0.005), (None, 0.05)):
+    for mats in ({"p": {"diffuse": [0.6, 0.3, 0.2]}}, None):
         s = _scene([_ico("gouraud")], camera=cam, materials=mats)
         t, r = render(s), render_raster(s)
         m = _inside(t.aovs["alpha"]) & _inside(r.aovs["alpha"])
+        assert m.sum() > 1000
         err = np.abs(t.image[m] - r.image[m]).max(axis=1) / t.image[m].max()
-        assert np.median(err) < tol / 5 and np.mean(err < tol) > 0.95
+        assert err.max() < 0.01, err.max()
 
 
 def test03_gouraud_is_not_phong_and_misplaces_the_highlight():

@@ -565,7 +565,7 @@ def test16_bulk_types_accept(write_scene):
         'type = "spheres"\ncenters = [[0, 0, 0], [1.5, 2, 3]]\nradii = [1, -0.5]\n',
     )
     o = s.objects[0]
-    assert o.shading == "flat"
+    assert o.shading == "phong"  # exact spheres: "flat" or "gouraud" would tessellate them
     assert o.params["centers"].dtype == np.float64 and o.params["centers"].shape == (2, 3)
     assert np.array_equal(o.params["radii"], [1, -0.5])
     s = _bulk(

@@ -237,3 +237,42 @@ def test10_film_layout_and_zero_ray_counts():
     )
     assert r.film.shape == (48, 48, 13) and r.film.dtype == np.float32
     assert r.rays == 0 and np.all(r.aovs["rays"] == 0) and np.all(r.aovs["depth"] == 0)
+
+
+@pytest.mark.parametrize("shading", ["flat", "gouraud"])
+def test11_flat_and_gouraud_spheres_are_tessellated_in_both_engines(shading):
+    """``shading = "flat" | "gouraud"`` on a sphere is not ignored (issue: both engines
+    used to render it exactly as Phong): the sphere becomes a UV sphere of ``segments``,
+    its facets (flat) or interpolated vertex light (Gouraud) differ visibly from the exact
+    Phong-shaded sphere, and the two engines agree on it where nothing can cast a shadow."""
+    mats = {"p": {"diffuse": [0.6, 0.3, 0.2], "specular": [0.4, 0.4, 0.4], "shininess": 30}}
+    lights = [{"type": "point", "position": [-2, 3, 5], "intensity": [20, 20, 20]}]
+
+    def scene(**kw):
+        o = {"type": "sphere", "radius": 1.2, "material": "p", **kw}
+        return _scene([o], mats, lights=lights, width=96, height=96, ambient=[0.05] * 3)
+
+    exact = render(scene())
+    faceted = scene(shading=shading, segments=12)
+    t, r = render(faceted), render_raster(faceted)
+    hit = (exact.aovs["alpha"] > 0) & (t.aovs["alpha"] > 0)
+    assert np.abs(t.image[hit] - exact.image[hit]).max() > 0.05
+    m = _interior(r.aovs["object"]) & _interior(t.aovs["alpha"] > 0) & (t.aovs["alpha"] > 0)
+    assert m.sum() > 1500
+    # the same triangles and the same vertex light; Gouraud's interpolation is
+    # perspective-correct in the tracer, screen-linear in the raster (its docstring)
+    tol = 1e-5 if shading == "flat" else 0.02 * t.image[m].max()
+    assert np.abs(r.image[m] - t.image[m]).max() < tol
+    if shading == "flat":  # one normal per facet: at most the UV sphere's 120 faces
+        assert len(np.unique(t.aovs["N"][m].round(5), axis=0)) <= 12 * (2 * 4 + 2)
+    default = render(scene(shading=shading)).image  # 32 segments: closer to the exact sphere
+    assert np.abs(default - exact.image).mean() < np.abs(t.image - exact.image).mean()
+
+
+def test12_segments_on_an_exact_sphere_is_an_error():
+    from raytrace.errors import SceneError
+
+    with pytest.raises(SceneError, match=r"objects\[0\]\.segments: a Phong-shaded sphere"):
+        _scene([{"type": "sphere", "radius": 1.0, "material": "m", "segments": 8}])
+    with pytest.raises(SceneError, match=r"objects\[0\]\.segments"):
+        _scene([{"type": "sphere", "material": "m", "shading": "flat", "segments": 2}])

@@ -80,3 +80,80 @@ def test07_look_at_frame_rejects_degenerate_views():
         tf.look_at_frame([0, 0, 0], [0, 5, 0], [0, 1, 0])
     r, u, f = tf.look_at_frame([0, 0, 5], [0, 0, 0], [0, 1, 0])
     assert np.allclose(r, [1, 0, 0]) and np.allclose(u, [0, 1, 0]) and np.allclose(f, [0, 0, -1])
+
+
+# ---------------------------------------------------------------- named steps (issue 14)
+@settings(max_examples=50, deadline=None)
+@given(
+    st.floats(-360, 360),
+    st.lists(st.floats(-5, 5), min_size=3, max_size=3),
+    st.sampled_from(["x", "y", "z"]),
+)
+def test_rotate_about_an_axis_through_a_point(deg, p, axis):
+    """About a principal axis through p: the course's composite T(p) R T(-p); points on
+    the axis stay put; lengths are kept; a general axis is its own fixed line."""
+    u = {"x": (1, 0, 0), "y": (0, 1, 0), "z": (0, 0, 1)}[axis]
+    r = getattr(tf, f"rotate_{axis}")(deg)
+    expect = tf.compose(tf.translate(-np.asarray(p)), r, tf.translate(p))
+    assert np.allclose(tf.rotate_axis(u, deg, p), expect, atol=1e-12)
+    general = tf.rotate_axis([1.0, -2.0, 0.5], deg, p)
+    on_axis = np.asarray(p) + 1.7 * np.array([1.0, -2.0, 0.5])
+    assert np.allclose(_apply(general, on_axis), on_axis, atol=1e-9)
+    assert np.isclose(np.linalg.det(general[:3, :3]), 1.0)
+    assert np.allclose(general[:3, :3] @ general[:3, :3].T, np.eye(3), atol=1e-12)
+
+
+def test_reflect_and_shear():
+    assert np.allclose(tf.reflect(tf.PLANES["xy"]), tf.scale([1, 1, -1]))
+    assert np.allclose(tf.reflect(tf.PLANES["yz"]), tf.scale([-1, 1, 1]))
+    m = tf.reflect([1.0, 1.0, 0.0], [2.0, 0.0, 0.0])
+    assert np.allclose(m @ m, np.eye(4))  # an involution
+    assert np.allclose(_apply(m, [3.0, 1.0, 7.0]), [1.0, -1.0, 7.0])  # across x + y = 2
+    assert np.isclose(np.linalg.det(m[:3, :3]), -1.0)
+    sh = tf.shear({"xy": 0.5, "zx": -2.0})
+    assert np.allclose(_apply(sh, [1.0, 2.0, 3.0]), [1.0 + 0.5 * 2.0, 2.0, 3.0 - 2.0 * 1.0])
+    about = tf.shear({"xy": 0.5}, [0.0, 1.0, 0.0])
+    assert np.allclose(_apply(about, [4.0, 1.0, 0.0]), [4.0, 1.0, 0.0])  # on the base line
+
+
+def test_named_steps_in_scene_files():
+    from raytrace import geometry
+    from raytrace.errors import SceneError
+    from raytrace.scene import scene_from_dict
+
+    def build(*steps):
+        s = scene_from_dict(
+            {
+                "camera": {"type": "perspective", "position": [0, 0, 9], "look_at": [0, 0, 0]},
+                "materials": {"m": {"diffuse": 0.5}},
+                "objects": [{"type": "box", "material": "m", "transform": list(steps)}],
+            },
+            "t.toml",
+        )
+        return s.objects[0].transform, geometry.build(s).mesh(0)
+
+    m, _ = build({"rotate": {"axis": [0, 0, 1], "angle": 90, "about": [1, 0, 0]}})
+    assert np.allclose(_apply(m, [2.0, 0.0, 0.0]), [1.0, 1.0, 0.0])
+    m, mesh = build({"reflect": "yz"}, {"translate": [3, 0, 0]})
+    assert np.allclose(m, tf.compose(tf.scale([-1, 1, 1]), tf.translate([3, 0, 0])))
+    # a mirrored mesh keeps its faces wound outward (the winding is reversed for det < 0)
+    c = mesh.vertices.mean(axis=0)
+    p0, p1, p2 = (mesh.vertices[mesh.faces[:, k]] for k in range(3))
+    out = np.einsum("ij,ij->i", np.cross(p1 - p0, p2 - p0), (p0 + p1 + p2) / 3 - c)
+    assert np.all(out > 0)
+    m, _ = build({"reflect": {"normal": [0, 1, 0], "point": [0, 2, 0]}})
+    assert np.allclose(_apply(m, [0.0, 0.0, 0.0]), [0.0, 4.0, 0.0])
+    m, _ = build({"shear": {"xz": 1.0}})
+    assert np.allclose(_apply(m, [0.0, 0.0, 2.0]), [2.0, 0.0, 2.0])
+    for step, key in [
+        ({"rotate": {"axis": [0, 0, 0], "angle": 10}}, r"transform\[0\]\.rotate\.axis"),
+        ({"rotate": {"axis": [0, 0, 1]}}, r"transform\[0\]\.rotate\.angle"),
+        ({"rotate": 30}, r"transform\[0\]\.rotate: expected \{axis"),
+        ({"reflect": "xw"}, r'transform\[0\]\.reflect: expected "xy"'),
+        ({"reflect": {"normal": [0, 0, 0]}}, r"transform\[0\]\.reflect\.normal"),
+        ({"shear": {}}, r"transform\[0\]\.shear: expected at least one"),
+        ({"shear": {"xx": 1.0}}, r"transform\[0\]\.shear\.xx"),
+        ({"rotat": {}}, r'did you mean "rotate"'),
+    ]:
+        with pytest.raises(SceneError, match=key):
+            build(step)

@@ -30,11 +30,30 @@ UV_VERTEX, UV_BARYCENTRIC, UV_SPHERE = 0, 1, 2
 #: Object types that tessellate to meshes: ``type -> fn(obj) -> (V, F, UV|None, N|None)``,
 #: in object space.  Curved surfaces go to :func:`raytrace.geometry.curved.tessellate`.
 TESSELLATORS = {
+    "sphere": lambda o: _sphere_mesh(o),
+    "spheres": lambda o: _sphere_mesh(o),
     "rectangle": lambda o: (*shapes.rectangle(), None),
     "box": lambda o: (*shapes.box(), None),
     "disk": lambda o: (*shapes.disk(o.params["segments"]), None),
     "cylinder": lambda o: (*shapes.cylinder(o.params["segments"]), None),
 }
+
+
+def _sphere_mesh(obj):
+    """A ``sphere`` or ``spheres`` object as UV spheres (object space), for flat or Gouraud
+    shading (``segments`` around, half as many pole to pole); a Phong-shaded sphere is
+    exact instead.  The vertex normals are the exact sphere's."""
+    n_lon = obj.params["segments"]
+    v1, f1, n1 = shapes.uv_sphere((0.0, 0.0, 0.0), 1.0, n_lon, max(2, n_lon // 2))
+    if obj.type == "sphere":
+        c, r = np.array([obj.params["center"]], float), np.array([obj.params["radius"]], float)
+    else:
+        c = np.asarray(obj.params["centers"], float).reshape(-1, 3)
+        r = np.asarray(obj.params["radii"], float).reshape(-1)
+    v = (c[:, None, :] + r[:, None, None] * v1).reshape(-1, 3)
+    n = np.broadcast_to(np.sign(r)[:, None, None] * n1, (len(r), *n1.shape)).reshape(-1, 3)
+    f = (f1[None] + (np.arange(len(r)) * len(v1))[:, None, None]).reshape(-1, 3)
+    return v, f, None, n
 
 
 @dataclass
@@ -315,7 +334,8 @@ def build(scene) -> SceneGeometry:
     nv = nf = ns_rows = 0
     lazy = {}
     for i, obj in enumerate(scene.objects):
-        is_sphere = obj.type in ("sphere", "spheres")
+        # exact spheres, unless flat or Gouraud shading asks for facets (tessellated)
+        is_sphere = obj.type in ("sphere", "spheres") and obj.shading == "phong"
         # cones are exact (Embree cone curves) under a similarity; tessellated otherwise
         cone_scale = _similarity_scale(obj.transform) if obj.type == "cones" else None
         try:

@@ -53,6 +53,31 @@ def box():
     return np.array(verts), np.array(faces), np.array(uvs)
 
 
+def uv_sphere(center, radius, n_lon: int, n_lat: int):
+    """(V (n, 3), F (m, 3) int64, N (n, 3)) of a UV sphere about ``center`` (3,) of
+    ``radius`` (a negative radius mirrors it through its centre, which turns its faces
+    inward; N stays the outward direction), ``n_lon`` segments around the z axis and
+    ``n_lat`` from pole to pole; faces wound outward."""
+    theta = np.linspace(0.0, np.pi, n_lat + 1)[1:-1]
+    phi = np.linspace(0.0, 2 * np.pi, n_lon, endpoint=False)
+    th, ph = np.meshgrid(theta, phi, indexing="ij")
+    ring = np.stack([np.sin(th) * np.cos(ph), np.sin(th) * np.sin(ph), np.cos(th)], -1).reshape(
+        -1, 3
+    )
+    n = np.vstack([[0, 0, 1.0], ring, [0, 0, -1.0]])
+    north, south = 0, len(n) - 1
+    idx = lambda i, j: 1 + i * n_lon + (j % n_lon)  # noqa: E731
+    f = []
+    for j in range(n_lon):
+        f.append((north, idx(0, j), idx(0, j + 1)))
+        for i in range(n_lat - 2):
+            a, b, c, d = idx(i, j), idx(i + 1, j), idx(i + 1, j + 1), idx(i, j + 1)
+            f.append((a, b, c))
+            f.append((a, c, d))
+        f.append((idx(n_lat - 2, j), south, idx(n_lat - 2, j + 1)))
+    return np.asarray(center) + radius * n, np.asarray(f, np.int64), n
+
+
 def disk(segments: int = 128):
     phi = np.linspace(0, 2 * np.pi, segments + 1)
     rim = np.stack([np.cos(phi), np.sin(phi), np.zeros_like(phi)], axis=1)

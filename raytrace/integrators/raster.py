@@ -82,6 +82,7 @@ from ..film import (
     film_aovs,
     film_bytes,
 )
+from ..geometry import shapes
 from ..scene import Scene, load_scene
 from ..scene.settings import with_settings
 from ..shading.layout import (
@@ -138,28 +139,6 @@ BAND_ROWS = 8
 
 
 # ------------------------------------------------------------------ geometry
-def uv_sphere(center, radius, n_lon: int, n_lat: int):
-    """(V (n, 3), F (m, 3) int64, N (n, 3)) of a UV sphere, faces wound outward."""
-    theta = np.linspace(0.0, np.pi, n_lat + 1)[1:-1]
-    phi = np.linspace(0.0, 2 * np.pi, n_lon, endpoint=False)
-    th, ph = np.meshgrid(theta, phi, indexing="ij")
-    ring = np.stack([np.sin(th) * np.cos(ph), np.sin(th) * np.sin(ph), np.cos(th)], -1).reshape(
-        -1, 3
-    )
-    n = np.vstack([[0, 0, 1.0], ring, [0, 0, -1.0]])
-    north, south = 0, len(n) - 1
-    idx = lambda i, j: 1 + i * n_lon + (j % n_lon)  # noqa: E731
-    f = []
-    for j in range(n_lon):
-        f.append((north, idx(0, j), idx(0, j + 1)))
-        for i in range(n_lat - 2):
-            a, b, c, d = idx(i, j), idx(i + 1, j), idx(i + 1, j + 1), idx(i, j + 1)
-            f.append((a, b, c))
-            f.append((a, c, d))
-        f.append((idx(n_lat - 2, j), south, idx(n_lat - 2, j + 1)))
-    return np.asarray(center) + radius * n, np.asarray(f, np.int64), n
-
-
 class RasterGeometry:
     """All triangles as flat world-space arrays: the tracer's meshes first (same face
     indices as :class:`raytrace.geometry.SceneGeometry`), then tessellated spheres."""
@@ -187,7 +166,7 @@ class RasterGeometry:
             elif g.kind[i] == geo_mod.KIND_SPHERE:
                 r0, k = int(g.face0[i]), int(g.nprims[i])
                 segs = SPHERE_SEGMENTS if k == 1 else SET_SPHERE_SEGMENTS
-                v1, f1, n1 = uv_sphere((0.0, 0.0, 0.0), 1.0, *segs)
+                v1, f1, n1 = shapes.uv_sphere((0.0, 0.0, 0.0), 1.0, *segs)
                 rows = g.spheres[r0 : r0 + k]
                 # every sphere of the object at once: unit sphere scaled and moved; a negative
                 # radius mirrors it through its centre, which turns its faces inward

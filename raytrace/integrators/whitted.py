@@ -20,8 +20,10 @@ The illumination model (written out for users in README.md, "Illumination model"
 
 Gouraud shading (``shading = "gouraud"`` on a mesh): the ambient-free direct part of the
 model (per-light diffuse + Phong, with a shadow ray from each vertex, offset along the face
-normal) is evaluated at the triangle's three vertices with the vertex normals and the
-shaded ray's view direction, and interpolated at the hit by the barycentrics; the material
+normal) is evaluated at the triangle's three vertices with the vertex normals, each
+vertex seen from the viewer (its own direction to the ray's origin, the eye of a
+perspective camera; along the rays of a parallel camera), as Gouraud's method computes
+one intensity per vertex, and interpolated at the hit by the barycentrics; the material
 (k_d, possibly textured, and k_s) multiplies the interpolated light at the hit, ambient is
 evaluated at the hit, and reflection and refraction still trace from the hit.  Shadows
 are therefore vertex-sampled (a shadow edge smears across a triangle).  As the course
@@ -62,7 +64,7 @@ from ..accel.embree import (
     packet_buffer,
     set_lane,
 )
-from ..camera import camera_ray
+from ..camera import C_TYPE, TYPE_PERSPECTIVE, camera_ray
 from ..film import F_A, F_ALBEDO, F_DEPTH, F_N, F_RAYS, F_RGB, F_Z
 from ..geometry import KIND_CONE, KIND_MESH, KIND_SPHERE
 from ..shading.brdf import fresnel, refract
@@ -343,19 +345,29 @@ def _visible_traced(shadow, variant, ox, oy, oz, dx, dy, dz, tmax):
 # ------------------------------------------------------------------ Gouraud
 @njit(cache=True, error_model="numpy")
 def _gouraud_direct(lights, variant, shadow, verts, vnormals, faces, fi, bu, bv, nsgn, gx, gy, gz,
-                    wox, woy, woz, shin, has_spec, classic):  # fmt: skip
+                    ex, ey, ez, from_point, shin, has_spec, classic):  # fmt: skip
     """Direct light of a Gouraud hit on face ``fi``: :func:`direct_light` evaluated at
     the three vertices (vertex normal times ``nsgn``, the hit's side; geometric normal
-    (gx, gy, gz) towards the incoming ray; view direction ``wo`` the shaded ray's, the same
-    for the three vertices), each with its own shadow rays, then interpolated by the
-    barycentrics (1 - bu - bv, bu, bv).  Returns (D rgb, S rgb, shadow rays) with the
-    radiance ``k_d D + k_s S`` (the material is applied at the hit, so textures stay sharp).
+    (gx, gy, gz) towards the incoming ray), each with its own shadow rays, then
+    interpolated by the barycentrics (1 - bu - bv, bu, bv).  Each vertex is seen from the
+    viewer, as Gouraud's method computes a vertex's intensity once: ``from_point`` True,
+    its own unit direction to the point (ex, ey, ez) (the eye of a perspective camera, or
+    a secondary ray's origin); False, the unit direction (ex, ey, ez) itself (a parallel
+    camera: every vertex sees the eye along the rays).  Returns (D rgb, S rgb, shadow
+    rays) with the radiance ``k_d D + k_s S`` (the material is applied at the hit, so
+    textures stay sharp).
     """
     dr = dg = db = sr = sg = sb = 0.0
     nsh = 0
     for c in range(3):
         wgt = 1.0 - bu - bv if c == 0 else (bu if c == 1 else bv)
         vi = faces[fi, c]
+        wox, woy, woz = ex, ey, ez
+        if from_point:
+            wox, woy, woz = ex - verts[vi, 0], ey - verts[vi, 1], ez - verts[vi, 2]
+            ln = math.sqrt(wox * wox + woy * woy + woz * woz)
+            if ln > 0.0:
+                wox, woy, woz = wox / ln, woy / ln, woz / ln
         vdr, vdg, vdb, vsr, vsg, vsb, vn = direct_light(lights, variant, shadow, verts[vi, 0],
                                                         verts[vi, 1], verts[vi, 2],
                                                         nsgn * vnormals[vi, 0],
@@ -380,7 +392,8 @@ def _trace_sample(scene, f, u, prays, phits, k, max_depth, env, variant, kind, f
     """Radiance along camera ray ``prays[k]`` (origin xyz, direction xyz), whose closest
     hit ``phits[k]`` (t, u, v, geomID, primID as float64) the caller has already traced
     (camera rays go to Embree as one batch per row; the ray is counted and recorded
-    there).  ``env`` (6,): background and ambient radiance.  ``aov`` (8,) receives: hit
+    there).  ``env`` (7,): background and ambient radiance, and 1 for a parallel camera
+    (0 perspective).  ``aov`` (8,) receives: hit
     flag, Z, N xyz, albedo rgb.
 
     The geometry arrays are separate arguments, not a tuple: unpacking a tuple of arrays
@@ -502,12 +515,16 @@ def _trace_sample(scene, f, u, prays, phits, k, max_depth, env, variant, kind, f
             and (oflags[g] & OF_GOURAUD)
             and kind[g] == KIND_MESH
         ):
+            # camera rays of a parallel projection see the eye along -d; every other ray
+            # comes from a point (the eye, or the hit it was spawned at)
+            parallel = depth == 0 and env[6] != 0.0
             # Gouraud: the model at the three vertices, interpolated by the barycentrics
             shadow = (scene, f, u, kind, face0, oflags, fnormals, spheres, counts, row, depth,
                       dcounts, rec, rec_idx)  # fmt: skip
             gdr, gdg, gdb, gsr, gsg, gsb, nsh = _gouraud_direct(
                 lights, variant, shadow, verts, vnormals, faces, face0[g] + prim, bu, bv, nsgn,
-                gx, gy, gz, -dx, -dy, -dz, mats[m, M_N], has_spec,
+                gx, gy, gz, -dx if parallel else ox, -dy if parallel else oy,
+                -dz if parallel else oz, not parallel, mats[m, M_N], has_spec,
                 (mflags & MF_CLASSIC) != 0)  # fmt: skip
             rays += nsh
             lr += wr * (kdr * gdr + ksr * gsr)
@@ -774,8 +791,9 @@ def _render_rows(scene, bands, width, height, nx_s, ny_s, seed, jitter, max_dept
     render carries none of the others' code: compiling culling and Gouraud shading in,
     unused, costs 7-8 % on whitted.toml (``benchmarks/kernel_ab.py variants``).
     """
-    env = np.empty(6)
+    env = np.empty(7)
     env[0], env[1], env[2], env[3], env[4], env[5] = bg[0], bg[1], bg[2], amb[0], amb[1], amb[2]
+    env[6] = 1.0 if cam[C_TYPE] != TYPE_PERSPECTIVE else 0.0
     n = width * nx_s * ny_s * tile[1]
     for k in prange(bands.shape[0]):
         f, u, valid, args = packet_buffer(True)
@@ -1018,8 +1036,9 @@ def _render_adaptive_rows(scene, bands, width, height, threshold, max_level, max
     ADAPTIVE_BAND`` on), in parallel; arguments as :func:`_render_rows`, with ``threshold``
     (contrast in [0, 1]) and ``max_level`` (0 .. config.ADAPTIVE_MAX_LEVEL) instead of the
     sample grid, seed and jitter (the corner rays are deterministic)."""
-    env = np.empty(6)
+    env = np.empty(7)
     env[0], env[1], env[2], env[3], env[4], env[5] = bg[0], bg[1], bg[2], amb[0], amb[1], amb[2]
+    env[6] = 1.0 if cam[C_TYPE] != TYPE_PERSPECTIVE else 0.0
     n = (ADAPTIVE_BAND + 1) * (width + 1)
     g = (1 << max_level) + 1
     for k in prange(bands.shape[0]):

@@ -203,7 +203,7 @@ def parse_cones(t, base):
 
 #: ``type -> (extra keys, parse(table, base) -> params)``, as in :mod:`.curved`.
 BULK_OBJECTS: dict = {
-    "spheres": ({"centers", "radii"}, parse_spheres),
+    "spheres": ({"centers", "radii", "segments"}, parse_spheres),
     "triangles": ({"vertices", "indices", "normals"}, parse_triangles),
     "cones": ({"base", "apex", "base_radius", "apex_radius", "tolerance"}, parse_cones),
 }

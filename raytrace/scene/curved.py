@@ -84,16 +84,30 @@ WEIGHTS_EXPECTED = f"positive finite numbers in [{1 / WEIGHT_LIMIT:g}, {WEIGHT_L
 
 
 def validate_knots(t, key, n, k):
-    """The knot vector under ``key`` for ``n`` control points of order ``k``: a list of
-    numbers (``|x| <= KNOT_LIMIT``) that :func:`raytrace.geometry.curves.validate_knots`
-    accepts (imported here, when needed), with distinct values at least
-    :data:`KNOT_RESOLUTION` of its extent apart.  Returned mapped onto ``[0, 1]`` (an
-    affine change of parameter leaves the curve as it is)."""
+    """The knot vector under ``key`` for ``n`` control points of order ``k``: a name
+    (``"uniform"``, ``"open-uniform"``: :func:`raytrace.geometry.curves.uniform_knots`,
+    :func:`~raytrace.geometry.curves.open_uniform_knots`) or a list of numbers (``|x| <=
+    KNOT_LIMIT``) that :func:`raytrace.geometry.curves.validate_knots` accepts (imported
+    here, when needed), with distinct values at least :data:`KNOT_RESOLUTION` of its extent
+    apart.  Returned mapped onto ``[0, 1]`` (an affine change of parameter leaves the curve
+    as it is)."""
+    from ..geometry.curves import open_uniform_knots, uniform_knots
     from ..geometry.curves import validate_knots as check
 
     v = t.raw(key)
+    if isinstance(v, str):
+        named = {"uniform": uniform_knots, "open-uniform": open_uniform_knots}
+        if v not in named:
+            raise t.error(
+                key, f'expected "uniform", "open-uniform" or a list of {n + k} numbers, got {v!r}'
+            )
+        v = named[v](n, k).tolist()
     if not isinstance(v, list) or not all(is_coordinate(x, KNOT_LIMIT) for x in v):
-        raise t.error(key, f"expected a list of {n + k} finite numbers, each |x| <= {KNOT_LIMIT:g}")
+        raise t.error(
+            key,
+            f'expected "uniform", "open-uniform" or a list of {n + k} finite numbers, each '
+            f"|x| <= {KNOT_LIMIT:g}",
+        )
     try:
         knots = check(np.array(v, dtype=float), n, k)
     except (ValueError, TypeError) as e:

@@ -54,7 +54,7 @@ from .table import (
 
 #: Keys each object type accepts besides the common ones.
 OBJECT_KEYS = {
-    "sphere": {"center", "radius"},
+    "sphere": {"center", "radius", "segments"},
     "mesh": {"file", "file_material"},
     "rectangle": set(),
     "box": set(),
@@ -475,7 +475,8 @@ def _transform(t: Table) -> np.ndarray:
             "transform", "expected a list of steps like [{translate = [x, y, z]}, {rotate_y = 30}]"
         )
     mats = []
-    names = ("translate", "rotate_x", "rotate_y", "rotate_z", "scale", "matrix")
+    names = ("translate", "rotate_x", "rotate_y", "rotate_z", "rotate", "reflect", "shear",
+             "scale", "matrix")  # fmt: skip
     for j, step in enumerate(steps):
         key = f"transform[{j}]"
         if not isinstance(step, dict) or len(step) != 1:
@@ -488,6 +489,8 @@ def _transform(t: Table) -> np.ndarray:
             mats.append(tf.translate(s.vec3(op)))
         elif op in ("rotate_x", "rotate_y", "rotate_z"):
             mats.append(getattr(tf, op)(s.number(op)))
+        elif op in ("rotate", "reflect", "shear"):
+            mats.append(_named_step(s, op, val))
         elif op == "scale":
             if isinstance(val, list):
                 v = s.vec3(op)
@@ -518,6 +521,44 @@ def _transform(t: Table) -> np.ndarray:
     why = check_transform(m)
     if why is not None:
         raise t.error("transform", why)
+    return m
+
+
+def _named_step(s: Table, op: str, val) -> np.ndarray:
+    """The matrix of a ``rotate``, ``reflect`` or ``shear`` transform step
+    (:mod:`raytrace.transform`): ``rotate = {axis = [x, y, z], angle = deg, about =
+    [px, py, pz]}``, ``reflect = "xy" | "yz" | "xz"`` or ``{normal = [..], point =
+    [..]}``, ``shear = {xy = a, ..., about = [..]}``."""
+    if op == "reflect" and isinstance(val, str):
+        if val not in tf.PLANES:
+            raise s.error(op, f'expected "xy", "yz", "xz" or {{normal, point}}, got {val!r}')
+        return tf.reflect(tf.PLANES[val])
+    if not isinstance(val, dict):
+        forms = {
+            "rotate": "{axis = [x, y, z], angle = degrees, about = [px, py, pz]}",
+            "reflect": '"xy", "yz", "xz" or {normal = [x, y, z], point = [px, py, pz]}',
+            "shear": "{xy = a, xz = b, yx = c, yz = d, zx = e, zy = f, about = [px, py, pz]}",
+        }
+        raise s.error(op, f"expected {forms[op]}, got {fmt(val)}")
+    t = Table(s.file, val, s.key(op))
+    if op == "rotate":
+        axis = t.vec3("axis")
+        if not np.linalg.norm(axis) > 0.0:
+            raise t.error("axis", "expected a non-zero direction")
+        m = tf.rotate_axis(axis, t.number("angle"), t.vec3("about", (0.0, 0.0, 0.0)))
+    elif op == "reflect":
+        normal = t.vec3("normal")
+        if not np.linalg.norm(normal) > 0.0:
+            raise t.error("normal", "expected a non-zero direction")
+        m = tf.reflect(normal, t.vec3("point", (0.0, 0.0, 0.0)))
+    else:
+        coeffs = {k: t.number(k) for k in tf.SHEARS if t.has(k)}
+        about = t.vec3("about", (0.0, 0.0, 0.0))
+        t.finish()  # an unknown coefficient is named before "none given"
+        if not coeffs:
+            raise s.error(op, f"expected at least one of {', '.join(tf.SHEARS)}")
+        m = tf.shear(coeffs, about)
+    t.finish()
     return m
 
 
@@ -611,7 +652,7 @@ def _object(file, i, data, materials, base: Path, reader=None) -> Object:
         )
     obj = Object(index=i, type=kind, material=mat, name=t.string("name", f"{kind}{i}"))
     obj.transform = _transform(t)
-    default_shading = "phong" if kind in SMOOTH_BY_DEFAULT else "flat"
+    default_shading = "phong" if kind in SMOOTH_BY_DEFAULT or kind in SPHERE_TYPES else "flat"
     obj.shading = t.string("shading", default_shading, SHADINGS)
     obj.cull_backfaces = t.boolean("cull_backfaces", False)
     if kind in SPHERE_TYPES:
@@ -622,6 +663,17 @@ def _object(file, i, data, materials, base: Path, reader=None) -> Object:
             }
         else:
             obj.params = EXTRA_OBJECT_TYPES[kind][1](t, base)
+        # flat or Gouraud shading tessellates the spheres (UV spheres of `segments`)
+        if obj.shading == "phong":
+            if t.has("segments"):
+                raise t.error(
+                    "segments",
+                    "a Phong-shaded sphere is exact (no segments); segments apply with "
+                    'shading = "flat" or "gouraud", which tessellate it',
+                )
+        else:
+            default = 32 if kind == "sphere" else 16
+            obj.params["segments"] = t.integer("segments", default, 3, 4096)
         lin = obj.transform[:3, :3]
         sv = np.linalg.svd(lin, compute_uv=False)
         if not np.allclose(sv, sv[0], rtol=1e-6) or np.linalg.det(lin) < 0:

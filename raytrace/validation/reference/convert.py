@@ -300,6 +300,8 @@ def to_mitsuba_dict(scene, geometry, width: int, height: int, spp: int = 16, see
             )
     if gouraud:
         d["integrator"]["gouraud"] = ",".join(gouraud)
+        # Gouraud vertices see the eye along the rays of a parallel camera
+        d["integrator"]["parallel_camera"] = scene.camera.type != "perspective"
     if no_falloff:
         d["integrator"]["no_falloff"] = ",".join(no_falloff)
     if not scene.lights:

@@ -25,7 +25,9 @@ hit, the direct light is evaluated at the triangle's three vertices (``mesh.face
 ``vertex_position``, ``vertex_normal`` times the hit's side sign; the light kept when above
 that normal and the viewer-facing geometric normal), each with Mitsuba's emitter sampling
 from an interaction at the vertex and a shadow ray from the vertex offset along the face
-normal, with the shaded ray's view direction for all three; the diffuse part ``D`` and
+normal, each vertex seen from where it is (its own direction to the ray's origin: the
+eye of a perspective camera or the hit a secondary ray left; along the rays of a parallel
+camera, the ``parallel_camera`` property); the diffuse part ``D`` and
 the Phong part ``S`` are interpolated by the barycentrics of the hit and the radiance is
 ``k_d(hit) D + k_s S``.  Ambient and the delta lobes are evaluated at the hit as usual.
 The vectorised path refuses Gouraud shapes (the reference chooses ``scalar_rgb``).
@@ -62,6 +64,7 @@ class WhittedIntegrator(mi.SamplingIntegrator):
         self.scalar = not dr.is_jit_v(mi.Float)
         g = str(props.get("gouraud", "")) if ("gouraud" in props) else ""
         self.gouraud = frozenset(x for x in g.split(",") if x)
+        self.parallel_camera = bool(props.get("parallel_camera", False))
         nf = str(props.get("no_falloff", "")) if ("no_falloff" in props) else ""
         #: ids of the point / spot emitters without distance falloff (``falloff = false``):
         #: Mitsuba's emitters divide by r^2, which these multiply back
@@ -92,7 +95,7 @@ class WhittedIntegrator(mi.SamplingIntegrator):
             out += f * e
         return out
 
-    def _gouraud_scalar(self, scene, si, bsdf, ray_d):
+    def _gouraud_scalar(self, scene, si, bsdf, ray, depth):
         """Direct light at a Gouraud hit: the model at the triangle's vertices, interpolated
         (see the module docstring and the tracer's Gouraud shading in
         ``raytrace.integrators.whitted``)."""
@@ -112,11 +115,16 @@ class WhittedIntegrator(mi.SamplingIntegrator):
         wts = (1.0 - bu - bv, bu, bv)
         # the hit's side of the shading normal, and the geometric normal towards the ray
         nsgn = 1.0 if mi.Frame3f.cos_theta(si.wi) > 0.0 else -1.0
+        ray_d = ray.d
         rd = np.array([ray_d[0], ray_d[1], ray_d[2]], np.float64)
+        # each vertex sees the viewer from where it is (Gouraud: one intensity per vertex):
+        # along the rays of a parallel camera, else towards the ray's origin (the eye, or
+        # the hit a secondary ray left)
+        from_point = not (depth == 0 and self.parallel_camera)
+        eye = np.array([ray.o[0], ray.o[1], ray.o[2]], np.float64)
         ng = np.array([si.n[0], si.n[1], si.n[2]], np.float64)
         if ng @ rd > 0.0:
             ng = -ng
-        wo = -rd
         n_exp = bsdf.n
         spec_norm = (n_exp + 2.0) / (2.0 * math.pi)
         D = np.zeros(3)
@@ -125,6 +133,9 @@ class WhittedIntegrator(mi.SamplingIntegrator):
         for c in range(3):
             pv = np.array([P[c][0], P[c][1], P[c][2]], np.float64)
             nv = nsgn * np.array([N[c][0], N[c][1], N[c][2]], np.float64)
+            wo = -rd
+            if from_point and np.linalg.norm(eye - pv) > 0.0:
+                wo = (eye - pv) / np.linalg.norm(eye - pv)
             eps = config.RAY_EPSILON * (1.0 + float(np.max(np.abs(pv))))
             so = pv + eps * ng
             it = mi.Interaction3f()
@@ -168,7 +179,7 @@ class WhittedIntegrator(mi.SamplingIntegrator):
             return mi.Color3f(0.0)
         L = bsdf.eval_attribute_3("ambient", si, True) * mi.Color3f(self.ambient)
         if self.gouraud and si.shape.id() in self.gouraud:
-            L += self._gouraud_scalar(scene, si, bsdf, ray.d)
+            L += self._gouraud_scalar(scene, si, bsdf, ray, depth)
         else:
             L += self._direct_scalar(scene, si, bsdf, ray.d)
         if depth >= self.max_depth or not (bsdf.has_kr or bsdf.has_kt):
