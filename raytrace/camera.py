@@ -111,6 +111,27 @@ def project(cam: Camera, points: np.ndarray) -> np.ndarray:
     return np.stack([q[:, 0] / q[:, 3], q[:, 1] / q[:, 3], v[:, 2]], axis=1)
 
 
+def vanishing_points(cam: Camera) -> dict:
+    """Where the world's principal axes vanish on the view plane of a perspective camera.
+
+    Lines of direction d (view coordinates ``d_v``) converge as ``t -> inf`` on
+    ``x_p = x / h`` with ``h = (z_prp - z - t d_z) / dp`` to ``(-dp d_x / d_z, -dp d_y /
+    d_z)``; a direction parallel to the view plane (``d_z = 0``) has no vanishing point (its
+    lines stay parallel).  Returns {"x" | "y" | "z": (x_p, y_p) or None}; one, two or three
+    points make a one-, two- or three-point perspective.  A parallel camera has none.
+    """
+    out = {}
+    r = view_matrix(cam)[:3, :3]
+    for name, d in (("x", (1.0, 0.0, 0.0)), ("y", (0.0, 1.0, 0.0)), ("z", (0.0, 0.0, 1.0))):
+        dv = r @ np.asarray(d)
+        if cam.type != "perspective" or abs(dv[2]) < 1e-12:
+            out[name] = None
+            continue
+        dp = cam.z_prp - cam.z_vp
+        out[name] = (float(-dp * dv[0] / dv[2]), float(-dp * dv[1] / dv[2]))
+    return out
+
+
 def to_raster(cam: Camera, width: int, height: int, xy: np.ndarray) -> np.ndarray:
     """(n, 2) view-plane coordinates -> (n, 2) continuous raster (x right, y down) coordinates."""
     xmin, xmax, ymin, ymax = cam.window

@@ -1,4 +1,5 @@
-"""Command line: ``raytrace render | profile | reference | compare | report | convert``.
+"""Command line: ``raytrace render | profile | reference | compare | report | convert |
+export | explain``.
 
 One module per command (:mod:`.render`, :mod:`.profile`, :mod:`.validate` for reference,
 compare and report, :mod:`.convert`), each with ``add_parser(subparsers)`` registering its
@@ -29,7 +30,7 @@ class _Parser(argparse.ArgumentParser):
 
 def build_parser() -> argparse.ArgumentParser:
     """The ``raytrace`` argument parser with every command registered."""
-    from . import convert, profile, render, validate
+    from . import convert, explain, profile, render, validate
     from . import export as export_cmd
 
     p = _Parser(
@@ -43,6 +44,7 @@ def build_parser() -> argparse.ArgumentParser:
     validate.add_parsers(sub)
     convert.add_parser(sub)
     export_cmd.add_parser(sub)
+    explain.add_parser(sub)
     return p
 
 

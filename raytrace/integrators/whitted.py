@@ -772,6 +772,26 @@ def _render_band(scene, b, width, height, nx_s, ny_s, seed, jitter, max_depth, c
         counts[j0, c] += rowc[c]
 
 
+@njit(cache=True, inline="always", error_model="numpy")
+def _env(bg, amb, cam):
+    """(7,) the background and ambient radiance (3 + 3) and 1.0 for a parallel camera."""
+    env = np.empty(7)
+    env[0], env[1], env[2], env[3], env[4], env[5] = bg[0], bg[1], bg[2], amb[0], amb[1], amb[2]
+    env[6] = 1.0 if cam[C_TYPE] != TYPE_PERSPECTIVE else 0.0
+    return env
+
+
+@njit(cache=True, inline="always", error_model="numpy")
+def _scratch(n, max_depth):
+    """One thread's scratch arrays for a band of ``n`` camera rays: (f, u, valid, args) a
+    coherent packet buffer, lanes (16,), stack (max_depth + 3, 9), istack (max_depth + 3,
+    2), aov (8,), prays (n, 6), phits (n, 5), rowc (N_COUNTERS,) zeroed."""
+    f, u, valid, args = packet_buffer(True)
+    return (f, u, valid, args, np.empty(PACKET, np.int64), np.empty((max_depth + 3, 9)),
+            np.empty((max_depth + 3, 2), np.int64), np.empty(8), np.empty((n, 6)),
+            np.empty((n, 5)), np.zeros(N_COUNTERS, np.int64))  # fmt: skip
+
+
 @njit(cache=True, parallel=True, error_model="numpy")
 def _render_rows(scene, bands, width, height, nx_s, ny_s, seed, jitter, max_depth, cam, bg, amb,
                  variant, geo, mats, lights, film, counts, rec, rec_idx, dcounts,
@@ -791,19 +811,10 @@ def _render_rows(scene, bands, width, height, nx_s, ny_s, seed, jitter, max_dept
     render carries none of the others' code: compiling culling and Gouraud shading in,
     unused, costs 7-8 % on whitted.toml (``benchmarks/kernel_ab.py variants``).
     """
-    env = np.empty(7)
-    env[0], env[1], env[2], env[3], env[4], env[5] = bg[0], bg[1], bg[2], amb[0], amb[1], amb[2]
-    env[6] = 1.0 if cam[C_TYPE] != TYPE_PERSPECTIVE else 0.0
+    env = _env(bg, amb, cam)
     n = width * nx_s * ny_s * tile[1]
     for k in prange(bands.shape[0]):
-        f, u, valid, args = packet_buffer(True)
-        lanes = np.empty(PACKET, np.int64)
-        stack = np.empty((max_depth + 3, 9))
-        istack = np.empty((max_depth + 3, 2), np.int64)
-        aov = np.empty(8)
-        prays = np.empty((n, 6))
-        phits = np.empty((n, 5))
-        rowc = np.zeros(N_COUNTERS, np.int64)
+        f, u, valid, args, lanes, stack, istack, aov, prays, phits, rowc = _scratch(n, max_depth)
         _render_band(scene, bands[k], width, height, nx_s, ny_s, seed, jitter, max_depth, cam,
                      env, variant, geo, mats, lights, film, counts, rec, rec_idx, dcounts, f, u,
                      valid, args, lanes, stack, istack, aov, prays, phits, rowc,
@@ -1036,20 +1047,11 @@ def _render_adaptive_rows(scene, bands, width, height, threshold, max_level, max
     ADAPTIVE_BAND`` on), in parallel; arguments as :func:`_render_rows`, with ``threshold``
     (contrast in [0, 1]) and ``max_level`` (0 .. config.ADAPTIVE_MAX_LEVEL) instead of the
     sample grid, seed and jitter (the corner rays are deterministic)."""
-    env = np.empty(7)
-    env[0], env[1], env[2], env[3], env[4], env[5] = bg[0], bg[1], bg[2], amb[0], amb[1], amb[2]
-    env[6] = 1.0 if cam[C_TYPE] != TYPE_PERSPECTIVE else 0.0
+    env = _env(bg, amb, cam)
     n = (ADAPTIVE_BAND + 1) * (width + 1)
     g = (1 << max_level) + 1
     for k in prange(bands.shape[0]):
-        f, u, valid, args = packet_buffer(True)
-        lanes = np.empty(PACKET, np.int64)
-        stack = np.empty((max_depth + 3, 9))
-        istack = np.empty((max_depth + 3, 2), np.int64)
-        aov = np.empty(8)
-        prays = np.empty((n, 6))
-        phits = np.empty((n, 5))
-        rowc = np.zeros(N_COUNTERS, np.int64)
+        f, u, valid, args, lanes, stack, istack, aov, prays, phits, rowc = _scratch(n, max_depth)
         work = (
             np.empty((n, SAMPLE_WORDS)),
             np.empty((g, g, SAMPLE_WORDS)),

@@ -469,12 +469,25 @@ def _light(file, i, data) -> Light:
 
 
 def _transform(t: Table) -> np.ndarray:
+    """The object's composite transform: :func:`transform_steps` composed and checked."""
+    mats = [m for _, m in transform_steps(t)]
+    with np.errstate(all="ignore"):  # overflow is looked for just below
+        m = tf.compose(*mats)
+    why = check_transform(m)
+    if why is not None:
+        raise t.error("transform", why)
+    return m
+
+
+def transform_steps(t: Table) -> list:
+    """The ``transform`` steps of object table ``t`` as [(step as written, (4, 4) matrix)],
+    in the order written (applied first to last), each validated."""
     steps = t.raw("transform", [])
     if not isinstance(steps, list):
         raise t.error(
             "transform", "expected a list of steps like [{translate = [x, y, z]}, {rotate_y = 30}]"
         )
-    mats = []
+    mats, labels = [], []
     names = ("translate", "rotate_x", "rotate_y", "rotate_z", "rotate", "reflect", "shear",
              "scale", "matrix")  # fmt: skip
     for j, step in enumerate(steps):
@@ -516,12 +529,8 @@ def _transform(t: Table) -> np.ndarray:
                 + (f' (did you mean "{hint[0]}"?)' if hint else "")
                 + f"; expected one of {', '.join(names)}",
             )
-    with np.errstate(all="ignore"):  # overflow is looked for just below
-        m = tf.compose(*mats)
-    why = check_transform(m)
-    if why is not None:
-        raise t.error("transform", why)
-    return m
+        labels.append(f"{op} = {fmt(val)}")
+    return list(zip(labels, mats))
 
 
 def _named_step(s: Table, op: str, val) -> np.ndarray:

@@ -1,0 +1,121 @@
+"""``raytrace explain SCENE --matrices [--object N|NAME]``: the course's matrices of a
+scene, printed step by step (issue 14's tools: the other explain views are not built yet).
+
+For each object: every ``transform`` step as written with its 4x4 matrix and the running
+product (the composite after that step; points are columns, ``P' = M P``, so the product
+is ``M_k ... M_1``), ending with the object's composite.  For the camera: the viewing
+matrix (world to viewing coordinates), the projection matrix of its type (perspective in
+homogeneous form, parallel with the oblique shear, z kept) and, for a perspective camera,
+the vanishing points of the world's principal axes on the view plane and in pixels: how
+many there are makes a one-, two- or three-point perspective.
+"""
+
+from __future__ import annotations
+
+import tomllib
+from pathlib import Path
+
+import numpy as np
+
+from ..errors import UserError
+from . import args as A
+
+
+def add_parser(subparsers) -> None:
+    p = subparsers.add_parser(
+        "explain", help="show the course's algorithms at work on a scene (matrices)"
+    )
+    p.add_argument("scene", help="scene file (TOML; NFF, XML and meshes: composites only)")
+    p.add_argument(
+        "--matrices",
+        action="store_true",
+        help="print each object's transform steps with the running product, and the "
+        "camera's viewing and projection matrices and vanishing points",
+    )
+    p.add_argument("--object", help="only this object (index or name)")
+    p.add_argument("--width", type=A.setting("width"), help="for the vanishing points' pixels")
+    p.add_argument("--height", type=A.setting("height"))
+    p.set_defaults(func=run)
+
+
+def _matrix(m: np.ndarray, indent: str = "    ") -> str:
+    rows = [" ".join(f"{0.0 if abs(x) < 5e-13 else x:10.4g}" for x in r) for r in m]
+    return "\n".join(f"{indent}[{r} ]" for r in rows)
+
+
+def _steps(scene, i: int) -> list:
+    """[(label, matrix)] of object i's transform as written in a TOML scene file; [] for
+    other formats (their transforms arrive composed) and scenes not read from a file."""
+    from ..scene.load import transform_steps
+    from ..scene.table import Table, read_scene_bytes
+
+    path = Path(scene.path)
+    if path.suffix.lower() != ".toml" or not path.is_file():
+        return []
+    data = tomllib.loads(read_scene_bytes(path, "a scene file").decode("utf-8"))
+    raw = data.get("objects", [])[i]
+    return transform_steps(Table(str(path), raw, f"objects[{i}]"))
+
+
+def explain_matrices(scene, only=None) -> str:
+    """The text ``raytrace explain --matrices`` prints (see the module docstring).
+    ``only``: an object index or name (str)."""
+    from .. import camera as cam_mod
+
+    objs = list(enumerate(scene.objects))
+    if only is not None:
+        pick = [(i, o) for i, o in objs if o.name == only or (only.isdigit() and i == int(only))]
+        if not pick:
+            names = ", ".join(o.name for o in scene.objects) or "none"
+            raise UserError(f"--object {only}: no such object (objects: {names})")
+        objs = pick
+    out = []
+    for i, o in objs:
+        out.append(f"objects[{i}] {o.name} ({o.type}):")
+        running = np.eye(4)
+        steps = _steps(scene, o.index)
+        for k, (label, m) in enumerate(steps):
+            running = m @ running
+            out.append(f"  step {k + 1}: {label}")
+            out.append(_matrix(m))
+            out.append(f"  product after step {k + 1} (M_{k + 1} ... M_1):")
+            out.append(_matrix(running))
+        if not steps:
+            out.append("  no transform steps to show (none written, or not a TOML file)")
+        out.append("  composite (object to world):")
+        out.append(_matrix(o.transform))
+    cam = scene.camera
+    rs = scene.render
+    w, h = rs.width, rs.height
+    out.append(f"camera ({cam.type}):")
+    out.append("  viewing matrix (world to viewing: rows right, up, back):")
+    out.append(_matrix(cam_mod.view_matrix(cam)))
+    kind = "perspective, homogeneous" if cam.type == "perspective" else "parallel, z kept"
+    out.append(f"  projection matrix ({kind}):")
+    out.append(_matrix(cam_mod.projection_matrix(cam)))
+    if cam.type == "perspective":
+        vps = cam_mod.vanishing_points(cam)
+        found = [k for k, v in vps.items() if v is not None]
+        out.append(f"  vanishing points of the principal axes: {len(found)}-point perspective")
+        for k, v in vps.items():
+            if v is None:
+                out.append(f"    {k} axis: none (parallel to the view plane)")
+            else:
+                px = cam_mod.to_raster(cam, w, h, np.array([v]))[0]
+                out.append(
+                    f"    {k} axis: view plane ({v[0] + 0.0:.6g}, {v[1] + 0.0:.6g}), "
+                    f"pixel ({px[0]:.1f}, {px[1]:.1f}) of {w}x{h}"
+                )
+    return "\n".join(out)
+
+
+def run(args) -> int:
+    from ..scene import load_scene
+
+    if not args.matrices:
+        raise UserError("explain: say what to explain (--matrices)")
+    from ..scene.settings import with_settings
+
+    scene = with_settings(load_scene(Path(args.scene)), width=args.width, height=args.height)
+    print(explain_matrices(scene, args.object))
+    return 0
