@@ -148,12 +148,12 @@ def test_aovs_threads_recording_and_profile_agree():
     alpha = plain.aovs["alpha"]
     assert alpha.min() == 0.0 and alpha.max() == 1.0 and 0 < alpha.mean() < 1
     assert np.all((alpha > 0) == (plain.aovs["Z"] > 0))
-    rec = render(s, record=plain.rays_per_row)
-    prof = render(s, profile=True)
-    assert np.array_equal(plain.film, rec.film) and np.array_equal(plain.film, prof.film)
+    # recording and profiling in one render: one kernel variant to compile, not two
+    rec = render(s, record=plain.rays_per_row, profile=True)
+    assert np.array_equal(plain.film, rec.film)
     assert len(rec.rays_traced) == plain.rays
-    assert set(np.unique(rec.rays_traced[:, 7]).tolist()) <= {0.0, 3.0, 4.0}
-    assert int(prof.depth_counts[:, :4].sum()) == plain.rays
+    assert set(np.unique(rec.rays_traced[:, 7]).tolist()) == {0.0, 4.0}  # no lights here
+    assert int(rec.depth_counts[:, :4].sum()) == plain.rays
     n = numba.get_num_threads()
     try:
         numba.set_num_threads(1)
