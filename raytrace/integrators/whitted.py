@@ -691,7 +691,10 @@ def _render_band(scene, b, width, height, nx_s, ny_s, seed, jitter, max_depth, c
                     (prays[k, 0], prays[k, 1], prays[k, 2], prays[k, 3], prays[k, 4],
                      prays[k, 5]) = camera_ray(cam, i, j, (ix + jx) / nx_s, (iy + jy) / ny_s,
                                                width, height)  # fmt: skip
+    # one call site for the packet (it is inlined: two would compile it twice)
+    n = (j1 - j0) * width * spp
     m = 0
+    c = 0
     for i0 in range(0, width, tw):
         for j in range(j0, j1):
             for i in range(i0, min(width, i0 + tw)):
@@ -704,15 +707,12 @@ def _render_band(scene, b, width, height, nx_s, ny_s, seed, jitter, max_depth, c
                              prays[k, 4], prays[k, 5], 0.0, np.inf)  # fmt: skip
                     lanes[m] = k
                     m += 1
-                    if m == PACKET:
+                    c += 1
+                    if m == PACKET or c == n:
                         _camera_packet(scene, f, u, valid, args, lanes, m, prays, phits,
                                        has_cull, kind, face0, oflags, fnormals,
                                        spheres)  # fmt: skip
                         m = 0
-    if m > 0:
-        _camera_packet(scene, f, u, valid, args, lanes, m, prays, phits, has_cull, kind, face0,
-                       oflags, fnormals, spheres)  # fmt: skip
-    n = (j1 - j0) * width * spp
     rowc[:] = 0
     rowc[K_CAMERA] = n
     if profiling:
