@@ -56,7 +56,6 @@ from raytrace.accel.embree import (  # noqa: E402
     set_lane,
 )
 from raytrace.camera import camera_ray  # noqa: E402
-from raytrace.geometry import KIND_CONE, KIND_SPHERE  # noqa: E402
 
 CHUNK = 4096
 
@@ -231,21 +230,8 @@ def main():
 
         sc = load_scene(Path(a.scene))
         for robust in (True, False):
-            p = Prepared(sc)
-            if not robust:  # the same geometry again, without the robust flag
-                g, s = p.geometry, EmbreeScene(robust=False)
-                for i in range(len(sc.objects)):
-                    rows = g.spheres[g.face0[i] : g.face0[i] + g.nprims[i]]
-                    if g.kind[i] == KIND_SPHERE:
-                        s.add_spheres(rows[:, :3], np.abs(rows[:, 3]))
-                    elif g.kind[i] == KIND_CONE:
-                        s.add_cones(rows[:, 0:3], rows[:, 3:6], rows[:, 6], rows[:, 7])
-                    else:
-                        s.add_triangles(g.meshes[i].vertices, g.meshes[i].faces)
-                s.commit()
-                p.embree = s
+            scenes[(robust, "keep")] = p = Prepared(sc, robust=robust)
             scenes[robust] = p.embree
-            scenes[(robust, "keep")] = p
         pts = [x.position for x in sc.lights if getattr(x, "position", None) is not None]
         light = tuple(pts[0]) if pts else light
         cam = pack(sc.camera)

@@ -45,9 +45,11 @@ class RenderImage(np.ndarray):
 
 
 class Prepared:
-    """A scene turned into kernel inputs (Embree scene built, arrays packed)."""
+    """A scene turned into kernel inputs (Embree scene built, arrays packed).
+    ``robust`` False builds the Embree scene without RTC_SCENE_FLAG_ROBUST (benchmarks
+    measure what watertight traversal costs; renders always use it)."""
 
-    def __init__(self, scene: Scene):
+    def __init__(self, scene: Scene, robust: bool = True):
         t0 = time.perf_counter()
         self.scene = scene
         self.geometry = geo_mod.build(scene)
@@ -55,7 +57,7 @@ class Prepared:
         from .accel.embree import EmbreeScene  # loads the Embree library
 
         g = self.geometry
-        self.embree = EmbreeScene()
+        self.embree = EmbreeScene(robust=robust)
         for i in range(len(scene.objects)):
             if g.kind[i] == geo_mod.KIND_SPHERE:
                 rows = g.spheres[g.face0[i] : g.face0[i] + g.nprims[i]]
