@@ -467,3 +467,37 @@ def extra_channels(rgb: Any, model: str) -> tuple[tuple[str, str, str], np.ndarr
     names = tuple(f"{key}.{letter}" for letter in COLOUR_CHANNELS[key])
     converted = _TO_MODEL[key](rgb).astype(np.float32)
     return names, converted  # type: ignore[return-value]
+
+
+def channel_previews(model: str, converted: Any) -> list[tuple[str, np.ndarray]]:
+    """Pictures of the channels of one colour model for PNG previews: ``[(letter,
+    (H, W, 3) linear RGB in [0, 1])]`` from the (H, W, 3) ``converted`` image of
+    :func:`extra_channels`.
+
+    Each channel is shown as what it means: hue ``H`` as the fully saturated colour of
+    that hue (mid grey where the hue is undefined, ``S = 0``); ``S``, ``V`` and YIQ's
+    ``Y`` as grey levels; YIQ's chroma axes as the colour they add to a mid grey
+    (``yiq_to_rgb(0.5, I, 0)``: orange against blue for ``I``, magenta against green
+    for ``Q``); CMY's inks as the tint each prints on white (cyan ``(1 - C, 1, 1)``, ...).
+    Values are clipped to [0, 1].
+    """
+    key = model.lower()
+    c = np.asarray(converted, np.float64)
+    out = []
+    for k, letter in enumerate(COLOUR_CHANNELS[key]):
+        v = c[..., k]
+        if key == "hsv" and letter == "H":
+            ones = np.ones_like(v)
+            hue = hsv_to_rgb(np.stack([v, ones, ones], axis=-1))
+            pic = np.where((c[..., 1] > 0.0)[..., None], hue, 0.5)
+        elif key == "yiq" and letter in "IQ":
+            half, zero = np.full_like(v, 0.5), np.zeros_like(v)
+            comp = [half, v, zero] if letter == "I" else [half, zero, v]
+            pic = yiq_to_rgb(np.stack(comp, axis=-1))
+        elif key == "cmy":
+            pic = np.ones(v.shape + (3,))
+            pic[..., k] = 1.0 - v
+        else:  # S, V, Y: grey levels
+            pic = np.repeat(v[..., None], 3, axis=-1)
+        out.append((letter, np.clip(pic, 0.0, 1.0)))
+    return out

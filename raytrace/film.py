@@ -364,6 +364,34 @@ def metadata(result: RenderResult) -> dict:
     return meta
 
 
+#: AOVs an engine may add to ``RenderResult.aovs`` that ``write_render(aovs=...)`` writes
+#: as extra EXR channels: ``zbuffer``, the raster engine's depth buffer (the projected
+#: depth the notes' increments compute, larger nearer: ``1 / h`` in perspective, ``z_v``
+#: in parallel projections; 0 where nothing was drawn, alpha 0 there).
+EXTRA_AOVS = ("zbuffer",)
+
+
+def preview_paths(out, channels=(), aovs=()) -> dict[str, Path]:
+    """The PNG previews that go beside ``out`` for extra colour models and AOVs:
+    channel name -> ``OUT_STEM.NAME.png`` (``render.hsv.H.png``, ``render.zbuffer.png``)."""
+    from .colour import COLOUR_CHANNELS
+
+    out = Path(out)
+    names = [f"{m}.{c}" for m in dict.fromkeys(channels) for c in COLOUR_CHANNELS[m]]
+    names += list(dict.fromkeys(aovs))
+    return {n: out.with_name(f"{out.stem}.{n}.png") for n in names}
+
+
+def depth_preview(depth: np.ndarray, alpha: np.ndarray) -> np.ndarray:
+    """(H, W) depth (larger nearer) as an (H, W, 3) grey picture: the drawn pixels' range
+    mapped onto [0.1, 1] (nearest white), nothing drawn black."""
+    d = np.nan_to_num(np.asarray(depth, np.float64), nan=0.0, posinf=0.0, neginf=0.0)
+    drawn = np.asarray(alpha) > 0
+    lo, hi = (float(d[drawn].min()), float(d[drawn].max())) if drawn.any() else (0.0, 1.0)
+    e = np.where(drawn, 0.1 + 0.9 * (d - lo) / max(hi - lo, 1e-300), 0.0)
+    return np.repeat(e[..., None], 3, axis=-1)
+
+
 def write_render(
     result: RenderResult,
     out,
@@ -372,22 +400,36 @@ def write_render(
     half: bool = False,
     channels=(),
     compression: str = EXR_COMPRESSION,
+    aovs=(),
+    previews: bool = False,
 ) -> list[str]:
     """Write ``result`` to ``out`` (.exr: all channels; .png: display image) and optionally
-    a PNG beside it.  ``channels``: extra colour models ("yiq", "hsv", "cmy") for the EXR.
-    Returns the channels ``half`` clamped to the half-float range (see :func:`write_image`)."""
+    a PNG beside it.  ``channels``: extra colour models ("yiq", "hsv", "cmy") for the EXR;
+    ``aovs``: extra AOVs of the result (:data:`EXTRA_AOVS`) for the EXR; ``previews``: a
+    PNG of each of those channels at :func:`preview_paths` (colour-model channels by
+    :func:`raytrace.colour.channel_previews`, the z-buffer by :func:`depth_preview`;
+    sRGB-encoded as the image PNG is).  Returns the channels ``half`` clamped to the
+    half-float range (see :func:`write_image`)."""
+    from .colour import channel_previews, extra_channels
+
     out = Path(out)
+    for a in aovs:
+        if a not in EXTRA_AOVS or a not in result.aovs:
+            raise UserError(f"--aov {a}: this render has no {a} (the raster engine's z-buffer)")
+    models = list(dict.fromkeys(channels))
+    converted = {m: extra_channels(result.image.astype(np.float64), m) for m in models}
     if out.suffix.lower() == ".exr":
         pixels = result.film
         names = list(CHANNEL_NAMES)
-        if channels:
-            from .colour import extra_channels
-
-            extra = []
-            for model in dict.fromkeys(channels):
-                n, px = extra_channels(result.image.astype(np.float64), model)
-                names.extend(n)
-                extra.append(px.astype(np.float32))
+        extra = []
+        for m in models:
+            n, px = converted[m]
+            names.extend(n)
+            extra.append(px.astype(np.float32))
+        for a in dict.fromkeys(aovs):
+            names.append(a)
+            extra.append(np.asarray(result.aovs[a], np.float32)[..., None])
+        if extra:
             pixels = np.concatenate([pixels, *extra], axis=2)
         clamped = write_image(
             out, pixels, names, metadata(result), half=half, compression=compression
@@ -397,4 +439,11 @@ def write_render(
         clamped = []
     if png:
         write_png(png, result.image, exposure)
+    if previews:
+        where = preview_paths(out, models, aovs)
+        for m in models:
+            for letter, pic in channel_previews(m, converted[m][1]):
+                write_png(where[f"{m}.{letter}"], pic)
+        for a in dict.fromkeys(aovs):
+            write_png(where[a], depth_preview(result.aovs[a], result.aovs["alpha"]))
     return clamped

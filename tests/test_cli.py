@@ -46,7 +46,13 @@ def test01_render_exr_and_png(tmp_path, capsys):
     assert np.all(np.isfinite(px))
     d, _, _ = read_image(png)
     assert d.shape == (30, 40, 3)
-    assert sorted(p.name for p in tmp_path.iterdir()) == ["w.exr", "w.png"]  # no temporaries left
+    # a preview of each extra channel beside the EXR, and no temporaries left
+    previews = ["w.yiq.I.png", "w.yiq.Q.png", "w.yiq.Y.png"]
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["w.exr", "w.png", *previews]
+    y, _, _ = read_image(tmp_path / "w.yiq.Y.png")
+    assert y.shape == (30, 40, 3) and np.all(y[..., 0] == y[..., 1])  # grey levels
+    iq = read_image(tmp_path / "w.yiq.I.png")[0]
+    assert np.ptp(iq[..., 0] - iq[..., 2]) > 0  # chroma in colour
 
 
 def _run(*args, cwd=ROOT):
@@ -98,3 +104,42 @@ def test04_existing_output_survives_a_failed_render(tmp_path):
     bad.write_text("[render]\nwidth = -1\n")
     assert main(["render", str(bad), "-o", str(out)]) == 2
     assert out.read_bytes() == b"precious"
+
+
+def test05_raster_zbuffer_aov_and_channel_previews(tmp_path, capsys):
+    from raytrace.colour import channel_previews, rgb_to_hsv
+
+    exr = tmp_path / "z.exr"
+    argv = ["render", str(SCENES / "projections-perspective.toml"), "-o", str(exr),
+            "--width", "48", "--height", "36", "--engine", "raster", "--aov", "zbuffer",
+            "--channels", "hsv", "-q"]  # fmt: skip
+    assert main(argv) == 0
+    px, names, _ = read_image(exr)
+    zb, a = px[..., names.index("zbuffer")], px[..., names.index("A")]
+    assert np.all(zb[a == 0] == 0) and np.all(zb[a > 0] > 0)  # 1 / h > 0 where drawn
+    pv = read_image(tmp_path / "z.zbuffer.png")[0]
+    assert np.all(pv[a == 0] == 0) and pv[a > 0].min() > 0
+    # nearer is brighter: the preview is monotone in the depth buffer
+    d, v = zb[a > 0], pv[..., 0][a > 0]
+    k = np.argsort(d)
+    assert np.all(np.diff(v[k]) >= -1.5 / 255)
+    h = read_image(tmp_path / "z.hsv.H.png")[0]
+    assert h.shape == (36, 48, 3)
+    # the pictures of the channels: pure red's hue is red, a grey's hue is mid grey
+    pics = dict(channel_previews("hsv", rgb_to_hsv(np.array([[[1.0, 0, 0], [0.3, 0.3, 0.3]]]))))
+    assert np.allclose(pics["H"][0, 0], [1, 0, 0]) and np.allclose(pics["H"][0, 1], 0.5)
+    assert np.allclose(pics["V"][0, 1], 0.3) and np.allclose(pics["S"][0, 0], 1.0)
+    cmy = dict(channel_previews("cmy", np.array([[[0.25, 0.0, 1.0]]])))
+    assert np.allclose(cmy["C"][0, 0], [0.75, 1, 1]) and np.allclose(cmy["Y"][0, 0], [1, 1, 0])
+    capsys.readouterr()
+    # refused: no z-buffer in the tracer or the painter's; a preview over another output
+    for extra, msg in [
+        (["--engine", "raytrace"], "--aov zbuffer: only the raster engine"),
+        (["--visibility", "painter"], "--aov zbuffer: only the raster engine"),
+        (["--png", str(tmp_path / "z.zbuffer.png"), "--force"], "the same file as --png"),
+    ]:
+        before = exr.stat().st_mtime_ns
+        rc = main(argv + extra)
+        err = capsys.readouterr().err
+        assert rc == 2 and msg in err and len(err.strip().splitlines()) == 1, err
+        assert exr.stat().st_mtime_ns == before

@@ -93,3 +93,23 @@ def test_cli(capsys, tmp_path):
         assert msg in err and len(err.strip().splitlines()) == 1
     s = load_scene(SCENES / "whitted.toml")
     assert "2-point perspective" in explain_matrices(s)
+
+
+def test_painter_log_cli(capsys, tmp_path):
+    from raytrace.cli import main
+
+    assert main(["explain", str(SCENES / "shading.toml"), "--painter", "--limit", "40",
+                 "--width", "48", "--height", "36"]) == 0  # fmt: skip
+    out = capsys.readouterr().out.splitlines()
+    head = out[0]
+    assert head.startswith("painter's algorithm at 48x36:") and "pairs tested" in head
+    counts = [ln for ln in out if ln.strip().startswith("test ")]
+    assert len(counts) == 5
+    n_pairs = int(head.split(" pairs tested")[0].split()[-1].replace(",", ""))
+    assert sum(int(ln.split()[2].replace(",", "")) for ln in counts) == n_pairs
+    events = out[out.index(next(ln for ln in out if ln.startswith("events"))) + 1 :]
+    assert 0 < len(events) <= 40
+    assert all(ln.lstrip().split()[0] in ("paint", "S", "swap:", "split") for ln in events)
+    with pytest.raises(SystemExit) as e:  # argparse's own exit
+        main(["explain", str(SCENES / "shading.toml"), "--painter", "--limit", "-1"])
+    assert e.value.code == 2 and "--limit: expected an integer" in capsys.readouterr().err

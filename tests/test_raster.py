@@ -276,3 +276,99 @@ def test12_segments_on_an_exact_sphere_is_an_error():
         _scene([{"type": "sphere", "radius": 1.0, "material": "m", "segments": 8}])
     with pytest.raises(SceneError, match=r"objects\[0\]\.segments"):
         _scene([{"type": "sphere", "material": "m", "shading": "flat", "segments": 2}])
+
+
+def _ball_box_floor(segments, width=128, height=96):
+    objs = [
+        {"type": "sphere", "center": [0, 0.1, 0], "radius": 1.0, "material": "a",
+         "shading": "flat", "segments": segments},
+        {"type": "box", "material": "b",
+         "transform": [{"scale": 0.7}, {"translate": [0.9, -0.3, 0.4]}]},
+        {"type": "rectangle", "material": "c",
+         "transform": [{"scale": 4}, {"rotate_x": -90}, {"translate": [0, -0.4, 0]}]},
+    ]  # fmt: skip
+    mats = {"a": {"diffuse": [0.8, 0.3, 0.2]}, "b": {"diffuse": [0.2, 0.5, 0.8]},
+            "c": {"diffuse": 0.6, "twosided": True}}  # fmt: skip
+    cam = {"type": "perspective", "position": [2.5, 2.0, 5.0], "look_at": [0, 0, 0], "fov": 40}
+    return _scene(objs, mats, camera=cam, width=width, height=height, ambient=[0.1] * 3)
+
+
+def test13_painter_equals_zbuffer_where_a_ball_pierces_a_box_and_a_floor():
+    # issue 14's scene: interpenetrations along two curves, overlaps everywhere; and a
+    # frame that cuts the floor (triangles reaching outside the image)
+    st = _assert_painter_equals_zbuffer(_ball_box_floor(24))
+    assert st["splits"] > 50 and st["swaps"] > st["splits"]
+    assert sum(st["painter_tests"].values()) == st["painter_pairs"] > 0
+    # every decided pair but the conflicts let S go first; each conflict made a swap or split
+    assert st["painter_tests"][5] >= st["swaps"]
+
+
+def test14_painter_log_paints_every_polygon_once_in_the_order_returned():
+    from raytrace.integrators import painter as P
+
+    r = render_raster(_ball_box_floor(8, 48, 36), visibility="painter", painter_log=10**6)
+    st = r.raster
+    log = st["painter_log"]
+    assert len(log) == st["painter_events"]  # nothing left out at this size
+    kinds = log[:, 0]
+    painted = log[kinds == P.EV_PAINT, 1]
+    assert len(painted) == len(set(painted.tolist())) == st["painted_polygons"]
+    assert np.count_nonzero(kinds == P.EV_SWAP) == st["swaps"]
+    splits = log[kinds == P.EV_SPLIT]
+    assert len(splits) == st["splits"] and np.all(splits[:, 3] >= 1)
+    # no polygon painted after it was split, none split after it was painted
+    assert not set(splits[:, 1].tolist()) & set(painted.tolist())
+    # a pair is logged with the test that decided it; a conflict is followed by its swap
+    # or split before S is painted
+    pairs = log[kinds == P.EV_PAIR]
+    assert set(np.unique(pairs[:, 3]).tolist()) <= set(P.TEST_NAMES)
+    objs = st["painter_objects"]
+    assert len(objs) >= painted.max() + 1 and set(np.unique(objs).tolist()) == {0, 1, 2}
+    for k in np.nonzero(kinds == P.EV_PAIR)[0]:
+        if log[k, 3] == P.PAIR_CONFLICT:
+            assert log[k + 1, 0] in (P.EV_SWAP, P.EV_SPLIT)
+
+
+def test15_zbuffer_aov_is_the_projected_depth():
+    # perspective (fov: z_prp = 0, view plane z_v = -1): 1 / h = -1 / z_v, the hit's
+    # viewing-z from the tracer's distance Z along the pixel-centre ray
+    s = _ball_box_floor(16, 64, 48)
+    r, t = render_raster(s), render(s)
+    zb = r.aovs["zbuffer"]
+    cam = s.camera
+    x0, x1, y0, y1 = cam.window
+    W, H = s.render.width, s.render.height
+    xs = x0 + (np.arange(W) + 0.5) / W * (x1 - x0)
+    ys = y1 - (np.arange(H) + 0.5) / H * (y1 - y0)
+    cos = 1.0 / np.sqrt(xs[None, :] ** 2 + ys[:, None] ** 2 + 1.0)
+    m = _interior(r.aovs["object"]) & (r.aovs["alpha"] > 0) & (t.aovs["alpha"] > 0)
+    assert m.mean() > 0.5
+    expect = 1.0 / np.maximum(t.aovs["Z"] * cos, 1e-30)
+    assert np.abs(zb[m] / expect[m] - 1).max() < 2e-3  # tessellated sphere: chord error
+    assert np.all(zb[r.aovs["alpha"] == 0] == 0)
+    # orthographic: z_v itself (the projection plane through look_at is z_v = 0, the ray
+    # origins are at z_v = distance)
+    o = replace(s, camera=load_scene(SCENES / "projections-orthographic.toml").camera)
+    r, t = render_raster(o), render(o)
+    m = _interior(r.aovs["object"]) & (r.aovs["alpha"] > 0) & (t.aovs["alpha"] > 0)
+    assert m.mean() > 0.2
+    zv = o.camera.distance - t.aovs["Z"][m]
+    assert np.abs(r.aovs["zbuffer"][m] - zv).max() < 2e-3 * np.abs(zv).max()
+    assert "zbuffer" not in render_raster(s, visibility="painter").aovs
+
+
+def test16_negative_control_a_plain_depth_sort_is_caught(monkeypatch):
+    # painting by mean depth alone, without the four tests and the splits, must not pass
+    # the comparison that the real painter's passes
+    import raytrace.integrators.raster as R
+    from raytrace.integrators.screen import V_Q
+
+    def naive(tri, src, width, height, stats, log=0):
+        k = np.argsort(tri[:, :, V_Q].mean(axis=1), kind="stable")
+        stats.update(swaps=0, splits=0)
+        return tri[k], src[k], np.zeros((0, 4), np.int64)
+
+    s = _ball_box_floor(24)
+    monkeypatch.setattr(R, "painter_order", naive)
+    a, b = render_raster(s), render_raster(s, visibility="painter")
+    assert np.mean(a.aovs["object"] != b.aovs["object"]) > 0.001

@@ -1,14 +1,17 @@
-"""``raytrace explain SCENE --matrices [--object N|NAME]``: the course's matrices of a
-scene, printed step by step (issue 14's tools: the other explain views are not built yet).
+"""``raytrace explain SCENE --matrices [--object N|NAME] | --painter [--limit N]``: the
+course's algorithms at work on a scene, printed step by step.
 
-For each object: every ``transform`` step as written with its 4x4 matrix and the running
-product (the composite after that step; points are columns, ``P' = M P``, so the product
-is ``M_k ... M_1``), ending with the object's composite.  For the camera: the viewing
+``--painter``: the raster engine's painter's algorithm (:mod:`raytrace.integrators.painter`)
+on the scene, with its log: the order of painting, every pair tested and the test that
+decided it, swaps and splits (:func:`explain_painter`).
+
+``--matrices``, for each object: every ``transform`` step as written with its 4x4 matrix and
+the running product (the composite after that step; points are columns, ``P' = M P``, so the
+product is ``M_k ... M_1``), ending with the object's composite. For the camera: the viewing
 matrix (world to viewing coordinates), the projection matrix of its type (perspective in
 homogeneous form, parallel with the oblique shear, z kept) and, for a perspective camera,
-the vanishing points of the world's principal axes on the view plane and in pixels: how
-many there are makes a one-, two- or three-point perspective.
-"""
+the vanishing points of the world's principal axes on the view plane and in pixels: how many
+there are makes a one-, two- or three-point perspective."""
 
 from __future__ import annotations
 
@@ -31,6 +34,19 @@ def add_parser(subparsers) -> None:
         action="store_true",
         help="print each object's transform steps with the running product, and the "
         "camera's viewing and projection matrices and vanishing points",
+    )
+    p.add_argument(
+        "--painter",
+        action="store_true",
+        help="run the raster engine's painter's algorithm and print its log: the order "
+        "polygons were painted in, each pair tested and which of the four tests decided it, "
+        "swaps and splits",
+    )
+    p.add_argument(
+        "--limit",
+        type=A.integer("limit", 0, 10**7),
+        default=200,
+        help="--painter: events printed (default 200; the counts cover all)",
     )
     p.add_argument("--object", help="only this object (index or name)")
     p.add_argument("--width", type=A.setting("width"), help="for the vanishing points' pixels")
@@ -109,13 +125,60 @@ def explain_matrices(scene, only=None) -> str:
     return "\n".join(out)
 
 
+def explain_painter(scene, limit: int = 200) -> str:
+    """The text ``raytrace explain --painter`` prints: the painter's counts (pairs by the
+    test that decided them, swaps, splits, polygons painted) and its first ``limit``
+    events, each polygon named by id and object (ids past the input triangles are pieces
+    of splits)."""
+    from ..integrators import painter as P
+    from ..integrators.raster import render_raster
+
+    r = render_raster(scene, visibility="painter", painter_log=max(limit, 1) if limit else 0)
+    st = r.raster
+    log = st.get("painter_log", np.zeros((0, 4), np.int64))
+    objs = st.get("painter_objects", np.zeros(0, np.int64))
+
+    def name(pid):
+        o = int(objs[pid]) if 0 <= pid < len(objs) else -1
+        return f"#{pid} ({scene.objects[o].name or o})" if o >= 0 else f"#{pid}"
+
+    rs = scene.render
+    out = [
+        f"painter's algorithm at {rs.width}x{rs.height}: {st['triangles']:,} triangles in, "
+        f"{st['painted_polygons']:,} painted (far first), {st['painter_pairs']:,} pairs "
+        f"tested, {st['swaps']:,} swaps, {st['splits']:,} splits",
+    ]
+    shown = log[: min(limit, len(log))]
+    if st["painter_pairs"]:
+        out.append("pairs with overlapping depths, by the test that decided them:")
+        for t, label in P.TEST_NAMES.items():
+            out.append(f"  test {t}: {st['painter_tests'][t]:9,}  {label}")
+    if len(shown):
+        out.append(f"events (the first {len(shown):,} of {st['painter_events']:,}):")
+    for kind, a, b, c in shown:
+        if kind == P.EV_PAINT:
+            out.append(f"  paint {name(a)}")
+        elif kind == P.EV_PAIR:
+            out.append(f"    S {name(a)} / S' {name(b)}: test {c}, {P.TEST_NAMES[int(c)]}")
+        elif kind == P.EV_SWAP:
+            out.append(f"  swap: S' {name(b)} moves ahead of S {name(a)} and is marked")
+        elif kind == P.EV_SPLIT:
+            out.append(f"  split {name(a)} by the plane of {name(b)} into {c} triangles")
+    return "\n".join(out)
+
+
 def run(args) -> int:
     from ..scene import load_scene
 
-    if not args.matrices:
-        raise UserError("explain: say what to explain (--matrices)")
+    if not (args.matrices or args.painter):
+        raise UserError("explain: say what to explain (--matrices, --painter)")
     from ..scene.settings import with_settings
 
     scene = with_settings(load_scene(Path(args.scene)), width=args.width, height=args.height)
-    print(explain_matrices(scene, args.object))
+    parts = []
+    if args.matrices:
+        parts.append(explain_matrices(scene, args.object))
+    if args.painter:
+        parts.append(explain_painter(scene, args.limit))
+    print("\n\n".join(parts))
     return 0

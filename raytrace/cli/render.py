@@ -9,7 +9,7 @@ from pathlib import Path
 
 from .. import files, spd
 from ..errors import UserError
-from ..film import EXR_COMPRESSION, EXR_COMPRESSIONS, HALF_MAX
+from ..film import EXR_COMPRESSION, EXR_COMPRESSIONS, EXTRA_AOVS, HALF_MAX, preview_paths
 from ..spd import PROTOCOLS
 from . import args as A
 from . import progress
@@ -52,7 +52,17 @@ def add_parser(subparsers) -> None:
         choices=("yiq", "hsv", "cmy"),
         action="append",
         default=[],
-        help="also write the image in this colour model as extra EXR channels",
+        help="also write the image in this colour model as extra EXR channels, and a PNG "
+        "preview of each channel beside the output (OUT.hsv.H.png, ...)",
+    )
+    r.add_argument(
+        "--aov",
+        choices=EXTRA_AOVS,
+        action="append",
+        default=[],
+        help="also write this buffer as an EXR channel and a PNG preview beside the output "
+        "(OUT.zbuffer.png): zbuffer, the raster engine's depth buffer (--engine raster "
+        "--visibility zbuffer; the projected depth, larger nearer)",
     )
     r.add_argument(
         "--engine",
@@ -156,10 +166,26 @@ def _check_protocol(args) -> None:
         raise UserError(f"--engine {args.engine}: the {args.protocol} protocol traces rays")
 
 
+def _check_aovs(args) -> None:
+    if "zbuffer" in args.aov and (args.engine != "raster" or args.visibility != "zbuffer"):
+        raise UserError(
+            "--aov zbuffer: only the raster engine's z-buffer keeps one; add --engine raster "
+            "(with the default --visibility zbuffer)"
+        )
+
+
+def _preview_outputs(out, args) -> list:
+    return [
+        (f"--{'aov' if n in EXTRA_AOVS else 'channels'} preview", p, (".png",))
+        for n, p in preview_paths(out, args.channels, args.aov).items()
+    ]
+
+
 def run(args) -> int:
     from ..scene import load_scene
 
     _check_protocol(args)
+    _check_aovs(args)
     if args.frames is not None:
         if args.stats:
             raise UserError("--stats: not with --frames (one file per render)")
@@ -171,6 +197,7 @@ def run(args) -> int:
             ("--png", args.png, (".png",)),
             ("--stats", args.stats, (".json",)),
         ]
+        + _preview_outputs(out, args)
     )
     t_load = time.perf_counter()
     scene = None if args.protocol else load_scene(args.scene)
@@ -205,6 +232,8 @@ def run(args) -> int:
         half=args.half,
         channels=args.channels,
         compression=args.compression,
+        aovs=args.aov,
+        previews=True,
     )
     _warn_clamped(out, clamped)
     result.timings["output"] = time.perf_counter() - t0 - result.seconds
@@ -242,7 +271,8 @@ def _render_frames(args, scene) -> int:
         raise UserError(f"-o/--png {e}") from None
     A.check_outputs(
         [("-o", outs[f], A.IMAGE_SUFFIXES) for f in frames]
-        + [("--png", pngs[f], (".png",)) for f in pngs],
+        + [("--png", pngs[f], (".png",)) for f in pngs]
+        + [x for f in frames for x in _preview_outputs(outs[f], args)],
         create_folders=True,
     )
     todo = [
@@ -267,6 +297,8 @@ def _render_frames(args, scene) -> int:
                 half=args.half,
                 channels=args.channels,
                 compression=args.compression,
+                aovs=args.aov,
+                previews=True,
             )
             _warn_clamped(outs[f], clamped)
             if bar is not None:

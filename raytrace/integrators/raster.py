@@ -560,13 +560,20 @@ def render_raster(
     height: int | None = None,
     visibility: str = "zbuffer",
     progress=None,
+    painter_log: int = 0,
 ):
     """Render ``scene`` (a :class:`Scene` or a TOML path) by scan conversion.
 
     visibility : ``"zbuffer"`` or ``"painter"``.  Returns a
     :class:`raytrace.film.RenderResult` whose film has the tracer's layout;
-    ``result.aovs["object"]`` (H, W) int64 is the visible object (-1: none) and
-    ``result.raster`` a dict of counts (triangles, culled, clipped, swaps, splits).
+    ``result.aovs["object"]`` (H, W) int64 is the visible object (-1: none),
+    ``result.aovs["zbuffer"]`` (H, W) float32 the depth buffer (``zbuffer`` visibility
+    only: the projected depth, larger nearer, ``1 / h`` in perspective and ``z_v`` in
+    parallel projections; 0 where nothing was drawn) and ``result.raster`` a dict of
+    counts (triangles, culled, clipped, swaps, splits, ...).  ``painter_log``: keep the
+    painter's first ``painter_log`` events in ``result.raster["painter_log"]`` with the
+    triangles' objects in ``result.raster["painter_objects"]`` (see
+    :func:`raytrace.integrators.painter.painter_order`).
     """
     if visibility not in ("zbuffer", "painter"):
         raise UserError(f"--visibility: expected zbuffer or painter, got {visibility!r}")
@@ -592,7 +599,11 @@ def render_raster(
     tri, src, camv = raster_triangles(scene, rg, oflags, stats)
     t1 = time.perf_counter()
     if visibility == "painter":
-        tri, src = painter_order(tri, src, Wd, H, stats)
+        tri, src, plog = painter_order(tri, src, Wd, H, stats, log=painter_log)
+        if painter_log:
+            stats["painter_log"] = plog
+            # the object of every polygon id in the log (input triangles, then pieces)
+            stats["painter_objects"] = rg.face_obj[stats.pop("painter_sources")]
     t2 = time.perf_counter()
     gcorner = np.zeros((max(1, len(rg.faces)), 3, 6))
     if any(o.shading == "gouraud" for o in scene.objects):
@@ -626,6 +637,8 @@ def render_raster(
         progress(H, H)
     stats["scan_converted"] = int(len(tri))
     aovs = dict(film_aovs(film), object=objid)
+    if visibility == "zbuffer":
+        aovs["zbuffer"] = np.where(objid >= 0, zbuf, 0.0).astype(np.float32)
     timings = {
         "geometry": t0 - t_start,
         "setup": t1 - t0,
