@@ -13,6 +13,10 @@ Heavy modules (numba kernels, Embree) load on first use, not on ``import raytrac
 
 __version__ = "0.1.0"
 
+from . import jitcache  # noqa: E402
+
+jitcache.configure()  # before any kernel module: see raytrace.jitcache
+
 
 def load_scene(path):
     """Read and validate a TOML scene file (see README, "Scene files")."""

@@ -1,0 +1,107 @@
+"""Where numba caches the compiled kernels: a folder named by the package's sources.
+
+numba keys a cached function by the timestamp of the file that defines it and nothing
+else, so a kernel that inlines code from another module (every kernel here inlines
+:mod:`raytrace.shading`, :mod:`raytrace.camera`, the Embree wrappers ...) would load
+stale machine code after that other module changed: a wrong image, silently.  Before any
+kernel module is imported, :func:`configure` points numba's cache at
+``BASE/kernels-KEY``, KEY a hash of the path, size and modification time of every
+file compiled code depends on (:data:`KERNEL_SOURCES`), so a change to any of them
+compiles afresh (the old folder is
+left for the old sources; at most ``KEEP`` are kept under the default BASE).
+
+BASE is ``NUMBA_CACHE_DIR`` when that is set (each key still gets a folder of its own),
+else ``$XDG_CACHE_HOME/raytrace`` (``~/.cache/raytrace``).  ``RAYTRACE_KERNEL_CACHE``
+names the folder outright (no key).  Reading the directory costs about 1 ms per import.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import os
+import sys
+from pathlib import Path
+
+KEEP = 8
+PACKAGE = Path(__file__).resolve().parent
+#: The files compiled code depends on: every module that defines a kernel (``@njit``,
+#: numba ``overload``) and every module a kernel takes a name from (its constants, the
+#: layouts); tests/test_jitcache.py derives that set from the sources and checks it is
+#: here.  Editing anything else (the CLI, the scene loader, the plots) keeps the kernels.
+KERNEL_SOURCES = (
+    "accel/embree.py",
+    "camera.py",
+    "config.py",
+    "film.py",
+    "geometry/__init__.py",
+    "integrators/painter.py",
+    "integrators/raster.py",
+    "integrators/screen.py",
+    "integrators/whitted.py",
+    "profiling/replay.py",
+    "shading/brdf.py",
+    "shading/layout.py",
+    "shading/lights.py",
+    "shading/texture.py",
+)
+
+
+def kernel_files(root: Path = PACKAGE) -> list[Path]:
+    """The KERNEL_SOURCES under ``root`` that exist."""
+    return [root / n for n in KERNEL_SOURCES if (root / n).is_file()]
+
+
+def source_key(root: Path = PACKAGE) -> str:
+    """16 hex digits naming the state of the kernel sources under ``root`` (the package)."""
+    h = hashlib.sha1()
+    for p in kernel_files(root):
+        st = p.stat()
+        h.update(f"{p.relative_to(root)}\0{st.st_size}\0{st.st_mtime_ns}\n".encode())
+    return h.hexdigest()[:16]
+
+
+def _prune(base: Path, keep: Path) -> None:
+    """Remove all but the KEEP most recently used ``kernels-*`` folders of ``base``."""
+    import shutil
+
+    try:
+        dirs = sorted(
+            (d for d in base.glob("kernels-*") if d.is_dir() and d != keep),
+            key=lambda d: d.stat().st_mtime,
+            reverse=True,
+        )
+    except OSError:
+        return
+    for d in dirs[KEEP - 1 :]:
+        shutil.rmtree(d, ignore_errors=True)
+
+
+def configure() -> Path | None:
+    """Point numba's cache at this source state's folder (see the module docstring);
+    returns it, or None where no folder can be made (numba's default then applies)."""
+    explicit = os.environ.get("RAYTRACE_KERNEL_CACHE")
+    user = os.environ.get("NUMBA_CACHE_DIR")
+    if explicit:
+        folder = Path(explicit)
+    else:
+        xdg = os.environ.get("XDG_CACHE_HOME") or os.path.join(os.path.expanduser("~"), ".cache")
+        base = Path(user) if user else Path(xdg) / "raytrace"
+        try:
+            name = f"kernels-{source_key()}"
+        except OSError:
+            return None
+        # a child process inherits the folder chosen here: the same sources, the same one
+        folder = base if base.name == name else base / name
+    try:
+        new = not folder.exists()
+        folder.mkdir(parents=True, exist_ok=True)
+        os.utime(folder)  # most recently used
+    except OSError:
+        return None
+    if new and not explicit and not user:
+        _prune(folder.parent, folder)
+    # numba reads the setting when a function is decorated; children inherit it
+    os.environ["NUMBA_CACHE_DIR"] = str(folder)
+    if "numba" in sys.modules:
+        sys.modules["numba"].config.CACHE_DIR = str(folder)
+    return folder

@@ -1,0 +1,97 @@
+"""The kernel cache folder follows every source file, not only a kernel's own."""
+
+import os
+import shutil
+import subprocess
+import sys
+
+from conftest import ROOT
+
+from raytrace import jitcache
+
+
+def test_key_changes_with_any_source_file(tmp_path):
+    src = tmp_path / "pkg"
+    shutil.copytree(jitcache.PACKAGE, src, ignore=shutil.ignore_patterns("__pycache__"))
+    k0 = jitcache.source_key(src)
+    assert k0 == jitcache.source_key(src) and len(k0) == 16
+    # a module that kernels inline (not a kernel's own file) changes: a new key
+    lights = src / "shading" / "lights.py"
+    st = lights.stat()
+    os.utime(lights, ns=(st.st_atime_ns, st.st_mtime_ns + 1_000_000))
+    k1 = jitcache.source_key(src)
+    assert k1 != k0
+    tex = src / "shading" / "texture.py"
+    tex.write_text(tex.read_text() + "\n")
+    k2 = jitcache.source_key(src)
+    assert k2 not in (k0, k1)
+    # the command line and the scene loader are not compiled: editing them keeps the kernels
+    (src / "cli" / "render.py").write_text("# edited\n")
+    (src / "scene" / "load.py").write_text("# edited\n")
+    assert jitcache.source_key(src) == k2
+
+
+def test_numba_uses_the_keyed_folder_in_this_and_child_processes(tmp_path):
+    import numba
+
+    folder = os.environ["NUMBA_CACHE_DIR"]
+    assert numba.config.CACHE_DIR == folder
+    assert os.path.basename(folder) == f"kernels-{jitcache.source_key()}"
+    env = dict(os.environ, NUMBA_CACHE_DIR=str(tmp_path))
+    code = "import raytrace, os; print(os.environ['NUMBA_CACHE_DIR'])"
+
+    def child(e):
+        return subprocess.run([sys.executable, "-c", code], env=e, capture_output=True,
+                              text=True, cwd=ROOT, check=True).stdout.strip()  # fmt: skip
+
+    first = child(env)
+    assert first == str(tmp_path / f"kernels-{jitcache.source_key()}")
+    # a grandchild inherits the folder instead of nesting another one inside it
+    assert child(dict(env, NUMBA_CACHE_DIR=first)) == first
+    assert child(dict(env, RAYTRACE_KERNEL_CACHE=str(tmp_path / "x"))) == str(tmp_path / "x")
+
+
+def _module_file(path, level, module):
+    base = path.parent
+    for _ in range(level - 1):
+        base = base.parent
+    t = base.joinpath(*(module.split(".") if module else []))
+    if t.with_suffix(".py").is_file():
+        return t.with_suffix(".py")
+    return t / "__init__.py" if (t / "__init__.py").is_file() else None
+
+
+def _kernel_dependencies(path):
+    """(defines a kernel?, the package files its kernels take names from)."""
+    import ast
+
+    tree = ast.parse(path.read_text())
+    imported = {}
+    for node in tree.body:
+        if isinstance(node, ast.ImportFrom) and node.level > 0:
+            src = _module_file(path, node.level, node.module)
+            for a in node.names:
+                sub = _module_file(path, node.level, ".".join(filter(None, [node.module, a.name])))
+                imported[a.asname or a.name] = sub or src
+    used, jitted = set(), False
+    for node in ast.walk(tree):
+        if isinstance(node, ast.FunctionDef) and any(
+            "njit" in ast.dump(d) or "overload" in ast.dump(d) for d in node.decorator_list
+        ):
+            jitted = True
+            used |= {imported[n.id] for n in ast.walk(node)
+                     if isinstance(n, ast.Name) and imported.get(n.id)}  # fmt: skip
+    return jitted, used
+
+
+def test_the_key_covers_every_kernel_module_and_what_its_kernels_use():
+    covered = {p.resolve() for p in jitcache.kernel_files()}
+    need = set()
+    for path in jitcache.PACKAGE.rglob("*.py"):
+        jitted, used = _kernel_dependencies(path)
+        if jitted:
+            need |= {path.resolve()} | {u.resolve() for u in used}
+    assert need and need <= covered, sorted(str(p) for p in need - covered)
+    # and the check can fail: with a module the kernels inline left out, it does
+    lights = (jitcache.PACKAGE / "shading" / "lights.py").resolve()
+    assert not need <= covered - {lights}
