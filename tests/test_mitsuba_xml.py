@@ -324,7 +324,7 @@ def test04_export_nearest_is_said(mi, write_scene, tmp_path, capsys):
         "roughconductor",
         'phong = "classic"',
         "own ambient",
-        "falloff = false",
+        "attenuation 1 / (1 + 0 d + 0 d^2) has no counterpart",
         "(1 - F)",
         "Gouraud",
         "cull_backfaces",

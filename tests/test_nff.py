@@ -17,6 +17,7 @@ from raytrace.errors import SceneError
 from raytrace.geometry.cones import MAX_SEGMENTS, MIN_SEGMENTS, cone_mesh, segments
 from raytrace.scene import load_scene, scene_from_dict
 from raytrace.scene.bulk import BULK_OBJECTS
+from raytrace.scene.model import NO_ATTENUATION
 from raytrace.scene.nff import load_nff, newell_normals, triangulate_polygons
 from raytrace.scene.table import Table
 
@@ -98,7 +99,7 @@ def test01_every_entity(nff):
     )
     assert len(s.lights) == 2
     for light, pos, col in zip(s.lights, [(1, 2, 3), (4, 5, 6)], [(1, 1, 1), (0.5, 0.25, 1)]):
-        assert light.type == "point" and light.falloff is False
+        assert light.type == "point" and light.attenuation == NO_ATTENUATION
         assert light.position == pytest.approx(pos)
         assert light.intensity == pytest.approx(tuple(math.pi * intensity * x for x in col))
     # the default white (s 9 9 9 before any f), the first f, the second; the third f
@@ -223,7 +224,7 @@ ERRORS = [
         '"pp" expects non-zero vertex normals, got 0 0 0 at vertex 2',
     ),
     (HEAD + "l 0 0 5 -1 1 1\n", 6, '"l" expects a colour (r g b) >= 0, got "-1 1 1"'),
-    (HEAD + "l 0 0 5 1e9 1 1\n", 6, '"l" colour (intensity pi * I * colour): expected colour'),
+    (HEAD + "l 0 0 5 1e10 1 1\n", 6, '"l" colour (intensity I * colour): expected colour'),
     (HEAD + "b 2e9 0 0\n", 6, '"b" colour: expected colour components in [0, 1e+09]'),
     (HEAD + "b 1 1 1\nb 0 0 0\n", 7, 'a second "b" (the first is on line 6)'),
     ("1 2 3\n" + HEAD, 1, 'expected an entity (v, b, l, f, c, s, p, pp), got "1", a number'),

@@ -233,3 +233,71 @@ def test09_no_falloff_is_independent_of_distance():
         imgs.append(render(s).image)
     assert np.allclose(imgs[0][4, 4], 0.5 * 3.0 / math.pi, rtol=1e-6)
     assert np.allclose(imgs[0][4, 4], imgs[1][4, 4], rtol=1e-6)
+
+
+@pytest.mark.parametrize("att", [None, [1.0, 0.0, 0.0], [0.5, 0.3, 0.2], [0.0, 0.0, 1.0]])
+def test10_classic_model_every_pixel(att):
+    """``[render] model = "classic"``: I = k_a I_a + f(d) I_l (k_d N.L + k_s (R.V)^n) with
+    k_d, k_s as written and f(d) = 1 / (a0 + a1 d + a2 d^2) (none by default)."""
+    kd, ks, n, il, ka, ia = 0.4, 0.7, 12.0, 2.5, 0.3, 0.2
+    light = np.array([0.3, 1.5, -0.2])
+    lt = {"type": "point", "position": light.tolist(), "intensity": il}
+    if att is not None:
+        lt["attenuation"] = att
+    mat = {"diffuse": kd, "specular": ks, "shininess": n, "ambient": ka}
+    s = _scene({"m": mat}, [lt], [FLOOR], TOP, width=15, height=15, model="classic",
+               ambient=[ia] * 3)  # fmt: skip
+    assert s.render.model == "classic" and s.materials["m"].phong == "classic"
+    img = render(s).image[..., 0]
+    p = _hit_points(s)
+    d = np.linalg.norm(light - p, axis=-1)
+    a0, a1, a2 = att or (1.0, 0.0, 0.0)
+    f = 1.0 / (a0 + a1 * d + a2 * d * d)
+    l = (light - p) / d[..., None]
+    nl = l[..., 1]  # N = +y
+    r = 2 * nl[..., None] * np.array([0.0, 1.0, 0.0]) - l
+    v = np.array([0.0, 1.0, 0.0])  # the top camera looks down -y: V = +y
+    rv = np.maximum(r @ v, 0.0)
+    expected = ka * ia + f * il * (kd * nl + ks * rv**n)
+    assert np.allclose(img, expected, rtol=1e-5, atol=1e-7)
+    # negative control: the same numbers in the physical model are another image
+    phys = _scene({"m": mat}, [lt], [FLOOR], TOP, width=15, height=15, ambient=[ia] * 3)
+    assert np.max(np.abs(render(phys).image[..., 0] / expected - 1)) > 0.3
+
+
+def test11_attenuation_in_the_physical_model_and_its_errors():
+    from raytrace.errors import SceneError
+
+    light = [0.0, 2.0, 0.0]
+    base = {"type": "point", "position": light, "intensity": 4.0}
+
+    def centre(**kw):
+        s = _scene({"m": {"diffuse": 0.5}}, [dict(base, **kw)], [FLOOR], TOP)
+        return render(s).image[4, 4, 0]
+
+    # at the centre pixel d = 2 and N.L = 1: E = I f(2)
+    assert centre() == pytest.approx(0.5 / math.pi * 4.0 / 4.0, rel=1e-6)
+    assert centre(attenuation=[1, 0.5, 0.25]) == pytest.approx(0.5 / math.pi * 4.0 / 3.0, rel=1e-6)
+    assert centre(falloff=False) == pytest.approx(centre(attenuation=[1, 0, 0]), rel=1e-12)
+    for kw, msg in [
+        ({"attenuation": [0, 0, 0]}, r"lights\[0\]\.attenuation: expected \[a0, a1, a2\] >= 0"),
+        ({"attenuation": [1, -1, 0]}, r"lights\[0\]\.attenuation: expected"),
+        ({"attenuation": [1, 2]}, r"lights\[0\]\.attenuation: expected \[a0, a1, a2\] \(3"),
+        ({"attenuation": [1, 0, 0], "falloff": False}, "give attenuation or falloff, not both"),
+    ]:
+        with pytest.raises(SceneError, match=msg):
+            _scene({"m": {"diffuse": 0.5}}, [dict(base, **kw)], [FLOOR], TOP)
+    sun = {
+        "type": "directional",
+        "direction": [0, -1, 0],
+        "irradiance": 1.0,
+        "attenuation": [1, 0, 0],
+    }
+    with pytest.raises(SceneError, match=r"lights\[0\]\.attenuation: unknown key"):
+        _scene({"m": {"diffuse": 0.5}}, [sun], [FLOOR], TOP)
+    with pytest.raises(SceneError, match=r'materials\.m\.phong: \[render\] model = "classic"'):
+        _scene(
+            {"m": {"diffuse": 0.5, "phong": "normalized"}}, [base], [FLOOR], TOP, model="classic"
+        )
+    with pytest.raises(SceneError, match=r"render\.model: expected one of"):
+        _scene({"m": {"diffuse": 0.5}}, [base], [FLOOR], TOP, model="phong")

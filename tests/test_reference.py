@@ -425,3 +425,34 @@ def test_live_mitsuba_bulk_classic_no_falloff_matches_ours():
             d["lights"][0]["falloff"] = True
         wrong = render(scene_from_dict(d, ROOT / "bulk.toml"), spp=64).image
         assert compare_images(wrong, ref.mean)["rel_mse"] > 3 * m["rel_mse"], change
+
+
+def test_live_mitsuba_classic_model_with_attenuation_matches_ours():
+    """``[render] model = "classic"`` with a light attenuated by 1 / (a0 + a1 d + a2 d^2)
+    and one without attenuation: Mitsuba (scalar_rgb, our integrator over Mitsuba's own
+    emitters) renders what we do; the same file read in the physical model, or with the
+    attenuation left out, would not match."""
+    from raytrace.renderer import render
+    from raytrace.validation.reference import render_reference
+
+    d = copy.deepcopy(BULK_TINY)
+    d["render"]["model"] = "classic"
+    for m in d["materials"].values():
+        m.pop("phong", None)
+    d["lights"][0] = {"type": "point", "position": [-2.0, 3.0, 3.0], "intensity": 0.6}
+    d["lights"][1] = {"type": "point", "position": [2.0, 2.0, 1.0], "intensity": 1.5,
+                      "attenuation": [0.5, 0.3, 0.2]}  # fmt: skip
+    sc = scene_from_dict(d, ROOT / "classic.toml")
+    ref = render_reference(sc, spp=16, variant="scalar_rgb", batches=4)
+    ours = render(sc, spp=64).image
+    m = compare_images(ours, ref.mean)
+    assert m["rel_mse"] < 0.02, m["rel_mse"]
+    assert abs(ours.mean() - ref.mean.mean()) < 0.02 * ours.mean()
+    for change in ("physical", "attenuation"):
+        w = copy.deepcopy(d)
+        if change == "physical":
+            del w["render"]["model"]
+        else:
+            del w["lights"][1]["attenuation"]
+        wrong = render(scene_from_dict(w, ROOT / "classic.toml"), spp=64).image
+        assert compare_images(wrong, ref.mean)["rel_mse"] > 3 * m["rel_mse"], change

@@ -45,8 +45,9 @@ and in one line of :attr:`MitsubaExport.notes` each, which ``raytrace export`` p
   which is about twice the half-vector angle);
 * transmission without Fresnel: ``dielectric`` with ``specular_reflectance = 0``, which
   weights the refracted ray by ``(1 - F)`` (exact for ``ior = 1``);
-* lights with ``falloff = false``: the same light with its intensity times ``d^2``, ``d``
-  the light's distance to the centre of the scene's bounds (exact there);
+* lights whose attenuation is not ``1 / d^2`` (``attenuation``, ``falloff = false``): the
+  same light with ``1 / d^2`` and its intensity scaled to be right at ``d``, the light's
+  distance to the centre of the scene's bounds;
 * ``ambient``: a ``constant`` emitter of that radiance (which Mitsuba occludes and reflects
   by the BSDF: an unoccluded Lambert surface gets ``k_d I_a``, ours ``k_a I_a`` everywhere),
   with ``hide_emitters`` when the background is black; a ``background`` other than the
@@ -522,15 +523,17 @@ class _Builder:
             key = f"lights[{k}]"
             comment = None
             intensity = np.asarray(lt.intensity, float)
-            if lt.type in ("point", "spot") and not lt.falloff:
+            if not lt.inverse_square:
                 d = float(np.linalg.norm(np.asarray(lt.position, float) - centre))
                 d = d if d > 0 else 1.0
-                intensity = intensity * d * d
+                a0, a1, a2 = lt.attenuation
+                k = d * d / (a0 + d * (a1 + d * a2))
+                intensity = intensity * k
                 comment = self.note(
                     key,
-                    f"falloff = false has no counterpart: written with falloff and its intensity "
-                    f"times {d:.6g}^2 (its distance to the centre of the scene's bounds, where "
-                    "it is exact)",
+                    f"attenuation 1 / ({a0:g} + {a1:g} d + {a2:g} d^2) has no counterpart: "
+                    f"written with 1 / d^2 and its intensity times {k:.6g} (right at {d:.6g}, "
+                    "its distance to the centre of the scene's bounds)",
                 )
             if lt.type == "point":
                 e = _E(

@@ -29,6 +29,8 @@ from .animate import parse_path
 from .bulk import BULK_OBJECTS, SMOOTH_BULK
 from .curved import CURVED_OBJECTS
 from .model import (
+    INVERSE_SQUARE,
+    NO_ATTENUATION,
     Adaptive,
     Animation,
     Camera,
@@ -46,6 +48,7 @@ from .table import (
     Table,
     fmt,
     is_coordinate,
+    is_number,
     number_grid,
     one_line,
     read_scene_bytes,
@@ -65,6 +68,8 @@ COMMON_OBJECT_KEYS = {"type", "material", "transform", "shading", "cull_backface
 SHADINGS = ("flat", "phong", "gouraud")
 #: Values of a material's ``phong`` key (see :class:`raytrace.scene.model.Material`).
 PHONG_MODELS = ("normalized", "classic")
+#: Values of ``[render] model`` (see :class:`raytrace.scene.model.RenderSettings`).
+ILLUMINATION_MODELS = ("physical", "classic")
 #: Object types validated elsewhere: ``type -> (extra keys, parse(table, base) -> params)``.
 EXTRA_OBJECT_TYPES: dict = {**CURVED_OBJECTS, **BULK_OBJECTS}
 #: Types that default to smooth (interpolated-normal) shading.
@@ -107,6 +112,7 @@ def _render(file, data) -> RenderSettings:
         seed=t.integer("seed", d.seed, 0, 2**63 - 1),
         jitter=t.boolean("jitter", d.jitter),
         adaptive=_adaptive(file, t),
+        model=t.string("model", d.model, ILLUMINATION_MODELS),
     )
     t.finish()
     return r
@@ -282,9 +288,17 @@ def _camera(file, data, aspect: float) -> Camera:
     return Camera(**cam)
 
 
-def _material(file, name, data) -> Material:
+def _material(file, name, data, model: str = "physical") -> Material:
+    """``model``: the scene's ``[render] model``; ``classic`` gives every material Phong's
+    own highlight (``phong = "classic"``) and refuses ``phong = "normalized"``."""
     t = Table(file, data, f"materials.{name}")
     d = Material(name)
+    if model == "classic" and t.has("phong") and t.raw("phong") != "classic":
+        raise t.error(
+            "phong",
+            f'[render] model = "classic" has Phong\'s own highlight k_s (R.V)^n; expected '
+            f'"classic" or no phong key, got {t.raw("phong")!r}',
+        )
     fresnel = t.boolean("fresnel", False)
     # With Fresnel on, k_r and k_t scale the Fresnel split and default to 1.
     one = (1.0, 1.0, 1.0)
@@ -299,7 +313,7 @@ def _material(file, name, data) -> Material:
         ior=t.number("ior", d.ior, lo=IOR_RANGE[0], hi=IOR_RANGE[1]),
         fresnel=fresnel,
         twosided=t.boolean("twosided", False),
-        phong=t.string("phong", d.phong, PHONG_MODELS),
+        phong=t.string("phong", "classic" if model == "classic" else d.phong, PHONG_MODELS),
     )
     if t.has("diffuse"):
         v = t.raw("diffuse")
@@ -423,15 +437,45 @@ def _read_textures(file, materials: dict) -> None:
         tex.texels = seen[tex.file]
 
 
-def _light(file, i, data) -> Light:
+def _attenuation(t: Table, model: str) -> tuple:
+    """A point or spot light's ``attenuation = [a0, a1, a2]`` (``f(d) = 1 / (a0 + a1 d +
+    a2 d^2)``), or ``falloff = false`` (none: ``[1, 0, 0]``); the default is the inverse
+    square law in the physical model and none in the classic one (the notes' ``I_l``)."""
+    if t.has("attenuation") and t.has("falloff"):
+        raise t.error("falloff", "give attenuation or falloff, not both")
+    if t.has("attenuation"):
+        v = t.raw("attenuation")
+        if not (isinstance(v, list) and len(v) == 3 and all(is_number(x) for x in v)):
+            raise t.error("attenuation", f"expected [a0, a1, a2] (3 finite numbers), got {fmt(v)}")
+        a = tuple(float(x) for x in v)
+        if min(a) < 0 or max(a) <= 0 or max(a) > COORD_LIMIT:
+            raise t.error(
+                "attenuation",
+                "expected [a0, a1, a2] >= 0, not all 0 (f(d) = 1 / (a0 + a1 d + a2 d^2) must "
+                f"stay finite and positive), each <= {COORD_LIMIT:g}, got {list(a)}",
+            )
+        return a
+    if t.has("falloff"):
+        return INVERSE_SQUARE if t.boolean("falloff") else NO_ATTENUATION
+    return NO_ATTENUATION if model == "classic" else INVERSE_SQUARE
+
+
+def _light(file, i, data, model: str = "physical") -> Light:
+    """``model`` ``classic``: the light's ``intensity`` / ``irradiance`` is the notes'
+    ``I_l``, stored times pi (see :class:`raytrace.scene.model.Light`)."""
     t = Table(file, data, f"lights[{i}]")
     kind = t.string("type", choices=("point", "directional", "spot"))
+    k = math.pi if model == "classic" else 1.0
+
+    def scaled(c):
+        return tuple(k * x for x in c)
+
     if kind == "point":
         lt = Light(
             kind,
             position=t.vec3("position"),
-            intensity=t.colour("intensity"),
-            falloff=t.boolean("falloff", True),
+            intensity=scaled(t.colour("intensity")),
+            attenuation=_attenuation(t, model),
         )
     elif kind == "directional":
         direction = t.vec3("direction")
@@ -440,7 +484,7 @@ def _light(file, i, data) -> Light:
         lt = Light(
             kind,
             direction=tuple(np.array(direction) / np.linalg.norm(direction)),
-            irradiance=t.colour("irradiance"),
+            irradiance=scaled(t.colour("irradiance")),
         )
     else:
         position, look_at = t.vec3("position"), t.vec3("look_at")
@@ -459,10 +503,10 @@ def _light(file, i, data) -> Light:
             kind,
             position=position,
             look_at=look_at,
-            intensity=t.colour("intensity"),
+            intensity=scaled(t.colour("intensity")),
             cutoff_angle=cutoff,
             beam_width=beam,
-            falloff=t.boolean("falloff", True),
+            attenuation=_attenuation(t, model),
         )
     t.finish()
     return lt
@@ -604,7 +648,7 @@ def _file_material(t: Table, p: Path, reader) -> str:
     return g
 
 
-def _mesh_objects(file, i, data, materials, base: Path, reader) -> list:
+def _mesh_objects(file, i, data, materials, base: Path, reader, model: str) -> list:
     """A ``mesh`` object without ``material``: one object per face group of its file (or
     of its ``file_material`` group), each with the file's material of that group, added to
     ``materials`` as ``FILE:NAME`` (``FILE`` for faces the file gives no material)."""
@@ -627,7 +671,7 @@ def _mesh_objects(file, i, data, materials, base: Path, reader) -> list:
         name = mm.name(g, prefix)
         if name not in materials:
             try:
-                materials[name] = _material(file, name, mm.materials[g])
+                materials[name] = _material(file, name, mm.materials[g], model)
             except SceneError as e:
                 raise mm.locate(e, g, name) from None
             reader.added.add(name)
@@ -764,11 +808,11 @@ def scene_from_dict(data: dict, path, sha256: str = "") -> Scene:
     mats_raw = top.raw("materials", {})
     if not isinstance(mats_raw, dict):
         raise SceneError(file, "materials", "expected tables [materials.NAME]")
-    materials = {name: _material(file, name, m) for name, m in mats_raw.items()}
+    materials = {name: _material(file, name, m, render.model) for name, m in mats_raw.items()}
     lights_raw = top.raw("lights", [])
     if not isinstance(lights_raw, list):
         raise SceneError(file, "lights", "expected an array of tables [[lights]]")
-    lights = [_light(file, i, d) for i, d in enumerate(lights_raw)]
+    lights = [_light(file, i, d, render.model) for i, d in enumerate(lights_raw)]
     objs_raw = top.raw("objects", [])
     if not isinstance(objs_raw, list):
         raise SceneError(file, "objects", "expected an array of tables [[objects]]")
@@ -776,7 +820,7 @@ def scene_from_dict(data: dict, path, sha256: str = "") -> Scene:
     objects = []
     for i, d in enumerate(objs_raw):
         if isinstance(d, dict) and d.get("type") == "mesh" and "material" not in d:
-            objects += _mesh_objects(file, i, d, materials, path.parent, reader)
+            objects += _mesh_objects(file, i, d, materials, path.parent, reader, render.model)
         else:
             objects.append(_object(file, i, d, materials, path.parent, reader))
     _read_textures(file, materials)  # after the objects: mesh files add materials

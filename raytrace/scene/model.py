@@ -38,6 +38,12 @@ class RenderSettings:
     jitter: bool = True  #: False: samples at stratum centres (spp = 1: pixel centre)
     #: adaptive anti-aliasing instead of spp stratified samples (None: off)
     adaptive: Adaptive | None = None
+    #: illumination model the scene was written in (``[render] model``): ``physical``
+    #: (radiometric: ``k_d / pi``, the normalised Phong lobe, lights in W/sr and W/m^2) or
+    #: ``classic`` (the notes' ``k_a I_a + sum f(d) I_l (k_d N.L + k_s (R.V)^n)``).  The
+    #: loader resolves ``classic`` into the physical quantities every engine reads (its
+    #: lights' values times pi, its materials' ``phong = "classic"``): this records it.
+    model: str = "physical"
 
 
 @dataclass
@@ -131,8 +137,17 @@ class Material:
         return self.fresnel or max(self.transmission) > 0.0
 
 
+#: a light's distance attenuation ``f(d) = 1 / (a0 + a1 d + a2 d^2)``: the physical
+#: inverse square law, and none (what a point light delivers at distance 1, everywhere)
+INVERSE_SQUARE, NO_ATTENUATION = (0.0, 0.0, 1.0), (1.0, 0.0, 0.0)
+
+
 @dataclass
 class Light:
+    """A light.  Values are radiometric whatever the scene's ``[render] model``: a
+    ``classic`` scene's ``I_l`` is stored as ``pi I_l`` (so that the engines' ``k_d / pi``
+    gives the notes' ``k_d I_l``)."""
+
     type: str  #: point | directional | spot
     position: Vec3 = (0.0, 0.0, 0.0)
     intensity: RGB = (0.0, 0.0, 0.0)  #: point / spot, W/sr per channel
@@ -141,9 +156,14 @@ class Light:
     look_at: Vec3 = (0.0, 0.0, 0.0)  #: spot
     cutoff_angle: float = 20.0  #: spot, degrees
     beam_width: float = 15.0  #: spot, degrees (default 3/4 of cutoff)
-    #: point / spot: False delivers at every distance what the light delivers at distance 1
-    #: (``E = I``, no ``1 / r^2``; NFF's positional lights)
-    falloff: bool = True
+    #: point / spot: ``(a0, a1, a2)`` of ``E = I f(d) = I / (a0 + a1 d + a2 d^2)``;
+    #: INVERSE_SQUARE is the physical ``I / d^2``, NO_ATTENUATION NFF's positional lights
+    attenuation: Vec3 = INVERSE_SQUARE
+
+    @property
+    def inverse_square(self) -> bool:
+        """Whether the light falls off as ``1 / d^2`` (what Mitsuba's emitters do)."""
+        return self.type == "directional" or tuple(self.attenuation) == INVERSE_SQUARE
 
 
 @dataclass

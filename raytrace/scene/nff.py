@@ -17,19 +17,20 @@ numpy arrays) and validated by :func:`raytrace.scene.scene_from_dict`, so valida
 one home; ``raytrace convert`` writes the same dict as TOML.  The mapping (also in the
 README, "NFF files"):
 
-* ``[render]``: ``width, height`` = ``resolution`` (512 x 512 without one), ``max_depth =
-  4`` (the SPD's tree depth 5 counts the eye ray), ``background`` = ``b`` (default 0),
-  ``ambient`` = the SPD's relative intensity ``I = sqrt(n) / 2n`` for ``n`` lights (1 with
-  none).
+* ``[render]``: ``model = "classic"`` (NFF's shading is the notes' un-normalised
+  ``k_a I_a + sum I_l (k_d N.L + k_s (R.V)^n)``, lights without distance attenuation),
+  ``width, height`` = ``resolution`` (512 x 512 without one), ``max_depth = 4`` (the SPD's
+  tree depth 5 counts the eye ray), ``background`` = ``b`` (default 0), ``ambient`` = the
+  SPD's relative intensity ``I = sqrt(n) / 2n`` for ``n`` lights (1 with none).
 * ``[camera]``: perspective, ``position = from``, ``look_at = at``, ``up = up``, and
   ``tan(fov / 2) = tan(angle / 2) * H / (H - 1)``: NFF's angle spans the centres of the
   top and bottom pixel rows, ours the image's edges.  ``hither`` is read and ignored.
-* each ``l``: a point light ``intensity = pi * I * colour`` (white by default) with
-  ``falloff = false``, which makes our ``k_d / pi * E cos`` NFF's ``Kd * colour * I * cos``.
+* each ``l``: a point light ``intensity = I * colour`` (white by default), the classic
+  model's ``I_l`` (NFF's ``Kd * colour * I * cos``).
 * each distinct ``f r g b Kd Ks Shine T ior``: material ``nffK`` (numbered in order of
   appearance; primitives before the first ``f`` use ``f 1 1 1 1 0 0 0 0``) with
-  ``diffuse = colour * Kd``, ``specular = mirror = Ks``, ``shininess = Shine``,
-  ``phong = "classic"``, ``transmission = T`` and, when ``T > 0``, ``ior``.
+  ``diffuse = colour * Kd``, ``specular = mirror = Ks``, ``shininess = Shine`` (Phong's own
+  highlight, as the classic model has it), ``transmission = T`` and, when ``T > 0``, ``ior``.
 * primitives, grouped per (material, kind) into bulk objects: ``s`` -> ``spheres``,
   ``c`` -> ``cones``, ``p`` -> ``triangles`` (flat), ``pp`` -> ``triangles`` with
   ``normals`` and ``shading = "phong"`` (with ``twosided_patches``, material
@@ -452,6 +453,7 @@ class _Reader:
         render, camera = self._view()
         lights = self._lights()
         render["ambient"] = self.intensity
+        render["model"] = "classic"
         materials, prim_mat = self._materials()
         objects: list = []  # (first group, object dict, row groups per key)
         self._spheres(prim_mat, objects)
@@ -554,9 +556,9 @@ class _Reader:
             i = int(np.argmax(negative))
             rgb = " ".join(f"{x:g}" for x in colour[i])
             self.mistake(int(lg[i]), f'"l" expects a colour (r g b) >= 0, got "{rgb}"')
-        power = math.pi * self.intensity * colour
+        power = self.intensity * colour
         return [
-            {"type": "point", "position": p, "intensity": c, "falloff": False}
+            {"type": "point", "position": p, "intensity": c}
             for p, c in zip(pos.tolist(), power.tolist())
         ]
 
@@ -598,7 +600,6 @@ class _Reader:
                 "diffuse": [r * kd, g * kd, b * kd],
                 "specular": ks,
                 "shininess": shine,
-                "phong": "classic",
                 "mirror": ks,
                 "transmission": t,
             }
@@ -772,7 +773,7 @@ class _Reader:
                 where = (tok, what)
         elif m := re.match(r"lights\[(\d+)\]\.(\w+)", key):
             i = int(m.group(1))
-            what = {"intensity": "colour (intensity pi * I * colour)"}.get(m.group(2), "")
+            what = {"intensity": "colour (intensity I * colour)"}.get(m.group(2), "")
             where = at(int(self.light_groups[i]), what)
         elif m := re.match(r"objects\[(\d+)\]\.(\w+)(?:\[(\d+)\])?", key):
             rows = self.object_rows[int(m.group(1))].get(m.group(2))

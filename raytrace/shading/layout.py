@@ -51,10 +51,11 @@ MF_TEXTURE = MF_CHECKER | MF_IMAGE
 #: Word offsets of a light row, (n_light, LIGHT_WORDS) float64: type, position xyz,
 #: intensity (point, spot: W/sr) or irradiance (directional: W/m^2) rgb, unit direction
 #: xyz (spot axis; directional: the direction light travels), cos(cutoff), cutoff
-#: (radians), 1 / (cutoff - beam width), cos(beam width), falloff (1: ``1 / r^2``, 0: none).
+#: (radians), 1 / (cutoff - beam width), cos(beam width), attenuation a0, a1, a2 (point,
+#: spot: ``E = I / (a0 + a1 d + a2 d^2)``).
 L_TYPE, L_POS, L_I, L_DIR, L_COSCUT, L_CUT, L_INVTRANS, L_COSBEAM = 0, 1, 4, 7, 10, 11, 12, 13
-L_FALLOFF = 14
-LIGHT_WORDS = 15
+L_ATT = 14
+LIGHT_WORDS = 17
 #: Light type codes (word L_TYPE).
 LT_POINT, LT_DIRECTIONAL, LT_SPOT = 0, 1, 2
 
@@ -133,7 +134,7 @@ def pack_lights(lights) -> np.ndarray:
         out[r, L_TYPE] = LT_POINT if lt.type == "point" else LT_SPOT
         out[r, L_POS : L_POS + 3] = lt.position
         out[r, L_I : L_I + 3] = lt.intensity
-        out[r, L_FALLOFF] = 1.0 if lt.falloff else 0.0
+        out[r, L_ATT : L_ATT + 3] = lt.attenuation
         if lt.type == "spot":
             axis = np.subtract(lt.look_at, lt.position)
             out[r, L_DIR : L_DIR + 3] = axis / np.linalg.norm(axis)

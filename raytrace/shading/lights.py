@@ -19,11 +19,11 @@ from numba.extending import overload
 from ..config import RAY_EPSILON
 from .brdf import INV_PI, classic_highlight, phong_lobe
 from .layout import (
+    L_ATT,
     L_COSBEAM,
     L_COSCUT,
     L_CUT,
     L_DIR,
-    L_FALLOFF,
     L_I,
     L_INVTRANS,
     L_POS,
@@ -38,10 +38,11 @@ def light_facing(lights, k, px, py, pz, nx, ny, nz, gx, gy, gz):
     """Light k as seen from p with unit shading normal n and geometric normal g (viewer's
     side): (lights p, lx, ly, lz, dist, E rgb, cos_i) with (lx, ly, lz) the unit direction
     to the light, dist its distance (inf for directional) and E the irradiance it sends
-    at normal incidence: point ``I / r^2``, spot ``I falloff / r^2`` (Mitsuba 3's falloff),
-    directional ``E``; a point or spot light without distance falloff (``falloff = false``)
-    drops the ``1 / r^2``.  ``lights p`` is False when the light sends nothing or lies below
-    either normal (then no shadow ray is needed, and the other values are meaningless).
+    at normal incidence: point ``I f(r)``, spot ``I falloff f(r)`` (Mitsuba 3's falloff),
+    directional ``E``, with the light's attenuation ``f(r) = 1 / (a0 + a1 r + a2 r^2)``
+    (``1 / r^2`` by default; 1 without falloff).  ``lights p`` is False when the light
+    sends nothing or lies below either normal (then no shadow ray is needed, and the
+    other values are meaningless).
 
     The two facing tests use the unnormalised direction (the same signs), so the branch
     on them does not wait for the square root and the division.
@@ -62,7 +63,7 @@ def light_facing(lights, k, px, py, pz, nx, ny, nz, gx, gy, gz):
     dist = math.sqrt(wx * wx + wy * wy + wz * wz)
     inv = 1.0 / dist
     lx, ly, lz = wx * inv, wy * inv, wz * inv
-    scale = inv * inv if lights[k, L_FALLOFF] != 0.0 else 1.0
+    scale = 1.0 / (lights[k, L_ATT] + dist * (lights[k, L_ATT + 1] + dist * lights[k, L_ATT + 2]))
     if lt == LT_SPOT:
         # Mitsuba 3 spot: full inside beam_width, linear in angle to 0 at cutoff_angle.
         cos_t = -(lx * lights[k, L_DIR] + ly * lights[k, L_DIR + 1] + lz * lights[k, L_DIR + 2])

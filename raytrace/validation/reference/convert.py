@@ -19,8 +19,9 @@ Everything is handed over as our tracer sees it, never re-derived:
   Orthographic / oblique: an ``orthographic`` sensor with a sheared ``to_world``;
 * lights map to ``point`` (``intensity`` W/sr), ``directional`` (``irradiance``) and
   ``spot`` (``cutoff_angle`` / ``beam_width`` in degrees, Mitsuba's linear falloff,
-  which our tracer implements); lights with ``falloff = false`` are named to the
-  integrator (its ``no_falloff`` property), which multiplies Mitsuba's ``1 / r^2`` back;
+  which our tracer implements); lights whose attenuation is not ``1 / r^2`` are named to
+  the integrator with their ``a0, a1, a2`` (its ``attenuation`` property), which
+  multiplies Mitsuba's ``1 / r^2`` back and divides by ``a0 + a1 r + a2 r^2``;
 * every material becomes our own ``raytrace_whitted`` BSDF (see :mod:`.bsdf`), whose
   diffuse texture is Mitsuba's ``checkerboard`` with ``to_uv = scale(s)`` for checkers,
   and for image textures Mitsuba's ``bitmap`` (bilinear, repeat, float32) holding our own
@@ -262,11 +263,11 @@ def to_mitsuba_dict(scene, geometry, width: int, height: int, spp: int = 16, see
             d[key] = _mesh(key, md, obj.shading in ("phong", "gouraud"), bsdfs[obj.material])
             if obj.shading == "gouraud":
                 gouraud.append(key)
-    no_falloff = []  # emitter ids of lights without 1 / r^2, for the integrator
+    attenuation = []  # "id:a0:a1:a2" of the lights not falling off as 1 / r^2
     for k, lt in enumerate(scene.lights):
         key = f"light{k:03d}"
-        if lt.type != "directional" and not lt.falloff:
-            no_falloff.append(key)
+        if not lt.inverse_square:
+            attenuation.append(":".join([key, *(repr(float(a)) for a in lt.attenuation)]))
         if lt.type == "point":
             d[key] = {
                 "type": "point",
@@ -302,8 +303,8 @@ def to_mitsuba_dict(scene, geometry, width: int, height: int, spp: int = 16, see
         d["integrator"]["gouraud"] = ",".join(gouraud)
         # Gouraud vertices see the eye along the rays of a parallel camera
         d["integrator"]["parallel_camera"] = scene.camera.type != "perspective"
-    if no_falloff:
-        d["integrator"]["no_falloff"] = ",".join(no_falloff)
+    if attenuation:
+        d["integrator"]["attenuation"] = ",".join(attenuation)
     if not scene.lights:
         pass  # ambient and background only: the integrator handles no emitters
     return d

@@ -6,7 +6,8 @@ Per camera ray, as :mod:`raytrace.integrators.whitted` does:
 * at a hit seen from a valid side (front of the shading normal, or any side of a
   twosided / dielectric material; otherwise black): ambient ``k_a * I_a``;
 * per emitter, Mitsuba's own ``emitter.sample_direction`` (point ``I / r^2``, spot with
-  Mitsuba's falloff, directional irradiance), a shadow ray (``scene.ray_test``), kept when
+  Mitsuba's falloff, directional irradiance; a light's own attenuation ``1 / (a0 + a1 r +
+  a2 r^2)`` replaces the ``1 / r^2``), a shadow ray (``scene.ray_test``), kept when
   the light is above the shading *and* the (viewer-facing) geometric normal, times
   ``bsdf.eval`` (our Lambert + Phong lobes, with the cosine);
 * continuation only through the BSDF's delta lobes, with our weights, up to
@@ -65,15 +66,27 @@ class WhittedIntegrator(mi.SamplingIntegrator):
         g = str(props.get("gouraud", "")) if ("gouraud" in props) else ""
         self.gouraud = frozenset(x for x in g.split(",") if x)
         self.parallel_camera = bool(props.get("parallel_camera", False))
-        nf = str(props.get("no_falloff", "")) if ("no_falloff" in props) else ""
-        #: ids of the point / spot emitters without distance falloff (``falloff = false``):
-        #: Mitsuba's emitters divide by r^2, which these multiply back
-        self.no_falloff = frozenset(x for x in nf.split(",") if x)
+        at = str(props.get("attenuation", "")) if ("attenuation" in props) else ""
+        #: emitter id -> (a0, a1, a2) of the point / spot emitters whose attenuation is not
+        #: 1 / r^2: Mitsuba's emitters divide by r^2, which these replace by
+        #: 1 / (a0 + a1 r + a2 r^2)
+        self.attenuation = {
+            x.split(":")[0]: tuple(float(a) for a in x.split(":")[1:]) for x in at.split(",") if x
+        }
         if self.gouraud and not self.scalar:
             raise RuntimeError(
                 f"{NAME}: Gouraud shapes ({', '.join(sorted(self.gouraud))}) are "
                 f"only rendered by the scalar_rgb variant, not {mi.variant()}"
             )
+
+    def _attenuate(self, em, ds, e):
+        """Mitsuba's emitted value ``e`` (``I / r^2`` for point and spot emitters) with
+        the light's own attenuation instead: ``I / (a0 + a1 r + a2 r^2)``."""
+        a = self.attenuation.get(em.id())
+        if a is None:
+            return e
+        r = ds.dist
+        return e * (r * r) / (a[0] + r * (a[1] + r * a[2]))
 
     # ---------------------------------------------------------------- scalar_rgb
     def _direct_scalar(self, scene, si, bsdf, ray_d):
@@ -82,8 +95,7 @@ class WhittedIntegrator(mi.SamplingIntegrator):
         out = mi.Color3f(0.0)
         for em in scene.emitters():
             ds, e = em.sample_direction(si, mi.Point2f(0.5, 0.5), True)
-            if em.id() in self.no_falloff:
-                e = e * (ds.dist * ds.dist)
+            e = self._attenuate(em, ds, e)
             if max(e[0], e[1], e[2]) <= 0.0 or dr.dot(ng, ds.d) <= 0.0:
                 continue
             wo = si.to_local(ds.d)
@@ -142,8 +154,7 @@ class WhittedIntegrator(mi.SamplingIntegrator):
             it.p = P[c]
             for em in emitters:
                 ds, e = em.sample_direction(it, mi.Point2f(0.5, 0.5), True)
-                if em.id() in self.no_falloff:
-                    e = e * (ds.dist * ds.dist)
+                e = self._attenuate(em, ds, e)
                 E = np.array([e[0], e[1], e[2]], np.float64)
                 if E.max() <= 0.0:
                     continue
@@ -219,8 +230,7 @@ class WhittedIntegrator(mi.SamplingIntegrator):
             ng = dr.select(dr.dot(si.n, ray.d) < 0, si.n, -si.n)
             for em in emitters:
                 ds, e = em.sample_direction(si, mi.Point2f(0.5, 0.5), ok)
-                if em.id() in self.no_falloff:
-                    e = e * dr.square(ds.dist)
+                e = self._attenuate(em, ds, e)
                 m = ok & (dr.max(e) > 0) & (dr.dot(ng, ds.d) > 0)
                 f = bsdf.eval(ctx, si, si.to_local(ds.d), m)
                 m &= dr.max(f) > 0
