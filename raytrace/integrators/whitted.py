@@ -1103,3 +1103,50 @@ def sample_grid(spp: int) -> tuple[int, int]:
     while spp % ny:
         ny -= 1
     return spp // ny, ny
+
+
+# ------------------------------------------------------------------ one ray at a time
+# The ray tree of one pixel (raytrace.integrators.raytree) calls the kernel's own pieces
+# from Python, one ray at a time, through these.
+@njit(cache=True, error_model="numpy")
+def closest_hit(scene, f, u, ox, oy, oz, dx, dy, dz, has_cull, kind, face0, oflags, fnormals,
+                spheres):  # fmt: skip
+    """The kernel's closest hit of one ray (back faces of ``cull_backfaces`` objects
+    skipped) in the ray buffer (f, u): (geomID, t, prim, u, v), geomID =
+    INVALID_GEOMETRY_ID on a miss."""
+    return _closest(scene, f, u, ox, oy, oz, dx, dy, dz, np.inf, has_cull, kind, face0, oflags,
+                    fnormals, spheres)  # fmt: skip
+
+
+@njit(cache=True, error_model="numpy")
+def shadow_blocked(scene, f, u, ox, oy, oz, dx, dy, dz, tmax, has_cull, kind, face0, oflags,
+                   fnormals, spheres):  # fmt: skip
+    """The kernel's shadow test of the segment (0, tmax) along unit d from o."""
+    return _blocked(scene, f, u, ox, oy, oz, dx, dy, dz, tmax, has_cull, kind, face0, oflags,
+                    fnormals, spheres)  # fmt: skip
+
+
+@njit(cache=True, error_model="numpy")
+def surface_point(g, prim, bu, bv, ox, oy, oz, dx, dy, dz, t, kind, face0, oflags, verts,
+                  vnormals, faces, fnormals, spheres):  # fmt: skip
+    """Hit point, unit geometric normal and unit shading normal of hit (g, prim, bu, bv)
+    at distance t along o + t d, as the kernel computes them (9 floats)."""
+    return _surface(g, prim, bu, bv, ox, oy, oz, dx, dy, dz, t, kind, face0, oflags, verts,
+                    vnormals, faces, fnormals, spheres)  # fmt: skip
+
+
+@njit(cache=True, error_model="numpy")
+def gouraud_light(scene, f, u, has_cull, kind, face0, oflags, fnormals, spheres, lights, verts,
+                  vnormals, faces, fi, bu, bv, nsgn, gx, gy, gz, ex, ey, ez, from_point, shin,
+                  has_spec, classic):  # fmt: skip
+    """:func:`_gouraud_direct` of face ``fi`` with the kernel's shadow rays (uncounted,
+    unrecorded): (D rgb, S rgb, shadow rays)."""
+    counts = np.zeros(N_COUNTERS, np.int64)
+    dcounts = np.zeros((1, 1, N_COUNTERS), np.int64)
+    rec = np.zeros((0, 8), np.float32)
+    rec_idx = np.zeros(1, np.int64)
+    shadow = (scene, f, u, kind, face0, oflags, fnormals, spheres, counts, 0, 0, dcounts, rec,
+              rec_idx)  # fmt: skip
+    return _gouraud_direct(lights, V_GOURAUD | V_CULL if has_cull else V_GOURAUD, shadow, verts,
+                           vnormals, faces, fi, bu, bv, nsgn, gx, gy, gz, ex, ey, ez, from_point,
+                           shin, has_spec, classic)  # fmt: skip

@@ -1,0 +1,150 @@
+"""``raytrace explain --pixel``: the ray tree of one pixel, node by node, equals the kernel's
+radiance at every pixel, says why each branch stopped, and draws itself."""
+
+from dataclasses import replace
+from pathlib import Path
+
+import numpy as np
+import pytest
+from conftest import SCENES
+
+from raytrace.integrators.raytree import draw_side, draw_tree, format_tree, ray_tree
+from raytrace.renderer import Prepared, render
+from raytrace.scene import load_scene, scene_from_dict
+from raytrace.scene.settings import with_settings
+
+
+def _small(path, w=24, h=18):
+    """The scene at w x h, 1 sample at each pixel centre (what the tree follows)."""
+    s = with_settings(load_scene(path) if isinstance(path, Path) else path, width=w, height=h,
+                      spp=1)  # fmt: skip
+    return replace(s, render=replace(s.render, jitter=False, adaptive=None))
+
+
+@pytest.mark.parametrize(
+    "name", ["whitted", "cornell", "shading", "projections-cabinet", "transforms"]
+)
+def test_tree_sums_to_the_kernels_pixel_everywhere(name):
+    s = _small(SCENES / f"{name}.toml")
+    prep = Prepared(s)
+    res = render(s, prepared=prep)
+    img = res.image
+    tree = np.zeros_like(img)
+    dist = np.zeros(img.shape[:2])
+    for y in range(s.render.height):
+        for x in range(s.render.width):
+            root = ray_tree(prep, x, y)
+            tree[y, x] = root.radiance
+            dist[y, x] = root.distance if root.hit else 0.0
+    # every pixel; except that where the camera ray meets two surfaces at one distance (a
+    # seam) the kernel's 16-ray packets and a single ray may pick different ones: there
+    # the distances must agree and at most 2 % of the pixels may be such ties
+    err = np.abs(tree - img).max(axis=2)
+    off = err > 1e-5 + 1e-4 * np.abs(img).max(axis=2)
+    z = res.aovs["Z"]
+    assert np.all(np.abs(dist[off] - z[off]) <= 1e-5 * z[off]), (dist[off], z[off])
+    assert off.mean() <= 0.02, off.sum()
+    assert img.max() > 0.05
+
+
+def test_negative_control_a_wrong_weight_is_seen():
+    s = _small(SCENES / "whitted.toml")
+    prep = Prepared(s)
+    img = render(s, prepared=prep).image
+    m = s.materials["mirror"]
+    bad = replace(
+        s, materials={**s.materials, "mirror": replace(m, mirror=tuple(0.9 * k for k in m.mirror))}
+    )
+    prep_bad = Prepared(bad)
+    diff = [np.abs(np.array(ray_tree(prep_bad, x, y).radiance) - img[y, x]).max()
+            for y in range(18) for x in range(24)]  # fmt: skip
+    assert max(diff) > 1e-3
+
+
+def _one(mats, objs, lights=None, max_depth=5, cam=None):
+    return _small(scene_from_dict({
+        "render": {"width": 8, "height": 8, "max_depth": max_depth, "ambient": 0.1},
+        "camera": cam or {"type": "perspective", "position": [0, 0, 5], "look_at": [0, 0, 0],
+                          "fov": 40},
+        "materials": mats,
+        "lights": lights if lights is not None else [
+            {"type": "point", "position": [0, 5, 5], "intensity": 40}],
+        "objects": objs}, "t.toml"), 8, 8)  # fmt: skip
+
+
+def test_stop_reasons_and_shadow_results():
+    ball = {"type": "sphere", "radius": 1.0, "material": "m"}
+    # depth limit on a mirror ball in a mirror box of two balls
+    s = _one({"m": {"diffuse": 0.3, "mirror": 0.5}, "w": {"diffuse": 0.5, "mirror": 0.5}},
+             [ball, {"type": "rectangle", "material": "w",
+                     "transform": [{"scale": 10}, {"translate": [0, 0, -3]}]}],
+             max_depth=1)  # fmt: skip
+    root = ray_tree(Prepared(s), 4, 4)
+    assert root.hit and root.object_name and root.material == "m" and root.side == "front"
+    o, d = np.array(root.origin), np.array(root.direction)
+    b, c = o @ d, o @ o - 1.0
+    assert root.distance == pytest.approx(-b - np.sqrt(b * b - c), rel=1e-6)  # the sphere
+    assert root.children and all(c.depth == 1 for c in root.children)
+    leaves = [n for n in root.walk() if n.depth == 1]
+    assert any("depth limit" in n.stop for n in leaves if n.hit) or any(
+        "miss" in n.stop for n in leaves
+    )
+    # a weight below the cutoff: the branch is named, not traced
+    s = _one({"m": {"diffuse": 0.5, "mirror": 5e-5}}, [ball])
+    root = ray_tree(Prepared(s), 4, 4)
+    assert [c.pruned for c in root.children] == [True] and "weight cutoff" in root.children[0].stop
+    # a miss returns the background; a blocked shadow ray behind an occluder
+    s = _one({"m": {"diffuse": 0.5}}, [ball, {"type": "sphere", "center": [0, 2.5, 2.5],
+                                              "radius": 0.5, "material": "m"}])  # fmt: skip
+    root = ray_tree(Prepared(s), 4, 4)
+    assert [sh.result for sh in root.shadows] == ["blocked"]
+    assert "a leaf" in root.stop
+    root = ray_tree(Prepared(s), 0, 0)
+    assert not root.hit and "miss" in root.stop
+    # total internal reflection inside a glass cube (never in a ball: by symmetry a ray
+    # meets its inside at the angle it entered at)
+    cube = {"type": "box", "material": "g", "transform": [{"rotate_y": 30}, {"rotate_x": 25}]}
+    s = _one({"g": {"transmission": 1.0, "ior": 2.4}}, [cube], lights=[])
+    notes = [note for y in range(8) for x in range(8)
+             for n in ray_tree(Prepared(s), x, y).walk() for note in n.notes]  # fmt: skip
+    assert any("total internal reflection" in t for t in notes)
+
+
+def test_text_and_drawings(tmp_path):
+    s = _small(SCENES / "whitted.toml", 64, 48)
+    prep = Prepared(s)
+    root = ray_tree(prep, 40, 20)
+    text = format_tree(root, s, 40, 20)
+    assert text.startswith("pixel (40, 20) of 64x48") and "camera ray, depth 0" in text
+    assert "shadow ray to light 0" in text and text.rstrip().endswith("blocked)")
+    for name in ("tree.svg", "tree.png"):
+        draw_tree(root, s, tmp_path / name)
+    draw_side(root, prep, tmp_path / "side.svg")
+    draw_side(root, prep, tmp_path / "side.png")
+    assert (tmp_path / "tree.svg").read_text().lstrip().startswith(("<?xml", "<svg"))
+    from raytrace.film import read_image
+
+    px, _, _ = read_image(tmp_path / "side.png")
+    assert px.shape[0] > 100 and np.ptp(px) > 0.5
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["side.png", "side.svg", "tree.png",
+                                                          "tree.svg"]  # fmt: skip
+
+
+def test_cli(capsys, tmp_path):
+    from raytrace.cli import main
+
+    scene = str(SCENES / "whitted.toml")
+    argv = ["explain", scene, "--pixel", "30", "20", "--width", "64", "--height", "48",
+            "--tree", str(tmp_path / "t.svg"), "--side", str(tmp_path / "s.png")]  # fmt: skip
+    assert main(argv) == 0
+    out = capsys.readouterr().out
+    assert out.startswith("pixel (30, 20) of 64x48") and (tmp_path / "t.svg").is_file()
+    assert (tmp_path / "s.png").is_file()
+    for bad, msg in [
+        (["--pixel", "64", "0"], "--pixel 64 0: outside the 64x48 image"),
+        (["--pixel", "1", "1", "--tree", str(tmp_path / "t.jpg")], "expected a .svg or .png"),
+        (["--tree", str(tmp_path / "x.svg")], "--tree: only with --pixel"),
+    ]:
+        rc = main(["explain", scene, "--width", "64", "--height", "48", *bad])
+        err = capsys.readouterr().err
+        assert rc == 2 and msg in err and len(err.strip().splitlines()) == 1, err
