@@ -1,5 +1,9 @@
-"""``raytrace explain SCENE --matrices [--object N|NAME] | --painter [--limit N]``: the
-course's algorithms at work on a scene, printed step by step.
+"""``raytrace explain SCENE --matrices [--object N|NAME] | --painter [--limit N] | --pixel X
+Y [--tree OUT.svg] [--side OUT.png]``: the course's algorithms at work on a scene, printed
+step by step.
+
+``--pixel``: the ray tree of one pixel (:mod:`raytrace.integrators.raytree`), printed and
+optionally drawn.
 
 ``--painter``: the raster engine's painter's algorithm (:mod:`raytrace.integrators.painter`)
 on the scene, with its log: the order of painting, every pair tested and the test that
@@ -48,6 +52,26 @@ def add_parser(subparsers) -> None:
         default=200,
         help="--painter: events printed (default 200; the counts cover all)",
     )
+    p.add_argument(
+        "--pixel",
+        nargs=2,
+        type=A.integer("pixel", 0, 1 << 20),
+        metavar=("X", "Y"),
+        help="print the ray tree of the ray through the centre of pixel (X, Y) (0-based, y "
+        "down): each ray's kind, depth, hit, distance, weight, contribution, shadow rays, "
+        "and why each branch stopped",
+    )
+    p.add_argument("--tree", metavar="OUT.svg|png", help="--pixel: draw the tree here")
+    p.add_argument(
+        "--side", metavar="OUT.svg|png", help="--pixel: draw the rays in the scene from the side"
+    )
+    p.add_argument(
+        "--curves",
+        metavar="OUT.svg|png",
+        help="draw each curved object (lathe profile, sweep spine, B-spline surface, Bézier "
+        "patch) with its control polygon or net, knots and basis functions; with several, "
+        "OUT_NAME.svg per object (or only --object)",
+    )
     p.add_argument("--object", help="only this object (index or name)")
     p.add_argument("--width", type=A.setting("width"), help="for the vanishing points' pixels")
     p.add_argument("--height", type=A.setting("height"))
@@ -78,13 +102,7 @@ def explain_matrices(scene, only=None) -> str:
     ``only``: an object index or name (str)."""
     from .. import camera as cam_mod
 
-    objs = list(enumerate(scene.objects))
-    if only is not None:
-        pick = [(i, o) for i, o in objs if o.name == only or (only.isdigit() and i == int(only))]
-        if not pick:
-            names = ", ".join(o.name for o in scene.objects) or "none"
-            raise UserError(f"--object {only}: no such object (objects: {names})")
-        objs = pick
+    objs = [(i, scene.objects[i]) for i in _pick(scene, only)]
     out = []
     for i, o in objs:
         out.append(f"objects[{i}] {o.name} ({o.type}):")
@@ -167,15 +185,81 @@ def explain_painter(scene, limit: int = 200) -> str:
     return "\n".join(out)
 
 
+def explain_pixel(scene, x: int, y: int, tree=None, side=None) -> str:
+    """The text ``raytrace explain --pixel X Y`` prints (the ray tree of the ray through
+    the pixel's centre, :mod:`raytrace.integrators.raytree`); ``tree`` / ``side``: also
+    draw the tree / the rays from the side into these files (SVG or PNG)."""
+    from ..integrators.raytree import draw_side, draw_tree, format_tree, ray_tree
+    from ..renderer import Prepared
+
+    prep = Prepared(scene)
+    root = ray_tree(prep, x, y)
+    if tree:
+        draw_tree(root, scene, tree)
+    if side:
+        draw_side(root, prep, side)
+    return format_tree(root, scene, x, y)
+
+
+def _pick(scene, only) -> list[int]:
+    objs = list(range(len(scene.objects)))
+    if only is None:
+        return objs
+    pick = [i for i in objs if scene.objects[i].name == only or (only.isdigit() and i == int(only))]
+    if not pick:
+        names = ", ".join(o.name for o in scene.objects) or "none"
+        raise UserError(f"--object {only}: no such object (objects: {names})")
+    return pick
+
+
+def explain_curves(scene, out, only=None) -> str:
+    """Draw the scene's curved objects (:func:`raytrace.geometry.plots.plot_object`) into
+    ``out`` (one object) or ``OUT_STEM_NAME.SUFFIX`` each; returns the lines printed."""
+    from ..geometry.plots import curved_objects, plot_object
+
+    out = Path(out)
+    todo = [i for i in _pick(scene, only) if i in curved_objects(scene)]
+    if not todo:
+        what = f"--object {only} is not one" if only is not None else "the scene has none"
+        raise UserError(f"--curves: draws curved objects (lathe, sweep, bspline_surface, "
+                        f"bezier_patches); {what}")  # fmt: skip
+    if len(todo) == 1:
+        paths = {todo[0]: out}
+    else:
+        import re
+
+        paths = {}
+        for i in todo:
+            tag = re.sub(r"[^A-Za-z0-9_.-]+", "_", scene.objects[i].name or str(i)).strip("_")
+            paths[i] = out.with_name(f"{out.stem}_{i}_{tag}{out.suffix}")
+    A.check_outputs([("--curves", p, (".svg", ".png")) for p in paths.values()])
+    lines = []
+    for i, p in paths.items():
+        plot_object(scene, i, p)
+        lines.append(f"objects[{i}] {scene.objects[i].name} ({scene.objects[i].type}): {p}")
+    return "\n".join(lines)
+
+
 def run(args) -> int:
     from ..scene import load_scene
 
-    if not (args.matrices or args.painter):
-        raise UserError("explain: say what to explain (--matrices, --painter)")
+    for opt in ("tree", "side"):
+        if getattr(args, opt) and not args.pixel:
+            raise UserError(f"--{opt}: only with --pixel X Y")
+    if not (args.matrices or args.painter or args.pixel or args.curves):
+        raise UserError(
+            "explain: say what to explain (--matrices, --painter, --pixel X Y, --curves OUT)"
+        )
+    A.check_outputs([("--tree", args.tree, (".svg", ".png")),
+                     ("--side", args.side, (".svg", ".png"))])  # fmt: skip
     from ..scene.settings import with_settings
 
     scene = with_settings(load_scene(Path(args.scene)), width=args.width, height=args.height)
     parts = []
+    if args.curves:
+        parts.append(explain_curves(scene, args.curves, args.object))
+    if args.pixel:
+        parts.append(explain_pixel(scene, *args.pixel, tree=args.tree, side=args.side))
     if args.matrices:
         parts.append(explain_matrices(scene, args.object))
     if args.painter:
