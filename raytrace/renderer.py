@@ -23,6 +23,11 @@ from .scene import Scene, load_scene
 from .scene.settings import with_settings
 from .shading.layout import pack_lights, pack_materials, pack_objects
 
+#: A tile (``render(rows=...)``) starts and ends at multiples of this many rows: the
+#: tallest band of rows a kernel renders as one unit (adaptive sampling's; a camera
+#: packet is at most 4 rows, which divides it), so a tile's bands are a whole render's.
+TILE_ALIGN = W.ADAPTIVE_BAND
+
 #: The engines :func:`render` offers.
 ENGINES = ("raytrace", "raster")
 
@@ -79,6 +84,11 @@ class Prepared:
         self.has_gouraud = bool(any(o.shading == "gouraud" for o in scene.objects))
         self.lights = pack_lights(scene.lights)
         self.timings = {"geometry": t1 - t0, "accel": t2 - t1}
+
+    def serves(self, scene: Scene) -> bool:
+        """Whether this preparation renders ``scene``: the same objects where they are (an
+        animation's frames with only the camera moving share one)."""
+        return _same_geometry(self.scene, scene)
 
     def geo_args(self):
         """The kernel's scene arrays besides materials and lights (the ``geo`` tuple of
@@ -169,6 +179,7 @@ def render(
     visibility: str = "zbuffer",
     tree_cutoff: bool = True,
     adaptive=None,
+    rows: tuple[int, int] | None = None,
 ) -> RenderResult:
     """Render a scene (a :class:`Scene` or a path to a TOML file).
 
@@ -185,6 +196,11 @@ def render(
     its weight (the SPD protocol, :mod:`raytrace.spd`).  ``adaptive``: an
     :class:`raytrace.scene.model.Adaptive` (Whitted's adaptive anti-aliasing instead of
     spp stratified samples), False (off), or None (the scene's ``[render] adaptive``).
+    ``rows``: ``(r0, r1)``, only rows ``r0 .. r1 - 1`` (a tile; r0 and r1 multiples of
+    :data:`TILE_ALIGN` or r1 the height): the film is full size but
+    its other rows stay 0 and are never touched, so only the tile's rows take memory
+    (numpy's zeros are mapped on first write); the pixels are bit-identical to a whole
+    render's (the kernels render the same bands of rows, sampling depends on the pixel).
     Returns a
     :class:`RenderResult`; ``result.image`` is the (H, W, 3) float32 linear image.
     """
@@ -204,8 +220,12 @@ def render(
     )
     rs = scene.render
     H, Wd = rs.height, rs.width
-    check_memory(_trace_bytes(H, Wd, rs, record, profile), f"{scene.path}: {Wd}x{H}")
-    if prepared is not None and not _same_geometry(prepared.scene, scene):
+    r0, r1 = (0, H) if rows is None else (int(rows[0]), int(rows[1]))
+    if rows is not None and not (0 <= r0 < r1 <= H and r0 % TILE_ALIGN == 0
+                                 and (r1 % TILE_ALIGN == 0 or r1 == H)):  # fmt: skip
+        raise ValueError(f"rows {rows}: expected 0 <= r0 < r1 <= {H} at multiples of {TILE_ALIGN}")
+    check_memory(_trace_bytes(r1 - r0, Wd, rs, record, profile), f"{scene.path}: {Wd}x{H}")
+    if prepared is not None and not prepared.serves(scene):
         raise ValueError(
             "render(prepared=...): prepared for another scene or another animation frame "
             "(prepare the scene as render takes it: with_settings(scene) gives frame 0)"
@@ -248,13 +268,13 @@ def render(
     t_compile = time.perf_counter()
     trace(prep.embree.handle, np.zeros(0, np.int64), Wd, H, args)
     t_trace = time.perf_counter()
-    n_bands = -(-H // th)
+    first, n_bands = r0 // th, -(-r1 // th)
     chunk = max(1, config.ROWS_PER_CHUNK // th)
-    for b0 in range(0, n_bands, chunk):
+    for b0 in range(first, n_bands, chunk):
         b1 = min(n_bands, b0 + chunk)
         trace(prep.embree.handle, dealt_rows(b0, b1), Wd, H, args)
         if progress is not None:
-            progress(min(H, b1 * th), H)
+            progress(min(r1, b1 * th) - r0, r1 - r0)
     t_end = time.perf_counter()
     tot = counts.sum(axis=0)
     counts_d = {

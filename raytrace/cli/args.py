@@ -130,3 +130,43 @@ def check_outputs(outputs, create_folders: bool = False) -> list[Path]:
         seen[real] = f"{option} {p}"
         resolved.append(Path(real))
     return resolved
+
+
+def add_cluster_options(p, what: str) -> None:
+    """``--workers`` / ``--scheduler`` and their companions, for a command that can spread
+    ``what`` over a Dask cluster (:mod:`raytrace.distributed`)."""
+    g = p.add_argument_group("on a Dask cluster (optional extra: pip install -e '.[distributed]')")
+    g.add_argument(
+        "--workers",
+        type=integer("workers", 1, 4096),
+        metavar="N",
+        help=f"spread {what} over a local Dask cluster of N worker processes",
+    )
+    g.add_argument(
+        "--scheduler",
+        metavar="ADDR",
+        help=f"spread {what} over the running Dask cluster whose scheduler is ADDR "
+        "(tcp://host:8786)",
+    )
+    g.add_argument(
+        "--threads-per-worker",
+        type=integer("threads-per-worker", 1, 1024),
+        default=1,
+        metavar="T",
+        help="threads of each local worker, and kernel threads per task (default 1)",
+    )
+    g.add_argument(
+        "--shared-storage",
+        action="store_true",
+        help="the workers read the scene's mesh files at this machine's paths (a shared "
+        "file system) instead of receiving their bytes",
+    )
+
+
+def cluster(args) -> bool:
+    """Whether the command line asks for a cluster (refusing both ways at once)."""
+    if args.workers is not None and args.scheduler is not None:
+        raise UserError("--workers and --scheduler: give one (a local cluster, or a running one)")
+    if args.shared_storage and args.workers is None and args.scheduler is None:
+        raise UserError("--shared-storage: only with --workers N or --scheduler ADDR")
+    return args.workers is not None or args.scheduler is not None

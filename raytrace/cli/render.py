@@ -2,7 +2,9 @@
 
 from __future__ import annotations
 
+import contextlib
 import json
+import os
 import sys
 import time
 from pathlib import Path
@@ -100,6 +102,14 @@ def add_parser(subparsers) -> None:
         "setup/trace seconds as JSON",
     )
     r.add_argument("-q", "--quiet", action="store_true", help="no progress bar")
+    r.add_argument(
+        "--tiles",
+        type=A.integer("tiles", 1, 1 << 20),
+        metavar="ROWS",
+        help="with --workers/--scheduler: render one image as tasks of ROWS rows (rounded up "
+        "to a multiple of 8; default 64), assembled here; bit-identical to a one-process render",
+    )
+    A.add_cluster_options(r, "frames (--frames) or tiles of one image")
     r.set_defaults(func=run)
 
 
@@ -141,17 +151,7 @@ def summary_line(scene_path, result) -> str:
 def _render_one(args, scene, on_rows=None):
     from ..renderer import render
 
-    return render(
-        scene,
-        width=args.width,
-        height=args.height,
-        spp=args.spp,
-        max_depth=args.max_depth,
-        adaptive=args.adaptive,
-        progress=on_rows,
-        engine=args.engine,
-        visibility=args.visibility,
-    )
+    return render(scene, progress=on_rows, **_options(args))
 
 
 def _check_protocol(args) -> None:
@@ -181,11 +181,29 @@ def _preview_outputs(out, args) -> list:
     ]
 
 
+def _check_cluster(args) -> bool:
+    on = A.cluster(args)
+    if not on:
+        if args.tiles is not None:
+            raise UserError("--tiles: only with --workers N or --scheduler ADDR")
+        return False
+    for opt, bad in (("protocol", args.protocol), ("stats", args.stats)):
+        if bad:
+            raise UserError(f"--{opt}: not with --workers/--scheduler")
+    if args.frames is None and args.engine != "raytrace":
+        raise UserError("--tiles: the raster engine renders one image in one process")
+    if args.frames is not None and args.tiles is not None:
+        raise UserError("--tiles: not with --frames (each frame is one task)")
+    return True
+
+
 def run(args) -> int:
     from ..scene import load_scene
 
     _check_protocol(args)
     _check_aovs(args)
+    if _check_cluster(args):
+        return _render_on_cluster(args, load_scene(args.scene))
     if args.frames is not None:
         if args.stats:
             raise UserError("--stats: not with --frames (one file per render)")
@@ -202,7 +220,6 @@ def run(args) -> int:
     t_load = time.perf_counter()
     scene = None if args.protocol else load_scene(args.scene)
     t_load = time.perf_counter() - t_load
-    from ..film import write_render
 
     rows = spd.SIZE + 1 if args.protocol else args.height or scene.render.height
     bar = progress.bar(rows, "row", "render", args.quiet)
@@ -224,18 +241,7 @@ def run(args) -> int:
     finally:
         if bar is not None:
             bar.close()
-    clamped = write_render(
-        result,
-        out,
-        png=args.png,
-        exposure=args.exposure,
-        half=args.half,
-        channels=args.channels,
-        compression=args.compression,
-        aovs=args.aov,
-        previews=True,
-    )
-    _warn_clamped(out, clamped)
+    _write(args, result, out, args.png)
     result.timings["output"] = time.perf_counter() - t0 - result.seconds
     if args.stats:
         doc = spd.stats(result, args.scene, args.protocol)
@@ -253,11 +259,33 @@ def _warn_clamped(out, clamped) -> None:
         )
 
 
-def _render_frames(args, scene) -> int:
-    """``--frames A:B``: numbered frames of an animated scene; frames whose files exist
-    are kept (a rerun resumes where an interrupted one stopped), unless ``--force``."""
+def _options(args) -> dict:
+    """The render overrides of the command line, as render() takes them."""
+    return {
+        "width": args.width,
+        "height": args.height,
+        "spp": args.spp,
+        "max_depth": args.max_depth,
+        "adaptive": args.adaptive,
+        "engine": args.engine,
+        "visibility": args.visibility,
+    }
+
+
+def _write(args, result, out, png=None) -> None:
+    """Write one render's outputs as the command line asks (atomically), and say what the
+    half-float range clamped."""
     from ..film import write_render
-    from ..scene.animate import frame_path, parse_frames, scene_at
+
+    clamped = write_render(result, out, png=png, exposure=args.exposure, half=args.half,
+                           channels=args.channels, compression=args.compression,
+                           aovs=args.aov, previews=True)  # fmt: skip
+    _warn_clamped(out, clamped)
+
+
+def _frame_outputs(args, scene):
+    """(frames, {frame: EXR path}, {frame: PNG path}) of ``--frames``, outputs checked."""
+    from ..scene.animate import frame_path, parse_frames
 
     try:
         frames = parse_frames(args.frames, scene.animation.frames)
@@ -275,9 +303,137 @@ def _render_frames(args, scene) -> int:
         + [x for f in frames for x in _preview_outputs(outs[f], args)],
         create_folders=True,
     )
-    todo = [
-        f for f in frames if args.force or not outs[f].exists() or (pngs and not pngs[f].exists())
-    ]
+    return frames, outs, pngs
+
+
+def _frames_to_do(args, frames, outs, pngs) -> list:
+    """The frames whose files are missing (all of them with ``--force``)."""
+    return [f for f in frames
+            if args.force or not outs[f].exists() or (pngs and not pngs[f].exists())]  # fmt: skip
+
+
+def _film_folder(args, out: Path) -> Path | None:
+    """Where tile tasks can write the assembled film: shared memory for a local cluster,
+    the output's folder with --shared-storage; None (tiles sent back) otherwise."""
+    if args.workers is not None:
+        shm = Path("/dev/shm")
+        return shm if shm.is_dir() and os.access(shm, os.W_OK) else out.parent
+    return out.parent if args.shared_storage else None
+
+
+def _render_on_cluster(args, scene) -> int:
+    """``--workers`` / ``--scheduler``: frames or tiles as Dask tasks
+    (:mod:`raytrace.distributed`); the outputs are written here, atomically."""
+    from .. import distributed as D
+
+    opts = dict(_options(args), threads=args.threads_per_worker)
+    if args.frames is not None:
+        frames, outs, pngs = _frame_outputs(args, scene)
+        todo = _frames_to_do(args, frames, outs, pngs)
+        with D.connect(args.workers, args.scheduler, args.threads_per_worker, args.quiet) as client:
+            return _frames_on_cluster(args, client, scene, opts, frames, outs, pngs, todo)
+    out = Path(args.output) if args.output else Path(Path(args.scene).stem + ".exr")
+    A.check_outputs([("-o", out, A.IMAGE_SUFFIXES), ("--png", args.png, (".png",))]
+                    + _preview_outputs(out, args))  # fmt: skip
+    with D.connect(args.workers, args.scheduler, args.threads_per_worker, args.quiet) as client:
+        return _tiles_on_cluster(args, client, scene, opts, out)
+
+
+def _task_bar(args, n, what, skipped=0):
+    bar = progress.bar(n, what, f"{what}s", args.quiet, initial=skipped, leave=True)
+    return bar, (lambda done: bar.update(1)) if bar is not None else None
+
+
+def _frames_on_cluster(args, client, scene, opts, frames, outs, pngs, todo) -> int:
+    from .. import distributed as D
+    from ..film import RenderResult, film_aovs
+    from ..scene.animate import scene_at
+
+    t0 = time.perf_counter()
+    pf = D.scatter(client, D.make_payload(scene, args.shared_storage))
+    rays = 0
+
+    def done(f, r):
+        nonlocal rays
+        res = RenderResult(image=r["film"][..., :3], aovs=film_aovs(r["film"]), film=r["film"],
+                           seconds=r["seconds"], counts=r["counts"], spp=r["spp"],
+                           scene=scene_at(scene, f), timings=r["timings"])  # fmt: skip
+        rays += res.rays
+        _write(args, res, outs[f], pngs.get(f))
+
+    bar, tick = _task_bar(args, len(frames), "frame", len(frames) - len(todo))
+    try:
+        D.run_tasks(client, lambda f: client.submit(D.frame_task, pf, f, opts, pure=False),
+                    todo, done, tick)  # fmt: skip
+    finally:
+        if bar is not None:
+            bar.close()
+    print(f"{args.scene}: frames {frames.start}..{frames.stop - 1}: {len(todo)} rendered on "
+          f"the cluster, {len(frames) - len(todo)} already done, in "
+          f"{time.perf_counter() - t0:.2f} s; {rays:,} rays", file=sys.stderr)  # fmt: skip
+    return 0
+
+
+def _tiles_on_cluster(args, client, scene, opts, out) -> int:
+    import numpy as np
+
+    from .. import distributed as D
+    from ..film import N_CHANNELS, RenderResult, film_aovs
+    from ..scene.settings import with_settings
+
+    t0 = time.perf_counter()
+    whole = with_settings(scene, width=args.width, height=args.height, spp=args.spp,
+                          max_depth=args.max_depth, adaptive=args.adaptive)  # fmt: skip
+    H, Wd = whole.render.height, whole.render.width
+    todo = D.tile_rows(H, args.tiles or 64)
+    pf = D.scatter(client, D.make_payload(scene, args.shared_storage))
+    counts: dict = {}
+    secs = [0.0]
+    # workers on this machine (or sharing its files) write their rows into a memory-mapped
+    # film here; others send them back
+    where = _film_folder(args, out)
+    with contextlib.ExitStack() as stack:
+        if where is not None:
+            path, film = stack.enter_context(D.shared_film((H, Wd, N_CHANNELS), where))
+        else:
+            from ..film import check_memory, film_bytes
+
+            check_memory(film_bytes(H, Wd), f"{args.scene}: {Wd}x{H} (assembled here)")
+            path, film = None, np.zeros((H, Wd, N_CHANNELS), np.float32)
+
+        def done(rr, r):
+            if r["film"] is not None:
+                film[rr[0] : rr[1]] = r["film"]
+            for k, v in r["counts"].items():
+                counts[k] = counts.get(k, 0) + v
+            secs[0] += r["task_seconds"]
+
+        bar, tick = _task_bar(args, len(todo), "tile")
+        try:
+
+            def submit(rr):
+                return client.submit(D.tile_task, pf, rr[0], rr[1], opts, path, pure=False)
+
+            D.run_tasks(client, submit, todo, done, tick)
+        finally:
+            if bar is not None:
+                bar.close()
+        res = RenderResult(image=film[..., :3], aovs=film_aovs(film), film=film,
+                           seconds=time.perf_counter() - t0, counts=counts, scene=whole,
+                           spp=whole.render.spp, timings={"trace": secs[0]})  # fmt: skip
+        _write(args, res, out, args.png)  # while the film's file is there
+    print(f"{args.scene}: {Wd}x{H} in {len(todo)} tiles on the cluster in {res.seconds:.2f} s "
+          f"({secs[0]:.2f} s in tasks); {res.rays:,} rays", file=sys.stderr)  # fmt: skip
+    return 0
+
+
+def _render_frames(args, scene) -> int:
+    """``--frames A:B``: numbered frames of an animated scene; frames whose files exist
+    are kept (a rerun resumes where an interrupted one stopped), unless ``--force``."""
+    from ..scene.animate import scene_at
+
+    frames, outs, pngs = _frame_outputs(args, scene)
+    todo = _frames_to_do(args, frames, outs, pngs)
     skipped = len(frames) - len(todo)
     bar = progress.bar(len(frames), "frame", "frames", args.quiet, initial=skipped, leave=True)
     t0 = time.perf_counter()
@@ -289,18 +445,7 @@ def _render_frames(args, scene) -> int:
                 args, scene_at(scene, f), lambda done, total: files.check_interrupt()
             )
             rays += result.rays
-            clamped = write_render(
-                result,
-                outs[f],
-                png=pngs.get(f),
-                exposure=args.exposure,
-                half=args.half,
-                channels=args.channels,
-                compression=args.compression,
-                aovs=args.aov,
-                previews=True,
-            )
-            _warn_clamped(outs[f], clamped)
+            _write(args, result, outs[f], pngs.get(f))
             if bar is not None:
                 bar.update(1)
     finally:

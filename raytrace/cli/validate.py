@@ -11,33 +11,68 @@ from . import args as A
 
 def run_reference(args) -> int:
     from ..scene import load_scene
-    from ..validation.reference import REF_SPP, default_ref_path, reference_status, write_reference
+    from ..validation.reference import REF_SPP, default_ref_path, reference_status
 
-    out = Path(args.output) if args.output else default_ref_path(args.scene)
-    A.check_outputs([("-o", out, (".exr",))])
-    scene = load_scene(Path(args.scene))
-    if out.exists() and not args.force:
-        st = reference_status(scene, out)
-        if st == "stale":
-            raise UserError(
-                f"{out}: the existing reference is STALE (the scene or a mesh changed); "
-                "use --force to re-render it"
-            )
-    res = write_reference(
-        scene,
-        out,
-        spp=args.spp or REF_SPP,
-        variant=args.variant,
-        force=args.force,
-        width=args.width,
-        height=args.height,
-    )
-    h, w = res.mean.shape[:2]
-    print(
-        f"{out}: {w}x{h}, {res.spp} spp, Mitsuba {res.mitsuba_version} {res.variant}, "
-        f"{res.seconds:.1f} s"
-    )
+    paths = args.scene
+    if args.output and len(paths) > 1:
+        raise UserError("-o: names one reference; with several scenes each goes to refs/NAME.exr")
+    outs = [Path(args.output) if args.output else default_ref_path(p) for p in paths]
+    A.check_outputs([(f"reference of {p}", o, (".exr",)) for p, o in zip(paths, outs)])
+    cluster = A.cluster(args)
+    plan = []
+    for path, out in zip(paths, outs):
+        scene = load_scene(Path(path))
+        if out.exists() and not args.force:
+            st = reference_status(scene, out)
+            if st == "stale":
+                raise UserError(
+                    f"{out}: the existing reference is STALE (the scene or a mesh changed); "
+                    "use --force to re-render it"
+                )
+            if len(paths) == 1 and not cluster:
+                raise UserError(f"{out}: a reference already exists ({st}); use --force to "
+                                "overwrite it")  # fmt: skip
+            print(f"{out}: kept (a reference exists, {st}; --force re-renders it)")
+            continue  # a folder's references: keep what is current
+        plan.append((scene, out))
+    _render_references(args, plan, args.spp or REF_SPP, args.width, args.height)
     return 0
+
+
+def _said(out, res) -> None:
+    h, w = res.mean.shape[:2]
+    print(f"{out}: {w}x{h}, {res.spp} spp, Mitsuba {res.mitsuba_version} {res.variant}, "
+          f"{res.seconds:.1f} s", flush=True)  # fmt: skip
+
+
+def _render_references(args, plan, spp: int, width=None, height=None) -> None:
+    """Render and store the references of ``plan`` ([(scene, out EXR)]): here, one after
+    another, or as one Dask task each with --workers/--scheduler."""
+    from ..validation.reference import ref_size, store_reference, write_reference
+
+    if not A.cluster(args):
+        for scene, out in plan:
+            res = write_reference(scene, out, spp=spp, variant=args.variant, force=True,
+                                  width=width, height=height)  # fmt: skip
+            _said(out, res)
+        return
+    from .. import distributed as D
+
+    with D.connect(args.workers, args.scheduler, args.threads_per_worker) as client:
+
+        def submit(job):
+            scene, out = job
+            w, h = ref_size(scene, width, height)
+            pf = client.scatter(D.make_payload(scene, args.shared_storage), hash=False)
+            opts = {"spp": spp, "variant": args.variant, "width": w, "height": h}
+            return client.submit(D.reference_task, pf, opts, pure=False)
+
+        def done(job, res):
+            scene, out = job
+            store_reference(scene, out, res)
+            _said(out, res)
+
+        D.run_tasks(client, submit, plan, done)
 
 
 def run_compare(args) -> int:
@@ -129,6 +164,20 @@ def run_report(args) -> int:
                 "benchmarks/vs_mitsuba.py quality --json writes"
             )
     A.check_outputs([("-o", Path(args.output) / "index.html", (".html",))], create_folders=True)
+    if A.cluster(args):  # the missing references, the long part, on the cluster first
+        from ..scene import load_scene
+        from ..validation.reference import REF_SPP, default_ref_path, reference_status
+
+        plan = []
+        for sp in scenes:
+            ref = default_ref_path(sp, args.refs)
+            try:
+                scene = load_scene(Path(sp))
+            except UserError:
+                continue  # the report says so, for this scene alone
+            if reference_status(scene, ref) == "missing" and ref.parent.is_dir():
+                plan.append((scene, ref))
+        _render_references(args, plan, args.spp or REF_SPP)
     results = write_report(
         scenes,
         args.output,
@@ -150,14 +199,15 @@ def run_report(args) -> int:
 def add_parsers(subparsers) -> None:
     from ..validation.reference.variant import VARIANTS
 
-    r = subparsers.add_parser("reference", help="render a Mitsuba 3 reference for a scene")
-    r.add_argument("scene", help="scene file (TOML or NFF)")
+    r = subparsers.add_parser("reference", help="render Mitsuba 3 references of scenes")
+    r.add_argument("scene", nargs="+", help="scene files (TOML, NFF, XML)")
     r.add_argument("-o", "--output", help="reference .exr (default refs/SCENE_NAME.exr)")
     r.add_argument("--spp", type=A.setting("spp"), help="samples per pixel (default 1024)")
     r.add_argument("--variant", choices=VARIANTS, default="auto")
     r.add_argument("--force", action="store_true", help="overwrite an existing reference")
     r.add_argument("--width", type=A.setting("width"), help="default: 160, keeping the aspect")
     r.add_argument("--height", type=A.setting("height"))
+    A.add_cluster_options(r, "the references (one task each)")
     r.set_defaults(func=run_reference)
 
     c = subparsers.add_parser(
@@ -193,4 +243,5 @@ def add_parsers(subparsers) -> None:
         help="a benchmarks/vs_mitsuba.py quality --json document: adds each scene's FLIP "
         "against spp plot of both renderers",
     )
+    A.add_cluster_options(p, "the missing references (one task each)")
     p.set_defaults(func=run_report)

@@ -14,32 +14,14 @@ tessellators use.  matplotlib writes the file (SVG or PNG by its suffix), atomic
 
 from __future__ import annotations
 
-from pathlib import Path
-
 import numpy as np
 
+from ..figures import pyplot, save
 from . import curves
 from .tensor import TensorSurface
 
 #: parameter samples per curve and per basis plot
 SAMPLES = 400
-
-
-def _plt():
-    import matplotlib
-
-    matplotlib.use("Agg", force=False)
-    import matplotlib.pyplot as plt
-
-    return plt
-
-
-def _save(fig, path) -> None:
-    from ..files import atomic_target
-
-    path = Path(path)
-    with atomic_target(path) as tmp:
-        fig.savefig(tmp, format=path.suffix.lstrip(".").lower(), bbox_inches="tight", dpi=110)
 
 
 def curve_data(ctrl, kind: str = "bspline", k=None, knots=None, weights=None,
@@ -110,7 +92,7 @@ def plot_curve(ctrl, path, kind: str = "bspline", k=None, knots=None, weights=No
     """Draw a Bézier / B-spline / NURBS curve of (n, 2) or (n, 3) control points: the
     curve, its control polygon and its knots' points beside its basis functions; write
     ``path`` (SVG or PNG).  Returns :func:`curve_data`."""
-    plt = _plt()
+    plt = pyplot()
     d = curve_data(ctrl, kind, k, knots, weights)
     P, pts = d["ctrl"], d["points"]
     dim = P.shape[1]
@@ -132,7 +114,7 @@ def plot_curve(ctrl, path, kind: str = "bspline", k=None, knots=None, weights=No
     ax.set_title(title or f"{kind} curve, {len(P)} control points", fontsize=9)
     _draw_basis(fig.add_subplot(122), d["u"], d["basis"], d["knots"], d["order"], "u",
                 d["weights"] is not None)  # fmt: skip
-    _save(fig, path)
+    save(fig, path, dpi=110)
     plt.close(fig)
     return d
 
@@ -142,7 +124,7 @@ def plot_surface(net, path, ku: int = 4, kv: int = 4, knots_u=None, knots_v=None
     """Draw a tensor-product B-spline / NURBS surface ((nu, nv, 3) net): the surface as a
     wireframe of ``samples`` lines each way with its control net, beside the basis
     functions in u and in v; write ``path``.  Returns the surface."""
-    plt = _plt()
+    plt = pyplot()
     C = np.asarray(net, float)
     nu, nv = C.shape[:2]
     ku, tu = curves.order_and_knots(nu, "bspline", min(ku, nu), knots_u)
@@ -166,7 +148,7 @@ def plot_surface(net, path, ku: int = 4, kv: int = 4, knots_u=None, knots_v=None
             w = np.asarray(weights, float)[:, 0] if name == "u" else np.asarray(weights, float)[0]
             basis = basis * w / (basis @ w)[:, None]
         _draw_basis(fig.add_subplot(pos), u, basis, t, k, name, rational)
-    _save(fig, path)
+    save(fig, path, dpi=110)
     plt.close(fig)
     return s
 

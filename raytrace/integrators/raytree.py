@@ -28,6 +28,7 @@ from .. import camera as cam_mod
 from .. import config
 from ..accel.embree import INVALID_GEOMETRY_ID, ray_buffer
 from ..errors import UserError
+from ..figures import pyplot, save
 from ..geometry import KIND_MESH, KIND_SPHERE
 from ..shading.brdf import INV_PI, classic_highlight, fresnel, phong_lobe, refract
 from ..shading.layout import (
@@ -406,29 +407,10 @@ def format_tree(root: Node, scene, x: int, y: int) -> str:
 COLOURS = {"camera": "#1f77b4", "reflection": "#9467bd", "refraction": "#17becf"}
 
 
-def _figure():
-    import matplotlib
-
-    matplotlib.use("Agg", force=False)
-    import matplotlib.pyplot as plt
-
-    return plt
-
-
-def _save(fig, path) -> None:
-    from pathlib import Path
-
-    from ..files import atomic_target
-
-    path = Path(path)
-    with atomic_target(path) as tmp:
-        fig.savefig(tmp, format=path.suffix.lstrip(".").lower(), bbox_inches="tight", dpi=120)
-
-
 def draw_tree(root: Node, scene, path) -> None:
     """The tree as a drawing (SVG or PNG by ``path``'s suffix): a box per ray, rows by
     depth, with its hit, weight and contribution, and its shadow rays under it."""
-    plt = _figure()
+    plt = pyplot()
     nodes = list(root.walk())
     # x: leaves in depth-first order, a parent over the middle of its children
     pos = {}
@@ -471,7 +453,7 @@ def draw_tree(root: Node, scene, path) -> None:
     ax.set_ylim(-depth - 0.6, 0.6)
     ax.axis("off")
     ax.set_title(f"{scene.path.name}: ray tree, radiance {_c(root.radiance)}", fontsize=9)
-    _save(fig, path)
+    save(fig, path)
     plt.close(fig)
 
 
@@ -480,7 +462,7 @@ def draw_side(root: Node, prepared, path) -> None:
     forward (across) and up (up) axes, the eye at 0; spheres as circles, meshes as their
     projected edges (at most 20,000 triangles drawn); rays coloured by kind, shadow rays
     dashed (green visible, red blocked), lights as stars."""
-    plt = _figure()
+    plt = pyplot()
     sc = prepared.scene
     cam = sc.camera
     fwd, up = np.asarray(cam.forward, float), np.asarray(cam.true_up, float)
@@ -542,5 +524,5 @@ def draw_side(root: Node, prepared, path) -> None:
         plt.Line2D([], [], color="tab:red", ls="--", label="shadow: blocked"),
     ]
     ax.legend(handles=handles, fontsize=7, loc="best")
-    _save(fig, path)
+    save(fig, path)
     plt.close(fig)

@@ -275,8 +275,6 @@ def write_reference(
 
     Refuses to overwrite an existing reference unless ``force``.
     """
-    from ...film import write_image
-
     if not isinstance(scene, Scene):
         scene = load_scene(Path(scene))
     out = Path(out_exr) if out_exr is not None else default_ref_path(scene.path)
@@ -290,6 +288,18 @@ def write_reference(
         raise UserError(f"{out}: folder {out.parent} does not exist")
     w, h = ref_size(scene, width, height)
     res = render_reference(scene, spp=spp, variant=variant, width=w, height=h, batches=batches)
+    store_reference(scene, out, res)
+    return res
+
+
+def store_reference(scene, out_exr, res: ReferenceResult) -> None:
+    """Write a rendered reference ``res`` of ``scene`` (rendered here or on a cluster
+    worker) as ``out_exr`` with its variance EXR and JSON sidecar, each atomically."""
+    from ...film import write_image
+
+    out = Path(out_exr)
+    var_p, js_p = sidecar_paths(out)
+    h, w = res.mean.shape[:2]
     hashes = input_hashes(scene)
     meta = {
         "scene": scene.path.name,
@@ -313,4 +323,3 @@ def write_reference(
     write_text(js_p, json.dumps(meta, indent=2, sort_keys=True) + "\n")
     for p in (out, var_p, js_p):
         os.chmod(p, 0o644)
-    return res

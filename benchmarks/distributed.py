@@ -1,0 +1,190 @@
+"""Rendering on Dask against one process on the same cores: frames, tiles, per-task costs.
+
+    python benchmarks/distributed.py frames [--frames 48] [--width 320 --height 240 --spp 4]
+    python benchmarks/distributed.py tiles [--width 7680 --height 4320 --spp 1] [--rows 256]
+
+``frames``: the 48 frames of scenes/animation.toml rendered (1) in this process with 2
+kernel threads, frame after frame (the baseline: what ``raytrace render --frames`` does),
+(2) on a LocalCluster of 1 and (3) of 2 single-threaded worker processes
+(:mod:`raytrace.distributed`'s frame tasks, films returned to this process, not written).
+Printed: each wall time, the parallel efficiency ``T_baseline / T_2workers`` (1: as good
+as one process on the same two cores) and ``T_1worker / (2 T_2workers)``, and the
+per-task overhead: the wall time a task costs beyond its own render, ``(workers x wall -
+sum of task times) / tasks`` (scheduling, moving the film back, the first task's setup).
+
+``tiles``: one image (default 8K, scenes/whitted.toml, 1 spp) rendered in this process with
+2 threads, then in tiles of ``rows`` rows on 2 single-threaded workers, assembled here; the
+ratio of wall times, the peak resident memory of each worker (VmHWM), and a check that the
+assembled film equals the one-process film bit for bit. Kernels are compiled (or loaded) by
+a warm-up in every process first.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[1]
+# this file's folder first on the path would make "import distributed" import this file
+sys.path = [p for p in sys.path if Path(p or ".").resolve() != Path(__file__).resolve().parent]
+sys.path.insert(0, str(ROOT))
+
+from raytrace import distributed as D  # noqa: E402
+from raytrace.renderer import Prepared, render  # noqa: E402
+from raytrace.scene import load_scene  # noqa: E402
+from raytrace.scene.animate import scene_at  # noqa: E402
+from raytrace.scene.settings import with_settings  # noqa: E402
+
+
+def _cluster(n):
+    import distributed
+
+    c = distributed.LocalCluster(n_workers=n, threads_per_worker=1, processes=True,
+                                 dashboard_address=":0", env=D.worker_env(1))  # fmt: skip
+    return c, distributed.Client(c)
+
+
+def _warm(client, fn, pf, *args):
+    """One task on every worker: kernels loaded, the scene prepared, before timing."""
+    workers = list(client.scheduler_info()["workers"])
+    client.gather([client.submit(fn, pf, *args, pure=False, workers=[w]) for w in workers])
+
+
+def _timed(client, fn, pf, items, args_of, done):
+    """Wall seconds of ``fn(pf, *args_of(item), opts)`` over ``items`` as Dask tasks."""
+    t0 = time.perf_counter()
+    D.run_tasks(client, lambda it: client.submit(fn, pf, *args_of(it), pure=False), items, done)
+    return time.perf_counter() - t0
+
+
+def _peak_rss_mib():
+    """This process's peak resident memory (VmHWM; ru_maxrss would carry over the
+    parent's peak into a worker process started by fork and exec)."""
+    with open("/proc/self/status") as f:
+        for line in f:
+            if line.startswith("VmHWM:"):
+                return int(line.split()[1]) / 1024.0
+    return float("nan")
+
+
+def frames(a):
+    import numba
+
+    sc = with_settings(load_scene(ROOT / "scenes/animation.toml"), width=a.width,
+                       height=a.height, spp=a.spp)  # fmt: skip
+    n = min(a.frames, sc.animation.frames)
+    numba.set_num_threads(min(2, numba.config.NUMBA_NUM_THREADS))
+    render(scene_at(sc, 0))  # warm-up
+    t0 = time.perf_counter()
+    prep = None
+    for f in range(n):
+        s = scene_at(sc, f)
+        prep = prep if prep is not None and prep.serves(s) else Prepared(s)
+        render(s, prepared=prep)
+    base = time.perf_counter() - t0
+    print(f"{n} frames of animation.toml at {a.width}x{a.height}, {a.spp} spp")
+    print(f"  one process, 2 threads:          {base:7.2f} s")
+    payload = D.make_payload(sc)
+    opts = {"threads": 1}
+    walls = {}
+    for workers in (1, 2):
+        c, client = _cluster(workers)
+        task_s = []
+        try:
+            pf = D.scatter(client, payload)
+            _warm(client, D.frame_task, pf, 0, opts)
+            wall = _timed(client, D.frame_task, pf, range(n), lambda f: (f, opts),
+                          lambda f, r, acc=task_s: acc.append(r["task_seconds"]))  # fmt: skip
+        finally:
+            client.close()
+            c.close()
+        walls[workers] = wall
+        over = (workers * wall - sum(task_s)) / n
+        print(f"  LocalCluster, {workers} worker(s) x 1 thread: {wall:7.2f} s; tasks "
+              f"{sum(task_s):.2f} s in all, overhead {1000 * over:.0f} ms per task")  # fmt: skip
+    print(
+        f"  parallel efficiency: baseline / 2 workers = {base / walls[2]:.3f}; "
+        f"1 worker / (2 x 2 workers) = {walls[1] / (2 * walls[2]):.3f}"
+    )
+
+
+def tiles(a):
+    import numba
+
+    sc = with_settings(load_scene(ROOT / a.scene), width=a.width, height=a.height, spp=a.spp)
+    numba.set_num_threads(min(2, numba.config.NUMBA_NUM_THREADS))
+    small = with_settings(sc, width=64, height=48)
+    render(small)  # warm-up
+    t0 = time.perf_counter()
+    one = render(sc).film
+    base = time.perf_counter() - t0
+    rss_one = _peak_rss_mib()
+    print(f"{a.scene} at {a.width}x{a.height}, {a.spp} spp, tiles of {a.rows} rows")
+    print(f"  one process, 2 threads: {base:7.2f} s (this process's peak RSS {rss_one:.0f} MiB)")
+    c, client = _cluster(2)
+    try:
+        pf = D.scatter(client, D.make_payload(sc))
+        spf = D.scatter(client, D.make_payload(small))
+        _warm(client, D.tile_task, spf, 0, 48, {"threads": 1})
+        rows = D.tile_rows(a.height, a.rows)
+        results = {}
+        for mode in ("shared", "sent"):
+            task_s = []
+            with D.shared_film(one.shape, "/dev/shm") as (path, film):
+                if mode == "sent":
+                    path, film = None, np.zeros_like(one)
+
+                def done(rr, r, film=film, acc=task_s):
+                    if r["film"] is not None:
+                        film[rr[0] : rr[1]] = r["film"]
+                    acc.append(r["task_seconds"])
+
+                def args_of(rr, p=path):
+                    return rr[0], rr[1], {"threads": 1}, p
+
+                wall = _timed(client, D.tile_task, pf, rows, args_of, done)
+                same = np.array_equal(film, one)
+            results[mode] = (wall, sum(task_s), same)
+        rss = client.run(_peak_rss_mib)
+    finally:
+        client.close()
+        c.close()
+    tile_mib = a.rows * a.width * one.shape[2] * 4 / 2**20
+    for mode, label in (("shared", "rows written to a shared-memory film (a local cluster)"),
+                        ("sent", "rows sent back to the client (a remote cluster)")):  # fmt: skip
+        wall, tasks, same = results[mode]
+        print(f"  2 workers x 1 thread, {len(rows)} tiles, {label}: {wall:7.2f} s, ratio "
+              f"{wall / base:.3f} (identical: {same}); tasks {tasks:.2f} s in all, overhead "
+              f"{1000 * (2 * wall - tasks) / len(rows):.0f} ms per tile")  # fmt: skip
+    print(
+        f"  worker peak RSS: {', '.join(f'{v:.0f} MiB' for v in rss.values())} (a tile's "
+        f"film: {tile_mib:.0f} MiB; the whole film: {one.nbytes / 2**20:.0f} MiB)"
+    )
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    sub = ap.add_subparsers(dest="what", required=True)
+    f = sub.add_parser("frames")
+    f.add_argument("--frames", type=int, default=48)
+    f.add_argument("--width", type=int, default=320)
+    f.add_argument("--height", type=int, default=240)
+    f.add_argument("--spp", type=int, default=4)
+    t = sub.add_parser("tiles")
+    t.add_argument("--scene", default="scenes/whitted.toml")
+    t.add_argument("--width", type=int, default=7680)
+    t.add_argument("--height", type=int, default=4320)
+    t.add_argument("--spp", type=int, default=1)
+    t.add_argument("--rows", type=int, default=256)
+    a = ap.parse_args()
+    print(f"{os.cpu_count()} CPUs")
+    frames(a) if a.what == "frames" else tiles(a)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,350 @@
+"""Rendering on a Dask cluster: frames, tiles of one image and Mitsuba references as tasks.
+
+``raytrace render ... --workers N`` starts a :class:`distributed.LocalCluster` of N worker
+processes; ``--scheduler ADDR`` joins a running cluster.  Without either nothing here is
+imported.  Dask distributed (https://distributed.dask.org) schedules the tasks, moves the
+data and reruns the tasks of a worker that dies (up to its ``allowed-failures``); this
+module only says what a task is:
+
+* the client loads and validates the scene once (a mistake is reported once, as on one
+  machine) and sends each worker a :class:`ScenePayload`: the validated scene model and
+  the bytes of the mesh files it reads (or, with ``shared_storage``, nothing but their
+  paths), scattered once; never an Embree handle;
+* a worker writes the payload's meshes to a folder of its own once per scene and keeps
+  the prepared scene (geometry and Embree BVH, :class:`raytrace.renderer.Prepared`) for
+  the next task of the same scene and geometry;
+* a frame task renders one frame of an animation and returns its film; a tile task
+  renders a band of rows of one image (sampling depends only on the pixel and the seed,
+  so the assembled image is bit-identical to a one-process render); a reference task
+  renders one Mitsuba reference;
+* the client writes every output, atomically (:mod:`raytrace.film`), as results arrive,
+  so an interrupted run leaves complete files only and a rerun renders what is missing.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import logging
+import os
+import sys
+import tempfile
+import time
+import uuid
+from collections import OrderedDict
+from dataclasses import dataclass, replace
+from pathlib import Path
+
+import numpy as np
+
+from . import files
+from .errors import UserError
+
+INSTALL = "pip install -e '.[distributed]' (Dask distributed)"
+#: how often (seconds) the client looks for an interrupt while it waits for results
+POLL = 0.2
+#: how long the client tries to reach a scheduler before it says it cannot
+CONNECT_TIMEOUT = "5s"
+
+
+def _distributed():
+    try:
+        import distributed
+    except ImportError:
+        raise UserError(f"--workers/--scheduler: needs Dask; install it with {INSTALL}") from None
+    return distributed
+
+
+@contextlib.contextmanager
+def connect(workers: int | None = None, scheduler: str | None = None, threads: int = 1,
+            quiet: bool = False):  # fmt: skip
+    """A :class:`distributed.Client`: of a new LocalCluster of ``workers`` processes with
+    ``threads`` threads each, or of the scheduler at ``scheduler``; closed (and the local
+    cluster shut down) on the way out, also on an interrupt."""
+    dist = _distributed()
+    cluster = None
+    for name in ("distributed", "distributed.nanny", "distributed.scheduler", "tornado"):
+        logging.getLogger(name).setLevel(logging.ERROR)
+    try:
+        if scheduler is not None:
+            client = dist.Client(scheduler, timeout=CONNECT_TIMEOUT, set_as_default=True)
+        else:
+            cluster = dist.LocalCluster(
+                n_workers=workers, threads_per_worker=threads, processes=True,
+                dashboard_address=":0", silence_logs=logging.ERROR, env=worker_env(threads),
+            )  # fmt: skip
+            client = dist.Client(cluster, set_as_default=True)
+    except (OSError, TimeoutError) as e:
+        where = f"--scheduler {scheduler}" if scheduler else f"--workers {workers}"
+        raise UserError(f"{where}: cannot reach the Dask scheduler ({e})") from None
+    try:
+        if not quiet:
+            n = len(client.scheduler_info().get("workers", {}))
+            print(f"dask: {n} workers, dashboard {client.dashboard_link}", file=sys.stderr)
+        yield client
+    finally:
+        with contextlib.suppress(Exception):
+            client.close(timeout=5)
+        if cluster is not None:
+            with contextlib.suppress(Exception):
+                cluster.close(timeout=5)
+
+
+def worker_env(threads: int) -> dict:
+    """The environment of a local worker process with ``threads`` threads: numba's (and
+    OpenMP's) thread pool that size, so idle kernel threads of one worker do not take the
+    cores of another."""
+    n = str(max(1, int(threads)))
+    return {"NUMBA_NUM_THREADS": n, "OMP_NUM_THREADS": n}
+
+
+# ------------------------------------------------------------------ what workers receive
+@dataclass
+class ScenePayload:
+    """A validated scene as a worker receives it.  ``files``: the bytes of every file the
+    geometry is read from, by the client's absolute path (None: the workers see the
+    client's paths, shared storage)."""
+
+    scene: object  #: raytrace.scene.Scene
+    key: str  #: names this payload (what the workers cache under)
+    files: dict | None
+
+
+def _mesh_files(scene) -> list[Path]:
+    """Files the geometry of ``scene`` is built from (the objects' ``file`` parameters,
+    with a glTF's external buffers)."""
+    import json
+
+    out = []
+    for o in scene.objects:
+        for v in o.params.values():
+            if isinstance(v, Path) and v.is_file() and v not in out:
+                out.append(v)
+                if v.suffix.lower() == ".gltf":
+                    try:
+                        doc = json.loads(v.read_text())
+                    except (OSError, ValueError):
+                        continue
+                    for b in doc.get("buffers", []) + doc.get("images", []):
+                        uri = b.get("uri", "")
+                        if uri and not uri.startswith("data:") and (v.parent / uri).is_file():
+                            out.append((v.parent / uri).resolve())
+    return out
+
+
+def make_payload(scene, shared_storage: bool = False) -> ScenePayload:
+    """The payload of ``scene`` (its settings as they are: the caller applies overrides
+    first or passes them to the tasks).  Each payload has a key of its own."""
+    blobs = None if shared_storage else {str(p): p.read_bytes() for p in _mesh_files(scene)}
+    return ScenePayload(scene, uuid.uuid4().hex, blobs)
+
+
+# ------------------------------------------------------------------ on a worker
+#: payloads a worker keeps (their scenes, mesh files and prepared geometry): a long-lived
+#: worker of a shared cluster serves one run after another
+KEEP_PAYLOADS = 2
+_SCENES: OrderedDict = OrderedDict()  # payload key -> the scene, mesh paths local here
+_PREPARED: dict = {}  # payload key -> the last Prepared of that scene
+
+
+def _forget_old() -> None:
+    import shutil
+
+    while len(_SCENES) > KEEP_PAYLOADS:
+        key, _ = _SCENES.popitem(last=False)
+        _PREPARED.pop(key, None)
+        shutil.rmtree(_worker_folder() / key[:16], ignore_errors=True)
+
+
+def _worker_folder() -> Path:
+    """This worker's scratch folder (Dask's own ``local_directory``, removed with the
+    worker), or one below the temporary folder outside a Dask worker."""
+    try:
+        from distributed import get_worker
+
+        return Path(get_worker().local_directory) / "raytrace"
+    except (ImportError, ValueError):
+        return Path(tempfile.gettempdir()) / f"raytrace-worker-{os.getpid()}"
+
+
+def _local_scene(p: ScenePayload):
+    """The payload's scene with its mesh files written below this worker's temporary
+    folder (once per payload) and the objects' paths pointing there."""
+    got = _SCENES.get(p.key)
+    if got is not None:
+        _SCENES.move_to_end(p.key)
+        return got
+    scene = p.scene
+    if p.files:
+        root = _worker_folder() / p.key[:16]
+        where = {}
+        for src, data in p.files.items():
+            dst = root / Path(src).relative_to(Path(src).anchor)
+            dst.parent.mkdir(parents=True, exist_ok=True)
+            if not dst.is_file() or dst.stat().st_size != len(data):
+                dst.write_bytes(data)
+            where[src] = dst
+        objects = [
+            replace(
+                o,
+                params={
+                    k: where.get(str(v), v) if isinstance(v, Path) else v
+                    for k, v in o.params.items()
+                },
+            )  # fmt: skip
+            for o in scene.objects
+        ]
+        scene = replace(scene, objects=objects)
+    _SCENES[p.key] = scene
+    _forget_old()
+    return scene
+
+
+def _prepared(key: str, scene):
+    from .renderer import Prepared
+
+    prep = _PREPARED.get(key)
+    if prep is None or not prep.serves(scene):
+        prep = _PREPARED[key] = Prepared(scene)
+    return prep
+
+
+def _threads(n: int | None) -> None:
+    if n:
+        import numba
+
+        numba.set_num_threads(max(1, min(int(n), numba.config.NUMBA_NUM_THREADS)))
+
+
+def _summary(result) -> dict:
+    return {"counts": result.counts, "seconds": result.seconds, "timings": result.timings,
+            "spp": result.spp}  # fmt: skip
+
+
+def frame_task(payload: ScenePayload, frame: int, options: dict) -> dict:
+    """Render frame ``frame``: {"frame", "film" (H, W, C) float32, counts, seconds, ...}."""
+    from .renderer import render
+    from .scene.animate import scene_at
+
+    _threads(options.get("threads"))
+    scene = scene_at(_local_scene(payload), frame)
+    opts = {k: v for k, v in options.items() if k != "threads"}
+    t0 = time.perf_counter()
+    prep = None if opts.get("engine", "raytrace") != "raytrace" else _prepared(payload.key, scene)
+    r = render(scene, prepared=prep, **opts) if prep is not None else render(scene, **opts)
+    return {"frame": frame, "film": r.film, "task_seconds": time.perf_counter() - t0,
+            **_summary(r)}  # fmt: skip
+
+
+def tile_task(payload: ScenePayload, r0: int, r1: int, options: dict, film_file=None) -> dict:
+    """Render rows ``r0 .. r1 - 1`` of the image: {"r0", "film" (r1 - r0, W, C), ...}.
+    With ``film_file`` (:func:`shared_film`'s path, on a file system the client shares)
+    the rows are written into it instead and "film" is None: nothing to send back."""
+    from .renderer import render
+
+    _threads(options.get("threads"))
+    scene = _local_scene(payload)
+    opts = {k: v for k, v in options.items() if k != "threads"}
+    t0 = time.perf_counter()
+    r = render(scene, prepared=_prepared(payload.key, scene), rows=(r0, r1), **opts)
+    film = r.film[r0:r1]
+    if film_file is not None:
+        mm = np.memmap(film_file, np.float32, "r+", shape=r.film.shape)
+        mm[r0:r1] = film
+        mm.flush()
+        del mm
+        film = None
+    else:
+        film = np.ascontiguousarray(film)
+    return {"r0": r0, "film": film, "task_seconds": time.perf_counter() - t0, **_summary(r)}
+
+
+@contextlib.contextmanager
+def shared_film(shape: tuple, folder: Path):
+    """An (H, W, C) float32 film as a memory-mapped file in ``folder`` that tile tasks
+    write their rows into (workers on this machine, or on a file system it shares):
+    yields (path, array); the file is removed on the way out."""
+    from .film import check_memory
+
+    n = int(np.prod(shape)) * 4
+    folder = Path(folder)
+    free = os.statvfs(folder)
+    if free.f_bavail * free.f_frsize < n:
+        raise UserError(f"{folder}: needs {n / 2**30:.1f} GiB free for the tiles' film")
+    check_memory(n, f"the assembled {shape[1]}x{shape[0]} film")
+    fd, name = tempfile.mkstemp(prefix=".raytrace-film-", suffix=".tmp", dir=folder)
+    try:
+        os.ftruncate(fd, n)
+        os.close(fd)
+        yield name, np.memmap(name, np.float32, "r+", shape=shape)
+    finally:
+        with contextlib.suppress(OSError):
+            os.unlink(name)
+
+
+def reference_task(payload: ScenePayload, options: dict):
+    """Render the Mitsuba reference of the payload's scene (ReferenceResult)."""
+    from .validation.reference import render_reference
+
+    return render_reference(_local_scene(payload), **options)
+
+
+# ------------------------------------------------------------------ on the client
+def _errors(fut):
+    """The worker's exception as one line (a UserError keeps its message)."""
+    try:
+        fut.result()
+    except UserError:
+        raise
+    except Exception as e:  # noqa: BLE001 - anything a worker raised, said in one line
+        name = type(e).__name__
+        if name == "KilledWorker":
+            raise UserError(f"dask: a task killed every worker it ran on ({e})") from None
+        raise UserError(f"dask: a task failed: {name}: {e}") from None
+
+
+def run_tasks(client, submit, items, on_result, progress=None) -> None:
+    """Submit ``submit(item) -> future`` for every item and call ``on_result(item, value)``
+    as each finishes (in completion order), checking for an interrupt every POLL seconds;
+    ``progress(n_done)`` after each.  On any way out before the end the remaining tasks
+    are cancelled."""
+    dist = _distributed()
+    item_of = {}
+    for it in items:
+        item_of[submit(it)] = it
+    pending = set(item_of)
+    done_n = 0
+    try:
+        while pending:
+            files.check_interrupt()
+            try:
+                done, pending = dist.wait(list(pending), timeout=POLL,
+                                          return_when="FIRST_COMPLETED")  # fmt: skip
+            except TimeoutError:  # nothing finished in POLL seconds: look for an interrupt
+                continue
+            pending = set(pending)
+            for fut in done:
+                if fut.status != "finished":
+                    _errors(fut)
+                on_result(item_of.pop(fut), fut.result())
+                fut.release()
+                done_n += 1
+                if progress is not None:
+                    progress(done_n)
+    finally:
+        if pending:
+            with contextlib.suppress(Exception):
+                client.cancel(list(pending), force=True)
+
+
+def scatter(client, payload: ScenePayload):
+    """The payload on every worker (one copy each), as a future tasks take."""
+    return client.scatter(payload, broadcast=True, hash=False)
+
+
+def tile_rows(height: int, rows: int) -> list[tuple[int, int]]:
+    """(r0, r1) bands of about ``rows`` rows (rounded up to a multiple of
+    :data:`raytrace.renderer.TILE_ALIGN`) covering the image."""
+    from .renderer import TILE_ALIGN
+
+    step = max(TILE_ALIGN, -(-int(rows) // TILE_ALIGN) * TILE_ALIGN)
+    return [(r0, min(height, r0 + step)) for r0 in range(0, height, step)]

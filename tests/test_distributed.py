@@ -1,0 +1,239 @@
+"""Rendering on Dask: frames, tiles and references on real local clusters, bit-identical
+to one process; a killed worker, an interrupted client, an unreachable scheduler, a scene
+mistake and a missing Dask each end as the issue says."""
+
+import os
+import signal
+import subprocess
+import sys
+import time
+
+import numpy as np
+import pytest
+from conftest import ROOT, SCENES
+
+from raytrace.cli import main
+from raytrace.film import read_image
+
+distributed = pytest.importorskip("distributed")
+ANIM = str(SCENES / "animation.toml")
+SMALL = ["--width", "64", "--height", "48", "--spp", "1"]
+
+
+def _pixels(path):
+    return read_image(path)[0]
+
+
+def _cli(*args, **kw):
+    return subprocess.Popen([sys.executable, "-m", "raytrace", *args], cwd=ROOT, text=True,
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, **kw)  # fmt: skip
+
+
+@pytest.fixture(scope="module")
+def cluster():
+    """A LocalCluster of two single-threaded worker processes, for the tests that join
+    one with --scheduler (and kill its workers)."""
+    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
+                                  dashboard_address=":0") as c:  # fmt: skip
+        with distributed.Client(c) as client:
+            yield c, client
+
+
+def test_frames_and_tiles_equal_one_process(tmp_path, capsys):
+    one, two = tmp_path / "one", tmp_path / "two"
+    one.mkdir(), two.mkdir()
+    assert main(["render", ANIM, "--frames", "0:4", "-o", str(one / "f_##.exr"), *SMALL, "-q"]) == 0
+    argv = ["render", ANIM, "--frames", "0:4", "-o", str(two / "f_##.exr"), *SMALL, "-q",
+            "--workers", "2"]  # fmt: skip
+    assert main(argv) == 0
+    for f in range(4):
+        assert np.array_equal(_pixels(one / f"f_{f:02d}.exr"), _pixels(two / f"f_{f:02d}.exr"))
+    # a rerun renders nothing: every frame is there
+    assert main(argv) == 0
+    assert "0 rendered on the cluster, 4 already done" in capsys.readouterr().err
+    # one image in tiles of 16 rows (rounded up to 16: a multiple of 8), stratified and
+    # adaptive sampling
+    for extra in ([], ["--adaptive", "0.05"]):
+        a, b = tmp_path / "a.exr", tmp_path / "b.exr"
+        base = ["render", str(SCENES / "whitted.toml"), "--width", "72", "--height", "60", "-q",
+                *extra]  # fmt: skip
+        assert main(base + ["-o", str(a)]) == 0
+        assert main(base + ["-o", str(b), "--workers", "2", "--tiles", "13"]) == 0
+        assert np.array_equal(_pixels(a), _pixels(b))
+    err = capsys.readouterr().err
+    assert "in 4 tiles on the cluster" in err  # 60 rows in tiles of 16
+
+
+def test_mesh_files_travel_to_the_workers(tmp_path, cluster):
+    # the workers get the mesh's bytes, not the client's path: the client's copy is gone
+    # before the tasks run
+    import shutil
+
+    scene = tmp_path / "cornell.toml"
+    shutil.copy(SCENES / "cornell.toml", scene)
+    shutil.copytree(SCENES / "meshes", tmp_path / "meshes")
+    from raytrace import distributed as D
+    from raytrace.renderer import render
+    from raytrace.scene import load_scene
+
+    sc = load_scene(scene)
+    payload = D.make_payload(sc)
+    assert payload.files and all(str(tmp_path) in k for k in payload.files)
+    opts = {"width": 48, "height": 48, "spp": 1}
+    expect = render(sc, **opts).film
+    shutil.rmtree(tmp_path / "meshes")
+    _, client = cluster
+    r = client.submit(D.tile_task, payload, 0, 48, opts, pure=False).result()
+    assert np.array_equal(r["film"], expect)
+    with pytest.raises(Exception, match="No such file|not found|cannot"):
+        client.submit(D.tile_task, D.make_payload(sc, shared_storage=True), 0, 48, opts,
+                      pure=False).result()  # fmt: skip
+
+
+def test_a_killed_worker_loses_no_frame(tmp_path, cluster):
+    c, client = cluster
+    addr = c.scheduler_address
+    out = tmp_path / "f_##.exr"
+    pids = list(client.run(os.getpid).values())
+    p = _cli("render", ANIM, "--frames", "0:16", "-o", str(out), "--width", "96", "--height",
+             "72", "--spp", "4", "-q", "--scheduler", addr)  # fmt: skip
+    t0 = time.time()
+    while not list(tmp_path.glob("f_*.exr")) and time.time() - t0 < 120:
+        time.sleep(0.05)
+    os.kill(pids[0], signal.SIGKILL)  # mid-run: the other tasks are running or queued
+    _, err = p.communicate(timeout=300)
+    assert p.returncode == 0, err
+    frames = sorted(tmp_path.glob("f_*.exr"))
+    assert [f.name for f in frames] == [f"f_{i:02d}.exr" for i in range(16)]
+    assert not list(tmp_path.glob(".*")) and not list(tmp_path.glob("*.tmp*"))
+    ref = tmp_path / "ref"
+    ref.mkdir()
+    assert main(["render", ANIM, "--frames", "0:16", "-o", str(ref / "f_##.exr"), "--width",
+                 "96", "--height", "72", "--spp", "4", "-q"]) == 0  # fmt: skip
+    for f in frames:
+        assert np.array_equal(_pixels(f), _pixels(ref / f.name)), f.name
+
+
+def test_interrupted_client_exits_in_one_line_and_a_rerun_completes(tmp_path):
+    out = tmp_path / "f_##.exr"
+    args = ["render", ANIM, "--frames", "0:48", "-o", str(out), "--width", "96", "--height",
+            "72", "--spp", "4", "-q", "--workers", "2"]  # fmt: skip
+    p = _cli(*args)
+    t0 = time.time()
+    while not list(tmp_path.glob("f_*.exr")) and time.time() - t0 < 120:
+        time.sleep(0.05)
+    t_int = time.time()
+    p.send_signal(signal.SIGINT)
+    _, err = p.communicate(timeout=60)
+    assert time.time() - t_int < 15
+    assert p.returncode == 130 and "Traceback" not in err
+    assert err.strip().splitlines()[-1] == "raytrace: interrupted (SIGINT); no output was replaced"
+    done = sorted(tmp_path.glob("f_*.exr"))
+    assert 0 < len(done) < 48
+    for f in done:  # every file there is complete
+        assert _pixels(f).shape == (72, 96, 13)
+    p = _cli(*args)
+    _, err = p.communicate(timeout=600)
+    assert p.returncode == 0, err
+    assert len(list(tmp_path.glob("f_*.exr"))) == 48
+    assert f"{48 - len(done)} rendered on the cluster, {len(done)} already done" in err
+
+
+@pytest.mark.parametrize(
+    "argv, msg",
+    [
+        (["--scheduler", "tcp://127.0.0.1:9"], "--scheduler tcp://127.0.0.1:9: cannot reach"),
+        (["--workers", "2", "--scheduler", "tcp://x:1"], "give one"),
+        (["--tiles", "64"], "--tiles: only with --workers N or --scheduler ADDR"),
+        (["--shared-storage"], "--shared-storage: only with"),
+        (["--workers", "2", "--frames", "0:2", "--tiles", "8"], "--tiles: not with --frames"),
+    ],
+)
+def test_user_errors_are_one_line(argv, msg, tmp_path, capsys):
+    rc = main(["render", str(SCENES / "whitted.toml"), "-o", str(tmp_path / "x.exr"), "-q",
+               *argv])  # fmt: skip
+    err = capsys.readouterr().err
+    assert rc == 2 and msg in err and len(err.strip().splitlines()) == 1, err
+    assert not (tmp_path / "x.exr").exists()
+
+
+def test_a_scene_mistake_is_said_once_before_any_worker_starts(tmp_path, capsys):
+    bad = tmp_path / "bad.toml"
+    bad.write_text((SCENES / "whitted.toml").read_text().replace('material = "glass"',
+                                                                'material = "glas"'))  # fmt: skip
+    t0 = time.time()
+    rc = main(["render", str(bad), "--frames", "0:1", "-o", str(tmp_path / "f_#.exr"),
+               "--workers", "2"])  # fmt: skip
+    err = capsys.readouterr().err.strip().splitlines()
+    assert rc == 2 and len(err) == 1 and 'unknown material "glas"' in err[0]
+    assert "dask" not in err[0] and time.time() - t0 < 5
+
+
+def test_without_dask_one_line_says_how_to_install(monkeypatch, tmp_path, capsys):
+    monkeypatch.setitem(sys.modules, "distributed", None)  # import distributed fails
+    rc = main(["render", str(SCENES / "whitted.toml"), "--workers", "2", "-o",
+               str(tmp_path / "x.exr")])  # fmt: skip
+    err = capsys.readouterr().err.strip().splitlines()
+    assert rc == 2 and len(err) == 1 and "pip install -e '.[distributed]'" in err[0]
+
+
+def test_references_of_several_scenes_on_a_cluster(tmp_path, cluster, capsys):
+    import shutil
+
+    for name in ("classic.toml", "whitted.toml"):
+        shutil.copy(SCENES / name, tmp_path / name)
+    (tmp_path / "refs").mkdir()
+    c, _ = cluster
+    cwd = os.getcwd()
+    os.chdir(tmp_path)
+    try:
+        argv = ["reference", "classic.toml", "whitted.toml", "--spp", "8", "--width", "32",
+                "--scheduler", c.scheduler_address]  # fmt: skip
+        assert main(argv) == 0
+        made = sorted(p.name for p in (tmp_path / "refs").iterdir())
+        assert made == ["classic.exr", "classic.json", "classic.var.exr", "whitted.exr",
+                        "whitted.json", "whitted.var.exr"]  # fmt: skip
+        before = (tmp_path / "refs" / "whitted.exr").stat().st_mtime_ns
+        # a second run keeps what is current, never overwrites without --force
+        assert main(argv) == 0
+        out = capsys.readouterr().out
+        assert out.count("kept (a reference exists, ok") == 2
+        assert (tmp_path / "refs" / "whitted.exr").stat().st_mtime_ns == before
+        from raytrace.scene import load_scene
+        from raytrace.validation.reference import reference_status
+
+        assert reference_status(load_scene(tmp_path / "whitted.toml"),
+                                tmp_path / "refs" / "whitted.exr") == "ok"  # fmt: skip
+    finally:
+        os.chdir(cwd)
+
+
+def test_report_renders_missing_references_on_the_cluster(tmp_path, cluster, capsys):
+    import shutil
+
+    shutil.copy(SCENES / "classic.toml", tmp_path / "classic.toml")
+    (tmp_path / "refs").mkdir()
+    c, _ = cluster
+    rc = main(["report", str(tmp_path / "classic.toml"), "-o", str(tmp_path / "report"),
+               "--refs", str(tmp_path / "refs"), "--spp", "16",
+               "--scheduler", c.scheduler_address])  # fmt: skip
+    out = capsys.readouterr().out
+    assert rc in (0, 1), out  # 16 spp may fail the thresholds; the point is where it came from
+    assert f"{tmp_path / 'refs' / 'classic.exr'}: 160x120, 16 spp" in out
+    assert (tmp_path / "report" / "index.html").is_file()
+
+
+def test_tiles_sent_back_from_a_running_cluster_and_no_film_file_left(tmp_path, cluster):
+    c, _ = cluster
+    base = ["render", str(SCENES / "cornell.toml"), "--width", "48", "--height", "40", "-q"]
+    a, b, d = tmp_path / "a.exr", tmp_path / "b.exr", tmp_path / "d.exr"
+    assert main(base + ["-o", str(a)]) == 0
+    # a running cluster without --shared-storage: the rows come back through Dask
+    assert main(base + ["-o", str(b), "--scheduler", c.scheduler_address, "--tiles", "8"]) == 0
+    # with --shared-storage the workers write the film beside the output, which goes after
+    assert main(base + ["-o", str(d), "--scheduler", c.scheduler_address, "--tiles", "8",
+                        "--shared-storage"]) == 0  # fmt: skip
+    assert np.array_equal(_pixels(a), _pixels(b)) and np.array_equal(_pixels(a), _pixels(d))
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["a.exr", "b.exr", "d.exr"]
+    shm = [p for p in os.listdir("/dev/shm") if p.startswith(".raytrace-film-")]
+    assert not shm
