@@ -216,6 +216,15 @@ def _log(log, nlog, kind, a, b, c):
     return nlog + 1
 
 
+@njit(cache=True, inline="always")
+def _decide(V, geo, s, p, eps, decided, log, nlog):
+    """The pair (S = s, S' = p) through tests 1-4, counted in ``decided`` and logged:
+    (outcome, new log count)."""
+    t = _pair_test(V, geo, s, p, eps)
+    decided[t] += 1
+    return t, _log(log, nlog, EV_PAIR, s, p, t)
+
+
 @njit(cache=True)
 def _stack_remove(stack, top, x):
     for i in range(top):
@@ -231,7 +240,7 @@ def _depth_sort(V, src, n0, width, height, eps, gx, gy, ecap, budget, log):  # n
     """Newell, Newell & Sancha's depth sort of triangles V[:n0] ((cap, 3, VERTEX_WORDS),
     q rescaled to ~image size; room for cap - n0 split pieces after them).
 
-    Returns (status, n_polys, order, n_out, swaps, splits, n_pairs, n_log, decided):
+    Returns (status, n_polys, order, n_out, swaps, splits, n_log, decided):
     ``order[:n_out]`` the ids to paint, far first; status _FULL when V or the grid ran out
     of room (the caller retries with more), _NO_CONVERGENCE past ``budget`` steps. ``log``
     (m, 4) int64 receives the first m events (see EV_*); n_log counts them all; decided[t]
@@ -263,14 +272,14 @@ def _depth_sort(V, src, n0, width, height, eps, gx, gy, ecap, budget, log):  # n
         status[k] = 0
         ne = _grid_insert(geo, k, width, height, cw, ch, gx, gy, head, e_poly, e_next, ne)
         if ne < 0:
-            return _FULL, n0, np.empty(0, np.int64), 0, 0, 0, 0, 0, np.zeros(1, np.int64)
+            return _FULL, n0, np.empty(0, np.int64), 0, 0, 0, 0, np.zeros(1, np.int64)
     pool = np.argsort(qkey, kind="mergesort")
     stack = np.empty(cap, np.int64)
     top = 0
     order = np.empty(cap, np.int64)
     n_out = 0
     npoly = n0
-    swaps = splits = nlog = npairs = 0
+    swaps = splits = nlog = 0
     decided = np.zeros(PAIR_CONFLICT + 1, np.int64)
     at = 0
     piece = np.empty((4, VERTEX_WORDS))
@@ -278,7 +287,7 @@ def _depth_sort(V, src, n0, width, height, eps, gx, gy, ecap, budget, log):  # n
     while True:
         steps += 1
         if steps > budget:
-            return _NO_CONVERGENCE, npoly, order, n_out, swaps, splits, npairs, nlog, decided
+            return _NO_CONVERGENCE, npoly, order, n_out, swaps, splits, nlog, decided
         if top > 0:
             s = stack[top - 1]
         else:
@@ -308,10 +317,7 @@ def _depth_sort(V, src, n0, width, height, eps, gx, gy, ecap, budget, log):  # n
                     # once per pair: in the cell of the rectangles' intersection's corner
                     jx, jy = _cell(max(sx0, px0), max(sy0, py0), cw, ch, gx, gy)
                     if jy * gx + jx == c and px1 > sx0 and px0 < sx1 and py1 > sy0 and py0 < sy1:
-                        t = _pair_test(V, geo, s, p, eps)
-                        npairs += 1
-                        decided[t] += 1
-                        nlog = _log(log, nlog, EV_PAIR, s, p, t)
+                        t, nlog = _decide(V, geo, s, p, eps, decided, log, nlog)
                         if t == PAIR_CONFLICT:
                             conflict = p
                             break
@@ -332,10 +338,7 @@ def _depth_sort(V, src, n0, width, height, eps, gx, gy, ecap, budget, log):  # n
             while cur_new[s] < npoly:
                 p = cur_new[s]
                 if p != s and status[p] != 2 and geo[p, G_QMIN] < sqmax:
-                    t = _pair_test(V, geo, s, p, eps)
-                    npairs += 1
-                    decided[t] += 1
-                    nlog = _log(log, nlog, EV_PAIR, s, p, t)
+                    t, nlog = _decide(V, geo, s, p, eps, decided, log, nlog)
                     if t == PAIR_CONFLICT:
                         conflict = p
                         break
@@ -382,7 +385,7 @@ def _depth_sort(V, src, n0, width, height, eps, gx, gy, ecap, budget, log):  # n
             m = _clip_side(V, victim, nx, ny, nz, d, eps, sign, piece)
             for j in range(1, m - 1):  # fan: convex, planar
                 if npoly >= cap:
-                    return _FULL, npoly, order, n_out, swaps, splits, npairs, nlog, decided
+                    return _FULL, npoly, order, n_out, swaps, splits, nlog, decided
                 V[npoly, 0], V[npoly, 1], V[npoly, 2] = piece[0], piece[j], piece[j + 1]
                 src[npoly] = src[victim]
                 _setup(V, npoly, geo)
@@ -390,7 +393,7 @@ def _depth_sort(V, src, n0, width, height, eps, gx, gy, ecap, budget, log):  # n
                 ne = _grid_insert(geo, npoly, width, height, cw, ch, gx, gy, head, e_poly,
                                   e_next, ne)  # fmt: skip
                 if ne < 0:
-                    return _FULL, npoly, order, n_out, swaps, splits, npairs, nlog, decided
+                    return _FULL, npoly, order, n_out, swaps, splits, nlog, decided
                 stack[top] = npoly
                 top += 1
                 npoly += 1
@@ -400,7 +403,7 @@ def _depth_sort(V, src, n0, width, height, eps, gx, gy, ecap, budget, log):  # n
             top = _stack_remove(stack, top, victim)
         status[victim] = 2
         # the pieces went on the stack above; they are tested before anything below
-    return _OK, npoly, order, n_out, swaps, splits, npairs, nlog, decided
+    return _OK, npoly, order, n_out, swaps, splits, nlog, decided
 
 
 def painter_order(tri, src, width, height, stats, log=0):
@@ -448,7 +451,7 @@ def painter_order(tri, src, width, height, stats, log=0):
         V[:n0, :, V_Q] = (q - qlo) * kq
         s = np.zeros(cap, np.int64)
         s[:n0] = src
-        status, npoly, order, n_out, swaps, splits, npairs, nlog, decided = _depth_sort(
+        status, npoly, order, n_out, swaps, splits, nlog, decided = _depth_sort(
             V, s, n0, float(width), float(height), eps, gx, gy, ecap, 200 * n0 + 10000, logbuf
         )
         if status != _FULL:
@@ -461,7 +464,7 @@ def painter_order(tri, src, width, height, stats, log=0):
     out[:, :, V_Q] = out[:, :, V_Q] / kq + qlo
     stats["swaps"], stats["splits"] = int(swaps), int(splits)
     stats["painted_polygons"] = int(n_out)
-    stats["painter_pairs"] = int(npairs)
+    stats["painter_pairs"] = int(decided[1:].sum())
     stats["painter_tests"] = {t: int(decided[t]) for t in TEST_NAMES}
     stats["painter_events"] = int(nlog)
     if log:
