@@ -148,3 +148,11 @@ def test_cli(capsys, tmp_path):
         rc = main(["explain", scene, "--width", "64", "--height", "48", *bad])
         err = capsys.readouterr().err
         assert rc == 2 and msg in err and len(err.strip().splitlines()) == 1, err
+
+
+def test_a_classic_scene_says_the_notes_light_values():
+    s = _small(SCENES / "classic.toml", 64, 48)
+    root = ray_tree(Prepared(s), 20, 30)
+    text = format_tree(root, s, 20, 30)
+    # light 1 has no attenuation: I_l f(d) is its intensity as written, (0.35, 0.35, 0.3)
+    assert "light 1 (point at (6, 6, 4)): " in text and "I_l f(d) = (0.35, 0.35, 0.3)" in text

@@ -355,6 +355,7 @@ def format_tree(root: Node, scene, x: int, y: int) -> str:
         f"{config.WEIGHT_CUTOFF:g})"
     ]
     counts = {"rays": 0, "shadow": 0, "blocked": 0}
+    classic = rs.model == "classic"
 
     def emit(n: Node, ind: str):
         counts["rays"] += 0 if n.pruned else 1
@@ -381,8 +382,10 @@ def format_tree(root: Node, scene, x: int, y: int) -> str:
                 continue
             counts["shadow"] += 1
             counts["blocked"] += s.result == "blocked"
+            # a classic scene's lights are stored times pi: say the notes' I_l f(d)
+            e = tuple(x / math.pi for x in s.irradiance) if classic else s.irradiance
             lines.append(f"{sub}shadow ray to light {s.light} ({lt.type} {where}): {s.result}, "
-                         f"E = {_c(s.irradiance)}")  # fmt: skip
+                         f"{'I_l f(d)' if classic else 'E'} = {_c(e)}")  # fmt: skip
         if n.hit and n.side != "back of a one-sided surface":
             lines.append(
                 f"{sub}ambient {_c(n.ambient)} + direct {_c(n.direct)}, times the weight: "
