@@ -73,6 +73,9 @@ def connect(workers: int | None = None, scheduler: str | None = None, threads: i
                 dashboard_address=":0", silence_logs=logging.ERROR, env=worker_env(threads),
             )  # fmt: skip
             client = dist.Client(cluster, set_as_default=True)
+    except ValueError as e:  # distributed's parse of the address
+        raise UserError(f"--scheduler {scheduler}: expected an address like tcp://host:8786 "
+                        f"({e})") from None  # fmt: skip
     except (OSError, TimeoutError) as e:
         where = f"--scheduler {scheduler}" if scheduler else f"--workers {workers}"
         raise UserError(f"{where}: cannot reach the Dask scheduler ({e})") from None

@@ -143,6 +143,7 @@ def test_interrupted_client_exits_in_one_line_and_a_rerun_completes(tmp_path):
     "argv, msg",
     [
         (["--scheduler", "tcp://127.0.0.1:9"], "--scheduler tcp://127.0.0.1:9: cannot reach"),
+        (["--scheduler", "nohost"], "--scheduler nohost: expected an address like tcp://"),
         (["--workers", "2", "--scheduler", "tcp://x:1"], "give one"),
         (["--tiles", "64"], "--tiles: only with --workers N or --scheduler ADDR"),
         (["--shared-storage"], "--shared-storage: only with"),
