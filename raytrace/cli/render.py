@@ -191,7 +191,8 @@ def _check_cluster(args) -> bool:
         if bad:
             raise UserError(f"--{opt}: not with --workers/--scheduler")
     if args.frames is None and args.engine != "raytrace":
-        raise UserError("--tiles: the raster engine renders one image in one process")
+        raise UserError("--engine raster: one image renders in one process; on a cluster, "
+                        "render --frames")  # fmt: skip
     if args.frames is not None and args.tiles is not None:
         raise UserError("--tiles: not with --frames (each frame is one task)")
     return True
