@@ -238,3 +238,28 @@ def test_tiles_sent_back_from_a_running_cluster_and_no_film_file_left(tmp_path, 
     assert sorted(p.name for p in tmp_path.iterdir()) == ["a.exr", "b.exr", "d.exr"]
     shm = [p for p in os.listdir("/dev/shm") if p.startswith(".raytrace-film-")]
     assert not shm
+
+
+def test_reference_of_several_scenes_refuses_one_output_and_stale_ones(tmp_path, capsys):
+    import shutil
+
+    rc = main(["reference", str(SCENES / "whitted.toml"), str(SCENES / "classic.toml"), "-o",
+               str(tmp_path / "x.exr")])  # fmt: skip
+    err = capsys.readouterr().err
+    assert rc == 2 and "-o: names one reference" in err and len(err.strip().splitlines()) == 1
+    # a stale reference among several: refused before anything renders
+    shutil.copy(SCENES / "classic.toml", tmp_path / "classic.toml")
+    (tmp_path / "refs").mkdir()
+    for f in ("classic.exr", "classic.var.exr", "classic.json"):
+        shutil.copy(ROOT / "refs" / f, tmp_path / "refs" / f)
+    scene = tmp_path / "classic.toml"
+    scene.write_text(scene.read_text().replace("radius = 0.8", "radius = 0.85"))
+    shutil.copy(SCENES / "whitted.toml", tmp_path / "whitted.toml")
+    cwd = os.getcwd()
+    os.chdir(tmp_path)
+    try:
+        rc = main(["reference", "whitted.toml", "classic.toml", "--spp", "4"])
+    finally:
+        os.chdir(cwd)
+    err = capsys.readouterr().err
+    assert rc == 2 and "STALE" in err and not (tmp_path / "refs" / "whitted.exr").exists()
