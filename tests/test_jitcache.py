@@ -36,8 +36,12 @@ def test_numba_uses_the_keyed_folder_in_this_and_child_processes(tmp_path):
 
     folder = os.environ["NUMBA_CACHE_DIR"]
     assert numba.config.CACHE_DIR == folder
-    assert os.path.basename(folder) == f"kernels-{jitcache.source_key()}"
-    env = dict(os.environ, NUMBA_CACHE_DIR=str(tmp_path))
+    if os.environ.get("RAYTRACE_KERNEL_CACHE"):  # named outright (as a CI run may)
+        assert folder == os.environ["RAYTRACE_KERNEL_CACHE"]
+    else:
+        assert os.path.basename(folder) == f"kernels-{jitcache.source_key()}"
+    env = {k: v for k, v in os.environ.items() if k != "RAYTRACE_KERNEL_CACHE"}
+    env["NUMBA_CACHE_DIR"] = str(tmp_path)
     code = "import raytrace, os; print(os.environ['NUMBA_CACHE_DIR'])"
 
     def child(e):
