@@ -173,10 +173,12 @@ def _header_value(v):
 
 
 def _finite(a: np.ndarray) -> np.ndarray:
-    """``a`` as float32 with NaN and Inf replaced by 0 (a copy only when needed)."""
+    """``a`` as contiguous, aligned float32 with NaN and Inf replaced by 0 (a copy only
+    when needed).  Aligned: an array received over Dask's comms can start at an odd
+    address, which OpenImageIO's writer refuses ("write failed")."""
     a = np.asarray(a, np.float32)
     if np.isfinite(a).all():
-        return np.ascontiguousarray(a)
+        return np.require(a, np.float32, ("C_CONTIGUOUS", "ALIGNED"))
     return np.ascontiguousarray(np.nan_to_num(a, nan=0.0, posinf=0.0, neginf=0.0))
 
 

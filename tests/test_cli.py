@@ -143,3 +143,17 @@ def test05_raster_zbuffer_aov_and_channel_previews(tmp_path, capsys):
         err = capsys.readouterr().err
         assert rc == 2 and msg in err and len(err.strip().splitlines()) == 1, err
         assert exr.stat().st_mtime_ns == before
+
+
+def test06_an_unaligned_film_is_written(tmp_path):
+    # arrays received over Dask's comms can start at an odd address; OpenImageIO's writer
+    # refuses such a buffer, so the writer aligns what it hands over
+    from raytrace.film import write_image
+
+    want = np.random.default_rng(0).random((6, 5, 3), dtype=np.float32)
+    buf = bytearray(want.nbytes + 1)
+    odd = np.frombuffer(buf, np.float32, want.size, offset=1).reshape(want.shape)
+    odd[...] = want
+    assert not odd.flags["ALIGNED"]
+    write_image(tmp_path / "odd.exr", odd, ["R", "G", "B"])
+    assert np.array_equal(read_image(tmp_path / "odd.exr")[0], want)
