@@ -211,11 +211,15 @@ def _prepared(key: str, scene):
     return prep
 
 
-def _threads(n: int | None) -> None:
+def _render_options(options: dict) -> dict:
+    """A task's render() overrides; its ``threads`` entry, if any, sets numba's kernel
+    threads for this task (bounded by the worker's pool)."""
+    n = options.get("threads")
     if n:
         import numba
 
         numba.set_num_threads(max(1, min(int(n), numba.config.NUMBA_NUM_THREADS)))
+    return {k: v for k, v in options.items() if k != "threads"}
 
 
 def _summary(result) -> dict:
@@ -224,29 +228,26 @@ def _summary(result) -> dict:
 
 
 def frame_task(payload: ScenePayload, frame: int, options: dict) -> dict:
-    """Render frame ``frame``: {"frame", "film" (H, W, C) float32, counts, seconds, ...}."""
+    """Render frame ``frame``: {"film" (H, W, C) float32, counts, seconds, ...}."""
     from .renderer import render
     from .scene.animate import scene_at
 
-    _threads(options.get("threads"))
+    opts = _render_options(options)
     scene = scene_at(_local_scene(payload), frame)
-    opts = {k: v for k, v in options.items() if k != "threads"}
     t0 = time.perf_counter()
-    prep = None if opts.get("engine", "raytrace") != "raytrace" else _prepared(payload.key, scene)
-    r = render(scene, prepared=prep, **opts) if prep is not None else render(scene, **opts)
-    return {"frame": frame, "film": r.film, "task_seconds": time.perf_counter() - t0,
-            **_summary(r)}  # fmt: skip
+    prep = _prepared(payload.key, scene) if opts.get("engine", "raytrace") == "raytrace" else None
+    r = render(scene, prepared=prep, **opts)
+    return {"film": r.film, "task_seconds": time.perf_counter() - t0, **_summary(r)}
 
 
 def tile_task(payload: ScenePayload, r0: int, r1: int, options: dict, film_file=None) -> dict:
-    """Render rows ``r0 .. r1 - 1`` of the image: {"r0", "film" (r1 - r0, W, C), ...}.
+    """Render rows ``r0 .. r1 - 1`` of the image: {"film" (r1 - r0, W, C), counts, ...}.
     With ``film_file`` (:func:`shared_film`'s path, on a file system the client shares)
     the rows are written into it instead and "film" is None: nothing to send back."""
     from .renderer import render
 
-    _threads(options.get("threads"))
+    opts = _render_options(options)
     scene = _local_scene(payload)
-    opts = {k: v for k, v in options.items() if k != "threads"}
     t0 = time.perf_counter()
     r = render(scene, prepared=_prepared(payload.key, scene), rows=(r0, r1), **opts)
     film = r.film[r0:r1]
@@ -258,7 +259,7 @@ def tile_task(payload: ScenePayload, r0: int, r1: int, options: dict, film_file=
         film = None
     else:
         film = np.ascontiguousarray(film)
-    return {"r0": r0, "film": film, "task_seconds": time.perf_counter() - t0, **_summary(r)}
+    return {"film": film, "task_seconds": time.perf_counter() - t0, **_summary(r)}
 
 
 @contextlib.contextmanager
