@@ -5,7 +5,8 @@
     python benchmarks/spd.py --sizes [--counts 1000,10000,100000,1000000] [--repeat N]
 
 Databases: ``scenes/spd/NAME.nff`` for raytrace and Mitsuba, ``scenes/spd/pov/NAME.pov`` for
-POV-Ray (the same generator build writes both files; see scenes/spd/README.md).  The default
+POV-Ray (the same generator build writes both files; see scenes/spd/README.md; gears, over
+5 MB, is stored as ``NAME.pov.gz`` and unpacked before timing).  The default
 run is the seven databases at their default sizes plus ``teapot-s12``, the teapot at the size
 that Readme.txt's statistics table uses (the default teapot has a quarter of the patches).
 All three renderers run in the same session, one database at a time, interleaved in each
@@ -218,6 +219,21 @@ def parse_povray_stats(text: str) -> dict:
     for k, rx in _POV_COUNT.items():
         m = re.search(rx, text)
         out[k] = int(m.group(1)) if m else 0
+    return out
+
+
+def pov_file(name: str, tmp: Path) -> Path:
+    """``scenes/spd/pov/NAME.pov``; a database stored gzipped (``NAME.pov.gz``, the one
+    over 5 MB) is unpacked into ``tmp`` first, outside any timing."""
+    plain = SPD / "pov" / f"{name}.pov"
+    packed = plain.with_name(plain.name + ".gz")
+    if plain.is_file() or not packed.is_file():
+        return plain
+    import gzip
+
+    out = tmp / plain.name
+    with gzip.open(packed, "rb") as f:
+        out.write_bytes(f.read())
     return out
 
 
@@ -520,7 +536,7 @@ def bench(args):
     tmp = Path(tmpdir)
     try:
         for n in names:
-            nff, povf = SPD / f"{n}.nff", SPD / "pov" / f"{n}.pov"
+            nff, povf = SPD / f"{n}.nff", pov_file(n, tmp)
             print(f"{n}:", flush=True)
             runs_p, runs_o, runs_m = [], [], []
             try:
