@@ -140,7 +140,7 @@ def to_raster(cam: Camera, width: int, height: int, xy: np.ndarray) -> np.ndarra
     return np.stack([px, py], axis=1)
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, forceinline=True)
 def camera_ray(cam, i, j, sx, sy, width, height):
     """Ray through raster position ``(i + sx, j + sy)``: origin (3 floats), unit direction (3)."""
     xp = cam[C_WINDOW] + (i + sx) / width * (cam[C_WINDOW + 1] - cam[C_WINDOW])

@@ -275,7 +275,7 @@ class EmbreeScene:
 
 
 # --------------------------------------------------------------------------- kernels
-@njit(cache=True, inline="always")
+@njit(cache=True, forceinline=True)
 def ray_buffer():
     """A 16-byte aligned ``RTCRayHit`` buffer: (f, u) float32 and uint32 views, 24 words."""
     raw = np.empty(RAYHIT_WORDS + 4, dtype=np.float32)
@@ -284,7 +284,7 @@ def ray_buffer():
     return f, f.view(np.uint32)
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, forceinline=True)
 def _set_ray(f, u, ox, oy, oz, dx, dy, dz, tnear, tfar):
     """Write the 12 ray words of an RTCRay(Hit) buffer (mask all ones, id and flags 0)."""
     f[0] = ox
@@ -301,7 +301,7 @@ def _set_ray(f, u, ox, oy, oz, dx, dy, dz, tnear, tfar):
     u[11] = 0
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, forceinline=True)
 def intersect(scene, f, u, ox, oy, oz, dx, dy, dz, tnear, tfar):
     """Closest hit along a ray.  Returns the geometry ID (INVALID_GEOMETRY_ID on a miss);
     ``f[W_TFAR]`` then holds the distance, ``f[W_U]``, ``f[W_V]`` the barycentrics and
@@ -314,7 +314,7 @@ def intersect(scene, f, u, ox, oy, oz, dx, dy, dz, tnear, tfar):
     return u[18]
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, forceinline=True)
 def occluded(scene, f, u, ox, oy, oz, dx, dy, dz, tnear, tfar):
     """True when anything lies on the segment ``o + t d``, ``tnear < t < tfar``."""
     _set_ray(f, u, ox, oy, oz, dx, dy, dz, tnear, tfar)
@@ -322,7 +322,7 @@ def occluded(scene, f, u, ox, oy, oz, dx, dy, dz, tnear, tfar):
     return f[8] < 0.0
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, forceinline=True)
 def packet_buffer(coherent):
     """One ``RTCRayHit16`` packet with its valid mask and ``RTCIntersectArguments``, all
     64-byte aligned in one allocation.  Returns (f, u, valid, args): f, u (21 * 16,)
@@ -342,7 +342,7 @@ def packet_buffer(coherent):
     return f, u, valid, args
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, forceinline=True)
 def set_lane(f, u, lane, ox, oy, oz, dx, dy, dz, tnear, tfar):
     """Write ray ``lane`` of a packet (mask all ones, id and flags 0, hit cleared)."""
     f[lane] = ox
@@ -362,7 +362,7 @@ def set_lane(f, u, lane, ox, oy, oz, dx, dy, dz, tnear, tfar):
     u[16 * 19 + lane] = 0xFFFFFFFF
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, forceinline=True)
 def intersect16(scene, f, u, valid, args, n):
     """Closest hits of lanes 0..n-1 (1 <= n <= 16) of a packet.  Afterwards lane l's
     geometry ID is ``u[16 * W_GEOM + l]`` (INVALID_GEOMETRY_ID on a miss), its distance
@@ -373,7 +373,7 @@ def intersect16(scene, f, u, valid, args, n):
     _rtc_intersect16(valid.ctypes.data, scene, f.ctypes.data, args.ctypes.data)
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, forceinline=True)
 def occluded16(scene, f, u, valid, args, n):
     """Occlusion of lanes 0..n-1 of a packet: lane l is blocked when ``f[16 * W_TFAR +
     l] < 0`` afterwards."""

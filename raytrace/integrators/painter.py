@@ -76,7 +76,7 @@ def _setup(V, k, geo):
     g[G_D] = nx * cx + ny * cy + nz * cz
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, forceinline=True)
 def _side(geo, p, V, s, a):
     """Signed distance of vertex a of triangle s from the plane of p (> 0: nearer)."""
     return (V[s, a, 0] * geo[p, G_N] + V[s, a, 1] * geo[p, G_N + 1] + V[s, a, 2] * geo[p, G_N + 2]
@@ -216,7 +216,7 @@ def _log(log, nlog, kind, a, b, c):
     return nlog + 1
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, forceinline=True)
 def _decide(V, geo, s, p, eps, decided, log, nlog):
     """The pair (S = s, S' = p) through tests 1-4, counted in ``decided`` and logged:
     (outcome, new log count)."""

@@ -246,7 +246,7 @@ def _gouraud_corners(faces, face_obj, oflags, omat, mats, verts, vnormals, fnorm
             out[fi, c, 3], out[fi, c, 4], out[fi, c, 5] = sr, sg, sb
 
 
-@njit(cache=True, inline="always", error_model="numpy")
+@njit(cache=True, forceinline=True, error_model="numpy")
 def _shade(film, objid, j, i, t, s1, s2, tri, src, faces, verts, vnormals, fnormals,
            face_obj, oflags, omat, sph, face_sph, mats, lights, amb, gcorner, face0, uvmode, uvs,
            spheres, camv, texels):  # fmt: skip
@@ -355,7 +355,7 @@ def _shade(film, objid, j, i, t, s1, s2, tri, src, faces, verts, vnormals, fnorm
     film[j, i, F_RGB], film[j, i, F_RGB + 1], film[j, i, F_RGB + 2] = r, g, b
 
 
-@njit(cache=True, inline="always", error_model="numpy")
+@njit(cache=True, forceinline=True, error_model="numpy")
 def _edge_x(xa, ya, xb, yb, yc):
     """x of the edge from the upper endpoint (xa, ya) to (xb, yb) on scan line yc."""
     return xa + (yc - ya) * (xb - xa) / (yb - ya)

@@ -120,14 +120,14 @@ def _typeof_kernel_variant(val, c):
 
 
 # ------------------------------------------------------------------ small kernels
-@njit(cache=True, inline="always", error_model="numpy")
+@njit(cache=True, forceinline=True, error_model="numpy")
 def _variant_flags(variant):
     """(recording, profiling, has_cull) of a kernel-variant mask: constants in a kernel
     compiled for a :class:`KernelVariant`."""
     return (variant & V_RECORD) != 0, (variant & V_PROFILE) != 0, (variant & V_CULL) != 0
 
 
-@njit(cache=True, inline="always", error_model="numpy")
+@njit(cache=True, forceinline=True, error_model="numpy")
 def _hash(x):
     """splitmix64 finaliser: a well-mixed uint64 from a uint64."""
     x = x + np.uint64(0x9E3779B97F4A7C15)
@@ -136,13 +136,13 @@ def _hash(x):
     return x ^ (x >> np.uint64(31))
 
 
-@njit(cache=True, inline="always", error_model="numpy")
+@njit(cache=True, forceinline=True, error_model="numpy")
 def _pixel_key(seed, pixel):
     """The random stream key of one pixel, for :func:`_jitter`."""
     return _hash(np.uint64(seed) ^ _hash(np.uint64(pixel) * np.uint64(0x100000001B3)))
 
 
-@njit(cache=True, inline="always", error_model="numpy")
+@njit(cache=True, forceinline=True, error_model="numpy")
 def _jitter(key, sample):
     """Two deterministic uniforms in [0, 1) for sample ``sample`` of the pixel whose
     :func:`_pixel_key` is ``key``: the high and low 32 bits of output ``sample`` of the
@@ -154,21 +154,21 @@ def _jitter(key, sample):
     )
 
 
-@njit(cache=True, inline="always", error_model="numpy")
+@njit(cache=True, forceinline=True, error_model="numpy")
 def _face_row(face0, g, prim):
     """Row of hit triangle ``prim`` of object ``g`` in the flat face arrays, unsigned
     (numba then skips the negative-index wraparound on every load that uses it)."""
     return np.uint64(face0[g]) + np.uint64(prim)
 
 
-@njit(cache=True, inline="always", error_model="numpy")
+@njit(cache=True, forceinline=True, error_model="numpy")
 def _face(face0, faces, g, prim):
     """:func:`_face_row` and the triangle's three vertex rows, unsigned."""
     fi = _face_row(face0, g, prim)
     return fi, np.uint64(faces[fi, 0]), np.uint64(faces[fi, 1]), np.uint64(faces[fi, 2])
 
 
-@njit(cache=True, inline="always", error_model="numpy")
+@njit(cache=True, forceinline=True, error_model="numpy")
 def _cone_normal(spheres, si, px, py, pz):
     """Unit normal of cone row ``si`` (base, apex, |r0|, |r1|, side: see
     :class:`raytrace.geometry.SceneGeometry`) at its surface point p: the radial direction
@@ -190,7 +190,7 @@ def _cone_normal(spheres, si, px, py, pz):
     return nx * inv, ny * inv, nz * inv
 
 
-@njit(cache=True, inline="always", error_model="numpy")
+@njit(cache=True, forceinline=True, error_model="numpy")
 def _surface(g, prim, bu, bv, ox, oy, oz, dx, dy, dz, t, kind, face0, oflags, verts, vnormals,
              faces, fnormals, spheres):  # fmt: skip
     """Hit point, unit geometric normal and unit shading normal of a hit."""
@@ -224,7 +224,7 @@ def _surface(g, prim, bu, bv, ox, oy, oz, dx, dy, dz, t, kind, face0, oflags, ve
     return px, py, pz, gx, gy, gz, gx, gy, gz
 
 
-@njit(cache=True, inline="always", error_model="numpy")
+@njit(cache=True, forceinline=True, error_model="numpy")
 def _culled(g, prim, t, ox, oy, oz, dx, dy, dz, kind, face0, oflags, fnormals, spheres):
     """Whether hit (g, prim) at distance t on ray o + t d is a back face of an object with
     ``cull_backfaces`` (the ray then goes on through it)."""
@@ -245,7 +245,7 @@ def _culled(g, prim, t, ox, oy, oz, dx, dy, dz, kind, face0, oflags, fnormals, s
     return dx * ndx + dy * ndy + dz * ndz > 0.0
 
 
-@njit(cache=True, inline="always", error_model="numpy")
+@njit(cache=True, forceinline=True, error_model="numpy")
 def _closest(scene, f, u, ox, oy, oz, dx, dy, dz, tfar, has_cull, kind, face0, oflags, fnormals,
              spheres):  # fmt: skip
     """Closest hit, skipping back faces of objects with ``cull_backfaces``.
@@ -266,7 +266,7 @@ def _closest(scene, f, u, ox, oy, oz, dx, dy, dz, tfar, has_cull, kind, face0, o
         return g, t, prim, np.float64(f[15]), np.float64(f[16])
 
 
-@njit(cache=True, inline="always", error_model="numpy")
+@njit(cache=True, forceinline=True, error_model="numpy")
 def _blocked(scene, f, u, ox, oy, oz, dx, dy, dz, tfar, has_cull, kind, face0, oflags, fnormals,
              spheres):  # fmt: skip
     """Shadow test on the segment (0, tfar)."""
@@ -278,7 +278,7 @@ def _blocked(scene, f, u, ox, oy, oz, dx, dy, dz, tfar, has_cull, kind, face0, o
 
 
 # ------------------------------------------------------------------ the ray tree
-@njit(cache=True, inline="always", error_model="numpy")
+@njit(cache=True, forceinline=True, error_model="numpy")
 def _record(rec, rec_idx, row, ox, oy, oz, dx, dy, dz, tfar, kind):
     i = rec_idx[row]
     rec[i, 0], rec[i, 1], rec[i, 2] = ox, oy, oz
@@ -385,7 +385,7 @@ def _gouraud_direct(lights, variant, shadow, verts, vnormals, faces, fi, bu, bv,
     return dr, dg, db, sr, sg, sb, nsh
 
 
-@njit(cache=True, inline="always", error_model="numpy")
+@njit(cache=True, forceinline=True, error_model="numpy")
 def _trace_sample(scene, f, u, prays, phits, k, max_depth, env, variant, kind, face0, tex, omat,
                   oflags, verts, vnormals, faces, fnormals, spheres, mats, lights, stack, istack,
                   counts, row, aov, rec, rec_idx, dcounts):  # fmt: skip
@@ -399,7 +399,7 @@ def _trace_sample(scene, f, u, prays, phits, k, max_depth, env, variant, kind, f
     The geometry arrays are separate arguments, not a tuple: unpacking a tuple of arrays
     here costs an atomic reference-count increment and decrement per array per sample,
     which profiling showed was a third of the render time.  (Keep the argument count at
-    30 or below: CPython passes longer calls as *args, which numba cannot inline.)  ``tex``
+    30 or below: CPython passes longer calls as *args, which numba handles less well.)  ``tex``
     is the tuple (uvmode, uvs, texels) that only textured hits read (the texels of
     :func:`raytrace.shading.layout.pack_materials`); the caller is compiled without
     reference counting, so the tuple costs nothing per sample.
@@ -606,7 +606,7 @@ def _trace_sample(scene, f, u, prays, phits, k, max_depth, env, variant, kind, f
     return lr, lg, lb, deepest, rays
 
 
-@njit(cache=True, inline="always", error_model="numpy")
+@njit(cache=True, forceinline=True, error_model="numpy")
 def _camera_packet(scene, f, u, valid, args, lanes, m, prays, phits, has_cull, kind, face0,
                    oflags, fnormals, spheres):  # fmt: skip
     """Trace the m camera rays ``prays[lanes[:m]]`` loaded into packet (f, u) as one
@@ -667,6 +667,11 @@ def _render_band(scene, b, width, height, nx_s, ny_s, seed, jitter, max_depth, c
     function were, measured with perf, a third of the render time.  The ray tree is
     inlined here, in a plain function: inlined into the parallel loop body it made
     numba's compile 3x slower for no gain at run time.
+
+    Every helper of the kernels is compiled as a function of its own and inlined by LLVM
+    (``forceinline=True``), not by numba (``inline="always"``, which re-types the
+    helper's IR at every call site): the same machine code at run time
+    (``benchmarks/tree_ab.py``), a third of the compile time (docs/benchmarks.md).
     """
     recording, profiling, has_cull = _variant_flags(variant)
     spp = nx_s * ny_s
@@ -772,7 +777,7 @@ def _render_band(scene, b, width, height, nx_s, ny_s, seed, jitter, max_depth, c
         counts[j0, c] += rowc[c]
 
 
-@njit(cache=True, inline="always", error_model="numpy")
+@njit(cache=True, forceinline=True, error_model="numpy")
 def _env(bg, amb, cam):
     """(7,) the background and ambient radiance (3 + 3) and 1.0 for a parallel camera."""
     env = np.empty(7)
@@ -781,7 +786,7 @@ def _env(bg, amb, cam):
     return env
 
 
-@njit(cache=True, inline="always", error_model="numpy")
+@njit(cache=True, forceinline=True, error_model="numpy")
 def _scratch(n, max_depth):
     """One thread's scratch arrays for a band of ``n`` camera rays: (f, u, valid, args) a
     coherent packet buffer, lanes (16,), stack (max_depth + 3, 9), istack (max_depth + 3,
@@ -856,7 +861,7 @@ def _shade_camera_ray(scene, f, u, prays, phits, k, out, max_depth, env, variant
     out[S_RAYS], out[S_DEPTH] = nr, dpt
 
 
-@njit(cache=True, inline="always", error_model="numpy")
+@njit(cache=True, forceinline=True, error_model="numpy")
 def _differ(grid, a0, b0, a1, b1, threshold):
     """Whether the samples at the four corners (a0|a1, b0|b1) of a square differ by more
     than ``threshold`` in some channel of their radiance clamped to [0, 1] (Whitted 1980:

@@ -16,7 +16,7 @@ from numba import njit
 INV_PI = 1.0 / math.pi
 
 
-@njit(cache=True, inline="always", error_model="numpy")
+@njit(cache=True, forceinline=True, error_model="numpy")
 def phong_lobe(cos_i, nx, ny, nz, lx, ly, lz, wox, woy, woz, shin):
     """The normalised Phong lobe (n + 2) / (2 pi) max(0, R . wo)^n, R = 2 (N.L) N - L.
 
@@ -33,7 +33,7 @@ def phong_lobe(cos_i, nx, ny, nz, lx, ly, lz, wox, woy, woz, shin):
     return 0.0
 
 
-@njit(cache=True, inline="always", error_model="numpy")
+@njit(cache=True, forceinline=True, error_model="numpy")
 def classic_highlight(cos_i, nx, ny, nz, lx, ly, lz, wox, woy, woz, shin):
     """Phong's own highlight ``max(0, R . wo)^n / pi`` (arguments as :func:`phong_lobe`):
     times ``k_s E`` it is the specular term of a ``phong = "classic"`` material, which is
@@ -48,7 +48,7 @@ def classic_highlight(cos_i, nx, ny, nz, lx, ly, lz, wox, woy, woz, shin):
     return 0.0
 
 
-@njit(cache=True, inline="always", error_model="numpy")
+@njit(cache=True, forceinline=True, error_model="numpy")
 def fresnel_dielectric(cos_i, eta):
     """Unpolarised Fresnel reflectance of a smooth dielectric interface.
 
@@ -58,7 +58,7 @@ def fresnel_dielectric(cos_i, eta):
     return fresnel(cos_i, eta, 1.0 / eta)
 
 
-@njit(cache=True, inline="always", error_model="numpy")
+@njit(cache=True, forceinline=True, error_model="numpy")
 def fresnel(cos_i, eta, inv_eta):
     """:func:`fresnel_dielectric` given ``inv_eta = 1 / eta`` too (the ray tree keeps
     both, so that a glass hit costs one division, not five)."""
@@ -74,7 +74,7 @@ def fresnel(cos_i, eta, inv_eta):
     return 0.5 * (ns * ns + np_ * np_) / (den * den), cos_t
 
 
-@njit(cache=True, inline="always", error_model="numpy")
+@njit(cache=True, forceinline=True, error_model="numpy")
 def refract_direction(dx, dy, dz, nx, ny, nz, cos_i, cos_t, eta):
     """Snell refraction of unit direction d at unit normal n (n on the incident side,
     cos_i = -d.n > 0), with eta = n_t / n_i and cos_t from :func:`fresnel_dielectric`:
@@ -82,7 +82,7 @@ def refract_direction(dx, dy, dz, nx, ny, nz, cos_i, cos_t, eta):
     return refract(dx, dy, dz, nx, ny, nz, cos_i, cos_t, 1.0 / eta)
 
 
-@njit(cache=True, inline="always", error_model="numpy")
+@njit(cache=True, forceinline=True, error_model="numpy")
 def refract(dx, dy, dz, nx, ny, nz, cos_i, cos_t, inv_eta):
     """:func:`refract_direction` given ``inv_eta = 1 / eta``."""
     k = cos_i * inv_eta - cos_t

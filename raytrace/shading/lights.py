@@ -33,7 +33,7 @@ from .layout import (
 )
 
 
-@njit(cache=True, inline="always", error_model="numpy")
+@njit(cache=True, forceinline=True, error_model="numpy")
 def light_facing(lights, k, px, py, pz, nx, ny, nz, gx, gy, gz):
     """Light k as seen from p with unit shading normal n and geometric normal g (viewer's
     side): (lights p, lx, ly, lz, dist, E rgb, cos_i) with (lx, ly, lz) the unit direction
@@ -96,7 +96,7 @@ def _visible_unshadowed(shadow, variant, ox, oy, oz, dx, dy, dz, tmax):
     return None
 
 
-@njit(cache=True, inline="always", error_model="numpy")
+@njit(cache=True, forceinline=True, error_model="numpy")
 def direct_light(lights, variant, shadow, px, py, pz, nx, ny, nz, gx, gy, gz, wox, woy, woz, shin,
                  has_spec, classic):  # fmt: skip
     """Direct light at point p with unit shading normal n and geometric normal g (both on
@@ -138,7 +138,7 @@ def direct_light(lights, variant, shadow, px, py, pz, nx, ny, nz, gx, gy, gz, wo
     return dr, dg, db, sr, sg, sb, nsh
 
 
-@njit(cache=True, inline="always", error_model="numpy")
+@njit(cache=True, forceinline=True, error_model="numpy")
 def ray_offset(px, py, pz):
     """The ray-origin offset at p: ``RAY_EPSILON (1 + max |p_i|)`` (see config)."""
     return RAY_EPSILON * (1.0 + max(abs(px), abs(py), abs(pz)))

@@ -20,7 +20,7 @@ from .brdf import INV_PI
 from .layout import M_C0, M_C1, M_TEX_H, M_TEX_OFF, M_TEX_W, M_TS, MF_IMAGE
 
 
-@njit(cache=True, inline="always", error_model="numpy")
+@njit(cache=True, forceinline=True, error_model="numpy")
 def checker(mats, m, u, v):
     """k_d rgb of checkered material row ``m`` at texture coordinates (u, v): Mitsuba's
     ``checkerboard``, colour0 where frac(s u) > 1/2 equals frac(s v) > 1/2."""
@@ -32,7 +32,7 @@ def checker(mats, m, u, v):
     return mats[m, o], mats[m, o + 1], mats[m, o + 2]
 
 
-@njit(cache=True, inline="always", error_model="numpy")
+@njit(cache=True, forceinline=True, error_model="numpy")
 def _wrap(x, n):
     """(i0, i1, f) for a bilinear lookup at texel position ``x`` (texel centres at
     integers) of a repeated axis of ``n`` texels: the two texels (in [0, n)) and the
@@ -53,7 +53,7 @@ def _wrap(x, n):
     return i0, i1, f
 
 
-@njit(cache=True, inline="always", error_model="numpy")
+@njit(cache=True, forceinline=True, error_model="numpy")
 def image(mats, texels, m, u, v):
     """k_d rgb of material row ``m`` with an image texture at texture coordinates (u, v):
     bilinear between texel centres, repeated, at (s u, s v) (s the texture's scale).  uv
@@ -77,7 +77,7 @@ def image(mats, texels, m, u, v):
     )
 
 
-@njit(cache=True, inline="always", error_model="numpy")
+@njit(cache=True, forceinline=True, error_model="numpy")
 def texture_kd(mats, texels, m, mflags, u, v):
     """k_d rgb of textured material row ``m`` (flags ``mflags``, MF_TEXTURE set) at texture
     coordinates (u, v): its image or its checker."""
@@ -86,7 +86,7 @@ def texture_kd(mats, texels, m, mflags, u, v):
     return checker(mats, m, u, v)
 
 
-@njit(cache=True, inline="always", error_model="numpy")
+@njit(cache=True, forceinline=True, error_model="numpy")
 def surface_uv(g, prim, bu, bv, nx, ny, nz, face0, uvmode, uvs, faces, spheres):
     """Texture coordinates of a hit on primitive ``prim`` of object ``g`` at barycentrics
     (bu, bv) (only computed for textured materials).
