@@ -16,6 +16,15 @@ so its ``raytrace`` package is the one imported) and from this tree, ``runs`` ti
 after one warm-up run each (kernels loaded from the cache), and the medians, the best and
 the ratio new / base of the medians printed.  Extra arguments after ``--`` go to
 ``raytrace render`` (``--protocol spd`` for an NFF database).
+
+    python benchmarks/cold_start.py [SCENE] --floor [--runs 10]
+
+The floor under any warm process built on numba, alternating with the warm render: a
+process that imports numpy and numba, calls one trivial cached kernel (numba loads its
+typing and lowering registries at the first call, cache or not) and exits as ours does
+(``os._exit`` after flushing, no interpreter teardown).  Printed: medians and bests of
+both, and render / floor.  What the render adds above the floor is ours to cut; the floor
+is not.
 """
 
 from __future__ import annotations
@@ -67,6 +76,50 @@ def _ab(a, extra):
     print(f"  ratio new / base (medians) = {med['new'] / med['base']:.3f}")
 
 
+FLOOR = """
+import os, sys
+import numpy as np
+import numba
+
+@numba.njit(cache=True)
+def f(a):
+    return a.sum()
+
+f(np.ones(3))
+sys.stdout.flush()
+os._exit(0)
+"""
+
+
+def _floor(a, extra):
+    """Alternate the warm render and the floor process ``a.runs`` times each."""
+    import statistics
+
+    with tempfile.TemporaryDirectory() as tmp:
+        script = os.path.join(tmp, "floor.py")
+        with open(script, "w") as fh:
+            fh.write(FLOOR)
+        out = os.path.join(tmp, "o.exr")
+        render = [sys.executable, "-m", "raytrace", "render", a.scene, "-q", "-o", out, *extra]
+        cmds = {"render": render, "floor": [sys.executable, script]}
+        times = {"render": [], "floor": []}
+
+        def one(which):
+            t = time.perf_counter()
+            subprocess.run(cmds[which], check=True, capture_output=True, cwd=ROOT)
+            return time.perf_counter() - t
+
+        one("render"), one("floor")  # warm-up: both caches filled
+        for i in range(a.runs):
+            for which in ("render", "floor") if i % 2 == 0 else ("floor", "render"):
+                times[which].append(one(which))
+    med = {k: statistics.median(v) for k, v in times.items()}
+    print(f"{a.scene} {' '.join(extra)}: warm whole process against the numba floor, {a.runs} runs")
+    for k in ("render", "floor"):
+        print(f"  {k}: median {med[k]:.3f} s, best {min(times[k]):.3f} s")
+    print(f"  ratio render / floor (medians) = {med['render'] / med['floor']:.2f}")
+
+
 def main():
     argv = sys.argv[1:]
     extra = argv[argv.index("--") + 1 :] if "--" in argv else []
@@ -79,9 +132,12 @@ def main():
     ap.add_argument("--repeat", type=int, default=3)
     ap.add_argument("--ab", metavar="BASE", help="A/B the warm process against BASE")
     ap.add_argument("--runs", type=int, default=10)
+    ap.add_argument("--floor", action="store_true", help="the warm render against the floor")
     a = ap.parse_args(argv)
     if a.ab:
         return _ab(a, extra)
+    if a.floor:
+        return _floor(a, extra)
     cold, warm = [], []
     with tempfile.TemporaryDirectory() as tmp:
         cmd = [

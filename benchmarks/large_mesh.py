@@ -13,8 +13,12 @@ REPEAT:
 * Mitsuba 3 (the variant the reference tools pick): ``mi.load_dict`` of a scene with the
   ``ply`` shape, which reads the file and builds Mitsuba's acceleration structure.
 
-Imports are outside the timed part in both. Figures are for this machine in this run:
-quote the ratios.
+Imports and each system's one-time set-up are outside the timed part in both:
+``mi.set_variant`` for Mitsuba; for us numba's, which the first call of any compiled
+function pays (0.2 - 0.4 s of loading numba's typing and lowering registries; a render
+pays it once, at the first kernel it loads), triggered by compiling a trivial function,
+and trimesh's import (about 0.1 s; the first mesh file read imports it). Figures are
+for this machine in this run: quote the ratios.
 """
 
 from __future__ import annotations
@@ -38,6 +42,8 @@ path = sys.argv[1]
 d = {"camera": {"type": "perspective", "position": [0, 0, 4], "look_at": [0, 0, 0]},
      "materials": {"m": {"diffuse": 0.5}},
      "objects": [{"type": "mesh", "file": path, "material": "m", "shading": "phong"}]}
+import numba, trimesh.exchange.ply  # imported lazily by the first mesh file read
+numba.njit(lambda x: x + 1)(1)  # numba's one-time set-up, as mi.set_variant is Mitsuba's
 t0 = time.perf_counter()
 scene = scene_from_dict(d, path + ".toml")
 t1 = time.perf_counter()

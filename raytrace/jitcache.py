@@ -34,6 +34,7 @@ KERNEL_SOURCES = (
     "config.py",
     "film.py",
     "geometry/__init__.py",
+    "geometry/normals.py",
     "integrators/painter.py",
     "integrators/raster.py",
     "integrators/screen.py",

@@ -84,6 +84,49 @@ def test04_vertex_normals_are_the_normalised_sum_of_face_normals():
     assert np.all(np.isfinite(n))
 
 
+def _numpy_vertex_normals(v, f):
+    """The numpy transcription the kernels of raytrace.geometry.normals replaced: face
+    normals by np.cross, positions merged to 9 decimals by a lexsort, sums by bincount."""
+    big = float(np.max(np.abs(v)))
+    unit = 2.0 ** -np.frexp(big)[1] if big > 0 else 1.0
+    p0, p1, p2 = (v[f[:, k]] * unit for k in range(3))
+    fn = np.cross(p1 - p0, p2 - p0)
+    length_fn = np.linalg.norm(fn, axis=1, keepdims=True)
+    fn = np.divide(fn, length_fn, out=np.zeros_like(fn), where=length_fn > 0)
+    r = np.round(v, 9) + 0.0
+    order = np.lexsort((r[:, 2], r[:, 1], r[:, 0]))
+    rs = r[order]
+    new = np.r_[True, np.any(rs[1:] != rs[:-1], axis=1)]
+    key = np.empty(len(v), np.int64)
+    key[order] = np.cumsum(new) - 1
+    acc = np.zeros((int(new.sum()), 3))
+    for k in range(3):
+        for c in range(3):
+            acc[:, c] += np.bincount(key[f[:, k]], weights=fn[:, c], minlength=len(acc))
+    n = acc[key]
+    length = np.sqrt(np.einsum("ij,ij->i", n, n))
+    return n / np.where(length <= 1e-12, 1.0, length)[:, None], length <= 1e-12, key
+
+
+def test04b_vertex_normals_kernels_equal_numpy_bit_for_bit_and_merge_to_9_decimals():
+    rng = np.random.default_rng(7)
+    base = np.round(rng.normal(size=(400, 3)) * 50.0, 6)  # far from 9-decimal rounding ties
+    # each position three times: exactly, 1e-11 off (merged at 9 decimals), 1e-6 off (not)
+    v = np.concatenate([base, base + 1e-11, base + 1e-6])
+    v[0] = [-0.0, 0.0, 0.0]
+    v[400] = [0.0, -0.0, 0.0]  # -0.0 and 0.0 are one position
+    f = rng.integers(0, len(v), size=(3000, 3))
+    f[:20, 2] = f[:20, 1]  # degenerate faces
+    key, n_keys = geometry.normals.position_keys(v)
+    assert n_keys == 800
+    assert np.array_equal(key[:400], key[400:800]) and len(set(key[800:]) & set(key[:400])) == 0
+    want, bad, want_key = _numpy_vertex_normals(v, f)
+    got = geometry.vertex_normals(v, f)
+    assert np.array_equal(got[~bad], want[~bad])  # the same bits
+    assert np.array_equal(key[:, None] == key[None, :], want_key[:, None] == want_key[None, :])
+    assert np.all(np.isfinite(got)) and np.allclose(np.linalg.norm(got, axis=1), 1.0)
+
+
 def test05_one_sided_back_faces_are_black_twosided_are_shaded():
     flipped = {"type": "rectangle", "material": "m", "transform": [{"rotate_x": 180}]}
     one = render(_scene([flipped]))

@@ -20,8 +20,9 @@ import numpy as np
 
 from .. import transform as tf
 from ..errors import SceneError
-from . import cones, curved, shapes
+from . import cones, curved, normals, shapes
 from .limits import COORD_LIMIT, all_within
+from .normals import face_normals_at_vertices, vertex_normals
 
 KIND_MESH, KIND_SPHERE, KIND_CONE = 0, 1, 2
 _IDENTITY = np.eye(4)
@@ -108,24 +109,6 @@ class SceneGeometry:
         return len(self.faces)
 
 
-def _position_keys(vertices: np.ndarray) -> tuple[np.ndarray, int]:
-    """((n,) int64 key, number of keys): vertices whose positions agree to 9 decimals share
-    a key.  One lexsort of the three columns (``np.unique(axis=0)`` compares rows as
-    bytes and was 4x slower on a 650k-vertex mesh)."""
-    n = len(vertices)
-    if n == 0:
-        return np.zeros(0, np.int64), 0
-    r = np.round(vertices, 9) + 0.0  # + 0.0: -0.0 and 0.0 are one position
-    order = np.lexsort((r[:, 2], r[:, 1], r[:, 0]))
-    rs = r[order]
-    new = np.empty(n, bool)
-    new[0] = True
-    np.any(rs[1:] != rs[:-1], axis=1, out=new[1:])
-    key = np.empty(n, np.int64)
-    key[order] = np.cumsum(new) - 1
-    return key, int(np.count_nonzero(new))
-
-
 def is_closed(faces: np.ndarray) -> bool:
     """Whether the (m, 3) triangles form a closed, consistently oriented 2-manifold: every
     directed edge has exactly one opposite partner (then, seen from outside, a back face is
@@ -137,53 +120,6 @@ def is_closed(faces: np.ndarray) -> bool:
     return all((b, a) in fwd for a, b in fwd)
 
 
-def vertex_normals(vertices: np.ndarray, faces: np.ndarray) -> np.ndarray:
-    """(n, 3) unit vertex normals: normalised sum of adjacent unit face normals.
-
-    Vertices sharing a position share the sum.  A vertex whose sum vanishes (or that
-    no face uses) gets the normal of one of its faces, or +z, never NaN.
-    """
-    # Face normals from positions scaled by a power of two (exact), so that the cross
-    # products cannot overflow however large the file's coordinates are.
-    big = float(np.max(np.abs(vertices))) if len(vertices) else 0.0
-    unit = 2.0 ** -np.frexp(big)[1] if np.isfinite(big) and big > 0 else 1.0
-    p0, p1, p2 = (vertices[faces[:, k]] * unit for k in range(3))
-    fn = np.cross(p1 - p0, p2 - p0)
-    length_fn = np.linalg.norm(fn, axis=1, keepdims=True)
-    fn = np.divide(fn, length_fn, out=np.zeros_like(fn), where=length_fn > 0)
-    key, n_keys = _position_keys(vertices)
-    acc = np.zeros((n_keys, 3))
-    for k in range(3):
-        idx = key[faces[:, k]]
-        for c in range(3):
-            acc[:, c] += np.bincount(idx, weights=fn[:, c], minlength=n_keys)
-    n = acc[key]
-    length = np.sqrt(np.einsum("ij,ij->i", n, n))
-    bad = length <= 1e-12
-    n /= np.where(bad, 1.0, length)[:, None]
-    if bad.any():  # rare: the normal of one of its (non-degenerate) faces, or +z
-        fallback = np.tile([0.0, 0.0, 1.0], (len(vertices), 1))
-        good = length_fn[:, 0] > 0
-        for k in range(3):
-            fallback[faces[good, k]] = fn[good]
-        n[bad] = fallback[bad]
-    return n
-
-
-def _face_normals_at_vertices(vertices: np.ndarray, faces: np.ndarray) -> np.ndarray:
-    """(n, 3) normals giving each vertex the unit normal of one face that uses it (+z for
-    unused vertices or degenerate faces): O(n), for flat-shaded meshes whose vertex normals
-    are never interpolated."""
-    p0, p1, p2 = (vertices[faces[:, k]] for k in range(3))
-    fn = np.cross(p1 - p0, p2 - p0)
-    length = np.linalg.norm(fn, axis=1, keepdims=True)
-    fn = np.divide(fn, length, out=np.tile([0.0, 0.0, 1.0], (len(fn), 1)), where=length > 0)
-    out = np.tile([0.0, 0.0, 1.0], (len(vertices), 1))
-    for k in range(3):
-        out[faces[:, k]] = fn
-    return out
-
-
 def object_mesh(obj, scene_file: str = "scene", cache: dict | None = None) -> MeshData:
     """Tessellate/load one non-sphere object and carry it to world space.  ``cache`` (one
     build's dict) holds the mesh files already read, so that each is read once."""
@@ -193,7 +129,7 @@ def object_mesh(obj, scene_file: str = "scene", cache: dict | None = None) -> Me
         v, f, uv = obj.params["vertices"], obj.params["indices"], None
         n = obj.params.get("normals")
         if n is None and obj.shading == "flat":
-            n = _face_normals_at_vertices(v, f)  # not used by flat shading; cheap
+            n = face_normals_at_vertices(v, f)  # not used by flat shading; cheap
     elif obj.type == "cones":
         p = obj.params
         v, f, n = cones.cone_mesh(
@@ -236,7 +172,7 @@ def _mesh_file_part(obj, scene_file: str, cache):
     if n is not None and np.all(np.isfinite(n)):
         return v, f, uv, n
     if obj.shading == "flat":
-        return v, f, uv, _face_normals_at_vertices(v, f)  # not used by flat shading; cheap
+        return v, f, uv, face_normals_at_vertices(v, f)  # not used by flat shading; cheap
     if mf.smooth is None:
         mf.smooth = vertex_normals(mf.vertices, mf.faces)
     smooth = mf.smooth[v0:v1]
@@ -396,16 +332,10 @@ def build(scene) -> SceneGeometry:
         fs.append(mesh.faces + nv)
         nv += len(mesh.vertices)
         nf += len(mesh.faces)
-    cat = lambda a, w, dt: np.concatenate(a).astype(dt) if a else np.zeros((0, w), dt)  # noqa: E731
+    cat = lambda a, w, dt: np.concatenate(a, dtype=dt) if a else np.zeros((0, w), dt)  # noqa: E731
     verts = cat(vs, 3, np.float64)
     faces = cat(fs, 3, np.int64)
-    if len(faces):
-        p0, p1, p2 = (verts[faces[:, k]] for k in range(3))
-        fn = np.cross(p1 - p0, p2 - p0)
-        length = np.linalg.norm(fn, axis=1, keepdims=True)
-        fn = np.divide(fn, length, out=np.tile([0.0, 0.0, 1.0], (len(fn), 1)), where=length > 0)
-    else:
-        fn = np.zeros((0, 3))
+    fn, _ = normals.face_normals(verts, faces, degenerate=(0.0, 0.0, 1.0))
     return SceneGeometry(
         kind=kind,
         face0=face0,

@@ -228,6 +228,8 @@ def _read(path: Path, data: bytes) -> MeshFile:
             parts = _obj_parts(trimesh, data)
         elif suffix in (".glb", ".gltf"):
             parts = _gltf_parts(trimesh, path, data)
+        elif suffix == ".ply" and (arrays := _ply_arrays(data)) is not None:
+            parts = [("", arrays)]
         else:
             loaded = trimesh.load(str(path), process=False)  # force="mesh" drops normals
             if isinstance(loaded, trimesh.Scene):
@@ -277,13 +279,44 @@ def _read(path: Path, data: bytes) -> MeshFile:
     )
 
 
+def _ply_arrays(data: bytes):
+    """``(vertices, faces, uv or None, normals or None)`` of a PLY file of triangles, as
+    trimesh's PLY reader (``trimesh.exchange.ply.load_ply``) gives them; None for other
+    files (no faces, or polygons: :func:`_read` then goes through ``trimesh.load``, which
+    triangulates).  The ``Trimesh`` that ``trimesh.load`` builds around the same arrays
+    converts and hashes them, a quarter of a 1.3 M-triangle file's load for nothing used
+    here (``benchmarks/large_mesh.py``)."""
+    from trimesh.exchange.ply import load_ply
+
+    kw = load_ply(io.BytesIO(data))
+    v, f = kw.get("vertices"), kw.get("faces")
+    if v is None or f is None or np.ndim(f) != 2 or np.shape(f)[1] != 3 or np.ndim(v) != 2:
+        return None
+    uv = getattr(kw.get("visual"), "uv", None)
+    return v, f, uv, kw.get("vertex_normals")
+
+
 def _checked_part(trimesh, mesh, ply_data):
-    """``(vertices, faces, uvs or None, unit normals or None)`` of one trimesh part, as the
-    file gives them (checked, not merged); None for a part without triangles."""
+    """``(vertices, faces, uvs or None, unit normals or None)`` of one trimesh part (or
+    the same four arrays from :func:`_ply_arrays`), as the file gives them (checked, not
+    merged); None for a part without triangles."""
+    if isinstance(mesh, tuple):
+        v, f, uv, n = mesh
+        return _checked_arrays(v, f, uv, n, ply_data)
     if not isinstance(mesh, trimesh.Trimesh):
         return None  # points or lines
-    v = np.asarray(mesh.vertices, dtype=float)
-    f = np.asarray(mesh.faces, dtype=np.int64).reshape(-1, 3)
+    uv = getattr(mesh.visual, "uv", None)
+    # the file's own normals (trimesh computes them otherwise)
+    n = mesh.vertex_normals if "vertex_normals" in mesh._cache else None
+    return _checked_arrays(mesh.vertices, mesh.faces, uv, n, ply_data)
+
+
+def _checked_arrays(v, f, uv, n, ply_data):
+    """See :func:`_checked_part`: ``v`` (n, 3), ``f`` (m, 3), ``uv`` (n, 2) or None and
+    ``n`` (n, 3) or None as read; ``ply_data`` the PLY file's bytes (its header's counts
+    are checked against what was read) or None."""
+    v = np.asarray(v, dtype=float)
+    f = np.asarray(f, dtype=np.int64).reshape(-1, 3)
     if ply_data is not None:
         _check_ply_counts(ply_data, len(v), len(f))
     if len(f) == 0:
@@ -299,11 +332,9 @@ def _checked_part(trimesh, mesh, ply_data):
     # No trimesh process(): its vertex merge was a quarter of the load of a 1.3M-triangle
     # PLY, and nothing needs it (vertex normals merge positions themselves, Embree and the
     # raster engine take duplicate vertices and degenerate faces as they are).
-    uv = getattr(mesh.visual, "uv", None)
     uv = np.asarray(uv, dtype=float) if uv is not None and len(uv) == len(v) else None
-    n = None
-    if "vertex_normals" in mesh._cache:  # the file's own (trimesh computes them otherwise)
-        n = np.array(mesh.vertex_normals, dtype=float)
+    if n is not None:
+        n = np.array(n, dtype=float)
         if n.shape != v.shape:
             n = None
         else:
