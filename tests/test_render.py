@@ -127,6 +127,30 @@ def test04b_vertex_normals_kernels_equal_numpy_bit_for_bit_and_merge_to_9_decima
     assert np.all(np.isfinite(got)) and np.allclose(np.linalg.norm(got, axis=1), 1.0)
 
 
+def test04c_is_closed_agrees_with_the_edge_definition():
+    def by_edges(f):  # the definition, directly
+        e = [(int(a), int(b)) for t in f for a, b in ((t[0], t[1]), (t[1], t[2]), (t[2], t[0]))]
+        return len(set(e)) == len(e) and all((b, a) in set(e) for a, b in e)
+
+    import trimesh
+
+    ico = trimesh.creation.icosphere(2)
+    v, box = ico.vertices, np.asarray(ico.faces)  # closed, shared vertices
+    cases = {
+        "split box": shapes.box()[1],  # a vertex per face corner: not closed by index
+        "box": box,
+        "open": box[1:],
+        "one face flipped": np.vstack([box[:1, ::-1], box[1:]]),
+        "a face twice": np.vstack([box, box[:1]]),
+        "two boxes": np.vstack([box, box + len(v)]),
+        "rectangle": shapes.rectangle()[1],
+    }
+    got = {k: geometry.is_closed(f) for k, f in cases.items()}
+    assert got == {k: by_edges(f) for k, f in cases.items()}
+    assert got["box"] and got["two boxes"] and not got["open"] and not got["one face flipped"]
+    assert not got["split box"] and not got["a face twice"]
+
+
 def test05_one_sided_back_faces_are_black_twosided_are_shaded():
     flipped = {"type": "rectangle", "material": "m", "transform": [{"rotate_x": 180}]}
     one = render(_scene([flipped]))

@@ -112,12 +112,21 @@ class SceneGeometry:
 def is_closed(faces: np.ndarray) -> bool:
     """Whether the (m, 3) triangles form a closed, consistently oriented 2-manifold: every
     directed edge has exactly one opposite partner (then, seen from outside, a back face is
-    never the first hit)."""
-    e = np.concatenate([faces[:, [0, 1]], faces[:, [1, 2]], faces[:, [2, 0]]])
-    fwd = {tuple(x) for x in e.tolist()}
-    if len(fwd) != len(e):
+    never the first hit).  Directed edges as int64 codes ``a n + b``, sorted once: no
+    duplicate, and each one's reverse found by binary search (a Python set of edge tuples
+    took 3.8 s on 327k triangles)."""
+    f = np.asarray(faces, np.int64).reshape(-1, 3)
+    if len(f) == 0:
+        return True
+    src = np.concatenate([f[:, 0], f[:, 1], f[:, 2]])
+    dst = np.concatenate([f[:, 1], f[:, 2], f[:, 0]])
+    n = int(f.max()) + 1
+    code = np.sort(src * n + dst)
+    if np.any(code[1:] == code[:-1]):
         return False
-    return all((b, a) in fwd for a, b in fwd)
+    rev = dst * n + src
+    at = np.minimum(np.searchsorted(code, rev), len(code) - 1)
+    return bool(np.all(code[at] == rev))
 
 
 def object_mesh(obj, scene_file: str = "scene", cache: dict | None = None) -> MeshData:

@@ -104,14 +104,51 @@ def _position_keys(bits, key):
     return n_keys
 
 
+@njit(cache=True, error_model="numpy")
+def _normals(vertices, faces, unit, normals, lengths, bits, key, sums):
+    """The kernels' one entry point, so that a process loads one cached kernel, not three
+    (each load costs 5 - 15 ms): the face normals into normals (m, 3) and lengths (m,)
+    (:func:`_face_normals`); then, where bits (n, 3) has rows (vertex normals wanted), the
+    position keys into key (n,) (:func:`_position_keys`) and the face normals summed per
+    key into the first rows of sums (n, 3) (:func:`_sum_at_keys`).  Returns the number of
+    keys (0 without bits)."""
+    _face_normals(vertices, faces, unit, normals, lengths)
+    if bits.shape[0] == 0:
+        return 0
+    n_keys = _position_keys(bits, key)
+    _sum_at_keys(faces, key, normals, n_keys, sums[:n_keys])
+    return n_keys
+
+
+def _position_bits(vertices: np.ndarray) -> np.ndarray:
+    """(n, 3) uint64: the float64 bits of the positions rounded to 9 decimals, -0.0 made
+    0.0, so that equal rows are positions that agree to 9 decimals."""
+    r = np.ascontiguousarray(np.round(np.asarray(vertices, np.float64), 9) + 0.0)
+    return r.reshape(-1, 3).view(np.uint64)
+
+
 def position_keys(vertices: np.ndarray) -> tuple[np.ndarray, int]:
     """((n,) int64 key, number of keys) of vertices (n, 3) float64: vertices whose
     positions agree to 9 decimals share a key (numbered in order of first appearance).
     The vertices must be finite."""
-    r = np.ascontiguousarray(np.round(np.asarray(vertices, np.float64), 9) + 0.0)  # -0.0 = 0.0
-    key = np.empty(len(r), np.int64)
-    n_keys = _position_keys(r.reshape(-1, 3).view(np.uint64), key)
+    key = np.empty(len(vertices), np.int64)
+    n_keys = _position_keys(_position_bits(vertices), key)
     return key, int(n_keys)
+
+
+def _run(vertices, faces, unit, degenerate, merge):
+    """(face normals (m, 3), lengths (m,), key (n,) or empty, sums (n_keys, 3) or empty)
+    through :func:`_normals`."""
+    v = np.ascontiguousarray(vertices, np.float64).reshape(-1, 3)
+    f = np.ascontiguousarray(faces, np.int64).reshape(-1, 3)
+    normals = np.empty((len(f), 3))
+    normals[:] = degenerate
+    lengths = np.empty(len(f))
+    bits = _position_bits(v) if merge else np.empty((0, 3), np.uint64)
+    key = np.empty(len(bits), np.int64)
+    sums = np.zeros((len(bits), 3))
+    n_keys = _normals(v, f, float(unit), normals, lengths, bits, key, sums)
+    return normals, lengths, key, sums[:n_keys]
 
 
 def vertex_normals(vertices: np.ndarray, faces: np.ndarray) -> np.ndarray:
@@ -125,9 +162,8 @@ def vertex_normals(vertices: np.ndarray, faces: np.ndarray) -> np.ndarray:
     # products cannot overflow however large the file's coordinates are.
     big = float(np.max(np.abs(vertices))) if len(vertices) else 0.0
     unit = 2.0 ** -np.frexp(big)[1] if np.isfinite(big) and big > 0 else 1.0
-    fn, length_fn = face_normals(vertices, faces, unit)
-    key, n_keys = position_keys(vertices)
-    n = sum_at_keys(faces, key, fn, n_keys)[key]
+    fn, length_fn, key, sums = _run(vertices, faces, unit, (0.0, 0.0, 0.0), True)
+    n = sums[key]
     length = np.sqrt(np.einsum("ij,ij->i", n, n))
     bad = length <= 1e-12
     n /= np.where(bad, 1.0, length)[:, None]
@@ -158,24 +194,5 @@ def face_normals(
     faces (m, 3) (int) over vertices (n, 3) (float), the positions scaled by ``unit``
     first; a degenerate face's normal is ``degenerate``.  The faces must index vertices
     (the caller checked them)."""
-    v = np.ascontiguousarray(vertices, np.float64)
-    f = np.ascontiguousarray(faces, np.int64).reshape(-1, 3)
-    normals = np.empty((len(f), 3))
-    normals[:] = degenerate
-    lengths = np.empty(len(f))
-    _face_normals(v, f, float(unit), normals, lengths)
-    return normals, lengths
-
-
-def sum_at_keys(faces: np.ndarray, key: np.ndarray, normals: np.ndarray, n_keys: int) -> np.ndarray:
-    """(n_keys, 3): for each key, the sum of the normals (m, 3) of the faces (m, 3) that
-    have a vertex v with ``key[v]`` equal to it (once per such corner)."""
-    out = np.zeros((n_keys, 3))
-    _sum_at_keys(
-        np.ascontiguousarray(faces, np.int64),
-        np.ascontiguousarray(key, np.int64),
-        np.ascontiguousarray(normals, np.float64),
-        int(n_keys),
-        out,
-    )
-    return out
+    fn, lengths, _, _ = _run(vertices, faces, unit, degenerate, False)
+    return fn, lengths
