@@ -19,9 +19,11 @@ Each renderer runs as a whole process with its own file:
   the SPD protocol (512x512 pixels from 513x513 corner rays averaged, tree depth 5, no
   adaptive cutoff, two-sided teapot patches).  Whole-process wall time, and from ``J`` the
   ``input`` (NFF read + scene model), ``setup`` (geometry + Embree BVH) and ``trace``
-  seconds and the ray counts.  One untimed run comes first to warm numba's kernel cache,
-  so the timed runs load compiled kernels as a user's second run does.  numba runs one
-  thread per core.
+  seconds and the ray counts (numba's one-time set-up and the kernels' cache load, ``J``'s
+  ``numba``, are start-up like the imports: in the whole process, not in ``setup``, as
+  POV-Ray's start-up is not in its parse time).  One untimed run comes first to warm
+  numba's kernel cache, so the timed runs load compiled kernels as a user's second run
+  does.  numba runs one thread per core.
 * **POV-Ray 3.7** (``shutil.which("povray")``; skipped with a message when absent):
   ``povray +INAME.pov +Oout.png +W512 +H512 -D +MV3.7 -A +FN +HIheader.inc``: 512x512, one
   ray per pixel centre, no anti-aliasing.  Its default thread count is one per core, like

@@ -106,3 +106,34 @@ def configure() -> Path | None:
     if "numba" in sys.modules:
         sys.modules["numba"].config.CACHE_DIR = str(folder)
     return folder
+
+
+def _ready(x):
+    return x + 1
+
+
+_READY: list = []
+
+
+def numba_setup() -> float:
+    """Do numba's one-time set-up now; returns the seconds it took (0.0 once done).
+
+    The first call of any compiled function in a process loads numba's typing and
+    lowering registries (0.2 - 0.25 s on the build machine), whether the function comes
+    from the cache or not.  :class:`raytrace.renderer.Prepared` calls this first, so that
+    this start-up cost, like an import, is reported as a stage of its own (``numba`` in
+    the render's timings) instead of inside whichever stage calls a kernel first (the
+    mesh normals of ``geometry``, before the render's own kernel loads).  What it calls is
+    a trivial cached function (a few ms to load; numba keys it by this file).
+    """
+    if _READY:
+        return 0.0
+    import time
+
+    import numba
+
+    t = time.perf_counter()
+    fn = numba.njit(cache=True)(_ready)
+    fn(1)
+    _READY.append(fn)
+    return time.perf_counter() - t

@@ -14,7 +14,7 @@ import numba
 import numpy as np
 
 from . import camera as cam_mod
-from . import config
+from . import config, jitcache
 from . import geometry as geo_mod
 from .errors import UserError
 from .film import N_CHANNELS, RenderResult, check_memory, film_aovs, film_bytes
@@ -55,6 +55,7 @@ class Prepared:
     measure what watertight traversal costs; renders always use it)."""
 
     def __init__(self, scene: Scene, robust: bool = True):
+        t_numba = jitcache.numba_setup()  # reported apart: process start-up, not geometry
         t0 = time.perf_counter()
         self.scene = scene
         self.geometry = geo_mod.build(scene)
@@ -83,7 +84,7 @@ class Prepared:
         self.has_cull = bool(any(o.cull_backfaces for o in scene.objects))
         self.has_gouraud = bool(any(o.shading == "gouraud" for o in scene.objects))
         self.lights = pack_lights(scene.lights)
-        self.timings = {"geometry": t1 - t0, "accel": t2 - t1}
+        self.timings = {"numba": t_numba, "geometry": t1 - t0, "accel": t2 - t1}
 
     def serves(self, scene: Scene) -> bool:
         """Whether this preparation renders ``scene``: the same objects where they are (an

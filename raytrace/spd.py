@@ -146,6 +146,8 @@ def stats(result: RenderResult, scene_path, protocol: str | None) -> dict:
             "input": t.get("input"),
             "setup": t.get("setup", t.get("geometry", 0.0) + t.get("accel", 0.0)),
             "trace": t.get("trace"),
+            # numba's one-time set-up and the kernels' cache load: start-up, like imports
+            "numba": t.get("numba", 0.0) + t.get("compile", 0.0),
             "total": result.seconds,
         },
         "threads": numba.get_num_threads(),

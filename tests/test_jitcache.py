@@ -99,3 +99,18 @@ def test_the_key_covers_every_kernel_module_and_what_its_kernels_use():
     # and the check can fail: with a module the kernels inline left out, it does
     lights = (jitcache.PACKAGE / "shading" / "lights.py").resolve()
     assert not need <= covered - {lights}
+
+
+def test_numba_set_up_is_timed_once_apart_from_the_geometry():
+    code = (
+        "from raytrace.renderer import Prepared\n"
+        "from raytrace.scene import load_scene\n"
+        "s = load_scene('scenes/whitted.toml')\n"
+        "a, b = Prepared(s).timings, Prepared(s).timings\n"
+        "print(a['numba'] > 0.0, b['numba'] == 0.0, a['numba'] > b['geometry'])\n"
+    )
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                         cwd=ROOT, check=True).stdout.split()  # fmt: skip
+    # numba's registries load at the first compiled call (0.2 s), the second build has
+    # none of it, and whitted's geometry (a few ms) does not carry it
+    assert out == ["True", "True", "True"]

@@ -130,7 +130,7 @@ def test_cli_protocol_stats(tmp_path, capsys):
     assert rc == 0 and out.exists()
     doc = json.loads(stats.read_text())
     assert doc["protocol"] == "spd" and doc["refract_rays"] == CORNERS
-    assert set(doc["seconds"]) == {"input", "setup", "trace", "total"}
+    assert set(doc["seconds"]) == {"input", "setup", "trace", "numba", "total"}
     assert all(v is not None and v >= 0 for v in doc["seconds"].values())
 
 

@@ -142,7 +142,10 @@ def profile_scene(
     h1, m1 = _cache_counts(kernel)
     for k_out, k_in in (("geometry", "geometry"), ("accel", "accel"), ("render", "trace")):
         stages[k_out] = float(plain.timings[k_in])
-    stages["compile"] = float(res.timings["compile"] + plain.timings["compile"])
+    # numba's one-time set-up (Prepared, before the geometry) belongs with the kernel loads
+    stages["compile"] = float(
+        res.timings["numba"] + res.timings["compile"] + plain.timings["compile"]
+    )
     rss["render"] = peak_rss()
     py_peak = 0
     if memory:
