@@ -43,7 +43,12 @@ Each renderer runs as a whole process with its own file:
   Preprocessing is reading, converting and ``mi.load_dict``, which builds Mitsuba's BVH.
   Ray tracing is a second ``mi.render`` in the same process (JIT done, synchronised by
   reading the image).  The whole process counts everything up to the EXR written after
-  the first render, which includes the JIT compile; the second render is subtracted.
+  the first render, which includes the JIT compile; the second render is subtracted, and
+  so is our part of the process, the stand-in for the XML parse Mitsuba would do itself
+  (importing our modules, numba's set-up, reading the NFF and converting it): Mitsuba's
+  whole process is Python, ``import mitsuba``, ``set_variant``, ``load_dict``, the first
+  render and the EXR (this favours Mitsuba; before 2026-12-21 our part was counted in it,
+  about 0.2 - 0.7 s).
   An untimed process comes first so that Dr.Jit's kernel cache is warm, as for ours.
   When a database does not load within ``--mitsuba-timeout`` seconds, or the converter
   refuses it, the reason is printed and the run goes on.
@@ -122,12 +127,14 @@ w, h, spp, maxd = int(w), int(h), int(spp), int(maxd)
 import numpy as np
 import mitsuba as mi
 mi.set_variant(variant)
-from raytrace import geometry
+t_mi = time.perf_counter()
+from raytrace import geometry, jitcache
 from raytrace.film import write_image
 from raytrace.scene import load_scene
 from raytrace.validation.reference import at_resolution
 from raytrace.scene.settings import with_settings
 from raytrace.validation.reference.convert import to_mitsuba_dict
+jitcache.numba_setup()  # our converter's start-up, not Mitsuba's
 t1 = time.perf_counter()
 try:
     sc = load_scene(nff, twosided_patches=True)  # SPD rule 2, as --protocol spd
@@ -144,7 +151,8 @@ write_image(out, img, ["R", "G", "B"])
 t5 = time.perf_counter()
 img2 = np.array(mi.render(ms, spp=spp, seed=1))
 t6 = time.perf_counter()
-print("RESULT " + json.dumps({"imports": t1 - t0, "convert": t2 - t1, "load_dict": t3 - t2,
+print("RESULT " + json.dumps({"imports": t1 - t0, "ours_imports": t1 - t_mi,
+    "convert": t2 - t1, "load_dict": t3 - t2,
     "first_render": t4 - t3, "write": t5 - t4, "render": t6 - t5,
     "after_write": time.perf_counter() - t5}), flush=True)
 """
@@ -326,7 +334,9 @@ def run_mitsuba(nff: Path, tmp: Path, variant: str, timeout: float) -> dict:
     d = json.loads(line[0][7:])
     d["prep"] = d["convert"] + d["load_dict"]
     d["trace"] = d["render"]
-    d["whole"] = wall - d["after_write"]  # after_write: the second render and the rest
+    # after_write: the second render and the rest; our reader and converter (imports,
+    # numba's set-up, convert) stand in for the XML parse Mitsuba would do: not counted
+    d["whole"] = wall - d["after_write"] - d["ours_imports"] - d["convert"]
     return d
 
 
