@@ -47,8 +47,8 @@ Each renderer runs as a whole process with its own file:
   so is our part of the process, the stand-in for the XML parse Mitsuba would do itself
   (importing our modules, numba's set-up, reading the NFF and converting it): Mitsuba's
   whole process is Python, ``import mitsuba``, ``set_variant``, ``load_dict``, the first
-  render and the EXR (this favours Mitsuba; before 2026-12-21 our part was counted in it,
-  about 0.2 - 0.7 s).
+  render and the EXR (this favours Mitsuba; before 2026-12-21 our part, 0.6 - 1.0 s, was
+  counted in it).
   An untimed process comes first so that Dr.Jit's kernel cache is warm, as for ours.
   When a database does not load within ``--mitsuba-timeout`` seconds, or the converter
   refuses it, the reason is printed and the run goes on.
