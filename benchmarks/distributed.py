@@ -75,22 +75,25 @@ def _peak_rss_mib():
 def frames(a):
     import numba
 
-    sc = with_settings(load_scene(ROOT / "scenes/animation.toml"), width=a.width,
-                       height=a.height, spp=a.spp)  # fmt: skip
+    # the animated scene: with_settings would take it at frame 0, and every "frame" would
+    # be frame 0 again; the sizes go with each render instead, as --frames does
+    sc = load_scene(ROOT / "scenes/animation.toml")
+    size = {"width": a.width, "height": a.height, "spp": a.spp}
     n = min(a.frames, sc.animation.frames)
     numba.set_num_threads(min(2, numba.config.NUMBA_NUM_THREADS))
-    render(scene_at(sc, 0))  # warm-up
+    first = render(scene_at(sc, 0), **size)  # warm-up
     t0 = time.perf_counter()
     prep = None
     for f in range(n):
-        s = scene_at(sc, f)
+        s = with_settings(scene_at(sc, f), **size)
         prep = prep if prep is not None and prep.serves(s) else Prepared(s)
-        render(s, prepared=prep)
+        last = render(s, prepared=prep)
     base = time.perf_counter() - t0
+    assert n < 2 or not np.array_equal(first.film, last.film), "the frames do not move"
     print(f"{n} frames of animation.toml at {a.width}x{a.height}, {a.spp} spp")
     print(f"  one process, 2 threads:          {base:7.2f} s")
     payload = D.make_payload(sc)
-    opts = {"threads": 1}
+    opts = {"threads": 1, **size}
     walls = {}
     for workers in (1, 2):
         c, client = _cluster(workers)
