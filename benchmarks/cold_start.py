@@ -47,13 +47,28 @@ def _run(cmd, cache):
     return time.perf_counter() - t
 
 
-def _ab(a, extra):
-    """Alternate BASE and this tree, warm, ``a.runs`` times each."""
+def _alternate(runs, one, names):
+    """Time ``one(name)`` for the two ``names``: once each untimed (warm-up: kernels in
+    each cache), then ``runs`` rounds, alternating which goes first; prints and returns
+    the medians {name: seconds}."""
     import statistics
 
+    for n in names:
+        one(n)
+    times = {n: [] for n in names}
+    for i in range(runs):
+        for n in names if i % 2 == 0 else names[::-1]:
+            times[n].append(one(n))
+    med = {k: statistics.median(v) for k, v in times.items()}
+    for k in names:
+        print(f"  {k}: median {med[k]:.3f} s, best {min(times[k]):.3f} s")
+    return med
+
+
+def _ab(a, extra):
+    """Alternate BASE and this tree, warm, ``a.runs`` times each."""
     base = Path(a.ab).resolve()
     scene = str((ROOT / a.scene).resolve())
-    times = {"base": [], "new": []}
     with tempfile.TemporaryDirectory() as tmp:
         out = os.path.join(tmp, "o.exr")
         cmd = [sys.executable, "-m", "raytrace", "render", scene, "-q", "-o", out, *extra]
@@ -65,14 +80,8 @@ def _ab(a, extra):
             )
             return time.perf_counter() - t
 
-        one("base"), one("new")  # warm-up: kernels compiled into each tree's cache
-        for i in range(a.runs):
-            for which in ("base", "new") if i % 2 == 0 else ("new", "base"):
-                times[which].append(one(which))
-    med = {k: statistics.median(v) for k, v in times.items()}
-    print(f"{a.scene} {' '.join(extra)}: warm whole process, {a.runs} runs each, alternating")
-    for k in ("base", "new"):
-        print(f"  {k}: median {med[k]:.3f} s, best {min(times[k]):.3f} s")
+        print(f"{a.scene} {' '.join(extra)}: warm whole process, {a.runs} runs each, alternating")
+        med = _alternate(a.runs, one, ("base", "new"))
     print(f"  ratio new / base (medians) = {med['new'] / med['base']:.3f}")
 
 
@@ -93,8 +102,6 @@ os._exit(0)
 
 def _floor(a, extra):
     """Alternate the warm render and the floor process ``a.runs`` times each."""
-    import statistics
-
     with tempfile.TemporaryDirectory() as tmp:
         script = os.path.join(tmp, "floor.py")
         with open(script, "w") as fh:
@@ -102,21 +109,14 @@ def _floor(a, extra):
         out = os.path.join(tmp, "o.exr")
         render = [sys.executable, "-m", "raytrace", "render", a.scene, "-q", "-o", out, *extra]
         cmds = {"render": render, "floor": [sys.executable, script]}
-        times = {"render": [], "floor": []}
 
         def one(which):
             t = time.perf_counter()
             subprocess.run(cmds[which], check=True, capture_output=True, cwd=ROOT)
             return time.perf_counter() - t
 
-        one("render"), one("floor")  # warm-up: both caches filled
-        for i in range(a.runs):
-            for which in ("render", "floor") if i % 2 == 0 else ("floor", "render"):
-                times[which].append(one(which))
-    med = {k: statistics.median(v) for k, v in times.items()}
-    print(f"{a.scene} {' '.join(extra)}: warm whole process against the numba floor, {a.runs} runs")
-    for k in ("render", "floor"):
-        print(f"  {k}: median {med[k]:.3f} s, best {min(times[k]):.3f} s")
+        print(f"{a.scene} {' '.join(extra)}: warm whole process against the numba floor")
+        med = _alternate(a.runs, one, ("render", "floor"))
     print(f"  ratio render / floor (medians) = {med['render'] / med['floor']:.2f}")
 
 
