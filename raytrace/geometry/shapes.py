@@ -290,7 +290,8 @@ def _ply_arrays(data: bytes):
 
     kw = load_ply(io.BytesIO(data))
     v, f = kw.get("vertices"), kw.get("faces")
-    if v is None or f is None or np.ndim(f) != 2 or np.shape(f)[1] != 3 or np.ndim(v) != 2:
+    arrays = isinstance(v, np.ndarray) and isinstance(f, np.ndarray)  # ragged faces: lists
+    if not arrays or f.ndim != 2 or f.shape[1] != 3 or v.ndim != 2:
         return None
     uv = getattr(kw.get("visual"), "uv", None)
     return v, f, uv, kw.get("vertex_normals")
