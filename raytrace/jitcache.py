@@ -109,7 +109,7 @@ def configure() -> Path | None:
 
 
 def _ready(x):
-    return x + 1
+    return x[0] + 1.0
 
 
 _READY: list = []
@@ -124,16 +124,18 @@ def numba_setup() -> float:
     this start-up cost, like an import, is reported as a stage of its own (``numba`` in
     the render's timings) instead of inside whichever stage calls a kernel first (the
     mesh normals of ``geometry``, before the render's own kernel loads).  What it calls is
-    a trivial cached function (a few ms to load; numba keys it by this file).
+    a trivial cached function of an array (a few ms to load; numba keys it by this file):
+    numba's first look at an array's type imports a numpy submodule (25 ms), also once.
     """
     if _READY:
         return 0.0
     import time
 
     import numba
+    import numpy as np
 
     t = time.perf_counter()
     fn = numba.njit(cache=True)(_ready)
-    fn(1)
+    fn(np.zeros(1))
     _READY.append(fn)
     return time.perf_counter() - t
