@@ -671,6 +671,25 @@ def test06_formats_read_through_trimesh_with_their_normals(tmp_path):
     assert CONVERT_SUFFIXES == shapes.MESH_SUFFIXES
 
 
+def test06a_ply_polygons_and_texture_coordinates(tmp_path):
+    head = (
+        "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\n"
+        "property float z\nproperty float s\nproperty float t\nelement face {n}\n"
+        "property list uchar int vertex_indices\nend_header\n"
+        "0 0 0 0 0\n1 0 0 1 0\n1 1 0 1 1\n0 1 0 0 1\n"
+    )
+    cases = {"quad": ("4 0 1 2 3\n", 2), "mixed": ("3 0 1 2\n4 0 1 2 3\n", 3),
+             "triangles": ("3 0 1 2\n3 0 2 3\n", 2)}  # fmt: skip
+    for name, (faces, n_tri) in cases.items():
+        p = tmp_path / f"{name}.ply"
+        p.write_text(head.format(n=faces.count("\n")) + faces)
+        mf = shapes.read_mesh_file(p)  # polygons: through trimesh.load, which triangulates
+        assert len(mf.faces) == n_tri, name
+        assert mf.faces.min() >= 0 and mf.faces.max() < len(mf.vertices), name
+        assert mf.uvs is not None and np.allclose(mf.uvs, mf.vertices[:, :2]), name
+        assert mf.normals is None, name
+
+
 def test06b_the_files_normals_are_used_for_smooth_shading(tmp_path):
     p = _meshes(tmp_path)["s.ply"]
     scene = scene_from_dict(
