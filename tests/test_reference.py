@@ -403,28 +403,36 @@ BULK_TINY = {
 }
 
 
-def test_live_mitsuba_bulk_classic_no_falloff_matches_ours():
-    """Sphere sets (one inside-visible), triangles, cones (one inside-visible), the classic
-    Phong highlight and a light without falloff: Mitsuba (scalar_rgb) renders what we do;
-    the normalised lobe or a falloff light in our render would not match."""
+def _matches_mitsuba_with_controls(d, name, controls):
+    """Our render of scene dict ``d`` (64 spp) matches Mitsuba's (scalar_rgb, our integrator,
+    16 spp x 4 batches): relative MSE < 0.02 and the means within 2 %; and each of
+    ``controls`` (label -> a changed copy of ``d``), rendered by us, misses Mitsuba's image
+    by more than 3x that error."""
     from raytrace.renderer import render
     from raytrace.validation.reference import render_reference
 
-    sc = scene_from_dict(copy.deepcopy(BULK_TINY), ROOT / "bulk.toml")
+    sc = scene_from_dict(d, ROOT / name)
     ref = render_reference(sc, spp=16, variant="scalar_rgb", batches=4)
     ours = render(sc, spp=64).image
     m = compare_images(ours, ref.mean)
     assert m["rel_mse"] < 0.02, m["rel_mse"]
     assert abs(ours.mean() - ref.mean.mean()) < 0.02 * ours.mean()
-    for change in ("phong", "falloff"):
-        d = copy.deepcopy(BULK_TINY)
-        if change == "phong":
-            d["materials"]["classic"]["phong"] = "normalized"
-            d["materials"]["floor"]["phong"] = "normalized"
-        else:
-            d["lights"][0]["falloff"] = True
-        wrong = render(scene_from_dict(d, ROOT / "bulk.toml"), spp=64).image
-        assert compare_images(wrong, ref.mean)["rel_mse"] > 3 * m["rel_mse"], change
+    for label, w in controls.items():
+        wrong = render(scene_from_dict(w, ROOT / name), spp=64).image
+        assert compare_images(wrong, ref.mean)["rel_mse"] > 3 * m["rel_mse"], label
+
+
+def test_live_mitsuba_bulk_classic_no_falloff_matches_ours():
+    """Sphere sets (one inside-visible), triangles, cones (one inside-visible), the classic
+    Phong highlight and a light without falloff: Mitsuba (scalar_rgb) renders what we do;
+    the normalised lobe or a falloff light in our render would not match."""
+    phong, falloff = copy.deepcopy(BULK_TINY), copy.deepcopy(BULK_TINY)
+    phong["materials"]["classic"]["phong"] = "normalized"
+    phong["materials"]["floor"]["phong"] = "normalized"
+    falloff["lights"][0]["falloff"] = True
+    _matches_mitsuba_with_controls(
+        copy.deepcopy(BULK_TINY), "bulk.toml", {"phong": phong, "falloff": falloff}
+    )
 
 
 def test_live_mitsuba_classic_model_with_attenuation_matches_ours():
@@ -432,9 +440,6 @@ def test_live_mitsuba_classic_model_with_attenuation_matches_ours():
     and one without attenuation: Mitsuba (scalar_rgb, our integrator over Mitsuba's own
     emitters) renders what we do; the same file read in the physical model, or with the
     attenuation left out, would not match."""
-    from raytrace.renderer import render
-    from raytrace.validation.reference import render_reference
-
     d = copy.deepcopy(BULK_TINY)
     d["render"]["model"] = "classic"
     for m in d["materials"].values():
@@ -442,17 +447,9 @@ def test_live_mitsuba_classic_model_with_attenuation_matches_ours():
     d["lights"][0] = {"type": "point", "position": [-2.0, 3.0, 3.0], "intensity": 0.6}
     d["lights"][1] = {"type": "point", "position": [2.0, 2.0, 1.0], "intensity": 1.5,
                       "attenuation": [0.5, 0.3, 0.2]}  # fmt: skip
-    sc = scene_from_dict(d, ROOT / "classic.toml")
-    ref = render_reference(sc, spp=16, variant="scalar_rgb", batches=4)
-    ours = render(sc, spp=64).image
-    m = compare_images(ours, ref.mean)
-    assert m["rel_mse"] < 0.02, m["rel_mse"]
-    assert abs(ours.mean() - ref.mean.mean()) < 0.02 * ours.mean()
-    for change in ("physical", "attenuation"):
-        w = copy.deepcopy(d)
-        if change == "physical":
-            del w["render"]["model"]
-        else:
-            del w["lights"][1]["attenuation"]
-        wrong = render(scene_from_dict(w, ROOT / "classic.toml"), spp=64).image
-        assert compare_images(wrong, ref.mean)["rel_mse"] > 3 * m["rel_mse"], change
+    physical, unattenuated = copy.deepcopy(d), copy.deepcopy(d)
+    del physical["render"]["model"]
+    del unattenuated["lights"][1]["attenuation"]
+    _matches_mitsuba_with_controls(
+        d, "classic.toml", {"physical": physical, "attenuation": unattenuated}
+    )
