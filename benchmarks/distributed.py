@@ -1,28 +1,40 @@
 """Rendering on Dask against one process on the same cores: frames, tiles, per-task costs.
 
     python benchmarks/distributed.py frames [--frames 48] [--width 320 --height 240 --spp 4]
+                                            [--repeat 3]
     python benchmarks/distributed.py tiles [--width 7680 --height 4320 --spp 1] [--rows 256]
+                                           [--repeat 3]
+    python benchmarks/distributed.py idle [--seconds 4]
 
 ``frames``: the 48 frames of scenes/animation.toml rendered (1) in this process with 2
-kernel threads, frame after frame (the baseline: what ``raytrace render --frames`` does),
-(2) on a LocalCluster of 1 and (3) of 2 single-threaded worker processes
-(:mod:`raytrace.distributed`'s frame tasks, films returned to this process, not written).
-Printed: each wall time, the parallel efficiency ``T_baseline / T_2workers`` (1: as good
-as one process on the same two cores) and ``T_1worker / (2 T_2workers)``, and the
-per-task overhead: the wall time a task costs beyond its own render, ``(workers x wall -
-sum of task times) / tasks`` (scheduling, moving the film back, the first task's setup).
+kernel threads, frame after frame (the baseline: what ``raytrace render --frames`` does,
+less the writing), (2) on a LocalCluster of 1 and (3) of 2 single-threaded worker
+processes as ``raytrace render --workers`` starts them (:func:`raytrace.distributed.connect`),
+one frame a task; films returned to this process, not written.  Each cluster
+run follows a baseline run of its own (``--repeat`` rounds: the machine is noisy), and
+the medians are compared.  Printed: each wall time, the parallel efficiency ``T_baseline /
+T_2workers`` (1: as good as one process on the same two cores) and ``T_1worker / (2
+T_2workers)``, and the per-task overhead: the wall time a task costs beyond its own
+render, ``(workers x wall - sum of render times) / tasks`` (scheduling, moving the films
+back).
 
 ``tiles``: one image (default 8K, scenes/whitted.toml, 1 spp) rendered in this process with
-2 threads, then in tiles of ``rows`` rows on 2 single-threaded workers, assembled here; the
-ratio of wall times, the peak resident memory of each worker (VmHWM), and a check that the
-assembled film equals the one-process film bit for bit. Kernels are compiled (or loaded) by
-a warm-up in every process first.
+2 threads, then in tiles of ``rows`` rows on 2 single-threaded workers, assembled here
+(``--repeat`` rounds, medians compared); the ratio of wall times, the peak resident
+memory of each worker (VmHWM), and a check that the assembled film equals the
+one-process film bit for bit.  Kernels are compiled (or loaded) by a warm-up in every
+process first.
+
+``idle``: the CPU seconds (per thread, summed per process) an idle 2-worker LocalCluster
+takes with Dask's default settings and with :data:`raytrace.distributed.QUIET_DASK`.
 """
 
 from __future__ import annotations
 
 import argparse
+import contextlib
 import os
+import statistics
 import sys
 import time
 from pathlib import Path
@@ -42,6 +54,7 @@ from raytrace.scene.settings import with_settings  # noqa: E402
 
 
 def _cluster(n):
+    """A LocalCluster of ``n`` single-threaded workers with Dask's default settings."""
     import distributed
 
     c = distributed.LocalCluster(n_workers=n, threads_per_worker=1, processes=True,
@@ -72,6 +85,54 @@ def _peak_rss_mib():
     return float("nan")
 
 
+def _thread_cpu():
+    """CPU seconds of each thread of this process, by thread name."""
+    import threading
+
+    import psutil
+
+    names = {t.native_id: t.name for t in threading.enumerate()}
+    return {names.get(t.id, str(t.id)): t.user_time + t.system_time
+            for t in psutil.Process().threads()}  # fmt: skip
+
+
+def idle(a):
+    """CPU an idle 2-worker LocalCluster takes in ``a.seconds``: Dask's defaults against
+    :data:`raytrace.distributed.QUIET_DASK` (what ``--workers`` runs with)."""
+    print(f"an idle LocalCluster of 2 workers, {a.seconds:.0f} s")
+    for label in ("Dask's defaults", "QUIET_DASK"):
+        if label == "QUIET_DASK":
+            ctx = D.connect(2, quiet=True)
+        else:
+            ctx = contextlib.closing(_cluster(2)[1])
+        with ctx as client:
+            time.sleep(1.0)
+            w0, c0 = client.run(_thread_cpu), _thread_cpu()
+            time.sleep(a.seconds)
+            c1, w1 = _thread_cpu(), client.run(_thread_cpu)
+            here = sum(c1.values()) - sum(c0.get(k, 0.0) for k in c1)
+            there = [sum(w1[w].values()) - sum(w0[w].get(k, 0.0) for k in w1[w]) for w in w1]
+            print(
+                f"  {label:16s} client and scheduler {here:.2f} core-s, workers "
+                f"{', '.join(f'{x:.2f}' for x in there)} core-s; in all {here + sum(there):.2f}"
+            )
+            if label != "QUIET_DASK":
+                client.cluster.close()
+
+
+def _baseline(sc, size, n):
+    """Seconds of ``n`` frames rendered one after another here (what ``raytrace render
+    --frames`` does, less the writing), and the first and last films."""
+    t0 = time.perf_counter()
+    prep = None
+    films = []
+    for f in range(n):
+        s = with_settings(scene_at(sc, f), **size)
+        prep = prep if prep is not None and prep.serves(s) else Prepared(s)
+        films.append(render(s, prepared=prep).film)
+    return time.perf_counter() - t0, films[0], films[-1]
+
+
 def frames(a):
     import numba
 
@@ -81,39 +142,38 @@ def frames(a):
     size = {"width": a.width, "height": a.height, "spp": a.spp}
     n = min(a.frames, sc.animation.frames)
     numba.set_num_threads(min(2, numba.config.NUMBA_NUM_THREADS))
-    first = render(scene_at(sc, 0), **size)  # warm-up
-    t0 = time.perf_counter()
-    prep = None
-    for f in range(n):
-        s = with_settings(scene_at(sc, f), **size)
-        prep = prep if prep is not None and prep.serves(s) else Prepared(s)
-        last = render(s, prepared=prep)
-    base = time.perf_counter() - t0
-    assert n < 2 or not np.array_equal(first.film, last.film), "the frames do not move"
-    print(f"{n} frames of animation.toml at {a.width}x{a.height}, {a.spp} spp")
-    print(f"  one process, 2 threads:          {base:7.2f} s")
+    render(scene_at(sc, 0), **size)  # warm-up
+    _, first, last = _baseline(sc, size, n)
+    assert n < 2 or not np.array_equal(first, last), "the frames do not move"
+    print(f"{n} frames of animation.toml at {a.width}x{a.height}, {a.spp} spp; {a.repeat} "
+          "rounds, each the one-process render then the cluster's (medians; the machine is "
+          "noisy)")  # fmt: skip
     payload = D.make_payload(sc)
     opts = {"threads": 1, **size}
-    walls = {}
+    base, walls = [], {}
     for workers in (1, 2):
-        c, client = _cluster(workers)
-        task_s = []
-        try:
+        with D.connect(workers, quiet=True) as client:
             pf = D.scatter(client, payload)
             _warm(client, D.frame_task, pf, 0, opts)
-            wall = _timed(client, D.frame_task, pf, range(n), lambda f: (f, opts),
-                          lambda f, r, acc=task_s: acc.append(r["task_seconds"]))  # fmt: skip
-        finally:
-            client.close()
-            c.close()
-        walls[workers] = wall
-        over = (workers * wall - sum(task_s)) / n
-        print(f"  LocalCluster, {workers} worker(s) x 1 thread: {wall:7.2f} s; tasks "
-              f"{sum(task_s):.2f} s in all, overhead {1000 * over:.0f} ms per task")  # fmt: skip
-    print(
-        f"  parallel efficiency: baseline / 2 workers = {base / walls[2]:.3f}; "
-        f"1 worker / (2 x 2 workers) = {walls[1] / (2 * walls[2]):.3f}"
-    )
+            for _ in range(a.repeat):
+                base.append(_baseline(sc, size, n)[0])
+                task_s = []
+                wall = _timed(client, D.frame_task, pf, range(n), lambda f: (f, opts),
+                              lambda f, r, acc=task_s: acc.append(r["task_seconds"]))  # fmt: skip
+                walls.setdefault(workers, []).append(
+                    (wall, base[-1], (workers * wall - sum(task_s)) / n)
+                )
+    b = statistics.median(base)
+    print(f"  one process, 2 threads: {b:7.2f} s (median of {len(base)}: "
+          f"{min(base):.2f} - {max(base):.2f})")  # fmt: skip
+    med = {}
+    for workers, runs in walls.items():
+        med[workers] = w = statistics.median(r[0] for r in runs)
+        print(f"  {workers} worker(s) x 1 thread: {w:7.2f} s; one process / this, round by "
+              f"round: {', '.join(f'{r[1] / r[0]:.2f}' for r in runs)}; overhead "
+              f"{1000 * statistics.median(r[2] for r in runs):.0f} ms per task")  # fmt: skip
+    print(f"  parallel efficiency: one process / 2 workers = {b / med[2]:.3f}; "
+          f"1 worker / (2 x 2 workers) = {med[1] / (2 * med[2]):.3f}")  # fmt: skip
 
 
 def tiles(a):
@@ -123,46 +183,50 @@ def tiles(a):
     numba.set_num_threads(min(2, numba.config.NUMBA_NUM_THREADS))
     small = with_settings(sc, width=64, height=48)
     render(small)  # warm-up
-    t0 = time.perf_counter()
     one = render(sc).film
-    base = time.perf_counter() - t0
     rss_one = _peak_rss_mib()
-    print(f"{a.scene} at {a.width}x{a.height}, {a.spp} spp, tiles of {a.rows} rows")
-    print(f"  one process, 2 threads: {base:7.2f} s (this process's peak RSS {rss_one:.0f} MiB)")
-    c, client = _cluster(2)
-    try:
+    print(f"{a.scene} at {a.width}x{a.height}, {a.spp} spp, tiles of {a.rows} rows; "
+          f"{a.repeat} rounds, each one process's render then the tiled ones")  # fmt: skip
+    base, results = [], {"shared": [], "sent": []}
+    with D.connect(2, quiet=True) as client:
         pf = D.scatter(client, D.make_payload(sc))
         spf = D.scatter(client, D.make_payload(small))
         _warm(client, D.tile_task, spf, 0, 48, {"threads": 1})
         rows = D.tile_rows(a.height, a.rows)
-        results = {}
-        for mode in ("shared", "sent"):
-            task_s = []
-            with D.shared_film(one.shape, "/dev/shm") as (path, film):
-                if mode == "sent":
-                    path, film = None, np.zeros_like(one)
+        for _ in range(a.repeat):
+            t0 = time.perf_counter()
+            render(sc)
+            base.append(time.perf_counter() - t0)
+            for mode in ("shared", "sent"):
+                task_s = []
+                with D.shared_film(one.shape, "/dev/shm") as (path, film):
+                    if mode == "sent":
+                        path, film = None, np.zeros_like(one)
 
-                def done(rr, r, film=film, acc=task_s):
-                    if r["film"] is not None:
-                        film[rr[0] : rr[1]] = r["film"]
-                    acc.append(r["task_seconds"])
+                    def done(rr, r, film=film, acc=task_s):
+                        if r["film"] is not None:
+                            film[rr[0] : rr[1]] = r["film"]
+                        acc.append(r["task_seconds"])
 
-                def args_of(rr, p=path):
-                    return rr[0], rr[1], {"threads": 1}, p
+                    def args_of(rr, p=path):
+                        return rr[0], rr[1], {"threads": 1}, p
 
-                wall = _timed(client, D.tile_task, pf, rows, args_of, done)
-                same = np.array_equal(film, one)
-            results[mode] = (wall, sum(task_s), same)
+                    wall = _timed(client, D.tile_task, pf, rows, args_of, done)
+                    same = np.array_equal(film, one)
+                results[mode].append((wall, base[-1], sum(task_s), same))
         rss = client.run(_peak_rss_mib)
-    finally:
-        client.close()
-        c.close()
+    b = statistics.median(base)
+    print(f"  one process, 2 threads: {b:7.2f} s (median of {len(base)}: {min(base):.2f} - "
+          f"{max(base):.2f}; this process's peak RSS {rss_one:.0f} MiB)")  # fmt: skip
     tile_mib = a.rows * a.width * one.shape[2] * 4 / 2**20
     for mode, label in (("shared", "rows written to a shared-memory film (a local cluster)"),
                         ("sent", "rows sent back to the client (a remote cluster)")):  # fmt: skip
-        wall, tasks, same = results[mode]
+        runs = results[mode]
+        wall = statistics.median(r[0] for r in runs)
+        tasks = statistics.median(r[2] for r in runs)
         print(f"  2 workers x 1 thread, {len(rows)} tiles, {label}: {wall:7.2f} s, ratio "
-              f"{wall / base:.3f} (identical: {same}); tasks {tasks:.2f} s in all, overhead "
+              f"{wall / b:.3f} (round by round {', '.join(f'{r[0] / r[1]:.2f}' for r in runs)}; "
+              f"identical: {all(r[3] for r in runs)}); tasks {tasks:.2f} s in all, overhead "
               f"{1000 * (2 * wall - tasks) / len(rows):.0f} ms per tile")  # fmt: skip
     print(
         f"  worker peak RSS: {', '.join(f'{v:.0f} MiB' for v in rss.values())} (a tile's "
@@ -178,15 +242,19 @@ def main():
     f.add_argument("--width", type=int, default=320)
     f.add_argument("--height", type=int, default=240)
     f.add_argument("--spp", type=int, default=4)
+    f.add_argument("--repeat", type=int, default=3)
+    i = sub.add_parser("idle")
+    i.add_argument("--seconds", type=float, default=4.0)
     t = sub.add_parser("tiles")
     t.add_argument("--scene", default="scenes/whitted.toml")
     t.add_argument("--width", type=int, default=7680)
     t.add_argument("--height", type=int, default=4320)
     t.add_argument("--spp", type=int, default=1)
     t.add_argument("--rows", type=int, default=256)
+    t.add_argument("--repeat", type=int, default=3)
     a = ap.parse_args()
     print(f"{os.cpu_count()} CPUs")
-    frames(a) if a.what == "frames" else tiles(a)
+    {"frames": frames, "tiles": tiles, "idle": idle}[a.what](a)
 
 
 if __name__ == "__main__":

@@ -44,6 +44,17 @@ INSTALL = "pip install -e '.[distributed]' (Dask distributed)"
 POLL = 0.2
 #: how long the client tries to reach a scheduler before it says it cannot
 CONNECT_TIMEOUT = "5s"
+#: Dask settings of the client, and of the scheduler and workers of a local cluster (they
+#: inherit the client's configuration): Dask's defaults poll each event loop every 20 ms,
+#: sample every worker's stacks every 10 ms for the dashboard's profile (which sees no
+#: further than "in a numba kernel") and read psutil every 0.5 s.  On two cores an idle
+#: 2-worker cluster took 0.59 core-seconds in 4 s with the defaults, 0.16 with these
+#: (``benchmarks/distributed.py idle``): CPU the renders get instead.
+QUIET_DASK = {
+    "distributed.worker.profile.enabled": False,
+    "distributed.admin.tick.interval": "1s",
+    "distributed.admin.system-monitor.interval": "5s",
+}
 
 
 def _distributed():
@@ -54,25 +65,32 @@ def _distributed():
     return distributed
 
 
+def _client(dist, workers, scheduler, threads):
+    """(client, the local cluster or None)."""
+    if scheduler is not None:
+        return dist.Client(scheduler, timeout=CONNECT_TIMEOUT, set_as_default=True), None
+    cluster = dist.LocalCluster(
+        n_workers=workers, threads_per_worker=threads, processes=True,
+        dashboard_address=":0", silence_logs=logging.ERROR, env=worker_env(threads),
+    )  # fmt: skip
+    return dist.Client(cluster, set_as_default=True), cluster
+
+
 @contextlib.contextmanager
 def connect(workers: int | None = None, scheduler: str | None = None, threads: int = 1,
             quiet: bool = False):  # fmt: skip
     """A :class:`distributed.Client`: of a new LocalCluster of ``workers`` processes with
     ``threads`` threads each, or of the scheduler at ``scheduler``; closed (and the local
-    cluster shut down) on the way out, also on an interrupt."""
+    cluster shut down) on the way out, also on an interrupt.  The client, and the
+    scheduler and workers of a local cluster, run with :data:`QUIET_DASK`."""
+    import dask
+
     dist = _distributed()
-    cluster = None
     for name in ("distributed", "distributed.nanny", "distributed.scheduler", "tornado"):
         logging.getLogger(name).setLevel(logging.ERROR)
     try:
-        if scheduler is not None:
-            client = dist.Client(scheduler, timeout=CONNECT_TIMEOUT, set_as_default=True)
-        else:
-            cluster = dist.LocalCluster(
-                n_workers=workers, threads_per_worker=threads, processes=True,
-                dashboard_address=":0", silence_logs=logging.ERROR, env=worker_env(threads),
-            )  # fmt: skip
-            client = dist.Client(cluster, set_as_default=True)
+        with dask.config.set(QUIET_DASK):
+            client, cluster = _client(dist, workers, scheduler, threads)
     except ValueError as e:  # distributed's parse of the address
         raise UserError(f"--scheduler {scheduler}: expected an address like tcp://host:8786 "
                         f"({e})") from None  # fmt: skip

@@ -263,3 +263,23 @@ def test_reference_of_several_scenes_refuses_one_output_and_stale_ones(tmp_path,
         os.chdir(cwd)
     err = capsys.readouterr().err
     assert rc == 2 and "STALE" in err and not (tmp_path / "refs" / "whitted.exr").exists()
+
+
+def test_local_workers_run_quiet():
+    # the workers --workers starts, and the scheduler beside the client, take Dask's
+    # settings from QUIET_DASK: no stack sampling, event-loop ticks every second, psutil
+    # every 5 s; without it (a LocalCluster made directly) Dask's defaults
+    from raytrace import distributed as D
+
+    def periods(dask_worker=None, dask_scheduler=None):
+        server = dask_worker or dask_scheduler
+        return {k: pc.callback_time for k, pc in server.periodic_callbacks.items()}
+
+    quiet = {"tick": 1000, "monitor": 5000}
+    with D.connect(1, quiet=True) as client:
+        for p in [*client.run(periods).values(), client.run_on_scheduler(periods)]:
+            assert {k: p[k] for k in quiet} == quiet and "profile" not in p
+    with distributed.LocalCluster(n_workers=1, dashboard_address=":0") as c:
+        with distributed.Client(c) as client:
+            (p,) = client.run(periods).values()
+            assert p["tick"] == 20 and p["monitor"] == 500 and p["profile"] == 10
