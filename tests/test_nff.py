@@ -794,6 +794,14 @@ def test20_convert_refuses(tmp_path, capsys, nff):
         err = capsys.readouterr().err
         assert fragment in err and err.count("\n") == 1, err
     assert not list(tmp_path.glob("*.toml"))
+    # an existing scene (one the user may have edited) is replaced only with --force
+    out = tmp_path / "kept.toml"
+    out.write_text("# edited by hand\n")
+    assert main(["convert", src, "-o", str(out)]) == 2
+    assert "exists; use --force" in capsys.readouterr().err
+    assert out.read_text() == "# edited by hand\n"
+    assert main(["convert", src, "-o", str(out), "--force"]) == 0
+    assert "Converted from tetra-s1.nff" in out.read_text()
 
 
 # ------------------------------------------------------------------------- speed

@@ -1,4 +1,4 @@
-"""``raytrace convert IN.nff|MESH [-o OUT.toml] [--twosided-patches]``: a scene file of
+"""``raytrace convert IN.nff|MESH [-o OUT.toml] [--twosided-patches] [--force]``: a scene file of
 another format as a TOML scene that loads to the very same scene model.
 
 * an NFF file (Eric Haines' Neutral File Format, the SPD's): :func:`raytrace.scene.nff.
@@ -35,6 +35,9 @@ def add_parser(subparsers) -> None:
         help="give the pp patches two-sided copies of their materials (the SPD protocol's "
         "rule 2, for the teapot; NFF only)",
     )
+    c.add_argument(
+        "--force", action="store_true", help="replace OUT.toml if it exists (a scene you edited)"
+    )
     c.set_defaults(func=run)
 
 
@@ -51,6 +54,8 @@ def run(args) -> int:
         )
     if src.exists() and os.path.realpath(src) == os.path.realpath(out):
         raise UserError(f"-o {out}: the same file as the input {src}")
+    if out.exists() and not args.force:
+        raise UserError(f"-o {out}: exists; use --force to replace it")
     if suffix in MESH_SUFFIXES:
         return _mesh(args, src, out)
     from ..scene.nff import read_nff, toml_text
