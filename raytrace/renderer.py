@@ -248,14 +248,16 @@ def render(
     dcounts = np.zeros((H, rs.max_depth + 2, W.N_COUNTERS) if profile else (0, 0, 0), np.int64)
     tile = W.packet_tile(rs.spp)
     # the code paths this render needs, compiled in as a constant (see W.trace_bands)
+    ad = rs.adaptive
+    defer = ad is None and W.defers(rs.spp, prep.lights.shape[0], prep.has_cull)
     variant = W.KernelVariant(
         (W.V_RECORD if record is not None else 0)
         | (W.V_PROFILE if profile else 0)
         | (W.V_CULL if prep.has_cull else 0)
         | (W.V_GOURAUD if prep.has_gouraud else 0)
         | (0 if tree_cutoff else W.V_SPD)
+        | (W.V_DEFER if defer else 0)
     )
-    ad = rs.adaptive
     if ad is not None:
         args = (ad.threshold, ad.max_level, rs.max_depth, cam, bg, amb, variant, prep.geo_args(),
                 prep.mats, prep.lights, film, counts, rec, rec_idx, dcounts)  # fmt: skip

@@ -258,6 +258,61 @@ def test11_kernel_variants_and_thread_dealing_change_nothing_but_speed(spp):
     assert plain.counts == one.counts
 
 
+@pytest.mark.parametrize(
+    "name, spp",
+    [("whitted.toml", 4), ("cornell.toml", 1), ("spd/gears-s1.nff", 3), ("spd/balls-s1.nff", 16)],
+)
+def test11b_camera_hit_shadow_packets_change_nothing_but_speed(name, spp, monkeypatch):
+    """With V_DEFER the camera hits' shadow rays wait in a queue per light and go to
+    Embree in coherent packets: the same rays (counted, recorded as kind 5 and replayed)
+    and the same film as tracing them one by one, with 1, 3 and 5 lights, 1 - 16 spp and
+    a width (37) whose pixels do not fill the 256-sample queue evenly."""
+    from raytrace.integrators import whitted as W
+
+    s = load_scene(SCENES / name)
+    kw = dict(width=37, height=26, spp=spp)
+    packed = render(s, **kw)
+    rec = render(s, record=packed.rays_per_row, **kw).rays_traced
+    kinds = set(np.unique(rec[:, 7]).tolist())
+    assert 5.0 in kinds and len(rec) == packed.rays  # deferred, every ray recorded once
+    monkeypatch.setattr(W, "defers", lambda *a: False)
+    single = render(s, **kw)
+    rec1 = render(s, record=single.rays_per_row, **kw).rays_traced
+    assert 5.0 not in set(np.unique(rec1[:, 7]).tolist())
+    assert packed.counts == single.counts
+    assert np.array_equal(packed.aovs["rays"], single.aovs["rays"])
+    # the sum over lights comes in another order: equal to float32 rounding
+    assert np.allclose(packed.film, single.film, rtol=1e-6, atol=1e-7)
+    # the shadow rays themselves: the same segments, in another order
+    key = np.lexsort(rec[rec[:, 7] >= 3][:, :7].T)
+    key1 = np.lexsort(rec1[rec1[:, 7] == 3][:, :7].T)
+    assert np.array_equal(rec[rec[:, 7] >= 3][key, :7], rec1[rec1[:, 7] == 3][key1, :7])
+
+
+def test11c_many_lights_and_culling_trace_shadow_rays_one_by_one():
+    """Beyond MAX_DEFER_LIGHTS lights, above QCAP spp, or with back-face culling the
+    queue does not apply (W.defers); such scenes render as before."""
+    from raytrace.integrators import whitted as W
+
+    assert W.defers(4, 1, False) and W.defers(W.QCAP, W.MAX_DEFER_LIGHTS, False)
+    assert not W.defers(4, W.MAX_DEFER_LIGHTS + 1, False)
+    assert not W.defers(W.QCAP + 1, 1, False) and not W.defers(4, 1, True)
+    assert not W.defers(4, 0, False)
+    lights = [{"type": "point", "position": [0.3 * k - 2.5, 2.0, 1.0], "intensity": [0.5] * 3}
+              for k in range(W.MAX_DEFER_LIGHTS + 1)]  # fmt: skip
+    data = {
+        "render": {"width": 24, "height": 16, "spp": 2},
+        "camera": {"position": [0, 0, 4], "look_at": [0, 0, 0], "fov": 40},
+        "materials": {"m": {"diffuse": [0.6, 0.6, 0.6]}},
+        "lights": lights,
+        "objects": [{"type": "sphere", "radius": 1.0, "material": "m"}],
+    }
+    many = render(scene_from_dict(data, "many.toml"))
+    few = render(scene_from_dict(dict(data, lights=lights[:4]), "few.toml"))
+    assert many.counts["shadow"] > few.counts["shadow"] > 0
+    assert np.all(np.isfinite(many.film)) and many.image.mean() > few.image.mean()
+
+
 def test_prepared_of_another_frame_is_refused():
     """A Prepared of the path-less scene would render its geometry at the wrong place for
     an animated scene (render takes frame 0): refused, while the prepared frame 0 works."""

@@ -61,6 +61,7 @@ from ..accel.embree import (
     intersect,
     intersect16,
     occluded,
+    occluded16,
     packet_buffer,
     set_lane,
 )
@@ -88,7 +89,7 @@ from ..shading.layout import (
     OF_GOURAUD,
     OF_PHONG,
 )
-from ..shading.lights import direct_light, ray_offset, visible
+from ..shading.lights import direct_light, light_terms, ray_offset, shadow_ray, visible
 from ..shading.texture import surface_uv, texture_kd
 
 # per-row counters: (height, N_COUNTERS) int64
@@ -102,6 +103,16 @@ V_RECORD, V_PROFILE, V_CULL, V_GOURAUD = 1, 2, 4, 8
 #: weights, up to max_depth; and shadow rays at every hit (towards the lights the normal
 #: faces, rule 10), also where the material has neither k_d nor k_s.
 V_SPD = 16
+#: Shadow rays of the camera rays' hits traced as coherent 16-ray packets per light
+#: (``rtcOccluded16``), after the band's samples are shaded, instead of one by one: the
+#: renderer sets it where it applies (no back-face culling, 1 .. MAX_DEFER_LIGHTS lights,
+#: spp <= QCAP, stratified sampling).  The light a hit would receive waits in a queue with
+#: its shadow ray (:func:`_queue_shadows`) and is added if the ray is unblocked
+#: (:func:`_resolve_pixels`).
+V_DEFER = 32
+#: lights whose camera-hit shadow rays can wait in the queue; samples a queue holds per light
+MAX_DEFER_LIGHTS = 16
+QCAP = 256
 
 RAY_EPSILON = config.RAY_EPSILON
 WEIGHT_CUTOFF = config.WEIGHT_CUTOFF
@@ -388,7 +399,7 @@ def _gouraud_direct(lights, variant, shadow, verts, vnormals, faces, fi, bu, bv,
 @njit(cache=True, forceinline=True, error_model="numpy")
 def _trace_sample(scene, f, u, prays, phits, k, max_depth, env, variant, kind, face0, tex, omat,
                   oflags, verts, vnormals, faces, fnormals, spheres, mats, lights, stack, istack,
-                  counts, row, aov, rec, rec_idx, dcounts):  # fmt: skip
+                  counts, row, aov, rec, rec_idx, dcounts, dq):  # fmt: skip
     """Radiance along camera ray ``prays[k]`` (origin xyz, direction xyz), whose closest
     hit ``phits[k]`` (t, u, v, geomID, primID as float64) the caller has already traced
     (camera rays go to Embree as one batch per row; the ray is counted and recorded
@@ -411,7 +422,9 @@ def _trace_sample(scene, f, u, prays, phits, k, max_depth, env, variant, kind, f
     kind) at row ``rec_idx[row]`` (benchmarks replay them through Embree alone).
     ``dcounts`` (H, max_depth + 2, N_COUNTERS) int64, with V_PROFILE, counts rays by
     tree depth and kind (profiling; pruned branches at the depth
-    they would have had).  Returns (r, g, b, deepest depth reached, rays traced).
+    they would have had).  ``dq``: the queue of :func:`_queue_shadows`, where with V_DEFER
+    the camera hit's direct light waits for its shadow rays (it is not in the returned
+    radiance then).  Returns (r, g, b, deepest depth reached, rays traced).
     """
     recording, profiling, has_cull = _variant_flags(variant)
     ox, oy, oz, dx, dy, dz = (
@@ -530,6 +543,11 @@ def _trace_sample(scene, f, u, prays, phits, k, max_depth, env, variant, kind, f
             lr += wr * (kdr * gdr + ksr * gsr)
             lg += wg * (kdg * gdg + ksg * gsg)
             lb += wb * (kdb * gdb + ksb * gsb)
+        elif (variant & V_DEFER) and depth == 0 and (has_diffuse or has_spec or (variant & V_SPD)):
+            # the camera hit's light waits for its shadow rays, traced in packets
+            rays += _queue_shadows(lights, dq, k, px, py, pz, nx, ny, nz, gx, gy, gz, -dx, -dy,
+                                   -dz, shin, has_spec, (mflags & MF_CLASSIC) != 0, kdr, kdg,
+                                   kdb, ksr, ksg, ksb, counts, profiling, dcounts, row)  # fmt: skip
         elif has_diffuse or has_spec or (variant & V_SPD):  # SPD: shadow rays at every hit
             shadow = (scene, f, u, kind, face0, oflags, fnormals, spheres, counts, row, depth,
                       dcounts, rec, rec_idx)  # fmt: skip
@@ -607,6 +625,89 @@ def _trace_sample(scene, f, u, prays, phits, k, max_depth, env, variant, kind, f
 
 
 @njit(cache=True, forceinline=True, error_model="numpy")
+def _queue_shadows(lights, dq, k, px, py, pz, nx, ny, nz, gx, gy, gz, wox, woy, woz, shin,
+                   has_spec, classic, kdr, kdg, kdb, ksr, ksg, ksb, counts, profiling, dcounts,
+                   row):  # fmt: skip
+    """Queue the shadow rays of camera sample k's hit, one per light that faces it, with
+    the radiance each light sends the camera if its ray is unblocked (``k_d D + k_s S`` of
+    :func:`raytrace.shading.lights.light_terms`; a camera ray's throughput is 1).  ``dq``
+    is (rays (MAX_DEFER_LIGHTS QCAP, 7) float64 origin, direction, tmax; radiance (.., 3);
+    sample (..,) int64; count (MAX_DEFER_LIGHTS,) int64), light l's entries at ``l QCAP``
+    on.  The rays are counted here (traced by :func:`_resolve_pixels`).  Returns their
+    number."""
+    sq, sc, sk, qcount = dq
+    n = 0
+    for li in range(lights.shape[0]):
+        ok, lx, ly, lz, dist, ldr, ldg, ldb, lsr, lsg, lsb = light_terms(
+            lights, li, px, py, pz, nx, ny, nz, gx, gy, gz, wox, woy, woz, shin, has_spec, classic
+        )
+        if not ok:
+            continue
+        n += 1
+        counts[K_SHADOW] += 1
+        if profiling:
+            dcounts[row, 0, K_SHADOW] += 1
+        sox, soy, soz, tmax = shadow_ray(px, py, pz, gx, gy, gz, dist)
+        e = li * QCAP + qcount[li]
+        qcount[li] += 1
+        sq[e, 0], sq[e, 1], sq[e, 2], sq[e, 3], sq[e, 4], sq[e, 5] = sox, soy, soz, lx, ly, lz
+        sq[e, 6] = tmax
+        sc[e, 0] = kdr * ldr + ksr * lsr
+        sc[e, 1] = kdg * ldg + ksg * lsg
+        sc[e, 2] = kdb * ldb + ksb * lsb
+        sk[e] = k
+    return n
+
+
+@njit(cache=True, error_model="numpy", _nrt=False)
+def _resolve_pixels(scene, f, u, valid, args, n_lights, dq, srad, film, j0, width, spp, p0, p1,
+                    recording, rec, rec_idx):  # fmt: skip
+    """Trace the queued shadow rays (:func:`_queue_shadows`), light by light, in coherent
+    16-ray packets (``rtcOccluded16``: neighbouring samples towards one light share their
+    traversal), add each unblocked ray's radiance to its sample's ``srad`` (n, 3), empty
+    the queue, then write the RGB of the band's pixels ``p0 .. p1 - 1`` (p = (row - j0)
+    width + column; their samples ``p spp ..``) into ``film``: the mean of their samples,
+    a non-finite sample counted as 0.  Recorded rays (``recording``) have kind 5."""
+    sq, sc, sk, qcount = dq
+    for li in range(min(n_lights, qcount.shape[0])):
+        cnt = qcount[li]
+        for b0 in range(0, cnt, PACKET):
+            m = min(PACKET, cnt - b0)
+            for lane in range(m):
+                e = li * QCAP + b0 + lane
+                set_lane(f, u, lane, sq[e, 0], sq[e, 1], sq[e, 2], sq[e, 3], sq[e, 4], sq[e, 5],
+                         0.0, sq[e, 6])  # fmt: skip
+                if recording:
+                    _record(rec, rec_idx, j0, sq[e, 0], sq[e, 1], sq[e, 2], sq[e, 3], sq[e, 4],
+                            sq[e, 5], sq[e, 6], 5)  # fmt: skip
+            occluded16(scene, f, u, valid, args, m)
+            for lane in range(m):
+                if f[16 * W_TFAR + lane] >= 0.0:  # unblocked
+                    e = li * QCAP + b0 + lane
+                    kk = sk[e]
+                    srad[kk, 0] += sc[e, 0]
+                    srad[kk, 1] += sc[e, 1]
+                    srad[kk, 2] += sc[e, 2]
+        qcount[li] = 0
+    inv_spp = 1.0 / spp
+    for p in range(p0, p1):
+        sr = sg = sb = 0.0
+        for s in range(spp):
+            kk = p * spp + s
+            r, g, b = srad[kk, 0], srad[kk, 1], srad[kk, 2]
+            # No NaN or Inf reaches the film.
+            if not (math.isfinite(r) and math.isfinite(g) and math.isfinite(b)):
+                r = g = b = 0.0
+            sr += r
+            sg += g
+            sb += b
+        j, i = j0 + p // width, p % width
+        film[j, i, F_RGB] = sr * inv_spp
+        film[j, i, F_RGB + 1] = sg * inv_spp
+        film[j, i, F_RGB + 2] = sb * inv_spp
+
+
+@njit(cache=True, forceinline=True, error_model="numpy")
 def _camera_packet(scene, f, u, valid, args, lanes, m, prays, phits, has_cull, kind, face0,
                    oflags, fnormals, spheres):  # fmt: skip
     """Trace the m camera rays ``prays[lanes[:m]]`` loaded into packet (f, u) as one
@@ -644,7 +745,7 @@ def _camera_packet(scene, f, u, valid, args, lanes, m, prays, phits, has_cull, k
 )
 def _render_band(scene, b, width, height, nx_s, ny_s, seed, jitter, max_depth, cam, env, variant,
                  geo, mats, lights, film, counts, rec, rec_idx, dcounts, f, u, valid, args, lanes,
-                 stack, istack, aov, prays, phits, rowc, tile):  # fmt: skip
+                 stack, istack, aov, prays, phits, rowc, tile, srad, dq):  # fmt: skip
     """Render band ``b`` of the image, rows ``b * th`` to ``b * th + th - 1`` (th =
     ``tile[1]``; fewer at the bottom), into ``film`` (see :func:`_render_rows`), with the
     caller's scratch arrays (f, u, valid, args: an ``RTCRayHit16`` packet, also used as a
@@ -652,14 +753,18 @@ def _render_band(scene, b, width, height, nx_s, ny_s, seed, jitter, max_depth, c
     (th W spp, 6), phits (th W spp, 5): the band's camera rays and their hits, ray k =
     ((row - first row) W + column) spp + sample; rowc (N_COUNTERS,): the band's ray
     counters, private to the thread until the band is done, so that threads never write
-    to the same cache line per ray).  The band's rays are counted (and recorded) at its
-    first row.
+    to the same cache line per ray; srad (th W spp, 3) the samples' radiance; dq the
+    shadow-ray queue of :func:`_queue_shadows`).  The band's rays are counted (and
+    recorded) at its first row.
 
     Camera rays go to Embree first, in coherent 16-ray packets of ``tile[0] x tile[1]``
     pixels times their spp samples (:func:`packet_tile`): neighbouring samples share most
     of their traversal (benchmarks/packets.py: 3-4x the rate of single rays from 4 spp,
     2.9x for 4x4-pixel packets at 1 spp where a 16-pixel strip gains only 1.2x).  Then
-    the band is shaded, sample by sample, the ray tree depth-first.
+    the band is shaded, sample by sample, the ray tree depth-first; with V_DEFER the
+    camera hits' shadow rays wait in a queue and go to Embree in coherent packets per
+    light every QCAP samples (:func:`_resolve_pixels`), which also writes the RGB of the
+    pixels they belong to.
 
     Compiled without numba's reference counting (``_nrt=False``): every array this
     function and the ray tree inlined into it touch is allocated by the caller, and the
@@ -723,9 +828,15 @@ def _render_band(scene, b, width, height, nx_s, ny_s, seed, jitter, max_depth, c
     if profiling:
         dcounts[j0, 0, K_CAMERA] += n
     # ---------------------------------------------------------- shading and the ray tree
+    recording = (variant & V_RECORD) != 0
+    p0 = 0  # the first pixel whose RGB waits for _resolve_pixels
     for j in range(j0, j1):
         for i in range(width):
-            sr = sg = sb = 0.0
+            p = (j - j0) * width + i
+            if (p - p0 + 1) * spp > QCAP:
+                _resolve_pixels(scene, f, u, valid, args, lights.shape[0], dq, srad, film, j0,
+                                width, spp, p0, p, recording, rec, rec_idx)  # fmt: skip
+                p0 = p
             hits = 0
             zsum = 0.0
             nsx = nsy = nsz = 0.0
@@ -733,18 +844,13 @@ def _render_band(scene, b, width, height, nx_s, ny_s, seed, jitter, max_depth, c
             deepest = 0
             rays = 0
             for s in range(spp):
-                k = ((j - j0) * width + i) * spp + s
+                k = p * spp + s
                 r, g, b_, dpt, nr = _trace_sample(scene, f, u, prays, phits, k, max_depth, env,
                                                   variant, kind, face0, tex, omat, oflags, verts,
                                                   vnormals, faces, fnormals, spheres, mats,
                                                   lights, stack, istack, rowc, j0, aov, rec,
-                                                  rec_idx, dcounts)  # fmt: skip
-                # No NaN or Inf reaches the film.
-                if not (math.isfinite(r) and math.isfinite(g) and math.isfinite(b_)):
-                    r = g = b_ = 0.0
-                sr += r
-                sg += g
-                sb += b_
+                                                  rec_idx, dcounts, dq)  # fmt: skip
+                srad[k, 0], srad[k, 1], srad[k, 2] = r, g, b_
                 rays += nr
                 if dpt > deepest:
                     deepest = dpt
@@ -757,9 +863,6 @@ def _render_band(scene, b, width, height, nx_s, ny_s, seed, jitter, max_depth, c
                 alr += aov[5]
                 alg += aov[6]
                 alb += aov[7]
-            film[j, i, F_RGB] = sr * inv_spp
-            film[j, i, F_RGB + 1] = sg * inv_spp
-            film[j, i, F_RGB + 2] = sb * inv_spp
             film[j, i, F_A] = hits * inv_spp
             if hits > 0:
                 film[j, i, F_Z] = zsum / hits
@@ -773,6 +876,8 @@ def _render_band(scene, b, width, height, nx_s, ny_s, seed, jitter, max_depth, c
             film[j, i, F_ALBEDO + 2] = alb * inv_spp
             film[j, i, F_DEPTH] = deepest
             film[j, i, F_RAYS] = rays
+    _resolve_pixels(scene, f, u, valid, args, lights.shape[0], dq, srad, film, j0, width, spp, p0,
+                    (j1 - j0) * width, recording, rec, rec_idx)  # fmt: skip
     for c in range(N_COUNTERS):
         counts[j0, c] += rowc[c]
 
@@ -795,6 +900,15 @@ def _scratch(n, max_depth):
     return (f, u, valid, args, np.empty(PACKET, np.int64), np.empty((max_depth + 3, 9)),
             np.empty((max_depth + 3, 2), np.int64), np.empty(8), np.empty((n, 6)),
             np.empty((n, 5)), np.zeros(N_COUNTERS, np.int64))  # fmt: skip
+
+
+@njit(cache=True, forceinline=True, error_model="numpy")
+def _shadow_queue(defer):
+    """An empty shadow-ray queue (:func:`_queue_shadows`) for up to MAX_DEFER_LIGHTS
+    lights (``defer`` False: a queue of no entries, for kernels that never defer)."""
+    q = MAX_DEFER_LIGHTS * QCAP if defer else 0
+    return (np.empty((q, 7)), np.empty((q, 3)), np.empty(q, np.int64),
+            np.zeros(MAX_DEFER_LIGHTS, np.int64))  # fmt: skip
 
 
 @njit(cache=True, parallel=True, error_model="numpy")
@@ -820,10 +934,12 @@ def _render_rows(scene, bands, width, height, nx_s, ny_s, seed, jitter, max_dept
     n = width * nx_s * ny_s * tile[1]
     for k in prange(bands.shape[0]):
         f, u, valid, args, lanes, stack, istack, aov, prays, phits, rowc = _scratch(n, max_depth)
+        srad = np.empty((n, 3))
+        dq = _shadow_queue((variant & V_DEFER) != 0)
         _render_band(scene, bands[k], width, height, nx_s, ny_s, seed, jitter, max_depth, cam,
                      env, variant, geo, mats, lights, film, counts, rec, rec_idx, dcounts, f, u,
-                     valid, args, lanes, stack, istack, aov, prays, phits, rowc,
-                     tile)  # fmt: skip
+                     valid, args, lanes, stack, istack, aov, prays, phits, rowc, tile, srad,
+                     dq)  # fmt: skip
 
 
 # ------------------------------------------------------------------ adaptive sampling
@@ -842,8 +958,8 @@ ADAPTIVE_BAND = 8
     fastmath={"nsz", "arcp", "contract", "afn", "reassoc"},
 )
 def _shade_camera_ray(scene, f, u, prays, phits, k, out, max_depth, env, variant, geo, tex,
-                      mats, lights, stack, istack, rowc, row, aov, rec, rec_idx,
-                      dcounts):  # fmt: skip
+                      mats, lights, stack, istack, rowc, row, aov, rec, rec_idx, dcounts,
+                      dq):  # fmt: skip
     """Shade camera ray k (hit already in ``phits[k]``) into ``out`` (SAMPLE_WORDS,):
     the ray tree's radiance (non-finite radiance becomes 0: no NaN or Inf reaches the
     film) and the sample's AOVs, rays and depth.  A function of its own (not inlined) so
@@ -852,7 +968,7 @@ def _shade_camera_ray(scene, f, u, prays, phits, k, out, max_depth, env, variant
     r, g, b, dpt, nr = _trace_sample(scene, f, u, prays, phits, k, max_depth, env, variant, kind,
                                      face0, tex, omat, oflags, verts, vnormals, faces, fnormals,
                                      spheres, mats, lights, stack, istack, rowc, row, aov, rec,
-                                     rec_idx, dcounts)  # fmt: skip
+                                     rec_idx, dcounts, dq)  # fmt: skip
     if not (math.isfinite(r) and math.isfinite(g) and math.isfinite(b)):
         r = g = b = 0.0
     out[S_RGB], out[S_RGB + 1], out[S_RGB + 2] = r, g, b
@@ -896,7 +1012,8 @@ def _render_adaptive_band(scene, b, width, height, threshold, max_level, max_dep
     quarter of its area each): a trapezoid-rule box filter that converges to the pixel's
     integral as the threshold falls.
 
-    ``work`` is the tuple (corners, grid, stamp, squares) of scratch arrays: corners
+    ``work`` is the tuple (corners, grid, stamp, squares, dq) of scratch arrays (dq: an
+    empty shadow queue, :func:`_shadow_queue`; adaptive sampling never defers): corners
     ((B + 1) (W + 1), SAMPLE_WORDS) the band's corner samples; grid (G, G, SAMPLE_WORDS)
     the samples of the pixel being split on its finest lattice (G = 2^max_level + 1, index
     (b, a) for raster offset (a, b) / (G - 1)); stamp (G, G) int64 which lattice points hold
@@ -905,7 +1022,7 @@ def _render_adaptive_band(scene, b, width, height, threshold, max_level, max_dep
     :func:`_render_band`; F_RAYS counts the pixel's own rays and a quarter of each corner's.
     """
     recording, profiling, has_cull = _variant_flags(variant)
-    corners, grid, stamp, squares = work
+    corners, grid, stamp, squares, dq = work
     kind, face0, uvmode, omat, oflags, verts, vnormals, uvs, faces, fnormals, spheres, texels = geo
     tex = (uvmode, uvs, texels)
     j0 = b * ADAPTIVE_BAND
@@ -938,7 +1055,7 @@ def _render_adaptive_band(scene, b, width, height, threshold, max_level, max_dep
     for k in range(n):
         _shade_camera_ray(scene, f, u, prays, phits, k, corners[k], max_depth, env, variant, geo,
                           tex, mats, lights, stack, istack, rowc, j0, aov, rec, rec_idx,
-                          dcounts)  # fmt: skip
+                          dcounts, dq)  # fmt: skip
     # ---------------------------------------------------------- pixels, split as needed
     stamp[:, :] = -1
     for j in range(j0, j1):
@@ -994,7 +1111,8 @@ def _render_adaptive_band(scene, b, width, height, threshold, max_level, max_dep
                             dcounts[j0, 0, K_CAMERA] += 1
                         _shade_camera_ray(scene, f, u, prays, phits, 0, grid[qb, qa], max_depth,
                                           env, variant, geo, tex, mats, lights, stack, istack,
-                                          rowc, j0, aov, rec, rec_idx, dcounts)  # fmt: skip
+                                          rowc, j0, aov, rec, rec_idx, dcounts,
+                                          dq)  # fmt: skip
                         stamp[qb, qa] = pix
                         own_rays += grid[qb, qa, S_RAYS]
                     for q in range(4):
@@ -1062,6 +1180,7 @@ def _render_adaptive_rows(scene, bands, width, height, threshold, max_level, max
             np.empty((g, g, SAMPLE_WORDS)),
             np.empty((g, g), np.int64),
             np.empty((4 * max_level + 4, 3), np.int64),
+            _shadow_queue(False),
         )
         _render_adaptive_band(scene, bands[k], width, height, threshold, max_level, max_depth,
                               cam, env, variant, geo, mats, lights, film, counts, rec, rec_idx,
@@ -1089,6 +1208,14 @@ def trace_bands(scene_handle: int, bands: np.ndarray, width: int, height: int, a
     ``scene_handle``.  An empty ``bands`` only compiles the kernel (or loads it from
     numba's cache)."""
     _render_rows(scene_handle, bands, width, height, *args)
+
+
+def defers(spp: int, n_lights: int, has_cull: bool) -> bool:
+    """Whether a stratified render traces its camera hits' shadow rays in packets
+    (V_DEFER): some light and at most MAX_DEFER_LIGHTS, at most QCAP samples per pixel (a
+    pixel's samples wait in the queue together) and no back-face culling (a culled face
+    is walked past one ray at a time)."""
+    return 0 < n_lights <= MAX_DEFER_LIGHTS and spp <= QCAP and not has_cull
 
 
 def packet_tile(spp: int) -> np.ndarray:

@@ -30,8 +30,10 @@ EMBREE_METHOD = (
     "replay_seconds / render seconds"
 )
 
-#: Ray kind codes in a recorded ray's column 7 (``render(..., record=...)``).
-RECORD_KINDS = {"camera": 0, "reflection": 1, "refraction": 2, "shadow": 3}
+#: Ray kind codes in a recorded ray's column 7 (``render(..., record=...)``, listed in
+#: :mod:`raytrace.profiling.replay`): camera rays in packets or alone, shadow rays alone
+#: or in packets.
+RECORD_KINDS = {"camera": (0, 4), "reflection": (1,), "refraction": (2,), "shadow": (3, 5)}
 
 
 def peak_rss() -> int:
@@ -217,7 +219,7 @@ def profile_scene(
             renderer_over_embree=(total / trace_s) / (total / t_all),
         )
         for name, code in RECORD_KINDS.items():
-            sub = np.ascontiguousarray(rec[rec[:, 7] == code])
+            sub = np.ascontiguousarray(rec[np.isin(rec[:, 7], code)])
             if len(sub) == 0:
                 continue
             t = best_replay_seconds(prep.embree.handle, sub, repeat)

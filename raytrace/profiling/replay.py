@@ -4,9 +4,10 @@ renderer against.
 ``render(..., record=rays_per_row)`` records every ray a render traces, ``(n, 8)``
 float32 rows of origin, direction, tfar and kind (0 camera ray traced in a packet,
 1 reflection, 2 refraction, 3 shadow, 4 camera ray traced alone: adaptive sampling's
-splits).  :func:`replay_embree` traces them again with the same Embree queries the
-renderer makes (camera rays in the same coherent 16-ray packets, the rest one by one), on
-the same numba threads, with no ray generation and no shading;
+splits, 5 shadow ray of a camera hit traced in a packet).  :func:`replay_embree` traces
+them again with the same Embree queries the renderer makes (camera rays and the camera
+hits' shadow rays in the same coherent 16-ray packets, the rest one by one), on the same
+numba threads, with no ray generation and no shading;
 :func:`best_replay_seconds` times it.
 """
 
@@ -22,9 +23,11 @@ from ..accel.embree import INVALID_GEOMETRY_ID as INVALID_ID
 from ..accel.embree import (
     PACKET,
     W_GEOM,
+    W_TFAR,
     intersect,
     intersect16,
     occluded,
+    occluded16,
     packet_buffer,
     ray_buffer,
     set_lane,
@@ -36,8 +39,9 @@ def replay_embree(scene, rec, counts, n_threads):
     """Trace recorded rays with Embree alone (no shading): runs of up to 16 consecutive
     packet camera rays (kind 0) as one coherent ``rtcIntersect16``, as the renderer traced
     them (a band's camera rays are recorded in packet order; a run is cut short only where
-    a chunk below begins, at most ``counts.shape[0]`` packets in all), closest hit for the
-    other camera and secondary rays, occlusion for shadow rays (kind 3).  counts
+    a chunk below begins, at most ``counts.shape[0]`` packets in all), runs of up to 16
+    packet shadow rays (kind 5) as one coherent ``rtcOccluded16`` likewise, closest hit
+    for the other camera and secondary rays, occlusion for shadow rays (kind 3).  counts
     (n_chunks,) int64 receives hits per chunk, so the work cannot be optimised away.
 
     The chunks are dealt to the ``n_threads`` threads (``numba.get_num_threads()``) in
@@ -63,6 +67,19 @@ def replay_embree(scene, rec, counts, n_threads):
                     intersect16(scene, pf, pu, valid, args, m)
                     for lane in range(m):
                         if pu[16 * W_GEOM + lane] != INVALID_ID:
+                            hits += 1
+                    i += m
+                    continue
+                if kind == 5:
+                    m = 0
+                    while m < PACKET and i + m < end and rec[i + m, 7] == 5:
+                        k = i + m
+                        set_lane(pf, pu, m, rec[k, 0], rec[k, 1], rec[k, 2], rec[k, 3],
+                                 rec[k, 4], rec[k, 5], 0.0, rec[k, 6])  # fmt: skip
+                        m += 1
+                    occluded16(scene, pf, pu, valid, args, m)
+                    for lane in range(m):
+                        if pf[16 * W_TFAR + lane] < 0.0:
                             hits += 1
                     i += m
                     continue

@@ -97,6 +97,36 @@ def _visible_unshadowed(shadow, variant, ox, oy, oz, dx, dy, dz, tmax):
 
 
 @njit(cache=True, forceinline=True, error_model="numpy")
+def light_terms(lights, k, px, py, pz, nx, ny, nz, gx, gy, gz, wox, woy, woz, shin, has_spec,
+                classic):  # fmt: skip
+    """Light k's share of :func:`direct_light` at p, were it visible: (faces, lx, ly, lz,
+    dist, D rgb, S rgb), (lx, ly, lz) and dist as :func:`light_facing` gives them; faces
+    False (and the rest zeros) when no shadow ray is needed."""
+    ok, lx, ly, lz, dist, er, eg, eb, cos_i = light_facing(lights, k, px, py, pz, nx, ny, nz,
+                                                           gx, gy, gz)  # fmt: skip
+    if not ok:
+        return False, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0
+    sr = sg = sb = 0.0
+    if has_spec:
+        if classic:
+            fs = classic_highlight(cos_i, nx, ny, nz, lx, ly, lz, wox, woy, woz, shin)
+        else:
+            fs = phong_lobe(cos_i, nx, ny, nz, lx, ly, lz, wox, woy, woz, shin) * cos_i
+        sr, sg, sb = fs * er, fs * eg, fs * eb
+    return (True, lx, ly, lz, dist, INV_PI * er * cos_i, INV_PI * eg * cos_i,
+            INV_PI * eb * cos_i, sr, sg, sb)  # fmt: skip
+
+
+@njit(cache=True, forceinline=True, error_model="numpy")
+def shadow_ray(px, py, pz, gx, gy, gz, dist):
+    """The shadow ray from p (offset along the geometric normal g) towards a light at
+    distance ``dist`` (inf: directional): (origin xyz, tmax), stopping short of the light."""
+    eps = ray_offset(px, py, pz)
+    tmax = dist - 2.0 * eps if dist < np.inf else np.inf
+    return px + eps * gx, py + eps * gy, pz + eps * gz, tmax
+
+
+@njit(cache=True, forceinline=True, error_model="numpy")
 def direct_light(lights, variant, shadow, px, py, pz, nx, ny, nz, gx, gy, gz, wox, woy, woz, shin,
                  has_spec, classic):  # fmt: skip
     """Direct light at point p with unit shading normal n and geometric normal g (both on
@@ -108,33 +138,27 @@ def direct_light(lights, variant, shadow, px, py, pz, nx, ny, nz, gx, gy, gz, wo
     ``S = sum (n + 2) / (2 pi) max(0, R . wo)^n E cos(theta_i)`` (``classic``:
     ``S = sum max(0, R . wo)^n E / pi``, Phong's own highlight) over the lights that face
     the point and are :func:`visible` (``shadow`` None: all that face it; otherwise one
-    shadow ray each, from p offset along g, stopping short of the light).  ``variant``:
-    the tracer's kernel-variant mask, handed to :func:`visible`.
+    shadow ray each, :func:`shadow_ray`).  ``variant``: the tracer's kernel-variant mask,
+    handed to :func:`visible`.  Each light's terms are :func:`light_terms`.
     """
     dr = dg = db = sr = sg = sb = 0.0
     nsh = 0
-    eps = ray_offset(px, py, pz)
-    sox, soy, soz = px + eps * gx, py + eps * gy, pz + eps * gz
     for k in range(lights.shape[0]):
-        ok, lx, ly, lz, dist, er, eg, eb, cos_i = light_facing(lights, k, px, py, pz, nx, ny, nz,
-                                                               gx, gy, gz)  # fmt: skip
+        ok, lx, ly, lz, dist, ldr, ldg, ldb, lsr, lsg, lsb = light_terms(
+            lights, k, px, py, pz, nx, ny, nz, gx, gy, gz, wox, woy, woz, shin, has_spec, classic
+        )
         if not ok:
             continue
         nsh += 1
-        tmax = dist - 2.0 * eps if dist < np.inf else np.inf
+        sox, soy, soz, tmax = shadow_ray(px, py, pz, gx, gy, gz, dist)
         if not visible(shadow, variant, sox, soy, soz, lx, ly, lz, tmax):
             continue
-        dr += INV_PI * er * cos_i
-        dg += INV_PI * eg * cos_i
-        db += INV_PI * eb * cos_i
-        if has_spec:
-            if classic:
-                fs = classic_highlight(cos_i, nx, ny, nz, lx, ly, lz, wox, woy, woz, shin)
-            else:
-                fs = phong_lobe(cos_i, nx, ny, nz, lx, ly, lz, wox, woy, woz, shin) * cos_i
-            sr += fs * er
-            sg += fs * eg
-            sb += fs * eb
+        dr += ldr
+        dg += ldg
+        db += ldb
+        sr += lsr
+        sg += lsg
+        sb += lsb
     return dr, dg, db, sr, sg, sb, nsh
 
 
