@@ -38,6 +38,10 @@ import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
+# Whole processes are timed as an installed raytrace runs: with its bytecode cached
+# (PYTHONDONTWRITEBYTECODE, set in some shells, would recompile every edited module
+# in every timed process).
+os.environ.pop("PYTHONDONTWRITEBYTECODE", None)
 
 
 def _run(cmd, cache):

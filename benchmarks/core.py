@@ -26,6 +26,10 @@ import numba
 import numpy as np
 
 ROOT = Path(__file__).resolve().parents[1]
+# Whole processes are timed as an installed raytrace runs: with its bytecode cached
+# (PYTHONDONTWRITEBYTECODE, set in some shells, would recompile every edited module
+# in every timed process).
+os.environ.pop("PYTHONDONTWRITEBYTECODE", None)
 sys.path.insert(0, str(ROOT))
 
 from raytrace.profiling.replay import replay_embree  # noqa: E402

@@ -48,6 +48,10 @@ from pathlib import Path
 import numpy as np
 
 ROOT = Path(__file__).resolve().parents[1]
+# Whole processes are timed as an installed raytrace runs: with its bytecode cached
+# (PYTHONDONTWRITEBYTECODE, set in some shells, would recompile every edited module
+# in every timed process).
+os.environ.pop("PYTHONDONTWRITEBYTECODE", None)
 sys.path.insert(0, str(ROOT))
 
 from raytrace.validation.reference.variant import choose_variant, llvm_env  # noqa: E402
