@@ -396,6 +396,33 @@ def _gouraud_direct(lights, variant, shadow, verts, vnormals, faces, fi, bu, bv,
     return dr, dg, db, sr, sg, sb, nsh
 
 
+def _gouraud_in_variant(variant, gargs):
+    """:func:`_gouraud_direct` (``variant`` then the tuple of its other arguments) where
+    the kernel variant has V_GOURAUD; where it has not, zeros, and ``_gouraud_direct``
+    is never typed or compiled into the kernel (numba types a branch that LLVM later
+    removes as dead code, callee included: 2.3 - 2.9 s of a cold compile measured with
+    numba's compile events).  Only callable from numba."""
+    raise NotImplementedError("only callable from numba")
+
+
+@overload(_gouraud_in_variant, inline="always", prefer_literal=True)
+def _gouraud_in_variant_impl(variant, gargs):
+    if isinstance(variant, types.IntegerLiteral) and not (variant.literal_value & V_GOURAUD):
+
+        def impl(variant, gargs):
+            return 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0
+
+        return impl
+
+    def impl(variant, gargs):
+        g = gargs
+        return _gouraud_direct(g[0], variant, g[1], g[2], g[3], g[4], g[5], g[6], g[7], g[8],
+                               g[9], g[10], g[11], g[12], g[13], g[14], g[15], g[16], g[17],
+                               g[18])  # fmt: skip
+
+    return impl
+
+
 @njit(cache=True, forceinline=True, error_model="numpy")
 def _trace_sample(scene, f, u, prays, phits, k, max_depth, env, variant, kind, face0, tex, omat,
                   oflags, verts, vnormals, faces, fnormals, spheres, mats, lights, stack, istack,
@@ -534,11 +561,11 @@ def _trace_sample(scene, f, u, prays, phits, k, max_depth, env, variant, kind, f
             # Gouraud: the model at the three vertices, interpolated by the barycentrics
             shadow = (scene, f, u, kind, face0, oflags, fnormals, spheres, counts, row, depth,
                       dcounts, rec, rec_idx)  # fmt: skip
-            gdr, gdg, gdb, gsr, gsg, gsb, nsh = _gouraud_direct(
-                lights, variant, shadow, verts, vnormals, faces, face0[g] + prim, bu, bv, nsgn,
-                gx, gy, gz, -dx if parallel else ox, -dy if parallel else oy,
-                -dz if parallel else oz, not parallel, mats[m, M_N], has_spec,
-                (mflags & MF_CLASSIC) != 0)  # fmt: skip
+            gdr, gdg, gdb, gsr, gsg, gsb, nsh = _gouraud_in_variant(
+                variant, (lights, shadow, verts, vnormals, faces, face0[g] + prim, bu, bv, nsgn,
+                          gx, gy, gz, -dx if parallel else ox, -dy if parallel else oy,
+                          -dz if parallel else oz, not parallel, mats[m, M_N], has_spec,
+                          (mflags & MF_CLASSIC) != 0))  # fmt: skip
             rays += nsh
             lr += wr * (kdr * gdr + ksr * gsr)
             lg += wg * (kdg * gdg + ksg * gsg)
