@@ -275,16 +275,22 @@ def test11b_camera_hit_shadow_packets_change_nothing_but_speed(name, spp, monkey
     rec = render(s, record=packed.rays_per_row, **kw).rays_traced
     kinds = set(np.unique(rec[:, 7]).tolist())
     assert 5.0 in kinds and len(rec) == packed.rays  # deferred, every ray recorded once
+    # packets alternate kinds 5 and 6: the record cuts into runs of at most 16, the
+    # renderer's packets, and a light's last packet may be short
+    pk = np.where(rec[:, 7] >= 5, rec[:, 7], 0.0)
+    edges = np.flatnonzero(np.diff(np.concatenate([[0.0], pk, [0.0]])))
+    runs = np.diff(edges)[pk[edges[:-1]] > 0]
+    assert runs.max() <= 16 and runs.sum() == np.count_nonzero(pk)
     monkeypatch.setattr(W, "defers", lambda *a: False)
     single = render(s, **kw)
     rec1 = render(s, record=single.rays_per_row, **kw).rays_traced
-    assert 5.0 not in set(np.unique(rec1[:, 7]).tolist())
+    assert set(np.unique(rec1[:, 7]).tolist()) <= {0.0, 1.0, 2.0, 3.0}
     assert packed.counts == single.counts
     assert np.array_equal(packed.aovs["rays"], single.aovs["rays"])
     # the sum over lights comes in another order: equal to float32 rounding
     assert np.allclose(packed.film, single.film, rtol=1e-6, atol=1e-7)
     # the shadow rays themselves: the same segments, in another order
-    key = np.lexsort(rec[rec[:, 7] >= 3][:, :7].T)
+    key = np.lexsort(rec[rec[:, 7] >= 3][:, :7].T)  # kinds 3, 5, 6
     key1 = np.lexsort(rec1[rec1[:, 7] == 3][:, :7].T)
     assert np.array_equal(rec[rec[:, 7] >= 3][key, :7], rec1[rec1[:, 7] == 3][key1, :7])
 

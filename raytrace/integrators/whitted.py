@@ -659,9 +659,9 @@ def _queue_shadows(lights, dq, k, px, py, pz, nx, ny, nz, gx, gy, gz, wox, woy, 
     the radiance each light sends the camera if its ray is unblocked (``k_d D + k_s S`` of
     :func:`raytrace.shading.lights.light_terms`; a camera ray's throughput is 1).  ``dq``
     is (rays (MAX_DEFER_LIGHTS QCAP, 7) float64 origin, direction, tmax; radiance (.., 3);
-    sample (..,) int64; count (MAX_DEFER_LIGHTS,) int64), light l's entries at ``l QCAP``
-    on.  The rays are counted here (traced by :func:`_resolve_pixels`).  Returns their
-    number."""
+    sample (..,) int64; count (MAX_DEFER_LIGHTS + 1,) int64: per light, then the packets
+    traced), light l's entries at ``l QCAP`` on.  The rays are counted here (traced by
+    :func:`_resolve_pixels`).  Returns their number."""
     sq, sc, sk, qcount = dq
     n = 0
     for li in range(lights.shape[0]):
@@ -694,19 +694,23 @@ def _resolve_pixels(scene, f, u, valid, args, n_lights, dq, srad, film, j0, widt
     traversal), add each unblocked ray's radiance to its sample's ``srad`` (n, 3), empty
     the queue, then write the RGB of the band's pixels ``p0 .. p1 - 1`` (p = (row - j0)
     width + column; their samples ``p spp ..``) into ``film``: the mean of their samples,
-    a non-finite sample counted as 0.  Recorded rays (``recording``) have kind 5."""
+    a non-finite sample counted as 0.  Recorded rays (``recording``) have kind 5 or 6,
+    alternating from packet to packet (the queue's last count is the band's packet
+    counter), so that a replay can cut the record into the very same packets."""
     sq, sc, sk, qcount = dq
-    for li in range(min(n_lights, qcount.shape[0])):
+    for li in range(min(n_lights, MAX_DEFER_LIGHTS)):
         cnt = qcount[li]
         for b0 in range(0, cnt, PACKET):
             m = min(PACKET, cnt - b0)
+            pkind = 5 + (qcount[MAX_DEFER_LIGHTS] & 1)
+            qcount[MAX_DEFER_LIGHTS] += 1
             for lane in range(m):
                 e = li * QCAP + b0 + lane
                 set_lane(f, u, lane, sq[e, 0], sq[e, 1], sq[e, 2], sq[e, 3], sq[e, 4], sq[e, 5],
                          0.0, sq[e, 6])  # fmt: skip
                 if recording:
                     _record(rec, rec_idx, j0, sq[e, 0], sq[e, 1], sq[e, 2], sq[e, 3], sq[e, 4],
-                            sq[e, 5], sq[e, 6], 5)  # fmt: skip
+                            sq[e, 5], sq[e, 6], pkind)  # fmt: skip
             occluded16(scene, f, u, valid, args, m)
             for lane in range(m):
                 if f[16 * W_TFAR + lane] >= 0.0:  # unblocked
@@ -935,7 +939,7 @@ def _shadow_queue(defer):
     lights (``defer`` False: a queue of no entries, for kernels that never defer)."""
     q = MAX_DEFER_LIGHTS * QCAP if defer else 0
     return (np.empty((q, 7)), np.empty((q, 3)), np.empty(q, np.int64),
-            np.zeros(MAX_DEFER_LIGHTS, np.int64))  # fmt: skip
+            np.zeros(MAX_DEFER_LIGHTS + 1, np.int64))  # fmt: skip
 
 
 @njit(cache=True, parallel=True, error_model="numpy")

@@ -33,7 +33,7 @@ EMBREE_METHOD = (
 #: Ray kind codes in a recorded ray's column 7 (``render(..., record=...)``, listed in
 #: :mod:`raytrace.profiling.replay`): camera rays in packets or alone, shadow rays alone
 #: or in packets.
-RECORD_KINDS = {"camera": (0, 4), "reflection": (1,), "refraction": (2,), "shadow": (3, 5)}
+RECORD_KINDS = {"camera": (0, 4), "reflection": (1,), "refraction": (2,), "shadow": (3, 5, 6)}
 
 
 def peak_rss() -> int:

@@ -4,7 +4,8 @@ renderer against.
 ``render(..., record=rays_per_row)`` records every ray a render traces, ``(n, 8)``
 float32 rows of origin, direction, tfar and kind (0 camera ray traced in a packet,
 1 reflection, 2 refraction, 3 shadow, 4 camera ray traced alone: adaptive sampling's
-splits, 5 shadow ray of a camera hit traced in a packet).  :func:`replay_embree` traces
+splits, 5 and 6 shadow ray of a camera hit traced in a packet, the two alternating from
+packet to packet).  :func:`replay_embree` traces
 them again with the same Embree queries the renderer makes (camera rays and the camera
 hits' shadow rays in the same coherent 16-ray packets, the rest one by one), on the same
 numba threads, with no ray generation and no shading;
@@ -39,8 +40,9 @@ def replay_embree(scene, rec, counts, n_threads):
     """Trace recorded rays with Embree alone (no shading): runs of up to 16 consecutive
     packet camera rays (kind 0) as one coherent ``rtcIntersect16``, as the renderer traced
     them (a band's camera rays are recorded in packet order; a run is cut short only where
-    a chunk below begins, at most ``counts.shape[0]`` packets in all), runs of up to 16
-    packet shadow rays (kind 5) as one coherent ``rtcOccluded16`` likewise, closest hit
+    a chunk below begins, at most ``counts.shape[0]`` packets in all), each packet of
+    shadow rays (a run of kind 5 or of kind 6: they alternate) as one coherent
+    ``rtcOccluded16`` likewise, closest hit
     for the other camera and secondary rays, occlusion for shadow rays (kind 3).  counts
     (n_chunks,) int64 receives hits per chunk, so the work cannot be optimised away.
 
@@ -70,9 +72,9 @@ def replay_embree(scene, rec, counts, n_threads):
                             hits += 1
                     i += m
                     continue
-                if kind == 5:
+                if kind == 5 or kind == 6:
                     m = 0
-                    while m < PACKET and i + m < end and rec[i + m, 7] == 5:
+                    while m < PACKET and i + m < end and rec[i + m, 7] == kind:
                         k = i + m
                         set_lane(pf, pu, m, rec[k, 0], rec[k, 1], rec[k, 2], rec[k, 3],
                                  rec[k, 4], rec[k, 5], 0.0, rec[k, 6])  # fmt: skip
