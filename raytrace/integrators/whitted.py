@@ -400,7 +400,7 @@ def _gouraud_in_variant(variant, gargs):
     """:func:`_gouraud_direct` (``variant`` then the tuple of its other arguments) where
     the kernel variant has V_GOURAUD; where it has not, zeros, and ``_gouraud_direct``
     is never typed or compiled into the kernel (numba types a branch that LLVM later
-    removes as dead code, callee included: 2.3 - 2.9 s of a cold compile measured with
+    removes as dead code, callee included: 1.6 - 2.9 s of a cold compile measured with
     numba's compile events).  Only callable from numba."""
     raise NotImplementedError("only callable from numba")
 
