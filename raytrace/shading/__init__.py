@@ -9,7 +9,8 @@ module             holds
 ``brdf``           the illumination model's pieces: the normalised Phong lobe, exact
                    dielectric Fresnel, Snell refraction
 ``texture``        texture coordinates of a hit and the checkerboard
-``lights``         a light as seen from a point (``light_facing``) and the one sum over the
+``lights``         a light as seen from a point (``light_facing``), one light's terms and
+                   shadow ray (``light_terms``, ``shadow_ray``) and the one sum over the
                    lights (``direct_light``) that the tracer (with shadow rays) and the raster
                    engine (unshadowed) both call
 =================  ===========================================================================
