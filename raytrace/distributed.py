@@ -71,7 +71,7 @@ def _client(dist, workers, scheduler, threads):
         return dist.Client(scheduler, timeout=CONNECT_TIMEOUT, set_as_default=True), None
     cluster = dist.LocalCluster(
         n_workers=workers, threads_per_worker=threads, processes=True,
-        dashboard_address=":0", silence_logs=logging.ERROR, env=worker_env(threads),
+        dashboard_address=":0", silence_logs=logging.CRITICAL, env=worker_env(threads),
     )  # fmt: skip
     return dist.Client(cluster, set_as_default=True), cluster
 
@@ -86,8 +86,15 @@ def connect(workers: int | None = None, scheduler: str | None = None, threads: i
     import dask
 
     dist = _distributed()
-    for name in ("distributed", "distributed.nanny", "distributed.scheduler", "tornado"):
-        logging.getLogger(name).setLevel(logging.ERROR)
+    # Dask's own log lines stay out of the terminal, here and (silence_logs) in the local
+    # workers: what the user needs to know arrives as a task's exception or as one line of
+    # ours.  ERROR was not enough: during a shutdown after SIGINT, under load, a worker's
+    # or the client's event loop can log a callback's traceback at ERROR
+    # ("tornado.application"), which the one-line promise does not allow.
+    for name in ("distributed", "distributed.client", "distributed.nanny",
+                 "distributed.scheduler", "distributed.worker", "tornado",
+                 "tornado.application", "asyncio"):  # fmt: skip
+        logging.getLogger(name).setLevel(logging.CRITICAL)
     try:
         with dask.config.set(QUIET_DASK):
             client, cluster = _client(dist, workers, scheduler, threads)

@@ -283,3 +283,32 @@ def test_local_workers_run_quiet():
         with distributed.Client(c) as client:
             (p,) = client.run(periods).values()
             assert p["tick"] == 20 and p["monitor"] == 500 and p["profile"] == 10
+
+
+def _log_error(marker):
+    import logging
+
+    logging.getLogger("tornado.application").error(marker)
+    logging.getLogger("distributed.worker").error(marker)
+    return True
+
+
+def test_dask_log_lines_stay_out_of_the_terminal(capfd):
+    # a worker's event loop can log a callback's traceback at ERROR during a shutdown
+    # after SIGINT: connect()'s workers (and the client) print nothing of Dask's own
+    from raytrace import distributed as D
+
+    with D.connect(1, quiet=True) as client:
+        assert all(client.run(_log_error, "raytrace-quiet-marker").values())
+        _log_error("raytrace-quiet-marker")
+        time.sleep(0.5)
+    assert "raytrace-quiet-marker" not in capfd.readouterr().err
+    # the control: a LocalCluster that lets ERROR through prints the worker's line
+    import logging
+
+    with distributed.LocalCluster(n_workers=1, dashboard_address=":0",
+                                  silence_logs=logging.ERROR) as c:  # fmt: skip
+        with distributed.Client(c) as client:
+            client.run(_log_error, "raytrace-loud-marker")
+            time.sleep(0.5)
+    assert "raytrace-loud-marker" in capfd.readouterr().err
