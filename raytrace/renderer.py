@@ -156,9 +156,12 @@ def dealt_rows(r0: int, r1: int, n_threads: int | None = None) -> np.ndarray:
 
 def _trace_bytes(h: int, w: int, rs, record, profile: bool) -> int:
     """Bytes a trace allocates: the film, per-row counters, per-thread camera-ray buffers
-    and, when asked, the ray record and the per-depth counters (geometry not counted)."""
+    and, when asked, the ray record and the per-depth counters (geometry not counted).
+    Per thread: a band's camera rays (6 words), hits (5) and sample radiance (3), float64,
+    and the shadow-ray queue (MAX_DEFER_LIGHTS QCAP entries of 11 words)."""
     n = film_bytes(h, w) + h * W.N_COUNTERS * 8
-    n += numba.get_num_threads() * w * rs.spp * int(W.packet_tile(rs.spp)[1]) * 11 * 8
+    band = w * rs.spp * int(W.packet_tile(rs.spp)[1]) * 14 * 8
+    n += numba.get_num_threads() * (band + W.MAX_DEFER_LIGHTS * W.QCAP * 11 * 8)
     if record is not None:
         n += int(np.sum(record)) * 8 * 4
     if profile:
