@@ -570,21 +570,23 @@ def _trace_sample(scene, f, u, prays, phits, k, max_depth, env, variant, kind, f
             lr += wr * (kdr * gdr + ksr * gsr)
             lg += wg * (kdg * gdg + ksg * gsg)
             lb += wb * (kdb * gdb + ksb * gsb)
-        elif (variant & V_DEFER) and depth == 0 and (has_diffuse or has_spec or (variant & V_SPD)):
-            # the camera hit's light waits for its shadow rays, traced in packets
-            rays += _queue_shadows(lights, dq, k, px, py, pz, nx, ny, nz, gx, gy, gz, -dx, -dy,
-                                   -dz, shin, has_spec, (mflags & MF_CLASSIC) != 0, kdr, kdg,
-                                   kdb, ksr, ksg, ksb, counts, profiling, dcounts, row)  # fmt: skip
         elif has_diffuse or has_spec or (variant & V_SPD):  # SPD: shadow rays at every hit
-            shadow = (scene, f, u, kind, face0, oflags, fnormals, spheres, counts, row, depth,
-                      dcounts, rec, rec_idx)  # fmt: skip
-            ddr, ddg, ddb, dsr, dsg, dsb, nsh = direct_light(
-                lights, variant, shadow, px, py, pz, nx, ny, nz, gx, gy, gz, -dx, -dy, -dz,
-                shin, has_spec, (mflags & MF_CLASSIC) != 0)  # fmt: skip
-            rays += nsh
-            lr += wr * (kdr * ddr + ksr * dsr)
-            lg += wg * (kdg * ddg + ksg * dsg)
-            lb += wb * (kdb * ddb + ksb * dsb)
+            if (variant & V_DEFER) and depth == 0:
+                # the camera hit's light waits for its shadow rays, traced in packets
+                rays += _queue_shadows(lights, dq, k, px, py, pz, nx, ny, nz, gx, gy, gz, -dx,
+                                       -dy, -dz, shin, has_spec, (mflags & MF_CLASSIC) != 0,
+                                       kdr, kdg, kdb, ksr, ksg, ksb, counts, profiling,
+                                       dcounts, row)  # fmt: skip
+            else:
+                shadow = (scene, f, u, kind, face0, oflags, fnormals, spheres, counts, row,
+                          depth, dcounts, rec, rec_idx)  # fmt: skip
+                ddr, ddg, ddb, dsr, dsg, dsb, nsh = direct_light(
+                    lights, variant, shadow, px, py, pz, nx, ny, nz, gx, gy, gz, -dx, -dy, -dz,
+                    shin, has_spec, (mflags & MF_CLASSIC) != 0)  # fmt: skip
+                rays += nsh
+                lr += wr * (kdr * ddr + ksr * dsr)
+                lg += wg * (kdg * ddg + ksg * dsg)
+                lb += wb * (kdb * ddb + ksb * dsb)
         # ---------------------------------------------------------- secondary rays
         if depth >= max_depth:
             continue
@@ -859,7 +861,6 @@ def _render_band(scene, b, width, height, nx_s, ny_s, seed, jitter, max_depth, c
     if profiling:
         dcounts[j0, 0, K_CAMERA] += n
     # ---------------------------------------------------------- shading and the ray tree
-    recording = (variant & V_RECORD) != 0
     p0 = 0  # the first pixel whose RGB waits for _resolve_pixels
     for j in range(j0, j1):
         for i in range(width):
