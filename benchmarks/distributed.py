@@ -53,13 +53,16 @@ from raytrace.scene.animate import scene_at  # noqa: E402
 from raytrace.scene.settings import with_settings  # noqa: E402
 
 
-def _cluster(n):
-    """A LocalCluster of ``n`` single-threaded workers with Dask's default settings."""
+@contextlib.contextmanager
+def _default_cluster(n):
+    """A client of a LocalCluster of ``n`` single-threaded workers with Dask's default
+    settings (what :func:`raytrace.distributed.connect` changes), both closed after."""
     import distributed
 
-    c = distributed.LocalCluster(n_workers=n, threads_per_worker=1, processes=True,
-                                 dashboard_address=":0", env=D.worker_env(1))  # fmt: skip
-    return c, distributed.Client(c)
+    with distributed.LocalCluster(n_workers=n, threads_per_worker=1, processes=True,
+                                  dashboard_address=":0", env=D.worker_env(1)) as c:  # fmt: skip
+        with distributed.Client(c) as client:
+            yield client
 
 
 def _warm(client, fn, pf, *args):
@@ -100,12 +103,10 @@ def idle(a):
     """CPU an idle 2-worker LocalCluster takes in ``a.seconds``: Dask's defaults against
     :data:`raytrace.distributed.QUIET_DASK` (what ``--workers`` runs with)."""
     print(f"an idle LocalCluster of 2 workers, {a.seconds:.0f} s")
-    for label in ("Dask's defaults", "QUIET_DASK"):
-        if label == "QUIET_DASK":
-            ctx = D.connect(2, quiet=True)
-        else:
-            ctx = contextlib.closing(_cluster(2)[1])
-        with ctx as client:
+    clusters = (("Dask's defaults", lambda: _default_cluster(2)),
+                ("QUIET_DASK", lambda: D.connect(2, quiet=True)))  # fmt: skip
+    for label, cluster in clusters:
+        with cluster() as client:
             time.sleep(1.0)
             w0, c0 = client.run(_thread_cpu), _thread_cpu()
             time.sleep(a.seconds)
@@ -116,8 +117,6 @@ def idle(a):
                 f"  {label:16s} client and scheduler {here:.2f} core-s, workers "
                 f"{', '.join(f'{x:.2f}' for x in there)} core-s; in all {here + sum(there):.2f}"
             )
-            if label != "QUIET_DASK":
-                client.cluster.close()
 
 
 def _baseline(sc, size, n):
