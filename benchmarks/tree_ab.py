@@ -1,7 +1,7 @@
 """A/B of the whole render kernel between two copies of the repository, alternating.
 
     python benchmarks/tree_ab.py BASE [SCENE.toml ...] [--width 512 --height 512 --spp 4]
-                                 [--rounds 10]
+                                 [--rounds 10] [--spd]
 
 BASE is another copy of the repository (``git archive REV | tar -x -C /tmp/base``).
 Unlike ``kernel_ab.py revisions``, which swaps only ``integrators/whitted.py``, this
@@ -33,20 +33,27 @@ import hashlib, json, sys
 sys.path.insert(0, sys.argv[1])
 from raytrace.renderer import Prepared, render
 from raytrace.scene import load_scene
-scene = load_scene(sys.argv[2])
-w, h, spp = (int(x) for x in sys.argv[3:6])
-res = render(scene, width=w, height=h, spp=spp)
+w, h, spp, spd = (int(x) for x in sys.argv[3:7])
+if spd:  # the SPD protocol's render: 513 x 513 corner rays, no tree cutoff
+    from raytrace import spd as spd_mod
+    scene = spd_mod.corner_scene(load_scene(sys.argv[2], twosided_patches=True))
+    kw = dict(tree_cutoff=False)
+    res = render(scene, **kw)
+else:
+    scene = load_scene(sys.argv[2])
+    kw = {}
+    res = render(scene, width=w, height=h, spp=spp)
 prep = Prepared(res.scene)
 digest = hashlib.sha1(res.film.tobytes()).hexdigest()[:12]
 print(json.dumps({"ready": digest}), flush=True)
 for line in sys.stdin:
-    r = render(res.scene, prepared=prep)
+    r = render(res.scene, prepared=prep, **kw)
     print(json.dumps({"trace": r.timings["trace"]}), flush=True)
 """
 
 
 def _worker(tree, scene, a):
-    args = [str(tree), str(scene), str(a.width), str(a.height), str(a.spp)]
+    args = [str(tree), str(scene), str(a.width), str(a.height), str(a.spp), str(int(a.spd))]
     return subprocess.Popen(
         [sys.executable, "-c", WORKER, *args],
         cwd=tree,
@@ -70,6 +77,11 @@ def main():
     ap.add_argument("--height", type=int, default=512)
     ap.add_argument("--spp", type=int, default=4)
     ap.add_argument("--rounds", type=int, default=10)
+    ap.add_argument(
+        "--spd",
+        action="store_true",
+        help="render as --protocol spd does (513x513 corner rays, no tree cutoff)",
+    )
     a = ap.parse_args()
     base = a.base.resolve()
     for scene in a.scenes:
@@ -87,7 +99,8 @@ def main():
                 p.wait()
         mins = {k: min(v) for k, v in times.items()}
         meds = {k: statistics.median(v) for k, v in times.items()}
-        print(f"{scene} {a.width}x{a.height} {a.spp} spp, {a.rounds} rounds")
+        shape = "--protocol spd" if a.spd else f"{a.width}x{a.height} {a.spp} spp"
+        print(f"{scene} {shape}, {a.rounds} rounds")
         for k in ("base", "new"):
             print(f"  {k:4s} min {mins[k]:.4f} s  median {meds[k]:.4f} s  image {digests[k]}")
         print(

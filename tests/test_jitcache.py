@@ -114,3 +114,35 @@ def test_numba_set_up_is_timed_once_apart_from_the_geometry():
     # numba's registries load at the first compiled call (0.2 s), the second build has
     # none of it, and whitted's geometry (a few ms) does not carry it
     assert out == ["True", "True", "True"]
+
+
+def test_the_render_kernels_can_be_cached():
+    """A kernel whose machine code holds a process's addresses (a ctypes pointer, such
+    as numba.get_num_threads inside a kernel, or a large global array) is never written
+    to the cache (numba only warns): every later process would compile it again.  The
+    stratified and the adaptive kernels of a render must be free of them; the control
+    is a kernel that reads the thread count inside itself."""
+    import numba
+    import numpy as np
+
+    from raytrace.integrators import whitted as W
+    from raytrace.renderer import render
+    from raytrace.scene import load_scene
+    from raytrace.scene.model import Adaptive
+
+    scene = load_scene(ROOT / "scenes" / "whitted.toml")
+    render(scene, width=8, height=6, spp=4)
+    render(scene, width=8, height=6, adaptive=Adaptive(0.1, 1))
+    for kernel in (W._render_rows, W._render_adaptive_rows):
+        assert kernel.overloads, kernel
+        for cres in kernel.overloads.values():
+            assert not cres.library.has_dynamic_globals, kernel
+
+    @numba.njit(parallel=True)
+    def threads_inside(x):
+        for i in numba.prange(numba.get_num_threads()):
+            x[i % x.shape[0]] += 1.0
+        return x
+
+    threads_inside(np.zeros(4))
+    assert any(c.library.has_dynamic_globals for c in threads_inside.overloads.values())

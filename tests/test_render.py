@@ -259,18 +259,38 @@ def test11_kernel_variants_and_thread_dealing_change_nothing_but_speed(spp):
 
 
 @pytest.mark.parametrize(
-    "name, spp",
-    [("whitted.toml", 4), ("cornell.toml", 1), ("spd/gears-s1.nff", 3), ("spd/balls-s1.nff", 16)],
+    "name, spp, depth",
+    [
+        ("whitted.toml", 4, None),
+        ("cornell.toml", 1, None),
+        ("spd/gears-s1.nff", 3, None),
+        ("spd/balls-s1.nff", 16, None),
+        ("whitted.toml", 16, 12),
+        ("mirror box", 16, 12),
+    ],
 )
-def test11b_camera_hit_shadow_packets_change_nothing_but_speed(name, spp, monkeypatch):
+def test11b_shadow_packets_change_nothing_but_speed(name, spp, depth, monkeypatch):
     """With V_DEFER the camera hits' shadow rays wait in a queue per light and go to
-    Embree in coherent packets: the same rays (counted, recorded as kind 5 and replayed)
-    and the same film as tracing them one by one, with 1, 3 and 5 lights, 1 - 16 spp and
-    a width (37) whose pixels do not fill the 256-sample queue evenly."""
+    Embree in coherent packets: the same rays (counted, recorded as kinds 5 and 6 and
+    replayed) and the same film as tracing them one by one, with 1, 3 and 5 lights,
+    1 - 16 spp, a width (37) whose pixels do not fill the 256-sample queue evenly, and
+    12-deep trees (a box of mirrors: every ray bounces 12 times, with a shadow ray at
+    each hit) whose deeper shadow rays are traced alone between the queued ones."""
     from raytrace.integrators import whitted as W
 
-    s = load_scene(SCENES / name)
+    if name == "mirror box":  # every ray bounces max_depth times: 12 deep shadow rays each
+        data = {
+            "camera": {"position": [0.2, 0.1, 0.5], "look_at": [0, 0, -1], "fov": 60},
+            "materials": {"m": {"diffuse": [0.3] * 3, "mirror": 0.7, "twosided": True}},
+            "lights": [{"type": "point", "position": [-0.3, 0.4, 0.2], "intensity": [1.0] * 3}],
+            "objects": [{"type": "box", "material": "m", "transform": [{"scale": 2.0}]}],
+        }
+        s = scene_from_dict(data, "box.toml")
+    else:
+        s = load_scene(SCENES / name)
     kw = dict(width=37, height=26, spp=spp)
+    if depth is not None:
+        kw["max_depth"] = depth
     packed = render(s, **kw)
     rec = render(s, record=packed.rays_per_row, **kw).rays_traced
     kinds = set(np.unique(rec[:, 7]).tolist())
