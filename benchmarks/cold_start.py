@@ -17,6 +17,12 @@ after one warm-up run each (kernels loaded from the cache), and the medians, the
 the ratio new / base of the medians printed.  Extra arguments after ``--`` go to
 ``raytrace render`` (``--protocol spd`` for an NFF database).
 
+    python benchmarks/cold_start.py [SCENE] --ab BASE --cold [--runs 3]
+
+The same A/B with every run cold: each process gets an empty kernel cache of its own
+(``RAYTRACE_KERNEL_CACHE``), so both trees compile every kernel the render needs, and
+nothing is warmed up first.
+
     python benchmarks/cold_start.py [SCENE] --floor [--runs 10]
 
 The floor under any warm process built on numba, alternating with the warm render: a
@@ -51,13 +57,13 @@ def _run(cmd, cache):
     return time.perf_counter() - t
 
 
-def _alternate(runs, one, names):
-    """Time ``one(name)`` for the two ``names``: once each untimed (warm-up: kernels in
-    each cache), then ``runs`` rounds, alternating which goes first; prints and returns
-    the medians {name: seconds}."""
+def _alternate(runs, one, names, warm_up=True):
+    """Time ``one(name)`` for the two ``names``: once each untimed (``warm_up``: kernels
+    in each cache), then ``runs`` rounds, alternating which goes first; prints and
+    returns the medians {name: seconds}."""
     import statistics
 
-    for n in names:
+    for n in names if warm_up else ():
         one(n)
     times = {n: [] for n in names}
     for i in range(runs):
@@ -70,22 +76,30 @@ def _alternate(runs, one, names):
 
 
 def _ab(a, extra):
-    """Alternate BASE and this tree, warm, ``a.runs`` times each."""
+    """Alternate BASE and this tree, warm (or, with ``a.cold``, each run with an empty
+    kernel cache of its own), ``a.runs`` times each."""
     base = Path(a.ab).resolve()
     scene = str((ROOT / a.scene).resolve())
     with tempfile.TemporaryDirectory() as tmp:
         out = os.path.join(tmp, "o.exr")
         cmd = [sys.executable, "-m", "raytrace", "render", scene, "-q", "-o", out, *extra]
+        fresh = iter(range(1 << 30))
 
         def one(which):
+            env = dict(os.environ)
+            if a.cold:  # RAYTRACE_KERNEL_CACHE: this folder outright, whatever the sources
+                env["RAYTRACE_KERNEL_CACHE"] = os.path.join(tmp, f"cache{next(fresh)}")
             t = time.perf_counter()
             subprocess.run(
-                cmd, check=True, capture_output=True, cwd=base if which == "base" else ROOT
-            )
+                cmd, check=True, capture_output=True, env=env,
+                cwd=base if which == "base" else ROOT,
+            )  # fmt: skip
             return time.perf_counter() - t
 
-        print(f"{a.scene} {' '.join(extra)}: warm whole process, {a.runs} runs each, alternating")
-        med = _alternate(a.runs, one, ("base", "new"))
+        state = "cold (empty kernel cache)" if a.cold else "warm"
+        print(f"{a.scene} {' '.join(extra)}: {state} whole process, {a.runs} runs each, "
+              "alternating")  # fmt: skip
+        med = _alternate(a.runs, one, ("base", "new"), warm_up=not a.cold)
     print(f"  ratio new / base (medians) = {med['new'] / med['base']:.3f}")
 
 
@@ -135,6 +149,7 @@ def main():
     ap.add_argument("--spp", type=int, default=4)
     ap.add_argument("--repeat", type=int, default=3)
     ap.add_argument("--ab", metavar="BASE", help="A/B the warm process against BASE")
+    ap.add_argument("--cold", action="store_true", help="with --ab: cold processes")
     ap.add_argument("--runs", type=int, default=10)
     ap.add_argument("--floor", action="store_true", help="the warm render against the floor")
     a = ap.parse_args(argv)

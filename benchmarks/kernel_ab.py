@@ -13,13 +13,15 @@ Common options: SCENE (default scenes/whitted.toml), --width/--height/--spp, --r
 ``raytrace/integrators/whitted.py`` as it was at each revision (``git show``; ``--new``
 defaults to the working tree) as two modules and runs each one's
 ``_render_rows`` with the same scene arrays and the same rows (64 per call, dealt to the
-threads), uncached, so only the kernel differs.  Both revisions must take the scene
+threads: by ``prange`` inside revisions whose kernel is parallel, by
+:func:`raytrace.renderer.trace_in_threads` for later ones), uncached, so only the kernel
+differs.  Both revisions must take the scene
 arguments in the current order (true back to f009f95; the variant slot was a bool then).
 ``variants`` runs the current kernel with the variant mask of a plain render (0) against
 the mask with culling and Gouraud shading compiled in (V_CULL | V_GOURAUD) on a scene that
 uses neither, so the image is the same and only the dead code differs.  ``dealing`` runs the
-current kernel with each call's rows dealt to the threads in turn against contiguous
-blocks, for 16 and 64 rows per call.
+current kernel with the rows dealt to the threads in turn against contiguous blocks, for 16
+and 64 rows per call.
 """
 
 from __future__ import annotations
@@ -41,7 +43,7 @@ sys.path.insert(0, str(ROOT))
 from raytrace import camera as cam_mod  # noqa: E402
 from raytrace.film import N_CHANNELS  # noqa: E402
 from raytrace.integrators import whitted as W  # noqa: E402
-from raytrace.renderer import Prepared, dealt_rows  # noqa: E402
+from raytrace.renderer import Prepared, trace_in_threads  # noqa: E402
 from raytrace.scene import load_scene  # noqa: E402
 from raytrace.scene.settings import with_settings  # noqa: E402
 
@@ -104,12 +106,22 @@ class Setup:
             tile = mod.packet_tile(rs.spp)
             args, th = args + (tile,), int(tile[1])
         n_units, chunk = -(-H // th), max(1, chunk // th)
+        nt = numba.get_num_threads()
+        # the kernel itself (not trace_rows), which every revision has under this name
+        kernel = mod._render_rows
         t = time.perf_counter()
-        for r0 in range(0, n_units, chunk):
-            r1 = min(n_units, r0 + chunk)
-            rows = dealt_rows(r0, r1) if deal else np.arange(r0, r1, dtype=np.int64)
-            # the kernel itself (not trace_rows), which every revision has under this name
-            mod._render_rows(p.embree.handle, rows, Wd, H, *args)
+        if kernel.targetoptions.get("parallel"):
+            # revisions before 2026-12-21 (late): a prange over each call's rows, dealt
+            for r0 in range(0, n_units, chunk):
+                r1 = min(n_units, r0 + chunk)
+                rows = np.arange(r0, r1, dtype=np.int64)
+                if deal:
+                    rows = np.concatenate([rows[k::nt] for k in range(nt)])
+                kernel(p.embree.handle, rows, Wd, H, *args)
+        else:  # a kernel without the GIL, on the renderer's threads
+            trace_in_threads(lambda h, b, w, hh, a: kernel(h, b, w, hh, *a), p.embree.handle,
+                             np.arange(n_units, dtype=np.int64), Wd, H, args,
+                             max(1, chunk // nt), deal=deal)  # fmt: skip
         return time.perf_counter() - t, film
 
 

@@ -7,6 +7,7 @@ The public entry point :func:`render` validates and orchestrates (and hands
 
 from __future__ import annotations
 
+import threading
 import time
 from pathlib import Path
 
@@ -142,16 +143,68 @@ def _equal(v, w) -> bool:
         return False
 
 
-def dealt_rows(r0: int, r1: int, n_threads: int | None = None) -> np.ndarray:
-    """Rows (or bands of rows) ``r0 .. r1 - 1`` as one kernel call's (n,) int64 array,
-    ordered so that numba's ``prange``, which gives each of ``n_threads`` (default:
-    numba's) threads a contiguous block of the array, deals them out in turn: thread t
-    gets r0 + t, r0 + t + n_threads, ..., so every thread gets a like share of a costly
-    image region (benchmarks/kernel_ab.py dealing: contiguous blocks are 11 % slower on
-    whitted.toml)."""
-    n = n_threads or numba.get_num_threads()
-    rows = np.arange(r0, r1, dtype=np.int64)
-    return np.concatenate([rows[t::n] for t in range(n)])
+def trace_in_threads(trace, handle: int, bands: np.ndarray, width: int, height: int, args: tuple,
+                     chunk: int, on_bands=None, n_threads: int | None = None,
+                     deal: bool = True) -> None:  # fmt: skip
+    """Trace ``bands`` ((n,) int64) with ``trace`` (:func:`W.trace_bands` or
+    :func:`W.trace_adaptive_bands`, kernels that run without the GIL) on ``n_threads``
+    (default ``numba.get_num_threads()``) threads, this one and the rest started here.
+
+    Thread t takes bands t, t + n_threads, ... (dealt in turn, so every thread gets a
+    like share of a costly image region: contiguous blocks were 11 % slower on
+    whitted.toml, ``benchmarks/kernel_ab.py dealing``), in kernel calls of ``chunk``
+    bands, and no thread waits for another until the end.  numba's ``prange`` did this
+    before, with every chunk of rows a barrier and its parallel lowering 1.5 - 4 s of
+    each kernel variant's cold compile (docs/benchmarks.md, "Cold compile").  The bands
+    are independent (each writes only its own film and counter rows), so the film is the
+    same for every thread count.
+
+    ``on_bands(done)``, if given, is called in this thread with the number of bands done
+    so far after each of its calls and while it waits.  An error in any thread (or an
+    interrupt here) stops the others after their current call; it is raised here once
+    all have stopped.  ``deal`` False gives each thread a contiguous block of the bands
+    instead (for ``benchmarks/kernel_ab.py dealing``)."""
+    nt = max(1, min(len(bands), n_threads or numba.get_num_threads()))
+    shares = [bands[t::nt] for t in range(nt)] if deal else np.array_split(bands, nt)
+    done = [0]
+    lock = threading.Lock()
+    stop = threading.Event()
+    errors: list[BaseException] = []
+
+    def run(share):
+        try:
+            for c0 in range(0, len(share), chunk):
+                if stop.is_set():
+                    return
+                part = share[c0 : c0 + chunk]
+                trace(handle, part, width, height, args)
+                with lock:
+                    done[0] += len(part)
+                if on_bands is not None and threading.current_thread() is main:
+                    on_bands(done[0])
+        except BaseException as e:  # raised in the calling thread below
+            errors.append(e)
+            stop.set()
+
+    main = threading.current_thread()
+    others = [threading.Thread(target=run, args=(sh,), daemon=True) for sh in shares[1:]]
+    try:
+        for th in others:
+            th.start()
+        run(shares[0])
+        for th in others:
+            while th.is_alive():
+                th.join(0.1)
+                if on_bands is not None:
+                    on_bands(done[0])
+    finally:
+        stop.set()
+        for th in others:
+            th.join()
+    if errors:
+        raise errors[0]
+    if on_bands is not None:
+        on_bands(done[0])
 
 
 def _trace_bytes(h: int, w: int, rs, record, profile: bool) -> int:
@@ -275,12 +328,14 @@ def render(
     trace(prep.embree.handle, np.zeros(0, np.int64), Wd, H, args)
     t_trace = time.perf_counter()
     first, n_bands = r0 // th, -(-r1 // th)
-    chunk = max(1, config.ROWS_PER_CHUNK // th)
-    for b0 in range(first, n_bands, chunk):
-        b1 = min(n_bands, b0 + chunk)
-        trace(prep.embree.handle, dealt_rows(b0, b1), Wd, H, args)
-        if progress is not None:
-            progress(min(r1, b1 * th) - r0, r1 - r0)
+    nt = numba.get_num_threads()
+    chunk = max(1, config.ROWS_PER_CHUNK // (th * nt))  # bands per kernel call per thread
+
+    def on_bands(done):
+        progress(min(r1 - r0, done * th), r1 - r0)
+
+    trace_in_threads(trace, prep.embree.handle, np.arange(first, n_bands, dtype=np.int64), Wd,
+                     H, args, chunk, on_bands if progress is not None else None, nt)  # fmt: skip
     t_end = time.perf_counter()
     tot = counts.sum(axis=0)
     counts_d = {

@@ -46,7 +46,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from numba import njit, prange, types
+from numba import njit, types
 from numba.extending import overload, typeof_impl
 
 from .. import config
@@ -803,8 +803,8 @@ def _render_band(scene, b, width, height, nx_s, ny_s, seed, jitter, max_depth, c
     function and the ray tree inlined into it touch is allocated by the caller, and the
     atomic increments and decrements numba emits for each array handed to an inlined
     function were, measured with perf, a third of the render time.  The ray tree is
-    inlined here, in a plain function: inlined into the parallel loop body it made
-    numba's compile 3x slower for no gain at run time.
+    inlined here, in a plain function: inlined into the (then parallel) loop over the
+    bands it made numba's compile 3x slower for no gain at run time.
 
     Every helper of the kernels is compiled as a function of its own and inlined by LLVM
     (``forceinline=True``), not by numba (``inline="always"``, which re-types the
@@ -943,7 +943,7 @@ def _shadow_queue(defer):
             np.zeros(MAX_DEFER_LIGHTS + 1, np.int64))  # fmt: skip
 
 
-@njit(cache=True, parallel=True, error_model="numpy")
+@njit(cache=True, nogil=True, error_model="numpy")
 def _render_rows(scene, bands, width, height, nx_s, ny_s, seed, jitter, max_depth, cam, bg, amb,
                  variant, geo, mats, lights, film, counts, rec, rec_idx, dcounts,
                  tile):  # fmt: skip
@@ -953,7 +953,8 @@ def _render_rows(scene, bands, width, height, nx_s, ny_s, seed, jitter, max_dept
 
     Samples: an ``nx_s x ny_s`` stratified grid per pixel (jittered unless ``jitter`` is
     False), box filter.  Bands are independent; each writes only its own film rows and
-    counter row, so threads never share memory.
+    counter row, so the threads of :func:`trace_bands`, each calling this on its own
+    bands (the GIL released), never share memory.
 
     ``variant`` is a bit mask of the code paths a render needs: V_RECORD (store every ray
     in ``rec``), V_PROFILE (count rays by depth into ``dcounts``), V_CULL (some object
@@ -964,7 +965,7 @@ def _render_rows(scene, bands, width, height, nx_s, ny_s, seed, jitter, max_dept
     """
     env = _env(bg, amb, cam)
     n = width * nx_s * ny_s * tile[1]
-    for k in prange(bands.shape[0]):
+    for k in range(bands.shape[0]):
         f, u, valid, args, lanes, stack, istack, aov, prays, phits, rowc = _scratch(n, max_depth)
         srad = np.empty((n, 3))
         dq = _shadow_queue((variant & V_DEFER) != 0)
@@ -1194,18 +1195,19 @@ def _render_adaptive_band(scene, b, width, height, threshold, max_level, max_dep
         counts[j0, c] += rowc[c]
 
 
-@njit(cache=True, parallel=True, error_model="numpy")
+@njit(cache=True, nogil=True, error_model="numpy")
 def _render_adaptive_rows(scene, bands, width, height, threshold, max_level, max_depth, cam, bg,
                           amb, variant, geo, mats, lights, film, counts, rec, rec_idx,
                           dcounts):  # fmt: skip
     """:func:`_render_adaptive_band` for each of ``bands`` (band b: rows ``b *
-    ADAPTIVE_BAND`` on), in parallel; arguments as :func:`_render_rows`, with ``threshold``
+    ADAPTIVE_BAND`` on), one after another (:func:`trace_adaptive_bands` runs threads of
+    them); arguments as :func:`_render_rows`, with ``threshold``
     (contrast in [0, 1]) and ``max_level`` (0 .. config.ADAPTIVE_MAX_LEVEL) instead of the
     sample grid, seed and jitter (the corner rays are deterministic)."""
     env = _env(bg, amb, cam)
     n = (ADAPTIVE_BAND + 1) * (width + 1)
     g = (1 << max_level) + 1
-    for k in prange(bands.shape[0]):
+    for k in range(bands.shape[0]):
         f, u, valid, args, lanes, stack, istack, aov, prays, phits, rowc = _scratch(n, max_depth)
         work = (
             np.empty((n, SAMPLE_WORDS)),

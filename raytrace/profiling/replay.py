@@ -8,7 +8,7 @@ splits, 5 and 6 shadow ray of a camera hit traced in a packet, the two alternati
 packet to packet).  :func:`replay_embree` traces
 them again with the same Embree queries the renderer makes (camera rays and the camera
 hits' shadow rays in the same coherent 16-ray packets, the rest one by one), on the same
-numba threads, with no ray generation and no shading;
+number of threads (numba's), with no ray generation and no shading;
 :func:`best_replay_seconds` times it.
 """
 
