@@ -463,3 +463,15 @@ def test18_a_patch_set_shares_one_grid_budget(write_scene):
 
     p = write_scene(BASE + obj("bezier_patches", f'file = "{TEAPOT_BPT}"\ntolerance = 1e-5'))
     expect(p, "objects[0].tolerance", "in the other patches", build_too=True)
+
+
+def test_a_byte_order_mark_before_the_toml_is_no_error(tmp_path):
+    """Editors on Windows save UTF-8 with a byte-order mark; TOML forbids it as a first
+    character, so it is dropped before parsing: the same scene as without it."""
+    text = BASE + '\n[[objects]]\ntype = "sphere"\nmaterial = "m"\n'
+    plain, marked = tmp_path / "plain.toml", tmp_path / "bom.toml"
+    plain.write_text(text)
+    marked.write_bytes(b"\xef\xbb\xbf" + text.encode())
+    a, b = load_scene(plain), load_scene(marked)
+    assert len(a.objects) == len(b.objects) == 1 and a.render == b.render
+    assert np.array_equal(a.camera.position, b.camera.position)

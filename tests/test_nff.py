@@ -199,6 +199,9 @@ ERRORS = [
     (HEAD + "p 3\n0 0 0\n1 0 0\ns 0 0 0 1\n", 6, 'got 6, then "s" on line 9'),
     (HEAD + "pp 3\n0 0 0 0 0 1\n1 0 0 0 0 1\n", 6, "expects 18 numbers"),
     (HEAD + "t 1 2 3\n", 6, 'unknown entity "t" (expected one of v, b, l, f, c, s, p, pp)'),
+    # an unknown word whose numbers do not parse either: the word is the mistake
+    (HEAD + "sph 0,0,0 1\n", 6, 'unknown entity "sph"'),
+    ("foo 1a\n", 1, 'unknown entity "foo"'),
     (HEAD + "s 0 0 nan 1\n", 6, '"nan" is not a finite number'),
     (HEAD + "s 0 0 inf 1\n", 6, '"inf" is not a finite number'),
     (HEAD + "s 0 0 -inf 1\n", 6, 'expects finite numbers, each |x| <= 1e+12, got "-inf"'),
@@ -250,6 +253,28 @@ def test05_errors_name_file_and_line(nff, text, line, fragment):
     assert msg.startswith(f"{p}: line {line}: "), msg
     assert fragment in msg, msg
     assert "\n" not in msg
+
+
+def test05b_line_endings_and_byte_order_mark(tmp_path):
+    """CR LF and old Mac CR-only line endings read like LF (a comment ends at its CR;
+    errors name the right line), and a UTF-8 byte-order mark is not a token."""
+    text = HEAD + "# a comment\ns 0 0 0 1\ns 2 0 0 1\n"
+    want = load_nff(_write(tmp_path / "lf.nff", text.encode()))
+    for name, data in (
+        ("crlf.nff", text.replace("\n", "\r\n").encode()),
+        ("cr.nff", text.replace("\n", "\r").encode()),
+        ("bom.nff", b"\xef\xbb\xbf" + text.encode()),
+    ):
+        got = load_nff(_write(tmp_path / name, data))
+        c, c0 = got.objects[0].params["centers"], want.objects[0].params["centers"]
+        assert np.array_equal(c, c0) and len(c) == 2, name
+    bad = _write(tmp_path / "bad.nff", (HEAD + "s 0 0 0\n").replace("\n", "\r").encode())
+    assert _error(bad).startswith(f"{bad}: line 6: ")
+
+
+def _write(p, data: bytes):
+    p.write_bytes(data)
+    return p
 
 
 def test06_errors_without_a_line(nff, tmp_path):

@@ -758,7 +758,7 @@ def load_toml(path) -> Scene:
     file = str(path)
     raw_bytes = read_scene_bytes(path, "a TOML file")
     try:
-        data = tomllib.loads(raw_bytes.decode("utf-8"))
+        data = tomllib.loads(raw_bytes.decode("utf-8").removeprefix("\ufeff"))
     except UnicodeDecodeError:
         raise SceneError(file, "", "expected UTF-8 text (a TOML file)") from None
     except tomllib.TOMLDecodeError as e:

@@ -240,6 +240,11 @@ class _Reader:
 
     def __init__(self, file: str, raw: bytes):
         self.file = file
+        # a UTF-8 byte-order mark is no token; old Mac files end lines with CR alone (a
+        # comment would run to the end of the file, every line would be "line 1")
+        raw = raw.removeprefix(b"\xef\xbb\xbf")
+        if b"\r" in raw:
+            raw = raw.replace(b"\r\n", b"\n").replace(b"\r", b"\n")
         data = re.sub(rb"#[^\n]*", b"", raw) if b"#" in raw else raw
         self.data = data
         self.tokens = data.split()
@@ -367,11 +372,11 @@ class _Reader:
         if bad is not None:
             tok = int(num_tok[bad])
             g = self.group_of(tok)
+            usage = _USAGE.get(int(self.codes[g]))
+            if usage is None:  # after an unknown word: that word is the mistake
+                self._raise_first()
             self.mistake(
-                g,
-                f'"{self.kw(g)}" expects {_USAGE[int(self.codes[g])]}; '
-                f'"{self.token(tok)}" is not a number',
-                tok,
+                g, f'"{self.kw(g)}" expects {usage}; "{self.token(tok)}" is not a number', tok
             )
             self._raise_first()
         out = ~(np.abs(self.vals) <= COORD_LIMIT)  # NaN too
