@@ -157,3 +157,40 @@ def test06_an_unaligned_film_is_written(tmp_path):
     assert not odd.flags["ALIGNED"]
     write_image(tmp_path / "odd.exr", odd, ["R", "G", "B"])
     assert np.array_equal(read_image(tmp_path / "odd.exr")[0], want)
+
+
+@pytest.mark.parametrize("option", ["-o", "--png", "frames -o"])
+def test_an_output_never_replaces_a_file_the_scene_reads(tmp_path, capsys, option):
+    """The texture image a material reads, given as an output (-o or --png, or a frame
+    of --frames): refused in one line, the texture untouched; a render next to it works."""
+    import OpenImageIO as oiio
+
+    tex = tmp_path / "tex.png"
+    out = oiio.ImageOutput.create(str(tex))
+    assert out.open(str(tex), oiio.ImageSpec(4, 4, 3, oiio.UINT8))
+    assert out.write_image(np.full((4, 4, 3), 200, np.uint8))
+    out.close()
+    before = tex.read_bytes()
+    scene = tmp_path / "s.toml"
+    scene.write_text(
+        "[render]\nwidth = 8\nheight = 6\nspp = 1\n"
+        "[camera]\nposition = [0, 0, 4]\nlook_at = [0, 0, 0]\n"
+        '[materials.t]\ntexture = { file = "tex.png" }\n'
+        '[[lights]]\ntype = "point"\nposition = [0, 2, 4]\nintensity = 5\n'
+        '[[objects]]\ntype = "sphere"\nmaterial = "t"\n'
+    )
+    if option == "-o":
+        argv = ["render", str(scene), "-o", str(tex), "--force"]
+    elif option == "--png":
+        argv = ["render", str(scene), "-o", str(tmp_path / "a.exr"), "--png", str(tex)]
+    else:
+        argv = ["render", str(scene), "--frames", "0:1", "-o", str(tmp_path / "te#.png")]
+        tex.rename(tmp_path / "te0.png")
+        tex = tmp_path / "te0.png"
+        scene.write_text(scene.read_text().replace("tex.png", "te0.png"))
+    capsys.readouterr()
+    assert main(argv) == 2
+    err = capsys.readouterr().err
+    assert "the same file as the scene's input" in err and str(tex) in err, err
+    assert tex.read_bytes() == before
+    assert main(["render", str(scene), "-o", str(tmp_path / "ok.png"), "-q"]) == 0

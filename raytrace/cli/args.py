@@ -132,6 +132,20 @@ def check_outputs(outputs, create_folders: bool = False) -> list[Path]:
     return resolved
 
 
+def refuse_inputs(outputs, inputs) -> None:
+    """UserError if one of ``outputs`` (``(option, path)`` pairs, ``path`` None skipped)
+    is one of the files a scene reads, ``inputs`` (:meth:`Scene.input_files`): writing it
+    would destroy that input (a texture, a mesh) and change the scene itself."""
+    real = {os.path.realpath(p): p for p in inputs}
+    for option, path in outputs:
+        hit = real.get(os.path.realpath(path)) if path is not None else None
+        if hit is not None:
+            raise UserError(
+                f"{option} {path}: the same file as the scene's input {hit}; give the output "
+                "another name"
+            )
+
+
 def add_cluster_options(p, what: str) -> None:
     """``--workers`` / ``--scheduler`` and their companions, for a command that can spread
     ``what`` over a Dask cluster (:mod:`raytrace.distributed`)."""

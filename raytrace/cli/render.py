@@ -210,17 +210,17 @@ def run(args) -> int:
             raise UserError("--stats: not with --frames (one file per render)")
         return _render_frames(args, load_scene(args.scene))
     out = Path(args.output) if args.output else Path(Path(args.scene).stem + ".exr")
-    A.check_outputs(
-        [
-            ("-o", out, A.IMAGE_SUFFIXES),
-            ("--png", args.png, (".png",)),
-            ("--stats", args.stats, (".json",)),
-        ]
-        + _preview_outputs(out, args)
-    )
+    outputs = [
+        ("-o", out, A.IMAGE_SUFFIXES),
+        ("--png", args.png, (".png",)),
+        ("--stats", args.stats, (".json",)),
+    ] + _preview_outputs(out, args)
+    A.check_outputs(outputs)
     t_load = time.perf_counter()
     scene = None if args.protocol else load_scene(args.scene)
     t_load = time.perf_counter() - t_load
+    if scene is not None:
+        A.refuse_inputs([(o, p) for o, p, _ in outputs], scene.input_files())
 
     rows = spd.SIZE + 1 if args.protocol else args.height or scene.render.height
     bar = progress.bar(rows, "row", "render", args.quiet)
@@ -298,12 +298,13 @@ def _frame_outputs(args, scene):
         pngs = {f: Path(frame_path(args.png, f)) for f in frames} if args.png else {}
     except ValueError as e:
         raise UserError(f"-o/--png {e}") from None
-    A.check_outputs(
+    outputs = (
         [("-o", outs[f], A.IMAGE_SUFFIXES) for f in frames]
         + [("--png", pngs[f], (".png",)) for f in pngs]
-        + [x for f in frames for x in _preview_outputs(outs[f], args)],
-        create_folders=True,
+        + [x for f in frames for x in _preview_outputs(outs[f], args)]
     )
+    A.check_outputs(outputs, create_folders=True)
+    A.refuse_inputs([(o, p) for o, p, _ in outputs], scene.input_files())
     return frames, outs, pngs
 
 
@@ -334,8 +335,10 @@ def _render_on_cluster(args, scene) -> int:
         with D.connect(args.workers, args.scheduler, args.threads_per_worker, args.quiet) as client:
             return _frames_on_cluster(args, client, scene, opts, frames, outs, pngs, todo)
     out = Path(args.output) if args.output else Path(Path(args.scene).stem + ".exr")
-    A.check_outputs([("-o", out, A.IMAGE_SUFFIXES), ("--png", args.png, (".png",))]
-                    + _preview_outputs(out, args))  # fmt: skip
+    outputs = [("-o", out, A.IMAGE_SUFFIXES), ("--png", args.png, (".png",))]
+    outputs += _preview_outputs(out, args)
+    A.check_outputs(outputs)
+    A.refuse_inputs([(o, p) for o, p, _ in outputs], scene.input_files())
     with D.connect(args.workers, args.scheduler, args.threads_per_worker, args.quiet) as client:
         return _tiles_on_cluster(args, client, scene, opts, out)
 

@@ -7,6 +7,7 @@ positions world units, angles degrees, matrices (4, 4) float64 mapping object to
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -201,3 +202,27 @@ class Scene:
     @property
     def directory(self) -> Path:
         return self.path.parent
+
+    def input_files(self) -> list[Path]:
+        """Every file the scene reads: its own file, then the files its materials,
+        lights and objects name (texture images, meshes, patch data), in order, each
+        once.  Outputs must never be one of these (``raytrace render`` refuses them)."""
+        found: dict[Path, None] = {Path(self.path): None}
+
+        def walk(x):
+            if isinstance(x, Path):
+                found.setdefault(x, None)
+            elif isinstance(x, dict):
+                for v in x.values():
+                    walk(v)
+            elif isinstance(x, (list, tuple)):
+                for v in x:
+                    walk(v)
+            elif dataclasses.is_dataclass(x) and not isinstance(x, type):
+                for f in dataclasses.fields(x):
+                    walk(getattr(x, f.name))
+
+        walk(self.materials)
+        walk(self.lights)
+        walk(self.objects)
+        return list(found)
