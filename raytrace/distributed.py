@@ -44,6 +44,10 @@ INSTALL = "pip install -e '.[distributed]' (Dask distributed)"
 POLL = 0.2
 #: how long the client tries to reach a scheduler before it says it cannot
 CONNECT_TIMEOUT = "5s"
+#: seconds for the whole connection to a scheduler, its handshake included
+HANDSHAKE_TIMEOUT = 20.0
+#: seconds a scheduler may take to have its first worker
+WORKER_WAIT = 30.0
 #: Dask settings of the client, and of the scheduler and workers of a local cluster (they
 #: inherit the client's configuration): Dask's defaults poll each event loop every 20 ms,
 #: sample every worker's stacks every 10 ms for the dashboard's profile (which sees no
@@ -68,12 +72,56 @@ def _distributed():
 def _client(dist, workers, scheduler, threads):
     """(client, the local cluster or None)."""
     if scheduler is not None:
-        return dist.Client(scheduler, timeout=CONNECT_TIMEOUT, set_as_default=True), None
+        return _remote_client(dist, scheduler), None
     cluster = dist.LocalCluster(
         n_workers=workers, threads_per_worker=threads, processes=True,
         dashboard_address=":0", silence_logs=logging.CRITICAL, env=worker_env(threads),
     )  # fmt: skip
     return dist.Client(cluster, set_as_default=True), cluster
+
+
+def _remote_client(dist, scheduler):
+    """A client of the scheduler at ``scheduler`` with at least one worker, or UserError.
+
+    distributed's ``timeout`` bounds the TCP connection, not its handshake: a port where
+    something else listens (a web server, which waits for a request line) held the
+    client for good, and one that speaks first (ssh) made it read a garbage frame length
+    and fail allocating exabytes.  So the client is made in a thread of its own and given
+    HANDSHAKE_TIMEOUT seconds in all; any failure of it is the address's."""
+    import threading
+
+    box: list = []
+
+    def make():
+        try:
+            box.append(dist.Client(scheduler, timeout=CONNECT_TIMEOUT, set_as_default=True))
+        except BaseException as e:  # handed to the caller's thread
+            box.append(e)
+
+    t = threading.Thread(target=make, daemon=True, name="raytrace-dask-connect")
+    t.start()
+    t.join(HANDSHAKE_TIMEOUT)
+    where = f"--scheduler {scheduler}"
+    if not box:
+        raise UserError(f"{where}: no Dask scheduler answered within {HANDSHAKE_TIMEOUT:g} s "
+                        "(is something else listening there?)")  # fmt: skip
+    client = box[0]
+    if isinstance(client, ValueError):
+        raise client  # distributed's parse of the address: connect() says what is expected
+    if isinstance(client, (OSError, TimeoutError)):
+        raise UserError(f"{where}: cannot reach the Dask scheduler ({client})") from None
+    if isinstance(client, BaseException):
+        why = " ".join(str(client).split())[:200]
+        raise UserError(f"{where}: not a Dask scheduler, or it refused this client "
+                        f"({type(client).__name__}: {why})") from None  # fmt: skip
+    try:
+        client.wait_for_workers(1, timeout=WORKER_WAIT)
+    except (TimeoutError, OSError):
+        with contextlib.suppress(Exception):
+            client.close(timeout=5)
+        raise UserError(f"{where}: the scheduler has no workers (waited {WORKER_WAIT:g} s); "
+                        f"start some with: dask worker {scheduler}") from None  # fmt: skip
+    return client
 
 
 @contextlib.contextmanager

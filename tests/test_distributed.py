@@ -312,3 +312,72 @@ def test_dask_log_lines_stay_out_of_the_terminal(capfd):
             client.run(_log_error, "raytrace-loud-marker")
             time.sleep(0.5)
     assert "raytrace-loud-marker" in capfd.readouterr().err
+
+
+def _server(greeting: bytes):
+    """A TCP port where something that is not Dask listens: it accepts, says
+    ``greeting`` (maybe nothing) and then waits.  Returns (address, stop)."""
+    import socket
+    import threading
+
+    srv = socket.socket()
+    srv.bind(("127.0.0.1", 0))
+    srv.listen(4)
+    held = []
+
+    def serve():
+        while True:
+            try:
+                c, _ = srv.accept()
+            except OSError:
+                return
+            held.append(c)
+            if greeting:
+                c.sendall(greeting)
+
+    threading.Thread(target=serve, daemon=True).start()
+
+    def stop():
+        srv.close()
+        for c in held:
+            c.close()
+
+    return f"tcp://127.0.0.1:{srv.getsockname()[1]}", stop
+
+
+@pytest.mark.parametrize(
+    "greeting, msg",
+    [
+        (b"", "no Dask scheduler answered within 2 s"),  # a web server waits for a request
+        (b"SSH-2.0-OpenSSH_9.6 hello\r\n", "not a Dask scheduler, or it refused this client"),
+    ],
+)
+def test_a_port_where_no_dask_listens_is_one_line(greeting, msg, tmp_path, capsys, monkeypatch):
+    """distributed's own timeout covers the TCP connection, not its handshake: a silent
+    server held the client for good, a talking one crashed it with a traceback."""
+    from raytrace import distributed as D
+
+    monkeypatch.setattr(D, "HANDSHAKE_TIMEOUT", 2.0)
+    addr, stop = _server(greeting)
+    try:
+        t = time.monotonic()
+        code = main(["render", ANIM, *SMALL, "-o", str(tmp_path / "a.exr"), "--scheduler", addr])
+        took = time.monotonic() - t
+    finally:
+        stop()
+    err = capsys.readouterr().err
+    assert code == 2 and msg in err and "Traceback" not in err, err
+    assert len(err.strip().splitlines()) == 1 and took < 30
+    assert not (tmp_path / "a.exr").exists()
+
+
+def test_a_scheduler_without_workers_is_one_line(tmp_path, capsys, monkeypatch):
+    from raytrace import distributed as D
+
+    monkeypatch.setattr(D, "WORKER_WAIT", 1.0)
+    with distributed.LocalCluster(n_workers=0, processes=False, dashboard_address=":0") as c:
+        code = main(["render", ANIM, *SMALL, "-o", str(tmp_path / "a.exr"),
+                     "--scheduler", c.scheduler_address])  # fmt: skip
+    err = capsys.readouterr().err
+    assert code == 2 and "the scheduler has no workers (waited 1 s)" in err, err
+    assert "Traceback" not in err and len(err.strip().splitlines()) == 1
