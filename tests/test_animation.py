@@ -75,8 +75,15 @@ def test04_path_errors_name_the_key():
 
 
 def test05_frame_numbers():
-    assert A.parse_frames("0:120", 5) == range(0, 120)
+    assert A.parse_frames("0:5", 5) == range(0, 5)
     assert A.parse_frames("3:", 5) == range(3, 5)
+    # past the last frame: refused (it would render copies of the last pose)
+    for bad in ("0:120", "5", "99999999999999"):
+        with pytest.raises(ValueError) as e:
+            A.parse_frames(bad, 5)
+        assert f"--frames {bad}: the scene has 5 frames (0..4)" in str(e.value)
+    with pytest.raises(ValueError, match=r"the scene has 1 frame \(0\)"):
+        A.parse_frames("1", 1)
     assert A.parse_frames("2", 5) == range(2, 3)
     assert A.parse_frames(":", 5) == range(0, 5)
     for bad in ("a:b", "5:2", ""):

@@ -215,7 +215,9 @@ def scene_at(scene, frame: int):
 
 
 def parse_frames(text: str, n_frames: int) -> range:
-    """``"A:B"`` (B exclusive), ``"A:"``, ``":B"`` or ``"N"`` -> range of frame numbers.
+    """``"A:B"`` (B exclusive), ``"A:"``, ``":B"`` or ``"N"`` -> range of frame numbers,
+    within the scene's ``n_frames`` (frames 0 .. n_frames - 1: a frame past the last
+    would only repeat the last pose).
 
     Raises ValueError with a readable message.
     """
@@ -224,10 +226,14 @@ def parse_frames(text: str, n_frames: int) -> range:
         raise ValueError(f"--frames: expected A:B, A: or N (frame numbers), got {text!r}")
     a = int(m.group(1)) if m.group(1) else 0
     if m.group(2) is None:
-        return range(a, a + 1)
-    b = int(m.group(3)) if m.group(3) else n_frames
+        b = a + 1
+    else:
+        b = int(m.group(3)) if m.group(3) else n_frames
     if b <= a:
         raise ValueError(f"--frames: empty range {text!r}")
+    if b > n_frames:
+        has = "1 frame (0)" if n_frames == 1 else f"{n_frames} frames (0..{n_frames - 1})"
+        raise ValueError(f"--frames {text.strip()}: the scene has {has}; see [animation]")
     return range(a, b)
 
 
