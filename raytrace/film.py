@@ -172,14 +172,19 @@ def _header_value(v):
     return str(v)
 
 
+#: the largest float32: radiance beyond it (finite in the kernels' float64, infinite once
+#: stored in the float32 film) is written as this, so the brightest pixels stay brightest
+F32_MAX = float(np.finfo(np.float32).max)
+
+
 def _finite(a: np.ndarray) -> np.ndarray:
-    """``a`` as contiguous, aligned float32 with NaN and Inf replaced by 0 (a copy only
-    when needed).  Aligned: an array received over Dask's comms can start at an odd
-    address, which OpenImageIO's writer refuses ("write failed")."""
+    """``a`` as contiguous, aligned float32 with NaN replaced by 0 and +-Inf by
+    +-F32_MAX (a copy only when needed).  Aligned: an array received over Dask's comms
+    can start at an odd address, which OpenImageIO's writer refuses ("write failed")."""
     a = np.asarray(a, np.float32)
     if np.isfinite(a).all():
         return np.require(a, np.float32, ("C_CONTIGUOUS", "ALIGNED"))
-    return np.ascontiguousarray(np.nan_to_num(a, nan=0.0, posinf=0.0, neginf=0.0))
+    return np.ascontiguousarray(np.nan_to_num(a, nan=0.0, posinf=F32_MAX, neginf=-F32_MAX))
 
 
 def _oiio_threads(oiio) -> None:

@@ -67,8 +67,34 @@ def test02_write_image_replaces_non_finite_values(tmp_path):
     px[3, 4, 0], px[5, 6, 1], px[7, 8, 0] = np.nan, np.inf, -np.inf
     write_image(tmp_path / "x.exr", px, ["R", "Z"])
     back, _, _ = read_image(tmp_path / "x.exr")
-    assert np.isfinite(back).all() and back[3, 4, 0] == 0 and back[5, 6, 1] == 0
+    assert np.isfinite(back).all() and back[3, 4, 0] == 0
+    # beyond float32 (radiance finite in the kernel's float64): the largest float32, the
+    # brightest value a file can hold, not 0 (which turned the brightest pixels black)
+    assert back[5, 6, 1] == film.F32_MAX and back[7, 8, 0] == -film.F32_MAX
     assert np.array_equal(back[px == 1], px[px == 1])
+
+
+def test02b_radiance_beyond_float32_is_the_brightest_pixel(tmp_path, capsys):
+    """A scene inside every limit (a light and background of 1e9 between two facing
+    quads whose reflection weight k_s is 1e6: the weights compound along the tree)
+    whose radiance exceeds float32: no pixel is black where the render is brightest."""
+    scene = tmp_path / "hot.nff"
+    scene.write_text(
+        "v\nfrom 0 -5 0\nat 0 0 0\nup 0 0 1\nangle 40\nresolution 32 24\n"
+        "b 1e9 1e9 1e9\nl 0 -4 0 1e9 1e9 1e9\nf 1 1 1 1 1e6 1 0.9 1.5\n"
+        "p 4\n-10 2 -10\n10 2 -10\n10 2 10\n-10 2 10\n"
+        "p 4\n-10 -6 -10\n-10 -6 10\n10 -6 10\n10 -6 -10\n"
+    )
+    out = tmp_path / "hot.exr"
+    assert main(["render", str(scene), "-o", str(out), "-q"]) == 0
+    px, _, _ = read_image(out)
+    rgb = px[..., :3]
+    assert np.isfinite(rgb).all() and (rgb >= 0).all()
+    hot = rgb.max(axis=-1) >= 1e38
+    assert hot.any()
+    ys, xs = np.nonzero(hot)
+    box = rgb[ys.min() : ys.max() + 1, xs.min() : xs.max() + 1]
+    assert (box.max(axis=-1) > 0).all()  # no black hole inside the hot region
 
 
 def test03_chunked_write_is_exact(tmp_path, monkeypatch):
