@@ -77,9 +77,9 @@ class RenderResult:
     #: at each row, 0 for the other rows of a band: the layout of ``render(record=...)``
     rays_per_row: np.ndarray | None = None
     rays_traced: np.ndarray | None = None  #: (n, 8) float32 when rendered with ``record``
-    depth_counts: np.ndarray | None = None  #: (max_depth + 2, N_COUNTERS) int64 with ``profile``
+    depth_counts: np.ndarray | None = None  #: (max_depth + 2, 5) int64 with ``profile``
     raster: dict | None = None  #: the raster engine's counts (triangles, culled, ...)
-    eye_hits: int | None = None  #: camera rays that hit an object, where counted (SPD)
+    eye_hits: int | None = None  #: camera rays that hit an object (None: the raster engine)
 
     @property
     def rays(self) -> int:

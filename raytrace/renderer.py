@@ -244,7 +244,7 @@ def render(
     is called between kernel chunks.  ``record``: (H,) int64 rays per row from an
     earlier identical render; every ray traced is then stored in ``result.rays_traced``
     ((n, 8) float32: origin, direction, tfar, kind), for benchmarks.  ``profile``: also
-    count rays by tree depth into ``result.depth_counts`` ((max_depth + 2, N_COUNTERS)
+    count rays by tree depth into ``result.depth_counts`` ((max_depth + 2, K_EYE_HIT)
     int64, columns camera, shadow, reflection, refraction, pruned).  ``engine``:
     ``"raytrace"`` (Whitted) or ``"raster"`` (the scan-conversion preview of
     :func:`raytrace.integrators.raster.render_raster`, with ``visibility`` ``"zbuffer"``
@@ -360,5 +360,7 @@ def render(
         timings=timings,
         rays_per_row=counts[:, : W.K_PRUNED].sum(axis=1),
         rays_traced=rec if record is not None else None,
-        depth_counts=dcounts.sum(axis=0) if profile else None,
+        # by depth: rays by kind and pruned branches (eye hits are counted in all)
+        depth_counts=dcounts.sum(axis=0)[:, : W.K_EYE_HIT] if profile else None,
+        eye_hits=int(tot[W.K_EYE_HIT]),
     )

@@ -100,7 +100,7 @@ def render_spd(path, progress=None) -> RenderResult:
     corners = corner_scene(scene)
     prep = Prepared(corners)
     res = render(corners, prepared=prep, progress=progress, tree_cutoff=False)
-    eye_hits = int(np.count_nonzero(res.film[..., F_A] > 0))
+    eye_hits = res.eye_hits  # the kernel's count: one ray per corner
     film = corner_average(res.film)
     timings = dict(res.timings)
     timings["input"] = t_input
@@ -128,7 +128,7 @@ def stats(result: RenderResult, scene_path, protocol: str | None) -> dict:
     c = result.counts
     rs = result.scene.render
     eye_hits = result.eye_hits
-    if eye_hits is None:  # a plain render: samples that hit, from the coverage
+    if eye_hits is None:  # the raster engine: samples that hit, from the coverage
         eye_hits = int(round(float(np.sum(result.film[..., F_A], dtype=np.float64)) * result.spp))
     t = result.timings
 

@@ -351,3 +351,27 @@ def test_prepared_of_another_frame_is_refused():
     framed = with_settings(scene)
     res = render(scene, width=16, height=12, spp=1, prepared=Prepared(framed))
     assert np.array_equal(res.film, render(scene, width=16, height=12, spp=1).film)
+
+
+def test_eye_hits_are_counted_by_the_kernel_also_with_adaptive_sampling():
+    """``eye_hits`` (the SPD statistics' eye_hit_rays) counts camera rays that hit: all
+    of them inside a sphere, none with the sphere behind the camera, and with adaptive
+    sampling's variable ray count per pixel (the coverage times spp was no count)."""
+    from raytrace.scene.model import Adaptive
+
+    def scene(z):
+        return scene_from_dict({
+            "render": {"width": 24, "height": 16, "spp": 4},
+            "camera": {"position": [0, 0, 0], "look_at": [0, 0, -1], "fov": 60},
+            "materials": {"m": {"diffuse": [0.5] * 3, "twosided": True}},
+            "objects": [{"type": "sphere", "radius": 3.0, "center": [0, 0, z],
+                         "material": "m"}],
+        }, "eye.toml")  # fmt: skip
+
+    for kw in ({}, {"adaptive": Adaptive(0.01, 2)}):
+        inside, behind = render(scene(0.0), **kw), render(scene(10.0), **kw)
+        assert inside.eye_hits == inside.counts["camera"] > 0, kw
+        assert behind.eye_hits == 0 and behind.counts["camera"] > 0, kw
+    part = render(load_scene(SCENES / "whitted.toml"), width=32, height=24, spp=1)
+    assert 0 < part.eye_hits < part.counts["camera"]
+    assert part.eye_hits == int(np.count_nonzero(part.aovs["alpha"] > 0))  # 1 spp

@@ -155,7 +155,15 @@ def test_cli_stats_without_protocol(tmp_path):
     doc = json.loads(stats.read_text())
     assert doc["protocol"] is None and doc["eye_rays"] == 32 * 32
     assert doc["eye_hit_rays"] == 32 * 32  # the pane fills the view
-    assert doc["seconds"]["input"] >= 0
+    sec = doc["seconds"]
+    assert sec["input"] >= 0
+    # total: the whole render, reading the scene included, as under --protocol spd
+    assert sec["total"] >= sec["input"] + sec["setup"] + sec["trace"]
+    # adaptive sampling: a count of its corner rays that hit, not coverage x spp
+    rc = main(["render", str(path), "--width", "32", "--height", "32", "--adaptive", "0.01,2",
+               "--stats", str(stats), "-o", str(tmp_path / "p.exr"), "-q", "--force"])  # fmt: skip
+    doc = json.loads(stats.read_text())
+    assert rc == 0 and doc["eye_hit_rays"] == doc["eye_rays"] > 33 * 33
 
 
 def test_cli_stats_same_file_as_output_refused(tmp_path, capsys):

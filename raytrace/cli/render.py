@@ -239,6 +239,9 @@ def run(args) -> int:
         else:
             result = _render_one(args, scene, on_rows)
             result.timings["input"] = t_load
+            # the whole of it, as render_spd's: reading the scene is part of the render
+            result.seconds += t_load
+            t0 -= t_load
     finally:
         if bar is not None:
             bar.close()

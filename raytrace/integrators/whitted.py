@@ -92,9 +92,10 @@ from ..shading.layout import (
 from ..shading.lights import direct_light, light_terms, ray_offset, shadow_ray, visible
 from ..shading.texture import surface_uv, texture_kd
 
-# per-row counters: (height, N_COUNTERS) int64
-K_CAMERA, K_SHADOW, K_REFLECT, K_REFRACT, K_PRUNED = 0, 1, 2, 3, 4
-N_COUNTERS = 5
+# per-row counters: (height, N_COUNTERS) int64: rays by kind, pruned branches, and the
+# camera rays that hit something
+K_CAMERA, K_SHADOW, K_REFLECT, K_REFRACT, K_PRUNED, K_EYE_HIT = 0, 1, 2, 3, 4, 5
+N_COUNTERS = 6
 # kernel variants: a bit mask, compiled as a constant (see _render_rows and KernelVariant)
 V_RECORD, V_PROFILE, V_CULL, V_GOURAUD = 1, 2, 4, 8
 #: The SPD testing protocol's ray tree (Haines' Readme, rules 8 and 9): no adaptive cutoff;
@@ -502,6 +503,8 @@ def _trace_sample(scene, f, u, prays, phits, k, max_depth, env, variant, kind, f
             if depth == 0:  # every depth-0 path writes all of aov
                 aov[:] = 0.0
             continue
+        if depth == 0:
+            counts[K_EYE_HIT] += 1
         px, py, pz, gx, gy, gz, nx, ny, nz = _surface(g, prim, bu, bv, ox, oy, oz, dx, dy, dz, t,
                                                       kind, face0, oflags, verts, vnormals, faces,
                                                       fnormals, spheres)  # fmt: skip
