@@ -44,6 +44,8 @@ INSTALL = "pip install -e '.[distributed]' (Dask distributed)"
 POLL = 0.2
 #: how long the client tries to reach a scheduler before it says it cannot
 CONNECT_TIMEOUT = "5s"
+#: the name of a tiles' shared film file starts so, then the client's process id
+FILM_PREFIX = ".raytrace-film-"
 #: seconds for the whole connection to a scheduler, its handshake included
 HANDSHAKE_TIMEOUT = 20.0
 #: seconds a scheduler may take to have its first worker
@@ -348,7 +350,10 @@ def shared_film(shape: tuple, folder: Path):
     if free.f_bavail * free.f_frsize < n:
         raise UserError(f"{folder}: needs {n / 2**30:.1f} GiB free for the tiles' film")
     check_memory(n, f"the assembled {shape[1]}x{shape[0]} film")
-    fd, name = tempfile.mkstemp(prefix=".raytrace-film-", suffix=".tmp", dir=folder)
+    # a client killed with SIGKILL leaves its film here (in /dev/shm: memory): the next
+    # run removes those of dead clients
+    files.remove_dead_temporaries(folder, FILM_PREFIX, ".tmp")
+    fd, name = tempfile.mkstemp(prefix=f"{FILM_PREFIX}{os.getpid()}.", suffix=".tmp", dir=folder)
     try:
         os.ftruncate(fd, n)
         os.close(fd)

@@ -92,7 +92,13 @@ def remove_stale(path: Path) -> list[Path]:
     Returns the files removed."""
     path = Path(path)
     folder = path.parent if str(path.parent) else Path(".")
-    prefix = f".{path.name}."
+    return remove_dead_temporaries(folder, f".{path.name}.", TMP_MARKER + path.suffix)
+
+
+def remove_dead_temporaries(folder: Path, prefix: str, suffix: str) -> list[Path]:
+    """Remove the files ``PREFIX PID . ... SUFFIX`` in ``folder`` whose process PID is
+    dead and that are older than this process: what a process killed with SIGKILL left
+    (it had no chance to remove them).  Returns the files removed."""
     removed = []
     try:
         entries = list(os.scandir(folder))
@@ -100,7 +106,7 @@ def remove_stale(path: Path) -> list[Path]:
         return removed
     for e in entries:
         name = e.name
-        if not (name.startswith(prefix) and name.endswith(TMP_MARKER + path.suffix)):
+        if not (name.startswith(prefix) and name.endswith(suffix)):
             continue
         pid_text = name[len(prefix) :].split(".", 1)[0]
         if not pid_text.isdigit():

@@ -70,6 +70,10 @@ def test01_render(paths, capsys):
         (["--frames", "0:1", "-o", str(t / "plainfile" / "f_##.exr")], "is not a folder"),
         (["--frames", "0:1", "-o", str(t / "f_##.tiff")], "expected a .exr or .png"),
         (["--engine", "scanline"], "invalid choice"),
+        (["-o", str(t / "c.png"), "--channels", "yiq"], "--channels: adds channels to the EXR"),
+        (["--frames", "0:1", "-o", str(t / "f_#.png"), "--channels", "hsv"], "is a PNG"),
+        (["-o", str(t / "z.png"), "--engine", "raster", "--aov", "zbuffer"], "--aov: adds"),
+        (["--threads-per-worker", "2"], "--threads-per-worker: only with --workers N"),
     ]
     for extra, fragment in cases:
         _check(["render", WHITTED, "-q", *extra], fragment, capsys, t)

@@ -11,6 +11,7 @@ import signal
 import subprocess
 import sys
 import time
+from pathlib import Path
 
 import numpy as np
 from conftest import ROOT, SCENES
@@ -147,3 +148,24 @@ def test03_frame_sequences_resume_after_kills(tmp_path):
 
 def test04_root_is_importable_for_the_subprocesses():
     assert (ROOT / "raytrace" / "__init__.py").is_file()
+
+
+def test02b_a_dead_clients_shared_film_is_removed(tmp_path):
+    """A tile render's shared film (in /dev/shm for a local cluster) of a client killed
+    with SIGKILL: the next shared film in that folder removes it; a live client's, and a
+    file not named like ours, stay."""
+    from raytrace import distributed as D
+
+    dead = subprocess.Popen([sys.executable, "-c", "pass"])
+    dead.wait()
+    stale = tmp_path / f"{D.FILM_PREFIX}{dead.pid}.abc123.tmp"
+    live = tmp_path / f"{D.FILM_PREFIX}{os.getpid()}.abc123.tmp"
+    foreign = tmp_path / f"{D.FILM_PREFIX}notapid.tmp"
+    for f in (stale, live, foreign):
+        f.write_bytes(b"x" * 64)
+        os.utime(f, (time.time() - 3600, time.time() - 3600))
+    with D.shared_film((4, 4, 3), tmp_path) as (name, film):
+        assert Path(name).name.startswith(f"{D.FILM_PREFIX}{os.getpid()}.")
+        film[:] = 1.0
+    assert not stale.exists() and live.exists() and foreign.exists()
+    assert not Path(name).exists()

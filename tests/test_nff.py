@@ -238,7 +238,7 @@ ERRORS = [
     ("v\nfrom 0 -10 0\nat 0 0 0\nup 0 1 0\nangle 45\n", 4, '"up": up is parallel'),
     ("v\nfrom 1 2 3\nat 1 2 3\nup 0 0 1\nangle 45\n", 3, '"at": position and look_at coincide'),
     ("v\nfrom 0 -10 0\nat 0 0 0\nup 0 0 1\nangle 0\n", 5, '"angle" expects degrees in (0, 180)'),
-    (HEAD.replace("45", "179"), 5, '"angle" 179 at 512 rows (a field of view of 179.002 degrees'),
+    (HEAD.replace("45", "179"), 5, '"angle" 179 at 512 rows (a field of view of 179.001953'),
     (HEAD + "resolution 0 100\n", 6, '"resolution" width: expected an integer in [1, 16384]'),
     (HEAD + "resolution 100 20000\n", 6, "height: expected an integer in [1, 16384]"),
     (HEAD + "resolution 2.5 2\n", 6, '"resolution" expects 2 integers, got 2.5 2'),

@@ -165,7 +165,7 @@ def add_cluster_options(p, what: str) -> None:
     g.add_argument(
         "--threads-per-worker",
         type=integer("threads-per-worker", 1, 1024),
-        default=1,
+        default=None,
         metavar="T",
         help="threads of each local worker, and kernel threads per task (default 1)",
     )
@@ -181,6 +181,14 @@ def cluster(args) -> bool:
     """Whether the command line asks for a cluster (refusing both ways at once)."""
     if args.workers is not None and args.scheduler is not None:
         raise UserError("--workers and --scheduler: give one (a local cluster, or a running one)")
-    if args.shared_storage and args.workers is None and args.scheduler is None:
-        raise UserError("--shared-storage: only with --workers N or --scheduler ADDR")
-    return args.workers is not None or args.scheduler is not None
+    on = args.workers is not None or args.scheduler is not None
+    for opt, given in (("shared-storage", args.shared_storage),
+                       ("threads-per-worker", args.threads_per_worker is not None)):  # fmt: skip
+        if given and not on:
+            raise UserError(f"--{opt}: only with --workers N or --scheduler ADDR")
+    return on
+
+
+def threads_per_worker(args) -> int:
+    """``--threads-per-worker`` (default 1)."""
+    return args.threads_per_worker or 1

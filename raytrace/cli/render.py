@@ -174,7 +174,17 @@ def _check_aovs(args) -> None:
         )
 
 
+def _check_exr_only(args, out) -> None:
+    """--channels and --aov add EXR channels: refused when the image is a PNG."""
+    if Path(out).suffix.lower() == ".png":
+        for opt, given in (("channels", args.channels), ("aov", args.aov)):
+            if given:
+                raise UserError(f"--{opt}: adds channels to the EXR image, and -o {out} is a "
+                                "PNG; give -o an .exr name (and --png for the PNG)")  # fmt: skip
+
+
 def _preview_outputs(out, args) -> list:
+    _check_exr_only(args, out)
     return [
         (f"--{'aov' if n in EXTRA_AOVS else 'channels'} preview", p, (".png",))
         for n, p in preview_paths(out, args.channels, args.aov).items()
@@ -331,18 +341,19 @@ def _render_on_cluster(args, scene) -> int:
     (:mod:`raytrace.distributed`); the outputs are written here, atomically."""
     from .. import distributed as D
 
-    opts = dict(_options(args), threads=args.threads_per_worker)
+    tpw = A.threads_per_worker(args)
+    opts = dict(_options(args), threads=tpw)
     if args.frames is not None:
         frames, outs, pngs = _frame_outputs(args, scene)
         todo = _frames_to_do(args, frames, outs, pngs)
-        with D.connect(args.workers, args.scheduler, args.threads_per_worker, args.quiet) as client:
+        with D.connect(args.workers, args.scheduler, tpw, args.quiet) as client:
             return _frames_on_cluster(args, client, scene, opts, frames, outs, pngs, todo)
     out = Path(args.output) if args.output else Path(Path(args.scene).stem + ".exr")
     outputs = [("-o", out, A.IMAGE_SUFFIXES), ("--png", args.png, (".png",))]
     outputs += _preview_outputs(out, args)
     A.check_outputs(outputs)
     A.refuse_inputs([(o, p) for o, p, _ in outputs], scene.input_files())
-    with D.connect(args.workers, args.scheduler, args.threads_per_worker, args.quiet) as client:
+    with D.connect(args.workers, args.scheduler, tpw, args.quiet) as client:
         return _tiles_on_cluster(args, client, scene, opts, out)
 
 

@@ -58,7 +58,7 @@ def _render_references(args, plan, spp: int, width=None, height=None) -> None:
         return
     from .. import distributed as D
 
-    with D.connect(args.workers, args.scheduler, args.threads_per_worker) as client:
+    with D.connect(args.workers, args.scheduler, A.threads_per_worker(args)) as client:
 
         def submit(job):
             scene, out = job

@@ -518,7 +518,7 @@ class _Reader:
         angle = float(num[ANGLE][0])
         self.angle, self.rows = angle, height
         if not 0 < angle < 180:
-            self.mistake(keys[ANGLE], f'"angle" expects degrees in (0, 180), got {angle:g}')
+            self.mistake(keys[ANGLE], f'"angle" expects degrees in (0, 180), got {angle:.10g}')
         elif height < 2:
             self.mistake(
                 keys[RES],
@@ -760,8 +760,8 @@ class _Reader:
                 what = ""
                 if code == ANGLE:
                     what = (
-                        f"{self.angle:g} at {self.rows} rows (a field of view of "
-                        f"{self.fov:.6g} degrees between the image edges)"
+                        f"{self.angle:.10g} at {self.rows} rows (a field of view of "
+                        f"{self.fov:.10g} degrees between the image edges)"
                     )
                 where = at(keys.get(code, self.view_group), what)
         elif m := re.match(r"materials\.([^.]+)\.(\w+)", key):
