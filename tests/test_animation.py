@@ -125,6 +125,11 @@ path = { curve = "bezier", points = [[-1, 0, 0], [1, 0, 0]] }
     assert main(["render", str(scene), "--frames", "0:", "-o", out, "-q"]) == 0
     assert "2 rendered, 2 already done" in capsys.readouterr().err
     assert (tmp_path / "out" / "f_00.exr").stat().st_mtime_ns == first
+    # an empty file (not one of ours: they are written whole) is rendered again
+    (tmp_path / "out" / "f_01.exr").write_bytes(b"")
+    assert main(["render", str(scene), "--frames", "0:", "-o", out, "-q"]) == 0
+    assert "1 rendered, 3 already done" in capsys.readouterr().err
+    assert (tmp_path / "out" / "f_01.exr").stat().st_size > 0
     assert sorted(p.name for p in (tmp_path / "out").iterdir()) == [
         "f_00.exr",
         "f_01.exr",

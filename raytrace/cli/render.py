@@ -322,9 +322,17 @@ def _frame_outputs(args, scene):
 
 
 def _frames_to_do(args, frames, outs, pngs) -> list:
-    """The frames whose files are missing (all of them with ``--force``)."""
+    """The frames whose files are missing (all of them with ``--force``); an empty file
+    is not one of ours (they are written whole, atomically) and counts as missing."""
+
+    def done(p: Path) -> bool:
+        try:
+            return p.stat().st_size > 0
+        except OSError:
+            return False
+
     return [f for f in frames
-            if args.force or not outs[f].exists() or (pngs and not pngs[f].exists())]  # fmt: skip
+            if args.force or not done(outs[f]) or (pngs and not done(pngs[f]))]  # fmt: skip
 
 
 def _film_folder(args, out: Path) -> Path | None:
