@@ -165,7 +165,10 @@ def trace_in_threads(trace, handle: int, bands: np.ndarray, width: int, height: 
     all have stopped.  ``deal`` False gives each thread a contiguous block of the bands
     instead (for ``benchmarks/kernel_ab.py dealing``)."""
     nt = max(1, min(len(bands), n_threads or numba.get_num_threads()))
-    shares = [bands[t::nt] for t in range(nt)] if deal else np.array_split(bands, nt)
+    # contiguous copies: a strided view is another array type to numba, a second
+    # compilation of the kernel in a cold process (1 s) and a second cache load in a warm one
+    parts = [bands[t::nt] for t in range(nt)] if deal else np.array_split(bands, nt)
+    shares = [np.ascontiguousarray(b) for b in parts]
     done = [0]
     lock = threading.Lock()
     stop = threading.Event()

@@ -146,3 +146,19 @@ def test_the_render_kernels_can_be_cached():
 
     threads_inside(np.zeros(4))
     assert any(c.library.has_dynamic_globals for c in threads_inside.overloads.values())
+
+
+def test_the_threads_call_the_kernel_the_renderer_compiled():
+    """The renderer compiles the kernel with an empty band array before the clock starts;
+    its threads must call it with the same array type (contiguous int64), or each cold
+    process compiles the kernel a second time while tracing and each warm one loads a
+    second cache entry (a strided share of the bands did both: tracing 1.27 s instead
+    of 0.23 s cold)."""
+    from raytrace.integrators import whitted as W
+    from raytrace.renderer import render
+    from raytrace.scene import load_scene
+
+    render(load_scene(ROOT / "scenes" / "whitted.toml"), width=24, height=16, spp=4)
+    assert W._render_rows.signatures
+    for sig in W._render_rows.signatures:
+        assert sig[1].layout == "C" and sig[1].ndim == 1, sig[1]
