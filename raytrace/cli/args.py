@@ -133,11 +133,12 @@ def check_outputs(outputs, create_folders: bool = False) -> list[Path]:
 
 
 def refuse_inputs(outputs, inputs) -> None:
-    """UserError if one of ``outputs`` (``(option, path)`` pairs, ``path`` None skipped)
-    is one of the files a scene reads, ``inputs`` (:meth:`Scene.input_files`): writing it
-    would destroy that input (a texture, a mesh) and change the scene itself."""
+    """UserError if one of ``outputs`` (as :func:`check_outputs` takes them: ``(option,
+    path, suffixes)``, ``path`` None skipped) is one of the files a scene reads,
+    ``inputs`` (:meth:`Scene.input_files`): writing it would destroy that input (a
+    texture, a mesh) and change the scene itself."""
     real = {os.path.realpath(p): p for p in inputs}
-    for option, path in outputs:
+    for option, path, _ in outputs:
         hit = real.get(os.path.realpath(path)) if path is not None else None
         if hit is not None:
             raise UserError(

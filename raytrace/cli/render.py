@@ -230,7 +230,7 @@ def run(args) -> int:
     scene = None if args.protocol else load_scene(args.scene)
     t_load = time.perf_counter() - t_load
     if scene is not None:
-        A.refuse_inputs([(o, p) for o, p, _ in outputs], scene.input_files())
+        A.refuse_inputs(outputs, scene.input_files())
 
     rows = spd.SIZE + 1 if args.protocol else args.height or scene.render.height
     bar = progress.bar(rows, "row", "render", args.quiet)
@@ -242,7 +242,6 @@ def run(args) -> int:
             bar.n = done
             bar.refresh()
 
-    t0 = time.perf_counter()
     try:
         if args.protocol == "spd":
             result = spd.render_spd(args.scene, progress=on_rows)
@@ -251,12 +250,12 @@ def run(args) -> int:
             result.timings["input"] = t_load
             # the whole of it, as render_spd's: reading the scene is part of the render
             result.seconds += t_load
-            t0 -= t_load
     finally:
         if bar is not None:
             bar.close()
+    t_out = time.perf_counter()
     _write(args, result, out, args.png)
-    result.timings["output"] = time.perf_counter() - t0 - result.seconds
+    result.timings["output"] = time.perf_counter() - t_out
     if args.stats:
         doc = spd.stats(result, args.scene, args.protocol)
         files.write_text(args.stats, json.dumps(doc, indent=2) + "\n")
@@ -317,7 +316,7 @@ def _frame_outputs(args, scene):
         + [x for f in frames for x in _preview_outputs(outs[f], args)]
     )
     A.check_outputs(outputs, create_folders=True)
-    A.refuse_inputs([(o, p) for o, p, _ in outputs], scene.input_files())
+    A.refuse_inputs(outputs, scene.input_files())
     return frames, outs, pngs
 
 
@@ -360,7 +359,7 @@ def _render_on_cluster(args, scene) -> int:
     outputs = [("-o", out, A.IMAGE_SUFFIXES), ("--png", args.png, (".png",))]
     outputs += _preview_outputs(out, args)
     A.check_outputs(outputs)
-    A.refuse_inputs([(o, p) for o, p, _ in outputs], scene.input_files())
+    A.refuse_inputs(outputs, scene.input_files())
     with D.connect(args.workers, args.scheduler, tpw, args.quiet) as client:
         return _tiles_on_cluster(args, client, scene, opts, out)
 
