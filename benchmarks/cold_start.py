@@ -36,6 +36,7 @@ is not.
 from __future__ import annotations
 
 import argparse
+import itertools
 import os
 import subprocess
 import sys
@@ -83,7 +84,7 @@ def _ab(a, extra):
     with tempfile.TemporaryDirectory() as tmp:
         out = os.path.join(tmp, "o.exr")
         cmd = [sys.executable, "-m", "raytrace", "render", scene, "-q", "-o", out, *extra]
-        fresh = iter(range(1 << 30))
+        fresh = itertools.count()
 
         def one(which):
             env = dict(os.environ)
