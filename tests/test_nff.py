@@ -355,12 +355,13 @@ def test08_polygons_triangulate_by_area_and_winding(shape):
     assert area > 0  # counter-clockwise
     rot = _rotation(len(shape))
     verts = np.column_stack([xy, np.zeros(len(xy))]) @ rot.T + [100.0, -50.0, 7.0]
-    tris, poly = triangulate_polygons(verts, [len(xy)], [0])
+    tris, poly, crossed = triangulate_polygons(verts, [len(xy)], [0])
+    assert len(crossed) == 0
     assert len(tris) == len(xy) - 2 and np.all(poly == 0)
     _check_triangles(verts, tris, rot[:, 2], area)
     # the same polygon listed clockwise faces the other way
     back = verts[::-1].copy()
-    tris, _ = triangulate_polygons(back, [len(xy)], [0])
+    tris, _, _ = triangulate_polygons(back, [len(xy)], [0])
     _check_triangles(back, tris, -rot[:, 2], area)
 
 
@@ -383,7 +384,8 @@ def test09_real_gear_face():
         edge = np.roll(q, -1, axis=0) - q
         turns = np.cross(edge, np.roll(edge, -1, axis=0)) @ normal
         assert (turns < 0).any()  # concave: the teeth
-        tris, _ = triangulate_polygons(face, [144], [0])
+        tris, _, crossed = triangulate_polygons(face, [144], [0])
+        assert len(crossed) == 0
         assert len(tris) == 142
         _check_triangles(face, tris, normal, np.linalg.norm(normal) / 2)
 
@@ -402,7 +404,8 @@ def test10_many_polygons_at_once_and_degenerate_ones(nff):
     counts.append(4)
     verts = np.concatenate(polys)
     firsts = np.cumsum(counts) - counts
-    tris, poly = triangulate_polygons(verts, counts, firsts)
+    tris, poly, crossed = triangulate_polygons(verts, counts, firsts)
+    assert len(crossed) == 0
     assert np.all(np.diff(poly) >= 0)
     assert set(poly.tolist()) == set(range(60))  # the two degenerate ones left out
     for k in range(60):
@@ -944,3 +947,87 @@ def test_cones_inside_visible_and_tessellated_under_shear():
     g = geometry.build(_cone_scene(d, cam2))
     assert g.kind[0] == geometry.KIND_MESH
     assert np.abs(g.vertices[:, 1]).max() == pytest.approx(2.0)
+
+
+@pytest.mark.parametrize("axis", [0.5, 1e-3, 1e-5, 1e-7, 1e-200])
+def test_nearly_flat_cones_are_tessellated_and_seen(axis):
+    """A cone whose axis is far shorter than its radii is an annulus: Embree's float32
+    cone curve loses it (0.0007 of the image left of 0.027 at axis 1e-6), so such cones
+    are triangles instead.  Orthographic along -z onto a tilted annulus (radii 1 and 0.5):
+    a pixel is covered exactly where its ray meets the annulus' plane between the radii
+    (pixels within 0.01 of a rim left out: the tessellation's chords), for every axis
+    length; cones that are not flat stay exact."""
+    from raytrace import geometry
+    from raytrace.renderer import render
+
+    tilt = math.radians(70)
+    n = np.array([0.0, math.sin(tilt), math.cos(tilt)])
+    cam = {"type": "orthographic", "position": [0, 0, 10], "look_at": [0, 0, 0],
+           "view_height": 2.4}  # fmt: skip
+    sc = _cone_scene({"base": [[0, 0, 0]], "apex": [(axis * n).tolist()], "base_radius": [1.0],
+                      "apex_radius": [0.5]}, cam, width=61, height=61)  # fmt: skip
+    kind = geometry.build(sc).kind[0]
+    assert kind == (geometry.KIND_CONE if axis >= 1e-3 else geometry.KIND_MESH)
+    covered = render(sc).aovs["alpha"] > 0
+    c = (np.arange(61) + 0.5) / 61 * 2.4 - 1.2
+    x, y = np.meshgrid(c, -c)
+    z = -(n[0] * x + n[1] * y) / n[2]  # where the ray down the pixel meets the plane
+    rho = np.sqrt(x * x + y * y + z * z)
+    inside = (rho > 0.5) & (rho < 1.0)
+    rim = (np.abs(rho - 0.5) < 0.01 + axis) | (np.abs(rho - 1.0) < 0.01 + axis)
+    if axis == 0.5:  # a real frustum: only check that it is there
+        assert covered.sum() > 0.5 * inside.sum()
+        return
+    assert np.array_equal(covered[~rim], inside[~rim])
+
+
+def test_nff_splits_nearly_flat_cones_from_exact_ones(nff):
+    from raytrace import geometry
+
+    sc = load_nff(
+        nff(HEAD + "f 1 1 1 1 0 0 0 0\nc 0 0 0 1 0 0 2 0.5\nc 0 0 3 1 0 0 3.000001 0.5\n")
+    )
+    g = geometry.build(sc)
+    kinds = {o.name: int(k) for o, k in zip(sc.objects, g.kind)}
+    assert kinds == {"nff0_cones": geometry.KIND_CONE, "nff0_flat_cones": geometry.KIND_MESH}
+
+
+BOWTIE = "p 4\n-1 0 -1\n1 0 1\n1 0 -1\n-1 0 1\n"  # its two lobes cancel: signed area 0
+STAR = "p 5\n" + "".join(
+    f"{math.cos(a):.6f} 0 {math.sin(a):.6f}\n"
+    for a in (math.pi / 2 + 4 * math.pi * k / 5 for k in range(5))
+)  # a pentagram: every turn one way, twice around
+
+
+def test_self_crossing_polygons_are_named_not_dropped_silently(nff, capsys):
+    """NFF polygons are simple and counter-clockwise; one whose edges cross gets a
+    warning naming its line: a symmetric bow tie (no signed area) is left out, a
+    pentagram (turns all one way, yet twice around: no fan) is cut by ear clipping.  A
+    simple polygon (the square after them) gets no warning."""
+    square = "p 4\n0 0 5\n1 0 5\n1 0 6\n0 0 6\n"
+    sc = load_nff(nff(HEAD + "f 1 1 1 1 0 0 0 0\n" + BOWTIE + square))
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1
+    assert err[0].endswith(
+        'scene.nff: line 7: warning: "p" polygon of 4 vertices whose edges cross (NFF '
+        "polygons are simple, counter-clockwise from the front): left out (its signed area is 0)"
+    )
+    assert len(sc.objects) == 1 and len(sc.objects[0].params["indices"]) == 2  # the square
+    sc = load_nff(nff(HEAD + "f 1 1 1 1 0 0 0 0\n" + square + STAR, name="star.nff"))
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "line 12: warning" in err[0] and "cut by ear clipping" in err[0]
+    load_nff(nff(HEAD + "f 1 1 1 1 0 0 0 0\n" + square, name="plain.nff"))
+    assert capsys.readouterr().err == ""
+
+
+def test_triangulation_reports_crossing_polygons():
+    bow = np.array([[-1, 0, -1], [1, 0, 1], [1, 0, -1], [-1, 0, 1.0]])
+    star = np.array([[float(x) for x in line.split()] for line in STAR.splitlines()[1:]])
+    tilted = np.array([[-1, -1, 0], [1, 1, 0], [1, -1, 0], [-1, 2, 0.0]])  # lobes unequal
+    square = np.array([[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0.0]])
+    polys = [square, bow, star, tilted, square]
+    counts = [len(p) for p in polys]
+    firsts = np.cumsum(counts) - counts
+    tris, poly, crossed = triangulate_polygons(np.concatenate(polys), counts, firsts)
+    assert crossed.tolist() == [1, 2, 3]
+    assert 1 not in poly and {0, 2, 3, 4} <= set(poly.tolist())

@@ -233,6 +233,12 @@ def _similarity_scale(m: np.ndarray) -> float | None:
     return float(sv[0]) if np.allclose(sv, sv[0], rtol=1e-9) else None
 
 
+def _any_nearly_flat(obj) -> bool:
+    """Whether a ``cones`` object holds a :func:`cones.nearly_flat` cone."""
+    p = obj.params
+    return bool(cones.nearly_flat(p["base"], p["apex"], p["base_radius"], p["apex_radius"]).any())
+
+
 def _cone_rows(obj, scale: float) -> np.ndarray:
     """(n, 13) analytic rows (see :class:`SceneGeometry`) of a ``cones`` object, world space."""
     p = obj.params
@@ -281,10 +287,13 @@ def build(scene) -> SceneGeometry:
     for i, obj in enumerate(scene.objects):
         # exact spheres, unless flat or Gouraud shading asks for facets (tessellated)
         is_sphere = obj.type in ("sphere", "spheres") and obj.shading == "phong"
-        # cones are exact (Embree cone curves) under a similarity; tessellated otherwise
-        cone_scale = _similarity_scale(obj.transform) if obj.type == "cones" else None
+        cone_scale = None
         try:
             with np.errstate(all="ignore"):  # results are checked below
+                # cones are exact (Embree cone curves) under a similarity, unless one of
+                # them is nearly flat (Embree's float32 curves lose those); else tessellated
+                if obj.type == "cones" and not _any_nearly_flat(obj):
+                    cone_scale = _similarity_scale(obj.transform)
                 if is_sphere:
                     c, r, rot_t = _spheres(obj)
                 elif cone_scale is not None:

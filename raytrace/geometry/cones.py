@@ -1,8 +1,8 @@
 """Open cone frusta (NFF's ``c`` primitive: cylinders and cones without end caps) as
 triangles with their exact normals, all cones of an object at once.  (The tracer
 intersects a ``cones`` object exactly, as Embree cone curves, when its transform is a
-similarity; these triangles serve the raster preview, the Mitsuba converters and
-non-uniform transforms.)
+similarity and none of its cones is :func:`nearly_flat`; these triangles serve the
+raster preview, the Mitsuba converters, non-uniform transforms and nearly flat cones.)
 
 A frustum runs from ``base`` (radius ``base_radius``) to ``apex`` (radius
 ``apex_radius``); either radius may be 0 (a true cone), not both.  Both radii negative
@@ -36,6 +36,12 @@ MIN_SEGMENTS = 8
 MAX_SEGMENTS = 1024
 #: Default tolerance, as a fraction of the cone's larger |radius|.
 DEFAULT_RELATIVE_TOLERANCE = 1e-3
+#: A cone whose axis is shorter than this fraction of its larger |radius| is nearly flat
+#: (an annulus or a disc): Embree's float32 cone curves lose it (an annulus of radii 1
+#: and 0.5 seen 11 degrees above its plane covers 0.027 of a 128x96 image for axis
+#: lengths 1e-2 to 1e-4, 0.007 at 1e-5, 0.0007 at 1e-6, nothing at 1e-9), so such cones
+#: are tessellated instead (:func:`nearly_flat`).
+FLAT_AXIS_FRACTION = 1e-3
 
 
 def _chord_error(r: np.ndarray, k: np.ndarray) -> np.ndarray:
@@ -68,6 +74,17 @@ def _frame(w: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     u = np.cross(w, helper)
     u /= np.linalg.norm(u, axis=1, keepdims=True)
     return u, np.cross(w, u)
+
+
+def nearly_flat(base, apex, base_radius, apex_radius) -> np.ndarray:
+    """(n,) bool: the cones whose axis length is below ``FLAT_AXIS_FRACTION`` times their
+    larger |radius| (base, apex: (n, 3); radii: (n,); any consistent unit: the ratio is
+    unchanged by a similarity transform)."""
+    base = np.asarray(base, np.float64).reshape(-1, 3)
+    apex = np.asarray(apex, np.float64).reshape(-1, 3)
+    r = np.maximum(np.abs(np.asarray(base_radius, np.float64)),
+                   np.abs(np.asarray(apex_radius, np.float64)))  # fmt: skip
+    return np.linalg.norm(apex - base, axis=1) < FLAT_AXIS_FRACTION * r
 
 
 def cone_mesh(base, apex, base_radius, apex_radius, tolerance=None):

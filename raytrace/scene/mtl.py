@@ -30,13 +30,12 @@ from __future__ import annotations
 
 import math
 import re
-import sys
 from dataclasses import dataclass, field
 from pathlib import Path
 
 from ..errors import SceneError
 from ..geometry import shapes
-from .table import COLOUR_LIMIT, one_line
+from .table import COLOUR_LIMIT, one_line, warn
 
 #: The material of faces a mesh file gives none (and of the quick look of a file without
 #: materials): a light grey, lightly glossy, two-sided (files' windings vary).
@@ -128,8 +127,7 @@ class MaterialReader:
         if (str(file), key) in self._warned:
             return
         self._warned.add((str(file), key))
-        at = f"line {where}: " if isinstance(where, int) else (f"{where}: " if where else "")
-        print(one_line(f"{file}: {at}warning: {message}"), file=sys.stderr)
+        warn(file, where, message)
 
     def _fail(self, file, where, message: str, warn_key: str) -> None:
         """A SceneError (strict: the scene must say what to use instead), or a warning

@@ -60,10 +60,11 @@ import mapbox_earcut
 import numpy as np
 
 from ..errors import SceneError
+from ..geometry.cones import nearly_flat
 from ..geometry.limits import COORD_LIMIT
 from .load import scene_from_dict
 from .model import Scene
-from .table import one_line, read_scene_bytes
+from .table import one_line, read_scene_bytes, warn
 
 # entity and v-keyword codes
 V, B, L, F, C, S, P, PP, FROM, AT, UP, ANGLE, HITHER, RES = range(14)
@@ -158,12 +159,10 @@ def _plane_basis(n: np.ndarray) -> np.ndarray:
     return np.stack([e1, e2])
 
 
-def _earcut(q: np.ndarray, normal: np.ndarray) -> np.ndarray:
-    """Triangles (m, 3) of one polygon ``q`` (n, 3) (local indices), by ear clipping in
-    the plane of ``normal``, each wound counter-clockwise about it; zero-area ones
-    dropped."""
-    uv = q @ _plane_basis(normal).T
-    t = mapbox_earcut.triangulate_float64(uv, np.array([len(q)], np.uint32))
+def _earcut(uv: np.ndarray) -> np.ndarray:
+    """Triangles (m, 3) of one polygon ``uv`` (n, 2) (local indices, the polygon in its
+    plane), by ear clipping, each wound counter-clockwise; zero-area ones dropped."""
+    t = mapbox_earcut.triangulate_float64(uv, np.array([len(uv)], np.uint32))
     t = t.astype(np.int64).reshape(-1, 3)
     d1, d2 = uv[t[:, 1]] - uv[t[:, 0]], uv[t[:, 2]] - uv[t[:, 0]]
     area = d1[:, 0] * d2[:, 1] - d1[:, 1] * d2[:, 0]
@@ -178,19 +177,42 @@ def newell_normals(q: np.ndarray) -> np.ndarray:
     return np.cross(q, np.roll(q, -1, axis=1)).sum(axis=1)
 
 
+def _edges_cross(uv: np.ndarray) -> bool:
+    """Whether two edges of the closed polygon ``uv`` (n, 2) that share no vertex cross
+    each other (a proper crossing, beyond rounding: touching does not count).  O(n^2)."""
+    a, b = uv, np.roll(uv, -1, axis=0)
+    d = b - a
+    tol = 1e-12 * float(np.max(np.sum((uv - uv[0]) ** 2, axis=1)))
+    # [e, f]: the ends of edge f against the line of edge e
+    s1 = d[:, None, 0] * (a[None, :, 1] - a[:, None, 1]) - d[:, None, 1] * (
+        a[None, :, 0] - a[:, None, 0]
+    )
+    s2 = d[:, None, 0] * (b[None, :, 1] - a[:, None, 1]) - d[:, None, 1] * (
+        b[None, :, 0] - a[:, None, 0]
+    )
+    straddles = ((s1 > tol) & (s2 < -tol)) | ((s1 < -tol) & (s2 > tol))
+    e, f = np.nonzero(straddles & straddles.T)
+    n = len(uv)
+    return bool(np.any((f != (e + 1) % n) & (e != (f + 1) % n)))
+
+
 def triangulate_polygons(vertices, counts, firsts):
     """Triangulate planar polygons of any vertex count, convex or not.
 
     vertices : (nv, 3); polygon i is ``vertices[firsts[i] : firsts[i] + counts[i]]``,
-    counter-clockwise seen from its front.  Returns ``(tris, poly)``: (nt, 3) int64
-    indices into ``vertices``, each triangle wound like its polygon (its normal along the
-    polygon's Newell normal), and (nt,) the polygon of each triangle, in polygon order.
-    Polygons of zero area (Newell normal below ``DEGENERATE_AREA`` of the squared extent)
-    get no triangles.  Convex polygons are fanned, all of one vertex count at once; the
+    counter-clockwise seen from its front.  Returns ``(tris, poly, crossed)``: (nt, 3)
+    int64 indices into ``vertices``, each triangle wound like its polygon (its normal
+    along the polygon's Newell normal), (nt,) the polygon of each triangle, in polygon
+    order, and the (sorted) polygons that are not simple: their edges cross (a bow tie, a
+    star), which NFF's counter-clockwise polygons cannot do.  Those are cut as ear
+    clipping cuts them, or, where their signed area is zero (a symmetric bow tie), get no
+    triangles.  Polygons of zero area (Newell normal below ``DEGENERATE_AREA`` of the
+    squared extent: collinear or coincident vertices) get none either.  Convex polygons
+    (every turn one way, winding once) are fanned, all of one vertex count at once; the
     others are cut by ear clipping (``mapbox_earcut``), one by one."""
     counts = np.asarray(counts, np.int64)
     firsts = np.asarray(firsts, np.int64)
-    tris, polys = [], []
+    tris, polys, crossed = [], [], []
     order = np.argsort(counts, kind="stable")
     cuts = np.flatnonzero(np.diff(counts[order])) + 1
     for block in np.split(order, cuts):
@@ -203,9 +225,17 @@ def triangulate_polygons(vertices, counts, firsts):
         extent = np.max(np.einsum("mij,mij->mi", q, q), axis=1)
         size = np.linalg.norm(normal, axis=1)
         flat = size > DEGENERATE_AREA * extent
+        # no area, yet not on one line: the lobes of a self-crossing polygon cancel
+        far = q[np.arange(len(q)), np.argmax(np.einsum("mij,mij->mi", q, q), axis=1)]
+        spread = np.max(np.linalg.norm(np.cross(far[:, None], q), axis=2), axis=1)
+        crossed.append(block[~flat & (spread > 1e-6 * extent)])
         edge = np.roll(q, -1, axis=1) - q
-        turn = np.einsum("mij,mj->mi", np.cross(edge, np.roll(edge, -1, axis=1)), normal)
-        convex = flat & np.all(turn > 0, axis=1)
+        nxt = np.roll(edge, -1, axis=1)
+        turn = np.einsum("mij,mj->mi", np.cross(edge, nxt), normal)
+        with np.errstate(all="ignore"):  # (rows that are not flat are not used)
+            angle = np.arctan2(turn / size[:, None], np.einsum("mij,mij->mi", edge, nxt))
+        # every turn one way and once around (a star's turns are one way too, twice around)
+        convex = flat & np.all(turn > 0, axis=1) & (np.sum(angle, axis=1) < 3 * math.pi)
         if convex.any():
             k = np.arange(1, n - 1)
             fan = np.stack([np.zeros_like(k), k, k + 1], axis=1)
@@ -213,14 +243,21 @@ def triangulate_polygons(vertices, counts, firsts):
             tris.append((firsts[sel][:, None, None] + fan).reshape(-1, 3))
             polys.append(np.repeat(sel, n - 2))
         for j in np.flatnonzero(flat & ~convex):
-            t = _earcut(q[j], normal[j])
+            uv = q[j] @ _plane_basis(normal[j]).T
+            t = _earcut(uv)
+            # a simple polygon's ears add up to its area; where they do not, look closer
+            d1, d2 = uv[t[:, 1]] - uv[t[:, 0]], uv[t[:, 2]] - uv[t[:, 0]]
+            cut = 0.5 * float(np.sum(d1[:, 0] * d2[:, 1] - d1[:, 1] * d2[:, 0]))
+            if abs(cut - 0.5 * size[j]) > 1e-9 * max(cut, size[j]) and _edges_cross(uv):
+                crossed.append(block[j : j + 1])
             tris.append(firsts[block[j]] + t)
             polys.append(np.full(len(t), block[j]))
+    crossed = np.sort(np.concatenate(crossed)) if crossed else np.zeros(0, np.int64)
     if not tris:
-        return np.zeros((0, 3), np.int64), np.zeros(0, np.int64)
+        return np.zeros((0, 3), np.int64), np.zeros(0, np.int64), crossed
     tris, polys = np.concatenate(tris), np.concatenate(polys)
     order = np.argsort(polys, kind="stable")
-    return tris[order], polys[order]
+    return tris[order], polys[order], crossed
 
 
 def _blocks(keys: np.ndarray):
@@ -656,12 +693,14 @@ class _Reader:
             if mask.any():
                 i = int(np.argmax(mask))
                 self.mistake(int(cg[i]), f'"c" expects {msg}, got "{self.text_of(int(cg[i]))}"')
-        for mat, idx in _blocks(prim_mat[cg]):
-            name = self.material_names[mat]
+        # nearly flat cones apart: their object is tessellated, the others stay exact
+        flat = nearly_flat(v[:, :3], v[:, 4:7], rb, ra)
+        for key, idx in _blocks(2 * prim_mat[cg] + flat):
+            name = self.material_names[key // 2]
             obj = {
                 "type": "cones",
                 "material": name,
-                "name": f"{name}_cones",
+                "name": f"{name}_{'flat_' if key % 2 else ''}cones",
                 "base": v[idx, :3],
                 "apex": v[idx, 4:7],
                 "base_radius": v[idx, 3],
@@ -706,7 +745,15 @@ class _Reader:
                     f"{k - firsts[p] + 1}",
                     tok,
                 )
-        tris, tri_poly = triangulate_polygons(verts, n, firsts)
+        tris, tri_poly, crossed = triangulate_polygons(verts, n, firsts)
+        if len(crossed):
+            kept = np.isin(crossed, tri_poly)
+            what = "cut by ear clipping" if kept[0] else "left out (its signed area is 0)"
+            others = f"; {len(crossed) - 1} more such" if len(crossed) > 1 else ""
+            warn(self.file, self.line(int(self.word_tok[pg[crossed[0]]])),
+                 f'"{self.kw(int(pg[crossed[0]]))}" polygon of {int(n[crossed[0]])} vertices '
+                 f"whose edges cross (NFF polygons are simple, counter-clockwise from the "
+                 f"front): {what}{others}")  # fmt: skip
         poly_mat = prim_mat[pg]
         kept = np.zeros(len(pg), bool)
         kept[tri_poly] = True

@@ -13,6 +13,7 @@ from __future__ import annotations
 import difflib
 import math
 import reprlib
+import sys
 from pathlib import Path
 
 import numpy as np
@@ -45,6 +46,13 @@ def one_line(text: str, limit: int = MAX_TEXT) -> str:
             c if c.isprintable() else c.encode("unicode_escape").decode("ascii") for c in text
         )
     return text if len(text) <= limit else text[: limit - 3] + "..."
+
+
+def warn(file, where, message: str) -> None:
+    """A scene warning, one line on stderr: ``FILE: line N: warning: MESSAGE`` (``where``
+    an int: a line number; a string: a key path; None: the file alone)."""
+    at = f"line {where}: " if isinstance(where, int) else (f"{where}: " if where else "")
+    print(one_line(f"{file}: {at}warning: {message}"), file=sys.stderr)
 
 
 def fmt(v) -> str:
