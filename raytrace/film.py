@@ -292,6 +292,21 @@ def read_image(path) -> tuple[np.ndarray, list[str], dict]:
         inp.close()
 
 
+def image_size(path) -> tuple[int, int] | None:
+    """(width, height) in pixels from an image file's header (nothing else is read), or
+    None where the file is no image OpenImageIO can open."""
+    oiio = _oiio()
+    inp = oiio.ImageInput.open(str(path))
+    if inp is None:
+        oiio.geterror()  # (clear it)
+        return None
+    try:
+        spec = inp.spec()
+        return int(spec.width), int(spec.height)
+    finally:
+        inp.close()
+
+
 def read_rgb(path) -> np.ndarray:
     """The R, G, B channels of an image as (H, W, 3) float32."""
     px, names, _ = read_image(path)

@@ -5,6 +5,7 @@ import pytest
 
 from raytrace.cli import main
 from raytrace.errors import SceneError
+from raytrace.film import image_size
 from raytrace.scene import animate as A
 from raytrace.scene import scene_from_dict
 
@@ -140,6 +141,23 @@ path = { curve = "bezier", points = [[-1, 0, 0], [1, 0, 0]] }
         main(["render", str(scene), "--frames", "0:2", "-o", str(tmp_path / "nohash.exr"), "-q"])
         == 2
     )
+    # frames of another size, or a file that is no image, are neither done nor replaced
+    f0 = tmp_path / "out" / "f_00.exr"
+    before = f0.read_bytes()
+    capsys.readouterr()
+    assert main(["render", str(scene), "--frames", "0:", "-o", out, "-q", "--width", "20"]) == 2
+    assert f"{f0}: is 16x12, this run renders 20x12 frames; remove it or rerun with --force" in (
+        capsys.readouterr().err
+    )
+    assert f0.read_bytes() == before
+    (tmp_path / "out" / "f_02.exr").write_bytes(b"not an image")
+    assert main(["render", str(scene), "--frames", "0:", "-o", out, "-q"]) == 2
+    assert "f_02.exr: is no image, this run renders 16x12 frames" in capsys.readouterr().err
+    assert (tmp_path / "out" / "f_02.exr").read_bytes() == b"not an image"
+    argv = ["render", str(scene), "--frames", "0:", "-o", out, "-q", "--width", "20", "--force"]
+    assert main(argv) == 0
+    assert "4 rendered, 0 already done" in capsys.readouterr().err
+    assert image_size(f0) == image_size(tmp_path / "out" / "f_02.exr") == (20, 12)
 
 
 def test07_duration_gives_the_frame_count():

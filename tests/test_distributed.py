@@ -48,9 +48,13 @@ def test_frames_and_tiles_equal_one_process(tmp_path, capsys):
     assert main(argv) == 0
     for f in range(4):
         assert np.array_equal(_pixels(one / f"f_{f:02d}.exr"), _pixels(two / f"f_{f:02d}.exr"))
-    # a rerun renders nothing: every frame is there
+    # a rerun renders nothing: every frame is there, and no cluster is started or joined
+    # (the scheduler here would refuse: nothing listens at that port)
     assert main(argv) == 0
-    assert "0 rendered on the cluster, 4 already done" in capsys.readouterr().err
+    assert "0 rendered, 4 already done" in capsys.readouterr().err
+    idle = [*argv[: argv.index("--workers")], "--scheduler", "tcp://127.0.0.1:9"]
+    assert main(idle) == 0
+    assert "0 rendered, 4 already done" in capsys.readouterr().err
     # one image in tiles of 16 rows (rounded up to 16: a multiple of 8), stratified and
     # adaptive sampling
     for extra in ([], ["--adaptive", "0.05"]):

@@ -320,18 +320,32 @@ def _frame_outputs(args, scene):
     return frames, outs, pngs
 
 
-def _frames_to_do(args, frames, outs, pngs) -> list:
+def _frames_to_do(args, scene, frames, outs, pngs) -> list:
     """The frames whose files are missing (all of them with ``--force``); an empty file
-    is not one of ours (they are written whole, atomically) and counts as missing."""
+    is not one of ours (they are written whole, atomically) and counts as missing.  An
+    existing frame that is no image, or one of another size than this run renders (a
+    run with other ``--width`` / ``--height``), is a UserError: it is not overwritten
+    without ``--force``, and not taken for done."""
+    if args.force:
+        return list(frames)
+    from ..film import image_size
+
+    size = (args.width or scene.render.width, args.height or scene.render.height)
 
     def done(p: Path) -> bool:
         try:
-            return p.stat().st_size > 0
+            if p.stat().st_size == 0:
+                return False
         except OSError:
             return False
+        got = image_size(p)
+        if got != size:
+            what = "is no image" if got is None else f"is {got[0]}x{got[1]}"
+            raise UserError(f"{p}: {what}, this run renders {size[0]}x{size[1]} frames; "
+                            "remove it or rerun with --force to replace it")  # fmt: skip
+        return True
 
-    return [f for f in frames
-            if args.force or not done(outs[f]) or (pngs and not done(pngs[f]))]  # fmt: skip
+    return [f for f in frames if not done(outs[f]) or (pngs and not done(pngs[f]))]
 
 
 def _film_folder(args, out: Path) -> Path | None:
@@ -352,7 +366,9 @@ def _render_on_cluster(args, scene) -> int:
     opts = dict(_options(args), threads=tpw)
     if args.frames is not None:
         frames, outs, pngs = _frame_outputs(args, scene)
-        todo = _frames_to_do(args, frames, outs, pngs)
+        todo = _frames_to_do(args, scene, frames, outs, pngs)
+        if not todo:  # nothing to render: no cluster to start or join
+            return _render_frames(args, scene)
         with D.connect(args.workers, args.scheduler, tpw, args.quiet) as client:
             return _frames_on_cluster(args, client, scene, opts, frames, outs, pngs, todo)
     out = Path(args.output) if args.output else Path(Path(args.scene).stem + ".exr")
@@ -458,7 +474,7 @@ def _render_frames(args, scene) -> int:
     from ..scene.animate import scene_at
 
     frames, outs, pngs = _frame_outputs(args, scene)
-    todo = _frames_to_do(args, frames, outs, pngs)
+    todo = _frames_to_do(args, scene, frames, outs, pngs)
     skipped = len(frames) - len(todo)
     bar = progress.bar(len(frames), "frame", "frames", args.quiet, initial=skipped, leave=True)
     t0 = time.perf_counter()
