@@ -69,6 +69,9 @@ def test01_render(paths, capsys):
         (["-o", str(t / "plainfile" / "x.exr")], "is not a folder"),
         (["--frames", "0:1", "-o", str(t / "plainfile" / "f_##.exr")], "is not a folder"),
         (["--frames", "0:1", "-o", str(t / "f_##.tiff")], "expected a .exr or .png"),
+        # a value that starts with "-" reaches the frames parser (argparse took it for a flag)
+        (["--frames", "-1:2", "-o", str(t / "f_##.exr")], "--frames: expected A:B, A: or N"),
+        (["--frames", "-o", str(t / "f_##.exr")], "argument --frames: expected one argument"),
         (["--engine", "scanline"], "invalid choice"),
         (["-o", str(t / "c.png"), "--channels", "yiq"], "--channels: adds channels to the EXR"),
         (["--frames", "0:1", "-o", str(t / "f_#.png"), "--channels", "hsv"], "is a PNG"),

@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import argparse
 import os
+import re
 import signal
 import sys
 import threading
@@ -26,6 +27,23 @@ from . import progress
 class _Parser(argparse.ArgumentParser):
     def error(self, message):  # one line, exit 2, as for scene errors
         self.exit(2, f"{self.prog}: {message}\n")
+
+    def parse_known_args(self, args=None, namespace=None):
+        # argparse takes "--frames -1:2" for an option without its value; glued to the
+        # flag, the value reaches parse_frames, whose message says what is expected
+        args = list(sys.argv[1:] if args is None else args)
+        out, i = [], 0
+        while i < len(args):
+            if args[i] == "--frames" and i + 1 < len(args) and _DASHED_FRAMES(args[i + 1]):
+                out.append(f"--frames={args[i + 1]}")
+                i += 2
+            else:
+                out.append(args[i])
+                i += 1
+        return super().parse_known_args(out, namespace)
+
+
+_DASHED_FRAMES = re.compile(r"-[\d\s:]*").fullmatch
 
 
 def build_parser() -> argparse.ArgumentParser:
