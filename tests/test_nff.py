@@ -193,9 +193,11 @@ ERRORS = [
     (
         HEAD + "p 4\n0 0 0\n1 0 0\n1 1 0\n",
         6,
-        "with 4 vertices expects 12 numbers after the count (4 x (x y z)), got 9 and the "
+        "with 4 vertices expects 12 numbers after the count (4 x (x y z)), got 9, then the "
         "end of the file",
     ),
+    # too many numbers at the end of the file: the count alone is the news
+    (HEAD + "p 3\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n", 6, "(3 x (x y z)), got 12"),
     (HEAD + "p 3\n0 0 0\n1 0 0\ns 0 0 0 1\n", 6, 'got 6, then "s" on line 9'),
     (HEAD + "pp 3\n0 0 0 0 0 1\n1 0 0 0 0 1\n", 6, "expects 18 numbers"),
     (HEAD + "t 1 2 3\n", 6, 'unknown entity "t" (expected one of v, b, l, f, c, s, p, pp)'),
@@ -253,6 +255,8 @@ def test05_errors_name_file_and_line(nff, text, line, fragment):
     assert msg.startswith(f"{p}: line {line}: "), msg
     assert fragment in msg, msg
     assert "\n" not in msg
+    if fragment.endswith("got 12"):  # nothing about the end of the file after it
+        assert msg.endswith(fragment), msg
 
 
 def test05b_line_endings_and_byte_order_mark(tmp_path):

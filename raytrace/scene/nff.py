@@ -469,7 +469,7 @@ class _Reader:
                     have = int(self.counts[g]) - 1
                     t_end = int(self.word_tok[g]) + 1 + int(self.counts[g])
                     if t_end >= self.n_tok:
-                        rest = " and the end of the file"
+                        rest = ", then the end of the file" if have < need else ""
                     elif have < need:
                         nxt = self.group_of(t_end)
                         rest = (
