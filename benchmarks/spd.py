@@ -2,6 +2,7 @@
 
     python benchmarks/spd.py [--only balls,gears] [--repeat N] [--montage FILE.png]
                              [--no-povray] [--no-mitsuba] [--mitsuba-timeout S] [--json FILE]
+                             [--embree]
     python benchmarks/spd.py --sizes [--counts 1000,10000,100000,1000000] [--repeat N]
 
 Databases: ``scenes/spd/NAME.nff`` for raytrace and Mitsuba, ``scenes/spd/pov/NAME.pov`` for
@@ -52,6 +53,14 @@ Each renderer runs as a whole process with its own file:
   An untimed process comes first so that Dr.Jit's kernel cache is warm, as for ours.
   When a database does not load within ``--mitsuba-timeout`` seconds, or the converter
   refuses it, the reason is printed and the run goes on.
+
+**The ceiling (``--embree``).** For each database, one more process renders under the
+protocol, records every ray its render traces, and replays them through Embree alone
+(:func:`raytrace.profiling.replay.replay_embree`: camera and the camera hits' shadow rays in
+the renderer's own 16-ray packets, the others one by one, as the renderer traces them),
+best of ``--repeat``.  POV-Ray's trace time over that is the most that any shading code of
+ours could reach on top of the same Embree calls: where it is below 5, the 5x target needs
+faster ray queries, not faster shading.
 
 **Why this is equal work.** Mitsuba at 1 spp shoots 512^2 = 262,144 camera rays, and we
 shoot 513^2 = 263,169 (0.4 % more).  Mitsuba's vectorised integrator follows *one* delta lobe
@@ -122,6 +131,24 @@ PUBLISHED = {
     "tree": {"eye_hit": 169836, "reflect": 0, "refract": 0, "shadow": 1097419},
 }
 RAY_KINDS = ("eye_hit", "reflect", "refract", "shadow")
+
+_REPLAY = r"""
+import json, sys
+from raytrace.profiling.replay import best_replay_seconds
+from raytrace.renderer import Prepared, render
+from raytrace.scene import load_scene
+from raytrace.spd import corner_scene
+
+path, repeat = sys.argv[1], int(sys.argv[2])
+sc = corner_scene(load_scene(path, twosided_patches=True))
+prep = Prepared(sc)
+warm = render(sc, prepared=prep, tree_cutoff=False)
+trace = min(render(sc, prepared=prep, tree_cutoff=False).timings["trace"] for _ in range(repeat))
+rec = render(sc, prepared=prep, tree_cutoff=False, record=warm.rays_per_row).rays_traced
+assert len(rec) == warm.rays, (len(rec), warm.rays)
+embree = best_replay_seconds(prep.embree.handle, rec, repeat)
+print("RESULT " + json.dumps({"trace": trace, "embree": embree, "rays": int(len(rec))}))
+"""
 
 _MI_SPD = r"""
 import json, sys, time
@@ -318,6 +345,19 @@ def run_ours(nff: Path, tmp: Path) -> dict:
     }
 
 
+def run_replay(nff: Path, repeat: int) -> dict:
+    """Our trace time in one process (best of ``repeat`` renders after a warm one) and
+    Embree alone on the very rays those renders trace, in the same packets
+    (:func:`raytrace.profiling.replay.replay_embree`; best of ``repeat``): the trace time
+    a renderer with no cost but Embree's would reach."""
+    cmd = [sys.executable, "-c", _REPLAY, str(nff), str(max(1, repeat))]
+    r = subprocess.run(cmd, capture_output=True, text=True, cwd=ROOT, env=_env())
+    line = [x for x in r.stdout.splitlines() if x.startswith("RESULT ")]
+    if r.returncode != 0 or not line:
+        raise RuntimeError(f"replay failed on {nff.name}: {_tail(r.stderr)}")
+    return json.loads(line[0][7:])
+
+
 # ----------------------------------------------------------------------------- Mitsuba
 
 
@@ -430,6 +470,27 @@ def print_tables(names, pov, ours, mits, pov_threads, our_threads):
             "(teapot is the generator's default size 6; Readme.txt's row is the size-12 "
             "teapot, compared as teapot-s12)"
         )
+
+
+def print_replay(names, pov, replay):
+    """The ceiling of the 5x target: POV-Ray's trace time over Embree alone's on our rays
+    (a renderer that spent nothing but Embree's time would reach that ratio, no more)."""
+    print()
+    print("Embree alone on our rays (--embree; best of the repeats, in one process):")
+    print()
+    print("| database | rays | our trace s | Embree alone s | Embree / ours | POV trace s "
+          "| POV / Embree alone (the ceiling of POV / ours) | 5x reachable? |")  # fmt: skip
+    print("|---|---|---|---|---|---|---|---|")
+    for n in names:
+        e = replay.get(n)
+        if e is None:
+            continue
+        p = pov.get(n)
+        ceiling = p["trace"] / e["embree"] if p else None
+        reach = "-" if ceiling is None else ("yes" if ceiling >= 5 else "**no**")
+        print(f"| {n} | {e['rays']:,} | {e['trace']:.3f} | {e['embree']:.3f} "
+              f"| {e['embree'] / e['trace']:.2f} | {_f(p and p['trace'], '{:.3f}')} "
+              f"| {_f(ceiling)} | {reach} |")  # fmt: skip
 
 
 def print_targets(names, pov, ours, mits):
@@ -546,7 +607,7 @@ def bench(args):
         f"repeat {args.repeat} (best of); ours and Mitsuba are each run once untimed first "
         "(warm numba / Dr.Jit kernel caches)"
     )
-    pov, ours, mits = {}, {}, {}
+    pov, ours, mits, replay = {}, {}, {}, {}
     pov_threads = our_threads = None
     tmpdir = tempfile.mkdtemp(prefix="spd-bench-")
     tmp = Path(tmpdir)
@@ -590,6 +651,14 @@ def bench(args):
                     except Exception as e:  # noqa: BLE001
                         print(f"  Mitsuba: {e}")
                         do_mi = False
+            if args.embree and ok_ours:
+                try:
+                    replay[n] = run_replay(nff, args.repeat)
+                    e = replay[n]
+                    print(f"  Embree alone on our {e['rays']:,} rays {e['embree']:.3f} s "
+                          f"(our trace in the same process {e['trace']:.3f} s)")  # fmt: skip
+                except Exception as e:  # noqa: BLE001
+                    print(f"  replay: {e}")
             if runs_p:
                 pov[n] = _best(runs_p)
                 pov_threads = pov[n]["trace_threads"]
@@ -617,6 +686,8 @@ def bench(args):
                     f"whole {m['whole']:.2f} s"
                 )
         print_tables(names, pov, ours, mits, pov_threads, our_threads)
+        if replay:
+            print_replay(names, pov, replay)
         print_targets(names, pov, ours, mits)
         if args.montage:
             exrs = [(n, ours[n]["exr"]) for n in DATABASES if n in ours]
@@ -626,7 +697,10 @@ def bench(args):
                 print("montage: no renders of ours to show")
         if args.json:
             Path(args.json).write_text(
-                json.dumps({"povray": pov, "raytrace": ours, "mitsuba": mits}, indent=1)
+                json.dumps(
+                    {"povray": pov, "raytrace": ours, "mitsuba": mits, "embree_alone": replay},
+                    indent=1,
+                )
             )
     finally:
         shutil.rmtree(tmpdir, ignore_errors=True)
@@ -757,6 +831,11 @@ def main():
     ap.add_argument("--no-mitsuba", action="store_true")
     ap.add_argument("--mitsuba-timeout", type=float, default=300.0, help="seconds per process")
     ap.add_argument("--json", help="write all measurements to this JSON file")
+    ap.add_argument(
+        "--embree",
+        action="store_true",
+        help="also replay our rays through Embree alone (the ceiling of the 5x target)",
+    )
     ap.add_argument("--sizes", action="store_true", help="preprocessing time vs primitive count")
     ap.add_argument("--counts", default="1000,10000,100000,1000000", help="for --sizes")
     a = ap.parse_args()
