@@ -281,6 +281,11 @@ MESHES = [
     ("index.ply", (PLY_HEAD + "0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n").encode(), "face 0 refers"),
     ("index.obj", b"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n", "a face refers to a vertex"),
     ("points.obj", b"v 0 0 0\nv 1 0 0\n", "no triangles"),
+    # a short vertex line: trimesh took every vertex as 2 numbers (memory read past them)
+    ("v2.obj", b"v -1 -1\nv 1 -1 0\nv 0 1 0\nf 1 2 3\n", 'line 1: "v" expects 3 numbers'),
+    ("v1.obj", b"v 0 0 0\nv 0\nv 0 1 0\nf 1 2 3\n", 'line 2: "v" expects 3 numbers'),
+    ("zero.obj", b"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\n", 'line 4: "f" expects vertex indices'),
+    ("slash4.obj", b"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1/1/1/1 2 3\n", "counted from 1"),
 ]
 
 
@@ -475,3 +480,39 @@ def test_a_byte_order_mark_before_the_toml_is_no_error(tmp_path):
     a, b = load_scene(plain), load_scene(marked)
     assert len(a.objects) == len(b.objects) == 1 and a.render == b.render
     assert np.array_equal(a.camera.position, b.camera.position)
+
+
+def _mesh(data: bytes, tmp_path, name="m.obj"):
+    from raytrace.geometry.shapes import read_mesh_file
+
+    (tmp_path / name).write_bytes(data)
+    m = read_mesh_file(tmp_path / name)
+    return m.vertices[m.faces]  # (m, 3, 3): each triangle's corners
+
+
+TRIS = b"v -1.5 -1 0\nv -0.5 -1 0\nv -1 0 0\nf 1 2 3\nv 0.5 -1 0\nv 1.5 -1 0\nv 1 0 0\nf 4 5 6\n"
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        # relative indices count back from the vertices read so far (trimesh counted from
+        # the end of the file: both faces were the second triangle)
+        TRIS.replace(b"f 1 2 3", b"f -3 -2 -1").replace(b"f 4 5 6", b"f -3 -2 -1"),
+        TRIS.replace(b"f 4 5 6", b"f -3/-1 -2/-1 -1/-1").replace(
+            b"v 1 0 0\n", b"v 1 0 0\nvt 0 0\n"
+        ),
+        TRIS.replace(b" ", b"\t"),  # tabs separate as spaces do
+        b"  " + TRIS.replace(b"\n", b"\n   "),  # leading blanks
+        b"\xef\xbb\xbf" + TRIS,  # a byte-order mark is no part of the first line
+        TRIS.replace(b"\n", b"\r"),  # old Mac line ends
+        TRIS.replace(b"\n", b"\r\n"),
+    ],
+    ids=["relative", "relative-vt", "tabs", "leading-blanks", "bom", "cr", "crlf"],
+)
+def test07e_obj_text_as_the_format_allows(tmp_path, text):
+    """Legal OBJ that trimesh's reader alone misreads gives the same two triangles as the
+    plain file."""
+    want = _mesh(TRIS, tmp_path, "plain.obj")
+    assert want.shape == (2, 3, 3)
+    assert np.array_equal(_mesh(text, tmp_path), want)

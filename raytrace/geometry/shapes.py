@@ -23,6 +23,7 @@ import hashlib
 import io
 import json
 import logging
+import re
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -208,6 +209,11 @@ def read_mesh_bytes(path) -> bytes:
     if not data.strip():
         raise MeshFileError("the file is empty")
     _check_format(path.suffix.lower(), data)
+    if path.suffix.lower() == ".obj":
+        # a UTF-8 byte-order mark is no statement; CRLF and CR-only lines end as LF ones
+        data = data.removeprefix(b"\xef\xbb\xbf")
+        if b"\r" in data:
+            data = data.replace(b"\r\n", b"\n").replace(b"\r", b"\n")
     return data
 
 
@@ -317,7 +323,13 @@ def _checked_arrays(v, f, uv, n, ply_data):
     ``n`` (n, 3) or None as read; ``ply_data`` the PLY file's bytes (its header's counts
     are checked against what was read) or None."""
     v = np.asarray(v, dtype=float)
-    f = np.asarray(f, dtype=np.int64).reshape(-1, 3)
+    if v.ndim != 2 or v.shape[1] != 3:
+        raise MeshFileError(f"vertices of {v.shape[-1] if v.ndim == 2 else '?'} coordinates, "
+                            "expected 3 (x y z)")  # fmt: skip
+    f = np.asarray(f, dtype=np.int64)
+    if f.size and (f.ndim != 2 or f.shape[1] != 3):
+        raise MeshFileError(f"faces of shape {f.shape}, expected triangles (m, 3)")
+    f = f.reshape(-1, 3)
     if ply_data is not None:
         _check_ply_counts(ply_data, len(v), len(f))
     if len(f) == 0:
@@ -434,7 +446,7 @@ def _obj_parts(trimesh, data: bytes) -> list:
         last = end
     out.append(data[last:])
     scene = trimesh.load(
-        io.BytesIO(b"".join(out)),
+        io.BytesIO(_obj_geometry(b"".join(out))),
         file_type="obj",
         force="scene",
         process=False,
@@ -453,6 +465,73 @@ def _obj_parts(trimesh, data: bytes) -> list:
     order = {n: k for k, n in enumerate(scan.groups)}
     parts.sort(key=lambda p: order.get(p[0], len(order)))
     return parts
+
+
+#: numbers a vertex line may hold: x y z, with w, or with an r g b colour (and w)
+_V_COUNTS = (3, 4, 6, 7)
+_FACE_LINE = re.compile(rb"(?m)^f ([^\n]*)")
+
+
+def _obj_geometry(text: bytes) -> bytes:
+    """OBJ text (LF lines, the first one :func:`_obj_parts`' own ``o`` statement) as
+    trimesh's reader takes it, checked: tabs become spaces and lines lose their leading
+    blanks (both legal OBJ, which trimesh misreads), every ``v`` line must hold 3
+    numbers (4 with w, 6 or 7 with a colour: trimesh takes the first line's count for
+    all, and a short one shifted every vertex after it), faces may not use index 0 or
+    more than v/vt/vn, and relative (negative) indices are made absolute: they count
+    back from the vertices read so far (trimesh counts from the end of the file).
+    MeshFileError names the line (of the file: this text has one line more)."""
+    if b"\t" in text:
+        text = text.replace(b"\t", b" ")
+    if b"\n " in text:
+        text = re.sub(rb"(?m)^ +", b"", text)
+
+    def line_of(pos: int) -> int:
+        return text.count(b"\n", 0, pos)  # (the first line is ours)
+
+    for m in re.finditer(rb"(?m)^v ([^\n]*)", text):
+        if len(m.group(1).split()) not in _V_COUNTS:
+            n = len(m.group(1).split())
+            raise MeshFileError(
+                f'line {line_of(m.start())}: "v" expects 3 numbers (x y z; 4 with w, 6 or 7 '
+                f"with a colour), got {n}: {m.group(0)[:60].decode('utf-8', 'replace')!r}"
+            )
+    bad = re.search(rb"(?m)^f(?: [^\n]*?)?[ /]0+(?:$|[ /])|^f [^\n]*/[^ \n]*/[^ \n]*/", text)
+    if bad is not None:
+        end = text.find(b"\n", bad.start())
+        got = text[bad.start() : end if end >= 0 else len(text)][:60].decode("utf-8", "replace")
+        raise MeshFileError(
+            f'line {line_of(bad.start())}: "f" expects vertex indices v, v/vt, v//vn or '
+            f"v/vt/vn counted from 1 (negative: back from the last vertex read), got {got!r}"
+        )
+    if re.search(rb"(?m)^f [^\n]*-", text) is None:
+        return text
+    # relative indices: count the v, vt and vn lines before each face line
+    out, nv, nvt, nvn = [], 0, 0, 0
+    for ln in text.split(b"\n"):
+        if ln.startswith(b"v "):
+            nv += 1
+        elif ln.startswith(b"vt "):
+            nvt += 1
+        elif ln.startswith(b"vn "):
+            nvn += 1
+        elif ln.startswith(b"f ") and b"-" in ln:
+            ln = b"f " + b" ".join(_absolute(t, nv, nvt, nvn) for t in ln[2:].split())
+        out.append(ln)
+    return b"\n".join(out)
+
+
+def _absolute(token: bytes, nv: int, nvt: int, nvn: int) -> bytes:
+    """Face vertex ``token`` (v, v/vt, v//vn, v/vt/vn) with negative indices counted back
+    from ``nv`` / ``nvt`` / ``nvn`` read so far (-1: the last), as absolute ones."""
+    parts = token.split(b"/")
+    for k, count in zip(range(len(parts)), (nv, nvt, nvn)):
+        if parts[k].startswith(b"-"):
+            try:
+                parts[k] = str(count + 1 + int(parts[k])).encode()
+            except ValueError:
+                pass  # not a number: trimesh's reader reports it
+    return b"/".join(parts)
 
 
 def _scene_parts(trimesh, scene, group_of) -> list:
