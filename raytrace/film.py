@@ -292,9 +292,10 @@ def read_image(path) -> tuple[np.ndarray, list[str], dict]:
         inp.close()
 
 
-def image_size(path) -> tuple[int, int] | None:
-    """(width, height) in pixels from an image file's header (nothing else is read), or
-    None where the file is no image OpenImageIO can open."""
+def image_info(path) -> tuple[str, int, int] | None:
+    """(OpenImageIO's format name, e.g. "openexr" or "png"; width; height) from an image
+    file's header (nothing else is read), or None where the file is no image OpenImageIO
+    can open."""
     oiio = _oiio()
     inp = oiio.ImageInput.open(str(path))
     if inp is None:
@@ -302,7 +303,7 @@ def image_size(path) -> tuple[int, int] | None:
         return None
     try:
         spec = inp.spec()
-        return int(spec.width), int(spec.height)
+        return str(inp.format_name()), int(spec.width), int(spec.height)
     finally:
         inp.close()
 

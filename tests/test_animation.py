@@ -5,7 +5,7 @@ import pytest
 
 from raytrace.cli import main
 from raytrace.errors import SceneError
-from raytrace.film import image_size
+from raytrace.film import image_info
 from raytrace.scene import animate as A
 from raytrace.scene import scene_from_dict
 
@@ -157,7 +157,7 @@ path = { curve = "bezier", points = [[-1, 0, 0], [1, 0, 0]] }
     argv = ["render", str(scene), "--frames", "0:", "-o", out, "-q", "--width", "20", "--force"]
     assert main(argv) == 0
     assert "4 rendered, 0 already done" in capsys.readouterr().err
-    assert image_size(f0) == image_size(tmp_path / "out" / "f_02.exr") == (20, 12)
+    assert image_info(f0) == image_info(tmp_path / "out" / "f_02.exr") == ("openexr", 20, 12)
 
 
 def test07_duration_gives_the_frame_count():

@@ -149,6 +149,10 @@ def test06_compare_refuses_what_it_would_get_wrong(write_scene, tmp_path, capsys
     film.write_png(png, np.full((4, 4, 3), 0.5, np.float32))
     rc, err = _run(["compare", str(png), str(ref)], capsys)
     assert rc == 2 and "expected an OpenEXR file of linear radiance" in err and str(png) in err
+    disguised = tmp_path / "png.exr"  # the suffix is not the format
+    disguised.write_bytes(png.read_bytes())
+    rc, err = _run(["compare", str(disguised), str(ref)], capsys)
+    assert rc == 2 and f"{disguised}: expected an OpenEXR file" in err and "PNG image" in err
     nan = tmp_path / "nan.exr"
     px, names, _ = read_image(ref)
     px[2, 3, 0] = np.nan

@@ -226,3 +226,67 @@ def test_cli_benchmark_option(tmp_path, capsys):
                str(bench)])  # fmt: skip
     assert rc == 0
     assert "Benchmark: mean HDR-FLIP at 256x256" in (tmp_path / "r" / "index.html").read_text()
+
+
+def _strict_json(path):
+    """JSON as a browser's JSON.parse reads it: NaN and Infinity are no JSON."""
+
+    def refuse(token):
+        raise ValueError(f"{token} in {path}")
+
+    return json.loads(Path(path).read_text(), parse_constant=refuse)
+
+
+@pytest.mark.parametrize("damage", ["nan", "var-size", "png"])
+def test_report_refuses_references_it_would_get_wrong(tmp_path, damage):
+    """A reference with a NaN pixel, a variance image of another size, or a PNG named
+    .exr is a failed row naming the file, as compare refuses them; no NaN reaches
+    metrics.json (the page's JSON.parse stopped on one: no viewer worked)."""
+    import OpenImageIO as oiio
+
+    from raytrace.film import read_image, write_image, write_png
+
+    refs = tmp_path / "refs"
+    refs.mkdir()
+    for suffix in (".exr", ".var.exr", ".json"):
+        shutil.copy(ROOT / "refs" / f"whitted{suffix}", refs / f"whitted{suffix}")
+    target = refs / "whitted.exr"
+    px, names, _ = read_image(target)
+    if damage == "nan":
+        px[2, 3, 0] = np.nan  # written through OIIO itself: our writer filters NaN
+        spec = oiio.ImageSpec(px.shape[1], px.shape[0], px.shape[2], oiio.FLOAT)
+        spec.channelnames = tuple(names)
+        o = oiio.ImageOutput.create(str(target))
+        o.open(str(target), spec)
+        o.write_image(px)
+        o.close()
+        want = "1 pixels of the reference are NaN or infinite"
+    elif damage == "var-size":
+        target = refs / "whitted.var.exr"
+        write_image(target, np.zeros((8, 8, 3), np.float32), ["R", "G", "B"])
+        want = "the reference's variance is 8x8"
+    else:
+        tmp_png = tmp_path / "x.png"
+        write_png(tmp_png, np.full((px.shape[0], px.shape[1], 3), 0.5, np.float32))
+        shutil.copy(tmp_png, target)
+        want = "but it is a PNG image"
+    out = tmp_path / "report"
+    results = write_report(
+        [ROOT / "scenes" / "whitted.toml"], out, refs_dir=refs, render_missing=False
+    )
+    assert not results[0].passed and want in results[0].error and str(target) in results[0].error
+    _strict_json(out / "metrics.json")
+
+
+def test_flip_of_black_images_is_a_number():
+    """HDR-FLIP picks its exposures from the reference and aborted the process on a black
+    one ("Start exposure must be smaller than stop exposure!"): two black images differ
+    by 0, a lit test against black by much."""
+    from raytrace.validation.compare import flip
+
+    black = np.zeros((16, 16, 3), np.float32)
+    lit = np.full((16, 16, 3), 0.2, np.float32)
+    assert flip(black, black)[0] == 0.0
+    assert flip(lit, black)[0] > 0.5 and flip(black, lit)[0] > 0.5
+    tiny = np.full((16, 16, 3), 1e-30, np.float32)
+    assert flip(tiny, tiny)[0] == 0.0

@@ -328,7 +328,7 @@ def _frames_to_do(args, scene, frames, outs, pngs) -> list:
     without ``--force``, and not taken for done."""
     if args.force:
         return list(frames)
-    from ..film import image_size
+    from ..film import image_info
 
     size = (args.width or scene.render.width, args.height or scene.render.height)
 
@@ -338,7 +338,8 @@ def _frames_to_do(args, scene, frames, outs, pngs) -> list:
                 return False
         except OSError:
             return False
-        got = image_size(p)
+        info = image_info(p)
+        got = None if info is None else info[1:]
         if got != size:
             what = "is no image" if got is None else f"is {got[0]}x{got[1]}"
             raise UserError(f"{p}: {what}, this run renders {size[0]}x{size[1]} frames; "

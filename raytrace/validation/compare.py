@@ -67,13 +67,28 @@ def _oiio_compare(test: np.ndarray, ref: np.ndarray) -> dict:
     }
 
 
+#: Below this largest value an image is black to HDR-FLIP, which picks its exposures from
+#: the reference's luminance and aborts the process (a C++ exception, "Start exposure must
+#: be smaller than stop exposure!") when there is none: measured at 0 and at 1e-30.
+FLIP_BLACK = 1e-20
+
+
 def flip(test: np.ndarray, ref: np.ndarray) -> tuple[float, np.ndarray]:
-    """Mean HDR-FLIP and the (H, W) error map (reference first, as FLIP expects)."""
+    """Mean HDR-FLIP and the (H, W) error map (reference first, as FLIP expects).  A black
+    reference (nothing above ``FLIP_BLACK``) takes its exposures from the test image (the
+    error is then what the test's light looks like against black), and two black images
+    differ by 0."""
     import flip_evaluator
 
     r = np.ascontiguousarray(np.maximum(ref, 0.0), np.float32)
     t = np.ascontiguousarray(np.maximum(test, 0.0), np.float32)
-    emap, mean, _params = flip_evaluator.evaluate(r, t, "HDR", applyMagma=False)
+    kw = {}
+    if not r.max(initial=0.0) > FLIP_BLACK:
+        if not t.max(initial=0.0) > FLIP_BLACK:
+            return 0.0, np.zeros(r.shape[:2], np.float32)
+        _, _, got = flip_evaluator.evaluate(t, t, "HDR", applyMagma=False)
+        kw["parameters"] = {k: got[k] for k in ("startExposure", "stopExposure", "numExposures")}
+    emap, mean, _params = flip_evaluator.evaluate(r, t, "HDR", applyMagma=False, **kw)
     emap = np.asarray(emap, np.float32)
     if emap.ndim == 3:
         emap = emap[..., 0]
@@ -192,13 +207,19 @@ def read_linear(path, what: str = "image") -> np.ndarray:
     from pathlib import Path
 
     from ..errors import UserError
-    from ..film import read_rgb
+    from ..film import image_info, read_rgb
 
     path = Path(path)
     if path.suffix.lower() != ".exr":
         raise UserError(
             f"{path}: expected an OpenEXR file of linear radiance as the {what} "
             f"({path.suffix or 'no suffix'} images are display-encoded, not radiance)"
+        )
+    info = image_info(path) if path.is_file() else ("openexr",)  # (read_rgb says what is missing)
+    if info is not None and info[0] != "openexr":
+        raise UserError(
+            f"{path}: expected an OpenEXR file of linear radiance as the {what}, but it is a "
+            f"{info[0].upper()} image (display-encoded, not radiance) named .exr"
         )
     rgb = read_rgb(path)
     bad = int(np.count_nonzero(~np.isfinite(rgb).all(axis=2)))

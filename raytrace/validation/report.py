@@ -21,7 +21,7 @@ import numpy as np
 from ..errors import UserError
 from ..files import write_text
 from ..film import write_heatmap
-from .compare import THRESHOLDS, compare_images, json_metrics
+from .compare import THRESHOLDS, compare_images, json_metrics, read_linear
 from .report_page import page
 
 #: Our sample counts for the convergence plot, besides the validation's own ``test_spp``.
@@ -81,7 +81,6 @@ def validate_scene(
 
     ``convergence_spp``: also render at these sample counts (sharing the prepared scene)
     and fill ``convergence`` with their relative MSE against the reference."""
-    from ..film import read_rgb
     from ..renderer import Prepared, render
     from ..scene import Scene, load_scene
     from ..scene.settings import with_settings
@@ -94,9 +93,16 @@ def validate_scene(
         raise UserError(
             f"{scene.path.name}: no reference at {ref_exr} (run: raytrace reference {scene.path})"
         )
-    ref = np.ascontiguousarray(read_rgb(ref_exr))  # film.write_image needs C-contiguous input
+    # refused as compare refuses them: no EXR, NaN or Inf (film.write_image needs C order)
+    ref = np.ascontiguousarray(read_linear(ref_exr, "reference"))
     var_p, _ = sidecar_paths(ref_exr)
-    ref_var = read_rgb(var_p)
+    ref_var = read_linear(var_p, "reference's variance")
+    if ref_var.shape != ref.shape:
+        raise UserError(
+            f"{var_p}: the reference's variance is {ref_var.shape[1]}x{ref_var.shape[0]} but "
+            f"the reference {ref_exr} is {ref.shape[1]}x{ref.shape[0]}; render the reference "
+            "again (raytrace reference --force)"
+        )
     meta = read_sidecar(ref_exr) or {}
     h, w = ref.shape[:2]
     spp = test_spp or THRESHOLDS["test_spp"]
