@@ -188,25 +188,18 @@ class ScenePayload:
 
 
 def _mesh_files(scene) -> list[Path]:
-    """Files the geometry of ``scene`` is built from (the objects' ``file`` parameters,
-    with a glTF's external buffers)."""
-    import json
+    """Files the geometry of ``scene`` is built from: the objects' ``file`` parameters and
+    what those files read in turn (:func:`raytrace.geometry.shapes.mesh_companions`)."""
+    from .geometry.shapes import mesh_companions
 
-    out = []
+    out: dict[Path, None] = {}
     for o in scene.objects:
         for v in o.params.values():
-            if isinstance(v, Path) and v.is_file() and v not in out:
-                out.append(v)
-                if v.suffix.lower() == ".gltf":
-                    try:
-                        doc = json.loads(v.read_text())
-                    except (OSError, ValueError):
-                        continue
-                    for b in doc.get("buffers", []) + doc.get("images", []):
-                        uri = b.get("uri", "")
-                        if uri and not uri.startswith("data:") and (v.parent / uri).is_file():
-                            out.append((v.parent / uri).resolve())
-    return out
+            if isinstance(v, Path) and v.is_file():
+                out.setdefault(v, None)
+                for c in mesh_companions(v):
+                    out.setdefault(c, None)
+    return list(out)
 
 
 def make_payload(scene, shared_storage: bool = False) -> ScenePayload:

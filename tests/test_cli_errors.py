@@ -164,3 +164,98 @@ def test06_end_to_end_no_traceback(argv, fragment):
     assert r.returncode == 2
     assert fragment in r.stderr and "Traceback" not in r.stderr
     assert len(r.stderr.strip().splitlines()) == 1
+
+
+TEXTURED = """
+[render]
+width = 16
+height = 12
+spp = 1
+[camera]
+type = "perspective"
+position = [0, 0, 5]
+look_at = [0, 0, 0]
+[materials.m]
+texture = {{ file = "{tex}" }}
+[[lights]]
+type = "point"
+position = [0, 4, 4]
+intensity = 20
+[[objects]]
+type = "sphere"
+center = [0, 0, 0]
+radius = 1
+material = "m"
+"""
+
+
+def _textured(folder, name, tex):
+    """A scene ``folder/name`` whose material reads the image ``folder/tex``."""
+    import numpy as np
+
+    from raytrace.film import write_image, write_png
+
+    (folder / tex).parent.mkdir(parents=True, exist_ok=True)
+    img = np.full((4, 4, 3), 0.5, np.float32)
+    if tex.endswith(".png"):
+        write_png(folder / tex, img)
+    else:
+        write_image(folder / tex, img, ["R", "G", "B"])
+    (folder / name).write_text(TEXTURED.format(tex=tex))
+    return str(folder / name)
+
+
+def _unchanged(paths):
+    return {p: p.read_bytes() for p in paths}
+
+
+def test08_reference_report_compare_never_write_their_inputs(tmp_path, capsys):
+    """reference, report and compare refuse an output that is a file they read (a
+    texture, a reference's sidecar), before any work; report refuses two scenes of one
+    name; nothing is written or replaced, --force included."""
+    t = tmp_path
+    a = _textured(t, "a.toml", "tex.exr")
+    r = _textured(t, "r.toml", "r.var.exr")  # the variance file of -o r.exr
+    q = _textured(t, "q.toml", "refs/q.exr")  # where its reference would go
+    s = _textured(t, "s.toml", "s.ours.png")  # one of report's images
+    (t / "x").mkdir(), (t / "y").mkdir()
+    x, y = _textured(t / "x", "n.toml", "n.png"), _textured(t / "y", "n.toml", "n.png")
+    keep = _unchanged([t / "tex.exr", t / "r.var.exr", t / "refs" / "q.exr", t / "s.ours.png"])
+    cases = [
+        (["reference", a, "-o", str(t / "tex.exr")], "the same file as the scene's input"),
+        (["reference", a, "-o", str(t / "tex.exr"), "--force"], "the same file as the scene's"),
+        (["reference", r, "-o", str(t / "r.exr")], f"(variance) {t / 'r.var.exr'}: the same"),
+        (["report", q, "-o", str(t / "rep"), "--refs", str(t / "refs")], "reference of"),
+        (["report", s, "-o", str(t), "--refs", str(t / "refs")], "-o (images of"),
+        (["report", x, y, "-o", str(t / "rep"), "--refs", str(t / "refs")], "the same name as"),
+    ]
+    for argv, fragment in cases:
+        rc, err = _main(argv, capsys)
+        assert rc == 2 and fragment in err and len(err.strip().splitlines()) == 1, (argv, err)
+    assert _unchanged(keep) == keep
+    assert not (t / "rep").exists() and not (t / "r.exr").exists()
+    # compare --json onto the reference's own sidecar
+    ref = ROOT / "refs" / "whitted.exr"
+    for suffix in (".exr", ".json", ".var.exr"):
+        (t / f"w{suffix}").write_bytes(ref.with_name(f"whitted{suffix}").read_bytes())
+    side = _unchanged([t / "w.json"])
+    rc, err = _main(["compare", str(ref), str(t / "w.exr"), "--json", str(t / "w.json")], capsys)
+    assert rc == 2 and "--json" in err and "the same file as an input" in err
+    assert _unchanged(side) == side
+
+
+def test09_reference_keeps_or_refuses_what_is_there(tmp_path, capsys):
+    """A current reference is kept (exit 0, one scene as several); an EXR without a
+    readable sidecar is no reference: refused (reference) or a failed row (report),
+    never replaced without --force."""
+    t = tmp_path
+    sc = t / "whitted.toml"
+    sc.write_text((SCENES / "whitted.toml").read_text())
+    (t / "whitted.exr").write_bytes((ROOT / "refs" / "whitted.exr").read_bytes())
+    rc, err = _main(["reference", str(sc), "-o", str(t / "whitted.exr")], capsys)
+    assert rc == 2 and "exists, but is no reference (its sidecar whitted.json" in err
+    (t / "whitted.json").write_text("{not json")
+    keep = _unchanged([t / "whitted.exr", t / "whitted.json"])
+    rc, err = _main(["report", str(sc), "-o", str(t / "rep"), "--refs", str(t)], capsys)
+    assert rc == 1 and _unchanged(keep) == keep
+    assert "exists, but is no reference" in (t / "rep" / "metrics.json").read_text()

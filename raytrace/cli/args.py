@@ -122,17 +122,32 @@ def check_outputs(outputs, create_folders: bool = False) -> list[Path]:
                 ) from None
         if not os.access(folder, os.W_OK | os.X_OK):
             raise UserError(f"{option} {p}: folder {folder} is not writable")
-        real = os.path.realpath(p)
-        if real in seen:
-            raise UserError(
-                f"{option} {p}: the same file as {seen[real]}; give each output its own name"
-            )
-        seen[real] = f"{option} {p}"
-        resolved.append(Path(real))
+        resolved.append(_unseen(seen, option, p))
     return resolved
 
 
-def refuse_inputs(outputs, inputs) -> None:
+def _unseen(seen: dict, option: str, p: Path) -> Path:
+    """``p`` resolved, noted in ``seen`` (realpath -> "option path"); UserError when an
+    earlier output resolved to the same file."""
+    real = os.path.realpath(p)
+    if real in seen:
+        raise UserError(
+            f"{option} {p}: the same file as {seen[real]}; give each output its own name"
+        )
+    seen[real] = f"{option} {p}"
+    return Path(real)
+
+
+def refuse_same_files(outputs) -> None:
+    """UserError when two of ``outputs`` (as :func:`check_outputs` takes them) resolve to
+    one file (the outputs' folders need not exist yet)."""
+    seen: dict[str, str] = {}
+    for option, path, _ in outputs:
+        if path is not None:
+            _unseen(seen, option, Path(path))
+
+
+def refuse_inputs(outputs, inputs, what: str = "the scene's input") -> None:
     """UserError if one of ``outputs`` (as :func:`check_outputs` takes them: ``(option,
     path, suffixes)``, ``path`` None skipped) is one of the files a scene reads,
     ``inputs`` (:meth:`Scene.input_files`): writing it would destroy that input (a
@@ -142,8 +157,7 @@ def refuse_inputs(outputs, inputs) -> None:
         hit = real.get(os.path.realpath(path)) if path is not None else None
         if hit is not None:
             raise UserError(
-                f"{option} {path}: the same file as the scene's input {hit}; give the output "
-                "another name"
+                f"{option} {path}: the same file as {what} {hit}; give the output another name"
             )
 
 

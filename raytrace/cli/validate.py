@@ -11,17 +11,18 @@ from . import args as A
 
 def run_reference(args) -> int:
     from ..scene import load_scene
-    from ..validation.reference import REF_SPP, default_ref_path, reference_status
+    from ..validation.reference import REF_SPP, default_ref_path, reference_status, sidecar_paths
 
     paths = args.scene
     if args.output and len(paths) > 1:
         raise UserError("-o: names one reference; with several scenes each goes to refs/NAME.exr")
     outs = [Path(args.output) if args.output else default_ref_path(p) for p in paths]
-    A.check_outputs([(f"reference of {p}", o, (".exr",)) for p, o in zip(paths, outs)])
-    cluster = A.cluster(args)
+    triples = [t for p, o in zip(paths, outs) for t in _reference_files(f"reference of {p}", o)]
+    A.check_outputs(triples)
+    scenes = [load_scene(Path(path)) for path in paths]
+    A.refuse_inputs(triples, [f for sc in scenes for f in sc.input_files()])
     plan = []
-    for path, out in zip(paths, outs):
-        scene = load_scene(Path(path))
+    for scene, out in zip(scenes, outs):
         if out.exists() and not args.force:
             st = reference_status(scene, out)
             if st == "stale":
@@ -29,14 +30,27 @@ def run_reference(args) -> int:
                     f"{out}: the existing reference is STALE (the scene or a mesh changed); "
                     "use --force to re-render it"
                 )
-            if len(paths) == 1 and not cluster:
-                raise UserError(f"{out}: a reference already exists ({st}); use --force to "
-                                "overwrite it")  # fmt: skip
+            if st == "missing":  # an EXR without a readable sidecar: not a reference
+                raise UserError(
+                    f"{out}: exists, but is no reference (its sidecar "
+                    f"{sidecar_paths(out)[1].name} is missing or unreadable); use --force to "
+                    "overwrite it"
+                )
             print(f"{out}: kept (a reference exists, {st}; --force re-renders it)")
-            continue  # a folder's references: keep what is current
+            continue  # keep what is current
         plan.append((scene, out))
     _render_references(args, plan, args.spp or REF_SPP, args.width, args.height)
     return 0
+
+
+def _reference_files(option: str, out: Path) -> list:
+    """The files a reference at ``out`` is: (option, path, suffixes) of the EXR, its
+    variance EXR and its JSON sidecar (:func:`raytrace.validation.reference.sidecar_paths`)."""
+    from ..validation.reference import sidecar_paths
+
+    var, js = sidecar_paths(out)
+    return [(option, out, (".exr",)), (f"{option} (variance)", var, (".exr",)),
+            (f"{option} (sidecar)", js, (".json",))]  # fmt: skip
 
 
 def _said(out, res) -> None:
@@ -86,7 +100,9 @@ def run_compare(args) -> int:
     )
     from ..validation.reference import read_sidecar, sidecar_paths
 
-    A.check_outputs([("--json", args.json, (".json",)), ("--heatmap", args.heatmap, (".png",))])
+    outputs = [("--json", args.json, (".json",)), ("--heatmap", args.heatmap, (".png",))]
+    A.check_outputs(outputs)
+    A.refuse_inputs(outputs, [args.test, args.ref, *sidecar_paths(args.ref)], "an input")
     test = read_linear(args.test, "test")
     ref = read_linear(args.ref, "reference")
     check_same_size(args.test, test, args.ref, ref)
@@ -163,6 +179,7 @@ def run_report(args) -> int:
                 f"--benchmark {args.benchmark}: expected the JSON object that "
                 "benchmarks/vs_mitsuba.py quality --json writes"
             )
+    _check_report_files(args, scenes)
     A.check_outputs([("-o", Path(args.output) / "index.html", (".html",))], create_folders=True)
     if A.cluster(args):  # the missing references, the long part, on the cluster first
         from ..scene import load_scene
@@ -194,6 +211,38 @@ def run_report(args) -> int:
         )
     print(f"{n_pass}/{len(results)} scenes pass; report: {Path(args.output) / 'index.html'}")
     return 0 if n_pass == len(results) else 1
+
+
+def _check_report_files(args, scenes) -> None:
+    """Before any work: the report's files (index.html, metrics.json, each scene's three
+    PNGs) and the references it may write are all different files, and none is a file a
+    scene reads; two scenes of one name (a/s.toml, b/s.toml) would share all of theirs."""
+    from ..scene import load_scene
+    from ..validation.reference import default_ref_path
+    from ..validation.report import report_images
+
+    out = Path(args.output)
+    files = [("-o", out / "index.html", None), ("-o", out / "metrics.json", None)]
+    names: dict[str, str] = {}
+    inputs = []
+    for sp in dict.fromkeys(scenes):
+        stem = Path(sp).stem
+        if stem in names and Path(names[stem]).resolve() != Path(sp).resolve():
+            raise UserError(
+                f"{sp}: the same name as {names[stem]}: their references "
+                f"({default_ref_path(sp, args.refs)}) and report images would be one; "
+                "rename one, or report them apart"
+            )
+        names[stem] = sp
+        files += [(f"-o (images of {sp})", out / name, None)
+                  for name in report_images(Path(sp)).values()]  # fmt: skip
+        files += _reference_files(f"reference of {sp}", default_ref_path(sp, args.refs))
+        try:
+            inputs += load_scene(Path(sp)).input_files()
+        except UserError:
+            pass  # the report says so, in this scene's row
+    A.refuse_same_files(files)
+    A.refuse_inputs(files, inputs)
 
 
 def add_parsers(subparsers) -> None:

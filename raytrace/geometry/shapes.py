@@ -26,6 +26,7 @@ import logging
 import re
 from dataclasses import dataclass, field
 from pathlib import Path
+from urllib.parse import unquote
 
 import numpy as np
 
@@ -196,6 +197,30 @@ def load_mesh_file(path):
     m = read_mesh_file(path)
     uv = m.uvs if m.uvs is not None and np.all(np.isfinite(m.uvs)) else None
     return m.vertices, m.faces, uv
+
+
+def mesh_companions(path) -> list[Path]:
+    """The files mesh file ``path`` reads besides itself, those that exist: an OBJ's MTL
+    libraries (``mtllib``: one file name, or several separated by blanks, relative to the
+    OBJ), a glTF's external buffers and images (relative URIs).  Nothing for other formats
+    or a file that cannot be read (its reader says why)."""
+    path = Path(path)
+    suffix = path.suffix.lower()
+    out: list[Path] = []
+    try:
+        if suffix == ".obj":
+            for _line, text in scan_obj(read_mesh_bytes(path)).mtllibs:
+                names = [text] if (path.parent / text).is_file() else text.split()
+                out += [(path.parent / n).resolve() for n in names]
+        elif suffix == ".gltf":
+            doc = json.loads(path.read_text(encoding="utf-8"))
+            for b in doc.get("buffers", []) + doc.get("images", []):
+                uri = b.get("uri", "") if isinstance(b, dict) else ""
+                if isinstance(uri, str) and uri and not uri.startswith("data:"):
+                    out.append((path.parent / unquote(uri)).resolve())
+    except (OSError, ValueError, AttributeError, TypeError):
+        return []
+    return list(dict.fromkeys(p for p in out if p.is_file()))
 
 
 def read_mesh_bytes(path) -> bytes:

@@ -205,13 +205,20 @@ class Scene:
 
     def input_files(self) -> list[Path]:
         """Every file the scene reads: its own file, then the files its materials,
-        lights and objects name (texture images, meshes, patch data), in order, each
-        once.  Outputs must never be one of these (``raytrace render`` refuses them)."""
+        lights and objects name (texture images, meshes, patch data) and those the meshes
+        read in turn (an OBJ's MTL libraries, a glTF's buffers and images:
+        :func:`raytrace.geometry.shapes.mesh_companions`), in order, each once.  Outputs
+        must never be one of these (``render``, ``reference`` and ``report`` refuse them);
+        a reference is stale when one of them changed."""
+        from ..geometry.shapes import mesh_companions
+
         found: dict[Path, None] = {Path(self.path): None}
 
         def walk(x):
             if isinstance(x, Path):
                 found.setdefault(x, None)
+                for c in mesh_companions(x):
+                    found.setdefault(c, None)
             elif isinstance(x, dict):
                 for v in x.values():
                     walk(v)

@@ -143,6 +143,12 @@ def validate_scene(
     )
 
 
+def report_images(scene_path) -> dict[str, str]:
+    """File names of a scene's three report images: ours, the reference, the FLIP map."""
+    stem = Path(scene_path).stem
+    return {"ours": f"{stem}.ours.png", "ref": f"{stem}.ref.png", "flip": f"{stem}.flip.png"}
+
+
 def write_report(
     scene_paths,
     out_dir,
@@ -172,14 +178,18 @@ def write_report(
         try:
             scene = load_scene(sp)
             if reference_status(scene, ref) == "missing" and render_missing:
+                if ref.exists():  # an EXR without a readable sidecar: not ours to replace
+                    raise UserError(
+                        f"{ref}: exists, but is no reference (its sidecar is missing or "
+                        f"unreadable); raytrace reference --force {sp} replaces it"
+                    )
                 write_reference(scene, ref, spp=spp or REF_SPP, variant=variant, force=True)
             v = validate_scene(scene, ref, convergence_spp=convergence_spp)
         except UserError as e:
             v = SceneValidation(sp, ref, "missing", error=str(e))
             results.append(v)
             continue
-        stem = sp.stem
-        im = {"ours": f"{stem}.ours.png", "ref": f"{stem}.ref.png", "flip": f"{stem}.flip.png"}
+        im = report_images(sp)
         write_png(out_dir / im["ours"], v.ours)
         write_png(out_dir / im["ref"], v.ref)
         write_heatmap(out_dir / im["flip"], v.metrics["maps"]["flip"], "magma", 0.0, 1.0)

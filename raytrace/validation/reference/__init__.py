@@ -185,31 +185,10 @@ def _sha256(path: Path) -> str:
 
 
 def input_files(scene: Scene) -> list[Path]:
-    """Files besides the scene file that the scene reads: meshes, the MTL libraries their
-    ``mtllib`` statements name, and texture images (a change to any makes a reference
-    stale)."""
-    from ...geometry.shapes import scan_obj
-    from ...scene.model import ImageTexture
-
-    out = []
-
-    def add(p: Path) -> None:
-        if p.is_file() and p not in out:
-            out.append(p)
-
-    for o in scene.objects:
-        for v in o.params.values():
-            if isinstance(v, Path):
-                add(v)
-                if v.suffix.lower() == ".obj" and v.is_file():
-                    for _line, text in scan_obj(v.read_bytes()).mtllibs:
-                        whole = v.parent / text
-                        for name in [text] if whole.is_file() else text.split():
-                            add((v.parent / name).resolve())
-    for m in scene.materials.values():
-        if isinstance(m.texture, ImageTexture):
-            add(Path(m.texture.file))
-    return out
+    """Files besides the scene file that the scene reads and that exist (meshes, their
+    MTL libraries and glTF buffers, texture images: :meth:`Scene.input_files`): a change
+    to any makes a reference stale."""
+    return [p for p in scene.input_files()[1:] if p.is_file()]
 
 
 def input_hashes(scene: Scene) -> dict:
