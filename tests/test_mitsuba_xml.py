@@ -553,6 +553,20 @@ ERRORS = [
     ('<medium type="homogeneous"/>', "homo", "supported at the top level: default, include"),
     ('<shape type="sphere"></shap>', "</shap>", "malformed XML: mismatched tag"),
     ('<sensor type="perspective"><float name="fov" value="3"/></sensor>', '"3"', "a second <se"),
+    # a BSDF that contains itself through <ref>s (it recursed until Python gave up)
+    (
+        '<bsdf type="twosided" id="s"><ref id="s"/></bsdf>'
+        '<shape type="sphere"><ref id="s"/></shape>',
+        "twosided",
+        '<bsdf type="twosided">: contains itself through <ref> (a cycle)',
+    ),
+    (
+        '<bsdf type="blendbsdf" id="p"><float name="weight" value="0.5"/><ref id="q"/>'
+        '<bsdf type="diffuse"/></bsdf><bsdf type="twosided" id="q"><ref id="p"/></bsdf>'
+        '<shape type="sphere"><ref id="p"/></shape>',
+        "blendbsdf",
+        "contains itself through <ref> (a cycle)",
+    ),
 ]
 
 

@@ -553,6 +553,7 @@ class _Reader:
         self.textures: dict[int, tuple] = {}
         self.lobes_of: dict[str, _Lobes] = {}
         self.n_includes = 0
+        self.resolving: list[_Node] = []  # the BSDFs being read, outermost first
 
     # ------------------------------------------------------------------- reading
     def read(self) -> None:
@@ -888,6 +889,16 @@ class _Reader:
 
     # ------------------------------------------------------------------- BSDFs
     def lobes(self, n: _Node) -> _Lobes:
+        """The lobes of BSDF ``n``; SceneError when it contains itself through <ref>s."""
+        if any(x is n for x in self.resolving):
+            raise _error(n, f"{n.what()}: contains itself through <ref> (a cycle)")
+        self.resolving.append(n)
+        try:
+            return self._lobes(n)
+        finally:
+            self.resolving.pop()
+
+    def _lobes(self, n: _Node) -> _Lobes:
         kind = n.attrs.get("type", "")
         if kind == "diffuse":
             p = _Plugin(self, n, ("reflectance",), ("texture",))
