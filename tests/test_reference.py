@@ -352,6 +352,11 @@ def test_write_reference_refuses_overwrite_and_detects_stale(tmp_path):
         write_reference(sp, out, spp=2, variant="scalar_rgb", batches=2)
     sp.write_text(sp.read_text() + "\n# changed\n")
     assert reference_status(sp, out) == "stale"
+    # below 8 spp, one sample per batch (a default of 8 batches refused --spp 1 to 7 with a
+    # message about "batches", which no user sets)
+    small = tmp_path / "small.exr"
+    res = write_reference(sp, small, spp=3, variant="scalar_rgb", width=12, height=9)
+    assert res.batches == 3 and res.spp == 3 and read_sidecar(small)["batches"] == 3
 
 
 BULK_TINY = {

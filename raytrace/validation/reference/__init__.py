@@ -39,6 +39,8 @@ from .variant import choose_variant, libllvm_path, llvm_env
 
 #: Reference resolution used for refs/: this many pixels wide, keeping the scene's aspect.
 REF_WIDTH = 160
+#: Independent batches of a reference (their spread gives the variance), at most.
+BATCHES = 8
 #: Default reference samples per pixel (split over the batches).
 REF_SPP = 1024
 
@@ -136,13 +138,15 @@ def render_reference(
     variant: str = "auto",
     width: int | None = None,
     height: int | None = None,
-    batches: int = 8,
+    batches: int | None = None,
 ) -> ReferenceResult:
     """Render the Mitsuba reference of ``scene`` (a Scene or a path) at ``width x height``
-    (default: the scene's own size) with ``spp`` samples per pixel in ``batches`` batches."""
+    (default: the scene's own size) with ``spp`` samples per pixel in ``batches`` batches
+    (default ``min(BATCHES, spp)``: below 8 spp one sample per batch)."""
     if not isinstance(scene, Scene):
         scene = load_scene(Path(scene))
     with_settings(scene, spp=spp)  # the one range check of spp (raises UserError)
+    batches = min(BATCHES, spp) if batches is None else batches
     if not isinstance(batches, int) or batches < 1 or batches > spp:
         raise UserError(f"batches: expected an integer in [1, spp = {spp}], got {batches}")
     width = scene.render.width if width is None and height is None else width
@@ -248,7 +252,7 @@ def write_reference(
     force: bool = False,
     width: int | None = None,
     height: int | None = None,
-    batches: int = 8,
+    batches: int | None = None,
 ) -> ReferenceResult:
     """Render and store a reference (default size: REF_WIDTH wide, keeping the aspect).
 
