@@ -906,3 +906,65 @@ def test10b_illum_8_9_10_are_approximated_with_a_warning(tmp_path, capsys):
     assert "line 4: warning: illum 8 is taken as illum 2" in err
     assert "illum 9 is taken as illum 4 without the mirror ray" in err
     assert "illum 10 is taken as illum 1" in err
+
+
+def _damaged_gltf(tmp_path, how):
+    """A valid one-quad glTF (data-URI buffer), then damaged by ``how(doc)``."""
+    p = gltf(tmp_path / "m.gltf", [(QUAD_V, QUAD_F, None, None, None)])
+    doc = json.loads(p.read_text())
+    how(doc)
+    p.write_text(json.dumps(doc))
+    return p
+
+
+def _external(doc, tmp_path, name, data):
+    (tmp_path / name).write_bytes(data)
+    doc["buffers"][0]["uri"] = name
+
+
+GLTF_DAMAGE = [
+    (
+        "required",
+        lambda d, t: d.update(extensionsRequired=["KHR_draco_mesh_compression"]),
+        "extensionsRequired: KHR_draco_mesh_compression: raytrace supports no glTF extension",
+    ),
+    ("no-uri", lambda d, t: d["buffers"][0].pop("uri"), "buffers[0]: expected a uri"),
+    (
+        "http",
+        lambda d, t: d["buffers"][0].update(uri="http://example.com/x.bin"),
+        "expected a file name relative to the glTF or a data: URI",
+    ),
+    ("missing", lambda d, t: d["buffers"][0].update(uri="nope.bin"), "file not found"),
+    ("short-file", lambda d, t: _external(d, t, "b.bin", b"\0" * 8), "but the data holds 8 bytes"),
+    (
+        "view-past",
+        lambda d, t: d["bufferViews"][0].update(byteOffset=10**6),
+        "bufferViews[0]: bytes 1000000",
+    ),
+    (
+        "component",
+        lambda d, t: d["accessors"][0].update(componentType=5130),
+        "accessors[0].componentType: expected one of 5120",
+    ),
+    ("count", lambda d, t: d["accessors"][0].update(count=300), "accessors[0]: 300 elements"),
+    (
+        "material",
+        lambda d, t: d["meshes"][0]["primitives"][0].update(material=5),
+        "primitives[0].material: expected a material index below 0, got 5",
+    ),
+    ("cycle", lambda d, t: d["nodes"][0].update(children=[0]), "nodes[0]: its own descendant"),
+    ("singular", lambda d, t: d["nodes"][0].update(matrix=[0.0] * 16), "nodes[0].matrix: singular"),
+]
+
+
+@pytest.mark.parametrize("name, how, fragment", GLTF_DAMAGE, ids=[g[0] for g in GLTF_DAMAGE])
+def test10c_gltf_structure_is_checked_before_trimesh_reads_it(tmp_path, name, how, fragment):
+    """What trimesh read silently wrong (a required extension, a buffer from a URL's base
+    name, a singular node matrix: a blank image) or reported in its own terms
+    ("AssertionError", "5130", "'uri'") names the glTF key."""
+    p = _damaged_gltf(tmp_path, lambda d: how(d, tmp_path))
+    with pytest.raises(ValueError) as e:
+        shapes.read_mesh_file(p)
+    assert fragment in str(e.value)
+    good = gltf(tmp_path / "good.gltf", [(QUAD_V, QUAD_F, None, None, None)])
+    assert len(shapes.read_mesh_file(good).faces) == 2

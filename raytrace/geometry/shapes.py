@@ -649,11 +649,195 @@ def gltf_groups(header: dict) -> list:
     return list(out)
 
 
+#: glTF accessor component types (5120 BYTE ... 5126 FLOAT) -> bytes, and element types
+#: -> components
+_GLTF_COMPONENT = {5120: 1, 5121: 1, 5122: 2, 5123: 2, 5125: 4, 5126: 4}
+_GLTF_TYPE = {"SCALAR": 1, "VEC2": 2, "VEC3": 3, "VEC4": 4, "MAT2": 4, "MAT3": 9, "MAT4": 16}
+#: glTF node matrices whose 3x3 part has a smaller |determinant| are singular
+_GLTF_SINGULAR = 1e-300
+
+
+def check_gltf(path, data: bytes, header: dict) -> None:
+    """MeshFileError naming the glTF key for what its reader would take wrongly or report
+    in its own terms: a required extension (raytrace supports none), a buffer without a
+    file or with a URI that is not a relative file name or ``data:``, a buffer file that
+    is missing or shorter than its ``byteLength``, buffer views and accessors that reach
+    past their buffer, unknown component or element types, a node matrix that is not
+    16 finite numbers or is singular."""
+    path = Path(path)
+    if path.suffix.lower() == ".glb":
+        total = int.from_bytes(data[8:12], "little")
+        if total != len(data):
+            raise MeshFileError(
+                f"GLB header: a length of {total} bytes, but the file has {len(data)}"
+            )
+    req = header.get("extensionsRequired") or []
+    if req:
+        raise MeshFileError(
+            f"extensionsRequired: {', '.join(map(str, req))}: raytrace supports no glTF "
+            "extension that a file may require"
+        )
+    sizes = []
+    for k, b in enumerate(_gltf_list(header, "buffers")):
+        where = f"buffers[{k}]"
+        if not isinstance(b, dict):
+            raise MeshFileError(f"{where}: expected an object")
+        n = b.get("byteLength")
+        if not isinstance(n, int) or isinstance(n, bool) or n < 0:
+            raise MeshFileError(f"{where}.byteLength: expected an integer >= 0, got {n!r}")
+        uri = b.get("uri")
+        if uri is None:
+            if path.suffix.lower() != ".glb" or k != 0:
+                raise MeshFileError(f"{where}: expected a uri (only a GLB's first buffer has none)")
+            have = _glb_bin_length(data)
+        elif not isinstance(uri, str) or not uri:
+            raise MeshFileError(f"{where}.uri: expected a file name or a data: URI")
+        elif uri.startswith("data:"):
+            have = None  # (decoded by the reader, which checks it)
+        elif re.match(r"[A-Za-z][A-Za-z0-9+.-]*://", uri) or uri.startswith("/"):
+            raise MeshFileError(
+                f"{where}.uri {uri!r}: expected a file name relative to the glTF or a data: URI"
+            )
+        else:
+            f = path.parent / uri
+            if not f.is_file() and (path.parent / unquote(uri)).is_file():
+                raise MeshFileError(
+                    f"{where}.uri {uri!r}: a percent-encoded name; the glTF reader here "
+                    f"(trimesh) opens buffers by the name as written: name it {unquote(uri)!r}"
+                )
+            if not f.is_file():
+                raise MeshFileError(f"{where}.uri {uri!r}: file not found (looked for {f})")
+            have = f.stat().st_size
+        if have is not None and have < n:
+            raise MeshFileError(f"{where}: byteLength {n}, but the data holds {have} bytes")
+        sizes.append(n)
+    views = []
+    for k, v in enumerate(_gltf_list(header, "bufferViews")):
+        where = f"bufferViews[{k}]"
+        b, off, n = (v.get(x) if isinstance(v, dict) else None
+                     for x in ("buffer", "byteOffset", "byteLength"))  # fmt: skip
+        off = 0 if off is None else off
+        if not (isinstance(b, int) and 0 <= b < len(sizes)):
+            raise MeshFileError(f"{where}.buffer: expected a buffer index below {len(sizes)}")
+        if not (isinstance(off, int) and isinstance(n, int) and off >= 0 and n >= 0):
+            raise MeshFileError(f"{where}: expected integer byteOffset and byteLength >= 0")
+        if off + n > sizes[b]:
+            raise MeshFileError(
+                f"{where}: bytes {off} .. {off + n} reach past buffer {b} ({sizes[b]} bytes)"
+            )
+        views.append((n, v.get("byteStride")))
+    for k, a in enumerate(_gltf_list(header, "accessors")):
+        where = f"accessors[{k}]"
+        if not isinstance(a, dict):
+            raise MeshFileError(f"{where}: expected an object")
+        ct, ty, count = a.get("componentType"), a.get("type"), a.get("count")
+        if ct not in _GLTF_COMPONENT:
+            raise MeshFileError(
+                f"{where}.componentType: expected one of {', '.join(map(str, _GLTF_COMPONENT))}"
+                f" (BYTE ... FLOAT), got {ct!r}"
+            )
+        if ty not in _GLTF_TYPE:
+            raise MeshFileError(
+                f"{where}.type: expected one of {', '.join(_GLTF_TYPE)}, got {ty!r}"
+            )
+        if not isinstance(count, int) or count < 1:
+            raise MeshFileError(f"{where}.count: expected an integer >= 1, got {count!r}")
+        bv = a.get("bufferView")
+        if bv is None:
+            continue  # all zeros (or sparse): nothing to reach past
+        if not (isinstance(bv, int) and 0 <= bv < len(views)):
+            raise MeshFileError(f"{where}.bufferView: expected an index below {len(views)}")
+        n, stride = views[bv]
+        elem = _GLTF_COMPONENT[ct] * _GLTF_TYPE[ty]
+        off = a.get("byteOffset", 0)
+        step = stride if isinstance(stride, int) and stride > 0 else elem
+        if not isinstance(off, int) or off < 0 or off + step * (count - 1) + elem > n:
+            raise MeshFileError(
+                f"{where}: {count} elements of {elem} bytes from byteOffset {off!r} reach past "
+                f"bufferView {bv} ({n} bytes)"
+            )
+    n_acc, n_mat = len(_gltf_list(header, "accessors")), len(_gltf_list(header, "materials"))
+    for i, mesh in enumerate(_gltf_list(header, "meshes")):
+        prims = mesh.get("primitives") if isinstance(mesh, dict) else None
+        for j, prim in enumerate(prims if isinstance(prims, list) else []):
+            where = f"meshes[{i}].primitives[{j}]"
+            if not isinstance(prim, dict):
+                raise MeshFileError(f"{where}: expected an object")
+            attrs = prim.get("attributes")
+            pos = attrs.get("POSITION") if isinstance(attrs, dict) else None
+            refs = [("attributes.POSITION", pos, n_acc, "accessor")]
+            if "indices" in prim:
+                refs.append(("indices", prim["indices"], n_acc, "accessor"))
+            if "material" in prim:
+                refs.append(("material", prim["material"], n_mat, "material"))
+            for key, v, n, what in refs:
+                if not (isinstance(v, int) and not isinstance(v, bool) and 0 <= v < n):
+                    raise MeshFileError(
+                        f"{where}.{key}: expected {'an' if what[0] == 'a' else 'a'} {what} "
+                        f"index below {n}, got {v!r}"
+                    )
+    nodes = _gltf_list(header, "nodes")
+    for k, node in enumerate(nodes):
+        kids = node.get("children", []) if isinstance(node, dict) else []
+        if not (isinstance(kids, list) and all(isinstance(c, int) and 0 <= c < len(nodes)
+                                               for c in kids)):  # fmt: skip
+            raise MeshFileError(f"nodes[{k}].children: expected node indices below {len(nodes)}")
+    _gltf_acyclic(nodes)
+    for k, node in enumerate(nodes):
+        m = node.get("matrix") if isinstance(node, dict) else None
+        if m is None:
+            continue
+        ok = isinstance(m, list) and len(m) == 16 and all(_is_real(x) for x in m)
+        if not ok:
+            raise MeshFileError(f"nodes[{k}].matrix: expected 16 finite numbers")
+        a = np.array(m, float).reshape(4, 4).T  # column-major
+        if not abs(np.linalg.det(a[:3, :3])) >= _GLTF_SINGULAR:
+            raise MeshFileError(f"nodes[{k}].matrix: singular (it flattens the mesh)")
+
+
+def _gltf_acyclic(nodes: list) -> None:
+    """MeshFileError naming a node that is its own descendant (glTF's nodes form trees)."""
+    state = [0] * len(nodes)  # 0 unseen, 1 on the path, 2 done
+    for root in range(len(nodes)):
+        if state[root]:
+            continue
+        stack = [
+            (root, iter(nodes[root].get("children", []) if isinstance(nodes[root], dict) else []))
+        ]
+        state[root] = 1
+        while stack:
+            k, it = stack[-1]
+            c = next(it, None)
+            if c is None:
+                state[k] = 2
+                stack.pop()
+            elif state[c] == 1:
+                raise MeshFileError(f"nodes[{c}]: its own descendant (a cycle of children)")
+            elif state[c] == 0:
+                state[c] = 1
+                kids = nodes[c].get("children", []) if isinstance(nodes[c], dict) else []
+                stack.append((c, iter(kids)))
+
+
+def _is_real(x) -> bool:
+    return isinstance(x, (int, float)) and not isinstance(x, bool) and np.isfinite(x)
+
+
+def _glb_bin_length(data: bytes) -> int:
+    """Length of a GLB's BIN chunk (the one after its JSON chunk; 0 without one)."""
+    n = int.from_bytes(data[12:16], "little")
+    at = 20 + n + (-n % 4)
+    if len(data) < at + 8 or data[at + 4 : at + 8] != b"BIN\0":
+        return 0
+    return min(int.from_bytes(data[at : at + 4], "little"), len(data) - at - 8)
+
+
 def _gltf_parts(trimesh, path: Path, data: bytes) -> list:
     """``(group, trimesh.Trimesh)`` of every instance of a glTF's meshes, in the glTF's
     scene coordinates (node transforms applied: points by the matrix, normals by its
     inverse transpose, the winding reversed by a mirror)."""
     header = gltf_header(path, data)
+    check_gltf(path, data, header)
     scene = trimesh.load(str(path), force="scene", process=False)
     # trimesh gives every primitive of material k the same material object; match them to
     # the indices in order of first appearance
