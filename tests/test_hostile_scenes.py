@@ -279,13 +279,20 @@ MESHES = [
     ("inf.ply", (PLY_HEAD + "0 0 0\ninf 0 0\n0 1 0\n3 0 1 2\n").encode(), "non-finite vertex"),
     ("truncated.ply", (PLY_HEAD + "0 0 0\n1 0 0\n").encode(), "truncated"),
     ("index.ply", (PLY_HEAD + "0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n").encode(), "face 0 refers"),
-    ("index.obj", b"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n", "a face refers to a vertex"),
+    ("index.obj", b"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n", 'line 4: "f" refers to v 9'),
     ("points.obj", b"v 0 0 0\nv 1 0 0\n", "no triangles"),
     # a short vertex line: trimesh took every vertex as 2 numbers (memory read past them)
     ("v2.obj", b"v -1 -1\nv 1 -1 0\nv 0 1 0\nf 1 2 3\n", 'line 1: "v" expects 3 numbers'),
     ("v1.obj", b"v 0 0 0\nv 0\nv 0 1 0\nf 1 2 3\n", 'line 2: "v" expects 3 numbers'),
     ("zero.obj", b"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\n", 'line 4: "f" expects vertex indices'),
     ("slash4.obj", b"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1/1/1/1 2 3\n", "counted from 1"),
+    # what trimesh reported without a line ("could not be read to its end", "index 6 is out
+    # of bounds") or dropped without a word (normals, uvs past the file's)
+    ("word.obj", b"v 0 0 0\nv 1 x 0\nv 0 1 0\nf 1 2 3\n", 'line 2: "v" expects numbers'),
+    ("float.obj", b"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1.5 2 3\n", 'line 4: "f" expects integer'),
+    ("past.obj", b"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 7\n", "refers to v 7, but the file has 3"),
+    ("vn.obj", b"v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nf 1//5 2//5 3//5\n", "refers to vn 5"),
+    ("vt.obj", b"v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nf 1/9 2/9 3/9\n", "refers to vt 9"),
 ]
 
 

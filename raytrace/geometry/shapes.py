@@ -256,7 +256,13 @@ def _read(path: Path, data: bytes) -> MeshFile:
     suffix = path.suffix.lower()
     try:
         if suffix == ".obj":
-            parts = _obj_parts(trimesh, data)
+            try:
+                parts = _obj_parts(trimesh, data)
+            except (ValueError, IndexError) as e:
+                if isinstance(e, MeshFileError):
+                    raise
+                _locate_obj_mistake(data)  # names the line where it can
+                raise
         elif suffix in (".glb", ".gltf"):
             parts = _gltf_parts(trimesh, path, data)
         elif suffix == ".ply" and (arrays := _ply_arrays(data)) is not None:
@@ -299,6 +305,11 @@ def _read(path: Path, data: bytes) -> MeshFile:
             spans[group] = (v0, nv, f0, nf)
     if nf == 0:
         raise MeshFileError("the file holds no triangles")
+    if suffix == ".obj" and (
+        (not has_n and re.search(rb"(?m)^vn ", data))
+        or (not has_uv and re.search(rb"(?m)^vt ", data))
+    ):
+        _locate_obj_mistake(data)  # trimesh drops normals or uvs that faces refer past
     return MeshFile(
         path=path,
         groups=groups,
@@ -544,6 +555,51 @@ def _obj_geometry(text: bytes) -> bytes:
             ln = b"f " + b" ".join(_absolute(t, nv, nvt, nvn) for t in ln[2:].split())
         out.append(ln)
     return b"\n".join(out)
+
+
+def _locate_obj_mistake(data: bytes) -> None:
+    """After trimesh failed on OBJ text (LF lines): MeshFileError naming the first line
+    whose numbers are not numbers, or whose face refers to a vertex, uv or normal that
+    the file does not have; nothing when no such line is found (the caller then reports
+    trimesh's own message).  Line by line in Python: only on this error path."""
+    text = data.replace(b"\t", b" ")
+    total = {b"v": 0, b"vt": 0, b"vn": 0}
+    for ln in text.split(b"\n"):
+        word = ln.split(maxsplit=1)[0] if ln.strip() else b""
+        if word in total:
+            total[word] += 1
+    seen = {b"v": 0, b"vt": 0, b"vn": 0}
+    for k, ln in enumerate(text.split(b"\n"), start=1):
+        parts = ln.split()
+        if not parts:
+            continue
+        word, rest = parts[0], parts[1:]
+        shown = ln.strip()[:60].decode("utf-8", "replace")
+        if word in seen:
+            seen[word] += 1
+            try:
+                [float(x) for x in rest]
+            except ValueError:
+                raise MeshFileError(
+                    f'line {k}: "{word.decode()}" expects numbers, got {shown!r}'
+                ) from None
+        elif word == b"f":
+            for tok in rest:
+                for idx, key in zip(tok.split(b"/"), (b"v", b"vt", b"vn")):
+                    if not idx:
+                        continue
+                    try:
+                        i = int(idx)
+                    except ValueError:
+                        raise MeshFileError(
+                            f'line {k}: "f" expects integer indices, got {shown!r}'
+                        ) from None
+                    n = total[key]
+                    if not (1 <= i <= n or -seen[key] <= i <= -1):
+                        raise MeshFileError(
+                            f'line {k}: "f" refers to {key.decode()} {i}, but the file has '
+                            f"{n} {key.decode()} lines: {shown!r}"
+                        )
 
 
 def _absolute(token: bytes, nv: int, nvt: int, nvn: int) -> bytes:
