@@ -123,6 +123,14 @@ def test_compare_cli_exit_codes(tmp_path, capsys):
     assert (
         _cli(["compare", str(bad), str(ref), "--max-flip", "1.0", "--spp", "64"]) == 1
     )  # Z-test still fails
+    out = capsys.readouterr().out
+    assert "ztest_fraction" in out and "skipped" not in out
+    # without the reference's variance the Z-test cannot run, and the output says so
+    (tmp_path / "ref.var.exr").unlink()
+    assert _cli(["compare", str(good), str(ref), "--spp", "64"]) == 0
+    assert "ztest                skipped: no variance image of the reference" in (
+        capsys.readouterr().out
+    )
 
 
 def test_compare_cli_user_errors(tmp_path, capsys):

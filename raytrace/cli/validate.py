@@ -140,6 +140,8 @@ def run_compare(args) -> int:
     ):
         if k in m:
             print(f"{k:20s} {m[k]:.6g}")
+    if m.get("ztest_skipped"):
+        print(f"{'ztest':20s} skipped: {m['ztest_skipped']}")
     print(
         f"{'result':20s} {'PASS' if m['passed'] else 'FAIL'}"
         + ("" if m["passed"] else ": " + "; ".join(m["failures"]))

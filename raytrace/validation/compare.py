@@ -184,6 +184,11 @@ def compare_images(
             )
     else:
         out["ztest_pass"] = None
+        out["ztest_skipped"] = (
+            "no variance image of the reference" if ref_var is None
+            else "no sample count of the reference (its sidecar)" if not ref_spp
+            else "no sample count of the test (--spp)"
+        )  # fmt: skip
     out["max_flip"] = max_flip
     out["passed"] = not failures
     out["failures"] = failures

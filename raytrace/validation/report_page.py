@@ -23,6 +23,7 @@ import zlib
 from importlib import resources
 from pathlib import Path
 from statistics import NormalDist
+from urllib.parse import quote
 
 import numpy as np
 
@@ -464,7 +465,7 @@ def _viewer(r, i: int, k: int, im: dict) -> str:
         )
     )
     static = "".join(
-        f"<img src='{html.escape(im[key])}' alt='{name}: {alt}'>"
+        f"<img src='{html.escape(quote(im[key]))}' alt='{name}: {alt}'>"
         for key, alt in (("ours", "ours"), ("ref", "Mitsuba 3"), ("flip", "HDR-FLIP map"))
         if key in im
     )
