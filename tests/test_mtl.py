@@ -392,6 +392,17 @@ def test03b_map_kd_becomes_a_texture_and_options_warn(tmp_path, capsys):
     err = capsys.readouterr().err
     assert 'line 3: warning: "map_Kd" option "-s" ignored' in err
     assert 'option "-clamp" ignored' in err
+    # an unknown option and its numbers are no part of the name; a Windows path is found;
+    # an on/off option given a file name says so
+    (tmp_path / "tex").mkdir()
+    write(tmp_path / "x.mtl", "newmtl t\nmap_Kd -zz 1 2 tex\\wood.png\n")
+    (tmp_path / "tex" / "wood.png").write_bytes(b"")
+    mm = MaterialReader().read(tmp_path / "x.obj")
+    assert mm.materials["t"]["texture"]["file"] == str((tmp_path / "tex" / "wood.png").resolve())
+    assert 'option "-zz" unknown (not in the MTL format), ignored' in capsys.readouterr().err
+    write(tmp_path / "x.mtl", "newmtl t\nmap_Kd -clamp wood.png\n")
+    with pytest.raises(SceneError, match='"map_Kd" option "-clamp" expects on or off, got "wood'):
+        MaterialReader().read(tmp_path / "x.obj")
 
 
 @pytest.mark.skipif(not HAS_IMAGE_TEXTURES, reason="image textures are not in the model yet")

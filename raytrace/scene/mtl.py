@@ -47,6 +47,12 @@ MTL_KEYS = ("newmtl", "ka", "kd", "ks", "ns", "ni", "d", "tr", "tf", "illum", "m
 DEFAULT_ILLUM = 2
 #: Texture map options: how many numbers each takes at most (0: one word, such as
 #: ``on``); their values are ignored, with a warning.
+#: the words a word option of a texture statement takes (MTL format, "Options for texture
+#: map statements")
+MAP_WORDS = {
+    **dict.fromkeys(("-blendu", "-blendv", "-cc", "-clamp"), ("on", "off")),
+    "-imfchan": ("r", "g", "b", "m", "l", "z"),
+}
 MAP_OPTIONS = {
     "-blendu": 0,
     "-blendv": 0,
@@ -418,20 +424,28 @@ class MaterialReader:
         word, rest, n = st["map_kd"]
         words = rest.split()
         i = 0
-        while i < len(words) - 1 and words[i].lower() in MAP_OPTIONS:
-            opt, most = words[i], MAP_OPTIONS[words[i].lower()]
+        while i < len(words) - 1 and words[i].startswith("-") and not _NUMBER.match(words[i]):
+            opt = words[i]
+            most = MAP_OPTIONS.get(opt.lower())
             i += 1
-            if most == 0:
-                i += 1  # its word
-            else:
+            if most == 0:  # a word of its own: on / off, or a channel
+                allowed = MAP_WORDS.get(opt.lower())
+                if allowed and words[i].lower() not in allowed:
+                    raise SceneError(str(lib), f"line {n}", f'"{word}" option "{opt}" expects '
+                                     f'{" or ".join(allowed)}, got "{words[i]}"')  # fmt: skip
+                i += 1
+            else:  # numbers (an unknown option: whatever numbers follow it)
                 k = 0
-                while k < most and i < len(words) - 1 and _NUMBER.match(words[i]):
+                while (most is None or k < most) and i < len(words) - 1 and _NUMBER.match(words[i]):
                     i, k = i + 1, k + 1
-            self.warn(lib, n, f"{word} {opt}", f'"{word}" option "{opt}" ignored')
+            what = "ignored" if most is not None else "unknown (not in the MTL format), ignored"
+            self.warn(lib, n, f"{word} {opt}", f'"{word}" option "{opt}" {what}')
         name = " ".join(words[i:])
         if not name:
             raise SceneError(str(lib), f"line {n}", f'"{word}" expects a file name')
         p = (lib.parent / name).resolve()
+        if not p.is_file() and "\\" in name:  # a Windows exporter's separators
+            p = (lib.parent / name.replace("\\", "/")).resolve()
         if not self.strict and not p.is_file():
             self.warn(lib, n, f"{word} {name}", f'"{word}" {name}: not found (looked for {p})')
             return None
