@@ -605,6 +605,8 @@ class _Reader:
         self.n_includes += 1
         if self.n_includes > MAX_INCLUDES:
             raise _error(c, f"<include>: more than {MAX_INCLUDES} includes in all")
+        if p.is_dir():
+            raise _error(c, f'<include filename="{_short(name)}">: {p} is a folder, not a file')
         if not p.is_file():
             raise _error(c, f'<include filename="{_short(name)}">: not found (looked for {p})')
         data = read_scene_bytes(
