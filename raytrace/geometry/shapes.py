@@ -21,6 +21,7 @@ from __future__ import annotations
 
 import hashlib
 import io
+import itertools
 import json
 import logging
 import re
@@ -306,8 +307,7 @@ def _read(path: Path, data: bytes) -> MeshFile:
     if nf == 0:
         raise MeshFileError("the file holds no triangles")
     if suffix == ".obj" and (
-        (not has_n and re.search(rb"(?m)^vn ", data))
-        or (not has_uv and re.search(rb"(?m)^vt ", data))
+        (not has_n and _has_line(data, b"vn ")) or (not has_uv and _has_line(data, b"vt "))
     ):
         _locate_obj_mistake(data)  # trimesh drops normals or uvs that faces refer past
     return MeshFile(
@@ -525,14 +525,23 @@ def _obj_geometry(text: bytes) -> bytes:
     def line_of(pos: int) -> int:
         return text.count(b"\n", 0, pos)  # (the first line is ours)
 
-    for m in re.finditer(rb"(?m)^v ([^\n]*)", text):
-        if len(m.group(1).split()) not in _V_COUNTS:
-            n = len(m.group(1).split())
-            raise MeshFileError(
-                f'line {line_of(m.start())}: "v" expects 3 numbers (x y z; 4 with w, 6 or 7 '
-                f"with a colour), got {n}: {m.group(0)[:60].decode('utf-8', 'replace')!r}"
-            )
-    bad = re.search(rb"(?m)^f(?: [^\n]*?)?[ /]0+(?:$|[ /])|^f [^\n]*/[^ \n]*/[^ \n]*/", text)
+    # (every line follows a newline: the first one is ours; literal prefixes keep re fast)
+    counts = _token_counts(b"\n".join(re.findall(rb"\nv ([^\n]*)", text)))
+    wrong = np.flatnonzero(~np.isin(counts, _V_COUNTS))
+    if len(wrong):
+        m = next(itertools.islice(re.finditer(rb"\nv [^\n]*", text), int(wrong[0]), None))
+        raise MeshFileError(
+            f'line {line_of(m.start() + 1)}: "v" expects 3 numbers (x y z; 4 with w, 6 or 7 '
+            f"with a colour), got {counts[wrong[0]]}: "
+            f"{m.group(0)[1:61].decode('utf-8', 'replace')!r}"
+        )
+    # a zero or a fourth part in a face index: literal searches first (a "0" token in a
+    # vertex line, as in "v 0 0 0", only costs the exact search that follows)
+    zero = any(z in text for z in (b" 0 ", b" 0/", b"/0 ", b"/0/", b" 0\n", b"/0\n"))
+    if zero or (b"/" in text and re.search(rb"\nf [^\n]*/[^ \n]*/[^ \n]*/", text)):
+        bad = re.search(rb"(?m)^f(?: [^\n]*?)?[ /]0+(?:$|[ /])|^f [^\n]*/[^ \n]*/[^ \n]*/", text)
+    else:
+        bad = None
     if bad is not None:
         end = text.find(b"\n", bad.start())
         got = text[bad.start() : end if end >= 0 else len(text)][:60].decode("utf-8", "replace")
@@ -540,7 +549,7 @@ def _obj_geometry(text: bytes) -> bytes:
             f'line {line_of(bad.start())}: "f" expects vertex indices v, v/vt, v//vn or '
             f"v/vt/vn counted from 1 (negative: back from the last vertex read), got {got!r}"
         )
-    if re.search(rb"(?m)^f [^\n]*-", text) is None:
+    if re.search(rb"\nf [^\n-]*-", text) is None:
         return text
     # relative indices: count the v, vt and vn lines before each face line
     out, nv, nvt, nvn = [], 0, 0, 0
@@ -600,6 +609,23 @@ def _locate_obj_mistake(data: bytes) -> None:
                             f'line {k}: "f" refers to {key.decode()} {i}, but the file has '
                             f"{n} {key.decode()} lines: {shown!r}"
                         )
+
+
+def _has_line(data: bytes, start: bytes) -> bool:
+    """Whether a line of ``data`` begins with ``start`` (a literal search, not a regex)."""
+    return data.startswith(start) or b"\n" + start in data
+
+
+def _token_counts(lines: bytes) -> np.ndarray:
+    """(n,) int: the number of blank-separated words on each of the n LF-separated
+    ``lines`` (vectorised: a million vertex lines in tens of milliseconds)."""
+    a = np.frombuffer(lines, np.uint8)
+    nl = a == 10
+    sep = nl | (a == 32)
+    start = ~sep
+    start[1:] &= sep[:-1]
+    line = np.cumsum(nl, dtype=np.int64)
+    return np.bincount(line[start], minlength=int(nl.sum()) + 1)
 
 
 def _absolute(token: bytes, nv: int, nvt: int, nvn: int) -> bytes:
