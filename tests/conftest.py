@@ -30,3 +30,16 @@ def write_scene(tmp_path):
         return p
 
     return _write
+
+
+def write_raw_exr(path, pixels, names) -> None:
+    """Write (H, W, C) float32 ``pixels`` through OpenImageIO itself, bypassing our writer's
+    NaN and Inf filter (to test what readers do with such files)."""
+    import OpenImageIO as oiio
+
+    spec = oiio.ImageSpec(pixels.shape[1], pixels.shape[0], pixels.shape[2], oiio.FLOAT)
+    spec.channelnames = tuple(names)
+    out = oiio.ImageOutput.create(str(path))
+    out.open(str(path), spec)
+    out.write_image(pixels)
+    out.close()

@@ -3,7 +3,7 @@ non-finite value reaches a file, and every mistake is one line with exit 2."""
 
 import numpy as np
 import pytest
-from conftest import ROOT, SCENES
+from conftest import ROOT, SCENES, write_raw_exr
 
 import raytrace.film as film
 from raytrace.cli import main
@@ -156,15 +156,7 @@ def test06_compare_refuses_what_it_would_get_wrong(write_scene, tmp_path, capsys
     nan = tmp_path / "nan.exr"
     px, names, _ = read_image(ref)
     px[2, 3, 0] = np.nan
-    # read_image -> write through OIIO directly, bypassing our writer's NaN filter
-    import OpenImageIO as oiio
-
-    spec = oiio.ImageSpec(px.shape[1], px.shape[0], px.shape[2], oiio.FLOAT)
-    spec.channelnames = tuple(names)
-    o = oiio.ImageOutput.create(str(nan))
-    o.open(str(nan), spec)
-    o.write_image(px)
-    o.close()
+    write_raw_exr(nan, px, names)  # our writer would filter the NaN
     rc, err = _run(["compare", str(nan), str(ref)], capsys)
     assert rc == 2 and f"{nan}: 1 pixels of the test are NaN or infinite" in err
     small = tmp_path / "small.exr"

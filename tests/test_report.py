@@ -12,6 +12,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from conftest import write_raw_exr
 
 from raytrace.validation.report import write_report
 from raytrace.validation.report_page import (
@@ -242,8 +243,6 @@ def test_report_refuses_references_it_would_get_wrong(tmp_path, damage):
     """A reference with a NaN pixel, a variance image of another size, or a PNG named
     .exr is a failed row naming the file, as compare refuses them; no NaN reaches
     metrics.json (the page's JSON.parse stopped on one: no viewer worked)."""
-    import OpenImageIO as oiio
-
     from raytrace.film import read_image, write_image, write_png
 
     refs = tmp_path / "refs"
@@ -253,13 +252,8 @@ def test_report_refuses_references_it_would_get_wrong(tmp_path, damage):
     target = refs / "whitted.exr"
     px, names, _ = read_image(target)
     if damage == "nan":
-        px[2, 3, 0] = np.nan  # written through OIIO itself: our writer filters NaN
-        spec = oiio.ImageSpec(px.shape[1], px.shape[0], px.shape[2], oiio.FLOAT)
-        spec.channelnames = tuple(names)
-        o = oiio.ImageOutput.create(str(target))
-        o.open(str(target), spec)
-        o.write_image(px)
-        o.close()
+        px[2, 3, 0] = np.nan
+        write_raw_exr(target, px, names)  # our writer would filter the NaN
         want = "1 pixels of the reference are NaN or infinite"
     elif damage == "var-size":
         target = refs / "whitted.var.exr"
