@@ -979,3 +979,28 @@ def test10c_gltf_structure_is_checked_before_trimesh_reads_it(tmp_path, name, ho
     assert fragment in str(e.value)
     good = gltf(tmp_path / "good.gltf", [(QUAD_V, QUAD_F, None, None, None)])
     assert len(shapes.read_mesh_file(good).faces) == 2
+
+
+def test11_a_scene_lists_what_its_meshes_read(tmp_path):
+    """Scene.input_files (the outputs refused, the reference hashes, the Dask payload)
+    holds an OBJ's MTL libraries and a glTF's external buffer besides the meshes: a change
+    to the buffer makes a reference stale (before, only the .gltf counted)."""
+    from raytrace.validation.reference import input_files
+
+    write(tmp_path / "x.mtl", "newmtl t\nKd 0.5 0.5 0.5\n")
+    (tmp_path / "x.obj").write_text(quads_obj(["t"]))
+    p = gltf(tmp_path / "m.gltf", [(QUAD_V, QUAD_F, None, None, None)])
+    doc = json.loads(p.read_text())
+    uri = doc["buffers"][0]["uri"]
+    (tmp_path / "m.bin").write_bytes(base64.b64decode(uri.split(",", 1)[1]))
+    doc["buffers"][0]["uri"] = "m.bin"
+    p.write_text(json.dumps(doc))
+    view = VIEW.format(w=4, h=4, vh=1)
+    objs = (
+        '[materials.g]\ndiffuse = 0.5\n[[objects]]\ntype = "mesh"\nfile = "x.obj"\n'
+        '[[objects]]\ntype = "mesh"\nfile = "m.gltf"\nmaterial = "g"\n'
+    )
+    sc = load_scene(write(tmp_path / "s.toml", view + objs))
+    got = {f.name for f in sc.input_files()}
+    assert {"s.toml", "x.obj", "x.mtl", "m.gltf", "m.bin"} <= got
+    assert {f.name for f in input_files(sc)} == got - {"s.toml"}
