@@ -195,8 +195,8 @@ def _mesh_files(scene) -> list[Path]:
     out: dict[Path, None] = {}
     for o in scene.objects:
         for v in o.params.values():
-            if isinstance(v, Path) and v.is_file():
-                out.setdefault(v, None)
+            if isinstance(v, Path) and v not in out and v.is_file():
+                out[v] = None
                 for c in mesh_companions(v):
                     out.setdefault(c, None)
     return list(out)

@@ -1004,3 +1004,22 @@ def test11_a_scene_lists_what_its_meshes_read(tmp_path):
     got = {f.name for f in sc.input_files()}
     assert {"s.toml", "x.obj", "x.mtl", "m.gltf", "m.bin"} <= got
     assert {f.name for f in input_files(sc)} == got - {"s.toml"}
+
+
+def test11b_each_mesh_file_is_scanned_once_however_many_objects_name_it(tmp_path, monkeypatch):
+    """An OBJ of many usemtl groups becomes one object per group, all naming the same
+    file: Scene.input_files looked at the file once per object (10^4 groups: minutes),
+    and the group checks were list scans (quadratic).  Counted, not timed."""
+    from raytrace.geometry import shapes as sh
+
+    names = [f"m{k}" for k in range(50)]
+    write(tmp_path / "x.mtl", "".join(f"newmtl {n}\nKd 0.5 0.5 0.5\n" for n in names))
+    (tmp_path / "x.obj").write_text(quads_obj(names))
+    sc = load_scene(write(tmp_path / "s.toml", VIEW.format(w=4, h=4, vh=1)
+                          + '[[objects]]\ntype = "mesh"\nfile = "x.obj"\n'))  # fmt: skip
+    assert len(sc.objects) == 50
+    calls = []
+    real = sh.mesh_companions
+    monkeypatch.setattr(sh, "mesh_companions", lambda p: calls.append(p) or real(p))
+    files = sc.input_files()
+    assert [f.name for f in files] == ["s.toml", "x.obj", "x.mtl"] and len(calls) == 1

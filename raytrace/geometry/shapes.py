@@ -433,6 +433,7 @@ def scan_obj(data: bytes) -> ObjStatements:
                 pos += 1
     found.sort()
     mtllibs, groups, usemtl_lines = [], [], {}
+    seen: set = set()  # (a set: groups in a list made 10^4 usemtl groups quadratic)
     line, last = 1, 0
     current, seg = "", 0
     for start, _end, word, name in found:
@@ -441,11 +442,12 @@ def scan_obj(data: bytes) -> ObjStatements:
         if word == "mtllib":
             mtllibs.append((line, name))
         elif word == "usemtl":
-            if current not in groups and _has_faces(data, seg, start):
+            if current not in seen and _has_faces(data, seg, start):
                 groups.append(current)
+                seen.add(current)
             usemtl_lines.setdefault(name, line)
             current, seg = name, start
-    if current not in groups and _has_faces(data, seg, len(data)):
+    if current not in seen and _has_faces(data, seg, len(data)):
         groups.append(current)
     if "" in groups:
         groups.remove("")

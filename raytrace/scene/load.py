@@ -641,7 +641,7 @@ def _file_material(t: Table, p: Path, reader) -> str:
         groups = reader.groups(p)
     except ValueError as e:
         raise t.error("file", f"{p}: {e}") from None
-    if g not in groups:
+    if g not in reader.group_set(p):  # (a set: 10^4 groups made a list scan quadratic)
         have = ", ".join(f'"{x}"' for x in groups)
         what = f'no faces of material "{g}"' if g else "no faces without a material"
         raise t.error("file_material", f"{p.name} has {what} (its face groups: {have})")

@@ -216,9 +216,10 @@ class Scene:
 
         def walk(x):
             if isinstance(x, Path):
-                found.setdefault(x, None)
-                for c in mesh_companions(x):
-                    found.setdefault(c, None)
+                if x not in found:  # each file once (10^4 objects may name one mesh)
+                    found[x] = None
+                    for c in mesh_companions(x):
+                        found.setdefault(c, None)
             elif isinstance(x, dict):
                 for v in x.values():
                     walk(v)

@@ -121,6 +121,7 @@ class MaterialReader:
     def __init__(self, strict: bool = True):
         self.strict = strict
         self._groups: dict = {}
+        self._group_sets: dict = {}
         self._read: dict = {}
         self._mtl: dict = {}
         self._warned: set = set()
@@ -154,6 +155,14 @@ class MaterialReader:
         return str(path)  # pragma: no cover - str(path) is unique to path
 
     # -- face groups (a light scan, no materials: no warnings)
+    def group_set(self, path) -> frozenset:
+        """:meth:`groups` as a set, kept per file (for membership tests)."""
+        path = Path(path)
+        got = self._group_sets.get(path)
+        if got is None:
+            got = self._group_sets[path] = frozenset(self.groups(path))
+        return got
+
     def groups(self, path) -> list:
         """Face group names of mesh file ``path`` (ValueError if it cannot be read)."""
         path = Path(path)
