@@ -293,6 +293,7 @@ MESHES = [
     ("past.obj", b"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 7\n", "refers to v 7, but the file has 3"),
     ("vn.obj", b"v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nf 1//5 2//5 3//5\n", "refers to vn 5"),
     ("vt.obj", b"v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nf 1/9 2/9 3/9\n", "refers to vt 9"),
+    ("short.off", b"OFF\n3 2 0\n-1 -1 0\n1 -1 0\n0 1 0\n3 0 1 2\n", "truncated OFF: its header"),
 ]
 
 

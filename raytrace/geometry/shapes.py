@@ -255,6 +255,8 @@ def _trimesh():
 def _read(path: Path, data: bytes) -> MeshFile:
     trimesh = _trimesh()
     suffix = path.suffix.lower()
+    if suffix == ".off":
+        _check_off_counts(data)
     try:
         if suffix == ".obj":
             try:
@@ -991,6 +993,26 @@ def _check_format(suffix: str, data: bytes) -> None:
         raise MeshFileError('not a PLY file: it does not start with the line "ply"')
     if suffix == ".glb" and not data.startswith(b"glTF"):
         raise MeshFileError('not a GLB file: it does not start with "glTF"')
+
+
+def _check_off_counts(data: bytes) -> None:
+    """MeshFileError when an OFF file holds fewer vertex and face lines than its header
+    declares (a truncated file: trimesh reads what there is without a word)."""
+    lines = [ln.split(b"#", 1)[0].split() for ln in data.splitlines()]
+    lines = [w for w in lines if w]
+    if not lines or not lines[0][0].upper().endswith(b"OFF"):
+        return  # (trimesh's reader says what is wrong)
+    head = lines[0][1:] if len(lines[0]) > 1 else (lines[1] if len(lines) > 1 else [])
+    body = len(lines) - (1 if len(lines[0]) > 1 else 2)
+    try:
+        nv, nf = int(head[0]), int(head[1])
+    except (IndexError, ValueError):
+        raise MeshFileError("not an OFF file: no vertex and face counts after OFF") from None
+    if body < nv + nf:
+        raise MeshFileError(
+            f"truncated OFF: its header declares {nv} vertices and {nf} faces, the file has "
+            f"{body} lines of them"
+        )
 
 
 def _check_ply_counts(data: bytes, n_vertices: int, n_faces: int) -> None:
