@@ -509,7 +509,6 @@ def _obj_parts(trimesh, data: bytes) -> list:
 
 #: numbers a vertex line may hold: x y z, with w, or with an r g b colour (and w)
 _V_COUNTS = (3, 4, 6, 7)
-_FACE_LINE = re.compile(rb"(?m)^f ([^\n]*)")
 
 
 def _obj_geometry(text: bytes) -> bytes:
