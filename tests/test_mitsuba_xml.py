@@ -590,6 +590,7 @@ def test11_import_document_errors(tmp_xml):
         ('<scene version="3.0.0">\n<include filename="s.xml"/>\n</scene>', 2, "includes itself"),
         ('<scene version="3.0.0">\n<include filename="no.xml"/>\n</scene>', 2, "not found"),
         ('<scene version="3.0.0">\n<include filename="."/>\n</scene>', 2, "is a folder, not a"),
+        ('<scene version="3.0.0">\n<default name="" value="1"/>\n</scene>', 2, "a parameter name"),
         ('<scene version="3.0.0">\n</scene>', None, "no <sensor>"),
         (
             '<scene version="3.0.0">\n<integrator type="path">\n'

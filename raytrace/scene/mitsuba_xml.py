@@ -579,6 +579,9 @@ class _Reader:
                 a = c.attrs
                 if set(a) != {"name", "value"}:
                     raise _error(c, "<default>: expected exactly a name and a value attribute")
+                if not re.fullmatch(r"[A-Za-z_][A-Za-z0-9_]*", a["name"]):
+                    raise _error(c, f'<default name="{_short(a["name"])}">: expected a parameter '
+                                 "name (letters, digits, _), as $name refers to it")  # fmt: skip
                 self.params.setdefault(a["name"], self.substitute(c, a["value"]))
             elif c.tag == "include":
                 self.include(c, stack)
