@@ -259,3 +259,58 @@ def test09_reference_keeps_or_refuses_what_is_there(tmp_path, capsys):
     rc, err = _main(["report", str(sc), "-o", str(t / "rep"), "--refs", str(t)], capsys)
     assert rc == 1 and _unchanged(keep) == keep
     assert "exists, but is no reference" in (t / "rep" / "metrics.json").read_text()
+
+
+LATHE = """
+[[objects]]
+material = "m"
+type = "lathe"
+profile = [[0.5, 0], [1, 0.5], [0.3, 1]]
+curve = "bspline"
+order = 3
+"""
+
+
+def test10_profile_explain_export_never_write_their_inputs(tmp_path, capsys):
+    """profile's PNGs, explain's plots and export's files are refused where they are a
+    file the scene reads (each replaced a texture, or export its own input XML with
+    --force), and explain's --tree and --curves may not be one file."""
+    t = tmp_path
+    a = _textured(t, "a.toml", "a.rays.png")  # the name profile gives its rays PNG
+    c = t / "c.toml"
+    c.write_text(TEXTURED.format(tex="tex.png").split("[[objects]]")[0] + LATHE)
+    _textured(t, "unused.toml", "tex.png")
+    keep = _unchanged([t / "a.rays.png", t / "tex.png"])
+    cases = [
+        (["profile", a, "--json", str(t / "a.json")], "(rays PNG)"),
+        (["explain", str(c), "--curves", str(t / "tex.png")], "--curves"),
+        (["explain", str(c), "--pixel", "1", "1", "--side", str(t / "tex.png")], "--side"),
+        (
+            [
+                "explain",
+                str(c),
+                "--pixel",
+                "8",
+                "6",
+                "--tree",
+                str(t / "s.svg"),
+                "--curves",
+                str(t / "s.svg"),
+            ],
+            "the same file as --curves",
+        ),  # fmt: skip
+    ]
+    for argv, fragment in cases:
+        rc, err = _main(argv, capsys)
+        assert rc == 2 and fragment in err and len(err.strip().splitlines()) == 1, (argv, err)
+    assert _unchanged(keep) == keep and not (t / "s.svg").exists() and not (t / "a.json").exists()
+    # export of an export, into its own folder, --force: its input XML and PLY stay
+    plain = t / "p.toml"
+    plain.write_text(c.read_text().replace('texture = { file = "tex.png" }', "diffuse = 0.5"))
+    assert _main(["export", str(plain), "--format", "mitsuba", "-o", str(t / "e")], capsys)[0] == 0
+    xml = t / "e" / "p.xml"
+    keep = _unchanged([xml, *sorted((t / "e" / "meshes").iterdir())])
+    argv = ["export", str(xml), "--format", "mitsuba", "-o", str(t / "e"), "--force"]
+    rc, err = _main(argv, capsys)
+    assert rc == 2 and "the same file as the scene's input" in err
+    assert _unchanged(keep) == keep

@@ -19,6 +19,7 @@ import os
 from pathlib import Path
 
 from ..errors import UserError
+from ..files import refuse_inputs  # noqa: F401 (the commands' home for it)
 from ..scene.settings import LIMITS
 
 
@@ -145,20 +146,6 @@ def refuse_same_files(outputs) -> None:
     for option, path, _ in outputs:
         if path is not None:
             _unseen(seen, option, Path(path))
-
-
-def refuse_inputs(outputs, inputs, what: str = "the scene's input") -> None:
-    """UserError if one of ``outputs`` (as :func:`check_outputs` takes them: ``(option,
-    path, suffixes)``, ``path`` None skipped) is one of the files a scene reads,
-    ``inputs`` (:meth:`Scene.input_files`): writing it would destroy that input (a
-    texture, a mesh) and change the scene itself."""
-    real = {os.path.realpath(p): p for p in inputs}
-    for option, path, _ in outputs:
-        hit = real.get(os.path.realpath(path)) if path is not None else None
-        if hit is not None:
-            raise UserError(
-                f"{option} {path}: the same file as {what} {hit}; give the output another name"
-            )
 
 
 def add_cluster_options(p, what: str) -> None:

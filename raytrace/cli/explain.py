@@ -212,7 +212,7 @@ def _pick(scene, only) -> list[int]:
     return pick
 
 
-def explain_curves(scene, out, only=None) -> str:
+def explain_curves(scene, out, only=None, also=None) -> str:
     """Draw the scene's curved objects (:func:`raytrace.geometry.plots.plot_object`) into
     ``out`` (one object) or ``OUT_STEM_NAME.SUFFIX`` each; returns the lines printed."""
     from ..geometry.plots import curved_objects, plot_object
@@ -232,7 +232,10 @@ def explain_curves(scene, out, only=None) -> str:
         for i in todo:
             tag = re.sub(r"[^A-Za-z0-9_.-]+", "_", scene.objects[i].name or str(i)).strip("_")
             paths[i] = out.with_name(f"{out.stem}_{i}_{tag}{out.suffix}")
-    A.check_outputs([("--curves", p, (".svg", ".png")) for p in paths.values()])
+    outputs = [("--curves", p, (".svg", ".png")) for p in paths.values()]
+    outputs += [(f"--{k}", v, None) for k, v in (also or {}).items()]
+    A.check_outputs(outputs)
+    A.refuse_inputs(outputs, scene.input_files())
     lines = []
     for i, p in paths.items():
         plot_object(scene, i, p)
@@ -255,9 +258,11 @@ def run(args) -> int:
     from ..scene.settings import with_settings
 
     scene = with_settings(load_scene(Path(args.scene)), width=args.width, height=args.height)
+    others = {"tree": args.tree, "side": args.side}
+    A.refuse_inputs([(f"--{k}", v, None) for k, v in others.items()], scene.input_files())
     parts = []
-    if args.curves:
-        parts.append(explain_curves(scene, args.curves, args.object))
+    if args.curves:  # (its files are checked there, with the others: --tree, --side)
+        parts.append(explain_curves(scene, args.curves, args.object, also=others))
     if args.pixel:
         parts.append(explain_pixel(scene, *args.pixel, tree=args.tree, side=args.side))
     if args.matrices:

@@ -3,6 +3,8 @@ rays, the Embree share and heatmaps of one render (:mod:`raytrace.profiling`).""
 
 from __future__ import annotations
 
+from pathlib import Path
+
 from . import args
 
 
@@ -38,14 +40,15 @@ def run(a) -> int:
     """Profile ``a.scene``, write the files asked for, print the summary and the files."""
     from ..profiling import image_paths, profile_scene, write_outputs
 
-    args.check_outputs(
-        [
-            ("--json", a.json, (".json",)),
-            ("--html", a.html, (".html", ".htm")),
-            ("-o", a.output, args.IMAGE_SUFFIXES),
-        ]
-        + [(f"({k} PNG)", p, (".png",)) for k, p in image_paths(a.json, a.html).items()]
-    )
+    outputs = [
+        ("--json", a.json, (".json",)),
+        ("--html", a.html, (".html", ".htm")),
+        ("-o", a.output, args.IMAGE_SUFFIXES),
+    ] + [(f"({k} PNG)", p, (".png",)) for k, p in image_paths(a.json, a.html).items()]
+    args.check_outputs(outputs)
+    from ..scene import load_scene
+
+    args.refuse_inputs(outputs, load_scene(Path(a.scene)).input_files())
     prof = profile_scene(
         a.scene,
         width=a.width,
