@@ -77,6 +77,9 @@ def test01_render(paths, capsys):
         (["--frames", "0:1", "-o", str(t / "f_#.png"), "--channels", "hsv"], "is a PNG"),
         (["-o", str(t / "z.png"), "--engine", "raster", "--aov", "zbuffer"], "--aov: adds"),
         (["--threads-per-worker", "2"], "--threads-per-worker: only with --workers N"),
+        # options that would do nothing are refused, not ignored
+        (["--visibility", "painter"], "--visibility: chooses the raster engine's"),
+        (["--engine", "raster", "--adaptive", "0.1"], "--adaptive: the raster engine takes"),
     ]
     for extra, fragment in cases:
         _check(["render", WHITTED, "-q", *extra], fragment, capsys, t)
@@ -314,3 +317,16 @@ def test10_profile_explain_export_never_write_their_inputs(tmp_path, capsys):
     rc, err = _main(argv, capsys)
     assert rc == 2 and "the same file as the scene's input" in err
     assert _unchanged(keep) == keep
+
+
+def test11_a_scene_error_found_while_building_is_the_one_line(tmp_path, capsys):
+    """The progress bar starts with the first rows: a mistake found while the geometry is
+    built (a sweep along one point) was a blank line after the bar, then the message."""
+    sc = tmp_path / "s.toml"
+    sc.write_text(TEXTURED.format(tex="t.png").split("[materials.m]")[0]
+                  + '[materials.m]\ndiffuse = 0.5\n[[objects]]\nmaterial = "m"\n'
+                  'type = "sweep"\npoints = [[0, 0, 0], [0, 0, 0], [0, 0, 0]]\n'
+                  'curve = "bspline"\norder = 3\nradius = 0.2\n')  # fmt: skip
+    rc, err = _main(["render", str(sc), "-o", str(tmp_path / "x.exr")], capsys)  # no -q
+    assert rc == 2 and "coincide" in err, err
+    assert err == err.lstrip() and len(err.strip().splitlines()) == 1, repr(err)

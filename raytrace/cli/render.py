@@ -76,8 +76,9 @@ def add_parser(subparsers) -> None:
     r.add_argument(
         "--visibility",
         choices=("zbuffer", "painter"),
-        default="zbuffer",
-        help="raster engine's visible-surface algorithm (default zbuffer)",
+        default=None,
+        help="raster engine's visible-surface algorithm (default zbuffer; only with "
+        "--engine raster)",
     )
     r.add_argument(
         "--frames",
@@ -167,6 +168,12 @@ def _check_protocol(args) -> None:
 
 
 def _check_aovs(args) -> None:
+    if args.visibility is not None and args.engine != "raster":
+        raise UserError("--visibility: chooses the raster engine's visible-surface algorithm; "
+                        "add --engine raster")  # fmt: skip
+    if args.adaptive is not None and args.engine == "raster":
+        raise UserError("--adaptive: the raster engine takes one sample per pixel")
+    args.visibility = args.visibility or "zbuffer"
     if "zbuffer" in args.aov and (args.engine != "raster" or args.visibility != "zbuffer"):
         raise UserError(
             "--aov zbuffer: only the raster engine's z-buffer keeps one; add --engine raster "
@@ -233,10 +240,14 @@ def run(args) -> int:
         A.refuse_inputs(outputs, scene.input_files())
 
     rows = spd.SIZE + 1 if args.protocol else args.height or scene.render.height
-    bar = progress.bar(rows, "row", "render", args.quiet)
+    bar = None  # shown from the first rows on: a scene error found while building the
+    # geometry (before any row) is then the one line on stderr
 
     def on_rows(done, total):
+        nonlocal bar
         files.check_interrupt()
+        if bar is None and not args.quiet:
+            bar = progress.bar(rows, "row", "render", args.quiet)
         if bar is not None:
             bar.total = total
             bar.n = done
