@@ -524,3 +524,9 @@ def test07e_obj_text_as_the_format_allows(tmp_path, text):
     want = _mesh(TRIS, tmp_path, "plain.obj")
     assert want.shape == (2, 3, 3)
     assert np.array_equal(_mesh(text, tmp_path), want)
+
+
+def test19_a_number_past_its_bound_is_quoted_as_written(write_scene):
+    """179.9999999 was quoted as 180 (``:g``), not the number in the file."""
+    p = write_scene(BASE.replace(LOOK, LOOK + "\nfov = 179.9999999"))
+    expect(p, "camera.fov", "expected a number <= 179, got 179.9999999")

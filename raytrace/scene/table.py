@@ -55,6 +55,13 @@ def warn(file, where, message: str) -> None:
     print(one_line(f"{file}: {at}warning: {message}"), file=sys.stderr)
 
 
+def _shown(v: float) -> str:
+    """``v`` as a message quotes it: short (``:g``) where that is exact, else every digit
+    (179.9999999 was quoted as 180, not the number the user wrote)."""
+    short = f"{v:g}"
+    return short if float(short) == v else repr(v)
+
+
 def fmt(v) -> str:
     """A value as quoted in a message: strings in double quotes, all of it short."""
     if isinstance(v, str):
@@ -133,7 +140,7 @@ class Table:
         if lo is not None and (v < lo or (lo_open and v == lo)):
             raise self.error(k, f"expected a number {'>' if lo_open else '>='} {lo}, got {v}")
         if hi is not None and v > hi:
-            raise self.error(k, f"expected a number <= {hi:g}, got {v:g}")
+            raise self.error(k, f"expected a number <= {hi:g}, got {_shown(v)}")
         return v
 
     def coordinate(self, k, default=REQUIRED, lo=None, lo_open=False):
