@@ -233,9 +233,9 @@ def explain_curves(scene, out, only=None, also=None) -> str:
             tag = re.sub(r"[^A-Za-z0-9_.-]+", "_", scene.objects[i].name or str(i)).strip("_")
             paths[i] = out.with_name(f"{out.stem}_{i}_{tag}{out.suffix}")
     outputs = [("--curves", p, (".svg", ".png")) for p in paths.values()]
-    outputs += [(f"--{k}", v, None) for k, v in (also or {}).items()]
     A.check_outputs(outputs)
-    A.refuse_inputs(outputs, scene.input_files())
+    A.refuse_same_files(outputs + [(f"--{k}", v, None) for k, v in (also or {}).items()])
+    A.refuse_inputs(outputs, scene.input_files())  # (run checks --tree and --side)
     lines = []
     for i, p in paths.items():
         plot_object(scene, i, p)

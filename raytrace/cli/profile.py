@@ -3,8 +3,6 @@ rays, the Embree share and heatmaps of one render (:mod:`raytrace.profiling`).""
 
 from __future__ import annotations
 
-from pathlib import Path
-
 from . import args
 
 
@@ -46,9 +44,6 @@ def run(a) -> int:
         ("-o", a.output, args.IMAGE_SUFFIXES),
     ] + [(f"({k} PNG)", p, (".png",)) for k, p in image_paths(a.json, a.html).items()]
     args.check_outputs(outputs)
-    from ..scene import load_scene
-
-    args.refuse_inputs(outputs, load_scene(Path(a.scene)).input_files())
     prof = profile_scene(
         a.scene,
         width=a.width,
@@ -58,6 +53,9 @@ def run(a) -> int:
         embree=not a.no_embree,
         repeat=a.repeat,
     )
+    # the scene is read once, inside the profile (its load is one of the stages timed);
+    # nothing is written before this check
+    args.refuse_inputs(outputs, prof.result.scene.input_files())
     write_outputs(prof, json_path=a.json, html_path=a.html, exr_path=a.output)
     print(prof.summary())
     for k, v in prof.doc["files"].items():

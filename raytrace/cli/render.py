@@ -340,8 +340,10 @@ def _frames_to_do(args, scene, frames, outs, pngs) -> list:
     if args.force:
         return list(frames)
     from ..film import image_info
+    from ..scene.settings import with_settings
 
-    size = (args.width or scene.render.width, args.height or scene.render.height)
+    rs = with_settings(scene, width=args.width, height=args.height).render  # as rendered
+    size = (rs.width, rs.height)
 
     def done(p: Path) -> bool:
         try:
