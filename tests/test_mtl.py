@@ -1006,6 +1006,25 @@ def test11_a_scene_lists_what_its_meshes_read(tmp_path):
     assert {f.name for f in input_files(sc)} == got - {"s.toml"}
 
 
+def test11a_gltf_uris_are_percent_decoded(tmp_path):
+    """glTF URIs are percent-encoded (glTF 2.0, 2.8 "URIs"): a buffer ``my%20quad.bin``
+    is the file ``my quad.bin`` - read, and listed among the scene's inputs - while a
+    name written unencoded still opens, and a missing one is named."""
+    p = gltf(tmp_path / "m.gltf", [(QUAD_V, QUAD_F, None, None, None)])
+    doc = json.loads(p.read_text())
+    blob = base64.b64decode(doc["buffers"][0]["uri"].split(",", 1)[1])
+    (tmp_path / "my quad.bin").write_bytes(blob)
+    for uri in ("my%20quad.bin", "my quad.bin"):
+        doc["buffers"][0]["uri"] = uri
+        p.write_text(json.dumps(doc))
+        assert len(shapes.read_mesh_file(p).faces) == 2, uri
+        assert (tmp_path / "my quad.bin").resolve() in shapes.mesh_companions(p)
+    doc["buffers"][0]["uri"] = "my%20other.bin"
+    p.write_text(json.dumps(doc))
+    with pytest.raises(ValueError, match=r"buffers\[0\]\.uri 'my%20other\.bin': file not found"):
+        shapes.read_mesh_file(p)
+
+
 def test11b_each_mesh_file_is_scanned_once_however_many_objects_name_it(tmp_path, monkeypatch):
     """An OBJ of many usemtl groups becomes one object per group, all naming the same
     file: Scene.input_files looked at the file once per object (10^4 groups: minutes),

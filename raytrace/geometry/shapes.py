@@ -24,6 +24,7 @@ import io
 import itertools
 import json
 import logging
+import os
 import re
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -218,7 +219,7 @@ def mesh_companions(path) -> list[Path]:
             for b in doc.get("buffers", []) + doc.get("images", []):
                 uri = b.get("uri", "") if isinstance(b, dict) else ""
                 if isinstance(uri, str) and uri and not uri.startswith("data:"):
-                    out.append((path.parent / unquote(uri)).resolve())
+                    out.append(gltf_uri_file(path, uri).resolve())
     except (OSError, ValueError, AttributeError, TypeError):
         return []
     return list(dict.fromkeys(p for p in out if p.is_file()))
@@ -784,12 +785,7 @@ def check_gltf(path, data: bytes, header: dict) -> None:
                 f"{where}.uri {uri!r}: expected a file name relative to the glTF or a data: URI"
             )
         else:
-            f = path.parent / uri
-            if not f.is_file() and (path.parent / unquote(uri)).is_file():
-                raise MeshFileError(
-                    f"{where}.uri {uri!r}: a percent-encoded name; the glTF reader here "
-                    f"(trimesh) opens buffers by the name as written: name it {unquote(uri)!r}"
-                )
+            f = gltf_uri_file(path, uri)
             if not f.is_file():
                 raise MeshFileError(f"{where}.uri {uri!r}: file not found (looked for {f})")
             have = f.stat().st_size
@@ -908,6 +904,27 @@ def _is_real(x) -> bool:
     return isinstance(x, (int, float)) and not isinstance(x, bool) and np.isfinite(x)
 
 
+def gltf_uri_file(path: Path, uri: str) -> Path:
+    """The file a glTF at ``path`` means by a relative ``uri``: URIs are percent-encoded
+    (glTF 2.0, section 2.8 "URIs", after RFC 3986), so ``my%20mesh.bin`` is the file
+    ``my mesh.bin``; the name as written where only that exists (some exporters write
+    names unencoded)."""
+    decoded = path.parent / unquote(uri)
+    return decoded if decoded.is_file() or not (path.parent / uri).is_file() else path.parent / uri
+
+
+def _gltf_resolver(trimesh, path: Path):
+    """A trimesh resolver for the glTF at ``path`` that opens its buffers and images by
+    :func:`gltf_uri_file` (trimesh's own opens the name as written, so a percent-encoded
+    name was not found)."""
+
+    class _Resolver(trimesh.resolvers.FilePathResolver):
+        def get(self, name: str):
+            return super().get(os.path.relpath(gltf_uri_file(path, name), path.parent))
+
+    return _Resolver(str(path))
+
+
 def _glb_bin_length(data: bytes) -> int:
     """Length of a GLB's BIN chunk (the one after its JSON chunk; 0 without one)."""
     n = int.from_bytes(data[12:16], "little")
@@ -923,7 +940,9 @@ def _gltf_parts(trimesh, path: Path, data: bytes) -> list:
     inverse transpose, the winding reversed by a mirror)."""
     header = gltf_header(path, data)
     check_gltf(path, data, header)
-    scene = trimesh.load(str(path), force="scene", process=False)
+    scene = trimesh.load(
+        str(path), force="scene", process=False, resolver=_gltf_resolver(trimesh, path)
+    )
     # trimesh gives every primitive of material k the same material object; match them to
     # the indices in order of first appearance
     names = gltf_group_names(header)

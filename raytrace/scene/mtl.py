@@ -564,9 +564,7 @@ class MaterialReader:
                 "an embedded baseColorTexture image is not used (baseColorFactor is)",
             )
             return None
-        from urllib.parse import unquote
-
-        p = (path.parent / unquote(uri)).resolve()
+        p = shapes.gltf_uri_file(path, uri).resolve()
         if not self.strict and not p.is_file():
             self.warn(path, None, f"image {uri}", f"image {uri}: not found (looked for {p})")
             return None
