@@ -388,8 +388,39 @@ def test_load_bpt_reads_the_bpt_layout_too(tmp_path, teapot):
     np.testing.assert_array_equal(load_bpt(path), teapot[:2])
     bad = tmp_path / "bad.bpt"
     bad.write_text("2\n1,2,3\n")
-    with pytest.raises(ValueError, match="not a Bézier patch file"):
+    with pytest.raises(ValueError, match="line 2: expected the degrees du dv of patch 1"):
         load_bpt(bad)
+
+
+_QUAD = "0 0 0\n1 0 0\n0 1 0\n1 1 1\n"
+
+
+@pytest.mark.parametrize(
+    "text, message",
+    [
+        ("", "no data"),
+        ("abc\n", "line 1: expected the number of patches, got 'abc'"),
+        ("0\n", "line 1: expected the number of patches from 1 to 100000, got 0"),
+        ("1\n-3 3\n", "line 2: expected degrees du dv from 1 to 20, got -3 3"),
+        ("1\n3 3\n0 0 0\n", "the file ends at line 3; expected a point x y z of patch 1"),
+        ("1\n1 1\n0 0\n" + _QUAD, "line 3: expected a point x y z of patch 1, got '0 0'"),
+        ("1\n1 1\n0 0 0\nx 0 0\n", "line 4: expected a point x y z of patch 1, got 'x 0 0'"),
+        ("1\n1 1\n" + _QUAD + "5\n", "line 7: more data after the last of the 1 patches"),
+        ("2\n1 1\n" + _QUAD + "2 1\n", "line 7: patch 2 has degrees 2 1, patch 1 1 1"),
+        ("1\n" + " ".join(map(str, range(1, 17))) + "\n15\n" + "0 0 0\n" * 15,
+         "line 2: vertex number 16 of patch 1: expected 1 to 15"),
+    ],
+)  # fmt: skip
+def test_load_bpt_names_the_line_of_a_mistake(tmp_path, text, message):
+    """Every malformed patch table is one ValueError naming the line (before: numpy's
+    reshape messages, and a traceback for negative degrees); a bilinear patch reads."""
+    bad = tmp_path / "bad.bpt"
+    bad.write_text(text)
+    with pytest.raises(ValueError) as e:
+        load_bpt(bad)
+    assert message in str(e.value)
+    bad.write_text("1\n1 1\n" + _QUAD)
+    assert load_bpt(bad).shape == (1, 2, 2, 3)
 
 
 # --------------------------------------------------------------------------------------

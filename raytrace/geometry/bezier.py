@@ -192,7 +192,11 @@ def bezier_patches(patches, tolerance: float = 1e-3) -> Mesh:
     return weld(meshes, scale)
 
 
-def load_bpt(path) -> np.ndarray:
+#: the highest degree along u or v a patch file's patches may have
+BPT_MAX_DEGREE = 20
+
+
+def load_bpt(path, max_patches: int = 100_000) -> np.ndarray:
     """Read Bézier patches from a text file; returns ``(p, a, b, 3)`` in the ``[u][v]`` layout.
 
     ``path`` is a file name, a :class:`~pathlib.Path` or an :mod:`importlib.resources` file
@@ -209,41 +213,82 @@ def load_bpt(path) -> np.ndarray:
     In both, a patch's points are listed with ``u`` varying fastest (RenderMan order: rows of
     constant ``v``); they are returned transposed to this module's ``P[i = u][j = v]``, for
     which ``dP/du x dP/dv`` points out of the classic teapot.
+
+    A ValueError names the line where the file is not one of these (counts, at most
+    ``max_patches`` patches, degrees from 1 to BPT_MAX_DEGREE, vertex numbers, numbers
+    that are not, data past the last patch); the caller names the file.
     """
-    rows = []
     source = path if hasattr(path, "read_text") else Path(path)
-    for raw in source.read_text().splitlines():
-        line = raw.split("#", 1)[0].replace(",", " ").split()
-        if line:
-            rows.append(line)
+    rows = []  # (line number, tokens) of the lines with data
+    for no, raw in enumerate(source.read_text().splitlines(), 1):
+        toks = raw.split("#", 1)[0].replace(",", " ").split()
+        if toks:
+            rows.append((no, toks))
     if not rows:
-        raise ValueError(f"{path}: no data")
-    try:
-        n_patches = int(rows[0][0])
-        if len(rows[1]) == 16:  # vertex + patch table
-            idx_rows = rows[1 : 1 + n_patches]
-            idx = np.array([[int(x) for x in r] for r in idx_rows], dtype=np.int64)
-            n_vert = int(rows[1 + n_patches][0])
-            vert_rows = rows[2 + n_patches : 2 + n_patches + n_vert]
-            verts = np.array([[float(x) for x in r] for r in vert_rows])
-            if idx.shape != (n_patches, 16) or verts.shape != (n_vert, 3):
-                raise ValueError("table sizes do not match the counts")
-            if idx.min() < 1 or idx.max() > n_vert:
-                raise ValueError("vertex index out of range")
-            patches = verts[idx - 1].reshape(n_patches, 4, 4, 3)  # [patch, v, u]
-        else:  # BPT: "du dv" then the points
-            patches_list, r = [], 1
-            for _ in range(n_patches):
-                du, dv = int(rows[r][0]), int(rows[r][1])
-                pt_rows = rows[r + 1 : r + 1 + (du + 1) * (dv + 1)]
-                pts = np.array([[float(x) for x in row] for row in pt_rows])
-                patches_list.append(pts.reshape(dv + 1, du + 1, 3))
-                r += 1 + (du + 1) * (dv + 1)
-            if len({p.shape for p in patches_list}) != 1:
-                raise ValueError("patches of different degrees cannot be stacked")
-            patches = np.stack(patches_list)
-    except (IndexError, ValueError) as exc:
-        raise ValueError(f"{path}: not a Bézier patch file ({exc})") from exc
+        raise ValueError("no data")
+    at = 0
+
+    def take(what: str, n: int, conv):
+        """The next data line's n numbers (conv each), or a ValueError naming the line."""
+        nonlocal at
+        if at >= len(rows):
+            raise ValueError(f"the file ends at line {rows[-1][0]}; expected {what}")
+        no, toks = rows[at]
+        got = " ".join(toks)
+        got = got if len(got) <= 60 else got[:57] + "..."
+        try:
+            if len(toks) != n:
+                raise ValueError
+            vals = [conv(x) for x in toks]
+        except ValueError:
+            raise ValueError(f"line {no}: expected {what}, got {got!r}") from None
+        at += 1
+        return no, vals
+
+    def count(what: str, lo: int, hi: int) -> int:
+        no, (k,) = take(what, 1, int)
+        if not lo <= k <= hi:
+            raise ValueError(f"line {no}: expected {what} from {lo} to {hi}, got {k}")
+        return k
+
+    n_patches = count("the number of patches", 1, max_patches)
+    if at < len(rows) and len(rows[at][1]) == 16:  # vertex + patch table
+        idx = np.array(
+            [take("16 vertex numbers (a patch)", 16, int)[1] for _ in range(n_patches)], np.int64
+        )
+        n_vert = count("the number of vertices", 1, 16 * max_patches)
+        verts = np.array([take("a vertex x y z", 3, float)[1] for _ in range(n_vert)])
+        bad = np.flatnonzero((idx < 1) | (idx > n_vert))
+        if bad.size:
+            q, k = divmod(int(bad[0]), 16)
+            raise ValueError(
+                f"line {rows[1 + q][0]}: vertex number {idx[q, k]} of patch {q + 1}: expected "
+                f"1 to {n_vert} (the vertices listed)"
+            )
+        patches = verts[idx - 1].reshape(n_patches, 4, 4, 3)  # [patch, v, u]
+    else:  # BPT: "du dv" then the points
+        patches_list = []
+        for q in range(n_patches):
+            no, (du, dv) = take(f"the degrees du dv of patch {q + 1}", 2, int)
+            if not (1 <= du <= BPT_MAX_DEGREE and 1 <= dv <= BPT_MAX_DEGREE):
+                raise ValueError(
+                    f"line {no}: expected degrees du dv from 1 to {BPT_MAX_DEGREE}, got {du} {dv}"
+                )
+            if patches_list and (dv + 1, du + 1) != patches_list[0].shape[:2]:
+                d0 = patches_list[0].shape
+                raise ValueError(
+                    f"line {no}: patch {q + 1} has degrees {du} {dv}, patch 1 {d0[1] - 1} "
+                    f"{d0[0] - 1}: the patches of one file must share their degrees"
+                )
+            pts = [take(f"a point x y z of patch {q + 1}", 3, float)[1]
+                   for _ in range((du + 1) * (dv + 1))]  # fmt: skip
+            patches_list.append(np.array(pts).reshape(dv + 1, du + 1, 3))
+        patches = np.stack(patches_list)
+    if at < len(rows):
+        raise ValueError(
+            f"line {rows[at][0]}: more data after the last of the {n_patches} patches that "
+            "the first line announces"
+        )
     return np.ascontiguousarray(patches.transpose(0, 2, 1, 3))
 
 

@@ -165,15 +165,11 @@ def parse_bezier_patches(t, base):
         from ..geometry.bezier import load_bpt
 
         try:
-            patches = load_bpt(p)
+            patches = load_bpt(p, MAX_PATCHES)
         except UnicodeDecodeError:
             raise t.error("file", f"{p}: not a patch table (it is not UTF-8 text)") from None
         except (ValueError, OSError, OverflowError, MemoryError) as e:
             raise t.error("file", f"{p}: {e}") from None
-        if len(patches) > MAX_PATCHES:
-            raise t.error(
-                "file", f"{p}: expected at most {MAX_PATCHES} patches, got {len(patches)}"
-            )
         if not (np.all(np.isfinite(patches)) and np.max(np.abs(patches)) <= COORD_LIMIT):
             raise t.error(
                 "file",
