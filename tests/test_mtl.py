@@ -964,6 +964,38 @@ GLTF_DAMAGE = [
         "primitives[0].material: expected a material index below 0, got 5",
     ),
     ("cycle", lambda d, t: d["nodes"][0].update(children=[0]), "nodes[0]: its own descendant"),
+    (
+        "base64",
+        lambda d, t: d["buffers"][0].update(uri="data:application/octet-stream;base64,!!no"),
+        "buffers[0].uri: its data is not base64",
+    ),
+    (
+        "short-data",
+        lambda d, t: d["buffers"][0].update(uri="data:application/octet-stream;base64,AAAA"),
+        "buffers[0]: byteLength 72, but the data holds 3 bytes",
+    ),
+    (
+        "index-count",
+        lambda d, t: d["accessors"][1].update(count=5),
+        "meshes[0].primitives[0]: a triangle list (mode 4) of 5 indices; expected a multiple of 3",
+    ),
+    (
+        "index-type",
+        lambda d, t: d["meshes"][0]["primitives"][0].update(indices=0),
+        "primitives[0].indices: accessors[0] holds VEC3 of component type 5126; expected SCALAR",
+    ),
+    (
+        "uv-type",
+        lambda d, t: d["meshes"][0]["primitives"][0]["attributes"].update(TEXCOORD_0=1),
+        "attributes.TEXCOORD_0: accessors[1] holds SCALAR of component type 5125; expected VEC2",
+    ),
+    (
+        "node-mesh",
+        lambda d, t: d["nodes"][0].update(mesh=5),
+        "nodes[0].mesh: expected a mesh index",
+    ),
+    ("scene", lambda d, t: d.update(scene=3), "scene: expected a scene index below 1, got 3"),
+    ("roots", lambda d, t: d["scenes"][0].update(nodes=[4]), "scenes[0].nodes: expected node"),
     ("singular", lambda d, t: d["nodes"][0].update(matrix=[0.0] * 16), "nodes[0].matrix: singular"),
 ]
 

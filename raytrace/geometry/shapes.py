@@ -19,6 +19,8 @@ reference receives these very triangles, so both renderers see the same surface.
 
 from __future__ import annotations
 
+import base64
+import binascii
 import hashlib
 import io
 import itertools
@@ -28,7 +30,7 @@ import os
 import re
 from dataclasses import dataclass, field
 from pathlib import Path
-from urllib.parse import unquote
+from urllib.parse import unquote, unquote_to_bytes
 
 import numpy as np
 
@@ -779,7 +781,7 @@ def check_gltf(path, data: bytes, header: dict) -> None:
         elif not isinstance(uri, str) or not uri:
             raise MeshFileError(f"{where}.uri: expected a file name or a data: URI")
         elif uri.startswith("data:"):
-            have = None  # (decoded by the reader, which checks it)
+            have = len(_gltf_data_uri(uri, f"{where}.uri"))
         elif re.match(r"[A-Za-z][A-Za-z0-9+.-]*://", uri) or uri.startswith("/"):
             raise MeshFileError(
                 f"{where}.uri {uri!r}: expected a file name relative to the glTF or a data: URI"
@@ -852,12 +854,26 @@ def check_gltf(path, data: bytes, header: dict) -> None:
             if "material" in prim:
                 refs.append(("material", prim["material"], n_mat, "material"))
             for key, v, n, what in refs:
-                if not (isinstance(v, int) and not isinstance(v, bool) and 0 <= v < n):
+                if not _gltf_index(v, n):
                     raise MeshFileError(
                         f"{where}.{key}: expected {'an' if what[0] == 'a' else 'a'} {what} "
                         f"index below {n}, got {v!r}"
                     )
+            _gltf_primitive_accessors(where, prim, _gltf_list(header, "accessors"))
     nodes = _gltf_list(header, "nodes")
+    n_mesh = len(_gltf_list(header, "meshes"))
+    for k, node in enumerate(nodes):
+        m = node.get("mesh") if isinstance(node, dict) else None
+        if m is not None and not _gltf_index(m, n_mesh):
+            raise MeshFileError(f"nodes[{k}].mesh: expected a mesh index below {n_mesh}, got {m!r}")
+    scenes = _gltf_list(header, "scenes")
+    sc = header.get("scene")
+    if sc is not None and not _gltf_index(sc, len(scenes)):
+        raise MeshFileError(f"scene: expected a scene index below {len(scenes)}, got {sc!r}")
+    for k, scene in enumerate(scenes):
+        roots = scene.get("nodes", []) if isinstance(scene, dict) else None
+        if not (isinstance(roots, list) and all(_gltf_index(c, len(nodes)) for c in roots)):
+            raise MeshFileError(f"scenes[{k}].nodes: expected node indices below {len(nodes)}")
     for k, node in enumerate(nodes):
         kids = node.get("children", []) if isinstance(node, dict) else []
         if not (isinstance(kids, list) and all(isinstance(c, int) and 0 <= c < len(nodes)
@@ -874,6 +890,75 @@ def check_gltf(path, data: bytes, header: dict) -> None:
         a = np.array(m, float).reshape(4, 4).T  # column-major
         if not abs(np.linalg.det(a[:3, :3])) >= _GLTF_SINGULAR:
             raise MeshFileError(f"nodes[{k}].matrix: singular (it flattens the mesh)")
+
+
+def _gltf_index(v, n: int) -> bool:
+    """Whether ``v`` is an index into a glTF array of ``n`` entries."""
+    return isinstance(v, int) and not isinstance(v, bool) and 0 <= v < n
+
+
+def _gltf_data_uri(uri: str, where: str) -> bytes:
+    """The bytes of a glTF ``data:`` URI (RFC 2397: base64, or percent-encoded text), or
+    a MeshFileError naming ``where``."""
+    head, comma, body = uri.partition(",")
+    if not comma:
+        raise MeshFileError(f"{where}: a data: URI without a comma before its data")
+    if head.endswith(";base64"):
+        try:
+            return base64.b64decode(body, validate=True)
+        except binascii.Error as e:
+            raise MeshFileError(f"{where}: its data is not base64 ({e})") from None
+    return unquote_to_bytes(body)
+
+
+#: what each primitive attribute's accessor must be (glTF 2.0, 3.7.2.1: type and the
+#: component types allowed; COLOR_0 and the others are not read)
+_GLTF_ATTRIBUTES = {
+    "POSITION": (("VEC3",), (5126,)),
+    "NORMAL": (("VEC3",), (5126,)),
+    "TEXCOORD_0": (("VEC2",), (5126, 5121, 5123)),
+}
+
+
+def _gltf_primitive_accessors(where: str, prim: dict, accessors: list) -> None:
+    """MeshFileError naming a primitive's attribute or index accessor whose element type
+    is not what glTF allows there, or a triangle list whose index count is not a multiple
+    of 3 (trimesh reshaped it, or dropped the remainder)."""
+    attrs = prim.get("attributes") if isinstance(prim.get("attributes"), dict) else {}
+    for name, (types, comps) in _GLTF_ATTRIBUTES.items():
+        k = attrs.get(name)
+        if k is None:
+            continue
+        if not _gltf_index(k, len(accessors)):
+            raise MeshFileError(
+                f"{where}.attributes.{name}: expected an accessor index below {len(accessors)}"
+            )
+        a = accessors[k]
+        if a.get("type") not in types or a.get("componentType") not in comps:
+            raise MeshFileError(
+                f"{where}.attributes.{name}: accessors[{k}] holds {a.get('type')} of component "
+                f"type {a.get('componentType')}; expected {' or '.join(types)} of "
+                f"{' or '.join(map(str, comps))}"
+            )
+    mode = prim.get("mode", 4)
+    k = prim.get("indices")
+    if k is None:
+        k = attrs.get("POSITION")
+    elif accessors[k].get("type") != "SCALAR" or accessors[k].get("componentType") not in (
+        5121,
+        5123,
+        5125,
+    ):
+        raise MeshFileError(
+            f"{where}.indices: accessors[{k}] holds {accessors[k].get('type')} of component "
+            f"type {accessors[k].get('componentType')}; expected SCALAR of 5121, 5123 or 5125"
+        )
+    n = accessors[k].get("count") if isinstance(k, int) else None
+    what = "indices" if "indices" in prim else "vertices (no indices)"
+    if mode == 4 and isinstance(n, int) and n % 3:
+        raise MeshFileError(
+            f"{where}: a triangle list (mode 4) of {n} {what}; expected a multiple of 3"
+        )
 
 
 def _gltf_acyclic(nodes: list) -> None:
