@@ -83,8 +83,10 @@ def corner_average(film: np.ndarray) -> np.ndarray:
     return out
 
 
-def render_spd(path, progress=None) -> RenderResult:
+def render_spd(path, progress=None, on_loaded=None) -> RenderResult:
     """Render the scene file ``path`` (NFF, or TOML) under the SPD protocol.
+    ``on_loaded(scene)``, if given, is called with the scene once it is read, before any
+    geometry is built (the CLI refuses outputs that are the scene's inputs there).
 
     Returns the 512 x 512 :class:`RenderResult` (film from the corner averages); its
     ``counts`` are those of the 513 x 513 corner rays, and ``timings`` holds ``input``,
@@ -97,6 +99,8 @@ def render_spd(path, progress=None) -> RenderResult:
     t0 = time.perf_counter()
     scene = load_scene(Path(path), twosided_patches=True)
     t_input = time.perf_counter() - t0
+    if on_loaded is not None:
+        on_loaded(scene)
     corners = corner_scene(scene)
     prep = Prepared(corners)
     res = render(corners, prepared=prep, progress=progress, tree_cutoff=False)

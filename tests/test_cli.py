@@ -159,10 +159,12 @@ def test06_an_unaligned_film_is_written(tmp_path):
     assert np.array_equal(read_image(tmp_path / "odd.exr")[0], want)
 
 
-@pytest.mark.parametrize("option", ["-o", "--png", "frames -o"])
+@pytest.mark.parametrize("option", ["-o", "--png", "frames -o", "spd -o", "spd --png"])
 def test_an_output_never_replaces_a_file_the_scene_reads(tmp_path, capsys, option):
     """The texture image a material reads, given as an output (-o or --png, or a frame
-    of --frames): refused in one line, the texture untouched; a render next to it works."""
+    of --frames, also under --protocol spd, which reads the scene itself and once wrote
+    its PNG over the texture): refused in one line, the texture untouched; a render next
+    to it works."""
     import OpenImageIO as oiio
 
     tex = tmp_path / "tex.png"
@@ -183,6 +185,11 @@ def test_an_output_never_replaces_a_file_the_scene_reads(tmp_path, capsys, optio
         argv = ["render", str(scene), "-o", str(tex), "--force"]
     elif option == "--png":
         argv = ["render", str(scene), "-o", str(tmp_path / "a.exr"), "--png", str(tex)]
+    elif option.startswith("spd"):
+        given = ["-o", str(tex)] if option == "spd -o" else ["--png", str(tex)]
+        argv = ["render", str(scene), "--protocol", "spd", "-q", *given]
+        if option == "spd --png":
+            argv += ["-o", str(tmp_path / "a.exr")]
     else:
         argv = ["render", str(scene), "--frames", "0:1", "-o", str(tmp_path / "te#.png")]
         tex.rename(tmp_path / "te0.png")

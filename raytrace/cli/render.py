@@ -255,7 +255,14 @@ def run(args) -> int:
 
     try:
         if args.protocol == "spd":
-            result = spd.render_spd(args.scene, progress=on_rows)
+            # the protocol reads the scene itself (its input time is a stage of the
+            # protocol); its outputs are checked against the scene's files as soon as
+            # it is read, as below for a plain render
+            result = spd.render_spd(
+                args.scene,
+                progress=on_rows,
+                on_loaded=lambda sc: A.refuse_inputs(outputs, sc.input_files()),
+            )
         else:
             result = _render_one(args, scene, on_rows)
             result.timings["input"] = t_load
