@@ -686,7 +686,15 @@ transform = [{{scale = 0.4}}, {{rotate_y = 20}}, {{translate = [0.2, 0.4, 1.6]}}
 """
 
 
-@pytest.mark.parametrize("camera", ["fov = 40", 'type = "orthographic"\nview_height = 4.0'])
+@pytest.mark.parametrize(
+    "camera",
+    [
+        "fov = 40",
+        'type = "orthographic"\nview_height = 4.0',
+        'type = "oblique"\nview_height = 4.0\npreset = "cabinet"',
+        'type = "oblique"\nview_height = 4.0\nalpha = 60\nphi = 200',
+    ],
+)
 def test13_round_trip(write_scene, tmp_path, camera):
     """Diffuse + checker, a mirror (conductor), a Fresnel dielectric, a diffuse + mirror sum
     (blendbsdf), a point light; a sphere, a rectangle and a phong mesh: exported, read back,
@@ -706,6 +714,40 @@ def test13_round_trip(write_scene, tmp_path, camera):
     b = np.asarray(render(back))
     d = np.abs(a - b)
     assert d.max() <= 3e-7 and (d > 0).mean() < 0.02, (d.max(), (d > 0).mean())
+    if "oblique" in camera:  # the sheared orthographic sensor reads back as our oblique camera
+        assert back.camera.type == "oblique"
+        assert np.isclose(back.camera.l1, scene.camera.l1, rtol=1e-12)
+        assert np.isclose(back.camera.phi % 360, scene.camera.phi % 360, atol=1e-9)
+
+
+def test13b_round_trip_of_a_phong_lobe(write_scene, tmp_path, capsys):
+    """The Phong lobe, exported as the nearest roughconductor (alpha = sqrt(1 / (2n + 1))),
+    reads back as the lobe it was (n = (1 / alpha^2 - 1) / 2, k_s), said in a warning at
+    its line, and renders as the original; a roughconductor that is not ours is refused."""
+    text = ROUND_TRIP.format(camera="fov = 40", mesh=DATA / "octahedron.ply").replace(
+        "mirror = 0.2", "mirror = 0.2\nspecular = [0.15, 0.12, 0.1]\nshininess = 64"
+    )
+    scene = load_scene(write_scene(text))
+    exp, paths = export_mitsuba(scene, tmp_path / "out")
+    capsys.readouterr()
+    back = load_mitsuba_xml(paths[0])
+    err = capsys.readouterr().err
+    assert re.search(r'line \d+: warning: <bsdf type="roughconductor"> .* shininess 64 ', err), err
+    m, b = scene.materials["green"], back.materials["green"]
+    assert np.isclose(b.shininess, 64, rtol=1e-12)
+    assert np.allclose(b.specular, m.specular, atol=1e-15)
+    assert np.allclose(b.diffuse, m.diffuse, atol=1e-15)
+    d = np.abs(np.asarray(render(scene)) - np.asarray(render(back)))
+    assert d.max() <= 3e-7, d.max()
+    rough = paths[0].read_text()
+    for change, message in [
+        ('"material" value="none"', 'only "none"'),
+        ('"distribution" value="beckmann"', "expected beckmann or ggx"),
+    ]:
+        what, new = change, change.replace("none", "Au").replace("beckmann", "phong")
+        paths[0].write_text(rough.replace(what, new))
+        with pytest.raises(SceneError, match=message):
+            load_mitsuba_xml(paths[0])
 
 
 def test14_export_image_texture(mi, write_scene, tmp_path):

@@ -10,7 +10,7 @@ so validation has one home; a mistake it finds is reported at the line of the el
 came from.  Anything outside the subset is one error naming the file and the line::
 
     scene.xml: line 12: <bsdf type="roughplastic">: not in the supported subset
-    (supported: diffuse, conductor, dielectric, twosided, blendbsdf)
+    (supported: diffuse, conductor, roughconductor, dielectric, twosided, blendbsdf)
 
 The subset and its mapping (also in the README, "Mitsuba 3 XML"):
 
@@ -18,7 +18,8 @@ The subset and its mapping (also in the README, "Mitsuba 3 XML"):
 * sensors: ``perspective`` (``fov``, ``fov_axis`` x / y / diagonal / smaller / larger, turned
   into our vertical ``fov``; ``principal_point_offset_x/y`` into an off-centre view-plane
   window) and ``orthographic`` (``to_world`` with equal x and y scales: our
-  ``view_height = 2 |to_world e_y| / aspect``); ``to_world`` of ``lookat``, ``translate``,
+  ``view_height = 2 |to_world e_y| / aspect``; with ``to_world e_z`` sheared, our oblique
+  camera, the inverse of the export's construction); ``to_world`` of ``lookat``, ``translate``,
   ``rotate``, ``scale``, ``matrix`` (a perspective one must be a rotation and translation);
   ``near_clip`` / ``far_clip`` are read and not applied (our rays start at the eye);
 * ``hdrfilm`` ``width`` / ``height``; the reconstruction filter is ours, a box (Mitsuba's
@@ -41,7 +42,9 @@ The subset and its mapping (also in the README, "Mitsuba 3 XML"):
   (chord error 5e-6 of the radius);
 * BSDFs: ``diffuse`` (``reflectance`` rgb / spectrum value / float, or a ``checkerboard``
   texture with ``to_uv`` a uniform scale), ``conductor`` with ``material = "none"``
-  (``mirror = specular_reflectance``), ``dielectric`` (``fresnel``, ``ior = int_ior /
+  (``mirror = specular_reflectance``), ``roughconductor`` with ``material = "none"``
+  (nearest, with a warning: the Phong lobe of ``shininess = (1 / alpha^2 - 1) / 2``, the
+  inverse of the export's mapping), ``dielectric`` (``fresnel``, ``ior = int_ior /
   ext_ior``, which is all Mitsuba's dielectric uses; named indices from Mitsuba's table;
   ``mirror`` / ``transmission`` = ``specular_reflectance`` / ``specular_transmittance``),
   ``twosided`` (one nested opaque BSDF), ``blendbsdf`` (a constant ``weight``: the lobes
@@ -76,11 +79,11 @@ from ..errors import SceneError
 from .load import scene_from_dict
 from .model import Scene
 from .settings import LIMITS
-from .table import read_scene_bytes
+from .table import read_scene_bytes, warn
 
 #: The shapes, BSDFs, emitters, sensors, integrators, films, samplers and filters read.
 SHAPES = ("sphere", "rectangle", "cube", "disk", "cylinder", "obj", "ply")
-BSDFS = ("diffuse", "conductor", "dielectric", "twosided", "blendbsdf")
+BSDFS = ("diffuse", "conductor", "roughconductor", "dielectric", "twosided", "blendbsdf")
 EMITTERS = ("point", "spot", "directional", "constant")
 SENSORS = ("perspective", "orthographic")
 INTEGRATORS = ("path", "direct")
@@ -481,6 +484,8 @@ class _Lobes:
     mirror: np.ndarray = field(default_factory=lambda: np.zeros(3))
     dielectric: tuple | None = None  #: (ior, kr, kt)
     twosided: bool = False
+    specular: np.ndarray = field(default_factory=lambda: np.zeros(3))  #: a Phong lobe's k_s
+    shininess: float | None = None  #: its exponent n
 
     def scaled(self, w: float) -> _Lobes:
         ck = (
@@ -494,7 +499,12 @@ class _Lobes:
             else (self.dielectric[0], self.dielectric[1] * w, self.dielectric[2] * w)
         )
         return replace(
-            self, diffuse=self.diffuse * w, checker=ck, mirror=self.mirror * w, dielectric=de
+            self,
+            diffuse=self.diffuse * w,
+            checker=ck,
+            mirror=self.mirror * w,
+            dielectric=de,
+            specular=self.specular * w,
         )
 
     def plus(self, o: _Lobes, node: _Node) -> _Lobes:
@@ -507,13 +517,23 @@ class _Lobes:
             raise clash("two dielectrics of different indices of refraction")
         if self.twosided != o.twosided:
             raise clash("a two-sided and a one-sided BSDF")
+        if self.shininess and o.shininess and self.shininess != o.shininess:
+            raise clash("two rough conductors of different roughness")
         ck = self.checker or o.checker
         if self.checker and o.checker:
             ck = (self.checker[0] + o.checker[0], self.checker[1] + o.checker[1], ck[2])
         de = self.dielectric or o.dielectric
         if self.dielectric and o.dielectric:
             de = (de[0], self.dielectric[1] + o.dielectric[1], self.dielectric[2] + o.dielectric[2])
-        out = _Lobes(self.diffuse + o.diffuse, ck, self.mirror + o.mirror, de, self.twosided)
+        out = _Lobes(
+            self.diffuse + o.diffuse,
+            ck,
+            self.mirror + o.mirror,
+            de,
+            self.twosided,
+            self.specular + o.specular,
+            self.shininess or o.shininess,
+        )
         if out.dielectric and out.mirror.max() > 0:
             raise clash("a mirror and a dielectric: our mirror weight is the dielectric's")
         return out
@@ -533,6 +553,8 @@ class _Lobes:
             m.update(fresnel=True, ior=ior, mirror=kr.tolist(), transmission=kt.tolist())
         elif self.mirror.max() > 0:
             m["mirror"] = self.mirror.tolist()
+        if self.shininess is not None:
+            m.update(specular=self.specular.tolist(), shininess=self.shininess)
         if self.twosided:
             m["twosided"] = True
         return m
@@ -819,30 +841,51 @@ class _Reader:
                 cx, cy = ox * 2 * tx, -oy * 2 * ty
                 cam.update(z_prp=0.0, z_vp=-1.0, window=[cx - tx, cx + tx, cy - ty, cy + ty])
         else:
-            n0, n1, n2 = (float(np.linalg.norm(c)) for c in (c0, c1, c2))
-            ok = min(n0, n1, n2) > 0
-            if ok:
-                u0, u1, u2 = c0 / n0, c1 / n1, c2 / n2
-                ok = (
-                    abs(u0 @ u1) < 1e-6
-                    and abs(u0 @ u2) < 1e-6
-                    and abs(u1 @ u2) < 1e-6
-                    and abs(n0 / n1 - 1) < 1e-6
-                    and np.linalg.det(np.stack([u0, u1, u2], 1)) > 0
-                )
-            if not ok:
-                raise _error(
-                    where,
-                    f"{where.what()} of an orthographic sensor: expected a rotation, translation "
-                    "and scale with equal x and y factors (square pixels, no shear or mirror)",
-                )
-            cam.update(
-                position=o.tolist(),
-                look_at=(o + u2).tolist(),
-                up=u1.tolist(),
-                view_height=2 * n1 / aspect,
-            )
+            cam.update(self.parallel(where, c0, c1, c2, o, aspect))
         self.data["camera"] = cam
+
+    @staticmethod
+    def parallel(where: _Node, c0, c1, c2, o, aspect: float) -> dict:
+        """Our camera for Mitsuba's ``orthographic`` sensor of ``to_world`` columns c0,
+        c1, c2 and origin o (each (3,)): film x along -c0, y along c1 (equal lengths:
+        square pixels), rays along c2 from the plane z = 0.  Where c2 leans out of the
+        normal of (c0, c1), an oblique projection: ``L1 = |c2's part in the plane| /
+        |its normal part|``, ``phi`` its direction from our right; the inverse of
+        :func:`raytrace.camera.mitsuba_parallel_to_world`, which the export writes."""
+        n0, n1 = float(np.linalg.norm(c0)), float(np.linalg.norm(c1))
+        ok = min(n0, n1) > 0 and abs(c0 @ c1) < 1e-6 * n0 * n1 and abs(n0 / n1 - 1) < 1e-6
+        if ok:
+            right, up = -c0 / n0, c1 / n1
+            a, b = float(c2 @ right), float(c2 @ up)
+            normal = c2 - a * right - b * up
+            s = float(np.linalg.norm(normal))
+            # our frame: forward = up x right (a view towards -z has right +x, up +y)
+            ok = s > 1e-9 * float(np.linalg.norm(c2)) and normal @ np.cross(up, right) > 0
+        if not ok:
+            raise _error(
+                where,
+                f"{where.what()} of an orthographic sensor: expected a rotation, translation, "
+                "a scale with equal x and y factors (square pixels) and, for an oblique "
+                "view, a shear of z (no mirror, no shear of x and y)",
+            )
+        fwd, a, b = normal / s, a / s, b / s
+        cam = {"up": up.tolist(), "view_height": 2 * n1 / aspect}
+        l1 = math.hypot(a, b)
+        if l1 < 1e-12:
+            cam.update(position=o.tolist(), look_at=(o + fwd).tolist())
+            return cam
+        # Our oblique rays start `distance` (here 1) in front of the projection plane
+        # through look_at, along fwd + L1 (cos phi right + sin phi up): from Mitsuba's
+        # plane z = 0 when look_at = o + c2 / s.
+        look = o + fwd + a * right + b * up
+        cam.update(
+            type="oblique",
+            position=(look - fwd).tolist(),
+            look_at=look.tolist(),
+            alpha=math.degrees(math.atan2(1.0, l1)),
+            phi=math.degrees(math.atan2(b, a)),
+        )
+        return cam
 
     def film(self, found) -> tuple[int, int]:
         r = self.data["render"]
@@ -923,6 +966,8 @@ class _Reader:
                     "mirror) is in the supported subset",
                 )
             return _Lobes(mirror=np.array(p.colour("specular_reflectance", [1.0] * 3)))
+        if kind == "roughconductor":
+            return self.rough(n)
         if kind == "dielectric":
             p = _Plugin(
                 self, n, ("int_ior", "ext_ior", "specular_reflectance", "specular_transmittance")
@@ -957,6 +1002,57 @@ class _Reader:
             a, b = (self.lobes(o) for _, o in inner)
             return a.scaled(1 - w).plus(b.scaled(w), n)
         raise _unsupported(n, BSDFS)
+
+    def rough(self, n: _Node) -> _Lobes:
+        """A ``roughconductor`` (``material = "none"``, a uniform ``alpha``) as the
+        nearest lobe of ours, a Phong lobe of ``k_s = specular_reflectance`` and
+        ``n = (1 / alpha^2 - 1) / 2``: the inverse of the export's ``alpha = sqrt(1 /
+        (2 n + 1))``, so an exported scene reads back as it was; said in a warning (a
+        microfacet lobe is not a Phong lobe: the highlights differ)."""
+        p = _Plugin(
+            self,
+            n,
+            ("material", "distribution", "alpha", "alpha_u", "alpha_v", "specular_reflectance",
+             "sample_visible"),
+        )  # fmt: skip
+        mat = p.string("material", "none")
+        if mat != "none":
+            raise _error(
+                p.props["material"],
+                f'<string name="material" value="{_short(mat)}">: only "none" (reflectance '
+                "specular_reflectance, no Fresnel colour) is in the supported subset",
+            )
+        dist = p.string("distribution", "beckmann")
+        if dist not in ("beckmann", "ggx"):
+            raise _error(
+                p.props["distribution"],
+                f'<string name="distribution" value="{_short(dist)}">: expected beckmann or ggx',
+            )
+        p.boolean("sample_visible", True)
+        if "alpha" in p.props and ("alpha_u" in p.props or "alpha_v" in p.props):
+            raise _error(n, f"{n.what()}: alpha and alpha_u / alpha_v: expected one")
+        au, av = p.float("alpha_u", None), p.float("alpha_v", None)
+        if (au is None) != (av is None) or (au is not None and au != av):
+            raise _error(
+                n,
+                f"{n.what()}: an anisotropic roughness (alpha_u != alpha_v) is not in the "
+                "supported subset (a Phong lobe is round)",
+            )
+        alpha = au if au is not None else p.float("alpha", 0.1)
+        if not 1e-4 <= alpha <= 1:
+            where = p.props.get("alpha") or p.props.get("alpha_u") or n
+            raise _error(
+                where, f"{where.what()}: expected an alpha from 0.0001 to 1, got {alpha:g}"
+            )
+        shininess = (1.0 / (alpha * alpha) - 1.0) / 2.0
+        warn(
+            self.file,
+            n.line,
+            f"{n.what()} (alpha {alpha:g}) read as the nearest Phong lobe, shininess "
+            f"{shininess:.6g} (a microfacet highlight is not a Phong one)",
+        )
+        ks = np.array(p.colour("specular_reflectance", [1.0] * 3))
+        return _Lobes(specular=ks, shininess=shininess)
 
     def ior(self, p: _Plugin, name: str, default: str) -> float:
         c = p.props.get(name)
