@@ -39,6 +39,8 @@ to ``x_p = xmin + (i + sx) / W (xmax - xmin)``, ``y_p = ymax - (j + sy) / H (yma
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 from numba import njit
 
@@ -180,6 +182,33 @@ def camera_ray(cam, i, j, sx, sy, width, height):
         dzz = a * cam[C_RIGHT + 2] + b * cam[C_UP + 2] - cam[C_BACK + 2]
     inv = 1.0 / np.sqrt(dx * dx + dy * dy + dzz * dzz)
     return ox, oy, oz, dx * inv, dy * inv, dzz * inv
+
+
+#: Mitsuba's near clip, world units: our rays start at the eye (t = 0), Mitsuba's moves
+#: them by near_clip along the ray; far below any feature size, whatever the scene's size
+#: (a clip proportional to the size hid a sphere 0.5 from the eye of a scene with a floor
+#: 10^6 wide).  The projection stays accurate in float32 at this near / far ratio: its
+#: entries are far / (far - near) and near far / (far - near).
+MITSUBA_NEAR_CLIP = 1e-6
+
+
+def mitsuba_clip_range(cam: Camera, bounds) -> tuple[float, float]:
+    """(near_clip, far_clip) of the Mitsuba sensor for ``cam`` and a scene inside
+    ``bounds`` ((lo, hi), each (3,), or None for an empty scene): near MITSUBA_NEAR_CLIP,
+    far beyond every corner of the box from any ray origin of the camera (twice the
+    farthest corner's distance from the eye, stretched by an oblique camera's slant,
+    plus the size of the box and of the eye's coordinates)."""
+    fwd = np.asarray(cam.forward, float)
+    eye = np.asarray(cam.position, float) - cam.z_prp * fwd
+    if bounds is None:
+        return MITSUBA_NEAR_CLIP, 1e3 * max(1.0, float(np.max(np.abs(eye))))
+    lo, hi = (np.asarray(b, float) for b in bounds)
+    corners = np.array([[a, b, c] for a in (lo[0], hi[0]) for b in (lo[1], hi[1])
+                        for c in (lo[2], hi[2])])  # fmt: skip
+    size = max(1.0, float(np.linalg.norm(hi - lo)), float(np.max(np.abs(eye))))
+    reach = float(np.max(np.linalg.norm(corners - eye, axis=1)))
+    slant = math.sqrt(1.0 + cam.l1 * cam.l1) if cam.type == "oblique" else 1.0
+    return MITSUBA_NEAR_CLIP, slant * (2.0 * reach + 2.0 * (cam.distance or 0.0)) + size
 
 
 def mitsuba_parallel_to_world(cam: Camera, aspect: float) -> np.ndarray:

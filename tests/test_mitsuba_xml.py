@@ -302,6 +302,38 @@ transform = [{rotate_x = -90}, {scale = 3}]
 """
 
 
+def test03b_export_clips_nothing_whatever_the_scene_size(write_scene, tmp_path):
+    """Mitsuba's near clip is a fixed 1e-6 world units and its far clip reaches past
+    every corner of the scene, from a cone's end to a huge floor (a near clip of 1e-6
+    times the scene's size, 2.8 here, hid a sphere 0.5 from the eye); the reference
+    converter uses the same range."""
+    from raytrace.camera import MITSUBA_NEAR_CLIP, mitsuba_clip_range
+    from raytrace.geometry import build
+
+    text = (
+        "[render]\nwidth = 8\nheight = 6\n[camera]\nposition = [0, 1, 0]\n"
+        "look_at = [0, 1, -1]\n[materials.m]\ndiffuse = 0.5\n"
+        '[[lights]]\ntype = "point"\nposition = [0, 5, 0]\nintensity = 1\n'
+        '[[objects]]\ntype = "rectangle"\nmaterial = "m"\n'
+        "transform = [{rotate_x = -90}, {scale = 1e6}]\n"
+        '[[objects]]\ntype = "sphere"\nmaterial = "m"\ncenter = [0, 1, -0.5]\nradius = 0.1\n'
+        '[[objects]]\ntype = "cones"\nmaterial = "m"\n'
+        "base = [[0, 0, -9e6]]\napex = [[0, 5e6, -9e6]]\nbase_radius = [2e6]\n"
+        "apex_radius = [1e6]\n"
+    )
+    scene = load_scene(write_scene(text))
+    exp, paths = export_mitsuba(scene, tmp_path / "out")
+    near = float(re.search(r'"near_clip" value="([^"]+)"', exp.xml).group(1))
+    far = float(re.search(r'"far_clip" value="([^"]+)"', exp.xml).group(1))
+    assert near == MITSUBA_NEAR_CLIP == 1e-6
+    lo, hi = build(scene).bounds()
+    assert lo[2] <= -9e6 - 2e6 and hi[0] >= 2e6  # the cone's end disk, not its apex x
+    corners = np.array([[x, y, z] for x in (lo[0], hi[0]) for y in (lo[1], hi[1])
+                        for z in (lo[2], hi[2])])  # fmt: skip
+    assert far > np.linalg.norm(corners - [0, 1, 0], axis=1).max()
+    assert mitsuba_clip_range(scene.camera, (lo, hi)) == (near, far)
+
+
 def test04_export_nearest_is_said(mi, write_scene, tmp_path, capsys):
     """What has no exact counterpart is written as the nearest, said in an XML comment at
     the element and in one summary line each (``raytrace export`` prints them to stderr);

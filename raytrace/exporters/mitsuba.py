@@ -73,7 +73,7 @@ from xml.sax.saxutils import quoteattr
 import numpy as np
 
 from .. import __version__, files
-from ..camera import mitsuba_parallel_to_world
+from ..camera import mitsuba_clip_range, mitsuba_parallel_to_world
 from ..errors import UserError
 from ..geometry import KIND_SPHERE, build, is_closed
 from ..scene.animate import has_paths
@@ -85,9 +85,6 @@ SCENE_VERSION = "3.0.0"
 #: Sub-folders of the output folder for meshes and copied image textures.
 MESH_FOLDER = "meshes"
 TEXTURE_FOLDER = "textures"
-#: Mitsuba's near clip moves the ray origin along the ray; ours start at the eye.  This
-#: fraction of the scene's size (at least this many world units) is far below any feature.
-NEAR_CLIP = 1e-6
 #: Safe characters for Mitsuba ids and file names we make (``$`` would be substituted).
 _SAFE = re.compile(r"[^A-Za-z0-9_.-]")
 
@@ -443,13 +440,8 @@ class _Builder:
         cx, cy = (xmin + xmax) / 2, (ymin + ymax) / 2
         wx, wy = xmax - xmin, ymax - ymin
         right, up, fwd = (np.asarray(v, float) for v in (cam.right, cam.true_up, cam.forward))
-        lo, hi = bounds
-        corners = np.array(
-            [[a, b, c] for a in (lo[0], hi[0]) for b in (lo[1], hi[1]) for c in (lo[2], hi[2])]
-        )
         eye = np.asarray(cam.position, float) + cam.z_prp * (-fwd)
-        size = max(1.0, float(np.linalg.norm(hi - lo)), float(np.max(np.abs(eye))))
-        far = 2.0 * float(np.max(np.linalg.norm(corners - eye, axis=1))) + size
+        near, far = mitsuba_clip_range(cam, bounds)
         film = _E(
             "film",
             {"type": "hdrfilm"},
@@ -490,7 +482,7 @@ class _Builder:
             else:
                 origin, target, upv = eye, eye + fwd, up
             kids += [
-                _float("near_clip", NEAR_CLIP * size),
+                _float("near_clip", near),
                 _float("far_clip", far),
                 _lookat("to_world", origin, target, upv),
                 sampler,
@@ -508,7 +500,7 @@ class _Builder:
                 )
             )
         kids = [
-            _float("near_clip", NEAR_CLIP * size),
+            _float("near_clip", near),
             _float("far_clip", far),
             _matrix("to_world", m),
             sampler,
@@ -672,15 +664,16 @@ class _Builder:
         scene = self.original = self.scene
         self.scene = scene = with_settings(scene)  # frame 0 of an animated scene
         geometry = build(scene)
-        lo, hi = _bounds(geometry, scene)
+        box = geometry.bounds()
+        centre = (box[0] + box[1]) / 2 if box else np.asarray(scene.camera.position, float)
         rs = scene.render
         bsdf_ids = {}
         bsdfs = []
         for name, m in scene.materials.items():
             bsdf_ids[name] = _safe(name, self.ids, "mat_")
             bsdfs.append(self.bsdf(name, m, bsdf_ids[name]))
-        emitters = self.emitters((lo + hi) / 2)
-        sensor = self.sensor((lo, hi))
+        emitters = self.emitters(centre)
+        sensor = self.sensor(box)
         shapes = self.shapes(geometry, bsdf_ids)
         if rs.max_depth == 0:
             integ = _E("integrator", {"type": "direct"})
@@ -724,19 +717,6 @@ class _Builder:
 def _has_rough_lobe(m) -> bool:
     """A lobe that scatters light into many directions (Lambert, textured, Phong)."""
     return max(m.diffuse) > 0 or max(m.specular) > 0 or _texture(m) is not None
-
-
-def _bounds(geometry, scene) -> tuple[np.ndarray, np.ndarray]:
-    """(lo, hi) of the scene's geometry (the camera's position when it has none)."""
-    pts = [geometry.vertices]
-    if len(geometry.spheres):
-        c, r = geometry.spheres[:, :3], np.abs(geometry.spheres[:, 3:4])
-        pts += [c - r, c + r]
-    pts = np.concatenate(pts) if sum(len(p) for p in pts) else np.zeros((0, 3))
-    if not len(pts):
-        p = np.asarray(scene.camera.position, float)
-        return p, p
-    return pts.min(axis=0), pts.max(axis=0)
 
 
 def build_mitsuba(scene: Scene, stem: str | None = None) -> MitsubaExport:

@@ -108,6 +108,23 @@ class SceneGeometry:
     def n_triangles(self) -> int:
         return len(self.faces)
 
+    def bounds(self) -> tuple[np.ndarray, np.ndarray] | None:
+        """(lo, hi), each (3,) world units: the box around every object (a sphere's
+        centre +- radius, a cone's two end points +- its larger radius, a mesh's
+        vertices), or None when there is nothing."""
+        pts = [self.vertices]
+        for i in np.flatnonzero(self.kind != KIND_MESH):
+            rows = self.spheres[self.face0[i] : self.face0[i] + self.nprims[i]]
+            if self.kind[i] == KIND_SPHERE:
+                ends, r = [rows[:, :3]], np.abs(rows[:, 3:4])
+            else:
+                ends, r = [rows[:, 0:3], rows[:, 3:6]], np.abs(rows[:, 6:8]).max(1, keepdims=True)
+            pts += [e + d * r for e in ends for d in (-1.0, 1.0)]
+        pts = np.concatenate(pts)
+        if not len(pts):
+            return None
+        return pts.min(axis=0), pts.max(axis=0)
+
 
 def is_closed(faces: np.ndarray) -> bool:
     """Whether the (m, 3) triangles form a closed, consistently oriented 2-manifold: every

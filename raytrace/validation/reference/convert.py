@@ -38,16 +38,12 @@ from __future__ import annotations
 
 import numpy as np
 
-from ...camera import mitsuba_parallel_to_world
+from ...camera import mitsuba_clip_range, mitsuba_parallel_to_world
 from ...errors import UserError
 from ...geometry import KIND_SPHERE, is_closed
 from ...scene.model import Checker, ImageTexture
 from ...shading.layout import material_params
 from .names import BSDF_NAME
-
-#: Mitsuba's near clip: our rays start at the eye with t_near = 0.  Mitsuba moves the
-#: origin by near_clip along the ray; 1e-6 world units is far below any feature size.
-NEAR_CLIP = 1e-6
 
 
 def _rgb(c):
@@ -102,9 +98,11 @@ def material_dict(m) -> dict:
 
 
 def camera_dict(
-    cam, width: int, height: int, spp: int, seed: int = 0, scene_name: str = "scene"
+    cam, width: int, height: int, spp: int, seed: int = 0, scene_name: str = "scene", bounds=None
 ) -> dict:
-    """The Mitsuba sensor whose rays are our ``camera.camera_ray`` for the same film position."""
+    """The Mitsuba sensor whose rays are our ``camera.camera_ray`` for the same film
+    position, clipped to nothing of a scene inside ``bounds`` ((lo, hi) or None:
+    :func:`raytrace.camera.mitsuba_clip_range`)."""
     import mitsuba as mi
 
     xmin, xmax, ymin, ymax = cam.window
@@ -121,6 +119,7 @@ def camera_dict(
         "component_format": "float32",
     }
     sampler = {"type": "independent", "sample_count": int(spp), "seed": int(seed)}
+    near, far = mitsuba_clip_range(cam, bounds)
     if cam.type == "perspective":
         # Mitsuba's perspective sensor allows no scale in to_world: a rotation to our
         # viewing frame, the vertical fov of the window, and the window's off-centre
@@ -141,8 +140,8 @@ def camera_dict(
             "type": "perspective",
             "fov": fov,
             "fov_axis": "y",
-            "near_clip": NEAR_CLIP,
-            "far_clip": 1e7,
+            "near_clip": near,
+            "far_clip": far,
             "principal_point_offset_x": float(cx / wx),
             "principal_point_offset_y": float(-cy / wy),
             "to_world": to_world,
@@ -152,8 +151,8 @@ def camera_dict(
     m = mitsuba_parallel_to_world(cam, aspect)
     return {
         "type": "orthographic",
-        "near_clip": NEAR_CLIP,
-        "far_clip": 1e7,
+        "near_clip": near,
+        "far_clip": far,
         "to_world": mi.ScalarTransform4f(m),
         "film": film,
         "sampler": sampler,
@@ -226,7 +225,7 @@ def to_mitsuba_dict(scene, geometry, width: int, height: int, spp: int = 16, see
             "background": [float(x) for x in rs.background],
             "ambient": [float(x) for x in rs.ambient],
         },
-        "sensor": camera_dict(scene.camera, width, height, spp, seed, name),
+        "sensor": camera_dict(scene.camera, width, height, spp, seed, name, geometry.bounds()),
     }
     bsdfs = {}
     for mname, m in scene.materials.items():
