@@ -1024,6 +1024,42 @@ def test_self_crossing_polygons_are_named_not_dropped_silently(nff, capsys):
     assert capsys.readouterr().err == ""
 
 
+def test_a_large_polygon_winding_round_twice_is_left_out_not_cut(nff, capsys):
+    """A star of 2,001 points winding twice round (a 100 kB file) is left out with a
+    warning (ear clipping it took 5.6 s, and 310 s at 8,001 points: ~n^3); the same
+    points once round, a simple concave polygon, are cut.  The crossing test, done in
+    blocks of edges (memory n x block, not n^2), gives the same answer whatever the
+    block."""
+    from raytrace.scene.nff import EARCUT_CROSSING, edges_cross
+
+    n = 2001
+    assert n > EARCUT_CROSSING
+    k = np.arange(n)
+    r = np.where(k % 2 == 0, 1.0, 0.9)
+
+    def polygon(winds):
+        a = 2 * math.pi * winds * k / n
+        return f"p {n}\n" + "".join(f"{x:.9f} 0 {z:.9f}\n" for x, z in
+                                   zip(r * np.cos(a), -r * np.sin(a)))  # fmt: skip
+
+    sc = load_nff(nff(HEAD + "f 1 1 1 1 0 0 0 0\n" + polygon(2)))
+    err = capsys.readouterr().err
+    assert "line 7: warning" in err and f"polygon of {n} vertices whose edges cross" in err
+    assert "left out (it winds round more than once" in err and sc.objects == []
+    sc = load_nff(nff(HEAD + "f 1 1 1 1 0 0 0 0\n" + polygon(1), name="once.nff"))
+    assert capsys.readouterr().err == "" and len(sc.objects[0].params["indices"]) == n - 2
+    rng = np.random.default_rng(3)
+    for m in (5, 40, 300):
+        uv = rng.normal(size=(m, 2))
+        ring = np.stack(
+            [np.cos(2 * np.pi * np.arange(m) / m), np.sin(2 * np.pi * np.arange(m) / m)], 1
+        )
+        for shape in (uv, ring):
+            assert len({edges_cross(shape, block=b) for b in (1, 7, 64, 10**6)}) == 1
+        assert edges_cross(uv) or m == 5  # 40 or 300 random points: surely crossing
+        assert not edges_cross(ring)
+
+
 def test_triangulation_reports_crossing_polygons():
     bow = np.array([[-1, 0, -1], [1, 0, 1], [1, 0, -1], [-1, 0, 1.0]])
     star = np.array([[float(x) for x in line.split()] for line in STAR.splitlines()[1:]])

@@ -159,6 +159,11 @@ def _plane_basis(n: np.ndarray) -> np.ndarray:
     return np.stack([e1, e2])
 
 
+#: polygons of more vertices than this that wind around more than once are not cut (see
+#: :func:`triangulate_polygons`): at this size ear clipping a crossing one takes < 0.1 s
+EARCUT_CROSSING = 512
+
+
 def _earcut(uv: np.ndarray) -> np.ndarray:
     """Triangles (m, 3) of one polygon ``uv`` (n, 2) (local indices, the polygon in its
     plane), by ear clipping, each wound counter-clockwise; zero-area ones dropped."""
@@ -177,23 +182,32 @@ def newell_normals(q: np.ndarray) -> np.ndarray:
     return np.cross(q, np.roll(q, -1, axis=1)).sum(axis=1)
 
 
-def _edges_cross(uv: np.ndarray) -> bool:
+def edges_cross(uv: np.ndarray, block: int = 512) -> bool:
     """Whether two edges of the closed polygon ``uv`` (n, 2) that share no vertex cross
-    each other (a proper crossing, beyond rounding: touching does not count).  O(n^2)."""
+    each other (a proper crossing, beyond rounding: touching does not count).  O(n^2)
+    time, O(n block) memory (``block`` edges against all at a time)."""
     a, b = uv, np.roll(uv, -1, axis=0)
     d = b - a
-    tol = 1e-12 * float(np.max(np.sum((uv - uv[0]) ** 2, axis=1)))
-    # [e, f]: the ends of edge f against the line of edge e
-    s1 = d[:, None, 0] * (a[None, :, 1] - a[:, None, 1]) - d[:, None, 1] * (
-        a[None, :, 0] - a[:, None, 0]
-    )
-    s2 = d[:, None, 0] * (b[None, :, 1] - a[:, None, 1]) - d[:, None, 1] * (
-        b[None, :, 0] - a[:, None, 0]
-    )
-    straddles = ((s1 > tol) & (s2 < -tol)) | ((s1 < -tol) & (s2 > tol))
-    e, f = np.nonzero(straddles & straddles.T)
     n = len(uv)
-    return bool(np.any((f != (e + 1) % n) & (e != (f + 1) % n)))
+    tol = 1e-12 * float(np.max(np.sum((uv - uv[0]) ** 2, axis=1)))
+
+    def straddle(e0, e1, p, q):
+        """[e, f] for edges e0 .. e1 - 1: the ends p[f], q[f] lie strictly on both sides
+        of the line of edge e."""
+        de, ae = d[e0:e1, None], a[e0:e1, None]
+        s1 = de[..., 0] * (p[None, :, 1] - ae[..., 1]) - de[..., 1] * (p[None, :, 0] - ae[..., 0])
+        s2 = de[..., 0] * (q[None, :, 1] - ae[..., 1]) - de[..., 1] * (q[None, :, 0] - ae[..., 0])
+        return ((s1 > tol) & (s2 < -tol)) | ((s1 < -tol) & (s2 > tol))
+
+    for e0 in range(0, n, block):
+        e1 = min(n, e0 + block)
+        # edge e's ends straddle edge f's line and f's ends e's: a proper crossing
+        both = straddle(e0, e1, a, b) & straddle(0, n, a[e0:e1], b[e0:e1]).T
+        e, f = np.nonzero(both)
+        e = e + e0
+        if np.any((f != (e + 1) % n) & (e != (f + 1) % n)):
+            return True
+    return False
 
 
 def triangulate_polygons(vertices, counts, firsts):
@@ -207,7 +221,10 @@ def triangulate_polygons(vertices, counts, firsts):
     star), which NFF's counter-clockwise polygons cannot do.  Those are cut as ear
     clipping cuts them, or, where their signed area is zero (a symmetric bow tie), get no
     triangles.  Polygons of zero area (Newell normal below ``DEGENERATE_AREA`` of the
-    squared extent: collinear or coincident vertices) get none either.  Convex polygons
+    squared extent: collinear or coincident vertices) get none either, nor do polygons of
+    more than EARCUT_CROSSING vertices that wind around more than once (a star of
+    thousands of points: ear clipping takes time ~n^3 on a polygon that crosses itself,
+    310 s at 8,001 vertices).  Convex polygons
     (every turn one way, winding once) are fanned, all of one vertex count at once; the
     others are cut by ear clipping (``mapbox_earcut``), one by one."""
     counts = np.asarray(counts, np.int64)
@@ -242,13 +259,16 @@ def triangulate_polygons(vertices, counts, firsts):
             sel = block[convex]
             tris.append((firsts[sel][:, None, None] + fan).reshape(-1, 3))
             polys.append(np.repeat(sel, n - 2))
-        for j in np.flatnonzero(flat & ~convex):
+        turns = np.rint(np.sum(angle, axis=1) / (2 * math.pi))
+        wound = flat & ~convex & (n > EARCUT_CROSSING) & (np.abs(turns) != 1)
+        crossed.append(block[wound])
+        for j in np.flatnonzero(flat & ~convex & ~wound):
             uv = q[j] @ _plane_basis(normal[j]).T
             t = _earcut(uv)
             # a simple polygon's ears add up to its area; where they do not, look closer
             d1, d2 = uv[t[:, 1]] - uv[t[:, 0]], uv[t[:, 2]] - uv[t[:, 0]]
             cut = 0.5 * float(np.sum(d1[:, 0] * d2[:, 1] - d1[:, 1] * d2[:, 0]))
-            if abs(cut - 0.5 * size[j]) > 1e-9 * max(cut, size[j]) and _edges_cross(uv):
+            if abs(cut - 0.5 * size[j]) > 1e-9 * max(cut, size[j]) and edges_cross(uv):
                 crossed.append(block[j : j + 1])
             tris.append(firsts[block[j]] + t)
             polys.append(np.full(len(t), block[j]))
@@ -748,7 +768,15 @@ class _Reader:
         tris, tri_poly, crossed = triangulate_polygons(verts, n, firsts)
         if len(crossed):
             kept = np.isin(crossed, tri_poly)
-            what = "cut by ear clipping" if kept[0] else "left out (its signed area is 0)"
+            what = (
+                "cut by ear clipping"
+                if kept[0]
+                else "left out (its signed area is 0)"
+                if n[crossed[0]] <= EARCUT_CROSSING
+                else f"left out (it winds round more than once or has no signed area; ear "
+                f"clipping such a polygon of more than {EARCUT_CROSSING} vertices takes "
+                "minutes)"
+            )
             others = f"; {len(crossed) - 1} more such" if len(crossed) > 1 else ""
             warn(self.file, self.line(int(self.word_tok[pg[crossed[0]]])),
                  f'"{self.kw(int(pg[crossed[0]]))}" polygon of {int(n[crossed[0]])} vertices '
