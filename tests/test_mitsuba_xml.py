@@ -334,6 +334,37 @@ def test03b_export_clips_nothing_whatever_the_scene_size(write_scene, tmp_path):
     assert mitsuba_clip_range(scene.camera, (lo, hi)) == (near, far)
 
 
+@pytest.mark.parametrize(
+    "render_keys, sampler, note",
+    [
+        ("spp = 4\nseed = 3", '<sampler type="stratified">', None),
+        ("spp = 9\njitter = false", '<sampler type="stratified">', None),
+        ("spp = 3\njitter = false", '<sampler type="independent">', "render.jitter"),
+        ("spp = 4\nadaptive = true", '<sampler type="stratified">', "render.adaptive"),
+    ],
+)
+def test03c_export_writes_our_samples(write_scene, tmp_path, render_keys, sampler, note):
+    """Our seed and jitter are written (a stratified sampler where spp is a square, which
+    is our grid), so the scene reads back with the same samples; what Mitsuba cannot
+    sample as we do is a nearest note (they were dropped, the export said exact)."""
+    text = SCENE.format(camera=CAMERAS["fov"], light=POINT).replace(
+        "spp = 64\n", render_keys + "\n", 1
+    )
+    scene = load_scene(write_scene(text))
+    exp, paths = export_mitsuba(scene, tmp_path / "out")
+    assert sampler in exp.xml and f'<integer name="seed" value="{scene.render.seed}"/>' in exp.xml
+    assert [n.split(":")[0] for n in exp.notes if n.startswith("render.")] == (
+        [note] if note else []
+    )
+    back = load_mitsuba_xml(paths[0])
+    rs, br = scene.render, back.render
+    assert (br.spp, br.seed) == (rs.spp, rs.seed)
+    if note is None:
+        assert br.jitter == rs.jitter
+        d = np.abs(np.asarray(render(scene)) - np.asarray(render(back)))
+        assert d.max() <= 3e-7, d.max()
+
+
 def test04_export_nearest_is_said(mi, write_scene, tmp_path, capsys):
     """What has no exact counterpart is written as the nearest, said in an XML comment at
     the element and in one summary line each (``raytrace export`` prints them to stderr);

@@ -30,8 +30,9 @@ What is exact (the same image in expectation, up to Mitsuba's sampling noise and
   ``twosided`` around opaque two-sided materials;
 * lights: ``point`` (``intensity``), ``spot`` (``cutoff_angle``, ``beam_width``: Mitsuba's
   falloff is ours), ``directional`` (``irradiance``);
-* ``[render]``: ``hdrfilm`` of our size with a ``box`` rfilter, ``independent`` sampler with
-  our spp, ``direct`` for ``max_depth = 0``.
+* ``[render]``: ``hdrfilm`` of our size with a ``box`` rfilter, a ``stratified`` sampler
+  (``jitter`` ours) where spp is a square, else ``independent``, with our spp and seed,
+  ``direct`` for ``max_depth = 0``.
 
 What is written as the nearest Mitsuba counterpart (said in an XML comment at the element
 and in one line of :attr:`MitsubaExport.notes` each, which ``raytrace export`` prints):
@@ -52,6 +53,8 @@ and in one line of :attr:`MitsubaExport.notes` each, which ``raytrace export`` p
   by the BSDF: an unoccluded Lambert surface gets ``k_d I_a``, ours ``k_a I_a`` everywhere),
   with ``hide_emitters`` when the background is black; a ``background`` other than the
   ambient has no counterpart (a visible emitter also lights the scene) and is left out;
+* ``jitter = false`` at a spp that is not a square (``independent``), adaptive sampling
+  (its spp, uniform);
 * a material's own ``ambient``, ``phong = "classic"``, Gouraud shading (written with the
   vertex normals: Mitsuba interpolates normals, not lighting), ``cull_backfaces`` on an
   open mesh (Mitsuba does not cull), a lens window whose aspect is not the film's (square
@@ -430,6 +433,38 @@ class _Builder:
         self.files[rel] = src
         return rel
 
+    def sampler(self) -> _E:
+        """Our samples as a Mitsuba sampler: ``stratified`` where spp is a square (our
+        grid is then its strata, jittered or at their centres as ours), else
+        ``independent`` (the same expected image; stratum centres, ``jitter = false``,
+        have no counterpart: nearest); our ``seed`` (a different pattern in Mitsuba, the
+        same when read back); adaptive sampling is written as its spp uniform samples
+        (nearest)."""
+        rs = self.scene.render
+        square = math.isqrt(rs.spp) ** 2 == rs.spp
+        kids = [_int("sample_count", rs.spp), _int("seed", rs.seed)]
+        comments = []
+        if square:
+            kids.append(_bool("jitter", bool(rs.jitter)))
+        elif not rs.jitter:
+            comments.append(
+                self.note(
+                    "render.jitter",
+                    f"jitter = false at {rs.spp} spp: Mitsuba's stratified sampler has square "
+                    "sample counts only; written as independent (random) samples",
+                )
+            )
+        if rs.adaptive is not None:
+            comments.append(
+                self.note(
+                    "render.adaptive",
+                    f"adaptive anti-aliasing written as {rs.spp} samples in every pixel "
+                    "(Mitsuba has no adaptive sampler)",
+                )
+            )
+        kind = "stratified" if square else "independent"
+        return _E("sampler", {"type": kind}, kids, comments or None)
+
     # ------------------------------------------------------------------- camera
     def sensor(self, bounds) -> _E:
         scene = self.scene
@@ -452,7 +487,7 @@ class _Builder:
                 _E("rfilter", {"type": "box"}),
             ],
         )
-        sampler = _E("sampler", {"type": "independent"}, [_int("sample_count", rs.spp)])
+        sampler = self.sampler()
         comments = []
         if has_paths(self.original):
             comments.append(self.note("animation", "an animated scene: frame 0 is exported"))
