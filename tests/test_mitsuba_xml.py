@@ -599,6 +599,38 @@ ERRORS = [
     ('<shape type="sphere"><float name="radius" value="$r"/></shape>', "$r", "$r is not defined"),
     ('<shape type="sphere"><float name="radius" value="x"/></shape>', '"x"', 'numbers, got "x"'),
     ('<bsdf type="conductor"><string name="material" value="Au"/></bsdf>', "Au", 'only "none"'),
+    # what Mitsuba 3.9.1 refuses is refused (a negative reflectance once became black)
+    (
+        '<shape type="sphere"><bsdf type="diffuse"><rgb name="reflectance" value="-0.5"/>'
+        "</bsdf></shape>",
+        "<rgb",
+        'reflectance">: expected values from 0 to 1 (a reflectance), got "-0.5"',
+    ),
+    (
+        '<bsdf type="dielectric"><rgb name="specular_transmittance" value="1, 2, 1"/></bsdf>',
+        "<rgb",
+        "expected values from 0 to 1",
+    ),
+    (
+        '<shape type="sphere"><point name="center" value="1, 0, 0" x="2"/></shape>',
+        "<point",
+        '<point name="center">: a value and x: expected one way',
+    ),
+    (
+        '<shape type="sphere"><point name="center" x="1" y="2"/></shape>',
+        "<point",
+        "expected a value or x, y and z (no z)",
+    ),
+    (
+        '<shape type="sphere"><float name="radius" value="1" foo="bar"/></shape>',
+        "<float",
+        '<float>: unexpected attribute "foo"',
+    ),
+    (
+        '<shape type="sphere"><float name="radius" value="1_0"/></shape>',
+        "1_0",
+        'expected 1 finite numbers, got "1_0"',
+    ),
     ('<bsdf type="dielectric"><string name="int_ior" value="ice"/></bsdf>', "ice", "unknown mat"),
     (f'<shape type="cube">{CUBE_CHECKER}</shape>', "cube", "other uv than our box"),
     ('<shape type="cube"><boolean name="flip_normals" value="true"/></shape>', "flip", "sphere, r"),
@@ -675,6 +707,21 @@ def test11_import_document_errors(tmp_xml):
         SceneError, match=re.escape(f"{a.parent / 'b.xml'}: line 3: ") + ".*a cycle"
     ):
         load_mitsuba_xml(a)
+
+
+def test11b_import_integers_as_mitsuba_reads_them(doc):
+    """An integer is digits with an optional minus, as Mitsuba parses it: "+4" and "1_6"
+    (which Python's int reads) are refused at their line."""
+    for text in ("+4", "1_6", "4.0"):
+        sensor = (
+            f'<sampler type="independent"><integer name="sample_count" value="{text}"/></sampler>'
+        )
+        with pytest.raises(
+            SceneError, match=f'line 3: .*expected an integer, got "{re.escape(text)}"'
+        ):
+            load_mitsuba_xml(doc(sensor=sensor))
+    sensor = '<sampler type="independent"><integer name="sample_count" value=" 9 "/></sampler>'
+    assert load_mitsuba_xml(doc(sensor=sensor)).render.spp == 9
 
 
 def test12_import_refuses_camera_transforms(doc):

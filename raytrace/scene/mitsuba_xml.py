@@ -104,6 +104,24 @@ OBJECT_TAGS = (
     "texture",
 )
 PROPERTY_TAGS = ("float", "integer", "boolean", "string", "rgb", "spectrum", "point", "vector")
+#: The attributes each element may have (Mitsuba 3 refuses others: "unexpected attribute").
+ATTRIBUTES = {
+    **{t: {"type", "id", "name"} for t in OBJECT_TAGS},
+    **{t: {"name", "value"} for t in ("float", "integer", "boolean", "string", "rgb")},
+    "spectrum": {"name", "value", "filename"},
+    "point": {"name", "value", "x", "y", "z"},
+    "vector": {"name", "value", "x", "y", "z"},
+    "transform": {"name"},
+    "translate": {"value", "x", "y", "z"},
+    "rotate": {"value", "x", "y", "z", "angle"},
+    "scale": {"value", "x", "y", "z"},
+    "matrix": {"value"},
+    "lookat": {"origin", "target", "up"},
+    "ref": {"id", "name"},
+    "default": {"name", "value"},
+    "include": {"filename"},
+    "scene": {"version"},
+}
 #: Segments of the disks and cylinders we tessellate Mitsuba's exact ones into.
 SEGMENTS = 1024
 #: Includes nested deeper than this are refused (a cycle is refused at once).
@@ -145,6 +163,8 @@ IOR_TABLE = {
 DEFAULT_BSDF_NAME = "mitsuba_default_diffuse"
 _PARAM = re.compile(r"\$([A-Za-z_][A-Za-z0-9_]*)")
 _SPLIT = re.compile(r"[,\s]+")
+#: a decimal number as C's strtod reads it (what Mitsuba's parser accepts), finite
+_NUMBER = re.compile(r"[+-]?([0-9]+\.?[0-9]*|\.[0-9]+)([eE][+-]?[0-9]+)?")
 
 
 @dataclass
@@ -197,6 +217,9 @@ def _parse(file: str, data: bytes) -> _Node:
     def start(tag, attrs):
         if len(stack) > MAX_ELEMENT_DEPTH:
             raise _Refused(p.CurrentLineNumber, f"elements nested deeper than {MAX_ELEMENT_DEPTH}")
+        extra = sorted(set(attrs) - ATTRIBUTES.get(tag, set(attrs)))
+        if extra:
+            raise _Refused(p.CurrentLineNumber, f'<{tag}>: unexpected attribute "{extra[0]}"')
         n = _Node(tag, attrs, p.CurrentLineNumber, file)
         stack[-1].children.append(n)
         stack.append(n)
@@ -231,6 +254,8 @@ def _numbers(node: _Node, text: str, counts, what: str) -> list[float]:
     """The numbers of an attribute (separated by commas and/or spaces), ``len in counts``."""
     parts = [x for x in _SPLIT.split(text.strip()) if x]
     try:
+        if not all(_NUMBER.fullmatch(x) for x in parts):  # Python alone reads "1_0", "nan"
+            raise ValueError
         vals = [float(x) for x in parts]
     except ValueError:
         vals = None
@@ -425,8 +450,11 @@ class _Plugin:
         c = self._prop(name, ("integer",))
         if c is None:
             return default
+        text = self.value(c).strip()
         try:
-            return int(self.value(c).strip())
+            if not re.fullmatch(r"-?[0-9]+", text):  # as Mitsuba parses (not "+4", "1_0")
+                raise ValueError
+            return int(text)
         except ValueError:
             raise _error(
                 c, f'{c.what()}: expected an integer, got "{_short(c.attrs["value"])}"'
@@ -449,9 +477,15 @@ class _Plugin:
         c = self._prop(name, ("point", "vector"))
         if c is None:
             return default
+        xyz = [k for k in "xyz" if k in c.attrs]
         if "value" in c.attrs:
+            if xyz:
+                raise _error(c, f"{c.what()}: a value and {', '.join(xyz)}: expected one way")
             return _numbers(c, c.attrs["value"], (3,), "value")
-        return [_numbers(c, c.attrs.get(k, "0"), (1,), k)[0] for k in "xyz"]
+        if len(xyz) < 3:
+            missing = ", ".join(k for k in "xyz" if k not in c.attrs)
+            raise _error(c, f"{c.what()}: expected a value or x, y and z (no {missing})")
+        return [_numbers(c, c.attrs[k], (1,), k)[0] for k in "xyz"]
 
     def colour(self, name, default=None):
         """An rgb, a uniform spectrum or a float, as linear RGB (a list of 3)."""
@@ -468,6 +502,19 @@ class _Plugin:
             )
         v = _numbers(c, text, (1, 3) if c.tag == "rgb" else (1,), "value")
         return v * 3 if len(v) == 1 else v
+
+    def reflectance(self, name, default=None):
+        """:meth:`colour` of a reflectance or transmittance: each value from 0 to 1, as
+        Mitsuba checks them (a negative one once became a black surface here)."""
+        v = self.colour(name, default)
+        c = self.props.get(name)
+        if c is not None and not all(0.0 <= x <= 1.0 for x in v):
+            raise _error(
+                c,
+                f"{c.what()}: expected values from 0 to 1 (a reflectance), got "
+                f'"{_short(self.value(c))}"',
+            )
+        return v
 
     def transform(self, name) -> _Transform | None:
         c = self._prop(name, ("transform",))
@@ -955,7 +1002,7 @@ class _Reader:
                 if "reflectance" in p.props:
                     raise _error(tex[0], f"{n.what()}: a reflectance and a texture: expected one")
                 return _Lobes(checker=self.checker(tex[1]))
-            return _Lobes(diffuse=np.array(p.colour("reflectance", [0.5] * 3)))
+            return _Lobes(diffuse=np.array(p.reflectance("reflectance", [0.5] * 3)))
         if kind == "conductor":
             p = _Plugin(self, n, ("material", "specular_reflectance"))
             mat = p.string("material", "none")
@@ -965,7 +1012,7 @@ class _Reader:
                     f'<string name="material" value="{_short(mat)}">: only "none" (a perfect '
                     "mirror) is in the supported subset",
                 )
-            return _Lobes(mirror=np.array(p.colour("specular_reflectance", [1.0] * 3)))
+            return _Lobes(mirror=np.array(p.reflectance("specular_reflectance", [1.0] * 3)))
         if kind == "roughconductor":
             return self.rough(n)
         if kind == "dielectric":
@@ -973,8 +1020,8 @@ class _Reader:
                 self, n, ("int_ior", "ext_ior", "specular_reflectance", "specular_transmittance")
             )
             ior = self.ior(p, "int_ior", "bk7") / self.ior(p, "ext_ior", "air")
-            kr = np.array(p.colour("specular_reflectance", [1.0] * 3))
-            kt = np.array(p.colour("specular_transmittance", [1.0] * 3))
+            kr = np.array(p.reflectance("specular_reflectance", [1.0] * 3))
+            kt = np.array(p.reflectance("specular_transmittance", [1.0] * 3))
             return _Lobes(dielectric=(ior, kr, kt))
         if kind == "twosided":
             p = _Plugin(self, n, (), ("bsdf",))
@@ -1051,7 +1098,7 @@ class _Reader:
             f"{n.what()} (alpha {alpha:g}) read as the nearest Phong lobe, shininess "
             f"{shininess:.6g} (a microfacet highlight is not a Phong one)",
         )
-        ks = np.array(p.colour("specular_reflectance", [1.0] * 3))
+        ks = np.array(p.reflectance("specular_reflectance", [1.0] * 3))
         return _Lobes(specular=ks, shininess=shininess)
 
     def ior(self, p: _Plugin, name: str, default: str) -> float:
