@@ -359,6 +359,38 @@ def test_write_reference_refuses_overwrite_and_detects_stale(tmp_path):
     assert res.batches == 3 and res.spp == 3 and read_sidecar(small)["batches"] == 3
 
 
+def test_a_kept_reference_of_other_settings_is_said(tmp_path, capsys):
+    """`raytrace reference` keeps a current reference (never replaced without --force),
+    and says so in a warning where it was made with other settings than asked for (it
+    kept a 3 spp, 12 px reference for a request of 5 spp, 10 px and said only "ok")."""
+    from raytrace.cli import main
+
+    sp = tmp_path / "tiny.toml"
+    sp.write_text(
+        "[render]\nwidth = 12\nheight = 9\n[camera]\nposition = [0, 0, 4]\n"
+        "look_at = [0, 0, 0]\n[materials.m]\ndiffuse = 0.5\n"
+        '[[lights]]\ntype = "point"\nposition = [0, 2, 4]\nintensity = 5\n'
+        '[[objects]]\ntype = "sphere"\nmaterial = "m"\n'
+    )
+    out = str(tmp_path / "r.exr")
+    base = ["reference", str(sp), "-o", out, "--variant", "scalar_rgb"]
+    assert main(base + ["--spp", "3", "--width", "12"]) == 0
+    capsys.readouterr()
+    assert main(base + ["--spp", "3"]) == 0
+    got = capsys.readouterr()
+    assert "kept (a reference exists, ok" in got.out and got.err == ""
+    assert main(base + ["--spp", "5", "--width", "10"]) == 0
+    got = capsys.readouterr()
+    assert "kept (a reference exists, ok" in got.out
+    assert got.err.strip().endswith(
+        "warning: the kept reference was made with spp 3, width 12, height 9, not the spp 5, "
+        "width 10, height 8 asked for; --force re-renders it"
+    ), got.err
+    from raytrace.validation.reference import read_sidecar
+
+    assert read_sidecar(out)["spp"] == 3
+
+
 BULK_TINY = {
     "render": {"width": 24, "height": 18, "spp": 4, "max_depth": 3, "ambient": 0.1},
     "camera": {

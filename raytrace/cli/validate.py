@@ -37,10 +37,35 @@ def run_reference(args) -> int:
                     "overwrite it"
                 )
             print(f"{out}: kept (a reference exists, {st}; --force re-renders it)")
+            _warn_kept_settings(args, scene, out)
             continue  # keep what is current
         plan.append((scene, out))
     _render_references(args, plan, args.spp or REF_SPP, args.width, args.height)
     return 0
+
+
+def _warn_kept_settings(args, scene, out: Path) -> None:
+    """One line on stderr where the kept reference at ``out`` was made with other
+    settings than the options asked for now (--spp, --width/--height, --variant): it is
+    kept all the same (never replaced without --force), but not silently."""
+    import sys
+
+    from ..validation.reference import read_sidecar, ref_size
+
+    meta = read_sidecar(out) or {}
+    asked = {}
+    if args.spp is not None:
+        asked["spp"] = args.spp
+    if args.width is not None or args.height is not None:
+        asked["width"], asked["height"] = ref_size(scene, args.width, args.height)
+    if args.variant not in (None, "auto"):
+        asked["variant"] = args.variant
+    differ = {k: v for k, v in asked.items() if meta.get(k) != v}
+    if differ:
+        made = ", ".join(f"{k} {meta.get(k)}" for k in differ)
+        want = ", ".join(f"{k} {v}" for k, v in differ.items())
+        print(f"{out}: warning: the kept reference was made with {made}, not the {want} "
+              "asked for; --force re-renders it", file=sys.stderr)  # fmt: skip
 
 
 def _reference_files(option: str, out: Path) -> list:
