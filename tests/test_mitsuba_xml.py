@@ -724,6 +724,31 @@ def test11b_import_integers_as_mitsuba_reads_them(doc):
     assert load_mitsuba_xml(doc(sensor=sensor)).render.spp == 9
 
 
+def test11c_import_says_where_it_approximates(doc, capsys):
+    """Mitsuba's path tracer (also when no integrator is given) over diffuse surfaces,
+    and a reconstruction filter other than a box (a gaussian by default), are read as the
+    nearest (README) and said in a warning each at their line; direct light through a
+    box filter, or a path over mirrors alone, say nothing."""
+    sphere = '<shape type="sphere"><bsdf type="diffuse" id="paint"/></shape>'
+    mirror = '<shape type="sphere"><bsdf type="conductor" id="chrome"/></shape>'
+    box = '<rfilter type="box"/>'
+    load_mitsuba_xml(doc(sphere, integrator='<integrator type="path"/>', sensor=""))
+    err = capsys.readouterr().err.splitlines()
+    assert len(err) == 2, err
+    assert 'line 2: warning: <integrator type="path">' in err[0] and "(paint)" in err[0]
+    assert "warning: the gaussian reconstruction filter (Mitsuba default) read as our box" in err[1]
+    load_mitsuba_xml(doc(sphere, integrator="", sensor=""))
+    assert "warning: no <integrator> (Mitsuba's path tracer)" in capsys.readouterr().err
+    for body, integ in (
+        (sphere, '<integrator type="direct"/>'),
+        (mirror, '<integrator type="path"/>'),
+    ):
+        p = doc(body, integrator=integ)
+        p.write_text(p.read_text().replace('<film type="hdrfilm">', '<film type="hdrfilm">' + box))
+        load_mitsuba_xml(p)
+        assert capsys.readouterr().err == ""
+
+
 def test12_import_refuses_camera_transforms(doc):
     scaled = doc(sensor='<transform name="to_world"><scale value="2"/></transform>')
     with pytest.raises(SceneError, match="expected a rotation and translation"):

@@ -775,7 +775,37 @@ class _Reader:
         for n in shapes:
             self.shape(n)
         data["materials"] = self.materials
+        self.warn_nearest(integrators[0] if integrators else None)
         return data
+
+    def warn_nearest(self, integrator: _Node | None) -> None:
+        """A warning for each approximation the reading took where it changes the image
+        (README, "Mitsuba 3 XML"): Mitsuba's ``path`` integrator (also the default) with
+        bounces, in a scene whose surfaces scatter light diffusely (diffuse interreflection,
+        which our Whitted tree does not trace); a reconstruction filter other than a box
+        (Mitsuba's default is a gaussian)."""
+        kind = "path" if integrator is None else integrator.attrs.get("type")
+        rough = [k for k, lo in self.lobes_of.items()
+                 if lo.diffuse.max() > 0 or lo.checker is not None or lo.shininess]  # fmt: skip
+        if kind == "path" and self.data["render"]["max_depth"] > 0 and rough:
+            where = integrator.line if integrator is not None else None
+            what = '<integrator type="path">' if integrator is not None else "no <integrator>"
+            warn(
+                self.file,
+                where,
+                f"{what} (Mitsuba's path tracer) read as our Whitted tree of max_depth "
+                f"{self.data['render']['max_depth']}: mirror and refraction rays only, none "
+                "of the light that surfaces scatter diffusely or glossily onto others ("
+                f"{', '.join(rough[:3])}{', ...' if len(rough) > 3 else ''}): nearest",
+            )
+        if self.rfilter != "box":
+            warn(
+                self.file,
+                self.rfilter_line,
+                f"the {self.rfilter} reconstruction filter"
+                f"{' (Mitsuba default)' if self.rfilter_line is None else ''} read as our box "
+                "filter: edges about half a pixel sharper (nearest)",
+            )
 
     def integrator(self, n: _Node | None) -> None:
         r = self.data["render"]
@@ -938,8 +968,10 @@ class _Reader:
         r = self.data["render"]
         if found is None:
             r["width"], r["height"] = 768, 576
+            self.rfilter, self.rfilter_line = "gaussian", None
             return 768, 576
         c, n = found
+        self.rfilter, self.rfilter_line = "gaussian", None
         if n.attrs.get("type") not in FILMS:
             raise _unsupported(n, FILMS)
         p = _Plugin(
@@ -954,6 +986,8 @@ class _Reader:
         rf = p.one("rfilter")
         if rf is not None and rf[1].attrs.get("type") not in RFILTERS:
             raise _unsupported(rf[1], RFILTERS)
+        self.rfilter = "gaussian" if rf is None else rf[1].attrs["type"]
+        self.rfilter_line = None if rf is None else rf[1].line
         w, h = p.integer("width", 768), p.integer("height", 576)
         self.where["render.width"] = p.props.get("width", n)
         self.where["render.height"] = p.props.get("height", n)
