@@ -365,6 +365,52 @@ def test03c_export_writes_our_samples(write_scene, tmp_path, render_keys, sample
         assert d.max() <= 3e-7, d.max()
 
 
+def test03d_a_failed_export_changes_nothing(write_scene, tmp_path, monkeypatch):
+    """A write that fails part way (a full disk, here the texture copy) leaves the folder
+    as it was: no new meshes beside no XML (then a rerun needed --force), and with
+    --force over an earlier export, the earlier files untouched, no temporaries."""
+    import shutil
+    from pathlib import Path
+
+    import OpenImageIO as oiio
+
+    from raytrace.errors import UserError
+
+    oiio.ImageBuf(np.full((2, 2, 3), 200, np.uint8)).write(str(tmp_path / "tex.png"))
+    checker = "checker = {{ colors = [[0.8, 0.8, 0.75], [0.2, 0.3, 0.5]], scale = 4 }}"
+    text = SCENE.replace(checker, 'texture = {{ file = "tex.png" }}')
+    scene = load_scene(write_scene(text.format(camera=CAMERAS["fov"], light=POINT)))
+    out = tmp_path / "out"
+
+    def full(*a, **k):
+        raise OSError(28, "No space left on device")
+
+    write_bytes = Path.write_bytes
+    calls = []
+
+    def fills_up(self, data):  # the disk is full from the third file on
+        calls.append(self)
+        if len(calls) >= 3:
+            full()
+        return write_bytes(self, data)
+
+    for patch in ((Path, "write_bytes", fills_up), (shutil, "copyfile", full)):
+        calls.clear()
+        monkeypatch.setattr(*patch)
+        with pytest.raises(UserError, match="cannot write: No space left on device"):
+            export_mitsuba(scene, out)
+        assert [p for p in out.rglob("*") if p.is_file()] == []
+        monkeypatch.undo()
+    exp, paths = export_mitsuba(scene, out)
+    before = {p: p.read_bytes() for p in out.rglob("*") if p.is_file()}
+    assert len(before) == len(paths) >= 4
+    calls.clear()
+    monkeypatch.setattr(Path, "write_bytes", fills_up)
+    with pytest.raises(UserError, match="No space left"):
+        export_mitsuba(scene, out, force=True)
+    assert {p: p.read_bytes() for p in out.rglob("*") if p.is_file()} == before
+
+
 def test04_export_nearest_is_said(mi, write_scene, tmp_path, capsys):
     """What has no exact counterpart is written as the nearest, said in an XML comment at
     the element and in one summary line each (``raytrace export`` prints them to stderr);

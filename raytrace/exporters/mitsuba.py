@@ -66,6 +66,7 @@ and in one line of :attr:`MitsubaExport.notes` each, which ``raytrace export`` p
 
 from __future__ import annotations
 
+import contextlib
 import math
 import re
 import shutil
@@ -794,11 +795,16 @@ def export_mitsuba(
             raise UserError(
                 f"-o {outdir}: cannot create folder {folder}: {e.strerror or e}"
             ) from None
-    # meshes and textures first, the XML that names them last
-    for rel, data in exp.files.items():
-        target = outdir / rel
-        files.check_interrupt()
-        with files.atomic_target(target) as tmp:
+    # Every file is written to its temporary first, and only when all are complete do
+    # they replace their targets: a failed write (a full disk) or an interrupt leaves
+    # the folder as it was, not some new meshes beside an old XML.  The contexts close in
+    # reverse order, so the meshes and textures are in place before the XML naming them.
+    with contextlib.ExitStack() as stack:
+        for target, data in [(paths[0], exp.xml.encode())] + [
+            (outdir / rel, data) for rel, data in exp.files.items()
+        ]:
+            files.check_interrupt()
+            tmp = stack.enter_context(files.atomic_target(target))
             try:
                 if isinstance(data, Path):
                     shutil.copyfile(data, tmp)
@@ -806,5 +812,4 @@ def export_mitsuba(
                     tmp.write_bytes(data)
             except OSError as e:
                 raise UserError(f"{target}: cannot write: {e.strerror or e}") from None
-    files.write_text(paths[0], exp.xml)
     return exp, paths
