@@ -850,6 +850,13 @@ def test08b_convert_refuses_what_it_cannot_convert(tmp_path, capsys):
     p = _meshes(tmp_path)["s.stl"]
     assert main(["convert", str(p), "-o", str(tmp_path / "s.toml"), "--twosided-patches"]) == 2
     assert "NFF files only" in capsys.readouterr().err
+    # the input is named for what is wrong with it (a folder was blamed on "-o .toml")
+    assert main(["convert", str(tmp_path)]) == 2
+    assert capsys.readouterr().err.strip() == (
+        f"{tmp_path}: is a folder, expected an NFF file or a mesh file to convert"
+    )
+    assert main(["convert", str(p), "-o", ""]) == 2
+    assert "-o: an empty file name" in capsys.readouterr().err
 
 
 def test08c_render_a_mesh_file_from_the_command_line(tmp_path):

@@ -43,8 +43,11 @@ def add_parser(subparsers) -> None:
 
 def run(args) -> int:
     src = Path(args.scene)
+    if src.is_dir():
+        raise UserError(f"{src}: is a folder, expected an NFF file or a mesh file to convert")
+    if args.output == "":
+        raise UserError("-o: an empty file name; expected an output .toml")
     out = Path(args.output) if args.output else Path(src.stem + ".toml")
-    A.check_outputs([("-o", out, (".toml",))])
     suffix = src.suffix.lower()
     if suffix != ".nff" and suffix not in MESH_SUFFIXES:
         already = " (a TOML scene needs no conversion)" if suffix == ".toml" else ""
@@ -52,6 +55,7 @@ def run(args) -> int:
             f"{src}: expected an NFF file (.nff) or a mesh file ({', '.join(MESH_SUFFIXES)}) "
             f"to convert{already}"
         )
+    A.check_outputs([("-o", out, (".toml",))])
     if src.exists() and os.path.realpath(src) == os.path.realpath(out):
         raise UserError(f"-o {out}: the same file as the input {src}")
     if out.exists() and not args.force:
