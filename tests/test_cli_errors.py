@@ -5,6 +5,7 @@ would fail the test); test06 runs a few through ``python -m raytrace`` end to en
 import os
 import subprocess
 import sys
+from pathlib import Path
 
 import pytest
 from conftest import ROOT, SCENES
@@ -150,6 +151,17 @@ def test05b_read_only_folder(tmp_path, capsys):
     ro.mkdir()
     ro.chmod(0o555)
     _check(["render", WHITTED, "-o", str(ro / "x.exr")], "is not writable", capsys, tmp_path)
+
+
+@pytest.mark.skipif(not Path("/proc/self").is_dir(), reason="needs Linux's /proc")
+def test05c_a_folder_that_takes_no_files(tmp_path, capsys):
+    """/proc passes the permission check (for root) but takes no new file: found before
+    rendering by making (and removing) a temporary there, not after the render had
+    replaced -o and then failed on --stats."""
+    out = tmp_path / "x.exr"
+    argv = ["render", WHITTED, "-o", str(out), "--stats", "/proc/s.json", "--width", "8"]
+    _check(argv + ["--height", "8"], "--stats /proc/s.json: cannot write in folder /proc",
+           capsys, tmp_path)  # fmt: skip
 
 
 @pytest.mark.parametrize(

@@ -14,8 +14,10 @@ created), not an existing directory, and no two outputs resolving to the same fi
 from __future__ import annotations
 
 import argparse
+import contextlib
 import math
 import os
+import tempfile
 from pathlib import Path
 
 from ..errors import UserError
@@ -101,6 +103,7 @@ def check_outputs(outputs, create_folders: bool = False) -> list[Path]:
     """
     seen: dict[str, str] = {}
     resolved = []
+    probed: set[Path] = set()
     for option, path, suffixes in outputs:
         if path is None:
             continue
@@ -123,8 +126,24 @@ def check_outputs(outputs, create_folders: bool = False) -> list[Path]:
                 ) from None
         if not os.access(folder, os.W_OK | os.X_OK):
             raise UserError(f"{option} {p}: folder {folder} is not writable")
+        if folder not in probed:
+            _probe(option, p, folder)
+            probed.add(folder)
         resolved.append(_unseen(seen, option, p))
     return resolved
+
+
+def _probe(option: str, p: Path, folder: Path) -> None:
+    """UserError where a file cannot be made in ``folder`` although its permissions
+    allow it (/proc, a read-only mount): a temporary is made and removed, so that a
+    render does not run, replace its first outputs and then fail on a later one."""
+    try:
+        fd, name = tempfile.mkstemp(prefix=".raytrace-probe.", dir=folder)
+    except OSError as e:
+        raise UserError(f"{option} {p}: cannot write in folder {folder}: {e.strerror}") from None
+    os.close(fd)
+    with contextlib.suppress(OSError):
+        os.unlink(name)
 
 
 def _unseen(seen: dict, option: str, p: Path) -> Path:
