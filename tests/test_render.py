@@ -84,6 +84,24 @@ def test04_vertex_normals_are_the_normalised_sum_of_face_normals():
     assert np.all(np.isfinite(n))
 
 
+def test04a_small_meshes_face_normals_from_numpy_bit_for_bit():
+    """Meshes of up to NUMPY_FACES triangles get their face normals from numpy (a fresh
+    process skips the kernel's 3 - 4 ms load): the same bits as the kernel, from tiny to
+    huge coordinates, degenerate faces given the caller's normal."""
+    from raytrace.geometry import normals as N
+
+    rng = np.random.default_rng(1)
+    m = N.NUMPY_FACES
+    for scale in (1e-300, 1e-3, 1.0, 1e5, 1e150):
+        v = rng.normal(size=(500, 3)) * scale
+        f = rng.integers(0, 500, (m + 1, 3))
+        f[:10, 1] = f[:10, 0]  # degenerate
+        kernel = N.face_normals(v, f, 0.5, (0.0, 0.0, 1.0))  # one too many for numpy
+        fast = N.face_normals(v, f[:m], 0.5, (0.0, 0.0, 1.0))
+        assert all(np.array_equal(a[:m], b) for a, b in zip(kernel, fast)), scale
+        assert np.array_equal(fast[0][:10], np.tile([0.0, 0.0, 1.0], (10, 1)))
+
+
 def _numpy_vertex_normals(v, f):
     """The numpy transcription the kernels of raytrace.geometry.normals replaced: face
     normals by np.cross, positions merged to 9 decimals by a lexsort, sums by bincount."""

@@ -194,5 +194,34 @@ def face_normals(
     faces (m, 3) (int) over vertices (n, 3) (float), the positions scaled by ``unit``
     first; a degenerate face's normal is ``degenerate``.  The faces must index vertices
     (the caller checked them)."""
+    if len(faces) <= NUMPY_FACES:
+        return _face_normals_numpy(vertices, faces, unit, degenerate)
     fn, lengths, _, _ = _run(vertices, faces, unit, degenerate, False)
     return fn, lengths
+
+
+#: meshes of at most this many triangles get their face normals from numpy: loading the
+#: cached kernel costs a fresh process 3 - 4 ms, numpy takes 0.4 ms for 4,096 triangles
+#: (the SPD's tetra) and as long as the kernel's load at about 10^5
+NUMPY_FACES = 100_000
+
+
+def _face_normals_numpy(vertices, faces, unit, degenerate):
+    """:func:`face_normals` in numpy, the very operations of :func:`_face_normals` in
+    the same order (bit-identical results)."""
+    v = np.asarray(vertices, np.float64).reshape(-1, 3)
+    f = np.asarray(faces, np.int64).reshape(-1, 3)
+    p0 = v[f[:, 0]] * unit
+    u = v[f[:, 1]] * unit - p0
+    w = v[f[:, 2]] * unit - p0
+    n = np.empty((len(f), 3))
+    with np.errstate(all="ignore"):  # as the kernel: overflow gives inf, not a warning
+        n[:, 0] = u[:, 1] * w[:, 2] - u[:, 2] * w[:, 1]
+        n[:, 1] = u[:, 2] * w[:, 0] - u[:, 0] * w[:, 2]
+        n[:, 2] = u[:, 0] * w[:, 1] - u[:, 1] * w[:, 0]
+        lengths = np.sqrt(n[:, 0] * n[:, 0] + n[:, 1] * n[:, 1] + n[:, 2] * n[:, 2])
+        out = np.empty((len(f), 3))
+        out[:] = degenerate
+        good = lengths > 0.0
+        out[good] = n[good] / lengths[good, None]
+    return out, lengths
