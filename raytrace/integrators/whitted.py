@@ -864,7 +864,9 @@ def _render_band(scene, b, width, height, nx_s, ny_s, seed, jitter, max_depth, c
     if profiling:
         dcounts[j0, 0, K_CAMERA] += n
     # ---------------------------------------------------------- shading and the ray tree
-    p0 = 0  # the first pixel whose RGB waits for _resolve_pixels
+    # the first pixel whose RGB waits for _resolve_pixels (an int64, not the literal 0,
+    # which had numba compile _resolve_pixels twice: 0.6 s of every cold start)
+    p0 = np.int64(0)
     for j in range(j0, j1):
         for i in range(width):
             p = (j - j0) * width + i
