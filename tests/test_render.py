@@ -139,8 +139,12 @@ def test04b_vertex_normals_kernels_equal_numpy_bit_for_bit_and_merge_to_9_decima
     assert n_keys == 800
     assert np.array_equal(key[:400], key[400:800]) and len(set(key[800:]) & set(key[:400])) == 0
     want, bad, want_key = _numpy_vertex_normals(v, f)
-    got = geometry.vertex_normals(v, f)
+    got = geometry.vertex_normals(v, f)  # numpy (geometry.normals.NUMPY_FACES)
     assert np.array_equal(got[~bad], want[~bad])  # the same bits
+    # the kernels (a mesh past NUMPY_FACES: the same faces and zero-area ones, which add
+    # nothing): the same bits again
+    pad = np.zeros((geometry.normals.NUMPY_FACES, 3), np.int64)
+    assert np.array_equal(geometry.vertex_normals(v, np.concatenate([f, pad]))[~bad], got[~bad])
     assert np.array_equal(key[:, None] == key[None, :], want_key[:, None] == want_key[None, :])
     assert np.all(np.isfinite(got)) and np.allclose(np.linalg.norm(got, axis=1), 1.0)
 

@@ -151,6 +151,13 @@ def _run(vertices, faces, unit, degenerate, merge):
     return normals, lengths, key, sums[:n_keys]
 
 
+#: meshes of at most this many triangles get their face and vertex normals from numpy:
+#: loading the cached kernel costs a fresh process 3 - 4 ms (and compiling it 0.7 s of a
+#: cold start), numpy takes 0.4 ms for the face normals of 4,096 triangles (the SPD's
+#: tetra) and as long as the kernel's load at about 10^5
+NUMPY_FACES = 100_000
+
+
 def vertex_normals(vertices: np.ndarray, faces: np.ndarray) -> np.ndarray:
     """(n, 3) unit vertex normals of the triangles faces (m, 3) over vertices (n, 3): the
     normalised sum of adjacent unit face normals.
@@ -162,7 +169,10 @@ def vertex_normals(vertices: np.ndarray, faces: np.ndarray) -> np.ndarray:
     # products cannot overflow however large the file's coordinates are.
     big = float(np.max(np.abs(vertices))) if len(vertices) else 0.0
     unit = 2.0 ** -np.frexp(big)[1] if np.isfinite(big) and big > 0 else 1.0
-    fn, length_fn, key, sums = _run(vertices, faces, unit, (0.0, 0.0, 0.0), True)
+    if len(faces) <= NUMPY_FACES:
+        fn, length_fn, key, sums = _vertex_sums_numpy(vertices, faces, unit)
+    else:
+        fn, length_fn, key, sums = _run(vertices, faces, unit, (0.0, 0.0, 0.0), True)
     n = sums[key]
     length = np.sqrt(np.einsum("ij,ij->i", n, n))
     bad = length <= 1e-12
@@ -200,10 +210,23 @@ def face_normals(
     return fn, lengths
 
 
-#: meshes of at most this many triangles get their face normals from numpy: loading the
-#: cached kernel costs a fresh process 3 - 4 ms, numpy takes 0.4 ms for 4,096 triangles
-#: (the SPD's tetra) and as long as the kernel's load at about 10^5
-NUMPY_FACES = 100_000
+def _vertex_sums_numpy(vertices, faces, unit):
+    """:func:`_run` with ``merge`` in numpy, for small meshes (the same bits): face
+    normals, the position keys (rows equal after rounding to 9 decimals share one, here
+    numbered in sorted order) and the unit face normals summed per key, corner after
+    corner, each corner in face order, as :func:`_sum_at_keys` adds them."""
+    v = np.asarray(vertices, np.float64).reshape(-1, 3)
+    f = np.asarray(faces, np.int64).reshape(-1, 3)
+    fn, lengths = _face_normals_numpy(v, f, unit, (0.0, 0.0, 0.0))
+    _, key = np.unique(np.round(v, 9) + 0.0, axis=0, return_inverse=True)
+    key = key.reshape(-1)
+    sums = np.zeros((int(key.max()) + 1 if len(key) else 0, 3))
+    for k in range(3):
+        part = np.empty_like(sums)
+        for c in range(3):
+            part[:, c] = np.bincount(key[f[:, k]], weights=fn[:, c], minlength=len(sums))
+        sums += part
+    return fn, lengths, key, sums
 
 
 def _face_normals_numpy(vertices, faces, unit, degenerate):
