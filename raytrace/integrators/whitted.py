@@ -970,10 +970,15 @@ def _render_rows(scene, bands, width, height, nx_s, ny_s, seed, jitter, max_dept
     """
     env = _env(bg, amb, cam)
     n = width * nx_s * ny_s * tile[1]
+    # One set of scratch arrays for all the bands of this call, not one per band: with a
+    # small malloc trim threshold (Dask's workers set MALLOC_TRIM_THRESHOLD_ = 65536,
+    # which also stops glibc's dynamic mmap threshold), every band's arrays came back as
+    # fresh pages from the kernel, each a page fault: renders 1.46x slower.
+    f, u, valid, args, lanes, stack, istack, aov, prays, phits, rowc = _scratch(n, max_depth)
+    srad = np.empty((n, 3))
+    dq = _shadow_queue((variant & V_DEFER) != 0)
     for k in range(bands.shape[0]):
-        f, u, valid, args, lanes, stack, istack, aov, prays, phits, rowc = _scratch(n, max_depth)
-        srad = np.empty((n, 3))
-        dq = _shadow_queue((variant & V_DEFER) != 0)
+        dq[3][:] = 0  # each band starts with an empty queue and its packet counter at 0
         _render_band(scene, bands[k], width, height, nx_s, ny_s, seed, jitter, max_depth, cam,
                      env, variant, geo, mats, lights, film, counts, rec, rec_idx, dcounts, f, u,
                      valid, args, lanes, stack, istack, aov, prays, phits, rowc, tile, srad,
@@ -1212,15 +1217,16 @@ def _render_adaptive_rows(scene, bands, width, height, threshold, max_level, max
     env = _env(bg, amb, cam)
     n = (ADAPTIVE_BAND + 1) * (width + 1)
     g = (1 << max_level) + 1
+    # one set of scratch arrays for all the bands of this call (see _render_rows)
+    f, u, valid, args, lanes, stack, istack, aov, prays, phits, rowc = _scratch(n, max_depth)
+    work = (
+        np.empty((n, SAMPLE_WORDS)),
+        np.empty((g, g, SAMPLE_WORDS)),
+        np.empty((g, g), np.int64),
+        np.empty((4 * max_level + 4, 3), np.int64),
+        _shadow_queue(False),
+    )
     for k in range(bands.shape[0]):
-        f, u, valid, args, lanes, stack, istack, aov, prays, phits, rowc = _scratch(n, max_depth)
-        work = (
-            np.empty((n, SAMPLE_WORDS)),
-            np.empty((g, g, SAMPLE_WORDS)),
-            np.empty((g, g), np.int64),
-            np.empty((4 * max_level + 4, 3), np.int64),
-            _shadow_queue(False),
-        )
         _render_adaptive_band(scene, bands[k], width, height, threshold, max_level, max_depth,
                               cam, env, variant, geo, mats, lights, film, counts, rec, rec_idx,
                               dcounts, f, u, valid, args, lanes, stack, istack, aov, prays,
