@@ -242,6 +242,12 @@ def triangulate_polygons(vertices, counts, firsts):
         extent = np.max(np.einsum("mij,mij->mi", q, q), axis=1)
         size = np.linalg.norm(normal, axis=1)
         flat = size > DEGENERATE_AREA * extent
+        if n == 3:  # a triangle of area is convex and simple: itself (the SPD's tetra,
+            # mount and teapot are all triangles; the turns below cost 2 - 3 ms there)
+            sel = block[flat]
+            tris.append(firsts[sel][:, None] + np.arange(3))
+            polys.append(sel)
+            continue
         # no area, yet not on one line: the lobes of a self-crossing polygon cancel
         far = q[np.arange(len(q)), np.argmax(np.einsum("mij,mij->mi", q, q), axis=1)]
         spread = np.max(np.linalg.norm(np.cross(far[:, None], q), axis=2), axis=1)
