@@ -607,6 +607,18 @@ class _Lobes:
         return m
 
 
+def _material_none(p: _Plugin) -> None:
+    """A (rough) conductor's ``material`` must be "none": its reflectance is then
+    ``specular_reflectance``; a measured metal's Fresnel colour is not in the subset."""
+    mat = p.string("material", "none")
+    if mat != "none":
+        raise _error(
+            p.props["material"],
+            f'<string name="material" value="{_short(mat)}">: only "none" (reflectance '
+            "specular_reflectance, no measured metal) is in the supported subset",
+        )
+
+
 # ----------------------------------------------------------------------------- the reader
 class _Reader:
     def __init__(self, path: Path, params: dict | None):
@@ -1039,13 +1051,7 @@ class _Reader:
             return _Lobes(diffuse=np.array(p.reflectance("reflectance", [0.5] * 3)))
         if kind == "conductor":
             p = _Plugin(self, n, ("material", "specular_reflectance"))
-            mat = p.string("material", "none")
-            if mat != "none":
-                raise _error(
-                    p.props["material"],
-                    f'<string name="material" value="{_short(mat)}">: only "none" (a perfect '
-                    "mirror) is in the supported subset",
-                )
+            _material_none(p)
             return _Lobes(mirror=np.array(p.reflectance("specular_reflectance", [1.0] * 3)))
         if kind == "roughconductor":
             return self.rough(n)
@@ -1096,13 +1102,7 @@ class _Reader:
             ("material", "distribution", "alpha", "alpha_u", "alpha_v", "specular_reflectance",
              "sample_visible"),
         )  # fmt: skip
-        mat = p.string("material", "none")
-        if mat != "none":
-            raise _error(
-                p.props["material"],
-                f'<string name="material" value="{_short(mat)}">: only "none" (reflectance '
-                "specular_reflectance, no Fresnel colour) is in the supported subset",
-            )
+        _material_none(p)
         dist = p.string("distribution", "beckmann")
         if dist not in ("beckmann", "ggx"):
             raise _error(
