@@ -645,6 +645,12 @@ ERRORS = [
     ('<shape type="sphere"><float name="radius" value="$r"/></shape>', "$r", "$r is not defined"),
     ('<shape type="sphere"><float name="radius" value="x"/></shape>', '"x"', 'numbers, got "x"'),
     ('<bsdf type="conductor"><string name="material" value="Au"/></bsdf>', "Au", 'only "none"'),
+    (
+        '<shape type="sphere"><bsdf type="roughconductor"><float name="alpha" value="0.0001"/>'
+        "</bsdf></shape>",
+        "<float",
+        '<float name="alpha">: expected an alpha from 0.000707 (a Phong lobe of shininess',
+    ),
     # what Mitsuba 3.9.1 refuses is refused (a negative reflectance once became black)
     (
         '<shape type="sphere"><bsdf type="diffuse"><rgb name="reflectance" value="-0.5"/>'

@@ -76,7 +76,7 @@ from xml.parsers import expat
 import numpy as np
 
 from ..errors import SceneError
-from .load import scene_from_dict
+from .load import SHININESS_LIMIT, scene_from_dict
 from .model import Scene
 from .settings import LIMITS
 from .table import read_scene_bytes, warn
@@ -1120,10 +1120,13 @@ class _Reader:
                 "supported subset (a Phong lobe is round)",
             )
         alpha = au if au is not None else p.float("alpha", 0.1)
-        if not 1e-4 <= alpha <= 1:
+        lo = math.sqrt(1.0 / (2.0 * SHININESS_LIMIT + 1.0))  # our largest shininess
+        if not lo <= alpha <= 1:
             where = p.props.get("alpha") or p.props.get("alpha_u") or n
             raise _error(
-                where, f"{where.what()}: expected an alpha from 0.0001 to 1, got {alpha:g}"
+                where,
+                f"{where.what()}: expected an alpha from {lo:.3g} (a Phong lobe of shininess "
+                f"{SHININESS_LIMIT:g}) to 1, got {alpha:g}",
             )
         shininess = (1.0 / (alpha * alpha) - 1.0) / 2.0
         warn(
