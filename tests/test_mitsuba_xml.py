@@ -801,6 +801,20 @@ def test11c_import_says_where_it_approximates(doc, capsys):
         assert capsys.readouterr().err == ""
 
 
+def test11d_the_scene_property_of_embree_robustness(doc):
+    """``<boolean name="embree_use_robust_intersection">`` in the scene itself (Mitsuba 3's
+    docs) is read (ours is always robust); a bad value, or another top-level property, is
+    refused at its line."""
+    sphere = '<shape type="sphere"/>'
+    for v in ("true", "false"):
+        body = f'<boolean name="embree_use_robust_intersection" value="{v}"/>' + sphere
+        assert len(load_mitsuba_xml(doc(body)).objects) == 1
+    with pytest.raises(SceneError, match="line 5: .*expected true or false"):
+        load_mitsuba_xml(doc('<boolean name="embree_use_robust_intersection" value="yes"/>'))
+    with pytest.raises(SceneError, match='line 5: <boolean name="other">: not in the supported'):
+        load_mitsuba_xml(doc('<boolean name="other" value="true"/>'))
+
+
 def test12_import_refuses_camera_transforms(doc):
     scaled = doc(sensor='<transform name="to_world"><scale value="2"/></transform>')
     with pytest.raises(SceneError, match="expected a rotation and translation"):

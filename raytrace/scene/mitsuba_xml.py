@@ -762,6 +762,12 @@ class _Reader:
                 "bsdf": bsdfs,
                 "texture": [],
             }.get(n.tag)
+            if n.tag == "boolean" and n.attrs.get("name") == "embree_use_robust_intersection":
+                # a property of the scene itself (Mitsuba 3's docs): our Embree scenes are
+                # always robust (RTC_SCENE_FLAG_ROBUST), so either value renders as ours
+                if n.attrs.get("value", "").strip().lower() not in ("true", "false"):
+                    raise _error(n, f"{n.what()}: expected true or false")
+                continue
             if bucket is None:
                 raise _error(
                     n,
