@@ -771,7 +771,7 @@ class _Reader:
             if bucket is None:
                 raise _error(
                     n,
-                    f"<{n.tag}>: not in the supported subset (supported at the top level: "
+                    f"{n.what()}: not in the supported subset (supported at the top level: "
                     "default, include, integrator, sensor, shape, bsdf, texture, emitter)",
                 )
             bucket.append(n)
