@@ -463,6 +463,25 @@ def test_bspline_surface_meets_the_tolerance(data):
     assert point_mesh_distance(samples, V, F, 10 * tol).max() <= tol * (1 + 1e-9)
 
 
+def test_a_rational_surface_of_uneven_weights_meets_the_tolerance():
+    """The case the property test above found: a planar NURBS (weights 0.375 - 2) whose
+    boundary curve bulged 0.026 past a boundary edge whose midpoint passed at tol = 0.02
+    (the peak sits near an edge's quarter point, which the verification now samples)."""
+    noise = np.zeros((3, 4, 3))
+    noise[0, 1, 0] = 2.0
+    w = np.array([[2.0, 1.0, 0.375, 0.375], [0.375] * 4, [0.375] * 4])
+    grid = np.meshgrid(np.arange(3.0), np.arange(4.0), indexing="ij")
+    ctrl = np.stack([*grid, np.zeros((3, 4))], axis=2) + 0.4 * noise
+    tu, tv = cv.open_uniform_knots(3, 2), cv.open_uniform_knots(4, 4)
+    tol = 0.02
+    V, F, N = bspline_surface(ctrl, 2, 4, tu, tv, w, tol)
+    check_mesh_basics(V, F, N)
+    (u0, u1), (v0, v1) = cv.bspline_param_range(tu, 2), cv.bspline_param_range(tv, 4)
+    uu, vv = np.linspace(u0, u1, 97), np.linspace(v0, v1, 97)
+    samples = bspline_surface_points(ctrl, 2, 4, tu, tv, uu, vv, w).reshape(-1, 3)
+    assert point_mesh_distance(samples, V, F, 10 * tol).max() <= tol
+
+
 def test_bspline_surface_validates_its_input():
     ctrl = np.random.rand(4, 5, 3)
     with pytest.raises(ValueError, match="non-decreasing"):

@@ -111,13 +111,16 @@ def subdivide_lines(lines: np.ndarray, pieces) -> np.ndarray:
 
 
 def _sample_table() -> tuple[np.ndarray, np.ndarray, list[tuple[tuple[int, int, int], ...]]]:
-    """Verification samples of a grid cell: corner weights ``(7, 4)``, tags, triangles.
+    """Verification samples of a grid cell: corner weights ``(15, 4)``, tags, triangles.
 
     Corners are ordered ``00, 10, 11, 01`` (``u`` first); the triangles are ``(00, 10, 11)``
     and ``(00, 11, 01)``.  The samples are the midpoints of the four cell edges (tag ``u``:
     an edge along ``u``; ``v``: along ``v``), of the diagonal (``d``, shared by both
     triangles) and the two centroids (``c``): where the error of a smooth surface against a
-    small triangle peaks.  Each sample is measured against the triangle(s) it belongs to.
+    small triangle peaks; and the quarter points of the four edges, where a rational
+    surface's uneven parametrisation moves the peak (a planar NURBS of weights 0.375 - 2
+    bulged 0.026 past a boundary edge whose midpoint was within 0.9 of a 0.02 tolerance).
+    Each sample is measured against the triangle(s) it belongs to.
     """
     third = 1.0 / 3.0
     t1, t2 = (0, 1, 2), (0, 2, 3)
@@ -130,6 +133,14 @@ def _sample_table() -> tuple[np.ndarray, np.ndarray, list[tuple[tuple[int, int, 
         ((third, third, third, 0.0), "c", (t1,)),  # centroid of (00, 10, 11)
         ((third, 0.0, third, third), "c", (t2,)),  # centroid of (00, 11, 01)
     ]
+    for f in (0.25, 0.75):  # the quarter points of the edges
+        g = 1.0 - f
+        rows += [
+            ((g, f, 0.0, 0.0), "u", (t1,)),  # 00-10
+            ((0.0, 0.0, f, g), "u", (t2,)),  # 11-01
+            ((0.0, g, f, 0.0), "v", (t1,)),  # 10-11
+            ((g, 0.0, 0.0, f), "v", (t2,)),  # 00-01
+        ]
     weights = np.array([w for w, _, _ in rows])
     tags = np.array([t for _, t, _ in rows])
     return weights, tags, [r for _, _, r in rows]
@@ -175,7 +186,7 @@ def _point_triangle_distance(p, a, b, c):
 
 
 def _cell_errors(surface, u_lines, v_lines, threshold: float = 0.0) -> np.ndarray:
-    """Distance from surface samples to the mesh near them, for every cell: ``(7, cu, cv)``.
+    """Distance from surface samples to the mesh near them, for every cell: ``(15, cu, cv)``.
 
     A sample at local cell coordinates ``(s, t)`` sits at ``u0 + s du``, ``v0 + t dv`` in
     every cell, so each sample kind is one tensor grid of the surface.  First the distance
