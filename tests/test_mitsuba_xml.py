@@ -951,6 +951,78 @@ def test13b_round_trip_of_a_phong_lobe(write_scene, tmp_path, capsys):
             load_mitsuba_xml(paths[0])
 
 
+def test14b_an_image_texture_reads_back(write_scene, tmp_path):
+    """The export's bitmap (to_uv = scale(s, -s) on its PLY meshes) reads back as our
+    texture of scale s and renders as the original; on an OBJ, whose v Mitsuba flips, a
+    bitmap without to_uv is ours as it is; the wrong way up is refused at the shape."""
+    import OpenImageIO as oiio
+
+    img = np.zeros((4, 6, 3), np.uint8)
+    img[:2, :3], img[:2, 3:], img[2:, :3], img[2:, 3:] = (255, 0, 0), (0, 255, 0), (0, 0, 255), 255
+    oiio.ImageBuf(img).write(str(tmp_path / "tex.png"))
+    checker = "checker = {{ colors = [[0.8, 0.8, 0.75], [0.2, 0.3, 0.5]], scale = 4 }}"
+    text = SCENE.replace(checker, 'texture = {{ file = "tex.png", scale = 1.5 }}')
+    scene = load_scene(write_scene(text.format(camera=CAMERAS["fov"], light=POINT)))
+    exp, paths = export_mitsuba(scene, tmp_path / "out")
+    back = load_mitsuba_xml(paths[0])
+    textured = [m for m in back.materials.values() if m.texture is not None]
+    assert len(textured) == 1 and textured[0].texture.scale == 1.5
+    d = np.abs(np.asarray(render(scene)) - np.asarray(render(back)))
+    assert d.max() <= 3e-7, d.max()
+    xml = paths[0].read_text()
+    paths[0].write_text(xml.replace('<scale x="1.5" y="-1.5"/>', '<scale x="1.5" y="1.5"/>'))
+    with pytest.raises(
+        SceneError, match=r"with a bitmap of to_uv scale\(1.5, 1.5\).*scale\(s, -s\)"
+    ):
+        load_mitsuba_xml(paths[0])
+
+
+def test14c_a_bitmap_on_an_obj_renders_as_mitsuba(mi, tmp_path):
+    """Mitsuba flips an OBJ's v (flip_tex_coords, default true), so a bitmap without
+    to_uv shows the image the same way up as our texture on the OBJ's uv: Mitsuba's render
+    of the file and ours agree within the sampling bounds; flip_tex_coords false without
+    a flipping to_uv would show it upside down, and is refused."""
+    import OpenImageIO as oiio
+
+    img = np.zeros((4, 6, 3), np.uint8)
+    img[:2, :3], img[:2, 3:], img[2:, :3], img[2:, 3:] = (255, 0, 0), (0, 255, 0), (0, 0, 255), 255
+    oiio.ImageBuf(img).write(str(tmp_path / "tex.png"))
+    (tmp_path / "quad.obj").write_text(
+        "v -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\nvt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\n"
+        "vn 0 0 1\nf 1/1/1 2/2/1 3/3/1\nf 1/1/1 3/3/1 4/4/1\n"
+    )
+    xml = tmp_path / "s.xml"
+
+    def write(shape_extra=""):
+        xml.write_text(
+            '<scene version="3.0.0"><integrator type="direct"/>'
+            '<sensor type="perspective"><float name="fov" value="40"/>'
+            '<transform name="to_world"><lookat origin="0, 0, 3" target="0, 0, 0" up="0, 1, 0"/>'
+            '</transform><film type="hdrfilm"><integer name="width" value="32"/>'
+            '<integer name="height" value="32"/><rfilter type="box"/></film></sensor>'
+            '<emitter type="point"><point name="position" value="0, 0, 3"/>'
+            '<rgb name="intensity" value="9, 9, 9"/></emitter>'
+            '<shape type="obj"><string name="filename" value="quad.obj"/>' + shape_extra +
+            '<bsdf type="diffuse"><texture type="bitmap" name="reflectance">'
+            '<string name="filename" value="tex.png"/></texture></bsdf></shape></scene>'
+        )  # fmt: skip
+        return xml
+
+    ours = load_mitsuba_xml(write())
+    theirs = np.array(mi.render(mi.load_file(str(xml)), spp=MITSUBA_SPP))
+    _within(_stats(render(ours, spp=OURS_SPP), theirs))
+    with pytest.raises(SceneError, match=r"to_uv = scale\(s, -s\)"):
+        load_mitsuba_xml(write('<boolean name="flip_tex_coords" value="false"/>'))
+    write()
+    xml.write_text(
+        xml.read_text().replace(
+            '<shape type="obj"><string name="filename" value="quad.obj"/>', '<shape type="cube">'
+        )
+    )
+    with pytest.raises(SceneError, match="with a bitmap: Mitsuba's cube has other uv"):
+        load_mitsuba_xml(xml)
+
+
 def test14_export_image_texture(mi, write_scene, tmp_path):
     """An image texture becomes Mitsuba's ``bitmap`` (copied into textures/) with
     ``to_uv = scale(s, -s)``: our uv (0, 0) is the image's bottom-left, Mitsuba's top-left."""

@@ -41,7 +41,9 @@ The subset and its mapping (also in the README, "Mitsuba 3 XML"):
   equal on regular meshes); disks and cylinders are tessellated with 1024 segments
   (chord error 5e-6 of the radius);
 * BSDFs: ``diffuse`` (``reflectance`` rgb / spectrum value / float, or a ``checkerboard``
-  texture with ``to_uv`` a uniform scale), ``conductor`` with ``material = "none"``
+  texture with ``to_uv`` a uniform scale, or a ``bitmap`` the same way up as our image
+  texture on the shapes that use it: :meth:`_Reader.check_bitmap_uv`), ``conductor`` with
+  ``material = "none"``
   (``mirror = specular_reflectance``), ``roughconductor`` with ``material = "none"``
   (nearest, with a warning: the Phong lobe of ``shininess = (1 / alpha^2 - 1) / 2``, the
   inverse of the export's mapping), ``dielectric`` (``fresnel``, ``ior = int_ior /
@@ -90,7 +92,7 @@ INTEGRATORS = ("path", "direct")
 FILMS = ("hdrfilm",)
 SAMPLERS = ("independent", "stratified", "multijitter", "orthogonal", "ldsampler")
 RFILTERS = ("box", "gaussian", "tent", "mitchell", "catmullrom", "lanczos")
-TEXTURES = ("checkerboard",)
+TEXTURES = ("checkerboard", "bitmap")
 #: Elements that are plugins (objects) and elements that are their parameters.
 OBJECT_TAGS = (
     "shape",
@@ -533,8 +535,15 @@ class _Lobes:
     twosided: bool = False
     specular: np.ndarray = field(default_factory=lambda: np.zeros(3))  #: a Phong lobe's k_s
     shininess: float | None = None  #: its exponent n
+    bitmap: tuple | None = None  #: (file, su, sv): an image and its to_uv scales
 
-    def scaled(self, w: float) -> _Lobes:
+    def scaled(self, w: float, node: _Node | None = None) -> _Lobes:
+        if self.bitmap is not None and w != 1.0:
+            raise _error(
+                node,
+                f"{node.what()}: a bitmap blended with weight {w:g}: our image textures "
+                "have no weight; not in the supported subset",
+            )
         ck = (
             None
             if self.checker is None
@@ -566,6 +575,13 @@ class _Lobes:
             raise clash("a two-sided and a one-sided BSDF")
         if self.shininess and o.shininess and self.shininess != o.shininess:
             raise clash("two rough conductors of different roughness")
+        if (self.bitmap or o.bitmap) and (
+            (self.bitmap and o.bitmap)
+            or self.checker
+            or o.checker
+            or (self.diffuse + o.diffuse).max() > 0
+        ):
+            raise clash("an image texture and another diffuse colour: ours replaces it")
         ck = self.checker or o.checker
         if self.checker and o.checker:
             ck = (self.checker[0] + o.checker[0], self.checker[1] + o.checker[1], ck[2])
@@ -580,6 +596,7 @@ class _Lobes:
             self.twosided,
             self.specular + o.specular,
             self.shininess or o.shininess,
+            self.bitmap or o.bitmap,
         )
         if out.dielectric and out.mirror.max() > 0:
             raise clash("a mirror and a dielectric: our mirror weight is the dielectric's")
@@ -587,6 +604,8 @@ class _Lobes:
 
     def material(self) -> dict:
         m = {}
+        if self.bitmap is not None:
+            m["texture"] = {"file": self.bitmap[0], "scale": self.bitmap[1]}
         if self.checker is not None:
             c0, c1, s = self.checker
             m["checker"] = {
@@ -1053,6 +1072,8 @@ class _Reader:
             if tex is not None:
                 if "reflectance" in p.props:
                     raise _error(tex[0], f"{n.what()}: a reflectance and a texture: expected one")
+                if tex[1].attrs.get("type") == "bitmap":
+                    return _Lobes(bitmap=self.bitmap(tex[1]))
                 return _Lobes(checker=self.checker(tex[1]))
             return _Lobes(diffuse=np.array(p.reflectance("reflectance", [0.5] * 3)))
         if kind == "conductor":
@@ -1093,7 +1114,7 @@ class _Reader:
                     p.props["weight"], f'<float name="weight">: expected 0 ... 1, got {w:g}'
                 )
             a, b = (self.lobes(o) for _, o in inner)
-            return a.scaled(1 - w).plus(b.scaled(w), n)
+            return a.scaled(1 - w, n).plus(b.scaled(w, n), n)
         raise _unsupported(n, BSDFS)
 
     def rough(self, n: _Node) -> _Lobes:
@@ -1160,8 +1181,47 @@ class _Reader:
             raise _error(c, f"{c.what()}: expected a positive index of refraction, got {v:g}")
         return v
 
+    def bitmap(self, n: _Node) -> tuple:
+        """``(file, su, sv)`` of a ``bitmap`` texture: the image (relative to the file that
+        names it), Mitsuba's defaults as ours (bilinear between texel centres, repeated, an
+        8-bit image sRGB-decoded), and the u and v factors of its ``to_uv`` (a scale; 1, 1
+        without one), checked against each shape's uv where a shape uses it."""
+        p = _Plugin(self, n, ("filename", "to_uv", "filter_type", "wrap_mode", "raw"))
+        name = p.string("filename")
+        if not name:
+            raise _error(n, f"{n.what()}: expected a filename")
+        f = Path(n.file).parent / name
+        if not f.is_file():
+            raise _error(p.props["filename"], f'<string name="filename">: no image {f}')
+        for key, want in (("filter_type", "bilinear"), ("wrap_mode", "repeat")):
+            v = p.string(key, want)
+            if v != want:
+                raise _error(
+                    p.props[key],
+                    f'<string name="{key}" value="{_short(v)}">: only "{want}" (ours) is in '
+                    "the supported subset",
+                )
+        if p.boolean("raw", False) and f.suffix.lower() not in (".exr", ".hdr", ".pfm"):
+            raise _error(
+                p.props["raw"],
+                '<boolean name="raw" value="true">: an integer image read without its sRGB '
+                "decoding is not in the supported subset (ours decodes it)",
+            )
+        su = sv = 1.0
+        t = p.transform("to_uv")
+        if t is not None:
+            m = t.matrix
+            su, sv = float(m[0, 0]), float(m[1, 1])
+            if not (su > 0 and m[0, 1] == 0 and m[1, 0] == 0 and m[0, 3] == 0 and m[1, 3] == 0):
+                raise _error(
+                    p.props["to_uv"],
+                    f"{p.props['to_uv'].what()}: only a scale (u factor positive) is in the "
+                    "supported subset (our texture has a scale, no offset or rotation)",
+                )
+        return (str(f.absolute()), su, sv)
+
     def checker(self, n: _Node) -> tuple:
-        if n.attrs.get("type") not in TEXTURES:
+        if n.attrs.get("type") != "checkerboard":
             raise _unsupported(n, TEXTURES)
         key = id(n)
         if key not in self.textures:
@@ -1318,10 +1378,11 @@ class _Reader:
                 obj["segments"] = SEGMENTS
             if flip:  # mirrored in z: the points of a flat shape stay, its normal turns
                 m = m @ np.diag([1.0, 1.0, -1.0, 1.0])
-            if kind == "cube" and lobes.checker is not None:
+            if kind == "cube" and (lobes.checker is not None or lobes.bitmap is not None):
+                what = "a checkerboard" if lobes.checker is not None else "a bitmap"
                 raise _error(
                     n,
-                    f"{n.what()} with a checkerboard: Mitsuba's cube has other uv than our box; "
+                    f"{n.what()} with {what}: Mitsuba's cube has other uv than our box; "
                     "not in the supported subset (a ply or obj mesh with uv is)",
                 )
         elif kind == "cylinder":
@@ -1355,10 +1416,31 @@ class _Reader:
                     f"{n.what()} with a checkerboard: Mitsuba flips the file's v (flip_tex_coords, "
                     "default true) and we do not; set flip_tex_coords to false",
                 )
+        if lobes.bitmap is not None:
+            self.check_bitmap_uv(n, kind, lobes.bitmap, p)
         if not np.array_equal(m, np.eye(4)):
             obj["transform"] = [{"matrix": m.tolist()}]
         self.where[f"objects[{len(objs)}]"] = n
         objs.append(obj)
+
+    @staticmethod
+    def check_bitmap_uv(n: _Node, kind: str, bitmap: tuple, p: _Plugin) -> None:
+        """A bitmap on shape ``n`` reads as our texture of scale ``su`` only where the
+        image comes out the same way up: Mitsuba's bitmap rows run down the image and our
+        v runs up it, so a shape whose uv are ours (ply, obj with flip_tex_coords false,
+        the built-in shapes) needs ``to_uv = scale(s, -s)`` (what the export writes); an obj
+        whose v Mitsuba flips (flip_tex_coords, the default) needs ``scale(s, s)`` with s
+        a whole number (or no to_uv)."""
+        _, su, sv = bitmap
+        flipped = kind == "obj" and p.boolean("flip_tex_coords", True)
+        ok = (sv == su and float(su).is_integer()) if flipped else sv == -su
+        if not ok:
+            want = "scale(s, s), s a whole number" if flipped else "scale(s, -s)"
+            raise _error(
+                n,
+                f"{n.what()} with a bitmap of to_uv scale({su:g}, {sv:g}): on this shape the "
+                f"image is ours the same way up with to_uv = {want}; not in the supported subset",
+            )
 
     # ------------------------------------------------------------------- errors
     def located(self, e: SceneError) -> SceneError:
