@@ -815,6 +815,23 @@ def test11d_the_scene_property_of_embree_robustness(doc):
         load_mitsuba_xml(doc('<boolean name="other" value="true"/>'))
 
 
+def test11e_a_lookat_without_up_is_mitsubas(mi, doc):
+    """``<lookat>`` without ``up`` (Mitsuba picks one): our camera's frame is the one
+    Mitsuba builds, for views along and across the axes."""
+    for o, t in (((0, 0, 3), (0, 0, 0)), ((1, 2, 3), (0, 0, 0)), ((0.3, 0.2, -4), (1, 1, 1))):
+        la = f'<lookat origin="{", ".join(map(str, o))}" target="{", ".join(map(str, t))}"/>'
+        p = doc('<shape type="sphere"/>', sensor=f'<transform name="to_world">{la}</transform>')
+        cam = load_mitsuba_xml(p).camera
+        want = np.array(mi.load_file(str(p)).sensors()[0].world_transform().matrix)
+        assert np.allclose(cam.true_up, want[:3, 1], atol=1e-6), (o, t)
+        assert np.allclose(cam.forward, want[:3, 2], atol=1e-6), (o, t)
+    bad = doc(
+        sensor='<transform name="to_world"><lookat origin="1, 1, 1" target="1, 1, 1"/></transform>'
+    )
+    with pytest.raises(SceneError, match="origin and target coincide"):
+        load_mitsuba_xml(bad)
+
+
 def test12_import_refuses_camera_transforms(doc):
     scaled = doc(sensor='<transform name="to_world"><scale value="2"/></transform>')
     with pytest.raises(SceneError, match="expected a rotation and translation"):

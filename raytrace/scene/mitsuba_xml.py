@@ -359,8 +359,14 @@ def _transform(node: _Node) -> _Transform:
         elif op.tag == "lookat":
             o, t = vec("origin", None), vec("target", None)
             u = vec("up", None)
-            if o is None or t is None or u is None:
-                raise _error(op, f"{op.what()}: expected origin, target and up")
+            if o is None or t is None:
+                raise _error(op, f"{op.what()}: expected origin and target (and up)")
+            d = np.asarray(t, float) - np.asarray(o, float)
+            if u is None:
+                # as Mitsuba 3.9.1 does without up (measured): the first tangent of its
+                # frame of the view direction
+                length = float(np.linalg.norm(d))
+                u = frame_of(d / length)[0].tolist() if length > 0 else [0.0, 1.0, 0.0]
             step = _lookat_matrix(o, t, u)
             if step is None:
                 raise _error(
