@@ -832,6 +832,29 @@ def test11e_a_lookat_without_up_is_mitsubas(mi, doc):
         load_mitsuba_xml(bad)
 
 
+def test11f_a_mirror_beside_a_dielectric_that_only_refracts(doc, capsys):
+    """What the export writes for our non-Fresnel mirror + transmission (a conductor
+    blended with a dielectric of no reflection) reads back as that pair, with a warning
+    (nearest: Mitsuba weights the refraction by 1 - F); a mirror beside a dielectric that
+    also reflects has no counterpart and is refused."""
+    glass = (
+        '<bsdf type="dielectric"><float name="int_ior" value="1.5"/><float name="ext_ior" '
+        'value="1"/><rgb name="specular_reflectance" value="{kr}"/></bsdf>'
+    )
+    body = (
+        '<shape type="sphere"><bsdf type="blendbsdf"><float name="weight" value="0.75"/>'
+        '<bsdf type="conductor"/>' + glass + "</bsdf></shape>"
+    )
+    m = next(iter(load_mitsuba_xml(doc(body.format(kr="0"))).materials.values()))
+    assert (m.fresnel, m.ior) == (False, 1.5)
+    assert np.allclose(m.mirror, 0.25) and np.allclose(m.transmission, 0.75)
+    assert (
+        "only refracts read as our mirror + transmission without Fresnel" in capsys.readouterr().err
+    )
+    with pytest.raises(SceneError, match="a mirror and a dielectric: our mirror weight is"):
+        load_mitsuba_xml(doc(body.format(kr="1")))
+
+
 def test12_import_refuses_camera_transforms(doc):
     scaled = doc(sensor='<transform name="to_world"><scale value="2"/></transform>')
     with pytest.raises(SceneError, match="expected a rotation and translation"):

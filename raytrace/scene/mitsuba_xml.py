@@ -542,6 +542,8 @@ class _Lobes:
     specular: np.ndarray = field(default_factory=lambda: np.zeros(3))  #: a Phong lobe's k_s
     shininess: float | None = None  #: its exponent n
     bitmap: tuple | None = None  #: (file, su, sv): an image and its to_uv scales
+    #: False: ``dielectric`` is our non-Fresnel pair, (ior, mirror, transmission)
+    fresnel: bool = True
 
     def scaled(self, w: float, node: _Node | None = None) -> _Lobes:
         if self.bitmap is not None and w != 1.0:
@@ -604,8 +606,20 @@ class _Lobes:
             self.shininess or o.shininess,
             self.bitmap or o.bitmap,
         )
+        if not (self.fresnel and o.fresnel) and (
+            (self.dielectric and o.dielectric) or (self.mirror + o.mirror).max() > 0
+        ):
+            raise clash("a mirror or a dielectric added to our non-Fresnel mirror and refraction")
+        if not (self.fresnel and o.fresnel):
+            return replace(out, fresnel=False)
         if out.dielectric and out.mirror.max() > 0:
-            raise clash("a mirror and a dielectric: our mirror weight is the dielectric's")
+            ior, kr, kt = out.dielectric
+            if kr.max() > 0:
+                raise clash("a mirror and a dielectric: our mirror weight is the dielectric's")
+            # a mirror beside a dielectric that only refracts (what the export writes for
+            # our non-Fresnel mirror + transmission): that pair, nearest (Mitsuba's
+            # refraction is weighted by 1 - F, ours by the transmission alone)
+            return replace(out, dielectric=(ior, out.mirror, kt), mirror=np.zeros(3), fresnel=False)
         return out
 
     def material(self) -> dict:
@@ -622,7 +636,7 @@ class _Lobes:
             m["diffuse"] = self.diffuse.tolist()
         if self.dielectric is not None:
             ior, kr, kt = self.dielectric
-            m.update(fresnel=True, ior=ior, mirror=kr.tolist(), transmission=kt.tolist())
+            m.update(fresnel=self.fresnel, ior=ior, mirror=kr.tolist(), transmission=kt.tolist())
         elif self.mirror.max() > 0:
             m["mirror"] = self.mirror.tolist()
         if self.shininess is not None:
@@ -1120,7 +1134,16 @@ class _Reader:
                     p.props["weight"], f'<float name="weight">: expected 0 ... 1, got {w:g}'
                 )
             a, b = (self.lobes(o) for _, o in inner)
-            return a.scaled(1 - w, n).plus(b.scaled(w, n), n)
+            out = a.scaled(1 - w, n).plus(b.scaled(w, n), n)
+            if not out.fresnel and a.fresnel and b.fresnel:
+                warn(
+                    self.file,
+                    n.line,
+                    f"{n.what()} of a mirror and a dielectric that only refracts read as our "
+                    "mirror + transmission without Fresnel (Mitsuba weights the refraction by "
+                    "1 - F, ours by the transmission alone): nearest",
+                )
+            return out
         raise _unsupported(n, BSDFS)
 
     def rough(self, n: _Node) -> _Lobes:
