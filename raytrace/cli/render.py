@@ -247,11 +247,12 @@ def run(args) -> int:
         nonlocal bar
         files.check_interrupt()
         if bar is None and not args.quiet:
-            bar = progress.bar(rows, "row", "render", args.quiet)
+            # the rows done before the bar began are its start, not part of its rate (it
+            # showed millions of rows per second on its first lines)
+            bar = progress.bar(rows, "row", "render", args.quiet, initial=done)
         if bar is not None:
             bar.total = total
-            bar.n = done
-            bar.refresh()
+            bar.update(done - bar.n)
 
     try:
         if args.protocol == "spd":
