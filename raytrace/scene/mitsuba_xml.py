@@ -376,9 +376,6 @@ def _transform(node: _Node) -> _Transform:
                 only_lookat = (o, t, u)
         else:
             raise _unsupported(op, ("translate", "rotate", "scale", "matrix", "lookat"))
-        unknown = set(a) - {"x", "y", "z", "value", "angle", "origin", "target", "up"}
-        if unknown:
-            raise _error(op, f'{op.what()}: unknown attribute "{_short(sorted(unknown)[0])}"')
         m = step @ m
     if not np.all(np.isfinite(m)):
         raise _error(node, f"{node.what()}: the transform is not finite")
@@ -1023,12 +1020,11 @@ class _Reader:
 
     def film(self, found) -> tuple[int, int]:
         r = self.data["render"]
+        self.rfilter, self.rfilter_line = "gaussian", None  # Mitsuba's default filter
         if found is None:
             r["width"], r["height"] = 768, 576
-            self.rfilter, self.rfilter_line = "gaussian", None
             return 768, 576
         c, n = found
-        self.rfilter, self.rfilter_line = "gaussian", None
         if n.attrs.get("type") not in FILMS:
             raise _unsupported(n, FILMS)
         p = _Plugin(
@@ -1043,8 +1039,8 @@ class _Reader:
         rf = p.one("rfilter")
         if rf is not None and rf[1].attrs.get("type") not in RFILTERS:
             raise _unsupported(rf[1], RFILTERS)
-        self.rfilter = "gaussian" if rf is None else rf[1].attrs["type"]
-        self.rfilter_line = None if rf is None else rf[1].line
+        if rf is not None:
+            self.rfilter, self.rfilter_line = rf[1].attrs["type"], rf[1].line
         w, h = p.integer("width", 768), p.integer("height", 576)
         self.where["render.width"] = p.props.get("width", n)
         self.where["render.height"] = p.props.get("height", n)
