@@ -920,6 +920,10 @@ _GLTF_ATTRIBUTES = {
 }
 
 
+#: the component types of a primitive's indices (unsigned byte, short, int)
+_GLTF_INDEX = (5121, 5123, 5125)
+
+
 def _gltf_primitive_accessors(where: str, prim: dict, accessors: list) -> None:
     """MeshFileError naming a primitive's attribute or index accessor whose element type
     is not what glTF allows there, or a triangle list whose index count is not a multiple
@@ -944,14 +948,10 @@ def _gltf_primitive_accessors(where: str, prim: dict, accessors: list) -> None:
     k = prim.get("indices")
     if k is None:
         k = attrs.get("POSITION")
-    elif accessors[k].get("type") != "SCALAR" or accessors[k].get("componentType") not in (
-        5121,
-        5123,
-        5125,
-    ):
+    elif (a := accessors[k]).get("type") != "SCALAR" or a.get("componentType") not in _GLTF_INDEX:
         raise MeshFileError(
-            f"{where}.indices: accessors[{k}] holds {accessors[k].get('type')} of component "
-            f"type {accessors[k].get('componentType')}; expected SCALAR of 5121, 5123 or 5125"
+            f"{where}.indices: accessors[{k}] holds {a.get('type')} of component type "
+            f"{a.get('componentType')}; expected SCALAR of 5121, 5123 or 5125"
         )
     n = accessors[k].get("count") if isinstance(k, int) else None
     what = "indices" if "indices" in prim else "vertices (no indices)"
