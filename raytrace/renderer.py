@@ -211,13 +211,15 @@ def trace_in_threads(trace, handle: int, bands: np.ndarray, width: int, height: 
 
 
 def _trace_bytes(h: int, w: int, rs, record, profile: bool) -> int:
-    """Bytes a trace allocates: the film, per-row counters, per-thread camera-ray buffers
-    and, when asked, the ray record and the per-depth counters (geometry not counted).
-    Per thread: a band's camera rays (6 words), hits (5) and sample radiance (3), float64,
-    and the shadow-ray queue (MAX_DEFER_LIGHTS QCAP entries of 11 words)."""
+    """Bytes a trace allocates: the film, per-row counters, per-thread buffers and, when
+    asked, the ray record and the per-depth counters (geometry not counted).  Per thread
+    (``whitted._wave``): a band's samples, 30 words each (camera ray 9 + 3, hit 5,
+    radiance 3, aov 8, counts 2); the ray tree's levels, max_depth + 1 of 2 QCAP rays of
+    12 words; and the shadow-ray queue (MAX_DEFER_LIGHTS QCAP entries of 11 words)."""
     n = film_bytes(h, w) + h * W.N_COUNTERS * 8
-    band = w * rs.spp * int(W.packet_tile(rs.spp)[1]) * 14 * 8
-    n += numba.get_num_threads() * (band + W.MAX_DEFER_LIGHTS * W.QCAP * 11 * 8)
+    band = max(w * rs.spp * int(W.packet_tile(rs.spp)[1]), 2 * W.QCAP) * 30 * 8
+    levels = (rs.max_depth + 1) * 2 * W.QCAP * 12 * 8
+    n += numba.get_num_threads() * (band + levels + W.MAX_DEFER_LIGHTS * W.QCAP * 11 * 8)
     if record is not None:
         n += int(np.sum(record)) * 8 * 4
     if profile:
@@ -308,7 +310,7 @@ def render(
     tile = W.packet_tile(rs.spp)
     # the code paths this render needs, compiled in as a constant (see W.trace_bands)
     ad = rs.adaptive
-    defer = ad is None and W.defers(rs.spp, prep.lights.shape[0], prep.has_cull)
+    defer = ad is None and W.defers(prep.lights.shape[0], prep.has_cull)
     variant = W.KernelVariant(
         (W.V_RECORD if record is not None else 0)
         | (W.V_PROFILE if profile else 0)

@@ -156,3 +156,33 @@ def test_a_classic_scene_says_the_notes_light_values():
     text = format_tree(root, s, 20, 30)
     # light 1 has no attenuation: I_l f(d) is its intensity as written, (0.35, 0.35, 0.3)
     assert "light 1 (point at (6, 6, 4)): " in text and "I_l f(d) = (0.35, 0.35, 0.3)" in text
+
+
+def test_fully_branching_trees_sum_to_the_kernels_pixels():
+    """Glass in glass, 9 bounces deep: nearly every hit spawns a mirror and a refracted
+    ray, so a pixel's tree has hundreds of rays and each level of the kernel's
+    breadth-first queues (``whitted._render_band``) holds about twice the one above,
+    far more than one chunk of camera rays.  Every pixel equals the Python tree, node by
+    node summed; the kernel's rays per pixel equal the tree's."""
+    glass = {"specular": 0.2, "shininess": 50, "transmission": 0.9, "mirror": 0.5, "ior": 1.5,
+             "diffuse": 0.1}  # fmt: skip
+    s = _one({"g": glass, "h": dict(glass, ior=1.3)},
+             [{"type": "sphere", "radius": 1.2, "material": "g"},
+              {"type": "sphere", "radius": 0.6, "material": "h"},
+              {"type": "rectangle", "material": "g",
+               "transform": [{"scale": 6}, {"rotate_x": -90}, {"translate": [0, -1.3, 0]}]}],
+             max_depth=9)  # fmt: skip
+    prep = Prepared(s)
+    res = render(s, prepared=prep)
+    rays = res.aovs["rays"]
+    assert rays.max() > 300 and res.counts["refraction"] > 10 * 64  # it does branch
+    for y in range(8):
+        for x in range(8):
+            root = ray_tree(prep, x, y)
+            assert np.allclose(root.radiance, res.image[y, x], rtol=1e-4, atol=1e-6), (x, y)
+
+            def count(n):
+                traced = sum(r.result != "not traced" for r in n.shadows)
+                return 1 + traced + sum(count(c) for c in n.children if not c.pruned)
+
+            assert count(root) == rays[y, x], (x, y)

@@ -292,12 +292,12 @@ def test11_kernel_variants_and_thread_dealing_change_nothing_but_speed(spp):
     ],
 )
 def test11b_shadow_packets_change_nothing_but_speed(name, spp, depth, monkeypatch):
-    """With V_DEFER the camera hits' shadow rays wait in a queue per light and go to
-    Embree in coherent packets: the same rays (counted, recorded as kinds 5 and 6 and
-    replayed) and the same film as tracing them one by one, with 1, 3 and 5 lights,
-    1 - 16 spp, a width (37) whose pixels do not fill the 256-sample queue evenly, and
-    12-deep trees (a box of mirrors: every ray bounces 12 times, with a shadow ray at
-    each hit) whose deeper shadow rays are traced alone between the queued ones."""
+    """With V_DEFER every hit's shadow rays wait in a queue per light and go to Embree in
+    coherent packets: the same rays (counted, recorded as kinds 5 and 6 and replayed) and
+    the same film as tracing them one by one, with 1, 3 and 5 lights, 1 - 16 spp, a
+    width (37) whose pixels do not fill the 256-sample chunks evenly, and 12-deep trees
+    (a box of mirrors: every ray bounces 12 times, with a shadow ray at each hit, so the
+    queue fills and is emptied many times per chunk)."""
     from raytrace.integrators import whitted as W
 
     if name == "mirror box":  # every ray bounces max_depth times: 12 deep shadow rays each
@@ -326,26 +326,25 @@ def test11b_shadow_packets_change_nothing_but_speed(name, spp, depth, monkeypatc
     monkeypatch.setattr(W, "defers", lambda *a: False)
     single = render(s, **kw)
     rec1 = render(s, record=single.rays_per_row, **kw).rays_traced
-    assert set(np.unique(rec1[:, 7]).tolist()) <= {0.0, 1.0, 2.0, 3.0}
+    assert set(np.unique(rec1[:, 7]).tolist()) <= {0.0, 3.0, 7.0, 8.0, 9.0, 10.0}
     assert packed.counts == single.counts
     assert np.array_equal(packed.aovs["rays"], single.aovs["rays"])
     # the sum over lights comes in another order: equal to float32 rounding
     assert np.allclose(packed.film, single.film, rtol=1e-6, atol=1e-7)
     # the shadow rays themselves: the same segments, in another order
-    key = np.lexsort(rec[rec[:, 7] >= 3][:, :7].T)  # kinds 3, 5, 6
-    key1 = np.lexsort(rec1[rec1[:, 7] == 3][:, :7].T)
-    assert np.array_equal(rec[rec[:, 7] >= 3][key, :7], rec1[rec1[:, 7] == 3][key1, :7])
+    sh, sh1 = rec[np.isin(rec[:, 7], (3, 5, 6))], rec1[rec1[:, 7] == 3]
+    key, key1 = np.lexsort(sh[:, :7].T), np.lexsort(sh1[:, :7].T)
+    assert len(sh) == len(sh1) > 0 and np.array_equal(sh[key, :7], sh1[key1, :7])
 
 
 def test11c_many_lights_and_culling_trace_shadow_rays_one_by_one():
-    """Beyond MAX_DEFER_LIGHTS lights, above QCAP spp, or with back-face culling the
-    queue does not apply (W.defers); such scenes render as before."""
+    """Beyond MAX_DEFER_LIGHTS lights, or with back-face culling the queue does not apply
+    (W.defers); such scenes render as before."""
     from raytrace.integrators import whitted as W
 
-    assert W.defers(4, 1, False) and W.defers(W.QCAP, W.MAX_DEFER_LIGHTS, False)
-    assert not W.defers(4, W.MAX_DEFER_LIGHTS + 1, False)
-    assert not W.defers(W.QCAP + 1, 1, False) and not W.defers(4, 1, True)
-    assert not W.defers(4, 0, False)
+    assert W.defers(1, False) and W.defers(W.MAX_DEFER_LIGHTS, False)
+    assert not W.defers(W.MAX_DEFER_LIGHTS + 1, False)
+    assert not W.defers(1, True) and not W.defers(0, False)
     lights = [{"type": "point", "position": [0.3 * k - 2.5, 2.0, 1.0], "intensity": [0.5] * 3}
               for k in range(W.MAX_DEFER_LIGHTS + 1)]  # fmt: skip
     data = {

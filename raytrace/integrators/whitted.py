@@ -104,12 +104,11 @@ V_RECORD, V_PROFILE, V_CULL, V_GOURAUD = 1, 2, 4, 8
 #: weights, up to max_depth; and shadow rays at every hit (towards the lights the normal
 #: faces, rule 10), also where the material has neither k_d nor k_s.
 V_SPD = 16
-#: Shadow rays of the camera rays' hits traced as coherent 16-ray packets per light
-#: (``rtcOccluded16``), after the band's samples are shaded, instead of one by one: the
-#: renderer sets it where it applies (no back-face culling, 1 .. MAX_DEFER_LIGHTS lights,
-#: spp <= QCAP, stratified sampling).  The light a hit would receive waits in a queue with
-#: its shadow ray (:func:`_queue_shadows`) and is added if the ray is unblocked
-#: (:func:`_resolve_pixels`).
+#: Shadow rays traced as coherent 16-ray packets per light (``rtcOccluded16``), a chunk of
+#: the ray tree's hits at a time, instead of one by one: the renderer sets it where it
+#: applies (no back-face culling, 1 .. MAX_DEFER_LIGHTS lights, stratified sampling).  The
+#: light a hit would receive waits in a queue with its shadow ray (:func:`_queue_shadows`)
+#: and is added if the ray is unblocked (:func:`_flush_shadows`).
 V_DEFER = 32
 #: lights whose camera-hit shadow rays can wait in the queue; samples a queue holds per light
 MAX_DEFER_LIGHTS = 16
@@ -425,70 +424,234 @@ def _gouraud_in_variant_impl(variant, gargs):
 
 
 @njit(cache=True, forceinline=True, error_model="numpy")
+def _shade_hit(scene, f, u, variant, env, max_depth, kind, face0, tex, omat, oflags, verts,
+               vnormals, faces, fnormals, spheres, mats, lights, counts, row, dcounts, rec,
+               rec_idx, dq, src, isrc, e, g, t, prim, bu, bv, dst, idst, nd,
+               aov):  # fmt: skip
+    """One node of the ray tree: ray ``src[e]`` (origin xyz, unit direction xyz,
+    throughput rgb; ``isrc[e]`` = depth, kind (0 camera, 1 reflection, 2 refraction),
+    sample), whose closest hit (g, t, prim, bu, bv) the caller has traced (g =
+    INVALID_GEOMETRY_ID: a miss).  Its children (the mirror and the refracted ray, as the
+    tree's cutoff and ``max_depth`` allow) are pushed at ``dst[nd]``, ``idst[nd]`` on
+    (``dst`` may be ``src``: ``src[e]`` is read before anything is written).  ``aov`` (8,)
+    receives, at depth 0: hit flag, Z, N xyz, albedo rgb.
+
+    ``env`` (7,): background and ambient radiance, and 1 for a parallel camera (0
+    perspective).  The geometry arrays are separate arguments, not a tuple: unpacking a
+    tuple of arrays here costs an atomic reference-count increment and decrement per
+    array per node, which profiling showed was a third of the render time.  ``tex`` is
+    the tuple (uvmode, uvs, texels) that only textured hits read (the texels of
+    :func:`raytrace.shading.layout.pack_materials`); the callers are compiled without
+    reference counting, so the tuple costs nothing per node.  ``variant``: the kernel's
+    mask (:func:`_render_rows`); with V_DEFER the direct light waits in the shadow queue
+    ``dq`` (:func:`_queue_shadows`), throughput included, and is not in the radiance
+    returned.  Shadow rays traced here are counted (and, by variant, recorded in ``rec``
+    at ``rec_idx[row]`` and counted by depth in ``dcounts``).
+
+    Returns (r, g, b: the throughput times the node's local radiance, nd after the
+    pushes, shadow rays).
+    """
+    recording, profiling, has_cull = _variant_flags(variant)
+    ox, oy, oz = src[e, 0], src[e, 1], src[e, 2]
+    dx, dy, dz = src[e, 3], src[e, 4], src[e, 5]
+    wr, wg, wb = src[e, 6], src[e, 7], src[e, 8]
+    depth, k = isrc[e, 0], isrc[e, 2]
+    if g == INVALID_GEOMETRY_ID:
+        if depth == 0:  # every depth-0 path writes all of aov
+            aov[:] = 0.0
+        return wr * env[0], wg * env[1], wb * env[2], nd, 0
+    if depth == 0:
+        counts[K_EYE_HIT] += 1
+    px, py, pz, gx, gy, gz, nx, ny, nz = _surface(g, prim, bu, bv, ox, oy, oz, dx, dy, dz, t,
+                                                  kind, face0, oflags, verts, vnormals, faces,
+                                                  fnormals, spheres)  # fmt: skip
+    m = np.uint64(omat[g])
+    mflags = int(mats[m, M_FLAGS])
+    dielectric = (mflags & MF_DIELECTRIC) != 0
+    if mflags & MF_TEXTURE:
+        uvmode, uvs, texels = tex
+        uu, vv = surface_uv(g, prim, bu, bv, nx, ny, nz, face0, uvmode, uvs, faces, spheres)
+        kdr, kdg, kdb = texture_kd(mats, texels, m, mflags, uu, vv)
+    else:
+        kdr, kdg, kdb = mats[m, M_KD], mats[m, M_KD + 1], mats[m, M_KD + 2]
+    # Orient: geometric normal towards the incoming side, for ray offsets.
+    if dx * gx + dy * gy + dz * gz > 0.0:
+        gx, gy, gz = -gx, -gy, -gz
+    cos_o = -(dx * nx + dy * ny + dz * nz)
+    entering = cos_o > 0.0
+    nsgn = 1.0
+    if not entering:
+        if dielectric or (mflags & MF_TWOSIDED):
+            nx, ny, nz = -nx, -ny, -nz
+            cos_o = -cos_o
+            nsgn = -1.0
+        else:
+            if depth == 0:
+                aov[0], aov[1] = 1.0, t
+                aov[2], aov[3], aov[4] = nx, ny, nz
+                aov[5], aov[6], aov[7] = 0.0, 0.0, 0.0
+            return 0.0, 0.0, 0.0, nd, 0  # the back of a one-sided surface: black
+    if depth == 0:
+        aov[0], aov[1] = 1.0, t
+        aov[2], aov[3], aov[4] = nx, ny, nz
+        aov[5], aov[6], aov[7] = kdr, kdg, kdb
+    eps = ray_offset(px, py, pz)
+    # ---------------------------------------------------------- ambient
+    if mflags & MF_KA_IS_KD:
+        kar, kag, kab = kdr, kdg, kdb
+    else:
+        kar, kag, kab = mats[m, M_KA], mats[m, M_KA + 1], mats[m, M_KA + 2]
+    lr = wr * kar * env[3]
+    lg = wg * kag * env[4]
+    lb = wb * kab * env[5]
+    nsh = 0
+    # ---------------------------------------------------------- direct light
+    ksr, ksg, ksb = mats[m, M_KS], mats[m, M_KS + 1], mats[m, M_KS + 2]
+    shin = mats[m, M_N]
+    has_diffuse = kdr > 0.0 or kdg > 0.0 or kdb > 0.0
+    has_spec = ksr > 0.0 or ksg > 0.0 or ksb > 0.0
+    if (
+        (variant & V_GOURAUD)
+        and (has_diffuse or has_spec)
+        and (oflags[g] & OF_GOURAUD)
+        and kind[g] == KIND_MESH
+    ):
+        # camera rays of a parallel projection see the eye along -d; every other ray
+        # comes from a point (the eye, or the hit it was spawned at)
+        parallel = depth == 0 and env[6] != 0.0
+        # Gouraud: the model at the three vertices, interpolated by the barycentrics
+        shadow = (scene, f, u, kind, face0, oflags, fnormals, spheres, counts, row, depth,
+                  dcounts, rec, rec_idx)  # fmt: skip
+        gdr, gdg, gdb, gsr, gsg, gsb, nsh = _gouraud_in_variant(
+            variant, (lights, shadow, verts, vnormals, faces, face0[g] + prim, bu, bv, nsgn,
+                      gx, gy, gz, -dx if parallel else ox, -dy if parallel else oy,
+                      -dz if parallel else oz, not parallel, mats[m, M_N], has_spec,
+                      (mflags & MF_CLASSIC) != 0))  # fmt: skip
+        lr += wr * (kdr * gdr + ksr * gsr)
+        lg += wg * (kdg * gdg + ksg * gsg)
+        lb += wb * (kdb * gdb + ksb * gsb)
+    elif has_diffuse or has_spec or (variant & V_SPD):  # SPD: shadow rays at every hit
+        if variant & V_DEFER:
+            # the light waits for its shadow ray, traced in a packet (throughput included)
+            nsh = _queue_shadows(lights, dq, k, depth, px, py, pz, nx, ny, nz, gx, gy, gz, -dx,
+                                 -dy, -dz, shin, has_spec, (mflags & MF_CLASSIC) != 0, wr * kdr,
+                                 wg * kdg, wb * kdb, wr * ksr, wg * ksg, wb * ksb, counts,
+                                 profiling, dcounts, row)  # fmt: skip
+        else:
+            shadow = (scene, f, u, kind, face0, oflags, fnormals, spheres, counts, row, depth,
+                      dcounts, rec, rec_idx)  # fmt: skip
+            ddr, ddg, ddb, dsr, dsg, dsb, nsh = direct_light(
+                lights, variant, shadow, px, py, pz, nx, ny, nz, gx, gy, gz, -dx, -dy, -dz,
+                shin, has_spec, (mflags & MF_CLASSIC) != 0)  # fmt: skip
+            lr += wr * (kdr * ddr + ksr * dsr)
+            lg += wg * (kdg * ddg + ksg * dsg)
+            lb += wb * (kdb * ddb + ksb * dsb)
+    # ---------------------------------------------------------- secondary rays
+    if depth >= max_depth:
+        return lr, lg, lb, nd, nsh
+    krr, krg, krb = mats[m, M_KR], mats[m, M_KR + 1], mats[m, M_KR + 2]
+    ktr, ktg, ktb = mats[m, M_KT], mats[m, M_KT + 1], mats[m, M_KT + 2]
+    if not (krr > 0.0 or krg > 0.0 or krb > 0.0 or ktr > 0.0 or ktg > 0.0 or ktb > 0.0):
+        return lr, lg, lb, nd, nsh
+    cos_i = cos_o
+    # reflection direction about the shading normal
+    rx, ry, rz = dx + 2.0 * cos_i * nx, dy + 2.0 * cos_i * ny, dz + 2.0 * cos_i * nz
+    tx = ty = tz = 0.0
+    refracts = False
+    fr = 1.0
+    radiance_scale = 1.0
+    if ktr > 0.0 or ktg > 0.0 or ktb > 0.0:
+        if entering:
+            eta, inv_eta = mats[m, M_IOR], mats[m, M_INV_IOR]
+        else:
+            eta, inv_eta = mats[m, M_INV_IOR], mats[m, M_IOR]
+        fr, cos_t = fresnel(cos_i, eta, inv_eta)
+        if cos_t > 0.0:
+            refracts = True
+            tx, ty, tz = refract(dx, dy, dz, nx, ny, nz, cos_i, cos_t, inv_eta)
+            radiance_scale = inv_eta * inv_eta
+    if mflags & MF_FRESNEL:
+        cr, cg, cb = krr * fr, krg * fr, krb * fr
+        ft = (1.0 - fr) * radiance_scale
+        tr, tg, tb = ktr * ft, ktg * ft, ktb * ft
+    else:
+        cr, cg, cb = krr, krg, krb
+        tr, tg, tb = ktr * radiance_scale, ktg * radiance_scale, ktb * radiance_scale
+        if not refracts:  # total internal reflection: the transmitted share reflects
+            cr, cg, cb = cr + ktr, cg + ktg, cb + ktb
+    for child in range(2):
+        if child == 0:
+            cwr, cwg, cwb = wr * cr, wg * cg, wb * cb
+            cdx, cdy, cdz = rx, ry, rz
+            sgn = 1.0
+        else:
+            if not refracts:
+                break
+            cwr, cwg, cwb = wr * tr, wg * tg, wb * tb
+            cdx, cdy, cdz = tx, ty, tz
+            sgn = -1.0
+        wmax = max(cwr, cwg, cwb)
+        if variant & V_SPD:
+            pass  # every ray is spawned, zero weights included (rules 8, 9)
+        elif wmax <= 0.0:
+            continue
+        elif wmax < WEIGHT_CUTOFF:
+            counts[K_PRUNED] += 1
+            if profiling:
+                dcounts[row, depth + 1, K_PRUNED] += 1
+            continue
+        ln = 1.0 / math.sqrt(cdx * cdx + cdy * cdy + cdz * cdz)
+        dst[nd, 0] = px + sgn * eps * gx
+        dst[nd, 1] = py + sgn * eps * gy
+        dst[nd, 2] = pz + sgn * eps * gz
+        dst[nd, 3], dst[nd, 4], dst[nd, 5] = cdx * ln, cdy * ln, cdz * ln
+        dst[nd, 6], dst[nd, 7], dst[nd, 8] = cwr, cwg, cwb
+        idst[nd, 0], idst[nd, 1], idst[nd, 2] = depth + 1, 1 + child, k
+        nd += 1
+    return lr, lg, lb, nd, nsh
+
+
+@njit(cache=True, forceinline=True, error_model="numpy")
 def _trace_sample(scene, f, u, prays, phits, k, max_depth, env, variant, kind, face0, tex, omat,
                   oflags, verts, vnormals, faces, fnormals, spheres, mats, lights, stack, istack,
                   counts, row, aov, rec, rec_idx, dcounts, dq):  # fmt: skip
     """Radiance along camera ray ``prays[k]`` (origin xyz, direction xyz), whose closest
     hit ``phits[k]`` (t, u, v, geomID, primID as float64) the caller has already traced
-    (camera rays go to Embree as one batch per row; the ray is counted and recorded
-    there).  ``env`` (7,): background and ambient radiance, and 1 for a parallel camera
-    (0 perspective).  ``aov`` (8,) receives: hit
-    flag, Z, N xyz, albedo rgb.
-
-    The geometry arrays are separate arguments, not a tuple: unpacking a tuple of arrays
-    here costs an atomic reference-count increment and decrement per array per sample,
-    which profiling showed was a third of the render time.  (Keep the argument count at
-    30 or below: CPython passes longer calls as *args, which numba handles less well.)  ``tex``
-    is the tuple (uvmode, uvs, texels) that only textured hits read (the texels of
-    :func:`raytrace.shading.layout.pack_materials`); the caller is compiled without
-    reference counting, so the tuple costs nothing per sample.
+    (and counted, and recorded): the ray tree walked depth-first, one ray at a time, with
+    an explicit stack (no recursion: numba's cached recursive functions crash on reload,
+    see docs/platform-notes.md), each node shaded by :func:`_shade_hit`.  Adaptive
+    sampling's samples are shaded this way, one at a time; the stratified renderer
+    shades a band's tree level by level instead (:func:`_render_band`).
 
     stack : (max_depth + 3, 9) float64 scratch (origin, direction, throughput);
-    istack : (max_depth + 3, 2) int64 scratch (depth, kind: 0 camera, 1 reflection,
-    2 refraction).  ``variant``: the kernel's mask (:func:`_render_rows`).  ``rec``
-    (n, 8) float32, with V_RECORD, receives every ray traced (origin, direction, tfar,
-    kind) at row ``rec_idx[row]`` (benchmarks replay them through Embree alone).
-    ``dcounts`` (H, max_depth + 2, N_COUNTERS) int64, with V_PROFILE, counts rays by
-    tree depth and kind (profiling; pruned branches at the depth
-    they would have had).  ``dq``: the queue of :func:`_queue_shadows`, where with V_DEFER
-    the camera hit's direct light waits for its shadow rays (it is not in the returned
-    radiance then).  Returns (r, g, b, deepest depth reached, rays traced).
+    istack : (max_depth + 3, 3) int64 scratch (depth, kind, sample).  ``rec`` (n, 8)
+    float32, with V_RECORD, receives every ray traced (origin, direction, tfar, kind) at
+    row ``rec_idx[row]`` (benchmarks replay them through Embree alone).  ``dcounts`` (H,
+    max_depth + 2, N_COUNTERS) int64, with V_PROFILE, counts rays by tree depth and kind
+    (pruned branches at the depth they would have had).  The other arguments are
+    :func:`_shade_hit`'s.  Returns (r, g, b, deepest depth reached, rays traced).
     """
     recording, profiling, has_cull = _variant_flags(variant)
-    ox, oy, oz, dx, dy, dz = (
-        prays[k, 0],
-        prays[k, 1],
-        prays[k, 2],
-        prays[k, 3],
-        prays[k, 4],
-        prays[k, 5],
-    )
-    t0, bu0, bv0 = phits[k, 0], phits[k, 1], phits[k, 2]
-    g0, prim0 = np.uint32(phits[k, 3]), np.uint32(phits[k, 4])
-    bg0, bg1, bg2, amb0, amb1, amb2 = env[0], env[1], env[2], env[3], env[4], env[5]
-    lr = 0.0
-    lg = 0.0
-    lb = 0.0
+    for c in range(6):
+        stack[0, c] = prays[k, c]
+    stack[0, 6], stack[0, 7], stack[0, 8] = 1.0, 1.0, 1.0
+    istack[0, 0], istack[0, 1], istack[0, 2] = 0, 0, k
+    lr = lg = lb = 0.0
     deepest = 0
     rays = 0
-    sp = 0
-    stack[0, 0], stack[0, 1], stack[0, 2] = ox, oy, oz
-    stack[0, 3], stack[0, 4], stack[0, 5] = dx, dy, dz
-    stack[0, 6], stack[0, 7], stack[0, 8] = 1.0, 1.0, 1.0
-    istack[0, 0], istack[0, 1] = 0, 0
     sp = 1
     while sp > 0:
         sp -= 1
-        ox, oy, oz = stack[sp, 0], stack[sp, 1], stack[sp, 2]
-        dx, dy, dz = stack[sp, 3], stack[sp, 4], stack[sp, 5]
-        wr, wg, wb = stack[sp, 6], stack[sp, 7], stack[sp, 8]
         depth, rkind = istack[sp, 0], istack[sp, 1]
         rays += 1
         if depth > deepest:
             deepest = depth
         if rkind == 0:
-            g, t, prim, bu, bv = g0, t0, prim0, bu0, bv0
+            g, t, prim = np.uint32(phits[k, 3]), phits[k, 0], np.uint32(phits[k, 4])
+            bu, bv = phits[k, 1], phits[k, 2]
         else:
+            ox, oy, oz = stack[sp, 0], stack[sp, 1], stack[sp, 2]
+            dx, dy, dz = stack[sp, 3], stack[sp, 4], stack[sp, 5]
             counts[rkind + 1] += 1
             if profiling:
                 dcounts[row, depth, rkind + 1] += 1
@@ -496,177 +659,31 @@ def _trace_sample(scene, f, u, prays, phits, k, max_depth, env, variant, kind, f
                 _record(rec, rec_idx, row, ox, oy, oz, dx, dy, dz, np.inf, rkind)
             g, t, prim, bu, bv = _closest(scene, f, u, ox, oy, oz, dx, dy, dz, np.inf, has_cull,
                                           kind, face0, oflags, fnormals, spheres)  # fmt: skip
-        if g == INVALID_GEOMETRY_ID:
-            lr += wr * bg0
-            lg += wg * bg1
-            lb += wb * bg2
-            if depth == 0:  # every depth-0 path writes all of aov
-                aov[:] = 0.0
-            continue
-        if depth == 0:
-            counts[K_EYE_HIT] += 1
-        px, py, pz, gx, gy, gz, nx, ny, nz = _surface(g, prim, bu, bv, ox, oy, oz, dx, dy, dz, t,
-                                                      kind, face0, oflags, verts, vnormals, faces,
-                                                      fnormals, spheres)  # fmt: skip
-        m = np.uint64(omat[g])
-        mflags = int(mats[m, M_FLAGS])
-        dielectric = (mflags & MF_DIELECTRIC) != 0
-        if mflags & MF_TEXTURE:
-            uvmode, uvs, texels = tex
-            uu, vv = surface_uv(g, prim, bu, bv, nx, ny, nz, face0, uvmode, uvs, faces, spheres)
-            kdr, kdg, kdb = texture_kd(mats, texels, m, mflags, uu, vv)
-        else:
-            kdr, kdg, kdb = mats[m, M_KD], mats[m, M_KD + 1], mats[m, M_KD + 2]
-        # Orient: geometric normal towards the incoming side, for ray offsets.
-        if dx * gx + dy * gy + dz * gz > 0.0:
-            gx, gy, gz = -gx, -gy, -gz
-        cos_o = -(dx * nx + dy * ny + dz * nz)
-        entering = cos_o > 0.0
-        nsgn = 1.0
-        if not entering:
-            if dielectric or (mflags & MF_TWOSIDED):
-                nx, ny, nz = -nx, -ny, -nz
-                cos_o = -cos_o
-                nsgn = -1.0
-            else:
-                if depth == 0:
-                    aov[0], aov[1] = 1.0, t
-                    aov[2], aov[3], aov[4] = nx, ny, nz
-                    aov[5], aov[6], aov[7] = 0.0, 0.0, 0.0
-                continue  # the back of a one-sided surface: black
-        if depth == 0:
-            aov[0], aov[1] = 1.0, t
-            aov[2], aov[3], aov[4] = nx, ny, nz
-            aov[5], aov[6], aov[7] = kdr, kdg, kdb
-        eps = ray_offset(px, py, pz)
-        # ---------------------------------------------------------- ambient
-        if mflags & MF_KA_IS_KD:
-            kar, kag, kab = kdr, kdg, kdb
-        else:
-            kar, kag, kab = mats[m, M_KA], mats[m, M_KA + 1], mats[m, M_KA + 2]
-        lr += wr * kar * amb0
-        lg += wg * kag * amb1
-        lb += wb * kab * amb2
-        # ---------------------------------------------------------- direct light
-        ksr, ksg, ksb = mats[m, M_KS], mats[m, M_KS + 1], mats[m, M_KS + 2]
-        shin = mats[m, M_N]
-        has_diffuse = kdr > 0.0 or kdg > 0.0 or kdb > 0.0
-        has_spec = ksr > 0.0 or ksg > 0.0 or ksb > 0.0
-        if (
-            (variant & V_GOURAUD)
-            and (has_diffuse or has_spec)
-            and (oflags[g] & OF_GOURAUD)
-            and kind[g] == KIND_MESH
-        ):
-            # camera rays of a parallel projection see the eye along -d; every other ray
-            # comes from a point (the eye, or the hit it was spawned at)
-            parallel = depth == 0 and env[6] != 0.0
-            # Gouraud: the model at the three vertices, interpolated by the barycentrics
-            shadow = (scene, f, u, kind, face0, oflags, fnormals, spheres, counts, row, depth,
-                      dcounts, rec, rec_idx)  # fmt: skip
-            gdr, gdg, gdb, gsr, gsg, gsb, nsh = _gouraud_in_variant(
-                variant, (lights, shadow, verts, vnormals, faces, face0[g] + prim, bu, bv, nsgn,
-                          gx, gy, gz, -dx if parallel else ox, -dy if parallel else oy,
-                          -dz if parallel else oz, not parallel, mats[m, M_N], has_spec,
-                          (mflags & MF_CLASSIC) != 0))  # fmt: skip
-            rays += nsh
-            lr += wr * (kdr * gdr + ksr * gsr)
-            lg += wg * (kdg * gdg + ksg * gsg)
-            lb += wb * (kdb * gdb + ksb * gsb)
-        elif has_diffuse or has_spec or (variant & V_SPD):  # SPD: shadow rays at every hit
-            if (variant & V_DEFER) and depth == 0:
-                # the camera hit's light waits for its shadow rays, traced in packets
-                rays += _queue_shadows(lights, dq, k, px, py, pz, nx, ny, nz, gx, gy, gz, -dx,
-                                       -dy, -dz, shin, has_spec, (mflags & MF_CLASSIC) != 0,
-                                       kdr, kdg, kdb, ksr, ksg, ksb, counts, profiling,
-                                       dcounts, row)  # fmt: skip
-            else:
-                shadow = (scene, f, u, kind, face0, oflags, fnormals, spheres, counts, row,
-                          depth, dcounts, rec, rec_idx)  # fmt: skip
-                ddr, ddg, ddb, dsr, dsg, dsb, nsh = direct_light(
-                    lights, variant, shadow, px, py, pz, nx, ny, nz, gx, gy, gz, -dx, -dy, -dz,
-                    shin, has_spec, (mflags & MF_CLASSIC) != 0)  # fmt: skip
-                rays += nsh
-                lr += wr * (kdr * ddr + ksr * dsr)
-                lg += wg * (kdg * ddg + ksg * dsg)
-                lb += wb * (kdb * ddb + ksb * dsb)
-        # ---------------------------------------------------------- secondary rays
-        if depth >= max_depth:
-            continue
-        krr, krg, krb = mats[m, M_KR], mats[m, M_KR + 1], mats[m, M_KR + 2]
-        ktr, ktg, ktb = mats[m, M_KT], mats[m, M_KT + 1], mats[m, M_KT + 2]
-        if not (krr > 0.0 or krg > 0.0 or krb > 0.0 or ktr > 0.0 or ktg > 0.0 or ktb > 0.0):
-            continue
-        cos_i = cos_o
-        # reflection direction about the shading normal
-        rx, ry, rz = dx + 2.0 * cos_i * nx, dy + 2.0 * cos_i * ny, dz + 2.0 * cos_i * nz
-        tx = ty = tz = 0.0
-        refracts = False
-        fr = 1.0
-        radiance_scale = 1.0
-        if ktr > 0.0 or ktg > 0.0 or ktb > 0.0:
-            if entering:
-                eta, inv_eta = mats[m, M_IOR], mats[m, M_INV_IOR]
-            else:
-                eta, inv_eta = mats[m, M_INV_IOR], mats[m, M_IOR]
-            fr, cos_t = fresnel(cos_i, eta, inv_eta)
-            if cos_t > 0.0:
-                refracts = True
-                tx, ty, tz = refract(dx, dy, dz, nx, ny, nz, cos_i, cos_t, inv_eta)
-                radiance_scale = inv_eta * inv_eta
-        if mflags & MF_FRESNEL:
-            cr, cg, cb = krr * fr, krg * fr, krb * fr
-            ft = (1.0 - fr) * radiance_scale
-            tr, tg, tb = ktr * ft, ktg * ft, ktb * ft
-        else:
-            cr, cg, cb = krr, krg, krb
-            tr, tg, tb = ktr * radiance_scale, ktg * radiance_scale, ktb * radiance_scale
-            if not refracts:  # total internal reflection: the transmitted share reflects
-                cr, cg, cb = cr + ktr, cg + ktg, cb + ktb
-        for child in range(2):
-            if child == 0:
-                cwr, cwg, cwb = wr * cr, wg * cg, wb * cb
-                cdx, cdy, cdz = rx, ry, rz
-                sgn = 1.0
-            else:
-                if not refracts:
-                    break
-                cwr, cwg, cwb = wr * tr, wg * tg, wb * tb
-                cdx, cdy, cdz = tx, ty, tz
-                sgn = -1.0
-            wmax = max(cwr, cwg, cwb)
-            if variant & V_SPD:
-                pass  # every ray is spawned, zero weights included (rules 8, 9)
-            elif wmax <= 0.0:
-                continue
-            elif wmax < WEIGHT_CUTOFF:
-                counts[K_PRUNED] += 1
-                if profiling:
-                    dcounts[row, depth + 1, K_PRUNED] += 1
-                continue
-            ln = 1.0 / math.sqrt(cdx * cdx + cdy * cdy + cdz * cdz)
-            stack[sp, 0] = px + sgn * eps * gx
-            stack[sp, 1] = py + sgn * eps * gy
-            stack[sp, 2] = pz + sgn * eps * gz
-            stack[sp, 3], stack[sp, 4], stack[sp, 5] = cdx * ln, cdy * ln, cdz * ln
-            stack[sp, 6], stack[sp, 7], stack[sp, 8] = cwr, cwg, cwb
-            istack[sp, 0] = depth + 1
-            istack[sp, 1] = 1 + child
-            sp += 1
+        r, gg, bb, sp, nsh = _shade_hit(scene, f, u, variant, env, max_depth, kind, face0, tex,
+                                        omat, oflags, verts, vnormals, faces, fnormals, spheres,
+                                        mats, lights, counts, row, dcounts, rec, rec_idx, dq,
+                                        stack, istack, sp, g, t, prim, bu, bv, stack, istack,
+                                        sp, aov)  # fmt: skip
+        lr += r
+        lg += gg
+        lb += bb
+        rays += nsh
     return lr, lg, lb, deepest, rays
 
 
 @njit(cache=True, forceinline=True, error_model="numpy")
-def _queue_shadows(lights, dq, k, px, py, pz, nx, ny, nz, gx, gy, gz, wox, woy, woz, shin,
+def _queue_shadows(lights, dq, k, depth, px, py, pz, nx, ny, nz, gx, gy, gz, wox, woy, woz, shin,
                    has_spec, classic, kdr, kdg, kdb, ksr, ksg, ksb, counts, profiling, dcounts,
                    row):  # fmt: skip
-    """Queue the shadow rays of camera sample k's hit, one per light that faces it, with
-    the radiance each light sends the camera if its ray is unblocked (``k_d D + k_s S`` of
-    :func:`raytrace.shading.lights.light_terms`; a camera ray's throughput is 1).  ``dq``
-    is (rays (MAX_DEFER_LIGHTS QCAP, 7) float64 origin, direction, tmax; radiance (.., 3);
-    sample (..,) int64; count (MAX_DEFER_LIGHTS + 1,) int64: per light, then the packets
-    traced), light l's entries at ``l QCAP`` on.  The rays are counted here (traced by
-    :func:`_resolve_pixels`).  Returns their number."""
+    """Queue the shadow rays of a hit of sample k at tree depth ``depth``, one per light
+    that faces it, with the radiance each light sends along the ray's path if its shadow
+    ray is unblocked (``k_d D + k_s S`` of :func:`raytrace.shading.lights.light_terms`;
+    the caller folds the path's throughput into k_d and k_s).  ``dq`` is (rays
+    (MAX_DEFER_LIGHTS QCAP, 7) float64 origin, direction, tmax; radiance (.., 3); sample
+    (..,) int64; count (MAX_DEFER_LIGHTS + 1,) int64: per light, then the packets traced),
+    light l's entries at ``l QCAP`` on; the caller empties it (:func:`_flush_shadows`)
+    before a light's entries could pass QCAP.  The rays are counted here.  Returns their
+    number."""
     sq, sc, sk, qcount = dq
     n = 0
     for li in range(lights.shape[0]):
@@ -678,7 +695,7 @@ def _queue_shadows(lights, dq, k, px, py, pz, nx, ny, nz, gx, gy, gz, wox, woy, 
         n += 1
         counts[K_SHADOW] += 1
         if profiling:
-            dcounts[row, 0, K_SHADOW] += 1
+            dcounts[row, depth, K_SHADOW] += 1
         sox, soy, soz, tmax = shadow_ray(px, py, pz, gx, gy, gz, dist)
         e = li * QCAP + qcount[li]
         qcount[li] += 1
@@ -692,16 +709,13 @@ def _queue_shadows(lights, dq, k, px, py, pz, nx, ny, nz, gx, gy, gz, wox, woy, 
 
 
 @njit(cache=True, error_model="numpy", _nrt=False)
-def _resolve_pixels(scene, f, u, valid, args, n_lights, dq, srad, film, j0, width, spp, p0, p1,
-                    recording, rec, rec_idx):  # fmt: skip
+def _flush_shadows(scene, f, u, valid, args, n_lights, dq, srad, j0, recording, rec, rec_idx):
     """Trace the queued shadow rays (:func:`_queue_shadows`), light by light, in coherent
     16-ray packets (``rtcOccluded16``: neighbouring samples towards one light share their
-    traversal), add each unblocked ray's radiance to its sample's ``srad`` (n, 3), empty
-    the queue, then write the RGB of the band's pixels ``p0 .. p1 - 1`` (p = (row - j0)
-    width + column; their samples ``p spp ..``) into ``film``: the mean of their samples,
-    a non-finite sample counted as 0.  Recorded rays (``recording``) have kind 5 or 6,
-    alternating from packet to packet (the queue's last count is the band's packet
-    counter), so that a replay can cut the record into the very same packets."""
+    traversal), add each unblocked ray's radiance to its sample's ``srad`` (n, 3) and
+    empty the queue.  Recorded rays (``recording``) have kind 5 or 6, alternating from
+    packet to packet (the queue's last count is the band's packet counter), so that a
+    replay can cut the record into the very same packets."""
     sq, sc, sk, qcount = dq
     for li in range(min(n_lights, MAX_DEFER_LIGHTS)):
         cnt = qcount[li]
@@ -725,32 +739,72 @@ def _resolve_pixels(scene, f, u, valid, args, n_lights, dq, srad, film, j0, widt
                     srad[kk, 1] += sc[e, 1]
                     srad[kk, 2] += sc[e, 2]
         qcount[li] = 0
+
+
+@njit(cache=True, error_model="numpy", _nrt=False)
+def _write_pixels(film, srad, saov, srays, sdeep, j0, width, spp, n_pixels):
+    """Write the ``n_pixels`` pixels of a band whose first row is ``j0`` (pixel p = (row -
+    j0) width + column; its samples ``p spp ..``) into ``film``: RGB the mean of the
+    samples' radiance ``srad`` (n, 3) (a non-finite sample counted as 0: no NaN or Inf
+    reaches the film), alpha the share of samples that hit, Z and N over those, albedo
+    the mean of ``saov`` (n, 8: :func:`_shade_hit`'s aov), the deepest depth ``sdeep``
+    (n,) and the rays ``srays`` (n,) of the pixel's samples."""
     inv_spp = 1.0 / spp
-    for p in range(p0, p1):
+    for p in range(n_pixels):
         sr = sg = sb = 0.0
+        hits = 0
+        zsum = 0.0
+        nsx = nsy = nsz = 0.0
+        alr = alg = alb = 0.0
+        deepest = 0
+        rays = 0
         for s in range(spp):
             kk = p * spp + s
             r, g, b = srad[kk, 0], srad[kk, 1], srad[kk, 2]
-            # No NaN or Inf reaches the film.
             if not (math.isfinite(r) and math.isfinite(g) and math.isfinite(b)):
                 r = g = b = 0.0
             sr += r
             sg += g
             sb += b
+            if saov[kk, 0] > 0.0:
+                hits += 1
+                zsum += saov[kk, 1]
+                nsx += saov[kk, 2]
+                nsy += saov[kk, 3]
+                nsz += saov[kk, 4]
+            alr += saov[kk, 5]
+            alg += saov[kk, 6]
+            alb += saov[kk, 7]
+            deepest = max(deepest, sdeep[kk])
+            rays += srays[kk]
         j, i = j0 + p // width, p % width
         film[j, i, F_RGB] = sr * inv_spp
         film[j, i, F_RGB + 1] = sg * inv_spp
         film[j, i, F_RGB + 2] = sb * inv_spp
+        film[j, i, F_A] = hits * inv_spp
+        if hits > 0:
+            film[j, i, F_Z] = zsum / hits
+            ln = math.sqrt(nsx * nsx + nsy * nsy + nsz * nsz)
+            if ln > 0.0:
+                film[j, i, F_N] = nsx / ln
+                film[j, i, F_N + 1] = nsy / ln
+                film[j, i, F_N + 2] = nsz / ln
+        film[j, i, F_ALBEDO] = alr * inv_spp
+        film[j, i, F_ALBEDO + 1] = alg * inv_spp
+        film[j, i, F_ALBEDO + 2] = alb * inv_spp
+        film[j, i, F_DEPTH] = deepest
+        film[j, i, F_RAYS] = rays
 
 
 @njit(cache=True, forceinline=True, error_model="numpy")
 def _camera_packet(scene, f, u, valid, args, lanes, m, prays, phits, has_cull, kind, face0,
                    oflags, fnormals, spheres):  # fmt: skip
-    """Trace the m camera rays ``prays[lanes[:m]]`` loaded into packet (f, u) as one
-    coherent ``rtcIntersect16`` and store their hits in ``phits[lanes[:m]]`` (t, u, v,
-    geomID, primID).  A lane whose hit is a culled back face is traced again alone by
-    :func:`_closest`, which walks on past it (the single-ray buffer is the packet's own
-    first 24 words, free once the lane's results are read)."""
+    """Trace the m rays ``prays[lanes[:m]]`` (origin xyz, direction xyz first) loaded
+    into packet (f, u) as one coherent ``rtcIntersect16`` and store their hits in
+    ``phits[lanes[:m]]`` (t, u, v, geomID, primID).  A lane whose hit is a culled back
+    face is traced again alone by :func:`_closest`, which walks on past it (the
+    single-ray buffer is the packet's own first 24 words, free once the lane's results
+    are read)."""
     intersect16(scene, f, u, valid, args, m)
     for lane in range(m):
         k = lanes[lane]
@@ -781,33 +835,42 @@ def _camera_packet(scene, f, u, valid, args, lanes, m, prays, phits, has_cull, k
 )
 def _render_band(scene, b, width, height, nx_s, ny_s, seed, jitter, max_depth, cam, env, variant,
                  geo, mats, lights, film, counts, rec, rec_idx, dcounts, f, u, valid, args, lanes,
-                 stack, istack, aov, prays, phits, rowc, tile, srad, dq):  # fmt: skip
+                 rowc, tile, dq, wave):  # fmt: skip
     """Render band ``b`` of the image, rows ``b * th`` to ``b * th + th - 1`` (th =
     ``tile[1]``; fewer at the bottom), into ``film`` (see :func:`_render_rows`), with the
     caller's scratch arrays (f, u, valid, args: an ``RTCRayHit16`` packet, also used as a
-    single RTCRayHit; lanes (16,) int64; stack, istack: the ray tree; aov; prays
-    (th W spp, 6), phits (th W spp, 5): the band's camera rays and their hits, ray k =
-    ((row - first row) W + column) spp + sample; rowc (N_COUNTERS,): the band's ray
-    counters, private to the thread until the band is done, so that threads never write
-    to the same cache line per ray; srad (th W spp, 3) the samples' radiance; dq the
-    shadow-ray queue of :func:`_queue_shadows`).  The band's rays are counted (and
-    recorded) at its first row.
+    single RTCRayHit; lanes (16,) int64; rowc (N_COUNTERS,): the band's ray counters,
+    private to the thread until the band is done, so that threads never write to the
+    same cache line per ray; dq the shadow-ray queue of :func:`_queue_shadows`; ``wave``
+    the ray tree's level queues and the band's samples, :func:`_wave`).  The band's rays
+    are counted (and recorded) at its first row.  Sample k of the band is ``((row - first
+    row) W + column) spp + s``, s in stratum ``(s mod nx_s, s div nx_s)``.
 
-    Camera rays go to Embree first, in coherent 16-ray packets of ``tile[0] x tile[1]``
-    pixels times their spp samples (:func:`packet_tile`): neighbouring samples share most
-    of their traversal (benchmarks/packets.py: 3-4x the rate of single rays from 4 spp,
-    2.9x for 4x4-pixel packets at 1 spp where a 16-pixel strip gains only 1.2x).  Then
-    the band is shaded, sample by sample, the ray tree depth-first; with V_DEFER the
-    camera hits' shadow rays wait in a queue and go to Embree in coherent packets per
-    light every QCAP samples (:func:`_resolve_pixels`), which also writes the RGB of the
-    pixels they belong to.
+    The ray tree is traced breadth-first, over chunks of QCAP samples.  Level d of
+    ``wave`` holds the tree's rays of depth d; level 0 a chunk's camera rays, in the order
+    of the camera packets: ``tile[0] x tile[1]`` pixels times their spp samples
+    (:func:`packet_tile`; neighbouring samples share most of their traversal,
+    benchmarks/packets.py: 3-4x the rate of single rays from 4 spp, 2.9x for 4x4-pixel
+    packets at 1 spp where a 16-pixel strip gains only 1.2x).  The deepest level that
+    holds rays gives up to QCAP of them (its last), which go to Embree as coherent 16-ray
+    packets (the reflection rays together and the refraction rays together: rays that
+    neighbouring samples send one way share their traversal too), are shaded
+    (:func:`_shade_hit`), and push their children into level d + 1, which was empty: a
+    level never holds more than 2 QCAP rays.  With V_DEFER every hit's shadow rays wait
+    in the queue and go to Embree in coherent packets per light (:func:`_flush_shadows`)
+    whenever a light's entries could reach QCAP.  At the end of the band its pixels are
+    written (:func:`_write_pixels`).  Every sample's radiance is the same sum of the
+    same terms as the depth-first walk's (:func:`_trace_sample`), in another order; the
+    order is fixed, so images stay identical between runs and thread counts.
 
     Compiled without numba's reference counting (``_nrt=False``): every array this
     function and the ray tree inlined into it touch is allocated by the caller, and the
     atomic increments and decrements numba emits for each array handed to an inlined
     function were, measured with perf, a third of the render time.  The ray tree is
     inlined here, in a plain function: inlined into the (then parallel) loop over the
-    bands it made numba's compile 3x slower for no gain at run time.
+    bands it made numba's compile 3x slower for no gain at run time.  One call site
+    each for the packet query and the shading: each is inlined, and a second would
+    compile it again.
 
     Every helper of the kernels is compiled as a function of its own and inlined by LLVM
     (``forceinline=True``), not by numba (``inline="always"``, which re-types the
@@ -816,105 +879,121 @@ def _render_band(scene, b, width, height, nx_s, ny_s, seed, jitter, max_depth, c
     """
     recording, profiling, has_cull = _variant_flags(variant)
     spp = nx_s * ny_s
-    inv_spp = 1.0 / spp
     kind, face0, uvmode, omat, oflags, verts, vnormals, uvs, faces, fnormals, spheres, texels = geo
     tex = (uvmode, uvs, texels)
+    wf, wi, wn, whit, srad, saov, srays, sdeep, bray, bint = wave
     tw, th = tile[0], tile[1]
     j0 = b * th
     j1 = min(height, j0 + th)
-    # ---------------------------------------------------------- camera rays, in packets
-    for j in range(j0, j1):
-        for i in range(width):
-            key = _pixel_key(seed, j * width + i)
-            for iy in range(ny_s):
-                for ix in range(nx_s):
-                    s = iy * nx_s + ix  # sample s lies in stratum (ix, iy)
-                    if jitter:
-                        jx, jy = _jitter(key, s)
-                    else:
-                        jx = jy = 0.5
-                    k = ((j - j0) * width + i) * spp + s
-                    (prays[k, 0], prays[k, 1], prays[k, 2], prays[k, 3], prays[k, 4],
-                     prays[k, 5]) = camera_ray(cam, i, j, (ix + jx) / nx_s, (iy + jy) / ny_s,
-                                               width, height)  # fmt: skip
-    # one call site for the packet (it is inlined: two would compile it twice)
     n = (j1 - j0) * width * spp
-    m = 0
-    c = 0
+    # ---------------------------------------------------------- the band's camera rays
+    # in the order of the camera packets (level 0 of the tree, a chunk at a time)
+    q = 0
     for i0 in range(0, width, tw):
         for j in range(j0, j1):
             for i in range(i0, min(width, i0 + tw)):
-                for s in range(spp):
-                    k = ((j - j0) * width + i) * spp + s
-                    if recording:
-                        _record(rec, rec_idx, j0, prays[k, 0], prays[k, 1], prays[k, 2],
-                                prays[k, 3], prays[k, 4], prays[k, 5], np.inf, 0)  # fmt: skip
-                    set_lane(f, u, m, prays[k, 0], prays[k, 1], prays[k, 2], prays[k, 3],
-                             prays[k, 4], prays[k, 5], 0.0, np.inf)  # fmt: skip
-                    lanes[m] = k
-                    m += 1
-                    c += 1
-                    if m == PACKET or c == n:
-                        _camera_packet(scene, f, u, valid, args, lanes, m, prays, phits,
-                                       has_cull, kind, face0, oflags, fnormals,
-                                       spheres)  # fmt: skip
-                        m = 0
+                key = _pixel_key(seed, j * width + i)
+                for iy in range(ny_s):
+                    for ix in range(nx_s):
+                        s = iy * nx_s + ix  # sample s lies in stratum (ix, iy)
+                        if jitter:
+                            jx, jy = _jitter(key, s)
+                        else:
+                            jx = jy = 0.5
+                        (bray[q, 0], bray[q, 1], bray[q, 2], bray[q, 3], bray[q, 4],
+                         bray[q, 5]) = camera_ray(cam, i, j, (ix + jx) / nx_s, (iy + jy) / ny_s,
+                                                  width, height)  # fmt: skip
+                        bray[q, 6], bray[q, 7], bray[q, 8] = 1.0, 1.0, 1.0
+                        bint[q, 0], bint[q, 1] = 0, 0
+                        bint[q, 2] = ((j - j0) * width + i) * spp + s
+                        q += 1
     rowc[:] = 0
     rowc[K_CAMERA] = n
     if profiling:
         dcounts[j0, 0, K_CAMERA] += n
-    # ---------------------------------------------------------- shading and the ray tree
-    # the first pixel whose RGB waits for _resolve_pixels (an int64, not the literal 0,
-    # which had numba compile _resolve_pixels twice: 0.6 s of every cold start)
-    p0 = np.int64(0)
-    for j in range(j0, j1):
-        for i in range(width):
-            p = (j - j0) * width + i
-            if (p - p0 + 1) * spp > QCAP:
-                _resolve_pixels(scene, f, u, valid, args, lights.shape[0], dq, srad, film, j0,
-                                width, spp, p0, p, recording, rec, rec_idx)  # fmt: skip
-                p0 = p
-            hits = 0
-            zsum = 0.0
-            nsx = nsy = nsz = 0.0
-            alr = alg = alb = 0.0
-            deepest = 0
-            rays = 0
-            for s in range(spp):
-                k = p * spp + s
-                r, g, b_, dpt, nr = _trace_sample(scene, f, u, prays, phits, k, max_depth, env,
-                                                  variant, kind, face0, tex, omat, oflags, verts,
-                                                  vnormals, faces, fnormals, spheres, mats,
-                                                  lights, stack, istack, rowc, j0, aov, rec,
-                                                  rec_idx, dcounts, dq)  # fmt: skip
-                srad[k, 0], srad[k, 1], srad[k, 2] = r, g, b_
-                rays += nr
-                if dpt > deepest:
-                    deepest = dpt
-                if aov[0] > 0.0:
-                    hits += 1
-                    zsum += aov[1]
-                    nsx += aov[2]
-                    nsy += aov[3]
-                    nsz += aov[4]
-                alr += aov[5]
-                alg += aov[6]
-                alb += aov[7]
-            film[j, i, F_A] = hits * inv_spp
-            if hits > 0:
-                film[j, i, F_Z] = zsum / hits
-                ln = math.sqrt(nsx * nsx + nsy * nsy + nsz * nsz)
-                if ln > 0.0:
-                    film[j, i, F_N] = nsx / ln
-                    film[j, i, F_N + 1] = nsy / ln
-                    film[j, i, F_N + 2] = nsz / ln
-            film[j, i, F_ALBEDO] = alr * inv_spp
-            film[j, i, F_ALBEDO + 1] = alg * inv_spp
-            film[j, i, F_ALBEDO + 2] = alb * inv_spp
-            film[j, i, F_DEPTH] = deepest
-            film[j, i, F_RAYS] = rays
-    _resolve_pixels(scene, f, u, valid, args, lights.shape[0], dq, srad, film, j0, width, spp, p0,
-                    (j1 - j0) * width, recording, rec, rec_idx)  # fmt: skip
+    defer = (variant & V_DEFER) != 0
+    n_lv = wn.shape[0]  # max_depth + 1 levels
+    half = QCAP  # the rays a level gives at a time
+    srad[:n] = 0.0
+    srays[:n] = 0
+    sdeep[:n] = 0
+    since = 0  # hits shaded since the shadow queue was emptied: entries per light, at most
+    parity = 0  # secondary packets traced: their recorded kinds alternate with it
+    for c0 in range(0, n, half):
+        c1 = min(n, c0 + half)
+        wn[0] = 1  # level 0: the chunk's camera rays, bray[c0:c1]
+        top = 0  # the deepest level that may hold rays
+        while True:
+            while top > 0 and wn[top] == 0:
+                top -= 1
+            d = top
+            if wn[d] == 0:
+                break
+            if d == 0:
+                s0, s1 = c0, c1
+                wn[0] = 0
+                lvf, lvi = bray, bint
+            else:
+                s1 = wn[d]
+                s0 = max(0, s1 - half)
+                wn[d] = s0
+                lvf, lvi = wf[d], wi[d]
+            # -------------------------------------------------- the level's rays, in packets
+            # camera rays (kind 0) at level 0; deeper, the reflection rays, then the
+            # refraction rays
+            for pk in range(0 if d == 0 else 1, 1 if d == 0 else 3):
+                e = s0
+                while e < s1:
+                    m = 0
+                    while e < s1 and m < PACKET:
+                        if lvi[e, 1] == pk:
+                            set_lane(f, u, m, lvf[e, 0], lvf[e, 1], lvf[e, 2], lvf[e, 3],
+                                     lvf[e, 4], lvf[e, 5], 0.0, np.inf)  # fmt: skip
+                            if recording:  # kind 0 camera, 7/8 reflection, 9/10 refraction
+                                _record(rec, rec_idx, j0, lvf[e, 0], lvf[e, 1], lvf[e, 2],
+                                        lvf[e, 3], lvf[e, 4], lvf[e, 5], np.inf,
+                                        0 if pk == 0 else 5 + 2 * pk + (parity & 1))  # fmt: skip
+                            lanes[m] = e
+                            m += 1
+                        e += 1
+                    if m > 0:
+                        if pk > 0:
+                            rowc[pk + 1] += m
+                            if profiling:
+                                dcounts[j0, d, pk + 1] += m
+                            parity += 1
+                        _camera_packet(scene, f, u, valid, args, lanes, m, lvf, whit, has_cull,
+                                       kind, face0, oflags, fnormals, spheres)  # fmt: skip
+            # -------------------------------------------------- their hits, shaded
+            dn = min(d + 1, n_lv - 1)  # at max_depth no child is pushed
+            nd = np.int64(0)  # level d + 1 is empty: d is the deepest level holding rays
+            for e in range(s0, s1):
+                if defer and since == QCAP:
+                    _flush_shadows(scene, f, u, valid, args, lights.shape[0], dq, srad, j0,
+                                   recording, rec, rec_idx)  # fmt: skip
+                    since = 0
+                since += 1
+                k = lvi[e, 2]
+                r, gg, bb, nd, nsh = _shade_hit(scene, f, u, variant, env, max_depth, kind,
+                                                face0, tex, omat, oflags, verts, vnormals, faces,
+                                                fnormals, spheres, mats, lights, rowc, j0,
+                                                dcounts, rec, rec_idx, dq, lvf, lvi, e,
+                                                np.uint32(whit[e, 3]), whit[e, 0],
+                                                np.uint32(whit[e, 4]), whit[e, 1], whit[e, 2],
+                                                wf[dn], wi[dn], nd, saov[k])  # fmt: skip
+                srad[k, 0] += r
+                srad[k, 1] += gg
+                srad[k, 2] += bb
+                srays[k] += 1 + nsh
+                if d > sdeep[k]:
+                    sdeep[k] = d
+            if d + 1 < n_lv and nd > 0:
+                wn[d + 1] = nd
+                top = d + 1
+    if defer:
+        _flush_shadows(scene, f, u, valid, args, lights.shape[0], dq, srad, j0, recording, rec,
+                       rec_idx)  # fmt: skip
+    _write_pixels(film, srad, saov, srays, sdeep, j0, width, spp, (j1 - j0) * width)
     for c in range(N_COUNTERS):
         counts[j0, c] += rowc[c]
 
@@ -930,13 +1009,31 @@ def _env(bg, amb, cam):
 
 @njit(cache=True, forceinline=True, error_model="numpy")
 def _scratch(n, max_depth):
-    """One thread's scratch arrays for a band of ``n`` camera rays: (f, u, valid, args) a
-    coherent packet buffer, lanes (16,), stack (max_depth + 3, 9), istack (max_depth + 3,
-    2), aov (8,), prays (n, 6), phits (n, 5), rowc (N_COUNTERS,) zeroed."""
+    """One thread's scratch arrays for adaptive sampling's bands of ``n`` camera rays:
+    (f, u, valid, args) a coherent packet buffer, lanes (16,), stack (max_depth + 3, 9),
+    istack (max_depth + 3, 3), aov (8,), prays (n, 6), phits (n, 5), rowc (N_COUNTERS,)
+    zeroed."""
     f, u, valid, args = packet_buffer(True)
     return (f, u, valid, args, np.empty(PACKET, np.int64), np.empty((max_depth + 3, 9)),
-            np.empty((max_depth + 3, 2), np.int64), np.empty(8), np.empty((n, 6)),
+            np.empty((max_depth + 3, 3), np.int64), np.empty(8), np.empty((n, 6)),
             np.empty((n, 5)), np.zeros(N_COUNTERS, np.int64))  # fmt: skip
+
+
+@njit(cache=True, forceinline=True, error_model="numpy")
+def _wave(n, max_depth):
+    """One thread's level queues of the ray tree (:func:`_render_band`) for bands of
+    ``n`` samples: wf (max_depth + 1, 2 QCAP, 9) float64 rays (origin, direction,
+    throughput; level 0 unused), wi (max_depth + 1, 2 QCAP, 3) int64 (depth, kind,
+    sample), wn (max_depth + 1,) int64 rays per level, whit (max(n, 2 QCAP), 5) hits (t,
+    u, v, geomID, primID) of the rays a level gives, at their index; per sample srad (n,
+    3) float64 radiance, saov (n, 8) aov, srays (n,) and sdeep (n,) int64 rays traced and
+    deepest depth; and bray (n, 9), bint (n, 3) the band's camera rays as wf and wi hold
+    rays, in packet order."""
+    lv = max_depth + 1
+    return (np.empty((lv, 2 * QCAP, 9)), np.empty((lv, 2 * QCAP, 3), np.int64),
+            np.zeros(lv, np.int64), np.empty((max(n, 2 * QCAP), 5)), np.empty((n, 3)),
+            np.empty((n, 8)), np.empty(n, np.int64), np.empty(n, np.int64), np.empty((n, 9)),
+            np.empty((n, 3), np.int64))  # fmt: skip
 
 
 @njit(cache=True, forceinline=True, error_model="numpy")
@@ -974,15 +1071,16 @@ def _render_rows(scene, bands, width, height, nx_s, ny_s, seed, jitter, max_dept
     # small malloc trim threshold (Dask's workers set MALLOC_TRIM_THRESHOLD_ = 65536,
     # which also stops glibc's dynamic mmap threshold), every band's arrays came back as
     # fresh pages from the kernel, each a page fault: renders 1.46x slower.
-    f, u, valid, args, lanes, stack, istack, aov, prays, phits, rowc = _scratch(n, max_depth)
-    srad = np.empty((n, 3))
+    f, u, valid, args = packet_buffer(True)
+    lanes = np.empty(PACKET, np.int64)
+    rowc = np.zeros(N_COUNTERS, np.int64)
     dq = _shadow_queue((variant & V_DEFER) != 0)
+    wave = _wave(n, max_depth)
     for k in range(bands.shape[0]):
         dq[3][:] = 0  # each band starts with an empty queue and its packet counter at 0
         _render_band(scene, bands[k], width, height, nx_s, ny_s, seed, jitter, max_depth, cam,
                      env, variant, geo, mats, lights, film, counts, rec, rec_idx, dcounts, f, u,
-                     valid, args, lanes, stack, istack, aov, prays, phits, rowc, tile, srad,
-                     dq)  # fmt: skip
+                     valid, args, lanes, rowc, tile, dq, wave)  # fmt: skip
 
 
 # ------------------------------------------------------------------ adaptive sampling
@@ -1255,12 +1353,11 @@ def trace_bands(scene_handle: int, bands: np.ndarray, width: int, height: int, a
     _render_rows(scene_handle, bands, width, height, *args)
 
 
-def defers(spp: int, n_lights: int, has_cull: bool) -> bool:
-    """Whether a stratified render traces its camera hits' shadow rays in packets
-    (V_DEFER): some light and at most MAX_DEFER_LIGHTS, at most QCAP samples per pixel (a
-    pixel's samples wait in the queue together) and no back-face culling (a culled face
-    is walked past one ray at a time)."""
-    return 0 < n_lights <= MAX_DEFER_LIGHTS and spp <= QCAP and not has_cull
+def defers(n_lights: int, has_cull: bool) -> bool:
+    """Whether a stratified render traces its shadow rays in packets (V_DEFER): some light
+    and at most MAX_DEFER_LIGHTS, and no back-face culling (a culled face is walked past
+    one ray at a time)."""
+    return 0 < n_lights <= MAX_DEFER_LIGHTS and not has_cull
 
 
 def packet_tile(spp: int) -> np.ndarray:

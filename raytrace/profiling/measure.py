@@ -31,9 +31,13 @@ EMBREE_METHOD = (
 )
 
 #: Ray kind codes in a recorded ray's column 7 (``render(..., record=...)``, listed in
-#: :mod:`raytrace.profiling.replay`): camera rays in packets or alone, shadow rays alone
-#: or in packets.
-RECORD_KINDS = {"camera": (0, 4), "reflection": (1,), "refraction": (2,), "shadow": (3, 5, 6)}
+#: :mod:`raytrace.profiling.replay`): each kind traced in packets or alone.
+RECORD_KINDS = {
+    "camera": (0, 4),
+    "reflection": (1, 7, 8),
+    "refraction": (2, 9, 10),
+    "shadow": (3, 5, 6),
+}
 
 
 def peak_rss() -> int:

@@ -3,11 +3,11 @@ renderer against.
 
 ``render(..., record=rays_per_row)`` records every ray a render traces, ``(n, 8)``
 float32 rows of origin, direction, tfar and kind (0 camera ray traced in a packet,
-1 reflection, 2 refraction, 3 shadow, 4 camera ray traced alone: adaptive sampling's
-splits, 5 and 6 shadow ray of a camera hit traced in a packet, the two alternating from
-packet to packet).  :func:`replay_embree` traces
-them again with the same Embree queries the renderer makes (camera rays and the camera
-hits' shadow rays in the same coherent 16-ray packets, the rest one by one), on the same
+1 reflection, 2 refraction, 3 shadow, each traced alone, 4 camera ray traced alone:
+adaptive sampling's splits, 5 and 6 shadow ray traced in a packet, 7 and 8 reflection
+and 9 and 10 refraction ray traced in a packet, each pair alternating from packet to
+packet).  :func:`replay_embree` traces them again with the same Embree queries the
+renderer makes (the same coherent 16-ray packets, the rest one by one), on the same
 number of threads (numba's), with no ray generation and no shading;
 :func:`best_replay_seconds` times it.
 """
@@ -41,9 +41,9 @@ def replay_embree(scene, rec, counts, n_threads):
     packet camera rays (kind 0) as one coherent ``rtcIntersect16``, as the renderer traced
     them (a band's camera rays are recorded in packet order; a run is cut short only where
     a chunk below begins, at most ``counts.shape[0]`` packets in all), each packet of
-    shadow rays (a run of kind 5 or of kind 6: they alternate) as one coherent
-    ``rtcOccluded16`` likewise, closest hit
-    for the other camera and secondary rays, occlusion for shadow rays (kind 3).  counts
+    secondary rays (a run of one of kinds 7 to 10) likewise, each packet of shadow rays (a
+    run of kind 5 or of kind 6) as one coherent ``rtcOccluded16``, closest hit for the
+    other camera and secondary rays, occlusion for shadow rays (kind 3).  counts
     (n_chunks,) int64 receives hits per chunk, so the work cannot be optimised away.
 
     The chunks are dealt to the ``n_threads`` threads (``numba.get_num_threads()``) in
@@ -59,9 +59,9 @@ def replay_embree(scene, rec, counts, n_threads):
             i, end = c * n // chunks, (c + 1) * n // chunks
             while i < end:
                 kind = rec[i, 7]
-                if kind == 0:
+                if kind == 0 or kind >= 7:
                     m = 0
-                    while m < PACKET and i + m < end and rec[i + m, 7] == 0:
+                    while m < PACKET and i + m < end and rec[i + m, 7] == kind:
                         k = i + m
                         set_lane(pf, pu, m, rec[k, 0], rec[k, 1], rec[k, 2], rec[k, 3],
                                  rec[k, 4], rec[k, 5], 0.0, np.inf)  # fmt: skip
