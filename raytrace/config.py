@@ -13,6 +13,16 @@ RAY_EPSILON = 1e-5
 #: 8-bit PNG quantum and far below the reference comparison thresholds.
 WEIGHT_CUTOFF = 1e-4
 
+#: A branch's throughput (per channel) is held at or below this, so that the ray tree's
+#: float64 arithmetic never overflows: every factor a throughput meets is bounded by the
+#: scene limits (materials, lights and background at most ~1e9 each, a few of them per
+#: term), so ``THROUGHPUT_MAX`` times them stays below 1e300, and a sum of up to 2^64
+#: such terms stays finite.  Without it a weight of 1e6 between facing mirrors reached
+#: inf by depth ~50, and inf times a zero term is NaN: a pixel brighter than anything
+#: came out black.  Any throughput this large makes its pixel exceed float32 (3.4e38)
+#: unless every term it meets is 0 (then it adds 0 either way), so the film is the same.
+THROUGHPUT_MAX = 1e250
+
 #: Hard cap on ``max_depth`` (the explicit ray stack is sized from it).
 MAX_DEPTH_LIMIT = 64
 #: Deepest adaptive subdivision (``[render] adaptive.max_level``): squares of 2^-6 of a

@@ -97,6 +97,54 @@ def test02b_radiance_beyond_float32_is_the_brightest_pixel(tmp_path, capsys):
     assert (box.max(axis=-1) > 0).all()  # no black hole inside the hot region
 
 
+def test02c_a_ray_tree_that_overflows_float64_is_the_brightest_not_black(tmp_path, capsys):
+    """An outside user's scene inside every limit: a twosided mirror box of weight 1e6,
+    64 bounces deep.  The throughput reached inf in float64 and inf times a zero term
+    made NaN, written as 0: every pixel black, the brightest scene the darkest.  Now
+    the throughput is held at config.THROUGHPUT_MAX and every pixel is float32's
+    largest value; a tree that stays inside float32 (1.5 over 30 bounces) is untouched."""
+    toml = """
+[render]
+width = 9
+height = 7
+spp = 1
+max_depth = {depth}
+ambient = 0.1
+[camera]
+type = "perspective"
+position = [0.1, 0.2, 0.3]
+look_at = [1, 0.5, -2]
+fov = 60
+[materials.mirror]
+mirror = {mirror}
+diffuse = 0.5
+twosided = true
+[[lights]]
+type = "point"
+position = [0, 0.5, 0]
+intensity = 5
+[[objects]]
+type = "box"
+material = "mirror"
+transform = [{{ scale = 2 }}]
+"""
+    for depth, mirror in ((64, "1e6"), (64, "1e5"), (40, "1e9")):
+        scene = tmp_path / "box.toml"
+        scene.write_text(toml.format(depth=depth, mirror=mirror))
+        out = tmp_path / "box.exr"
+        assert main(["render", str(scene), "-o", str(out), "-q"]) == 0
+        rgb = read_image(out)[0][..., :3]
+        assert (rgb == film.F32_MAX).all(), (depth, mirror, rgb.min())
+        assert main(["explain", str(scene), "--pixel", "4", "3"]) == 0
+        text = capsys.readouterr().out
+        assert "inf" not in text and "nan" not in text
+    # the control: a tree that stays inside float32 is not clamped
+    scene.write_text(toml.format(depth=30, mirror="1.5"))
+    assert main(["render", str(scene), "-o", str(out), "-q"]) == 0
+    rgb = read_image(out)[0][..., :3]
+    assert np.isfinite(rgb).all() and 0 < rgb.max() < 1e38
+
+
 def test03_chunked_write_is_exact(tmp_path, monkeypatch):
     """Writing a block of rows at a time gives the image written whole, every row."""
     rng = np.random.default_rng(5)

@@ -294,7 +294,7 @@ def _shade(tr, node):  # noqa: C901 - one hit, as the kernel's loop body
     for child, (cw, cd, sgn) in enumerate(((c_r, rdir, 1.0), (c_t, tdir, -1.0))):
         if child == 1 and not refracts:
             break
-        w = tuple(float(a * b) for a, b in zip(node.weight, cw))
+        w = tuple(min(float(a * b), config.THROUGHPUT_MAX) for a, b in zip(node.weight, cw))
         if max(w) <= 0.0:
             continue
         ln = 1.0 / math.sqrt(cd[0] ** 2 + cd[1] ** 2 + cd[2] ** 2)

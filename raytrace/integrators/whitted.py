@@ -36,9 +36,12 @@ Surfaces are one-sided (Mitsuba's convention): an opaque surface seen from the s
 shading normal points away from is black, unless the material is ``twosided``; a
 dielectric (``transmission > 0`` or ``fresnel``) is an interface and has two sides.
 
-The tree is walked with an explicit stack (no recursion: numba's cached recursive
-functions crash on reload, see docs/platform-notes.md), depth-first, accumulating
-``throughput * local radiance`` into the sample.
+Each node of the tree (:func:`_shade_hit`) adds ``throughput * local radiance`` to its
+sample.  A stratified render traces the tree breadth-first, level by level, so that
+neighbouring samples' rays of one kind go to Embree together as coherent packets
+(:func:`_render_band`); adaptive sampling walks each sample's tree depth-first with an
+explicit stack (:func:`_trace_sample`; no recursion: numba's cached recursive functions
+crash on reload, see docs/platform-notes.md).  Both sum the same terms.
 """
 
 from __future__ import annotations
@@ -66,7 +69,7 @@ from ..accel.embree import (
     set_lane,
 )
 from ..camera import C_TYPE, TYPE_PERSPECTIVE, camera_ray
-from ..film import F_A, F_ALBEDO, F_DEPTH, F_N, F_RAYS, F_RGB, F_Z
+from ..film import F32_MAX, F_A, F_ALBEDO, F_DEPTH, F_N, F_RAYS, F_RGB, F_Z
 from ..geometry import KIND_CONE, KIND_MESH, KIND_SPHERE
 from ..shading.brdf import fresnel, refract
 from ..shading.layout import (
@@ -116,6 +119,7 @@ QCAP = 256
 
 RAY_EPSILON = config.RAY_EPSILON
 WEIGHT_CUTOFF = config.WEIGHT_CUTOFF
+THROUGHPUT_MAX = config.THROUGHPUT_MAX
 
 
 class KernelVariant(int):
@@ -590,6 +594,8 @@ def _shade_hit(scene, f, u, variant, env, max_depth, kind, face0, tex, omat, ofl
             cwr, cwg, cwb = wr * tr, wg * tg, wb * tb
             cdx, cdy, cdz = tx, ty, tz
             sgn = -1.0
+        # held finite (config.THROUGHPUT_MAX): inf times a zero term would be NaN
+        cwr, cwg, cwb = min(cwr, THROUGHPUT_MAX), min(cwg, THROUGHPUT_MAX), min(cwb, THROUGHPUT_MAX)
         wmax = max(cwr, cwg, cwb)
         if variant & V_SPD:
             pass  # every ray is spawned, zero weights included (rules 8, 9)
@@ -778,9 +784,10 @@ def _write_pixels(film, srad, saov, srays, sdeep, j0, width, spp, n_pixels):
             deepest = max(deepest, sdeep[kk])
             rays += srays[kk]
         j, i = j0 + p // width, p % width
-        film[j, i, F_RGB] = sr * inv_spp
-        film[j, i, F_RGB + 1] = sg * inv_spp
-        film[j, i, F_RGB + 2] = sb * inv_spp
+        # radiance beyond float32 is its largest value: the brightest pixels stay brightest
+        film[j, i, F_RGB] = min(sr * inv_spp, F32_MAX)
+        film[j, i, F_RGB + 1] = min(sg * inv_spp, F32_MAX)
+        film[j, i, F_RGB + 2] = min(sb * inv_spp, F32_MAX)
         film[j, i, F_A] = hits * inv_spp
         if hits > 0:
             film[j, i, F_Z] = zsum / hits
@@ -1280,9 +1287,9 @@ def _render_adaptive_band(scene, b, width, height, threshold, max_level, max_dep
                     acc_ag += wq * s_[S_ALBEDO + 1]
                     acc_ab += wq * s_[S_ALBEDO + 2]
                     deepest = max(deepest, s_[S_DEPTH])
-            film[j, i, F_RGB] = acc_r
-            film[j, i, F_RGB + 1] = acc_g
-            film[j, i, F_RGB + 2] = acc_b
+            film[j, i, F_RGB] = min(acc_r, F32_MAX)
+            film[j, i, F_RGB + 1] = min(acc_g, F32_MAX)
+            film[j, i, F_RGB + 2] = min(acc_b, F32_MAX)
             film[j, i, F_A] = acc_hit
             if acc_hit > 0.0:
                 film[j, i, F_Z] = acc_z / acc_hit
