@@ -161,10 +161,28 @@ def test_aovs_threads_recording_and_profile_agree():
     finally:
         numba.set_num_threads(n)
     assert np.array_equal(plain.film, one.film) and plain.counts == one.counts
-    # F_RAYS: each pixel's own rays and a quarter of each corner's (one ray per sample
-    # here: no lights, no mirrors), so 1 where nothing was split and more at the edge
+    # F_RAYS: each pixel's own rays and a quarter of each interior corner's (one ray per
+    # sample here: no lights, no mirrors), so 1 where nothing was split and more at the
+    # edge of the disc, of the image and of a band
     rays = plain.aovs["rays"]
     assert np.sum(rays == 1.0) > 100 and rays.max() > 2.0 and rays.min() == 1.0
+
+
+@pytest.mark.parametrize("h", [8, 9, 19, 25])
+def test_the_rays_channel_sums_to_the_rays_traced(h):
+    """An outside user's finding: with adaptive sampling the rays channel summed to less
+    than the rays counted (corners at the image's edges shared as if interior, and the
+    corner row between two bands, which both trace).  Now every corner's rays are shared
+    by the band's pixels that meet there: the channel sums to the count, lit and
+    unlit, and the camera rays are (W + 1) (rows + bands) where nothing splits."""
+    s = _disc_scene(w=33, h=h, lit=True, adaptive={"threshold": 0.02, "max_level": 3})
+    r = render(s)
+    assert r.aovs["rays"].sum() == pytest.approx(r.rays, abs=1e-3)
+    assert r.counts["shadow"] > 0 and r.counts["camera"] > 34 * (h + 1)  # it splits
+    flat = render(s, adaptive=Adaptive(threshold=1.0, max_level=0))
+    bands = -(-h // ADAPTIVE_BAND)
+    assert flat.counts["camera"] == 34 * (h + bands)
+    assert flat.aovs["rays"].sum() == pytest.approx(flat.rays, abs=1e-3)
 
 
 def test_override_turns_it_on_and_off():

@@ -1167,7 +1167,10 @@ def _render_adaptive_band(scene, b, width, height, threshold, max_level, max_dep
     (b, a) for raster offset (a, b) / (G - 1)); stamp (G, G) int64 which lattice points hold
     this pixel's samples; squares (4 max_level + 4, 3) int64 the stack of squares (a, b,
     side).  prays / phits hold at least (B + 1) (W + 1) rays.  Film channels as
-    :func:`_render_band`; F_RAYS counts the pixel's own rays and a quarter of each corner's.
+    :func:`_render_band`; F_RAYS counts the pixel's own rays and each corner's shared
+    by the band's pixels that meet there (a half or a quarter; the whole at the band's
+    and the image's edges), so that it sums to the rays traced: the corner row between
+    two bands is traced by both.
     """
     recording, profiling, has_cull = _variant_flags(variant)
     corners, grid, stamp, squares, dq = work
@@ -1302,9 +1305,15 @@ def _render_adaptive_band(scene, b, width, height, threshold, max_level, max_dep
             film[j, i, F_ALBEDO + 1] = acc_ag
             film[j, i, F_ALBEDO + 2] = acc_ab
             film[j, i, F_DEPTH] = deepest
-            film[j, i, F_RAYS] = own_rays + 0.25 * (
-                corners[kc, S_RAYS] + corners[kc + 1, S_RAYS] + corners[kc + w1, S_RAYS]
-                + corners[kc + w1 + 1, S_RAYS]
+            # each corner's rays shared by the band's pixels that meet there (1, 2 or 4),
+            # so that the channel sums to the rays traced
+            c0 = 1.0 if i == 0 else 0.5
+            c1 = 1.0 if i == width - 1 else 0.5
+            r0 = 1.0 if j == j0 else 0.5
+            r1 = 1.0 if j == j1 - 1 else 0.5
+            film[j, i, F_RAYS] = own_rays + (
+                r0 * (c0 * corners[kc, S_RAYS] + c1 * corners[kc + 1, S_RAYS])
+                + r1 * (c0 * corners[kc + w1, S_RAYS] + c1 * corners[kc + w1 + 1, S_RAYS])
             )  # fmt: skip
     for c in range(N_COUNTERS):
         counts[j0, c] += rowc[c]
