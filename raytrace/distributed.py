@@ -39,6 +39,13 @@ import numpy as np
 from . import files
 from .errors import UserError
 
+#: A local worker process's resident memory once it has imported numba and Embree and
+#: rendered a small tile (210 MiB measured): the floor of what each local worker takes.
+WORKER_BYTES = 200 * 2**20
+#: Local workers per core at most: more only wait for each other, and an outside user's
+#: ``--workers 1000`` on two cores ran for minutes towards 11 GB and was killed.
+MAX_WORKERS_PER_CORE = 4
+
 INSTALL = "pip install -e '.[distributed]' (Dask distributed)"
 #: how often (seconds) the client looks for an interrupt while it waits for results
 POLL = 0.2
@@ -126,6 +133,52 @@ def _remote_client(dist, scheduler):
     return client
 
 
+def check_local_workers(n: int) -> None:
+    """UserError before anything starts where a local cluster of ``n`` worker processes
+    would swamp this machine: more than MAX_WORKERS_PER_CORE per core this process may
+    use, or ``n`` WORKER_BYTES beyond the memory available."""
+    from .film import available_memory
+
+    cores = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count()
+    cores = max(1, cores or 1)
+    if n > MAX_WORKERS_PER_CORE * cores:
+        raise UserError(
+            f"--workers {n}: this machine has {cores} cores; a local cluster of more than "
+            f"{MAX_WORKERS_PER_CORE * cores} worker processes ({MAX_WORKERS_PER_CORE} per core) "
+            "only makes them wait for each other (--scheduler ADDR joins a larger cluster)"
+        )
+    avail = available_memory()
+    if avail is not None and n * WORKER_BYTES > avail:
+        raise UserError(
+            f"--workers {n}: {n} worker processes need about {n * WORKER_BYTES / 2**30:.1f} GiB "
+            f"of memory, {avail / 2**30:.1f} GiB is available"
+        )
+
+
+@contextlib.contextmanager
+def _sigint_ignored(local: bool):
+    """SIGINT ignored while a local cluster starts (``local``), so that its worker
+    processes inherit the ignored signal for their whole life (an ignored disposition
+    survives exec, and Python then installs no KeyboardInterrupt handler): a Ctrl-C in
+    the terminal, which goes to the whole process group, reaches only this process,
+    which shuts the cluster down and says so in one line.  (Each worker had printed a
+    KeyboardInterrupt traceback, 30 - 70 lines in all.)  The price: a Ctrl-C in the
+    second or so while the cluster starts is not seen.  (Blocking the signal instead
+    does not reach the workers: distributed starts them from threads of its own.)
+    Outside the main thread nothing changes."""
+    import signal
+    import threading
+
+    if not (local and threading.current_thread() is threading.main_thread()):
+        yield
+        return
+    old = signal.signal(signal.SIGINT, signal.SIG_IGN)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGINT, old)
+
+
 @contextlib.contextmanager
 def connect(workers: int | None = None, scheduler: str | None = None, threads: int = 1,
             quiet: bool = False):  # fmt: skip
@@ -145,8 +198,10 @@ def connect(workers: int | None = None, scheduler: str | None = None, threads: i
                  "distributed.scheduler", "distributed.worker", "tornado",
                  "tornado.application", "asyncio"):  # fmt: skip
         logging.getLogger(name).setLevel(logging.CRITICAL)
+    if scheduler is None:
+        check_local_workers(workers)
     try:
-        with dask.config.set(QUIET_DASK):
+        with dask.config.set(QUIET_DASK), _sigint_ignored(scheduler is None):
             client, cluster = _client(dist, workers, scheduler, threads)
     except ValueError as e:  # distributed's parse of the address
         raise UserError(f"--scheduler {scheduler}: expected an address like tcp://host:8786 "

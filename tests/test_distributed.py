@@ -119,19 +119,23 @@ def test_a_killed_worker_loses_no_frame(tmp_path, cluster):
 
 
 def test_interrupted_client_exits_in_one_line_and_a_rerun_completes(tmp_path):
+    """Ctrl-C as a terminal sends it: to the whole process group, the local cluster's
+    workers included (an outside user's finding: each worker printed a KeyboardInterrupt
+    traceback, 30 - 70 lines; the workers now ignore SIGINT and this process shuts them
+    down): one line, nothing else."""
     out = tmp_path / "f_##.exr"
     args = ["render", ANIM, "--frames", "0:48", "-o", str(out), "--width", "96", "--height",
             "72", "--spp", "4", "-q", "--workers", "2"]  # fmt: skip
-    p = _cli(*args)
+    p = _cli(*args, start_new_session=True)
     t0 = time.time()
     while not list(tmp_path.glob("f_*.exr")) and time.time() - t0 < 120:
         time.sleep(0.05)
     t_int = time.time()
-    p.send_signal(signal.SIGINT)
+    os.killpg(p.pid, signal.SIGINT)
     _, err = p.communicate(timeout=60)
     assert time.time() - t_int < 15
     assert p.returncode == 130 and "Traceback" not in err
-    assert err.strip().splitlines()[-1] == "raytrace: interrupted (SIGINT); no output was replaced"
+    assert err.strip().splitlines() == ["raytrace: interrupted (SIGINT); no output was replaced"]
     done = sorted(tmp_path.glob("f_*.exr"))
     assert 0 < len(done) < 48
     for f in done:  # every file there is complete
@@ -160,6 +164,31 @@ def test_user_errors_are_one_line(argv, msg, tmp_path, capsys):
     err = capsys.readouterr().err
     assert rc == 2 and msg in err and len(err.strip().splitlines()) == 1, err
     assert not (tmp_path / "x.exr").exists()
+
+
+def test_a_local_cluster_that_would_swamp_the_machine_is_refused(tmp_path, capsys,
+                                                                  monkeypatch):  # fmt: skip
+    """An outside user's finding: --workers 1000 on 2 cores ran for minutes towards 11 GB
+    and was killed (--workers 160: 11 GB in 100 s).  More than 4 workers per core, or
+    workers beyond the memory available, are one line before anything starts; the
+    largest count allowed still renders."""
+    from raytrace import distributed as D
+    from raytrace import film
+
+    cores = len(os.sched_getaffinity(0))
+    argv = ["render", str(SCENES / "whitted.toml"), "-o", str(tmp_path / "x.exr"), "-q",
+            "--width", "16", "--height", "12", "--workers"]  # fmt: skip
+    t0 = time.time()
+    rc = main([*argv, str(D.MAX_WORKERS_PER_CORE * cores + 1)])
+    err = capsys.readouterr().err
+    assert rc == 2 and f"this machine has {cores} cores" in err, err
+    assert len(err.strip().splitlines()) == 1 and time.time() - t0 < 5
+    monkeypatch.setattr(film, "available_memory", lambda: 3 * D.WORKER_BYTES)
+    rc = main([*argv, "4"])
+    err = capsys.readouterr().err
+    assert rc == 2 and "--workers 4: 4 worker processes need about 0.8 GiB" in err, err
+    assert not (tmp_path / "x.exr").exists()
+    assert main([*argv, "3"]) == 0 and (tmp_path / "x.exr").is_file()  # the control
 
 
 def test_a_scene_mistake_is_said_once_before_any_worker_starts(tmp_path, capsys):
