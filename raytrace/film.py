@@ -97,17 +97,36 @@ def film_bytes(height: int, width: int, channels: int = N_CHANNELS) -> int:
     return int(height) * int(width) * int(channels) * 4
 
 
-def available_memory() -> int | None:
-    """Bytes of memory available to a new allocation (Linux ``MemAvailable``), or None
-    where the system does not say."""
+def _proc_kib(path: str, key: str) -> int | None:
+    """The ``key:`` line of a /proc file in bytes (its values are in kB), or None."""
     try:
-        with open("/proc/meminfo") as f:
+        with open(path) as f:
             for line in f:
-                if line.startswith("MemAvailable:"):
+                if line.startswith(key + ":"):
                     return int(line.split()[1]) * 1024
     except (OSError, ValueError, IndexError):
         pass
     return None
+
+
+def available_memory() -> int | None:
+    """Bytes of memory available to a new allocation, or None where the system does not
+    say: Linux's ``MemAvailable``, and no more than this process's address-space limit
+    (``ulimit -v``, RLIMIT_AS) leaves beyond what it has mapped (an outside user's
+    finding: under ``ulimit -v`` the check passed and numpy's allocation failed with a
+    traceback)."""
+    avail = _proc_kib("/proc/meminfo", "MemAvailable")
+    try:
+        import resource
+
+        soft, _ = resource.getrlimit(resource.RLIMIT_AS)
+    except (ImportError, OSError, ValueError):
+        return avail
+    mapped = _proc_kib("/proc/self/status", "VmSize")
+    if soft != resource.RLIM_INFINITY and mapped is not None:
+        left = max(0, soft - mapped)
+        avail = left if avail is None else min(avail, left)
+    return avail
 
 
 def _fmt_bytes(n: float) -> str:

@@ -81,9 +81,21 @@ def test01_render(paths, capsys):
         # options that would do nothing are refused, not ignored
         (["--visibility", "painter"], "--visibility: chooses the raster engine's"),
         (["--engine", "raster", "--adaptive", "0.1"], "--adaptive: the raster engine takes"),
+        (["--adaptive", "0.1", "--spp", "3"], "--spp 3: not with --adaptive"),
+        (["--force"], "--force: only with --frames"),
     ]
     for extra, fragment in cases:
         _check(["render", WHITTED, "-q", *extra], fragment, capsys, t)
+    # --spp on a scene that samples adaptively says how to get spp samples
+    adaptive = t / "ad.toml"
+    adaptive.write_text(Path(WHITTED).read_text().replace("seed = 1", "seed = 1\nadaptive = true"))
+    for cmd in (["render", str(adaptive), "-q"], ["profile", str(adaptive)]):
+        _check([*cmd, "--spp", "16"], "samples adaptively ([render] adaptive); add --adaptive off",
+               capsys, t)  # fmt: skip
+    before = sorted(p.name for p in t.rglob("*"))
+    assert _main(["render", str(adaptive), "-q", "--spp", "2", "--adaptive", "off", "-o",
+                  str(t / "off.exr"), "--width", "8", "--height", "6"], capsys)[0] == 0  # fmt: skip
+    assert sorted(p.name for p in t.rglob("*")) == sorted(before + ["off.exr"])
     _check(
         ["render", str(t / "nothere.toml"), "-o", str(t / "x.exr")],
         "nothere.toml: file not found",
@@ -102,8 +114,16 @@ def test02_profile(paths, capsys):
         (["--json", str(t / "adir")], "is a directory"),
         (["-o", str(t / "p.jpg")], "expected a .exr or .png"),
         (["--html", str(t / "p.html"), "-o", str(t / "p.image.png")], "the same file as -o"),
+        (["--no-embree", "--repeat", "5"], "--repeat: the Embree-alone replays"),
+        (["--adaptive", "0.1", "--spp", "4"], "--spp 4: not with --adaptive"),
     ]:
         _check(["profile", WHITTED, *extra], fragment, capsys, t)
+    for extra, fragment in [
+        (["--pixel", "3", "3", "--object", "0"], "--object: only with --matrices or --curves"),
+        (["--painter", "--object", "0"], "--object: only with --matrices or --curves"),
+        (["--matrices", "--limit", "3"], "--limit: only with --painter"),
+    ]:
+        _check(["explain", WHITTED, *extra], fragment, capsys, t)
 
 
 def test03_reference(paths, capsys):
@@ -274,6 +294,46 @@ def test09_reference_keeps_or_refuses_what_is_there(tmp_path, capsys):
     rc, err = _main(["report", str(sc), "-o", str(t / "rep"), "--refs", str(t)], capsys)
     assert rc == 1 and _unchanged(keep) == keep
     assert "exists, but is no reference" in (t / "rep" / "metrics.json").read_text()
+
+
+@pytest.mark.parametrize(
+    "sidecar, fragment",
+    [
+        ("[]", "a reference sidecar is a JSON object, got list"),
+        ('{"spp": "x"}', "'spp': expected a whole number of samples >= 1, got 'x'"),
+        ('{"spp": -4}', "'spp': expected a whole number of samples >= 1, got -4"),
+        ('{"spp": 1e400}', "'spp': expected a whole number of samples >= 1, got inf"),
+        ('{"spp": true}', "'spp': expected a whole number"),
+        ('{"mesh_sha256": [1]}', "'mesh_sha256': expected an object of strings"),
+    ],
+)
+def test09b_a_sidecar_of_another_shape_is_named(tmp_path, capsys, sidecar, fragment):
+    """An outside user's finding: a sidecar that is JSON but not the shape we write gave
+    tracebacks (a list: AttributeError in reference and report; spp "x": numpy's loop
+    error in compare) or meaningless pass rates (spp -4 or 1e400).  Each is one line
+    naming the sidecar, the key and what was expected (report: that scene's failed row,
+    the others' report written), and the reference is never touched."""
+    t = tmp_path
+    sc = t / "whitted.toml"
+    sc.write_text((SCENES / "whitted.toml").read_text())
+    for suffix in (".exr", ".var.exr"):
+        (t / f"whitted{suffix}").write_bytes((ROOT / "refs" / f"whitted{suffix}").read_bytes())
+    (t / "whitted.json").write_text(sidecar)
+    mine = t / "mine.exr"
+    mine.write_bytes((ROOT / "refs" / "whitted.exr").read_bytes())
+    keep = _unchanged(sorted(t.iterdir()))
+    for argv in (
+        ["reference", str(sc), "-o", str(t / "whitted.exr")],
+        ["compare", str(mine), str(t / "whitted.exr")],
+    ):
+        rc, err = _main(argv, capsys)
+        assert rc == 2 and fragment in err and len(err.strip().splitlines()) == 1, (argv, err)
+        assert str(t / "whitted.json") in err
+    assert _unchanged(keep) == keep
+    rc = main(["report", str(sc), "-o", str(t / "rep"), "--refs", str(t)])
+    out = capsys.readouterr().out
+    assert rc == 1 and f"FAIL  whitted.toml  {t / 'whitted.json'}: " in out and fragment in out
+    assert _unchanged(keep) == keep
 
 
 LATHE = """

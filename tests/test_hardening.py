@@ -1,6 +1,9 @@
 """Hostile inputs at the film, the command line and the comparison: nothing is lost, no
 non-finite value reaches a file, and every mistake is one line with exit 2."""
 
+import subprocess
+import sys
+
 import numpy as np
 import pytest
 from conftest import ROOT, SCENES, write_raw_exr
@@ -264,3 +267,28 @@ def test08_raster_clipping_with_huge_coordinates(write_scene, tmp_path, recwarn)
     res = render(sc, engine="raster")
     assert np.isfinite(res.film).all()
     assert not [w for w in recwarn if issubclass(w.category, RuntimeWarning)]
+
+
+def test14_the_memory_check_sees_an_address_space_limit(tmp_path):
+    """An outside user's finding: under ``ulimit -v`` the memory check compared with the
+    machine's free memory, passed, and the profile's ray record then failed in numpy
+    with a traceback.  The check now also counts what RLIMIT_AS leaves: one line."""
+    script = tmp_path / "limited.py"
+    script.write_text(
+        "import resource, sys\n"
+        "import numba  # noqa\n"
+        "from raytrace import renderer  # noqa\n"
+        "from raytrace.cli import main\n"
+        "from raytrace.film import available_memory\n"
+        "with open('/proc/self/status') as f:\n"
+        "    vm = next(int(x.split()[1]) * 1024 for x in f if x.startswith('VmSize:'))\n"
+        "resource.setrlimit(resource.RLIMIT_AS, (vm + 400 * 2**20, resource.RLIM_INFINITY))\n"
+        "assert available_memory() <= 400 * 2**20\n"
+        "sys.exit(main(['profile', 'scenes/whitted.toml', '--width', '256', '--height', "
+        "'256', '--spp', '64', '--repeat', '1']))\n"
+    )
+    p = subprocess.run([sys.executable, str(script)], cwd=ROOT, capture_output=True, text=True,
+                       timeout=300)  # fmt: skip
+    assert p.returncode == 2, p.stderr
+    assert "needs about" in p.stderr and "Traceback" not in p.stderr
+    assert len(p.stderr.strip().splitlines()) == 1, p.stderr

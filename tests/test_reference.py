@@ -376,7 +376,7 @@ def test_a_kept_reference_of_other_settings_is_said(tmp_path, capsys):
     base = ["reference", str(sp), "-o", out, "--variant", "scalar_rgb"]
     assert main(base + ["--spp", "3", "--width", "12"]) == 0
     capsys.readouterr()
-    assert main(base + ["--spp", "3"]) == 0
+    assert main(base + ["--spp", "3", "--width", "12"]) == 0
     got = capsys.readouterr()
     assert "kept (a reference exists, ok" in got.out and got.err == ""
     assert main(base + ["--spp", "5", "--width", "10"]) == 0
@@ -384,8 +384,16 @@ def test_a_kept_reference_of_other_settings_is_said(tmp_path, capsys):
     assert "kept (a reference exists, ok" in got.out
     assert got.err.strip().endswith(
         "warning: the kept reference was made with spp 3, width 12, height 9, not the spp 5, "
-        "width 10, height 8 asked for; --force re-renders it"
+        "width 10, height 8 this run renders; --force re-renders it"
     ), got.err
+    # the defaults count as asked (an outside user's finding: --spp 3 alone kept a 12 px
+    # reference where this run renders the default 160 px, without a word)
+    assert main(base + ["--spp", "3", "--width", "8", "--force"]) == 0
+    capsys.readouterr()
+    assert main(base + ["--spp", "3"]) == 0  # the default: the scene's 12 px (below 160)
+    assert "width 8, height 6, not the width 12, height 9 this run renders" in (
+        capsys.readouterr().err
+    )
     from raytrace.validation.reference import read_sidecar
 
     assert read_sidecar(out)["spp"] == 3

@@ -284,3 +284,27 @@ def test_flip_of_black_images_is_a_number():
     assert flip(lit, black)[0] > 0.5 and flip(black, lit)[0] > 0.5
     tiny = np.full((16, 16, 3), 1e-30, np.float32)
     assert flip(tiny, tiny)[0] == 0.0
+
+
+def test_cli_names_a_stale_reference_on_its_line(tmp_path, capsys):
+    """An outside user's finding: after the scene was edited, the report's console line
+    read like a renderer regression ("FAIL  wt2.toml  flip=0.2535"); only the page said
+    the reference was stale.  The line now says so, and how to render it again; the
+    reference itself is kept."""
+    from raytrace.cli import main
+
+    refs = tmp_path / "refs"
+    refs.mkdir()
+    for suffix in (".exr", ".var.exr", ".json"):
+        shutil.copy(ROOT / "refs" / f"whitted{suffix}", refs / f"whitted{suffix}")
+    scene = tmp_path / "whitted.toml"
+    scene.write_text((ROOT / "scenes" / "whitted.toml").read_text() + "\n# edited\n")
+    before = (refs / "whitted.exr").read_bytes()
+    main(["report", str(scene), "-o", str(tmp_path / "r"), "--refs", str(refs)])
+    out = capsys.readouterr().out
+    line = next(x for x in out.splitlines() if "whitted.toml" in x)
+    assert "the reference is stale" in line and "raytrace reference --force" in line
+    assert (refs / "whitted.exr").read_bytes() == before
+    shutil.copy(ROOT / "scenes" / "whitted.toml", scene)  # the control: current again
+    main(["report", str(scene), "-o", str(tmp_path / "r2"), "--refs", str(refs)])
+    assert "the reference is stale" not in capsys.readouterr().out

@@ -46,18 +46,16 @@ def run_reference(args) -> int:
 
 def _warn_kept_settings(args, scene, out: Path) -> None:
     """One line on stderr where the kept reference at ``out`` was made with other
-    settings than the options asked for now (--spp, --width/--height, --variant): it is
-    kept all the same (never replaced without --force), but not silently."""
+    settings than this run would render (--spp and --width/--height, or their defaults;
+    an explicit --variant): it is kept all the same (never replaced without --force), but
+    not silently."""
     import sys
 
-    from ..validation.reference import read_sidecar, ref_size
+    from ..validation.reference import REF_SPP, read_sidecar, ref_size
 
     meta = read_sidecar(out) or {}
-    asked = {}
-    if args.spp is not None:
-        asked["spp"] = args.spp
-    if args.width is not None or args.height is not None:
-        asked["width"], asked["height"] = ref_size(scene, args.width, args.height)
+    asked = {"spp": args.spp or REF_SPP}
+    asked["width"], asked["height"] = ref_size(scene, args.width, args.height)
     if args.variant not in (None, "auto"):
         asked["variant"] = args.variant
     differ = {k: v for k, v in asked.items() if meta.get(k) != v}
@@ -65,7 +63,7 @@ def _warn_kept_settings(args, scene, out: Path) -> None:
         made = ", ".join(f"{k} {meta.get(k)}" for k in differ)
         want = ", ".join(f"{k} {v}" for k, v in differ.items())
         print(f"{out}: warning: the kept reference was made with {made}, not the {want} "
-              "asked for; --force re-renders it", file=sys.stderr)  # fmt: skip
+              "this run renders; --force re-renders it", file=sys.stderr)  # fmt: skip
 
 
 def _reference_files(option: str, out: Path) -> list:
@@ -232,9 +230,16 @@ def run_report(args) -> int:
     )
     n_pass = sum(r.passed for r in results)
     for r in results:
+        stale = (
+            "  (the reference is stale: the scene or its meshes changed since it was rendered;"
+            " raytrace reference --force renders it again)"
+            if r.status == "stale"
+            else ""
+        )
         print(
             f"{'PASS' if r.passed else 'FAIL'}  {r.scene_path.name}"
             + (f"  {r.error}" if r.error else f"  flip={r.metrics['flip']:.4f}")
+            + stale
         )
     print(f"{n_pass}/{len(results)} scenes pass; report: {Path(args.output) / 'index.html'}")
     return 0 if n_pass == len(results) else 1

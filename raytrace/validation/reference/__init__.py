@@ -215,14 +215,51 @@ def sidecar_paths(ref_exr) -> tuple[Path, Path]:
     return p.with_name(stem + ".var.exr"), p.with_name(stem + ".json")
 
 
+#: The sidecar's keys a reader relies on, with what each must be when present: (test,
+#: what the error says was expected).  Written by :func:`write_reference`.
+_SIDECAR_KEYS = {
+    "spp": (lambda v: _is_int(v) and 1 <= v <= 2**31, "a whole number of samples >= 1"),
+    "batches": (lambda v: _is_int(v) and v >= 1, "a whole number >= 1"),
+    "width": (lambda v: _is_int(v) and v >= 1, "a whole number of pixels >= 1"),
+    "height": (lambda v: _is_int(v) and v >= 1, "a whole number of pixels >= 1"),
+    "seconds": (
+        lambda v: isinstance(v, (int, float)) and not isinstance(v, bool) and 0 <= v < 1e300,
+        "a number of seconds >= 0",
+    ),
+    "scene_sha256": (lambda v: isinstance(v, str), "a string"),
+    "mesh_sha256": (
+        lambda v: isinstance(v, dict) and all(isinstance(x, str) for x in v.values()),
+        "an object of strings",
+    ),
+    **{
+        k: (lambda v: isinstance(v, str), "a string")
+        for k in ("scene", "variant", "mitsuba_version", "integrator")
+    },  # fmt: skip
+}
+
+
+def _is_int(v) -> bool:
+    return isinstance(v, int) and not isinstance(v, bool)
+
+
 def read_sidecar(ref_exr) -> dict | None:
+    """The JSON sidecar of reference ``ref_exr`` (:func:`sidecar_paths`), or None where
+    there is none or it is no JSON; a UserError naming the file and the key where it is
+    JSON of another shape (not an object, or a key of the wrong type or range: an ``spp``
+    of -4 gave the comparison's statistics meaningless pass rates)."""
     _, js = sidecar_paths(ref_exr)
     if not js.is_file():
         return None
     try:
-        return json.loads(js.read_text())
-    except (OSError, json.JSONDecodeError):
+        meta = json.loads(js.read_text())
+    except (OSError, json.JSONDecodeError, UnicodeDecodeError):
         return None
+    if not isinstance(meta, dict):
+        raise UserError(f"{js}: a reference sidecar is a JSON object, got {type(meta).__name__}")
+    for key, (ok, what) in _SIDECAR_KEYS.items():
+        if key in meta and not ok(meta[key]):
+            raise UserError(f"{js}: {key!r}: expected {what}, got {meta[key]!r}")
+    return meta
 
 
 def reference_status(scene, ref_exr) -> str:
