@@ -158,6 +158,18 @@ path = { curve = "bezier", points = [[-1, 0, 0], [1, 0, 0]] }
     assert main(argv) == 0
     assert "4 rendered, 0 already done" in capsys.readouterr().err
     assert image_info(f0) == image_info(tmp_path / "out" / "f_02.exr") == ("openexr", 20, 12)
+    # a run that asks for previews the frames lack renders those frames again (an
+    # outside user's finding: "0 rendered, 2 already done", and no previews written)
+    argv = ["render", str(scene), "--frames", "0:2", "-o", out, "-q", "--width", "20"]
+    assert main(argv + ["--channels", "cmy"]) == 0
+    assert "2 rendered, 0 already done" in capsys.readouterr().err
+    assert (tmp_path / "out" / "f_01.cmy.C.png").is_file()
+    (tmp_path / "out" / "f_01.cmy.Y.png").unlink()
+    assert main(argv + ["--channels", "cmy"]) == 0
+    assert "1 rendered, 1 already done" in capsys.readouterr().err
+    assert (tmp_path / "out" / "f_01.cmy.Y.png").is_file()
+    assert main(argv) == 0  # without them, the frames are done
+    assert "0 rendered, 2 already done" in capsys.readouterr().err
 
 
 def test07_duration_gives_the_frame_count():

@@ -136,7 +136,7 @@ def test05_raster_zbuffer_aov_and_channel_previews(tmp_path, capsys):
     for extra, msg in [
         (["--engine", "raytrace"], "--aov zbuffer: only the raster engine"),
         (["--visibility", "painter"], "--aov zbuffer: only the raster engine"),
-        (["--png", str(tmp_path / "z.zbuffer.png"), "--force"], "the same file as --png"),
+        (["--png", str(tmp_path / "z.zbuffer.png")], "the same file as --png"),
     ]:
         before = exr.stat().st_mtime_ns
         rc = main(argv + extra)
@@ -182,7 +182,7 @@ def test_an_output_never_replaces_a_file_the_scene_reads(tmp_path, capsys, optio
         '[[objects]]\ntype = "sphere"\nmaterial = "t"\n'
     )
     if option == "-o":
-        argv = ["render", str(scene), "-o", str(tex), "--force"]
+        argv = ["render", str(scene), "-o", str(tex)]
     elif option == "--png":
         argv = ["render", str(scene), "-o", str(tmp_path / "a.exr"), "--png", str(tex)]
     elif option.startswith("spd"):

@@ -8,7 +8,7 @@ import sys
 
 import numpy as np
 import pytest
-from conftest import SCENES
+from conftest import ROOT, SCENES
 
 from raytrace.cli import main
 from raytrace.profiling import SCHEMA, SCHEMA_VERSION, profile_scene, validate, write_outputs
@@ -203,6 +203,40 @@ def test06_profile_document_validates_and_reads_back(tmp_path):
     assert any("rays.total" in e for e in errs) and any("'render'" in e for e in errs)
     assert any("'extra'" in e for e in errs)
     assert SCHEMA["properties"]["schema_version"]["const"] == SCHEMA_VERSION
+
+
+def test06a_an_adaptive_render_is_profiled_as_adaptive(tmp_path):
+    """An outside user's finding: a scene that samples adaptively was profiled as
+    "4 spp" (its unused spp) and the kernel-cache counters watched the stratified kernel
+    (always "in_memory", 0 hits, 0 misses).  Now the document says adaptive, with the
+    camera rays per pixel it took, and counts the adaptive kernel's cache."""
+    from raytrace.scene.model import Adaptive
+
+    scene = tmp_path / "ad.toml"
+    scene.write_text((SCENES / "whitted.toml").read_text().replace(
+        "seed = 1", "seed = 1\nadaptive = { threshold = 0.05, max_level = 2 }"))  # fmt: skip
+    prof = profile_scene(scene, width=40, height=30, repeat=1, memory=False)
+    s = prof.doc["scene"]
+    assert validate(prof.doc) == []
+    assert s["spp"] is None and s["adaptive"] == {"threshold": 0.05, "max_level": 2}
+    cam = prof.doc["rays"]["by_kind"]["camera"]
+    assert s["camera_rays_per_pixel"] == cam / (40 * 30) and cam > 41 * 31
+    assert "adaptive (threshold 0.05, max level 2:" in prof.summary()
+    # a fresh process loads (or compiles) the adaptive kernel: its counters see it
+    js = tmp_path / "p.json"
+    subprocess.run([sys.executable, "-m", "raytrace", "profile", str(scene), "--width", "16",
+                    "--height", "12", "--no-embree", "--json", str(js)], check=True,
+                   capture_output=True, cwd=ROOT)  # fmt: skip
+    kc = json.loads(js.read_text())["kernel_cache"]
+    assert kc["state"] in ("compiled", "loaded") and kc["hits"] + kc["misses"] > 0, kc
+    # --adaptive off: the scene's spp
+    off = profile_scene(scene, width=40, height=30, spp=2, adaptive=False, embree=False,
+                        memory=False)  # fmt: skip
+    assert off.doc["scene"]["spp"] == 2 and off.doc["scene"]["adaptive"] is None
+    assert off.doc["rays"]["by_kind"]["camera"] == 40 * 30 * 2
+    on = profile_scene(SCENES / "whitted.toml", width=40, height=30, embree=False,
+                       memory=False, adaptive=Adaptive(threshold=0.1, max_level=1))  # fmt: skip
+    assert on.doc["scene"]["adaptive"] == {"threshold": 0.1, "max_level": 1}
 
 
 def test06b_schema_is_draft_2020_12_and_refuses_broken_documents(tmp_path):

@@ -186,3 +186,25 @@ def test_fully_branching_trees_sum_to_the_kernels_pixels():
                 return 1 + traced + sum(count(c) for c in n.children if not c.pruned)
 
             assert count(root) == rays[y, x], (x, y)
+
+
+def test_the_summary_counts_the_rays_the_kernel_traced():
+    """explain's last line counts every ray of the pixel's tree, the Gouraud vertices'
+    shadow rays included (an outside user's finding: "3 shadow rays from them" above,
+    "0 shadow rays" in the summary, where the kernel's rays channel said 4)."""
+    import re
+
+    s = _small(SCENES / "shading.toml", 21, 17)
+    prep = Prepared(s)
+    rays = render(s, prepared=prep).aovs["rays"]
+    gouraud = 0
+    for y in range(0, 17, 2):
+        for x in range(0, 21, 2):
+            root = ray_tree(prep, x, y)
+            last = format_tree(root, s, x, y).splitlines()[-1]
+            n, sh = (
+                int(v) for v in re.match(r"(\d+) rays in the tree, (\d+) shadow", last).groups()
+            )
+            assert n + sh == rays[y, x], (x, y, last)
+            gouraud += root.gouraud_shadows
+    assert gouraud > 0  # the scene has Gouraud pixels

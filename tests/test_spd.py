@@ -161,7 +161,7 @@ def test_cli_stats_without_protocol(tmp_path):
     assert sec["total"] >= sec["input"] + sec["setup"] + sec["trace"]
     # adaptive sampling: a count of its corner rays that hit, not coverage x spp
     rc = main(["render", str(path), "--width", "32", "--height", "32", "--adaptive", "0.01,2",
-               "--stats", str(stats), "-o", str(tmp_path / "p.exr"), "-q", "--force"])  # fmt: skip
+               "--stats", str(stats), "-o", str(tmp_path / "p.exr"), "-q"])  # fmt: skip
     doc = json.loads(stats.read_text())
     assert rc == 0 and doc["eye_hit_rays"] == doc["eye_rays"] > 33 * 33
 

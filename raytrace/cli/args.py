@@ -89,6 +89,32 @@ def adaptive(text: str):
 adaptive.__name__ = "adaptive"
 
 
+def add_adaptive(p) -> None:
+    """``--adaptive T[,L]|off``, for the commands that render (render, profile)."""
+    p.add_argument(
+        "--adaptive",
+        type=adaptive,
+        metavar="T[,L]|off",
+        help="Whitted's adaptive anti-aliasing instead of --spp: rays through pixel corners, "
+        "a square split in four while its corners differ by more than T (radiance clamped to "
+        "[0, 1]), at most L times (default 3); off: the scene's spp samples",
+    )
+
+
+def check_sampling(spp, adaptive_opt, scene=None) -> None:
+    """``--spp`` is refused, not ignored, where adaptive sampling would choose the rays:
+    with ``--adaptive T`` (``adaptive_opt`` an Adaptive), or on a ``scene`` that samples
+    adaptively unless ``--adaptive off`` (False) says to use its spp."""
+    if spp is None:
+        return
+    if adaptive_opt:
+        raise UserError(f"--spp {spp}: not with --adaptive (adaptive sampling chooses its own "
+                        "rays); leave one out")  # fmt: skip
+    if adaptive_opt is None and scene is not None and scene.render.adaptive is not None:
+        raise UserError(f"--spp {spp}: {scene.path} samples adaptively ([render] adaptive); "
+                        f"add --adaptive off for {spp} stratified samples per pixel")  # fmt: skip
+
+
 #: Image suffixes every command accepts for images it writes.
 IMAGE_SUFFIXES = (".exr", ".png")
 

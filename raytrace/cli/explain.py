@@ -49,7 +49,6 @@ def add_parser(subparsers) -> None:
     p.add_argument(
         "--limit",
         type=A.integer("limit", 0, 10**7),
-        default=200,
         help="--painter: events printed (default 200; the counts cover all)",
     )
     p.add_argument(
@@ -72,8 +71,12 @@ def add_parser(subparsers) -> None:
         "patch) with its control polygon or net, knots and basis functions; with several, "
         "OUT_NAME.svg per object (or only --object)",
     )
-    p.add_argument("--object", help="only this object (index or name)")
-    p.add_argument("--width", type=A.setting("width"), help="for the vanishing points' pixels")
+    p.add_argument("--object", help="--matrices, --curves: only this object (index or name)")
+    p.add_argument(
+        "--width",
+        type=A.setting("width"),
+        help="the image size for --pixel and --painter, and for the vanishing points' pixels",
+    )
     p.add_argument("--height", type=A.setting("height"))
     p.set_defaults(func=run)
 
@@ -249,6 +252,10 @@ def run(args) -> int:
     for opt in ("tree", "side"):
         if getattr(args, opt) and not args.pixel:
             raise UserError(f"--{opt}: only with --pixel X Y")
+    if args.object is not None and not (args.matrices or args.curves):
+        raise UserError("--object: only with --matrices or --curves")
+    if args.limit is not None and not args.painter:
+        raise UserError("--limit: only with --painter")
     if not (args.matrices or args.painter or args.pixel or args.curves):
         raise UserError(
             "explain: say what to explain (--matrices, --painter, --pixel X Y, --curves OUT)"
@@ -268,6 +275,6 @@ def run(args) -> int:
     if args.matrices:
         parts.append(explain_matrices(scene, args.object))
     if args.painter:
-        parts.append(explain_painter(scene, args.limit))
+        parts.append(explain_painter(scene, 200 if args.limit is None else args.limit))
     print("\n\n".join(parts))
     return 0

@@ -14,15 +14,19 @@ def add_parser(subparsers):
     p.add_argument("scene", help="scene file (TOML or NFF)")
     p.add_argument("--json", help="write the profile as JSON here (schema: docs/profile-schema.md)")
     p.add_argument("--html", help="write a self-contained HTML report here (PNGs beside it)")
-    p.add_argument("-o", "--output", help="also write the render as EXR here (timed as output)")
+    p.add_argument(
+        "-o",
+        "--output",
+        help="also write the render here (EXR, or an 8-bit PNG by its suffix; timed as output)",
+    )
     p.add_argument("--width", type=args.setting("width"))
     p.add_argument("--height", type=args.setting("height"))
     p.add_argument("--spp", type=args.setting("spp"))
+    args.add_adaptive(p)
     p.add_argument("--max-depth", type=args.setting("max_depth"))
     p.add_argument(
         "--repeat",
         type=args.integer("--repeat", 1, 1000),
-        default=3,
         help="Embree-alone replays, best of N (default 3)",
     )
     p.add_argument(
@@ -36,8 +40,12 @@ def add_parser(subparsers):
 
 def run(a) -> int:
     """Profile ``a.scene``, write the files asked for, print the summary and the files."""
+    from ..errors import UserError
     from ..profiling import image_paths, profile_scene, write_outputs
 
+    if a.no_embree and a.repeat is not None:
+        raise UserError("--repeat: the Embree-alone replays, which --no-embree skips")
+    args.check_sampling(a.spp, a.adaptive)
     outputs = [
         ("--json", a.json, (".json",)),
         ("--html", a.html, (".html", ".htm")),
@@ -51,7 +59,9 @@ def run(a) -> int:
         spp=a.spp,
         max_depth=a.max_depth,
         embree=not a.no_embree,
-        repeat=a.repeat,
+        repeat=3 if a.repeat is None else a.repeat,
+        adaptive=a.adaptive,
+        check=lambda scene: args.check_sampling(a.spp, a.adaptive, scene),
     )
     # the scene is read once, inside the profile (its load is one of the stages timed);
     # nothing is written before this check
@@ -60,5 +70,5 @@ def run(a) -> int:
     print(prof.summary())
     for k, v in prof.doc["files"].items():
         if v:
-            print(f"wrote {k}: {v}")
+            print(f"wrote {'image (-o)' if k == 'exr' else k}: {v}")
     return 0

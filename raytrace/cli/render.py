@@ -26,14 +26,7 @@ def add_parser(subparsers) -> None:
     r.add_argument("--height", type=A.setting("height"))
     r.add_argument("--spp", type=A.setting("spp"), help="samples per pixel (stratified)")
     r.add_argument("--max-depth", type=A.setting("max_depth"), help="reflection/refraction bounces")
-    r.add_argument(
-        "--adaptive",
-        type=A.adaptive,
-        metavar="T[,L]|off",
-        help="Whitted's adaptive anti-aliasing instead of --spp: rays through pixel corners, "
-        "a square split in four while its corners differ by more than T (radiance clamped to "
-        "[0, 1]), at most L times (default 3); off: the scene's spp samples",
-    )
+    A.add_adaptive(r)
     r.add_argument(
         "--exposure",
         type=A.number("exposure", -64.0, 64.0),
@@ -216,10 +209,19 @@ def _check_cluster(args) -> bool:
 
 
 def run(args) -> int:
-    from ..scene import load_scene
+    from ..scene import load_scene as _load_scene
+
+    def load_scene(path):
+        scene = _load_scene(path)
+        A.check_sampling(args.spp, args.adaptive, scene)
+        return scene
 
     _check_protocol(args)
     _check_aovs(args)
+    A.check_sampling(args.spp, args.adaptive)
+    if args.force and args.frames is None:
+        raise UserError("--force: only with --frames (re-renders frames whose files exist; "
+                        "a single render always replaces -o)")  # fmt: skip
     if _check_cluster(args):
         return _render_on_cluster(args, load_scene(args.scene))
     if args.frames is not None:
@@ -340,11 +342,12 @@ def _frame_outputs(args, scene):
 
 
 def _frames_to_do(args, scene, frames, outs, pngs) -> list:
-    """The frames whose files are missing (all of them with ``--force``); an empty file
-    is not one of ours (they are written whole, atomically) and counts as missing.  An
-    existing frame that is no image, or one of another size than this run renders (a
-    run with other ``--width`` / ``--height``), is a UserError: it is not overwritten
-    without ``--force``, and not taken for done."""
+    """The frames with a file missing (the EXR, its ``--png``, or a ``--channels`` /
+    ``--aov`` preview: a frame is rendered again with all of them; all frames with
+    ``--force``); an empty file is not one of ours (they are written whole, atomically)
+    and counts as missing.  An existing frame that is no image, or one of another size
+    than this run renders (a run with other ``--width`` / ``--height``), is a UserError:
+    it is not overwritten without ``--force``, and not taken for done."""
     if args.force:
         return list(frames)
     from ..film import image_info
@@ -367,7 +370,14 @@ def _frames_to_do(args, scene, frames, outs, pngs) -> list:
                             "remove it or rerun with --force to replace it")  # fmt: skip
         return True
 
-    return [f for f in frames if not done(outs[f]) or (pngs and not done(pngs[f]))]
+    from ..film import preview_paths
+
+    def complete(f) -> bool:  # every output this run asks for: -o, --png, the previews
+        extra = [pngs[f]] if pngs else []
+        extra += list(preview_paths(outs[f], args.channels, args.aov).values())
+        return done(outs[f]) and all(done(p) for p in extra)
+
+    return [f for f in frames if not complete(f)]
 
 
 def _film_folder(args, out: Path) -> Path | None:

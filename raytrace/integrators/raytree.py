@@ -93,6 +93,9 @@ class Node:
     contribution: tuple = (0.0, 0.0, 0.0)
     radiance: tuple = (0.0, 0.0, 0.0)
     gouraud: bool = False
+    #: with Gouraud shading: the shadow rays traced from the triangle's vertices (they are
+    #: not in ``shadows``, which lists the hit's own)
+    gouraud_shadows: int = 0
     shadows: list = field(default_factory=list)
     notes: list = field(default_factory=list)  #: what happened at the hit (TIR, ...)
     stop: str = ""  #: why no children: miss, depth limit, no mirror or transmission, ...
@@ -240,6 +243,7 @@ def _shade(tr, node):  # noqa: C901 - one hit, as the kernel's loop body
             bu, bv, nsgn, gx, gy, gz, e[0], e[1], e[2], not parallel, shin, has_spec,
             classic)  # fmt: skip
         node.gouraud = True
+        node.gouraud_shadows = int(nsh)
         node.notes.append(
             f"Gouraud: the light at the triangle's 3 vertices ({int(nsh)} shadow rays from "
             "them), interpolated at the hit"
@@ -373,6 +377,7 @@ def format_tree(root: Node, scene, x: int, y: int) -> str:
             )
         for note in n.notes:
             lines.append(f"{sub}{note}")
+        counts["shadow"] += n.gouraud_shadows
         for s in n.shadows:
             lt = scene.lights[s.light]
             where = f"at {_c(s.target)}" if s.target is not None else f"along {_c(lt.direction)}"

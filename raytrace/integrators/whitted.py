@@ -1355,9 +1355,10 @@ def trace_adaptive_bands(scene_handle: int, bands: np.ndarray, width: int, heigh
     _render_adaptive_rows(scene_handle, bands, width, height, *args)
 
 
-def kernel():
-    """The numba dispatcher of the render kernel (for its cache statistics)."""
-    return _render_rows
+def kernel(adaptive: bool = False):
+    """The numba dispatcher of the render kernel, stratified or adaptive (for its cache
+    statistics)."""
+    return _render_adaptive_rows if adaptive else _render_rows
 
 
 def trace_bands(scene_handle: int, bands: np.ndarray, width: int, height: int, args: tuple) -> None:

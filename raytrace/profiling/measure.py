@@ -91,8 +91,13 @@ def profile_scene(
     embree: bool = True,
     repeat: int = 3,
     memory: bool = True,
+    adaptive=None,
+    check=None,
 ) -> Profile:
-    """Profile one render of ``scene_path``; the overrides are those of ``render``.
+    """Profile one render of ``scene_path``; the overrides are those of ``render``
+    (``adaptive``: an :class:`raytrace.scene.model.Adaptive`, False for the scene's spp
+    samples, None for the scene's own choice).  ``check``, if given, is called with the
+    loaded scene before anything renders (the command line's option checks).
 
     The scene is rendered with the kernels' per-depth counters on
     (``render(..., profile=True)``) for the counts, and once plainly for the time: the
@@ -128,22 +133,24 @@ def profile_scene(
     from ..scene.settings import with_settings
     from .replay import best_replay_seconds
 
-    kernel = W.kernel()  # the render kernel's numba dispatcher: its cache counters
     t1 = time.perf_counter()
     stages["import"] = t1 - t0
     rss["import"] = peak_rss()
     scene = load_scene(Path(scene_path))
+    if check is not None:
+        check(scene)
     t2 = time.perf_counter()
     stages["scene_load"] = t2 - t1
     rss["scene_load"] = peak_rss()
-    h0, m0 = _cache_counts(kernel)
     # geometry and Embree do not depend on the render overrides; an animated scene renders
     # at frame 0, so that frame is prepared
     scene = with_settings(scene)
+    overrides = dict(width=width, height=height, spp=spp, max_depth=max_depth, adaptive=adaptive)
+    # the dispatcher of the kernel this render runs: its cache counters
+    kernel = W.kernel(with_settings(scene, adaptive=adaptive).render.adaptive is not None)
+    h0, m0 = _cache_counts(kernel)
     prep = Prepared(scene)
-    res = render(
-        scene, width=width, height=height, spp=spp, max_depth=max_depth, prepared=prep, profile=True
-    )  # the counts
+    res = render(scene, prepared=prep, profile=True, **overrides)  # the counts
     plain = render(res.scene, prepared=prep)  # the timing: the kernel a render runs
     h1, m1 = _cache_counts(kernel)
     for k_out, k_in in (("geometry", "geometry"), ("accel", "accel"), ("render", "trace")):
@@ -159,15 +166,7 @@ def profile_scene(
         # stages (imports, cache loads) severalfold, so the timed pass above runs without it.
         tracemalloc.start()
         try:
-            render(
-                scene,
-                width=width,
-                height=height,
-                spp=spp,
-                max_depth=max_depth,
-                prepared=Prepared(scene),
-                profile=True,
-            )
+            render(scene, prepared=Prepared(scene), profile=True, **overrides)
             py_peak = tracemalloc.get_traced_memory()[1]
         finally:
             tracemalloc.stop()
@@ -241,7 +240,11 @@ def profile_scene(
             "sha256": res.scene.sha256,
             "width": rs.width,
             "height": rs.height,
-            "spp": res.spp,
+            "spp": None if rs.adaptive is not None else res.spp,
+            "adaptive": None
+            if rs.adaptive is None
+            else {"threshold": rs.adaptive.threshold, "max_level": rs.adaptive.max_level},
+            "camera_rays_per_pixel": c["camera"] / (rs.width * rs.height),
             "max_depth": rs.max_depth,
             "objects": len(geo),
             "triangles": len(prep.geometry.faces),

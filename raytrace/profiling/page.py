@@ -152,8 +152,8 @@ td:first-child,th:first-child{{text-align:left}}.note{{color:#666;font-size:90%}
 img{{max-width:100%}}</style>
 </head><body>
 <h1>Profile of {_esc(s["path"])}</h1>
-<p>{s["width"]}x{s["height"]}, {s["spp"]} spp, max depth {s["max_depth"]}; {s["objects"]} objects
-({s["triangles"]:,} triangles, {s["spheres"]} spheres), {s["lights"]} lights.
+<p>{s["width"]}x{s["height"]}, {_esc(_sampling(s))}, max depth {s["max_depth"]};
+{s["objects"]} objects ({s["triangles"]:,} triangles, {s["spheres"]} spheres), {s["lights"]} lights.
 {_esc(doc["tool"])}, {_esc(doc["created"])}; {_esc(mc["processor"])},
 {mc["cpu_count"]} cores, numba {mc["numba_threads"]} threads \
 ({_esc(mc["threading_layer"])}).</p>
@@ -184,6 +184,17 @@ After each stage: {after}.</p>
 """
 
 
+def _sampling(s: dict) -> str:
+    """The document's ``scene`` sampling in words: ``N spp`` or the adaptive settings."""
+    ad = s["adaptive"]
+    if ad is None:
+        return f"{s['spp']} spp"
+    return (
+        f"adaptive (threshold {ad['threshold']:g}, max level {ad['max_level']}: "
+        f"{s['camera_rays_per_pixel']:.2f} camera rays per pixel)"
+    )
+
+
 def summary_text(doc: dict) -> str:
     """The lines ``raytrace profile`` prints: scene, stages, rays by kind and depth, rates,
     the Embree share (when measured) and memory."""
@@ -192,7 +203,7 @@ def summary_text(doc: dict) -> str:
         f"{x['depth']}: {x['total']:,}" + (f" (+{x['pruned']:,} pruned)" if x["pruned"] else "")
         for x in r["by_depth"]
     )
-    head = f"{s['path']}: {s['width']}x{s['height']}, {s['spp']} spp, max depth {s['max_depth']}"
+    head = f"{s['path']}: {s['width']}x{s['height']}, {_sampling(s)}, max depth {s['max_depth']}"
     lines = [
         head,
         "stages (s): "

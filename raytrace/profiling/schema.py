@@ -14,7 +14,7 @@ from __future__ import annotations
 from functools import cache
 
 #: Version of the document layout: the ``schema_version`` field, ``const`` in :data:`SCHEMA`.
-SCHEMA_VERSION = 1
+SCHEMA_VERSION = 2
 #: Ray kinds, in the order documents and pages list them.
 KINDS = ("camera", "shadow", "reflection", "refraction")
 #: Stages, in the order they run.
@@ -63,7 +63,14 @@ SCHEMA = {
                     "sha256": _STRING,
                     "width": _COUNT,
                     "height": _COUNT,
-                    "spp": _COUNT,
+                    "spp": {"type": ["integer", "null"], "minimum": 1},
+                    "adaptive": {
+                        "oneOf": [
+                            {"type": "null"},
+                            _obj({"threshold": _NUMBER, "max_level": _COUNT}),
+                        ]
+                    },
+                    "camera_rays_per_pixel": _NUMBER,
                     "max_depth": _COUNT,
                     "objects": _COUNT,
                     "triangles": _COUNT,
