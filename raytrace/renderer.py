@@ -213,12 +213,12 @@ def trace_in_threads(trace, handle: int, bands: np.ndarray, width: int, height: 
 def _trace_bytes(h: int, w: int, rs, record, profile: bool) -> int:
     """Bytes a trace allocates: the film, per-row counters, per-thread buffers and, when
     asked, the ray record and the per-depth counters (geometry not counted).  Per thread
-    (``whitted._wave``): a band's samples, 30 words each (camera ray 9 + 3, hit 5,
-    radiance 3, aov 8, counts 2); the ray tree's levels, max_depth + 1 of 2 QCAP rays of
-    12 words; and the shadow-ray queue (MAX_DEFER_LIGHTS QCAP entries of 11 words)."""
+    (``whitted._wave``): a band's samples, 13 words each (radiance 3, aov 8, counts 2);
+    the ray tree's levels, max_depth + 1 of 2 QCAP rays of 12 words, and their hits; and
+    the shadow-ray queue (MAX_DEFER_LIGHTS QCAP entries of 11 words)."""
     n = film_bytes(h, w) + h * W.N_COUNTERS * 8
-    band = max(w * rs.spp * int(W.packet_tile(rs.spp)[1]), 2 * W.QCAP) * 30 * 8
-    levels = (rs.max_depth + 1) * 2 * W.QCAP * 12 * 8
+    band = w * rs.spp * int(W.packet_tile(rs.spp)[1]) * 13 * 8
+    levels = ((rs.max_depth + 1) * 12 + 5) * 2 * W.QCAP * 8
     n += numba.get_num_threads() * (band + levels + W.MAX_DEFER_LIGHTS * W.QCAP * 11 * 8)
     if record is not None:
         n += int(np.sum(record)) * 8 * 4

@@ -854,8 +854,10 @@ def _render_band(scene, b, width, height, nx_s, ny_s, seed, jitter, max_depth, c
     row) W + column) spp + s``, s in stratum ``(s mod nx_s, s div nx_s)``.
 
     The ray tree is traced breadth-first, over chunks of QCAP samples.  Level d of
-    ``wave`` holds the tree's rays of depth d; level 0 a chunk's camera rays, in the order
-    of the camera packets: ``tile[0] x tile[1]`` pixels times their spp samples
+    ``wave`` holds the tree's rays of depth d; level 0 a chunk's camera rays, made as the
+    chunk starts (the band's rays are never all in memory: kept per band, with their hits,
+    they took 30 words a sample, which two processes side by side on two cores felt), in
+    the order of the camera packets: ``tile[0] x tile[1]`` pixels times their spp samples
     (:func:`packet_tile`; neighbouring samples share most of their traversal,
     benchmarks/packets.py: 3-4x the rate of single rays from 4 spp, 2.9x for 4x4-pixel
     packets at 1 spp where a 16-pixel strip gains only 1.2x).  The deepest level that
@@ -888,32 +890,11 @@ def _render_band(scene, b, width, height, nx_s, ny_s, seed, jitter, max_depth, c
     spp = nx_s * ny_s
     kind, face0, uvmode, omat, oflags, verts, vnormals, uvs, faces, fnormals, spheres, texels = geo
     tex = (uvmode, uvs, texels)
-    wf, wi, wn, whit, srad, saov, srays, sdeep, bray, bint = wave
+    wf, wi, wn, whit, srad, saov, srays, sdeep = wave
     tw, th = tile[0], tile[1]
     j0 = b * th
     j1 = min(height, j0 + th)
     n = (j1 - j0) * width * spp
-    # ---------------------------------------------------------- the band's camera rays
-    # in the order of the camera packets (level 0 of the tree, a chunk at a time)
-    q = 0
-    for i0 in range(0, width, tw):
-        for j in range(j0, j1):
-            for i in range(i0, min(width, i0 + tw)):
-                key = _pixel_key(seed, j * width + i)
-                for iy in range(ny_s):
-                    for ix in range(nx_s):
-                        s = iy * nx_s + ix  # sample s lies in stratum (ix, iy)
-                        if jitter:
-                            jx, jy = _jitter(key, s)
-                        else:
-                            jx = jy = 0.5
-                        (bray[q, 0], bray[q, 1], bray[q, 2], bray[q, 3], bray[q, 4],
-                         bray[q, 5]) = camera_ray(cam, i, j, (ix + jx) / nx_s, (iy + jy) / ny_s,
-                                                  width, height)  # fmt: skip
-                        bray[q, 6], bray[q, 7], bray[q, 8] = 1.0, 1.0, 1.0
-                        bint[q, 0], bint[q, 1] = 0, 0
-                        bint[q, 2] = ((j - j0) * width + i) * spp + s
-                        q += 1
     rowc[:] = 0
     rowc[K_CAMERA] = n
     if profiling:
@@ -926,9 +907,41 @@ def _render_band(scene, b, width, height, nx_s, ny_s, seed, jitter, max_depth, c
     sdeep[:n] = 0
     since = 0  # hits shaded since the shadow queue was emptied: entries per light, at most
     parity = 0  # secondary packets traced: their recorded kinds alternate with it
+    # the next camera sample, in the order of the camera packets: column block gi0 (tw
+    # pixels wide), row gj, pixel gi, sample gs in stratum (ix, iy) of the pixel's key
+    gi0, gj, gi, gs, ix, iy = 0, j0, 0, 0, 0, 0
+    key = _pixel_key(seed, j0 * width)
     for c0 in range(0, n, half):
         c1 = min(n, c0 + half)
-        wn[0] = 1  # level 0: the chunk's camera rays, bray[c0:c1]
+        # ------------------------------------------------------ level 0: camera rays
+        for e in range(c1 - c0):
+            if jitter:
+                jx, jy = _jitter(key, gs)
+            else:
+                jx = jy = 0.5
+            (wf[0, e, 0], wf[0, e, 1], wf[0, e, 2], wf[0, e, 3], wf[0, e, 4],
+             wf[0, e, 5]) = camera_ray(cam, gi, gj, (ix + jx) / nx_s, (iy + jy) / ny_s, width,
+                                       height)  # fmt: skip
+            wf[0, e, 6], wf[0, e, 7], wf[0, e, 8] = 1.0, 1.0, 1.0
+            wi[0, e, 0], wi[0, e, 1] = 0, 0
+            wi[0, e, 2] = ((gj - j0) * width + gi) * spp + gs
+            gs += 1
+            ix += 1
+            if ix == nx_s:
+                ix = 0
+                iy += 1
+            if gs == spp:  # the next pixel: across the block, then down, then the next block
+                gs = ix = iy = 0
+                gi += 1
+                if gi == min(width, gi0 + tw):
+                    gi = gi0
+                    gj += 1
+                    if gj == j1:
+                        gj = j0
+                        gi0 += tw
+                        gi = gi0
+                key = _pixel_key(seed, gj * width + gi)
+        wn[0] = c1 - c0
         top = 0  # the deepest level that may hold rays
         while True:
             while top > 0 and wn[top] == 0:
@@ -936,15 +949,10 @@ def _render_band(scene, b, width, height, nx_s, ny_s, seed, jitter, max_depth, c
             d = top
             if wn[d] == 0:
                 break
-            if d == 0:
-                s0, s1 = c0, c1
-                wn[0] = 0
-                lvf, lvi = bray, bint
-            else:
-                s1 = wn[d]
-                s0 = max(0, s1 - half)
-                wn[d] = s0
-                lvf, lvi = wf[d], wi[d]
+            s1 = wn[d]
+            s0 = max(0, s1 - half)
+            wn[d] = s0
+            lvf, lvi = wf[d], wi[d]
             # -------------------------------------------------- the level's rays, in packets
             # camera rays (kind 0) at level 0; deeper, the reflection rays, then the
             # refraction rays
@@ -1030,17 +1038,15 @@ def _scratch(n, max_depth):
 def _wave(n, max_depth):
     """One thread's level queues of the ray tree (:func:`_render_band`) for bands of
     ``n`` samples: wf (max_depth + 1, 2 QCAP, 9) float64 rays (origin, direction,
-    throughput; level 0 unused), wi (max_depth + 1, 2 QCAP, 3) int64 (depth, kind,
-    sample), wn (max_depth + 1,) int64 rays per level, whit (max(n, 2 QCAP), 5) hits (t,
-    u, v, geomID, primID) of the rays a level gives, at their index; per sample srad (n,
-    3) float64 radiance, saov (n, 8) aov, srays (n,) and sdeep (n,) int64 rays traced and
-    deepest depth; and bray (n, 9), bint (n, 3) the band's camera rays as wf and wi hold
-    rays, in packet order."""
+    throughput), wi (max_depth + 1, 2 QCAP, 3) int64 (depth, kind, sample), wn
+    (max_depth + 1,) int64 rays per level, whit (2 QCAP, 5) hits (t, u, v, geomID, primID)
+    of the rays a level gives, at their index; and per sample srad (n, 3) float64
+    radiance, saov (n, 8) aov, srays (n,) and sdeep (n,) int64 rays traced and deepest
+    depth."""
     lv = max_depth + 1
     return (np.empty((lv, 2 * QCAP, 9)), np.empty((lv, 2 * QCAP, 3), np.int64),
-            np.zeros(lv, np.int64), np.empty((max(n, 2 * QCAP), 5)), np.empty((n, 3)),
-            np.empty((n, 8)), np.empty(n, np.int64), np.empty(n, np.int64), np.empty((n, 9)),
-            np.empty((n, 3), np.int64))  # fmt: skip
+            np.zeros(lv, np.int64), np.empty((2 * QCAP, 5)), np.empty((n, 3)), np.empty((n, 8)),
+            np.empty(n, np.int64), np.empty(n, np.int64))  # fmt: skip
 
 
 @njit(cache=True, forceinline=True, error_model="numpy")
