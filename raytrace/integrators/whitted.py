@@ -783,24 +783,32 @@ def _write_pixels(film, srad, saov, srays, sdeep, j0, width, spp, n_pixels):
             alb += saov[kk, 7]
             deepest = max(deepest, sdeep[kk])
             rays += srays[kk]
-        j, i = j0 + p // width, p % width
-        # radiance beyond float32 is its largest value: the brightest pixels stay brightest
-        film[j, i, F_RGB] = min(sr * inv_spp, F32_MAX)
-        film[j, i, F_RGB + 1] = min(sg * inv_spp, F32_MAX)
-        film[j, i, F_RGB + 2] = min(sb * inv_spp, F32_MAX)
-        film[j, i, F_A] = hits * inv_spp
-        if hits > 0:
-            film[j, i, F_Z] = zsum / hits
-            ln = math.sqrt(nsx * nsx + nsy * nsy + nsz * nsz)
-            if ln > 0.0:
-                film[j, i, F_N] = nsx / ln
-                film[j, i, F_N + 1] = nsy / ln
-                film[j, i, F_N + 2] = nsz / ln
-        film[j, i, F_ALBEDO] = alr * inv_spp
-        film[j, i, F_ALBEDO + 1] = alg * inv_spp
-        film[j, i, F_ALBEDO + 2] = alb * inv_spp
-        film[j, i, F_DEPTH] = deepest
-        film[j, i, F_RAYS] = rays
+        _store_pixel(film, j0 + p // width, p % width, sr * inv_spp, sg * inv_spp, sb * inv_spp,
+                     hits * inv_spp, zsum / hits if hits > 0 else 0.0, nsx, nsy, nsz,
+                     alr * inv_spp, alg * inv_spp, alb * inv_spp, deepest, rays)  # fmt: skip
+
+
+@njit(cache=True, forceinline=True, error_model="numpy")
+def _store_pixel(film, j, i, r, g, b, alpha, z, nx, ny, nz, ar, ag, ab, depth, rays):
+    """Write pixel (j, i) of ``film``: RGB (held at float32's largest value: the
+    brightest pixels stay brightest), alpha, and where alpha > 0 the Z and the unit
+    normal of the (unnormalised) normal sum n, then albedo, deepest depth and rays."""
+    film[j, i, F_RGB] = min(r, F32_MAX)
+    film[j, i, F_RGB + 1] = min(g, F32_MAX)
+    film[j, i, F_RGB + 2] = min(b, F32_MAX)
+    film[j, i, F_A] = alpha
+    if alpha > 0.0:
+        film[j, i, F_Z] = z
+        ln = math.sqrt(nx * nx + ny * ny + nz * nz)
+        if ln > 0.0:
+            film[j, i, F_N] = nx / ln
+            film[j, i, F_N + 1] = ny / ln
+            film[j, i, F_N + 2] = nz / ln
+    film[j, i, F_ALBEDO] = ar
+    film[j, i, F_ALBEDO + 1] = ag
+    film[j, i, F_ALBEDO + 2] = ab
+    film[j, i, F_DEPTH] = depth
+    film[j, i, F_RAYS] = rays
 
 
 @njit(cache=True, forceinline=True, error_model="numpy")
@@ -1296,31 +1304,19 @@ def _render_adaptive_band(scene, b, width, height, threshold, max_level, max_dep
                     acc_ag += wq * s_[S_ALBEDO + 1]
                     acc_ab += wq * s_[S_ALBEDO + 2]
                     deepest = max(deepest, s_[S_DEPTH])
-            film[j, i, F_RGB] = min(acc_r, F32_MAX)
-            film[j, i, F_RGB + 1] = min(acc_g, F32_MAX)
-            film[j, i, F_RGB + 2] = min(acc_b, F32_MAX)
-            film[j, i, F_A] = acc_hit
-            if acc_hit > 0.0:
-                film[j, i, F_Z] = acc_z / acc_hit
-                ln = math.sqrt(acc_nx * acc_nx + acc_ny * acc_ny + acc_nz * acc_nz)
-                if ln > 0.0:
-                    film[j, i, F_N] = acc_nx / ln
-                    film[j, i, F_N + 1] = acc_ny / ln
-                    film[j, i, F_N + 2] = acc_nz / ln
-            film[j, i, F_ALBEDO] = acc_ar
-            film[j, i, F_ALBEDO + 1] = acc_ag
-            film[j, i, F_ALBEDO + 2] = acc_ab
-            film[j, i, F_DEPTH] = deepest
             # each corner's rays shared by the band's pixels that meet there (1, 2 or 4),
             # so that the channel sums to the rays traced
             c0 = 1.0 if i == 0 else 0.5
             c1 = 1.0 if i == width - 1 else 0.5
             r0 = 1.0 if j == j0 else 0.5
             r1 = 1.0 if j == j1 - 1 else 0.5
-            film[j, i, F_RAYS] = own_rays + (
+            rays = own_rays + (
                 r0 * (c0 * corners[kc, S_RAYS] + c1 * corners[kc + 1, S_RAYS])
                 + r1 * (c0 * corners[kc + w1, S_RAYS] + c1 * corners[kc + w1 + 1, S_RAYS])
             )  # fmt: skip
+            _store_pixel(film, j, i, acc_r, acc_g, acc_b, acc_hit,
+                         acc_z / acc_hit if acc_hit > 0.0 else 0.0, acc_nx, acc_ny, acc_nz,
+                         acc_ar, acc_ag, acc_ab, deepest, rays)  # fmt: skip
     for c in range(N_COUNTERS):
         counts[j0, c] += rowc[c]
 
