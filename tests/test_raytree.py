@@ -208,3 +208,24 @@ def test_the_summary_counts_the_rays_the_kernel_traced():
             assert n + sh == rays[y, x], (x, y, last)
             gouraud += root.gouraud_shadows
     assert gouraud > 0  # the scene has Gouraud pixels
+
+
+def test_a_tree_too_large_to_print_is_refused(monkeypatch):
+    """Glass between facing mirrors of weight 1e6, 64 bounces deep, is never pruned: an
+    outside user's explain --pixel grew past 24 GB.  Beyond MAX_TREE_RAYS rays the tree
+    is one line, not a swap storm (a low cap here keeps the test small)."""
+    from raytrace.errors import UserError
+    from raytrace.integrators import raytree
+
+    s = _one({"m": {"diffuse": 0.3, "mirror": 1e6, "twosided": True},
+              "g": {"transmission": 0.9, "mirror": 0.5, "ior": 1.5}},
+             [{"type": "box", "material": "m", "transform": [{"scale": 4}]},
+              {"type": "sphere", "radius": 1.0, "material": "g"}], max_depth=64,
+             cam={"type": "perspective", "position": [0.1, 0.2, 2.5], "look_at": [0, 0, 0],
+                  "fov": 40})  # fmt: skip
+    monkeypatch.setattr(raytree, "MAX_TREE_RAYS", 500)
+    with pytest.raises(UserError, match=r"--pixel 4 4: its ray tree passes 500 rays"):
+        ray_tree(Prepared(s), 4, 4)
+    monkeypatch.setattr(raytree, "MAX_TREE_RAYS", 10**9)
+    s2 = replace(s, render=replace(s.render, max_depth=3))
+    assert ray_tree(Prepared(s2), 4, 4).radiance  # the control: a shallow tree is explained

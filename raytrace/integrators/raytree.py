@@ -321,6 +321,13 @@ def _total(node):
     return node.radiance
 
 
+#: The most rays one pixel's tree may have here: each is a Python object with its notes,
+#: and printed; an outside user's glass between facing mirrors of weight 1e6, 64 bounces
+#: deep, grew past 24 GB before it was killed (the kernel traces such trees in bounded
+#: memory).
+MAX_TREE_RAYS = 200_000
+
+
 def ray_tree(prepared, x: int, y: int) -> Node:
     """The ray tree of the ray through the centre of pixel (x, y) (0-based, y down) of
     ``prepared`` (a :class:`raytrace.renderer.Prepared`; the scene's render settings
@@ -335,10 +342,18 @@ def ray_tree(prepared, x: int, y: int) -> Node:
     root = Node("camera", 0, tuple(float(v) for v in r[:3]), tuple(float(v) for v in r[3:]),
                 (1.0, 1.0, 1.0))  # fmt: skip
     todo = [root]
+    n = 0
     while todo:
         node = todo.pop()
         if node.pruned:
             continue
+        n += 1
+        if n > MAX_TREE_RAYS:
+            raise UserError(
+                f"--pixel {x} {y}: its ray tree passes {MAX_TREE_RAYS:,} rays (max_depth "
+                f"{sc.render.max_depth}, and the weights hardly fall); explain it with a "
+                "smaller max_depth"
+            )
         node.children = _shade(tr, node)
         todo.extend(node.children)
     _total(root)
