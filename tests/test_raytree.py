@@ -229,3 +229,20 @@ def test_a_tree_too_large_to_print_is_refused(monkeypatch):
     monkeypatch.setattr(raytree, "MAX_TREE_RAYS", 10**9)
     s2 = replace(s, render=replace(s.render, max_depth=3))
     assert ray_tree(Prepared(s2), 4, 4).radiance  # the control: a shallow tree is explained
+
+
+def test_deep_glass_on_spheres_matches_the_kernel_exactly():
+    """A random scene of the differential test (glass and mirror spheres, 8 bounces, 8
+    lights, an oblique camera; tests/data/glass_spheres_oblique.json): the kernel's
+    16-ray packets and Embree's single rays placed sphere hits a few ulps apart, and 2 of
+    its 81 pixels drifted past the tolerance below.  The tree now traces each ray as the
+    kernel does (a one-lane packet), and every pixel matches."""
+    import json
+
+    data = json.loads((Path(__file__).parent / "data" / "glass_spheres_oblique.json").read_text())
+    s = _small(scene_from_dict(data, "glass.toml"), 9, 9)
+    prep = Prepared(s)
+    img = render(s, prepared=prep).image
+    tree = np.array([[ray_tree(prep, x, y).radiance for x in range(9)] for y in range(9)])
+    assert np.all(np.abs(tree - img) <= 1e-5 + 1e-4 * np.abs(img).max(axis=2, keepdims=True))
+    assert img.max() > 0.1

@@ -26,7 +26,7 @@ import numpy as np
 
 from .. import camera as cam_mod
 from .. import config
-from ..accel.embree import INVALID_GEOMETRY_ID, ray_buffer
+from ..accel.embree import INVALID_GEOMETRY_ID, packet_buffer, ray_buffer
 from ..errors import UserError
 from ..figures import pyplot, save
 from ..geometry import KIND_MESH, KIND_SPHERE
@@ -123,8 +123,10 @@ class _Tracer:
          self.uvs, self.faces, self.fnormals, self.spheres, self.texels) = geo  # fmt: skip
         self.mats, self.lights = prepared.mats, prepared.lights
         self.handle = prepared.embree.handle
-        self.f, self.u = ray_buffer()
+        self.f, self.u = ray_buffer()  # (gouraud_light's single shadow rays)
+        self.pf, self.pu, self.pvalid, self.pargs = packet_buffer(True)
         self.has_cull = prepared.has_cull
+        self.defer = W.defers(prepared.lights.shape[0], prepared.has_cull)
         self.gouraud = prepared.has_gouraud
         rs = self.scene.render
         self.max_depth = rs.max_depth
@@ -133,14 +135,16 @@ class _Tracer:
         self.parallel = self.scene.camera.type != "perspective"
 
     def closest(self, o, d):
-        g, t, prim, bu, bv = W.closest_hit(self.handle, self.f, self.u, *o, *d, self.has_cull,
-                                           self.kind, self.face0, self.oflags, self.fnormals,
+        g, t, prim, bu, bv = W.closest_hit(self.handle, self.pf, self.pu, self.pvalid,
+                                           self.pargs, *o, *d, self.has_cull, self.kind,
+                                           self.face0, self.oflags, self.fnormals,
                                            self.spheres)  # fmt: skip
         return int(g), float(t), int(prim), float(bu), float(bv)
 
     def blocked(self, o, d, tmax):
-        return bool(W.shadow_blocked(self.handle, self.f, self.u, *o, *d, tmax, self.has_cull,
-                                     self.kind, self.face0, self.oflags, self.fnormals,
+        return bool(W.shadow_blocked(self.handle, self.pf, self.pu, self.pvalid, self.pargs,
+                                     *o, *d, tmax, self.defer, self.has_cull, self.kind,
+                                     self.face0, self.oflags, self.fnormals,
                                      self.spheres))  # fmt: skip
 
 

@@ -1400,21 +1400,38 @@ def sample_grid(spp: int) -> tuple[int, int]:
 
 # ------------------------------------------------------------------ one ray at a time
 # The ray tree of one pixel (raytrace.integrators.raytree) calls the kernel's own pieces
-# from Python, one ray at a time, through these.
+# from Python, one ray at a time, through these.  They make the kernel's queries: a
+# stratified render traces camera, reflection and refraction rays in 16-ray packets, and
+# shadow rays too where it defers them (V_DEFER); Embree's packet and single-ray code
+# can place a hit on a sphere a few ulps apart, which a deep tree amplifies, so a ray is
+# traced here as a packet of one lane (a lane's result does not depend on the others).
 @njit(cache=True, error_model="numpy")
-def closest_hit(scene, f, u, ox, oy, oz, dx, dy, dz, has_cull, kind, face0, oflags, fnormals,
-                spheres):  # fmt: skip
+def closest_hit(scene, f, u, valid, args, ox, oy, oz, dx, dy, dz, has_cull, kind, face0, oflags,
+                fnormals, spheres):  # fmt: skip
     """The kernel's closest hit of one ray (back faces of ``cull_backfaces`` objects
-    skipped) in the ray buffer (f, u): (geomID, t, prim, u, v), geomID =
+    skipped, as :func:`_camera_packet` skips them) in the packet buffer (f, u, valid,
+    args: :func:`raytrace.accel.embree.packet_buffer`): (geomID, t, prim, u, v), geomID =
     INVALID_GEOMETRY_ID on a miss."""
-    return _closest(scene, f, u, ox, oy, oz, dx, dy, dz, np.inf, has_cull, kind, face0, oflags,
-                    fnormals, spheres)  # fmt: skip
+    lanes = np.zeros(1, np.int64)
+    ray = np.empty((1, 6))
+    ray[0, 0], ray[0, 1], ray[0, 2], ray[0, 3], ray[0, 4], ray[0, 5] = ox, oy, oz, dx, dy, dz
+    hit = np.empty((1, 5))
+    set_lane(f, u, 0, ox, oy, oz, dx, dy, dz, 0.0, np.inf)
+    _camera_packet(scene, f, u, valid, args, lanes, 1, ray, hit, has_cull, kind, face0, oflags,
+                   fnormals, spheres)  # fmt: skip
+    return np.uint32(hit[0, 3]), hit[0, 0], np.uint32(hit[0, 4]), hit[0, 1], hit[0, 2]
 
 
 @njit(cache=True, error_model="numpy")
-def shadow_blocked(scene, f, u, ox, oy, oz, dx, dy, dz, tmax, has_cull, kind, face0, oflags,
-                   fnormals, spheres):  # fmt: skip
-    """The kernel's shadow test of the segment (0, tmax) along unit d from o."""
+def shadow_blocked(scene, f, u, valid, args, ox, oy, oz, dx, dy, dz, tmax, packet, has_cull,
+                   kind, face0, oflags, fnormals, spheres):  # fmt: skip
+    """The kernel's shadow test of the segment (0, tmax) along unit d from o: as a
+    one-lane ``rtcOccluded16`` where ``packet`` (the kernel defers its shadow rays,
+    :func:`defers`), else as the kernel's single ray."""
+    if packet:
+        set_lane(f, u, 0, ox, oy, oz, dx, dy, dz, 0.0, tmax)
+        occluded16(scene, f, u, valid, args, 1)
+        return not (f[16 * W_TFAR] >= 0.0)
     return _blocked(scene, f, u, ox, oy, oz, dx, dy, dz, tmax, has_cull, kind, face0, oflags,
                     fnormals, spheres)  # fmt: skip
 
