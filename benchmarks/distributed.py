@@ -1,7 +1,7 @@
 """Rendering on Dask against one process on the same cores: frames, tiles, per-task costs.
 
     python benchmarks/distributed.py frames [--frames 48] [--width 320 --height 240 --spp 4]
-                                            [--repeat 3]
+                                            [--repeat 3] [--write]
     python benchmarks/distributed.py tiles [--width 7680 --height 4320 --spp 1] [--rows 256]
                                            [--repeat 3]
     python benchmarks/distributed.py idle [--seconds 4]
@@ -10,7 +10,10 @@
 kernel threads, frame after frame (the baseline: what ``raytrace render --frames`` does,
 less the writing), (2) on a LocalCluster of 1 and (3) of 2 single-threaded worker
 processes as ``raytrace render --workers`` starts them (:func:`raytrace.distributed.connect`),
-one frame a task; films returned to this process, not written.  Each cluster
+one frame a task; films returned to this process, not written.  With ``--write`` every
+frame's EXR is written as the command line writes it: by this process after each render
+(the baseline), by the workers themselves on the cluster (``--workers``: no film crosses
+to the client).  Each cluster
 run follows a baseline run of its own (``--repeat`` rounds: the machine is noisy), and
 the medians are compared.  Printed: each wall time, the parallel efficiency ``T_baseline /
 T_2workers`` (1: as good as one process on the same two cores) and ``T_1worker / (2
@@ -36,6 +39,7 @@ import contextlib
 import os
 import statistics
 import sys
+import tempfile
 import time
 from pathlib import Path
 
@@ -51,6 +55,10 @@ from raytrace.renderer import Prepared, render  # noqa: E402
 from raytrace.scene import load_scene  # noqa: E402
 from raytrace.scene.animate import scene_at  # noqa: E402
 from raytrace.scene.settings import with_settings  # noqa: E402
+
+#: how the frames are written with ``--write``: the command line's defaults
+#: (raytrace.cli.render's _write_options with no options given)
+WRITE = {"previews": True}
 
 
 @contextlib.contextmanager
@@ -119,16 +127,26 @@ def idle(a):
             )
 
 
-def _baseline(sc, size, n):
+def _frame_file(folder, f):
+    return str(Path(folder) / f"f_{f:04d}.exr")
+
+
+def _baseline(sc, size, n, folder=None):
     """Seconds of ``n`` frames rendered one after another here (what ``raytrace render
-    --frames`` does, less the writing), and the first and last films."""
+    --frames`` does; the writing only with ``folder``, each frame's EXR written there as
+    the command line writes it), and the first and last films."""
+    from raytrace.film import write_render
+
     t0 = time.perf_counter()
     prep = None
     films = []
     for f in range(n):
         s = with_settings(scene_at(sc, f), **size)
         prep = prep if prep is not None and prep.serves(s) else Prepared(s)
-        films.append(render(s, prepared=prep).film)
+        r = render(s, prepared=prep)
+        if folder is not None:
+            write_render(r, _frame_file(folder, f), **WRITE)
+        films.append(r.film)
     return time.perf_counter() - t0, films[0], films[-1]
 
 
@@ -147,17 +165,28 @@ def frames(a):
     print(f"{n} frames of animation.toml at {a.width}x{a.height}, {a.spp} spp; {a.repeat} "
           "rounds, each the one-process render then the cluster's (medians; the machine is "
           "noisy)")  # fmt: skip
+    if a.write:
+        print("  written: each frame's EXR, by this process after each render and by the "
+              "workers themselves on the cluster (as the command line does)")  # fmt: skip
+    else:
+        print("  not written: the cluster's films returned to this process")
     payload = D.make_payload(sc)
     opts = {"threads": 1, **size}
     base, walls = [], {}
+    folder = tempfile.TemporaryDirectory(prefix="raytrace-frames-") if a.write else None
+    where = folder.name if folder else None
+
+    def args_of(f):
+        return (f, opts, (_frame_file(where, f), None, WRITE)) if where else (f, opts)
+
     for workers in (1, 2):
         with D.connect(workers, quiet=True) as client:
             pf = D.scatter(client, payload)
-            _warm(client, D.frame_task, pf, 0, opts)
+            _warm(client, D.frame_task, pf, *args_of(0))
             for _ in range(a.repeat):
-                base.append(_baseline(sc, size, n)[0])
+                base.append(_baseline(sc, size, n, where)[0])
                 task_s = []
-                wall = _timed(client, D.frame_task, pf, range(n), lambda f: (f, opts),
+                wall = _timed(client, D.frame_task, pf, range(n), args_of,
                               lambda f, r, acc=task_s: acc.append(r["task_seconds"]))  # fmt: skip
                 walls.setdefault(workers, []).append(
                     (wall, base[-1], (workers * wall - sum(task_s)) / n)
@@ -173,6 +202,8 @@ def frames(a):
               f"{1000 * statistics.median(r[2] for r in runs):.0f} ms per task")  # fmt: skip
     print(f"  parallel efficiency: one process / 2 workers = {b / med[2]:.3f}; "
           f"1 worker / (2 x 2 workers) = {med[1] / (2 * med[2]):.3f}")  # fmt: skip
+    if folder is not None:
+        folder.cleanup()
 
 
 def tiles(a):
@@ -242,6 +273,11 @@ def main():
     f.add_argument("--height", type=int, default=240)
     f.add_argument("--spp", type=int, default=4)
     f.add_argument("--repeat", type=int, default=3)
+    f.add_argument(
+        "--write",
+        action="store_true",
+        help="write every frame's EXR, on both sides, as the command line does",
+    )
     i = sub.add_parser("idle")
     i.add_argument("--seconds", type=float, default=4.0)
     t = sub.add_parser("tiles")

@@ -13,12 +13,14 @@ module only says what a task is:
 * a worker writes the payload's meshes to a folder of its own once per scene and keeps
   the prepared scene (geometry and Embree BVH, :class:`raytrace.renderer.Prepared`) for
   the next task of the same scene and geometry;
-* a frame task renders one frame of an animation and returns its film; a tile task
+* a frame task renders one frame of an animation and returns its film, or, where the
+  workers share the client's files, writes it there itself (atomically); a tile task
   renders a band of rows of one image (sampling depends only on the pixel and the seed,
   so the assembled image is bit-identical to a one-process render); a reference task
   renders one Mitsuba reference;
-* the client writes every output, atomically (:mod:`raytrace.film`), as results arrive,
-  so an interrupted run leaves complete files only and a rerun renders what is missing.
+* the client writes every other output, atomically (:mod:`raytrace.film`), as results
+  arrive, so an interrupted run leaves complete files only and a rerun renders what is
+  missing.
 """
 
 from __future__ import annotations
@@ -350,8 +352,13 @@ def _summary(result) -> dict:
             "spp": result.spp}  # fmt: skip
 
 
-def frame_task(payload: ScenePayload, frame: int, options: dict) -> dict:
-    """Render frame ``frame``: {"film" (H, W, C) float32, counts, seconds, ...}."""
+def frame_task(payload: ScenePayload, frame: int, options: dict, write=None) -> dict:
+    """Render frame ``frame``: {"film" (H, W, C) float32, counts, seconds, ...}.
+
+    With ``write`` = (EXR path, PNG path or None, :func:`raytrace.film.write_render`'s
+    keywords), on a file system the client shares, the worker writes the frame's outputs
+    itself (atomically, as the client would) and "film" is None: no film crosses to the
+    client, whose process stays idle; "clamped" lists what the half-float range clamped."""
     from .renderer import render
     from .scene.animate import scene_at
 
@@ -360,7 +367,15 @@ def frame_task(payload: ScenePayload, frame: int, options: dict) -> dict:
     t0 = time.perf_counter()
     prep = _prepared(payload.key, scene) if opts.get("engine", "raytrace") == "raytrace" else None
     r = render(scene, prepared=prep, **opts)
-    return {"film": r.film, "task_seconds": time.perf_counter() - t0, **_summary(r)}
+    film, clamped = r.film, []
+    if write is not None:
+        from .film import write_render
+
+        out, png, how = write
+        clamped = write_render(r, out, png=png, **how)
+        film = None
+    return {"film": film, "clamped": clamped, "task_seconds": time.perf_counter() - t0,
+            **_summary(r)}  # fmt: skip
 
 
 def tile_task(payload: ScenePayload, r0: int, r1: int, options: dict, film_file=None) -> dict:

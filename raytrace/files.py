@@ -86,19 +86,25 @@ def _alive(pid: int) -> bool:
     return True
 
 
-def remove_stale(path: Path) -> list[Path]:
-    """Remove our temporaries for ``path`` left by dead processes before this one started.
+def remove_stale(path: Path, before: float | None = None) -> list[Path]:
+    """Remove our temporaries for ``path`` left by dead processes before this one started
+    (or before the time ``before``, seconds since the epoch).
 
     Returns the files removed."""
     path = Path(path)
     folder = path.parent if str(path.parent) else Path(".")
-    return remove_dead_temporaries(folder, f".{path.name}.", TMP_MARKER + path.suffix)
+    return remove_dead_temporaries(folder, f".{path.name}.", TMP_MARKER + path.suffix, before)
 
 
-def remove_dead_temporaries(folder: Path, prefix: str, suffix: str) -> list[Path]:
+def remove_dead_temporaries(folder: Path, prefix: str, suffix: str,
+                            before: float | None = None) -> list[Path]:  # fmt: skip
     """Remove the files ``PREFIX PID . ... SUFFIX`` in ``folder`` whose process PID is
-    dead and that are older than this process: what a process killed with SIGKILL left
-    (it had no chance to remove them).  Returns the files removed."""
+    dead and that are older than this process (or than ``before``, seconds since the
+    epoch: a caller that knows every process that may write there is on this machine,
+    such as the client of a local cluster once its tasks are done): what a process
+    killed with SIGKILL left (it had no chance to remove them).  Returns the files
+    removed."""
+    before = _started if before is None else before
     removed = []
     try:
         entries = list(os.scandir(folder))
@@ -113,7 +119,7 @@ def remove_dead_temporaries(folder: Path, prefix: str, suffix: str) -> list[Path
             continue
         pid = int(pid_text)
         try:
-            old = e.stat(follow_symlinks=False).st_mtime < _started
+            old = e.stat(follow_symlinks=False).st_mtime < before
         except OSError:
             continue
         if pid != os.getpid() and old and not _alive(pid) and e.is_file(follow_symlinks=False):

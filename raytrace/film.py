@@ -83,8 +83,12 @@ class RenderResult:
 
     @property
     def rays(self) -> int:
-        c = self.counts
-        return c["camera"] + c["shadow"] + c["reflection"] + c["refraction"]
+        return self.rays_of(self.counts)
+
+    @staticmethod
+    def rays_of(counts: dict) -> int:
+        """Rays traced, of a render's counts (camera + shadow + reflection + refraction)."""
+        return counts["camera"] + counts["shadow"] + counts["reflection"] + counts["refraction"]
 
     @property
     def rays_per_second(self) -> float:

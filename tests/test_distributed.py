@@ -118,6 +118,47 @@ def test_a_killed_worker_loses_no_frame(tmp_path, cluster):
         assert np.array_equal(_pixels(f), _pixels(ref / f.name)), f.name
 
 
+def test_local_workers_write_their_frames_and_a_killed_one_loses_none(tmp_path):
+    # On a local cluster the workers write the frames themselves (no film crosses to the
+    # client).  One is killed (SIGKILL) mid-run, possibly while it writes: the run still
+    # completes every frame, whole, and leaves no temporary behind, not even the one a
+    # worker killed while writing leaves (here placed by hand: a dead process's, newer
+    # than the client).
+    import psutil
+
+    dead = subprocess.Popen([sys.executable, "-c", "pass"])
+    dead.wait()
+    orphan = tmp_path / f".f_15.exr.{dead.pid}.abcdefgh.raytrace-tmp.exr"
+    out = tmp_path / "f_##.exr"
+    size = ["--width", "96", "--height", "72", "--spp", "4"]
+    p = _cli("render", ANIM, "--frames", "0:16", "-o", str(out), *size, "-q", "--png",
+             str(tmp_path / "f_##.png"), "--workers", "2")  # fmt: skip
+    t0 = time.time()
+    while not list(tmp_path.glob("f_*.exr")) and time.time() - t0 < 120:
+        time.sleep(0.05)
+    orphan.write_bytes(b"half a frame")  # after the client and its workers started
+    workers = [c for c in psutil.Process(p.pid).children()
+               if "spawn_main" in " ".join(c.cmdline())]  # fmt: skip
+    assert len(workers) == 2
+    workers[0].kill()
+    _, err = p.communicate(timeout=300)
+    assert p.returncode == 0, err
+    assert sorted(f.name for f in tmp_path.glob("f_*.exr")) == [f"f_{i:02d}.exr" for i in range(16)]
+    assert len(list(tmp_path.glob("f_*.png"))) == 16
+    assert not list(tmp_path.glob(".*")) and not list(tmp_path.glob("*.tmp*"))
+    ref = tmp_path / "ref"
+    ref.mkdir()
+    assert main(["render", ANIM, "--frames", "0:16", "-o", str(ref / "f_##.exr"), *size,
+                 "-q"]) == 0  # fmt: skip
+    for f in range(16):
+        name = f"f_{f:02d}.exr"
+        assert np.array_equal(_pixels(tmp_path / name), _pixels(ref / name)), name
+        # the header as the client writes it: the scene's own path, not the worker's copy
+        got, want = read_image(tmp_path / name)[2], read_image(ref / name)[2]
+        for k in ("raytrace:scene", "raytrace:scene_sha256", "raytrace:rays", "raytrace:spp"):
+            assert got[k] == want[k], (name, k)
+
+
 def test_interrupted_client_exits_in_one_line_and_a_rerun_completes(tmp_path):
     """Ctrl-C as a terminal sends it: to the whole process group, the local cluster's
     workers included (an outside user's finding: each worker printed a KeyboardInterrupt

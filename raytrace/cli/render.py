@@ -306,15 +306,18 @@ def _options(args) -> dict:
     }
 
 
+def _write_options(args) -> dict:
+    """How the command line asks outputs to be written: write_render()'s keywords."""
+    return {"exposure": args.exposure, "half": args.half, "channels": args.channels,
+            "compression": args.compression, "aovs": args.aov, "previews": True}  # fmt: skip
+
+
 def _write(args, result, out, png=None) -> None:
     """Write one render's outputs as the command line asks (atomically), and say what the
     half-float range clamped."""
     from ..film import write_render
 
-    clamped = write_render(result, out, png=png, exposure=args.exposure, half=args.half,
-                           channels=args.channels, compression=args.compression,
-                           aovs=args.aov, previews=True)  # fmt: skip
-    _warn_clamped(out, clamped)
+    _warn_clamped(out, write_render(result, out, png=png, **_write_options(args)))
 
 
 def _frame_outputs(args, scene):
@@ -419,28 +422,52 @@ def _task_bar(args, n, what, skipped=0):
 
 def _frames_on_cluster(args, client, scene, opts, frames, outs, pngs, todo) -> int:
     from .. import distributed as D
-    from ..film import RenderResult, film_aovs
+    from ..film import RenderResult, film_aovs, preview_paths
     from ..scene.animate import scene_at
 
     t0 = time.perf_counter()
     pf = D.scatter(client, D.make_payload(scene, args.shared_storage))
     rays = 0
+    # Workers that see this machine's files (a local cluster, or --shared-storage) write
+    # their frames themselves: no film crosses to this process, which only waits.
+    local = args.workers is not None
+    how = _write_options(args) if local or args.shared_storage else None
+
+    def write_spec(f):
+        if how is None:
+            return None
+        png = pngs.get(f)
+        return (str(outs[f].absolute()), str(png.absolute()) if png else None, how)
 
     def done(f, r):
         nonlocal rays
+        rays += RenderResult.rays_of(r["counts"])
+        if r["film"] is None:  # written by the worker
+            _warn_clamped(outs[f], r["clamped"])
+            return
         res = RenderResult(image=r["film"][..., :3], aovs=film_aovs(r["film"]), film=r["film"],
                            seconds=r["seconds"], counts=r["counts"], spp=r["spp"],
                            scene=scene_at(scene, f), timings=r["timings"])  # fmt: skip
-        rays += res.rays
         _write(args, res, outs[f], pngs.get(f))
+
+    def submit(f):
+        return client.submit(D.frame_task, pf, f, opts, write_spec(f), pure=False)
 
     bar, tick = _task_bar(args, len(frames), "frame", len(frames) - len(todo))
     try:
-        D.run_tasks(client, lambda f: client.submit(D.frame_task, pf, f, opts, pure=False),
-                    todo, done, tick)  # fmt: skip
+        D.run_tasks(client, submit, todo, done, tick)
     finally:
         if bar is not None:
             bar.close()
+    if local:  # what a worker killed while it wrote left (every writer was on this machine)
+        for f in todo:
+            for p in [
+                outs[f],
+                pngs.get(f),
+                *preview_paths(outs[f], args.channels, args.aov).values(),
+            ]:
+                if p is not None:
+                    files.remove_stale(p, before=time.time())
     print(f"{args.scene}: frames {frames.start}..{frames.stop - 1}: {len(todo)} rendered on "
           f"the cluster, {len(frames) - len(todo)} already done, in "
           f"{time.perf_counter() - t0:.2f} s; {rays:,} rays", file=sys.stderr)  # fmt: skip
