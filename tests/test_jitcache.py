@@ -5,6 +5,7 @@ import shutil
 import subprocess
 import sys
 
+import pytest
 from conftest import ROOT
 
 from raytrace import jitcache
@@ -162,3 +163,66 @@ def test_the_threads_call_the_kernel_the_renderer_compiled():
     assert W._render_rows.signatures
     for sig in W._render_rows.signatures:
         assert sig[1].layout == "C" and sig[1].ndim == 1, sig[1]
+
+
+_COMPILES = r"""
+import json, sys
+from numba.core import event, types
+rec = event.RecordingListener()
+event.register("numba:compile", rec)
+if sys.argv[1] == "control":  # a variable that starts as a literal 0, passed on
+    import numba
+    @numba.njit
+    def inner(i):
+        return i + 1
+    @numba.njit
+    def outer(n):
+        i = 0
+        for _ in range(n):
+            i = inner(i)
+        return i
+    outer(3)
+else:
+    from raytrace.renderer import render
+    from raytrace.scene import load_scene
+    from raytrace.scene.model import Adaptive
+    scene = load_scene(sys.argv[1])
+    render(scene, width=8, height=6, spp=4)
+    render(scene, width=8, height=6, adaptive=Adaptive(0.1, 1))
+seen = {}
+for _, e in rec.buffer:
+    if e.is_start:
+        d = e.data["dispatcher"]
+        name = f"{d.py_func.__module__}.{d.py_func.__qualname__}"
+        args = tuple(e.data["args"])
+        seen.setdefault(name, set()).add((str(args), str(tuple(types.unliteral(a) for a in args))))
+# compiled for literal arguments and again for the same types unliteral (two literal
+# values, such as the kernel variants, are two specialisations meant)
+twice = {n: sorted(s) for n, s in seen.items()
+         if any(a != u and (u, u) in s for a, u in s)}
+print(json.dumps(twice))
+"""
+
+
+@pytest.mark.parametrize("what", ["control", "whitted.toml"])
+def test_no_kernel_is_compiled_twice_for_a_literal_argument(what, tmp_path):
+    """A variable that starts as a literal 0 (``m = 0`` then ``m += 1``) passed to a jitted
+    function makes numba compile that function for ``Literal[int](0)`` and again for
+    int64, though only the second is used: 0.3 s of a cold start for camera_ray alone,
+    1.1 s for the adaptive kernel's ``_shade_camera_ray``.  A cold process (an empty
+    kernel cache of its own) renders with both kernels; no function of ours may be
+    compiled for two signatures that differ only in literal arguments.  The control, a
+    toy kernel with that pattern, must be caught."""
+    import json
+
+    arg = what if what == "control" else str(ROOT / "scenes" / what)
+    env = dict(os.environ, RAYTRACE_KERNEL_CACHE=str(tmp_path / "cache"))
+    out = subprocess.run([sys.executable, "-c", _COMPILES, arg], env=env, capture_output=True,
+                         text=True, cwd=ROOT, timeout=600)  # fmt: skip
+    assert out.returncode == 0, out.stderr
+    twice = json.loads(out.stdout.strip().splitlines()[-1])
+    if what == "control":
+        assert any(n.endswith("inner") for n in twice), twice
+    else:
+        ours = {n: s for n, s in twice.items() if n.startswith("raytrace.")}
+        assert not ours, ours

@@ -334,7 +334,7 @@ def _visible_traced(shadow, variant, ox, oy, oz, dx, dy, dz, tmax):
         if profiling:
             dcounts[row, depth, K_SHADOW] += 1
         if recording:
-            _record(rec, rec_idx, row, ox, oy, oz, dx, dy, dz, tmax, 3)
+            _record(rec, rec_idx, row, ox, oy, oz, dx, dy, dz, tmax, np.int64(3))
         return not _blocked(
             scene,
             f,
@@ -762,8 +762,7 @@ def _write_pixels(film, srad, saov, srays, sdeep, j0, width, spp, n_pixels):
         zsum = 0.0
         nsx = nsy = nsz = 0.0
         alr = alg = alb = 0.0
-        deepest = 0
-        rays = 0
+        deepest = rays = np.int64(0)  # not a literal 0: see _render_band's gi
         for s in range(spp):
             kk = p * spp + s
             r, g, b = srad[kk, 0], srad[kk, 1], srad[kk, 2]
@@ -917,7 +916,10 @@ def _render_band(scene, b, width, height, nx_s, ny_s, seed, jitter, max_depth, c
     parity = 0  # secondary packets traced: their recorded kinds alternate with it
     # the next camera sample, in the order of the camera packets: column block gi0 (tw
     # pixels wide), row gj, pixel gi, sample gs in stratum (ix, iy) of the pixel's key
-    gi0, gj, gi, gs, ix, iy = 0, j0, 0, 0, 0, 0
+    # (np.int64(0), not 0: a variable that starts as a literal 0 makes numba compile each
+    # kernel it is passed to twice, for Literal[int](0) and for int64: 0.3 s of a cold
+    # start for camera_ray alone)
+    gi0, gj, gi, gs, ix, iy = 0, j0, np.int64(0), np.int64(0), 0, 0
     key = _pixel_key(seed, j0 * width)
     for c0 in range(0, n, half):
         c1 = min(n, c0 + half)
@@ -967,7 +969,7 @@ def _render_band(scene, b, width, height, nx_s, ny_s, seed, jitter, max_depth, c
             for pk in range(0 if d == 0 else 1, 1 if d == 0 else 3):
                 e = s0
                 while e < s1:
-                    m = 0
+                    m = np.int64(0)  # not a literal 0: see gi above
                     while e < s1 and m < PACKET:
                         if lvi[e, 1] == pk:
                             set_lane(f, u, m, lvf[e, 0], lvf[e, 1], lvf[e, 2], lvf[e, 3],
@@ -1197,14 +1199,14 @@ def _render_adaptive_band(scene, b, width, height, threshold, max_level, max_dep
     inv_lat = 1.0 / n_lat
     # ---------------------------------------------------------- corner rays, in packets
     n = (j1 - j0 + 1) * w1
-    m = 0
+    m = np.int64(0)  # not a literal 0 (nor the kinds and the sample index below): see gi
     for k in range(n):
         cj, ci = j0 + k // w1, k % w1
         (prays[k, 0], prays[k, 1], prays[k, 2], prays[k, 3], prays[k, 4],
          prays[k, 5]) = camera_ray(cam, ci, cj, 0.0, 0.0, width, height)  # fmt: skip
         if recording:
             _record(rec, rec_idx, j0, prays[k, 0], prays[k, 1], prays[k, 2], prays[k, 3],
-                    prays[k, 4], prays[k, 5], np.inf, 0)  # fmt: skip
+                    prays[k, 4], prays[k, 5], np.inf, np.int64(0))  # fmt: skip
         set_lane(f, u, m, prays[k, 0], prays[k, 1], prays[k, 2], prays[k, 3], prays[k, 4],
                  prays[k, 5], 0.0, np.inf)  # fmt: skip
         lanes[m] = k
@@ -1265,7 +1267,7 @@ def _render_adaptive_band(scene, b, width, height, threshold, max_level, max_dep
                         prays[0, 0], prays[0, 1], prays[0, 2] = ox, oy, oz
                         prays[0, 3], prays[0, 4], prays[0, 5] = dx, dy, dz
                         if recording:  # kind 4: a camera ray traced alone
-                            _record(rec, rec_idx, j0, ox, oy, oz, dx, dy, dz, np.inf, 4)
+                            _record(rec, rec_idx, j0, ox, oy, oz, dx, dy, dz, np.inf, np.int64(4))
                         g, t, prim, bu, bv = _closest(scene, f, u, ox, oy, oz, dx, dy, dz, np.inf,
                                                       has_cull, kind, face0, oflags, fnormals,
                                                       spheres)  # fmt: skip
@@ -1274,9 +1276,9 @@ def _render_adaptive_band(scene, b, width, height, threshold, max_level, max_dep
                         rowc[K_CAMERA] += 1
                         if profiling:
                             dcounts[j0, 0, K_CAMERA] += 1
-                        _shade_camera_ray(scene, f, u, prays, phits, 0, grid[qb, qa], max_depth,
-                                          env, variant, geo, tex, mats, lights, stack, istack,
-                                          rowc, j0, aov, rec, rec_idx, dcounts,
+                        _shade_camera_ray(scene, f, u, prays, phits, np.int64(0), grid[qb, qa],
+                                          max_depth, env, variant, geo, tex, mats, lights, stack,
+                                          istack, rowc, j0, aov, rec, rec_idx, dcounts,
                                           dq)  # fmt: skip
                         stamp[qb, qa] = pix
                         own_rays += grid[qb, qa, S_RAYS]
@@ -1340,7 +1342,7 @@ def _render_adaptive_rows(scene, bands, width, height, threshold, max_level, max
         np.empty((g, g, SAMPLE_WORDS)),
         np.empty((g, g), np.int64),
         np.empty((4 * max_level + 4, 3), np.int64),
-        _shadow_queue(False),
+        _shadow_queue(np.bool_(False)),  # not a literal False: see _render_band
     )
     for k in range(bands.shape[0]):
         _render_adaptive_band(scene, bands[k], width, height, threshold, max_level, max_depth,
