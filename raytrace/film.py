@@ -211,7 +211,15 @@ def _finite(a: np.ndarray) -> np.ndarray:
 
 
 def _oiio_threads(oiio) -> None:
-    n = os.cpu_count() or 1
+    """OpenImageIO's (and OpenEXR's) compression threads: as many as ``OMP_NUM_THREADS``
+    says this process may use (a Dask worker's, :func:`raytrace.distributed.worker_env`),
+    else one per core.  Two single-threaded workers, each compressing its frames on every
+    core, took 1.3x the time of one alone."""
+    try:
+        n = int(os.environ.get("OMP_NUM_THREADS", ""))
+    except ValueError:
+        n = 0
+    n = n if n > 0 else (os.cpu_count() or 1)
     oiio.attribute("threads", n)
     oiio.attribute("exr_threads", n)
 

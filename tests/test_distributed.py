@@ -455,3 +455,21 @@ def test_a_scheduler_without_workers_is_one_line(tmp_path, capsys, monkeypatch):
     err = capsys.readouterr().err
     assert code == 2 and "the scheduler has no workers (waited 1 s)" in err, err
     assert "Traceback" not in err and len(err.strip().splitlines()) == 1
+
+
+def test_a_workers_image_writes_use_its_threads_only(tmp_path):
+    # OpenImageIO compresses on as many threads as the worker has (worker_env), not on
+    # every core: two single-threaded workers each compressing on both cores took 1.3x
+    # the time of one alone.  Outside a worker: one thread per core.
+    from raytrace import distributed as D
+
+    code = ("import numpy as np, OpenImageIO as oiio; from raytrace.film import write_image; "
+            f"write_image({str(tmp_path / 'a.exr')!r}, np.zeros((2, 2, 3), np.float32), "
+            "'RGB'); print(oiio.get_int_attribute('threads'), oiio.get_int_attribute("
+            "'exr_threads'))")  # fmt: skip
+    env = {k: v for k, v in os.environ.items() if k != "OMP_NUM_THREADS"}
+    for extra, want in ((D.worker_env(1), "1 1"), ({}, f"{os.cpu_count()} {os.cpu_count()}")):
+        out = subprocess.run([sys.executable, "-c", code], env={**env, **extra}, cwd=ROOT,
+                             capture_output=True, text=True, timeout=120)  # fmt: skip
+        assert out.returncode == 0, out.stderr
+        assert out.stdout.split() == want.split(), (extra, out.stdout)
