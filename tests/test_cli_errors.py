@@ -288,12 +288,38 @@ def test09_reference_keeps_or_refuses_what_is_there(tmp_path, capsys):
     sc.write_text((SCENES / "whitted.toml").read_text())
     (t / "whitted.exr").write_bytes((ROOT / "refs" / "whitted.exr").read_bytes())
     rc, err = _main(["reference", str(sc), "-o", str(t / "whitted.exr")], capsys)
-    assert rc == 2 and "exists, but is no reference (its sidecar whitted.json" in err
+    assert rc == 2 and "is incomplete: whitted.var.exr (its variance) and whitted.json" in err
     (t / "whitted.json").write_text("{not json")
     keep = _unchanged([t / "whitted.exr", t / "whitted.json"])
     rc, err = _main(["report", str(sc), "-o", str(t / "rep"), "--refs", str(t)], capsys)
     assert rc == 1 and _unchanged(keep) == keep
-    assert "exists, but is no reference" in (t / "rep" / "metrics.json").read_text()
+    assert (
+        "is incomplete: whitted.var.exr (its variance) missing"
+        in (t / "rep" / "metrics.json").read_text()
+    )
+    # all three files, the sidecar unreadable
+    (t / "whitted.var.exr").write_bytes((ROOT / "refs" / "whitted.var.exr").read_bytes())
+    keep = _unchanged([t / "whitted.exr", t / "whitted.var.exr", t / "whitted.json"])
+    rc, err = _main(["reference", str(sc), "-o", str(t / "whitted.exr")], capsys)
+    assert rc == 2 and "is no reference: its sidecar whitted.json is unreadable" in err
+    assert _unchanged(keep) == keep
+
+
+def test09b_a_reference_never_replaces_another_scenes_file(tmp_path, capsys):
+    """t.var.exr is the variance of t.exr and the reference of a scene t.var.toml: the
+    reference of t.toml (its EXR missing) must not replace it without --force, through
+    reference or report (an outside user's run did, silently)."""
+    t = tmp_path
+    for name in ("t.toml", "t.var.toml"):
+        (t / name).write_text((SCENES / "whitted.toml").read_text())
+    for suffix in (".exr", ".var.exr", ".json"):  # t.var's reference, as if rendered
+        (t / f"t.var{suffix}").write_bytes((ROOT / "refs" / f"whitted{suffix}").read_bytes())
+    keep = _unchanged([t / "t.var.exr", t / "t.var.var.exr", t / "t.var.json"])
+    rc, err = _main(["reference", str(t / "t.toml"), "-o", str(t / "t.exr")], capsys)
+    assert rc == 2 and "t.var.exr: exists, but the reference" in err and "--force" in err
+    rc, err = _main(["report", str(t / "t.toml"), "-o", str(t / "rep"), "--refs", str(t)], capsys)
+    assert rc == 1 and "t.var.exr: exists" in (t / "rep" / "metrics.json").read_text()
+    assert _unchanged(keep) == keep and not (t / "t.exr").exists()
 
 
 @pytest.mark.parametrize(

@@ -11,7 +11,13 @@ from . import args as A
 
 def run_reference(args) -> int:
     from ..scene import load_scene
-    from ..validation.reference import REF_SPP, default_ref_path, reference_status, sidecar_paths
+    from ..validation.reference import (
+        REF_SPP,
+        default_ref_path,
+        incomplete_reference,
+        reference_files,
+        reference_status,
+    )
 
     paths = args.scene
     if args.output and len(paths) > 1:
@@ -23,18 +29,15 @@ def run_reference(args) -> int:
     A.refuse_inputs(triples, [f for sc in scenes for f in sc.input_files()])
     plan = []
     for scene, out in zip(scenes, outs):
-        if out.exists() and not args.force:
+        if not args.force and any(p.exists() for p in reference_files(out)):
+            why = incomplete_reference(out)  # some of its files, or an unreadable sidecar
+            if why is not None:
+                raise UserError(f"{why}; use --force to overwrite it")
             st = reference_status(scene, out)
             if st == "stale":
                 raise UserError(
                     f"{out}: the existing reference is STALE (the scene or a mesh changed); "
                     "use --force to re-render it"
-                )
-            if st == "missing":  # an EXR without a readable sidecar: not a reference
-                raise UserError(
-                    f"{out}: exists, but is no reference (its sidecar "
-                    f"{sidecar_paths(out)[1].name} is missing or unreadable); use --force to "
-                    "overwrite it"
                 )
             print(f"{out}: kept (a reference exists, {st}; --force re-renders it)")
             _warn_kept_settings(args, scene, out)

@@ -167,7 +167,13 @@ def write_report(
     whose scenes get a second plot (mean FLIP against spp of both renderers)."""
     from ..film import write_png
     from ..scene import load_scene
-    from .reference import REF_SPP, default_ref_path, reference_status, write_reference
+    from .reference import (
+        REF_SPP,
+        default_ref_path,
+        incomplete_reference,
+        reference_status,
+        write_reference,
+    )
 
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
@@ -178,11 +184,9 @@ def write_report(
         try:
             scene = load_scene(sp)
             if reference_status(scene, ref) == "missing" and render_missing:
-                if ref.exists():  # an EXR without a readable sidecar: not ours to replace
-                    raise UserError(
-                        f"{ref}: exists, but is no reference (its sidecar is missing or "
-                        f"unreadable); raytrace reference --force {sp} replaces it"
-                    )
+                why = incomplete_reference(ref)  # some of its files: not ours to replace
+                if why is not None:
+                    raise UserError(f"{why}; raytrace reference --force {sp} replaces it")
                 write_reference(scene, ref, spp=spp or REF_SPP, variant=variant, force=True)
             v = validate_scene(scene, ref, convergence_spp=convergence_spp)
         except UserError as e:

@@ -277,6 +277,32 @@ def reference_status(scene, ref_exr) -> str:
     return "ok"
 
 
+def reference_files(ref_exr) -> tuple[Path, Path, Path]:
+    """The three files a reference is: (the EXR, its variance EXR, its JSON sidecar)."""
+    return (Path(ref_exr), *sidecar_paths(ref_exr))
+
+
+def incomplete_reference(ref_exr) -> str | None:
+    """Where some of the files of a reference at ``ref_exr`` exist but they are no
+    reference (one is missing, or the sidecar is unreadable): a sentence naming what
+    exists and what is wrong, for an error that refuses to overwrite them; None where
+    none exists or all are there and the sidecar reads.  (``t.var.exr`` is both the
+    variance of ``t.exr`` and another scene's reference: a run that checked only the
+    EXR replaced it silently.)"""
+    files = reference_files(ref_exr)
+    there = [p for p in files if p.exists()]
+    if not there:
+        return None
+    what = ("", " (its variance)", " (its sidecar)")
+    gone = [f"{p.name}{w}" for p, w in zip(files, what) if not p.exists()]
+    if gone:
+        return (f"{there[0]}: exists, but the reference {files[0]} is incomplete: "
+                f"{' and '.join(gone)} missing (another scene's file?)")  # fmt: skip
+    if read_sidecar(ref_exr) is None:
+        return f"{files[0]}: exists, but is no reference: its sidecar {files[2].name} is unreadable"
+    return None
+
+
 def default_ref_path(scene_path, refs_dir="refs") -> Path:
     return Path(refs_dir) / (Path(scene_path).stem + ".exr")
 
@@ -298,11 +324,13 @@ def write_reference(
     if not isinstance(scene, Scene):
         scene = load_scene(Path(scene))
     out = Path(out_exr) if out_exr is not None else default_ref_path(scene.path)
-    var_p, js_p = sidecar_paths(out)
-    if not force and (out.exists() or var_p.exists() or js_p.exists()):
-        status = reference_status(scene, out)
+    if not force and any(p.exists() for p in reference_files(out)):
+        why = incomplete_reference(out)
+        if why is not None:
+            raise UserError(f"{why}; use --force to overwrite it")
         raise UserError(
-            f"{out}: a reference already exists ({status}); use --force to overwrite it"
+            f"{out}: a reference already exists ({reference_status(scene, out)}); use --force "
+            "to overwrite it"
         )
     if not out.parent.is_dir():
         raise UserError(f"{out}: folder {out.parent} does not exist")
