@@ -526,6 +526,70 @@ def test07e_obj_text_as_the_format_allows(tmp_path, text):
     assert np.array_equal(_mesh(text, tmp_path), want)
 
 
+U_VERTS = [(0, 0), (3, 0), (3, 3), (2, 3), (2, 1), (1, 1), (1, 3), (0, 3)]  # a U, area 7
+
+
+def _areas(tris):
+    """(m,) signed areas along +z of triangles (m, 3, 3) in the z = 0 plane."""
+    d1, d2 = tris[:, 1] - tris[:, 0], tris[:, 2] - tris[:, 0]
+    return 0.5 * (d1[:, 0] * d2[:, 1] - d1[:, 1] * d2[:, 0])
+
+
+def _covered(tris, n=200):
+    """The fraction of an n x n grid of points over [0, 3]^2 inside some triangle."""
+    g = (np.arange(n) + 0.5) * 3.0 / n
+    px, py = np.meshgrid(g, g)
+    inside = np.zeros(px.shape, bool)
+    for a, b, c in tris[:, :, :2]:
+
+        def side(p, q):
+            return (q[0] - p[0]) * (py - p[1]) - (q[1] - p[1]) * (px - p[0])
+
+        s1, s2, s3 = side(a, b), side(b, c), side(c, a)
+        inside |= ((s1 >= 0) & (s2 >= 0) & (s3 >= 0)) | ((s1 <= 0) & (s2 <= 0) & (s3 <= 0))
+    return inside.mean()
+
+
+@pytest.mark.parametrize("start", [0, 3, 5])
+@pytest.mark.parametrize("fmt", ["obj", "obj-vt", "ply"])
+def test07f_concave_polygon_faces_are_cut_by_ear_clipping(tmp_path, fmt, start):
+    """A U-shaped face (area 7) was fanned from its first vertex, as trimesh cuts every
+    polygon: its triangles covered the notch (8.26, an outside user's file).  Whatever
+    vertex the face starts at, its triangles now cover the U exactly, every one wound
+    counter-clockwise as the face is; a convex quad in the same file stays two
+    triangles."""
+    ring = U_VERTS[start:] + U_VERTS[:start]
+    quad = [(4, 0), (6, 0), (6, 1), (4, 1)]
+    verts = b"".join(b"v %g %g 0\n" % p for p in ring + quad)
+    if fmt == "ply":
+        head = (b"ply\nformat ascii 1.0\nelement vertex 12\nproperty float x\nproperty "
+                b"float y\nproperty float z\nelement face 2\nproperty list uchar int "
+                b"vertex_indices\nend_header\n")  # fmt: skip
+        data = head + verts.replace(b"v ", b"") + b"8 0 1 2 3 4 5 6 7\n8 8 9 10 11 8 8 8 8\n"
+        data = data.replace(b"8 8 9 10 11 8 8 8 8", b"8 8 8 8 9 10 11 11 11")
+    elif fmt == "obj":
+        data = verts + b"f 1 2 3 4 5 6 7 8\nf 9 10 11 12\n"
+    else:
+        data = verts + b"vt 0 0\n" + b"f " + b" ".join(b"%d/1" % i for i in range(1, 9))
+        data += b"\nf 9/1 10/1 11/1 12/1\n"
+    tris = _mesh(data, tmp_path, f"u.{fmt[:3]}")
+    a = _areas(tris)
+    u = tris[:, :, 0].max(axis=1) <= 3
+    assert np.all(a >= 0), a
+    assert np.isclose(a[u].sum(), 7.0) and np.isclose(a[~u].sum(), 2.0)
+    assert abs(_covered(tris[u]) - 7 / 9) < 0.01  # the notch (1 < x < 2, y > 1) left open
+
+
+def test07g_a_relative_index_before_the_first_vertex_is_an_error(tmp_path):
+    """``f -1 -2 -5`` after three vertices counted back past the first; trimesh took it
+    from the end of the file (a vertex of a later face)."""
+    from raytrace.geometry.shapes import MeshFileError
+
+    with pytest.raises(MeshFileError, match=r'line 4: "f" refers to v -5, but only 3 v lines'):
+        _mesh(b"v 0 0 0\nv 1 0 0\nv 0 1 0\nf -1 -2 -5\nv 5 5 5\nv 6 5 5\nv 5 6 5\nf 4 5 6\n",
+              tmp_path)  # fmt: skip
+
+
 def test19_a_number_past_its_bound_is_quoted_as_written(write_scene):
     """179.9999999 was quoted as 180 (``:g``), not the number in the file."""
     p = write_scene(BASE.replace(LOOK, LOOK + "\nfov = 179.9999999"))

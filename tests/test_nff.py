@@ -15,10 +15,11 @@ from conftest import SCENES
 from raytrace.cli import main
 from raytrace.errors import SceneError
 from raytrace.geometry.cones import MAX_SEGMENTS, MIN_SEGMENTS, cone_mesh, segments
+from raytrace.geometry.polygons import newell_normals, triangulate_polygons
 from raytrace.scene import load_scene, scene_from_dict
 from raytrace.scene.bulk import BULK_OBJECTS
 from raytrace.scene.model import NO_ATTENUATION
-from raytrace.scene.nff import load_nff, newell_normals, triangulate_polygons
+from raytrace.scene.nff import load_nff
 from raytrace.scene.table import Table
 
 SPD = SCENES / "spd"
@@ -1030,7 +1031,7 @@ def test_a_large_polygon_winding_round_twice_is_left_out_not_cut(nff, capsys):
     points once round, a simple concave polygon, are cut.  The crossing test, done in
     blocks of edges (memory n x block, not n^2), gives the same answer whatever the
     block."""
-    from raytrace.scene.nff import EARCUT_CROSSING, edges_cross
+    from raytrace.geometry.polygons import EARCUT_CROSSING, edges_cross
 
     n = 2001
     assert n > EARCUT_CROSSING

@@ -338,10 +338,26 @@ def _ply_arrays(data: bytes):
     kw = load_ply(io.BytesIO(data))
     v, f = kw.get("vertices"), kw.get("faces")
     arrays = isinstance(v, np.ndarray) and isinstance(f, np.ndarray)  # ragged faces: lists
-    if not arrays or f.ndim != 2 or f.shape[1] != 3 or v.ndim != 2:
+    if not arrays or f.ndim != 2 or f.shape[1] < 3 or v.ndim != 2:
         return None
+    if f.shape[1] > 3:  # polygons of one vertex count (quads, say), not yet triangulated
+        f = _polygon_triangles(np.asarray(v, float), f.astype(np.int64))
     uv = getattr(kw.get("visual"), "uv", None)
     return v, f, uv, kw.get("vertex_normals")
+
+
+def _polygon_triangles(v: np.ndarray, f: np.ndarray) -> np.ndarray:
+    """Triangles (t, 3) of the polygon faces ``f`` (m, k) over vertices ``v`` (n, 3): a fan
+    each, ear clipping where the face is concave (:func:`raytrace.geometry.polygons.
+    cut_faces`); faces referring past the vertices are fanned (and reported later)."""
+    from .polygons import cut_faces
+
+    m, k = f.shape
+    flat = f.reshape(-1)
+    inside = (flat >= 0) & (flat < len(v))
+    pts = v[np.where(inside, flat, 0)] if len(v) else np.zeros((len(flat), 3))
+    tris, _ = cut_faces(pts, np.full(m, k), np.arange(m) * k)
+    return flat[tris]
 
 
 def _checked_part(trimesh, mesh, ply_data):
@@ -532,7 +548,8 @@ def _obj_geometry(text: bytes) -> bytes:
         return text.count(b"\n", 0, pos)  # (the first line is ours)
 
     # (every line follows a newline: the first one is ours; literal prefixes keep re fast)
-    counts = _token_counts(b"\n".join(re.findall(rb"\nv ([^\n]*)", text)))
+    v_lines = b"\n".join(re.findall(rb"\nv ([^\n]*)", text))
+    counts = _token_counts(v_lines)
     wrong = np.flatnonzero(~np.isin(counts, _V_COUNTS))
     if len(wrong):
         m = next(itertools.islice(re.finditer(rb"\nv [^\n]*", text), int(wrong[0]), None))
@@ -555,11 +572,17 @@ def _obj_geometry(text: bytes) -> bytes:
             f'line {line_of(bad.start())}: "f" expects vertex indices v, v/vt, v//vn or '
             f"v/vt/vn counted from 1 (negative: back from the last vertex read), got {got!r}"
         )
-    if re.search(rb"\nf [^\n-]*-", text) is None:
-        return text
-    # relative indices: count the v, vt and vn lines before each face line
+    if re.search(rb"\nf [^\n-]*-", text) is not None:
+        text = _absolute_indices(text)
+    return _cut_polygon_faces(text, v_lines, counts)
+
+
+def _absolute_indices(text: bytes) -> bytes:
+    """:func:`_obj_geometry`'s text with relative (negative) face indices made absolute:
+    they count back from the v, vt and vn lines read so far.  MeshFileError for one that
+    counts back past the first (trimesh would read it from the end of the file)."""
     out, nv, nvt, nvn = [], 0, 0, 0
-    for ln in text.split(b"\n"):
+    for k, ln in enumerate(text.split(b"\n")):
         if ln.startswith(b"v "):
             nv += 1
         elif ln.startswith(b"vt "):
@@ -567,9 +590,72 @@ def _obj_geometry(text: bytes) -> bytes:
         elif ln.startswith(b"vn "):
             nvn += 1
         elif ln.startswith(b"f ") and b"-" in ln:
-            ln = b"f " + b" ".join(_absolute(t, nv, nvt, nvn) for t in ln[2:].split())
+            try:
+                ln = b"f " + b" ".join(_absolute(t, nv, nvt, nvn) for t in ln[2:].split())
+            except ValueError as e:  # k: the file's line (the text's first line is ours)
+                shown = ln[:60].decode("utf-8", "replace")
+                raise MeshFileError(f'line {k}: "f" refers to {e}: {shown!r}') from None
         out.append(ln)
     return b"\n".join(out)
+
+
+#: a face line of four or more vertices (the text's lines all follow a newline), the
+#: group its vertex references
+_POLYGON_LINE = rb"\nf +([^ \n]+ +[^ \n]+ +[^ \n]+ +[^ \n][^\n]*)"
+
+
+def _cut_polygon_faces(text: bytes, v_lines: bytes, v_counts: np.ndarray) -> bytes:
+    """:func:`_obj_geometry`'s text (absolute indices) with each face of four or more
+    vertices that a fan would cut wrongly (trimesh fans every polygon from its first
+    vertex, which covers the notch of a U: :func:`raytrace.geometry.polygons.not_fans`)
+    replaced by the triangles ear clipping cuts it into (:func:`raytrace.geometry.
+    polygons.triangulate_polygons`), as face lines of the same v/vt/vn references; the
+    rest left to trimesh.  ``v_lines``: the text of the ``v`` lines (LF-separated, less
+    the ``v``), ``v_counts`` the number of values on each.  Vectorised but for the faces
+    cut: on 490,000 textured quads (52 MB) it adds about 25 % to trimesh's read."""
+    from .polygons import not_fans, triangulate_polygons
+
+    polys = re.findall(_POLYGON_LINE, text)
+    if not polys:
+        return text  # triangles only
+    vals = np.array(v_lines.split(), dtype=float)
+    if not len(vals):
+        return text  # faces without vertices: trimesh reports them
+    starts = np.cumsum(v_counts) - v_counts
+    verts = vals[starts[:, None] + np.arange(3)]
+    refs = b"\n".join(polys)
+    if b"/" in refs:  # each reference cut to its v (faster than numpy's scans here)
+        refs = re.sub(rb"/\S*", b"", refs)
+    n = _token_counts(refs)
+    idx = np.array(refs.split(), dtype=np.int64) - 1
+    firsts = np.cumsum(n) - n
+    ok = np.ones(len(n), bool)  # faces referring past the vertices: trimesh reports them
+    bad = (idx < 0) | (idx >= len(verts))
+    if bad.any():
+        ok[np.unique(np.repeat(np.arange(len(n)), n)[bad])] = False
+    pts = verts[np.where(bad, 0, idx)]
+    cut = not_fans(pts, n, firsts)
+    cut = cut[ok[cut]]
+    if not len(cut):
+        return text
+    tris, poly, _ = triangulate_polygons(pts, n[cut], firsts[cut])
+    lines = {}
+    for j, block in zip(cut, np.split(tris, np.flatnonzero(np.diff(poly)) + 1)):
+        if not len(block):
+            continue
+        toks = polys[j].split()
+        lines[j] = b"".join(
+            b"\nf " + b" ".join(toks[i - firsts[j]] for i in t) for t in block.tolist()
+        )
+    for j in set(cut.tolist()) - set(lines):  # no area left (a symmetric bow tie)
+        lines[j] = b"\n"
+    out, last = [], 0
+    for k, m in enumerate(re.finditer(_POLYGON_LINE, text)):
+        if k in lines:
+            out += [text[last : m.start()], lines[k]]
+            last = m.end()
+    out.append(text[last:])
+    return b"".join(out)
 
 
 def _locate_obj_mistake(data: bytes) -> None:
@@ -638,12 +724,15 @@ def _absolute(token: bytes, nv: int, nvt: int, nvn: int) -> bytes:
     """Face vertex ``token`` (v, v/vt, v//vn, v/vt/vn) with negative indices counted back
     from ``nv`` / ``nvt`` / ``nvn`` read so far (-1: the last), as absolute ones."""
     parts = token.split(b"/")
-    for k, count in zip(range(len(parts)), (nv, nvt, nvn)):
+    for k, count, what in zip(range(len(parts)), (nv, nvt, nvn), ("v", "vt", "vn")):
         if parts[k].startswith(b"-"):
             try:
-                parts[k] = str(count + 1 + int(parts[k])).encode()
+                i = int(parts[k])
             except ValueError:
-                pass  # not a number: trimesh's reader reports it
+                continue  # not a number: trimesh's reader reports it
+            if count + 1 + i < 1:
+                raise ValueError(f"{what} {i}, but only {count} {what} lines precede it")
+            parts[k] = str(count + 1 + i).encode()
     return b"/".join(parts)
 
 
