@@ -340,16 +340,19 @@ def image_info(path) -> tuple[str, int, int] | None:
 
 
 def read_rgb(path) -> np.ndarray:
-    """The R, G, B channels of an image as (H, W, 3) float32."""
+    """The R, G, B channels of an image as (H, W, 3) float32: those named R, G, B, or the
+    one layer's LAYER.R, LAYER.G, LAYER.B; UserError naming the channels otherwise (the
+    first three had been taken, and an EXR of X, Y, Z was compared as RGB)."""
     px, names, _ = read_image(path)
-    try:
-        idx = [names.index(c) for c in ("R", "G", "B")]
-    except ValueError:
-        if px.shape[2] >= 3:
-            idx = [0, 1, 2]
-        else:
-            raise UserError(f"{path}: no R, G, B channels (has {', '.join(names)})") from None
-    return px[..., idx]
+    if all(c in names for c in "RGB"):
+        return px[..., [names.index(c) for c in "RGB"]]
+    layers = {n[:-2] for n in names if n[-2:] in (".R", ".G", ".B")}
+    layers = [lay for lay in sorted(layers) if all(f"{lay}.{c}" in names for c in "RGB")]
+    if len(layers) == 1:
+        return px[..., [names.index(f"{layers[0]}.{c}") for c in "RGB"]]
+    shown = ", ".join(names[:12]) + (", ..." if len(names) > 12 else "")
+    what = f"several layers with R, G, B ({', '.join(layers)})" if layers else f"has {shown}"
+    raise UserError(f"{path}: expected channels R, G, B (or one layer's LAYER.R/G/B); {what}")
 
 
 def to_display(rgb: np.ndarray, exposure: float = 0.0) -> np.ndarray:

@@ -7,6 +7,7 @@ import subprocess
 import sys
 from pathlib import Path
 
+import numpy as np
 import pytest
 from conftest import ROOT, SCENES
 
@@ -428,3 +429,40 @@ def test11_a_scene_error_found_while_building_is_the_one_line(tmp_path, capsys):
     rc, err = _main(["render", str(sc), "-o", str(tmp_path / "x.exr")], capsys)  # no -q
     assert rc == 2 and "coincide" in err, err
     assert err == err.lstrip() and len(err.strip().splitlines()) == 1, repr(err)
+
+
+def _exr(path, px, names):
+    from raytrace.film import write_image
+
+    write_image(path, np.asarray(px, np.float32), names)
+    return path
+
+
+def test21_a_variance_of_another_size_is_one_line(tmp_path, capsys):
+    """REF.var.exr of another size than REF.exr made the Z-test fail on a numpy broadcast
+    (a traceback, exit 1 as if the comparison had failed)."""
+    t = tmp_path
+    img = np.full((24, 32, 3), 0.5)
+    _exr(t / "a.exr", img, "RGB")
+    _exr(t / "ref.exr", img, "RGB")
+    _exr(t / "ref.var.exr", np.full((12, 16, 3), 1e-4), "RGB")
+    (t / "ref.json").write_text('{"spp": 16}')
+    rc, err = _main(["compare", str(t / "a.exr"), str(t / "ref.exr"), "--spp", "4"], capsys)
+    assert rc == 2 and err.count("\n") == 1, err
+    assert "ref.var.exr: the reference's variance is 16x12 but the reference" in err
+
+
+def test22_compare_reads_r_g_b_or_one_layer_and_refuses_other_channels(tmp_path, capsys):
+    """An EXR of X, Y, Z channels was compared as if they were R, G, B (and passed against
+    an RGB image); one layer's beauty.R/G/B is the image; other channels are refused."""
+    t = tmp_path
+    img = np.random.default_rng(1).uniform(0.1, 0.9, (16, 16, 3))
+    ref = _exr(t / "ref.exr", img, "RGB")
+    for name, names, rc_want in (("xyz", ["X", "Y", "Z"], 2), ("layer", ["A", "beauty.B",
+                                 "beauty.G", "beauty.R"], 0)):  # fmt: skip
+        px = np.concatenate([np.ones((16, 16, 1)), img[..., ::-1]], 2) if name == "layer" else img
+        test = _exr(t / f"{name}.exr", px, names)
+        rc, err = _main(["compare", str(test), str(ref)], capsys)
+        assert rc == rc_want, err
+        if rc_want == 2:
+            assert err.count("\n") == 1 and "expected channels R, G, B" in err and "X, Y, Z" in err

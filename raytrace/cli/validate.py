@@ -123,6 +123,7 @@ def run_compare(args) -> int:
         compare_images,
         json_metrics,
         read_linear,
+        read_variance,
     )
     from ..validation.reference import read_sidecar, sidecar_paths
 
@@ -133,7 +134,7 @@ def run_compare(args) -> int:
     ref = read_linear(args.ref, "reference")
     check_same_size(args.test, test, args.ref, ref)
     var_p, _ = sidecar_paths(args.ref)
-    ref_var = read_linear(var_p, "reference variance") if var_p.is_file() else None
+    ref_var = read_variance(var_p, args.ref, ref)
     meta = read_sidecar(args.ref) or {}
     ref_spp = meta.get("spp")
     test_spp = args.spp

@@ -244,3 +244,24 @@ def check_same_size(test_path, test: np.ndarray, ref_path, ref: np.ndarray) -> N
             f"{test_path}: the test image is {tw}x{th} but the reference {ref_path} is "
             f"{rw}x{rh}; render at the reference's size (--width {rw} --height {rh})"
         )
+
+
+def read_variance(var_path, ref_path, ref: np.ndarray) -> np.ndarray | None:
+    """The reference's per-pixel variance image at ``var_path`` (NAME.var.exr beside the
+    reference ``ref_path``, whose pixels ``ref`` are), read as :func:`read_linear` reads;
+    None where there is none; UserError naming both files where its size differs from
+    the reference's (the Z-test failed on a numpy broadcast, with a traceback)."""
+    from pathlib import Path
+
+    from ..errors import UserError
+
+    if not Path(var_path).is_file():
+        return None
+    var = read_linear(var_path, "reference's variance")
+    if var.shape != ref.shape:
+        raise UserError(
+            f"{var_path}: the reference's variance is {var.shape[1]}x{var.shape[0]} but the "
+            f"reference {ref_path} is {ref.shape[1]}x{ref.shape[0]}; render the reference "
+            "again (raytrace reference --force)"
+        )
+    return var

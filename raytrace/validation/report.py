@@ -21,7 +21,7 @@ import numpy as np
 from ..errors import UserError
 from ..files import write_text
 from ..film import write_heatmap
-from .compare import THRESHOLDS, compare_images, json_metrics, read_linear
+from .compare import THRESHOLDS, compare_images, json_metrics, read_linear, read_variance
 from .report_page import page
 
 #: Our sample counts for the convergence plot, besides the validation's own ``test_spp``.
@@ -96,13 +96,9 @@ def validate_scene(
     # refused as compare refuses them: no EXR, NaN or Inf (film.write_image needs C order)
     ref = np.ascontiguousarray(read_linear(ref_exr, "reference"))
     var_p, _ = sidecar_paths(ref_exr)
-    ref_var = read_linear(var_p, "reference's variance")
-    if ref_var.shape != ref.shape:
-        raise UserError(
-            f"{var_p}: the reference's variance is {ref_var.shape[1]}x{ref_var.shape[0]} but "
-            f"the reference {ref_exr} is {ref.shape[1]}x{ref.shape[0]}; render the reference "
-            "again (raytrace reference --force)"
-        )
+    ref_var = read_variance(var_p, ref_exr, ref)
+    if ref_var is None:  # (reference_status said it is there: removed since)
+        raise UserError(f"{var_p}: the reference's variance is missing")
     meta = read_sidecar(ref_exr) or {}
     h, w = ref.shape[:2]
     spp = test_spp or THRESHOLDS["test_spp"]
