@@ -799,11 +799,32 @@ def test07d_quick_look_geometry_the_stated_angles(tmp_path):
     assert math.isclose(d, 1.1 * r / math.sin(math.radians(20)))
     assert math.isclose(math.degrees(math.asin(eye[1] / d)), 30.0)
     assert math.isclose(math.degrees(math.atan2(eye[0], eye[2])), 45.0)
-    key = data["lights"][0]
-    assert math.isclose(np.linalg.norm(key["position"]), 6 * r)
-    assert math.isclose(key["intensity"], 3.0 * (6 * r) ** 2)
+    key = data["lights"][0]  # shining down from 45 degrees, 45 degrees left of the camera
+    to_key = -np.array(key["direction"])
+    assert key["type"] == "directional" and key["irradiance"] == 3.0
+    assert math.isclose(math.degrees(math.asin(to_key[1] / np.linalg.norm(to_key))), 45.0)
+    assert math.isclose(math.degrees(math.atan2(to_key[0], to_key[2])), 0.0, abs_tol=1e-9)
     ground = data["objects"][0]
     assert ground["transform"][2]["translate"][1] == pytest.approx(-1 - 1e-3 * r)
+
+
+def test07d2_quick_look_of_a_large_model_and_of_one_too_large(tmp_path, capsys):
+    """A model 1e5 wide had point lights of intensity E (6 r)^2 = 1e11, past the bound:
+    convert failed naming a TOML it never wrote and a key the user never wrote.  Now it
+    renders as the small one does; one whose camera would be past the coordinate limit
+    is an error naming the mesh file."""
+    from raytrace.cli import main
+
+    (tmp_path / "big.obj").write_text("v 0 0 1e5\nv 1e5 0 0\nv 0 1e5 0\nf 1 2 3\n")
+    (tmp_path / "small.obj").write_text("v 0 0 1\nv 1 0 0\nv 0 1 0\nf 1 2 3\n")
+    a = render(load_scene(tmp_path / "small.obj"), width=32, height=32, spp=1).image
+    b = render(load_scene(tmp_path / "big.obj"), width=32, height=32, spp=1).image
+    assert np.allclose(a, b, rtol=1e-3, atol=1e-4) and a.max() > 0.1
+    (tmp_path / "huge.obj").write_text("v 0 0 1e30\nv 1 0 0\nv 0 1 0\nf 1 2 3\n")
+    assert main(["convert", str(tmp_path / "huge.obj")]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith(f"{tmp_path / 'huge.obj'}: the mesh is too large for a quick look")
+    assert not (tmp_path / "huge.toml").exists()
 
 
 def test07e_quick_look_uses_the_files_materials(tmp_path):

@@ -10,10 +10,11 @@ bounding box has centre ``c`` and half-diagonal ``r`` (its bounding sphere), y u
 * ``[camera]``: perspective, ``fov = 40``, looking at ``c`` from a three-quarter view:
   azimuth 45 degrees (from +z towards +x) and elevation 30 degrees, at the distance
   ``1.1 r / sin(fov / 2)`` where the bounding sphere fills 1/1.1 of the image's height.
-* three point lights (key, fill, back; :data:`LIGHTS`) at ``6 r`` from ``c``, placed by
-  azimuth relative to the camera's and elevation; each has ``intensity = E (6 r)^2``, so it
-  delivers the irradiance E at ``c`` whatever the model's size: key 3, fill 1 (a 3:1
-  key-to-fill ratio), back 2 W/m^2.  A Lambertian albedo of 0.6 facing the key then has
+* three directional lights (key, fill, back; :data:`LIGHTS`) shining towards ``c`` from
+  an azimuth relative to the camera's and an elevation, each of irradiance E whatever
+  the model's size: key 3, fill 1 (a 3:1 key-to-fill ratio), back 2 W/m^2.  (Point
+  lights at ``6 r`` of intensity ``E (6 r)^2``, as before, went past the intensity bound
+  for a model 10^4 wide.)  A Lambertian albedo of 0.6 facing the key then has
   radiance 0.6 / pi * 3 = 0.57 (0.88 after the sRGB transfer), one facing only the fill
   0.19 (0.48).
 * a ground plane just under the model (``0.001 r`` below its lowest point), ``40 r`` wide,
@@ -37,6 +38,7 @@ import numpy as np
 
 from ..errors import SceneError
 from ..geometry import shapes
+from ..geometry.limits import COORD_LIMIT
 from .load import scene_from_dict
 from .model import Scene
 from .mtl import DEFAULT_MATERIAL, MaterialReader
@@ -55,8 +57,6 @@ LIGHTS = {
     "fill": (60.0, 15.0, 1.0),
     "back": (180.0, 50.0, 2.0),
 }
-#: Lights' distance from the centre, in bounding-sphere radii.
-LIGHT_DISTANCE = 6.0
 BACKGROUND = 0.05
 GROUND = {"colors": [0.30, 0.24], "cell": 0.5, "size": 40.0, "gap": 1e-3}
 
@@ -92,11 +92,12 @@ def quicklook_dict(path, folder=None, reader: MaterialReader | None = None):
         return [float(v) for v in x]
 
     eye = c + _direction(AZIMUTH, ELEVATION) * MARGIN * r / math.sin(math.radians(FOV) / 2)
-    lights = []
-    for az, el, e in LIGHTS.values():
-        d = LIGHT_DISTANCE * r
-        pos = c + _direction(AZIMUTH + az, el) * d
-        lights.append({"type": "point", "position": point(pos), "intensity": e * d * d})
+    # directional: the irradiance E whatever the model's size (point lights at 6 r of
+    # intensity E (6 r)^2 went past the intensity bound for a model 10^4 wide)
+    lights = [
+        {"type": "directional", "direction": point(-_direction(AZIMUTH + az, el)), "irradiance": e}
+        for az, el, e in LIGHTS.values()
+    ]
     size = GROUND["size"] * r
     materials = {
         "ground": {
@@ -133,6 +134,13 @@ def quicklook_dict(path, folder=None, reader: MaterialReader | None = None):
         if smooth:
             o["shading"] = "phong"
         objects.append(o)
+    far = max(float(np.max(np.abs(eye))), float(np.max(np.abs(c))) + GROUND["size"] * r)
+    if far > COORD_LIMIT:  # said of the mesh, not of a camera the user never wrote
+        raise SceneError(
+            str(path), "", f"the mesh is too large for a quick look: it spans {2 * r:.3g} "
+            f"around {point(c)}, and its camera and ground would reach coordinates of "
+            f"{far:.3g}, beyond the limit {COORD_LIMIT:g}; write a scene for it instead"
+        )  # fmt: skip
     data = {
         "render": {"width": SIZE, "height": SIZE, "spp": SPP, "background": BACKGROUND},
         "camera": {
