@@ -176,15 +176,15 @@ def write_text(path, text: str) -> None:
             raise UserError(f"{path}: cannot write: {e.strerror}") from None
 
 
-def refuse_inputs(outputs, inputs, what: str = "the scene's input") -> None:
+def refuse_inputs(outputs, inputs, what: str = "the scene's input",
+                  advice: str = "give the output another name") -> None:  # fmt: skip
     """UserError if one of ``outputs`` (as :func:`raytrace.cli.args.check_outputs` takes
     them: ``(option, path, suffixes)``, ``path`` None skipped) is one of the files a scene reads,
     ``inputs`` (:meth:`Scene.input_files`): writing it would destroy that input (a
-    texture, a mesh) and change the scene itself."""
+    texture, a mesh) and change the scene itself.  ``advice`` ends the message (what the
+    user can change: a command whose output names are made from a folder says so)."""
     real = {os.path.realpath(p): p for p in inputs}
     for option, path, _ in outputs:
         hit = real.get(os.path.realpath(path)) if path is not None else None
         if hit is not None:
-            raise UserError(
-                f"{option} {path}: the same file as {what} {hit}; give the output another name"
-            )
+            raise UserError(f"{option} {path}: the same file as {what} {hit}; {advice}")

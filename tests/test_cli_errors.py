@@ -415,6 +415,9 @@ def test10_profile_explain_export_never_write_their_inputs(tmp_path, capsys):
     argv = ["export", str(xml), "--format", "mitsuba", "-o", str(t / "e"), "--force"]
     rc, err = _main(argv, capsys)
     assert rc == 2 and "the same file as the scene's input" in err
+    # said of -o's folder, whose file names the user does not choose
+    last = err.strip().splitlines()[-1]  # (after the XML's own warnings)
+    assert last.startswith(f"-o {t / 'e'}: its file ") and "export into another folder" in last
     assert _unchanged(keep) == keep
 
 

@@ -643,7 +643,11 @@ ERRORS = [
         "(supported: reflectance)",
     ),
     ('<shape type="sphere"><float name="radius" value="$r"/></shape>', "$r", "$r is not defined"),
-    ('<shape type="sphere"><float name="radius" value="x"/></shape>', '"x"', 'numbers, got "x"'),
+    (
+        '<shape type="sphere"><float name="radius" value="x"/></shape>',
+        '"x"',
+        '1 finite number, got "x"',
+    ),
     ('<bsdf type="conductor"><string name="material" value="Au"/></bsdf>', "Au", 'only "none"'),
     (
         '<shape type="sphere"><bsdf type="roughconductor"><float name="alpha" value="0.0001"/>'
@@ -681,7 +685,7 @@ ERRORS = [
     (
         '<shape type="sphere"><float name="radius" value="1_0"/></shape>',
         "1_0",
-        'expected 1 finite numbers, got "1_0"',
+        'expected 1 finite number, got "1_0"',
     ),
     ('<bsdf type="dielectric"><string name="int_ior" value="ice"/></bsdf>', "ice", "unknown mat"),
     (f'<shape type="cube">{CUBE_CHECKER}</shape>', "cube", "other uv than our box"),
@@ -757,8 +761,10 @@ def test11_import_document_errors(tmp_xml):
     a = tmp_xml('<scene version="3.0.0">\n<include filename="b.xml"/>\n</scene>', "a.xml")
     with pytest.raises(
         SceneError, match=re.escape(f"{a.parent / 'b.xml'}: line 3: ") + ".*a cycle"
-    ):
+    ) as e:
         load_mitsuba_xml(a)
+    # the chain, not "includes itself" (an outside user's report)
+    assert "closes a cycle: a.xml -> b.xml -> a.xml" in str(e.value), str(e.value)
 
 
 def test11b_import_integers_as_mitsuba_reads_them(doc):

@@ -470,6 +470,11 @@ def test04b_obj_references_that_do_not_resolve(tmp_path):
         load_scene(p)
     assert f"{tmp_path / 'x.obj'}: line 11: " in str(e.value)
     assert 'usemtl "a": no material of that name in x.mtl (defined: "b")' in str(e.value)
+    (tmp_path / "x.obj").write_text(quads_obj(["a"], mtllib=None))  # (said "in no mtllib")
+    with pytest.raises(SceneError, match=r'usemtl "a": no material of that name \(the file names'
+                       r" no mtllib\)"):  # fmt: skip
+        load_scene(p)
+    (tmp_path / "x.obj").write_text(quads_obj(["a"]))
     # the quick look warns instead and uses the default material
     s = load_scene(tmp_path / "x.obj")
     assert s.materials["x.obj:a"].diffuse == (0.6, 0.6, 0.6)

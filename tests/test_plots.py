@@ -64,3 +64,8 @@ def test_surface_and_scene_objects(tmp_path, capsys):
     rc = main(["explain", str(SCENES / "whitted.toml"), "--curves", str(tmp_path / "w.svg")])
     err = capsys.readouterr().err
     assert rc == 2 and err.strip().endswith("the scene has none") and len(err.splitlines()) == 1
+    # a wrong suffix is said of the name given (not of OUT_0_NAME.txt, nor "has none")
+    for scene in ("curves.toml", "whitted.toml"):
+        rc = main(["explain", str(SCENES / scene), "--curves", str(tmp_path / "x.txt")])
+        err = capsys.readouterr().err
+        assert rc == 2 and err.startswith(f"--curves {tmp_path / 'x.txt'}: expected a .svg"), err

@@ -104,6 +104,7 @@ def _mesh(args, src: Path, out: Path) -> int:
     meshes = [o for o in scene.objects if o.type == "mesh"]
     print(
         f"{src} -> {out}: {len(scene.materials)} materials, {len(scene.lights)} lights, "
-        f"{len(meshes)} mesh objects (one per material of the file) and a ground plane"
+        f"{len(meshes)} mesh object{'s' if len(meshes) != 1 else ''}"
+        f"{' (one per material of the file)' if mm.own else ''} and a ground plane"
     )
     return 0

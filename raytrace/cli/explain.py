@@ -221,6 +221,8 @@ def explain_curves(scene, out, only=None, also=None) -> str:
     from ..geometry.plots import curved_objects, plot_object
 
     out = Path(out)
+    # the name as given first: its suffix and folder, before it names one file per object
+    A.check_outputs([("--curves", out, (".svg", ".png"))])
     todo = [i for i in _pick(scene, only) if i in curved_objects(scene)]
     if not todo:
         what = f"--object {only} is not one" if only is not None else "the scene has none"

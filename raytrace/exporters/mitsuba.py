@@ -778,7 +778,8 @@ def export_mitsuba(
         if p.is_dir():
             raise UserError(f"{p}: is a folder, expected to write a file there")
     # never over what the scene reads, --force or not (an export of an export, into its folder)
-    files.refuse_inputs([("-o", p, None) for p in paths], scene.input_files())
+    files.refuse_inputs([(f"-o {outdir}: its file", p, None) for p in paths],
+                        scene.input_files(), advice="export into another folder")  # fmt: skip
     if not force:
         existing = [p for p in paths if p.exists() or p.is_symlink()]
         if existing:

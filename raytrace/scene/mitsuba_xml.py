@@ -263,8 +263,9 @@ def _numbers(node: _Node, text: str, counts, what: str) -> list[float]:
         vals = None
     if vals is None or len(vals) not in counts or not all(math.isfinite(v) for v in vals):
         n = " or ".join(str(c) for c in counts)
+        numbers = "number" if tuple(counts) == (1,) else "numbers"
         raise _error(
-            node, f'{node.what()}: {what}: expected {n} finite numbers, got "{_short(text)}"'
+            node, f'{node.what()}: {what}: expected {n} finite {numbers}, got "{_short(text)}"'
         )
     return vals
 
@@ -719,7 +720,13 @@ class _Reader:
                 c, f'<include filename="{_short(name)}">: cannot look it up: {e}'
             ) from None
         if real in stack:
-            raise _error(c, f'<include filename="{_short(name)}">: includes itself (a cycle)')
+            loop = stack[stack.index(real) :]
+            what = (
+                "includes itself"
+                if len(loop) == 1
+                else "closes a cycle: " + " -> ".join(q.name for q in [*loop, real])
+            )
+            raise _error(c, f'<include filename="{_short(name)}">: {what} (a cycle)')
         if len(stack) > MAX_INCLUDE_DEPTH:
             raise _error(c, f"<include>: includes nested deeper than {MAX_INCLUDE_DEPTH}")
         self.n_includes += 1

@@ -209,13 +209,14 @@ class MaterialReader:
                 continue
             found = next(((lib, mats[g]) for lib, mats in libraries if g in mats), None)
             if found is None:
-                libs = ", ".join(lib.name for lib, _ in libraries) or "no mtllib"
+                libs = ", ".join(lib.name for lib, _ in libraries)
                 defined = sorted({n for _, mats in libraries for n in mats})
                 have = ", ".join(f'"{one_line(n, 40)}"' for n in defined[:20]) or "none"
+                where = f"in {libs} (defined: {have})" if libs else "(the file names no mtllib)"
                 self._fail(
                     path,
                     scan.usemtl_lines.get(g),
-                    f'usemtl "{g}": no material of that name in {libs} (defined: {have})',
+                    f'usemtl "{g}": no material of that name {where}',
                     f"usemtl {g}",
                 )
                 mm.materials[g] = dict(DEFAULT_MATERIAL)

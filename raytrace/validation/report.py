@@ -107,8 +107,11 @@ def validate_scene(
     # frame 0 (as render and the reference do), so prepare that frame, not the path-less one
     scene = with_settings(scene)
     prep = Prepared(scene)
+    t_prep = time.perf_counter() - t0
     res = render(scene, width=w, height=h, spp=spp, prepared=prep)
-    secs = time.perf_counter() - t0
+    # the scene's preparation and the render, less compiling or loading its kernel (a
+    # cold kernel cache had put 9.9 s on a 1x1 scene)
+    secs = t_prep + res.seconds - res.timings.get("compile", 0.0)
     m = compare_images(res.image, ref, ref_var, test_spp=spp, ref_spp=meta.get("spp"))
     conv = None
     if convergence_spp and meta.get("spp"):

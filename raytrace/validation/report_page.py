@@ -577,7 +577,7 @@ def page(results, images: dict, benchmark=None) -> str:
             lower.append(
                 f"<figure class='conv'>{convergence_svg(f'conv-{i}', c)}<figcaption>Ours: "
                 f"renders at {', '.join(str(s) for s, *_ in c['ours'])} spp against the "
-                f"reference ({c['seconds']:.2f} s for the extra renders). Mitsuba: the expected "
+                f"reference ({c['seconds']:.3g} s for the extra renders). Mitsuba: the expected "
                 "relative MSE of an independent render at s spp against this reference, "
                 "from the reference's variance image (per-sample variance / s + the "
                 "reference's own variance).</figcaption></figure>"
