@@ -1092,3 +1092,13 @@ def test14_export_image_texture(mi, write_scene, tmp_path):
     assert '<scale x="1.5" y="-1.5"/>' in exp.xml
     img = np.array(mi.render(mi.load_file(str(paths[0])), spp=MITSUBA_SPP))
     _within(_stats(render(scene, spp=OURS_SPP), img))
+    # two materials of one image, one of them named as it: one copy, under its own name
+    # (an outside user's fresh export had tex_2.png, tex_3.png, the image twice)
+    two = text.replace("[materials.red]\ndiffuse = [0.7, 0.15, 0.1]",
+                       '[materials.red]\ntexture = {{ file = "tex.png" }}')  # fmt: skip
+    two = two.replace("[materials.white]", "[materials.tex]\ndiffuse = 0.5\n\n[materials.white]")
+    assert two.count("tex.png") == 2
+    scene2 = load_scene(write_scene(two.format(camera=CAMERAS["fov"], light=POINT)))
+    _, paths2 = export_mitsuba(scene2, tmp_path / "out2")
+    copies = sorted(p.name for p in (tmp_path / "out2" / "textures").iterdir())
+    assert copies == ["tex.png"], copies

@@ -68,6 +68,7 @@ from __future__ import annotations
 
 import contextlib
 import math
+import os
 import re
 import shutil
 from dataclasses import dataclass, field
@@ -220,6 +221,8 @@ class _Builder:
         self.notes: list[str] = []
         self.files: dict = {}
         self.ids: set = set()
+        self.texture_names: set = set()  # file names in textures/ (not ids: a.png stays a.png)
+        self.copied: dict = {}  # a source image's real path -> its file in textures/
 
     def note(self, key: str, text: str) -> str:
         """Record a nearest-not-exact item; returns the text for the XML comment."""
@@ -429,10 +432,15 @@ class _Builder:
         return build_from(0, total)
 
     def texture_file(self, src) -> str:
+        """The file in ``textures/`` that the image ``src`` is copied to: one copy however
+        many materials use it, named as the source (made safe, unique among the copies)."""
         src = Path(src)
-        rel = f"{TEXTURE_FOLDER}/{_safe(src.stem, self.ids, 'tex_')}{src.suffix.lower()}"
-        self.files[rel] = src
-        return rel
+        real = os.path.realpath(src)
+        if real not in self.copied:
+            name = _safe(src.stem, self.texture_names, "tex_")
+            self.copied[real] = rel = f"{TEXTURE_FOLDER}/{name}{src.suffix.lower()}"
+            self.files[rel] = src
+        return self.copied[real]
 
     def sampler(self) -> _E:
         """Our samples as a Mitsuba sampler: ``stratified`` where spp is a square (our
