@@ -67,9 +67,14 @@ def _knot_lines(ax, t, lo, hi):
                             ha="center", fontsize=7, color="0.4")  # fmt: skip
 
 
-def _draw_basis(ax, u, basis, t, order, label, rational):
+def _draw_basis(ax, u, basis, t, order, label, rational, bernstein=False):
+    """The basis functions (columns of ``basis``) over ``u``, named as docs/curves.md
+    names them: ``B_{n,i}`` (Bernstein, degree n = order - 1, i from 0) for Bézier,
+    ``N_{i,k}`` (i from 1) for B-splines, ``R`` where rational."""
     for i in range(basis.shape[1]):
-        ax.plot(u, basis[:, i], lw=1.2, label=f"{'R' if rational else 'N'}{i + 1},{order}")
+        name = (f"B{order - 1},{i}" if bernstein and not rational
+                else f"{'R' if rational else 'N'}{i + 1},{order}")  # fmt: skip
+        ax.plot(u, basis[:, i], lw=1.2, label=name)
     _knot_lines(ax, t, u[0], u[-1])
     ax.set_xlabel(label)
     ax.set_ylim(-0.03, 1.05)
@@ -113,17 +118,19 @@ def plot_curve(ctrl, path, kind: str = "bspline", k=None, knots=None, weights=No
     ax.legend(fontsize=7)
     ax.set_title(title or f"{kind} curve, {len(P)} control points", fontsize=9)
     _draw_basis(fig.add_subplot(122), d["u"], d["basis"], d["knots"], d["order"], "u",
-                d["weights"] is not None)  # fmt: skip
+                d["weights"] is not None, bernstein=kind == "bezier")  # fmt: skip
     save(fig, path, dpi=110)
     plt.close(fig)
     return d
 
 
 def plot_surface(net, path, ku: int = 4, kv: int = 4, knots_u=None, knots_v=None, weights=None,
-                 title: str = "", samples: int = 24) -> TensorSurface:  # fmt: skip
+                 title: str = "", samples: int = 24,
+                 bernstein: bool = False) -> TensorSurface:  # fmt: skip
     """Draw a tensor-product B-spline / NURBS surface ((nu, nv, 3) net): the surface as a
     wireframe of ``samples`` lines each way with its control net, beside the basis
-    functions in u and in v; write ``path``.  Returns the surface."""
+    functions in u and in v (``bernstein``: named as a Bézier patch's); write ``path``.
+    Returns the surface."""
     plt = pyplot()
     C = np.asarray(net, float)
     nu, nv = C.shape[:2]
@@ -132,7 +139,8 @@ def plot_surface(net, path, ku: int = 4, kv: int = 4, knots_u=None, knots_v=None
     s = TensorSurface(C, ku, kv, tu, tv, None if weights is None else np.asarray(weights, float))
     (u0, u1), (v0, v1) = s.u_range, s.v_range
     S = s.evaluate_grid(np.linspace(u0, u1, samples), np.linspace(v0, v1, samples))
-    fig = plt.figure(figsize=(13, 4.2))
+    fig = plt.figure(figsize=(14, 4.4))
+    fig.subplots_adjust(left=0.02, right=0.98, wspace=0.3)  # the 3-D axis labels clear
     ax = fig.add_subplot(131, projection="3d")
     ax.plot_wireframe(S[..., 0], S[..., 1], S[..., 2], color="tab:blue", lw=0.6)
     ax.plot_wireframe(C[..., 0], C[..., 1], C[..., 2], color="0.5", lw=0.8, linestyle="--")
@@ -147,7 +155,7 @@ def plot_surface(net, path, ku: int = 4, kv: int = 4, knots_u=None, knots_v=None
         if rational:  # the rational basis along the first row / column of weights
             w = np.asarray(weights, float)[:, 0] if name == "u" else np.asarray(weights, float)[0]
             basis = basis * w / (basis @ w)[:, None]
-        _draw_basis(fig.add_subplot(pos), u, basis, t, k, name, rational)
+        _draw_basis(fig.add_subplot(pos), u, basis, t, k, name, rational, bernstein)
     save(fig, path, dpi=110)
     plt.close(fig)
     return s
@@ -177,6 +185,7 @@ def plot_object(scene, i: int, path) -> None:
     elif o.type == "bezier_patches":
         n = len(p["patches"])
         plot_surface(p["patches"][0], path, 4, 4, None, None, None,
-                     f"{title}: patch 1 of {n} (bicubic Bézier: Bernstein basis)")  # fmt: skip
+                     f"{title}: patch 1 of {n}\n(bicubic Bézier: Bernstein basis)",
+                     bernstein=True)  # fmt: skip
     else:
         raise ValueError(f"objects[{i}] ({o.type}) has no control points to draw")
