@@ -10,7 +10,10 @@ cache is per process), alternately from BASE (another copy of the repository, e.
 ``git archive HEAD~ | tar -x -C /tmp/base``) and from this tree, ``runs`` times each.
 Printed: the medians and the ratio this tree / BASE for each file.  Every quad of the
 grid is convex, so both trees give the same triangles; the difference is the check that
-finds the faces a fan would cut wrongly (:func:`raytrace.geometry.polygons.not_fans`).
+finds the faces a fan would cut wrongly (:func:`raytrace.geometry.polygons.not_fans`):
+one regular-expression search for a face of four or more references, then, where there
+is one, a jitted scan of the text (:mod:`raytrace.geometry.obj_scan`; the process pays
+numba's import, which a render pays anyway).
 """
 
 from __future__ import annotations

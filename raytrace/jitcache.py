@@ -35,6 +35,7 @@ KERNEL_SOURCES = (
     "film.py",
     "geometry/__init__.py",
     "geometry/normals.py",
+    "geometry/obj_scan.py",
     "integrators/painter.py",
     "integrators/raster.py",
     "integrators/screen.py",

@@ -580,6 +580,24 @@ def test07f_concave_polygon_faces_are_cut_by_ear_clipping(tmp_path, fmt, start):
     assert abs(_covered(tris[u]) - 7 / 9) < 0.01  # the notch (1 < x < 2, y > 1) left open
 
 
+def test07f2_the_polygon_scan_reads_numbers_and_references_as_written():
+    """The jitted scan behind 07f: positions within a few ulps of Python's float for each
+    way a number may be written, references' vertex indices whatever their form, only
+    faces of four or more references recorded, at their line's offset."""
+    from raytrace.geometry.obj_scan import polygon_faces
+
+    nums = ["1", "-2.5", "+3.", ".5", "1e3", "-2.5E-2", "6.02e+23", "0.000001", "123456789.125"]
+    vlines = [f"v {a} {b} {c}" for a, b, c in zip(nums, nums[3:] + nums[:3], nums[6:] + nums[:6])]
+    faces = ["f 1 2 3", "f 1/1 2/2 3/3 4/4", "f 5//1 6//1 7//1 8//1 9//1 \r", "f  3/1/2  4/1/2 5 6"]
+    text = ("o g\n" + "\n".join(vlines + ["vt 0 0", "vn 0 0 1"] + faces) + "\n").encode()
+    verts, starts, counts, refs = polygon_faces(text)
+    want = np.array([[float(x) for x in ln.split()[1:]] for ln in vlines])
+    assert np.allclose(verts, want, rtol=4e-16, atol=0)
+    assert counts.tolist() == [4, 5, 4]
+    assert refs.tolist() == [0, 1, 2, 3, 4, 5, 6, 7, 8, 2, 3, 4, 5]
+    assert [text[s : s + 6] for s in starts] == [b"f 1/1 ", b"f 5//1", b"f  3/1"]
+
+
 def test07g_a_relative_index_before_the_first_vertex_is_an_error(tmp_path):
     """``f -1 -2 -5`` after three vertices counted back past the first; trimesh took it
     from the end of the file (a vertex of a later face)."""

@@ -548,8 +548,7 @@ def _obj_geometry(text: bytes) -> bytes:
         return text.count(b"\n", 0, pos)  # (the first line is ours)
 
     # (every line follows a newline: the first one is ours; literal prefixes keep re fast)
-    v_lines = b"\n".join(re.findall(rb"\nv ([^\n]*)", text))
-    counts = _token_counts(v_lines)
+    counts = _token_counts(b"\n".join(re.findall(rb"\nv ([^\n]*)", text)))
     wrong = np.flatnonzero(~np.isin(counts, _V_COUNTS))
     if len(wrong):
         m = next(itertools.islice(re.finditer(rb"\nv [^\n]*", text), int(wrong[0]), None))
@@ -574,7 +573,7 @@ def _obj_geometry(text: bytes) -> bytes:
         )
     if re.search(rb"\nf [^\n-]*-", text) is not None:
         text = _absolute_indices(text)
-    return _cut_polygon_faces(text, v_lines, counts)
+    return _cut_polygon_faces(text)
 
 
 def _absolute_indices(text: bytes) -> bytes:
@@ -599,61 +598,52 @@ def _absolute_indices(text: bytes) -> bytes:
     return b"\n".join(out)
 
 
-#: a face line of four or more vertices (the text's lines all follow a newline), the
-#: group its vertex references
-_POLYGON_LINE = rb"\nf +([^ \n]+ +[^ \n]+ +[^ \n]+ +[^ \n][^\n]*)"
+#: the start of a face line of four or more vertex references (lines follow a newline)
+_POLYGON_LINE = rb"\nf +[^ \n]+ +[^ \n]+ +[^ \n]+ +[^ \n]"
 
 
-def _cut_polygon_faces(text: bytes, v_lines: bytes, v_counts: np.ndarray) -> bytes:
+def _cut_polygon_faces(text: bytes) -> bytes:
     """:func:`_obj_geometry`'s text (absolute indices) with each face of four or more
     vertices that a fan would cut wrongly (trimesh fans every polygon from its first
     vertex, which covers the notch of a U: :func:`raytrace.geometry.polygons.not_fans`)
     replaced by the triangles ear clipping cuts it into (:func:`raytrace.geometry.
     polygons.triangulate_polygons`), as face lines of the same v/vt/vn references; the
-    rest left to trimesh.  ``v_lines``: the text of the ``v`` lines (LF-separated, less
-    the ``v``), ``v_counts`` the number of values on each.  Vectorised but for the faces
-    cut: on 490,000 textured quads (52 MB) it adds about 25 % to trimesh's read."""
+    rest left to trimesh.  Faces referring past the vertices are left to trimesh, which
+    reports them."""
+    if re.search(_POLYGON_LINE, text) is None:
+        return text  # triangles only (the search costs far less than importing numba)
+    from .obj_scan import polygon_faces
     from .polygons import not_fans, triangulate_polygons
 
-    polys = re.findall(_POLYGON_LINE, text)
-    if not polys:
-        return text  # triangles only
-    vals = np.array(v_lines.split(), dtype=float)
-    if not len(vals):
-        return text  # faces without vertices: trimesh reports them
-    starts = np.cumsum(v_counts) - v_counts
-    verts = vals[starts[:, None] + np.arange(3)]
-    refs = b"\n".join(polys)
-    if b"/" in refs:  # each reference cut to its v (faster than numpy's scans here)
-        refs = re.sub(rb"/\S*", b"", refs)
-    n = _token_counts(refs)
-    idx = np.array(refs.split(), dtype=np.int64) - 1
+    verts, starts, n, idx = polygon_faces(text)
+    if not len(starts) or not len(verts):
+        return text  # triangles only, or faces without vertices
     firsts = np.cumsum(n) - n
-    ok = np.ones(len(n), bool)  # faces referring past the vertices: trimesh reports them
     bad = (idx < 0) | (idx >= len(verts))
+    ok = np.ones(len(n), bool)
     if bad.any():
         ok[np.unique(np.repeat(np.arange(len(n)), n)[bad])] = False
-    pts = verts[np.where(bad, 0, idx)]
-    cut = not_fans(pts, n, firsts)
+    cut = not_fans(verts[np.where(bad, 0, idx)], n, firsts)
     cut = cut[ok[cut]]
     if not len(cut):
         return text
+    pts = verts[idx]
     tris, poly, _ = triangulate_polygons(pts, n[cut], firsts[cut])
-    lines = {}
-    for j, block in zip(cut, np.split(tris, np.flatnonzero(np.diff(poly)) + 1)):
-        if not len(block):
-            continue
-        toks = polys[j].split()
-        lines[j] = b"".join(
-            b"\nf " + b" ".join(toks[i - firsts[j]] for i in t) for t in block.tolist()
-        )
-    for j in set(cut.tolist()) - set(lines):  # no area left (a symmetric bow tie)
-        lines[j] = b"\n"
     out, last = [], 0
-    for k, m in enumerate(re.finditer(_POLYGON_LINE, text)):
-        if k in lines:
-            out += [text[last : m.start()], lines[k]]
-            last = m.end()
+    blocks = {}  # face -> its triangles
+    if len(poly):
+        edges = np.flatnonzero(np.diff(poly)) + 1
+        blocks = dict(zip(poly[np.r_[0, edges]].tolist(), np.split(tris, edges)))
+    for j in cut.tolist():  # in file order
+        s0 = int(starts[j])
+        s1 = text.find(b"\n", s0)
+        s1 = len(text) if s1 < 0 else s1
+        toks = text[s0 + 2 : s1].split()
+        block = blocks.get(j)
+        lines = (b"\n".join(b"f " + b" ".join(toks[i - firsts[j]] for i in t)
+                             for t in block.tolist()) if block is not None else b"")  # fmt: skip
+        out += [text[last:s0], lines]  # (no triangles: a face without area, dropped)
+        last = s1
     out.append(text[last:])
     return b"".join(out)
 
