@@ -4,6 +4,7 @@ by probing (tests/fuzz keeps them fixed at random)."""
 
 from __future__ import annotations
 
+import math
 import struct
 from pathlib import Path
 
@@ -578,6 +579,30 @@ def test07f_concave_polygon_faces_are_cut_by_ear_clipping(tmp_path, fmt, start):
     assert np.all(a >= 0), a
     assert np.isclose(a[u].sum(), 7.0) and np.isclose(a[~u].sum(), 2.0)
     assert abs(_covered(tris[u]) - 7 / 9) < 0.01  # the notch (1 < x < 2, y > 1) left open
+
+
+def test07f1_several_concave_faces_among_convex_ones(tmp_path):
+    """Convex quads, then two concave faces (a U, and a U turned over and moved), then a
+    convex hexagon: each face's own triangles, the concave ones cut exactly."""
+    ring = U_VERTS[2:] + U_VERTS[:2]
+    flipped = [(10 - x, 10 - y) for x, y in U_VERTS]  # still counter-clockwise
+    hexagon = [(20 + math.cos(a), math.sin(a)) for a in np.linspace(0, 2 * math.pi, 7)[:-1]]
+    quads = [[(x, 5), (x + 1, 5), (x + 1, 6), (x, 6)] for x in (0, 2, 4)]
+    faces = [*quads, ring, flipped, hexagon]
+    lines, k = [], 1
+    for face in faces:
+        lines += [f"v {x!r} {y!r} 0" for x, y in face]
+        lines.append("f " + " ".join(str(k + i) for i in range(len(face))))
+        k += len(face)
+    tris = _mesh(("\n".join(lines) + "\n").encode(), tmp_path, "many.obj")
+    a = _areas(tris)
+    assert np.all(a > 0), a
+    centre = tris.mean(axis=1)
+    u = (centre[:, 0] < 3.01) & (centre[:, 1] < 3.01)
+    v = (centre[:, 0] > 6.99) & (centre[:, 0] < 10.01)
+    assert np.isclose(a[u].sum(), 7.0) and np.isclose(a[v].sum(), 7.0)
+    assert abs(_covered(tris[u]) - 7 / 9) < 0.01
+    assert np.isclose(a.sum(), 3 + 7 + 7 + 1.5 * math.sqrt(3))
 
 
 def test07f2_the_polygon_scan_reads_numbers_and_references_as_written():

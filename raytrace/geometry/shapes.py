@@ -623,17 +623,17 @@ def _cut_polygon_faces(text: bytes) -> bytes:
     ok = np.ones(len(n), bool)
     if bad.any():
         ok[np.unique(np.repeat(np.arange(len(n)), n)[bad])] = False
-    cut = not_fans(verts[np.where(bad, 0, idx)], n, firsts)
+    pts = verts[np.where(bad, 0, idx)]
+    cut = not_fans(pts, n, firsts)
     cut = cut[ok[cut]]
     if not len(cut):
         return text
-    pts = verts[idx]
     tris, poly, _ = triangulate_polygons(pts, n[cut], firsts[cut])
     out, last = [], 0
-    blocks = {}  # face -> its triangles
+    blocks = {}  # face (its index among all polygon faces) -> its triangles
     if len(poly):
         edges = np.flatnonzero(np.diff(poly)) + 1
-        blocks = dict(zip(poly[np.r_[0, edges]].tolist(), np.split(tris, edges)))
+        blocks = dict(zip(cut[poly[np.r_[0, edges]]].tolist(), np.split(tris, edges)))
     for j in cut.tolist():  # in file order
         s0 = int(starts[j])
         s1 = text.find(b"\n", s0)
