@@ -605,6 +605,22 @@ def test07f1_several_concave_faces_among_convex_ones(tmp_path):
     assert np.isclose(a.sum(), 3 + 7 + 7 + 1.5 * math.sqrt(3))
 
 
+def test07f3_a_polygon_that_is_not_planar_keeps_its_fan(tmp_path):
+    """trimesh's polygonfaces.obj: a square and a fifth vertex far out of its plane.  In
+    the Newell plane three of its vertices lie on a line; ear clipping there dropped a
+    triangle of 250,000 units of area.  A polygon that is not planar keeps its fan, all
+    n - 2 triangles of it."""
+    text = (b"v -500 0 -500\nv 500 0 -500\nv 500 0 500\nv -500 0 500\nv 0 500 -500\n"
+            b"f 1// 2// 3// 4// 5//\n")  # fmt: skip
+    tris = _mesh(text, tmp_path, "pf.obj")
+    area = 0.5 * np.linalg.norm(np.cross(tris[:, 1] - tris[:, 0], tris[:, 2] - tris[:, 0]), axis=1)
+    fan = np.array([[0, 1, 2], [0, 2, 3], [0, 3, 4]])
+    v = np.array([[-500, 0, -500], [500, 0, -500], [500, 0, 500], [-500, 0, 500], [0, 500, -500]])
+    want = 0.5 * np.linalg.norm(np.cross(v[fan[:, 1]] - v[fan[:, 0]], v[fan[:, 2]] - v[fan[:, 0]]),
+                                axis=1)  # fmt: skip
+    assert len(tris) == 3 and np.isclose(area.sum(), want.sum()), (len(tris), area.sum())
+
+
 def test07f2_the_polygon_scan_reads_numbers_and_references_as_written():
     """The jitted scan behind 07f: positions within a few ulps of Python's float for each
     way a number may be written, references' vertex indices whatever their form, only
@@ -621,6 +637,38 @@ def test07f2_the_polygon_scan_reads_numbers_and_references_as_written():
     assert counts.tolist() == [4, 5, 4]
     assert refs.tolist() == [0, 1, 2, 3, 4, 5, 6, 7, 8, 2, 3, 4, 5]
     assert [text[s : s + 6] for s in starts] == [b"f 1/1 ", b"f 5//1", b"f  3/1"]
+
+
+@pytest.mark.parametrize("text", [b"# nothing but a comment\n", b"v 0 0 0\nv 1 0 0\n", b"o x\n"])
+def test07h_an_obj_without_faces_says_so(tmp_path, text):
+    """Said "cannot read mesh: StopIteration" (trimesh's reader on such a file)."""
+    from raytrace.geometry.shapes import MeshFileError
+
+    with pytest.raises(MeshFileError, match="holds no triangles"):
+        _mesh(text, tmp_path, "none.obj")
+
+
+FACE_UV_PLY = (b"ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\n"
+               b"property float z\nelement face 2\nproperty list uchar int vertex_indices\n"
+               b"property list uchar float texcoord\nend_header\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n"
+               b"3 0 1 2 6 0 0 1 0 1 1\n3 0 2 3 6 0.5 0.5 1 1 0 1\n")  # fmt: skip
+
+
+def test07i_a_ply_with_uvs_per_face_corner(tmp_path):
+    """MeshLab writes uvs per face corner (``property list uchar float texcoord``); trimesh
+    splits the vertices whose corners' uvs differ, and the vertex count check refused the
+    file as truncated (an outside user's fuze.ply).  Each corner keeps its uv; a file
+    with fewer vertices than its header declares is still refused."""
+    from raytrace.geometry.shapes import MeshFileError, read_mesh_file
+
+    (tmp_path / "uv.ply").write_bytes(FACE_UV_PLY)
+    m = read_mesh_file(tmp_path / "uv.ply")
+    corners = [list(map(tuple, m.uvs[f].tolist())) for f in m.faces]
+    assert corners == [[(0, 0), (1, 0), (1, 1)], [(0.5, 0.5), (1, 1), (0, 1)]]
+    assert np.array_equal(m.vertices[m.faces[1]], [[0, 0, 0], [1, 1, 0], [0, 1, 0]])
+    (tmp_path / "short.ply").write_bytes(FACE_UV_PLY.replace(b"vertex 4", b"vertex 5"))
+    with pytest.raises(MeshFileError):  # (trimesh's reader fails first, in its own words)
+        read_mesh_file(tmp_path / "short.ply")
 
 
 def test07g_a_relative_index_before_the_first_vertex_is_an_error(tmp_path):

@@ -458,7 +458,7 @@ def test04_malformed_mtl_values_name_the_file_and_line(tmp_path, mtl, line, frag
     assert fragment in str(e.value)
 
 
-def test04b_obj_references_that_do_not_resolve(tmp_path):
+def test04b_obj_references_that_do_not_resolve(tmp_path, capsys):
     view = VIEW.format(w=4, h=4, vh=1)
     (tmp_path / "x.obj").write_text(quads_obj(["a"], mtllib="nothere.mtl"))
     p = write(tmp_path / "s.toml", view + MESH_OBJ)
@@ -474,6 +474,12 @@ def test04b_obj_references_that_do_not_resolve(tmp_path):
     with pytest.raises(SceneError, match=r'usemtl "a": no material of that name \(the file names'
                        r" no mtllib\)"):  # fmt: skip
         load_scene(p)
+    # the quick look warns instead (the library missing, then its material)
+    (tmp_path / "x.obj").write_text(quads_obj(["a"], mtllib="nothere.mtl"))
+    capsys.readouterr()
+    load_scene(tmp_path / "x.obj")
+    said = capsys.readouterr().err
+    assert "(none of its mtllib files could be read)" in said and "names no mtllib" not in said
     (tmp_path / "x.obj").write_text(quads_obj(["a"]))
     # the quick look warns instead and uses the default material
     s = load_scene(tmp_path / "x.obj")

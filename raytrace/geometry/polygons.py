@@ -82,6 +82,11 @@ def edges_cross(uv: np.ndarray, block: int = 512) -> bool:
     return False
 
 
+#: A polygon whose vertices stand off its Newell plane by more than this fraction of its
+#: size is not planar: :func:`not_fans` leaves its fan as it is.
+PLANAR = 1e-4
+
+
 def _areas(q: np.ndarray):
     """(Newell normal (m, 3), its length (m,), squared extent (m,), has area (m,)) of m
     polygons ``q`` (m, n, 3) of n vertices each, translated to start at the origin."""
@@ -114,7 +119,11 @@ def not_fans(vertices, counts, firsts) -> np.ndarray:
     one of no area turns no way and covers nothing) and their angles at v0 add up to
     less than once around (n >= 5: a spiral's fan triangles all turn one way).  A concave
     quad whose notch is at v0 or v2 is fanned right; polygons without area are left
-    alone (their fan covers nothing either)."""
+    alone (their fan covers nothing either), and so are polygons that are not planar
+    (a vertex off the Newell plane by more than :data:`PLANAR` of the polygon's size):
+    they have no inside to be star-shaped about, and ear clipping in that plane dropped
+    the ears that look flat there (an outside user's pentagon of a square and one
+    vertex far out of its plane lost a third of its area)."""
     counts = np.asarray(counts, np.int64)
     firsts = np.asarray(firsts, np.int64)
     out = []
@@ -131,6 +140,9 @@ def not_fans(vertices, counts, firsts) -> np.ndarray:
         size2 = np.einsum("mj,mj->m", normal, normal)
         extent = np.max(np.einsum("mij,mij->mi", q, q), axis=1)
         flat = np.sqrt(size2) > DEGENERATE_AREA * extent
+        with np.errstate(all="ignore"):  # (rows that are not flat are not used)
+            off = np.abs(np.einsum("mij,mj->mi", q, normal)) / np.sqrt(size2)[:, None]
+        flat &= np.max(off, axis=1) <= PLANAR * np.sqrt(extent)
         # a fan triangle turning the other way (beyond rounding) overlaps its neighbours
         tol = 1e-12 * extent[:, None] * np.sqrt(size2)[:, None]
         wrong = flat & np.any(turn < -tol, axis=1)

@@ -283,6 +283,8 @@ def _read(path: Path, data: bytes) -> MeshFile:
         raise MeshFileError(f"a face refers to a vertex that does not exist ({_line(e)})") from None
     except MeshFileError:
         raise
+    except StopIteration:  # trimesh's OBJ reader on a file without geometry
+        raise MeshFileError("the file holds no triangles") from None
     except Exception as e:  # trimesh raises many types for unreadable files
         raise MeshFileError(f"cannot read mesh: {_line(e)}") from None
     groups, vs, fs, uvs, ns, spans = [], [], [], [], [], {}
@@ -1202,14 +1204,21 @@ def _check_ply_counts(data: bytes, n_vertices: int, n_faces: int) -> None:
     end = data.find(b"end_header")
     if end < 0:
         raise MeshFileError('not a PLY file: its header has no "end_header" line')
-    declared = {}
+    declared, element, face_uv = {}, None, False
     for line in data[:end].decode("ascii", "replace").splitlines():
         words = line.split()
         if len(words) == 3 and words[0] == "element" and words[2].isdigit():
             declared[words[1]] = int(words[2])
+            element = words[1]
+        elif words[:2] == ["property", "list"] and element == "face" and words[-1] in (
+            "texcoord", "texcoords", "uv"
+        ):  # fmt: skip
+            face_uv = True
     want_v, want_f = declared.get("vertex", n_vertices), declared.get("face", 0)
-    # polygons are split into triangles, so there may be more faces than declared
-    if want_v != n_vertices or n_faces < want_f:
+    # polygons are split into triangles, so there may be more faces than declared; uvs per
+    # face corner (MeshLab's "property list uchar float texcoord") split vertices where
+    # their corners' uvs differ (trimesh), so there may be more vertices than declared
+    if (n_vertices < want_v if face_uv else n_vertices != want_v) or n_faces < want_f:
         raise MeshFileError(
             f"truncated or malformed PLY: its header declares {want_v} vertices and "
             f"{want_f} faces, the file holds {n_vertices} vertices and {n_faces} triangles"

@@ -212,7 +212,13 @@ class MaterialReader:
                 libs = ", ".join(lib.name for lib, _ in libraries)
                 defined = sorted({n for _, mats in libraries for n in mats})
                 have = ", ".join(f'"{one_line(n, 40)}"' for n in defined[:20]) or "none"
-                where = f"in {libs} (defined: {have})" if libs else "(the file names no mtllib)"
+                where = (
+                    f"in {libs} (defined: {have})"
+                    if libs
+                    else "(none of its mtllib files could be read)"
+                    if scan.mtllibs
+                    else "(the file names no mtllib)"
+                )
                 self._fail(
                     path,
                     scan.usemtl_lines.get(g),
