@@ -671,6 +671,32 @@ def test07i_a_ply_with_uvs_per_face_corner(tmp_path):
         read_mesh_file(tmp_path / "short.ply")
 
 
+def test07j_a_glb_whose_json_chunk_is_not_padded(tmp_path):
+    """The spec pads a GLB's JSON chunk to 4 bytes; older writers did not (trimesh's
+    cube.glb, an outside user's file), and the BIN chunk was looked for only after the
+    padding: "buffers[0]: byteLength 240, but the data holds 0 bytes"."""
+    import struct
+
+    import trimesh
+
+    from raytrace.geometry.shapes import read_mesh_file
+
+    trimesh.creation.box().export(tmp_path / "padded.glb")
+    data = (tmp_path / "padded.glb").read_bytes()
+    n = struct.unpack_from("<I", data, 12)[0]
+    text = data[20 : 20 + n].rstrip(b" ")
+    if len(text) % 4 == 0:  # make it unaligned
+        text = text[:-1] + b" " + text[-1:] if text.endswith(b"}") else text
+        text = text + b" " if len(text) % 4 == 0 else text
+    assert len(text) % 4
+    rest = data[20 + n :]
+    body = struct.pack("<I", len(text)) + b"JSON" + text + rest
+    (tmp_path / "unpadded.glb").write_bytes(data[:8] + struct.pack("<I", 12 + len(body)) + body)
+    a = read_mesh_file(tmp_path / "padded.glb")
+    b = read_mesh_file(tmp_path / "unpadded.glb")
+    assert len(b.faces) == len(a.faces) == 12 and np.array_equal(a.vertices, b.vertices)
+
+
 def test07g_a_relative_index_before_the_first_vertex_is_an_error(tmp_path):
     """``f -1 -2 -5`` after three vertices counted back past the first; trimesh took it
     from the end of the file (a vertex of a later face)."""

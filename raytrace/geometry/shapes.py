@@ -1092,12 +1092,14 @@ def _gltf_resolver(trimesh, path: Path):
 
 
 def _glb_bin_length(data: bytes) -> int:
-    """Length of a GLB's BIN chunk (the one after its JSON chunk; 0 without one)."""
+    """Length of a GLB's BIN chunk (the one after its JSON chunk; 0 without one).  The
+    spec pads the JSON chunk to 4 bytes; older writers (trimesh's among them) did not,
+    and readers, trimesh's too, take the BIN chunk right after it: so do we."""
     n = int.from_bytes(data[12:16], "little")
-    at = 20 + n + (-n % 4)
-    if len(data) < at + 8 or data[at + 4 : at + 8] != b"BIN\0":
-        return 0
-    return min(int.from_bytes(data[at : at + 4], "little"), len(data) - at - 8)
+    for at in dict.fromkeys((20 + n + (-n % 4), 20 + n)):
+        if len(data) >= at + 8 and data[at + 4 : at + 8] == b"BIN\0":
+            return min(int.from_bytes(data[at : at + 4], "little"), len(data) - at - 8)
+    return 0
 
 
 def _gltf_parts(trimesh, path: Path, data: bytes) -> list:
