@@ -24,6 +24,7 @@ the PLY files hold float32 vertices), on under 1 % of the pixels.
 
 from __future__ import annotations
 
+import math
 import re
 import textwrap
 
@@ -592,6 +593,38 @@ def doc(tmp_path):
     return _doc
 
 
+def test09b_files_mitsuba_loads_that_were_refused(doc, mi, tmp_path, capsys):
+    """From mitsuba-data (an outside user's corpus): version 2.x documents, a perspective
+    sensor without a fov (Mitsuba's 50 mm focal length), a focal_length, focus_distance,
+    the film's banner.  Each loads, and the camera's fov is Mitsuba's own (its x_fov).
+    The direct integrator's emitter_samples, which scales Mitsuba's image of delta
+    lights, is read as 1 with a warning."""
+
+    def fov_of(p):
+        cam = load_mitsuba_xml(p).camera
+        a = 8 / 6
+        return math.degrees(2 * math.atan(math.tan(math.radians(cam.fov) / 2) * a))
+
+    for sensor in ("", '<string name="focal_length" value="35mm"/>',
+                   '<string name="focal_length" value="28"/>'):  # fmt: skip
+        p = doc(sensor=sensor)
+        text = p.read_text().replace('<float name="fov" value="40"/>', "")
+        text = text.replace('version="3.0.0"', 'version="2.1.0"')
+        p.write_text(text.replace("<film", '<float name="focus_distance" value="3"/><film', 1)
+                     .replace('type="hdrfilm">', 'type="hdrfilm"><boolean name="banner" '
+                              'value="false"/>'))  # fmt: skip
+        want = mi.traverse(mi.load_file(str(p)).sensors()[0])["x_fov"]
+        assert math.isclose(fov_of(p), float(np.asarray(want).ravel()[0]), rel_tol=1e-5), sensor
+    both = doc(sensor='<string name="focal_length" value="35mm"/>')
+    with pytest.raises(SceneError, match="expected a fov or a focal_length, not both"):
+        load_mitsuba_xml(both)
+    capsys.readouterr()
+    load_mitsuba_xml(doc(integrator='<integrator type="direct"><integer name="emitter_samples" '
+                                    'value="4"/></integrator>'))  # fmt: skip
+    err = capsys.readouterr().err
+    assert "emitter_samples 4" in err and "4x as bright" in err and "read as 1" in err
+
+
 def test09_import_mappings_of_values(doc):
     # max_depth: direct 0, path M -> M - 2, -1 (and no integrator) -> our largest
     path5 = '<integrator type="path"><integer name="max_depth" value="5"/></integrator>'
@@ -735,8 +768,8 @@ def test10_import_errors_name_the_line(doc, body, needle, message):
 
 def test11_import_document_errors(tmp_xml):
     cases = [
-        ('<scene version="2.1.0"/>', 1, "expected version 3.x"),
-        ("<scene/>", 1, "expected version 3.x"),
+        ('<scene version="0.6.0"/>', 1, "expected version 2.x or 3.x"),
+        ("<scene/>", 1, "expected version 2.x or 3.x"),
         ('<!DOCTYPE scene>\n<scene version="3.0.0"/>', 1, "DTDs and entities are not supported"),
         ('<scene version="3.0.0">\n<include filename="s.xml"/>\n</scene>', 2, "includes itself"),
         ('<scene version="3.0.0">\n<include filename="no.xml"/>\n</scene>', 2, "not found"),

@@ -14,10 +14,12 @@ came from.  Anything outside the subset is one error naming the file and the lin
 
 The subset and its mapping (also in the README, "Mitsuba 3 XML"):
 
-* ``<scene version="3.x">``; ``default``, ``include``, ``ref`` / ``id``;
-* sensors: ``perspective`` (``fov``, ``fov_axis`` x / y / diagonal / smaller / larger, turned
-  into our vertical ``fov``; ``principal_point_offset_x/y`` into an off-centre view-plane
-  window) and ``orthographic`` (``to_world`` with equal x and y scales: our
+* ``<scene version="2.x">`` or ``"3.x"``; ``default``, ``include``, ``ref`` / ``id``;
+* sensors: ``perspective`` (``fov``, ``fov_axis`` x / y / diagonal / smaller / larger, or
+  else ``focal_length``, default 50 mm on a 36 x 24 mm film, along the diagonal, as
+  Mitsuba reads them, turned into our vertical ``fov``; ``focus_distance`` read, not
+  used; ``principal_point_offset_x/y`` into an off-centre view-plane window) and
+  ``orthographic`` (``to_world`` with equal x and y scales: our
   ``view_height = 2 |to_world e_y| / aspect``; with ``to_world e_z`` sheared, our oblique
   camera, the inverse of the export's construction); ``to_world`` of ``lookat``, ``translate``,
   ``rotate``, ``scale``, ``matrix`` (a perspective one must be a rotation and translation);
@@ -684,10 +686,13 @@ class _Reader:
         if root.tag != "scene":
             raise _error(root, f'<{root.tag}>: expected a <scene version="3.x"> document')
         version = root.attrs.get("version", "")
-        if not re.fullmatch(r"3(\.\d+){0,2}", version):
+        # Mitsuba 3 reads 2.x documents as its own (its parser upgrades only those before
+        # 2.0, Mitsuba 0.x's camelCase names): so do we
+        if not re.fullmatch(r"[23](\.\d+){0,2}", version):
             raise _error(
                 root,
-                f'<scene version="{_short(version)}">: expected version 3.x (Mitsuba 3 scenes)',
+                f'<scene version="{_short(version)}">: expected version 2.x or 3.x (Mitsuba 2 '
+                "and 3 scenes; Mitsuba 0.x files need Mitsuba's upgrade first)",
             )
 
     def expand(self, root: _Node, stack: list) -> None:
@@ -897,6 +902,16 @@ class _Reader:
             raise _unsupported(n, INTEGRATORS)
         for k in ("emitter_samples", "bsdf_samples", "shading_samples", "rr_depth"):
             p.integer(k)  # read (their type checked), not used: they change only the noise
+        es = p.integer("emitter_samples", 1) if kind == "direct" else 1
+        if es != 1:  # ... but for delta lights (ours are all delta lights)
+            warn(
+                self.file,
+                p.props["emitter_samples"].line,
+                f"emitter_samples {es}: Mitsuba 3's direct integrator counts each of its "
+                f"samples of a point, spot or directional light at full weight, so its image "
+                f"of this scene is {es}x as bright (measured with 3.9.1); read as 1, our "
+                "image is the scene's (compare with Mitsuba at emitter_samples 1)",
+            )
         self.hide_emitters = bool(p.boolean("hide_emitters", False))
 
     def sensor(self, n: _Node) -> None:
@@ -911,6 +926,8 @@ class _Reader:
                     *common,
                     "fov",
                     "fov_axis",
+                    "focal_length",
+                    "focus_distance",
                     "principal_point_offset_x",
                     "principal_point_offset_y",
                 ),
@@ -945,14 +962,8 @@ class _Reader:
                 cam.update(position=list(o), look_at=list(target), up=list(up))
             else:
                 cam.update(position=o.tolist(), look_at=(o + c2).tolist(), up=c1.tolist())
-            if "fov" not in p.props:
-                raise _error(n, f"{n.what()}: expected a fov (focal_length is not supported)")
-            fov = p.float("fov")
-            if not 0 < fov < 180:
-                raise _error(
-                    p.props["fov"], f"{p.props['fov'].what()}: expected 0 < fov < 180, got {fov:g}"
-                )
-            axis = p.string("fov_axis", "x")
+            p.float("focus_distance")  # read, not used: a pinhole camera has no focus
+            fov, axis = self.perspective_fov(n, p)
             tan = math.tan(math.radians(fov) / 2)
             if axis == "smaller":
                 axis = "y" if aspect >= 1 else "x"
@@ -981,6 +992,31 @@ class _Reader:
         else:
             cam.update(self.parallel(where, c0, c1, c2, o, aspect))
         self.data["camera"] = cam
+
+    @staticmethod
+    def perspective_fov(n: _Node, p) -> tuple[float, str]:
+        """(fov in degrees, its axis) of a perspective sensor as Mitsuba 3 reads them
+        (``parse_fov``): ``fov`` and ``fov_axis`` (default x), or else ``focal_length``
+        (default "50mm") on a 36 x 24 mm film, its fov along the diagonal."""
+        if "fov" in p.props and "focal_length" in p.props:
+            raise _error(n, f"{n.what()}: expected a fov or a focal_length, not both")
+        if "fov" in p.props:
+            fov = p.float("fov")
+            if not 0 < fov < 180:
+                raise _error(
+                    p.props["fov"], f"{p.props['fov'].what()}: expected 0 < fov < 180, got {fov:g}"
+                )
+            return fov, p.string("fov_axis", "x")
+        text = p.string("focal_length", "50mm")
+        where = p.props.get("focal_length", n)
+        try:
+            f = float(text[:-2] if text.endswith("mm") else text)
+        except ValueError:
+            f = math.nan
+        if not (math.isfinite(f) and f > 0):
+            raise _error(where, f'{where.what()}: expected a focal length like "50mm", got '
+                                f'"{_short(text)}"')  # fmt: skip
+        return math.degrees(2 * math.atan(math.sqrt(36 * 36 + 24 * 24) / (2 * f))), "diagonal"
 
     @staticmethod
     def parallel(where: _Node, c0, c1, c2, o, aspect: float) -> dict:
@@ -1037,12 +1073,14 @@ class _Reader:
         p = _Plugin(
             self,
             n,
-            ("width", "height", "pixel_format", "component_format", "file_format", "sample_border"),
+            ("width", "height", "pixel_format", "component_format", "file_format", "sample_border",
+             "banner"),
             ("rfilter",),
-        )
+        )  # fmt: skip
         for k in ("pixel_format", "component_format", "file_format"):
             p.string(k)
         p.boolean("sample_border")
+        p.boolean("banner")  # (Mitsuba 0.x / 2's film banner: nothing of the image)
         rf = p.one("rfilter")
         if rf is not None and rf[1].attrs.get("type") not in RFILTERS:
             raise _unsupported(rf[1], RFILTERS)
