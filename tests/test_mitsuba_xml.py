@@ -27,6 +27,7 @@ from __future__ import annotations
 import math
 import re
 import textwrap
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -623,6 +624,36 @@ def test09b_files_mitsuba_loads_that_were_refused(doc, mi, tmp_path, capsys):
                                     'value="4"/></integrator>'))  # fmt: skip
     err = capsys.readouterr().err
     assert "emitter_samples 4" in err and "4x as bright" in err and "read as 1" in err
+
+
+def test09c_path_folders_are_searched_for_files(tmp_path, doc):
+    """``<path value="../../common"/>`` (81 of mitsuba-data's 166 files): includes, meshes
+    and images are looked for there too; a folder that is not one is an error at its
+    line."""
+    import trimesh
+
+    common = tmp_path / "common"
+    common.mkdir()
+    trimesh.creation.box().export(common / "m.ply")
+    (common / "inc.xml").write_text(
+        '<scene version="3.0.0">\n<shape type="ply">'
+        '<string name="filename" value="m.ply"/></shape>\n</scene>\n'
+    )
+    p = doc(
+        '<path value="../../common"/>\n<include filename="inc.xml"/>\n'
+        '<emitter type="point"><point name="position" value="0, 5, 5"/></emitter>'
+    )
+    scene_dir = tmp_path / "scenes" / "a"
+    scene_dir.mkdir(parents=True)
+    moved = scene_dir / p.name
+    moved.write_text(p.read_text())
+    sc = load_mitsuba_xml(moved)
+    meshes = [o for o in sc.objects if o.type == "mesh"]
+    assert len(meshes) == 1 and Path(meshes[0].params["file"]) == (common / "m.ply").absolute()
+    bad = scene_dir / "bad.xml"
+    bad.write_text(moved.read_text().replace("../../common", "../nowhere"))
+    with pytest.raises(SceneError, match=r'line \d+: <path value="../nowhere">: expected a folder'):
+        load_mitsuba_xml(bad)
 
 
 def test09_import_mappings_of_values(doc):

@@ -14,7 +14,8 @@ came from.  Anything outside the subset is one error naming the file and the lin
 
 The subset and its mapping (also in the README, "Mitsuba 3 XML"):
 
-* ``<scene version="2.x">`` or ``"3.x"``; ``default``, ``include``, ``ref`` / ``id``;
+* ``<scene version="2.x">`` or ``"3.x"``; ``default``, ``include``, ``path`` (a folder the
+  files are also looked for in), ``ref`` / ``id``;
 * sensors: ``perspective`` (``fov``, ``fov_axis`` x / y / diagonal / smaller / larger, or
   else ``focal_length``, default 50 mm on a 36 x 24 mm film, along the diagonal, as
   Mitsuba reads them, turned into our vertical ``fov``; ``focus_distance`` read, not
@@ -124,6 +125,7 @@ ATTRIBUTES = {
     "ref": {"id", "name"},
     "default": {"name", "value"},
     "include": {"filename"},
+    "path": {"value"},
     "scene": {"version"},
 }
 #: Segments of the disks and cylinders we tessellate Mitsuba's exact ones into.
@@ -674,6 +676,7 @@ class _Reader:
         self.lobes_of: dict[str, _Lobes] = {}
         self.n_includes = 0
         self.resolving: list[_Node] = []  # the BSDFs being read, outermost first
+        self.search: list[Path] = []  # <path> folders, in the order given
 
     # ------------------------------------------------------------------- reading
     def read(self) -> None:
@@ -708,16 +711,41 @@ class _Reader:
                 self.params.setdefault(a["name"], self.substitute(c, a["value"]))
             elif c.tag == "include":
                 self.include(c, stack)
+            elif c.tag == "path":
+                self.search_path(c)
             else:
                 node = self.substituted(c, 0)
                 self.register(node)
                 self.items.append(node)
 
+    def search_path(self, c: _Node) -> None:
+        """``<path value="FOLDER"/>``: Mitsuba's file resolver looks for files there too
+        (FOLDER relative to the file that names it)."""
+        value = self.substitute(c, c.attrs.get("value", ""))
+        folder = Path(c.file).parent / value
+        if not value or not folder.is_dir():
+            raise _error(c, f'<path value="{_short(value)}">: expected a folder ({folder} is '
+                            "none)")  # fmt: skip
+        self.search.append(folder)
+
+    def find_file(self, n: _Node, name: str) -> Path | None:
+        """The file ``name`` of element ``n``, as Mitsuba's resolver finds it: beside the
+        file naming it, beside the scene file, then in the ``<path>`` folders (the last
+        given first: each is put in front); None where it is nowhere.  (Mitsuba puts the
+        <path> folders before the scene's own: the order matters only for a name that
+        is in several of them.)"""
+        if Path(name).is_absolute():
+            return Path(name) if Path(name).exists() else None
+        for folder in (Path(n.file).parent, self.path.parent, *reversed(self.search)):
+            if (folder / name).exists():
+                return folder / name
+        return None
+
     def include(self, c: _Node, stack: list) -> None:
         name = self.substitute(c, c.attrs.get("filename", ""))
         if not name:
             raise _error(c, "<include>: expected a filename attribute")
-        p = Path(c.file).parent / name
+        p = self.find_file(c, name) or Path(c.file).parent / name
         try:
             real = p.resolve()
         except (OSError, RuntimeError, ValueError) as e:
@@ -1260,7 +1288,7 @@ class _Reader:
         name = p.string("filename")
         if not name:
             raise _error(n, f"{n.what()}: expected a filename")
-        f = Path(n.file).parent / name
+        f = self.find_file(n, name) or Path(n.file).parent / name
         if not f.is_file():
             raise _error(p.props["filename"], f'<string name="filename">: no image {f}')
         for key, want in (("filter_type", "bilinear"), ("wrap_mode", "repeat")):
@@ -1476,8 +1504,10 @@ class _Reader:
             # else to the scene file's folder
             here = Path(n.file).parent.absolute()
             f = name if here == self.path.parent.absolute() else str(here / name)
-            if not (here / name).exists() and (self.path.parent / name).exists():
-                f = name
+            found = self.find_file(n, name)
+            if found is not None:
+                same = found.absolute() == (self.path.parent / name).absolute()
+                f = name if same else str(found.absolute())
             obj.update(type="mesh", file=f)
             obj["shading"] = "flat" if p.boolean("face_normals", False) else "phong"
             if kind == "obj" and lobes.checker is not None and p.boolean("flip_tex_coords", True):
