@@ -626,10 +626,11 @@ def test09b_files_mitsuba_loads_that_were_refused(doc, mi, tmp_path, capsys):
     assert "emitter_samples 4" in err and "4x as bright" in err and "read as 1" in err
 
 
-def test09c_path_folders_are_searched_for_files(tmp_path, doc):
+def test09c_path_folders_are_searched_for_files(tmp_path, doc, capsys):
     """``<path value="../../common"/>`` (81 of mitsuba-data's 166 files): includes, meshes
-    and images are looked for there too; a folder that is not one is an error at its
-    line."""
+    and images are looked for there too; a folder that is not one is a warning at its
+    line (Mitsuba's resolver takes it all the same), and what is then not found an
+    error."""
     import trimesh
 
     common = tmp_path / "common"
@@ -652,8 +653,21 @@ def test09c_path_folders_are_searched_for_files(tmp_path, doc):
     assert len(meshes) == 1 and Path(meshes[0].params["file"]) == (common / "m.ply").absolute()
     bad = scene_dir / "bad.xml"
     bad.write_text(moved.read_text().replace("../../common", "../nowhere"))
-    with pytest.raises(SceneError, match=r'line \d+: <path value="../nowhere">: expected a folder'):
+    capsys.readouterr()
+    with pytest.raises(SceneError, match=r'<include filename="inc.xml">: not found'):
         load_mitsuba_xml(bad)
+    assert '<path value="../nowhere">:' in capsys.readouterr().err
+
+
+def test09d_a_moment_integrator_renders_the_one_it_wraps(doc, capsys):
+    """mitsuba-data's test scenes wrap their integrator in ``moment`` (28 of them were
+    refused): its image is the nested integrator's."""
+    path4 = '<integrator type="path"><integer name="max_depth" value="4"/></integrator>'
+    sc = load_mitsuba_xml(doc(integrator=f'<integrator type="moment">{path4}</integrator>'))
+    assert sc.render.max_depth == 2
+    assert 'its nested <integrator type="path"> is rendered' in capsys.readouterr().err
+    with pytest.raises(SceneError, match="expected the integrator it wraps"):
+        load_mitsuba_xml(doc(integrator='<integrator type="moment"/>'))
 
 
 def test09_import_mappings_of_values(doc):

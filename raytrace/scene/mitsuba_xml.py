@@ -29,8 +29,10 @@ The subset and its mapping (also in the README, "Mitsuba 3 XML"):
   default gaussian and the other filters are read as a box: the one approximation taken
   besides ``constant``); a sampler's ``sample_count`` is our spp (stratified), its ``seed``
   our seed, a ``stratified`` sampler's ``jitter`` our jitter;
-* integrators: ``direct`` is our ``max_depth = 0``; ``path`` with ``max_depth = M``
-  (Mitsuba counts path vertices: 2 is direct light only) is our ``max_depth = M - 2``,
+* integrators: ``direct`` is our ``max_depth = 0``; ``moment`` and ``aov`` render as the
+  integrator they wrap (a warning: their extra images are Mitsuba's); ``path`` with
+  ``max_depth = M`` (Mitsuba counts path vertices: 2 is direct light only) is our
+  ``max_depth = M - 2``,
   ``M = -1`` (unbounded, Mitsuba's default) our largest, 64; M < 2 renders no lit surface
   and is refused.  Our Whitted tree follows mirror and refraction rays only: Mitsuba's
   ``path`` adds diffuse interreflection, so a scene is rendered exactly when its lit
@@ -91,7 +93,7 @@ SHAPES = ("sphere", "rectangle", "cube", "disk", "cylinder", "obj", "ply")
 BSDFS = ("diffuse", "conductor", "roughconductor", "dielectric", "twosided", "blendbsdf")
 EMITTERS = ("point", "spot", "directional", "constant")
 SENSORS = ("perspective", "orthographic")
-INTEGRATORS = ("path", "direct")
+INTEGRATORS = ("path", "direct", "moment", "aov")
 FILMS = ("hdrfilm",)
 SAMPLERS = ("independent", "stratified", "multijitter", "orthogonal", "ldsampler")
 RFILTERS = ("box", "gaussian", "tent", "mitchell", "catmullrom", "lanczos")
@@ -722,10 +724,13 @@ class _Reader:
         """``<path value="FOLDER"/>``: Mitsuba's file resolver looks for files there too
         (FOLDER relative to the file that names it)."""
         value = self.substitute(c, c.attrs.get("value", ""))
+        if not value:
+            raise _error(c, "<path>: expected a value attribute (a folder)")
         folder = Path(c.file).parent / value
-        if not value or not folder.is_dir():
-            raise _error(c, f'<path value="{_short(value)}">: expected a folder ({folder} is '
-                            "none)")  # fmt: skip
+        if not folder.is_dir():  # Mitsuba's resolver takes it all the same
+            warn(self.file, c.line, f'<path value="{_short(value)}">: {folder} is no folder; '
+                                    "nothing is looked for there")  # fmt: skip
+            return
         self.search.append(folder)
 
     def find_file(self, n: _Node, name: str) -> Path | None:
@@ -908,6 +913,17 @@ class _Reader:
             return
         self.where["render.max_depth"] = n
         kind = n.attrs.get("type", "")
+        if kind in ("moment", "aov"):  # Mitsuba's image is its nested integrator's
+            p = _Plugin(self, n, ("aovs",) if kind == "aov" else (), ("integrator",))
+            if kind == "aov":
+                p.string("aovs")
+            inner = p.one("integrator")
+            if inner is None:
+                raise _error(n, f"{n.what()}: expected the integrator it wraps")
+            warn(self.file, n.line, f"{n.what()}: its nested {inner[1].what()} is rendered "
+                                    f"(the {kind} images are Mitsuba's own outputs)")  # fmt: skip
+            self.integrator(inner[1])
+            return
         if kind == "direct":
             p = _Plugin(
                 self, n, ("emitter_samples", "bsdf_samples", "shading_samples", "hide_emitters")
