@@ -2,14 +2,16 @@
 
     python benchmarks/obj_polygons.py --ab BASE [--size 700] [--runs 5]
 
-Writes two OBJ files to a temporary folder: a grid of ``size`` x ``size`` textured quads
-(``f v/vt ...``, a wavy height field: 490,000 quads, 52 MB at the default size) and
-icosphere(7) (327,680 triangles, 12.8 MB), then reads each with
+Writes three OBJ files to a temporary folder: a grid of ``size`` x ``size`` textured quads
+(``f v/vt ...``, a wavy height field: 490,000 quads, 52 MB at the default size),
+icosphere(7) (327,680 triangles, 12.8 MB) and 100,000 concave quads whose fan is wrong
+(every one cut: what the right triangles cost; the old tree's are wrong), then reads each
+with
 ``raytrace.geometry.shapes.read_mesh_file`` in a fresh process (its first read: the mesh
 cache is per process), alternately from BASE (another copy of the repository, e.g.
 ``git archive HEAD~ | tar -x -C /tmp/base``) and from this tree, ``runs`` times each.
 Printed: the medians and the ratio this tree / BASE for each file.  Every quad of the
-grid is convex, so both trees give the same triangles; the difference is the check that
+grid is convex, so both trees give the same triangles there; the difference is the check that
 finds the faces a fan would cut wrongly (:func:`raytrace.geometry.polygons.not_fans`):
 one regular-expression search for a face of four or more references, then, where there
 is one, a jitted scan of the text (:mod:`raytrace.geometry.obj_scan`; the process pays
@@ -52,7 +54,17 @@ def _write(folder: Path, size: int) -> list[Path]:
         f.writelines(f"f {a}/{a} {b}/{b} {c}/{c} {d}/{d}\n" for a, b, c, d in q)
     ico = folder / "icosphere7.obj"
     trimesh.creation.icosphere(7).export(ico)
-    return [quads, ico]
+    # 100,000 concave quads ("darts" whose notch is at v1: the fan from v0 is wrong, so
+    # every one is cut; the old tree fans them, wrongly)
+    darts = folder / "concave_quads.obj"
+    dart = np.array([(2, 0), (1, 0.5), (1, 2), (0, 0)], float)
+    k = np.arange(100_000)
+    at = np.stack([(k % 300) * 3.0, (k // 300) * 3.0], 1)
+    v = (at[:, None, :] + dart[None]).reshape(-1, 2)
+    with open(darts, "w") as f:
+        f.writelines(f"v {x:.6f} {y:.6f} 0\n" for x, y in v)
+        f.writelines(f"f {4 * i + 1} {4 * i + 2} {4 * i + 3} {4 * i + 4}\n" for i in k)
+    return [quads, ico, darts]
 
 
 def main():

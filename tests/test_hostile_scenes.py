@@ -621,6 +621,24 @@ def test07f3_a_polygon_that_is_not_planar_keeps_its_fan(tmp_path):
     assert len(tris) == 3 and np.isclose(area.sum(), want.sum()), (len(tris), area.sum())
 
 
+def test07f4_concave_quads_are_cut_at_once_along_their_other_diagonal():
+    """Simple concave quads (notch at v1 or v3, the fan from v0 wrong) are cut along v1 v3,
+    all of them at once; a bow tie is still found crossing, a convex quad fanned."""
+    from raytrace.geometry.polygons import triangulate_polygons
+
+    dart = [(0, 0), (2, 0), (1, 0.5), (1, 2)]  # notch at v2: the fan from v0 is right
+    quads = [dart[1:] + dart[:1], dart[3:] + dart[:3], dart, [(0, 0), (1, 0), (1, 1), (0, 1)],
+             [(0, 0), (1, 1), (1, 0), (0, 1)]]  # fmt: skip
+    pts = np.array([(x + 5 * k, y, 0.0) for k, qd in enumerate(quads) for x, y in qd])
+    tris, poly, crossed = triangulate_polygons(pts, [4] * 5, np.arange(5) * 4)
+    t = pts[tris]
+    a = _areas(t)
+    assert crossed.tolist() == [4]
+    for k, want in enumerate((1.25, 1.25, 1.25, 1.0)):
+        assert np.isclose(a[poly == k].sum(), want) and np.all(a[poly == k] > 0), k
+    assert tris[poly == 0].tolist() == [[1, 2, 3], [3, 0, 1]]  # (indices into pts)
+
+
 def test07f2_the_polygon_scan_reads_numbers_and_references_as_written():
     """The jitted scan behind 07f: positions within a few ulps of Python's float for each
     way a number may be written, references' vertex indices whatever their form, only
