@@ -670,6 +670,48 @@ def test09d_a_moment_integrator_renders_the_one_it_wraps(doc, capsys):
         load_mitsuba_xml(doc(integrator='<integrator type="moment"/>'))
 
 
+PLASTIC = """<scene version="3.0.0">
+<integrator type="direct"/>
+<sensor type="perspective"><float name="fov" value="30"/>
+<transform name="to_world"><lookat origin="0,0,6" target="0,0,0" up="0,1,0"/></transform>
+<film type="hdrfilm"><integer name="width" value="64"/><integer name="height" value="48"/>
+<rfilter type="box"/></film>
+<sampler type="independent"><integer name="sample_count" value="64"/></sampler></sensor>
+<emitter type="point"><point name="position" value="-2,4,5"/><rgb name="intensity" value="40"/>
+</emitter>
+<shape type="sphere"><float name="radius" value="1"/><bsdf type="plastic">
+<rgb name="diffuse_reflectance" value="0.2,0.5,0.8"/></bsdf></shape>
+</scene>
+"""
+
+
+def test09e_smooth_plastic_is_read_as_its_nearest_lobes(mi, tmp_path, capsys):
+    """``plastic`` (14 of mitsuba-data's files were refused): diffuse ``d / (1 - F_dr) (1 -
+    F0)^2 / eta^2`` and mirror F0, its coat's Fresnel terms at normal incidence, with a
+    warning.  F_dr (our quadrature) agrees with the fit Mitsuba uses (Egan and
+    Hilgeman) to 0.3 %; where light and view are near the normal (the sphere's centre)
+    Mitsuba's image is within 3 % of ours (0.984 measured; the light comes at about 40
+    degrees), which the same mapping without the coat's 1 / ((1 - F_dr) eta^2) fails."""
+    p = tmp_path / "plastic.xml"
+    p.write_text(PLASTIC)
+    sc = load_mitsuba_xml(p)
+    assert "read as diffuse" in capsys.readouterr().err
+    (m,) = sc.materials.values()
+    eta = 1.49 / 1.000277
+    f0 = ((eta - 1) / (eta + 1)) ** 2
+    e = 1 / eta  # Mitsuba's fresnel_diffuse_reflectance(1 / eta), eta < 1: Egan and Hilgeman
+    fdr = 0.0636 / e + e * (e * -1.4399 + 0.7099) + 0.6681
+    want = np.array([0.2, 0.5, 0.8]) / (1 - fdr) * (1 - f0) ** 2 / eta**2
+    assert np.allclose(m.diffuse, want, rtol=3e-3) and np.allclose(m.mirror, f0, rtol=1e-9)
+    ours = np.asarray(render(sc, spp=64), np.float64)[..., :3]
+    theirs = np.array(mi.render(mi.load_file(str(p)), spp=256))[..., :3]
+    c = (slice(21, 27), slice(29, 35))
+    ratio = float((theirs[c] / ours[c]).mean())
+    assert 0.97 <= ratio <= 1.0, ratio
+    without_coat = (1 - f0) ** 2 / want[1] * 0.5  # diffuse d (1 - F0)^2: the control
+    assert not 0.97 <= ratio / without_coat <= 1.0
+
+
 def test09_import_mappings_of_values(doc):
     # max_depth: direct 0, path M -> M - 2, -1 (and no integrator) -> our largest
     path5 = '<integrator type="path"><integer name="max_depth" value="5"/></integrator>'

@@ -51,8 +51,10 @@ The subset and its mapping (also in the README, "Mitsuba 3 XML"):
   ``material = "none"``
   (``mirror = specular_reflectance``), ``roughconductor`` with ``material = "none"``
   (nearest, with a warning: the Phong lobe of ``shininess = (1 / alpha^2 - 1) / 2``, the
-  inverse of the export's mapping), ``dielectric`` (``fresnel``, ``ior = int_ior /
-  ext_ior``, which is all Mitsuba's dielectric uses; named indices from Mitsuba's table;
+  inverse of the export's mapping), ``plastic`` (nearest, with a warning: diffuse and
+  mirror with its coat's Fresnel terms at normal incidence), ``dielectric`` (``fresnel``,
+  ``ior = int_ior / ext_ior``, which is all Mitsuba's dielectric uses; named indices from
+  Mitsuba's table;
   ``mirror`` / ``transmission`` = ``specular_reflectance`` / ``specular_transmittance``),
   ``twosided`` (one nested opaque BSDF), ``blendbsdf`` (a constant ``weight``: the lobes
   add, which our materials express when there is one diffuse colour or checker, and either
@@ -90,7 +92,8 @@ from .table import read_scene_bytes, warn
 
 #: The shapes, BSDFs, emitters, sensors, integrators, films, samplers and filters read.
 SHAPES = ("sphere", "rectangle", "cube", "disk", "cylinder", "obj", "ply")
-BSDFS = ("diffuse", "conductor", "roughconductor", "dielectric", "twosided", "blendbsdf")
+BSDFS = ("diffuse", "conductor", "roughconductor", "plastic", "dielectric", "twosided",
+         "blendbsdf")  # fmt: skip
 EMITTERS = ("point", "spot", "directional", "constant")
 SENSORS = ("perspective", "orthographic")
 INTEGRATORS = ("path", "direct", "moment", "aov")
@@ -202,6 +205,11 @@ def _short(text, limit: int = 80) -> str:
 
 def _error(node: _Node, message: str) -> SceneError:
     return SceneError(node.file, f"line {node.line}", message)
+
+
+def _rgb(c) -> str:
+    """An RGB triple for a message: ``[0.509, 0.509, 0.509]``."""
+    return "[" + ", ".join(f"{float(x):.3g}" for x in c) + "]"
 
 
 def _unsupported(node: _Node, supported) -> SceneError:
@@ -1187,6 +1195,8 @@ class _Reader:
             return _Lobes(mirror=np.array(p.reflectance("specular_reflectance", [1.0] * 3)))
         if kind == "roughconductor":
             return self.rough(n)
+        if kind == "plastic":
+            return self.plastic(n)
         if kind == "dielectric":
             p = _Plugin(
                 self, n, ("int_ior", "ext_ior", "specular_reflectance", "specular_transmittance")
@@ -1230,6 +1240,40 @@ class _Reader:
                 )
             return out
         raise _unsupported(n, BSDFS)
+
+    def plastic(self, n: _Node) -> _Lobes:
+        """A smooth ``plastic`` (a diffuse base under a dielectric coat) as the nearest
+        lobes of ours, its Fresnel terms taken at normal incidence: ``mirror = F0
+        specular_reflectance`` and ``diffuse = d' (1 - F0)^2 / eta^2``, with Mitsuba's
+        ``d' = d / (1 - F_dr)`` (``nonlinear``: ``d / (1 - d F_dr)``), F_dr the coat's
+        diffuse reflectance from inside (Mitsuba's ``plastic.cpp``; here by quadrature of
+        the Fresnel term, where Mitsuba uses a fit within 0.1 %).  Said in a warning:
+        Mitsuba's coat reflects more, and lets less light through, at grazing angles."""
+        from ..shading.brdf import fresnel_dielectric
+
+        p = _Plugin(
+            self,
+            n,
+            ("diffuse_reflectance", "specular_reflectance", "int_ior", "ext_ior", "nonlinear",
+             "specular_sampling_weight"),
+        )  # fmt: skip
+        eta = self.ior(p, "int_ior", "polypropylene") / self.ior(p, "ext_ior", "air")
+        d = np.array(p.reflectance("diffuse_reflectance", [0.5] * 3))
+        ks = np.array(p.reflectance("specular_reflectance", [1.0] * 3))
+        p.float("specular_sampling_weight")  # (how Mitsuba samples: no effect on the image)
+        f = fresnel_dielectric.py_func
+        f0 = f(1.0, eta)[0]
+        mu = (np.arange(4096) + 0.5) / 4096  # F_dr = integral of 2 F(mu; 1/eta) mu dmu
+        fdr = float(np.mean([2.0 * f(m, 1.0 / eta)[0] * m for m in mu]))
+        base = d / (1.0 - d * fdr) if p.boolean("nonlinear", False) else d / (1.0 - fdr)
+        warn(
+            self.file,
+            n.line,
+            f"{n.what()} read as diffuse {_rgb(base * (1 - f0) ** 2 / eta**2)} and "
+            f"mirror {_rgb(ks * f0)} (its coat's Fresnel terms at normal incidence; "
+            "Mitsuba's coat reflects more at grazing angles): nearest",
+        )
+        return _Lobes(diffuse=base * (1.0 - f0) ** 2 / (eta * eta), mirror=ks * f0)
 
     def rough(self, n: _Node) -> _Lobes:
         """A ``roughconductor`` (``material = "none"``, a uniform ``alpha``) as the
