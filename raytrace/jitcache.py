@@ -36,6 +36,7 @@ KERNEL_SOURCES = (
     "geometry/__init__.py",
     "geometry/normals.py",
     "geometry/obj_scan.py",
+    "geometry/ply_faces.py",
     "integrators/painter.py",
     "integrators/raster.py",
     "integrators/screen.py",

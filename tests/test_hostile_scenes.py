@@ -715,6 +715,60 @@ def test07j_a_glb_whose_json_chunk_is_not_padded(tmp_path):
     assert len(b.faces) == len(a.faces) == 12 and np.array_equal(a.vertices, b.vertices)
 
 
+def _mixed_ply(fmt: str) -> bytes:
+    """A PLY of a U (8 vertices, area 7) and a triangle (area 4.5) of the same vertices;
+    in ASCII each face has a scalar property before its index list (trimesh's binary
+    reader refuses such ragged records: "PLY is unexpected length")."""
+    import struct
+
+    flags = "property uchar flags\n" if fmt == "ascii" else ""
+    head = (f"ply\nformat {fmt} 1.0\nelement vertex 8\nproperty float x\nproperty float y\n"
+            f"property float z\nelement face 2\n{flags}"
+            "property list uchar int vertex_indices\nend_header\n").encode()  # fmt: skip
+    faces = [list(range(8)), [0, 1, 2]]
+    if fmt == "ascii":
+        body = "".join(f"{x} {y} 0\n" for x, y in U_VERTS)
+        body += "".join(f"7 {len(f)} {' '.join(map(str, f))}\n" for f in faces)
+        return head + body.encode()
+    e = "<" if fmt == "binary_little_endian" else ">"
+    body = b"".join(struct.pack(e + "3f", x, y, 0) for x, y in U_VERTS)
+    body += b"".join(struct.pack(e + f"B{len(f)}i", len(f), *f) for f in faces)
+    return head + body
+
+
+@pytest.mark.parametrize("fmt", ["ascii", "binary_little_endian", "binary_big_endian"])
+def test07k_ply_faces_of_mixed_vertex_counts_are_cut_right(tmp_path, fmt):
+    """trimesh fans the faces of a PLY whose faces mix vertex counts, inside its reader;
+    they are now read from the file and cut as an OBJ's are: the U covers 7, the
+    triangle 4.5, every triangle counter-clockwise."""
+    tris = _mesh(_mixed_ply(fmt), tmp_path, "mixed.ply")
+    a = _areas(tris)
+    assert len(tris) == 7 and np.all(a > 0) and np.isclose(a.sum(), 11.5), (len(tris), a)
+    u = tris[:6] if np.isclose(a[:6].sum(), 7.0) else tris[1:]
+    assert abs(_covered(u) - 7 / 9) < 0.01
+
+
+def test07l_a_binary_ply_of_mixed_faces_with_normals_and_uvs(tmp_path):
+    """trimesh's binary reader refuses such files outright ("PLY is unexpected length":
+    it sizes every face record as the first), and Blender writes them; they are read,
+    normals and uvs per vertex as written."""
+    import struct
+
+    from raytrace.geometry.shapes import read_mesh_file
+
+    head = (b"ply\nformat binary_big_endian 1.0\nelement vertex 8\nproperty float x\n"
+            b"property float y\nproperty float z\nproperty float nx\nproperty float ny\n"
+            b"property float nz\nproperty float s\nproperty float t\nelement face 2\n"
+            b"property list uchar uint vertex_indices\nend_header\n")  # fmt: skip
+    body = b"".join(struct.pack(">8f", x, y, 0, 0, 0, 1, x / 3, y / 3) for x, y in U_VERTS)
+    body += struct.pack(">B8I", 8, *range(8)) + struct.pack(">B3I", 3, 0, 1, 2)
+    (tmp_path / "b.ply").write_bytes(head + body)
+    m = read_mesh_file(tmp_path / "b.ply")
+    t = m.vertices[m.faces]
+    assert len(m.faces) == 7 and np.isclose(_areas(t).sum(), 11.5) and np.all(_areas(t) > 0)
+    assert np.allclose(m.normals, [0, 0, 1]) and np.allclose(m.uvs * 3, m.vertices[:, :2])
+
+
 def test07g_a_relative_index_before_the_first_vertex_is_an_error(tmp_path):
     """``f -1 -2 -5`` after three vertices counted back past the first; trimesh took it
     from the end of the file (a vertex of a later face)."""

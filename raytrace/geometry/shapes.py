@@ -337,15 +337,63 @@ def _ply_arrays(data: bytes):
     here (``benchmarks/large_mesh.py``)."""
     from trimesh.exchange.ply import load_ply
 
-    kw = load_ply(io.BytesIO(data))
+    try:
+        kw = load_ply(io.BytesIO(data))
+    except ValueError as e:
+        if "unexpected length" not in str(e):
+            raise
+        # a binary PLY whose faces mix vertex counts (Blender writes them): trimesh sizes
+        # every face record as the first
+        from .ply_faces import binary_mesh
+
+        got = binary_mesh(data)
+        if got is None:
+            raise
+        return got
     v, f = kw.get("vertices"), kw.get("faces")
     arrays = isinstance(v, np.ndarray) and isinstance(f, np.ndarray)  # ragged faces: lists
     if not arrays or f.ndim != 2 or f.shape[1] < 3 or v.ndim != 2:
         return None
     if f.shape[1] > 3:  # polygons of one vertex count (quads, say), not yet triangulated
         f = _polygon_triangles(np.asarray(v, float), f.astype(np.int64))
+    else:
+        f = _mixed_polygon_triangles(data, np.asarray(v, float), f)
     uv = getattr(kw.get("visual"), "uv", None)
     return v, f, uv, kw.get("vertex_normals")
+
+
+def _declared(data: bytes) -> dict:
+    """A PLY header's element counts: {element name: count}."""
+    end = data.find(b"end_header")
+    out = {}
+    for line in data[: max(end, 0)].decode("ascii", "replace").splitlines():
+        w = line.split()
+        if len(w) == 3 and w[0] == "element" and w[2].isdigit():
+            out[w[1]] = int(w[2])
+    return out
+
+
+def _mixed_polygon_triangles(data: bytes, v: np.ndarray, f: np.ndarray) -> np.ndarray:
+    """``f``, the triangles trimesh made of a PLY's faces, or, where they came from faces
+    of mixed vertex counts (more triangles than faces, which trimesh fans), the faces as
+    the file lists them (:func:`raytrace.geometry.ply_faces.face_lists`) cut by
+    :func:`raytrace.geometry.polygons.cut_faces`: fans where right, ear clipping where
+    not.  trimesh's own where the file's layout is not one that reader follows, or where
+    trimesh split vertices (uvs per face corner)."""
+    n = _declared(data)
+    if len(f) <= n.get("face", len(f)) or len(v) != n.get("vertex", -1):
+        return f  # triangles only, or vertices that are not the file's
+    from .ply_faces import face_lists
+    from .polygons import cut_faces
+
+    got = face_lists(data)
+    if got is None or len(got[0]) != n["face"]:
+        return f
+    counts, idx = got
+    if np.any(counts < 3) or np.any(idx < 0) or np.any(idx >= len(v)):
+        return f  # (trimesh's reading of such a file stands, and is checked later)
+    tris, _ = cut_faces(v[idx], counts, np.cumsum(counts) - counts)
+    return idx[tris]
 
 
 def _polygon_triangles(v: np.ndarray, f: np.ndarray) -> np.ndarray:

@@ -1,0 +1,231 @@
+"""A PLY file's face lists as the file writes them, before anyone triangulates them.
+
+trimesh's PLY reader fans faces of mixed vertex counts inside ``load_ply`` (a fan from
+each face's first vertex: right for convex faces only), so the polygons are gone by the
+time :mod:`raytrace.geometry.shapes` sees its arrays.  :func:`face_lists` reads the
+``vertex_indices`` list of each face from the file itself (ASCII, or binary of either
+byte order: one jitted walk over the records), for the faces to be cut by
+:func:`raytrace.geometry.polygons.cut_faces`.  It follows only the layouts it
+understands (the elements before the faces of fixed-size records; the face element of
+scalar and list properties) and says None otherwise, and trimesh's cut stands.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numba import njit
+
+#: bytes of each PLY scalar type, and whether it is signed (None: a float type)
+_TYPES = {
+    "char": (1, True), "int8": (1, True), "uchar": (1, False), "uint8": (1, False),
+    "short": (2, True), "int16": (2, True), "ushort": (2, False), "uint16": (2, False),
+    "int": (4, True), "int32": (4, True), "uint": (4, False), "uint32": (4, False),
+    "float": (4, None), "float32": (4, None), "double": (8, None), "float64": (8, None),
+}  # fmt: skip
+#: names of the face element's vertex index list
+_INDEX_NAMES = ("vertex_indices", "vertex_index")
+
+
+def _header(data: bytes):
+    """(format, [(element, count, [(name, list count type or None, item type)])], the
+    offset of the body), or None."""
+    end = data.find(b"end_header")
+    if end < 0:
+        return None
+    body = data.find(b"\n", end) + 1
+    fmt, elements = None, []
+    for line in data[:end].decode("ascii", "replace").splitlines():
+        w = line.split()
+        if not w:
+            continue
+        if w[0] == "format" and len(w) >= 2:
+            fmt = w[1]
+        elif w[0] == "element" and len(w) == 3 and w[2].isdigit():
+            elements.append((w[1], int(w[2]), []))
+        elif w[0] == "property" and elements:
+            if len(w) == 5 and w[1] == "list":
+                elements[-1][2].append((w[4], w[2], w[3]))
+            elif len(w) == 3:
+                elements[-1][2].append((w[2], None, w[1]))
+            else:
+                return None
+    return (fmt, elements, body) if fmt and body > 0 else None
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def _int(b, at, size, signed, big):
+    v = 0
+    for k in range(size):
+        byte = b[at + (size - 1 - k if not big else k)]
+        v = v * 256 + byte
+    if signed and v >= 1 << (8 * size - 1):
+        v -= 1 << (8 * size)
+    return v
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def _walk_binary(b, at, n_faces, is_list, count_size, count_signed, item_size, item_signed,
+                 index_prop, big, counts, indices, fill):  # fmt: skip
+    """Walk ``n_faces`` face records from byte ``at``: the vertex count of each (into
+    ``counts``) and, with ``fill``, its indices (into ``indices``).  Returns the number of
+    indices, or -1 where the records run past the data."""
+    n = len(b)
+    total = 0
+    for f in range(n_faces):
+        for p in range(len(is_list)):
+            if is_list[p]:
+                if at + count_size[p] > n:
+                    return -1
+                m = _int(b, at, count_size[p], count_signed[p], big)
+                at += count_size[p]
+                if m < 0 or at + m * item_size[p] > n:
+                    return -1
+                if p == index_prop:
+                    counts[f] = m
+                    if fill:
+                        for k in range(m):
+                            indices[total + k] = _int(b, at + k * item_size[p], item_size[p],
+                                                      item_signed[p], big)  # fmt: skip
+                    total += m
+                at += m * item_size[p]
+            else:
+                at += item_size[p]
+    return total if at <= n else -1
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def _walk_ascii(v, n_faces, is_list, index_prop, counts, indices, fill):
+    """:func:`_walk_binary` over the face records' numbers ``v`` (float64, in order)."""
+    n = len(v)
+    i = 0
+    total = 0
+    for f in range(n_faces):
+        for p in range(len(is_list)):
+            if i >= n:
+                return -1
+            if is_list[p]:
+                m = int(v[i])
+                i += 1
+                if m < 0 or i + m > n:
+                    return -1
+                if p == index_prop:
+                    counts[f] = m
+                    if fill:
+                        for k in range(m):
+                            indices[total + k] = int(v[i + k])
+                    total += m
+                i += m
+            else:
+                i += 1
+    return total
+
+
+def face_lists(data: bytes):
+    """``(counts (F,), indices (sum counts,))`` of the faces of PLY ``data`` as written,
+    or None where the layout is not one this reader follows (see the module)."""
+    head = _header(data)
+    if head is None:
+        return None
+    fmt, elements, body = head
+    names = [e[0] for e in elements]
+    if "face" not in names:
+        return None
+    fi = names.index("face")
+    props = elements[fi][2]
+    index_prop = next((k for k, p in enumerate(props) if p[0] in _INDEX_NAMES and p[1]), None)
+    if index_prop is None or any(t not in _TYPES for p in props for t in p[1:] if t):
+        return None
+    n_faces = elements[fi][1]
+    is_list = np.array([p[1] is not None for p in props])
+    counts = np.zeros(n_faces, np.int64)
+    if fmt == "ascii":
+        # the records before the faces: fixed numbers of tokens
+        before = 0
+        for _, count, ps in elements[:fi]:
+            if any(p[1] is not None for p in ps):
+                return None
+            before += count * len(ps)
+        tokens = data[body:].split()
+        try:
+            v = np.array(tokens[before:], dtype=float)
+        except ValueError:
+            return None
+        total = _walk_ascii(v, n_faces, is_list, index_prop, counts, counts, False)
+        if total < 0:
+            return None
+        indices = np.zeros(total, np.int64)
+        _walk_ascii(v, n_faces, is_list, index_prop, counts, indices, True)
+        return counts, indices
+    if fmt not in ("binary_little_endian", "binary_big_endian"):
+        return None
+    at = body
+    for _, count, ps in elements[:fi]:
+        if any(p[1] is not None for p in ps) or any(p[2] not in _TYPES for p in ps):
+            return None
+        at += count * sum(_TYPES[p[2]][0] for p in ps)
+    if any(_TYPES[p[1]][1] is None for p in props if p[1]):  # a list counted by a float
+        return None
+    b = np.frombuffer(data, np.uint8)
+    count_size = np.array([_TYPES[p[1]][0] if p[1] else 0 for p in props], np.int64)
+    count_signed = np.array([bool(_TYPES[p[1]][1]) if p[1] else False for p in props])
+    item_size = np.array([_TYPES[p[2]][0] for p in props], np.int64)
+    item_signed = np.array([bool(_TYPES[p[2]][1]) for p in props])
+    big = fmt == "binary_big_endian"
+    args = (count_size, count_signed, item_size, item_signed, index_prop, big)
+    total = _walk_binary(b, at, n_faces, is_list, *args, counts, counts, False)
+    if total < 0 or _TYPES[props[index_prop][2]][1] is None:
+        return None
+    indices = np.zeros(total, np.int64)
+    _walk_binary(b, at, n_faces, is_list, *args, counts, indices, True)
+    return counts, indices
+
+
+#: numpy type codes of the PLY scalar types
+_NUMPY = {
+    "char": "i1", "int8": "i1", "uchar": "u1", "uint8": "u1", "short": "i2", "int16": "i2",
+    "ushort": "u2", "uint16": "u2", "int": "i4", "int32": "i4", "uint": "u4", "uint32": "u4",
+    "float": "f4", "float32": "f4", "double": "f8", "float64": "f8",
+}  # fmt: skip
+#: (u, v) property names of a vertex's texture coordinates, as writers spell them
+_UV_NAMES = (("s", "t"), ("u", "v"), ("texture_u", "texture_v"), ("texture_s", "texture_t"))
+
+
+def binary_mesh(data: bytes):
+    """``(vertices (n, 3), faces (f, 3), uv (n, 2) or None, normals (n, 3) or None)`` of
+    a binary PLY whose faces mix vertex counts, which trimesh's binary reader cannot
+    read (it sizes every face record as the first: "PLY is unexpected length"): the
+    vertex element (the first, of fixed-size records) by a numpy record type, the faces
+    by :func:`face_lists`, cut by :func:`raytrace.geometry.polygons.cut_faces`.  None
+    where the layout is not that."""
+    from .polygons import cut_faces
+
+    head = _header(data)
+    if head is None or head[0] not in ("binary_little_endian", "binary_big_endian"):
+        return None
+    fmt, elements, body = head
+    if not elements or elements[0][0] != "vertex" or any(p[1] for p in elements[0][2]):
+        return None
+    if any(p[2] not in _NUMPY for p in elements[0][2]):
+        return None
+    order = "<" if fmt == "binary_little_endian" else ">"
+    names = [p[0] for p in elements[0][2]]
+    if not {"x", "y", "z"} <= set(names) or len(set(names)) != len(names):
+        return None
+    dtype = np.dtype([(p[0], order + _NUMPY[p[2]]) for p in elements[0][2]])
+    n = elements[0][1]
+    if body + n * dtype.itemsize > len(data):
+        return None
+    rec = np.frombuffer(data, dtype, n, body)
+    v = np.stack([rec[c].astype(float) for c in "xyz"], axis=1)
+    normals = (np.stack([rec[c].astype(float) for c in ("nx", "ny", "nz")], axis=1)
+               if {"nx", "ny", "nz"} <= set(names) else None)  # fmt: skip
+    uv = next((np.stack([rec[a].astype(float), rec[b].astype(float)], axis=1)
+               for a, b in _UV_NAMES if a in names and b in names), None)  # fmt: skip
+    got = face_lists(data)
+    if got is None:
+        return None
+    counts, idx = got
+    if not len(counts) or np.any(counts < 3) or np.any(idx < 0) or np.any(idx >= n):
+        return None
+    tris, _ = cut_faces(v[idx], counts, np.cumsum(counts) - counts)
+    return v, idx[tris], uv, normals
