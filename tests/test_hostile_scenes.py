@@ -769,6 +769,35 @@ def test07l_a_binary_ply_of_mixed_faces_with_normals_and_uvs(tmp_path):
     assert np.allclose(m.normals, [0, 0, 1]) and np.allclose(m.uvs * 3, m.vertices[:, :2])
 
 
+def test07m_a_ply_header_count_does_not_size_the_face_arrays(tmp_path):
+    """A binary PLY of mixed faces whose header declares 10^9 faces (the data holds two)
+    is refused in one line, and the face-list reader gives up before it allocates 8 GB
+    for the face counts (calloc had left them unmapped, but under a memory limit it was a
+    MemoryError)."""
+    import struct
+    import tracemalloc
+
+    from raytrace.geometry.shapes import MeshFileError, read_mesh_file
+
+    head = (b"ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\n"
+            b"property float y\nproperty float z\nelement face 1000000000\n"
+            b"property list uchar int vertex_indices\nend_header\n")  # fmt: skip
+    body = struct.pack("<9f", 0, 0, 0, 1, 0, 0, 0, 1, 0) + struct.pack("<B3i", 3, 0, 1, 2)
+    (tmp_path / "huge.ply").write_bytes(head + body + struct.pack("<B4i", 4, 0, 1, 2, 0))
+    with pytest.raises(MeshFileError, match="unexpected length"):
+        read_mesh_file(tmp_path / "huge.ply")
+    # (numpy reports its buffers to tracemalloc, mapped or not: calloc had hidden them)
+    from raytrace.geometry.ply_faces import face_lists
+
+    tracemalloc.start()
+    try:
+        assert face_lists((tmp_path / "huge.ply").read_bytes()) is None
+        peak = tracemalloc.get_traced_memory()[1]
+    finally:
+        tracemalloc.stop()
+    assert peak < 2**20, peak
+
+
 def test07g_a_relative_index_before_the_first_vertex_is_an_error(tmp_path):
     """``f -1 -2 -5`` after three vertices counted back past the first; trimesh took it
     from the end of the file (a vertex of a later face)."""

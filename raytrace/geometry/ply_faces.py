@@ -136,6 +136,8 @@ def face_lists(data: bytes):
     if index_prop is None or any(t not in _TYPES for p in props for t in p[1:] if t):
         return None
     n_faces = elements[fi][1]
+    if n_faces > len(data) - body:  # a header's count alone must not size our arrays
+        return None
     is_list = np.array([p[1] is not None for p in props])
     counts = np.zeros(n_faces, np.int64)
     if fmt == "ascii":
