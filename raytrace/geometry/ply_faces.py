@@ -15,41 +15,30 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-#: bytes of each PLY scalar type, and whether it is signed (None: a float type)
+from .ply_header import read_header
+
+#: bytes of each PLY scalar type, whether it is signed (None: a float type), and its
+#: numpy type code
 _TYPES = {
-    "char": (1, True), "int8": (1, True), "uchar": (1, False), "uint8": (1, False),
-    "short": (2, True), "int16": (2, True), "ushort": (2, False), "uint16": (2, False),
-    "int": (4, True), "int32": (4, True), "uint": (4, False), "uint32": (4, False),
-    "float": (4, None), "float32": (4, None), "double": (8, None), "float64": (8, None),
+    "char": (1, True, "i1"), "int8": (1, True, "i1"), "uchar": (1, False, "u1"),
+    "uint8": (1, False, "u1"), "short": (2, True, "i2"), "int16": (2, True, "i2"),
+    "ushort": (2, False, "u2"), "uint16": (2, False, "u2"), "int": (4, True, "i4"),
+    "int32": (4, True, "i4"), "uint": (4, False, "u4"), "uint32": (4, False, "u4"),
+    "float": (4, None, "f4"), "float32": (4, None, "f4"), "double": (8, None, "f8"),
+    "float64": (8, None, "f8"),
 }  # fmt: skip
 #: names of the face element's vertex index list
 _INDEX_NAMES = ("vertex_indices", "vertex_index")
 
 
 def _header(data: bytes):
-    """(format, [(element, count, [(name, list count type or None, item type)])], the
-    offset of the body), or None."""
-    end = data.find(b"end_header")
-    if end < 0:
+    """(format, [(element, count, properties)], the offset of the body) of a header
+    whose every property this reader can size (:mod:`raytrace.geometry.ply_header`), or
+    None."""
+    h = read_header(data)
+    if h is None or not h.simple or not h.format or h.body is None:
         return None
-    body = data.find(b"\n", end) + 1
-    fmt, elements = None, []
-    for line in data[:end].decode("ascii", "replace").splitlines():
-        w = line.split()
-        if not w:
-            continue
-        if w[0] == "format" and len(w) >= 2:
-            fmt = w[1]
-        elif w[0] == "element" and len(w) == 3 and w[2].isdigit():
-            elements.append((w[1], int(w[2]), []))
-        elif w[0] == "property" and elements:
-            if len(w) == 5 and w[1] == "list":
-                elements[-1][2].append((w[4], w[2], w[3]))
-            elif len(w) == 3:
-                elements[-1][2].append((w[2], None, w[1]))
-            else:
-                return None
-    return (fmt, elements, body) if fmt and body > 0 else None
+    return h.format, [(e.name, e.count, e.properties) for e in h.elements], h.body
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
@@ -182,12 +171,6 @@ def face_lists(data: bytes):
     return counts, indices
 
 
-#: numpy type codes of the PLY scalar types
-_NUMPY = {
-    "char": "i1", "int8": "i1", "uchar": "u1", "uint8": "u1", "short": "i2", "int16": "i2",
-    "ushort": "u2", "uint16": "u2", "int": "i4", "int32": "i4", "uint": "u4", "uint32": "u4",
-    "float": "f4", "float32": "f4", "double": "f8", "float64": "f8",
-}  # fmt: skip
 #: (u, v) property names of a vertex's texture coordinates, as writers spell them
 _UV_NAMES = (("s", "t"), ("u", "v"), ("texture_u", "texture_v"), ("texture_s", "texture_t"))
 
@@ -197,9 +180,9 @@ def binary_mesh(data: bytes):
     a binary PLY whose faces mix vertex counts, which trimesh's binary reader cannot
     read (it sizes every face record as the first: "PLY is unexpected length"): the
     vertex element (the first, of fixed-size records) by a numpy record type, the faces
-    by :func:`face_lists`, cut by :func:`raytrace.geometry.polygons.cut_faces`.  None
+    by :func:`face_lists`, cut by :func:`raytrace.geometry.polygons.face_triangles`.  None
     where the layout is not that."""
-    from .polygons import cut_faces
+    from .polygons import face_triangles
 
     head = _header(data)
     if head is None or head[0] not in ("binary_little_endian", "binary_big_endian"):
@@ -207,13 +190,13 @@ def binary_mesh(data: bytes):
     fmt, elements, body = head
     if not elements or elements[0][0] != "vertex" or any(p[1] for p in elements[0][2]):
         return None
-    if any(p[2] not in _NUMPY for p in elements[0][2]):
+    if any(p[2] not in _TYPES for p in elements[0][2]):
         return None
     order = "<" if fmt == "binary_little_endian" else ">"
     names = [p[0] for p in elements[0][2]]
     if not {"x", "y", "z"} <= set(names) or len(set(names)) != len(names):
         return None
-    dtype = np.dtype([(p[0], order + _NUMPY[p[2]]) for p in elements[0][2]])
+    dtype = np.dtype([(p[0], order + _TYPES[p[2]][2]) for p in elements[0][2]])
     n = elements[0][1]
     if body + n * dtype.itemsize > len(data):
         return None
@@ -229,5 +212,4 @@ def binary_mesh(data: bytes):
     counts, idx = got
     if not len(counts) or np.any(counts < 3) or np.any(idx < 0) or np.any(idx >= n):
         return None
-    tris, _ = cut_faces(v[idx], counts, np.cumsum(counts) - counts)
-    return v, idx[tris], uv, normals
+    return v, face_triangles(v, counts, idx), uv, normals

@@ -263,3 +263,16 @@ def cut_faces(points, counts, firsts) -> tuple[np.ndarray, np.ndarray]:
     tris, polys = np.concatenate(tris), np.concatenate(polys)
     order = np.argsort(polys, kind="stable")
     return tris[order], polys[order]
+
+
+def face_triangles(vertices, counts, indices) -> np.ndarray:
+    """Triangles (t, 3), as vertex indices, of a mesh file's faces: face i is the
+    ``counts[i]`` vertex indices that follow the previous faces' in ``indices`` (over
+    ``vertices`` (n, 3)); cut by :func:`cut_faces`.  Indices outside the vertices are
+    taken as vertex 0 for the cut (and kept as they are: the caller reports them)."""
+    counts = np.asarray(counts, np.int64)
+    indices = np.asarray(indices, np.int64)
+    inside = (indices >= 0) & (indices < len(vertices))
+    pts = vertices[np.where(inside, indices, 0)] if len(vertices) else np.zeros((len(indices), 3))
+    tris, _ = cut_faces(pts, counts, np.cumsum(counts) - counts)
+    return indices[tris]

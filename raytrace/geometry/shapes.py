@@ -355,22 +355,14 @@ def _ply_arrays(data: bytes):
     if not arrays or f.ndim != 2 or f.shape[1] < 3 or v.ndim != 2:
         return None
     if f.shape[1] > 3:  # polygons of one vertex count (quads, say), not yet triangulated
-        f = _polygon_triangles(np.asarray(v, float), f.astype(np.int64))
+        from .polygons import face_triangles
+
+        m, k = f.shape
+        f = face_triangles(np.asarray(v, float), np.full(m, k), f.astype(np.int64).ravel())
     else:
         f = _mixed_polygon_triangles(data, np.asarray(v, float), f)
     uv = getattr(kw.get("visual"), "uv", None)
     return v, f, uv, kw.get("vertex_normals")
-
-
-def _declared(data: bytes) -> dict:
-    """A PLY header's element counts: {element name: count}."""
-    end = data.find(b"end_header")
-    out = {}
-    for line in data[: max(end, 0)].decode("ascii", "replace").splitlines():
-        w = line.split()
-        if len(w) == 3 and w[0] == "element" and w[2].isdigit():
-            out[w[1]] = int(w[2])
-    return out
 
 
 def _mixed_polygon_triangles(data: bytes, v: np.ndarray, f: np.ndarray) -> np.ndarray:
@@ -380,11 +372,14 @@ def _mixed_polygon_triangles(data: bytes, v: np.ndarray, f: np.ndarray) -> np.nd
     :func:`raytrace.geometry.polygons.cut_faces`: fans where right, ear clipping where
     not.  trimesh's own where the file's layout is not one that reader follows, or where
     trimesh split vertices (uvs per face corner)."""
-    n = _declared(data)
+    from .ply_header import read_header
+
+    h = read_header(data)
+    n = h.counts() if h is not None else {}
     if len(f) <= n.get("face", len(f)) or len(v) != n.get("vertex", -1):
         return f  # triangles only, or vertices that are not the file's
     from .ply_faces import face_lists
-    from .polygons import cut_faces
+    from .polygons import face_triangles
 
     got = face_lists(data)
     if got is None or len(got[0]) != n["face"]:
@@ -392,22 +387,7 @@ def _mixed_polygon_triangles(data: bytes, v: np.ndarray, f: np.ndarray) -> np.nd
     counts, idx = got
     if np.any(counts < 3) or np.any(idx < 0) or np.any(idx >= len(v)):
         return f  # (trimesh's reading of such a file stands, and is checked later)
-    tris, _ = cut_faces(v[idx], counts, np.cumsum(counts) - counts)
-    return idx[tris]
-
-
-def _polygon_triangles(v: np.ndarray, f: np.ndarray) -> np.ndarray:
-    """Triangles (t, 3) of the polygon faces ``f`` (m, k) over vertices ``v`` (n, 3): a fan
-    each, ear clipping where the face is concave (:func:`raytrace.geometry.polygons.
-    cut_faces`); faces referring past the vertices are fanned (and reported later)."""
-    from .polygons import cut_faces
-
-    m, k = f.shape
-    flat = f.reshape(-1)
-    inside = (flat >= 0) & (flat < len(v))
-    pts = v[np.where(inside, flat, 0)] if len(v) else np.zeros((len(flat), 3))
-    tris, _ = cut_faces(pts, np.full(m, k), np.arange(m) * k)
-    return flat[tris]
+    return face_triangles(v, counts, idx)
 
 
 def _checked_part(trimesh, mesh, ply_data):
@@ -1251,19 +1231,14 @@ def _check_off_counts(data: bytes) -> None:
 
 def _check_ply_counts(data: bytes, n_vertices: int, n_faces: int) -> None:
     """ValueError when the PLY header declares other vertex/face counts than were read."""
-    end = data.find(b"end_header")
-    if end < 0:
+    from .ply_header import read_header
+
+    h = read_header(data)
+    if h is None:
         raise MeshFileError('not a PLY file: its header has no "end_header" line')
-    declared, element, face_uv = {}, None, False
-    for line in data[:end].decode("ascii", "replace").splitlines():
-        words = line.split()
-        if len(words) == 3 and words[0] == "element" and words[2].isdigit():
-            declared[words[1]] = int(words[2])
-            element = words[1]
-        elif words[:2] == ["property", "list"] and element == "face" and words[-1] in (
-            "texcoord", "texcoords", "uv"
-        ):  # fmt: skip
-            face_uv = True
+    declared = h.counts()
+    face_uv = any(p[1] is not None and p[0] in ("texcoord", "texcoords", "uv")
+                  for e in h.elements if e.name == "face" for p in e.properties)  # fmt: skip
     want_v, want_f = declared.get("vertex", n_vertices), declared.get("face", 0)
     # polygons are split into triangles, so there may be more faces than declared; uvs per
     # face corner (MeshLab's "property list uchar float texcoord") split vertices where
