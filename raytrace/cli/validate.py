@@ -70,12 +70,12 @@ def _warn_kept_settings(args, scene, out: Path) -> None:
 
 
 def _reference_files(option: str, out: Path) -> list:
-    """The files a reference at ``out`` is: (option, path, suffixes) of the EXR, its
-    variance EXR and its JSON sidecar (:func:`raytrace.validation.reference.sidecar_paths`)."""
-    from ..validation.reference import sidecar_paths
+    """The files a reference at ``out`` is (:func:`raytrace.validation.reference.
+    reference_files`), as check_outputs takes them: (option, path, suffixes)."""
+    from ..validation.reference import reference_files
 
-    var, js = sidecar_paths(out)
-    return [(option, out, (".exr",)), (f"{option} (variance)", var, (".exr",)),
+    exr, var, js = reference_files(out)
+    return [(option, exr, (".exr",)), (f"{option} (variance)", var, (".exr",)),
             (f"{option} (sidecar)", js, (".json",))]  # fmt: skip
 
 
