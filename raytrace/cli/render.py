@@ -373,14 +373,19 @@ def _frames_to_do(args, scene, frames, outs, pngs) -> list:
                             "remove it or rerun with --force to replace it")  # fmt: skip
         return True
 
-    from ..film import preview_paths
-
     def complete(f) -> bool:  # every output this run asks for: -o, --png, the previews
-        extra = [pngs[f]] if pngs else []
-        extra += list(preview_paths(outs[f], args.channels, args.aov).values())
-        return done(outs[f]) and all(done(p) for p in extra)
+        return all(done(p) for p in _frame_files(args, outs, pngs, f))
 
     return [f for f in frames if not complete(f)]
+
+
+def _frame_files(args, outs, pngs, f) -> list[Path]:
+    """Every file frame ``f`` is written as: its EXR, its ``--png``, its ``--channels`` /
+    ``--aov`` previews."""
+    from ..film import preview_paths
+
+    extra = [pngs[f]] if pngs else []
+    return [outs[f], *extra, *preview_paths(outs[f], args.channels, args.aov).values()]
 
 
 def _film_folder(args, out: Path) -> Path | None:
@@ -422,7 +427,7 @@ def _task_bar(args, n, what, skipped=0):
 
 def _frames_on_cluster(args, client, scene, opts, frames, outs, pngs, todo) -> int:
     from .. import distributed as D
-    from ..film import RenderResult, film_aovs, preview_paths
+    from ..film import RenderResult, film_aovs
     from ..scene.animate import scene_at
 
     t0 = time.perf_counter()
@@ -461,13 +466,8 @@ def _frames_on_cluster(args, client, scene, opts, frames, outs, pngs, todo) -> i
             bar.close()
     if local:  # what a worker killed while it wrote left (every writer was on this machine)
         for f in todo:
-            for p in [
-                outs[f],
-                pngs.get(f),
-                *preview_paths(outs[f], args.channels, args.aov).values(),
-            ]:
-                if p is not None:
-                    files.remove_stale(p, before=time.time())
+            for p in _frame_files(args, outs, pngs, f):
+                files.remove_stale(p, before=time.time())
     print(f"{args.scene}: frames {frames.start}..{frames.stop - 1}: {len(todo)} rendered on "
           f"the cluster, {len(frames) - len(todo)} already done, in "
           f"{time.perf_counter() - t0:.2f} s; {rays:,} rays", file=sys.stderr)  # fmt: skip
