@@ -70,6 +70,17 @@ QUIET_DASK = {
     "distributed.admin.tick.interval": "1s",
     "distributed.admin.system-monitor.interval": "5s",
 }
+#: Dask settings of a local cluster's nannies: glibc's own malloc thresholds for the
+#: workers.  Dask's nanny sets ``MALLOC_TRIM_THRESHOLD_=65536`` for every worker it
+#: spawns (``distributed.nanny.pre-spawn-environ``), to hand freed memory back to the
+#: system; setting it also turns off glibc's dynamic mmap threshold, so every array above
+#: 128 kB a frame allocates is a fresh mapping, faulted in page by page.  48 frames of
+#: animation.toml (320x240, written) in one single-threaded process: 763,000 page faults
+#: and 1.9 s of system time with the variable, 10,000 and 0.2 s without.  A render's
+#: memory is its film and its scratch, freed and taken again frame after frame, so
+#: glibc's default (keep and reuse) is what a worker wants.  A remote cluster's workers
+#: keep their own settings.
+LOCAL_WORKER_DASK = {"distributed.nanny.pre-spawn-environ.MALLOC_TRIM_THRESHOLD_": None}
 
 
 def _distributed():
@@ -187,7 +198,8 @@ def connect(workers: int | None = None, scheduler: str | None = None, threads: i
     """A :class:`distributed.Client`: of a new LocalCluster of ``workers`` processes with
     ``threads`` threads each, or of the scheduler at ``scheduler``; closed (and the local
     cluster shut down) on the way out, also on an interrupt.  The client, and the
-    scheduler and workers of a local cluster, run with :data:`QUIET_DASK`."""
+    scheduler and workers of a local cluster, run with :data:`QUIET_DASK`, a local
+    cluster's workers also with :data:`LOCAL_WORKER_DASK`."""
     import dask
 
     dist = _distributed()
@@ -203,7 +215,8 @@ def connect(workers: int | None = None, scheduler: str | None = None, threads: i
     if scheduler is None:
         check_local_workers(workers)
     try:
-        with dask.config.set(QUIET_DASK), _sigint_ignored(scheduler is None):
+        local = {} if scheduler is not None else LOCAL_WORKER_DASK
+        with dask.config.set({**QUIET_DASK, **local}), _sigint_ignored(scheduler is None):
             client, cluster = _client(dist, workers, scheduler, threads)
     except ValueError as e:  # distributed's parse of the address
         raise UserError(f"--scheduler {scheduler}: expected an address like tcp://host:8786 "

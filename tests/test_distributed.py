@@ -359,6 +359,27 @@ def test_local_workers_run_quiet():
             assert p["tick"] == 20 and p["monitor"] == 500 and p["profile"] == 10
 
 
+def _malloc_trim():
+    return os.environ.get("MALLOC_TRIM_THRESHOLD_")
+
+
+def test_local_workers_keep_glibc_malloc(monkeypatch):
+    # Dask's nanny sets MALLOC_TRIM_THRESHOLD_=65536 for its workers (which makes every
+    # large array a fresh mapping: 76x the page faults of 48 frames); --workers' local
+    # workers run without it.  The nanny also puts it into the client's own environment,
+    # which a worker would inherit: another test's LocalCluster may have left it here
+    from raytrace import distributed as D
+
+    monkeypatch.delenv("MALLOC_TRIM_THRESHOLD_", raising=False)
+    with D.connect(1, quiet=True) as client:
+        assert list(client.run(_malloc_trim).values()) == [None]
+    # the control: a LocalCluster made directly has Dask's setting
+    with distributed.LocalCluster(n_workers=1, dashboard_address=":0") as c:
+        with distributed.Client(c) as client:
+            assert list(client.run(_malloc_trim).values()) == ["65536"]
+    monkeypatch.delenv("MALLOC_TRIM_THRESHOLD_", raising=False)
+
+
 def _log_error(marker):
     import logging
 
