@@ -23,7 +23,7 @@ from raytrace.colour import linear_to_srgb
 from raytrace.errors import SceneError
 from raytrace.geometry import shapes
 from raytrace.renderer import render
-from raytrace.scene import load_scene, scene_from_dict
+from raytrace.scene import load_scene, mtl, scene_from_dict
 from raytrace.scene import model as scene_model
 from raytrace.scene.mtl import DEFAULT_MATERIAL
 from raytrace.scene.quicklook import LIGHTS, quicklook_dict
@@ -618,25 +618,83 @@ def test05_gltf_pbr_maps_to_the_nearest_whitted_material(tmp_path, capsys):
         "m.gltf",
     ]
     paint, gold, glass, bare = (s.materials[o.material] for o in s.objects[:4])
-    # dielectric: F0 = 0.04 split by roughness between the highlight and the mirror
-    assert paint.diffuse == (0.8, 0.4, 0.2)
-    assert np.allclose(paint.specular, 0.02) and np.allclose(paint.mirror, 0.02)
+    # dielectric: F0 = 0.04 split by roughness between the lights (the rough share) and
+    # the mirror; the rough share split between Lambert and Phong by the fitted table
+    # (r = 0.5 is a row of it; r = 0.25 lies between the rows at 0 and 0.3)
+    assert mtl.rough_split(0.5) == (0.155, 0.815)
+    assert np.allclose(paint.diffuse, np.array([0.8, 0.4, 0.2]) + 0.02 * 0.155)
+    assert np.allclose(paint.specular, 0.02 * 0.815) and np.allclose(paint.mirror, 0.02)
     alpha = 0.25
     assert math.isclose(paint.shininess, (2 / alpha**2 - 2) / 4)
     assert paint.phong == "normalized" and not paint.twosided
-    # metal: no diffuse, F0 = baseColor
-    assert gold.diffuse == (0.0, 0.0, 0.0) and gold.twosided
-    assert np.allclose(gold.specular, np.array([1, 0.75, 0.25]) * 0.25)
-    assert np.allclose(gold.mirror, np.array([1, 0.75, 0.25]) * 0.75)
+    # metal: F0 = baseColor; its diffuse is the Lambertian part of the rough share only
+    f0 = np.array([1, 0.75, 0.25])
+    kd, ks = 0.116 * 0.25 / 0.3, 1 + (0.95 - 1) * 0.25 / 0.3
+    assert np.allclose(gold.diffuse, f0 * 0.25 * kd) and gold.twosided
+    assert np.allclose(gold.specular, f0 * 0.25 * ks)
+    assert np.allclose(gold.mirror, f0 * 0.75)
     # BLEND: see-through 1 - alpha at ior 1, the rest times alpha
     assert np.allclose(glass.transmission, 0.75) and glass.ior == 1.0
-    assert np.allclose(glass.diffuse, 0.125)
-    assert bare.diffuse == (0.0, 0.0, 0.0) and np.allclose(bare.specular, 1.0)
+    assert np.allclose(glass.diffuse, 0.25 * (0.5 + 0.04 * 1.0 * 0.338))
+    # glTF's defaults, metal 1 and rough 1: the table's last row, all of it Lambertian
+    assert np.allclose(bare.diffuse, 0.338) and np.allclose(bare.specular, 0.0)
     assert np.allclose(bare.mirror, 0.0) and bare.shininess == 0.0
     err = capsys.readouterr().err
     assert f'{p}: materials[2]: warning: "normalTexture" ignored' in err
     assert "emissiveFactor" not in err
     assert geometry.build(s).nprims.tolist() == [2, 2, 2, 2, 2]
+
+
+def _as_table(m) -> dict:
+    return {"diffuse": list(m.diffuse), "specular": list(m.specular), "shininess": m.shininess}
+
+
+def test05a_rough_gltf_materials_against_mitsubas_ggx(tmp_path):
+    # glTF's default material (metal 1, rough 1: any material without factors) on a
+    # sphere under eight directional lights, rendered by raytrace through the mapping and
+    # by Mitsuba 3 as the GGX roughconductor it stands for.  The Phong lobe alone (the
+    # mapping before the fitted table: n = 0) put 2.25x Mitsuba's light on the sphere
+    # and left a fifth of the lit pixels black: that is the negative control
+    from raytrace.validation import rough_fit as rf
+
+    p = gltf(tmp_path / "m.gltf", [(QUAD_V, QUAD_F, 0, None, None)], [{"name": "bare"}])
+    text = VIEW.format(w=4, h=4, vh=1) + '[[objects]]\ntype = "mesh"\nfile = "m.gltf"\n'
+    bare = load_scene(write(tmp_path / "s.toml", text)).materials[f"{p.name}:bare"]
+    old = {"specular": 1.0, "shininess": 0.0}
+    size = 48
+    keep = rf.inside_mask(size)
+    m, ours, before, cos = [], [], [], []
+    for light in rf.LIGHTS:
+        m.append(rf.mitsuba_sphere(1.0, light, size)[keep])
+        ours.append(rf.ours_sphere(_as_table(bare), light, size)[keep])
+        before.append(rf.ours_sphere(old, light, size)[keep])
+        cos.append(rf.cos_light(size, light)[keep])
+    m, ours, before, cos = map(np.concatenate, (m, ours, before, cos))
+
+    def l1(x):
+        return np.abs(x - m).sum() / m.sum()
+
+    assert l1(ours) < 0.2 and 0.9 < ours.sum() / m.sum() < 1.1
+    # every pixel, away from the terminator (N.L > 0.1 at the pixel's centre: there a
+    # pixel's average, Mitsuba's, and a sample in it part most under GGX's grazing peak):
+    # within 0.2 - 1.5x of Mitsuba (measured 0.24 - 1.35); a Lambertian lobe is not GGX
+    away = cos > 0.1
+    ratio = ours[away] / m[away]
+    assert 0.2 < ratio.min() and ratio.max() < 1.5
+    # the negative control: the Phong lobe alone
+    assert l1(before) > 1.5 and (before[away] == 0).mean() > 0.15
+
+
+@pytest.mark.parametrize("r", [0.5, 0.8, 1.0])
+def test05a_the_rough_split_table_is_the_fit(r):
+    # rows of GLTF_ROUGH_SPLIT are what raytrace.validation.rough_fit prints (at a
+    # smaller size here), and the fit beats the Phong lobe alone
+    from raytrace.validation import rough_fit as rf
+
+    f = rf.fit(r, size=48)
+    kd, ks = mtl.rough_split(r)
+    assert abs(f["kd"] - kd) < 0.02 and abs(f["ks"] - ks) < 0.02
+    assert f["error"] < f["phong_error"]
 
 
 def test05b_gltf_normals_uvs_node_transforms_and_textures(tmp_path):

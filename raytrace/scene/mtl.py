@@ -28,6 +28,7 @@ no library defines is an error; the quick look (not strict) warns and uses
 
 from __future__ import annotations
 
+import bisect
 import math
 import re
 from dataclasses import dataclass, field
@@ -72,6 +73,32 @@ MAP_OPTIONS = {
 #: the Beckmann width of Walter et al. 2007's Beckmann / Blinn-Phong correspondence
 #: n_B = 2 / alpha^2 - 2, and our Phong n = n_B / 4; alpha is held >= MIN_ALPHA (n <= 5e5).
 MIN_ALPHA = 1e-3
+#: How a glTF material's rough share ``F0 r`` splits between a Lambertian lobe (k_d) and
+#: our Phong lobe of the exponent above (k_s), by roughness r: (r, k_d, k_s), linear in
+#: between.  Fitted to Mitsuba 3's GGX (``roughconductor``, alpha = r^2) on a sphere under
+#: eight directional lights by ``python -m raytrace.validation.rough_fit`` (which prints
+#: this table and each row's error); the row at r = 0 is not fitted: a mirror has no
+#: Lambertian share.  Relative L1 error of the fit against the Phong lobe alone: r = 1
+#: 0.16 against 1.75 (the lobe alone is 2.25x the light and black wherever the mirror
+#: direction faces away), r = 0.8 0.14 against 0.74, r = 0.5 0.22 against 0.39.
+GLTF_ROUGH_SPLIT = (
+    (0.00, 0.000, 1.000),
+    (0.30, 0.116, 0.950),
+    (0.35, 0.121, 0.933),
+    (0.40, 0.129, 0.906),
+    (0.45, 0.140, 0.868),
+    (0.50, 0.155, 0.815),
+    (0.55, 0.175, 0.747),
+    (0.60, 0.199, 0.664),
+    (0.65, 0.227, 0.569),
+    (0.70, 0.260, 0.462),
+    (0.75, 0.297, 0.348),
+    (0.80, 0.338, 0.230),
+    (0.85, 0.380, 0.114),
+    (0.90, 0.416, 0.012),
+    (0.95, 0.381, 0.000),
+    (1.00, 0.338, 0.000),
+)
 #: Specular reflectance of a glTF dielectric at normal incidence (the spec's F0).
 DIELECTRIC_F0 = 0.04
 #: glTF material keys of the mapping (others are warned about).
@@ -486,8 +513,10 @@ class MaterialReader:
 
         ``F0 = 0.04 (1 - metallic) + baseColor metallic``; ``diffuse = baseColor (1 -
         metallic)``; the specular reflectance F0 is split by roughness r between the
-        lights' highlight (``specular = F0 r``, our normalised Phong lobe with ``n = (2 /
-        alpha^2 - 2) / 4``, ``alpha = r^2``) and the mirror ray (``mirror = F0 (1 - r)``);
+        lights (the rough share ``F0 r``) and the mirror ray (``mirror = F0 (1 - r)``);
+        the rough share is ``k_d`` Lambertian (added to ``diffuse``) and ``k_s`` our
+        normalised Phong lobe (``specular = F0 r k_s``, ``n = (2 / alpha^2 - 2) / 4``,
+        ``alpha = r^2``), (k_d, k_s) = :func:`rough_split` (r);
         ``doubleSided`` -> ``twosided``; ``alphaMode = "BLEND"``: ``transmission = 1 - a``
         at ``ior = 1``, the rest times a; ``baseColorTexture`` -> ``texture`` when the image
         is a file of its own (an embedded image is not used: a warning)."""
@@ -530,12 +559,12 @@ class MaterialReader:
             self.warn(path, where, "alphaMode MASK", 'alphaMode "MASK" is taken as opaque')
         s = a if mode == "BLEND" else 1.0
         f0 = [DIELECTRIC_F0 * (1.0 - metal) + c * metal for c in b]
-        alpha = max(rough * rough, MIN_ALPHA)
+        kd, ks = rough_split(rough)
         m: dict = {
-            "diffuse": [s * c * (1.0 - metal) for c in b],
-            "specular": [s * c * rough for c in f0],
-            "shininess": (2.0 / (alpha * alpha) - 2.0) / 4.0,
-            "mirror": [s * c * (1.0 - rough) for c in f0],
+            "diffuse": [s * (c * (1.0 - metal) + f * rough * kd) for c, f in zip(b, f0)],
+            "specular": [s * f * rough * ks for f in f0],
+            "shininess": gltf_phong_exponent(rough),
+            "mirror": [s * f * (1.0 - rough) for f in f0],
         }
         if mat.get("doubleSided") is True:
             m["twosided"] = True
@@ -576,6 +605,23 @@ class MaterialReader:
             self.warn(path, None, f"image {uri}", f"image {uri}: not found (looked for {p})")
             return None
         return str(p)
+
+
+def gltf_phong_exponent(r: float) -> float:
+    """Our Phong exponent for glTF roughness r: ``(2 / alpha^2 - 2) / 4``, ``alpha =
+    max(r^2, MIN_ALPHA)`` (see :data:`MIN_ALPHA`)."""
+    alpha = max(r * r, MIN_ALPHA)
+    return (2.0 / (alpha * alpha) - 2.0) / 4.0
+
+
+def rough_split(r: float) -> tuple[float, float]:
+    """(k_d, k_s): the Lambertian and the Phong weights of a glTF material's rough share
+    at roughness r in [0, 1] (:data:`GLTF_ROUGH_SPLIT`, linear in between)."""
+    rows = GLTF_ROUGH_SPLIT
+    k = max(1, min(len(rows) - 1, bisect.bisect_right([row[0] for row in rows], r)))
+    (r0, d0, s0), (r1, d1, s1) = rows[k - 1], rows[k]
+    t = min(1.0, max(0.0, (r - r0) / (r1 - r0)))
+    return d0 + t * (d1 - d0), s0 + t * (s1 - s0)
 
 
 def _zero(v) -> bool:
