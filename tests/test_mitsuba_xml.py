@@ -712,6 +712,39 @@ def test09e_smooth_plastic_is_read_as_its_nearest_lobes(mi, tmp_path, capsys):
     assert not 0.97 <= ratio / without_coat <= 1.0
 
 
+@pytest.mark.parametrize("alpha, dist", [(0.1, "beckmann"), (0.3, "beckmann"), (0.1, "ggx")])
+def test09f_rough_plastic_is_read_as_its_nearest_lobes(mi, tmp_path, capsys, alpha, dist):
+    """``roughplastic`` (8 of mitsuba-data's files were refused): the smooth plastic's
+    mapping with the rough coat's own reflectances (Mitsuba's, by our quadrature: its
+    internal reflectance R_int, which a rough coat lowers, and R(1)) and a Phong lobe for
+    the coat.  At the sphere's centre Mitsuba's image is within 3 % of ours; the smooth
+    coat's F_dr in place of R_int (the control) is 0.86 at alpha 0.3."""
+    from raytrace.shading.microfacet import internal_reflectance, rough_reflectance
+
+    rough = (f'<bsdf type="roughplastic"><float name="alpha" value="{alpha}"/>'
+             f'<string name="distribution" value="{dist}"/>')  # fmt: skip
+    p = tmp_path / "rough.xml"
+    p.write_text(PLASTIC.replace('<bsdf type="plastic">', rough))
+    sc = load_mitsuba_xml(p)
+    assert "read as diffuse" in capsys.readouterr().err
+    (m,) = sc.materials.values()
+    eta = 1.49 / 1.000277
+    r_int = internal_reflectance(alpha, eta, dist)
+    r1 = rough_reflectance(1.0, alpha, eta, dist)[0]
+    want = np.array([0.2, 0.5, 0.8]) / (1 - r_int) * (1 - r1) ** 2 / eta**2
+    assert np.allclose(m.diffuse, want) and np.allclose(m.specular, r1)
+    assert m.shininess == pytest.approx((1 / alpha**2 - 1) / 2) and m.mirror == (0, 0, 0)
+    ours = np.asarray(render(sc, spp=64), np.float64)[..., :3]
+    theirs = np.array(mi.render(mi.load_file(str(p)), spp=256))[..., :3]
+    c = (slice(21, 27), slice(29, 35))
+    ratio = float((theirs[c] / ours[c]).mean())
+    assert 0.97 <= ratio <= 1.03, ratio
+    e = 1 / eta  # the control: the smooth coat's F_dr (Egan and Hilgeman, as Mitsuba's)
+    fdr = 0.0636 / e + e * (e * -1.4399 + 0.7099) + 0.6681
+    if alpha >= 0.3:
+        assert not 0.97 <= ratio * (1 - fdr) / (1 - r_int) <= 1.03
+
+
 def test09_import_mappings_of_values(doc):
     # max_depth: direct 0, path M -> M - 2, -1 (and no integrator) -> our largest
     path5 = '<integrator type="path"><integer name="max_depth" value="5"/></integrator>'
@@ -755,7 +788,7 @@ CUBE_CHECKER = '<bsdf type="diffuse"><texture type="checkerboard" name="reflecta
 ERRORS = [
     # (body, the first text of the line named, what the message says)
     ('<shape type="bsplinecurve"/>', "bsplinecurve", "subset (supported: sphere, rectangle, cube"),
-    ('<shape type="sphere"><bsdf type="roughplastic"/></shape>', "rough", "supported: diffuse, co"),
+    ('<shape type="sphere"><bsdf type="principled"/></shape>', "princ", "supported: diffuse, co"),
     (
         '<bsdf type="diffuse" id="x">\n<float name="alpha" value="0.1"/></bsdf>',
         "<float",

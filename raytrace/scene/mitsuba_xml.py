@@ -9,8 +9,8 @@ schema of our TOML scene files and validated by :func:`raytrace.scene.scene_from
 so validation has one home; a mistake it finds is reported at the line of the element it
 came from.  Anything outside the subset is one error naming the file and the line::
 
-    scene.xml: line 12: <bsdf type="roughplastic">: not in the supported subset
-    (supported: diffuse, conductor, roughconductor, dielectric, twosided, blendbsdf)
+    scene.xml: line 12: <bsdf type="principled">: not in the supported subset
+    (supported: diffuse, conductor, roughconductor, plastic, roughplastic, dielectric, ...)
 
 The subset and its mapping (also in the README, "Mitsuba 3 XML"):
 
@@ -52,7 +52,9 @@ The subset and its mapping (also in the README, "Mitsuba 3 XML"):
   (``mirror = specular_reflectance``), ``roughconductor`` with ``material = "none"``
   (nearest, with a warning: the Phong lobe of ``shininess = (1 / alpha^2 - 1) / 2``, the
   inverse of the export's mapping), ``plastic`` (nearest, with a warning: diffuse and
-  mirror with its coat's Fresnel terms at normal incidence), ``dielectric`` (``fresnel``,
+  mirror with its coat's Fresnel terms at normal incidence), ``roughplastic`` (nearest,
+  with a warning: the same with the rough coat's reflectances and a Phong lobe for the
+  coat), ``dielectric`` (``fresnel``,
   ``ior = int_ior / ext_ior``, which is all Mitsuba's dielectric uses; named indices from
   Mitsuba's table;
   ``mirror`` / ``transmission`` = ``specular_reflectance`` / ``specular_transmittance``),
@@ -92,8 +94,8 @@ from .table import read_scene_bytes, warn
 
 #: The shapes, BSDFs, emitters, sensors, integrators, films, samplers and filters read.
 SHAPES = ("sphere", "rectangle", "cube", "disk", "cylinder", "obj", "ply")
-BSDFS = ("diffuse", "conductor", "roughconductor", "plastic", "dielectric", "twosided",
-         "blendbsdf")  # fmt: skip
+BSDFS = ("diffuse", "conductor", "roughconductor", "plastic", "roughplastic", "dielectric",
+         "twosided", "blendbsdf")  # fmt: skip
 EMITTERS = ("point", "spot", "directional", "constant")
 SENSORS = ("perspective", "orthographic")
 INTEGRATORS = ("path", "direct", "moment", "aov")
@@ -658,6 +660,14 @@ class _Lobes:
         return m
 
 
+def _under_coat(d, nonlinear: bool, r_int: float, t: float, eta: float) -> np.ndarray:
+    """(3,) the diffuse of a base ``d`` (3,) under a plastic's coat, at normal incidence:
+    Mitsuba's ``d / (1 - R_int)`` (``nonlinear``: ``d / (1 - d R_int)``), times the coat's
+    transmittance ``t`` in and out, over ``eta^2``."""
+    base = d / (1.0 - d * r_int) if nonlinear else d / (1.0 - r_int)
+    return base * t * t / (eta * eta)
+
+
 def _material_none(p: _Plugin) -> None:
     """A (rough) conductor's ``material`` must be "none": its reflectance is then
     ``specular_reflectance``; a measured metal's Fresnel colour is not in the subset."""
@@ -1197,6 +1207,8 @@ class _Reader:
             return self.rough(n)
         if kind == "plastic":
             return self.plastic(n)
+        if kind == "roughplastic":
+            return self.rough_plastic(n)
         if kind == "dielectric":
             p = _Plugin(
                 self, n, ("int_ior", "ext_ior", "specular_reflectance", "specular_transmittance")
@@ -1257,30 +1269,64 @@ class _Reader:
             ("diffuse_reflectance", "specular_reflectance", "int_ior", "ext_ior", "nonlinear",
              "specular_sampling_weight"),
         )  # fmt: skip
-        eta = self.ior(p, "int_ior", "polypropylene") / self.ior(p, "ext_ior", "air")
-        d = np.array(p.reflectance("diffuse_reflectance", [0.5] * 3))
-        ks = np.array(p.reflectance("specular_reflectance", [1.0] * 3))
-        p.float("specular_sampling_weight")  # (how Mitsuba samples: no effect on the image)
+        eta, d, ks, nonlinear = self.coat(p)
         f = fresnel_dielectric.py_func
         f0 = f(1.0, eta)[0]
         mu = (np.arange(4096) + 0.5) / 4096  # F_dr = integral of 2 F(mu; 1/eta) mu dmu
         fdr = float(np.mean([2.0 * f(m, 1.0 / eta)[0] * m for m in mu]))
-        base = d / (1.0 - d * fdr) if p.boolean("nonlinear", False) else d / (1.0 - fdr)
+        diffuse = _under_coat(d, nonlinear, fdr, 1.0 - f0, eta)
         warn(
             self.file,
             n.line,
-            f"{n.what()} read as diffuse {_rgb(base * (1 - f0) ** 2 / eta**2)} and "
-            f"mirror {_rgb(ks * f0)} (its coat's Fresnel terms at normal incidence; "
-            "Mitsuba's coat reflects more at grazing angles): nearest",
+            f"{n.what()} read as diffuse {_rgb(diffuse)} and mirror {_rgb(ks * f0)} (its "
+            "coat's Fresnel terms at normal incidence; Mitsuba's coat reflects more at "
+            "grazing angles): nearest",
         )
-        return _Lobes(diffuse=base * (1.0 - f0) ** 2 / (eta * eta), mirror=ks * f0)
+        return _Lobes(diffuse=diffuse, mirror=ks * f0)
+
+    def rough_plastic(self, n: _Node) -> _Lobes:
+        """A ``roughplastic`` as the nearest lobes of ours, its rough coat's terms taken
+        at normal incidence as :meth:`plastic` takes the smooth one's, with Mitsuba's own
+        reflectances of a rough interface (:mod:`raytrace.shading.microfacet`): ``diffuse
+        = d' (1 - R(1))^2 / eta^2``, ``d' = d / (1 - R_int)`` (``nonlinear``: ``d / (1 - d
+        R_int)``), and the Phong lobe of :meth:`alpha`'s exponent with ``specular = R(1)
+        specular_reflectance`` (a normalised lobe reflects all of it at normal
+        incidence).  Said in a warning."""
+        from ..shading.microfacet import internal_reflectance, rough_reflectance
+
+        p = _Plugin(
+            self,
+            n,
+            ("diffuse_reflectance", "specular_reflectance", "int_ior", "ext_ior", "nonlinear",
+             "specular_sampling_weight", "distribution", "alpha", "sample_visible"),
+        )  # fmt: skip
+        eta, d, ks, nonlinear = self.coat(p)
+        alpha, shininess, dist = self.alpha(p, n)
+        r1 = float(rough_reflectance(1.0, alpha, eta, dist)[0])
+        diffuse = _under_coat(d, nonlinear, internal_reflectance(alpha, eta, dist), 1.0 - r1, eta)
+        warn(
+            self.file,
+            n.line,
+            f"{n.what()} (alpha {alpha:g}) read as diffuse {_rgb(diffuse)} and a Phong lobe "
+            f"{_rgb(ks * r1)} of shininess {shininess:.6g} (its coat's terms at normal "
+            "incidence; a microfacet highlight is not a Phong one): nearest",
+        )
+        return _Lobes(diffuse=diffuse, specular=ks * r1, shininess=shininess)
+
+    def coat(self, p: _Plugin) -> tuple[float, np.ndarray, np.ndarray, bool]:
+        """(eta, diffuse_reflectance (3,), specular_reflectance (3,), nonlinear) of a
+        plastic."""
+        eta = self.ior(p, "int_ior", "polypropylene") / self.ior(p, "ext_ior", "air")
+        d = np.array(p.reflectance("diffuse_reflectance", [0.5] * 3))
+        ks = np.array(p.reflectance("specular_reflectance", [1.0] * 3))
+        p.float("specular_sampling_weight")  # (how Mitsuba samples: no effect on the image)
+        return eta, d, ks, p.boolean("nonlinear", False)
 
     def rough(self, n: _Node) -> _Lobes:
         """A ``roughconductor`` (``material = "none"``, a uniform ``alpha``) as the
         nearest lobe of ours, a Phong lobe of ``k_s = specular_reflectance`` and
-        ``n = (1 / alpha^2 - 1) / 2``: the inverse of the export's ``alpha = sqrt(1 /
-        (2 n + 1))``, so an exported scene reads back as it was; said in a warning (a
-        microfacet lobe is not a Phong lobe: the highlights differ)."""
+        :meth:`alpha`'s exponent; said in a warning (a microfacet lobe is not a Phong
+        lobe: the highlights differ)."""
         p = _Plugin(
             self,
             n,
@@ -1288,6 +1334,21 @@ class _Reader:
              "sample_visible"),
         )  # fmt: skip
         _material_none(p)
+        alpha, shininess, _ = self.alpha(p, n)
+        warn(
+            self.file,
+            n.line,
+            f"{n.what()} (alpha {alpha:g}) read as the nearest Phong lobe, shininess "
+            f"{shininess:.6g} (a microfacet highlight is not a Phong one)",
+        )
+        ks = np.array(p.reflectance("specular_reflectance", [1.0] * 3))
+        return _Lobes(specular=ks, shininess=shininess)
+
+    def alpha(self, p: _Plugin, n: _Node) -> tuple[float, float, str]:
+        """(alpha, our Phong exponent ``(1 / alpha^2 - 1) / 2``, distribution) of a rough BSDF's
+        ``distribution`` (beckmann or ggx), ``alpha`` (default 0.1) or equal ``alpha_u``
+        and ``alpha_v``: the inverse of the export's ``alpha = sqrt(1 / (2 n + 1))``, so
+        an exported scene reads back as it was."""
         dist = p.string("distribution", "beckmann")
         if dist not in ("beckmann", "ggx"):
             raise _error(
@@ -1313,15 +1374,7 @@ class _Reader:
                 f"{where.what()}: expected an alpha from {lo:.3g} (a Phong lobe of shininess "
                 f"{SHININESS_LIMIT:g}) to 1, got {alpha:g}",
             )
-        shininess = (1.0 / (alpha * alpha) - 1.0) / 2.0
-        warn(
-            self.file,
-            n.line,
-            f"{n.what()} (alpha {alpha:g}) read as the nearest Phong lobe, shininess "
-            f"{shininess:.6g} (a microfacet highlight is not a Phong one)",
-        )
-        ks = np.array(p.reflectance("specular_reflectance", [1.0] * 3))
-        return _Lobes(specular=ks, shininess=shininess)
+        return alpha, (1.0 / (alpha * alpha) - 1.0) / 2.0, dist
 
     def ior(self, p: _Plugin, name: str, default: str) -> float:
         c = p.props.get(name)
