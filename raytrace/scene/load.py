@@ -21,7 +21,7 @@ import numpy as np
 from .. import config
 from .. import transform as tf
 from ..colour import srgb_to_linear
-from ..errors import SceneError
+from ..errors import SceneError, one_line
 from ..geometry.limits import COORD_LIMIT, MIN_LENGTH, check_transform
 from ..geometry.shapes import MESH_SUFFIXES
 from . import mtl
@@ -50,7 +50,6 @@ from .table import (
     is_coordinate,
     is_number,
     number_grid,
-    one_line,
     read_scene_bytes,
     resolve_file,
 )

@@ -86,11 +86,11 @@ from xml.parsers import expat
 
 import numpy as np
 
-from ..errors import SceneError
+from ..errors import SceneError, warn
 from .load import SHININESS_LIMIT, scene_from_dict
 from .model import Scene
 from .settings import LIMITS
-from .table import read_scene_bytes, warn
+from .table import read_scene_bytes
 
 #: The shapes, BSDFs, emitters, sensors, integrators, films, samplers and filters read.
 SHAPES = ("sphere", "rectangle", "cube", "disk", "cylinder", "obj", "ply")

@@ -34,9 +34,9 @@ import re
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from ..errors import SceneError
+from ..errors import SceneError, one_line, warn
 from ..geometry import shapes
-from .table import COLOUR_LIMIT, one_line, warn
+from .table import COLOUR_LIMIT
 
 #: The material of faces a mesh file gives none (and of the quick look of a file without
 #: materials): a light grey, lightly glossy, two-sided (files' windings vary).

@@ -58,13 +58,13 @@ from pathlib import Path
 
 import numpy as np
 
-from ..errors import SceneError
+from ..errors import SceneError, one_line, warn
 from ..geometry.cones import nearly_flat
 from ..geometry.limits import COORD_LIMIT
 from ..geometry.polygons import EARCUT_CROSSING, triangulate_polygons
 from .load import scene_from_dict
 from .model import Scene
-from .table import one_line, read_scene_bytes, warn
+from .table import read_scene_bytes
 
 # entity and v-keyword codes
 V, B, L, F, C, S, P, PP, FROM, AT, UP, ANGLE, HITHER, RES = range(14)

@@ -13,13 +13,12 @@ from __future__ import annotations
 import difflib
 import math
 import reprlib
-import sys
 from pathlib import Path
 
 import numpy as np
 
 from ..colour import ColourError, parse_colour
-from ..errors import SceneError
+from ..errors import SceneError, one_line
 from ..geometry.limits import COORD_LIMIT
 
 #: Sentinel default: the key is required.
@@ -29,30 +28,9 @@ REQUIRED = object()
 #: of a few colours with the shading factors must stay within the float32 film (3.4e38).
 COLOUR_LIMIT = 1e9
 
-#: Longest message part (key path, message) a SceneError carries; longer text is cut.
-MAX_TEXT = 1000
-
 _repr = reprlib.Repr()
 _repr.maxlevel, _repr.maxlist, _repr.maxdict, _repr.maxstring = 3, 6, 4, 40
 _repr.maxother, _repr.maxlong = 40, 40
-
-
-def one_line(text: str, limit: int = MAX_TEXT) -> str:
-    """``text`` with control and other unprintable characters escaped (so a message stays
-    one line) and cut to ``limit`` characters."""
-    text = str(text)
-    if not text.isprintable():
-        text = "".join(
-            c if c.isprintable() else c.encode("unicode_escape").decode("ascii") for c in text
-        )
-    return text if len(text) <= limit else text[: limit - 3] + "..."
-
-
-def warn(file, where, message: str) -> None:
-    """A scene warning, one line on stderr: ``FILE: line N: warning: MESSAGE`` (``where``
-    an int: a line number; a string: a key path; None: the file alone)."""
-    at = f"line {where}: " if isinstance(where, int) else (f"{where}: " if where else "")
-    print(one_line(f"{file}: {at}warning: {message}"), file=sys.stderr)
 
 
 def _shown(v: float) -> str:
