@@ -1171,3 +1171,100 @@ def test11b_each_mesh_file_is_scanned_once_however_many_objects_name_it(tmp_path
     monkeypatch.setattr(sh, "mesh_companions", lambda p: calls.append(p) or real(p))
     files = sc.input_files()
     assert [f.name for f in files] == ["s.toml", "x.obj", "x.mtl"] and len(calls) == 1
+
+
+# ------------------------------------------------------------- 12. third-party files
+SQUARE = "v -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\n"
+
+
+def test12_obj_vt_lines_of_one_to_three_numbers(tmp_path):
+    """``vt u [v [w]]`` (the OBJ specification): a ``vt u`` line made trimesh return
+    one-column uvs, and the build failed with a traceback; where the counts differ it
+    kept the smallest for all (the v of every other line lost)."""
+    for name, vts, want in (
+        ("one", "vt 0\nvt 1\nvt 1\nvt 0\n", [[0, 0], [1, 0], [1, 0], [0, 0]]),
+        ("mixed", "vt 0 0\nvt 1\nvt 1 1 0\nvt 0 1\n", [[0, 0], [1, 0], [1, 1], [0, 1]]),
+    ):
+        p = tmp_path / f"{name}.obj"
+        p.write_text(SQUARE + vts + "f 1/1 2/2 3/3 4/4\n")
+        mf = shapes.read_mesh_file(p)
+        got = {tuple(v): tuple(uv) for v, uv in zip(mf.vertices.round(6), mf.uvs)}
+        assert [got[tuple(v)] for v in np.array(QUAD_V, float)] == [tuple(w) for w in want]
+        assert main(["render", str(p), "-o", str(tmp_path / f"{name}.png"), "--width", "8",
+                     "--height", "6", "--spp", "1", "-q"]) == 0  # fmt: skip
+    p = tmp_path / "none.obj"
+    p.write_text(SQUARE + "vt 0 1 0 1\nf 1 2 3 4\n")
+    with pytest.raises(ValueError, match=r'line 5: "vt" expects 1 to 3 numbers'):
+        shapes.read_mesh_file(p)
+
+
+@pytest.mark.parametrize("bad", ["3.1+e2", "3.1-e2", "1.2.3", "+e2", "1e", "--1", "1e+"])
+def test12b_obj_numbers_must_be_numbers(tmp_path, bad):
+    """trimesh's number parser read "3.1-e2" as 310 (assimp's number_formats.obj): the
+    numbers of v, vt and vn lines are checked by their form; each word of the
+    parametrisation is refused at its line, and the valid forms beside them are read."""
+    good = "v 1e+2 2.e+1 -.5\nv +3 1E-3 4.\nv 0 0 1\nvt .5 -0.25\nvn 0 0 1\n"
+    p = tmp_path / "x.obj"
+    p.write_text(good + "f 1 2 3\n")
+    assert shapes.read_mesh_file(p).vertices[:2].tolist() == [[100, 20, -0.5], [3, 1e-3, 4]]
+    p.write_text(f"v 0 0 0\nv 1 0 0\nv 0 1 {bad}\nf 1 2 3\n")  # (read as 310 for "3.1+e2")
+    with pytest.raises(ValueError, match=r'line 3: "v" expects numbers, got'):
+        shapes.read_mesh_file(p)
+    for word in ("v", "vt", "vn"):
+        line = {"v": f"v 0 1 {bad}", "vt": f"vt 0 {bad}", "vn": f"vn 0 {bad} 1"}[word]
+        p.write_text(good + line + "\nf 1 2 3\n")
+        with pytest.raises(ValueError, match=rf'line 6: "{word}" expects numbers, got'):
+            shapes.read_mesh_file(p)
+
+
+def test12c_obj_comments_short_faces_and_missing_uvs(tmp_path, capsys):
+    """A comment after a statement is a comment (trimesh counted it as numbers); a face
+    of fewer than 3 vertices is skipped with a warning naming its line (it was dropped in
+    silence); uv indices in a file without vt lines are an error, as they are in a file
+    with too few (they were ignored)."""
+    p = tmp_path / "x.obj"
+    p.write_text("v -1 -1 0 # corner\nv 1 -1 0\nv 1 1 0  # another\nv -1 1 0\nf 1 2\n"
+                 "f 1 2 3 4 # a quad\n")  # fmt: skip
+    mf = shapes.read_mesh_file(p)
+    assert len(mf.faces) == 2 and mf.vertices[0].tolist() == [-1, -1, 0]
+    err = capsys.readouterr().err
+    assert f"{p}: line 5: warning: 1 face line of fewer than 3 vertices" in err
+    p.write_text(SQUARE + "f 1/1 2/2 3/3 4/4\n")
+    with pytest.raises(ValueError, match=r'line 5: "f" refers to vt 1, but the file has 0 vt'):
+        shapes.read_mesh_file(p)
+    p.write_text(SQUARE + "f 1//1 2//1 3//1\n")
+    with pytest.raises(ValueError, match=r'line 5: "f" refers to vn 1, but the file has 0 vn'):
+        shapes.read_mesh_file(p)
+
+
+def test12d_a_polygon_that_winds_round_and_round_is_dropped_with_a_warning(tmp_path, capsys):
+    """assimp's box_longline.obj: one face goes round a square 234 times.  Ear clipping
+    gives it no triangles (as any polygon that winds round more than once); it was
+    dropped in silence, and now with a warning naming its line."""
+    p = tmp_path / "x.obj"
+    p.write_text(SQUARE + "f " + " ".join(["1 2 3 4"] * 234) + "\nf 1 2 3\n")
+    assert len(shapes.read_mesh_file(p).faces) == 1
+    err = capsys.readouterr().err
+    assert f"{p}: line 5: warning: 1 polygon face without area or winding round" in err
+    assert "of 936 vertices" in err
+
+
+def test12e_latin1_obj_mtl_and_stl_text(tmp_path):
+    """A 2001 3ds Max OBJ (assimp's regr01.obj) names a material in Latin-1, and an ASCII
+    STL its solid: both were refused as "binary data" (and trimesh's STL reader wanted a
+    charset module).  Such text is read as Latin-1, as the MTL reader already did, and
+    the material's name matches its MTL's."""
+    (tmp_path / "x.mtl").write_bytes("newmtl Terraind\xe6k\nKd 0.25 0.5 0.75\n".encode("latin-1"))
+    (tmp_path / "x.obj").write_bytes(
+        ("mtllib x.mtl\n" + SQUARE + "usemtl Terraind\xe6k\nf 1 2 3 4\n").encode("latin-1")
+    )
+    sc = load_scene(write(tmp_path / "s.toml", VIEW.format(w=4, h=4, vh=1) + MESH_OBJ))
+    assert [sc.materials[o.material].diffuse for o in sc.objects] == [(0.25, 0.5, 0.75)]
+    stl = "solid W\xfcrfel\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\n"
+    (tmp_path / "x.stl").write_bytes(
+        (stl + "vertex 0 1 0\nendloop\nendfacet\nendsolid W\xfcrfel\n").encode("latin-1")
+    )
+    assert len(shapes.read_mesh_file(tmp_path / "x.stl").faces) == 1
+    (tmp_path / "y.obj").write_bytes(b"v 0 0 0\x00\n")
+    with pytest.raises(ValueError, match="not an OBJ file: it holds binary data"):
+        shapes.read_mesh_file(tmp_path / "y.obj")

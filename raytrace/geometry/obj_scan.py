@@ -1,13 +1,15 @@
-"""One pass over an OBJ's text for its polygon faces: where they are, their vertices.
+"""Passes over an OBJ's text: its statements checked, its polygon faces found.
 
-:func:`polygon_faces` finds every face line of four or more vertex references and the
-vertex positions they refer to, for :func:`raytrace.geometry.shapes` to find the faces
-that a fan would cut wrongly (:func:`raytrace.geometry.polygons.not_fans`).  A jitted scan
-of the bytes (numba), because the same work in regular expressions and numpy conversions
-took half as long again as trimesh's whole read of 490,000 textured quads
-(``benchmarks/obj_polygons.py``).  The positions are parsed here only to decide the cut
-(a decimal mantissa times a power of ten, within a few units in the last place of
-Python's ``float``); the geometry itself is trimesh's.
+:func:`check_lines` checks every ``v``, ``vt``, ``vn`` and ``f`` line's form (the count and
+the form of the numbers, the count of a face's references); :func:`polygon_faces` finds
+every face line of four or more vertex references and the vertex positions they refer
+to, for :func:`raytrace.geometry.shapes` to find the faces that a fan would cut wrongly
+(:func:`raytrace.geometry.polygons.not_fans`).  Jitted scans of the bytes (numba),
+because the same work in regular expressions and numpy conversions took half as long
+again as trimesh's whole read of 490,000 textured quads (``benchmarks/obj_polygons.py``).
+The positions are parsed here only to decide the cut (a decimal mantissa times a power of
+ten, within a few units in the last place of Python's ``float``); the geometry itself is
+trimesh's.
 """
 
 from __future__ import annotations
@@ -130,3 +132,117 @@ def polygon_faces(text: bytes):
     if npoly:
         _scan(t, True, verts, starts, counts, refs)
     return verts, starts, counts, refs
+
+
+@njit(cache=True, nogil=True)
+def _is_number(t, k, j):
+    """Whether ``t[k:j]`` is a decimal number, ``[+-] (digits [. digits] | . digits)
+    [(e | E) [+-] digits]``, or ``[+-] nan | inf | infinity`` in any case (a number, which
+    the vertex checks refuse as not finite, by their own message)."""
+    if k < j and (t[k] == 43 or t[k] == 45):
+        k += 1
+    if k < j and (t[k] | 32) in (110, 105):  # n i: nan, inf, infinity
+        w = j - k
+        if w == 3:
+            a, b, c = t[k] | 32, t[k + 1] | 32, t[k + 2] | 32
+            return (a == 110 and b == 97 and c == 110) or (a == 105 and b == 110 and c == 102)
+        if w == 8:
+            word = (105, 110, 102, 105, 110, 105, 116, 121)
+            for q in range(8):
+                if (t[k + q] | 32) != word[q]:
+                    return False
+            return True
+        return False
+    d = 0
+    while k < j and 48 <= t[k] <= 57:
+        k += 1
+        d += 1
+    if k < j and t[k] == 46:
+        k += 1
+        while k < j and 48 <= t[k] <= 57:
+            k += 1
+            d += 1
+    if d == 0:
+        return False
+    if k < j and (t[k] == 101 or t[k] == 69):
+        k += 1
+        if k < j and (t[k] == 43 or t[k] == 45):
+            k += 1
+        e = 0
+        while k < j and 48 <= t[k] <= 57:
+            k += 1
+            e += 1
+        if e == 0:
+            return False
+    return k == j
+
+
+#: what :func:`check_lines` returns, by index
+(BAD_V_LINE, BAD_V_COUNT, BAD_NUMBER_LINE, BAD_NUMBER_WORD, VT_MIN, VT_MAX, BAD_VT_LINE,
+ BAD_VT_COUNT, SHORT_FACES, SHORT_LINE) = range(10)  # fmt: skip
+
+
+@njit(cache=True, nogil=True)
+def _check(t, out):
+    n = len(t)
+    line = 0
+    i = 0
+    while i < n:
+        j = i  # the line's end
+        while j < n and t[j] != _NL:
+            j += 1
+        word = -1  # 0 v, 1 vt, 2 vn, 3 f
+        k = i
+        if j - i >= 2 and t[i] == 118 and t[i + 1] == _SP:
+            word, k = 0, i + 2
+        elif (
+            j - i >= 3 and t[i] == 118 and t[i + 2] == _SP and (t[i + 1] == 116 or t[i + 1] == 110)
+        ):
+            word, k = (1 if t[i + 1] == 116 else 2), i + 3
+        elif j - i >= 2 and t[i] == 102 and t[i + 1] == _SP:
+            word, k = 3, i + 2
+        if word >= 0:
+            m = 0
+            while k < j:
+                while k < j and (t[k] == _SP or t[k] == _CR):
+                    k += 1
+                if k >= j:
+                    break
+                s = k
+                while k < j and t[k] != _SP and t[k] != _CR:
+                    k += 1
+                m += 1
+                if word < 3 and out[BAD_NUMBER_LINE] < 0 and not _is_number(t, s, k):
+                    out[BAD_NUMBER_LINE] = line
+                    out[BAD_NUMBER_WORD] = word
+            if word == 0 and m != 3 and m != 4 and m != 6 and m != 7 and out[BAD_V_LINE] < 0:
+                out[BAD_V_LINE] = line
+                out[BAD_V_COUNT] = m
+            elif word == 1:
+                out[VT_MIN] = min(out[VT_MIN], m)
+                out[VT_MAX] = max(out[VT_MAX], m)
+                if (m < 1 or m > 3) and out[BAD_VT_LINE] < 0:
+                    out[BAD_VT_LINE] = line
+                    out[BAD_VT_COUNT] = m
+            elif word == 3 and m < 3:
+                if out[SHORT_FACES] == 0:
+                    out[SHORT_LINE] = line
+                out[SHORT_FACES] += 1
+        line += 1
+        i = j + 1
+
+
+def check_lines(text: bytes) -> np.ndarray:
+    """(10,) int64 about OBJ text (LF lines, tabs already spaces, no leading blanks),
+    indexed by the names above, lines counted from 0 (-1: none): the first ``v`` line
+    whose count of numbers is not 3, 4, 6 or 7 and its count; the first ``v``, ``vt`` or
+    ``vn`` line with a word that is not a decimal number (:func:`_is_number`) and which
+    of the three it is (0, 1, 2); the least and the most numbers of a ``vt`` line (-1
+    where there is none) and the first one of fewer than 1 or more than 3 and its count;
+    the number of ``f`` lines of fewer than 3 references and the first of them."""
+    out = np.full(10, -1, np.int64)
+    out[VT_MIN], out[VT_MAX], out[SHORT_FACES] = 1 << 40, -1, 0
+    _check(np.frombuffer(text, np.uint8), out)
+    if out[VT_MAX] < 0:
+        out[VT_MIN] = -1
+    return out

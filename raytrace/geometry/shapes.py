@@ -23,7 +23,6 @@ import base64
 import binascii
 import hashlib
 import io
-import itertools
 import json
 import logging
 import os
@@ -33,6 +32,8 @@ from pathlib import Path
 from urllib.parse import unquote, unquote_to_bytes
 
 import numpy as np
+
+from ..errors import warn
 
 
 def rectangle():
@@ -147,6 +148,8 @@ class MeshFile:
     #: (n, 3) float64 the file's unit vertex normals, NaN rows where it has none; None: none
     normals: np.ndarray | None
     spans: dict  #: group -> (v0, v1, f0, f1)
+    #: (line or None, message) of each warning about the file, printed when it is read
+    notes: list = field(default_factory=list)
     #: vertex normals of the whole file, made from its faces when first needed (by
     #: :func:`raytrace.geometry.object_mesh`), so groups share them along their borders
     smooth: np.ndarray | None = None
@@ -191,6 +194,8 @@ def read_mesh_file(path, cache: dict | None = None) -> MeshFile:
         _LAST = None  # release the previous file before reading the next
         mesh = _read(path, data)
         _LAST = ((key, digest), mesh)
+        for line, message in mesh.notes:
+            warn(path, line, message)
     if cache is not None:
         cache[key] = mesh
     return mesh
@@ -237,8 +242,11 @@ def read_mesh_bytes(path) -> bytes:
         raise MeshFileError(f"cannot read the file: {e.strerror or e}") from None
     if not data.strip():
         raise MeshFileError("the file is empty")
-    _check_format(path.suffix.lower(), data)
-    if path.suffix.lower() == ".obj":
+    suffix = path.suffix.lower()
+    _check_format(suffix, data)
+    if suffix in (".obj", ".off", ".stl") and not _stl_binary(data) and not _is_utf8(data):
+        data = data.decode("latin-1").encode("utf-8")  # as the MTL reader takes such text
+    if suffix == ".obj":
         # a UTF-8 byte-order mark is no statement; CRLF and CR-only lines end as LF ones
         data = data.removeprefix(b"\xef\xbb\xbf")
         if b"\r" in data:
@@ -258,12 +266,13 @@ def _trimesh():
 def _read(path: Path, data: bytes) -> MeshFile:
     trimesh = _trimesh()
     suffix = path.suffix.lower()
+    notes: list = []
     if suffix == ".off":
         _check_off_counts(data)
     try:
         if suffix == ".obj":
             try:
-                parts = _obj_parts(trimesh, data)
+                parts = _obj_parts(trimesh, data, notes)
             except (ValueError, IndexError) as e:
                 if isinstance(e, MeshFileError):
                     raise
@@ -273,8 +282,10 @@ def _read(path: Path, data: bytes) -> MeshFile:
             parts = _gltf_parts(trimesh, path, data)
         elif suffix == ".ply" and (arrays := _ply_arrays(data)) is not None:
             parts = [("", arrays)]
-        else:
-            loaded = trimesh.load(str(path), process=False)  # force="mesh" drops normals
+        else:  # (STL and OFF from the bytes read: their text may have been re-encoded)
+            where = io.BytesIO(data) if suffix in (".stl", ".off") else str(path)
+            loaded = trimesh.load(where, file_type=suffix[1:], process=False)  # (force="mesh"
+            # drops normals)
             if isinstance(loaded, trimesh.Scene):
                 parts = _scene_parts(trimesh, loaded, lambda mesh: "")
             else:
@@ -315,7 +326,9 @@ def _read(path: Path, data: bytes) -> MeshFile:
         raise MeshFileError("the file holds no triangles")
     if suffix == ".obj" and (
         (not has_n and _has_line(data, b"vn ")) or (not has_uv and _has_line(data, b"vt "))
-    ):
+        or (not _has_line(data, b"vt ") and re.search(rb"\nf [^\n]*[0-9]/[0-9-]", data))
+        or (not _has_line(data, b"vn ") and re.search(rb"\nf [^\n]*/[0-9-]*/[0-9-]", data))
+    ):  # fmt: skip
         _locate_obj_mistake(data)  # trimesh drops normals or uvs that faces refer past
     return MeshFile(
         path=path,
@@ -325,6 +338,7 @@ def _read(path: Path, data: bytes) -> MeshFile:
         uvs=np.concatenate(uvs) if has_uv else None,
         normals=np.concatenate(ns) if has_n else None,
         spans=spans,
+        notes=notes,
     )
 
 
@@ -514,13 +528,14 @@ def _has_faces(data: bytes, start: int, end: int) -> bool:
     return data.find(b"\nf ", start, end) >= 0 or data.find(b"\nf\t", start, end) >= 0
 
 
-def _obj_parts(trimesh, data: bytes) -> list:
+def _obj_parts(trimesh, data: bytes, notes: list) -> list:
     """``(group, trimesh.Trimesh)`` of each face group of an OBJ.  trimesh reads the
     geometry; to learn which faces each ``usemtl`` covers, each ``usemtl`` line is
     replaced by an ``o`` statement naming its group and the file's own ``o`` and
     ``mtllib`` lines are commented out, so that trimesh (``split_objects``) returns one
     mesh per group (it keeps only one ``mtllib`` and names groups only when it could read
-    their materials, so its own grouping cannot be relied on)."""
+    their materials, so its own grouping cannot be relied on).  Warnings about the file
+    go to ``notes`` (see :attr:`MeshFile.notes`)."""
     scan = scan_obj(data)
     names = list(dict.fromkeys(["", *(n for _, _, w, n in scan.statements if w == "usemtl")]))
     number = {n: k for k, n in enumerate(names)}
@@ -535,7 +550,7 @@ def _obj_parts(trimesh, data: bytes) -> list:
         last = end
     out.append(data[last:])
     scene = trimesh.load(
-        io.BytesIO(_obj_geometry(b"".join(out))),
+        io.BytesIO(_obj_geometry(b"".join(out), notes)),
         file_type="obj",
         force="scene",
         process=False,
@@ -556,37 +571,61 @@ def _obj_parts(trimesh, data: bytes) -> list:
     return parts
 
 
-#: numbers a vertex line may hold: x y z, with w, or with an r g b colour (and w)
-_V_COUNTS = (3, 4, 6, 7)
-
-
-def _obj_geometry(text: bytes) -> bytes:
+def _obj_geometry(text: bytes, notes: list) -> bytes:
     """OBJ text (LF lines, the first one :func:`_obj_parts`' own ``o`` statement) as
-    trimesh's reader takes it, checked: tabs become spaces and lines lose their leading
-    blanks (both legal OBJ, which trimesh misreads), every ``v`` line must hold 3
-    numbers (4 with w, 6 or 7 with a colour: trimesh takes the first line's count for
-    all, and a short one shifted every vertex after it), faces may not use index 0 or
-    more than v/vt/vn, and relative (negative) indices are made absolute: they count
-    back from the vertices read so far (trimesh counts from the end of the file).
-    MeshFileError names the line (of the file: this text has one line more)."""
+    trimesh's reader takes it, checked: tabs become spaces, lines lose their leading
+    blanks and comments after a statement (all legal OBJ, which trimesh misreads); every
+    ``v`` line must hold 3 numbers (4 with w, 6 or 7 with a colour: trimesh takes the
+    first line's count for all, and a short one shifted every vertex after it), every
+    ``vt`` line 1 to 3 (u [v [w]]: where they differ, each becomes u v, v 0 where it is
+    not given, as trimesh keeps the smallest count for all), and the numbers of v, vt and
+    vn lines must be numbers (trimesh read "3.1-e2" as 310); faces may not use index 0
+    or more than v/vt/vn, relative (negative) indices are made absolute: they count back
+    from the vertices read so far (trimesh counts from the end of the file), and faces
+    of fewer than 3 vertices are dropped with a note.  MeshFileError names the line (of
+    the file: this text has one line more); warnings go to ``notes``."""
     if b"\t" in text:
         text = text.replace(b"\t", b" ")
     if b"\n " in text:
         text = re.sub(rb"(?m)^ +", b"", text)
+    if b" #" in text:
+        text = re.sub(rb" +#[^\n]*", b"", text)
 
     def line_of(pos: int) -> int:
         return text.count(b"\n", 0, pos)  # (the first line is ours)
 
-    # (every line follows a newline: the first one is ours; literal prefixes keep re fast)
-    counts = _token_counts(b"\n".join(re.findall(rb"\nv ([^\n]*)", text)))
-    wrong = np.flatnonzero(~np.isin(counts, _V_COUNTS))
-    if len(wrong):
-        m = next(itertools.islice(re.finditer(rb"\nv [^\n]*", text), int(wrong[0]), None))
+    from . import obj_scan as scan
+
+    def shown(line: int) -> str:  # the text's line (0: ours), as the message quotes it
+        start = 0
+        for _ in range(line):
+            start = text.index(b"\n", start) + 1
+        end = text.find(b"\n", start)
+        return repr(text[start : end if end >= 0 else len(text)][:60].decode("utf-8", "replace"))
+
+    got = scan.check_lines(text)
+    if got[scan.BAD_V_LINE] >= 0:
+        k = int(got[scan.BAD_V_LINE])
         raise MeshFileError(
-            f'line {line_of(m.start() + 1)}: "v" expects 3 numbers (x y z; 4 with w, 6 or 7 '
-            f"with a colour), got {counts[wrong[0]]}: "
-            f"{m.group(0)[1:61].decode('utf-8', 'replace')!r}"
+            f'line {k}: "v" expects 3 numbers (x y z; 4 with w, 6 or 7 with a colour), got '
+            f"{got[scan.BAD_V_COUNT]}: {shown(k)}"
         )
+    if got[scan.BAD_NUMBER_LINE] >= 0:
+        k = int(got[scan.BAD_NUMBER_LINE])
+        word = ("v", "vt", "vn")[got[scan.BAD_NUMBER_WORD]]
+        raise MeshFileError(f'line {k}: "{word}" expects numbers, got {shown(k)}')
+    if got[scan.BAD_VT_LINE] >= 0:
+        k = int(got[scan.BAD_VT_LINE])
+        raise MeshFileError(f'line {k}: "vt" expects 1 to 3 numbers (u [v [w]]), got '
+                            f"{got[scan.BAD_VT_COUNT]}: {shown(k)}")  # fmt: skip
+    if got[scan.VT_MIN] == 1 or got[scan.VT_MIN] != got[scan.VT_MAX]:
+        text = re.sub(rb"\nvt ([^ \n]+)(?: +([^ \n]+))?[^\n]*",
+                      lambda m: b"\nvt " + m[1] + b" " + (m[2] or b"0"), text)  # fmt: skip
+    if got[scan.SHORT_FACES]:
+        n = int(got[scan.SHORT_FACES])
+        notes.append((int(got[scan.SHORT_LINE]),
+                      f"{n} face line{'s' if n > 1 else ''} of fewer than 3 vertices (the "
+                      "first here): not a surface, skipped"))  # fmt: skip
     # a zero or a fourth part in a face index: literal searches first (a "0" token in a
     # vertex line, as in "v 0 0 0", only costs the exact search that follows)
     zero = any(z in text for z in (b" 0 ", b" 0/", b"/0 ", b"/0/", b" 0\n", b"/0\n"))
@@ -603,7 +642,7 @@ def _obj_geometry(text: bytes) -> bytes:
         )
     if re.search(rb"\nf [^\n-]*-", text) is not None:
         text = _absolute_indices(text)
-    return _cut_polygon_faces(text)
+    return _cut_polygon_faces(text, notes)
 
 
 def _absolute_indices(text: bytes) -> bytes:
@@ -632,14 +671,15 @@ def _absolute_indices(text: bytes) -> bytes:
 _POLYGON_LINE = rb"\nf +[^ \n]+ +[^ \n]+ +[^ \n]+ +[^ \n]"
 
 
-def _cut_polygon_faces(text: bytes) -> bytes:
+def _cut_polygon_faces(text: bytes, notes: list) -> bytes:
     """:func:`_obj_geometry`'s text (absolute indices) with each face of four or more
     vertices that a fan would cut wrongly (trimesh fans every polygon from its first
     vertex, which covers the notch of a U: :func:`raytrace.geometry.polygons.not_fans`)
     replaced by the triangles ear clipping cuts it into (:func:`raytrace.geometry.
     polygons.triangulate_polygons`), as face lines of the same v/vt/vn references; the
     rest left to trimesh.  Faces referring past the vertices are left to trimesh, which
-    reports them."""
+    reports them.  A face that ear clipping gives no triangles (no area, or winding round
+    more than once) is dropped, with a note."""
     if re.search(_POLYGON_LINE, text) is None:
         return text  # triangles only (the search costs far less than importing numba)
     from .obj_scan import polygon_faces
@@ -659,7 +699,7 @@ def _cut_polygon_faces(text: bytes) -> bytes:
     if not len(cut):
         return text
     tris, poly, _ = triangulate_polygons(pts, n[cut], firsts[cut])
-    out, last = [], 0
+    out, last, dropped = [], 0, []
     blocks = {}  # face (its index among all polygon faces) -> its triangles
     if len(poly):
         edges = np.flatnonzero(np.diff(poly)) + 1
@@ -672,9 +712,16 @@ def _cut_polygon_faces(text: bytes) -> bytes:
         block = blocks.get(j)
         lines = (b"\n".join(b"f " + b" ".join(toks[i - firsts[j]] for i in t)
                              for t in block.tolist()) if block is not None else b"")  # fmt: skip
-        out += [text[last:s0], lines]  # (no triangles: a face without area, dropped)
+        if block is None:  # no triangles: a face without area, or wound round and round
+            dropped.append((s0, len(toks)))
+        out += [text[last:s0], lines]
         last = s1
     out.append(text[last:])
+    if dropped:
+        (s0, k), n = dropped[0], len(dropped)
+        notes.append((text.count(b"\n", 0, s0 + 1),
+                      f"{n} polygon face{'s' if n > 1 else ''} without area or winding round "
+                      f"more than once (the first here, of {k} vertices): dropped"))  # fmt: skip
     return b"".join(out)
 
 
@@ -726,18 +773,6 @@ def _locate_obj_mistake(data: bytes) -> None:
 def _has_line(data: bytes, start: bytes) -> bool:
     """Whether a line of ``data`` begins with ``start`` (a literal search, not a regex)."""
     return data.startswith(start) or b"\n" + start in data
-
-
-def _token_counts(lines: bytes) -> np.ndarray:
-    """(n,) int: the number of blank-separated words on each of the n LF-separated
-    ``lines`` (vectorised: a million vertex lines in tens of milliseconds)."""
-    a = np.frombuffer(lines, np.uint8)
-    nl = a == 10
-    sep = nl | (a == 32)
-    start = ~sep
-    start[1:] &= sep[:-1]
-    line = np.cumsum(nl, dtype=np.int64)
-    return np.bincount(line[start], minlength=int(nl.sum()) + 1)
 
 
 def _absolute(token: bytes, nv: int, nvt: int, nvn: int) -> bytes:
@@ -1175,9 +1210,7 @@ def _line(e: BaseException) -> str:
     return text if len(text) <= 300 else text[:297] + "..."
 
 
-def _is_text(data: bytes) -> bool:
-    if b"\0" in data:
-        return False
+def _is_utf8(data: bytes) -> bool:
     try:
         data.decode("utf-8")
     except UnicodeDecodeError:
@@ -1185,19 +1218,31 @@ def _is_text(data: bytes) -> bool:
     return True
 
 
+def _is_text(data: bytes, utf8: bool = True) -> bool:
+    """Whether ``data`` is text: no NUL byte, and UTF-8 (``utf8``) or any 8-bit text."""
+    return b"\0" not in data and (not utf8 or _is_utf8(data))
+
+
+def _stl_binary(data: bytes) -> bool:
+    """Whether ``data`` has a binary STL's size: 84 + 50 n bytes for the n its header says."""
+    return len(data) >= 84 and len(data) == 84 + 50 * int.from_bytes(data[80:84], "little")
+
+
 def _check_format(suffix: str, data: bytes) -> None:
-    """ValueError when ``data`` cannot be a file of the format named by ``suffix``."""
-    if suffix in (".obj", ".off", ".gltf") and not _is_text(data):
+    """ValueError when ``data`` cannot be a file of the format named by ``suffix``.  OBJ,
+    OFF and ASCII STL files may be 8-bit text other than UTF-8 (an old exporter's
+    Latin-1 material names): :func:`read_mesh_bytes` reads them as Latin-1; glTF's JSON
+    is UTF-8 by its specification."""
+    if suffix in (".obj", ".off", ".gltf") and not _is_text(data, utf8=suffix == ".gltf"):
         name = suffix[1:].upper()
         article = "an" if name[0] in "AEIOU" else "a"
-        raise MeshFileError(
-            f"not {article} {name} file: it holds binary data, and {name} is UTF-8 text"
-        )
+        if name == "GLTF":
+            raise MeshFileError("not a glTF file: it holds binary data, and glTF is UTF-8 JSON")
+        raise MeshFileError(f"not {article} {name} file: it holds binary data (NUL bytes)")
     if suffix == ".stl":
         n = int.from_bytes(data[80:84], "little") if len(data) >= 84 else None
-        binary = n is not None and len(data) == 84 + 50 * n
-        ascii_ = data.lstrip()[:5].lower() == b"solid" and _is_text(data)
-        if not (binary or ascii_):
+        ascii_ = data.lstrip()[:5].lower() == b"solid" and _is_text(data, utf8=False)
+        if not (_stl_binary(data) or ascii_):
             said = f"; its header says {n} triangles" if n is not None else ""
             raise MeshFileError(
                 'not an STL file: neither ASCII (text starting with "solid") nor binary '
