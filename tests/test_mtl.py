@@ -11,6 +11,7 @@ import dataclasses
 import json
 import math
 import textwrap
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -21,6 +22,7 @@ from raytrace.cli import main
 from raytrace.cli.convert import MESH_SUFFIXES as CONVERT_SUFFIXES
 from raytrace.colour import linear_to_srgb
 from raytrace.errors import SceneError
+from raytrace.film import write_png
 from raytrace.geometry import shapes
 from raytrace.renderer import render
 from raytrace.scene import load_scene, mtl, scene_from_dict
@@ -441,7 +443,6 @@ def test03c_map_kd_texture_renders_and_converts(tmp_path):
         ("newmtl a\nillum 11\n", 2, "illumination model 0 ... 10"),
         ("newmtl a\nillum 2.5\n", 2, "illumination model"),
         ("Kd 1 1 1\nnewmtl a\n", 1, '"Kd" before any "newmtl"'),
-        ("newmtl\n", 1, '"newmtl" expects a material name'),
         ("newmtl a\nmap_Kd\n", 2, '"map_Kd" expects a file name'),
         # out of the scene's own bounds: the loader's message, located in the MTL
         ("# big\nnewmtl a\nKs 1 1 1\nNs 5e7\n", 4, '"Ns 5e7" gives shininess: expected'),
@@ -1268,3 +1269,84 @@ def test12e_latin1_obj_mtl_and_stl_text(tmp_path):
     (tmp_path / "y.obj").write_bytes(b"v 0 0 0\x00\n")
     with pytest.raises(ValueError, match="not an OBJ file: it holds binary data"):
         shapes.read_mesh_file(tmp_path / "y.obj")
+
+
+def test12f_gltf_what_is_not_read_is_said(tmp_path, capsys):
+    """Khronos and assimp samples (sweep 7a): a sparse accessor's substitution was lost
+    (trimesh ignores it: the geometry came out as the base values), a triangle fan
+    (mode 6) was dropped in silence, glTF 1.0 files got messages about their 2.0
+    structure, and a texture's uv set, transform and wrap modes were ignored without a
+    word; a texture index of -1 took the last texture (Python's negative index)."""
+    p = gltf(tmp_path / "m.gltf", [(QUAD_V, QUAD_F, None, None, None)] * 2)
+    doc = json.loads(p.read_text())
+
+    def load(d):
+        p.write_text(json.dumps(d))
+        return shapes.read_mesh_file(p)
+
+    d = json.loads(json.dumps(doc))
+    d["accessors"][0]["sparse"] = {"count": 1, "indices": {}, "values": {}}
+    with pytest.raises(ValueError, match=r"primitives\[0\]\.attributes\.POSITION: accessors\[0\] "
+                                         "is sparse, which raytrace does not read"):  # fmt: skip
+        load(d)
+    d = json.loads(json.dumps(doc))
+    d["meshes"][0]["primitives"][0]["mode"] = 6
+    assert len(load(d).faces) == 2  # the other primitive
+    err = capsys.readouterr().err
+    assert f"{p}: warning: meshes[0].primitives[0].mode 6 (TRIANGLE_FAN): not read, skipped" in err
+    d["meshes"][0]["primitives"][1]["mode"] = 1
+    with pytest.raises(ValueError, match="the file holds no triangles"):
+        load(d)
+    assert "primitives[1].mode 1 (LINES): not a surface, skipped" in capsys.readouterr().err
+    d = json.loads(json.dumps(doc))
+    d["asset"]["version"] = "1.0"
+    with pytest.raises(ValueError, match=r"asset\.version '1\.0': raytrace reads glTF 2\.0"):
+        load(d)
+    glb = tmp_path / "m.glb"
+    glb.write_bytes(b"glTF" + (1).to_bytes(4, "little") + b"\0" * 40)
+    with pytest.raises(ValueError, match="GLB version 1: raytrace reads glTF 2.0"):
+        shapes.read_mesh_file(glb)
+    # the texture: texCoord, an extension, a mirrored wrap, a negative index
+    write_png(tmp_path / "t.png", np.full((2, 2, 3), 0.5))
+    mats = [{"name": "a", "pbrMetallicRoughness": {"baseColorTexture": {
+        "index": 0, "texCoord": 1, "extensions": {"KHR_texture_transform": {}}}}}]  # fmt: skip
+    d = json.loads(json.dumps(doc))
+    d.update(materials=mats, images=[{"uri": "t.png"}], samplers=[{"wrapS": 33648}],
+             textures=[{"source": 0, "sampler": 0}])  # fmt: skip
+    d["meshes"][0]["primitives"][0]["material"] = 0
+    p.write_text(json.dumps(d))
+    scene = VIEW.format(w=4, h=4, vh=1) + '[[objects]]\ntype = "mesh"\nfile = "m.gltf"\n'
+    load_scene(write(tmp_path / "s.toml", scene))
+    err = capsys.readouterr().err
+    tex = f"{p}: materials[0].pbrMetallicRoughness.baseColorTexture: warning: "
+    assert tex + '"texCoord" 1 ignored: the first uv set (TEXCOORD_0) is used' in err
+    assert tex + '"extensions.KHR_texture_transform" ignored' in err
+    assert f'{p}: samplers[0]: warning: "wrapS" 33648 (MIRRORED_REPEAT) ignored' in err
+    mats[0]["pbrMetallicRoughness"]["baseColorTexture"] = {"index": -1}
+    p.write_text(json.dumps(d))
+    with pytest.raises(SceneError, match="baseColorTexture: refers to a texture or image"):
+        load_scene(write(tmp_path / "s.toml", scene))
+
+
+def test12g_mtl_statements_of_other_exporters(tmp_path, capsys):
+    """Blender's material without a name ("newmtl " and "usemtl ": refused), "d -halo"
+    (in the MTL format: refused), "Kd xyz" (warned, then black) and a texture named by a
+    path of the exporter's machine (C:\\...\\tex.jpg beside the MTL: not found)."""
+    from raytrace.scene.mtl import XYZ_TO_RGB
+
+    write_png(tmp_path / "tex.png", np.full((2, 2, 3), 0.5))
+    write(tmp_path / "x.mtl", "newmtl \nKd 0.8 0.8 0.8\nd -halo 0.5\n"
+          "newmtl b\nKd xyz 0.4 0.42 0.45\nnewmtl t\nmap_Kd C:\\Users\\bob\\tex.png\n")  # fmt: skip
+    (tmp_path / "x.obj").write_text(
+        "mtllib x.mtl\n" + SQUARE + "usemtl \nf 1 2 3\nusemtl b\nf 1 3 4\nusemtl t\nf 2 3 4\n"
+    )
+    sc = load_scene(write(tmp_path / "s.toml", VIEW.format(w=4, h=4, vh=1) + MESH_OBJ))
+    blank, b, t = (sc.materials[o.material] for o in sc.objects)
+    assert np.allclose(blank.diffuse, 0.4) and np.allclose(blank.transmission, 0.5)  # d 0.5
+    want = np.maximum(0, np.array(XYZ_TO_RGB) @ [0.4, 0.42, 0.45])
+    assert np.allclose(b.diffuse, want) and want.min() > 0
+    assert Path(t.texture.file).name == "tex.png"
+    err = capsys.readouterr().err
+    assert '"d -halo" (a dissolve that depends on the angle) read as a constant dissolve' in err
+    assert '"Kd xyz 0.4 0.42 0.45" read as the linear sRGB' in err
+    assert "not found; tex.png beside the MTL is used" in err

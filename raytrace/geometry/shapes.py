@@ -33,7 +33,7 @@ from urllib.parse import unquote, unquote_to_bytes
 
 import numpy as np
 
-from ..errors import warn
+from ..errors import one_line, warn
 
 
 def rectangle():
@@ -192,10 +192,13 @@ def read_mesh_file(path, cache: dict | None = None) -> MeshFile:
         mesh = _LAST[1]
     else:
         _LAST = None  # release the previous file before reading the next
-        mesh = _read(path, data)
+        notes: list = []
+        try:
+            mesh = _read(path, data, notes)
+        finally:  # (also before an error: a skipped primitive may be why there is none)
+            for line, message in notes:
+                warn(path, line, message)
         _LAST = ((key, digest), mesh)
-        for line, message in mesh.notes:
-            warn(path, line, message)
     if cache is not None:
         cache[key] = mesh
     return mesh
@@ -263,10 +266,10 @@ def _trimesh():
     return trimesh
 
 
-def _read(path: Path, data: bytes) -> MeshFile:
+def _read(path: Path, data: bytes, notes: list) -> MeshFile:
+    """The :class:`MeshFile` of ``data``, the bytes of ``path``; warnings go to ``notes``."""
     trimesh = _trimesh()
     suffix = path.suffix.lower()
-    notes: list = []
     if suffix == ".off":
         _check_off_counts(data)
     try:
@@ -279,7 +282,7 @@ def _read(path: Path, data: bytes) -> MeshFile:
                 _locate_obj_mistake(data)  # names the line where it can
                 raise
         elif suffix in (".glb", ".gltf"):
-            parts = _gltf_parts(trimesh, path, data)
+            parts = _gltf_parts(trimesh, path, data, notes)
         elif suffix == ".ply" and (arrays := _ply_arrays(data)) is not None:
             parts = [("", arrays)]
         else:  # (STL and OFF from the bytes read: their text may have been re-encoded)
@@ -805,7 +808,8 @@ def _scene_parts(trimesh, scene, group_of) -> list:
         m = np.asarray(m, float)
         if not np.array_equal(m, np.eye(4)):
             normals = mesh.vertex_normals if "vertex_normals" in mesh._cache else None
-            v = np.asarray(mesh.vertices, float) @ m[:3, :3].T + m[:3, 3]
+            with np.errstate(all="ignore"):  # a non-finite vertex: refused, by its message
+                v = np.asarray(mesh.vertices, float) @ m[:3, :3].T + m[:3, 3]
             f = np.asarray(mesh.faces)
             if np.linalg.det(m[:3, :3]) < 0:
                 f = f[:, ::-1]
@@ -825,6 +829,11 @@ def _scene_parts(trimesh, scene, group_of) -> list:
 def gltf_header(path, data: bytes) -> dict:
     """The JSON of a glTF (``.gltf``) or its first chunk (``.glb``); ValueError if malformed."""
     if Path(path).suffix.lower() == ".glb":
+        version = int.from_bytes(data[4:8], "little") if len(data) >= 8 else None
+        if version is not None and version != 2:
+            raise MeshFileError(f"GLB version {version}: raytrace reads glTF 2.0 (version 2)"
+                                + (", and this is glTF 1.0's binary form" if version == 1
+                                   else ""))  # fmt: skip
         if len(data) < 20 or data[16:20] != b"JSON":
             raise MeshFileError("not a GLB file: its first chunk is not JSON")
         n = int.from_bytes(data[12:16], "little")
@@ -835,6 +844,10 @@ def gltf_header(path, data: bytes) -> dict:
         raise MeshFileError(f"not a glTF file: its JSON does not parse ({_line(e)})") from None
     if not isinstance(header, dict):
         raise MeshFileError("not a glTF file: its JSON is not an object")
+    asset = header.get("asset")
+    version = asset.get("version") if isinstance(asset, dict) else None
+    if isinstance(version, str) and not version.startswith("2."):
+        raise MeshFileError(f"asset.version {one_line(version, 20)!r}: raytrace reads glTF 2.0")
     return header
 
 
@@ -874,7 +887,7 @@ def gltf_groups(header: dict) -> list:
     names = gltf_group_names(header)
     out: dict = {}
     for p in _primitives(header):
-        if p.get("mode", 4) not in (4, 5):
+        if p.get("mode", 4) not in _GLTF_MODES:
             continue
         k = p.get("material")
         out[names[k] if isinstance(k, int) and 0 <= k < len(names) else ""] = None
@@ -889,13 +902,14 @@ _GLTF_TYPE = {"SCALAR": 1, "VEC2": 2, "VEC3": 3, "VEC4": 4, "MAT2": 4, "MAT3": 9
 _GLTF_SINGULAR = 1e-300
 
 
-def check_gltf(path, data: bytes, header: dict) -> None:
+def check_gltf(path, data: bytes, header: dict, notes: list) -> None:
     """MeshFileError naming the glTF key for what its reader would take wrongly or report
     in its own terms: a required extension (raytrace supports none), a buffer without a
     file or with a URI that is not a relative file name or ``data:``, a buffer file that
     is missing or shorter than its ``byteLength``, buffer views and accessors that reach
     past their buffer, unknown component or element types, a node matrix that is not
-    16 finite numbers or is singular."""
+    16 finite numbers or is singular; notes (see :attr:`MeshFile.notes`) for what is
+    skipped (:func:`_gltf_primitive_accessors`)."""
     path = Path(path)
     if path.suffix.lower() == ".glb":
         total = int.from_bytes(data[8:12], "little")
@@ -1003,7 +1017,7 @@ def check_gltf(path, data: bytes, header: dict) -> None:
                         f"{where}.{key}: expected {'an' if what[0] == 'a' else 'a'} {what} "
                         f"index below {n}, got {v!r}"
                     )
-            _gltf_primitive_accessors(where, prim, _gltf_list(header, "accessors"))
+            _gltf_primitive_accessors(where, prim, _gltf_list(header, "accessors"), notes)
     nodes = _gltf_list(header, "nodes")
     n_mesh = len(_gltf_list(header, "meshes"))
     for k, node in enumerate(nodes):
@@ -1068,10 +1082,28 @@ _GLTF_ATTRIBUTES = {
 _GLTF_INDEX = (5121, 5123, 5125)
 
 
-def _gltf_primitive_accessors(where: str, prim: dict, accessors: list) -> None:
+#: what a sparse accessor that a primitive uses is said to be (trimesh ignores ``sparse``)
+_SPARSE = "is sparse, which raytrace does not read (its substituted values would be lost)"
+#: glTF primitive modes raytrace reads (TRIANGLES, TRIANGLE_STRIP), and the names of all
+_GLTF_MODES = (4, 5)
+_GLTF_MODE_NAMES = ("POINTS", "LINES", "LINE_LOOP", "LINE_STRIP", "TRIANGLES", "TRIANGLE_STRIP",
+                    "TRIANGLE_FAN")  # fmt: skip
+
+
+def _gltf_primitive_accessors(where: str, prim: dict, accessors: list, notes: list) -> None:
     """MeshFileError naming a primitive's attribute or index accessor whose element type
-    is not what glTF allows there, or a triangle list whose index count is not a multiple
-    of 3 (trimesh reshaped it, or dropped the remainder)."""
+    is not what glTF allows there, or that is sparse (trimesh ignores the substitution: a
+    sparse accessor's geometry came out as its base values), or a triangle list whose
+    index count is not a multiple of 3 (trimesh reshaped it, or dropped the remainder).
+    A primitive of another mode than :data:`_GLTF_MODES` (points, lines, and triangle
+    fans, which trimesh drops) is skipped with a note."""
+    mode = prim.get("mode", 4)
+    if mode not in _GLTF_MODES:
+        name = (_GLTF_MODE_NAMES[mode] if isinstance(mode, int) and 0 <= mode < 7
+                else "not a glTF mode")  # fmt: skip
+        what = "not a surface" if mode in (0, 1, 2, 3) else "not read"
+        notes.append((None, f"{where}.mode {one_line(repr(mode), 20)} ({name}): {what}, skipped"))
+        return
     attrs = prim.get("attributes") if isinstance(prim.get("attributes"), dict) else {}
     for name, (types, comps) in _GLTF_ATTRIBUTES.items():
         k = attrs.get(name)
@@ -1082,17 +1114,20 @@ def _gltf_primitive_accessors(where: str, prim: dict, accessors: list) -> None:
                 f"{where}.attributes.{name}: expected an accessor index below {len(accessors)}"
             )
         a = accessors[k]
+        if a.get("sparse") is not None:
+            raise MeshFileError(f"{where}.attributes.{name}: accessors[{k}] {_SPARSE}")
         if a.get("type") not in types or a.get("componentType") not in comps:
             raise MeshFileError(
                 f"{where}.attributes.{name}: accessors[{k}] holds {a.get('type')} of component "
                 f"type {a.get('componentType')}; expected {' or '.join(types)} of "
                 f"{' or '.join(map(str, comps))}"
             )
-    mode = prim.get("mode", 4)
     k = prim.get("indices")
     if k is None:
         k = attrs.get("POSITION")
-    elif (a := accessors[k]).get("type") != "SCALAR" or a.get("componentType") not in _GLTF_INDEX:
+    elif (a := accessors[k]).get("sparse") is not None:
+        raise MeshFileError(f"{where}.indices: accessors[{k}] {_SPARSE}")
+    elif a.get("type") != "SCALAR" or a.get("componentType") not in _GLTF_INDEX:
         raise MeshFileError(
             f"{where}.indices: accessors[{k}] holds {a.get('type')} of component type "
             f"{a.get('componentType')}; expected SCALAR of 5121, 5123 or 5125"
@@ -1165,12 +1200,12 @@ def _glb_bin_length(data: bytes) -> int:
     return 0
 
 
-def _gltf_parts(trimesh, path: Path, data: bytes) -> list:
+def _gltf_parts(trimesh, path: Path, data: bytes, notes: list) -> list:
     """``(group, trimesh.Trimesh)`` of every instance of a glTF's meshes, in the glTF's
     scene coordinates (node transforms applied: points by the matrix, normals by its
     inverse transpose, the winding reversed by a mirror)."""
     header = gltf_header(path, data)
-    check_gltf(path, data, header)
+    check_gltf(path, data, header, notes)
     scene = trimesh.load(
         str(path), force="scene", process=False, resolver=_gltf_resolver(trimesh, path)
     )
@@ -1180,7 +1215,7 @@ def _gltf_parts(trimesh, path: Path, data: bytes) -> list:
     order = []
     for p in _primitives(header):
         k = p.get("material")
-        if p.get("mode", 4) in (4, 5) and isinstance(k, int) and 0 <= k < len(names):
+        if p.get("mode", 4) in _GLTF_MODES and isinstance(k, int) and 0 <= k < len(names):
             if k not in order:
                 order.append(k)
     objects = []

@@ -99,6 +99,8 @@ GLTF_ROUGH_SPLIT = (
     (0.95, 0.381, 0.000),
     (1.00, 0.338, 0.000),
 )
+#: CIE XYZ -> linear sRGB (IEC 61966-2-1, D65 white): an MTL colour written ``Kd xyz X Y Z``.
+XYZ_TO_RGB = ((3.2406, -1.5372, -0.4986), (-0.9689, 1.8758, 0.0415), (0.0557, -0.2040, 1.0570))
 #: Specular reflectance of a glTF dielectric at normal incidence (the spec's F0).
 DIELECTRIC_F0 = 0.04
 #: glTF material keys of the mapping (others are warned about).
@@ -231,10 +233,11 @@ class MaterialReader:
                 libraries.append((lib, self._parse_mtl(lib)))
         mm = MeshMaterials(path, scan.groups or [""])
         for g in mm.groups:
-            if g == "":
+            found = next(((lib, mats[g]) for lib, mats in libraries if g in mats), None)
+            if g == "" and found is None:  # faces without a usemtl, or a "usemtl" of no
+                # name that no "newmtl" of no name defines
                 mm.materials[g] = dict(DEFAULT_MATERIAL)
                 continue
-            found = next(((lib, mats[g]) for lib, mats in libraries if g in mats), None)
             if found is None:
                 libs = ", ".join(lib.name for lib, _ in libraries)
                 defined = sorted({n for _, mats in libraries for n in mats})
@@ -305,9 +308,8 @@ class MaterialReader:
             word, rest = (s.split(None, 1) + [""])[:2]
             rest = rest.strip()
             key = word.lower()
-            if key == "newmtl":
-                if not rest:
-                    raise SceneError(str(lib), f"line {n}", '"newmtl" expects a material name')
+            if key == "newmtl":  # (Blender writes "newmtl " for a material without a
+                # name, and "usemtl " for its faces: the group "" below)
                 if rest in materials:
                     self.warn(
                         lib,
@@ -360,15 +362,24 @@ class MaterialReader:
                 return None
             word, rest, n = st[key]
             form = rest.split()[0].lower() if rest.split() else ""
-            if form in ("spectral", "xyz"):
-                self.warn(lib, n, f"{word} {form}", f'"{word} {form}" ignored (only r g b)')
+            if form == "spectral":
+                self.warn(lib, n, f"{word} {form}", f'"{word} spectral" ignored (a curve '
+                          "file; only r g b and xyz are read): the default is used")  # fmt: skip
                 return None
+            if form == "xyz":
+                st[key] = (word, rest.split(None, 1)[1] if len(rest.split()) > 1 else "", n)
             v = numbers(key)
             if len(v) not in (1, 3):
                 raise fail(key, "a colour r [g b] (1 or 3 numbers)")
             if not all(0.0 <= x <= COLOUR_LIMIT for x in v):
                 raise fail(key, f"colour components in [0, {COLOUR_LIMIT:g}]")
-            return tuple(v * 3) if len(v) == 1 else tuple(v)
+            v = v * 3 if len(v) == 1 else v
+            if form == "xyz":  # CIE XYZ -> linear sRGB (IEC 61966-2-1, D65), gamut clipped
+                rgb = [max(0.0, sum(m * x for m, x in zip(row, v))) for row in XYZ_TO_RGB]
+                self.warn(lib, n, f"{word} xyz", f'"{word} xyz {rest.split(None, 1)[-1]}" read '
+                          f"as the linear sRGB {' '.join(f'{c:.4g}' for c in rgb)}")  # fmt: skip
+                return tuple(rgb)
+            return tuple(v)
 
         def number(key: str, lo: float, hi: float | None = None):
             if key not in st:
@@ -393,6 +404,11 @@ class MaterialReader:
         ka, kd, ks, tf = colour("ka"), colour("kd"), colour("ks"), colour("tf")
         ns = number("ns", 0.0)
         ni = number("ni", 0.0)
+        if "d" in st and st["d"][1].lower().startswith("-halo"):
+            word, rest, n = st["d"]
+            st["d"] = (word, rest[5:].strip(), n)
+            self.warn(lib, n, "d -halo", '"d -halo" (a dissolve that depends on the angle) '
+                      "read as a constant dissolve")  # fmt: skip
         d = number("d", 0.0, 1.0)
         tr = number("tr", 0.0, 1.0)
         if d is None and tr is not None:
@@ -489,6 +505,13 @@ class MaterialReader:
         p = (lib.parent / name).resolve()
         if not p.is_file() and "\\" in name:  # a Windows exporter's separators
             p = (lib.parent / name.replace("\\", "/")).resolve()
+        base = re.split(r"[\\/]", name)[-1]
+        if not p.is_file() and base != name and (lib.parent / base).is_file():
+            # a path of the exporter's machine (C:\Users\...\tex.jpg): the image beside
+            # the MTL, as Blender and assimp look for it
+            self.warn(lib, n, f"{word} {name}", f'"{word}" {name}: not found; {base} beside '
+                      "the MTL is used")  # fmt: skip
+            p = (lib.parent / base).resolve()
         if not self.strict and not p.is_file():
             self.warn(lib, n, f"{word} {name}", f'"{word}" {name}: not found (looked for {p})')
             return None
@@ -573,24 +596,52 @@ class MaterialReader:
             m["ior"] = 1.0
         tex = pbr.get("baseColorTexture")
         if tex is not None:
-            image = self._gltf_image(path, header, tex)
+            image = self._gltf_image(path, header, tex, f"{where}.pbrMetallicRoughness."
+                                     "baseColorTexture")  # fmt: skip
             if image is not None:
                 del m["diffuse"]
                 m["texture"] = {"file": image}
         src = (file, where, f"materials[{k}] {one_line(str(mat.get('name', '')), 40)}".strip())
         return m, dict.fromkeys(m, src)
 
-    def _gltf_image(self, path: Path, header: dict, tex) -> str | None:
+    def _gltf_image(self, path: Path, header: dict, tex, where: str) -> str | None:
         """The file of a ``baseColorTexture``'s image (absolute), or None (a warning) when
-        it is embedded (a GLB buffer view or a data URI) or cannot be found."""
-        where = "baseColorTexture"
+        it is embedded (a GLB buffer view or a data URI) or cannot be found.  What the
+        mapping does not read is warned about: another uv set than the first
+        (``texCoord``), the texture's extensions (``KHR_texture_transform``), a sampler's
+        wrap mode other than REPEAT (ours)."""
+
+        def index(v) -> bool:
+            return isinstance(v, int) and not isinstance(v, bool) and v >= 0
+
         try:
-            source = header["textures"][tex["index"]]["source"]
-            image = header["images"][source]
+            k = tex["index"]
+            texture = header["textures"][k] if index(k) else None
+            source = texture["source"]
+            image = header["images"][source] if index(source) else None
+            if image is None:
+                raise KeyError
         except (KeyError, IndexError, TypeError):
             raise SceneError(
                 str(path), where, "refers to a texture or image the file does not have"
             ) from None
+        if tex.get("texCoord", 0) != 0:
+            got = one_line(repr(tex["texCoord"]), 20)
+            self.warn(path, where, f"{where}.texCoord", f'"texCoord" {got} ignored: the first '
+                      "uv set (TEXCOORD_0) is used")  # fmt: skip
+        for ext in tex.get("extensions") or {}:
+            self.warn(path, where, f"{where}.{ext}", f'"extensions.{one_line(str(ext), 60)}" '
+                      "ignored (not in raytrace's glTF mapping)")  # fmt: skip
+        sampler = texture.get("sampler")
+        samplers = header.get("samplers") or []
+        if index(sampler) and sampler < len(samplers) and isinstance(samplers[sampler], dict):
+            for axis in ("wrapS", "wrapT"):
+                mode = samplers[sampler].get(axis, 10497)
+                if mode != 10497:
+                    name = {33071: " (CLAMP_TO_EDGE)", 33648: " (MIRRORED_REPEAT)"}.get(mode, "")
+                    self.warn(path, f"samplers[{sampler}]", f"samplers[{sampler}].{axis}",
+                              f'"{axis}" {one_line(repr(mode), 20)}{name} ignored: the texture '
+                              "repeats (REPEAT)")  # fmt: skip
         uri = image.get("uri") if isinstance(image, dict) else None
         if not isinstance(uri, str) or uri.startswith("data:"):
             self.warn(
