@@ -1350,3 +1350,21 @@ def test12g_mtl_statements_of_other_exporters(tmp_path, capsys):
     assert '"d -halo" (a dissolve that depends on the angle) read as a constant dissolve' in err
     assert '"Kd xyz 0.4 0.42 0.45" read as the linear sRGB' in err
     assert "not found; tex.png beside the MTL is used" in err
+
+
+def test12h_files_without_triangles_say_what_their_header_holds(tmp_path):
+    """A PLY of triangle strips (c3d's igea.ply) and a glTF naming a scene it lacks said
+    only "no triangles" and "expected a scene index below 0"."""
+    p = tmp_path / "s.ply"
+    p.write_text("ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                 "property float z\nelement tristrips 1\nproperty list int int vertex_indices\n"
+                 "end_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n")  # fmt: skip
+    with pytest.raises(ValueError, match=r"no triangles \(its 1 triangle strips, element "
+                                         "tristrips, are not read"):  # fmt: skip
+        shapes.read_mesh_file(p)
+    g = gltf(tmp_path / "m.gltf", [(QUAD_V, QUAD_F, None, None, None)])
+    doc = json.loads(g.read_text())
+    doc["scenes"] = []
+    g.write_text(json.dumps(doc))
+    with pytest.raises(ValueError, match="scene: 0, but the file has no scenes"):
+        shapes.read_mesh_file(g)

@@ -326,7 +326,7 @@ def _read(path: Path, data: bytes, notes: list) -> MeshFile:
             groups.append(group)
             spans[group] = (v0, nv, f0, nf)
     if nf == 0:
-        raise MeshFileError("the file holds no triangles")
+        raise MeshFileError("the file holds no triangles" + _no_triangles_why(suffix, data))
     if suffix == ".obj" and (
         (not has_n and _has_line(data, b"vn ")) or (not has_uv and _has_line(data, b"vt "))
         or (not _has_line(data, b"vt ") and re.search(rb"\nf [^\n]*[0-9]/[0-9-]", data))
@@ -1027,6 +1027,8 @@ def check_gltf(path, data: bytes, header: dict, notes: list) -> None:
     scenes = _gltf_list(header, "scenes")
     sc = header.get("scene")
     if sc is not None and not _gltf_index(sc, len(scenes)):
+        if not scenes:
+            raise MeshFileError(f"scene: {one_line(repr(sc), 20)}, but the file has no scenes")
         raise MeshFileError(f"scene: expected a scene index below {len(scenes)}, got {sc!r}")
     for k, scene in enumerate(scenes):
         roots = scene.get("nodes", []) if isinstance(scene, dict) else None
@@ -1238,6 +1240,23 @@ def _gltf_parts(trimesh, path: Path, data: bytes, notes: list) -> list:
     rank = {g: k for k, g in enumerate(gltf_groups(header))}
     parts.sort(key=lambda p: rank.get(p[0], len(rank)))
     return parts
+
+
+def _no_triangles_why(suffix: str, data: bytes) -> str:
+    """What a PLY's or OFF's header says of a file without triangles, as a message's end."""
+    from .ply_header import read_header
+
+    if suffix == ".ply" and (header := read_header(data)) is not None:
+        counts = header.counts()
+        if counts.get("tristrips"):
+            return (f" (its {counts['tristrips']} triangle strips, element tristrips, are not "
+                    "read)")  # fmt: skip
+        return f" (its header declares {counts.get('face', 0)} faces)"
+    if suffix == ".off":
+        words = [w for ln in data.splitlines() for w in ln.split(b"#", 1)[0].split()]
+        if len(words) >= 3 and words[0].upper().endswith(b"OFF") and words[2].isdigit():
+            return f" (its header declares {int(words[2])} faces)"
+    return ""
 
 
 def _line(e: BaseException) -> str:
