@@ -35,10 +35,18 @@ def _c3(props, key):
     return mi.ScalarColor3f(v[0], v[1], v[2])
 
 
-class WhittedBSDF(mi.BSDF):
+class WhittedBSDF:
     """Parameters: those of :func:`raytrace.shading.layout.material_params`, all given
     (the defaults are the scene model's, applied before conversion); ``diffuse`` an RGB
-    or a texture, ``ambient`` absent when it follows ``diffuse``."""
+    or a texture, ``ambient`` absent when it follows ``diffuse``.
+
+    The methods of the BSDF, joined to the ``mi.BSDF`` of each variant it is registered
+    for (:func:`raytrace.validation.reference.integrator.register`): a class deriving
+    from ``mi.BSDF`` at import took that one variant's, and a process that rendered
+    references in two variants (``llvm_ad_rgb``, then ``scalar_rgb``) failed in the
+    second."""
+
+    is_raytrace_whitted = True  #: how the integrator tells it from Mitsuba's own BSDFs
 
     def __init__(self, props):
         mi.BSDF.__init__(self, props)

@@ -55,7 +55,10 @@ def _vec3(props, key):
     return (float(v[0]), float(v[1]), float(v[2]))
 
 
-class WhittedIntegrator(mi.SamplingIntegrator):
+class WhittedIntegrator:
+    """The methods of the integrator, joined to each variant's ``mi.SamplingIntegrator``
+    by :func:`register` (see :class:`raytrace.validation.reference.bsdf.WhittedBSDF`)."""
+
     def __init__(self, props):
         mi.SamplingIntegrator.__init__(self, props)
         self.max_depth = int(props.get("max_depth", 5))
@@ -184,7 +187,7 @@ class WhittedIntegrator(mi.SamplingIntegrator):
         if not si.is_valid():
             return mi.Color3f(self.background)
         bsdf = si.bsdf()
-        if not isinstance(bsdf, WhittedBSDF):
+        if not getattr(bsdf, "is_raytrace_whitted", False):
             return mi.Color3f(0.0)
         if mi.Frame3f.cos_theta(si.wi) <= 0.0 and not bsdf.backside:
             return mi.Color3f(0.0)
@@ -262,11 +265,21 @@ class WhittedIntegrator(mi.SamplingIntegrator):
         return f"WhittedIntegrator[max_depth={self.max_depth}]"
 
 
+def _of_variant(methods: type, base) -> type:
+    """A class of ``base`` (the current variant's Mitsuba class) with the methods and
+    attributes of ``methods`` (nanobind allows a class one base only)."""
+    ns = {k: v for k, v in vars(methods).items() if k not in ("__dict__", "__weakref__")}
+    return type(methods.__name__, (base,), ns)
+
+
 def register():
-    """Register the BSDF and the integrator for the current variant (idempotent)."""
+    """Register the BSDF and the integrator for the current variant (idempotent): each
+    of their method sets joined to this variant's Mitsuba base class."""
     v = mi.variant()
     if v in _registered:
         return
-    mi.register_bsdf(BSDF_NAME, lambda props: WhittedBSDF(props))
-    mi.register_integrator(NAME, lambda props: WhittedIntegrator(props))
+    bsdf = _of_variant(WhittedBSDF, mi.BSDF)
+    integrator = _of_variant(WhittedIntegrator, mi.SamplingIntegrator)
+    mi.register_bsdf(BSDF_NAME, lambda props: bsdf(props))
+    mi.register_integrator(NAME, lambda props: integrator(props))
     _registered.add(v)
