@@ -28,6 +28,7 @@ from __future__ import annotations
 import contextlib
 import logging
 import os
+import re
 import sys
 import tempfile
 import time
@@ -49,6 +50,8 @@ WORKER_BYTES = 200 * 2**20
 MAX_WORKERS_PER_CORE = 4
 
 INSTALL = "pip install -e '.[distributed]' (Dask distributed)"
+#: the warnings filter that keeps multiprocessing's resource tracker quiet (see connect)
+TRACKER_QUIET = "ignore::UserWarning:multiprocessing.resource_tracker"
 #: how often (seconds) the client looks for an interrupt while it waits for results
 POLL = 0.2
 #: how long the client tries to reach a scheduler before it says it cannot
@@ -146,10 +149,11 @@ def _remote_client(dist, scheduler):
     return client
 
 
-def check_local_workers(n: int) -> None:
+def check_local_workers(n: int, threads: int = 1) -> None:
     """UserError before anything starts where a local cluster of ``n`` worker processes
-    would swamp this machine: more than MAX_WORKERS_PER_CORE per core this process may
-    use, or ``n`` WORKER_BYTES beyond the memory available."""
+    of ``threads`` kernel threads each would swamp this machine: more than
+    MAX_WORKERS_PER_CORE workers or threads per core this process may use, or ``n``
+    WORKER_BYTES beyond the memory available."""
     from .film import available_memory
 
     cores = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count()
@@ -159,6 +163,13 @@ def check_local_workers(n: int) -> None:
             f"--workers {n}: this machine has {cores} cores; a local cluster of more than "
             f"{MAX_WORKERS_PER_CORE * cores} worker processes ({MAX_WORKERS_PER_CORE} per core) "
             "only makes them wait for each other (--scheduler ADDR joins a larger cluster)"
+        )
+    if n * threads > MAX_WORKERS_PER_CORE * cores:
+        raise UserError(
+            f"--threads-per-worker {threads}: {n} worker{'s' if n > 1 else ''} of {threads} "
+            f"threads on {cores} "
+            f"cores; more than {MAX_WORKERS_PER_CORE * cores} threads in all "
+            f"({MAX_WORKERS_PER_CORE} per core) only wait for each other"
         )
     avail = available_memory()
     if avail is not None and n * WORKER_BYTES > avail:
@@ -212,8 +223,17 @@ def connect(workers: int | None = None, scheduler: str | None = None, threads: i
                  "distributed.scheduler", "distributed.worker", "tornado",
                  "tornado.application", "asyncio"):  # fmt: skip
         logging.getLogger(name).setLevel(logging.CRITICAL)
+    port = re.search(r":(\d+)/?$", scheduler or "")
+    if port is not None and not 0 < int(port[1]) < 65536:
+        raise UserError(f"--scheduler {scheduler}: port {port[1]}: expected 1 ... 65535")
     if scheduler is None:
-        check_local_workers(workers)
+        check_local_workers(workers, threads)
+        # multiprocessing's resource tracker, a process of its own started with this
+        # interpreter's -W options, warns in two lines of "leaked semaphore objects" when
+        # this process ends at once on an interrupt (and then removes them): not a line
+        # the one-line promise allows
+        if TRACKER_QUIET not in sys.warnoptions:
+            sys.warnoptions.append(TRACKER_QUIET)
     try:
         local = {} if scheduler is not None else LOCAL_WORKER_DASK
         with dask.config.set({**QUIET_DASK, **local}), _sigint_ignored(scheduler is None):
@@ -371,7 +391,8 @@ def frame_task(payload: ScenePayload, frame: int, options: dict, write=None) -> 
     With ``write`` = (EXR path, PNG path or None, :func:`raytrace.film.write_render`'s
     keywords), on a file system the client shares, the worker writes the frame's outputs
     itself (atomically, as the client would) and "film" is None: no film crosses to the
-    client, whose process stays idle; "clamped" lists what the half-float range clamped."""
+    client, whose process stays idle; "clamped" lists what the half-float range clamped,
+    "written" how many files it put in place."""
     from .renderer import render
     from .scene.animate import scene_at
 
@@ -380,15 +401,16 @@ def frame_task(payload: ScenePayload, frame: int, options: dict, write=None) -> 
     t0 = time.perf_counter()
     prep = _prepared(payload.key, scene) if opts.get("engine", "raytrace") == "raytrace" else None
     r = render(scene, prepared=prep, **opts)
-    film, clamped = r.film, []
+    film, clamped, written = r.film, [], 0
     if write is not None:
         from .film import write_render
 
         out, png, how = write
+        n0 = files.outputs_written()
         clamped = write_render(r, out, png=png, **how)
-        film = None
-    return {"film": film, "clamped": clamped, "task_seconds": time.perf_counter() - t0,
-            **_summary(r)}  # fmt: skip
+        film, written = None, files.outputs_written() - n0
+    return {"film": film, "clamped": clamped, "written": written,
+            "task_seconds": time.perf_counter() - t0, **_summary(r)}  # fmt: skip
 
 
 def tile_task(payload: ScenePayload, r0: int, r1: int, options: dict, film_file=None) -> dict:

@@ -12,7 +12,9 @@ itself (:func:`remove_stale`), and nothing else.
 An interrupt (SIGINT, SIGTERM; the command line installs the handler) is recorded with
 :func:`interrupt`; :func:`atomic_target` checks it at the moment of renaming, so an
 interrupted run never replaces an output, even when the interrupt arrived while a library
-was busy and its ``KeyboardInterrupt`` was swallowed.
+was busy and its ``KeyboardInterrupt`` was swallowed.  The outputs of one result (a
+render's EXR, PNG and statistics; a reference's three files; a frame's) are renamed
+together (:func:`one_commit`): all of them or none.
 """
 
 from __future__ import annotations
@@ -29,6 +31,8 @@ from .errors import UserError
 TMP_MARKER = ".raytrace-tmp"
 
 _interrupted: int | None = None  # the signal number of the first interrupt, if any
+_batch: list | None = None  # (temporary, target) of each output awaiting one_commit()
+_written = 0  # outputs this command replaced (or created): the interrupt's message says
 _critical = 0  # > 0 while a temporary is being created or removed (see critical())
 _started = time.time()  # this process's start, for stale-temporary cleanup
 
@@ -41,10 +45,66 @@ def interrupt(signum: int) -> None:
 
 
 def clear_interrupt() -> None:
-    """Forget a recorded interrupt (the command line does this as it starts, so that one
-    process can run several commands, as the tests do)."""
-    global _interrupted
+    """Forget a recorded interrupt and the outputs written (the command line does this as
+    it starts, so that one process can run several commands, as the tests do)."""
+    global _interrupted, _written
     _interrupted = None
+    _written = 0
+
+
+def outputs_written() -> int:
+    """How many outputs this command has put in place (each whole)."""
+    return _written
+
+
+def pending(path) -> Path:
+    """Where output ``path``'s content is now: its temporary while it awaits the
+    :func:`one_commit` it was written in (a page that embeds a picture written beside
+    it reads it there), else ``path`` itself."""
+    path = Path(path)
+    for tmp, target in _batch or ():
+        if target == path:
+            return tmp
+    return path
+
+
+def written_elsewhere(n: int) -> None:
+    """Count ``n`` outputs another process put in place for this command (a Dask worker's
+    frame), for :func:`outputs_written`."""
+    global _written
+    _written += int(n)
+
+
+@contextlib.contextmanager
+def one_commit():
+    """The outputs written inside (each through :func:`atomic_target`) replace their
+    targets together, as the block ends: an error or an interrupt before then replaces
+    none of them, and the renames run as one :func:`critical` section (an interrupt
+    during them is recorded and raised after), so a render's EXR, PNG and statistics, or
+    a reference's three files, are all new or all old.  Nested, the outermost commits."""
+    global _batch, _written
+    if _batch is not None:
+        yield
+        return
+    _batch = pending = []
+    try:
+        yield
+        with critical():
+            check_interrupt()
+            while pending:
+                tmp, path = pending[0]
+                try:
+                    os.replace(tmp, path)
+                except OSError as e:
+                    raise UserError(f"{path}: cannot write: {e.strerror}") from None
+                pending.pop(0)
+                _written += 1
+    finally:
+        _batch = None
+        with critical():
+            for tmp, _ in pending:
+                with contextlib.suppress(OSError):
+                    tmp.unlink()
 
 
 def interrupted() -> int | None:
@@ -129,11 +189,42 @@ def remove_dead_temporaries(folder: Path, prefix: str, suffix: str,
     return removed
 
 
+def _name_max(folder: Path) -> int:
+    """The longest file name (bytes) the file system of ``folder`` (or of its nearest
+    existing parent) allows; 255 where it does not say."""
+    for f in (folder, *folder.parents):
+        try:
+            return int(os.pathconf(f, "PC_NAME_MAX"))
+        except (OSError, ValueError):
+            continue
+    return 255
+
+
+def name_too_long(path) -> str | None:
+    """Why ``path`` cannot be written through :func:`atomic_target`, by the length of its
+    names: a part longer than the file system allows, or a file name whose temporary
+    (``.NAME.PID.XXXXXXXX.raytrace-tmp.SUFFIX``) would be; None where it can."""
+    path = Path(path)
+    longest = _name_max(path.parent if str(path.parent) else Path("."))
+    for part in path.parts:
+        if len(os.fsencode(part)) > longest:
+            return (f"the name {part[:24]}... is {len(os.fsencode(part))} bytes long; this "
+                    f"file system allows {longest}")  # fmt: skip
+    extra = len(f"..{os.getpid()}.XXXXXXXX{TMP_MARKER}{path.suffix}")
+    n = len(os.fsencode(path.name))
+    if n + extra > longest:
+        return (f"the name is {n} bytes long, and the temporary it is written through adds "
+                f"{extra}: at most {longest - extra} here")  # fmt: skip
+    return None
+
+
 @contextlib.contextmanager
 def atomic_target(path):
     """Context manager: yields a temporary path beside ``path`` to write; on success the
     temporary replaces ``path`` (unless an interrupt was recorded), on any exception it is
-    removed.  Raises UserError (naming ``path``) for a missing folder or a failed write."""
+    removed.  Raises UserError (naming ``path``) for a missing folder or a failed write.
+    Inside :func:`one_commit` the finished temporary is left to it to rename."""
+    global _written
     path = Path(path)
     folder = path.parent if str(path.parent) else Path(".")
     if not folder.is_dir():
@@ -157,10 +248,15 @@ def atomic_target(path):
         os.chmod(tmp, 0o666 & ~umask)  # mkstemp makes 0600; outputs get the usual mode
         yield tmp
         check_interrupt()
+        if _batch is not None:  # one_commit() renames it, with the others
+            _batch.append((tmp, path))
+            tmp = None
+            return
         try:
             os.replace(tmp, path)
         except OSError as e:
             raise UserError(f"{path}: cannot write: {e.strerror}") from None
+        _written += 1
     finally:
         if tmp is not None:
             with critical(), contextlib.suppress(OSError):

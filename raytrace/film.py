@@ -18,7 +18,7 @@ import numpy as np
 from . import __version__
 from .colour import linear_to_srgb
 from .errors import UserError
-from .files import atomic_target
+from .files import atomic_target, one_commit
 
 # ------------------------------------------------------------------ channel layout
 #: Film channels, (height, width, N_CHANNELS) float32: linear RGB radiance, alpha
@@ -323,10 +323,10 @@ def read_image(path) -> tuple[np.ndarray, list[str], dict]:
         inp.close()
 
 
-def image_info(path) -> tuple[str, int, int] | None:
+def image_info(path, attributes: bool = False) -> tuple | None:
     """(OpenImageIO's format name, e.g. "openexr" or "png"; width; height) from an image
-    file's header (nothing else is read), or None where the file is no image OpenImageIO
-    can open."""
+    file's header (nothing else is read), with ``attributes`` also its header attributes
+    ({name: value}), or None where the file is no image OpenImageIO can open."""
     oiio = _oiio()
     inp = oiio.ImageInput.open(str(path))
     if inp is None:
@@ -334,7 +334,8 @@ def image_info(path) -> tuple[str, int, int] | None:
         return None
     try:
         spec = inp.spec()
-        return str(inp.format_name()), int(spec.width), int(spec.height)
+        info = (str(inp.format_name()), int(spec.width), int(spec.height))
+        return (*info, {a.name: a.value for a in spec.extra_attribs}) if attributes else info
     finally:
         inp.close()
 
@@ -449,6 +450,7 @@ def depth_preview(depth: np.ndarray, alpha: np.ndarray) -> np.ndarray:
     return np.repeat(e[..., None], 3, axis=-1)
 
 
+@one_commit()  # the EXR, the PNG and the previews: all new or all old
 def write_render(
     result: RenderResult,
     out,

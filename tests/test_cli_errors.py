@@ -83,7 +83,6 @@ def test01_render(paths, capsys):
         (["--visibility", "painter"], "--visibility: chooses the raster engine's"),
         (["--engine", "raster", "--adaptive", "0.1"], "--adaptive: the raster engine takes"),
         (["--adaptive", "0.1", "--spp", "3"], "--spp 3: not with --adaptive"),
-        (["--force"], "--force: only with --frames"),
     ]
     for extra, fragment in cases:
         _check(["render", WHITTED, "-q", *extra], fragment, capsys, t)
@@ -469,3 +468,45 @@ def test22_compare_reads_r_g_b_or_one_layer_and_refuses_other_channels(tmp_path,
         assert rc == rc_want, err
         if rc_want == 2:
             assert err.count("\n") == 1 and "expected channels R, G, B" in err and "X, Y, Z" in err
+
+
+def test_names_too_long_for_the_file_system_are_one_line_before_any_work(tmp_path, capsys):
+    """A name over the file system's limit (255 bytes here) was a traceback in every
+    command that writes; one a little shorter passed every check, rendered, and then
+    failed, because the temporary it is written through adds ~35 characters."""
+    long, near = "a" * 300, "b" * 240
+    t = tmp_path
+    for argv, fragment in (
+        (["render", WHITTED, "-q", "-o", str(t / f"{long}.exr")], "bytes long; this file system"),
+        (["render", WHITTED, "-q", "-o", str(t / f"{near}.exr")], "the temporary it is written"),
+        (["render", WHITTED, "-q", "-o", str(t / "x.exr"), "--png", str(t / f"{near}.png")],
+         "--png"),
+        (["convert", str(SCENES / "spd-balls.nff"), "-o", str(t / f"{long}.toml")], "-o"),
+        (["compare", str(t / f"{long}.exr"), str(t / "b.exr")], "File name too long"),
+    ):  # fmt: skip
+        _check(argv, fragment, capsys, t)
+
+
+def test_sweep7_messages_and_options_that_did_nothing(tmp_path, capsys):
+    """An outside user's sweep: --frames past the last frame said "empty range"; --half
+    and --compression with a PNG -o were ignored in silence; a scene named twice to
+    reference got "the same file as" itself; a port past 65535 waited 5 s for a time-out;
+    --threads-per-worker had no bound against the cores; and two frames of one name were
+    refused only after their folders had been made."""
+    t = tmp_path
+    anim = str(SCENES / "animation.toml")
+    for argv, fragment in (
+        (["render", anim, "-q", "--frames", "60:", "-o", str(t / "f_#.exr")],
+         "--frames 60:: the scene has 49 frames (0..48)"),
+        (["render", WHITTED, "-q", "-o", str(t / "a.png"), "--half"], "--half: says how the EXR"),
+        (["render", WHITTED, "-q", "-o", str(t / "a.png"), "--compression", "dwaa"],
+         "--compression: says how the EXR"),
+        (["reference", WHITTED, str(SCENES / ".." / "scenes" / "whitted.toml")], "named twice"),
+        (["render", WHITTED, "-q", "-o", str(t / "s.exr"), "--scheduler", "tcp://127.0.0.1:99999"],
+         "port 99999: expected 1 ... 65535"),
+        (["render", WHITTED, "-q", "-o", str(t / "s.exr"), "--workers", "1",
+          "--threads-per-worker", "1024"], "threads in all"),
+        (["render", anim, "-q", "--frames", "0:2", "-o", str(t / "e#" / ".." / "e.exr")],
+         "the same file as"),
+    ):  # fmt: skip
+        _check(argv, fragment, capsys, t)

@@ -3,6 +3,7 @@ to one process; a killed worker, an interrupted client, an unreachable scheduler
 mistake and a missing Dask each end as the issue says."""
 
 import os
+import re
 import signal
 import subprocess
 import sys
@@ -176,8 +177,17 @@ def test_interrupted_client_exits_in_one_line_and_a_rerun_completes(tmp_path):
     _, err = p.communicate(timeout=60)
     assert time.time() - t_int < 15
     assert p.returncode == 130 and "Traceback" not in err
-    assert err.strip().splitlines() == ["raytrace: interrupted (SIGINT); no output was replaced"]
     done = sorted(tmp_path.glob("f_*.exr"))
+    (line,) = err.strip().splitlines()
+    # the frames whose results came back before the interrupt (a worker may finish one
+    # more as the cluster shuts down: whole, but not counted)
+    said = (
+        r"(?:no output|the output file written before it is whole, and nothing after|"
+        r"the (\d+) output files written before it are whole, and nothing after)"
+    )
+    m = re.fullmatch(r"raytrace: interrupted \(SIGINT\); " + said + " was replaced", line)
+    assert m is not None
+    assert int(m[1] or 0) <= len(done) + len(list(tmp_path.glob("f_*.png")))
     assert 0 < len(done) < 48
     for f in done:  # every file there is complete
         assert _pixels(f).shape == (72, 96, 13)

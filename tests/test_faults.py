@@ -169,3 +169,79 @@ def test02b_a_dead_clients_shared_film_is_removed(tmp_path):
         film[:] = 1.0
     assert not stale.exists() and live.exists() and foreign.exists()
     assert not Path(name).exists()
+
+
+def _tiny_scene(tmp_path):
+    scene = tmp_path / "w.toml"
+    scene.write_text((SCENES / "whitted.toml").read_text())
+    return scene
+
+
+def test05_an_interrupt_between_outputs_replaces_none_of_them(tmp_path, monkeypatch, capsys):
+    """The EXR, the PNG and the statistics of a render are renamed into place together
+    (raytrace.files.one_commit).  An outside user's SIGINT just after the EXR's rename
+    left the new EXR beside the old PNG and said "no output was replaced"; here the
+    interrupt arrives while the PNG is written (after the EXR is complete)."""
+    from raytrace import files, film
+    from raytrace.cli import main
+
+    scene = _tiny_scene(tmp_path)
+    out, png, stats = tmp_path / "o.exr", tmp_path / "o.png", tmp_path / "o.json"
+    small = ["--width", "8", "--height", "6", "--spp", "1", "-q"]
+    args = ["render", str(scene), "-o", str(out), "--png", str(png), "--stats", str(stats)]
+    assert main([*args, *small]) == 0
+    old = {p: p.read_bytes() for p in (out, png, stats)}
+    real = film.write_png
+
+    def interrupted_png(path, *a, **k):
+        real(path, *a, **k)
+        files.interrupt(signal.SIGINT)  # as the handler records a signal
+
+    monkeypatch.setattr(film, "write_png", interrupted_png)
+    assert main([*args, "--width", "12", "--height", "9", "--spp", "1", "-q"]) == 130
+    assert {p: p.read_bytes() for p in old} == old  # all three old
+    assert _temporaries(tmp_path) == []
+    err = capsys.readouterr().err
+    assert err.strip().splitlines()[-1] == "raytrace: interrupted (SIGINT); no output was replaced"
+    monkeypatch.setattr(film, "write_png", real)
+    assert main([*args, "--width", "12", "--height", "9", "--spp", "1", "-q"]) == 0
+    assert all(p.read_bytes() != old[p] for p in old)  # all three new
+
+
+def test05b_an_interrupted_reference_keeps_its_three_old_files(tmp_path, monkeypatch, capsys):
+    """``reference --force`` interrupted after the new EXR was in place left it beside
+    the old variance and sidecar, and the next ``raytrace reference`` kept the mix as
+    current.  The three files are renamed together; and a reference whose EXR is not the
+    one its sidecar describes (another render written over it) is no reference."""
+    from raytrace import files
+    from raytrace.cli import main
+    from raytrace.validation import reference as R
+
+    scene = _tiny_scene(tmp_path)
+    out = tmp_path / "w.exr"
+    ref = ["reference", str(scene), "-o", str(out), "--spp", "4", "--width", "8", "--height", "6"]
+    assert main(ref) == 0
+    triple = R.reference_files(out)
+    old = {p: p.read_bytes() for p in triple}
+    real = R.write_text
+
+    def interrupted(path, text):
+        files.interrupt(signal.SIGINT)  # the EXR and the variance are written: now the JSON
+        real(path, text)
+
+    monkeypatch.setattr(R, "write_text", interrupted)
+    assert main([*ref[:-4], "--width", "10", "--height", "8", "--force"]) == 130
+    assert {p: p.read_bytes() for p in triple} == old
+    monkeypatch.setattr(R, "write_text", real)
+    assert R.reference_status(scene, out) == "ok" and R.incomplete_reference(out) is None
+    # a render written over the reference: refused without --force ...
+    capsys.readouterr()
+    small = ["--width", "8", "--height", "6", "--spp", "1", "-q"]
+    assert main(["render", str(scene), "-o", str(out), *small]) == 2
+    assert "is a Mitsuba reference" in capsys.readouterr().err
+    assert out.read_bytes() == old[out]
+    # ... and with it, the files are no reference any more: refused, not kept as current
+    assert main(["render", str(scene), "-o", str(out), "--force", *small]) == 0
+    assert R.reference_status(scene, out) == "mismatched"
+    assert "has no raytrace:reference header" in R.incomplete_reference(out)
+    assert main(ref) == 2 and "is not the reference its sidecar" in capsys.readouterr().err

@@ -5,6 +5,10 @@ converter and integrator run, Gouraud path included."""
 from __future__ import annotations
 
 import copy
+import re
+import subprocess
+import sys
+import textwrap
 import tomllib
 from pathlib import Path
 
@@ -498,3 +502,33 @@ def test_live_mitsuba_classic_model_with_attenuation_matches_ours():
     _matches_mitsuba_with_controls(
         d, "classic.toml", {"physical": physical, "attenuation": unattenuated}
     )
+
+
+def test_references_of_two_variants_in_one_process(tmp_path):
+    """The Whitted BSDF and integrator classes took the Mitsuba base class of the variant
+    active when their module was imported: a process that rendered an ``llvm_ad_rgb``
+    reference, then a ``scalar_rgb`` one (the test suite did; so may a Python user),
+    failed in Mitsuba's plugin constructor.  Each variant now gets classes of its own.
+    A fresh process, so that the llvm render runs in it, not in a child (where libLLVM
+    is missing, both renders are scalar)."""
+    script = tmp_path / "two.py"
+    script.write_text(
+        textwrap.dedent(f"""
+        import sys
+        sys.path.insert(0, {str(ROOT)!r})
+        from raytrace.scene import load_scene
+        from raytrace.validation.reference import render_reference
+        from raytrace.validation.reference.variant import choose_variant
+        sc = load_scene({str(ROOT / "scenes" / "whitted.toml")!r})
+        first = choose_variant("auto")
+        for v in (first, "scalar_rgb", first):
+            r = render_reference(sc, spp=4, variant=v, width=12, height=9, batches=1)
+            print("mean", v, float(r.mean.mean()))
+    """)
+    )
+    out = subprocess.run([sys.executable, str(script)], capture_output=True, text=True,
+                         timeout=600, cwd=tmp_path)  # fmt: skip
+    assert out.returncode == 0, out.stderr[-2000:]
+    got = re.findall(r"mean (\w+) (\S+)", out.stdout)  # (Mitsuba's warnings share the stream)
+    means = [float(m) for _, m in got]
+    assert len(means) == 3 and min(means) > 0 and max(means) / min(means) < 1.2, means

@@ -20,7 +20,7 @@ import threading
 from typing import NoReturn
 
 from .. import __version__, files
-from ..errors import UserError
+from ..errors import UserError, one_line
 from . import progress
 
 
@@ -121,7 +121,11 @@ def _interrupted_exit(program: bool) -> int:
     progress.fresh_line()
     signum = files.interrupted() or signal.SIGINT
     name = signal.Signals(signum).name
-    print(f"raytrace: interrupted ({name}); no output was replaced", file=sys.stderr)
+    n = files.outputs_written()
+    done = (f"the {n} output files written before it are whole, and nothing after" if n > 1
+            else "the output file written before it is whole, and nothing after" if n
+            else "no output")  # fmt: skip
+    print(f"raytrace: interrupted ({name}); {done} was replaced", file=sys.stderr)
     if program:
         sys.stdout.flush()
         sys.stderr.flush()
@@ -178,6 +182,17 @@ def _main(argv) -> int:
         return 2
     except KeyboardInterrupt:
         return _interrupted_exit(argv is None)
+    except OSError as e:
+        if files.interrupted() is not None:
+            return _interrupted_exit(argv is None)
+        if e.filename is None or isinstance(e, (BrokenPipeError, ConnectionError)):
+            raise
+        # a path the file system refuses (too long a name, no permission, no space) where
+        # no check of ours caught it first: the path and the system's reason, one line
+        progress.fresh_line()
+        print(f"{one_line(str(e.filename), 160)}: {one_line(e.strerror or str(e), 200)}",
+              file=sys.stderr)  # fmt: skip
+        return 2
     except BaseException:
         # a library that turned our KeyboardInterrupt into its own error (an extension
         # module interrupted while importing raises ImportError, for one)

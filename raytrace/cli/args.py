@@ -20,6 +20,7 @@ import os
 import tempfile
 from pathlib import Path
 
+from .. import files
 from ..errors import UserError
 from ..files import refuse_inputs  # noqa: F401 (the commands' home for it)
 from ..scene.settings import LIMITS
@@ -127,13 +128,17 @@ def check_outputs(outputs, create_folders: bool = False) -> list[Path]:
     ``suffixes`` None accepts any suffix.  create_folders : create a missing folder
     (``--frames`` sequences) instead of refusing it.  Returns the resolved paths.
     """
+    outputs = [(o, Path(p), s) for o, p, s in outputs if p is not None]
+    # what needs no folder first: a refused run creates none (two frames of one name did)
+    for option, p, _ in outputs:
+        why = files.name_too_long(p)
+        if why is not None:
+            raise UserError(f"{option} {p}: {why}")
+    refuse_same_files(outputs)
     seen: dict[str, str] = {}
     resolved = []
     probed: set[Path] = set()
-    for option, path, suffixes in outputs:
-        if path is None:
-            continue
-        p = Path(path)
+    for option, p, suffixes in outputs:
         if p.is_dir():
             raise UserError(f"{option} {p}: is a directory, expected a file name")
         if suffixes is not None and p.suffix.lower() not in suffixes:

@@ -38,6 +38,14 @@ def add_parser(subparsers):
     return p
 
 
+def _check(a, outputs, scene) -> None:
+    """What is checked once the profile has read the scene (its load is one of the stages
+    timed), before any of its work: the sampling options, and that no output names one of
+    the scene's files (this ran after the whole profile: 46 s of work, then refused)."""
+    args.check_sampling(a.spp, a.adaptive, scene)
+    args.refuse_inputs(outputs, scene.input_files())
+
+
 def run(a) -> int:
     """Profile ``a.scene``, write the files asked for, print the summary and the files."""
     from ..errors import UserError
@@ -61,11 +69,8 @@ def run(a) -> int:
         embree=not a.no_embree,
         repeat=3 if a.repeat is None else a.repeat,
         adaptive=a.adaptive,
-        check=lambda scene: args.check_sampling(a.spp, a.adaptive, scene),
+        check=lambda scene: _check(a, outputs, scene),
     )
-    # the scene is read once, inside the profile (its load is one of the stages timed);
-    # nothing is written before this check
-    args.refuse_inputs(outputs, prof.result.scene.input_files())
     write_outputs(prof, json_path=a.json, html_path=a.html, exr_path=a.output)
     print(prof.summary())
     for k, v in prof.doc["files"].items():

@@ -37,7 +37,7 @@ def add_parser(subparsers) -> None:
     r.add_argument(
         "--compression",
         choices=EXR_COMPRESSIONS,
-        default=EXR_COMPRESSION,
+        default=None,
         help=f"EXR compression (default {EXR_COMPRESSION}, lossless; zstd is lossless, as fast "
         "as none and smaller than zips, but needs OpenEXR 3.4+ to read; none and rle write "
         "faster and bigger; pxr24, b44, dwaa are lossy)",
@@ -80,7 +80,10 @@ def add_parser(subparsers) -> None:
         "'#' for the frame number (out/frame_####.exr); existing frames are kept",
     )
     r.add_argument(
-        "--force", action="store_true", help="with --frames: re-render frames that exist"
+        "--force",
+        action="store_true",
+        help="with --frames: re-render frames that exist; "
+        "without: replace a Mitsuba reference at -o",
     )
     r.add_argument(
         "--protocol",
@@ -175,11 +178,16 @@ def _check_aovs(args) -> None:
 
 
 def _check_exr_only(args, out) -> None:
-    """--channels and --aov add EXR channels: refused when the image is a PNG."""
+    """--channels and --aov add EXR channels, --half and --compression say how they are
+    stored: refused when the image is a PNG (they were ignored in silence)."""
     if Path(out).suffix.lower() == ".png":
         for opt, given in (("channels", args.channels), ("aov", args.aov)):
             if given:
                 raise UserError(f"--{opt}: adds channels to the EXR image, and -o {out} is a "
+                                "PNG; give -o an .exr name (and --png for the PNG)")  # fmt: skip
+        for opt, given in (("half", args.half), ("compression", args.compression is not None)):
+            if given:
+                raise UserError(f"--{opt}: says how the EXR image is stored, and -o {out} is a "
                                 "PNG; give -o an .exr name (and --png for the PNG)")  # fmt: skip
 
 
@@ -219,9 +227,6 @@ def run(args) -> int:
     _check_protocol(args)
     _check_aovs(args)
     A.check_sampling(args.spp, args.adaptive)
-    if args.force and args.frames is None:
-        raise UserError("--force: only with --frames (re-renders frames whose files exist; "
-                        "a single render always replaces -o)")  # fmt: skip
     if _check_cluster(args):
         return _render_on_cluster(args, load_scene(args.scene))
     if args.frames is not None:
@@ -235,6 +240,7 @@ def run(args) -> int:
         ("--stats", args.stats, (".json",)),
     ] + _preview_outputs(out, args)
     A.check_outputs(outputs)
+    _refuse_reference(args, out)
     t_load = time.perf_counter()
     scene = None if args.protocol else load_scene(args.scene)
     t_load = time.perf_counter() - t_load
@@ -275,13 +281,31 @@ def run(args) -> int:
         if bar is not None:
             bar.close()
     t_out = time.perf_counter()
-    _write(args, result, out, args.png)
-    result.timings["output"] = time.perf_counter() - t_out
-    if args.stats:
-        doc = spd.stats(result, args.scene, args.protocol)
-        files.write_text(args.stats, json.dumps(doc, indent=2) + "\n")
+    with files.one_commit():  # the image, its PNGs and the statistics: all new or all old
+        _write(args, result, out, args.png)
+        result.timings["output"] = time.perf_counter() - t_out
+        if args.stats:
+            doc = spd.stats(result, args.scene, args.protocol)
+            files.write_text(args.stats, json.dumps(doc, indent=2) + "\n")
     print(summary_line(args.scene, result), file=sys.stderr)
     return 0
+
+
+def _refuse_reference(args, out: Path) -> None:
+    """UserError where ``-o`` is a Mitsuba reference (an EXR whose header says it is one,
+    or one beside its variance and sidecar), unless ``--force``: a render written there
+    replaced the reference, which ``raytrace reference`` then took for current."""
+    if args.force or not out.is_file():
+        return
+    from ..film import image_info
+    from ..validation.reference import sidecar_paths
+
+    info = image_info(out, attributes=True) if out.suffix.lower() == ".exr" else None
+    if (info is not None and "raytrace:reference" in info[3]) or all(
+        p.is_file() for p in sidecar_paths(out)
+    ):
+        raise UserError(f"-o {out}: is a Mitsuba reference (raytrace reference writes it); "
+                        "rerun with --force to replace it with this render")  # fmt: skip
 
 
 def _warn_clamped(out, clamped) -> None:
@@ -309,7 +333,8 @@ def _options(args) -> dict:
 def _write_options(args) -> dict:
     """How the command line asks outputs to be written: write_render()'s keywords."""
     return {"exposure": args.exposure, "half": args.half, "channels": args.channels,
-            "compression": args.compression, "aovs": args.aov, "previews": True}  # fmt: skip
+            "compression": args.compression or EXR_COMPRESSION, "aovs": args.aov,
+            "previews": True}  # fmt: skip
 
 
 def _write(args, result, out, png=None) -> None:
@@ -409,12 +434,21 @@ def _render_on_cluster(args, scene) -> int:
         todo = _frames_to_do(args, scene, frames, outs, pngs)
         if not todo:  # nothing to render: no cluster to start or join
             return _render_frames(args, scene)
-        with D.connect(args.workers, args.scheduler, tpw, args.quiet) as client:
-            return _frames_on_cluster(args, client, scene, opts, frames, outs, pngs, todo)
+        try:
+            with D.connect(args.workers, args.scheduler, tpw, args.quiet) as client:
+                return _frames_on_cluster(args, client, scene, opts, frames, outs, pngs, todo)
+        finally:
+            if args.workers is not None:
+                # what a local worker killed while it wrote left, or one stopped by an
+                # interrupt: every writer was on this machine, and the cluster is gone
+                for f in todo:
+                    for p in _frame_files(args, outs, pngs, f):
+                        files.remove_stale(p, before=time.time())
     out = Path(args.output) if args.output else Path(Path(args.scene).stem + ".exr")
     outputs = [("-o", out, A.IMAGE_SUFFIXES), ("--png", args.png, (".png",))]
     outputs += _preview_outputs(out, args)
     A.check_outputs(outputs)
+    _refuse_reference(args, out)
     A.refuse_inputs(outputs, scene.input_files())
     with D.connect(args.workers, args.scheduler, tpw, args.quiet) as client:
         return _tiles_on_cluster(args, client, scene, opts, out)
@@ -448,6 +482,7 @@ def _frames_on_cluster(args, client, scene, opts, frames, outs, pngs, todo) -> i
         nonlocal rays
         rays += RenderResult.rays_of(r["counts"])
         if r["film"] is None:  # written by the worker
+            files.written_elsewhere(r["written"])
             _warn_clamped(outs[f], r["clamped"])
             return
         res = RenderResult(image=r["film"][..., :3], aovs=film_aovs(r["film"]), film=r["film"],
@@ -464,10 +499,6 @@ def _frames_on_cluster(args, client, scene, opts, frames, outs, pngs, todo) -> i
     finally:
         if bar is not None:
             bar.close()
-    if local:  # what a worker killed while it wrote left (every writer was on this machine)
-        for f in todo:
-            for p in _frame_files(args, outs, pngs, f):
-                files.remove_stale(p, before=time.time())
     print(f"{args.scene}: frames {frames.start}..{frames.stop - 1}: {len(todo)} rendered on "
           f"the cluster, {len(frames) - len(todo)} already done, in "
           f"{time.perf_counter() - t0:.2f} s; {rays:,} rays", file=sys.stderr)  # fmt: skip

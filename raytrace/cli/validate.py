@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import os
 from pathlib import Path
 
 from ..errors import UserError
@@ -20,6 +21,12 @@ def run_reference(args) -> int:
     )
 
     paths = args.scene
+    named: dict = {}
+    for p in paths:
+        real = os.path.realpath(p)
+        if real in named:
+            raise UserError(f"{p}: named twice (also as {named[real]}); give each scene once")
+        named[real] = p
     if args.output and len(paths) > 1:
         raise UserError("-o: names one reference; with several scenes each goes to refs/NAME.exr")
     outs = [Path(args.output) if args.output else default_ref_path(p) for p in paths]
@@ -173,12 +180,13 @@ def run_compare(args) -> int:
         f"{'result':20s} {'PASS' if m['passed'] else 'FAIL'}"
         + ("" if m["passed"] else ": " + "; ".join(m["failures"]))
     )
-    if args.json:
-        from ..files import write_text
+    from ..files import one_commit, write_text
 
-        write_text(args.json, json.dumps(json_metrics(m), indent=2, default=float) + "\n")
-    if args.heatmap:
-        write_heatmap(args.heatmap, m["maps"]["flip"], "magma", 0.0, 1.0)
+    with one_commit():  # the JSON and the heat map: both new or both old
+        if args.json:
+            write_text(args.json, json.dumps(json_metrics(m), indent=2, default=float) + "\n")
+        if args.heatmap:
+            write_heatmap(args.heatmap, m["maps"]["flip"], "magma", 0.0, 1.0)
     return 0 if m["passed"] else 1
 
 

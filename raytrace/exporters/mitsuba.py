@@ -808,7 +808,7 @@ def export_mitsuba(
     # they replace their targets: a failed write (a full disk) or an interrupt leaves
     # the folder as it was, not some new meshes beside an old XML.  The contexts close in
     # reverse order, so the meshes and textures are in place before the XML naming them.
-    with contextlib.ExitStack() as stack:
+    with files.one_commit(), contextlib.ExitStack() as stack:
         for target, data in [(paths[0], exp.xml.encode())] + [
             (outdir / rel, data) for rel, data in exp.files.items()
         ]:

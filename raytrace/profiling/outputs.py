@@ -7,7 +7,7 @@ import json
 import time
 from pathlib import Path
 
-from ..files import write_text
+from ..files import one_commit, pending, write_text
 from .measure import Profile, peak_rss
 from .page import html_page, plots, png_data_uri
 
@@ -22,6 +22,7 @@ def image_paths(json_path=None, html_path=None) -> dict[str, Path]:
     return {k: Path(f"{stem}.{k}.png") for k in ("image", "rays", "depth")}
 
 
+@one_commit()  # the pictures, the page and the JSON: all new or all old
 def write_outputs(prof: Profile, json_path=None, html_path=None, exr_path=None) -> dict:
     """Write the files asked for and return the document (``prof.doc``, updated).
 
@@ -56,7 +57,7 @@ def write_outputs(prof: Profile, json_path=None, html_path=None, exr_path=None) 
         if json_path is not None:
             files["json"] = str(json_path)
         figs = plots(doc, res)
-        write_text(html_path, html_page(doc, figs, png_data_uri(files["image_png"])))
+        write_text(html_path, html_page(doc, figs, png_data_uri(pending(files["image_png"]))))
     doc["stages"]["output"] = time.perf_counter() - t0
     doc["total_seconds"] = sum(doc["stages"].values())
     doc["memory"]["peak_rss_bytes"] = peak_rss()

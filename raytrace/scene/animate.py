@@ -229,9 +229,9 @@ def parse_frames(text: str, n_frames: int) -> range:
         b = a + 1
     else:
         b = int(m.group(3)) if m.group(3) else n_frames
-    if b <= a:
+    if b <= a and a < n_frames:
         raise ValueError(f"--frames: empty range {text!r}")
-    if b > n_frames:
+    if b > n_frames or a >= n_frames:
         has = "1 frame (0)" if n_frames == 1 else f"{n_frames} frames (0..{n_frames - 1})"
         raise ValueError(f"--frames {text.strip()}: the scene has {has}; see [animation]")
     return range(a, b)

@@ -19,7 +19,7 @@ from pathlib import Path
 import numpy as np
 
 from ..errors import UserError
-from ..files import write_text
+from ..files import one_commit, write_text
 from ..film import write_heatmap
 from .compare import THRESHOLDS, compare_images, json_metrics, read_linear, read_variance
 from .report_page import page
@@ -84,7 +84,7 @@ def validate_scene(
     from ..renderer import Prepared, render
     from ..scene import Scene, load_scene
     from ..scene.settings import with_settings
-    from .reference import read_sidecar, reference_status, sidecar_paths
+    from .reference import incomplete_reference, read_sidecar, reference_status, sidecar_paths
 
     scene = scene_or_path if isinstance(scene_or_path, Scene) else load_scene(Path(scene_or_path))
     ref_exr = Path(ref_exr)
@@ -99,6 +99,8 @@ def validate_scene(
     ref_var = read_variance(var_p, ref_exr, ref)
     if ref_var is None:  # (reference_status said it is there: removed since)
         raise UserError(f"{var_p}: the reference's variance is missing")
+    if status == "mismatched":  # (after the checks of the pictures, which say more)
+        raise UserError(incomplete_reference(ref_exr) or f"{ref_exr}: not one reference")
     meta = read_sidecar(ref_exr) or {}
     h, w = ref.shape[:2]
     spp = test_spp or THRESHOLDS["test_spp"]
@@ -193,23 +195,25 @@ def write_report(
             results.append(v)
             continue
         im = report_images(sp)
-        write_png(out_dir / im["ours"], v.ours)
-        write_png(out_dir / im["ref"], v.ref)
-        write_heatmap(out_dir / im["flip"], v.metrics["maps"]["flip"], "magma", 0.0, 1.0)
+        with one_commit():  # a scene's three pictures (a reference made above is in place)
+            write_png(out_dir / im["ours"], v.ours)
+            write_png(out_dir / im["ref"], v.ref)
+            write_heatmap(out_dir / im["flip"], v.metrics["maps"]["flip"], "magma", 0.0, 1.0)
         images[sp.name] = im
         results.append(v)
-    write_text(out_dir / "index.html", page(results, images, benchmark))
-    summary = {
-        r.scene_path.name: {
-            "passed": r.passed,
-            "error": r.error,
-            "reference_status": r.status,
-            "ours_seconds": r.ours_seconds,
-            "mitsuba_seconds": r.ref_seconds,
-            "convergence": r.convergence,
-            **json_metrics(r.metrics),
+    with one_commit():  # the page and its metrics: both new or both old
+        write_text(out_dir / "index.html", page(results, images, benchmark))
+        summary = {
+            r.scene_path.name: {
+                "passed": r.passed,
+                "error": r.error,
+                "reference_status": r.status,
+                "ours_seconds": r.ours_seconds,
+                "mitsuba_seconds": r.ref_seconds,
+                "convergence": r.convergence,
+                **json_metrics(r.metrics),
+            }
+            for r in results
         }
-        for r in results
-    }
-    write_text(out_dir / "metrics.json", json.dumps(summary, indent=2, default=float))
+        write_text(out_dir / "metrics.json", json.dumps(summary, indent=2, default=float))
     return results

@@ -31,7 +31,7 @@ from pathlib import Path
 import numpy as np
 
 from ...errors import UserError
-from ...files import write_text
+from ...files import one_commit, write_text
 from ...scene import Scene, load_scene
 from ...scene.settings import with_settings
 from .names import INTEGRATOR_NAME
@@ -263,7 +263,9 @@ def read_sidecar(ref_exr) -> dict | None:
 
 
 def reference_status(scene, ref_exr) -> str:
-    """ "missing" (no EXR or sidecar), "stale" (scene or mesh hashes differ) or "ok"."""
+    """ "missing" (no EXR or sidecar), "mismatched" (the files are not one reference:
+    :func:`incomplete_reference` says why), "stale" (scene or mesh hashes differ) or
+    "ok"."""
     if not isinstance(scene, Scene):
         scene = load_scene(Path(scene))
     ref_exr = Path(ref_exr)
@@ -271,6 +273,8 @@ def reference_status(scene, ref_exr) -> str:
     meta = read_sidecar(ref_exr)
     if not ref_exr.is_file() or not var.is_file() or meta is None:
         return "missing"
+    if _not_its_sidecars(reference_files(ref_exr), meta) is not None:
+        return "mismatched"
     h = input_hashes(scene)
     if meta.get("scene_sha256") != h["scene"] or meta.get("mesh_sha256", {}) != h["meshes"]:
         return "stale"
@@ -298,8 +302,41 @@ def incomplete_reference(ref_exr) -> str | None:
     if gone:
         return (f"{there[0]}: exists, but the reference {files[0]} is incomplete: "
                 f"{' and '.join(gone)} missing (another scene's file?)")  # fmt: skip
-    if read_sidecar(ref_exr) is None:
+    meta = read_sidecar(ref_exr)
+    if meta is None:
         return f"{files[0]}: exists, but is no reference: its sidecar {files[2].name} is unreadable"
+    why = _not_its_sidecars(files, meta)
+    if why is not None:
+        return (f"{files[0]}: exists, but is not the reference its sidecar {files[2].name} "
+                f"describes ({why})")  # fmt: skip
+    return None
+
+
+def _not_its_sidecars(files, meta: dict) -> str | None:
+    """Why the EXR and variance of a reference are not the ones its sidecar ``meta``
+    describes (a render written over ``refs/NAME.exr``, or a mixed set), from their
+    headers: the EXR's ``raytrace:reference`` attribute (the sidecar's content) and both
+    images' sizes; None where they are."""
+    from ...film import image_info
+
+    exr, var = image_info(files[0], attributes=True), image_info(files[1])
+    if exr is None or var is None:
+        return f"{(files[0] if exr is None else files[1]).name} is no image"
+    said = exr[3].get("raytrace:reference")
+    try:
+        said = json.loads(said) if isinstance(said, str) else None
+    except json.JSONDecodeError:
+        said = None
+    if not isinstance(said, dict):
+        return f"{files[0].name} has no raytrace:reference header: another program's image"
+    want = {k: v for k, v in meta.items() if k != "mesh_sha256"}
+    if said != want:
+        differ = sorted(k for k in set(said) | set(want) if said.get(k) != want.get(k))
+        return f"{files[0].name}'s header differs from it in {', '.join(differ[:4])}"
+    size = (meta.get("width"), meta.get("height"))
+    for name, info in ((files[0].name, exr), (files[1].name, var)):
+        if info[1:3] != size:
+            return f"{name} is {info[1]}x{info[2]}, the sidecar says {size[0]}x{size[1]}"
     return None
 
 
@@ -342,7 +379,8 @@ def write_reference(
 
 def store_reference(scene, out_exr, res: ReferenceResult) -> None:
     """Write a rendered reference ``res`` of ``scene`` (rendered here or on a cluster
-    worker) as ``out_exr`` with its variance EXR and JSON sidecar, each atomically."""
+    worker) as ``out_exr`` with its variance EXR and JSON sidecar, atomically and
+    together (:func:`raytrace.files.one_commit`)."""
     from ...film import write_image
 
     out = Path(out_exr)
@@ -366,8 +404,10 @@ def store_reference(scene, out_exr, res: ReferenceResult) -> None:
         "raytrace:reference": json.dumps({k: v for k, v in meta.items() if k != "mesh_sha256"}),
         "raytrace:spp": res.spp,
     }
-    write_image(out, res.mean, ["R", "G", "B"], metadata=exr_meta)
-    write_image(var_p, res.variance, ["R", "G", "B"], metadata={"raytrace:spp": res.spp}, half=True)
-    write_text(js_p, json.dumps(meta, indent=2, sort_keys=True) + "\n")
+    with one_commit():  # the three files: all new or all old
+        write_image(out, res.mean, ["R", "G", "B"], metadata=exr_meta)
+        write_image(var_p, res.variance, ["R", "G", "B"], metadata={"raytrace:spp": res.spp},
+                    half=True)  # fmt: skip
+        write_text(js_p, json.dumps(meta, indent=2, sort_keys=True) + "\n")
     for p in (out, var_p, js_p):
         os.chmod(p, 0o644)
