@@ -20,6 +20,15 @@ from numba import njit
 _NL, _SP, _CR = 10, 32, 13
 
 
+@njit(cache=True, nogil=True, inline="always")
+def _line_end(t, i, n):
+    """The index of the line feed that ends the line starting at ``t[i]`` (or ``n``)."""
+    j = i
+    while j < n and t[j] != _NL:
+        j += 1
+    return j
+
+
 @njit(cache=True, nogil=True, error_model="numpy")
 def _number(t, i, n):
     """(value, next index) of the decimal number starting at ``t[i]`` (NaN where none)."""
@@ -71,9 +80,7 @@ def _scan(t, fill, verts, starts, counts, refs):
     nref = 0
     i = 0
     while i < n:
-        j = i  # the line's end
-        while j < n and t[j] != _NL:
-            j += 1
+        j = _line_end(t, i, n)
         if j - i >= 2 and t[i + 1] == _SP and t[i] == 118:  # "v "
             if fill:
                 k = i + 2
@@ -188,9 +195,7 @@ def _check(t, out):
     line = 0
     i = 0
     while i < n:
-        j = i  # the line's end
-        while j < n and t[j] != _NL:
-            j += 1
+        j = _line_end(t, i, n)
         word = -1  # 0 v, 1 vt, 2 vn, 3 f
         k = i
         if j - i >= 2 and t[i] == 118 and t[i + 1] == _SP:
