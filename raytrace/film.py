@@ -340,6 +340,27 @@ def image_info(path, attributes: bool = False) -> tuple | None:
         inp.close()
 
 
+def last_row_reads(path) -> bool:
+    """Whether the last scan line of an image file decodes: a file cut short (a copy or a
+    transfer interrupted; ours are written whole) keeps its header, and loses its last
+    rows first.  One row is decoded, not the image."""
+    oiio = _oiio()
+    inp = oiio.ImageInput.open(str(path))
+    if inp is None:
+        oiio.geterror()
+        return False
+    try:
+        spec = inp.spec()
+        y = spec.y + spec.height - 1
+        row = inp.read_scanline(y, spec.z, oiio.FLOAT)
+        ok = row is not None and not inp.has_error
+        inp.geterror()  # (both cleared: OpenImageIO prints a pending error at exit)
+        oiio.geterror()
+        return ok
+    finally:
+        inp.close()
+
+
 def read_rgb(path) -> np.ndarray:
     """The R, G, B channels of an image as (H, W, 3) float32: those named R, G, B, or the
     one layer's LAYER.R, LAYER.G, LAYER.B; UserError naming the channels otherwise (the

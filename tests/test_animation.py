@@ -170,6 +170,12 @@ path = { curve = "bezier", points = [[-1, 0, 0], [1, 0, 0]] }
     assert (tmp_path / "out" / "f_01.cmy.Y.png").is_file()
     assert main(argv) == 0  # without them, the frames are done
     assert "0 rendered, 2 already done" in capsys.readouterr().err
+    # a frame cut short (an interrupted copy: its header reads) is not taken for done
+    # (an outside user's finding: "1 already done")
+    f1 = tmp_path / "out" / "f_01.exr"
+    f1.write_bytes(f1.read_bytes()[:-200])
+    assert main(argv) == 2
+    assert f"{f1}: is cut short (its last rows do not read" in capsys.readouterr().err
 
 
 def test07_duration_gives_the_frame_count():

@@ -378,7 +378,7 @@ def _frames_to_do(args, scene, frames, outs, pngs) -> list:
     it is not overwritten without ``--force``, and not taken for done."""
     if args.force:
         return list(frames)
-    from ..film import image_info
+    from ..film import image_info, last_row_reads
     from ..scene.settings import with_settings
 
     rs = with_settings(scene, width=args.width, height=args.height).render  # as rendered
@@ -396,6 +396,9 @@ def _frames_to_do(args, scene, frames, outs, pngs) -> list:
             what = "is no image" if got is None else f"is {got[0]}x{got[1]}"
             raise UserError(f"{p}: {what}, this run renders {size[0]}x{size[1]} frames; "
                             "remove it or rerun with --force to replace it")  # fmt: skip
+        if not last_row_reads(p):
+            raise UserError(f"{p}: is cut short (its last rows do not read: not a whole "
+                            "image); remove it or rerun with --force to replace it")  # fmt: skip
         return True
 
     def complete(f) -> bool:  # every output this run asks for: -o, --png, the previews
