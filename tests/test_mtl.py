@@ -1230,6 +1230,9 @@ def test12c_obj_comments_short_faces_and_missing_uvs(tmp_path, capsys):
     assert len(mf.faces) == 2 and mf.vertices[0].tolist() == [-1, -1, 0]
     err = capsys.readouterr().err
     assert f"{p}: line 5: warning: 1 face line of fewer than 3 vertices" in err
+    p.write_text(SQUARE.replace("v 1 1 0", "v 1 1 0 1 0 0") + "f 1 2 3 4\n")  # a vertex colour
+    shapes.read_mesh_file(p)
+    assert "1 vertices have a colour (v x y z r g b): not read" in capsys.readouterr().err
     p.write_text(SQUARE + "f 1/1 2/2 3/3 4/4\n")
     with pytest.raises(ValueError, match=r'line 5: "f" refers to vt 1, but the file has 0 vt'):
         shapes.read_mesh_file(p)

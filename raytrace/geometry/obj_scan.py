@@ -186,7 +186,7 @@ def _is_number(t, k, j):
 
 #: what :func:`check_lines` returns, by index
 (BAD_V_LINE, BAD_V_COUNT, BAD_NUMBER_LINE, BAD_NUMBER_WORD, VT_MIN, VT_MAX, BAD_VT_LINE,
- BAD_VT_COUNT, SHORT_FACES, SHORT_LINE) = range(10)  # fmt: skip
+ BAD_VT_COUNT, SHORT_FACES, SHORT_LINE, COLOURED) = range(11)  # fmt: skip
 
 
 @njit(cache=True, nogil=True)
@@ -223,6 +223,8 @@ def _check(t, out):
             if word == 0 and m != 3 and m != 4 and m != 6 and m != 7 and out[BAD_V_LINE] < 0:
                 out[BAD_V_LINE] = line
                 out[BAD_V_COUNT] = m
+            elif word == 0 and m >= 6:
+                out[COLOURED] += 1
             elif word == 1:
                 out[VT_MIN] = min(out[VT_MIN], m)
                 out[VT_MAX] = max(out[VT_MAX], m)
@@ -244,9 +246,10 @@ def check_lines(text: bytes) -> np.ndarray:
     ``vn`` line with a word that is not a decimal number (:func:`_is_number`) and which
     of the three it is (0, 1, 2); the least and the most numbers of a ``vt`` line (-1
     where there is none) and the first one of fewer than 1 or more than 3 and its count;
-    the number of ``f`` lines of fewer than 3 references and the first of them."""
-    out = np.full(10, -1, np.int64)
-    out[VT_MIN], out[VT_MAX], out[SHORT_FACES] = 1 << 40, -1, 0
+    the number of ``f`` lines of fewer than 3 references and the first of them; the
+    number of ``v`` lines with a colour (6 or 7 numbers)."""
+    out = np.full(11, -1, np.int64)
+    out[VT_MIN], out[VT_MAX], out[SHORT_FACES], out[COLOURED] = 1 << 40, -1, 0, 0
     _check(np.frombuffer(text, np.uint8), out)
     if out[VT_MAX] < 0:
         out[VT_MIN] = -1

@@ -624,6 +624,9 @@ def _obj_geometry(text: bytes, notes: list) -> bytes:
     if got[scan.VT_MIN] == 1 or got[scan.VT_MIN] != got[scan.VT_MAX]:
         text = re.sub(rb"\nvt ([^ \n]+)(?: +([^ \n]+))?[^\n]*",
                       lambda m: b"\nvt " + m[1] + b" " + (m[2] or b"0"), text)  # fmt: skip
+    if got[scan.COLOURED]:
+        notes.append((None, f"{got[scan.COLOURED]} vertices have a colour (v x y z r g b): "
+                      "not read, the materials' colours are used"))  # fmt: skip
     if got[scan.SHORT_FACES]:
         n = int(got[scan.SHORT_FACES])
         notes.append((int(got[scan.SHORT_LINE]),
