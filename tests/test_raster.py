@@ -372,3 +372,34 @@ def test16_negative_control_a_plain_depth_sort_is_caught(monkeypatch):
     monkeypatch.setattr(R, "painter_order", naive)
     a, b = render_raster(s), render_raster(s, visibility="painter")
     assert np.mean(a.aovs["object"] != b.aovs["object"]) > 0.001
+
+
+def test17_painter_equals_zbuffer_with_a_floor_cut_by_the_near_plane(tmp_path):
+    # test03's crossing rectangles standing on a floor that reaches behind the camera: the
+    # near plane cuts the floor, leaving vertices ~1e9 pixels off screen at q ~ 1 / NEAR_CLIP,
+    # which set the painter's tolerance (130 pixels) and depth scale (all visible depths
+    # within 2e-5): no pair was tested, the rectangles painted in q_min order unsplit; and
+    # the z-buffer's weights on those triangles lost the floor's Z (84 pixels off)
+    quads = [
+        [(-1.5, -1, -1), (1.5, -1, 1), (1.5, 1, 1), (-1.5, 1, -1)],
+        [(-1.5, -0.8, 1), (1.5, -0.8, -1), (1.5, 0.8, -1), (-1.5, 0.8, 1)],
+    ]
+    objs = [
+        {"type": "mesh", "file": _quad_obj(tmp_path, f"q{k}.obj", [quads[k]]), "material": f"m{k}"}
+        for k in range(2)
+    ]
+    floor = [{"scale": 20}, {"rotate_x": -90}, {"translate": [0, -1.2, 0]}]
+    objs.append({"type": "rectangle", "material": "f", "transform": floor})
+    mats = {
+        "m0": {"diffuse": [0.8, 0.2, 0.1], "twosided": True},
+        "m1": {"diffuse": [0.1, 0.3, 0.8], "twosided": True},
+        "f": {"diffuse": 0.5, "twosided": True},
+    }
+    cam = {"type": "perspective", "position": [0, -0.9, 6], "look_at": [0, -0.5, 0], "fov": 40}
+    s = _scene(objs, mats, camera=cam, ambient=[0.2, 0.2, 0.2])
+    st = _assert_painter_equals_zbuffer(s)
+    assert st["clipped"] > 0 and st["guard_band_cut"] > 0
+    assert st["painter_pairs"] > 0 and st["splits"] > 0
+    r, t = render_raster(s), render(s)
+    hit = (r.aovs["alpha"] > 0) & (t.aovs["alpha"] > 0)
+    assert np.allclose(r.aovs["Z"][hit], t.aovs["Z"][hit], rtol=1e-4)  # Embree: float32 t

@@ -21,7 +21,11 @@ Pipeline
 3. **Clipping**: against the near plane of the view volume, ``z_v < z_prp - NEAR_CLIP``
    (perspective), or the plane of the parallel cameras' ray origins, ``z_v <= distance``
    (Sutherland-Hodgman on the one plane, in viewing coordinates).  The window sides need
-   no clipping: scan conversion only visits pixels inside the image.
+   no clipping (scan conversion only visits pixels inside the image), but after the
+   projection a triangle reaching more than ``GUARD_BAND`` image sizes outside the image
+   is cut to that band: a vertex just past the near plane projects ~1e9 pixels away with
+   ``q ~ 1 / NEAR_CLIP``, which costs the scan converter's plane and weights their
+   precision and would set the painter's tolerance and depth scale.
 4. **Projection** by :func:`raytrace.camera.view_matrix` and
    :func:`raytrace.camera.projection_matrix` (the notes' matrices, homogeneous divide by
    ``h``), viewport mapping as :func:`raytrace.camera.to_raster`.  Depth is a quantity
@@ -136,6 +140,9 @@ SET_SPHERE_SEGMENTS = (16, 8)
 NEAR_CLIP = 1e-6
 #: Rows per parallel band of the scan converter (threads own disjoint bands).
 BAND_ROWS = 8
+#: Screen-space guard band, in image sizes beyond each side of the image: the parts of
+#: projected triangles farther out are cut off (they paint no pixel).
+GUARD_BAND = 8.0
 
 
 # ------------------------------------------------------------------ geometry
@@ -446,6 +453,73 @@ def _scan_convert(tri, tri_src, width, height, use_depth, faces, verts, vnormals
                     s2 += ds2x
 
 
+@njit(cache=True)
+def _guard_clip(tri, k, x0, x1, y0, y1, poly, out):
+    """The part of triangle k of tri (n, 3, VERTEX_WORDS) inside the rectangle
+    [x0, x1] x [y0, y1] as a convex polygon into out (7, VERTEX_WORDS) (poly: scratch of
+    the same shape); returns its vertex count (< 3: nothing inside).  New vertices are
+    interpolated as in the painter's splits (:func:`.painter._clip_side`: screen-linearly,
+    the object-space barycentrics perspective-correctly) and lie exactly on the line."""
+    m = 3
+    for a in range(3):
+        poly[a] = tri[k, a]
+    for e in range(4):
+        axis = V_X if e < 2 else V_Y
+        bound = (x0, x1, y0, y1)[e]
+        sign = 1.0 if e % 2 == 0 else -1.0
+        n = 0
+        for a in range(m):
+            b = (a + 1) % m
+            sa = sign * (poly[a, axis] - bound)
+            sb = sign * (poly[b, axis] - bound)
+            if sa >= 0.0:
+                out[n] = poly[a]
+                n += 1
+            if (sa > 0.0 and sb < 0.0) or (sa < 0.0 and sb > 0.0):
+                t = sa / (sa - sb)
+                for w in range(VERTEX_WORDS):
+                    out[n, w] = poly[a, w] + t * (poly[b, w] - poly[a, w])
+                wa, wb = (1.0 - t) * poly[a, V_W], t * poly[b, V_W]
+                for w in range(3):
+                    out[n, V_OB + w] = (wa * poly[a, V_OB + w] + wb * poly[b, V_OB + w]) / (wa + wb)
+                out[n, axis] = bound
+                n += 1
+        m = n
+        if m < 3:
+            return 0
+        for a in range(m):
+            poly[a] = out[a]
+    return m
+
+
+@njit(cache=True)
+def _guard_band(tri, src, far, x0, x1, y0, y1):
+    """Triangles tri (n, 3, VERTEX_WORDS), src (n,) with those flagged ``far`` replaced,
+    in their place in the order, by the fan of their part inside [x0, x1] x [y0, y1]
+    (by nothing if no part is inside): (tri, src)."""
+    n = tri.shape[0]
+    nfar = 0
+    for k in range(n):
+        nfar += far[k]
+    out_t = np.empty((n + 4 * nfar, 3, VERTEX_WORDS))
+    out_s = np.empty(n + 4 * nfar, np.int64)
+    poly = np.empty((7, VERTEX_WORDS))
+    piece = np.empty((7, VERTEX_WORDS))
+    m = 0
+    for k in range(n):
+        if not far[k]:
+            out_t[m] = tri[k]
+            out_s[m] = src[k]
+            m += 1
+            continue
+        c = _guard_clip(tri, k, x0, x1, y0, y1, poly, piece)
+        for j in range(1, c - 1):  # fan: convex, planar
+            out_t[m, 0], out_t[m, 1], out_t[m, 2] = piece[0], piece[j], piece[j + 1]
+            out_s[m] = src[k]
+            m += 1
+    return out_t[:m], out_s[:m]
+
+
 # ------------------------------------------------------------------ setup (numpy)
 def _pack_camera(cam) -> np.ndarray:
     camv = np.zeros(CAMV_WORDS)
@@ -485,7 +559,8 @@ def _clip_polygon(P, zc):
 
 
 def raster_triangles(scene: Scene, rg: RasterGeometry, oflags, stats):
-    """Back-face culling, near clipping, projection: (tri (n, 3, VERTEX_WORDS), src (n,))."""
+    """Back-face culling, near clipping, projection, the guard band: (tri (n, 3,
+    VERTEX_WORDS), src (n,))."""
     cam = scene.camera
     rs = scene.render
     persp = cam.type == "perspective"
@@ -550,7 +625,17 @@ def raster_triangles(scene: Scene, rg: RasterGeometry, oflags, stats):
     c_view = -(ex1[:, 0] * ex2[:, 1] - ex1[:, 1] * ex2[:, 0])
     keep2 = ~((c_view <= 0.0) & ((oflags[rg.face_obj[src]] & OF_CULL) != 0)) & (c_view != 0.0)
     stats["culled_after_projection"] = int(np.count_nonzero(~keep2 & (c_view != 0.0)))
-    return np.ascontiguousarray(tri[keep2]), np.ascontiguousarray(src[keep2]), camv
+    tri, src = tri[keep2], src[keep2]
+    # -- the guard band: cut what reaches far outside the image (near-clipped triangles)
+    gb = GUARD_BAND * max(rs.width, rs.height)
+    bx0, bx1, by0, by1 = -gb, rs.width + gb, -gb, rs.height + gb
+    X, Y = tri[:, :, V_X], tri[:, :, V_Y]
+    far = (X.min(axis=1, initial=np.inf) < bx0) | (X.max(axis=1, initial=-np.inf) > bx1)
+    far |= (Y.min(axis=1, initial=np.inf) < by0) | (Y.max(axis=1, initial=-np.inf) > by1)
+    stats["guard_band_cut"] = int(np.count_nonzero(far))
+    if far.any():
+        tri, src = _guard_band(tri, src, far, float(bx0), float(bx1), float(by0), float(by1))
+    return np.ascontiguousarray(tri), np.ascontiguousarray(src), camv
 
 
 # ------------------------------------------------------------------ public entry point
