@@ -86,23 +86,23 @@ def one_commit():
     if _batch is not None:
         yield
         return
-    _batch = pending = []
+    _batch = batch = []
     try:
         yield
         with critical():
             check_interrupt()
-            while pending:
-                tmp, path = pending[0]
+            while batch:
+                tmp, path = batch[0]
                 try:
                     os.replace(tmp, path)
                 except OSError as e:
                     raise UserError(f"{path}: cannot write: {e.strerror}") from None
-                pending.pop(0)
+                batch.pop(0)
                 _written += 1
     finally:
         _batch = None
         with critical():
-            for tmp, _ in pending:
+            for tmp, _ in batch:
                 with contextlib.suppress(OSError):
                     tmp.unlink()
 
