@@ -114,8 +114,8 @@ def _fmt_count(n: int) -> str:
     return f"{n:,}"
 
 
-def summary_line(scene_path, result) -> str:
-    """The one-line summary printed after a render."""
+def summary_line(scene_path, result, protocol: str | None = None) -> str:
+    """The one-line summary printed after a render (``protocol``: ``render --protocol``)."""
     rs = result.scene.render
     if result.raster is not None:
         st = result.raster
@@ -133,6 +133,8 @@ def summary_line(scene_path, result) -> str:
             f"adaptive (threshold {rs.adaptive.threshold:g}, max level "
             f"{rs.adaptive.max_level}: {per:.2f} camera rays per pixel)"
         )
+    elif protocol == "spd":
+        sampling = f"{rs.width + 1}x{rs.height + 1} corner rays averaged (the SPD protocol)"
     else:
         sampling = f"{result.spp} spp"
     return (
@@ -287,7 +289,7 @@ def run(args) -> int:
         if args.stats:
             doc = spd.stats(result, args.scene, args.protocol)
             files.write_text(args.stats, json.dumps(doc, indent=2) + "\n")
-    print(summary_line(args.scene, result), file=sys.stderr)
+    print(summary_line(args.scene, result, args.protocol), file=sys.stderr)
     return 0
 
 
