@@ -510,3 +510,13 @@ def test_sweep7_messages_and_options_that_did_nothing(tmp_path, capsys):
          "the same file as"),
     ):  # fmt: skip
         _check(argv, fragment, capsys, t)
+
+
+def test_report_refuses_a_scene_name_too_long_for_its_images(tmp_path, capsys):
+    """A scene named ~214 characters: its report images' temporaries are too long for the
+    file system, and the report refused them only after rendering the reference."""
+    scene = tmp_path / ("a" * 214 + ".toml")
+    scene.write_text((SCENES / "classic.toml").read_text())
+    (tmp_path / "refs").mkdir()
+    argv = ["report", str(scene), "-o", str(tmp_path / "rep"), "--refs", str(tmp_path / "refs")]
+    _check(argv, "the temporary it is written through adds", capsys, tmp_path)

@@ -234,6 +234,11 @@ def test05b_an_interrupted_reference_keeps_its_three_old_files(tmp_path, monkeyp
     assert {p: p.read_bytes() for p in triple} == old
     monkeypatch.setattr(R, "write_text", real)
     assert R.reference_status(scene, out) == "ok" and R.incomplete_reference(out) is None
+    # a copy cut short (its header intact) is no reference either: it had been kept
+    out.write_bytes(old[out][:-300])
+    assert R.reference_status(scene, out) == "mismatched"
+    assert "w.exr is cut short: its last rows do not read" in R.incomplete_reference(out)
+    out.write_bytes(old[out])
     # a render written over the reference: refused without --force ...
     capsys.readouterr()
     small = ["--width", "8", "--height", "6", "--spp", "1", "-q"]

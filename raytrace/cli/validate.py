@@ -287,6 +287,12 @@ def _check_report_files(args, scenes) -> None:
             pass  # the report says so, in this scene's row
     A.refuse_same_files(files)
     A.refuse_inputs(files, inputs)
+    from ..files import name_too_long
+
+    for option, path, _ in files:  # (a scene's long name: its images' temporaries)
+        why = name_too_long(path)
+        if why is not None:
+            raise UserError(f"{option} {path}: {why}")
 
 
 def add_parsers(subparsers) -> None:

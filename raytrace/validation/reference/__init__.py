@@ -314,14 +314,18 @@ def incomplete_reference(ref_exr) -> str | None:
 
 def _not_its_sidecars(files, meta: dict) -> str | None:
     """Why the EXR and variance of a reference are not the ones its sidecar ``meta``
-    describes (a render written over ``refs/NAME.exr``, or a mixed set), from their
-    headers: the EXR's ``raytrace:reference`` attribute (the sidecar's content) and both
-    images' sizes; None where they are."""
-    from ...film import image_info
+    describes (a render written over ``refs/NAME.exr``, a mixed set, a copy cut short),
+    from their headers and last rows: the EXR's ``raytrace:reference`` attribute (the
+    sidecar's content), both images' sizes, and that each decodes to its end; None where
+    they are."""
+    from ...film import image_info, last_row_reads
 
     exr, var = image_info(files[0], attributes=True), image_info(files[1])
     if exr is None or var is None:
         return f"{(files[0] if exr is None else files[1]).name} is no image"
+    for f in files[:2]:
+        if not last_row_reads(f):
+            return f"{f.name} is cut short: its last rows do not read"
     said = exr[3].get("raytrace:reference")
     try:
         said = json.loads(said) if isinstance(said, str) else None
