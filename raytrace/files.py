@@ -218,6 +218,38 @@ def name_too_long(path) -> str | None:
     return None
 
 
+def _has_cap_fowner() -> bool:
+    """Whether this process may replace any user's file in a sticky folder (CAP_FOWNER in
+    its effective capabilities, /proc/self/status)."""
+    try:
+        with open("/proc/self/status") as f:
+            for line in f:
+                if line.startswith("CapEff:"):
+                    return bool(int(line.split()[1], 16) & (1 << 3))
+    except (OSError, ValueError):
+        pass
+    return os.geteuid() == 0
+
+
+def not_replaceable(path) -> str | None:
+    """Why an existing ``path`` cannot be replaced by a rename in its folder although the
+    folder is writable: a sticky folder (``/tmp``, a shared one) where the file belongs to
+    another user; None where it can be.  (A rename that fails there, the third of a
+    render's outputs, would leave the first two replaced.)"""
+    import stat
+
+    path = Path(path)
+    try:
+        st, folder = path.lstat(), (path.parent if str(path.parent) else Path(".")).stat()
+    except OSError:
+        return None
+    me = os.geteuid()
+    if folder.st_mode & stat.S_ISVTX and me not in (st.st_uid, folder.st_uid):
+        if not _has_cap_fowner():
+            return "it belongs to another user, in a sticky folder: it cannot be replaced"
+    return None
+
+
 @contextlib.contextmanager
 def atomic_target(path):
     """Context manager: yields a temporary path beside ``path`` to write; on success the

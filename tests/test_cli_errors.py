@@ -12,6 +12,7 @@ import pytest
 from conftest import ROOT, SCENES
 
 from raytrace.cli import main
+from raytrace.errors import UserError
 
 WHITTED = str(SCENES / "whitted.toml")
 
@@ -520,3 +521,29 @@ def test_report_refuses_a_scene_name_too_long_for_its_images(tmp_path, capsys):
     (tmp_path / "refs").mkdir()
     argv = ["report", str(scene), "-o", str(tmp_path / "rep"), "--refs", str(tmp_path / "refs")]
     _check(argv, "the temporary it is written through adds", capsys, tmp_path)
+
+
+def test_an_output_another_user_owns_in_a_sticky_folder_is_refused_first(tmp_path, monkeypatch):
+    """A rename over another user's file in a sticky folder fails: that had been found
+    while the outputs of one render were renamed together, the EXR already replaced when
+    the PNG failed.  Such an output is refused before any work.  (Root with CAP_FOWNER
+    may replace it: the capability is taken away here, as an ordinary user lacks it.)"""
+    from raytrace import files
+    from raytrace.cli import args as A
+
+    if os.geteuid() != 0:
+        pytest.skip("needs root to give a file to another user")
+    folder = tmp_path / "shared"
+    folder.mkdir()
+    png = folder / "r.png"
+    png.write_bytes(b"old")
+    os.chown(png, 65534, 65534)
+    monkeypatch.setattr(files, "_has_cap_fowner", lambda: False)
+    outs = [("-o", folder / "r.exr", None), ("--png", png, None)]
+    A.check_outputs(outs)  # the control: not sticky, so a rename may replace it
+    folder.chmod(0o1777)
+    os.chown(folder, 65534, 65534)  # (the folder's owner may replace any file in it)
+    with pytest.raises(UserError, match="r.png: it belongs to another user, in a sticky folder"):
+        A.check_outputs(outs)
+    monkeypatch.setattr(files, "_has_cap_fowner", lambda: True)
+    A.check_outputs(outs)

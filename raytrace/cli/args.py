@@ -160,6 +160,9 @@ def check_outputs(outputs, create_folders: bool = False) -> list[Path]:
         if folder not in probed:
             _probe(option, p, folder)
             probed.add(folder)
+        why = files.not_replaceable(p)
+        if why is not None:
+            raise UserError(f"{option} {p}: {why}")
         resolved.append(_unseen(seen, option, p))
     return resolved
 
