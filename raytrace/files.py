@@ -33,6 +33,7 @@ TMP_MARKER = ".raytrace-tmp"
 _interrupted: int | None = None  # the signal number of the first interrupt, if any
 _batch: list | None = None  # (temporary, target) of each output awaiting one_commit()
 _written = 0  # outputs this command replaced (or created): the interrupt's message says
+_elsewhere = 0  # ... and those other processes (Dask workers) put in place for it
 _critical = 0  # > 0 while a temporary is being created or removed (see critical())
 _started = time.time()  # this process's start, for stale-temporary cleanup
 
@@ -47,14 +48,14 @@ def interrupt(signum: int) -> None:
 def clear_interrupt() -> None:
     """Forget a recorded interrupt and the outputs written (the command line does this as
     it starts, so that one process can run several commands, as the tests do)."""
-    global _interrupted, _written
+    global _interrupted, _written, _elsewhere
     _interrupted = None
-    _written = 0
+    _written = _elsewhere = 0
 
 
 def outputs_written() -> int:
-    """How many outputs this command has put in place (each whole)."""
-    return _written
+    """How many outputs this command has put in place (each whole), here and by others."""
+    return _written + _elsewhere
 
 
 def pending(path) -> Path:
@@ -68,11 +69,12 @@ def pending(path) -> Path:
     return path
 
 
-def written_elsewhere(n: int) -> None:
-    """Count ``n`` outputs another process put in place for this command (a Dask worker's
-    frame), for :func:`outputs_written`."""
-    global _written
-    _written += int(n)
+def written_elsewhere(n: int, total: bool = False) -> None:
+    """Count ``n`` more outputs other processes put in place for this command (a Dask
+    worker's frame), for :func:`outputs_written`; with ``total``, ``n`` is all of them
+    (counted on disk: a worker may finish a frame whose result never comes back)."""
+    global _elsewhere
+    _elsewhere = int(n) if total else _elsewhere + int(n)
 
 
 @contextlib.contextmanager

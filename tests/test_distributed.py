@@ -179,15 +179,16 @@ def test_interrupted_client_exits_in_one_line_and_a_rerun_completes(tmp_path):
     assert p.returncode == 130 and "Traceback" not in err
     done = sorted(tmp_path.glob("f_*.exr"))
     (line,) = err.strip().splitlines()
-    # the frames whose results came back before the interrupt (a worker may finish one
-    # more as the cluster shuts down: whole, but not counted)
     said = (
         r"(?:no output|the output file written before it is whole, and nothing after|"
         r"the (\d+) output files written before it are whole, and nothing after)"
     )
     m = re.fullmatch(r"raytrace: interrupted \(SIGINT\); " + said + " was replaced", line)
     assert m is not None
-    assert int(m[1] or 0) <= len(done) + len(list(tmp_path.glob("f_*.png")))
+    # the files on disk, counted after the cluster is gone: a worker may have finished a
+    # frame whose result never came back (one per worker had been missing from the count)
+    n = int(m[1]) if m[1] else (0 if "no output" in line else 1)
+    assert n == len(done)
     assert 0 < len(done) < 48
     for f in done:  # every file there is complete
         assert _pixels(f).shape == (72, 96, 13)

@@ -243,8 +243,20 @@ def test05b_an_interrupted_reference_keeps_its_three_old_files(tmp_path, monkeyp
     capsys.readouterr()
     small = ["--width", "8", "--height", "6", "--spp", "1", "-q"]
     assert main(["render", str(scene), "-o", str(out), *small]) == 2
-    assert "is a Mitsuba reference" in capsys.readouterr().err
+    assert "is the Mitsuba reference (raytrace reference writes it); rerun with --force" in (
+        capsys.readouterr().err
+    )
     assert out.read_bytes() == old[out]
+    # nor any other output over one of its files (a render's --stats over the sidecar, a
+    # profile's image over the variance: each had replaced it, and reference said "kept")
+    var, js = R.sidecar_paths(out)
+    for argv in (["render", str(scene), "-o", str(tmp_path / "x.exr"), "--stats", str(js)],
+                 ["render", str(scene), "-o", str(var)],
+                 ["profile", str(scene), "--json", str(js), "--repeat", "1"],
+                 ["profile", str(scene), "-o", str(var), "--repeat", "1"]):  # fmt: skip
+        assert main([*argv, *small[:-1]]) == 2, argv
+        assert f"is a file of the Mitsuba reference {out}" in capsys.readouterr().err
+    assert {p: p.read_bytes() for p in triple} == old
     # ... and with it, the files are no reference any more: refused, not kept as current
     assert main(["render", str(scene), "-o", str(out), "--force", *small]) == 0
     assert R.reference_status(scene, out) == "mismatched"

@@ -120,13 +120,17 @@ def check_sampling(spp, adaptive_opt, scene=None) -> None:
 IMAGE_SUFFIXES = (".exr", ".png")
 
 
-def check_outputs(outputs, create_folders: bool = False) -> list[Path]:
+def check_outputs(outputs, create_folders: bool = False, references: str = "refuse") -> list[Path]:
     """Check output paths before any work is done; raise :class:`UserError` (one line,
     naming the option and the path) on the first problem.
 
     outputs : iterable of ``(option, path, suffixes)``; ``path`` None is skipped and
     ``suffixes`` None accepts any suffix.  create_folders : create a missing folder
-    (``--frames`` sequences) instead of refusing it.  Returns the resolved paths.
+    (``--frames`` sequences) instead of refusing it.  references : an output that is a
+    file of an existing Mitsuba reference (its EXR, variance or sidecar:
+    :func:`raytrace.validation.reference.reference_of`) is refused ("refuse"), refused
+    with a hint that ``--force`` replaces it ("--force"), or allowed ("ok": the
+    commands that write references).  Returns the resolved paths.
     """
     outputs = [(o, Path(p), s) for o, p, s in outputs if p is not None]
     # what needs no folder first: a refused run creates none (two frames of one name did)
@@ -163,6 +167,19 @@ def check_outputs(outputs, create_folders: bool = False) -> list[Path]:
         why = files.not_replaceable(p)
         if why is not None:
             raise UserError(f"{option} {p}: {why}")
+        if references != "ok" and p.exists():
+            from ..validation.reference import reference_of
+
+            ref = reference_of(p)
+            if ref is not None:
+                how = ("rerun with --force to replace it" if references == "--force"
+                       else "give the output another name")  # fmt: skip
+                what = (
+                    "is the Mitsuba reference"
+                    if ref == p
+                    else f"is a file of the Mitsuba reference {ref}"
+                )
+                raise UserError(f"{option} {p}: {what} (raytrace reference writes it); {how}")
         resolved.append(_unseen(seen, option, p))
     return resolved
 

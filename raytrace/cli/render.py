@@ -241,8 +241,7 @@ def run(args) -> int:
         ("--png", args.png, (".png",)),
         ("--stats", args.stats, (".json",)),
     ] + _preview_outputs(out, args)
-    A.check_outputs(outputs)
-    _refuse_reference(args, out)
+    A.check_outputs(outputs, references="ok" if args.force else "--force")
     t_load = time.perf_counter()
     scene = None if args.protocol else load_scene(args.scene)
     t_load = time.perf_counter() - t_load
@@ -291,23 +290,6 @@ def run(args) -> int:
             files.write_text(args.stats, json.dumps(doc, indent=2) + "\n")
     print(summary_line(args.scene, result, args.protocol), file=sys.stderr)
     return 0
-
-
-def _refuse_reference(args, out: Path) -> None:
-    """UserError where ``-o`` is a Mitsuba reference (an EXR whose header says it is one,
-    or one beside its variance and sidecar), unless ``--force``: a render written there
-    replaced the reference, which ``raytrace reference`` then took for current."""
-    if args.force or not out.is_file():
-        return
-    from ..film import image_info
-    from ..validation.reference import sidecar_paths
-
-    info = image_info(out, attributes=True) if out.suffix.lower() == ".exr" else None
-    if (info is not None and "raytrace:reference" in info[3]) or all(
-        p.is_file() for p in sidecar_paths(out)
-    ):
-        raise UserError(f"-o {out}: is a Mitsuba reference (raytrace reference writes it); "
-                        "rerun with --force to replace it with this render")  # fmt: skip
 
 
 def _warn_clamped(out, clamped) -> None:
@@ -366,7 +348,7 @@ def _frame_outputs(args, scene):
         + [("--png", pngs[f], (".png",)) for f in pngs]
         + [x for f in frames for x in _preview_outputs(outs[f], args)]
     )
-    A.check_outputs(outputs, create_folders=True)
+    A.check_outputs(outputs, create_folders=True, references="ok" if args.force else "--force")
     A.refuse_inputs(outputs, scene.input_files())
     return frames, outs, pngs
 
@@ -439,6 +421,7 @@ def _render_on_cluster(args, scene) -> int:
         todo = _frames_to_do(args, scene, frames, outs, pngs)
         if not todo:  # nothing to render: no cluster to start or join
             return _render_frames(args, scene)
+        started = time.time()
         try:
             with D.connect(args.workers, args.scheduler, tpw, args.quiet) as client:
                 return _frames_on_cluster(args, client, scene, opts, frames, outs, pngs, todo)
@@ -449,11 +432,16 @@ def _render_on_cluster(args, scene) -> int:
                 for f in todo:
                     for p in _frame_files(args, outs, pngs, f):
                         files.remove_stale(p, before=time.time())
+            if args.workers is not None or args.shared_storage:  # the workers wrote: count
+                # their files on disk (a worker may finish a frame whose result the client
+                # never received: the interrupt's line says how many are in place)
+                new = [p for f in todo for p in _frame_files(args, outs, pngs, f)
+                       if p.is_file() and p.stat().st_mtime >= started - 1.0]  # fmt: skip
+                files.written_elsewhere(len(new), total=True)
     out = Path(args.output) if args.output else Path(Path(args.scene).stem + ".exr")
     outputs = [("-o", out, A.IMAGE_SUFFIXES), ("--png", args.png, (".png",))]
     outputs += _preview_outputs(out, args)
-    A.check_outputs(outputs)
-    _refuse_reference(args, out)
+    A.check_outputs(outputs, references="ok" if args.force else "--force")
     A.refuse_inputs(outputs, scene.input_files())
     with D.connect(args.workers, args.scheduler, tpw, args.quiet) as client:
         return _tiles_on_cluster(args, client, scene, opts, out)

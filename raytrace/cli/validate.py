@@ -31,7 +31,7 @@ def run_reference(args) -> int:
         raise UserError("-o: names one reference; with several scenes each goes to refs/NAME.exr")
     outs = [Path(args.output) if args.output else default_ref_path(p) for p in paths]
     triples = [t for p, o in zip(paths, outs) for t in _reference_files(f"reference of {p}", o)]
-    A.check_outputs(triples)
+    A.check_outputs(triples, references="ok")
     scenes = [load_scene(Path(path)) for path in paths]
     A.refuse_inputs(triples, [f for sc in scenes for f in sc.input_files()])
     plan = []
@@ -217,7 +217,8 @@ def run_report(args) -> int:
                 "benchmarks/vs_mitsuba.py quality --json writes"
             )
     _check_report_files(args, scenes)
-    A.check_outputs([("-o", Path(args.output) / "index.html", (".html",))], create_folders=True)
+    A.check_outputs([("-o", Path(args.output) / "index.html", (".html",))], create_folders=True,
+                    references="ok")  # fmt: skip
     if A.cluster(args):  # the missing references, the long part, on the cluster first
         from ..scene import load_scene
         from ..validation.reference import REF_SPP, default_ref_path, reference_status

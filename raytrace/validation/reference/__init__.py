@@ -281,6 +281,30 @@ def reference_status(scene, ref_exr) -> str:
     return "ok"
 
 
+def reference_of(path) -> Path | None:
+    """The reference EXR whose file ``path`` is (the EXR itself, ``NAME.var.exr`` or
+    ``NAME.json``), where that reference exists: its EXR's header says it is one
+    (``raytrace:reference``), or its variance and sidecar are beside it; None otherwise.
+    (Another command's output written there, a render's ``--stats`` over the sidecar,
+    replaced a piece of a reference.)"""
+    from ...film import image_info
+
+    p = Path(path)
+    if p.name.lower().endswith(".var.exr"):
+        ref = p.with_name(p.name[: -len(".var.exr")] + ".exr")
+    elif p.suffix.lower() in (".json", ".exr"):
+        ref = p.with_suffix(".exr")
+    else:
+        return None
+    if not ref.is_file():
+        return None
+    var, js = sidecar_paths(ref)
+    info = image_info(ref, attributes=True) if ref.suffix == ".exr" else None
+    if (info is not None and "raytrace:reference" in info[3]) or (var.is_file() and js.is_file()):
+        return ref
+    return None
+
+
 def reference_files(ref_exr) -> tuple[Path, Path, Path]:
     """The three files a reference is: (the EXR, its variance EXR, its JSON sidecar)."""
     return (Path(ref_exr), *sidecar_paths(ref_exr))
