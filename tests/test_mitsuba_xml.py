@@ -745,6 +745,19 @@ def test09f_rough_plastic_is_read_as_its_nearest_lobes(mi, tmp_path, capsys, alp
         assert not 0.97 <= ratio * (1 - fdr) / (1 - r_int) <= 1.03
 
 
+@pytest.mark.parametrize("kind", ["plastic", "roughplastic"])
+def test09g_a_plastic_coat_thinner_than_the_outside_is_refused(tmp_path, kind):
+    """int_ior below ext_ior: the nearest lobes (internal reflection of a denser coat)
+    came out 7.5x (roughplastic) and 13x (plastic) Mitsuba's image; equal indices Mitsuba
+    refuses."""
+    for ior in ("1.0", "1.000277"):
+        bsdf = f'<bsdf type="{kind}"><float name="int_ior" value="{ior}"/>'
+        p = tmp_path / "p.xml"
+        p.write_text(PLASTIC.replace('<bsdf type="plastic">', bsdf))
+        with pytest.raises(SceneError, match=r"int_ior / ext_ior = .*expected a coat denser"):
+            load_mitsuba_xml(p)
+
+
 def test09_import_mappings_of_values(doc):
     # max_depth: direct 0, path M -> M - 2, -1 (and no integrator) -> our largest
     path5 = '<integrator type="path"><integer name="max_depth" value="5"/></integrator>'

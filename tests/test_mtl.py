@@ -1371,3 +1371,31 @@ def test12h_files_without_triangles_say_what_their_header_holds(tmp_path):
     g.write_text(json.dumps(doc))
     with pytest.raises(ValueError, match="scene: 0, but the file has no scenes"):
         shapes.read_mesh_file(g)
+
+
+def test12i_long_numbers_comments_on_names_and_huge_coordinates(tmp_path, capsys):
+    """Sweep 8: a coordinate of 330 digits (a valid 0.5) read as NaN by the polygon check
+    (inf * 0), so a concave face was fanned the naive way; "mtllib a.mtl # the lib" and
+    "usemtl red # paint" (and "Kd 1 0 0 # red" in the MTL) took the comment as part of
+    the name or the value; a 1e400 coordinate in a quad printed numpy warnings before the
+    one-line error."""
+    u = "v 0 0 0\nv 2 0 0\nv 2 2 0\nv {half} 1 0\nv 0 2 0\nf 1 2 3 4 5\n"  # a notched face
+    short = tmp_path / "short.obj"
+    short.write_text(u.format(half="1.5"))
+    long = tmp_path / "long.obj"
+    long.write_text(u.format(half="1.5" + "0" * 330))
+    a, b = shapes.read_mesh_file(short), shapes.read_mesh_file(long)
+    assert np.array_equal(a.faces, b.faces) and np.allclose(a.vertices, b.vertices)
+    write(tmp_path / "a.mtl", "newmtl red # paint\nKd 1 0 0 # pure red\n")
+    (tmp_path / "x.obj").write_text("mtllib a.mtl # the lib\n" + SQUARE + "usemtl red # paint\n"
+                                    "f 1 2 3 4\n")  # fmt: skip
+    sc = load_scene(write(tmp_path / "s.toml", VIEW.format(w=4, h=4, vh=1) + MESH_OBJ))
+    assert [(o.material, sc.materials[o.material].diffuse) for o in sc.objects] == [
+        ("x.obj:red", (1.0, 0.0, 0.0))
+    ]
+    capsys.readouterr()
+    huge = tmp_path / "huge.obj"
+    huge.write_text("v 0 0 0\nv 1e400 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n")
+    with pytest.raises(ValueError, match="non-finite vertex coordinates"):
+        shapes.read_mesh_file(huge)
+    assert "RuntimeWarning" not in capsys.readouterr().err

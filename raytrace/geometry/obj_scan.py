@@ -39,16 +39,20 @@ def _number(t, i, n):
     mant = 0.0
     digits = 0
     scale = 0
-    while i < n and 48 <= t[i] <= 57:
-        mant = mant * 10.0 + (t[i] - 48)
+    while i < n and 48 <= t[i] <= 57:  # past 18 significant digits only the scale grows
+        if mant < 1e18:
+            mant = mant * 10.0 + (t[i] - 48)
+        else:
+            scale += 1
         digits += 1
         i += 1
     if i < n and t[i] == 46:  # .
         i += 1
-        while i < n and 48 <= t[i] <= 57:
-            mant = mant * 10.0 + (t[i] - 48)
+        while i < n and 48 <= t[i] <= 57:  # (a 0.5 of 330 zeros had made inf * 0: NaN)
+            if mant < 1e18:
+                mant = mant * 10.0 + (t[i] - 48)
+                scale -= 1
             digits += 1
-            scale -= 1
             i += 1
     if i < n and (t[i] == 101 or t[i] == 69):  # e E
         i += 1

@@ -482,6 +482,10 @@ class ObjStatements:
     statements: list = field(default_factory=list, repr=False)
 
 
+#: a comment after a statement: a "#" after a blank (a name may hold "#" itself)
+_COMMENT = re.compile(rb"[ \t]#")
+
+
 def scan_obj(data: bytes) -> ObjStatements:
     """Find the ``usemtl``, ``mtllib`` and ``o`` statements of OBJ text (``bytes.find``,
     not a parse of every line: a million-face file is scanned in tens of milliseconds)."""
@@ -494,7 +498,9 @@ def scan_obj(data: bytes) -> ObjStatements:
             if not data[line0:pos].strip() and after in (b" ", b"\t", b"\r", b"\n", b""):
                 end = data.find(b"\n", pos)
                 end = len(data) if end < 0 else end
-                name = data[pos + len(word) : end].strip().decode("utf-8", "replace")
+                name = data[pos + len(word) : end]
+                name = _COMMENT.split(name, 1)[0] if b"#" in name else name  # "usemtl a # b"
+                name = name.strip().decode("utf-8", "replace")
                 found.append((line0, end, word.decode(), name))
             pos = data.find(word if word != b"o" else b"\no", pos + 1)
             if word == b"o" and pos >= 0:
@@ -700,7 +706,8 @@ def _cut_polygon_faces(text: bytes, notes: list) -> bytes:
     if bad.any():
         ok[np.unique(np.repeat(np.arange(len(n)), n)[bad])] = False
     pts = verts[np.where(bad, 0, idx)]
-    cut = not_fans(pts, n, firsts)
+    with np.errstate(all="ignore"):  # (a 1e400 coordinate: refused later, by its message)
+        cut = not_fans(pts, n, firsts)
     cut = cut[ok[cut]]
     if not len(cut):
         return text

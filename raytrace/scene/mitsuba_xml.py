@@ -1317,6 +1317,11 @@ class _Reader:
         """(eta, diffuse_reflectance (3,), specular_reflectance (3,), nonlinear) of a
         plastic."""
         eta = self.ior(p, "int_ior", "polypropylene") / self.ior(p, "ext_ior", "air")
+        if not eta > 1.0:  # (Mitsuba refuses 1; below it the nearest lobes are far off:
+            # the mapping's internal reflection terms assume a denser coat, 7 - 13x bright)
+            where = p.props.get("int_ior") or p.props.get("ext_ior") or p.node
+            raise _error(where, f"{p.node.what()}: int_ior / ext_ior = {eta:.4g}: expected a "
+                         "coat denser than the outside (above 1)")  # fmt: skip
         d = np.array(p.reflectance("diffuse_reflectance", [0.5] * 3))
         ks = np.array(p.reflectance("specular_reflectance", [1.0] * 3))
         p.float("specular_sampling_weight")  # (how Mitsuba samples: no effect on the image)

@@ -306,7 +306,7 @@ class MaterialReader:
             if not s or s.startswith("#"):
                 continue
             word, rest = (s.split(None, 1) + [""])[:2]
-            rest = rest.strip()
+            rest = re.split(r"[ \t]#", rest, maxsplit=1)[0].strip()  # "Kd 1 1 1  # white"
             key = word.lower()
             if key == "newmtl":  # (Blender writes "newmtl " for a material without a
                 # name, and "usemtl " for its faces: the group "" below)
