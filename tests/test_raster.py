@@ -91,16 +91,22 @@ def _assert_painter_equals_zbuffer(s):
     return b.raster
 
 
-def test03_painter_equals_zbuffer_on_interpenetrating_polygons(tmp_path):
-    # two rectangles crossing in an X seen from the front: each pierces the other
+def _crossing_rectangles(tmp_path) -> list:
+    """Two mesh objects (materials m0, m1): rectangles crossing in an X seen from the
+    front, each piercing the other."""
     quads = [
         [(-1.5, -1, -1), (1.5, -1, 1), (1.5, 1, 1), (-1.5, 1, -1)],
         [(-1.5, -0.8, 1), (1.5, -0.8, -1), (1.5, 0.8, -1), (-1.5, 0.8, 1)],
     ]
-    objs = [
+    return [
         {"type": "mesh", "file": _quad_obj(tmp_path, f"q{k}.obj", [quads[k]]), "material": f"m{k}"}
         for k in range(2)
     ]
+
+
+def test03_painter_equals_zbuffer_on_interpenetrating_polygons(tmp_path):
+    # two rectangles crossing in an X seen from the front: each pierces the other
+    objs = _crossing_rectangles(tmp_path)
     mats = {
         "m0": {"diffuse": [0.8, 0.2, 0.1], "twosided": True},
         "m1": {"diffuse": [0.1, 0.3, 0.8], "twosided": True},
@@ -380,14 +386,7 @@ def test17_painter_equals_zbuffer_with_a_floor_cut_by_the_near_plane(tmp_path):
     # which set the painter's tolerance (130 pixels) and depth scale (all visible depths
     # within 2e-5): no pair was tested, the rectangles painted in q_min order unsplit; and
     # the z-buffer's weights on those triangles lost the floor's Z (84 pixels off)
-    quads = [
-        [(-1.5, -1, -1), (1.5, -1, 1), (1.5, 1, 1), (-1.5, 1, -1)],
-        [(-1.5, -0.8, 1), (1.5, -0.8, -1), (1.5, 0.8, -1), (-1.5, 0.8, 1)],
-    ]
-    objs = [
-        {"type": "mesh", "file": _quad_obj(tmp_path, f"q{k}.obj", [quads[k]]), "material": f"m{k}"}
-        for k in range(2)
-    ]
+    objs = _crossing_rectangles(tmp_path)
     floor = [{"scale": 20}, {"rotate_x": -90}, {"translate": [0, -1.2, 0]}]
     objs.append({"type": "rectangle", "material": "f", "transform": floor})
     mats = {
