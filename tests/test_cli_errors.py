@@ -276,7 +276,8 @@ def test08_reference_report_compare_never_write_their_inputs(tmp_path, capsys):
         (t / f"w{suffix}").write_bytes(ref.with_name(f"whitted{suffix}").read_bytes())
     side = _unchanged([t / "w.json"])
     rc, err = _main(["compare", str(ref), str(t / "w.exr"), "--json", str(t / "w.json")], capsys)
-    assert rc == 2 and "--json" in err and "the same file as an input" in err
+    # (refused as a file of a reference, before its check as an input of the comparison)
+    assert rc == 2 and "--json" in err and "is a file of the Mitsuba reference" in err
     assert _unchanged(side) == side
 
 
@@ -514,9 +515,10 @@ def test_sweep7_messages_and_options_that_did_nothing(tmp_path, capsys):
 
 
 def test_report_refuses_a_scene_name_too_long_for_its_images(tmp_path, capsys):
-    """A scene named ~214 characters: its report images' temporaries are too long for the
-    file system, and the report refused them only after rendering the reference."""
-    scene = tmp_path / ("a" * 214 + ".toml")
+    """A scene named ~240 characters (its file a legal name): its report images'
+    temporaries are too long for the file system, whatever the process id, and the report
+    refused them only after rendering the reference."""
+    scene = tmp_path / ("a" * 240 + ".toml")
     scene.write_text((SCENES / "classic.toml").read_text())
     (tmp_path / "refs").mkdir()
     argv = ["report", str(scene), "-o", str(tmp_path / "rep"), "--refs", str(tmp_path / "refs")]
