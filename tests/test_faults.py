@@ -234,6 +234,12 @@ def test05b_an_interrupted_reference_keeps_its_three_old_files(tmp_path, monkeyp
     assert {p: p.read_bytes() for p in triple} == old
     monkeypatch.setattr(R, "write_text", real)
     assert R.reference_status(scene, out) == "ok" and R.incomplete_reference(out) is None
+    # a sidecar an editor saved with a byte-order mark is still the sidecar (it had been
+    # "unreadable")
+    js = R.sidecar_paths(out)[1]
+    js.write_bytes(b"\xef\xbb\xbf" + old[js])
+    assert R.reference_status(scene, out) == "ok"
+    js.write_bytes(old[js])
     # a copy cut short (its header intact) is no reference either: it had been kept
     out.write_bytes(old[out][:-300])
     assert R.reference_status(scene, out) == "mismatched"

@@ -1399,3 +1399,18 @@ def test12i_long_numbers_comments_on_names_and_huge_coordinates(tmp_path, capsys
     with pytest.raises(ValueError, match="non-finite vertex coordinates"):
         shapes.read_mesh_file(huge)
     assert "RuntimeWarning" not in capsys.readouterr().err
+
+
+def test12j_vn_counts_and_xyz_outside_the_gamut(tmp_path, capsys):
+    """Sweep 8: a "vn" line of 2 numbers was accepted (trimesh then took the file's
+    normals as it could), and a "Kd xyz" colour outside the sRGB gamut was clipped without
+    a word."""
+    p = tmp_path / "x.obj"
+    p.write_text(SQUARE + "vn 0 1\nf 1//1 2//1 3//1\n")
+    with pytest.raises(ValueError, match=r'line 5: "vn" expects 3 numbers \(x y z\), got 2'):
+        shapes.read_mesh_file(p)
+    write(tmp_path / "x.mtl", "newmtl b\nKd xyz 0.25 0.5 0.75\n")
+    (tmp_path / "x.obj").write_text("mtllib x.mtl\n" + SQUARE + "usemtl b\nf 1 2 3 4\n")
+    sc = load_scene(write(tmp_path / "s.toml", VIEW.format(w=4, h=4, vh=1) + MESH_OBJ))
+    assert min(sc.materials["x.obj:b"].diffuse) == 0.0
+    assert "outside the sRGB gamut: its negative parts taken as 0" in capsys.readouterr().err

@@ -190,7 +190,8 @@ def _is_number(t, k, j):
 
 #: what :func:`check_lines` returns, by index
 (BAD_V_LINE, BAD_V_COUNT, BAD_NUMBER_LINE, BAD_NUMBER_WORD, VT_MIN, VT_MAX, BAD_VT_LINE,
- BAD_VT_COUNT, SHORT_FACES, SHORT_LINE, COLOURED) = range(11)  # fmt: skip
+ BAD_VT_COUNT, SHORT_FACES, SHORT_LINE, COLOURED, BAD_VN_LINE,
+ BAD_VN_COUNT) = range(13)  # fmt: skip
 
 
 @njit(cache=True, nogil=True)
@@ -229,6 +230,9 @@ def _check(t, out):
                 out[BAD_V_COUNT] = m
             elif word == 0 and m >= 6:
                 out[COLOURED] += 1
+            elif word == 2 and m != 3 and out[BAD_VN_LINE] < 0:
+                out[BAD_VN_LINE] = line
+                out[BAD_VN_COUNT] = m
             elif word == 1:
                 out[VT_MIN] = min(out[VT_MIN], m)
                 out[VT_MAX] = max(out[VT_MAX], m)
@@ -251,8 +255,9 @@ def check_lines(text: bytes) -> np.ndarray:
     of the three it is (0, 1, 2); the least and the most numbers of a ``vt`` line (-1
     where there is none) and the first one of fewer than 1 or more than 3 and its count;
     the number of ``f`` lines of fewer than 3 references and the first of them; the
-    number of ``v`` lines with a colour (6 or 7 numbers)."""
-    out = np.full(11, -1, np.int64)
+    number of ``v`` lines with a colour (6 or 7 numbers); the first ``vn`` line of other
+    than 3 numbers and its count."""
+    out = np.full(13, -1, np.int64)
     out[VT_MIN], out[VT_MAX], out[SHORT_FACES], out[COLOURED] = 1 << 40, -1, 0, 0
     _check(np.frombuffer(text, np.uint8), out)
     if out[VT_MAX] < 0:

@@ -623,6 +623,10 @@ def _obj_geometry(text: bytes, notes: list) -> bytes:
         k = int(got[scan.BAD_NUMBER_LINE])
         word = ("v", "vt", "vn")[got[scan.BAD_NUMBER_WORD]]
         raise MeshFileError(f'line {k}: "{word}" expects numbers, got {shown(k)}')
+    if got[scan.BAD_VN_LINE] >= 0:
+        k = int(got[scan.BAD_VN_LINE])
+        raise MeshFileError(f'line {k}: "vn" expects 3 numbers (x y z), got '
+                            f"{got[scan.BAD_VN_COUNT]}: {shown(k)}")  # fmt: skip
     if got[scan.BAD_VT_LINE] >= 0:
         k = int(got[scan.BAD_VT_LINE])
         raise MeshFileError(f'line {k}: "vt" expects 1 to 3 numbers (u [v [w]]), got '

@@ -375,9 +375,13 @@ class MaterialReader:
                 raise fail(key, f"colour components in [0, {COLOUR_LIMIT:g}]")
             v = v * 3 if len(v) == 1 else v
             if form == "xyz":  # CIE XYZ -> linear sRGB (IEC 61966-2-1, D65), gamut clipped
-                rgb = [max(0.0, sum(m * x for m, x in zip(row, v))) for row in XYZ_TO_RGB]
+                raw = [sum(m * x for m, x in zip(row, v)) for row in XYZ_TO_RGB]
+                rgb = [max(0.0, c) for c in raw]
+                shown = " ".join(f"{c:.4g}" for c in rgb)
+                if min(raw) < 0:
+                    shown += " (outside the sRGB gamut: its negative parts taken as 0)"
                 self.warn(lib, n, f"{word} xyz", f'"{word} xyz {rest.split(None, 1)[-1]}" read '
-                          f"as the linear sRGB {' '.join(f'{c:.4g}' for c in rgb)}")  # fmt: skip
+                          f"as the linear sRGB {shown}")  # fmt: skip
                 return tuple(rgb)
             return tuple(v)
 

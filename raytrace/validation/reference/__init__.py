@@ -251,7 +251,7 @@ def read_sidecar(ref_exr) -> dict | None:
     if not js.is_file():
         return None
     try:
-        meta = json.loads(js.read_text())
+        meta = json.loads(js.read_text(encoding="utf-8-sig"))  # (an editor's byte-order mark)
     except (OSError, json.JSONDecodeError, UnicodeDecodeError):
         return None
     if not isinstance(meta, dict):
