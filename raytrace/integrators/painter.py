@@ -23,7 +23,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from .screen import PAINTER_EPS, V_OB, V_Q, V_W, VERTEX_WORDS
+from .screen import PAINTER_EPS, V_Q, VERTEX_WORDS, edge_vertex
 
 #: painter's log event kinds (rows of ``painter_order(..., log=N)``'s log: kind, a, b, c)
 EV_PAINT, EV_PAIR, EV_SWAP, EV_SPLIT = 0, 1, 2, 3
@@ -154,8 +154,7 @@ def _clip_side(V, k, nx, ny, nz, d, eps, sign, out):
     """The part of triangle k on one side of the plane n.x = d (sign +1: front, -1: back)
     as a convex polygon into out (4, VERTEX_WORDS); returns its vertex count.
 
-    New vertices: X, Y, q, w and the screen-linear barycentrics interpolate linearly along
-    the edge; the object-space barycentrics perspective-correctly (weighted by w)."""
+    New vertices: :func:`raytrace.integrators.screen.edge_vertex`."""
     s = np.empty(3)
     for a in range(3):
         s[a] = sign * (V[k, a, 0] * nx + V[k, a, 1] * ny + V[k, a, 2] * nz - d)
@@ -166,12 +165,7 @@ def _clip_side(V, k, nx, ny, nz, d, eps, sign, out):
             out[m] = V[k, a]
             m += 1
         if (s[a] > eps and s[b] < -eps) or (s[a] < -eps and s[b] > eps):
-            t = s[a] / (s[a] - s[b])
-            for w in range(VERTEX_WORDS):
-                out[m, w] = V[k, a, w] + t * (V[k, b, w] - V[k, a, w])
-            wa, wb = (1.0 - t) * V[k, a, V_W], t * V[k, b, V_W]
-            for w in range(3):
-                out[m, V_OB + w] = (wa * V[k, a, V_OB + w] + wb * V[k, b, V_OB + w]) / (wa + wb)
+            edge_vertex(V[k, a], V[k, b], s[a] / (s[a] - s[b]), out[m])
             m += 1
     return m
 

@@ -128,6 +128,7 @@ from .screen import (
     V_X,
     V_Y,
     VERTEX_WORDS,
+    edge_vertex,
 )
 
 #: UV-sphere resolution (longitude, latitude segments) for exact spheres.
@@ -458,8 +459,8 @@ def _guard_clip(tri, k, x0, x1, y0, y1, poly, out):
     """The part of triangle k of tri (n, 3, VERTEX_WORDS) inside the rectangle
     [x0, x1] x [y0, y1] as a convex polygon into out (7, VERTEX_WORDS) (poly: scratch of
     the same shape); returns its vertex count (< 3: nothing inside).  New vertices are
-    interpolated as in the painter's splits (:func:`.painter._clip_side`: screen-linearly,
-    the object-space barycentrics perspective-correctly) and lie exactly on the line."""
+    interpolated as the painter's splits interpolate them
+    (:func:`raytrace.integrators.screen.edge_vertex`) and lie exactly on the line."""
     m = 3
     for a in range(3):
         poly[a] = tri[k, a]
@@ -476,12 +477,7 @@ def _guard_clip(tri, k, x0, x1, y0, y1, poly, out):
                 out[n] = poly[a]
                 n += 1
             if (sa > 0.0 and sb < 0.0) or (sa < 0.0 and sb > 0.0):
-                t = sa / (sa - sb)
-                for w in range(VERTEX_WORDS):
-                    out[n, w] = poly[a, w] + t * (poly[b, w] - poly[a, w])
-                wa, wb = (1.0 - t) * poly[a, V_W], t * poly[b, V_W]
-                for w in range(3):
-                    out[n, V_OB + w] = (wa * poly[a, V_OB + w] + wb * poly[b, V_OB + w]) / (wa + wb)
+                edge_vertex(poly[a], poly[b], sa / (sa - sb), out[n])
                 out[n, axis] = bound
                 n += 1
         m = n
