@@ -391,8 +391,7 @@ def frame_task(payload: ScenePayload, frame: int, options: dict, write=None) -> 
     With ``write`` = (EXR path, PNG path or None, :func:`raytrace.film.write_render`'s
     keywords), on a file system the client shares, the worker writes the frame's outputs
     itself (atomically, as the client would) and "film" is None: no film crosses to the
-    client, whose process stays idle; "clamped" lists what the half-float range clamped,
-    "written" how many files it put in place."""
+    client, whose process stays idle; "clamped" lists what the half-float range clamped."""
     from .renderer import render
     from .scene.animate import scene_at
 
@@ -401,16 +400,15 @@ def frame_task(payload: ScenePayload, frame: int, options: dict, write=None) -> 
     t0 = time.perf_counter()
     prep = _prepared(payload.key, scene) if opts.get("engine", "raytrace") == "raytrace" else None
     r = render(scene, prepared=prep, **opts)
-    film, clamped, written = r.film, [], 0
+    film, clamped = r.film, []
     if write is not None:
         from .film import write_render
 
         out, png, how = write
-        n0 = files.outputs_written()
         clamped = write_render(r, out, png=png, **how)
-        film, written = None, files.outputs_written() - n0
-    return {"film": film, "clamped": clamped, "written": written,
-            "task_seconds": time.perf_counter() - t0, **_summary(r)}  # fmt: skip
+        film = None
+    return {"film": film, "clamped": clamped, "task_seconds": time.perf_counter() - t0,
+            **_summary(r)}  # fmt: skip
 
 
 def tile_task(payload: ScenePayload, r0: int, r1: int, options: dict, film_file=None) -> dict:

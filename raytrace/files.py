@@ -69,12 +69,11 @@ def pending(path) -> Path:
     return path
 
 
-def written_elsewhere(n: int, total: bool = False) -> None:
-    """Count ``n`` more outputs other processes put in place for this command (a Dask
-    worker's frame), for :func:`outputs_written`; with ``total``, ``n`` is all of them
-    (counted on disk: a worker may finish a frame whose result never comes back)."""
+def written_elsewhere(n: int) -> None:
+    """``n``: the outputs other processes (Dask workers) put in place for this command,
+    counted on disk, for :func:`outputs_written`."""
     global _elsewhere
-    _elsewhere = int(n) if total else _elsewhere + int(n)
+    _elsewhere = int(n)
 
 
 @contextlib.contextmanager
@@ -191,6 +190,15 @@ def remove_dead_temporaries(folder: Path, prefix: str, suffix: str,
     return removed
 
 
+#: the characters mkstemp puts between a temporary's prefix and suffix
+_RANDOM_CHARS = 8
+
+
+def _affixes(path: Path) -> tuple[str, str]:
+    """(prefix, suffix) of :func:`atomic_target`'s temporaries for ``path``."""
+    return f".{path.name}.{os.getpid()}.", TMP_MARKER + path.suffix
+
+
 def _name_max(folder: Path) -> int:
     """The longest file name (bytes) the file system of ``folder`` (or of its nearest
     existing parent) allows; 255 where it does not say."""
@@ -212,7 +220,8 @@ def name_too_long(path) -> str | None:
         if len(os.fsencode(part)) > longest:
             return (f"the name {part[:24]}... is {len(os.fsencode(part))} bytes long; this "
                     f"file system allows {longest}")  # fmt: skip
-    extra = len(f"..{os.getpid()}.XXXXXXXX{TMP_MARKER}{path.suffix}")
+    prefix, suffix = _affixes(path)
+    extra = len(prefix) + _RANDOM_CHARS + len(suffix) - len(path.name)
     n = len(os.fsencode(path.name))
     if n + extra > longest:
         return (f"the name is {n} bytes long, and the temporary it is written through adds "
@@ -268,11 +277,8 @@ def atomic_target(path):
     try:
         with critical():  # the temporary exists only once it is ours to remove
             try:
-                fd, name = tempfile.mkstemp(
-                    prefix=f".{path.name}.{os.getpid()}.",
-                    suffix=TMP_MARKER + path.suffix,
-                    dir=folder,
-                )
+                prefix, suffix = _affixes(path)
+                fd, name = tempfile.mkstemp(prefix=prefix, suffix=suffix, dir=folder)
             except OSError as e:
                 raise UserError(f"{path}: cannot write: {e.strerror}") from None
             tmp = Path(name)

@@ -139,7 +139,6 @@ def check_outputs(outputs, create_folders: bool = False, references: str = "refu
         if why is not None:
             raise UserError(f"{option} {p}: {why}")
     refuse_same_files(outputs)
-    seen: dict[str, str] = {}
     resolved = []
     probed: set[Path] = set()
     for option, p, suffixes in outputs:
@@ -180,7 +179,7 @@ def check_outputs(outputs, create_folders: bool = False, references: str = "refu
                     else f"is a file of the Mitsuba reference {ref}"
                 )
                 raise UserError(f"{option} {p}: {what} (raytrace reference writes it); {how}")
-        resolved.append(_unseen(seen, option, p))
+        resolved.append(Path(os.path.realpath(p)))
     return resolved
 
 

@@ -426,18 +426,17 @@ def _render_on_cluster(args, scene) -> int:
             with D.connect(args.workers, args.scheduler, tpw, args.quiet) as client:
                 return _frames_on_cluster(args, client, scene, opts, frames, outs, pngs, todo)
         finally:
-            if args.workers is not None:
-                # what a local worker killed while it wrote left, or one stopped by an
-                # interrupt: every writer was on this machine, and the cluster is gone
-                for f in todo:
-                    for p in _frame_files(args, outs, pngs, f):
+            if args.workers is not None or args.shared_storage:  # the workers wrote
+                written = [p for f in todo for p in _frame_files(args, outs, pngs, f)]
+                if args.workers is not None:
+                    # what a local worker killed while it wrote left, or one stopped by an
+                    # interrupt: every writer was on this machine, and the cluster is gone
+                    for p in written:
                         files.remove_stale(p, before=time.time())
-            if args.workers is not None or args.shared_storage:  # the workers wrote: count
-                # their files on disk (a worker may finish a frame whose result the client
-                # never received: the interrupt's line says how many are in place)
-                new = [p for f in todo for p in _frame_files(args, outs, pngs, f)
-                       if p.is_file() and p.stat().st_mtime >= started - 1.0]  # fmt: skip
-                files.written_elsewhere(len(new), total=True)
+                # their files, counted on disk (a worker may finish a frame whose result
+                # the client never received): the interrupt's line says how many
+                files.written_elsewhere(sum(p.is_file() and p.stat().st_mtime >= started - 1.0
+                                            for p in written))  # fmt: skip
     out = Path(args.output) if args.output else Path(Path(args.scene).stem + ".exr")
     outputs = [("-o", out, A.IMAGE_SUFFIXES), ("--png", args.png, (".png",))]
     outputs += _preview_outputs(out, args)
@@ -474,8 +473,7 @@ def _frames_on_cluster(args, client, scene, opts, frames, outs, pngs, todo) -> i
     def done(f, r):
         nonlocal rays
         rays += RenderResult.rays_of(r["counts"])
-        if r["film"] is None:  # written by the worker
-            files.written_elsewhere(r["written"])
+        if r["film"] is None:  # written by the worker (counted on disk at the end)
             _warn_clamped(outs[f], r["clamped"])
             return
         res = RenderResult(image=r["film"][..., :3], aovs=film_aovs(r["film"]), film=r["film"],
