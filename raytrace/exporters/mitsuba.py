@@ -84,6 +84,7 @@ from ..geometry import KIND_SPHERE, build, is_closed
 from ..scene.animate import has_paths
 from ..scene.model import Checker, Scene
 from ..scene.settings import with_settings
+from ..shading.microfacet import microfacet_alpha
 
 #: The ``version`` attribute of the scene element we write.
 SCENE_VERSION = "3.0.0"
@@ -289,7 +290,7 @@ class _Builder:
             )
         ks = np.asarray(m.specular, float)
         if ks.max() > 0:
-            alpha = math.sqrt(1.0 / (2.0 * m.shininess + 1.0))
+            alpha = microfacet_alpha(m.shininess)
 
             def rough(f, ks=ks, alpha=alpha):
                 return _E(

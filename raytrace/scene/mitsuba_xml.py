@@ -87,6 +87,7 @@ from xml.parsers import expat
 import numpy as np
 
 from ..errors import SceneError, warn
+from ..shading.microfacet import microfacet_alpha, phong_exponent
 from .load import SHININESS_LIMIT, scene_from_dict
 from .model import Scene
 from .settings import LIMITS
@@ -1350,10 +1351,12 @@ class _Reader:
         return _Lobes(specular=ks, shininess=shininess)
 
     def alpha(self, p: _Plugin, n: _Node) -> tuple[float, float, str]:
-        """(alpha, our Phong exponent ``(1 / alpha^2 - 1) / 2``, distribution) of a rough BSDF's
+        """(alpha, our Phong exponent (:func:`raytrace.shading.microfacet.phong_exponent`),
+        distribution) of a rough BSDF's
         ``distribution`` (beckmann or ggx), ``alpha`` (default 0.1) or equal ``alpha_u``
-        and ``alpha_v``: the inverse of the export's ``alpha = sqrt(1 / (2 n + 1))``, so
-        an exported scene reads back as it was."""
+        and ``alpha_v``: the inverse of the export's
+        :func:`raytrace.shading.microfacet.microfacet_alpha`, so an exported scene reads
+        back as it was."""
         dist = p.string("distribution", "beckmann")
         if dist not in ("beckmann", "ggx"):
             raise _error(
@@ -1371,7 +1374,7 @@ class _Reader:
                 "supported subset (a Phong lobe is round)",
             )
         alpha = au if au is not None else p.float("alpha", 0.1)
-        lo = math.sqrt(1.0 / (2.0 * SHININESS_LIMIT + 1.0))  # our largest shininess
+        lo = microfacet_alpha(SHININESS_LIMIT)  # our largest shininess
         if not lo <= alpha <= 1:
             where = p.props.get("alpha") or p.props.get("alpha_u") or n
             raise _error(
@@ -1379,7 +1382,7 @@ class _Reader:
                 f"{where.what()}: expected an alpha from {lo:.3g} (a Phong lobe of shininess "
                 f"{SHININESS_LIMIT:g}) to 1, got {alpha:g}",
             )
-        return alpha, (1.0 / (alpha * alpha) - 1.0) / 2.0, dist
+        return alpha, phong_exponent(alpha), dist
 
     def ior(self, p: _Plugin, name: str, default: str) -> float:
         c = p.props.get(name)

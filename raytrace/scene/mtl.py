@@ -28,14 +28,16 @@ no library defines is an error; the quick look (not strict) warns and uses
 
 from __future__ import annotations
 
-import bisect
 import math
 import re
 from dataclasses import dataclass, field
 from pathlib import Path
 
+import numpy as np
+
 from ..errors import SceneError, one_line, warn
 from ..geometry import shapes
+from ..shading.microfacet import phong_exponent
 from .table import COLOUR_LIMIT
 
 #: The material of faces a mesh file gives none (and of the quick look of a file without
@@ -665,18 +667,14 @@ class MaterialReader:
 def gltf_phong_exponent(r: float) -> float:
     """Our Phong exponent for glTF roughness r: ``(2 / alpha^2 - 2) / 4``, ``alpha =
     max(r^2, MIN_ALPHA)`` (see :data:`MIN_ALPHA`)."""
-    alpha = max(r * r, MIN_ALPHA)
-    return (2.0 / (alpha * alpha) - 2.0) / 4.0
+    return phong_exponent(max(r * r, MIN_ALPHA))
 
 
 def rough_split(r: float) -> tuple[float, float]:
     """(k_d, k_s): the Lambertian and the Phong weights of a glTF material's rough share
     at roughness r in [0, 1] (:data:`GLTF_ROUGH_SPLIT`, linear in between)."""
-    rows = GLTF_ROUGH_SPLIT
-    k = max(1, min(len(rows) - 1, bisect.bisect_right([row[0] for row in rows], r)))
-    (r0, d0, s0), (r1, d1, s1) = rows[k - 1], rows[k]
-    t = min(1.0, max(0.0, (r - r0) / (r1 - r0)))
-    return d0 + t * (d1 - d0), s0 + t * (s1 - s0)
+    rs, kd, ks = zip(*GLTF_ROUGH_SPLIT)
+    return float(np.interp(r, rs, kd)), float(np.interp(r, rs, ks))
 
 
 def _zero(v) -> bool:

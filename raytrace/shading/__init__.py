@@ -8,6 +8,8 @@ module             holds
                    material's parameters as the Mitsuba plugin reads them
 ``brdf``           the illumination model's pieces: the normalised Phong lobe, exact
                    dielectric Fresnel, Snell refraction
+``microfacet``     a microfacet width's Phong exponent and its inverse, and a rough
+                   dielectric interface's reflectances (for the Mitsuba XML reader)
 ``texture``        texture coordinates of a hit and the checkerboard
 ``lights``         a light as seen from a point (``light_facing``), one light's terms and
                    shadow ray (``light_terms``, ``shadow_ray``) and the one sum over the

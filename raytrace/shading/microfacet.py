@@ -1,4 +1,11 @@
-"""A rough dielectric interface's directional reflectance, as Mitsuba 3 tabulates it.
+"""Microfacet lobes as ours: the Phong exponent of a width, and a rough dielectric
+interface's directional reflectance, as Mitsuba 3 tabulates it.
+
+:func:`phong_exponent` and :func:`microfacet_alpha` are the one correspondence between a
+microfacet width alpha and our Phong exponent n, ``n = (1 / alpha^2 - 1) / 2`` (Walter et
+al. 2007's Blinn-Phong exponent ``2 / alpha^2 - 2`` for a Beckmann width, a quarter of it
+for Phong's, as for MTL), and its inverse: the Mitsuba export, the XML reader and the glTF
+mapping use them, so an exported scene reads back as it was.
 
 Mitsuba's ``roughplastic`` puts a diffuse base under a rough dielectric coat; it weights
 the base by the coat's transmittance ``1 - R(mu)`` at the incident and the outgoing
@@ -16,7 +23,20 @@ Used at scene load time only (numpy, not a kernel).
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
+
+
+def phong_exponent(alpha: float) -> float:
+    """Our Phong exponent n for a microfacet width ``alpha`` in (0, 1]."""
+    return (1.0 / (alpha * alpha) - 1.0) / 2.0
+
+
+def microfacet_alpha(n: float) -> float:
+    """The microfacet width whose Phong exponent (:func:`phong_exponent`) is ``n`` >= 0."""
+    return math.sqrt(1.0 / (2.0 * n + 1.0))
+
 
 #: quantiles of the half vector's polar and azimuthal angle in the quadrature
 N_THETA, N_PHI = 192, 96
