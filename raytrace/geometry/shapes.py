@@ -247,7 +247,8 @@ def read_mesh_bytes(path) -> bytes:
         raise MeshFileError("the file is empty")
     suffix = path.suffix.lower()
     _check_format(suffix, data)
-    if suffix in (".obj", ".off", ".stl") and not _stl_binary(data) and not _is_utf8(data):
+    text = suffix in (".obj", ".off") or (suffix == ".stl" and not _stl_binary(data))
+    if text and not _is_utf8(data):
         data = data.decode("latin-1").encode("utf-8")  # as the MTL reader takes such text
     if suffix == ".obj":
         # a UTF-8 byte-order mark is no statement; CRLF and CR-only lines end as LF ones
@@ -482,8 +483,9 @@ class ObjStatements:
     statements: list = field(default_factory=list, repr=False)
 
 
-#: a comment after a statement: a "#" after a blank (a name may hold "#" itself)
-_COMMENT = re.compile(rb"[ \t]#")
+#: a comment after a statement, from the blanks before its "#" to the line's end (a name
+#: may hold "#" itself)
+_COMMENT = re.compile(rb"[ \t]+#[^\n]*")
 
 
 def scan_obj(data: bytes) -> ObjStatements:
@@ -499,7 +501,7 @@ def scan_obj(data: bytes) -> ObjStatements:
                 end = data.find(b"\n", pos)
                 end = len(data) if end < 0 else end
                 name = data[pos + len(word) : end]
-                name = _COMMENT.split(name, 1)[0] if b"#" in name else name  # "usemtl a # b"
+                name = _COMMENT.sub(b"", name) if b"#" in name else name  # "usemtl a # b"
                 name = name.strip().decode("utf-8", "replace")
                 found.append((line0, end, word.decode(), name))
             pos = data.find(word if word != b"o" else b"\no", pos + 1)
@@ -598,7 +600,7 @@ def _obj_geometry(text: bytes, notes: list) -> bytes:
     if b"\n " in text:
         text = re.sub(rb"(?m)^ +", b"", text)
     if b" #" in text:
-        text = re.sub(rb" +#[^\n]*", b"", text)
+        text = _COMMENT.sub(b"", text)
 
     def line_of(pos: int) -> int:
         return text.count(b"\n", 0, pos)  # (the first line is ours)

@@ -299,7 +299,7 @@ def reference_of(path) -> Path | None:
     if not ref.is_file():
         return None
     var, js = sidecar_paths(ref)
-    info = image_info(ref, attributes=True) if ref.suffix == ".exr" else None
+    info = image_info(ref, attributes=True)
     if (info is not None and "raytrace:reference" in info[3]) or (var.is_file() and js.is_file()):
         return ref
     return None
