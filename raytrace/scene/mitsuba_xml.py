@@ -1262,7 +1262,7 @@ class _Reader:
         diffuse reflectance from inside (Mitsuba's ``plastic.cpp``; here by quadrature of
         the Fresnel term, where Mitsuba uses a fit within 0.1 %).  Said in a warning:
         Mitsuba's coat reflects more, and lets less light through, at grazing angles."""
-        from ..shading.brdf import fresnel_dielectric
+        from ..shading.microfacet import fresnel
 
         p = _Plugin(
             self,
@@ -1271,10 +1271,9 @@ class _Reader:
              "specular_sampling_weight"),
         )  # fmt: skip
         eta, d, ks, nonlinear = self.coat(p)
-        f = fresnel_dielectric.py_func
-        f0 = f(1.0, eta)[0]
+        f0 = float(fresnel(np.ones(1), eta)[0])
         mu = (np.arange(4096) + 0.5) / 4096  # F_dr = integral of 2 F(mu; 1/eta) mu dmu
-        fdr = float(np.mean([2.0 * f(m, 1.0 / eta)[0] * m for m in mu]))
+        fdr = float(np.mean(2.0 * fresnel(mu, 1.0 / eta) * mu))
         diffuse = _under_coat(d, nonlinear, fdr, 1.0 - f0, eta)
         warn(
             self.file,

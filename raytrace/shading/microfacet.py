@@ -42,9 +42,11 @@ def microfacet_alpha(n: float) -> float:
 N_THETA, N_PHI = 192, 96
 
 
-def _fresnel(c, eta):
+def fresnel(c, eta):
     """(n,) unpolarised Fresnel reflectance at cosines ``c`` >= 0 of the relative
-    index ``eta = n_t / n_i`` (1 under total internal reflection)."""
+    index ``eta = n_t / n_i`` (1 under total internal reflection): the numpy form of
+    :func:`raytrace.shading.brdf.fresnel_dielectric` (the kernels' scalar one), for the
+    quadratures done at load time."""
     s2 = (1.0 - c * c) / (eta * eta)
     ct = np.sqrt(np.clip(1.0 - s2, 0.0, None))
     rs = (c - eta * ct) / (c + eta * ct)
@@ -86,7 +88,7 @@ def rough_reflectance(mu, alpha: float, eta: float, distribution: str = "beckman
         oz = 2.0 * c_ih * hz - wz  # wo = reflect(wi, h): its cosine to the normal
         g = _g1(m, c_ih, alpha, ggx) * _g1(oz, c_ih, alpha, ggx)
         # R = E_h[F G |wi.h| / (mu cos theta_h)] for h ~ D(h) cos(theta_h), wo above
-        f = _fresnel(np.abs(c_ih), eta)
+        f = fresnel(np.abs(c_ih), eta)
         out[k] = np.mean(np.where(oz > 0, f * g * np.abs(c_ih) / (m * hz), 0.0))
     return out
 
