@@ -134,10 +134,7 @@ def check_outputs(outputs, create_folders: bool = False, references: str = "refu
     """
     outputs = [(o, Path(p), s) for o, p, s in outputs if p is not None]
     # what needs no folder first: a refused run creates none (two frames of one name did)
-    for option, p, _ in outputs:
-        why = files.name_too_long(p)
-        if why is not None:
-            raise UserError(f"{option} {p}: {why}")
+    refuse_long_names(outputs)
     refuse_same_files(outputs)
     resolved = []
     probed: set[Path] = set()
@@ -206,6 +203,16 @@ def _unseen(seen: dict, option: str, p: Path) -> Path:
         )
     seen[real] = f"{option} {p}"
     return Path(real)
+
+
+def refuse_long_names(outputs) -> None:
+    """UserError for the first of ``outputs`` (as :func:`check_outputs` takes them) whose
+    name, or its temporary's, is too long for the file system
+    (:func:`raytrace.files.name_too_long`)."""
+    for option, path, _ in outputs:
+        why = None if path is None else files.name_too_long(path)
+        if why is not None:
+            raise UserError(f"{option} {path}: {why}")
 
 
 def refuse_same_files(outputs) -> None:

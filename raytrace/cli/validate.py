@@ -288,12 +288,7 @@ def _check_report_files(args, scenes) -> None:
             pass  # the report says so, in this scene's row
     A.refuse_same_files(files)
     A.refuse_inputs(files, inputs)
-    from ..files import name_too_long
-
-    for option, path, _ in files:  # (a scene's long name: its images' temporaries)
-        why = name_too_long(path)
-        if why is not None:
-            raise UserError(f"{option} {path}: {why}")
+    A.refuse_long_names(files)  # (a scene's long name: its images' temporaries)
 
 
 def add_parsers(subparsers) -> None:
