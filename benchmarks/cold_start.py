@@ -26,11 +26,13 @@ nothing is warmed up first.
     python benchmarks/cold_start.py [SCENE] --floor [--runs 10]
 
 The floor under any warm process built on numba, alternating with the warm render: a
-process that imports numpy and numba, calls one trivial cached kernel (numba loads its
-typing and lowering registries at the first call, cache or not) and exits as ours does
-(``os._exit`` after flushing, no interpreter teardown).  Printed: medians and bests of
-both, and render / floor.  What the render adds above the floor is ours to cut; the floor
-is not.
+process that imports numpy and numba, calls one trivial cached kernel and exits as ours
+does (``os._exit`` after flushing, no interpreter teardown).  It loads the kernel as our
+processes do, without numba's registry refresh (``import raytrace`` first:
+:func:`raytrace.jitcache.lean_cache_loads`); with ``RAYTRACE_NUMBA_FULL_SETUP=1`` in the
+environment both processes do numba's whole set-up instead (the floor before 2026-12-24's
+fifth session).  Printed: medians and bests of both, and render / floor.  What the render
+adds above the floor is ours to cut; the floor is not.
 """
 
 from __future__ import annotations
@@ -106,6 +108,7 @@ def _ab(a, extra):
 
 FLOOR = """
 import os, sys
+import raytrace  # numba's cache loads as ours: raytrace.jitcache.lean_cache_loads
 import numpy as np
 import numba
 

@@ -16,6 +16,7 @@ __version__ = "0.1.0"
 from . import jitcache  # noqa: E402
 
 jitcache.configure()  # before any kernel module: see raytrace.jitcache
+jitcache.lean_cache_loads()  # numba loads cached kernels without its whole set-up
 
 
 def load_scene(path):

@@ -110,6 +110,88 @@ def configure() -> Path | None:
     return folder
 
 
+# ------------------------------------------------------------------ lean cache loads
+#: Set to 1 to load cached kernels the way numba does by default (the whole set-up).
+FULL_SETUP_ENV = "RAYTRACE_NUMBA_FULL_SETUP"
+_CACHING = "numba.core.caching"
+#: The names numba's own ``Cache.load_overload`` uses; where a numba release changes
+#: them, its method is left as it is.
+_LOAD_NAMES = {"refresh", "_guard_against_spurious_io_errors", "_load_overload"}
+
+
+def _lean_load_overload(self, sig, target_context):
+    """numba's ``Cache.load_overload`` without its ``target_context.refresh()``: the
+    runtime (NRT, whose symbols loaded machine code links against) is initialised, and
+    the cached function is rebuilt from its object code."""
+    from numba.core.runtime import rtsys
+
+    rtsys.initialize(target_context)
+    with self._guard_against_spurious_io_errors():
+        return self._load_overload(sig, target_context)
+
+
+def _lean_loads(caching) -> bool:
+    """Replace ``caching.Cache.load_overload`` (module ``numba.core.caching``) by
+    :func:`_lean_load_overload`; returns whether it was replaced."""
+    cache = getattr(caching, "Cache", None)
+    own = getattr(cache, "load_overload", None)
+    if own is None or own is _lean_load_overload:
+        return own is _lean_load_overload
+    if not _LOAD_NAMES <= set(getattr(getattr(own, "__code__", None), "co_names", ())):
+        return False  # another numba: its own method, unchanged
+    cache.load_overload = _lean_load_overload
+    return True
+
+
+class _AfterCachingImport:
+    """A one-shot import hook: once ``numba.core.caching`` has been executed (numba
+    imports it with itself), :func:`_lean_loads` is applied to it."""
+
+    def find_spec(self, name, path=None, target=None):
+        if name != _CACHING:
+            return None
+        import importlib.util
+
+        sys.meta_path.remove(self)
+        spec = importlib.util.find_spec(name)
+        if spec is None or spec.loader is None or not hasattr(spec.loader, "exec_module"):
+            return spec
+        run = spec.loader.exec_module
+
+        def exec_module(module):
+            run(module)
+            _lean_loads(module)
+
+        spec.loader.exec_module = exec_module
+        return spec
+
+
+def lean_cache_loads() -> None:
+    """Make numba load cached kernels without its whole set-up, unless FULL_SETUP_ENV
+    is 1.
+
+    numba's ``Cache.load_overload`` first calls ``target_context.refresh()``, which
+    imports some 40 numba modules (the typing and lowering registries of every numba
+    feature: linear algebra, dicts, random generators, datetimes ...) and installs their
+    declarations: 0.14 s of every warm ``raytrace render`` on the development machine,
+    a quarter of the process, and none of it needed to run machine code read from the
+    cache.  A compilation still gets all of it (numba's compiler refreshes both
+    contexts itself), so only loads change.  What a loaded function does need: numba's
+    runtime, initialised here, the C helpers and math symbols, which numba registers
+    when its target context is made, and the modules of the types in the cached
+    signature, which unpickling it imports; parallel kernels start their threads through
+    their own ``reload_init``.  Images are bit-identical with and without
+    (tests/test_jitcache.py).  Applied now when numba is imported, else by an import
+    hook when it is."""
+    if os.environ.get(FULL_SETUP_ENV) == "1":
+        return
+    caching = sys.modules.get(_CACHING)
+    if caching is not None:
+        _lean_loads(caching)
+    elif not any(isinstance(f, _AfterCachingImport) for f in sys.meta_path):
+        sys.meta_path.insert(0, _AfterCachingImport())
+
+
 def _ready(x):
     return x[0] + 1.0
 
@@ -120,9 +202,9 @@ _READY: list = []
 def numba_setup() -> float:
     """Do numba's one-time set-up now; returns the seconds it took (0.0 once done).
 
-    The first call of any compiled function in a process loads numba's typing and
-    lowering registries (0.2 - 0.25 s on the build machine), whether the function comes
-    from the cache or not.  :class:`raytrace.renderer.Prepared` calls this first, so that
+    The first call of any compiled function in a process sets up numba's target
+    context (0.02 - 0.04 s with :func:`lean_cache_loads`; numba's whole set-up, which a
+    compilation needs, 0.2 - 0.25 s).  :class:`raytrace.renderer.Prepared` calls this first, so that
     this start-up cost, like an import, is reported as a stage of its own (``numba`` in
     the render's timings) instead of inside whichever stage calls a kernel first (the
     mesh normals of ``geometry``, before the render's own kernel loads).  What it calls is

@@ -226,3 +226,49 @@ def test_no_kernel_is_compiled_twice_for_a_literal_argument(what, tmp_path):
     else:
         ours = {n: s for n, s in twice.items() if n.startswith("raytrace.")}
         assert not ours, ours
+
+
+_LEAN_CHILD = r"""
+import sys
+import numpy as np
+from raytrace.renderer import render
+from raytrace.scene import load_scene
+from raytrace.scene.model import Adaptive
+from raytrace.spd import render_spd
+out = {}
+for name, kw in [("whitted.toml", {}), ("shading.toml", {}), ("cornell.toml", {}),
+                 ("whitted.toml", {"adaptive": Adaptive(0.1, 2)}),
+                 ("teapot.toml", {"engine": "raster"}),
+                 ("teapot.toml", {"engine": "raster", "visibility": "painter"})]:
+    r = render(load_scene("scenes/" + name), width=40, height=30, spp=4, **kw)
+    out[f"{name} {sorted(kw)}"] = r.film
+out["spd"] = render_spd("scenes/spd/gears-s1.nff").film
+np.savez(sys.argv[1], **out)
+print("registries", "numba.np.linalg" in sys.modules, "numba.typed.typeddict" in sys.modules)
+"""
+
+
+def test_cached_kernels_load_without_numbas_whole_set_up_and_give_the_same_images(tmp_path):
+    """jitcache.lean_cache_loads: a process whose kernels all come from the cache skips
+    numba's registry refresh (the modules of numba features no kernel uses are never
+    imported), and renders every kernel variant (stratified, adaptive, Gouraud, raster
+    z-buffer and painter, the SPD protocol) bit-identically to a process that does
+    numba's whole set-up (RAYTRACE_NUMBA_FULL_SETUP=1, the control)."""
+    import numpy as np
+
+    def child(out, **env):
+        r = subprocess.run([sys.executable, "-c", _LEAN_CHILD, str(out)], capture_output=True,
+                           text=True, cwd=ROOT, env={**os.environ, **env})  # fmt: skip
+        assert r.returncode == 0, r.stderr[-3000:]
+        return r.stdout.split()[-2:]
+
+    child(tmp_path / "warm.npz")  # compiles what the cache lacks (a compile refreshes)
+    lean = child(tmp_path / "lean.npz", RAYTRACE_NUMBA_FULL_SETUP="0")
+    full = child(tmp_path / "full.npz", RAYTRACE_NUMBA_FULL_SETUP="1")
+    assert lean == ["False", "False"], lean
+    assert full == ["True", "True"], full
+    a, b = np.load(tmp_path / "lean.npz"), np.load(tmp_path / "full.npz")
+    assert sorted(a.files) == sorted(b.files) and len(a.files) == 7
+    for k in a.files:
+        assert np.array_equal(a[k], b[k], equal_nan=True), k
+        assert np.isfinite(a[k]).all() and a[k].any(), k
