@@ -272,3 +272,28 @@ def test_cached_kernels_load_without_numbas_whole_set_up_and_give_the_same_image
     for k in a.files:
         assert np.array_equal(a[k], b[k], equal_nan=True), k
         assert np.isfinite(a[k]).all() and a[k].any(), k
+
+
+def test_lean_loads_replace_only_the_method_they_know():
+    """A numba whose ``Cache.load_overload`` no longer uses the names the lean loader
+    relies on keeps its own method; the one it knows is replaced, once."""
+    import types
+
+    def known(self, sig, target_context):
+        target_context.refresh()
+        with self._guard_against_spurious_io_errors():
+            return self._load_overload(sig, target_context)
+
+    def other(self, sig, target_context):
+        return self._load_overload_v2(sig, target_context)
+
+    for method, replaced in ((known, True), (other, False)):
+        mod = types.SimpleNamespace(Cache=type("Cache", (), {"load_overload": method}))
+        assert jitcache._lean_loads(mod) is replaced
+        assert (mod.Cache.load_overload is jitcache._lean_load_overload) is replaced
+        assert jitcache._lean_loads(mod) is replaced  # a second call changes nothing
+    assert jitcache._lean_loads(types.SimpleNamespace()) is False  # no Cache at all
+    # and numba's own, in this process, is the replaced one
+    import numba.core.caching
+
+    assert numba.core.caching.Cache.load_overload is jitcache._lean_load_overload
