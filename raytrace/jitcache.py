@@ -12,7 +12,10 @@ left for the old sources; at most ``KEEP`` are kept under the default BASE).
 
 BASE is ``NUMBA_CACHE_DIR`` when that is set (each key still gets a folder of its own),
 else ``$XDG_CACHE_HOME/raytrace`` (``~/.cache/raytrace``).  ``RAYTRACE_KERNEL_CACHE``
-names the folder outright (no key).  Reading the directory costs about 1 ms per import.
+names the folder outright: no key, so it holds the kernels of one state of the sources
+(empty it after editing them; tests and benchmarks use it for a cache of their own).  A
+folder that cannot be written is replaced by one under the system's temporary folder
+(:func:`configure`).  Reading the directory costs about 1 ms per import.
 """
 
 from __future__ import annotations
@@ -79,28 +82,80 @@ def _prune(base: Path, keep: Path) -> None:
         shutil.rmtree(d, ignore_errors=True)
 
 
+def _unwritable(folder: Path) -> str | None:
+    """None where files can be made in ``folder`` (made if missing), else why not: what
+    numba checks before it caches there (and, failing, moves on to the package's own
+    ``__pycache__`` folders, which are not keyed)."""
+    probe = folder / f".probe-{os.getpid()}-{id(folder):x}"
+    try:
+        folder.mkdir(parents=True, exist_ok=True)
+        os.close(os.open(probe, os.O_CREAT | os.O_EXCL | os.O_WRONLY, 0o600))
+        os.unlink(probe)
+    except OSError as e:
+        return e.strerror or type(e).__name__
+    return None
+
+
+def _fallback(name: str | None) -> Path | None:
+    """A folder of our own under the system's temporary folder: keyed (``name``) where the
+    sources could be keyed, else a fresh one (every kernel compiled again); None where
+    not even that can be made."""
+    import tempfile
+
+    uid = getattr(os, "getuid", lambda: "user")()
+    if name is not None:
+        folder = Path(tempfile.gettempdir()) / f"raytrace-kernels-{uid}" / name
+        if _unwritable(folder) is None:
+            return folder
+    try:
+        return Path(tempfile.mkdtemp(prefix="raytrace-kernels-"))
+    except OSError:
+        return None
+
+
 def configure() -> Path | None:
     """Point numba's cache at this source state's folder (see the module docstring);
-    returns it, or None where no folder can be made (numba's default then applies)."""
+    returns it.
+
+    A folder that cannot be written (read-only, not a folder, no permission) would make
+    numba cache in the package's own ``__pycache__`` folders, whose kernels are not keyed
+    by the sources: a stale kernel, a wrong image.  Such a folder is replaced, with one
+    warning line, by a keyed folder under the system's temporary folder (or a fresh one
+    there); None only where no folder at all can be made (numba's default then applies,
+    also with a warning)."""
     explicit = os.environ.get("RAYTRACE_KERNEL_CACHE")
     user = os.environ.get("NUMBA_CACHE_DIR")
+    try:
+        name = f"kernels-{source_key()}"
+    except OSError:
+        name = None
     if explicit:
         folder = Path(explicit)
+    elif name is None:
+        folder = _fallback(None)
     else:
         xdg = os.environ.get("XDG_CACHE_HOME") or os.path.join(os.path.expanduser("~"), ".cache")
         base = Path(user) if user else Path(xdg) / "raytrace"
-        try:
-            name = f"kernels-{source_key()}"
-        except OSError:
-            return None
         # a child process inherits the folder chosen here: the same sources, the same one
         folder = base if base.name == name else base / name
-    try:
-        new = not folder.exists()
-        folder.mkdir(parents=True, exist_ok=True)
-        os.utime(folder)  # most recently used
-    except OSError:
-        return None
+    new = folder is not None and not folder.exists()
+    why = "no folder could be made" if folder is None else _unwritable(folder)
+    if why is not None:
+        chosen = _fallback(name)
+        from .errors import warn
+
+        where = f"{chosen}" if chosen is not None else "where numba chooses (not keyed)"
+        warn(folder if folder is not None else "raytrace", None,
+             f"the kernel cache folder cannot be written ({why}); kernels are cached "
+             f"{'in ' if chosen is not None else ''}{where} instead")  # fmt: skip
+        if chosen is None:
+            return None
+        folder, new = chosen, False
+    else:
+        try:
+            os.utime(folder)  # most recently used
+        except OSError:
+            pass
     if new and not explicit and not user:
         _prune(folder.parent, folder)
     # numba reads the setting when a function is decorated; children inherit it
@@ -111,23 +166,42 @@ def configure() -> Path | None:
 
 
 # ------------------------------------------------------------------ lean cache loads
-#: Set to 1 to load cached kernels the way numba does by default (the whole set-up).
+#: Set to 1 (or true, yes, on) to load cached kernels after numba's whole set-up.
 FULL_SETUP_ENV = "RAYTRACE_NUMBA_FULL_SETUP"
 _CACHING = "numba.core.caching"
 #: The names numba's own ``Cache.load_overload`` uses; where a numba release changes
 #: them, its method is left as it is.
 _LOAD_NAMES = {"refresh", "_guard_against_spurious_io_errors", "_load_overload"}
+_FULL_SETUP: list = [False]
 
 
 def _lean_load_overload(self, sig, target_context):
-    """numba's ``Cache.load_overload`` without its ``target_context.refresh()``: the
-    runtime (NRT, whose symbols loaded machine code links against) is initialised, and
-    the cached function is rebuilt from its object code."""
-    from numba.core.runtime import rtsys
+    """numba's ``Cache.load_overload``, without its ``target_context.refresh()`` (unless
+    FULL_SETUP_ENV asks for it): the runtime (NRT, whose symbols loaded machine code links
+    against) is initialised, and the cached function is rebuilt from its object code.  A
+    cache entry that cannot be read (a truncated or garbled file) is a miss: one warning
+    line, the function's index emptied, and numba compiles it again and rewrites it."""
+    if _FULL_SETUP[0]:
+        target_context.refresh()
+    else:
+        from numba.core.runtime import rtsys
 
-    rtsys.initialize(target_context)
+        rtsys.initialize(target_context)
     with self._guard_against_spurious_io_errors():
-        return self._load_overload(sig, target_context)
+        try:
+            return self._load_overload(sig, target_context)
+        except Exception as e:  # a damaged file, whatever the error: compile instead
+            from .errors import one_line, warn
+
+            what = getattr(getattr(self, "_py_func", None), "__qualname__", "a kernel")
+            warn(self.cache_path, None,
+                 f"the cached machine code of {what} cannot be read "
+                 f"({type(e).__name__}: {one_line(e, 120)}); compiling it again")  # fmt: skip
+            try:
+                self.flush()
+            except OSError:
+                pass
+            return None
 
 
 def _lean_loads(caching) -> bool:
@@ -167,8 +241,8 @@ class _AfterCachingImport:
 
 
 def lean_cache_loads() -> None:
-    """Make numba load cached kernels without its whole set-up, unless FULL_SETUP_ENV
-    is 1.
+    """Make numba load cached kernels without its whole set-up (unless FULL_SETUP_ENV
+    is 1, true, yes or on), and read a damaged cache entry as a miss.
 
     numba's ``Cache.load_overload`` first calls ``target_context.refresh()``, which
     imports some 40 numba modules (the typing and lowering registries of every numba
@@ -181,10 +255,11 @@ def lean_cache_loads() -> None:
     when its target context is made, and the modules of the types in the cached
     signature, which unpickling it imports; parallel kernels start their threads through
     their own ``reload_init``.  Images are bit-identical with and without
-    (tests/test_jitcache.py).  Applied now when numba is imported, else by an import
-    hook when it is."""
-    if os.environ.get(FULL_SETUP_ENV) == "1":
-        return
+    (tests/test_jitcache.py).  This applies to every numba function of the process with
+    ``cache=True``, the caller's own included.  Applied now when numba is imported, else
+    by an import hook when it is."""
+    flag = os.environ.get(FULL_SETUP_ENV, "").strip().lower()
+    _FULL_SETUP[0] = flag in ("1", "true", "yes", "on")
     caching = sys.modules.get(_CACHING)
     if caching is not None:
         _lean_loads(caching)

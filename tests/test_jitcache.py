@@ -297,3 +297,50 @@ def test_lean_loads_replace_only_the_method_they_know():
     import numba.core.caching
 
     assert numba.core.caching.Cache.load_overload is jitcache._lean_load_overload
+
+
+def _setup_child(env):
+    code = "from raytrace import jitcache; import os; jitcache.numba_setup(); print(os.environ['NUMBA_CACHE_DIR'])"  # noqa: E501
+    return subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                          cwd=ROOT, env={**os.environ, **env})  # fmt: skip
+
+
+def test_a_cache_folder_that_cannot_be_written_is_replaced_by_a_keyed_one(tmp_path):
+    """numba, given a folder it cannot write, caches in the package's own __pycache__,
+    which is not keyed by the sources (stale kernels, wrong images): configure() moves
+    to a keyed folder under the temporary folder instead, and says so in one line."""
+    import tempfile
+
+    afile = tmp_path / "afile"
+    afile.write_text("x")
+    for bad in (afile, afile / "sub"):
+        r = _setup_child({"RAYTRACE_KERNEL_CACHE": str(bad)})
+        assert r.returncode == 0, r.stderr
+        folder = r.stdout.strip().splitlines()[-1]
+        assert folder.startswith(tempfile.gettempdir()), folder
+        assert os.path.basename(folder) == f"kernels-{jitcache.source_key()}", folder
+        lines = r.stderr.strip().splitlines()
+        assert len(lines) == 1 and lines[0].startswith(f"{bad}: warning: the kernel cache")
+    # the control: a folder that can be written is used as it is, without a word
+    good = tmp_path / "good"
+    r = _setup_child({"RAYTRACE_KERNEL_CACHE": str(good)})
+    assert r.returncode == 0 and r.stdout.strip() == str(good) and r.stderr == ""
+
+
+@pytest.mark.parametrize("damage", ["truncate index", "garble data", "empty data"])
+def test_a_damaged_cache_entry_is_compiled_again_not_a_traceback(tmp_path, damage):
+    env = {"RAYTRACE_KERNEL_CACHE": str(tmp_path / "k")}
+    assert _setup_child(env).returncode == 0  # compiles and caches jitcache._ready
+    kind = ".nbi" if "index" in damage else ".nbc"
+    hit = list((tmp_path / "k").rglob(f"jitcache._ready-*{kind}"))
+    assert hit
+    for f in hit:
+        data = f.read_bytes()
+        f.write_bytes(data[:20] if "truncate" in damage else
+                      b"" if "empty" in damage else os.urandom(200))  # fmt: skip
+    r = _setup_child(env)
+    assert r.returncode == 0, r.stderr
+    lines = r.stderr.strip().splitlines()
+    assert len(lines) == 1 and "the cached machine code of _ready cannot be read" in lines[0]
+    again = _setup_child(env)  # the entry was written again: a clean load
+    assert again.returncode == 0 and again.stderr == "", again.stderr
