@@ -549,3 +549,24 @@ def test_an_output_another_user_owns_in_a_sticky_folder_is_refused_first(tmp_pat
         A.check_outputs(outs)
     monkeypatch.setattr(files, "_has_cap_fowner", lambda: True)
     A.check_outputs(outs)
+
+
+def test_sweep9_empty_export_folder_newlines_and_cluster_options_first(tmp_path, capsys,
+                                                                      monkeypatch):  # fmt: skip
+    """Sweep 9: ``export -o ""`` wrote into the current folder; a path with a newline
+    split its message over two lines; ``reference --threads-per-worker`` without a cluster
+    printed "kept" for the existing reference before refusing the option."""
+    t = tmp_path
+    monkeypatch.chdir(t)  # where an empty -o would have written
+    for argv, fragment in (
+        (["export", WHITTED, "-o", ""], "-o: an empty folder name"),
+        (["explain", str(t / "nl\nmissing.toml"), "--matrices"], "nl\\nmissing.toml: file not"),
+        (["render", WHITTED, "-q", "-o", str(t / "no\ndir" / "a.exr")], "no\\ndir"),
+        (["reference", WHITTED, "--threads-per-worker", "2"], "--threads-per-worker: only"),
+    ):  # fmt: skip
+        before = sorted(p.name for p in t.rglob("*"))
+        rc = main(argv)
+        out, err = capsys.readouterr()
+        assert rc == 2 and fragment in err and len(err.strip().splitlines()) == 1, err
+        assert out == "", out  # nothing said before the refusal ("kept ...")
+        assert sorted(p.name for p in t.rglob("*")) == before  # nothing written

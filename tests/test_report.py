@@ -211,13 +211,18 @@ def test_cli_benchmark_option(tmp_path, capsys):
     for suffix in (".exr", ".var.exr", ".json"):
         shutil.copy(ROOT / "refs" / f"whitted{suffix}", refs / f"whitted{suffix}")
     scene = str(ROOT / "scenes" / "whitted.toml")
-    bad = tmp_path / "bad.json"
-    bad.write_text("[1, 2]")
-    for arg in (str(bad), str(tmp_path / "missing.json")):
+    bads = []
+    for i, text in enumerate(["[1, 2]", '{"x": 1}', '{"scenes": {"whitted": "nope"}}',
+                              '{"scenes/whitted.toml": {"ours": [[1]]}}',
+                              '{"scenes/whitted.toml": {"ours": [[1, 0.1, "4"]]}}']):  # fmt: skip
+        bads.append(tmp_path / f"bad{i}.json")
+        bads[-1].write_text(text)
+    for arg in [*map(str, bads), str(tmp_path / "missing.json")]:
         rc = main(["report", scene, "-o", str(tmp_path / "r"), "--refs", str(refs),
                    "--benchmark", arg])  # fmt: skip
         err = capsys.readouterr().err
-        assert rc == 2 and "--benchmark" in err and "Traceback" not in err
+        assert rc == 2 and "--benchmark" in err and "Traceback" not in err, (arg, err)
+        assert len(err.strip().splitlines()) == 1, err
         assert not (tmp_path / "r" / "index.html").exists()
     bench = tmp_path / "bench.json"
     bench.write_text(json.dumps({"variant": "scalar_rgb", "scenes/whitted.toml": {

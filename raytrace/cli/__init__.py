@@ -178,7 +178,8 @@ def _main(argv) -> int:
         if files.interrupted() is not None:
             return _interrupted_exit(argv is None)
         progress.fresh_line()
-        print(f"{e}", file=sys.stderr)
+        # one line whatever the message holds (a path with a newline, a garbage file's bytes)
+        print(one_line(str(e), 4000), file=sys.stderr)
         return 2
     except KeyboardInterrupt:
         return _interrupted_exit(argv is None)

@@ -39,6 +39,8 @@ def run(args) -> int:
     from ..exporters.mitsuba import export_mitsuba
     from ..scene import load_scene
 
+    if not args.output:
+        raise UserError("-o: an empty folder name; expected an output folder")
     out = Path(args.output)
     if out.exists() and not out.is_dir():
         raise UserError(f"-o {out}: exists and is not a folder")

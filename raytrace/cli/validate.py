@@ -6,7 +6,7 @@ import json
 import os
 from pathlib import Path
 
-from ..errors import UserError
+from ..errors import UserError, warn
 from . import args as A
 
 
@@ -29,6 +29,7 @@ def run_reference(args) -> int:
         named[real] = p
     if args.output and len(paths) > 1:
         raise UserError("-o: names one reference; with several scenes each goes to refs/NAME.exr")
+    A.cluster(args)  # cluster options without a cluster: refused before anything is said
     outs = [Path(args.output) if args.output else default_ref_path(p) for p in paths]
     triples = [t for p, o in zip(paths, outs) for t in _reference_files(f"reference of {p}", o)]
     A.check_outputs(triples, references="ok")
@@ -216,6 +217,17 @@ def run_report(args) -> int:
                 f"--benchmark {args.benchmark}: expected the JSON object that "
                 "benchmarks/vs_mitsuba.py quality --json writes"
             )
+        from ..validation.report_page import benchmark_entries
+
+        try:
+            entries = benchmark_entries(bench)
+        except ValueError as e:
+            raise UserError(
+                f"--benchmark {args.benchmark}: {e}; expected the JSON object that "
+                "benchmarks/vs_mitsuba.py quality --json writes"
+            ) from None
+        if not {Path(s).name for s in scenes} & set(entries):
+            warn(args.benchmark, None, "no scene of the report is in it: no benchmark plot")
     _check_report_files(args, scenes)
     A.check_outputs([("-o", Path(args.output) / "index.html", (".html",))], create_folders=True,
                     references="ok")  # fmt: skip

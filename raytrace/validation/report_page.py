@@ -338,16 +338,31 @@ def benchmark_svg(uid: str, entry: dict) -> str | None:
 
 
 def benchmark_entries(benchmark) -> dict:
-    """{scene file name: entry} from a vs_mitsuba.py JSON document (a dict or a path)."""
+    """{scene file name: entry} from a vs_mitsuba.py JSON document (a dict or a path).
+    Raises ValueError, saying what is wrong, for a document with no scene entry or an
+    entry whose sweeps are not lists of [seconds, flip, spp] numbers."""
     if benchmark is None:
         return {}
     if not isinstance(benchmark, dict):
         benchmark = json.loads(Path(benchmark).read_text())
-    return {
-        Path(k).name: v
-        for k, v in benchmark.items()
-        if isinstance(v, dict) and ("ours" in v or "mitsuba" in v)
-    }
+    out = {}
+    for k, v in benchmark.items():
+        if not (isinstance(v, dict) and ("ours" in v or "mitsuba" in v)):
+            continue
+        for side in ("ours", "mitsuba"):
+            pts = v.get(side, [])
+            ok = isinstance(pts, list) and all(
+                isinstance(q, list) and len(q) == 3
+                and all(isinstance(x, (int, float)) and not isinstance(x, bool) for x in q)
+                and q[2] > 0
+                for q in pts
+            )  # fmt: skip
+            if not ok:
+                raise ValueError(f"{k}.{side}: expected a list of [seconds, flip, spp] numbers")
+        out[Path(k).name] = v
+    if not out:
+        raise ValueError("no scene entry (an object with 'ours' / 'mitsuba' sweeps) in it")
+    return out
 
 
 # ----------------------------------------------------------------------------- the page
