@@ -112,8 +112,9 @@ def test_numba_set_up_is_timed_once_apart_from_the_geometry():
     )
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
                          cwd=ROOT, check=True).stdout.split()  # fmt: skip
-    # numba's registries load at the first compiled call (0.2 s), the second build has
-    # none of it, and whitted's geometry (a few ms) does not carry it
+    # numba's target context is set up at the first compiled call (0.02 - 0.07 s with
+    # the lean cache loads), the second build has none of it, and whitted's geometry (a
+    # few ms) does not carry it
     assert out == ["True", "True", "True"]
 
 
