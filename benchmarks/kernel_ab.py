@@ -28,6 +28,7 @@ from __future__ import annotations
 
 import argparse
 import importlib.util
+import inspect
 import subprocess
 import sys
 import tempfile
@@ -105,6 +106,9 @@ class Setup:
         if hasattr(mod, "packet_tile"):
             tile = mod.packet_tile(rs.spp)
             args, th = args + (tile,), int(tile[1])
+        # revisions whose kernels stop on an interrupt take the stop flag last
+        if "halt" in inspect.signature(mod._render_rows.py_func).parameters:
+            args = args + (np.zeros(1, np.int64),)
         n_units, chunk = -(-H // th), max(1, chunk // th)
         nt = numba.get_num_threads()
         # the kernel itself (not trace_rows), which every revision has under this name

@@ -17,7 +17,7 @@ import numpy as np
 from . import camera as cam_mod
 from . import config, jitcache
 from . import geometry as geo_mod
-from .errors import UserError
+from .errors import UserError, warn
 from .film import N_CHANNELS, RenderResult, check_memory, film_aovs, film_bytes
 from .integrators import whitted as W
 from .scene import Scene, load_scene
@@ -145,10 +145,10 @@ def _equal(v, w) -> bool:
 
 def trace_in_threads(trace, handle: int, bands: np.ndarray, width: int, height: int, args: tuple,
                      chunk: int, on_bands=None, n_threads: int | None = None,
-                     deal: bool = True) -> None:  # fmt: skip
+                     deal: bool = True, halt: np.ndarray | None = None) -> None:  # fmt: skip
     """Trace ``bands`` ((n,) int64) with ``trace`` (:func:`W.trace_bands` or
     :func:`W.trace_adaptive_bands`, kernels that run without the GIL) on ``n_threads``
-    (default ``numba.get_num_threads()``) threads, this one and the rest started here.
+    (default ``numba.get_num_threads()``) threads started here, while this thread waits.
 
     Thread t takes bands t, t + n_threads, ... (dealt in turn, so every thread gets a
     like share of a costly image region: contiguous blocks were 11 % slower on
@@ -159,11 +159,17 @@ def trace_in_threads(trace, handle: int, bands: np.ndarray, width: int, height: 
     are independent (each writes only its own film and counter rows), so the film is the
     same for every thread count.
 
+    This thread only waits, so that an interrupt (SIGINT, SIGTERM: Python runs a signal
+    handler in the main thread, between bytecodes) is seen at once, not when a kernel call
+    returns: one sample's ray tree can hold 2^max_depth rays.  ``halt`` ((1,) int64, the
+    kernels' last argument) is then set to 1, and the kernels return at their next packet
+    (or ray, in the adaptive sampler's depth-first walk).
+
     ``on_bands(done)``, if given, is called in this thread with the number of bands done
-    so far after each of its calls and while it waits.  An error in any thread (or an
-    interrupt here) stops the others after their current call; it is raised here once
-    all have stopped.  ``deal`` False gives each thread a contiguous block of the bands
-    instead (for ``benchmarks/kernel_ab.py dealing``)."""
+    so far while it waits and at the end.  An error in any thread (or an interrupt here)
+    stops the others (their current call at once where ``halt`` is given, else after it);
+    it is raised here once all have stopped.  ``deal`` False gives each thread a
+    contiguous block of the bands instead (for ``benchmarks/kernel_ab.py dealing``)."""
     nt = max(1, min(len(bands), n_threads or numba.get_num_threads()))
     # contiguous copies: a strided view is another array type to numba, a second
     # compilation of the kernel in a cold process (1 s) and a second cache load in a warm one
@@ -173,8 +179,13 @@ def trace_in_threads(trace, handle: int, bands: np.ndarray, width: int, height: 
     lock = threading.Lock()
     stop = threading.Event()
     errors: list[BaseException] = []
+    # Each thread's end, as an event of its own: Thread.join() interrupted by a
+    # KeyboardInterrupt marks a thread that is still running as stopped (Python 3.11's
+    # _wait_for_tstate_lock releases the lock the running thread holds, bpo-45274), and
+    # a later join() returns at once while the kernel runs on over freed arrays.
+    ended = [threading.Event() for _ in shares]
 
-    def run(share):
+    def run(k, share):
         try:
             for c0 in range(0, len(share), chunk):
                 if stop.is_set():
@@ -183,31 +194,93 @@ def trace_in_threads(trace, handle: int, bands: np.ndarray, width: int, height: 
                 trace(handle, part, width, height, args)
                 with lock:
                     done[0] += len(part)
-                if on_bands is not None and threading.current_thread() is main:
-                    on_bands(done[0])
         except BaseException as e:  # raised in the calling thread below
             errors.append(e)
             stop.set()
+        finally:
+            ended[k].set()
 
-    main = threading.current_thread()
-    others = [threading.Thread(target=run, args=(sh,), daemon=True) for sh in shares[1:]]
-    try:
-        for th in others:
-            th.start()
-        run(shares[0])
-        for th in others:
-            while th.is_alive():
-                th.join(0.1)
-                if on_bands is not None:
+    threads = [threading.Thread(target=run, args=(k, sh), daemon=True)
+               for k, sh in enumerate(shares)]  # fmt: skip
+
+    def wait_all(progress_too: bool) -> None:
+        for k, th in enumerate(threads):
+            while th.ident is not None and not ended[k].wait(0.05):
+                if progress_too and on_bands is not None:
                     on_bands(done[0])
-    finally:
+
+    try:
+        for th in threads:
+            th.start()
+        wait_all(True)
+    except BaseException:
+        # an interrupt (or an error here): the kernels stop at their next packet; wait for
+        # every started thread before the arrays they use can go, whatever comes meanwhile
         stop.set()
-        for th in others:
-            th.join()
+        if halt is not None:
+            halt[0] = 1
+        while True:
+            try:
+                wait_all(False)
+                break
+            except BaseException:  # a second interrupt while they stop: the first is raised
+                continue
+        raise
     if errors:
         raise errors[0]
     if on_bands is not None:
         on_bands(done[0])
+
+
+#: Rays one camera ray's tree may hold (the worst case, every hit on the same material)
+#: before a render warns that it may not finish.
+TREE_WARN_RAYS = 1e6
+_WARNED: set = set()
+
+
+def tree_rays_bound(mirror: float, transmission: float, max_depth: int,
+                    cutoff: float | None) -> float:  # fmt: skip
+    """The most rays one camera ray's tree holds when every hit is on a material that
+    sends a mirror ray of weight ``mirror`` and a refracted ray of weight ``transmission``
+    (no Fresnel split; largest channels), up to ``max_depth`` bounces, a branch pruned
+    once its weight is below ``cutoff`` (None: never).  A node at depth d reached by a
+    mirror bounces and d - a refractions weighs mirror^a transmission^(d - a); there are
+    C(d, a) of them."""
+    import math
+
+    total = 0.0
+    for d in range(max_depth + 1):
+        for a in range(d + 1):
+            b = d - a
+            if (a and mirror <= 0.0) or (b and transmission <= 0.0):
+                continue
+            if cutoff is None or d == 0:
+                total += math.comb(d, a)
+                continue
+            lw = (a * math.log(mirror) if a else 0.0) + (b * math.log(transmission) if b else 0.0)
+            if lw >= math.log(cutoff):
+                total += math.comb(d, a)
+    return total
+
+
+def warn_exploding_trees(scene: Scene, max_depth: int, tree_cutoff: bool) -> None:
+    """One warning line per material whose mirror and refracted rays, both spawned at full
+    weight at every hit (no Fresnel split), would let one camera ray's tree grow past
+    TREE_WARN_RAYS: a legal scene that may not finish (2^max_depth rays at weights of 1).
+    A render can still be interrupted (:func:`trace_in_threads`)."""
+    for name, m in scene.materials.items():
+        kr, kt = max(m.mirror), max(m.transmission)
+        if kr <= 0.0 or kt <= 0.0 or (m.fresnel and tree_cutoff):
+            continue  # one child a hit, or a Fresnel split: the weights of a level add to <= 1
+        n = tree_rays_bound(kr, kt, max_depth, config.WEIGHT_CUTOFF if tree_cutoff else None)
+        key = (str(scene.path), name, max_depth, tree_cutoff)
+        if n > TREE_WARN_RAYS and key not in _WARNED:
+            _WARNED.add(key)
+            warn(scene.path, f"materials.{name}",
+                 f"mirror {kr:g} and transmission {kt:g}{'' if m.fresnel else ' without fresnel'}"
+                 f" send two rays from every hit that the tree's cutoff does not prune: up to "
+                 f"{n:.2g} rays a camera ray at max_depth {max_depth}, so the render may not "
+                 "finish (lower max_depth or the weights, or set fresnel = true)")  # fmt: skip
 
 
 def _trace_bytes(h: int, w: int, rs, record, profile: bool) -> int:
@@ -268,6 +341,8 @@ def render(
     """
     if engine not in ENGINES:
         raise UserError(f"--engine: expected one of {', '.join(ENGINES)}, got {engine!r}")
+    if visibility not in ("zbuffer", "painter"):  # a mistake even where it does not apply
+        raise UserError(f"--visibility: expected zbuffer or painter, got {visibility!r}")
     if engine == "raster":
         from .integrators.raster import render_raster
 
@@ -293,6 +368,7 @@ def render(
             "(prepare the scene as render takes it: with_settings(scene) gives frame 0)"
         )
     prep = prepared if prepared is not None else Prepared(scene)
+    warn_exploding_trees(scene, rs.max_depth, tree_cutoff)
     nx_s, ny_s = W.sample_grid(rs.spp)
     film = np.zeros((H, Wd, N_CHANNELS), np.float32)
     counts = np.zeros((H, W.N_COUNTERS), np.int64)
@@ -319,14 +395,15 @@ def render(
         | (0 if tree_cutoff else W.V_SPD)
         | (W.V_DEFER if defer else 0)
     )
+    halt = np.zeros(1, np.int64)  # the kernels stop where it is set (trace_in_threads)
     if ad is not None:
         args = (ad.threshold, ad.max_level, rs.max_depth, cam, bg, amb, variant, prep.geo_args(),
-                prep.mats, prep.lights, film, counts, rec, rec_idx, dcounts)  # fmt: skip
+                prep.mats, prep.lights, film, counts, rec, rec_idx, dcounts, halt)  # fmt: skip
         trace, th = W.trace_adaptive_bands, W.ADAPTIVE_BAND
     else:
         args = (nx_s, ny_s, rs.seed, rs.jitter, rs.max_depth, cam, bg, amb, variant,
                 prep.geo_args(), prep.mats, prep.lights, film, counts, rec, rec_idx, dcounts,
-                tile)  # fmt: skip
+                tile, halt)  # fmt: skip
         trace, th = W.trace_bands, int(tile[1])
     # Compile, or load from numba's cache, before the clock for tracing starts.
     t_compile = time.perf_counter()
@@ -340,7 +417,8 @@ def render(
         progress(min(r1 - r0, done * th), r1 - r0)
 
     trace_in_threads(trace, prep.embree.handle, np.arange(first, n_bands, dtype=np.int64), Wd,
-                     H, args, chunk, on_bands if progress is not None else None, nt)  # fmt: skip
+                     H, args, chunk, on_bands if progress is not None else None, nt,
+                     halt=halt)  # fmt: skip
     t_end = time.perf_counter()
     tot = counts.sum(axis=0)
     counts_d = {

@@ -620,7 +620,7 @@ def _shade_hit(scene, f, u, variant, env, max_depth, kind, face0, tex, omat, ofl
 @njit(cache=True, forceinline=True, error_model="numpy")
 def _trace_sample(scene, f, u, prays, phits, k, max_depth, env, variant, kind, face0, tex, omat,
                   oflags, verts, vnormals, faces, fnormals, spheres, mats, lights, stack, istack,
-                  counts, row, aov, rec, rec_idx, dcounts, dq):  # fmt: skip
+                  counts, row, aov, rec, rec_idx, dcounts, dq, halt):  # fmt: skip
     """Radiance along camera ray ``prays[k]`` (origin xyz, direction xyz), whose closest
     hit ``phits[k]`` (t, u, v, geomID, primID as float64) the caller has already traced
     (and counted, and recorded): the ray tree walked depth-first, one ray at a time, with
@@ -635,7 +635,9 @@ def _trace_sample(scene, f, u, prays, phits, k, max_depth, env, variant, kind, f
     row ``rec_idx[row]`` (benchmarks replay them through Embree alone).  ``dcounts`` (H,
     max_depth + 2, N_COUNTERS) int64, with V_PROFILE, counts rays by tree depth and kind
     (pruned branches at the depth they would have had).  The other arguments are
-    :func:`_shade_hit`'s.  Returns (r, g, b, deepest depth reached, rays traced).
+    :func:`_shade_hit`'s.  ``halt`` (1,) int64: the walk stops where ``halt[0]`` is not 0
+    (the render was interrupted: a tree can hold 2^max_depth rays).  Returns (r, g, b,
+    deepest depth reached, rays traced).
     """
     recording, profiling, has_cull = _variant_flags(variant)
     for c in range(6):
@@ -646,7 +648,7 @@ def _trace_sample(scene, f, u, prays, phits, k, max_depth, env, variant, kind, f
     deepest = 0
     rays = 0
     sp = 1
-    while sp > 0:
+    while sp > 0 and halt[0] == 0:
         sp -= 1
         depth, rkind = istack[sp, 0], istack[sp, 1]
         rays += 1
@@ -849,14 +851,16 @@ def _camera_packet(scene, f, u, valid, args, lanes, m, prays, phits, has_cull, k
 )
 def _render_band(scene, b, width, height, nx_s, ny_s, seed, jitter, max_depth, cam, env, variant,
                  geo, mats, lights, film, counts, rec, rec_idx, dcounts, f, u, valid, args, lanes,
-                 rowc, tile, dq, wave):  # fmt: skip
+                 rowc, tile, dq, wave, halt):  # fmt: skip
     """Render band ``b`` of the image, rows ``b * th`` to ``b * th + th - 1`` (th =
     ``tile[1]``; fewer at the bottom), into ``film`` (see :func:`_render_rows`), with the
     caller's scratch arrays (f, u, valid, args: an ``RTCRayHit16`` packet, also used as a
     single RTCRayHit; lanes (16,) int64; rowc (N_COUNTERS,): the band's ray counters,
     private to the thread until the band is done, so that threads never write to the
     same cache line per ray; dq the shadow-ray queue of :func:`_queue_shadows`; ``wave``
-    the ray tree's level queues and the band's samples, :func:`_wave`).  The band's rays
+    the ray tree's level queues and the band's samples, :func:`_wave`; ``halt`` (1,) int64,
+    set by the caller when the render is interrupted: the band stops where it is, between
+    two packets of a level, since one sample's tree can hold 2^max_depth rays).  The band's rays
     are counted (and recorded) at its first row.  Sample k of the band is ``((row - first
     row) W + column) spp + s``, s in stratum ``(s mod nx_s, s div nx_s)``.
 
@@ -922,6 +926,8 @@ def _render_band(scene, b, width, height, nx_s, ny_s, seed, jitter, max_depth, c
     gi0, gj, gi, gs, ix, iy = 0, j0, np.int64(0), np.int64(0), 0, 0
     key = _pixel_key(seed, j0 * width)
     for c0 in range(0, n, half):
+        if halt[0] != 0:
+            return
         c1 = min(n, c0 + half)
         # ------------------------------------------------------ level 0: camera rays
         for e in range(c1 - c0):
@@ -954,6 +960,8 @@ def _render_band(scene, b, width, height, nx_s, ny_s, seed, jitter, max_depth, c
         wn[0] = c1 - c0
         top = 0  # the deepest level that may hold rays
         while True:
+            if halt[0] != 0:
+                return
             while top > 0 and wn[top] == 0:
                 top -= 1
             d = top
@@ -1070,11 +1078,13 @@ def _shadow_queue(defer):
 
 @njit(cache=True, nogil=True, error_model="numpy")
 def _render_rows(scene, bands, width, height, nx_s, ny_s, seed, jitter, max_depth, cam, bg, amb,
-                 variant, geo, mats, lights, film, counts, rec, rec_idx, dcounts,
-                 tile):  # fmt: skip
+                 variant, geo, mats, lights, film, counts, rec, rec_idx, dcounts, tile,
+                 halt):  # fmt: skip
     """Render the given bands of rows into ``film`` (height, width, N_CHANNELS) float32:
     band b is rows ``b * tile[1]`` to ``b * tile[1] + tile[1] - 1`` (``tile``: (2,) int64
-    packet width and height in pixels, :func:`packet_tile`).
+    packet width and height in pixels, :func:`packet_tile`).  ``halt`` (1,) int64: the
+    threads' stop flag (:func:`raytrace.renderer.trace_in_threads`); where it is not 0 the
+    call returns at the next packet, its bands incomplete.
 
     Samples: an ``nx_s x ny_s`` stratified grid per pixel (jittered unless ``jitter`` is
     False), box filter.  Bands are independent; each writes only its own film rows and
@@ -1103,7 +1113,7 @@ def _render_rows(scene, bands, width, height, nx_s, ny_s, seed, jitter, max_dept
         dq[3][:] = 0  # each band starts with an empty queue and its packet counter at 0
         _render_band(scene, bands[k], width, height, nx_s, ny_s, seed, jitter, max_depth, cam,
                      env, variant, geo, mats, lights, film, counts, rec, rec_idx, dcounts, f, u,
-                     valid, args, lanes, rowc, tile, dq, wave)  # fmt: skip
+                     valid, args, lanes, rowc, tile, dq, wave, halt)  # fmt: skip
 
 
 # ------------------------------------------------------------------ adaptive sampling
@@ -1122,8 +1132,8 @@ ADAPTIVE_BAND = 8
     fastmath={"nsz", "arcp", "contract", "afn", "reassoc"},
 )
 def _shade_camera_ray(scene, f, u, prays, phits, k, out, max_depth, env, variant, geo, tex,
-                      mats, lights, stack, istack, rowc, row, aov, rec, rec_idx, dcounts,
-                      dq):  # fmt: skip
+                      mats, lights, stack, istack, rowc, row, aov, rec, rec_idx, dcounts, dq,
+                      halt):  # fmt: skip
     """Shade camera ray k (hit already in ``phits[k]``) into ``out`` (SAMPLE_WORDS,):
     the ray tree's radiance (non-finite radiance becomes 0: no NaN or Inf reaches the
     film) and the sample's AOVs, rays and depth.  A function of its own (not inlined) so
@@ -1132,7 +1142,7 @@ def _shade_camera_ray(scene, f, u, prays, phits, k, out, max_depth, env, variant
     r, g, b, dpt, nr = _trace_sample(scene, f, u, prays, phits, k, max_depth, env, variant, kind,
                                      face0, tex, omat, oflags, verts, vnormals, faces, fnormals,
                                      spheres, mats, lights, stack, istack, rowc, row, aov, rec,
-                                     rec_idx, dcounts, dq)  # fmt: skip
+                                     rec_idx, dcounts, dq, halt)  # fmt: skip
     if not (math.isfinite(r) and math.isfinite(g) and math.isfinite(b)):
         r = g = b = 0.0
     out[S_RGB], out[S_RGB + 1], out[S_RGB + 2] = r, g, b
@@ -1164,8 +1174,8 @@ def _differ(grid, a0, b0, a1, b1, threshold):
 )
 def _render_adaptive_band(scene, b, width, height, threshold, max_level, max_depth, cam, env,
                           variant, geo, mats, lights, film, counts, rec, rec_idx, dcounts, f, u,
-                          valid, args, lanes, stack, istack, aov, prays, phits, rowc,
-                          work):  # fmt: skip
+                          valid, args, lanes, stack, istack, aov, prays, phits, rowc, work,
+                          halt):  # fmt: skip
     """Adaptive anti-aliasing as Whitted (1980) proposed it, for band ``b`` (rows ``b *
     ADAPTIVE_BAND`` on): rays through the pixel corners (traced once per band, in coherent
     packets, and shared by the pixels that meet there); a pixel whose four corners
@@ -1186,7 +1196,8 @@ def _render_adaptive_band(scene, b, width, height, threshold, max_level, max_dep
     :func:`_render_band`; F_RAYS counts the pixel's own rays and each corner's shared
     by the band's pixels that meet there (a half or a quarter; the whole at the band's
     and the image's edges), so that it sums to the rays traced: the corner row between
-    two bands is traced by both.
+    two bands is traced by both.  ``halt``: as :func:`_render_band`'s (checked per pixel
+    row and, in :func:`_trace_sample`, per ray).
     """
     recording, profiling, has_cull = _variant_flags(variant)
     corners, grid, stamp, squares, dq = work
@@ -1222,10 +1233,12 @@ def _render_adaptive_band(scene, b, width, height, threshold, max_level, max_dep
     for k in range(n):
         _shade_camera_ray(scene, f, u, prays, phits, k, corners[k], max_depth, env, variant, geo,
                           tex, mats, lights, stack, istack, rowc, j0, aov, rec, rec_idx,
-                          dcounts, dq)  # fmt: skip
+                          dcounts, dq, halt)  # fmt: skip
     # ---------------------------------------------------------- pixels, split as needed
     stamp[:, :] = -1
     for j in range(j0, j1):
+        if halt[0] != 0:
+            return
         for i in range(width):
             pix = j * width + i
             kc = (j - j0) * w1 + i
@@ -1278,8 +1291,8 @@ def _render_adaptive_band(scene, b, width, height, threshold, max_level, max_dep
                             dcounts[j0, 0, K_CAMERA] += 1
                         _shade_camera_ray(scene, f, u, prays, phits, np.int64(0), grid[qb, qa],
                                           max_depth, env, variant, geo, tex, mats, lights, stack,
-                                          istack, rowc, j0, aov, rec, rec_idx, dcounts,
-                                          dq)  # fmt: skip
+                                          istack, rowc, j0, aov, rec, rec_idx, dcounts, dq,
+                                          halt)  # fmt: skip
                         stamp[qb, qa] = pix
                         own_rays += grid[qb, qa, S_RAYS]
                     for q in range(4):
@@ -1326,7 +1339,7 @@ def _render_adaptive_band(scene, b, width, height, threshold, max_level, max_dep
 @njit(cache=True, nogil=True, error_model="numpy")
 def _render_adaptive_rows(scene, bands, width, height, threshold, max_level, max_depth, cam, bg,
                           amb, variant, geo, mats, lights, film, counts, rec, rec_idx,
-                          dcounts):  # fmt: skip
+                          dcounts, halt):  # fmt: skip
     """:func:`_render_adaptive_band` for each of ``bands`` (band b: rows ``b *
     ADAPTIVE_BAND`` on), one after another (:func:`trace_adaptive_bands` runs threads of
     them); arguments as :func:`_render_rows`, with ``threshold``
@@ -1348,7 +1361,7 @@ def _render_adaptive_rows(scene, bands, width, height, threshold, max_level, max
         _render_adaptive_band(scene, bands[k], width, height, threshold, max_level, max_depth,
                               cam, env, variant, geo, mats, lights, film, counts, rec, rec_idx,
                               dcounts, f, u, valid, args, lanes, stack, istack, aov, prays,
-                              phits, rowc, work)  # fmt: skip
+                              phits, rowc, work, halt)  # fmt: skip
 
 
 def trace_adaptive_bands(scene_handle: int, bands: np.ndarray, width: int, height: int,
