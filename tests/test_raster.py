@@ -402,3 +402,33 @@ def test17_painter_equals_zbuffer_with_a_floor_cut_by_the_near_plane(tmp_path):
     r, t = render_raster(s), render(s)
     hit = (r.aovs["alpha"] > 0) & (t.aovs["alpha"] > 0)
     assert np.allclose(r.aovs["Z"][hit], t.aovs["Z"][hit], rtol=1e-4)  # Embree: float32 t
+
+
+def _random_crossing_triangles(n):
+    rng = np.random.default_rng(1)
+    verts = [rng.normal(size=(3, 3)) * [1.5, 1, 1] + [0, 1, 0] for _ in range(n)]
+    return scene_from_dict({
+        "render": {"width": 16, "height": 12},
+        "camera": {"position": [0, 1, 5], "look_at": [0, 0.5, 0], "fov": 40},
+        "materials": {"m": {"diffuse": 0.7}},
+        "lights": [{"type": "point", "position": [-3, 6, 5], "intensity": 60}],
+        "objects": [{"type": "triangles", "material": "m",
+                     "vertices": np.concatenate(verts).tolist(),
+                     "indices": [[3 * i, 3 * i + 1, 3 * i + 2] for i in range(n)]}],
+    }, "<crossing>")  # fmt: skip
+
+
+def test_a_painter_order_that_does_not_settle_is_a_user_error_not_a_traceback(capsys):
+    """80 random triangles crossing each other (sweep 10): the splits feed more splits and
+    the painter's step budget runs out.  That was a RuntimeError traceback; it is now the
+    one-line error that names the way out, and the z-buffer renders the scene.  20 of the
+    same triangles settle (the control)."""
+    from raytrace.errors import UserError
+
+    with pytest.raises(UserError, match="use --visibility zbuffer for this scene"):
+        render(_random_crossing_triangles(80), engine="raster", visibility="painter")
+    z = render(_random_crossing_triangles(80), engine="raster", visibility="zbuffer")
+    assert np.isfinite(z.image).all() and z.aovs["alpha"].any()
+    small = _random_crossing_triangles(20)
+    p = render(small, engine="raster", visibility="painter").image
+    assert np.isfinite(p).all() and p.any()

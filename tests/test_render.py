@@ -396,3 +396,108 @@ def test_eye_hits_are_counted_by_the_kernel_also_with_adaptive_sampling():
     part = render(load_scene(SCENES / "whitted.toml"), width=32, height=24, spp=1)
     assert 0 < part.eye_hits < part.counts["camera"]
     assert part.eye_hits == int(np.count_nonzero(part.aovs["alpha"] > 0))  # 1 spp
+
+
+def _exploding_scene(max_depth, **glass):
+    return scene_from_dict({
+        "render": {"width": 6, "height": 4, "spp": 1, "max_depth": max_depth},
+        "camera": {"position": [0, 0, 5], "look_at": [0, 0, 0], "fov": 30},
+        "materials": {"g": {"transmission": 1, "mirror": 1, **glass}},
+        "lights": [{"type": "point", "position": [2, 3, 4], "intensity": 10}],
+        "objects": [{"type": "sphere", "center": [0, 0, 0], "radius": 1, "material": "g"},
+                    {"type": "sphere", "center": [0, 0, 0], "radius": 0.7, "material": "g"}],
+    }, "<exploding>")  # fmt: skip
+
+
+def test_the_tree_bound_counts_the_unpruned_nodes():
+    """tree_rays_bound against every path of the tree enumerated (weights multiply along a
+    path; a node is traced while its weight is at or above the cutoff)."""
+    from itertools import product
+
+    from raytrace.renderer import tree_rays_bound
+
+    for kr, kt, depth, cutoff in [(1, 1, 6, 1e-4), (0.5, 0.5, 12, 1e-3), (0.9, 0.3, 10, 1e-2),
+                                  (0.7, 0.0, 8, 1e-4), (1, 1, 5, None)]:  # fmt: skip
+        n = 0
+        for d in range(depth + 1):
+            for path in product((kr, kt), repeat=d):
+                w = math.prod(path)
+                n += w > 0 and (cutoff is None or d == 0 or w >= cutoff)
+        assert tree_rays_bound(kr, kt, depth, cutoff) == n, (kr, kt, depth, cutoff)
+
+
+def test_a_tree_that_doubles_at_every_hit_is_warned_about(capsys):
+    """Mirror and transmission 1 without Fresnel: 2^max_depth rays a camera ray, which no
+    cutoff prunes (a sweep's legal scene ran for 10 minutes): one warning line.  Fresnel's
+    split, or a shallow tree, says nothing (the controls)."""
+    from raytrace.renderer import warn_exploding_trees
+
+    warn_exploding_trees(_exploding_scene(64), 64, True)
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "materials.g: warning: mirror 1 and transmission 1" in err[0]
+    assert "3.7e+19 rays a camera ray at max_depth 64" in err[0]
+    for scene, depth in ((_exploding_scene(64, fresnel=True), 64), (_exploding_scene(8), 8)):
+        warn_exploding_trees(scene, depth, True)
+        assert capsys.readouterr().err == ""
+    for path in sorted(SCENES.glob("*.toml")):  # no scene of ours comes near it
+        sc = load_scene(path)
+        warn_exploding_trees(sc, sc.render.max_depth, True)
+        assert capsys.readouterr().err == "", path
+
+
+_INTERRUPT_CHILD = r"""
+import _thread, sys, threading, time
+import numpy as np
+sys.path.insert(0, "tests")
+from test_render import _exploding_scene
+from raytrace.renderer import render
+from raytrace.scene.model import Adaptive
+adaptive = Adaptive(0.05, 2) if sys.argv[1] == "adaptive" else None
+render(_exploding_scene(3), adaptive=adaptive)  # compiles the kernel: same variant, shallow
+threading.Timer(1.0, _thread.interrupt_main).start()
+t = time.perf_counter()
+try:
+    render(_exploding_scene(64), adaptive=adaptive)  # 2^64 rays a camera ray: never ends
+    print("finished")
+except KeyboardInterrupt:
+    print("interrupted", round(time.perf_counter() - t - 1.0, 3))
+a = render(_exploding_scene(5), adaptive=adaptive).image  # the process renders on
+b = render(_exploding_scene(5), adaptive=adaptive).image
+print("again", bool(np.array_equal(a, b) and np.isfinite(a).all()))
+"""
+
+
+@pytest.mark.parametrize("sampler", ["stratified", "adaptive"])
+def test_an_interrupt_stops_a_kernel_call_that_would_never_end(sampler):
+    """The main thread waits while the kernels run, so an interrupt is raised at once, and
+    the kernels stop at their next packet or ray (halt): before, it waited for the call to
+    return, which for this scene is never (the sweep's SIGINT waited 10.5 minutes)."""
+    import os
+    import subprocess
+    import sys
+
+    from conftest import ROOT
+
+    r = subprocess.run([sys.executable, "-c", _INTERRUPT_CHILD, sampler], capture_output=True,
+                       text=True, cwd=ROOT, timeout=600, env=os.environ.copy())  # fmt: skip
+    out = r.stdout.split()
+    assert r.returncode == 0 and out[0] == "interrupted", (r.stdout, r.stderr[-2000:])
+    assert float(out[1]) < 2.0, out  # seconds after the interrupt
+    assert out[-2:] == ["again", "True"], out
+
+
+def test_numpy_integers_are_integers_to_the_api():
+    """Sweep 10: width=np.int64(8) was refused as "expected an integer"; booleans and
+    floats still are (the controls)."""
+    from raytrace.errors import UserError
+
+    scene = load_scene(SCENES / "whitted.toml")
+    a = render(scene, width=np.int64(8), height=np.int32(6), spp=np.uint8(1)).image
+    b = render(scene, width=8, height=6, spp=1).image
+    assert np.array_equal(a, b)
+    for bad in (np.bool_(True), True, 8.0):
+        with pytest.raises(UserError, match=r"width \(--width\): expected an integer"):
+            render(scene, width=bad, height=6, spp=1)
+    for bad in (3, "PAINTER", None):  # not checked with the tracer before (sweep 10)
+        with pytest.raises(UserError, match="--visibility: expected zbuffer or painter"):
+            render(scene, width=8, height=6, spp=1, visibility=bad)

@@ -141,3 +141,17 @@ def test05_transform_steps_compose_in_order(write_scene):
     )
     m = load_scene(write_scene(text)).objects[0].transform
     assert np.allclose(m @ [1, 0, 0, 1], [1, 1, 0, 1])
+
+
+def test_a_dict_key_that_is_not_text_is_a_scene_error():
+    """Sweep 10: a Python dict with an int key reached difflib's suggestion code (a
+    TypeError); it is an unknown key like any other."""
+    from raytrace.scene import scene_from_dict
+
+    base = {"render": {"width": 8, "height": 6}, "materials": {"m": {"diffuse": 0.5}},
+            "camera": {"position": [0, 0, 5], "look_at": [0, 0, 0]}, "objects": []}  # fmt: skip
+    cam = {**base["camera"], 7: 1}
+    for d, where in (({**base, 3: 4}, "<dict>: 3: unknown key"),
+                     ({**base, "camera": cam}, "camera.7: unknown key")):  # fmt: skip
+        with pytest.raises(SceneError, match=where):
+            scene_from_dict(d, "<dict>")

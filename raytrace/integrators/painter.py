@@ -23,6 +23,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
+from ..errors import UserError
 from .screen import PAINTER_EPS, V_Q, VERTEX_WORDS, edge_vertex
 
 #: painter's log event kinds (rows of ``painter_order(..., log=N)``'s log: kind, a, b, c)
@@ -451,8 +452,12 @@ def painter_order(tri, src, width, height, stats, log=0):
         if status != _FULL:
             break
         cap, ecap = 2 * cap, 2 * ecap
-    if status == _NO_CONVERGENCE:
-        raise RuntimeError("painter's algorithm did not converge")
+    if status == _NO_CONVERGENCE:  # interpenetrating faces split into ever more pieces
+        raise UserError(
+            f"--visibility painter: the painter's algorithm did not settle the depth order of "
+            f"{n0} faces within {200 * n0 + 10000} steps (faces that cross each other are "
+            "split, and the pieces crossed again); use --visibility zbuffer for this scene"
+        )
     order = order[:n_out]
     out = V[order]
     out[:, :, V_Q] = out[:, :, V_Q] / kq + qlo

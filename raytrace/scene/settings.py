@@ -6,6 +6,7 @@ scene loader and every command-line override check against it.
 
 from __future__ import annotations
 
+import numbers
 from dataclasses import replace
 
 from .. import config
@@ -51,9 +52,11 @@ def with_settings(
     }
     for k, v in over.items():
         lo, hi = LIMITS[k]
+        if isinstance(v, numbers.Integral) and not isinstance(v, bool):
+            v = over[k] = int(v)  # numpy's integers too
         if not isinstance(v, int) or isinstance(v, bool) or not lo <= v <= hi:
             raise UserError(
-                f"--{k.replace('_', '-')}: expected an integer in [{lo}, {hi}], got {v!r}"
+                f"{k} (--{k.replace('_', '-')}): expected an integer in [{lo}, {hi}], got {v!r}"
             )
     if adaptive is not None:
         if adaptive is not False and not isinstance(adaptive, Adaptive):

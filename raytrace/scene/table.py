@@ -206,7 +206,8 @@ class Table:
         if unknown:
             k = unknown[0]
             allowed = sorted(self.used)
-            hint = difflib.get_close_matches(k, allowed, n=1)
+            # (a dict made in Python may have keys that are not text: no suggestion then)
+            hint = difflib.get_close_matches(k, allowed, n=1) if isinstance(k, str) else []
             extra = f' (did you mean "{hint[0]}"?)' if hint else ""
             raise self.error(k, f"unknown key{extra}; expected one of: {', '.join(allowed)}")
 
