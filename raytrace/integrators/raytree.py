@@ -340,6 +340,13 @@ def ray_tree(prepared, x: int, y: int) -> Node:
     w, h = sc.render.width, sc.render.height
     if not (0 <= x < w and 0 <= y < h):
         raise UserError(f"--pixel {x} {y}: outside the {w}x{h} image (0 <= x < {w}, 0 <= y < {h})")
+    # The scene's render kernel first (loaded, or compiled and cached): compiled in a
+    # process that had already compiled its helpers on their own, as the calls below do,
+    # numba made a kernel 1.2x slower (cornell, 512x512 4 spp), and the cache kept it for
+    # every later render.  A band of rows traces it once.
+    from ..renderer import TILE_ALIGN, render
+
+    render(sc, prepared=prepared, rows=(0, min(TILE_ALIGN, h)))
     cam = cam_mod.pack(sc.camera)
     r = cam_mod.camera_ray(cam, x, y, 0.5, 0.5, w, h)
     tr = _Tracer(prepared)
