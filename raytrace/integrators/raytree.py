@@ -20,6 +20,7 @@ direction up).
 from __future__ import annotations
 
 import math
+import weakref
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -332,6 +333,10 @@ def _total(node):
 MAX_TREE_RAYS = 200_000
 
 
+#: the prepared scenes whose render kernel :func:`ray_tree` has loaded
+_KERNEL_FIRST: weakref.WeakSet = weakref.WeakSet()
+
+
 def ray_tree(prepared, x: int, y: int) -> Node:
     """The ray tree of the ray through the centre of pixel (x, y) (0-based, y down) of
     ``prepared`` (a :class:`raytrace.renderer.Prepared`; the scene's render settings
@@ -340,13 +345,15 @@ def ray_tree(prepared, x: int, y: int) -> Node:
     w, h = sc.render.width, sc.render.height
     if not (0 <= x < w and 0 <= y < h):
         raise UserError(f"--pixel {x} {y}: outside the {w}x{h} image (0 <= x < {w}, 0 <= y < {h})")
-    # The scene's render kernel first (loaded, or compiled and cached): compiled in a
-    # process that had already compiled its helpers on their own, as the calls below do,
-    # numba made a kernel 1.2x slower (cornell, 512x512 4 spp), and the cache kept it for
-    # every later render.  A band of rows traces it once.
-    from ..renderer import TILE_ALIGN, render
+    # The scene's render kernel first (loaded, or compiled and cached), once for each
+    # prepared scene: compiled in a process that had already compiled its helpers on their
+    # own, as the calls below do, numba made a kernel 1.2x slower (cornell, 512x512 4 spp),
+    # and the cache kept it for every later render.  A band of rows traces it once.
+    if prepared not in _KERNEL_FIRST:
+        from ..renderer import TILE_ALIGN, render
 
-    render(sc, prepared=prepared, rows=(0, min(TILE_ALIGN, h)))
+        render(sc, prepared=prepared, rows=(0, min(TILE_ALIGN, h)))
+        _KERNEL_FIRST.add(prepared)
     cam = cam_mod.pack(sc.camera)
     r = cam_mod.camera_ray(cam, x, y, 0.5, 0.5, w, h)
     tr = _Tracer(prepared)

@@ -27,6 +27,7 @@ from urllib.parse import quote
 
 import numpy as np
 
+from ..scene.table import is_number
 from .compare import THRESHOLDS
 
 #: The viewer's files, inlined into every page (package data: see pyproject.toml).
@@ -352,11 +353,9 @@ def benchmark_entries(benchmark) -> dict:
         for side in ("ours", "mitsuba"):
             pts = v.get(side, [])
             ok = isinstance(pts, list) and all(
-                isinstance(q, list) and len(q) == 3
-                and all(isinstance(x, (int, float)) and not isinstance(x, bool) for x in q)
-                and q[2] > 0
+                isinstance(q, list) and len(q) == 3 and all(map(is_number, q)) and q[2] > 0
                 for q in pts
-            )  # fmt: skip
+            )
             if not ok:
                 raise ValueError(f"{k}.{side}: expected a list of [seconds, flip, spp] numbers")
         out[Path(k).name] = v
