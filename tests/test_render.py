@@ -501,3 +501,61 @@ def test_numpy_integers_are_integers_to_the_api():
     for bad in (3, "PAINTER", None):  # not checked with the tracer before (sweep 10)
         with pytest.raises(UserError, match="--visibility: expected zbuffer or painter"):
             render(scene, width=8, height=6, spp=1, visibility=bad)
+
+
+def _python_scene(vec, num, integer=int):
+    """A small scene as a dict made in Python, its vectors made by ``vec`` (list, tuple,
+    numpy array), its numbers by ``num`` and its integers by ``integer``."""
+    return {
+        "render": {"width": integer(24), "height": integer(16), "spp": integer(1),
+                   "max_depth": integer(2)},
+        "camera": {"type": "perspective", "position": vec([0, 0.5, 5]),
+                   "look_at": vec([0, 0, 0]), "fov": num(40)},
+        "materials": {"m": {"diffuse": vec([0.6, 0.5, 0.4]), "specular": num(0.3),
+                            "shininess": num(20), "mirror": num(0.2)}},
+        "lights": [{"type": "point", "position": vec([2, 3, 4]), "intensity": num(9)}],
+        "objects": [
+            {"type": "sphere", "center": vec([0, 0, 0]), "radius": num(1), "material": "m",
+             "transform": [{"translate": vec([0.1, 0, 0])}, {"rotate_y": num(10)}]},
+            {"type": "spheres", "centers": vec([[2, 0, 0], [-2, 0, 0]]),
+             "radii": vec([0.5, 0.4]), "material": "m"},
+        ],
+    }  # fmt: skip
+
+
+def test_a_python_dict_scene_may_hold_tuples_and_numpy_values():
+    """Sweep 10: a dict scene's ``(0, 0, 5)`` or ``np.array([0, 0, 5])`` was refused as
+    "expected [x, y, z]"; they are the same scene as TOML's lists now, numpy scalars
+    included.  Controls: a wrong value inside an array is still refused, by key; so are a
+    numpy boolean for a number and an array nested too deep."""
+    import raytrace
+    from raytrace.errors import SceneError
+
+    plain = _python_scene(list, lambda x: x)
+    want = raytrace.render(plain)
+    nested = lambda v: tuple(map(tuple, v)) if isinstance(v[0], list) else tuple(v)  # noqa: E731
+    for vec, num, integer in (
+        (tuple, float, int),
+        (np.array, np.float64, np.int64),
+        (nested, np.float64, np.int32),
+        (np.array, float, np.uint16),
+    ):
+        got = raytrace.render(_python_scene(vec, num, integer))
+        assert np.array_equal(got, want)
+    bad = _python_scene(np.array, lambda x: x)
+    bad["camera"]["position"] = np.array([0, np.nan, 5])
+    with pytest.raises(SceneError, match=r"^<dict>: camera\.position: expected \[x, y, z\]"):
+        raytrace.render(bad)
+    bad = _python_scene(tuple, lambda x: x)
+    bad["objects"][1]["centers"] = np.array([[2, 0, 0], [np.inf, 0, 0]])
+    with pytest.raises(SceneError, match=r"objects\[1\]\.centers\[1\]: expected \[x, y, z\]"):
+        raytrace.render(bad)
+    bad = _python_scene(tuple, lambda x: x)
+    bad["materials"]["m"]["shininess"] = np.bool_(True)  # a boolean is not a number
+    with pytest.raises(SceneError, match=r"materials\.m\.shininess: expected"):
+        raytrace.render(bad)
+    deep = np.zeros((1,) * 40)  # an array's dimensions count as nesting
+    bad = _python_scene(tuple, lambda x: x)
+    bad["materials"]["m"]["diffuse"] = deep
+    with pytest.raises(SceneError, match=r"materials\.m\.diffuse(\[0\])+: nesting too deep"):
+        raytrace.render(bad)

@@ -773,34 +773,66 @@ def load_toml(path) -> Scene:
     return scene_from_dict(data, path, hashlib.sha256(raw_bytes).hexdigest())
 
 
-def _check_nesting(file, data) -> None:
-    """SceneError when arrays/tables nest deeper than MAX_NESTING (walked iteratively; the
-    key path is spelled out only for the error)."""
-    stack = [(data, 0, None)]
-    while stack:
-        v, depth, node = stack.pop()
-        if depth > MAX_NESTING:
-            parts = []
-            while node is not None:
-                node, k = node
-                parts.append(f"[{k}]" if isinstance(k, int) else f".{k}")
-            key = "".join(reversed(parts)).lstrip(".")
-            raise SceneError(
-                file,
-                one_line(key, 200),
-                f"nesting too deep: arrays or tables nested beyond {MAX_NESTING} levels",
-            )
-        if isinstance(v, dict):
-            stack.extend((x, depth + 1, (node, str(k))) for k, x in v.items())
-        elif isinstance(v, list):
-            stack.extend((x, depth + 1, (node, j)) for j, x in enumerate(v))
+def _plain(file, v, depth: int = 0, node=None, bulk: bool = False):
+    """``v`` (a scene's data, or a value inside it) with what a dict made in Python may hold
+    in place of TOML's lists and numbers made plain: tuples as lists, numpy arrays as
+    nested lists (``tolist``), numpy scalars as Python numbers and booleans.  A bulk
+    object's arrays (``bulk``: the keys of an ``objects`` table whose type is in
+    :data:`BULK_OBJECTS`) stay arrays, which its parser reads without a Python loop.
+    Copies only the containers on the way to a changed value, so TOML's data (always
+    plain) comes back as the same object.  SceneError when arrays or tables nest deeper
+    than :data:`MAX_NESTING` (the key path is spelled out only for the error); the
+    recursion is bounded by that check."""
+    if depth > MAX_NESTING:
+        parts = []
+        while node is not None:
+            node, k = node
+            parts.append(f"[{k}]" if isinstance(k, int) else f".{k}")
+        key = "".join(reversed(parts)).lstrip(".")
+        raise SceneError(
+            file,
+            one_line(key, 200),
+            f"nesting too deep: arrays or tables nested beyond {MAX_NESTING} levels",
+        )
+    if isinstance(v, dict):
+        kind = v.get("type")
+        inner = isinstance(kind, str) and kind in BULK_OBJECTS
+        out = None
+        for k, x in v.items():
+            y = _plain(file, x, depth + 1, (node, str(k)), inner)
+            if y is not x:
+                if out is None:
+                    out = dict(v)
+                out[k] = y
+        return v if out is None else out
+    if isinstance(v, list | tuple):
+        out = None if isinstance(v, list) else list(v)
+        if all(type(x) in _PLAIN_SCALARS for x in v):  # the common leaf list: nothing inside
+            return v if out is None else out
+        for j, x in enumerate(v):
+            y = _plain(file, x, depth + 1, (node, j))
+            if y is not x:
+                if out is None:
+                    out = list(v)
+                out[j] = y
+        return v if out is None else out
+    if isinstance(v, np.ndarray):
+        return v if bulk else _plain(file, v.tolist(), depth, node)
+    if isinstance(v, np.generic):
+        return v.item()
+    return v
+
+
+_PLAIN_SCALARS = frozenset((int, float, str, bool))
 
 
 def scene_from_dict(data: dict, path, sha256: str = "") -> Scene:
-    """Validate an already-parsed scene (a dict as tomllib returns it)."""
+    """Validate an already-parsed scene: a dict as tomllib returns it, or one made in
+    Python, which may also hold tuples, numpy arrays and numpy scalars where TOML has
+    arrays and numbers (:func:`_plain`)."""
     path = Path(path)
     file = str(path)
-    _check_nesting(file, data)
+    data = _plain(file, data)
     top = Table(file, data, "")
     render = _render(file, top.raw("render", {}))
     camera = _camera(file, top.raw("camera"), render.width / render.height)
