@@ -1414,3 +1414,33 @@ def test12j_vn_counts_and_xyz_outside_the_gamut(tmp_path, capsys):
     sc = load_scene(write(tmp_path / "s.toml", VIEW.format(w=4, h=4, vh=1) + MESH_OBJ))
     assert min(sc.materials["x.obj:b"].diffuse) == 0.0
     assert "outside the sRGB gamut: its negative parts taken as 0" in capsys.readouterr().err
+
+
+def test12k_zero_vertex_normals_warn_and_take_the_faces_normals(tmp_path, capsys):
+    """Sweep 10: ``vn 0 0 0`` fell back to normals made from the faces without a word
+    (TOML and NFF refuse a zero normal; a third-party file keeps rendering).  Now one
+    warning line names the file and the count, and the vertex's normal is the one made
+    from its faces; a file of good normals says nothing (the control)."""
+    tilted = "v -1 -1 0\nv 1 -1 0\nv 1 1 1\nv -1 1 1\n"  # a plane, normal (0, -1, 2) / √5
+    good = tmp_path / "good.obj"
+    good.write_text(tilted + "vn 0 0 1\nf 1//1 2//1 3//1 4//1\n")
+    mf = shapes.read_mesh_file(good)
+    assert capsys.readouterr().err == ""
+    assert np.allclose(mf.normals, [0, 0, 1])
+    bad = tmp_path / "bad.obj"
+    bad.write_text(tilted + "vn 0 0 1\nvn 0 0 0\nvn nan 0 1\nf 1//1 2//2 3//3 4//1\n")
+    mf = shapes.read_mesh_file(bad)
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and str(bad) in err, err
+    assert "2 vertices have normals that are zero or not finite" in err
+    assert np.isnan(mf.normals).any(axis=1).sum() == 2
+    sc = scene_from_dict(
+        {"camera": {"position": [0, -1, 5], "look_at": [0, 0, 0]}, "materials": {"m": {}},
+         "objects": [{"type": "mesh", "file": str(bad), "material": "m", "shading": "phong"}]},
+        tmp_path / "s.toml",
+    )  # fmt: skip
+    n = geometry.object_mesh(sc.objects[0], str(tmp_path / "s.toml")).normals
+    assert np.all(np.isfinite(n)) and np.allclose(np.linalg.norm(n, axis=1), 1)
+    flat = np.array([0, -1, 2]) / math.sqrt(5)
+    made = np.isnan(mf.normals).any(axis=1)
+    assert np.allclose(n[made], flat) and np.allclose(n[~made], [0, 0, 1])

@@ -311,7 +311,7 @@ def _read(path: Path, data: bytes, notes: list) -> MeshFile:
     for group, meshes in by_group.items():
         v0, f0 = nv, nf
         for mesh in meshes:
-            got = _checked_part(trimesh, mesh, data if suffix == ".ply" else None)
+            got = _checked_part(trimesh, mesh, data if suffix == ".ply" else None, notes)
             if got is None:
                 continue
             v, f, uv, n = got
@@ -408,25 +408,27 @@ def _mixed_polygon_triangles(data: bytes, v: np.ndarray, f: np.ndarray) -> np.nd
     return face_triangles(v, counts, idx)
 
 
-def _checked_part(trimesh, mesh, ply_data):
+def _checked_part(trimesh, mesh, ply_data, notes: list):
     """``(vertices, faces, uvs or None, unit normals or None)`` of one trimesh part (or
     the same four arrays from :func:`_ply_arrays`), as the file gives them (checked, not
-    merged); None for a part without triangles."""
+    merged); None for a part without triangles.  Warnings go to ``notes``."""
     if isinstance(mesh, tuple):
         v, f, uv, n = mesh
-        return _checked_arrays(v, f, uv, n, ply_data)
+        return _checked_arrays(v, f, uv, n, ply_data, notes)
     if not isinstance(mesh, trimesh.Trimesh):
         return None  # points or lines
     uv = getattr(mesh.visual, "uv", None)
     # the file's own normals (trimesh computes them otherwise)
     n = mesh.vertex_normals if "vertex_normals" in mesh._cache else None
-    return _checked_arrays(mesh.vertices, mesh.faces, uv, n, ply_data)
+    return _checked_arrays(mesh.vertices, mesh.faces, uv, n, ply_data, notes)
 
 
-def _checked_arrays(v, f, uv, n, ply_data):
+def _checked_arrays(v, f, uv, n, ply_data, notes: list):
     """See :func:`_checked_part`: ``v`` (n, 3), ``f`` (m, 3), ``uv`` (n, 2) or None and
     ``n`` (n, 3) or None as read; ``ply_data`` the PLY file's bytes (its header's counts
-    are checked against what was read) or None."""
+    are checked against what was read) or None.  A vertex normal that is zero or not
+    finite becomes a NaN row (the vertex is then given one made from the faces, see
+    :func:`raytrace.geometry.object_mesh`), with a warning in ``notes`` saying how many."""
     v = np.asarray(v, dtype=float)
     if v.ndim != 2 or v.shape[1] != 3:
         raise MeshFileError(f"vertices of {v.shape[-1] if v.ndim == 2 else '?'} coordinates, "
@@ -459,7 +461,13 @@ def _checked_arrays(v, f, uv, n, ply_data):
             with np.errstate(all="ignore"):
                 length = np.linalg.norm(n, axis=1, keepdims=True)
                 n = n / length
-            n[~np.all(np.isfinite(n), axis=1)] = np.nan  # zero or broken: made from faces
+            broken = ~np.all(np.isfinite(n), axis=1)
+            n[broken] = np.nan  # zero or broken: made from the faces
+            if broken.any():
+                k = int(broken.sum())
+                what = "vertex has a normal that is" if k == 1 else "vertices have normals that are"
+                notes.append((None, f"{k} {what} zero or not finite; those vertices take "
+                                    "normals made from the faces around them"))  # fmt: skip
     return v, f, uv, n
 
 
