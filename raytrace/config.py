@@ -1,11 +1,32 @@
 """Tuning constants read by the kernels, in one place, each with the reason for its value."""
 
-#: Relative ray-origin offset: new rays start ``RAY_EPSILON * (1 + max |p_i|)`` off the
-#: surface along the geometric normal.  Embree intersects in float32 (about 6e-8
-#: relative); hit points are recomputed in float64 from the primitive (barycentric
-#: interpolation, or projection onto the sphere), so 1e-5 is ~150x the float32 error
-#: of the vertices and still far below any feature size the scenes use.
+#: Relative ray-origin offset: new rays start ``RAY_EPSILON * (unit + max |p_i|)`` off
+#: the surface along the geometric normal, ``unit`` the scene's :func:`offset_unit`.
+#: Embree intersects in float32 (about 6e-8 relative); hit points are recomputed in
+#: float64 from the primitive (barycentric interpolation, or projection onto the sphere),
+#: so 1e-5 is ~150x the float32 error of the vertices and still far below any feature
+#: size the scenes use.
 RAY_EPSILON = 1e-5
+
+
+def offset_unit(extent: float) -> float:
+    """The ``unit`` of :data:`RAY_EPSILON`'s offset for a scene whose geometry's bounding
+    box has diagonal ``extent`` (world units): 1, as in Mitsuba 3's ``spawn_ray`` (its
+    ``1 + max |p_i|``), for a scene at least a unit across; the extent itself for a
+    smaller one (0 or not finite: 1).  With 1 alone, a scene 10^-3 units across was off by
+    3.5 % of its brightest pixel, and one 10^-6 across came out black: every shadow ray
+    started outside the scene (sweep 11's scale test, tests/test_render.py)."""
+    return min(1.0, extent) if 0.0 < extent < float("inf") else 1.0
+
+
+#: Smallest size (bounding-box diagonal, world units) of a scene with triangles that
+#: renders as it would at any larger scale: below it, products of lengths inside
+#: Embree's float32 triangle test fall under float32's smallest normal number and are
+#: flushed to 0, and hits are lost.  Measured (tests/test_render.py's scene of a sphere on
+#: a box, 8.75 units across, scaled): the same image from 8.75e4 down to 8.75e-9 units
+#: across, half its light lost at 8.75e-10; a sphere alone holds down to 2e-20.  A render
+#: of a smaller scene with triangles warns.
+MIN_TRIANGLE_SCENE = 1e-9
 
 #: A reflection/refraction branch whose throughput (max over RGB) falls below this is
 #: not traced.  The radiance lost is at most WEIGHT_CUTOFF times the largest radiance

@@ -85,6 +85,14 @@ class Prepared:
         self.has_cull = bool(any(o.cull_backfaces for o in scene.objects))
         self.has_gouraud = bool(any(o.shading == "gouraud" for o in scene.objects))
         self.lights = pack_lights(scene.lights)
+        extent = g.extent()
+        #: the ray-offset unit of the kernels (:func:`raytrace.config.offset_unit`)
+        self.unit = config.offset_unit(extent)
+        if len(g.faces) and 0.0 < extent < config.MIN_TRIANGLE_SCENE:
+            warn(scene.path, None,
+                 f"the scene is {extent:.3g} units across: below {config.MIN_TRIANGLE_SCENE:g} "
+                 "Embree's float32 triangle test underflows and loses hits; scale the scene "
+                 "up (a point light's intensity by the square of the scale)")  # fmt: skip
         self.timings = {"numba": t_numba, "geometry": t1 - t0, "accel": t2 - t1}
 
     def serves(self, scene: Scene) -> bool:
@@ -397,11 +405,12 @@ def render(
     )
     halt = np.zeros(1, np.int64)  # the kernels stop where it is set (trace_in_threads)
     if ad is not None:
-        args = (ad.threshold, ad.max_level, rs.max_depth, cam, bg, amb, variant, prep.geo_args(),
-                prep.mats, prep.lights, film, counts, rec, rec_idx, dcounts, halt)  # fmt: skip
+        args = (ad.threshold, ad.max_level, rs.max_depth, cam, bg, amb, prep.unit, variant,
+                prep.geo_args(), prep.mats, prep.lights, film, counts, rec, rec_idx, dcounts,
+                halt)  # fmt: skip
         trace, th = W.trace_adaptive_bands, W.ADAPTIVE_BAND
     else:
-        args = (nx_s, ny_s, rs.seed, rs.jitter, rs.max_depth, cam, bg, amb, variant,
+        args = (nx_s, ny_s, rs.seed, rs.jitter, rs.max_depth, cam, bg, amb, prep.unit, variant,
                 prep.geo_args(), prep.mats, prep.lights, film, counts, rec, rec_idx, dcounts,
                 tile, halt)  # fmt: skip
         trace, th = W.trace_bands, int(tile[1])

@@ -146,11 +146,15 @@ def look_at_frame(position, look_at, up):
     """Orthonormal camera frame (right, true_up, forward), each (3,), from a look-at.
 
     ``forward`` points from ``position`` to ``look_at``; ``right = forward x up``.
-    Raises ValueError when the points coincide or ``up`` is parallel to the view.
+    Raises ValueError when the points coincide (closer than 1e-9 of the larger's distance
+    from the origin, where float64's rounding would leave the direction wrong by more than
+    about 1e-7: a relative test, so a scene in tiny units keeps its camera) or ``up`` is
+    parallel to the view.
     """
     position, look_at, up = (np.asarray(a, dtype=float) for a in (position, look_at, up))
     fwd = look_at - position
-    if np.linalg.norm(fwd) < 1e-12:
+    size = max(np.linalg.norm(position), np.linalg.norm(look_at))
+    if not np.linalg.norm(fwd) > 1e-9 * size:
         raise ValueError("position and look_at coincide")
     fwd /= np.linalg.norm(fwd)
     right = np.cross(fwd, up)

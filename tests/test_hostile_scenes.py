@@ -812,3 +812,23 @@ def test19_a_number_past_its_bound_is_quoted_as_written(write_scene):
     """179.9999999 was quoted as 180 (``:g``), not the number in the file."""
     p = write_scene(BASE.replace(LOOK, LOOK + "\nfov = 179.9999999"))
     expect(p, "camera.fov", "expected a number <= 179, got 179.9999999")
+
+
+def test_a_matrix_step_of_small_scale_factors_is_invertible(write_scene):
+    """``matrix`` refused |det| < 1e-12 outright: a uniform scale of 1e-5 (det 1e-15) was
+    "not invertible" while ``scale = 1e-5`` was taken.  Singular is now relative to the
+    columns' lengths.  Controls: a matrix of rank 2, exact or up to rounding, is still
+    refused, with the key."""
+    s = 1e-5
+    small = [[s, 0, 0, 0], [0, s, 0, 0], [0, 0, s, 0], [0, 0, 0, 1]]
+    by_matrix = load_scene(write_scene(BASE + box(f"transform = [{{matrix = {small}}}]")))
+    by_scale = load_scene(write_scene(BASE + box(f"transform = [{{scale = {s}}}]")))
+    assert np.array_equal(by_matrix.objects[0].transform, by_scale.objects[0].transform)
+    last = [0, 0, 0, 1]
+    for rank2 in (
+        [[1, 2, 3, 0], [2, 4, 6, 0], [0, 0, 1, 0], last],
+        [[0.1, 0.2, 0.3, 0], [0.3, 0.6, 0.9 + 1e-17, 0], [0, 0, 1, 0], last],
+        [[s, 2 * s, 0, 0], [2 * s, 4 * s, 0, 0], [0, 0, s, 0], last],
+    ):
+        p = write_scene(BASE + box(f"transform = [{{matrix = {rank2}}}]"))
+        expect(p, "objects[0].transform[0].matrix", "expected an invertible affine matrix")

@@ -559,3 +559,54 @@ def test_a_python_dict_scene_may_hold_tuples_and_numpy_values():
     bad["materials"]["m"]["diffuse"] = deep
     with pytest.raises(SceneError, match=r"materials\.m\.diffuse(\[0\])+: nesting too deep"):
         raytrace.render(bad)
+
+
+def _scaled_scene(s):
+    """A sphere on a box with a mirror-like material and a point light, every length
+    times ``s`` and the light's intensity times s^2 (the same image at every scale)."""
+    from raytrace.scene import scene_from_dict
+
+    m = {"diffuse": [0.6, 0.5, 0.4], "specular": 0.3, "shininess": 20, "mirror": 0.3}
+    return scene_from_dict({
+        "render": {"width": 48, "height": 32, "spp": 1, "max_depth": 3},
+        "camera": {"position": [0, 0.5 * s, 5 * s], "look_at": [0, 0, 0], "fov": 40},
+        "materials": {"m": m},
+        "lights": [{"type": "point", "position": [2 * s, 3 * s, 4 * s], "intensity": 9 * s * s}],
+        "objects": [
+            {"type": "sphere", "center": [0, 0, 0], "radius": s, "material": "m"},
+            {"type": "box", "material": "m",
+             "transform": [{"scale": [3 * s, 0.1 * s, 3 * s]}, {"translate": [0, -1.05 * s, 0]}]},
+        ],
+    }, "scaled.toml")  # fmt: skip
+
+
+def test_a_scene_renders_alike_at_any_scale(capsys):
+    """Ray offsets were 1e-5 (1 + max |p|) world units, Mitsuba's rule: a scene 10^-3
+    units across was off by 3.5 % of its brightest pixel, one 10^-6 across came out
+    black (every shadow ray started outside the scene), and a camera 1e-13 from its
+    look_at was refused as coinciding.  The offset's 1 is now the scene's size where that
+    is smaller (config.offset_unit), and the camera test is relative.  Every pixel of the
+    scaled scene is checked against the unscaled one.  Controls: the same renders with
+    the old unit (1) fail; below config.MIN_TRIANGLE_SCENE a warning says why the image is
+    wrong, and not at the limit."""
+    from raytrace import config
+    from raytrace.renderer import Prepared
+
+    want = render(_scaled_scene(1.0)).image
+    assert want.max() > 0.4 and want.mean() > 0.01
+    for s in (1e4, 1e-3, 1e-6, 1e-9):
+        sc = _scaled_scene(s)
+        prep = Prepared(sc)
+        extent = math.sqrt(6**2 + 6**2 + 2.15**2) * s  # the box's diagonal
+        assert prep.geometry.extent() == pytest.approx(extent, rel=1e-9)
+        assert prep.unit == (1.0 if s >= 1 else prep.geometry.extent())
+        got = render(sc, prepared=prep).image
+        assert np.abs(got - want).max() < 1e-4, s  # every pixel
+        if s < 1:
+            prep.unit = 1.0  # the old offset
+            old = render(sc, prepared=prep).image
+            assert np.abs(old - want).max() > 0.03, s
+    assert capsys.readouterr().err == ""
+    assert 8.76e-10 < config.MIN_TRIANGLE_SCENE < 8.75e-9  # between the two scales below
+    render(_scaled_scene(1e-10))
+    assert "Embree's float32 triangle test underflows" in capsys.readouterr().err

@@ -82,6 +82,18 @@ def test07_look_at_frame_rejects_degenerate_views():
     assert np.allclose(r, [1, 0, 0]) and np.allclose(u, [0, 1, 0]) and np.allclose(f, [0, 0, -1])
 
 
+def test07b_coinciding_is_relative_to_the_points_size():
+    """Sweep 10: "coincide" was |look_at - position| < 1e-12, so a camera 5e-13 from its
+    look_at in a scene of tiny units was refused, while 1e-4 apart at 1e6 (a direction
+    good to about 1e-6 only) passed.  Now it is 1e-9 of the points' size."""
+    for p, at in (([0, 0, 5e-13], [0, 0, 0]), ([3e-30, 0, 5e-30], [3e-30, 0, 0])):
+        assert np.allclose(tf.look_at_frame(p, at, [0, 1, 0])[2], [0, 0, -1])
+    for p, at in (([1e6, 0, 0], [1e6, 0, 1e-4]), ([1, 2, 3], [1, 2, 3]), ([0] * 3, [0] * 3)):
+        with pytest.raises(ValueError, match="coincide"):
+            tf.look_at_frame(p, at, [0, 1, 0])
+    assert np.allclose(tf.look_at_frame([1e6, 0, 0], [1e6, 0, 1e-2], [0, 1, 0])[2], [0, 0, 1])
+
+
 # ---------------------------------------------------------------- named steps (issue 14)
 @settings(max_examples=50, deadline=None)
 @given(

@@ -111,19 +111,38 @@ class SceneGeometry:
     def bounds(self) -> tuple[np.ndarray, np.ndarray] | None:
         """(lo, hi), each (3,) world units: the box around every object (a sphere's
         centre +- radius, a cone's two end points +- its larger radius, a mesh's
-        vertices), or None when there is nothing."""
-        pts = [self.vertices]
+        vertices), or None when there is nothing.  Reduced part by part: no copy of the
+        primitives is made."""
+        los, his = [], []
+        if len(self.vertices):
+            los.append(self.vertices.min(axis=0))
+            his.append(self.vertices.max(axis=0))
         for i in np.flatnonzero(self.kind != KIND_MESH):
             rows = self.spheres[self.face0[i] : self.face0[i] + self.nprims[i]]
+            if not len(rows):
+                continue
             if self.kind[i] == KIND_SPHERE:
                 ends, r = [rows[:, :3]], np.abs(rows[:, 3:4])
             else:
                 ends, r = [rows[:, 0:3], rows[:, 3:6]], np.abs(rows[:, 6:8]).max(1, keepdims=True)
-            pts += [e + d * r for e in ends for d in (-1.0, 1.0)]
-        pts = np.concatenate(pts)
-        if not len(pts):
+            for e in ends:
+                los.append((e - r).min(axis=0))
+                his.append((e + r).max(axis=0))
+        if not los:
             return None
-        return pts.min(axis=0), pts.max(axis=0)
+        return np.min(los, axis=0), np.max(his, axis=0)
+
+    def extent(self) -> float:
+        """The diagonal of :meth:`bounds` in world units (0 when there is nothing; inf
+        when the box overflows float64)."""
+        b = self.bounds()
+        if b is None:
+            return 0.0
+        d = np.abs(b[1] - b[0])
+        big = float(d.max())
+        if not 0.0 < big < np.inf:
+            return big
+        return big * float(np.linalg.norm(d / big))  # scaled: no underflow, no overflow
 
 
 def is_closed(faces: np.ndarray) -> bool:

@@ -248,8 +248,8 @@ def _gouraud_corners(faces, face_obj, oflags, omat, mats, verts, vnormals, fnorm
             dr, dg, db, sr, sg, sb, _ = direct_light(lights, 0, None, px, py, pz,
                                                      sgn * vnormals[vi, 0], sgn * vnormals[vi, 1],
                                                      sgn * vnormals[vi, 2], gx, gy, gz, wx, wy,
-                                                     wz, mats[m, M_N], has_spec,
-                                                     classic)  # fmt: skip
+                                                     wz, mats[m, M_N], has_spec, classic,
+                                                     1.0)  # fmt: skip
             out[fi, c, 0], out[fi, c, 1], out[fi, c, 2] = dr, dg, db
             out[fi, c, 3], out[fi, c, 4], out[fi, c, 5] = sr, sg, sb
 
@@ -356,7 +356,7 @@ def _shade(film, objid, j, i, t, s1, s2, tri, src, faces, verts, vnormals, fnorm
         else:
             dr, dg, db, sr, sg, sb, _ = direct_light(
                 lights, 0, None, px, py, pz, nx, ny, nz, gx, gy, gz, -dx, -dy, -dz,
-                mats[m, M_N], has_spec, (mflags & MF_CLASSIC) != 0)  # fmt: skip
+                mats[m, M_N], has_spec, (mflags & MF_CLASSIC) != 0, 1.0)  # fmt: skip
             r += kdr * dr + ksr * sr
             g += kdg * dg + ksg * sg
             b += kdb * db + ksb * sb

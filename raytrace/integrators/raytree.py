@@ -133,6 +133,7 @@ class _Tracer:
         self.max_depth = rs.max_depth
         self.bg = rs.background
         self.amb = rs.ambient
+        self.unit = prepared.unit  # the ray-offset unit (raytrace.config.offset_unit)
         self.parallel = self.scene.camera.type != "perspective"
 
     def closest(self, o, d):
@@ -151,7 +152,7 @@ class _Tracer:
 
 def _direct(tr, node, p, n, g, wo, shin, has_spec, classic):
     """The kernel's direct_light, light by light: (D rgb, S rgb) and the shadow rays."""
-    eps = ray_offset(*p)
+    eps = ray_offset(*p, tr.unit)
     so = (p[0] + eps * g[0], p[1] + eps * g[1], p[2] + eps * g[2])
     D = [0.0, 0.0, 0.0]
     S = [0.0, 0.0, 0.0]
@@ -228,7 +229,7 @@ def _shade(tr, node):  # noqa: C901 - one hit, as the kernel's loop body
             node.stop = "the back of a one-sided surface: black"
             return []
     node.normal = _rgb(nx, ny, nz)
-    eps = ray_offset(px, py, pz)
+    eps = ray_offset(px, py, pz, tr.unit)
     ka = kd if mflags & MF_KA_IS_KD else (mats[m, M_KA], mats[m, M_KA + 1], mats[m, M_KA + 2])
     node.ambient = tuple(float(a * i) for a, i in zip(ka, tr.amb))
     ks = (mats[m, M_KS], mats[m, M_KS + 1], mats[m, M_KS + 2])
@@ -246,7 +247,7 @@ def _shade(tr, node):  # noqa: C901 - one hit, as the kernel's loop body
             tr.handle, tr.f, tr.u, tr.has_cull, tr.kind, tr.face0, tr.oflags, tr.fnormals,
             tr.spheres, tr.lights, tr.verts, tr.vnormals, tr.faces, int(tr.face0[g]) + prim,
             bu, bv, nsgn, gx, gy, gz, e[0], e[1], e[2], not parallel, shin, has_spec,
-            classic)  # fmt: skip
+            classic, tr.unit)  # fmt: skip
         node.gouraud = True
         node.gouraud_shadows = int(nsh)
         node.notes.append(

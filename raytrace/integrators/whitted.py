@@ -276,7 +276,9 @@ def _closest(scene, f, u, ox, oy, oz, dx, dy, dz, tfar, has_cull, kind, face0, o
         prim = u[17]
         if has_cull and _culled(g, prim, t, ox, oy, oz, dx, dy, dz, kind, face0, oflags,
                                 fnormals, spheres):  # fmt: skip
-            tnear = t + RAY_EPSILON * (1.0 + t)
+            # past the culled hit by a step relative to t (a scene's own scale), and at
+            # least the smallest float32 step from 0 (a culled face at the origin)
+            tnear = max(t * (1.0 + RAY_EPSILON), 1e-37)
             continue
         return g, t, prim, np.float64(f[15]), np.float64(f[16])
 
@@ -360,7 +362,7 @@ def _visible_traced(shadow, variant, ox, oy, oz, dx, dy, dz, tmax):
 # ------------------------------------------------------------------ Gouraud
 @njit(cache=True, error_model="numpy")
 def _gouraud_direct(lights, variant, shadow, verts, vnormals, faces, fi, bu, bv, nsgn, gx, gy, gz,
-                    ex, ey, ez, from_point, shin, has_spec, classic):  # fmt: skip
+                    ex, ey, ez, from_point, shin, has_spec, classic, unit):  # fmt: skip
     """Direct light of a Gouraud hit on face ``fi``: :func:`direct_light` evaluated at
     the three vertices (vertex normal times ``nsgn``, the hit's side; geometric normal
     (gx, gy, gz) towards the incoming ray), each with its own shadow rays, then
@@ -370,7 +372,7 @@ def _gouraud_direct(lights, variant, shadow, verts, vnormals, faces, fi, bu, bv,
     a secondary ray's origin); False, the unit direction (ex, ey, ez) itself (a parallel
     camera: every vertex sees the eye along the rays).  Returns (D rgb, S rgb, shadow
     rays) with the radiance ``k_d D + k_s S`` (the material is applied at the hit, so
-    textures stay sharp).
+    textures stay sharp).  ``unit``: the scene's offset unit (``env[7]``).
     """
     dr = dg = db = sr = sg = sb = 0.0
     nsh = 0
@@ -389,7 +391,7 @@ def _gouraud_direct(lights, variant, shadow, verts, vnormals, faces, fi, bu, bv,
                                                         nsgn * vnormals[vi, 1],
                                                         nsgn * vnormals[vi, 2], gx, gy, gz, wox,
                                                         woy, woz, shin, has_spec,
-                                                        classic)  # fmt: skip
+                                                        classic, unit)  # fmt: skip
         dr += wgt * vdr
         dg += wgt * vdg
         db += wgt * vdb
@@ -422,7 +424,7 @@ def _gouraud_in_variant_impl(variant, gargs):
         g = gargs
         return _gouraud_direct(g[0], variant, g[1], g[2], g[3], g[4], g[5], g[6], g[7], g[8],
                                g[9], g[10], g[11], g[12], g[13], g[14], g[15], g[16], g[17],
-                               g[18])  # fmt: skip
+                               g[18], g[19])  # fmt: skip
 
     return impl
 
@@ -440,10 +442,11 @@ def _shade_hit(scene, f, u, variant, env, max_depth, kind, face0, tex, omat, ofl
     (``dst`` may be ``src``: ``src[e]`` is read before anything is written).  ``aov`` (8,)
     receives, at depth 0: hit flag, Z, N xyz, albedo rgb.
 
-    ``env`` (7,): background and ambient radiance, and 1 for a parallel camera (0
-    perspective).  The geometry arrays are separate arguments, not a tuple: unpacking a
-    tuple of arrays here costs an atomic reference-count increment and decrement per
-    array per node, which profiling showed was a third of the render time.  ``tex`` is
+    ``env`` (8,): background and ambient radiance, 1 for a parallel camera (0
+    perspective), and the scene's ray-offset unit (:func:`raytrace.config.offset_unit`).
+    The geometry arrays are separate arguments, not a tuple: unpacking a tuple of arrays
+    here costs an atomic reference-count increment and decrement per array per node,
+    which profiling showed was a third of the render time.  ``tex`` is
     the tuple (uvmode, uvs, texels) that only textured hits read (the texels of
     :func:`raytrace.shading.layout.pack_materials`); the callers are compiled without
     reference counting, so the tuple costs nothing per node.  ``variant``: the kernel's
@@ -499,7 +502,7 @@ def _shade_hit(scene, f, u, variant, env, max_depth, kind, face0, tex, omat, ofl
         aov[0], aov[1] = 1.0, t
         aov[2], aov[3], aov[4] = nx, ny, nz
         aov[5], aov[6], aov[7] = kdr, kdg, kdb
-    eps = ray_offset(px, py, pz)
+    eps = ray_offset(px, py, pz, env[7])
     # ---------------------------------------------------------- ambient
     if mflags & MF_KA_IS_KD:
         kar, kag, kab = kdr, kdg, kdb
@@ -530,7 +533,7 @@ def _shade_hit(scene, f, u, variant, env, max_depth, kind, face0, tex, omat, ofl
             variant, (lights, shadow, verts, vnormals, faces, face0[g] + prim, bu, bv, nsgn,
                       gx, gy, gz, -dx if parallel else ox, -dy if parallel else oy,
                       -dz if parallel else oz, not parallel, mats[m, M_N], has_spec,
-                      (mflags & MF_CLASSIC) != 0))  # fmt: skip
+                      (mflags & MF_CLASSIC) != 0, env[7]))  # fmt: skip
         lr += wr * (kdr * gdr + ksr * gsr)
         lg += wg * (kdg * gdg + ksg * gsg)
         lb += wb * (kdb * gdb + ksb * gsb)
@@ -540,13 +543,13 @@ def _shade_hit(scene, f, u, variant, env, max_depth, kind, face0, tex, omat, ofl
             nsh = _queue_shadows(lights, dq, k, depth, px, py, pz, nx, ny, nz, gx, gy, gz, -dx,
                                  -dy, -dz, shin, has_spec, (mflags & MF_CLASSIC) != 0, wr * kdr,
                                  wg * kdg, wb * kdb, wr * ksr, wg * ksg, wb * ksb, counts,
-                                 profiling, dcounts, row)  # fmt: skip
+                                 profiling, dcounts, row, env[7])  # fmt: skip
         else:
             shadow = (scene, f, u, kind, face0, oflags, fnormals, spheres, counts, row, depth,
                       dcounts, rec, rec_idx)  # fmt: skip
             ddr, ddg, ddb, dsr, dsg, dsb, nsh = direct_light(
                 lights, variant, shadow, px, py, pz, nx, ny, nz, gx, gy, gz, -dx, -dy, -dz,
-                shin, has_spec, (mflags & MF_CLASSIC) != 0)  # fmt: skip
+                shin, has_spec, (mflags & MF_CLASSIC) != 0, env[7])  # fmt: skip
             lr += wr * (kdr * ddr + ksr * dsr)
             lg += wg * (kdg * ddg + ksg * dsg)
             lb += wb * (kdb * ddb + ksb * dsb)
@@ -682,7 +685,7 @@ def _trace_sample(scene, f, u, prays, phits, k, max_depth, env, variant, kind, f
 @njit(cache=True, forceinline=True, error_model="numpy")
 def _queue_shadows(lights, dq, k, depth, px, py, pz, nx, ny, nz, gx, gy, gz, wox, woy, woz, shin,
                    has_spec, classic, kdr, kdg, kdb, ksr, ksg, ksb, counts, profiling, dcounts,
-                   row):  # fmt: skip
+                   row, unit):  # fmt: skip
     """Queue the shadow rays of a hit of sample k at tree depth ``depth``, one per light
     that faces it, with the radiance each light sends along the ray's path if its shadow
     ray is unblocked (``k_d D + k_s S`` of :func:`raytrace.shading.lights.light_terms`;
@@ -690,8 +693,8 @@ def _queue_shadows(lights, dq, k, depth, px, py, pz, nx, ny, nz, gx, gy, gz, wox
     (MAX_DEFER_LIGHTS QCAP, 7) float64 origin, direction, tmax; radiance (.., 3); sample
     (..,) int64; count (MAX_DEFER_LIGHTS + 1,) int64: per light, then the packets traced),
     light l's entries at ``l QCAP`` on; the caller empties it (:func:`_flush_shadows`)
-    before a light's entries could pass QCAP.  The rays are counted here.  Returns their
-    number."""
+    before a light's entries could pass QCAP.  The rays are counted here.  ``unit``: the
+    scene's offset unit (``env[7]``).  Returns their number."""
     sq, sc, sk, qcount = dq
     n = 0
     for li in range(lights.shape[0]):
@@ -704,7 +707,7 @@ def _queue_shadows(lights, dq, k, depth, px, py, pz, nx, ny, nz, gx, gy, gz, wox
         counts[K_SHADOW] += 1
         if profiling:
             dcounts[row, depth, K_SHADOW] += 1
-        sox, soy, soz, tmax = shadow_ray(px, py, pz, gx, gy, gz, dist)
+        sox, soy, soz, tmax = shadow_ray(px, py, pz, gx, gy, gz, dist, unit)
         e = li * QCAP + qcount[li]
         qcount[li] += 1
         sq[e, 0], sq[e, 1], sq[e, 2], sq[e, 3], sq[e, 4], sq[e, 5] = sox, soy, soz, lx, ly, lz
@@ -1032,11 +1035,13 @@ def _render_band(scene, b, width, height, nx_s, ny_s, seed, jitter, max_depth, c
 
 
 @njit(cache=True, forceinline=True, error_model="numpy")
-def _env(bg, amb, cam):
-    """(7,) the background and ambient radiance (3 + 3) and 1.0 for a parallel camera."""
-    env = np.empty(7)
+def _env(bg, amb, cam, unit):
+    """(8,) the background and ambient radiance (3 + 3), 1.0 for a parallel camera, and
+    the scene's ray-offset unit."""
+    env = np.empty(8)
     env[0], env[1], env[2], env[3], env[4], env[5] = bg[0], bg[1], bg[2], amb[0], amb[1], amb[2]
     env[6] = 1.0 if cam[C_TYPE] != TYPE_PERSPECTIVE else 0.0
+    env[7] = unit
     return env
 
 
@@ -1078,13 +1083,15 @@ def _shadow_queue(defer):
 
 @njit(cache=True, nogil=True, error_model="numpy")
 def _render_rows(scene, bands, width, height, nx_s, ny_s, seed, jitter, max_depth, cam, bg, amb,
-                 variant, geo, mats, lights, film, counts, rec, rec_idx, dcounts, tile,
+                 unit, variant, geo, mats, lights, film, counts, rec, rec_idx, dcounts, tile,
                  halt):  # fmt: skip
     """Render the given bands of rows into ``film`` (height, width, N_CHANNELS) float32:
     band b is rows ``b * tile[1]`` to ``b * tile[1] + tile[1] - 1`` (``tile``: (2,) int64
     packet width and height in pixels, :func:`packet_tile`).  ``halt`` (1,) int64: the
     threads' stop flag (:func:`raytrace.renderer.trace_in_threads`); where it is not 0 the
-    call returns at the next packet, its bands incomplete.
+    call returns at the next packet, its bands incomplete.  ``bg``, ``amb`` (3,): the
+    background and ambient radiance; ``unit``: the scene's ray-offset unit
+    (:func:`raytrace.config.offset_unit`).
 
     Samples: an ``nx_s x ny_s`` stratified grid per pixel (jittered unless ``jitter`` is
     False), box filter.  Bands are independent; each writes only its own film rows and
@@ -1098,7 +1105,7 @@ def _render_rows(scene, bands, width, height, nx_s, ny_s, seed, jitter, max_dept
     render carries none of the others' code: compiling culling and Gouraud shading in,
     unused, costs 7-8 % on whitted.toml (``benchmarks/kernel_ab.py variants``).
     """
-    env = _env(bg, amb, cam)
+    env = _env(bg, amb, cam, unit)
     n = width * nx_s * ny_s * tile[1]
     # One set of scratch arrays for all the bands of this call, not one per band: with a
     # small malloc trim threshold (Dask's workers set MALLOC_TRIM_THRESHOLD_ = 65536,
@@ -1338,14 +1345,14 @@ def _render_adaptive_band(scene, b, width, height, threshold, max_level, max_dep
 
 @njit(cache=True, nogil=True, error_model="numpy")
 def _render_adaptive_rows(scene, bands, width, height, threshold, max_level, max_depth, cam, bg,
-                          amb, variant, geo, mats, lights, film, counts, rec, rec_idx,
+                          amb, unit, variant, geo, mats, lights, film, counts, rec, rec_idx,
                           dcounts, halt):  # fmt: skip
     """:func:`_render_adaptive_band` for each of ``bands`` (band b: rows ``b *
     ADAPTIVE_BAND`` on), one after another (:func:`trace_adaptive_bands` runs threads of
     them); arguments as :func:`_render_rows`, with ``threshold``
     (contrast in [0, 1]) and ``max_level`` (0 .. config.ADAPTIVE_MAX_LEVEL) instead of the
     sample grid, seed and jitter (the corner rays are deterministic)."""
-    env = _env(bg, amb, cam)
+    env = _env(bg, amb, cam, unit)
     n = (ADAPTIVE_BAND + 1) * (width + 1)
     g = (1 << max_level) + 1
     # one set of scratch arrays for all the bands of this call (see _render_rows)
@@ -1463,9 +1470,9 @@ def surface_point(g, prim, bu, bv, ox, oy, oz, dx, dy, dz, t, kind, face0, oflag
 @njit(cache=True, error_model="numpy")
 def gouraud_light(scene, f, u, has_cull, kind, face0, oflags, fnormals, spheres, lights, verts,
                   vnormals, faces, fi, bu, bv, nsgn, gx, gy, gz, ex, ey, ez, from_point, shin,
-                  has_spec, classic):  # fmt: skip
+                  has_spec, classic, unit):  # fmt: skip
     """:func:`_gouraud_direct` of face ``fi`` with the kernel's shadow rays (uncounted,
-    unrecorded): (D rgb, S rgb, shadow rays)."""
+    unrecorded), offset by the scene's ``unit``: (D rgb, S rgb, shadow rays)."""
     counts = np.zeros(N_COUNTERS, np.int64)
     dcounts = np.zeros((1, 1, N_COUNTERS), np.int64)
     rec = np.zeros((0, 8), np.float32)
@@ -1474,4 +1481,4 @@ def gouraud_light(scene, f, u, has_cull, kind, face0, oflags, fnormals, spheres,
               rec_idx)  # fmt: skip
     return _gouraud_direct(lights, V_GOURAUD | V_CULL if has_cull else V_GOURAUD, shadow, verts,
                            vnormals, faces, fi, bu, bv, nsgn, gx, gy, gz, ex, ey, ez, from_point,
-                           shin, has_spec, classic)  # fmt: skip
+                           shin, has_spec, classic, unit)  # fmt: skip

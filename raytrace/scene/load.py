@@ -560,8 +560,15 @@ def transform_steps(t: Table) -> list:
                 raise s.error(op, "expected a 4x4 list of finite numbers (rows)")
             m = np.array(val, dtype=float)
             with np.errstate(all="ignore"):
+                # singular relative to its columns' lengths (Hadamard's bound), so that a
+                # matrix of small scale factors is taken, as the scale step takes them
                 det = np.linalg.det(m[:3, :3])
-            if not abs(det) >= 1e-12 or not np.allclose(m[3], [0, 0, 0, 1]):
+                bound = float(np.prod(np.linalg.norm(m[:3, :3], axis=0)))
+            if (
+                not abs(det) >= 1e-12 * bound
+                or not bound > 0
+                or not np.allclose(m[3], [0, 0, 0, 1])
+            ):
                 raise s.error(op, "expected an invertible affine matrix (last row [0, 0, 0, 1])")
             mats.append(m)
         else:

@@ -118,17 +118,18 @@ def light_terms(lights, k, px, py, pz, nx, ny, nz, gx, gy, gz, wox, woy, woz, sh
 
 
 @njit(cache=True, forceinline=True, error_model="numpy")
-def shadow_ray(px, py, pz, gx, gy, gz, dist):
-    """The shadow ray from p (offset along the geometric normal g) towards a light at
-    distance ``dist`` (inf: directional): (origin xyz, tmax), stopping short of the light."""
-    eps = ray_offset(px, py, pz)
+def shadow_ray(px, py, pz, gx, gy, gz, dist, unit):
+    """The shadow ray from p (offset along the geometric normal g, :func:`ray_offset`
+    with the scene's ``unit``) towards a light at distance ``dist`` (inf: directional):
+    (origin xyz, tmax), stopping short of the light."""
+    eps = ray_offset(px, py, pz, unit)
     tmax = dist - 2.0 * eps if dist < np.inf else np.inf
     return px + eps * gx, py + eps * gy, pz + eps * gz, tmax
 
 
 @njit(cache=True, forceinline=True, error_model="numpy")
 def direct_light(lights, variant, shadow, px, py, pz, nx, ny, nz, gx, gy, gz, wox, woy, woz, shin,
-                 has_spec, classic):  # fmt: skip
+                 has_spec, classic, unit):  # fmt: skip
     """Direct light at point p with unit shading normal n and geometric normal g (both on
     the viewer's side), seen from unit direction wo, over all lights
     ((n_light, LIGHT_WORDS) float64, :mod:`raytrace.shading.layout`).
@@ -138,8 +139,9 @@ def direct_light(lights, variant, shadow, px, py, pz, nx, ny, nz, gx, gy, gz, wo
     ``S = sum (n + 2) / (2 pi) max(0, R . wo)^n E cos(theta_i)`` (``classic``:
     ``S = sum max(0, R . wo)^n E / pi``, Phong's own highlight) over the lights that face
     the point and are :func:`visible` (``shadow`` None: all that face it; otherwise one
-    shadow ray each, :func:`shadow_ray`).  ``variant``: the tracer's kernel-variant mask,
-    handed to :func:`visible`.  Each light's terms are :func:`light_terms`.
+    shadow ray each, :func:`shadow_ray`, offset by the scene's ``unit``).  ``variant``:
+    the tracer's kernel-variant mask, handed to :func:`visible`.  Each light's terms are
+    :func:`light_terms`.
     """
     dr = dg = db = sr = sg = sb = 0.0
     nsh = 0
@@ -150,7 +152,7 @@ def direct_light(lights, variant, shadow, px, py, pz, nx, ny, nz, gx, gy, gz, wo
         if not ok:
             continue
         nsh += 1
-        sox, soy, soz, tmax = shadow_ray(px, py, pz, gx, gy, gz, dist)
+        sox, soy, soz, tmax = shadow_ray(px, py, pz, gx, gy, gz, dist, unit)
         if not visible(shadow, variant, sox, soy, soz, lx, ly, lz, tmax):
             continue
         dr += ldr
@@ -163,6 +165,7 @@ def direct_light(lights, variant, shadow, px, py, pz, nx, ny, nz, gx, gy, gz, wo
 
 
 @njit(cache=True, forceinline=True, error_model="numpy")
-def ray_offset(px, py, pz):
-    """The ray-origin offset at p: ``RAY_EPSILON (1 + max |p_i|)`` (see config)."""
-    return RAY_EPSILON * (1.0 + max(abs(px), abs(py), abs(pz)))
+def ray_offset(px, py, pz, unit):
+    """The ray-origin offset at p: ``RAY_EPSILON (unit + max |p_i|)``, ``unit`` the
+    scene's :func:`raytrace.config.offset_unit` (see config)."""
+    return RAY_EPSILON * (unit + max(abs(px), abs(py), abs(pz)))

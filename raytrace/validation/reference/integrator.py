@@ -110,6 +110,13 @@ class WhittedIntegrator:
             out += f * e
         return out
 
+    @staticmethod
+    def _unit(scene) -> float:
+        """The tracer's ray-offset unit for this scene (:func:`raytrace.config.offset_unit`
+        of the diagonal of Mitsuba's bounding box, which holds the same shapes)."""
+        ext = scene.bbox().extents()
+        return config.offset_unit(math.hypot(float(ext[0]), float(ext[1]), float(ext[2])))
+
     def _gouraud_scalar(self, scene, si, bsdf, ray, depth):
         """Direct light at a Gouraud hit: the model at the triangle's vertices, interpolated
         (see the module docstring and the tracer's Gouraud shading in
@@ -151,7 +158,7 @@ class WhittedIntegrator:
             wo = -rd
             if from_point and np.linalg.norm(eye - pv) > 0.0:
                 wo = (eye - pv) / np.linalg.norm(eye - pv)
-            eps = config.RAY_EPSILON * (1.0 + float(np.max(np.abs(pv))))
+            eps = config.RAY_EPSILON * (self._unit(scene) + float(np.max(np.abs(pv))))
             so = pv + eps * ng
             it = mi.Interaction3f()
             it.p = P[c]
