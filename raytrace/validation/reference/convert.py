@@ -38,6 +38,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from ... import config
 from ...camera import mitsuba_clip_range, mitsuba_parallel_to_world
 from ...errors import UserError
 from ...geometry import KIND_SPHERE, is_closed
@@ -224,6 +225,7 @@ def to_mitsuba_dict(scene, geometry, width: int, height: int, spp: int = 16, see
             "max_depth": int(rs.max_depth),
             "background": [float(x) for x in rs.background],
             "ambient": [float(x) for x in rs.ambient],
+            "offset_unit": config.offset_unit(geometry.extent()),  # as the tracer's
         },
         "sensor": camera_dict(scene.camera, width, height, spp, seed, name, geometry.bounds()),
     }

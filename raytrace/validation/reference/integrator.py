@@ -32,6 +32,13 @@ camera, the ``parallel_camera`` property); the diffuse part ``D`` and
 the Phong part ``S`` are interpolated by the barycentrics of the hit and the radiance is
 ``k_d(hit) D + k_s S``.  Ambient and the delta lobes are evaluated at the hit as usual.
 The vectorised path refuses Gouraud shapes (the reference chooses ``scalar_rgb``).
+
+Rays leave a surface as Mitsuba's ``spawn_ray`` / ``spawn_ray_to`` make them, offset by
+``(u + max |p_i|) RayEpsilon`` along the normal, with the ``offset_unit`` property for
+Mitsuba's 1 (:func:`_spawn`): the tracer's ``u`` (:func:`raytrace.config.offset_unit`),
+so that a scene smaller than a unit is a valid reference too (with Mitsuba's 1 a scene
+1e-6 units across moved its pixels by up to 0.1); where ``u`` is 1 the rays are
+Mitsuba's own.
 """
 
 from __future__ import annotations
@@ -69,6 +76,7 @@ class WhittedIntegrator:
         g = str(props.get("gouraud", "")) if ("gouraud" in props) else ""
         self.gouraud = frozenset(x for x in g.split(",") if x)
         self.parallel_camera = bool(props.get("parallel_camera", False))
+        self.unit = float(props.get("offset_unit", 1.0))
         at = str(props.get("attenuation", "")) if ("attenuation" in props) else ""
         #: emitter id -> (a0, a1, a2) of the point / spot emitters whose attenuation is not
         #: 1 / r^2: Mitsuba's emitters divide by r^2, which these replace by
@@ -105,17 +113,10 @@ class WhittedIntegrator:
             f = bsdf.eval(ctx, si, wo, True)
             if max(f[0], f[1], f[2]) <= 0.0:
                 continue
-            if scene.ray_test(si.spawn_ray_to(ds.p), True):
+            if scene.ray_test(_spawn_to(si, ds.p, self.unit), True):
                 continue
             out += f * e
         return out
-
-    @staticmethod
-    def _unit(scene) -> float:
-        """The tracer's ray-offset unit for this scene (:func:`raytrace.config.offset_unit`
-        of the diagonal of Mitsuba's bounding box, which holds the same shapes)."""
-        ext = scene.bbox().extents()
-        return config.offset_unit(math.hypot(float(ext[0]), float(ext[1]), float(ext[2])))
 
     def _gouraud_scalar(self, scene, si, bsdf, ray, depth):
         """Direct light at a Gouraud hit: the model at the triangle's vertices, interpolated
@@ -158,7 +159,7 @@ class WhittedIntegrator:
             wo = -rd
             if from_point and np.linalg.norm(eye - pv) > 0.0:
                 wo = (eye - pv) / np.linalg.norm(eye - pv)
-            eps = config.RAY_EPSILON * (self._unit(scene) + float(np.max(np.abs(pv))))
+            eps = config.RAY_EPSILON * (self.unit + float(np.max(np.abs(pv))))
             so = pv + eps * ng
             it = mi.Interaction3f()
             it.p = P[c]
@@ -214,7 +215,7 @@ class WhittedIntegrator:
             cw = weight * w
             if max(cw[0], cw[1], cw[2]) < self.cutoff:
                 continue
-            child = si.spawn_ray(si.to_world(bs.wo))
+            child = _spawn(si, si.to_world(bs.wo), self.unit)
             L += w * self._trace_scalar(scene, child, depth + 1, cw)
         return L
 
@@ -244,7 +245,7 @@ class WhittedIntegrator:
                 m = ok & (dr.max(e) > 0) & (dr.dot(ng, ds.d) > 0)
                 f = bsdf.eval(ctx, si, si.to_local(ds.d), m)
                 m &= dr.max(f) > 0
-                m &= ~scene.ray_test(si.spawn_ray_to(ds.p), m)
+                m &= ~scene.ray_test(_spawn_to(si, ds.p, self.unit), m)
                 L += dr.select(m, beta * f * e, 0.0)
             if depth == self.max_depth:
                 break
@@ -252,7 +253,7 @@ class WhittedIntegrator:
             tree = tree * w * bs.pdf
             active = ok & (bs.pdf > 0) & (dr.max(tree) >= self.cutoff)
             beta = beta * w
-            ray = si.spawn_ray(si.to_world(bs.wo))
+            ray = _spawn(si, si.to_world(bs.wo), self.unit)
             if not dr.any(active):
                 break
         return L
@@ -270,6 +271,28 @@ class WhittedIntegrator:
 
     def to_string(self):
         return f"WhittedIntegrator[max_depth={self.max_depth}]"
+
+
+def _offset_p(si, d, unit):
+    """Mitsuba's ``SurfaceInteraction.offset_p`` with ``unit`` for its 1: the hit point
+    moved ``(unit + max |p_i|) RayEpsilon`` along the normal, to the side of ``d``."""
+    mag = (unit + dr.max(dr.abs(si.p))) * mi.math.RayEpsilon
+    mag = dr.detach(dr.mulsign(mag, dr.dot(si.n, d)))
+    return dr.fma(mag, dr.detach(si.n), si.p)
+
+
+def _spawn(si, d, unit):
+    """Mitsuba's ``si.spawn_ray(d)``, offset by :func:`_offset_p`."""
+    return mi.Ray3f(_offset_p(si, d, unit), d, si.time, si.wavelengths)  # maxt: the largest
+
+
+def _spawn_to(si, t, unit):
+    """Mitsuba's ``si.spawn_ray_to(t)`` (a segment stopping ShadowEpsilon short of
+    ``t``), offset by :func:`_offset_p`."""
+    o = _offset_p(si, t - si.p, unit)
+    d = t - o
+    dist = dr.norm(d)
+    return mi.Ray3f(o, d / dist, dist * (1.0 - mi.math.ShadowEpsilon), si.time, si.wavelengths)
 
 
 def _of_variant(methods: type, base) -> type:
