@@ -37,10 +37,6 @@ def render(scene, **overrides):
     from .renderer import RenderImage
     from .renderer import render as _render
 
-    if isinstance(scene, dict):
-        from .scene import scene_from_dict
-
-        scene = scene_from_dict(scene, "<dict>")
     return RenderImage.of(_render(scene, **overrides))
 
 

@@ -9,7 +9,6 @@ from __future__ import annotations
 
 import threading
 import time
-from pathlib import Path
 
 import numba
 import numpy as np
@@ -20,7 +19,7 @@ from . import geometry as geo_mod
 from .errors import UserError, warn
 from .film import N_CHANNELS, RenderResult, check_memory, film_aovs, film_bytes
 from .integrators import whitted as W
-from .scene import Scene, load_scene
+from .scene import Scene, as_scene
 from .scene.settings import with_settings
 from .shading.layout import pack_lights, pack_materials, pack_objects
 
@@ -358,8 +357,7 @@ def render(
             scene, width=width, height=height, visibility=visibility, progress=progress
         )
     t_start = time.perf_counter()
-    if not isinstance(scene, Scene):
-        scene = load_scene(Path(scene))
+    scene = as_scene(scene)
     scene = with_settings(
         scene, width=width, height=height, spp=spp, max_depth=max_depth, adaptive=adaptive
     )

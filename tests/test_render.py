@@ -610,3 +610,32 @@ def test_a_scene_renders_alike_at_any_scale(capsys):
     assert 8.76e-10 < config.MIN_TRIANGLE_SCENE < 8.75e-9  # between the two scales below
     render(_scaled_scene(1e-10))
     assert "Embree's float32 triangle test underflows" in capsys.readouterr().err
+
+
+def test_the_scene_argument_and_adaptive_are_checked_as_user_errors():
+    """Sweep 10: ``render(None)``, ``render(5)`` and ``adaptive=True`` were TypeErrors
+    (pathlib's, and one of ours), where the README promises a UserError for a mistake in
+    an argument; the renderer's own ``render`` took no dict although ``raytrace.render``
+    did.  Controls: a path, a Scene and a dict render the same image, with either
+    engine."""
+    import raytrace
+    from raytrace.errors import UserError
+
+    path = SCENES / "whitted.toml"
+    want = render(path, width=16, height=12, spp=1).image
+    d = _python_scene(list, float)
+    for engine in ("raytrace", "raster"):
+        a = render(d, engine=engine).image
+        b = render(scene_from_dict(d, "<dict>"), engine=engine).image
+        assert np.array_equal(a, b) and np.array_equal(a, raytrace.render(d, engine=engine))
+    assert np.array_equal(render(str(path), width=16, height=12, spp=1).image, want)
+    assert np.array_equal(render(load_scene(path), width=16, height=12, spp=1).image, want)
+    for bad in (None, 5, [path], b"scenes/whitted.toml"):
+        for engine in ("raytrace", "raster"):
+            with pytest.raises(UserError, match=r"^scene: expected a Scene, a path .* got "):
+                render(bad, engine=engine)
+        with pytest.raises(UserError, match=r"^scene: expected"):
+            raytrace.render(bad)
+    for bad in (True, 0.05, (0.05, 3)):
+        with pytest.raises(UserError, match=r"^adaptive \(--adaptive\): expected"):
+            render(path, width=16, height=12, adaptive=bad)

@@ -66,7 +66,6 @@ from __future__ import annotations
 
 import math
 import time
-from pathlib import Path
 
 import numpy as np
 from numba import njit, prange
@@ -87,7 +86,7 @@ from ..film import (
     film_bytes,
 )
 from ..geometry import shapes
-from ..scene import Scene, load_scene
+from ..scene import Scene, as_scene
 from ..scene.settings import with_settings
 from ..shading.layout import (
     LIGHT_WORDS,
@@ -659,9 +658,7 @@ def render_raster(
     if visibility not in ("zbuffer", "painter"):
         raise UserError(f"--visibility: expected zbuffer or painter, got {visibility!r}")
     t_start = time.perf_counter()
-    if not isinstance(scene, Scene):
-        scene = load_scene(Path(scene))
-    scene = with_settings(scene, width=width, height=height)
+    scene = with_settings(as_scene(scene), width=width, height=height)
     rs = scene.render
     H, Wd = rs.height, rs.width
     # the film, the depth buffer and the object ids

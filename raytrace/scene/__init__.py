@@ -2,9 +2,10 @@
 
 from .load import scene_from_dict
 from .model import Camera, Checker, Light, Material, Object, RenderSettings, Scene
-from .read import load_scene
+from .read import as_scene, load_scene
 
 __all__ = [
+    "as_scene",
     "load_scene",
     "scene_from_dict",
     "Scene",

@@ -5,8 +5,9 @@ from __future__ import annotations
 
 from pathlib import Path
 
+from ..errors import UserError
 from ..geometry.shapes import MESH_SUFFIXES
-from .load import load_toml
+from .load import load_toml, scene_from_dict
 from .model import Scene
 from .nff import load_nff
 
@@ -33,3 +34,20 @@ def load_scene(path, *, twosided_patches: bool = False) -> Scene:
 
         return load_quicklook(path)
     return load_toml(path)
+
+
+def as_scene(scene) -> Scene:
+    """``scene`` as a :class:`Scene`: a Scene as it is, a path (``str`` or path-like)
+    read by :func:`load_scene`, a dict validated by :func:`scene_from_dict` (named
+    ``<dict>`` in messages).  Anything else is a :class:`raytrace.errors.UserError`
+    naming what was given."""
+    if isinstance(scene, Scene):
+        return scene
+    if isinstance(scene, dict):
+        return scene_from_dict(scene, "<dict>")
+    if isinstance(scene, str) or hasattr(scene, "__fspath__"):
+        return load_scene(Path(scene))
+    raise UserError(
+        "scene: expected a Scene, a path to a scene file or a dict shaped like one, "
+        f"got {type(scene).__name__}"
+    )

@@ -10,7 +10,7 @@ import numbers
 from dataclasses import replace
 
 from .. import config
-from ..errors import UserError
+from ..errors import UserError, one_line
 from .animate import has_paths, scene_at
 from .model import Adaptive, Scene
 
@@ -60,7 +60,10 @@ def with_settings(
             )
     if adaptive is not None:
         if adaptive is not False and not isinstance(adaptive, Adaptive):
-            raise TypeError(f"adaptive: expected an Adaptive or False, got {adaptive!r}")
+            raise UserError(
+                "adaptive (--adaptive): expected raytrace.scene.model.Adaptive(threshold, "
+                f"max_level), False or None, got {one_line(repr(adaptive), 80)}"
+            )
         if (adaptive or None) != scene.render.adaptive:
             over["adaptive"] = adaptive or None
     if not over:
