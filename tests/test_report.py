@@ -313,3 +313,31 @@ def test_cli_names_a_stale_reference_on_its_line(tmp_path, capsys):
     shutil.copy(ROOT / "scenes" / "whitted.toml", scene)  # the control: current again
     main(["report", str(scene), "-o", str(tmp_path / "r2"), "--refs", str(refs)])
     assert "the reference is stale" not in capsys.readouterr().out
+
+
+def test_cli_makes_a_missing_refs_folder(tmp_path, capsys):
+    """``report --refs NEW`` failed every scene with "folder NEW does not exist" (after
+    loading them all), where its ``-o`` folder is made.  The references' folder is made
+    too, and the missing reference rendered.  Control: a --refs that is a file is one
+    line before anything is rendered, as for -o."""
+    from raytrace.cli import main
+
+    scene = tmp_path / "tiny.toml"
+    scene.write_text(
+        "[render]\nwidth = 16\nheight = 12\nspp = 1\n[camera]\nposition = [0, 0, 4]\n"
+        'look_at = [0, 0, 0]\n[materials.m]\n[[lights]]\ntype = "point"\n'
+        'position = [1, 2, 3]\nintensity = 9\n[[objects]]\ntype = "sphere"\n'
+        'center = [0, 0, 0]\nradius = 1\nmaterial = "m"\n'
+    )
+    refs = tmp_path / "new" / "refs"
+    rc = main(["report", str(scene), "-o", str(tmp_path / "r"), "--refs", str(refs),
+               "--spp", "16"])  # fmt: skip
+    out = capsys.readouterr().out
+    assert rc == 0 and "PASS  tiny.toml" in out, out
+    assert (refs / "tiny.exr").is_file() and (refs / "tiny.json").is_file()
+    (tmp_path / "plain").write_text("")
+    rc = main(["report", str(scene), "-o", str(tmp_path / "r3"), "--refs",
+               str(tmp_path / "plain"), "--spp", "16"])  # fmt: skip
+    err = capsys.readouterr().err
+    assert rc == 2 and "is not a folder" in err and len(err.strip().splitlines()) == 1, err
+    assert not (tmp_path / "r3" / "index.html").exists()

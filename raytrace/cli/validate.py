@@ -231,9 +231,18 @@ def run_report(args) -> int:
     _check_report_files(args, scenes)
     A.check_outputs([("-o", Path(args.output) / "index.html", (".html",))], create_folders=True,
                     references="ok")  # fmt: skip
+    from ..validation.reference import REF_SPP, default_ref_path, reference_status
+
+    # the references it may render: their folder made, as -o's is (a missing --refs
+    # folder was a FAIL per scene), after the same checks as every output's
+    refs = [
+        t
+        for sp in dict.fromkeys(scenes)
+        for t in _reference_files(f"reference of {sp}", default_ref_path(sp, args.refs))
+    ]
+    A.check_outputs(refs, create_folders=True, references="ok")  # fmt: skip
     if A.cluster(args):  # the missing references, the long part, on the cluster first
         from ..scene import load_scene
-        from ..validation.reference import REF_SPP, default_ref_path, reference_status
 
         plan = []
         for sp in scenes:
