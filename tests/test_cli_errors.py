@@ -570,3 +570,22 @@ def test_sweep9_empty_export_folder_newlines_and_cluster_options_first(tmp_path,
         assert rc == 2 and fragment in err and len(err.strip().splitlines()) == 1, err
         assert out == "", out  # nothing said before the refusal ("kept ...")
         assert sorted(p.name for p in t.rglob("*")) == before  # nothing written
+
+
+def test_a_negative_number_in_exponent_form_is_a_value(tmp_path, capsys):
+    """Sweep 9: ``--exposure -1e3`` was argparse's "expected one argument" (its test for
+    negative numbers misses exponents); ``--exposure=-1e3`` worked.  Both forms now reach
+    the option's own check, and ``-1e-1`` renders as ``-0.1`` does.  Control: a flag
+    followed by a non-number is still argparse's error."""
+    _check(["render", WHITTED, "--exposure", "-1e3"],
+           "argument --exposure: expected a number in [-64.0, 64.0], got -1000", capsys,
+           tmp_path)  # fmt: skip
+    pngs = []
+    for i, ev in enumerate(["-1e-1", "-0.1", "-.1E0"]):
+        pngs.append(tmp_path / f"e{i}.png")
+        rc, err = _main(["render", WHITTED, "--exposure", ev, "-o", str(pngs[-1]), "--width",
+                         "8", "--height", "8", "-q"], capsys)  # fmt: skip
+        assert rc == 0, err
+    assert pngs[0].read_bytes() == pngs[1].read_bytes() == pngs[2].read_bytes()
+    _check(["render", WHITTED, "--exposure", "-x"], "argument --exposure: expected one argument",
+           capsys, tmp_path)  # fmt: skip

@@ -30,12 +30,18 @@ class _Parser(argparse.ArgumentParser):
 
     def parse_known_args(self, args=None, namespace=None):
         # argparse takes "--frames -1:2" for an option without its value; glued to the
-        # flag, the value reaches parse_frames, whose message says what is expected
+        # flag, the value reaches parse_frames, whose message says what is expected.  So
+        # it takes "--exposure -1e3" (a negative number in exponent form, which its own
+        # test for negative numbers misses): glued to its option as well
         args = list(sys.argv[1:] if args is None else args)
         out, i = [], 0
         while i < len(args):
-            if args[i] == "--frames" and i + 1 < len(args) and _DASHED_FRAMES(args[i + 1]):
-                out.append(f"--frames={args[i + 1]}")
+            nxt = args[i + 1] if i + 1 < len(args) else None
+            if nxt is not None and (
+                (args[i] == "--frames" and _DASHED_FRAMES(nxt))
+                or (args[i].startswith("--") and "=" not in args[i] and _NEGATIVE_EXP(nxt))
+            ):
+                out.append(f"{args[i]}={nxt}")
                 i += 2
             else:
                 out.append(args[i])
@@ -44,6 +50,7 @@ class _Parser(argparse.ArgumentParser):
 
 
 _DASHED_FRAMES = re.compile(r"-[\d\s:]*").fullmatch
+_NEGATIVE_EXP = re.compile(r"-(\d+\.?\d*|\.\d+)[eE][-+]?\d+").fullmatch
 
 
 def build_parser() -> argparse.ArgumentParser:
