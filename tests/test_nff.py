@@ -1072,3 +1072,39 @@ def test_triangulation_reports_crossing_polygons():
     tris, poly, crossed = triangulate_polygons(np.concatenate(polys), counts, firsts)
     assert crossed.tolist() == [1, 2, 3]
     assert 1 not in poly and {0, 2, 3, 4} <= set(poly.tolist())
+
+
+def test_a_convex_polygon_with_collinear_vertices_is_fanned():
+    """A rectangle whose sides are cut into many edges (collinear vertices: no turn) was
+    not "convex" (every turn had to be > 0) and went to ear clipping: 0.38 s at 30,000
+    vertices, 33 s at 300,000.  It is fanned now, without the fan triangles of no area,
+    and the triangles cover it exactly.  Control: a polygon with a notch is not fanned,
+    but cut as before."""
+    from raytrace.geometry.polygons import triangulate_polygons
+
+    def area(v, t):
+        d1, d2 = v[t[:, 1]] - v[t[:, 0]], v[t[:, 2]] - v[t[:, 0]]
+        return 0.5 * np.cross(d1, d2)[:, 2]
+
+    for k in (1, 7, 2500):  # vertices per side
+        s = np.arange(k) / k
+        side = [np.stack([s, 0 * s], 1), np.stack([1 + 0 * s, s], 1),
+                np.stack([1 - s, 1 + 0 * s], 1), np.stack([0 * s, 1 - s], 1)]  # fmt: skip
+        for start in (0, k // 2):  # the fan's apex a corner, or mid-side
+            v = np.roll(np.concatenate(side), -start, axis=0) * [2.0, 3.0]
+            v = np.concatenate([v, np.zeros((len(v), 1))], axis=1)
+            tris, polys, crossed = triangulate_polygons(v, [len(v)], [0])
+            a = area(v, tris)
+            assert len(crossed) == 0 and np.all(polys == 0)
+            assert a.min() > 0 and abs(a.sum() - 6.0) < 1e-12, (k, start)
+            assert np.all(tris[:, 0] == 0)  # a fan from the first vertex
+            if start == 0:  # the corner's own two sides give no triangles
+                assert len(tris) == len(v) - 2 - 2 * (k - 1)
+    # the control: a notch (concave) is not fanned (a fan from v0 has a triangle turning
+    # the other way here), but cut by ear clipping into triangles that all turn one way
+    notch = np.array([[0, 0, 0], [2, 0, 0], [2, 2, 0], [1, 0.5, 0], [0, 2, 0]], float)
+    fan = np.array([[0, 1, 2], [0, 2, 3], [0, 3, 4]])
+    assert area(notch, fan).min() < 0
+    tris, _, _ = triangulate_polygons(notch, [5], [0])
+    a = area(notch, tris)
+    assert a.min() > 0 and abs(a.sum() - 2.5) < 1e-12

@@ -96,17 +96,21 @@ def _areas(q: np.ndarray):
     return normal, size, extent, size > DEGENERATE_AREA * extent
 
 
-def _convex(q, normal, size, flat):
+def _convex(q, normal, size, extent, flat):
     """(convex (m,), turning angles (m, n)) of the polygons ``q`` (m, n, 3) with
-    :func:`_areas`' normal, size and flat: convex where every turn is one way (along the
-    normal) and the turns add up to once around (a star's turns are one way too, twice
-    around)."""
+    :func:`_areas`' normal, size, extent and flat: convex where every turn is one way
+    (along the normal) or none (collinear vertices, within rounding: a rectangle's sides
+    cut into many edges went to ear clipping, 33 s at 300,000 vertices) and the turns add
+    up to once around (a star's turns are one way too, twice around; a spike, an edge
+    turning straight back, adds half a turn)."""
     edge = np.roll(q, -1, axis=1) - q
     nxt = np.roll(edge, -1, axis=1)
     turn = np.einsum("mij,mj->mi", np.cross(edge, nxt), normal)
     with np.errstate(all="ignore"):  # (rows that are not flat are not used)
         angle = np.arctan2(turn / size[:, None], np.einsum("mij,mij->mi", edge, nxt))
-    return flat & np.all(turn > 0, axis=1) & (np.sum(angle, axis=1) < 3 * math.pi), angle
+    tol = 1e-12 * (extent * size)[:, None]
+    one_way = np.all(turn > -tol, axis=1)
+    return flat & one_way & (np.sum(angle, axis=1) < 3 * math.pi), angle
 
 
 def not_fans(vertices, counts, firsts) -> np.ndarray:
@@ -194,13 +198,17 @@ def triangulate_polygons(vertices, counts, firsts):
         far = q[np.arange(len(q)), np.argmax(np.einsum("mij,mij->mi", q, q), axis=1)]
         spread = np.max(np.linalg.norm(np.cross(far[:, None], q), axis=2), axis=1)
         crossed.append(block[~flat & (spread > 1e-6 * extent)])
-        convex, angle = _convex(q, normal, size, flat)
+        convex, angle = _convex(q, normal, size, extent, flat)
         if convex.any():
             k = np.arange(1, n - 1)
             fan = np.stack([np.zeros_like(k), k, k + 1], axis=1)
             sel = block[convex]
-            tris.append((firsts[sel][:, None, None] + fan).reshape(-1, 3))
-            polys.append(np.repeat(sel, n - 2))
+            # without the fan triangles of no area (along collinear vertices)
+            qc = q[convex]
+            turn = np.einsum("mij,mj->mi", np.cross(qc[:, 1:-1], qc[:, 2:]), normal[convex])
+            keep = turn > 1e-12 * (extent[convex] * size[convex])[:, None]
+            tris.append((firsts[sel][:, None, None] + fan)[keep])
+            polys.append(np.repeat(sel, n - 2).reshape(-1, n - 2)[keep])
         turns = np.rint(np.sum(angle, axis=1) / (2 * math.pi))
         wound = flat & ~convex & (n > EARCUT_CROSSING) & (np.abs(turns) != 1)
         crossed.append(block[wound])
