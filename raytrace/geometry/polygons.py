@@ -97,7 +97,8 @@ def _areas(q: np.ndarray):
 
 
 def _convex(q, normal, size, extent, flat):
-    """(convex (m,), turning angles (m, n)) of the polygons ``q`` (m, n, 3) with
+    """(convex (m,), turning angles (m, n), straight (m,): some vertex turns no way) of the
+    polygons ``q`` (m, n, 3) with
     :func:`_areas`' normal, size, extent and flat: convex where every turn is one way
     (along the normal) or none (collinear vertices, within rounding: a rectangle's sides
     cut into many edges went to ear clipping, 33 s at 300,000 vertices) and the turns add
@@ -110,7 +111,8 @@ def _convex(q, normal, size, extent, flat):
         angle = np.arctan2(turn / size[:, None], np.einsum("mij,mij->mi", edge, nxt))
     tol = 1e-12 * (extent * size)[:, None]
     one_way = np.all(turn > -tol, axis=1)
-    return flat & one_way & (np.sum(angle, axis=1) < 3 * math.pi), angle
+    straight = np.any(turn <= tol, axis=1)
+    return flat & one_way & (np.sum(angle, axis=1) < 3 * math.pi), angle, straight
 
 
 def not_fans(vertices, counts, firsts) -> np.ndarray:
@@ -198,17 +200,20 @@ def triangulate_polygons(vertices, counts, firsts):
         far = q[np.arange(len(q)), np.argmax(np.einsum("mij,mij->mi", q, q), axis=1)]
         spread = np.max(np.linalg.norm(np.cross(far[:, None], q), axis=2), axis=1)
         crossed.append(block[~flat & (spread > 1e-6 * extent)])
-        convex, angle = _convex(q, normal, size, extent, flat)
+        convex, angle, straight = _convex(q, normal, size, extent, flat)
         if convex.any():
             k = np.arange(1, n - 1)
             fan = np.stack([np.zeros_like(k), k, k + 1], axis=1)
             sel = block[convex]
-            # without the fan triangles of no area (along collinear vertices)
-            qc = q[convex]
-            turn = np.einsum("mij,mj->mi", np.cross(qc[:, 1:-1], qc[:, 2:]), normal[convex])
-            keep = turn > 1e-12 * (extent[convex] * size[convex])[:, None]
-            tris.append((firsts[sel][:, None, None] + fan)[keep])
-            polys.append(np.repeat(sel, n - 2).reshape(-1, n - 2)[keep])
+            tri = firsts[sel][:, None, None] + fan
+            poly = np.repeat(sel, n - 2).reshape(-1, n - 2)
+            if straight[convex].any():  # without the fan triangles of no area
+                qc, nc = q[convex], normal[convex]
+                turn = np.einsum("mij,mj->mi", np.cross(qc[:, 1:-1], qc[:, 2:]), nc)
+                keep = turn > 1e-12 * (extent[convex] * size[convex])[:, None]
+                tri, poly = tri[keep], poly[keep]
+            tris.append(tri.reshape(-1, 3))
+            polys.append(poly.ravel())
         turns = np.rint(np.sum(angle, axis=1) / (2 * math.pi))
         wound = flat & ~convex & (n > EARCUT_CROSSING) & (np.abs(turns) != 1)
         crossed.append(block[wound])
