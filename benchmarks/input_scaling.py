@@ -1,6 +1,6 @@
 """Input preprocessing against input size: polygon triangulation and dict-scene validation.
 
-    python benchmarks/input_scaling.py [--base DIR] [--repeat 3] [--max-n 300000]
+    python benchmarks/input_scaling.py [--base DIR] [--repeat 3] [--max-n 300000] [--only A,B]
 
 Cases, each at n = 10^3 ... ``--max-n`` (x10 steps, then ``--max-n``), best of ``repeat``:
 
@@ -12,7 +12,12 @@ Cases, each at n = 10^3 ... ``--max-n`` (x10 steps, then ``--max-n``), best of `
   by ear clipping (``mapbox_earcut``), up to 10^5 (its time grows about as n^2);
 * ``spheres-list``: :func:`raytrace.scene.scene_from_dict` of a scene with one
   ``spheres`` object of n spheres given as lists (as TOML gives them);
-* ``objects``: the same of n / 10 separate ``sphere`` objects (one table each).
+* ``objects``: the same of n / 10 separate ``sphere`` objects (one table each);
+* ``export``: ``raytrace export --format mitsuba`` of a TOML scene of n / 100 boxes (one
+  PLY file each, all committed together at the end);
+* ``frames``: ``raytrace render --frames`` of n / 100 frames of an 8x8 animated scene,
+  EXR and PNG each (for ``export`` and ``frames`` n counts 100 per file pair, so that
+  their sizes stay in minutes).
 
 Printed: seconds per case and size, and the log-log slope between the two largest sizes
 (1: linear).  ``--base DIR`` (another copy of the repository, e.g. ``git archive REV |
@@ -63,8 +68,41 @@ def scene(case, n):
                          "center": c} for c in rng.random((n // 10, 3)).tolist()]
     return d
 
+def toml(case, n, folder):
+    head = ('[render]\nwidth = 8\nheight = 8\nspp = 1\n[camera]\nposition = [0, 0, 30]\n'
+            'look_at = [0, 0, 0]\n[materials.m]\n[[lights]]\ntype = "point"\n'
+            'position = [0, 9, 25]\nintensity = 50\n')
+    if case == "export":
+        rng = np.random.default_rng(0)
+        body = "".join('[[objects]]\ntype = "box"\nmaterial = "m"\n'
+                       f'transform = [{{scale = 0.1}}, {{translate = {list(c)}}}]\n'
+                       for c in (rng.random((n // 100, 3)) * 20 - 10).round(4).tolist())
+    else:
+        body = (f'[animation]\nframes = {n // 100}\n[[objects]]\ntype = "sphere"\n'
+                'material = "m"\ncenter = [0, 0, 0]\nradius = 1\n'
+                'path = {curve = "bezier", points = [[-2, 0, 0], [0, 1, 0], [2, 0, 0]]}\n')
+    f = folder / "s.toml"
+    f.write_text(head + body)
+    return f
+
 best = math.inf
 for _ in range(repeat):
+    if case in ("export", "frames"):
+        import shutil, tempfile
+        from pathlib import Path
+        from raytrace.cli import main
+        folder = Path(tempfile.mkdtemp())
+        scene = str(toml(case, n, folder))
+        argv = (["export", scene, "--format", "mitsuba", "-o", str(folder / "out")]
+                if case == "export" else
+                ["render", scene, "--frames", "0:", "-o", str(folder / "f_#####.exr"),
+                 "--png", str(folder / "f_#####.png"), "-q"])
+        t = time.perf_counter()
+        rc = main(argv)
+        best = min(best, time.perf_counter() - t)
+        shutil.rmtree(folder)
+        assert rc == 0, rc
+        continue
     if case in ("square", "circle", "star"):
         v = polygon(case, n)
         t = time.perf_counter()
@@ -77,7 +115,15 @@ for _ in range(repeat):
 print(json.dumps(best))
 """
 
-CASES = {"square": None, "circle": None, "star": 100_000, "spheres-list": None, "objects": None}
+CASES = {
+    "square": None,
+    "circle": None,
+    "star": 100_000,
+    "spheres-list": None,
+    "objects": None,
+    "export": 300_000,
+    "frames": 300_000,
+}
 
 
 def _time(tree: Path, case: str, n: int, repeat: int) -> float:
@@ -101,13 +147,22 @@ def main() -> None:
     ap.add_argument("--base", type=Path, help="another copy of the repository to compare")
     ap.add_argument("--repeat", type=int, default=3)
     ap.add_argument("--max-n", type=int, default=300_000)
+    ap.add_argument("--only", help="comma-separated cases (default: all)")
     a = ap.parse_args()
+    only = set(a.only.split(",")) if a.only else set(CASES)
+    if only - set(CASES):
+        ap.error(f"--only: unknown case(s) {', '.join(sorted(only - set(CASES)))}")
     trees = [("new", ROOT)] + ([("base", a.base.resolve())] if a.base else [])
     print(f"machine: {os.cpu_count()} cores, python {sys.version.split()[0]}; best of {a.repeat}")
     for case, cap in CASES.items():
+        if case not in only:
+            continue
         top = min(a.max_n, cap or a.max_n)
         sizes = [n for n in (10**3, 10**4, 10**5, 10**6) if n < top] + [top]
         res = {name: [] for name, _ in trees}
+        if case in ("export", "frames"):  # kernels compiled or loaded, modules cached
+            for _name, tree in trees:
+                _time(tree, case, sizes[0], 1)
         for n in sizes:
             for name, tree in trees:  # alternating, size by size
                 res[name].append(_time(tree, case, n, a.repeat))

@@ -165,13 +165,20 @@ def remove_dead_temporaries(folder: Path, prefix: str, suffix: str,
     such as the client of a local cluster once its tasks are done): what a process
     killed with SIGKILL left (it had no chance to remove them).  Returns the files
     removed."""
-    before = _started if before is None else before
     removed = []
-    try:
-        entries = list(os.scandir(folder))
-    except OSError:
-        return removed
-    for e in entries:
+    if before is None:
+        # Files older than this process cannot appear while it runs, so the folder is
+        # listed once per process: listing it for every output was n listings of a
+        # folder that fills with this command's own pending temporaries, O(n^2) (an
+        # export of 30,000 meshes ran over 300 s; 10,000 frames took 199 s)
+        entries = _old_files(folder)
+        before = _started
+    else:
+        try:
+            entries = [e for e in os.scandir(folder) if e.name.endswith(suffix)]
+        except OSError:
+            return removed
+    for e in list(entries):
         name = e.name
         if not (name.startswith(prefix) and name.endswith(suffix)):
             continue
@@ -187,7 +194,34 @@ def remove_dead_temporaries(folder: Path, prefix: str, suffix: str,
             with contextlib.suppress(OSError):
                 os.unlink(e.path)
                 removed.append(Path(e.path))
+                if e in entries:
+                    entries.remove(e)
     return removed
+
+
+#: folder -> its entries older than this process that may be a temporary of ours
+#: (:func:`_old_files`)
+_OLD_FILES: dict[str, list] = {}
+
+
+def _old_files(folder: Path) -> list:
+    """The entries of ``folder`` whose name holds a temporary's marker (:data:`TMP_MARKER`
+    or ``.tmp``) and that are older than this process, listed at the first call for the
+    folder and kept (the list shrinks as they are removed); [] where it cannot be
+    read."""
+    key = os.path.abspath(folder)
+    if key not in _OLD_FILES:
+        found = []
+        try:
+            for e in os.scandir(folder):
+                if TMP_MARKER in e.name or e.name.endswith(".tmp"):
+                    with contextlib.suppress(OSError):
+                        if e.stat(follow_symlinks=False).st_mtime < _started:
+                            found.append(e)
+        except OSError:
+            return []
+        _OLD_FILES[key] = found
+    return _OLD_FILES[key]
 
 
 #: the characters mkstemp puts between a temporary's prefix and suffix

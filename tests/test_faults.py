@@ -268,3 +268,51 @@ def test05b_an_interrupted_reference_keeps_its_three_old_files(tmp_path, monkeyp
     assert R.reference_status(scene, out) == "mismatched"
     assert "has no raytrace:reference header" in R.incomplete_reference(out)
     assert main(ref) == 2 and "is not the reference its sidecar" in capsys.readouterr().err
+
+
+def test_a_command_lists_each_output_folder_once(tmp_path, monkeypatch):
+    """Sweep 11: every output's stale-temporary cleanup listed its whole folder, which
+    fills with the command's own pending temporaries until they are committed together:
+    O(n^2) in the outputs (an export of 30,000 meshes ran over 300 s, 10,000 frames took
+    199 s).  Files older than the process cannot appear while it runs, so each folder is
+    listed once.  Counted, not timed: an export of 60 meshes and a render of 40 frames
+    list each output folder at most once.  The control: a dead process's temporary in
+    the folder is still removed."""
+    from raytrace import files
+    from raytrace.cli import main
+
+    listed: list = []
+    scandir = os.scandir
+
+    def counting(path="."):
+        listed.append(os.path.abspath(path))
+        return scandir(path)
+
+    stale = tmp_path / "out" / "meshes" / f".boxes_0001.ply.99999999.abcdefgh{files.TMP_MARKER}.ply"
+    stale.parent.mkdir(parents=True)
+    stale.write_bytes(b"left by a killed process")
+    os.utime(stale, (1e9, 1e9))
+    boxes = "".join(f'[[objects]]\ntype = "box"\nmaterial = "m"\n'
+                    f"transform = [{{scale = 0.1}}, {{translate = [{i % 8}, {i // 8}, 0]}}]\n"
+                    for i in range(60))  # fmt: skip
+    head = ("[render]\nwidth = 8\nheight = 8\nspp = 1\n[camera]\nposition = [0, 0, 30]\n"
+            "look_at = [0, 0, 0]\n[materials.m]\n")  # fmt: skip
+    scene = tmp_path / "boxes.toml"
+    scene.write_text(head + boxes)
+    monkeypatch.setattr(os, "scandir", counting)
+    assert main(["export", str(scene), "--format", "mitsuba", "-o", str(tmp_path / "out")]) == 0
+    meshes = str(tmp_path / "out" / "meshes")
+    assert listed.count(meshes) <= 1, listed.count(meshes)
+    assert len(list(Path(meshes).glob("*.ply"))) == 60
+    assert not stale.exists()
+    anim = tmp_path / "anim.toml"
+    anim.write_text(head + '[animation]\nframes = 40\n[[objects]]\ntype = "sphere"\n'
+                    'material = "m"\ncenter = [0, 0, 0]\nradius = 1\n'
+                    'path = {curve = "bezier", points = [[-2, 0, 0], [2, 0, 0]]}\n')  # fmt: skip
+    frames = tmp_path / "frames"
+    frames.mkdir()
+    listed.clear()
+    assert main(["render", str(anim), "--frames", "0:", "-o", str(frames / "f_##.exr"),
+                 "--png", str(frames / "f_##.png"), "-q"]) == 0  # fmt: skip
+    assert listed.count(str(frames)) <= 1, listed.count(str(frames))
+    assert len(list(frames.glob("f_*.png"))) == 40
