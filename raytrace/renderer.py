@@ -22,6 +22,7 @@ from .integrators import whitted as W
 from .scene import Scene, as_scene
 from .scene.settings import with_settings
 from .shading.layout import pack_lights, pack_materials, pack_objects
+from .threads import run_threads
 
 #: A tile (``render(rows=...)``) starts and ends at multiples of this many rows: the
 #: tallest band of rows a kernel renders as one unit (adaptive sampling's; a camera
@@ -184,16 +185,9 @@ def trace_in_threads(trace, handle: int, bands: np.ndarray, width: int, height: 
     shares = [np.ascontiguousarray(b) for b in parts]
     done = [0]
     lock = threading.Lock()
-    stop = threading.Event()
-    errors: list[BaseException] = []
-    # Each thread's end, as an event of its own: Thread.join() interrupted by a
-    # KeyboardInterrupt marks a thread that is still running as stopped (Python 3.11's
-    # _wait_for_tstate_lock releases the lock the running thread holds, bpo-45274), and
-    # a later join() returns at once while the kernel runs on over freed arrays.
-    ended = [threading.Event() for _ in shares]
 
-    def run(k, share):
-        try:
+    def job(share):
+        def run(stop):
             for c0 in range(0, len(share), chunk):
                 if stop.is_set():
                     return
@@ -201,40 +195,11 @@ def trace_in_threads(trace, handle: int, bands: np.ndarray, width: int, height: 
                 trace(handle, part, width, height, args)
                 with lock:
                     done[0] += len(part)
-        except BaseException as e:  # raised in the calling thread below
-            errors.append(e)
-            stop.set()
-        finally:
-            ended[k].set()
 
-    threads = [threading.Thread(target=run, args=(k, sh), daemon=True)
-               for k, sh in enumerate(shares)]  # fmt: skip
+        return run
 
-    def wait_all(progress_too: bool) -> None:
-        for k, th in enumerate(threads):
-            while th.ident is not None and not ended[k].wait(0.05):
-                if progress_too and on_bands is not None:
-                    on_bands(done[0])
-
-    try:
-        for th in threads:
-            th.start()
-        wait_all(True)
-    except BaseException:
-        # an interrupt (or an error here): the kernels stop at their next packet; wait for
-        # every started thread before the arrays they use can go, whatever comes meanwhile
-        stop.set()
-        if halt is not None:
-            halt[0] = 1
-        while True:
-            try:
-                wait_all(False)
-                break
-            except BaseException:  # a second interrupt while they stop: the first is raised
-                continue
-        raise
-    if errors:
-        raise errors[0]
+    poll = (lambda: on_bands(done[0])) if on_bands is not None else None
+    run_threads([job(sh) for sh in shares], halt=halt, poll=poll)
     if on_bands is not None:
         on_bands(done[0])
 

@@ -432,3 +432,69 @@ def test_a_painter_order_that_does_not_settle_is_a_user_error_not_a_traceback(ca
     small = _random_crossing_triangles(20)
     p = render(small, engine="raster", visibility="painter").image
     assert np.isfinite(p).all() and p.any()
+
+
+_PAINTER_INTERRUPT_CHILD = r"""
+import _thread, sys, threading, time
+import numpy as np
+from raytrace.renderer import render
+from raytrace.scene import scene_from_dict
+
+def soup(n):
+    rng = np.random.default_rng(5)
+    c = rng.uniform(-10, 10, (n, 1, 3))
+    v = (c + rng.uniform(-0.3, 0.3, (n, 3, 3))).reshape(-1, 3)
+    return scene_from_dict({
+        "render": {"width": 64, "height": 64},
+        "camera": {"position": [0, 0, 40], "look_at": [0, 0, 0], "fov": 40},
+        "materials": {"m": {}},
+        "objects": [{"type": "triangles", "material": "m", "vertices": v,
+                     "indices": np.arange(3 * n).reshape(n, 3)}]}, "soup.toml")
+
+from raytrace.integrators import painter
+
+render(soup(500), engine="raster", visibility="painter")  # compiled or loaded
+big = soup(400_000)  # its depth sort runs for minutes here
+t = []
+run_threads = painter.run_threads
+
+def fire():
+    t.append(time.perf_counter())
+    _thread.interrupt_main()
+
+def interrupt_once_sorting(jobs, halt=None, poll=None):  # 1 s into the (first) sort
+    if not t:
+        t.append(None)
+        threading.Timer(1.0, fire).start()
+    return run_threads(jobs, halt=halt, poll=poll)
+
+painter.run_threads = interrupt_once_sorting
+try:
+    render(big, engine="raster", visibility="painter")
+    print("finished")
+except KeyboardInterrupt:
+    print("interrupted", round(time.perf_counter() - t[-1], 3))
+painter.run_threads = run_threads
+a = render(soup(300), engine="raster", visibility="painter").image  # the process goes on
+b = render(soup(300), engine="raster", visibility="painter").image
+print("again", bool(np.array_equal(a, b) and np.isfinite(a).all()))
+"""
+
+
+def test_an_interrupt_stops_the_painters_depth_sort():
+    """Sweep 11: the painter's depth sort ran in the main thread, so Ctrl-C and SIGTERM
+    waited for it to end (SIGTERM 155 s late on a million triangles); it now runs on a
+    worker thread and checks a halt flag every 1,024 steps.  The control is built in:
+    the sort of 400,000 triangles runs far longer than the 2 s allowed."""
+    import os
+    import subprocess
+    import sys
+
+    from conftest import ROOT
+
+    r = subprocess.run([sys.executable, "-c", _PAINTER_INTERRUPT_CHILD], capture_output=True,
+                       text=True, cwd=ROOT, timeout=900, env=os.environ.copy())  # fmt: skip
+    out = r.stdout.split()
+    assert r.returncode == 0 and out[0] == "interrupted", (r.stdout, r.stderr[-2000:])
+    assert float(out[1]) < 2.0, out  # seconds after the interrupt
+    assert out[-2:] == ["again", "True"], out

@@ -24,6 +24,7 @@ import numpy as np
 from numba import njit
 
 from ..errors import UserError
+from ..threads import run_threads
 from .screen import PAINTER_EPS, V_Q, VERTEX_WORDS, edge_vertex
 
 #: painter's log event kinds (rows of ``painter_order(..., log=N)``'s log: kind, a, b, c)
@@ -45,7 +46,7 @@ TEST_NAMES = {
 G_QMIN, G_QMAX, G_X0, G_X1, G_Y0, G_Y1, G_N, G_D = 0, 1, 2, 3, 4, 5, 6, 9
 GEO_WORDS = 10
 # kernel status
-_OK, _FULL, _NO_CONVERGENCE = 0, 1, 2
+_OK, _FULL, _NO_CONVERGENCE, _HALTED = 0, 1, 2, 3
 
 
 @njit(cache=True)
@@ -230,14 +231,15 @@ def _stack_remove(stack, top, x):
     return top
 
 
-@njit(cache=True)
-def _depth_sort(V, src, n0, width, height, eps, gx, gy, ecap, budget, log):  # noqa: C901
+@njit(cache=True, nogil=True)
+def _depth_sort(V, src, n0, width, height, eps, gx, gy, ecap, budget, log, halt):  # noqa: C901
     """Newell, Newell & Sancha's depth sort of triangles V[:n0] ((cap, 3, VERTEX_WORDS),
     q rescaled to ~image size; room for cap - n0 split pieces after them).
 
     Returns (status, n_polys, order, n_out, swaps, splits, n_log, decided):
     ``order[:n_out]`` the ids to paint, far first; status _FULL when V or the grid ran out
-    of room (the caller retries with more), _NO_CONVERGENCE past ``budget`` steps. ``log``
+    of room (the caller retries with more), _NO_CONVERGENCE past ``budget`` steps, _HALTED
+    where ``halt`` ((1,) int64, checked every 1024 steps) was set: an interrupt.  ``log``
     (m, 4) int64 receives the first m events (see EV_*); n_log counts them all; decided[t]
     the pairs test t decided (PAIR_CONFLICT: none)."""
     cap = V.shape[0]
@@ -283,6 +285,8 @@ def _depth_sort(V, src, n0, width, height, eps, gx, gy, ecap, budget, log):  # n
         steps += 1
         if steps > budget:
             return _NO_CONVERGENCE, npoly, order, n_out, swaps, splits, nlog, decided
+        if (steps & 1023) == 0 and halt[0] != 0:
+            return _HALTED, npoly, order, n_out, swaps, splits, nlog, decided
         if top > 0:
             s = stack[top - 1]
         else:
@@ -440,15 +444,23 @@ def painter_order(tri, src, width, height, stats, log=0):
     cap = n0 + max(1024, n0 // 4)
     ecap = 4 * n0 + 4096
     logbuf = np.zeros((max(0, int(log)), 4), np.int64)
+    halt = np.zeros(1, np.int64)
+    got: list = []
     while True:
         V = np.zeros((cap, 3, VERTEX_WORDS))
         V[:n0] = tri
         V[:n0, :, V_Q] = (q - qlo) * kq
         s = np.zeros(cap, np.int64)
         s[:n0] = src
-        status, npoly, order, n_out, swaps, splits, nlog, decided = _depth_sort(
-            V, s, n0, float(width), float(height), eps, gx, gy, ecap, 200 * n0 + 10000, logbuf
-        )
+
+        def sort(_stop, V=V, s=s, ecap=ecap):
+            got.append(_depth_sort(V, s, n0, float(width), float(height), eps, gx, gy, ecap,
+                                   200 * n0 + 10000, logbuf, halt))  # fmt: skip
+
+        # on a worker thread, so that an interrupt is raised here at once (the sort of a
+        # million triangles runs for minutes: SIGTERM was seen 155 s late)
+        run_threads([sort], halt=halt)
+        status, npoly, order, n_out, swaps, splits, nlog, decided = got.pop()
         if status != _FULL:
             break
         cap, ecap = 2 * cap, 2 * ecap
