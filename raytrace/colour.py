@@ -482,22 +482,29 @@ def channel_previews(model: str, converted: Any) -> list[tuple[str, np.ndarray]]
     Values are clipped to [0, 1].
     """
     key = model.lower()
+    return [(letter, channel_preview(key, k, converted))
+            for k, letter in enumerate(COLOUR_CHANNELS[key])]  # fmt: skip
+
+
+def channel_preview(model: str, k: int, converted: Any) -> np.ndarray:
+    """The picture of channel ``k`` of colour ``model`` (see :func:`channel_previews`),
+    (..., 3) linear RGB in [0, 1], of ``converted`` (..., 3): the whole image, or a block
+    of its rows (what the film writes a block at a time)."""
+    key = model.lower()
+    letter = COLOUR_CHANNELS[key][k]
     c = np.asarray(converted, np.float64)
-    out = []
-    for k, letter in enumerate(COLOUR_CHANNELS[key]):
-        v = c[..., k]
-        if key == "hsv" and letter == "H":
-            ones = np.ones_like(v)
-            hue = hsv_to_rgb(np.stack([v, ones, ones], axis=-1))
-            pic = np.where((c[..., 1] > 0.0)[..., None], hue, 0.5)
-        elif key == "yiq" and letter in "IQ":
-            half, zero = np.full_like(v, 0.5), np.zeros_like(v)
-            comp = [half, v, zero] if letter == "I" else [half, zero, v]
-            pic = yiq_to_rgb(np.stack(comp, axis=-1))
-        elif key == "cmy":
-            pic = np.ones(v.shape + (3,))
-            pic[..., k] = 1.0 - v
-        else:  # S, V, Y: grey levels
-            pic = np.repeat(v[..., None], 3, axis=-1)
-        out.append((letter, np.clip(pic, 0.0, 1.0)))
-    return out
+    v = c[..., k]
+    if key == "hsv" and letter == "H":
+        ones = np.ones_like(v)
+        hue = hsv_to_rgb(np.stack([v, ones, ones], axis=-1))
+        pic = np.where((c[..., 1] > 0.0)[..., None], hue, 0.5)
+    elif key == "yiq" and letter in "IQ":
+        half, zero = np.full_like(v, 0.5), np.zeros_like(v)
+        comp = [half, v, zero] if letter == "I" else [half, zero, v]
+        pic = yiq_to_rgb(np.stack(comp, axis=-1))
+    elif key == "cmy":
+        pic = np.ones(v.shape + (3,))
+        pic[..., k] = 1.0 - v
+    else:  # S, V, Y: grey levels
+        pic = np.repeat(v[..., None], 3, axis=-1)
+    return np.clip(pic, 0.0, 1.0)

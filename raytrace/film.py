@@ -101,6 +101,15 @@ def film_bytes(height: int, width: int, channels: int = N_CHANNELS) -> int:
     return int(height) * int(width) * int(channels) * 4
 
 
+def write_bytes(height: int, width: int, models: int = 0, aovs: int = 0) -> int:
+    """Bytes :func:`write_render` takes beyond the film to write ``models`` colour models
+    and ``aovs`` extra AOVs: each model float32 (H, W, 3), each AOV float32 (H, W),
+    their blocks of rows in float64 while converted, and the blocks written."""
+    pixels = int(height) * int(width)
+    block = CONVERT_ROWS * int(width) * 3 * 8 * 8 if models else 0  # conversion temporaries
+    return pixels * (12 * models + 4 * aovs) + block + 2 * CHUNK_BYTES
+
+
 def _proc_kib(path: str, key: str) -> int | None:
     """The ``key:`` line of a /proc file in bytes (its values are in kB), or None."""
     try:
@@ -233,7 +242,9 @@ def write_image(
     compression: str = EXR_COMPRESSION,
     encode=None,
 ) -> list[str]:
-    """Write (H, W, C) float pixels with the given channel names, atomically.
+    """Write (H, W, C) float pixels with the given channel names, atomically.  ``pixels``
+    may also be a list of (H, W, C_i) arrays, the channels of each in turn: they are
+    joined a block of rows at a time, never into one whole array.
 
     EXR keeps the values as float32 (or half, clamped to +-HALF_MAX) with
     ``compression``; ``metadata`` entries become header attributes.  Other formats (PNG)
@@ -246,11 +257,20 @@ def write_image(
     """
     oiio = _oiio()
     path = Path(path)
-    pixels = np.asarray(pixels)
-    h, w = pixels.shape[:2]
+    parts = [np.asarray(x) for x in (pixels if isinstance(pixels, list | tuple) else [pixels])]
+    h, w = parts[0].shape[:2]
+    if any(x.shape[:2] != (h, w) for x in parts):
+        raise ValueError(f"parts of sizes {[x.shape[:2] for x in parts]}, expected one")
+
+    def rows(y0, y1):
+        if len(parts) == 1:
+            return parts[0][y0:y1]
+        return np.concatenate([x[y0:y1] for x in parts], axis=2)
+
     c = len(channel_names)
-    if encode is None and pixels.shape[2] != c:
-        raise ValueError(f"{c} channel names for {pixels.shape[2]} channels")
+    given = sum(x.shape[2] for x in parts)
+    if encode is None and given != c:
+        raise ValueError(f"{c} channel names for {given} channels")
     is_exr = path.suffix.lower() == ".exr"
     fmt = (oiio.HALF if half else oiio.FLOAT) if is_exr else oiio.UINT8
     names = list(channel_names)
@@ -258,7 +278,7 @@ def write_image(
     if half and is_exr:
         peak = np.zeros(c)
         for y0, y1 in _chunks(h, w * c * 4):
-            blk = _finite(pixels[y0:y1])
+            blk = _finite(rows(y0, y1))
             peak = np.maximum(peak, np.abs(blk).max(axis=(0, 1), initial=0.0))
         clamped = [names[k] for k in range(c) if peak[k] > HALF_MAX]
     spec = oiio.ImageSpec(w, h, c, fmt)
@@ -281,7 +301,7 @@ def write_image(
         ok = True
         try:
             for y0, y1 in _chunks(h, w * c * 4):
-                blk = _finite(pixels[y0:y1] if encode is None else encode(pixels[y0:y1]))
+                blk = _finite(rows(y0, y1) if encode is None else encode(rows(y0, y1)))
                 if clamped:
                     blk = np.clip(blk, -HALF_MAX, HALF_MAX)
                 ok = out.write_scanlines(y0, y1, 0, blk) and ok
@@ -467,8 +487,27 @@ def depth_preview(depth: np.ndarray, alpha: np.ndarray) -> np.ndarray:
     d = np.nan_to_num(np.asarray(depth, np.float64), nan=0.0, posinf=0.0, neginf=0.0)
     drawn = np.asarray(alpha) > 0
     lo, hi = (float(d[drawn].min()), float(d[drawn].max())) if drawn.any() else (0.0, 1.0)
-    e = np.where(drawn, 0.1 + 0.9 * (d - lo) / max(hi - lo, 1e-300), 0.0)
-    return np.repeat(e[..., None], 3, axis=-1)
+    e = np.where(drawn, 0.1 + 0.9 * (d - lo) / max(hi - lo, 1e-300), 0.0).astype(np.float32)
+    return np.broadcast_to(e[..., None], e.shape + (3,))  # a view, not three copies
+
+
+#: rows of an image converted to a colour model at a time (:func:`_convert_rows`)
+CONVERT_ROWS = 256
+
+
+def _convert_rows(rgb: np.ndarray, model: str, out: np.ndarray) -> tuple:
+    """Convert the (H, W, 3) linear image ``rgb`` to the colour ``model`` into ``out`` (a
+    float32 (H, W, 3) array or view), :data:`CONVERT_ROWS` rows at a time in float64
+    (:func:`raytrace.colour.extra_channels`); returns the channel names."""
+    from .colour import extra_channels
+
+    names: tuple = ()
+    for r0 in range(0, rgb.shape[0], CONVERT_ROWS):
+        names, px = extra_channels(np.asarray(rgb[r0 : r0 + CONVERT_ROWS], np.float64), model)
+        out[r0 : r0 + CONVERT_ROWS] = px
+    if not names:
+        names = extra_channels(np.zeros((1, 1, 3)), model)[0]
+    return names
 
 
 @one_commit()  # the EXR, the PNG and the previews: all new or all old
@@ -487,30 +526,32 @@ def write_render(
     a PNG beside it.  ``channels``: extra colour models ("yiq", "hsv", "cmy") for the EXR;
     ``aovs``: extra AOVs of the result (:data:`EXTRA_AOVS`) for the EXR; ``previews``: a
     PNG of each of those channels at :func:`preview_paths` (colour-model channels by
-    :func:`raytrace.colour.channel_previews`, the z-buffer by :func:`depth_preview`;
+    :func:`raytrace.colour.channel_preview`, a block of rows at a time, the z-buffer by
+    :func:`depth_preview`;
     sRGB-encoded as the image PNG is).  Returns the channels ``half`` clamped to the
     half-float range (see :func:`write_image`)."""
-    from .colour import channel_previews, extra_channels
+    from .colour import COLOUR_CHANNELS, channel_preview
 
     out = Path(out)
     for a in aovs:
         if a not in EXTRA_AOVS or a not in result.aovs:
             raise UserError(f"--aov {a}: this render has no {a} (the raster engine's z-buffer)")
     models = list(dict.fromkeys(channels))
-    converted = {m: extra_channels(result.image.astype(np.float64), m) for m in models}
-    if out.suffix.lower() == ".exr":
-        pixels = result.film
-        names = list(CHANNEL_NAMES)
-        extra = []
+    extras = list(dict.fromkeys(aovs))
+    exr = out.suffix.lower() == ".exr"
+    pixels, names, views = [result.film], list(CHANNEL_NAMES), {}
+    if exr:
+        # the film, each colour model (float32, converted a block of rows at a time) and
+        # each extra AOV, joined a block of rows at a time as they are written: the whole
+        # image in float64 and a concatenation of every channel had taken 330 - 400
+        # bytes a pixel with one model, against the film's 52 (sweep 11)
         for m in models:
-            n, px = converted[m]
-            names.extend(n)
-            extra.append(px.astype(np.float32))
-        for a in dict.fromkeys(aovs):
+            views[m] = np.empty(result.image.shape, np.float32)
+            names.extend(_convert_rows(result.image, m, views[m]))
+            pixels.append(views[m])
+        for a in extras:
             names.append(a)
-            extra.append(np.asarray(result.aovs[a], np.float32)[..., None])
-        if extra:
-            pixels = np.concatenate([pixels, *extra], axis=2)
+            pixels.append(np.asarray(result.aovs[a], np.float32)[..., None])
         clamped = write_image(
             out, pixels, names, metadata(result), half=half, compression=compression
         )
@@ -522,8 +563,15 @@ def write_render(
     if previews:
         where = preview_paths(out, models, aovs)
         for m in models:
-            for letter, pic in channel_previews(m, converted[m][1]):
-                write_png(where[f"{m}.{letter}"], pic)
+            if m not in views:  # (a PNG -o: not converted above)
+                views[m] = np.empty(result.image.shape, np.float32)
+                _convert_rows(result.image, m, views[m])
+            for k, letter in enumerate(COLOUR_CHANNELS[m]):  # each a block of rows at a time
+
+                def encode(b, m=m, k=k):
+                    return to_display(channel_preview(m, k, b))
+
+                write_image(where[f"{m}.{letter}"], views[m], ["R", "G", "B"], encode=encode)
         for a in dict.fromkeys(aovs):
             write_png(where[a], depth_preview(result.aovs[a], result.aovs["alpha"]))
     return clamped

@@ -589,3 +589,33 @@ def test_a_negative_number_in_exponent_form_is_a_value(tmp_path, capsys):
     assert pngs[0].read_bytes() == pngs[1].read_bytes() == pngs[2].read_bytes()
     _check(["render", WHITTED, "--exposure", "-x"], "argument --exposure: expected one argument",
            capsys, tmp_path)  # fmt: skip
+
+
+def test_writing_extra_channels_is_in_the_memory_check(tmp_path, capsys, monkeypatch):
+    """Sweep 11: --channels and --aov took 330 - 400 bytes a pixel to write (the image in
+    float64 and a concatenation of every channel), outside the check made before
+    rendering, which counted the film alone: under a 5 GB limit a 4096^2 --channels yiq
+    render passed the check and died with a numpy MemoryError traceback.  The writer now
+    takes each model's float32 channels and blocks of rows, the check counts them, and a
+    MemoryError past every check is one line, exit 2.  Controls: the same render with
+    memory for all of it goes ahead."""
+    from raytrace import film
+    from raytrace.cli import main
+
+    w, h = 64, 48
+    need = film.film_bytes(h, w) + film.write_bytes(h, w, 2, 0)
+    args = ["render", WHITTED, "--width", str(w), "--height", str(h), "--spp", "1", "-q",
+            "-o", str(tmp_path / "x.exr"), "--channels", "yiq", "--channels", "hsv"]  # fmt: skip
+    monkeypatch.setattr(film, "available_memory", lambda: need - 1)
+    _check(args, "with --channels / --aov: needs about", capsys, tmp_path)
+    monkeypatch.setattr(film, "available_memory", lambda: need + (64 << 20))
+    assert main(args) == 0 and (tmp_path / "x.exr").is_file()
+    capsys.readouterr()
+
+    def no_memory(*a, **k):
+        raise MemoryError("Unable to allocate 128. MiB for an array with shape (4096, 4096)")
+
+    monkeypatch.setattr(film, "write_render", no_memory)
+    rc, err = _main(args[:-4] + ["-o", str(tmp_path / "y.exr")], capsys)
+    assert rc == 2 and err.startswith("raytrace: out of memory (Unable to allocate 128."), err
+    assert len(err.strip().splitlines()) == 1 and "Traceback" not in err

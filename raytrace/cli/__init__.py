@@ -190,6 +190,13 @@ def _main(argv) -> int:
         return 2
     except KeyboardInterrupt:
         return _interrupted_exit(argv is None)
+    except MemoryError as e:
+        # past the checks made before allocating (film.check_memory): one line, no traceback
+        progress.fresh_line()
+        why = one_line(str(e), 300) or "an allocation failed"
+        print(f"raytrace: out of memory ({why}); render a smaller image (--width/--height)",
+              file=sys.stderr)  # fmt: skip
+        return 2
     except OSError as e:
         if files.interrupted() is not None:
             return _interrupted_exit(argv is None)

@@ -148,8 +148,15 @@ def summary_line(scene_path, result, protocol: str | None = None) -> str:
 
 
 def _render_one(args, scene, on_rows=None):
+    from ..film import check_memory, film_bytes, write_bytes
     from ..renderer import render
+    from ..scene.settings import with_settings
 
+    if args.channels or args.aov:  # what writing them takes, besides the film
+        rs = with_settings(scene, width=args.width, height=args.height).render
+        h, w = rs.height, rs.width
+        need = film_bytes(h, w) + write_bytes(h, w, len(set(args.channels)), len(set(args.aov)))
+        check_memory(need, f"{scene.path}: {w}x{h} with --channels / --aov")
     return render(scene, progress=on_rows, **_options(args))
 
 
