@@ -502,8 +502,8 @@ def draw_tree(root: Node, scene, path) -> None:
 def draw_side(root: Node, prepared, path) -> None:
     """The rays in the scene from the side: world points projected onto the camera's
     forward (across) and up (up) axes, the eye at 0; spheres as circles, meshes as their
-    projected edges (at most 20,000 triangles drawn); rays coloured by kind, shadow rays
-    dashed (green visible, red blocked), lights as stars."""
+    projected edges (at most 20,000 triangles drawn, and 20,000 spheres an object); rays
+    coloured by kind, shadow rays dashed (green visible, red blocked), lights as stars."""
     plt = pyplot()
     sc = prepared.scene
     cam = sc.camera
@@ -514,13 +514,25 @@ def draw_side(root: Node, prepared, path) -> None:
         q = np.asarray(p, float) - eye
         return q @ fwd, q @ up
 
+    from matplotlib.collections import EllipseCollection
+
     fig, ax = plt.subplots(figsize=(7, 5))
     g = prepared.geometry
     for i in range(len(sc.objects)):
         if g.kind[i] == KIND_SPHERE:
-            for row in g.spheres[g.face0[i] : g.face0[i] + g.nprims[i]]:
-                cx, cy = proj(row[:3])
-                ax.add_patch(plt.Circle((cx, cy), abs(row[3]), fill=False, color="0.6", lw=0.8))
+            # one collection per object, at most 20,000 spheres (a patch each took 1 ms a
+            # sphere: 100,000 spheres 105 s, sweep 11)
+            rows = g.spheres[g.face0[i] : g.face0[i] + min(g.nprims[i], 20000)]
+            q = rows[:, :3] - eye
+            xy = np.stack([q @ fwd, q @ up], axis=1)
+            d = 2.0 * np.abs(rows[:, 3])
+            ax.add_collection(EllipseCollection(d, d, 0.0, units="xy", offsets=xy,
+                                                offset_transform=ax.transData,
+                                                facecolors="none", edgecolors="0.6",
+                                                linewidths=0.8))  # fmt: skip
+            r = (d / 2.0)[:, None]
+            ax.update_datalim(np.concatenate([xy - r, xy + r]))
+            ax.autoscale_view()
         elif g.kind[i] == KIND_MESH:
             mesh = g.mesh(i)
             f = mesh.faces[:20000]
