@@ -96,10 +96,10 @@ def _areas(q: np.ndarray):
     return normal, size, extent, size > DEGENERATE_AREA * extent
 
 
-def _convex(q, normal, size, extent, flat):
+def _convex(q, normal, size, flat):
     """(convex (m,), turning angles (m, n), straight (m,): some vertex turns no way) of the
     polygons ``q`` (m, n, 3) with
-    :func:`_areas`' normal, size, extent and flat: convex where every turn is one way
+    :func:`_areas`' normal, size and flat: convex where every turn is one way
     (along the normal) or none (collinear vertices, within rounding: a rectangle's sides
     cut into many edges went to ear clipping, 33 s at 300,000 vertices) and the turns add
     up to once around (a star's turns are one way too, twice around; a spike, an edge
@@ -109,9 +109,12 @@ def _convex(q, normal, size, extent, flat):
     turn = np.einsum("mij,mj->mi", np.cross(edge, nxt), normal)
     with np.errstate(all="ignore"):  # (rows that are not flat are not used)
         angle = np.arctan2(turn / size[:, None], np.einsum("mij,mij->mi", edge, nxt))
-    tol = 1e-12 * (extent * size)[:, None]
-    one_way = np.all(turn > -tol, axis=1)
-    straight = np.any(turn <= tol, axis=1)
+    # no turn: |sin| below 1e-9 of the two edges' own lengths (a fine circle's small turns
+    # are turns), compared squared (no square roots)
+    e2 = np.einsum("mij,mij->mi", edge, edge)
+    none = turn * turn <= 1e-18 * (size * size)[:, None] * e2 * np.roll(e2, -1, axis=1)
+    one_way = np.all((turn > 0) | none, axis=1)
+    straight = np.any(none, axis=1)
     return flat & one_way & (np.sum(angle, axis=1) < 3 * math.pi), angle, straight
 
 
@@ -200,7 +203,7 @@ def triangulate_polygons(vertices, counts, firsts):
         far = q[np.arange(len(q)), np.argmax(np.einsum("mij,mij->mi", q, q), axis=1)]
         spread = np.max(np.linalg.norm(np.cross(far[:, None], q), axis=2), axis=1)
         crossed.append(block[~flat & (spread > 1e-6 * extent)])
-        convex, angle, straight = _convex(q, normal, size, extent, flat)
+        convex, angle, straight = _convex(q, normal, size, flat)
         if convex.any():
             k = np.arange(1, n - 1)
             fan = np.stack([np.zeros_like(k), k, k + 1], axis=1)
@@ -210,7 +213,9 @@ def triangulate_polygons(vertices, counts, firsts):
             if straight[convex].any():  # without the fan triangles of no area
                 qc, nc = q[convex], normal[convex]
                 turn = np.einsum("mij,mj->mi", np.cross(qc[:, 1:-1], qc[:, 2:]), nc)
-                keep = turn > 1e-12 * (extent[convex] * size[convex])[:, None]
+                q2 = np.einsum("mij,mij->mi", qc, qc)
+                sc = size[convex][:, None]
+                keep = (turn > 0) & (turn * turn > 1e-18 * sc * sc * q2[:, 1:-1] * q2[:, 2:])
                 tri, poly = tri[keep], poly[keep]
             tris.append(tri.reshape(-1, 3))
             polys.append(poly.ravel())
