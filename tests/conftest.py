@@ -43,3 +43,22 @@ def write_raw_exr(path, pixels, names) -> None:
     out.open(str(path), spec)
     out.write_image(pixels)
     out.close()
+
+
+def scaled_scene(s: float, width: int = 48, height: int = 32, spp: int = 1,
+                 max_depth: int = 3) -> dict:  # fmt: skip
+    """A scene dict of a mirror-like sphere on a box, 8.75 units across at ``s`` = 1, every
+    length times ``s`` and the point light's intensity times s^2: the same image at every
+    scale (the ray offsets' scale tests of tests/test_render.py and test_reference.py)."""
+    m = {"diffuse": [0.6, 0.5, 0.4], "specular": 0.3, "shininess": 20, "mirror": 0.3}
+    return {
+        "render": {"width": width, "height": height, "spp": spp, "max_depth": max_depth},
+        "camera": {"position": [0, 0.5 * s, 5 * s], "look_at": [0, 0, 0], "fov": 40},
+        "materials": {"m": m},
+        "lights": [{"type": "point", "position": [2 * s, 3 * s, 4 * s], "intensity": 9 * s * s}],
+        "objects": [
+            {"type": "sphere", "center": [0, 0, 0], "radius": s, "material": "m"},
+            {"type": "box", "material": "m",
+             "transform": [{"scale": [3 * s, 0.1 * s, 3 * s]}, {"translate": [0, -1.05 * s, 0]}]},
+        ],
+    }  # fmt: skip

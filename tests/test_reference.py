@@ -14,6 +14,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from conftest import scaled_scene
 
 from raytrace.errors import UserError
 from raytrace.scene import load_scene
@@ -534,23 +535,6 @@ def test_references_of_two_variants_in_one_process(tmp_path):
     assert len(means) == 3 and min(means) > 0 and max(means) / min(means) < 1.2, means
 
 
-def _scaled(s: float) -> dict:
-    """A sphere on a box, mirror-like, every length times ``s`` and the point light's
-    intensity times s^2: the same image at every scale (tests/test_render.py)."""
-    m = {"diffuse": [0.6, 0.5, 0.4], "specular": 0.3, "shininess": 20, "mirror": 0.3}
-    return {
-        "render": {"width": 24, "height": 16, "spp": 4, "max_depth": 2},
-        "camera": {"position": [0, 0.5 * s, 5 * s], "look_at": [0, 0, 0], "fov": 40},
-        "materials": {"m": m},
-        "lights": [{"type": "point", "position": [2 * s, 3 * s, 4 * s], "intensity": 9 * s * s}],
-        "objects": [
-            {"type": "sphere", "center": [0, 0, 0], "radius": s, "material": "m"},
-            {"type": "box", "material": "m",
-             "transform": [{"scale": [3 * s, 0.1 * s, 3 * s]}, {"translate": [0, -1.05 * s, 0]}]},
-        ],
-    }  # fmt: skip
-
-
 def test_live_mitsuba_reference_of_a_tiny_scene(monkeypatch):
     """A scene 8.75e-6 units across: Mitsuba's reference (scalar_rgb, our integrator)
     matches our render as at scale 1, because its rays leave surfaces offset by the
@@ -560,7 +544,7 @@ def test_live_mitsuba_reference_of_a_tiny_scene(monkeypatch):
     from raytrace.renderer import render
     from raytrace.validation.reference import render_reference
 
-    sc = scene_from_dict(_scaled(1e-6), ROOT / "tiny-scale.toml")
+    sc = scene_from_dict(scaled_scene(1e-6, 24, 16, 4, 2), ROOT / "tiny-scale.toml")
     ours = render(sc, spp=64).image
     ref = render_reference(sc, spp=16, variant="scalar_rgb", batches=4)
     m = compare_images(ours, ref.mean)

@@ -562,22 +562,10 @@ def test_a_python_dict_scene_may_hold_tuples_and_numpy_values():
 
 
 def _scaled_scene(s):
-    """A sphere on a box with a mirror-like material and a point light, every length
-    times ``s`` and the light's intensity times s^2 (the same image at every scale)."""
-    from raytrace.scene import scene_from_dict
+    """:func:`conftest.scaled_scene` as a Scene."""
+    from conftest import scaled_scene
 
-    m = {"diffuse": [0.6, 0.5, 0.4], "specular": 0.3, "shininess": 20, "mirror": 0.3}
-    return scene_from_dict({
-        "render": {"width": 48, "height": 32, "spp": 1, "max_depth": 3},
-        "camera": {"position": [0, 0.5 * s, 5 * s], "look_at": [0, 0, 0], "fov": 40},
-        "materials": {"m": m},
-        "lights": [{"type": "point", "position": [2 * s, 3 * s, 4 * s], "intensity": 9 * s * s}],
-        "objects": [
-            {"type": "sphere", "center": [0, 0, 0], "radius": s, "material": "m"},
-            {"type": "box", "material": "m",
-             "transform": [{"scale": [3 * s, 0.1 * s, 3 * s]}, {"translate": [0, -1.05 * s, 0]}]},
-        ],
-    }, "scaled.toml")  # fmt: skip
+    return scene_from_dict(scaled_scene(s), "scaled.toml")
 
 
 def test_a_scene_renders_alike_at_any_scale(capsys):
