@@ -1046,7 +1046,7 @@ def test_a_large_polygon_winding_round_twice_is_left_out_not_cut(nff, capsys):
     sc = load_nff(nff(HEAD + "f 1 1 1 1 0 0 0 0\n" + polygon(2)))
     err = capsys.readouterr().err
     assert "line 7: warning" in err and f"polygon of {n} vertices whose edges cross" in err
-    assert "left out (it winds round more than once" in err and sc.objects == []
+    assert "left out (its edges do not turn round exactly once" in err and sc.objects == []
     sc = load_nff(nff(HEAD + "f 1 1 1 1 0 0 0 0\n" + polygon(1), name="once.nff"))
     assert capsys.readouterr().err == "" and len(sc.objects[0].params["indices"]) == n - 2
     rng = np.random.default_rng(3)

@@ -637,9 +637,9 @@ class _Reader:
                 if kept[0]
                 else "left out (its signed area is 0)"
                 if n[crossed[0]] <= EARCUT_CROSSING
-                else f"left out (it winds round more than once or has no signed area; ear "
-                f"clipping such a polygon of more than {EARCUT_CROSSING} vertices takes "
-                "minutes)"
+                else f"left out (its edges do not turn round exactly once, or it has no "
+                f"signed area: ear clipping such a polygon of more than {EARCUT_CROSSING} "
+                "vertices takes minutes)"
             )
             others = f"; {len(crossed) - 1} more such" if len(crossed) > 1 else ""
             warn(self.file, self.line(int(self.word_tok[pg[crossed[0]]])),
