@@ -228,21 +228,15 @@ def run_report(args) -> int:
             ) from None
         if not {Path(s).name for s in scenes} & set(entries):
             warn(args.benchmark, None, "no scene of the report is in it: no benchmark plot")
-    _check_report_files(args, scenes)
+    refs = _check_report_files(args, scenes)
     A.check_outputs([("-o", Path(args.output) / "index.html", (".html",))], create_folders=True,
                     references="ok")  # fmt: skip
-    from ..validation.reference import REF_SPP, default_ref_path, reference_status
-
     # the references it may render: their folder made, as -o's is (a missing --refs
     # folder was a FAIL per scene), after the same checks as every output's
-    refs = [
-        t
-        for sp in dict.fromkeys(scenes)
-        for t in _reference_files(f"reference of {sp}", default_ref_path(sp, args.refs))
-    ]
-    A.check_outputs(refs, create_folders=True, references="ok")  # fmt: skip
+    A.check_outputs(refs, create_folders=True, references="ok")
     if A.cluster(args):  # the missing references, the long part, on the cluster first
         from ..scene import load_scene
+        from ..validation.reference import REF_SPP, default_ref_path, reference_status
 
         plan = []
         for sp in scenes:
@@ -279,10 +273,12 @@ def run_report(args) -> int:
     return 0 if n_pass == len(results) else 1
 
 
-def _check_report_files(args, scenes) -> None:
+def _check_report_files(args, scenes) -> list:
     """Before any work: the report's files (index.html, metrics.json, each scene's three
     PNGs) and the references it may write are all different files, and none is a file a
-    scene reads; two scenes of one name (a/s.toml, b/s.toml) would share all of theirs."""
+    scene reads; two scenes of one name (a/s.toml, b/s.toml) would share all of theirs.
+    Returns the references' files, as :func:`raytrace.cli.args.check_outputs` takes
+    them."""
     from ..scene import load_scene
     from ..validation.reference import default_ref_path
     from ..validation.report import report_images
@@ -290,7 +286,7 @@ def _check_report_files(args, scenes) -> None:
     out = Path(args.output)
     files = [("-o", out / "index.html", None), ("-o", out / "metrics.json", None)]
     names: dict[str, str] = {}
-    inputs = []
+    inputs, refs = [], []
     for sp in dict.fromkeys(scenes):
         stem = Path(sp).stem
         if stem in names and Path(names[stem]).resolve() != Path(sp).resolve():
@@ -302,14 +298,16 @@ def _check_report_files(args, scenes) -> None:
         names[stem] = sp
         files += [(f"-o (images of {sp})", out / name, None)
                   for name in report_images(Path(sp)).values()]  # fmt: skip
-        files += _reference_files(f"reference of {sp}", default_ref_path(sp, args.refs))
+        refs += _reference_files(f"reference of {sp}", default_ref_path(sp, args.refs))
         try:
             inputs += load_scene(Path(sp)).input_files()
         except UserError:
             pass  # the report says so, in this scene's row
+    files += refs
     A.refuse_same_files(files)
     A.refuse_inputs(files, inputs)
     A.refuse_long_names(files)  # (a scene's long name: its images' temporaries)
+    return refs
 
 
 def add_parsers(subparsers) -> None:
