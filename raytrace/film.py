@@ -496,17 +496,15 @@ CONVERT_ROWS = 256
 
 
 def _convert_rows(rgb: np.ndarray, model: str, out: np.ndarray) -> tuple:
-    """Convert the (H, W, 3) linear image ``rgb`` to the colour ``model`` into ``out`` (a
-    float32 (H, W, 3) array or view), :data:`CONVERT_ROWS` rows at a time in float64
-    (:func:`raytrace.colour.extra_channels`); returns the channel names."""
+    """Convert the (H, W, 3) linear image ``rgb`` (H >= 1, as every film) to the colour
+    ``model`` into ``out`` (a float32 (H, W, 3) array or view), :data:`CONVERT_ROWS` rows
+    at a time in float64 (:func:`raytrace.colour.extra_channels`); returns the channel
+    names."""
     from .colour import extra_channels
 
-    names: tuple = ()
     for r0 in range(0, rgb.shape[0], CONVERT_ROWS):
         names, px = extra_channels(np.asarray(rgb[r0 : r0 + CONVERT_ROWS], np.float64), model)
         out[r0 : r0 + CONVERT_ROWS] = px
-    if not names:
-        names = extra_channels(np.zeros((1, 1, 3)), model)[0]
     return names
 
 
