@@ -13,6 +13,9 @@ Cases, each at n = 10^3 ... ``--max-n`` (x10 steps, then ``--max-n``), best of `
 * ``spheres-list``: :func:`raytrace.scene.scene_from_dict` of a scene with one
   ``spheres`` object of n spheres given as lists (as TOML gives them);
 * ``objects``: the same of n / 10 separate ``sphere`` objects (one table each);
+* ``boxes``: reading a TOML scene of n / 10 ``box`` objects, each with its own
+  ``transform`` (scale, translate), and building its geometry (:func:`raytrace.scene.
+  load_scene` + :func:`raytrace.geometry.build`: what a render does before Embree);
 * ``export``: ``raytrace export --format mitsuba`` of a TOML scene of n / 100 boxes (one
   PLY file each, all committed together at the end);
 * ``frames``: ``raytrace render --frames`` of n / 100 frames of an 8x8 animated scene,
@@ -72,11 +75,12 @@ def toml(case, n, folder):
     head = ('[render]\nwidth = 8\nheight = 8\nspp = 1\n[camera]\nposition = [0, 0, 30]\n'
             'look_at = [0, 0, 0]\n[materials.m]\n[[lights]]\ntype = "point"\n'
             'position = [0, 9, 25]\nintensity = 50\n')
-    if case == "export":
+    if case in ("export", "boxes"):
         rng = np.random.default_rng(0)
+        k = n // 100 if case == "export" else n // 10
         body = "".join('[[objects]]\ntype = "box"\nmaterial = "m"\n'
                        f'transform = [{{scale = 0.1}}, {{translate = {list(c)}}}]\n'
-                       for c in (rng.random((n // 100, 3)) * 20 - 10).round(4).tolist())
+                       for c in (rng.random((k, 3)) * 20 - 10).round(4).tolist())
     else:
         body = (f'[animation]\nframes = {n // 100}\n[[objects]]\ntype = "sphere"\n'
                 'material = "m"\ncenter = [0, 0, 0]\nradius = 1\n'
@@ -103,6 +107,18 @@ for _ in range(repeat):
         shutil.rmtree(folder)
         assert rc == 0, rc
         continue
+    if case == "boxes":
+        import shutil, tempfile
+        from pathlib import Path
+        from raytrace import geometry
+        from raytrace.scene import load_scene
+        folder = Path(tempfile.mkdtemp())
+        path = toml(case, n, folder)
+        t = time.perf_counter()
+        geometry.build(load_scene(path))
+        best = min(best, time.perf_counter() - t)
+        shutil.rmtree(folder)
+        continue
     if case in ("square", "circle", "star"):
         v = polygon(case, n)
         t = time.perf_counter()
@@ -121,6 +137,7 @@ CASES = {
     "star": 100_000,
     "spheres-list": None,
     "objects": None,
+    "boxes": None,
     "export": 300_000,
     "frames": 300_000,
 }

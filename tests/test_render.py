@@ -173,6 +173,35 @@ def test04c_is_closed_agrees_with_the_edge_definition():
     assert not got["split box"] and not got["a face twice"]
 
 
+def test04d_a_build_makes_each_canonical_shape_once_and_places_each_copy(monkeypatch):
+    calls = []
+
+    def counted(kind):
+        made = geometry.TESSELLATORS[kind]
+        return lambda o: calls.append(kind) or made(o)
+
+    for kind in geometry.CANONICAL:
+        monkeypatch.setitem(geometry.TESSELLATORS, kind, counted(kind))
+    objs = [
+        {"type": "box", "material": "m", "transform": [{"scale": 0.2}, {"translate": [x, 0, 0]}]}
+        for x in (-1.0, 0.0, 1.0)
+    ] + [
+        {"type": "disk", "material": "m", "segments": s, "transform": [{"translate": [0, y, 0]}]}
+        for s, y in ((16, 1.0), (16, -1.0), (32, 0.5))
+    ]
+    g = geometry.build(_scene(objs))
+    assert sorted(calls) == ["box", "disk", "disk"]  # one box, one disk per segment count
+    v1, f1, _ = shapes.box()
+    for i, x in enumerate((-1.0, 0.0, 1.0)):  # each box its own placed copy
+        m = g.meshes[i]
+        np.testing.assert_array_equal(m.faces, f1)
+        np.testing.assert_allclose(m.vertices, 0.2 * v1 + [x, 0, 0], atol=1e-15)
+    g.meshes[0].vertices[:] = 0.0  # a copy: the next box and the next build keep theirs
+    assert np.abs(g.meshes[1].vertices).max() > 0
+    assert len(geometry.build(_scene(objs)).meshes[4].faces) == 16
+    assert sorted(calls) == ["box"] * 2 + ["disk"] * 4  # made again by the next build
+
+
 def test05_one_sided_back_faces_are_black_twosided_are_shaded():
     flipped = {"type": "rectangle", "material": "m", "transform": [{"rotate_x": 180}]}
     one = render(_scene([flipped]))

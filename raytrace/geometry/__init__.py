@@ -165,9 +165,34 @@ def is_closed(faces: np.ndarray) -> bool:
     return bool(np.all(code[at] == rev))
 
 
+#: The TESSELLATORS whose object-space mesh depends on ``segments`` alone (Mitsuba's
+#: canonical shapes, placed by ``transform``): one build makes each such mesh once.
+CANONICAL = ("rectangle", "box", "disk", "cylinder")
+
+
+def _canonical_mesh(obj, cache: dict | None):
+    """``(V, F, UV, N)`` (object space; copies, as numba types read-only arrays apart) of a
+    :data:`CANONICAL` object, with its vertex normals, made once per ``(type, segments)``
+    in ``cache``: 20,000 boxes spent 0.7 ms each remaking the same cube and its normals."""
+    key = ("canonical mesh", obj.type, obj.params.get("segments"))
+    hit = cache.get(key) if cache is not None else None
+    if hit is None:
+        v, f, uv, n = TESSELLATORS[obj.type](obj)
+        if n is None:
+            n = vertex_normals(v, f)
+        hit = tuple(None if a is None else np.array(a) for a in (v, f, uv, n))
+        for a in hit:
+            if a is not None:
+                a.flags.writeable = False
+        if cache is not None:
+            cache[key] = hit
+    return tuple(None if a is None else a.copy() for a in hit)
+
+
 def object_mesh(obj, scene_file: str = "scene", cache: dict | None = None) -> MeshData:
     """Tessellate/load one non-sphere object and carry it to world space.  ``cache`` (one
-    build's dict) holds the mesh files already read, so that each is read once."""
+    build's dict) holds the mesh files already read and the canonical shapes already made
+    (:func:`_canonical_mesh`), so that each is made once."""
     if obj.type == "mesh":
         v, f, uv, n = _mesh_file_part(obj, scene_file, cache)
     elif obj.type == "triangles":
@@ -181,6 +206,8 @@ def object_mesh(obj, scene_file: str = "scene", cache: dict | None = None) -> Me
             p["base"], p["apex"], p["base_radius"], p["apex_radius"], p.get("tolerance")
         )
         uv = None
+    elif obj.type in CANONICAL:
+        v, f, uv, n = _canonical_mesh(obj, cache)
     elif obj.type in TESSELLATORS:
         v, f, uv, n = TESSELLATORS[obj.type](obj)
     else:
@@ -317,7 +344,7 @@ def build(scene) -> SceneGeometry:
     sph = []
     vs, ns, uvs, fs = [], [], [], []
     meshes = {}
-    mesh_files: dict = {}  # each mesh file is read once
+    made: dict = {}  # each mesh file is read once, each canonical shape made once
     nv = nf = ns_rows = 0
     lazy = {}
     for i, obj in enumerate(scene.objects):
@@ -335,7 +362,7 @@ def build(scene) -> SceneGeometry:
                 elif cone_scale is not None:
                     rows = _cone_rows(obj, cone_scale)
                 else:
-                    mesh = object_mesh(obj, scene_file, mesh_files)
+                    mesh = object_mesh(obj, scene_file, made)
         except SceneError:
             raise
         except BUILD_ERRORS as e:

@@ -47,12 +47,13 @@ def all_within(a, limit: float = COORD_LIMIT) -> bool:
 
 def check_transform(m: np.ndarray) -> str | None:
     """Why the (4, 4) object-to-world matrix ``m`` cannot be used, or None when it can:
-    every entry finite, an affine last row, and a 3x3 part whose determinant is finite and
-    at least :data:`MIN_DETERMINANT` in size and whose inverse is finite."""
+    every entry finite, an affine last row (to ``np.allclose``'s tolerance), and a 3x3
+    part whose determinant is finite and at least :data:`MIN_DETERMINANT` in size and
+    whose inverse is finite."""
     m = np.asarray(m, dtype=np.float64)
     if m.shape != (4, 4) or not np.all(np.isfinite(m)):
         return "the composed transform overflows float64 (an entry is not finite)"
-    if not np.allclose(m[3], [0, 0, 0, 1]):
+    if not all(abs(a - b) <= 1e-8 + 1e-5 * b for a, b in zip(m[3].tolist(), (0, 0, 0, 1))):
         return "the composed transform is not affine (last row must be [0, 0, 0, 1])"
     with np.errstate(all="ignore"):
         det = float(np.linalg.det(m[:3, :3]))

@@ -513,7 +513,7 @@ def _light(file, i, data, model: str = "physical") -> Light:
 
 def _transform(t: Table) -> np.ndarray:
     """The object's composite transform: :func:`transform_steps` composed and checked."""
-    mats = [m for _, m in transform_steps(t)]
+    mats = [m for _, m in transform_steps(t, labels=False)]
     with np.errstate(all="ignore"):  # overflow is looked for just below
         m = tf.compose(*mats)
     why = check_transform(m)
@@ -522,15 +522,16 @@ def _transform(t: Table) -> np.ndarray:
     return m
 
 
-def transform_steps(t: Table) -> list:
+def transform_steps(t: Table, labels: bool = True) -> list:
     """The ``transform`` steps of object table ``t`` as [(step as written, (4, 4) matrix)],
-    in the order written (applied first to last), each validated."""
+    in the order written (applied first to last), each validated; with ``labels=False``
+    the labels are None (formatting them cost more than the matrices)."""
     steps = t.raw("transform", [])
     if not isinstance(steps, list):
         raise t.error(
             "transform", "expected a list of steps like [{translate = [x, y, z]}, {rotate_y = 30}]"
         )
-    mats, labels = [], []
+    mats, written = [], []
     names = ("translate", "rotate_x", "rotate_y", "rotate_z", "rotate", "reflect", "shear",
              "scale", "matrix")  # fmt: skip
     for j, step in enumerate(steps):
@@ -579,8 +580,8 @@ def transform_steps(t: Table) -> list:
                 + (f' (did you mean "{hint[0]}"?)' if hint else "")
                 + f"; expected one of {', '.join(names)}",
             )
-        labels.append(f"{op} = {fmt(val)}")
-    return list(zip(labels, mats))
+        written.append(f"{op} = {fmt(val)}" if labels else None)
+    return list(zip(written, mats))
 
 
 def _named_step(s: Table, op: str, val) -> np.ndarray:
