@@ -324,7 +324,7 @@ def _spheres(obj):
     else:
         centers, radii = obj.params["centers"], obj.params["radii"]
     c = tf.apply_points(m, np.asarray(centers, np.float64).reshape(-1, 3))
-    s = np.linalg.svd(m[:3, :3], compute_uv=False)[0]
+    s = 1.0 if np.array_equal(m, _IDENTITY) else np.linalg.svd(m[:3, :3], compute_uv=False)[0]
     rot = m[:3, :3] / s  # world-from-object rotation
     return c, np.asarray(radii, np.float64) * s, rot.T
 

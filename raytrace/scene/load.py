@@ -514,6 +514,8 @@ def _light(file, i, data, model: str = "physical") -> Light:
 def _transform(t: Table) -> np.ndarray:
     """The object's composite transform: :func:`transform_steps` composed and checked."""
     mats = [m for _, m in transform_steps(t, labels=False)]
+    if not mats:
+        return np.eye(4)  # (most objects of bulk scenes: nothing to check)
     with np.errstate(all="ignore"):  # overflow is looked for just below
         m = tf.compose(*mats)
     why = check_transform(m)
@@ -735,8 +737,8 @@ def _object(file, i, data, materials, base: Path, reader=None) -> Object:
             default = 32 if kind == "sphere" else 16
             obj.params["segments"] = t.integer("segments", default, 3, 4096)
         lin = obj.transform[:3, :3]
-        sv = np.linalg.svd(lin, compute_uv=False)
-        if not np.allclose(sv, sv[0], rtol=1e-6) or np.linalg.det(lin) < 0:
+        sv = np.linalg.svd(lin, compute_uv=False) if t.has("transform") else None
+        if sv is not None and (not np.allclose(sv, sv[0], rtol=1e-6) or np.linalg.det(lin) < 0):
             raise t.error(
                 "transform",
                 "a sphere accepts only rotations, translations and uniform positive "

@@ -215,6 +215,8 @@ class Scene:
         found: dict[Path, None] = {Path(self.path): None}
 
         def walk(x):
+            if isinstance(x, (str, int, float, np.ndarray)) or x is None:
+                return  # (most values: no file, nothing inside)
             if isinstance(x, Path):
                 if x not in found:  # each file once (10^4 objects may name one mesh)
                     found[x] = None
