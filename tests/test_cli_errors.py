@@ -13,6 +13,7 @@ from conftest import ROOT, SCENES
 
 from raytrace.cli import main
 from raytrace.errors import UserError
+from raytrace.scene import load_scene
 
 WHITTED = str(SCENES / "whitted.toml")
 
@@ -419,6 +420,20 @@ def test10_profile_explain_export_never_write_their_inputs(tmp_path, capsys):
     # said of -o's folder, whose file names the user does not choose
     last = err.strip().splitlines()[-1]  # (after the XML's own warnings)
     assert last.startswith(f"-o {t / 'e'}: its file ") and "export into another folder" in last
+    assert _unchanged(keep) == keep
+    # an <include>d file is an input too: an export of that name beside it is refused
+    # (an outside user's --force replaced it)
+    (t / "d1").mkdir()
+    (t / "d2").mkdir()
+    inc = t / "d2" / "top.xml"
+    inc.write_text(xml.read_text().replace('value="meshes/', 'value="../e/meshes/'))
+    top = t / "d1" / "top.xml"
+    top.write_text('<scene version="3.0.0">\n<include filename="../d2/top.xml"/>\n</scene>\n')
+    assert load_scene(top).input_files()[:2] == [top, t / "d1" / ".." / "d2" / "top.xml"]
+    keep = _unchanged([inc])
+    argv = ["export", str(top), "--format", "mitsuba", "-o", str(t / "d2"), "--force"]
+    rc, err = _main(argv, capsys)
+    assert rc == 2 and "the same file as the scene's input" in err and str(inc.name) in err
     assert _unchanged(keep) == keep
 
 

@@ -696,6 +696,7 @@ class _Reader:
         self.textures: dict[int, tuple] = {}
         self.lobes_of: dict[str, _Lobes] = {}
         self.n_includes = 0
+        self.included: dict[Path, None] = {}  # the <include>d files, each once, in order
         self.resolving: list[_Node] = []  # the BSDFs being read, outermost first
         self.search: list[Path] = []  # <path> folders, in the order given
 
@@ -797,6 +798,7 @@ class _Reader:
             p, "an included Mitsuba XML file", "an included Mitsuba XML file not found"
         )
         self.digest.update(data)
+        self.included.setdefault(p, None)
         self.expand(_parse(str(p), data), [*stack, real])
 
     def substitute(self, node: _Node, text: str) -> str:
@@ -1690,6 +1692,7 @@ def read_mitsuba_xml(path, params: dict | None = None) -> tuple[dict, Scene]:
         scene = scene_from_dict(data, path, r.digest.hexdigest())
     except SceneError as e:
         raise r.located(e) from None
+    scene.included = tuple(r.included)
     return data, scene
 
 

@@ -196,23 +196,28 @@ class Scene:
     materials: dict[str, Material]
     lights: list[Light]
     objects: list[Object]
-    sha256: str = ""  #: hash of the scene file's bytes
+    sha256: str = ""  #: hash of the scene file's bytes (and of the files it includes)
     animation: Animation = field(default_factory=Animation)
+    #: files read as part of the scene file itself (a Mitsuba XML's ``<include>`` files),
+    #: each once, in the order read
+    included: tuple[Path, ...] = ()
 
     @property
     def directory(self) -> Path:
         return self.path.parent
 
     def input_files(self) -> list[Path]:
-        """Every file the scene reads: its own file, then the files its materials,
-        lights and objects name (texture images, meshes, patch data) and those the meshes
-        read in turn (an OBJ's MTL libraries, a glTF's buffers and images:
-        :func:`raytrace.geometry.shapes.mesh_companions`), in order, each once.  Outputs
+        """Every file the scene reads: its own file and those it includes (:attr:`included`),
+        then the files its materials, lights and objects name (texture images, meshes,
+        patch data) and those the meshes read in turn (an OBJ's MTL libraries, a glTF's
+        buffers and images: :func:`raytrace.geometry.shapes.mesh_companions`), in order,
+        each once.  Outputs
         must never be one of these (``render``, ``reference`` and ``report`` refuse them);
         a reference is stale when one of them changed."""
         from ..geometry.shapes import mesh_companions
 
         found: dict[Path, None] = {Path(self.path): None}
+        found.update((Path(p), None) for p in self.included)
 
         def walk(x):
             if isinstance(x, (str, int, float, np.ndarray)) or x is None:
