@@ -1274,6 +1274,97 @@ def test12e_latin1_obj_mtl_and_stl_text(tmp_path):
         shapes.read_mesh_file(tmp_path / "y.obj")
 
 
+def _data_uri(blob: bytes) -> dict:
+    uri = "data:application/octet-stream;base64," + base64.b64encode(blob).decode()
+    return {"byteLength": len(blob), "uri": uri}
+
+
+def _glb(doc: dict) -> bytes:
+    """A GLB of a glTF document whose first buffer is a data URI: that buffer as BIN."""
+    d = json.loads(json.dumps(doc))
+    b0 = base64.b64decode(d["buffers"][0].pop("uri").partition(",")[2]) if "buffers" in d else b""
+    text = json.dumps(d).encode()
+    text += b" " * (-len(text) % 4)
+    b0 += b"\0" * (-len(b0) % 4)
+    body = (len(text).to_bytes(4, "little") + b"JSON" + text
+            + len(b0).to_bytes(4, "little") + b"BIN\0" + b0)  # fmt: skip
+    return b"glTF" + (2).to_bytes(4, "little") + (12 + len(body)).to_bytes(4, "little") + body
+
+
+@pytest.mark.parametrize("suffix", [".gltf", ".glb"])
+def test12g_gltf_accessors_trimesh_misreads_are_decoded(tmp_path, suffix):
+    """Valid glTF that trimesh reads wrongly or not at all (sweep 12): texture
+    coordinates of normalized unsigned shorts or bytes (trimesh took 0 ... 65535 as
+    they are: a wrong texture, silently), a sparse accessor (its base values only), an
+    accessor without bufferView (all zeros: trimesh failed with a message about its own
+    variables), and a data: buffer that is not base64."""
+    write_png(tmp_path / "t.png", np.full((2, 2, 3), 0.5))
+    mats = [{"name": "t", "pbrMetallicRoughness": {"baseColorTexture": {"index": 0}}}]
+    images = [{"uri": "t.png"}]
+    small = QUAD_UV * [0.25, 0.5]
+    want_uv = shapes.read_mesh_file(
+        gltf(tmp_path / "f.gltf", [(QUAD_V, QUAD_F, 0, None, small)], mats, images)
+    ).uvs
+    p = gltf(tmp_path / "m.gltf", [(QUAD_V, QUAD_F, 0, None, QUAD_UV)], mats, images)
+    doc = json.loads(p.read_text())
+    out = tmp_path / f"m{suffix}"
+
+    def load(d):
+        out.write_bytes(_glb(d) if suffix == ".glb" else json.dumps(d).encode())
+        return shapes.read_mesh_file(out)
+
+    plain = load(doc)
+    assert plain.uvs is not None and np.ptp(want_uv) > 0.2
+    for ct, top, dt in ((5123, 65535, "<u2"), (5121, 255, "<u1")):
+        d = json.loads(json.dumps(doc))
+        uv = np.round(small * top).astype(dt).tobytes()
+        d["buffers"].append(_data_uri(uv + b"\0" * (-len(uv) % 4)))
+        d["bufferViews"].append({"buffer": len(d["buffers"]) - 1, "byteLength": len(uv)})
+        k = d["meshes"][0]["primitives"][0]["attributes"]["TEXCOORD_0"]
+        d["accessors"][k].update(bufferView=len(d["bufferViews"]) - 1, componentType=ct,
+                                 normalized=True)  # fmt: skip
+        got = load(d)
+        np.testing.assert_allclose(got.uvs, want_uv, atol=0.5 / top)
+        np.testing.assert_array_equal(got.vertices, plain.vertices)
+        d["accessors"][k].pop("normalized")  # integers that are not normalized: invalid
+        with pytest.raises(ValueError, match=f"TEXCOORD_0: accessors.{k}. holds integers without"):
+            load(d)
+    # sparse: vertex 2 replaced
+    d = json.loads(json.dumps(doc))
+    d["buffers"].append(
+        _data_uri(np.array([2], "<u4").tobytes() + np.array([0.5, 2, 0], "<f4").tobytes())
+    )
+    k = len(d["buffers"]) - 1
+    d["bufferViews"] += [
+        {"buffer": k, "byteLength": 4},
+        {"buffer": k, "byteOffset": 4, "byteLength": 12},
+    ]
+    n = len(d["bufferViews"])
+    d["accessors"][0]["sparse"] = {
+        "count": 1,
+        "indices": {"bufferView": n - 2, "componentType": 5125},
+        "values": {"bufferView": n - 1},
+    }
+    want = QUAD_V.copy()
+    want[2] = [0.5, 2, 0]
+    np.testing.assert_array_equal(load(d).vertices, want)
+    # all zeros but the sparse values: no bufferView
+    del d["accessors"][0]["bufferView"]
+    want[[0, 1, 3]] = 0
+    zeros = load(d)
+    np.testing.assert_array_equal(zeros.vertices, want)
+    np.testing.assert_array_equal(zeros.uvs, plain.uvs)
+    # a data: buffer that is not base64 (percent-encoded bytes)
+    if suffix == ".gltf":
+        d = json.loads(json.dumps(doc))
+        raw = base64.b64decode(d["buffers"][0]["uri"].partition(",")[2])
+        d["buffers"][0]["uri"] = "data:application/gltf-buffer," + "".join(f"%{b:02X}" for b in raw)
+        np.testing.assert_array_equal(load(d).vertices, plain.vertices)
+    # no triangles at all, said so (was: "a face refers to a vertex that does not exist")
+    with pytest.raises(ValueError, match="the file holds no triangles"):
+        load({"asset": {"version": "2.0"}, "scenes": []})
+
+
 def test12f_gltf_what_is_not_read_is_said(tmp_path, capsys):
     """Khronos and assimp samples (sweep 7a): a sparse accessor's substitution was lost
     (trimesh ignores it: the geometry came out as the base values), a triangle fan
@@ -1289,9 +1380,8 @@ def test12f_gltf_what_is_not_read_is_said(tmp_path, capsys):
 
     d = json.loads(json.dumps(doc))
     d["accessors"][0]["sparse"] = {"count": 1, "indices": {}, "values": {}}
-    with pytest.raises(ValueError, match=r"primitives\[0\]\.attributes\.POSITION: accessors\[0\] "
-                                         "is sparse, which raytrace does not read"):  # fmt: skip
-        load(d)
+    with pytest.raises(ValueError, match=r"accessors\[0\]\.sparse: malformed"):
+        load(d)  # (sparse accessors are read: test12g)
     d = json.loads(json.dumps(doc))
     d["meshes"][0]["primitives"][0]["mode"] = 6
     assert len(load(d).faces) == 2  # the other primitive

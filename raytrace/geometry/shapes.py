@@ -1108,8 +1108,10 @@ _GLTF_ATTRIBUTES = {
 _GLTF_INDEX = (5121, 5123, 5125)
 
 
-#: what a sparse accessor that a primitive uses is said to be (trimesh ignores ``sparse``)
-_SPARSE = "is sparse, which raytrace does not read (its substituted values would be lost)"
+#: numpy types of glTF component types, and the largest value of the integer ones (the
+#: divisor of a normalized accessor, glTF 2.0 3.11 "Animations" / 3.6.2.1)
+_GLTF_DTYPE = {5120: "<i1", 5121: "<u1", 5122: "<i2", 5123: "<u2", 5125: "<u4", 5126: "<f4"}
+_GLTF_MAX = {5120: 127.0, 5121: 255.0, 5122: 32767.0, 5123: 65535.0}
 #: glTF primitive modes raytrace reads (TRIANGLES, TRIANGLE_STRIP), and the names of all
 _GLTF_MODES = (4, 5)
 _GLTF_MODE_NAMES = ("POINTS", "LINES", "LINE_LOOP", "LINE_STRIP", "TRIANGLES", "TRIANGLE_STRIP",
@@ -1140,20 +1142,22 @@ def _gltf_primitive_accessors(where: str, prim: dict, accessors: list, notes: li
                 f"{where}.attributes.{name}: expected an accessor index below {len(accessors)}"
             )
         a = accessors[k]
-        if a.get("sparse") is not None:
-            raise MeshFileError(f"{where}.attributes.{name}: accessors[{k}] {_SPARSE}")
         if a.get("type") not in types or a.get("componentType") not in comps:
             raise MeshFileError(
                 f"{where}.attributes.{name}: accessors[{k}] holds {a.get('type')} of component "
                 f"type {a.get('componentType')}; expected {' or '.join(types)} of "
                 f"{' or '.join(map(str, comps))}"
             )
+        if a.get("componentType") != 5126 and a.get("normalized") is not True:
+            raise MeshFileError(
+                f"{where}.attributes.{name}: accessors[{k}] holds integers without "
+                '"normalized": true; glTF 2.0 allows unsigned byte or short texture '
+                "coordinates only normalized (to [0, 1])"
+            )
     k = prim.get("indices")
     if k is None:
         k = attrs.get("POSITION")
-    elif (a := accessors[k]).get("sparse") is not None:
-        raise MeshFileError(f"{where}.indices: accessors[{k}] {_SPARSE}")
-    elif a.get("type") != "SCALAR" or a.get("componentType") not in _GLTF_INDEX:
+    elif (a := accessors[k]).get("type") != "SCALAR" or a.get("componentType") not in _GLTF_INDEX:
         raise MeshFileError(
             f"{where}.indices: accessors[{k}] holds {a.get('type')} of component type "
             f"{a.get('componentType')}; expected SCALAR of 5121, 5123 or 5125"
@@ -1219,11 +1223,135 @@ def _glb_bin_length(data: bytes) -> int:
     """Length of a GLB's BIN chunk (the one after its JSON chunk; 0 without one).  The
     spec pads the JSON chunk to 4 bytes; older writers (trimesh's among them) did not,
     and readers, trimesh's too, take the BIN chunk right after it: so do we."""
+    at = _glb_bin_at(data)
+    if at is None:
+        return 0
+    return min(int.from_bytes(data[at : at + 4], "little"), len(data) - at - 8)
+
+
+def _glb_bin_at(data: bytes) -> int | None:
+    """Where a GLB's BIN chunk (its 8-byte chunk header) starts, or None without one (see
+    :func:`_glb_bin_length` for why two places are looked at)."""
     n = int.from_bytes(data[12:16], "little")
     for at in dict.fromkeys((20 + n + (-n % 4), 20 + n)):
         if len(data) >= at + 8 and data[at + 4 : at + 8] == b"BIN\0":
-            return min(int.from_bytes(data[at : at + 4], "little"), len(data) - at - 8)
-    return 0
+            return at
+    return None
+
+
+def _gltf_buffers(path: Path, data: bytes, header: dict) -> list:
+    """The bytes of each of a (checked) glTF's buffers: a GLB's BIN chunk, a ``data:``
+    URI's data, or the file a relative URI names."""
+    out = []
+    for k, b in enumerate(_gltf_list(header, "buffers")):
+        uri = b.get("uri")
+        if uri is None:  # (check_gltf: only a GLB's first buffer)
+            at = _glb_bin_at(data)
+            out.append(b"" if at is None else data[at + 8 : at + 8 + _glb_bin_length(data)])
+        elif uri.startswith("data:"):
+            out.append(_gltf_data_uri(uri, f"buffers[{k}].uri"))
+        else:
+            out.append(gltf_uri_file(path, uri).read_bytes())
+    return out
+
+
+def _gltf_accessor(header: dict, buffers: list, k: int) -> np.ndarray:
+    """Accessor ``k`` of a checked glTF as a (count, components) array: float64 for a
+    float or normalized one (normalized integers divided to [0, 1] or [-1, 1]), else its
+    integers; zeros where it has no ``bufferView``, with its ``sparse`` values put in."""
+    a = _gltf_list(header, "accessors")[k]
+    ct, width, count = a["componentType"], _GLTF_TYPE[a["type"]], a["count"]
+    dtype = np.dtype(_GLTF_DTYPE[ct])
+
+    def view(bv: int, offset: int, n: int, dt, w: int, stride=None) -> np.ndarray:
+        v = _gltf_list(header, "bufferViews")[bv]
+        buf = buffers[v["buffer"]]
+        at = v.get("byteOffset", 0) + offset
+        step = stride or dt.itemsize * w
+        if at + step * (n - 1) + dt.itemsize * w > len(buf):
+            raise MeshFileError(f"accessors[{k}]: its data reach past bufferView {bv}")
+        return np.ndarray((n, w), dt, buffer=buf, offset=at, strides=(step, dt.itemsize)).copy()
+
+    if a.get("bufferView") is None:
+        vals = np.zeros((count, width), dtype)
+    else:
+        stride = _gltf_list(header, "bufferViews")[a["bufferView"]].get("byteStride")
+        vals = view(a["bufferView"], a.get("byteOffset", 0), count, dtype, width, stride)
+    sp = a.get("sparse")
+    if sp is not None:
+        try:
+            n, ix, vx = sp["count"], sp["indices"], sp["values"]
+            idx = view(ix["bufferView"], ix.get("byteOffset", 0), n,
+                       np.dtype(_GLTF_DTYPE[ix["componentType"]]), 1)[:, 0]  # fmt: skip
+            new = view(vx["bufferView"], vx.get("byteOffset", 0), n, dtype, width)
+        except (KeyError, TypeError, IndexError) as e:
+            raise MeshFileError(f"accessors[{k}].sparse: malformed ({_line(e)})") from None
+        if len(idx) and int(idx.max()) >= count:
+            raise MeshFileError(f"accessors[{k}].sparse.indices: an index past count {count}")
+        vals[idx.astype(np.int64)] = new
+    if ct in _GLTF_MAX and a.get("normalized") is True:
+        return np.maximum(vals / _GLTF_MAX[ct], -1.0)
+    return vals.astype(np.float64) if ct == 5126 else vals
+
+
+def _gltf_for_trimesh(path: Path, data: bytes, header: dict) -> bytes | None:
+    """The glTF's bytes rewritten for trimesh where trimesh would misread it, else None.
+
+    trimesh reads an accessor's bytes as they are: it ignores ``normalized`` (texture
+    coordinates of 0 ... 65535 instead of [0, 1]) and ``sparse`` (the base values only),
+    fails on an accessor without ``bufferView`` (all zeros, glTF 2.0 3.6.2.3) and on a
+    ``data:`` buffer that is not base64.  Every such accessor that a mesh primitive uses
+    is decoded here (:func:`_gltf_accessor`) and given, as float32 (or uint32 indices), in
+    a new base64 buffer; such buffers are re-encoded.  A GLB keeps its BIN chunk."""
+    accessors = _gltf_list(header, "accessors")
+    used = set()
+    for p in _primitives(header):
+        attrs = p.get("attributes") if isinstance(p.get("attributes"), dict) else {}
+        used.update(k for name, k in attrs.items() if name in _GLTF_ATTRIBUTES)
+        if p.get("indices") is not None:
+            used.add(p["indices"])
+    redo = sorted(k for k in used if isinstance(k, int) and 0 <= k < len(accessors)
+                  and (accessors[k].get("bufferView") is None or "sparse" in accessors[k]
+                       or (accessors[k].get("normalized") is True
+                           and accessors[k].get("componentType") != 5126)))  # fmt: skip
+    plain_uris = [k for k, b in enumerate(_gltf_list(header, "buffers"))
+                  if str(b.get("uri", "")).startswith("data:")
+                  and not str(b["uri"]).partition(",")[0].endswith(";base64")]  # fmt: skip
+    if not redo and not plain_uris:
+        return None
+    buffers = _gltf_buffers(path, data, header)
+    new = json.loads(json.dumps(header))  # (a copy)
+    new.setdefault("buffers", [])
+    for k in plain_uris:
+        raw = base64.b64encode(buffers[k]).decode("ascii")
+        new["buffers"][k]["uri"] = "data:application/octet-stream;base64," + raw
+    blob = bytearray()
+    views = new.setdefault("bufferViews", [])
+    for k in redo:
+        vals = _gltf_accessor(header, buffers, k)
+        is_index = accessors[k].get("type") == "SCALAR"
+        arr = np.ascontiguousarray(vals, "<u4" if is_index else "<f4")
+        blob += b"\0" * (-len(blob) % 4)
+        views.append({"buffer": len(new["buffers"]), "byteOffset": len(blob),
+                      "byteLength": arr.nbytes})  # fmt: skip
+        blob += arr.tobytes()
+        a = new["accessors"][k]
+        for key in ("sparse", "normalized", "byteOffset"):
+            a.pop(key, None)
+        a["bufferView"], a["componentType"] = len(views) - 1, 5125 if is_index else 5126
+    if redo:
+        raw = base64.b64encode(bytes(blob)).decode("ascii")
+        new["buffers"].append({"byteLength": len(blob),
+                               "uri": "data:application/octet-stream;base64," + raw})  # fmt: skip
+    text = json.dumps(new).encode()
+    if path.suffix.lower() != ".glb":
+        return text
+    text += b" " * (-len(text) % 4)
+    at = _glb_bin_at(data)
+    rest = b"" if at is None else data[at:]
+    chunk = len(text).to_bytes(4, "little") + b"JSON" + text
+    body = chunk + rest
+    return b"glTF" + (2).to_bytes(4, "little") + (12 + len(body)).to_bytes(4, "little") + body
 
 
 def _gltf_parts(trimesh, path: Path, data: bytes, notes: list) -> list:
@@ -1232,9 +1360,13 @@ def _gltf_parts(trimesh, path: Path, data: bytes, notes: list) -> list:
     inverse transpose, the winding reversed by a mirror)."""
     header = gltf_header(path, data)
     check_gltf(path, data, header, notes)
-    scene = trimesh.load(
-        str(path), force="scene", process=False, resolver=_gltf_resolver(trimesh, path)
-    )
+    if not any(isinstance(p.get("attributes"), dict) and "POSITION" in p["attributes"]
+               and p.get("mode", 4) in _GLTF_MODES for p in _primitives(header)):  # fmt: skip
+        raise MeshFileError("the file holds no triangles (no mesh primitive of triangles)")
+    fixed = _gltf_for_trimesh(path, data, header)
+    where = str(path) if fixed is None else io.BytesIO(fixed)
+    scene = trimesh.load(where, file_type=path.suffix.lower()[1:], force="scene",
+                         process=False, resolver=_gltf_resolver(trimesh, path))  # fmt: skip
     # trimesh gives every primitive of material k the same material object; match them to
     # the indices in order of first appearance
     names = gltf_group_names(header)
