@@ -1365,6 +1365,51 @@ def test12g_gltf_accessors_trimesh_misreads_are_decoded(tmp_path, suffix):
         load({"asset": {"version": "2.0"}, "scenes": []})
 
 
+def test12h_what_outside_files_hold_and_is_not_read_is_said(tmp_path, capsys):
+    """Sweep 12: vertex colours of glTF and PLY files, glTF cameras and lights, and an
+    OBJ's lines, points and free-form surfaces vanished without a word (an OBJ's vertex
+    colours were said); MeshLab's "Tr 1" (meant as opaque) made an invisible material."""
+    import trimesh
+
+    def err_of(path):
+        capsys.readouterr()
+        got = shapes.read_mesh_file(path)
+        return got, capsys.readouterr().err
+
+    p = gltf(tmp_path / "m.gltf", [(QUAD_V, QUAD_F, None, None, None)])
+    assert "COLOR_0" not in err_of(p)[1] and "camera" not in err_of(p)[1]  # the control
+    d = json.loads(p.read_text())
+    d["meshes"][0]["primitives"][0]["attributes"]["COLOR_0"] = 0  # (any VEC3 accessor)
+    d["cameras"] = [{"type": "perspective", "perspective": {"yfov": 1, "znear": 0.1}}]
+    d["extensions"] = {"KHR_lights_punctual": {"lights": [{"type": "point"}] * 2}}
+    p.write_text(json.dumps(d))
+    mf, err = err_of(p)
+    assert len(mf.faces) == 2
+    assert "1 primitive with vertex colours (COLOR_0): not read" in err
+    assert "its 1 camera and 2 KHR_lights_punctual lights: not read" in err
+    m = trimesh.Trimesh(QUAD_V, QUAD_F, process=False)
+    ply = tmp_path / "m.ply"
+    ply.write_bytes(trimesh.exchange.ply.export_ply(m, encoding="ascii"))
+    assert "colours" not in err_of(ply)[1]
+    m.visual.vertex_colors = [255, 0, 0, 255]
+    ply.write_bytes(trimesh.exchange.ply.export_ply(m, encoding="ascii"))
+    assert "4 vertex colours (properties red green blue): not read" in err_of(ply)[1]
+    obj = tmp_path / "x.obj"
+    obj.write_text(SQUARE + "f 1 2 3 4\nl 1 2\nl 2 3\np 4\ncstype bezier\nsurf 0 1 0 1 1 2 3 4\n")
+    mf, err = err_of(obj)
+    assert len(mf.faces) == 2
+    assert '2 line elements ("l"): not a polygon, skipped' in err
+    assert '1 point element ("p"): not a polygon, skipped' in err
+    assert '1 free-form surface element ("surf"): not a polygon, skipped' in err
+    write(tmp_path / "x.mtl", "newmtl a\nKd 1 0 0\nTr 1.000000\nnewmtl b\nKd 1 0 0\nTr 0.5\n")
+    obj.write_text("mtllib x.mtl\n" + SQUARE + "usemtl a\nf 1 2 3\nusemtl b\nf 1 3 4\n")
+    capsys.readouterr()
+    load_scene(obj)
+    err = capsys.readouterr().err
+    assert f'{tmp_path / "x.mtl"}: line 3: warning: "Tr 1.000000": wholly transparent' in err
+    assert "MeshLab" in err and "line 6" not in err  # half transparent: nothing to say
+
+
 def test12f_gltf_what_is_not_read_is_said(tmp_path, capsys):
     """Khronos and assimp samples (sweep 7a): a sparse accessor's substitution was lost
     (trimesh ignores it: the geometry came out as the base values), a triangle fan

@@ -286,6 +286,7 @@ def _read(path: Path, data: bytes, notes: list) -> MeshFile:
             parts = _gltf_parts(trimesh, path, data, notes)
         elif suffix == ".ply" and (arrays := _ply_arrays(data)) is not None:
             parts = [("", arrays)]
+            _note_ply_colours(data, notes)
         else:  # (STL and OFF from the bytes read: their text may have been re-encoded)
             where = io.BytesIO(data) if suffix in (".stl", ".off") else str(path)
             loaded = trimesh.load(where, file_type=suffix[1:], process=False)  # (force="mesh"
@@ -294,6 +295,8 @@ def _read(path: Path, data: bytes, notes: list) -> MeshFile:
                 parts = _scene_parts(trimesh, loaded, lambda mesh: "")
             else:
                 parts = [("", loaded)]
+            if suffix == ".ply":
+                _note_ply_colours(data, notes)
     except IndexError as e:
         raise MeshFileError(f"a face refers to a vertex that does not exist ({_line(e)})") from None
     except MeshFileError:
@@ -381,6 +384,24 @@ def _ply_arrays(data: bytes):
         f = _mixed_polygon_triangles(data, np.asarray(v, float), f)
     uv = getattr(kw.get("visual"), "uv", None)
     return v, f, uv, kw.get("vertex_normals")
+
+
+#: PLY property names of a colour (MeshLab, Blender, Mitsuba: red green blue [alpha])
+_PLY_COLOUR = {"red", "green", "blue", "r", "g", "b", "diffuse_red", "diffuse_green",
+               "diffuse_blue"}  # fmt: skip
+
+
+def _note_ply_colours(data: bytes, notes: list) -> None:
+    """A note when a PLY's vertices or faces carry colours, which are not read (as an
+    OBJ's ``v x y z r g b`` colours are not, with a note)."""
+    from .ply_header import read_header
+
+    h = read_header(data)
+    for e in h.elements if h is not None else ():
+        names = [p[0] for p in e.properties if p[0] in _PLY_COLOUR]
+        if e.name in ("vertex", "face") and names and e.count:
+            notes.append((None, f"{e.count} {e.name} colours (properties {' '.join(names)}): "
+                          "not read, the materials' colours are used"))  # fmt: skip
 
 
 def _mixed_polygon_triangles(data: bytes, v: np.ndarray, f: np.ndarray) -> np.ndarray:
@@ -647,6 +668,7 @@ def _obj_geometry(text: bytes, notes: list) -> bytes:
     if got[scan.COLOURED]:
         notes.append((None, f"{got[scan.COLOURED]} vertices have a colour (v x y z r g b): "
                       "not read, the materials' colours are used"))  # fmt: skip
+    _note_elements_not_read(text, notes)
     if got[scan.SHORT_FACES]:
         n = int(got[scan.SHORT_FACES])
         notes.append((int(got[scan.SHORT_LINE]),
@@ -669,6 +691,29 @@ def _obj_geometry(text: bytes, notes: list) -> bytes:
     if re.search(rb"\nf [^\n-]*-", text) is not None:
         text = _absolute_indices(text)
     return _cut_polygon_faces(text, notes)
+
+
+#: OBJ elements that are not polygons: (statement, what it is); skipped with a note
+_OBJ_NOT_READ = (
+    (b"l", "line"),
+    (b"p", "point"),
+    (b"curv", "free-form curve"),
+    (b"curv2", "free-form curve on a surface"),
+    (b"surf", "free-form surface"),
+)
+
+
+def _note_elements_not_read(text: bytes, notes: list) -> None:
+    """A note for each kind of OBJ element in ``text`` (lines follow a newline) that is
+    not a polygon face (:data:`_OBJ_NOT_READ`), with its count: an outside user's Bezier
+    ``surf`` and its ``l`` / ``p`` elements vanished without a word."""
+    for word, what in _OBJ_NOT_READ:
+        n = text.count(b"\n" + word + b" ")
+        if n:
+            hint = (" (a bezier_patches object of a TOML scene renders Bezier patches)"
+                    if word == b"surf" else "")  # fmt: skip
+            notes.append((None, f'{n} {what} element{"s" if n > 1 else ""} ("{word.decode()}"): '
+                          f"not a polygon, skipped{hint}"))  # fmt: skip
 
 
 def _absolute_indices(text: bytes) -> bytes:
@@ -1354,6 +1399,28 @@ def _gltf_for_trimesh(path: Path, data: bytes, header: dict) -> bytes | None:
     return b"glTF" + (2).to_bytes(4, "little") + (12 + len(body)).to_bytes(4, "little") + body
 
 
+def _note_gltf_not_read(header: dict, notes: list) -> None:
+    """Notes for what a glTF holds that its mesh reading does not use: vertex colours
+    (``COLOR_0``, which multiply the base colour), cameras and ``KHR_lights_punctual``
+    lights (a mesh file is a quick look or a scene object: the scene gives the camera
+    and the lights)."""
+    attrs = [p.get("attributes") for p in _primitives(header)]
+    coloured = sum(1 for a in attrs if isinstance(a, dict) and "COLOR_0" in a)
+    if coloured:
+        notes.append((None, f"{coloured} primitive{'s' if coloured > 1 else ''} with vertex "
+                      "colours (COLOR_0): not read, the materials' colours are used"))  # fmt: skip
+    cams = len(_gltf_list(header, "cameras"))
+    ext = header.get("extensions") if isinstance(header.get("extensions"), dict) else {}
+    lights = ext.get("KHR_lights_punctual")
+    lights = lights.get("lights") if isinstance(lights, dict) else None
+    n_lights = len(lights) if isinstance(lights, list) else 0
+    if cams or n_lights:
+        pairs = ((cams, "camera"), (n_lights, "KHR_lights_punctual light"))
+        what = " and ".join(f"{n} {w}{'s' if n > 1 else ''}" for n, w in pairs if n)
+        notes.append((None, f"its {what}: not read (the scene, or the quick look, gives the "
+                      "camera and the lights)"))  # fmt: skip
+
+
 def _gltf_parts(trimesh, path: Path, data: bytes, notes: list) -> list:
     """``(group, trimesh.Trimesh)`` of every instance of a glTF's meshes, in the glTF's
     scene coordinates (node transforms applied: points by the matrix, normals by its
@@ -1363,6 +1430,7 @@ def _gltf_parts(trimesh, path: Path, data: bytes, notes: list) -> list:
     if not any(isinstance(p.get("attributes"), dict) and "POSITION" in p["attributes"]
                and p.get("mode", 4) in _GLTF_MODES for p in _primitives(header)):  # fmt: skip
         raise MeshFileError("the file holds no triangles (no mesh primitive of triangles)")
+    _note_gltf_not_read(header, notes)
     fixed = _gltf_for_trimesh(path, data, header)
     where = str(path) if fixed is None else io.BytesIO(fixed)
     scene = trimesh.load(where, file_type=path.suffix.lower()[1:], force="scene",

@@ -419,6 +419,13 @@ class MaterialReader:
         tr = number("tr", 0.0, 1.0)
         if d is None and tr is not None:
             d = 1.0 - tr
+        if d == 0.0 and illum not in (5, 6, 7):
+            key = "d" if "d" in st else "tr"
+            hint = ('; MeshLab and some other exporters write "Tr 1" meaning opaque (a "d 1" '
+                    "line says opaque to every reader)" if key == "tr" else "")  # fmt: skip
+            self.warn(lib, st[key][2], f"{key} invisible",
+                      f'"{st[key][0]} {st[key][1]}": wholly transparent (dissolve 0), so the '
+                      f"material is invisible but for its shadow{hint}")  # fmt: skip
         texture = self._map_kd(lib, st) if "map_kd" in st else None
         where = {}  # toml key -> mtl key
 
