@@ -11,7 +11,7 @@ def add_parser(subparsers):
     p = subparsers.add_parser(
         "profile", help="profile a render: stages, rays, Embree share, heatmaps"
     )
-    p.add_argument("scene", help="scene file (TOML or NFF)")
+    p.add_argument("scene", help="scene file (any that render reads)")
     p.add_argument("--json", help="write the profile as JSON here (schema: docs/profile-schema.md)")
     p.add_argument("--html", help="write a self-contained HTML report here (PNGs beside it)")
     p.add_argument(

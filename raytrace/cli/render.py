@@ -19,7 +19,11 @@ from . import progress
 
 def add_parser(subparsers) -> None:
     r = subparsers.add_parser("render", help="render a scene to EXR (and PNG)")
-    r.add_argument("scene", help="scene file (TOML, or NFF by its .nff extension)")
+    r.add_argument(
+        "scene",
+        help="scene file: TOML, NFF (.nff), Mitsuba 3 XML (.xml), or a mesh file "
+        "(.obj .ply .stl .off .glb .gltf) for a quick look",
+    )
     r.add_argument("-o", "--output", help="output .exr (or .png); default: SCENE_NAME.exr")
     r.add_argument("--png", help="also write an 8-bit sRGB PNG here")
     r.add_argument("--width", type=A.setting("width"))
