@@ -307,6 +307,17 @@ def test_report_renders_missing_references_on_the_cluster(tmp_path, cluster, cap
     assert rc in (0, 1), out  # 16 spp may fail the thresholds; the point is where it came from
     assert f"{tmp_path / 'refs' / 'classic.exr'}: 160x120, 16 spp" in out
     assert (tmp_path / "report" / "index.html").is_file()
+    # an incomplete reference (its EXR and a JSON of the user's, say) is not replaced on
+    # the cluster either (sweep 13: --workers rendered over both), as without one
+    (tmp_path / "refs" / "classic.var.exr").unlink()
+    (tmp_path / "refs" / "classic.json").write_text('{"note": "mine"}')
+    keep = {p.name: p.read_bytes() for p in (tmp_path / "refs").iterdir()}
+    rc = main(["report", str(tmp_path / "classic.toml"), "-o", str(tmp_path / "report"),
+               "--refs", str(tmp_path / "refs"), "--spp", "16",
+               "--scheduler", c.scheduler_address])  # fmt: skip
+    out = capsys.readouterr().out
+    assert rc == 1 and "is incomplete" in out and "reference --force" in out, out
+    assert {p.name: p.read_bytes() for p in (tmp_path / "refs").iterdir()} == keep
 
 
 def test_tiles_sent_back_from_a_running_cluster_and_no_film_file_left(tmp_path, cluster):

@@ -236,7 +236,12 @@ def run_report(args) -> int:
     A.check_outputs(refs, create_folders=True, references="ok")
     if A.cluster(args):  # the missing references, the long part, on the cluster first
         from ..scene import load_scene
-        from ..validation.reference import REF_SPP, default_ref_path, reference_status
+        from ..validation.reference import (
+            REF_SPP,
+            default_ref_path,
+            incomplete_reference,
+            reference_status,
+        )
 
         plan = []
         for sp in scenes:
@@ -245,7 +250,10 @@ def run_report(args) -> int:
                 scene = load_scene(Path(sp))
             except UserError:
                 continue  # the report says so, for this scene alone
-            if reference_status(scene, ref) == "missing" and ref.parent.is_dir():
+            # some of a reference's files there: not ours to replace (the report says so
+            # for this scene, as the one-process report does)
+            missing = reference_status(scene, ref) == "missing"
+            if missing and ref.parent.is_dir() and incomplete_reference(ref) is None:
                 plan.append((scene, ref))
         _render_references(args, plan, args.spp or REF_SPP)
     results = write_report(
