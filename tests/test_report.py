@@ -291,6 +291,38 @@ def test_flip_of_black_images_is_a_number():
     assert flip(tiny, tiny)[0] == 0.0
 
 
+def test_flip_of_dim_images_is_the_flip_of_the_same_images_bright():
+    """A scene of dim lights (largest value about 1e-9 and below) made HDR-FLIP abort the
+    whole report process (sweep 13).  Dim pairs are scaled first: the error is the one of
+    the same pair at a unit scale, a wrong image still far off.  In a child process, so
+    that an abort fails this test instead of ending the run."""
+    import subprocess
+    import sys
+
+    code = """
+import json, numpy as np
+from raytrace.validation.compare import flip
+rng = np.random.default_rng(1)
+r = (rng.random((24, 32, 3)) ** 3).astype(np.float32)
+t = np.clip(r * (1 + 0.1 * rng.standard_normal(r.shape)), 0, None).astype(np.float32)
+out = {"unit": flip(t, r)[0], "wrong": flip(0.3 * t, r)[0]}
+for s in (1e-6, 1e-9, 1e-15, 1e-19):
+    out[str(s)] = [flip(t * np.float32(s), r * np.float32(s))[0],
+                   flip(0.3 * t * np.float32(s), r * np.float32(s))[0],
+                   flip(t * np.float32(s), np.zeros_like(r))[0]]
+print(json.dumps(out))
+"""
+    got = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+    assert got.returncode == 0, got.stderr[-500:]
+    out = json.loads(got.stdout)
+    assert out["wrong"] > 2 * out["unit"] > 0
+    for s in ("1e-06", "1e-09", "1e-15", "1e-19"):
+        same, wrong, against_black = out[s]
+        assert abs(same - out["unit"]) < 1e-3 * out["unit"], (s, same, out["unit"])
+        assert abs(wrong - out["wrong"]) < 1e-3 * out["wrong"], (s, wrong)
+        assert against_black > 0.5, s
+
+
 def test_cli_names_a_stale_reference_on_its_line(tmp_path, capsys):
     """An outside user's finding: after the scene was edited, the report's console line
     read like a renderer regression ("FAIL  wt2.toml  flip=0.2535"); only the page said

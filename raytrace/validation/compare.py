@@ -67,25 +67,42 @@ def _oiio_compare(test: np.ndarray, ref: np.ndarray) -> dict:
     }
 
 
-#: Below this largest value an image is black to HDR-FLIP, which picks its exposures from
+#: Below this largest value an image is black here.  HDR-FLIP picks its exposures from
 #: the reference's luminance and aborts the process (a C++ exception, "Start exposure must
-#: be smaller than stop exposure!") when there is none: measured at 0 and at 1e-30.
+#: be smaller than stop exposure!") when there is none, and already when its largest value
+#: is about 2^-30 (1e-9: a scene of dim lights, sweep 13); :func:`flip` therefore scales
+#: dim pairs first (:data:`FLIP_DIM`).
 FLIP_BLACK = 1e-20
+
+#: A pair whose scale (the reference's largest value, else the test's) is below this is
+#: multiplied by the power of two that brings it to [0.5, 1) before HDR-FLIP.  HDR-FLIP
+#: is invariant under such a scale (its exposures move by the same power of two): the
+#: mean moved by at most 3e-8 for scales of 2^-10 and 2^-20 (measured, flip-evaluator).
+FLIP_DIM = 2.0**-8
 
 
 def flip(test: np.ndarray, ref: np.ndarray) -> tuple[float, np.ndarray]:
     """Mean HDR-FLIP and the (H, W) error map (reference first, as FLIP expects).  A black
     reference (nothing above ``FLIP_BLACK``) takes its exposures from the test image (the
     error is then what the test's light looks like against black), and two black images
-    differ by 0."""
+    differ by 0; a dim pair is scaled first (:data:`FLIP_DIM`)."""
     import flip_evaluator
 
-    r = np.ascontiguousarray(np.maximum(ref, 0.0), np.float32)
-    t = np.ascontiguousarray(np.maximum(test, 0.0), np.float32)
+    r = np.maximum(np.asarray(ref, np.float64), 0.0)
+    t = np.maximum(np.asarray(test, np.float64), 0.0)
+    top = r.max(initial=0.0)
+    if not top > FLIP_BLACK:
+        top = t.max(initial=0.0)
+        if not top > FLIP_BLACK:
+            return 0.0, np.zeros(r.shape[:2], np.float32)
+    if top < FLIP_DIM:  # (see FLIP_DIM: else FLIP aborts the process on dim images)
+        scale = 2.0 ** -math.floor(math.log2(top))
+        r, t = r * scale, t * scale
+    big = float(np.finfo(np.float32).max)
+    r = np.ascontiguousarray(np.minimum(r, big), np.float32)
+    t = np.ascontiguousarray(np.minimum(t, big), np.float32)
     kw = {}
     if not r.max(initial=0.0) > FLIP_BLACK:
-        if not t.max(initial=0.0) > FLIP_BLACK:
-            return 0.0, np.zeros(r.shape[:2], np.float32)
         _, _, got = flip_evaluator.evaluate(t, t, "HDR", applyMagma=False)
         kw["parameters"] = {k: got[k] for k in ("startExposure", "stopExposure", "numExposures")}
     emap, mean, _params = flip_evaluator.evaluate(r, t, "HDR", applyMagma=False, **kw)
