@@ -337,6 +337,27 @@ def atomic_target(path):
                 tmp.unlink()
 
 
+def json_text(obj, **kw) -> str:
+    """``obj`` as strict JSON text (``json.dumps`` with ``kw``): every float that is not
+    finite becomes null (``json.dumps`` writes ``Infinity`` and ``NaN``, which JSON
+    parsers, ``jq`` and ``JSON.parse`` refuse), numpy numbers are plain numbers."""
+    import json
+    import math
+
+    def plain(x):
+        if isinstance(x, dict):
+            return {k: plain(v) for k, v in x.items()}
+        if isinstance(x, (list, tuple)):
+            return [plain(v) for v in x]
+        if hasattr(x, "item") and not isinstance(x, (str, bytes)):  # numpy scalars
+            x = x.item()
+        if isinstance(x, float) and not math.isfinite(x):
+            return None
+        return x
+
+    return json.dumps(plain(obj), allow_nan=False, **kw)
+
+
 def write_text(path, text: str) -> None:
     """Write UTF-8 text to ``path`` atomically."""
     with atomic_target(path) as tmp:

@@ -125,6 +125,14 @@ def test_compare_cli_exit_codes(tmp_path, capsys):
     )  # Z-test still fails
     out = capsys.readouterr().out
     assert "ztest_fraction" in out and "skipped" not in out
+
+    # identical images: a PSNR of +inf, which strict JSON writes as null (sweep 13:
+    # "Infinity", which JSON.parse and jq refuse)
+    def refuse(token):
+        raise ValueError(token)
+
+    assert _cli(["compare", str(ref), str(ref), "--json", str(js), "--spp", "64"]) == 0
+    assert json.loads(js.read_text(), parse_constant=refuse)["psnr"] is None
     # without the reference's variance the Z-test cannot run, and the output says so
     (tmp_path / "ref.var.exr").unlink()
     assert _cli(["compare", str(good), str(ref), "--spp", "64"]) == 0

@@ -51,6 +51,17 @@ def _payload(html: str) -> dict:
     return json.loads(m.group(1))
 
 
+def test_page_data_cannot_end_or_hide_its_script_element():
+    """A scene named ``x<!--<script>.toml`` left every viewer of the page "Loading"
+    (sweep 13): the data's JSON holds no ``<`` now, and reads back the same."""
+    from raytrace.validation.report_page import script_json
+
+    data = {"name": "x<!--<script></script>.toml", "psnr": float("inf"), "n": np.float32(2)}
+    text = script_json(data)
+    assert "<" not in text
+    assert json.loads(text) == {"name": data["name"], "psnr": None, "n": 2.0}
+
+
 def test_report_html(whitted_report):
     out, results = whitted_report
     assert len(results) == 1 and results[0].passed

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import contextlib
-import json
 import os
 import sys
 import time
@@ -298,7 +297,7 @@ def run(args) -> int:
         result.timings["output"] = time.perf_counter() - t_out
         if args.stats:
             doc = spd.stats(result, args.scene, args.protocol)
-            files.write_text(args.stats, json.dumps(doc, indent=2) + "\n")
+            files.write_text(args.stats, files.json_text(doc, indent=2) + "\n")
     print(summary_line(args.scene, result, args.protocol), file=sys.stderr)
     return 0
 

@@ -181,11 +181,11 @@ def run_compare(args) -> int:
         f"{'result':20s} {'PASS' if m['passed'] else 'FAIL'}"
         + ("" if m["passed"] else ": " + "; ".join(m["failures"]))
     )
-    from ..files import one_commit, write_text
+    from ..files import json_text, one_commit, write_text
 
     with one_commit():  # the JSON and the heat map: both new or both old
         if args.json:
-            write_text(args.json, json.dumps(json_metrics(m), indent=2, default=float) + "\n")
+            write_text(args.json, json_text(json_metrics(m), indent=2) + "\n")
         if args.heatmap:
             write_heatmap(args.heatmap, m["maps"]["flip"], "magma", 0.0, 1.0)
     return 0 if m["passed"] else 1

@@ -3,11 +3,10 @@ the HTML page and, last, the JSON document; the writing is the ``output`` stage.
 
 from __future__ import annotations
 
-import json
 import time
 from pathlib import Path
 
-from ..files import one_commit, pending, write_text
+from ..files import json_text, one_commit, pending, write_text
 from .measure import Profile, peak_rss
 from .page import html_page, plots, png_data_uri
 
@@ -64,5 +63,5 @@ def write_outputs(prof: Profile, json_path=None, html_path=None, exr_path=None) 
     doc["memory"]["peak_rss_after_stage"]["output"] = peak_rss()
     if json_path is not None:
         files["json"] = str(json_path)
-        write_text(json_path, json.dumps(doc, indent=2) + "\n")
+        write_text(json_path, json_text(doc, indent=2) + "\n")
     return doc

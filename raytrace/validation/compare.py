@@ -214,7 +214,8 @@ def compare_images(
 
 
 def json_metrics(m: dict) -> dict:
-    """The metrics without the maps (JSON-serialisable)."""
+    """The metrics without the maps (for :func:`raytrace.files.json_text`, which writes
+    the PSNR of identical images, +inf, as null)."""
     return {k: v for k, v in m.items() if k != "maps"}
 
 

@@ -11,7 +11,6 @@ no network, no external CSS or JS.
 
 from __future__ import annotations
 
-import json
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -19,7 +18,7 @@ from pathlib import Path
 import numpy as np
 
 from ..errors import UserError
-from ..files import one_commit, write_text
+from ..files import json_text, one_commit, write_text
 from ..film import write_heatmap
 from .compare import THRESHOLDS, compare_images, json_metrics, read_linear, read_variance
 from .report_page import page
@@ -215,5 +214,5 @@ def write_report(
             }
             for r in results
         }
-        write_text(out_dir / "metrics.json", json.dumps(summary, indent=2, default=float))
+        write_text(out_dir / "metrics.json", json_text(summary, indent=2))
     return results

@@ -112,6 +112,16 @@ def _lut_hex(name: str) -> str:
     return bytes(np.round(rgb * 255).astype(np.uint8).reshape(-1)).hex()
 
 
+def script_json(data) -> str:
+    """``data`` as JSON text to put inside a ``<script>`` element: every ``<`` escaped
+    (only strings hold one).  ``</script`` would end the element, and ``<!--`` followed
+    by ``<script`` (a scene file named so, sweep 13) keeps the HTML parser from ending it
+    at all: every viewer of the page stayed "Loading"."""
+    from ..files import json_text
+
+    return json_text(data, separators=(",", ":")).replace("<", "\\u003c")
+
+
 def scene_payload(v) -> dict:
     """What the viewer needs for one validated scene ``v`` (a SceneValidation)."""
     h, w = v.ref.shape[:2]
@@ -621,7 +631,6 @@ def page(results, images: dict, benchmark=None) -> str:
     }
     js = asset("viewer.js")
     assert "</script" not in js.lower()
-    text = json.dumps(data, separators=(",", ":")).replace("</", "<\\/")
-    parts.append(f"<script type='application/json' id='rt-data'>{text}</script>")
+    parts.append(f"<script type='application/json' id='rt-data'>{script_json(data)}</script>")
     parts.append(f"<script>{js}</script></body></html>")
     return "\n".join(parts)
