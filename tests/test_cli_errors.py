@@ -529,6 +529,31 @@ def test_sweep7_messages_and_options_that_did_nothing(tmp_path, capsys):
         _check(argv, fragment, capsys, t)
 
 
+def test_sweep13_report_names_twice_refs_onto_its_files_and_unreadable_scenes(tmp_path, capsys):
+    """Sweep 13: a scene given twice was rendered and counted twice ("0/2 scenes pass",
+    one entry in metrics.json); a --refs naming the report's index.html failed only after
+    rendering the references; a scene that cannot be read exited 1, as a failed check."""
+    t = tmp_path
+    scene = t / "s.toml"
+    scene.write_text((SCENES / "classic.toml").read_text())
+    (t / "link.toml").symlink_to(scene)
+    rep = str(t / "rep")
+    for argv, fragment in (
+        (["report", str(scene), str(scene), "-o", rep], "named twice"),
+        (["report", str(scene), str(t / "link.toml"), "-o", rep], "named twice"),
+        (["report", str(scene), "-o", rep, "--refs", str(t / "rep" / "index.html")],
+         "the same path as the report's"),
+        (["report", str(scene), "-o", rep, "--refs", str(t / "rep" / "metrics.json")],
+         "the same path as the report's"),
+    ):  # fmt: skip
+        _check(argv, fragment, capsys, t)
+    broken = t / "broken.toml"
+    broken.write_text("[render\n")
+    rc, err = _main(["report", str(broken), "-o", rep, "--refs", str(t / "refs")], capsys)
+    assert rc == 2 and "broken.toml" in err and "invalid TOML" in err, err
+    assert (t / "rep" / "index.html").is_file()  # the report is written all the same
+
+
 def test_report_refuses_a_scene_name_too_long_for_its_images(tmp_path, capsys):
     """A scene named ~240 characters (its file a legal name): its report images'
     temporaries are too long for the file system, whatever the process id, and the report

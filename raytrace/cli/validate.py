@@ -4,10 +4,21 @@ from __future__ import annotations
 
 import json
 import os
+import sys
 from pathlib import Path
 
-from ..errors import UserError, warn
+from ..errors import UserError, one_line, warn
 from . import args as A
+
+
+def _refuse_named_twice(paths) -> None:
+    """UserError when two of ``paths`` are one file (also through a link)."""
+    named: dict = {}
+    for p in paths:
+        real = os.path.realpath(p)
+        if real in named:
+            raise UserError(f"{p}: named twice (also as {named[real]}); give each scene once")
+        named[real] = p
 
 
 def run_reference(args) -> int:
@@ -21,12 +32,7 @@ def run_reference(args) -> int:
     )
 
     paths = args.scene
-    named: dict = {}
-    for p in paths:
-        real = os.path.realpath(p)
-        if real in named:
-            raise UserError(f"{p}: named twice (also as {named[real]}); give each scene once")
-        named[real] = p
+    _refuse_named_twice(paths)
     if args.output and len(paths) > 1:
         raise UserError("-o: names one reference; with several scenes each goes to refs/NAME.exr")
     A.cluster(args)  # cluster options without a cluster: refused before anything is said
@@ -203,6 +209,7 @@ def run_report(args) -> int:
     for s in scenes:
         if not Path(s).is_file():
             raise UserError(f"{s}: file not found")
+    _refuse_named_twice(scenes)  # (it was rendered and counted twice, its files one)
     bench = None
     if args.benchmark:
         try:
@@ -228,7 +235,7 @@ def run_report(args) -> int:
             ) from None
         if not {Path(s).name for s in scenes} & set(entries):
             warn(args.benchmark, None, "no scene of the report is in it: no benchmark plot")
-    refs = _check_report_files(args, scenes)
+    refs, mistakes = _check_report_files(args, scenes)
     A.check_outputs([("-o", Path(args.output) / "index.html", (".html",))], create_folders=True,
                     references="ok")  # fmt: skip
     # the references it may render: their folder made, as -o's is (a missing --refs
@@ -278,6 +285,10 @@ def run_report(args) -> int:
             + stale
         )
     print(f"{n_pass}/{len(results)} scenes pass; report: {Path(args.output) / 'index.html'}")
+    for message in mistakes:  # a scene that cannot be read: the user's mistake (exit 2),
+        print(one_line(message, 4000), file=sys.stderr)  # said after the others' results
+    if mistakes:
+        return 2
     return 0 if n_pass == len(results) else 1
 
 
@@ -286,7 +297,8 @@ def _check_report_files(args, scenes) -> list:
     PNGs) and the references it may write are all different files, and none is a file a
     scene reads; two scenes of one name (a/s.toml, b/s.toml) would share all of theirs.
     Returns the references' files, as :func:`raytrace.cli.args.check_outputs` takes
-    them."""
+    them, and the message of each scene that cannot be read (the report still runs the
+    others, then exits 2).  The ``--refs`` folder may not be one of the report's files."""
     from ..scene import load_scene
     from ..validation.reference import default_ref_path
     from ..validation.report import report_images
@@ -294,7 +306,10 @@ def _check_report_files(args, scenes) -> list:
     out = Path(args.output)
     files = [("-o", out / "index.html", None), ("-o", out / "metrics.json", None)]
     names: dict[str, str] = {}
-    inputs, refs = [], []
+    inputs, refs, mistakes = [], [], []
+    for _what, f, _ in files:  # (-o's folder is made first: a --refs of its file name
+        if args.refs and os.path.realpath(args.refs) == os.path.realpath(f):  # failed late)
+            raise UserError(f"--refs {args.refs}: the same path as the report's {f}")
     for sp in dict.fromkeys(scenes):
         stem = Path(sp).stem
         if stem in names and Path(names[stem]).resolve() != Path(sp).resolve():
@@ -309,13 +324,13 @@ def _check_report_files(args, scenes) -> list:
         refs += _reference_files(f"reference of {sp}", default_ref_path(sp, args.refs))
         try:
             inputs += load_scene(Path(sp)).input_files()
-        except UserError:
-            pass  # the report says so, in this scene's row
+        except UserError as e:
+            mistakes.append(str(e))  # the report says so too, in this scene's row
     files += refs
     A.refuse_same_files(files)
     A.refuse_inputs(files, inputs)
     A.refuse_long_names(files)  # (a scene's long name: its images' temporaries)
-    return refs
+    return refs, mistakes
 
 
 def add_parsers(subparsers) -> None:
