@@ -330,6 +330,8 @@ def read_image(path) -> tuple[np.ndarray, list[str], dict]:
         raise UserError(f"{path}: cannot read image: {oiio.geterror()}")
     try:
         spec = inp.spec()
+        if inp.format_name() == "openexr":
+            _check_exr_layout(path, inp, spec)
         px = inp.read_image(oiio.FLOAT)
         if px is None:
             raise UserError(f"{path}: cannot read image: {inp.geterror()}")
@@ -341,6 +343,34 @@ def read_image(path) -> tuple[np.ndarray, list[str], dict]:
         )
     finally:
         inp.close()
+
+
+def _check_exr_layout(path, inp, spec) -> None:
+    """UserError for an EXR that reading its first part's pixels would take wrongly
+    (sweep 13: ``compare`` passed all three): several parts (only the first was read),
+    a data window other than the display window (an offset image compared as if it
+    started at the corner), integer channels (UINT ids read as radiance of 1e-8)."""
+    oiio = _oiio()
+    if inp.seek_subimage(1, 0):
+        n = 2
+        while inp.seek_subimage(n, 0):
+            n += 1
+        inp.seek_subimage(0, 0)
+        raise UserError(f"{path}: a multi-part EXR ({n} parts); expected one part")
+    window = (spec.x, spec.y, spec.width, spec.height)
+    display = (spec.full_x, spec.full_y, spec.full_width, spec.full_height)
+    if window != display:
+        raise UserError(
+            f"{path}: its data window (x {spec.x}, y {spec.y}, {spec.width}x{spec.height}) is "
+            f"not its display window (x {spec.full_x}, y {spec.full_y}, "
+            f"{spec.full_width}x{spec.full_height}); expected an image whose data fill it"
+        )
+    kinds = {str(f) for f in (spec.channelformats or [spec.format])}
+    if not kinds <= {str(oiio.TypeDesc(oiio.HALF)), str(oiio.TypeDesc(oiio.FLOAT))}:
+        raise UserError(
+            f"{path}: channels of type {', '.join(sorted(kinds))}; expected half or float "
+            "(radiance), not integers"
+        )
 
 
 def image_info(path, attributes: bool = False) -> tuple | None:

@@ -150,3 +150,43 @@ def test_compare_cli_user_errors(tmp_path, capsys):
     assert _cli(["compare", str(tmp_path / "a.exr"), str(tmp_path / "b.exr")]) == 2
     err = capsys.readouterr().err
     assert "the test image is" in err and str(tmp_path / "b.exr") in err
+
+
+def test_compare_refuses_exr_layouts_it_would_misread(tmp_path, capsys):
+    """Sweep 13: compare passed a two-part EXR whose second part differs (only the first
+    was read), an image whose data window starts at (5, 7), and UINT channels (read as
+    radiance of 1e-8, and HDR-FLIP then aborted)."""
+    import OpenImageIO as oiio
+
+    a = _img()
+    h, w = a.shape[:2]
+    _write(tmp_path / "a.exr", a)
+
+    def spec(fmt=oiio.FLOAT):
+        s = oiio.ImageSpec(w, h, 3, fmt)
+        s.channelnames = ("R", "G", "B")
+        return s
+
+    multi = str(tmp_path / "multi.exr")
+    out = oiio.ImageOutput.create(multi)
+    assert out.open(multi, (spec(), spec()))
+    out.write_image(a)
+    out.open(multi, spec(), "AppendSubimage")
+    out.write_image(5 * a)
+    out.close()
+    offset = spec()
+    offset.x, offset.y, offset.full_width, offset.full_height = 5, 7, w, h
+    cases = {"multi": "a multi-part EXR (2 parts)", "offset": "is not its display window",
+             "uint": "channels of type uint"}  # fmt: skip
+    for name, s, px in (("offset", offset, a), ("uint", spec(oiio.UINT), (a * 1e3).astype("u4"))):
+        path = str(tmp_path / f"{name}.exr")
+        out = oiio.ImageOutput.create(path)
+        assert out.open(path, s)
+        out.write_image(px)
+        out.close()
+    capsys.readouterr()
+    assert _cli(["compare", str(tmp_path / "a.exr"), str(tmp_path / "a.exr")]) == 0  # control
+    for name, fragment in cases.items():
+        assert _cli(["compare", str(tmp_path / f"{name}.exr"), str(tmp_path / "a.exr")]) == 2
+        err = capsys.readouterr().err
+        assert fragment in err and f"{name}.exr" in err, (name, err)
