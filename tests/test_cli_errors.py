@@ -659,3 +659,36 @@ def test_writing_extra_channels_is_in_the_memory_check(tmp_path, capsys, monkeyp
     rc, err = _main(args[:-4] + ["-o", str(tmp_path / "y.exr")], capsys)
     assert rc == 2 and err.startswith("raytrace: out of memory (Unable to allocate 128."), err
     assert len(err.strip().splitlines()) == 1 and "Traceback" not in err
+
+
+def test_a_read_only_folder_of_current_references_is_read(tmp_path, capsys, monkeypatch):
+    """Sweep 13: with every reference current, reference and report refused a read-only
+    references folder ("folder refs is not writable") although neither writes there; a
+    shared, read-only reference set could not be validated against.  The folder is made
+    unwritable to the check here (as root, permission bits do not stop writes)."""
+    import raytrace.cli.args as cli_args
+
+    scene = tmp_path / "s.toml"
+    scene.write_text((SCENES / "classic.toml").read_text())
+    refs = tmp_path / "refs"
+    refs.mkdir()
+    ref = refs / "s.exr"
+    argv = ["reference", str(scene), "-o", str(ref), "--spp", "4", "--width", "16"]
+    assert _main(argv, capsys)[0] == 0
+    keep = {p.name: p.read_bytes() for p in refs.iterdir()}
+    real = os.access
+    monkeypatch.setattr(cli_args.os, "access", lambda p, m: Path(p) != refs and real(p, m))
+    rc, err = _main(argv, capsys)
+    assert rc == 0, err  # kept
+    rc, err = _main(["report", str(scene), "-o", str(tmp_path / "rep"), "--refs", str(refs)],
+                    capsys)  # fmt: skip
+    assert rc in (0, 1) and "not writable" not in err, err  # (4 spp may fail the thresholds)
+    assert (tmp_path / "rep" / "index.html").is_file()
+    assert {p.name: p.read_bytes() for p in refs.iterdir()} == keep
+    # what it would write there is still refused
+    rc, err = _main([*argv, "--force"], capsys)
+    assert rc == 2 and "is not writable" in err, err
+    ref.unlink()
+    rc, err = _main(["report", str(scene), "-o", str(tmp_path / "rep"), "--refs", str(refs)],
+                    capsys)  # fmt: skip
+    assert rc == 2 and "is not writable" in err, err

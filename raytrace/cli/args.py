@@ -120,7 +120,9 @@ def check_sampling(spp, adaptive_opt, scene=None) -> None:
 IMAGE_SUFFIXES = (".exr", ".png")
 
 
-def check_outputs(outputs, create_folders: bool = False, references: str = "refuse") -> list[Path]:
+def check_outputs(
+    outputs, create_folders: bool = False, references: str = "refuse", write: bool = True
+) -> list[Path]:
     """Check output paths before any work is done; raise :class:`UserError` (one line,
     naming the option and the path) on the first problem.
 
@@ -130,7 +132,9 @@ def check_outputs(outputs, create_folders: bool = False, references: str = "refu
     file of an existing Mitsuba reference (its EXR, variance or sidecar:
     :func:`raytrace.validation.reference.reference_of`) is refused ("refuse"), refused
     with a hint that ``--force`` replaces it ("--force"), or allowed ("ok": the
-    commands that write references).  Returns the resolved paths.
+    commands that write references).  write : False for outputs that this run keeps
+    as they are (current references): their names are checked, not their folders'
+    writability.  Returns the resolved paths.
     """
     outputs = [(o, Path(p), s) for o, p, s in outputs if p is not None]
     # what needs no folder first: a refused run creates none (two frames of one name did)
@@ -146,6 +150,9 @@ def check_outputs(outputs, create_folders: bool = False, references: str = "refu
         folder = p.parent
         if folder.exists() and not folder.is_dir():
             raise UserError(f"{option} {p}: {folder} is not a folder")
+        if not write:
+            resolved.append(Path(os.path.realpath(p)))
+            continue
         if not folder.exists():
             if not create_folders:
                 raise UserError(f"{option} {p}: folder {folder} does not exist")

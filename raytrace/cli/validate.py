@@ -38,12 +38,19 @@ def run_reference(args) -> int:
     A.cluster(args)  # cluster options without a cluster: refused before anything is said
     outs = [Path(args.output) if args.output else default_ref_path(p) for p in paths]
     triples = [t for p, o in zip(paths, outs) for t in _reference_files(f"reference of {p}", o)]
-    A.check_outputs(triples, references="ok")
+    A.refuse_same_files(triples)
     scenes = [load_scene(Path(path)) for path in paths]
+    # only the references it would write need a writable folder: a read-only set of
+    # current references is kept (it was refused: "folder refs is not writable")
+    kept = [not args.force and any(p.exists() for p in reference_files(o)) for o in outs]
+    for keep in (True, False):
+        these = [t for p, o, k in zip(paths, outs, kept) if k == keep
+                 for t in _reference_files(f"reference of {p}", o)]  # fmt: skip
+        A.check_outputs(these, references="ok", write=not keep)
     A.refuse_inputs(triples, [f for sc in scenes for f in sc.input_files()])
     plan = []
-    for scene, out in zip(scenes, outs):
-        if not args.force and any(p.exists() for p in reference_files(out)):
+    for scene, out, keep in zip(scenes, outs, kept):
+        if keep:
             why = incomplete_reference(out)  # some of its files, or an unreadable sidecar
             if why is not None:
                 raise UserError(f"{why}; use --force to overwrite it")
@@ -292,21 +299,22 @@ def run_report(args) -> int:
     return 0 if n_pass == len(results) else 1
 
 
-def _check_report_files(args, scenes) -> list:
+def _check_report_files(args, scenes) -> tuple[list, list]:
     """Before any work: the report's files (index.html, metrics.json, each scene's three
     PNGs) and the references it may write are all different files, and none is a file a
     scene reads; two scenes of one name (a/s.toml, b/s.toml) would share all of theirs.
-    Returns the references' files, as :func:`raytrace.cli.args.check_outputs` takes
-    them, and the message of each scene that cannot be read (the report still runs the
-    others, then exits 2).  The ``--refs`` folder may not be one of the report's files."""
+    Returns the files of the references it may write (those missing), as
+    :func:`raytrace.cli.args.check_outputs` takes them, and the message of each scene
+    that cannot be read (the report still runs the others, then exits 2).  The
+    ``--refs`` folder may not be one of the report's files."""
     from ..scene import load_scene
-    from ..validation.reference import default_ref_path
+    from ..validation.reference import default_ref_path, reference_status
     from ..validation.report import report_images
 
     out = Path(args.output)
     files = [("-o", out / "index.html", None), ("-o", out / "metrics.json", None)]
     names: dict[str, str] = {}
-    inputs, refs, mistakes = [], [], []
+    inputs, refs, mistakes, to_write = [], [], [], []
     for _what, f, _ in files:  # (-o's folder is made first: a --refs of its file name
         if args.refs and os.path.realpath(args.refs) == os.path.realpath(f):  # failed late)
             raise UserError(f"--refs {args.refs}: the same path as the report's {f}")
@@ -321,16 +329,25 @@ def _check_report_files(args, scenes) -> list:
         names[stem] = sp
         files += [(f"-o (images of {sp})", out / name, None)
                   for name in report_images(Path(sp)).values()]  # fmt: skip
-        refs += _reference_files(f"reference of {sp}", default_ref_path(sp, args.refs))
+        ref = default_ref_path(sp, args.refs)
+        refs += _reference_files(f"reference of {sp}", ref)
         try:
-            inputs += load_scene(Path(sp)).input_files()
+            scene = load_scene(Path(sp))
         except UserError as e:
             mistakes.append(str(e))  # the report says so too, in this scene's row
+            continue
+        inputs += scene.input_files()
+        try:  # the only ones it may write: a read-only set of current ones is read
+            missing = reference_status(scene, ref) == "missing"
+        except UserError:  # (a damaged sidecar: that scene's row says so)
+            missing = False
+        if missing:
+            to_write += _reference_files(f"reference of {sp}", ref)
     files += refs
     A.refuse_same_files(files)
     A.refuse_inputs(files, inputs)
     A.refuse_long_names(files)  # (a scene's long name: its images' temporaries)
-    return refs, mistakes
+    return to_write, mistakes
 
 
 def add_parsers(subparsers) -> None:
