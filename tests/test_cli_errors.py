@@ -692,3 +692,26 @@ def test_a_read_only_folder_of_current_references_is_read(tmp_path, capsys, monk
     rc, err = _main(["report", str(scene), "-o", str(tmp_path / "rep"), "--refs", str(refs)],
                     capsys)  # fmt: skip
     assert rc == 2 and "is not writable" in err, err
+
+
+@pytest.mark.parametrize("value", ["0", "-1", "two"])
+def test_a_thread_count_numba_cannot_take_is_one_line(value, tmp_path):
+    """Sweep 13: NUMBA_NUM_THREADS=0 or -1 made numba's import raise, a traceback."""
+    env = {**os.environ, "NUMBA_NUM_THREADS": value}
+    argv = [
+        sys.executable,
+        "-m",
+        "raytrace",
+        "render",
+        WHITTED,
+        "-q",
+        "-o",
+        str(tmp_path / "x.exr"),
+    ]
+    r = subprocess.run(argv, capture_output=True, text=True, env=env)
+    assert r.returncode == 2 and "Traceback" not in r.stderr, r.stderr
+    assert r.stderr.strip() == (
+        f"NUMBA_NUM_THREADS={value!r}: expected a whole number >= 1 (the threads numba may "
+        "use), or leave it unset (one per core)"
+    )
+    assert not (tmp_path / "x.exr").exists()

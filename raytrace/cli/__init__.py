@@ -153,6 +153,17 @@ def _finish_program(status: int) -> NoReturn:
     os._exit(status)
 
 
+def _check_environment() -> None:
+    """UserError for an environment variable that would make numba's import raise (a
+    traceback, sweep 13): ``NUMBA_NUM_THREADS`` must be a whole number >= 1."""
+    v = os.environ.get("NUMBA_NUM_THREADS")
+    if v is not None and v.strip() and not (v.strip().isdigit() and int(v) >= 1):
+        raise UserError(
+            f"NUMBA_NUM_THREADS={v!r}: expected a whole number >= 1 (the threads numba may "
+            "use), or leave it unset (one per core)"
+        )
+
+
 def main(argv=None) -> int:
     """Run the command line; returns the exit status (0 ok, 1 a failed check, 2 a user
     error, 130 / 143 interrupted by SIGINT / SIGTERM).
@@ -175,6 +186,7 @@ def _main(argv) -> int:
     files.clear_interrupt()
     previous = _install_signal_handlers()
     try:
+        _check_environment()
         parser = build_parser()
         args = parser.parse_args(argv)
         files.check_interrupt()
