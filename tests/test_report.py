@@ -41,6 +41,7 @@ def whitted_report(tmp_path_factory):
         refs_dir=refs,
         render_missing=False,
         convergence_spp=(1, 4),
+        keep_images=True,  # (the page's data are checked against them)
     )
     return out, results
 
@@ -60,6 +61,25 @@ def test_page_data_cannot_end_or_hide_its_script_element():
     text = script_json(data)
     assert "<" not in text
     assert json.loads(text) == {"name": data["name"], "psnr": None, "n": 2.0}
+
+
+def test_results_let_their_images_go_and_the_page_is_the_same(whitted_report, tmp_path):
+    """Sweep 13: a report held every scene's images and maps until its page was written
+    (726 MB for 200 scenes at 160x120).  By default the results drop them once the
+    scene's viewer data are made; the page's data are those of a run that keeps them."""
+    out, kept = whitted_report
+    refs = tmp_path / "refs"
+    refs.mkdir()
+    for suffix in (".exr", ".var.exr", ".json"):
+        shutil.copy(ROOT / "refs" / f"whitted{suffix}", refs / f"whitted{suffix}")
+    lean = write_report([ROOT / "scenes" / "whitted.toml"], tmp_path / "rep", refs_dir=refs,
+                        render_missing=False, convergence_spp=(1, 4))  # fmt: skip
+    v = lean[0]
+    assert v.ours is None and v.ref is None and v.ref_var is None and "maps" not in v.metrics
+    assert kept[0].ours is not None and "maps" in kept[0].metrics
+    a = _payload((out / "index.html").read_text())["scenes"][0]
+    b = _payload((tmp_path / "rep" / "index.html").read_text())["scenes"][0]
+    assert a["data"] == b["data"] and a["scales"] == b["scales"] and v.passed == kept[0].passed
 
 
 def test_report_html(whitted_report):

@@ -72,7 +72,12 @@ def report(tmp_path_factory):
         shutil.copy(ROOT / "refs" / f"whitted{suffix}", refs / f"whitted-light{suffix}")
     out = tmp / "out"
     results = write_report(
-        [WHITTED, control], out, refs_dir=refs, render_missing=False, convergence_spp=(1, 4)
+        [WHITTED, control],
+        out,
+        refs_dir=refs,
+        render_missing=False,
+        convergence_spp=(1, 4),
+        keep_images=True,  # (the page's pixels are checked against them)
     )
     by_name = {r.scene_path.name: r for r in results}
     assert by_name["whitted.toml"].passed and not by_name[CONTROL].passed

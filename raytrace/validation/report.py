@@ -21,7 +21,7 @@ from ..errors import UserError
 from ..files import json_text, one_commit, write_text
 from ..film import write_heatmap
 from .compare import THRESHOLDS, compare_images, json_metrics, read_linear, read_variance
-from .report_page import page
+from .report_page import page, scene_payload
 
 #: Our sample counts for the convergence plot, besides the validation's own ``test_spp``.
 CONVERGENCE_SPP = (1, 4, 16)
@@ -44,6 +44,10 @@ class SceneValidation:
     #: {"ours": [[spp, rel_mse, seconds]], "mitsuba_per_sample", "reference_floor",
     #: "ref_spp", "seconds"}: see :func:`validate_scene`
     convergence: dict | None = None
+    #: the page viewer's data (:func:`raytrace.validation.report_page.scene_payload`),
+    #: made by :func:`write_report` once the scene's pictures are written; the images and
+    #: maps are then dropped (a report of 200 scenes held them all: 726 MB at 160x120)
+    viewer: dict | None = None
 
     @property
     def passed(self) -> bool:
@@ -158,9 +162,15 @@ def write_report(
     variant: str = "auto",
     convergence_spp: tuple[int, ...] = CONVERGENCE_SPP,
     benchmark=None,
+    keep_images: bool = False,
 ) -> list[SceneValidation]:
     """Validate every scene (rendering missing references into ``refs_dir``) and write
     ``out_dir/index.html`` plus PNGs and ``metrics.json``.
+
+    The results hold each scene's images and error maps (``ours``, ``ref``, ``ref_var``,
+    ``metrics["maps"]``) only with ``keep_images``: otherwise they are dropped once the
+    scene's pictures and viewer data are made, so that memory does not grow with the
+    number of scenes by their full images.
 
     ``convergence_spp``: our extra sample counts for the convergence plots (``()``: none).
     ``benchmark``: a ``benchmarks/vs_mitsuba.py quality --json`` document (dict or path)
@@ -199,6 +209,10 @@ def write_report(
             write_png(out_dir / im["ref"], v.ref)
             write_heatmap(out_dir / im["flip"], v.metrics["maps"]["flip"], "magma", 0.0, 1.0)
         images[sp.name] = im
+        v.viewer = scene_payload(v)  # (compressed half floats: the arrays are let go)
+        if not keep_images:
+            v.ours = v.ref = v.ref_var = None
+            v.metrics.pop("maps", None)
         results.append(v)
     with one_commit():  # the page and its metrics: both new or both old
         write_text(out_dir / "index.html", page(results, images, benchmark))

@@ -579,7 +579,7 @@ def page(results, images: dict, benchmark=None) -> str:
         res = "pass" if r.passed else "fail"
         anchor = _anchor(results, i)
         head = f"<h2 id='h-{i}'>{name} <span class='badge {res}'>{res.upper()}</span></h2>"
-        if r.error or r.ours is None:
+        if r.error or (r.viewer is None and r.ours is None):
             parts.append(
                 f"<section class='scene' id='{anchor}' data-result='{res}' "
                 f"aria-labelledby='h-{i}'>{head}"
@@ -587,7 +587,7 @@ def page(results, images: dict, benchmark=None) -> str:
             )
             continue
         k = len(payload)
-        payload.append(scene_payload(r))
+        payload.append(r.viewer if r.viewer is not None else scene_payload(r))
         meta = r.ref_meta or {}
         stale = (
             " <span class='stale'>"
