@@ -1309,7 +1309,11 @@ def _gltf_accessor(header: dict, buffers: list, k: int) -> np.ndarray:
     dtype = np.dtype(_GLTF_DTYPE[ct])
 
     def view(bv: int, offset: int, n: int, dt, w: int, stride=None) -> np.ndarray:
-        v = _gltf_list(header, "bufferViews")[bv]
+        views = _gltf_list(header, "bufferViews")
+        if not _gltf_index(bv, len(views)) or not _gltf_index(offset, 1 << 62):
+            raise MeshFileError(f"accessors[{k}]: expected a bufferView below {len(views)} "
+                                f"and a byteOffset >= 0, got {bv!r} and {offset!r}")  # fmt: skip
+        v = views[bv]
         buf = buffers[v["buffer"]]
         at = v.get("byteOffset", 0) + offset
         step = stride or dt.itemsize * w
