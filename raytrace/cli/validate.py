@@ -266,7 +266,10 @@ def run_report(args) -> int:
                 continue  # the report says so, for this scene alone
             # some of a reference's files there: not ours to replace (the report says so
             # for this scene, as the one-process report does)
-            missing = reference_status(scene, ref) == "missing"
+            try:
+                missing = reference_status(scene, ref) == "missing"
+            except UserError:  # (a damaged sidecar: that scene's row says so)
+                continue
             if missing and ref.parent.is_dir() and incomplete_reference(ref) is None:
                 plan.append((scene, ref))
         _render_references(args, plan, args.spp or REF_SPP)
