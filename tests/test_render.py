@@ -202,6 +202,31 @@ def test04d_a_build_makes_each_canonical_shape_once_and_places_each_copy(monkeyp
     assert sorted(calls) == ["box"] * 2 + ["disk"] * 4  # made again by the next build
 
 
+@pytest.mark.parametrize("radius", [1000.0, 1e5])
+def test04e_a_big_ground_sphere_has_no_shadow_acne(radius):
+    """Sweep 14: a ground sphere of radius 1000 under a point light was mostly speckled
+    (253 of 6,144 ground pixels ambient only): Embree's float32 sphere test errs on a
+    ray leaving it by ~1e-7 of the radius, and the ray offset grew only with the point's
+    distance from the origin.  Every ground pixel here sees the light; the control, a
+    small sphere between the light and the ground, must darken some."""
+    ground = {"type": "sphere", "material": "m", "center": [0, -radius, 0], "radius": radius}
+    blocker = {"type": "sphere", "material": "m", "center": [0.4, 2.0, -1.0], "radius": 0.8}
+    sc = {
+        "render": {"width": 48, "height": 32, "spp": 1, "jitter": False},
+        "camera": {"type": "perspective", "position": [0, 1, 5], "look_at": [0, 0, 0],
+                   "fov": 40},
+        "materials": {"m": {"diffuse": 0.8}},
+        "lights": [{"type": "point", "position": [3, 10, 3], "intensity": 100}],
+    }  # fmt: skip
+    for objects, lit in (([ground], True), ([ground, blocker], False)):
+        res = render(scene_from_dict({**sc, "objects": objects}, "t.toml"))
+        hit = res.aovs["alpha"] > 0
+        lum = res.image.sum(axis=2)
+        floor = hit & (res.aovs["N"][..., 1] > 0.99)  # the ground, not the blocker
+        assert floor.sum() > 200
+        assert bool((lum[floor] > 0).all()) == lit, int((lum[floor] == 0).sum())
+
+
 def test05_one_sided_back_faces_are_black_twosided_are_shaded():
     flipped = {"type": "rectangle", "material": "m", "transform": [{"rotate_x": 180}]}
     one = render(_scene([flipped]))

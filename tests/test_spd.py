@@ -75,6 +75,37 @@ def test_mirror_sphere_counts_by_hand(tmp_path):
     assert adaptive.counts["reflection"] <= 2 * CORNERS  # pruned after two bounces
 
 
+@pytest.mark.parametrize(
+    "body, want",
+    [
+        # a glass rod 100 times longer than wide, filling the view: no TIR by symmetry,
+        # so each eye ray's tree is hits at depths 1..5, 4 reflection and 4 refraction rays
+        (
+            "v\nfrom 0 0 10\nat 0 0 0\nup 0 1 0\nangle 10\nresolution 512 512\nl 0 0 10\n"
+            "f 1 1 1 0.5 0 10 0.9 1.5\nc 0 -100 0 1 0 100 0 1\n",
+            {"reflect_rays": 4 * CORNERS, "refract_rays": 4 * CORNERS},
+        ),
+        # inside a mirror tube 100 times longer than wide (negative radii), eye and light
+        # inside: 4 reflections per eye ray, a shadow ray at each of the 5 hits
+        (
+            "v\nfrom 0 0 0\nat 0 0 -1\nup 0 1 0\nangle 60\nresolution 512 512\n"
+            "l 0.1 0.2 0.3\nf 1 1 1 0.5 0.5 10 0 0\nc 0 -1000 0 -10 0 1000 0 -10\n",
+            {"reflect_rays": 4 * CORNERS, "refract_rays": 0, "shadow_rays": 5 * CORNERS},
+        ),
+    ],
+    ids=["glass rod", "mirror tube"],
+)
+def test_long_exact_cones_counts_by_hand(tmp_path, body, want):
+    """Sweep 14: rays leaving an exact cone (Embree's float32 cone curve) hit it again
+    when it is long: +80 % reflection and refraction rays on the glass rod, less than
+    half the reflections inside the tube.  The hit is moved onto the cone in float64 and
+    the ray offset there grows with the cone's size (whitted._hit_unit)."""
+    path = _write(tmp_path, "c.nff", body)
+    st = spd.stats(spd.render_spd(path), path, "spd")
+    assert st["eye_hit_rays"] == CORNERS
+    assert {k: st[k] for k in want} == want
+
+
 def test_glass_pane_spawns_zero_weight_reflections(tmp_path):
     """A transmitter with Ks = 0 still spawns a reflection ray (rule 8: "reflective and
     transmitting" surfaces), and a refraction ray (rule 9); one shadow ray per hit."""

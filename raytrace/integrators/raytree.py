@@ -150,9 +150,10 @@ class _Tracer:
                                      self.spheres))  # fmt: skip
 
 
-def _direct(tr, node, p, n, g, wo, shin, has_spec, classic):
-    """The kernel's direct_light, light by light: (D rgb, S rgb) and the shadow rays."""
-    eps = ray_offset(*p, tr.unit)
+def _direct(tr, node, p, n, g, wo, shin, has_spec, classic, unit):
+    """The kernel's direct_light, light by light: (D rgb, S rgb) and the shadow rays;
+    ``unit`` the hit's ray-offset unit (:func:`raytrace.integrators.whitted.hit_unit`)."""
+    eps = ray_offset(*p, unit)
     so = (p[0] + eps * g[0], p[1] + eps * g[1], p[2] + eps * g[2])
     D = [0.0, 0.0, 0.0]
     S = [0.0, 0.0, 0.0]
@@ -229,7 +230,8 @@ def _shade(tr, node):  # noqa: C901 - one hit, as the kernel's loop body
             node.stop = "the back of a one-sided surface: black"
             return []
     node.normal = _rgb(nx, ny, nz)
-    eps = ray_offset(px, py, pz, tr.unit)
+    unit = W.hit_unit(g, prim, tr.kind, tr.face0, tr.spheres, tr.unit)
+    eps = ray_offset(px, py, pz, unit)
     ka = kd if mflags & MF_KA_IS_KD else (mats[m, M_KA], mats[m, M_KA + 1], mats[m, M_KA + 2])
     node.ambient = tuple(float(a * i) for a, i in zip(ka, tr.amb))
     ks = (mats[m, M_KS], mats[m, M_KS + 1], mats[m, M_KS + 2])
@@ -256,7 +258,7 @@ def _shade(tr, node):  # noqa: C901 - one hit, as the kernel's loop body
         )
         direct = tuple(kd[c] * (D0, D1, D2)[c] + ks[c] * (S0, S1, S2)[c] for c in range(3))
     elif has_diffuse or has_spec:
-        D, S = _direct(tr, node, p, n, gn, (-dx, -dy, -dz), shin, has_spec, classic)
+        D, S = _direct(tr, node, p, n, gn, (-dx, -dy, -dz), shin, has_spec, classic, unit)
         direct = tuple(kd[c] * D[c] + ks[c] * S[c] for c in range(3))
     node.direct = tuple(float(x) for x in direct)
     node.contribution = tuple(

@@ -206,22 +206,67 @@ def _cone_normal(spheres, si, px, py, pz):
 
 
 @njit(cache=True, forceinline=True, error_model="numpy")
+def _cone_point(spheres, si, px, py, pz):
+    """The point of cone row ``si``'s surface radially beside p (the same distance along
+    the axis, at the cone's radius there) and the unit normal there (as
+    :func:`_cone_normal`)."""
+    bx, by, bz = spheres[si, 0], spheres[si, 1], spheres[si, 2]
+    ax, ay, az = spheres[si, 3] - bx, spheres[si, 4] - by, spheres[si, 5] - bz
+    qx, qy, qz = px - bx, py - by, pz - bz
+    s = (qx * ax + qy * ay + qz * az) / (ax * ax + ay * ay + az * az)
+    rx, ry, rz = qx - s * ax, qy - s * ay, qz - s * az
+    rl = math.sqrt(rx * rx + ry * ry + rz * rz)
+    if rl < 1e-300:  # on the axis (a cone's tip): nothing to move
+        nx, ny, nz = _cone_normal(spheres, si, px, py, pz)
+        return px, py, pz, nx, ny, nz
+    k = (spheres[si, 6] + s * (spheres[si, 7] - spheres[si, 6])) / rl  # radius there / |r|
+    px, py, pz = bx + s * ax + k * rx, by + s * ay + k * ry, bz + s * az + k * rz
+    nx, ny, nz = _cone_normal(spheres, si, px, py, pz)
+    return px, py, pz, nx, ny, nz
+
+
+@njit(cache=True, forceinline=True, error_model="numpy")
+def _hit_unit(g, prim, kind, face0, spheres, unit):
+    """The ray-offset unit at a hit (:func:`raytrace.shading.lights.ray_offset`): the
+    scene's ``unit``, plus on an exact sphere its |radius| and on an exact cone its axis
+    length and larger radius.  Embree intersects those in float32 about their centre or
+    along their axis, so its error on a ray that leaves one grows with its size, not with
+    the point's distance from the origin (sweep 14: shadow acne on a ground sphere of
+    radius 1000, and rays re-hitting a cylinder 40 times longer than wide)."""
+    if kind[g] == KIND_SPHERE:
+        return unit + abs(spheres[_face_row(face0, g, prim), 3])
+    if kind[g] == KIND_CONE:
+        si = _face_row(face0, g, prim)
+        ax, ay = spheres[si, 3] - spheres[si, 0], spheres[si, 4] - spheres[si, 1]
+        az = spheres[si, 5] - spheres[si, 2]
+        return unit + math.sqrt(ax * ax + ay * ay + az * az) + max(spheres[si, 6], spheres[si, 7])
+    return unit
+
+
+@njit(cache=True, forceinline=True, error_model="numpy")
 def _surface(g, prim, bu, bv, ox, oy, oz, dx, dy, dz, t, kind, face0, oflags, verts, vnormals,
              faces, fnormals, spheres):  # fmt: skip
-    """Hit point, unit geometric normal and unit shading normal of a hit."""
+    """Hit point, unit geometric normal and unit shading normal of a hit.  On an exact
+    sphere or cone the point o + t d (t Embree's float32 distance, off the surface by
+    up to ~1e-7 of t: 1e-3 for a camera 10^4 away) is moved onto the surface, radially,
+    in float64, so that rays leave it from its offset (:func:`_hit_unit`) and not from
+    inside."""
     if kind[g] == KIND_SPHERE:
         si = _face_row(face0, g, prim)
         cx, cy, cz, r = spheres[si, 0], spheres[si, 1], spheres[si, 2], spheres[si, 3]
-        # p = o + t d from Embree's float32 t is within ~1e-7 relative of the sphere, so
-        # (p - c) / r is unit to that accuracy (no square root on the critical path); a
-        # negative r (only the inside visible) turns the normal inward.
-        px, py, pz = ox + t * dx, oy + t * dy, oz + t * dz
-        inv = 1.0 / r
-        nx, ny, nz = (px - cx) * inv, (py - cy) * inv, (pz - cz) * inv
+        qx, qy, qz = ox + t * dx - cx, oy + t * dy - cy, oz + t * dz - cz
+        ql = math.sqrt(qx * qx + qy * qy + qz * qz)
+        # a negative r (only the inside visible) turns the normal inward
+        inv = 1.0 / ql if ql > 0.0 else 0.0
+        nx, ny, nz = qx * inv, qy * inv, qz * inv
+        ra = abs(r)
+        px, py, pz = cx + ra * nx, cy + ra * ny, cz + ra * nz
+        if r < 0.0:
+            nx, ny, nz = -nx, -ny, -nz
         return px, py, pz, nx, ny, nz, nx, ny, nz
     if kind[g] == KIND_CONE:  # exact (Embree cone curve): the analytic normal
-        px, py, pz = ox + t * dx, oy + t * dy, oz + t * dz
-        nx, ny, nz = _cone_normal(spheres, _face_row(face0, g, prim), px, py, pz)
+        px, py, pz, nx, ny, nz = _cone_point(spheres, _face_row(face0, g, prim), ox + t * dx,
+                                             oy + t * dy, oz + t * dz)  # fmt: skip
         return px, py, pz, nx, ny, nz, nx, ny, nz
     fi, i0, i1, i2 = _face(face0, faces, g, prim)
     w0 = 1.0 - bu - bv
@@ -502,7 +547,8 @@ def _shade_hit(scene, f, u, variant, env, max_depth, kind, face0, tex, omat, ofl
         aov[0], aov[1] = 1.0, t
         aov[2], aov[3], aov[4] = nx, ny, nz
         aov[5], aov[6], aov[7] = kdr, kdg, kdb
-    eps = ray_offset(px, py, pz, env[7])
+    unit = _hit_unit(g, prim, kind, face0, spheres, env[7])
+    eps = ray_offset(px, py, pz, unit)
     # ---------------------------------------------------------- ambient
     if mflags & MF_KA_IS_KD:
         kar, kag, kab = kdr, kdg, kdb
@@ -533,7 +579,7 @@ def _shade_hit(scene, f, u, variant, env, max_depth, kind, face0, tex, omat, ofl
             variant, (lights, shadow, verts, vnormals, faces, face0[g] + prim, bu, bv, nsgn,
                       gx, gy, gz, -dx if parallel else ox, -dy if parallel else oy,
                       -dz if parallel else oz, not parallel, mats[m, M_N], has_spec,
-                      (mflags & MF_CLASSIC) != 0, env[7]))  # fmt: skip
+                      (mflags & MF_CLASSIC) != 0, unit))  # fmt: skip
         lr += wr * (kdr * gdr + ksr * gsr)
         lg += wg * (kdg * gdg + ksg * gsg)
         lb += wb * (kdb * gdb + ksb * gsb)
@@ -543,13 +589,13 @@ def _shade_hit(scene, f, u, variant, env, max_depth, kind, face0, tex, omat, ofl
             nsh = _queue_shadows(lights, dq, k, depth, px, py, pz, nx, ny, nz, gx, gy, gz, -dx,
                                  -dy, -dz, shin, has_spec, (mflags & MF_CLASSIC) != 0, wr * kdr,
                                  wg * kdg, wb * kdb, wr * ksr, wg * ksg, wb * ksb, counts,
-                                 profiling, dcounts, row, env[7])  # fmt: skip
+                                 profiling, dcounts, row, unit)  # fmt: skip
         else:
             shadow = (scene, f, u, kind, face0, oflags, fnormals, spheres, counts, row, depth,
                       dcounts, rec, rec_idx)  # fmt: skip
             ddr, ddg, ddb, dsr, dsg, dsb, nsh = direct_light(
                 lights, variant, shadow, px, py, pz, nx, ny, nz, gx, gy, gz, -dx, -dy, -dz,
-                shin, has_spec, (mflags & MF_CLASSIC) != 0, env[7])  # fmt: skip
+                shin, has_spec, (mflags & MF_CLASSIC) != 0, unit)  # fmt: skip
             lr += wr * (kdr * ddr + ksr * dsr)
             lg += wg * (kdg * ddg + ksg * dsg)
             lb += wb * (kdb * ddb + ksb * dsb)
@@ -1465,6 +1511,12 @@ def surface_point(g, prim, bu, bv, ox, oy, oz, dx, dy, dz, t, kind, face0, oflag
     at distance t along o + t d, as the kernel computes them (9 floats)."""
     return _surface(g, prim, bu, bv, ox, oy, oz, dx, dy, dz, t, kind, face0, oflags, verts,
                     vnormals, faces, fnormals, spheres)  # fmt: skip
+
+
+@njit(cache=True, error_model="numpy")
+def hit_unit(g, prim, kind, face0, spheres, unit):
+    """The ray-offset unit at hit (g, prim), as the kernel takes it (:func:`_hit_unit`)."""
+    return _hit_unit(g, prim, kind, face0, spheres, unit)
 
 
 @njit(cache=True, error_model="numpy")
