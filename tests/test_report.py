@@ -341,6 +341,8 @@ for s in (1e-6, 1e-9, 1e-15, 1e-19):
     out[str(s)] = [flip(t * np.float32(s), r * np.float32(s))[0],
                    flip(0.3 * t * np.float32(s), r * np.float32(s))[0],
                    flip(t * np.float32(s), np.zeros_like(r))[0]]
+# a black reference under a dim test, which is not black (sweep 15: it aborted)
+out["under"] = flip(np.full_like(r, 1e-3), np.full_like(r, 1e-21))[0]
 print(json.dumps(out))
 """
     got = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
@@ -352,6 +354,7 @@ print(json.dumps(out))
         assert abs(same - out["unit"]) < 1e-3 * out["unit"], (s, same, out["unit"])
         assert abs(wrong - out["wrong"]) < 1e-3 * out["wrong"], (s, wrong)
         assert against_black > 0.5, s
+    assert out["under"] > 0.5
 
 
 def test_cli_names_a_stale_reference_on_its_line(tmp_path, capsys):

@@ -91,7 +91,8 @@ def flip(test: np.ndarray, ref: np.ndarray) -> tuple[float, np.ndarray]:
     r = np.maximum(np.asarray(ref, np.float64), 0.0)
     t = np.maximum(np.asarray(test, np.float64), 0.0)
     top = r.max(initial=0.0)
-    if not top > FLIP_BLACK:
+    black = not top > FLIP_BLACK  # (decided before any scale: sweep 15's 1e-21 against
+    if black:  # 1e-3 was lifted above FLIP_BLACK by the test's scale, and aborted)
         top = t.max(initial=0.0)
         if not top > FLIP_BLACK:
             return 0.0, np.zeros(r.shape[:2], np.float32)
@@ -102,7 +103,7 @@ def flip(test: np.ndarray, ref: np.ndarray) -> tuple[float, np.ndarray]:
     r = np.ascontiguousarray(np.minimum(r, big), np.float32)
     t = np.ascontiguousarray(np.minimum(t, big), np.float32)
     kw = {}
-    if not r.max(initial=0.0) > FLIP_BLACK:
+    if black:
         _, _, got = flip_evaluator.evaluate(t, t, "HDR", applyMagma=False)
         kw["parameters"] = {k: got[k] for k in ("startExposure", "stopExposure", "numExposures")}
     emap, mean, _params = flip_evaluator.evaluate(r, t, "HDR", applyMagma=False, **kw)
