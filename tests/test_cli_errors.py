@@ -694,9 +694,11 @@ def test_a_read_only_folder_of_current_references_is_read(tmp_path, capsys, monk
     assert rc == 2 and "is not writable" in err, err
 
 
-@pytest.mark.parametrize("value", ["0", "-1", "two"])
+@pytest.mark.parametrize("value", ["0", "-1", "two", "\u00b2", "", " ", "100000"])
 def test_a_thread_count_numba_cannot_take_is_one_line(value, tmp_path):
-    """Sweep 13: NUMBA_NUM_THREADS=0 or -1 made numba's import raise, a traceback."""
+    """Sweep 13: NUMBA_NUM_THREADS=0 or -1 made numba's import raise, a traceback; sweep
+    15: "\u00b2" passed str.isdigit and then raised in int(), a blank value printed numba's
+    warning, and 100000 was blamed on the image's memory."""
     env = {**os.environ, "NUMBA_NUM_THREADS": value}
     argv = [
         sys.executable,
@@ -711,7 +713,7 @@ def test_a_thread_count_numba_cannot_take_is_one_line(value, tmp_path):
     r = subprocess.run(argv, capture_output=True, text=True, env=env)
     assert r.returncode == 2 and "Traceback" not in r.stderr, r.stderr
     assert r.stderr.strip() == (
-        f"NUMBA_NUM_THREADS={value!r}: expected a whole number >= 1 (the threads numba may "
-        "use), or leave it unset (one per core)"
+        f"NUMBA_NUM_THREADS={value!r}: expected a whole number from 1 to 4096 (the threads "
+        "numba may use), or leave it unset (one per core)"
     )
     assert not (tmp_path / "x.exr").exists()

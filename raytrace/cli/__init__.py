@@ -157,10 +157,10 @@ def _check_environment() -> None:
     """UserError for an environment variable that would make numba's import raise (a
     traceback, sweep 13): ``NUMBA_NUM_THREADS`` must be a whole number >= 1."""
     v = os.environ.get("NUMBA_NUM_THREADS")
-    if v is not None and v.strip() and not (v.strip().isdigit() and int(v) >= 1):
+    if v is not None and not (re.fullmatch(r"[0-9]{1,6}", v.strip()) and 1 <= int(v) <= 4096):
         raise UserError(
-            f"NUMBA_NUM_THREADS={v!r}: expected a whole number >= 1 (the threads numba may "
-            "use), or leave it unset (one per core)"
+            f"NUMBA_NUM_THREADS={v!r}: expected a whole number from 1 to 4096 (the threads "
+            "numba may use), or leave it unset (one per core)"
         )
 
 
