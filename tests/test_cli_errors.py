@@ -545,6 +545,10 @@ def test_sweep13_report_names_twice_refs_onto_its_files_and_unreadable_scenes(tm
          "the same path as the report's"),
         (["report", str(scene), "-o", rep, "--refs", str(t / "rep" / "metrics.json")],
          "the same path as the report's"),
+        (["report", str(scene), "-o", rep, "--refs", str(t / "rep" / "s.ours.png")],
+         "the same path as the report's"),  # (sweep 15: a scene's picture)
+        (["report", str(scene), "-o", rep, "--refs", str(t / "rep" / "s.flip.png" / "r")],
+         "the same path as the report's"),
     ):  # fmt: skip
         _check(argv, fragment, capsys, t)
     broken = t / "broken.toml"

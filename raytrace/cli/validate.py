@@ -318,9 +318,6 @@ def _check_report_files(args, scenes) -> tuple[list, list]:
     files = [("-o", out / "index.html", None), ("-o", out / "metrics.json", None)]
     names: dict[str, str] = {}
     inputs, refs, mistakes, to_write = [], [], [], []
-    for _what, f, _ in files:  # (-o's folder is made first: a --refs of its file name
-        if args.refs and os.path.realpath(args.refs) == os.path.realpath(f):  # failed late)
-            raise UserError(f"--refs {args.refs}: the same path as the report's {f}")
     for sp in dict.fromkeys(scenes):
         stem = Path(sp).stem
         if stem in names and Path(names[stem]).resolve() != Path(sp).resolve():
@@ -346,6 +343,11 @@ def _check_report_files(args, scenes) -> tuple[list, list]:
             missing = False
         if missing:
             to_write += _reference_files(f"reference of {sp}", ref)
+    real_refs = Path(os.path.realpath(args.refs)) if args.refs else None
+    for _what, f, _ in files:  # (-o's folder is made first: a --refs of one of its
+        real = Path(os.path.realpath(f))  # files, or inside one, failed after the work)
+        if real_refs is not None and (real_refs == real or real in real_refs.parents):
+            raise UserError(f"--refs {args.refs}: the same path as the report's {f}")
     files += refs
     A.refuse_same_files(files)
     A.refuse_inputs(files, inputs)
