@@ -556,6 +556,14 @@ def test_sweep13_report_names_twice_refs_onto_its_files_and_unreadable_scenes(tm
     rc, err = _main(["report", str(broken), "-o", rep, "--refs", str(t / "refs")], capsys)
     assert rc == 2 and "broken.toml" in err and "invalid TOML" in err, err
     assert (t / "rep" / "index.html").is_file()  # the report is written all the same
+    # one that fails only while its geometry is built (sweep 15: exit 1, nothing said)
+    flat = t / "flat.toml"
+    flat.write_text(
+        "[camera]\nposition = [0, 0, 5]\nlook_at = [0, 0, 0]\n[materials.m]\n"
+        '[[objects]]\nmaterial = "m"\ntype = "sweep"\npoints = [[0, 0, 0], [0, 0, 0], [0, 0, 0]]\n'
+    )
+    rc, err = _main(["report", str(flat), "-o", rep, "--refs", str(t / "refs")], capsys)
+    assert rc == 2 and "flat.toml" in err and len(err.strip().splitlines()) == 1, err
 
 
 def test_report_refuses_a_scene_name_too_long_for_its_images(tmp_path, capsys):

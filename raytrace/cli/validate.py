@@ -242,7 +242,7 @@ def run_report(args) -> int:
             ) from None
         if not {Path(s).name for s in scenes} & set(entries):
             warn(args.benchmark, None, "no scene of the report is in it: no benchmark plot")
-    refs, mistakes = _check_report_files(args, scenes)
+    refs = _check_report_files(args, scenes)
     A.check_outputs([("-o", Path(args.output) / "index.html", (".html",))], create_folders=True,
                     references="ok")  # fmt: skip
     # the references it may render: their folder made, as -o's is (a missing --refs
@@ -295,21 +295,21 @@ def run_report(args) -> int:
             + stale
         )
     print(f"{n_pass}/{len(results)} scenes pass; report: {Path(args.output) / 'index.html'}")
-    for message in mistakes:  # a scene that cannot be read: the user's mistake (exit 2),
-        print(one_line(message, 4000), file=sys.stderr)  # said after the others' results
+    mistakes = [r for r in results if r.mistake]  # a scene that cannot be read or built:
+    for r in mistakes:  # the user's (exit 2), said after the others' results
+        print(one_line(r.error, 4000), file=sys.stderr)
     if mistakes:
         return 2
     return 0 if n_pass == len(results) else 1
 
 
-def _check_report_files(args, scenes) -> tuple[list, list]:
+def _check_report_files(args, scenes) -> list:
     """Before any work: the report's files (index.html, metrics.json, each scene's three
     PNGs) and the references it may write are all different files, and none is a file a
     scene reads; two scenes of one name (a/s.toml, b/s.toml) would share all of theirs.
     Returns the files of the references it may write (those missing), as
-    :func:`raytrace.cli.args.check_outputs` takes them, and the message of each scene
-    that cannot be read (the report still runs the others, then exits 2).  The
-    ``--refs`` folder may not be one of the report's files."""
+    :func:`raytrace.cli.args.check_outputs` takes them.  The ``--refs`` folder may not
+    be one of the report's files."""
     from ..scene import load_scene
     from ..validation.reference import default_ref_path, reference_status
     from ..validation.report import report_images
@@ -317,7 +317,7 @@ def _check_report_files(args, scenes) -> tuple[list, list]:
     out = Path(args.output)
     files = [("-o", out / "index.html", None), ("-o", out / "metrics.json", None)]
     names: dict[str, str] = {}
-    inputs, refs, mistakes, to_write = [], [], [], []
+    inputs, refs, to_write = [], [], []
     for sp in dict.fromkeys(scenes):
         stem = Path(sp).stem
         if stem in names and Path(names[stem]).resolve() != Path(sp).resolve():
@@ -333,9 +333,8 @@ def _check_report_files(args, scenes) -> tuple[list, list]:
         refs += _reference_files(f"reference of {sp}", ref)
         try:
             scene = load_scene(Path(sp))
-        except UserError as e:
-            mistakes.append(str(e))  # the report says so too, in this scene's row
-            continue
+        except UserError:
+            continue  # the report says so, in this scene's row (and exits 2)
         inputs += scene.input_files()
         try:  # the only ones it may write: a read-only set of current ones is read
             missing = reference_status(scene, ref) == "missing"
@@ -352,7 +351,7 @@ def _check_report_files(args, scenes) -> tuple[list, list]:
     A.refuse_same_files(files)
     A.refuse_inputs(files, inputs)
     A.refuse_long_names(files)  # (a scene's long name: its images' temporaries)
-    return to_write, mistakes
+    return to_write
 
 
 def add_parsers(subparsers) -> None:

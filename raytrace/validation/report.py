@@ -17,7 +17,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ..errors import UserError
+from ..errors import SceneError, UserError
 from ..files import json_text, one_commit, write_text
 from ..film import write_heatmap
 from .compare import THRESHOLDS, compare_images, json_metrics, read_linear, read_variance
@@ -48,6 +48,9 @@ class SceneValidation:
     #: made by :func:`write_report` once the scene's pictures are written; the images and
     #: maps are then dropped (a report of 200 scenes held them all: 726 MB at 160x120)
     viewer: dict | None = None
+    #: the error is the scene's own (a SceneError: it cannot be read or built), a user's
+    #: mistake (the report exits 2), not a failed check
+    mistake: bool = False
 
     @property
     def passed(self) -> bool:
@@ -200,7 +203,7 @@ def write_report(
                 write_reference(scene, ref, spp=spp or REF_SPP, variant=variant, force=True)
             v = validate_scene(scene, ref, convergence_spp=convergence_spp)
         except UserError as e:
-            v = SceneValidation(sp, ref, "missing", error=str(e))
+            v = SceneValidation(sp, ref, "missing", error=str(e), mistake=isinstance(e, SceneError))
             results.append(v)
             continue
         im = report_images(sp)
