@@ -244,9 +244,10 @@ def _is_int(v) -> bool:
 
 def read_sidecar(ref_exr) -> dict | None:
     """The JSON sidecar of reference ``ref_exr`` (:func:`sidecar_paths`), or None where
-    there is none or it is no JSON; a UserError naming the file and the key where it is
-    JSON of another shape (not an object, or a key of the wrong type or range: an ``spp``
-    of -4 gave the comparison's statistics meaningless pass rates)."""
+    there is none, it is no JSON or it is a ``render --stats`` document (``protocol`` and
+    ``eye_rays``: a render's EXR beside its stats); a UserError naming the file and the
+    key where it is JSON of another shape (not an object, or a key of the wrong type or
+    range: an ``spp`` of -4 gave the comparison's statistics meaningless pass rates)."""
     _, js = sidecar_paths(ref_exr)
     if not js.is_file():
         return None
@@ -256,6 +257,8 @@ def read_sidecar(ref_exr) -> dict | None:
         return None
     if not isinstance(meta, dict):
         raise UserError(f"{js}: a reference sidecar is a JSON object, got {type(meta).__name__}")
+    if "protocol" in meta and "eye_rays" in meta:
+        return None  # `render --stats NAME.json` beside NAME.exr: no reference's (sweep 15)
     for key, (ok, what) in _SIDECAR_KEYS.items():
         if key in meta and not ok(meta[key]):
             raise UserError(f"{js}: {key!r}: expected {what}, got {meta[key]!r}")
