@@ -349,7 +349,7 @@ def _check_exr_layout(path, inp, spec) -> None:
     """UserError for an EXR that reading its first part's pixels would take wrongly
     (sweep 13: ``compare`` passed all three): several parts (only the first was read),
     a data window other than the display window (an offset image compared as if it
-    started at the corner), integer channels (UINT ids read as radiance of 1e-8)."""
+    started at the corner), integer R, G, B channels (UINT read as radiance of 1e-8)."""
     oiio = _oiio()
     if inp.seek_subimage(1, 0):
         n = 2
@@ -365,11 +365,14 @@ def _check_exr_layout(path, inp, spec) -> None:
             f"not its display window (x {spec.full_x}, y {spec.full_y}, "
             f"{spec.full_width}x{spec.full_height}); expected an image whose data fill it"
         )
-    kinds = {str(f) for f in (spec.channelformats or [spec.format])}
+    formats = list(spec.channelformats) or [spec.format] * spec.nchannels
+    names = list(spec.channelnames)
+    colour = [f for n, f in zip(names, formats) if n[-1:] in "RGB" and n[-2:-1] in ("", ".")]
+    kinds = {str(f) for f in colour}  # (an integer "id" channel beside them is no radiance)
     if not kinds <= {str(oiio.TypeDesc(oiio.HALF)), str(oiio.TypeDesc(oiio.FLOAT))}:
         raise UserError(
-            f"{path}: channels of type {', '.join(sorted(kinds))}; expected half or float "
-            "(radiance), not integers"
+            f"{path}: R, G, B channels of type {', '.join(sorted(kinds))}; expected half or "
+            "float (radiance), not integers"
         )
 
 

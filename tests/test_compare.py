@@ -177,14 +177,24 @@ def test_compare_refuses_exr_layouts_it_would_misread(tmp_path, capsys):
     offset = spec()
     offset.x, offset.y, offset.full_width, offset.full_height = 5, 7, w, h
     cases = {"multi": "a multi-part EXR (2 parts)", "offset": "is not its display window",
-             "uint": "channels of type uint"}  # fmt: skip
+             "uint": "R, G, B channels of type uint"}  # fmt: skip
     for name, s, px in (("offset", offset, a), ("uint", spec(oiio.UINT), (a * 1e3).astype("u4"))):
         path = str(tmp_path / f"{name}.exr")
         out = oiio.ImageOutput.create(path)
         assert out.open(path, s)
         out.write_image(px)
         out.close()
+    # float R, G, B beside an integer id channel: read (sweep 15: refused)
+    ids = oiio.ImageSpec(w, h, 4, oiio.FLOAT)
+    ids.channelnames = ("R", "G", "B", "id")
+    ids.channelformats = (oiio.FLOAT, oiio.FLOAT, oiio.FLOAT, oiio.UINT)
+    path = str(tmp_path / "ids.exr")
+    out = oiio.ImageOutput.create(path)
+    assert out.open(path, ids)
+    out.write_image(np.concatenate([a, np.ones((h, w, 1), np.float32)], axis=2))
+    out.close()
     capsys.readouterr()
+    assert _cli(["compare", path, str(tmp_path / "a.exr")]) == 0
     assert _cli(["compare", str(tmp_path / "a.exr"), str(tmp_path / "a.exr")]) == 0  # control
     for name, fragment in cases.items():
         assert _cli(["compare", str(tmp_path / f"{name}.exr"), str(tmp_path / "a.exr")]) == 2
