@@ -1394,6 +1394,9 @@ def test12h_what_outside_files_hold_and_is_not_read_is_said(tmp_path, capsys):
     m.visual.vertex_colors = [255, 0, 0, 255]
     ply.write_bytes(trimesh.exchange.ply.export_ply(m, encoding="ascii"))
     assert "4 vertex colours (properties red green blue): not read" in err_of(ply)[1]
+    text = ply.read_text().replace("property uchar green\n", "property uchar gg\n")
+    ply.write_text(text.replace("property uchar blue\n", "property uchar bb\n"))
+    assert "colours" not in err_of(ply)[1]  # "red" alone (sweep 15: a radius "r") is none
     obj = tmp_path / "x.obj"
     obj.write_text(SQUARE + "f 1 2 3 4\nl 1 2\nl 2 3\np 4\ncstype bezier\nsurf 0 1 0 1 1 2 3 4\n")
     mf, err = err_of(obj)

@@ -386,9 +386,10 @@ def _ply_arrays(data: bytes):
     return v, f, uv, kw.get("vertex_normals")
 
 
-#: PLY property names of a colour (MeshLab, Blender, Mitsuba: red green blue [alpha])
-_PLY_COLOUR = {"red", "green", "blue", "r", "g", "b", "diffuse_red", "diffuse_green",
-               "diffuse_blue"}  # fmt: skip
+#: PLY property names of a colour, as whole triples (MeshLab, Blender, Mitsuba: red green
+#: blue [alpha]); one of them alone (a radius called "r") is no colour
+_PLY_COLOUR = (("red", "green", "blue"), ("r", "g", "b"),
+               ("diffuse_red", "diffuse_green", "diffuse_blue"))  # fmt: skip
 
 
 def _note_ply_colours(data: bytes, notes: list) -> None:
@@ -398,9 +399,10 @@ def _note_ply_colours(data: bytes, notes: list) -> None:
 
     h = read_header(data)
     for e in h.elements if h is not None else ():
-        names = [p[0] for p in e.properties if p[0] in _PLY_COLOUR]
+        have = {p[0] for p in e.properties}
+        names = next((" ".join(c) for c in _PLY_COLOUR if have.issuperset(c)), None)
         if e.name in ("vertex", "face") and names and e.count:
-            notes.append((None, f"{e.count} {e.name} colours (properties {' '.join(names)}): "
+            notes.append((None, f"{e.count} {e.name} colours (properties {names}): "
                           "not read, the materials' colours are used"))  # fmt: skip
 
 
