@@ -1348,6 +1348,24 @@ def test12g_gltf_accessors_trimesh_misreads_are_decoded(tmp_path, suffix):
     want = QUAD_V.copy()
     want[2] = [0.5, 2, 0]
     np.testing.assert_array_equal(load(d).vertices, want)
+    # malformed sparse objects and strides are one line naming the key (sweep 15: a
+    # bufferView of -1 took the last view, float indices were taken, a stride of 4 for
+    # 12-byte vertices read overlapping garbage)
+    for change, fragment in (
+        (lambda e: e["accessors"][0]["sparse"]["indices"].update(bufferView=-1),
+         "expected a bufferView below"),
+        (lambda e: e["accessors"][0]["sparse"]["indices"].update(componentType=5126),
+         "sparse: expected a count of 1"),
+        (lambda e: e["accessors"][0]["sparse"].update(count=9), "sparse: expected a count"),
+        (lambda e: e["accessors"][0]["sparse"]["values"].update(byteOffset=8),
+         "its data reach past bufferView"),
+        (lambda e: e["bufferViews"][e["accessors"][0]["bufferView"]].update(byteStride=4),
+         "would overlap"),
+    ):  # fmt: skip
+        e = json.loads(json.dumps(d))
+        change(e)
+        with pytest.raises(ValueError, match=fragment):
+            load(e)
     # all zeros but the sparse values: no bufferView
     del d["accessors"][0]["bufferView"]
     want[[0, 1, 3]] = 0

@@ -1037,7 +1037,10 @@ def check_gltf(path, data: bytes, header: dict, notes: list) -> None:
             raise MeshFileError(
                 f"{where}: bytes {off} .. {off + n} reach past buffer {b} ({sizes[b]} bytes)"
             )
-        views.append((n, v.get("byteStride")))
+        stride = v.get("byteStride")
+        if stride is not None and not (_gltf_index(stride, 253) and stride >= 4):
+            raise MeshFileError(f"{where}.byteStride: expected 4 ... 252, got {stride!r}")
+        views.append((n, stride))
     for k, a in enumerate(_gltf_list(header, "accessors")):
         where = f"accessors[{k}]"
         if not isinstance(a, dict):
@@ -1063,6 +1066,11 @@ def check_gltf(path, data: bytes, header: dict, notes: list) -> None:
         elem = _GLTF_COMPONENT[ct] * _GLTF_TYPE[ty]
         off = a.get("byteOffset", 0)
         step = stride if isinstance(stride, int) and stride > 0 else elem
+        if step < elem:
+            raise MeshFileError(
+                f"{where}: elements of {elem} bytes in bufferView {bv}, whose byteStride is "
+                f"{step}: they would overlap"
+            )
         if not isinstance(off, int) or off < 0 or off + step * (count - 1) + elem > n:
             raise MeshFileError(
                 f"{where}: {count} elements of {elem} bytes from byteOffset {off!r} reach past "
@@ -1319,11 +1327,22 @@ def _gltf_accessor(header: dict, buffers: list, k: int) -> np.ndarray:
         buf = buffers[v["buffer"]]
         at = v.get("byteOffset", 0) + offset
         step = stride or dt.itemsize * w
-        if at + step * (n - 1) + dt.itemsize * w > len(buf):
+        if step < dt.itemsize * w:
+            raise MeshFileError(f"bufferViews[{bv}].byteStride {step}: less than accessors[{k}]'s "
+                                f"elements of {dt.itemsize * w} bytes")  # fmt: skip
+        end = offset + step * (n - 1) + dt.itemsize * w
+        if end > v["byteLength"] or at + end - offset > len(buf):
             raise MeshFileError(f"accessors[{k}]: its data reach past bufferView {bv}")
         return np.ndarray((n, w), dt, buffer=buf, offset=at, strides=(step, dt.itemsize)).copy()
 
     if a.get("bufferView") is None:
+        size, data = count * width * dtype.itemsize, sum(len(b) for b in buffers)
+        if size > max(1 << 26, 16 * data):  # (a 264-byte file asked for 3.9 GB: sweep 15)
+            raise MeshFileError(
+                f"accessors[{k}]: {count} elements of zeros (no bufferView), {size / 2**20:.0f} "
+                f"MiB, against {data} bytes of data in the file; expected at most 64 MiB or "
+                "16 times its data"
+            )
         vals = np.zeros((count, width), dtype)
     else:
         stride = _gltf_list(header, "bufferViews")[a["bufferView"]].get("byteStride")
@@ -1332,6 +1351,9 @@ def _gltf_accessor(header: dict, buffers: list, k: int) -> np.ndarray:
     if sp is not None:
         try:
             n, ix, vx = sp["count"], sp["indices"], sp["values"]
+            if ix["componentType"] not in _GLTF_INDEX or not _gltf_index(n, count + 1) or n < 1:
+                raise MeshFileError(f"accessors[{k}].sparse: expected a count of 1 ... {count} "
+                                    "and indices of unsigned byte, short or int")  # fmt: skip
             idx = view(ix["bufferView"], ix.get("byteOffset", 0), n,
                        np.dtype(_GLTF_DTYPE[ix["componentType"]]), 1)[:, 0]  # fmt: skip
             new = view(vx["bufferView"], vx.get("byteOffset", 0), n, dtype, width)
