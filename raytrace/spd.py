@@ -99,6 +99,12 @@ def render_spd(path, progress=None, on_loaded=None) -> RenderResult:
     t0 = time.perf_counter()
     scene = load_scene(Path(path), twosided_patches=True)
     t_input = time.perf_counter() - t0
+    if Path(path).suffix.lower() != ".nff":  # (sweep 14: a converted teapot lost rule 2)
+        from .errors import warn
+
+        warn(path, None, "the SPD protocol on a scene that is not NFF: its materials' sides "
+             "are the scene's own (rule 2's two-sided patches apply to NFF input; convert "
+             "with --twosided-patches)")  # fmt: skip
     if on_loaded is not None:
         on_loaded(scene)
     corners = corner_scene(scene)

@@ -163,6 +163,13 @@ def test_cli_protocol_stats(tmp_path, capsys):
     assert doc["protocol"] == "spd" and doc["refract_rays"] == CORNERS
     assert set(doc["seconds"]) == {"input", "setup", "trace", "numba", "total"}
     assert all(v is not None and v >= 0 for v in doc["seconds"].values())
+    assert "not NFF" not in capsys.readouterr().err
+    # the same database converted to TOML: rule 2's two-sided patches are the NFF
+    # reader's, so the protocol says the TOML's own sides are used (sweep 14)
+    toml = tmp_path / "pane.toml"
+    assert main(["convert", str(path), "-o", str(toml)]) == 0
+    rc = main(["render", str(toml), "--protocol", "spd", "-o", str(out), "-q", "--force"])
+    assert rc == 0 and "the SPD protocol on a scene that is not NFF" in capsys.readouterr().err
 
 
 @pytest.mark.parametrize(
