@@ -137,9 +137,11 @@ def stats(result: RenderResult, scene_path, protocol: str | None) -> dict:
 
     c = result.counts
     rs = result.scene.render
-    eye_hits = result.eye_hits
-    if eye_hits is None:  # the raster engine: samples that hit, from the coverage
+    eye_hits, eye_rays = result.eye_hits, c["camera"]
+    if eye_hits is None:  # the raster engine: its samples, and those that hit (coverage)
         eye_hits = int(round(float(np.sum(result.film[..., F_A], dtype=np.float64)) * result.spp))
+        eye_rays = int(result.film.shape[0] * result.film.shape[1] * result.spp)  # (it said 0
+        # beside 1,804 hits: sweep 14)
     t = result.timings
 
     return {
@@ -147,7 +149,7 @@ def stats(result: RenderResult, scene_path, protocol: str | None) -> dict:
         "protocol": protocol,
         "width": rs.width,
         "height": rs.height,
-        "eye_rays": c["camera"],
+        "eye_rays": eye_rays,
         "eye_hit_rays": eye_hits,
         "reflect_rays": c["reflection"],
         "refract_rays": c["refraction"],

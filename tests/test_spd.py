@@ -193,6 +193,12 @@ def test_cli_stats_without_protocol(tmp_path):
     doc = json.loads(stats.read_text())
     assert doc["protocol"] is None and doc["eye_rays"] == 32 * 32
     assert doc["eye_hit_rays"] == 32 * 32  # the pane fills the view
+    # the raster engine: its samples and those covered (sweep 14: "eye_rays": 0 beside
+    # 1,804 eye hits)
+    rc = main(["render", str(path), "--width", "32", "--height", "32", "--engine", "raster",
+               "--stats", str(stats), "-o", str(tmp_path / "r.exr"), "-q"])  # fmt: skip
+    raster = json.loads(stats.read_text())
+    assert rc == 0 and raster["eye_rays"] == raster["eye_hit_rays"] == 32 * 32
     sec = doc["seconds"]
     assert sec["input"] >= 0
     # total: the whole render, reading the scene included, as under --protocol spd
