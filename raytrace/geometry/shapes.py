@@ -169,6 +169,8 @@ class MeshFile:
 #: The last mesh file read, ``((resolved path, sha256 of its bytes), MeshFile)``: the quick
 #: look frames a mesh on its bounds and the build that follows reads it from here, once.
 _LAST: tuple | None = None
+#: the warnings already printed: (file, its sha256, line, message)
+_SAID: set = set()
 
 
 def read_mesh_file(path, cache: dict | None = None) -> MeshFile:
@@ -197,7 +199,12 @@ def read_mesh_file(path, cache: dict | None = None) -> MeshFile:
             mesh = _read(path, data, notes)
         finally:  # (also before an error: a skipped primitive may be why there is none)
             for line, message in notes:
-                warn(path, line, message)
+                said = (key, digest, line, message)
+                if said not in _SAID:  # once per file state (profile built twice: sweep 15)
+                    if len(_SAID) > 10_000:
+                        _SAID.clear()
+                    _SAID.add(said)
+                    warn(path, line, message)
         _LAST = ((key, digest), mesh)
     if cache is not None:
         cache[key] = mesh
