@@ -8,6 +8,21 @@
 #: size the scenes use.
 RAY_EPSILON = 1e-5
 
+#: Shares of an exact sphere's |radius| and of an exact cone's size (axis length plus
+#: larger radius) added to the offset's ``unit`` at a hit on one
+#: (:func:`raytrace.integrators.whitted.hit_unit`).  Embree intersects spheres about their
+#: centre and cone curves along their axis in float32, so its error on a ray leaving one
+#: grows with the primitive's size.  Measured on ground spheres of radius 1e2 ... 1e6
+#: under a point light (256x192, every ground pixel lit): 0.01 left 21 - 4,162 pixels in
+#: shadow acne, 0.03 and 0.1 none; on the SPD rules' counts of a glass rod and a mirror
+#: tube 100 times longer than wide, 0.3 and 0.5 of the cone's size still re-hit it, 1
+#: gives the exact counts.  The sphere's share is 3x the least that held; it makes the
+#: offset 1e-6 of the radius (0.1 units on a sphere of radius 1e5: contact shadows of
+#: smaller objects resting on it are lost, as Embree's float32 error there is already
+#: 6e-3).
+SPHERE_OFFSET_SHARE = 0.1
+CONE_OFFSET_SHARE = 1.0
+
 
 def offset_unit(extent: float) -> float:
     """The ``unit`` of :data:`RAY_EPSILON`'s offset for a scene whose geometry's bounding

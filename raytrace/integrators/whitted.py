@@ -118,6 +118,8 @@ MAX_DEFER_LIGHTS = 16
 QCAP = 256
 
 RAY_EPSILON = config.RAY_EPSILON
+SPHERE_OFFSET_SHARE = config.SPHERE_OFFSET_SHARE
+CONE_OFFSET_SHARE = config.CONE_OFFSET_SHARE
 WEIGHT_CUTOFF = config.WEIGHT_CUTOFF
 THROUGHPUT_MAX = config.THROUGHPUT_MAX
 
@@ -228,18 +230,21 @@ def _cone_point(spheres, si, px, py, pz):
 @njit(cache=True, forceinline=True, error_model="numpy")
 def _hit_unit(g, prim, kind, face0, spheres, unit):
     """The ray-offset unit at a hit (:func:`raytrace.shading.lights.ray_offset`): the
-    scene's ``unit``, plus on an exact sphere its |radius| and on an exact cone its axis
-    length and larger radius.  Embree intersects those in float32 about their centre or
-    along their axis, so its error on a ray that leaves one grows with its size, not with
-    the point's distance from the origin (sweep 14: shadow acne on a ground sphere of
-    radius 1000, and rays re-hitting a cylinder 40 times longer than wide)."""
+    scene's ``unit``, plus on an exact sphere a share of its |radius| and on an exact
+    cone a share of its axis length and larger radius (:data:`SPHERE_OFFSET_SHARE`,
+    :data:`CONE_OFFSET_SHARE`, with their measurements).  Embree intersects those in
+    float32 about their centre or along their axis, so its error on a ray that leaves one
+    grows with its size, not with the point's distance from the origin (sweep 14: shadow
+    acne on a ground sphere of radius 1000, and rays re-hitting a cylinder 40 times
+    longer than wide)."""
     if kind[g] == KIND_SPHERE:
-        return unit + abs(spheres[_face_row(face0, g, prim), 3])
+        return unit + SPHERE_OFFSET_SHARE * abs(spheres[_face_row(face0, g, prim), 3])
     if kind[g] == KIND_CONE:
         si = _face_row(face0, g, prim)
         ax, ay = spheres[si, 3] - spheres[si, 0], spheres[si, 4] - spheres[si, 1]
         az = spheres[si, 5] - spheres[si, 2]
-        return unit + math.sqrt(ax * ax + ay * ay + az * az) + max(spheres[si, 6], spheres[si, 7])
+        size = math.sqrt(ax * ax + ay * ay + az * az) + max(spheres[si, 6], spheres[si, 7])
+        return unit + CONE_OFFSET_SHARE * size
     return unit
 
 
