@@ -227,6 +227,71 @@ def test04e_a_big_ground_sphere_has_no_shadow_acne(radius):
         assert bool((lum[floor] > 0).all()) == lit, int((lum[floor] == 0).sum())
 
 
+@pytest.mark.parametrize("radius", [1e4, 1e5])
+def test04f_a_small_ball_on_a_big_ground_sphere_keeps_its_contact_shadow(radius):
+    """A ball of radius 0.05 resting on a ground sphere of radius 1e5 cast no shadow at
+    all (0 of 562 pixels): the ground's shadow rays left from 1e-6 of its radius, 0.1
+    units, above the ball.  They leave from the scene's offset now, past the ground's own
+    float32 hits only.  The ground pixels in shadow must be those under a flat, small
+    ground rectangle (the control: a ground with no float32 trouble), and without the
+    ball none may be (acne)."""
+    rs = 0.05
+    ball = {"type": "sphere", "material": "m", "center": [0, rs, 0], "radius": rs}
+    sphere = {"type": "sphere", "material": "m", "center": [0, -radius, 0], "radius": radius}
+    flat = {"type": "rectangle", "material": "m", "transform": [{"scale": 10}, {"rotate_x": -90}]}
+    sc = {
+        "render": {"width": 64, "height": 64, "spp": 1, "jitter": False},
+        "camera": {"type": "orthographic", "position": [0, 10 * rs, 1e-4], "look_at": [0, 0, 0],
+                   "view_height": 4 * rs},
+        "materials": {"m": {"diffuse": 0.8}},
+        "lights": [{"type": "point", "position": [700 * rs, 700 * rs, 0],
+                    "intensity": 2e6 * rs**2}],
+    }  # fmt: skip
+    dark = {}
+    for name, objects in (("sphere", [sphere, ball]), ("flat", [flat, ball]), ("bare", [sphere])):
+        res = render(scene_from_dict({**sc, "objects": objects}, "t.toml"))
+        ground = np.abs(res.aovs["Z"] - 10 * rs) < 1e-3 * rs  # not the ball (nearer)
+        assert ground.sum() > 1000
+        dark[name] = ground & (res.image.sum(axis=2) == 0)
+    assert dark["flat"].sum() > 400  # the ball's shadow, beside it
+    assert int((dark["sphere"] != dark["flat"]).sum()) <= 4, int(dark["sphere"].sum())
+    assert not dark["bare"].any()
+
+
+def test04g_a_small_ball_on_a_long_exact_cylinder_keeps_its_contact_shadow(tmp_path):
+    """The same on an NFF cylinder 1,000 units long (an exact cone, whose offset share is
+    its size: 0.01 units).  Its shadow rays leave from the scene's offset, and every hit
+    on the cylinder itself is skipped, as a ray that leaves its side outwards cannot meet
+    it again.  The shadow must be the one on a cylinder 4 units long (little float32 error),
+    and without the ball nothing on the long one may be dark: a first try that skipped
+    only the cylinder's hits near the surface left 20 % of it speckled (Embree's float32
+    cone test found it again 0.013 units up)."""
+    dark = {}
+    for name, half, ball in (("long", 500, True), ("short", 2, True), ("bare", 500, False)):
+        path = tmp_path / f"{name}.nff"
+        path.write_text(
+            "v\nfrom 0 1.5 0.001\nat 0 1 0\nup 0 0 -1\nangle 30\nhither 0.001\n"
+            "resolution 48 48\nb 0 0 0\nl 35 36 0\nf 0.8 0.8 0.8 1 0 0 0 1\n"
+            f"c {-half} 0 0 1 {half} 0 0 1\n" + ("s 0 1.05 0 0.05\n" if ball else "")
+        )
+        sc = load_scene(path)
+        res = render(sc, spp=1)
+        rod = (res.aovs["alpha"] > 0) & (res.aovs["N"][..., 1] > 0.9)
+        rod &= res.aovs["Z"] > 0.47  # the ball's top is nearer
+        assert rod.sum() > 1000
+        ambient = 0.8 * sc.render.ambient[0] * 3  # the three channels, no light
+        dark[name] = rod & (res.image.sum(axis=2) < ambient * 1.001)
+    assert dark["short"].sum() > 100
+    # Pixels may differ only on the shadow's rim: Embree's float32 hits on the long
+    # cylinder are off along its axis by up to 5e-4 units here (not moved: see
+    # geometry's exact cones), which moves the rim by a pixel
+    short = np.pad(dark["short"], 1, mode="edge")
+    for y, x in zip(*np.nonzero(dark["long"] != dark["short"])):
+        around = short[y : y + 3, x : x + 3]
+        assert around.any() and not around.all(), (x, y)
+    assert not dark["bare"].any(), int(dark["bare"].sum())
+
+
 def test05_one_sided_back_faces_are_black_twosided_are_shaded():
     flipped = {"type": "rectangle", "material": "m", "transform": [{"rotate_x": 180}]}
     one = render(_scene([flipped]))

@@ -143,16 +143,22 @@ class _Tracer:
                                            self.spheres)  # fmt: skip
         return int(g), float(t), int(prim), float(bu), float(bv)
 
-    def blocked(self, o, d, tmax):
+    def blocked(self, o, d, tmax, own=(INVALID_GEOMETRY_ID, 0, False)):
+        """The kernel's shadow test; ``own`` (geomID, primID, skip): the primitive the ray
+        leaves, and whether its hits on it are skipped."""
         return bool(W.shadow_blocked(self.handle, self.pf, self.pu, self.pvalid, self.pargs,
                                      *o, *d, tmax, self.defer, self.has_cull, self.kind,
-                                     self.face0, self.oflags, self.fnormals,
-                                     self.spheres))  # fmt: skip
+                                     self.face0, self.oflags, self.fnormals, self.spheres,
+                                     np.uint32(own[0]), np.uint32(own[1]),
+                                     bool(own[2])))  # fmt: skip
 
 
-def _direct(tr, node, p, n, g, wo, shin, has_spec, classic, unit):
+def _direct(tr, node, p, n, g, wo, shin, has_spec, classic, hit):
     """The kernel's direct_light, light by light: (D rgb, S rgb) and the shadow rays;
-    ``unit`` the hit's ray-offset unit (:func:`raytrace.integrators.whitted.hit_unit`)."""
+    ``hit`` (geomID, primID) the primitive they leave; their offset unit, and whether
+    they skip its hits, are :func:`raytrace.integrators.whitted.shadow_unit`'s."""
+    unit, skip_own = W.shadow_unit(np.uint32(hit[0]), np.uint32(hit[1]), tr.kind, tr.face0,
+                                   tr.spheres, tr.unit, *p, *g)  # fmt: skip
     eps = ray_offset(*p, unit)
     so = (p[0] + eps * g[0], p[1] + eps * g[1], p[2] + eps * g[2])
     D = [0.0, 0.0, 0.0]
@@ -168,7 +174,7 @@ def _direct(tr, node, p, n, g, wo, shin, has_spec, classic, unit):
         E = _rgb(er, eg, eb)
         sr = ShadowRay(k, "visible", E, target, _rgb(lx, ly, lz))
         node.shadows.append(sr)
-        if tr.blocked(so, (lx, ly, lz), tmax):
+        if tr.blocked(so, (lx, ly, lz), tmax, (hit[0], hit[1], skip_own)):
             sr.result = "blocked"
             continue
         for c in range(3):
@@ -202,6 +208,8 @@ def _shade(tr, node):  # noqa: C901 - one hit, as the kernel's loop body
                                                          tr.vnormals, tr.faces, tr.fnormals,
                                                          tr.spheres)  # fmt: skip
     node.point = _rgb(px, py, pz)
+    if tr.kind[g] != KIND_MESH:  # the distance to the point on the exact surface, as the kernel's Z
+        node.distance = float((px - o[0]) * dx + (py - o[1]) * dy + (pz - o[2]) * dz)
     m = int(tr.omat[g])
     mats = tr.mats
     mflags = int(mats[m, M_FLAGS])
@@ -258,7 +266,7 @@ def _shade(tr, node):  # noqa: C901 - one hit, as the kernel's loop body
         )
         direct = tuple(kd[c] * (D0, D1, D2)[c] + ks[c] * (S0, S1, S2)[c] for c in range(3))
     elif has_diffuse or has_spec:
-        D, S = _direct(tr, node, p, n, gn, (-dx, -dy, -dz), shin, has_spec, classic, unit)
+        D, S = _direct(tr, node, p, n, gn, (-dx, -dy, -dz), shin, has_spec, classic, (g, prim))
         direct = tuple(kd[c] * D[c] + ks[c] * S[c] for c in range(3))
     node.direct = tuple(float(x) for x in direct)
     node.contribution = tuple(

@@ -228,24 +228,59 @@ def _cone_point(spheres, si, px, py, pz):
 
 
 @njit(cache=True, forceinline=True, error_model="numpy")
-def _hit_unit(g, prim, kind, face0, spheres, unit):
-    """The ray-offset unit at a hit (:func:`raytrace.shading.lights.ray_offset`): the
-    scene's ``unit``, plus on an exact sphere a share of its |radius| and on an exact
-    cone a share of its axis length and larger radius (:data:`SPHERE_OFFSET_SHARE`,
-    :data:`CONE_OFFSET_SHARE`, with their measurements).  Embree intersects those in
-    float32 about their centre or along their axis, so its error on a ray that leaves one
-    grows with its size, not with the point's distance from the origin (sweep 14: shadow
-    acne on a ground sphere of radius 1000, and rays re-hitting a cylinder 40 times
-    longer than wide)."""
+def _own_share(g, prim, kind, face0, spheres):
+    """The length (world units) whose :data:`RAY_EPSILON` share Embree's float32 test of
+    hit primitive (g, prim) can err by on a ray that leaves it: on an exact sphere
+    :data:`SPHERE_OFFSET_SHARE` of its |radius|, on an exact cone
+    :data:`CONE_OFFSET_SHARE` of its axis length plus larger radius, on a mesh 0.  Embree
+    intersects those about their centre or along their axis, so its error grows with
+    their size, not with the point's distance from the origin (sweep 14: shadow acne on a
+    ground sphere of radius 1000, and rays re-hitting a cylinder 40 times longer than
+    wide)."""
     if kind[g] == KIND_SPHERE:
-        return unit + SPHERE_OFFSET_SHARE * abs(spheres[_face_row(face0, g, prim), 3])
+        return SPHERE_OFFSET_SHARE * abs(spheres[_face_row(face0, g, prim), 3])
     if kind[g] == KIND_CONE:
         si = _face_row(face0, g, prim)
         ax, ay = spheres[si, 3] - spheres[si, 0], spheres[si, 4] - spheres[si, 1]
         az = spheres[si, 5] - spheres[si, 2]
-        size = math.sqrt(ax * ax + ay * ay + az * az) + max(spheres[si, 6], spheres[si, 7])
-        return unit + CONE_OFFSET_SHARE * size
-    return unit
+        return CONE_OFFSET_SHARE * (math.sqrt(ax * ax + ay * ay + az * az)
+                                    + max(spheres[si, 6], spheres[si, 7]))  # fmt: skip
+    return 0.0
+
+
+@njit(cache=True, forceinline=True, error_model="numpy")
+def _hit_unit(g, prim, kind, face0, spheres, unit):
+    """The ray-offset unit of the reflection and refraction rays at a hit
+    (:func:`raytrace.shading.lights.ray_offset`): the scene's ``unit`` plus the
+    primitive's :func:`_own_share`."""
+    return unit + _own_share(g, prim, kind, face0, spheres)
+
+
+@njit(cache=True, forceinline=True, error_model="numpy")
+def _shadow_unit(share, g, prim, kind, face0, spheres, unit, px, py, pz, gx, gy, gz):
+    """(ray-offset unit of the shadow rays at hit point p of (g, prim), whether their hits
+    on (g, prim) itself are skipped), g the unit geometric normal towards the viewer's
+    side, ``share`` the primitive's :func:`_own_share`.  Where that is at most
+    ``unit + max |p_i|`` the
+    shadow rays leave from the reflection rays' offset (:func:`_hit_unit`), at most twice
+    the scene's.  Where it is larger (a sphere of radius 1e5 under objects a unit
+    across: an offset of 0.1 units) and the point is seen from outside the primitive,
+    they leave from the scene's offset, which other objects' contact shadows need, and
+    every hit on the primitive itself is skipped (:func:`_blocked_past`): a ray that
+    leaves a sphere or a cone's side outwards cannot meet it again (its solid is convex),
+    so any such hit is Embree's float32 error.  Seen from inside (a dome, a tube) the
+    primitive can shadow itself, and the larger offset stays."""
+    if share <= unit + max(abs(px), abs(py), abs(pz)):
+        return unit + share, False
+    si = _face_row(face0, g, prim)
+    if kind[g] == KIND_SPHERE:
+        ox, oy, oz = px - spheres[si, 0], py - spheres[si, 1], pz - spheres[si, 2]
+    else:  # a cone: _cone_normal times its side is the outward normal
+        ox, oy, oz = _cone_normal(spheres, si, px, py, pz)
+        ox, oy, oz = ox * spheres[si, 8], oy * spheres[si, 8], oz * spheres[si, 8]
+    if ox * gx + oy * gy + oz * gz > 0.0:
+        return unit, True
+    return unit + share, False
 
 
 @njit(cache=True, forceinline=True, error_model="numpy")
@@ -344,6 +379,27 @@ def _blocked(scene, f, u, ox, oy, oz, dx, dy, dz, tfar, has_cull, kind, face0, o
     return g != INVALID_GEOMETRY_ID
 
 
+@njit(cache=True, forceinline=True, error_model="numpy")
+def _blocked_past(scene, f, u, ox, oy, oz, dx, dy, dz, tfar, has_cull, kind, face0, oflags,
+                  fnormals, spheres, g0, p0):  # fmt: skip
+    """Shadow test on the segment (0, tfar) of a ray that leaves primitive (g0, p0)
+    outwards (:func:`_shadow_unit`): its hits on (g0, p0) and culled back faces are walked
+    past, each by a step relative to t."""
+    tnear = 0.0
+    while True:
+        g = intersect(scene, f, u, ox, oy, oz, dx, dy, dz, tnear, tfar)
+        if g == INVALID_GEOMETRY_ID:
+            return False
+        t = np.float64(f[8])
+        prim = u[17]
+        own = g == g0 and prim == p0
+        if own or (has_cull and _culled(g, prim, t, ox, oy, oz, dx, dy, dz, kind, face0, oflags,
+                                        fnormals, spheres)):  # fmt: skip
+            tnear = max(t * (1.0 + RAY_EPSILON), 1e-37)
+            continue
+        return True
+
+
 # ------------------------------------------------------------------ the ray tree
 @njit(cache=True, forceinline=True, error_model="numpy")
 def _record(rec, rec_idx, row, ox, oy, oz, dx, dy, dz, tfar, kind):
@@ -359,8 +415,10 @@ def _record(rec, rec_idx, row, ox, oy, oz, dx, dy, dz, tfar, kind):
 def _visible_traced(shadow, variant, ox, oy, oz, dx, dy, dz, tmax):
     """:func:`raytrace.shading.lights.visible` for the tracer: ``shadow`` is the tuple
     (scene, f, u, kind, face0, oflags, fnormals, spheres, counts, row, depth, dcounts, rec,
-    rec_idx) of the ray tree's call sites; the shadow ray is counted (and, by variant,
-    counted by depth and recorded) and traced."""
+    rec_idx, own) of the ray tree's call sites; the shadow ray is counted (and, by variant,
+    counted by depth and recorded) and traced.  ``own`` is (g0, p0, skip): the primitive
+    the ray leaves, and whether its hits on it are skipped (:func:`_shadow_unit`; False:
+    the ray is one ``rtcOccluded1``)."""
     if not isinstance(shadow, types.BaseTuple):
         return None
 
@@ -381,12 +439,17 @@ def _visible_traced(shadow, variant, ox, oy, oz, dx, dy, dz, tmax):
             dcounts,
             rec,
             rec_idx,
+            own,
         ) = shadow
         counts[K_SHADOW] += 1
         if profiling:
             dcounts[row, depth, K_SHADOW] += 1
         if recording:
             _record(rec, rec_idx, row, ox, oy, oz, dx, dy, dz, tmax, np.int64(3))
+        g0, p0, skip_own = own
+        if skip_own:
+            return not _blocked_past(scene, f, u, ox, oy, oz, dx, dy, dz, tmax, has_cull, kind,
+                                     face0, oflags, fnormals, spheres, g0, p0)  # fmt: skip
         return not _blocked(
             scene,
             f,
@@ -522,6 +585,10 @@ def _shade_hit(scene, f, u, variant, env, max_depth, kind, face0, tex, omat, ofl
     px, py, pz, gx, gy, gz, nx, ny, nz = _surface(g, prim, bu, bv, ox, oy, oz, dx, dy, dz, t,
                                                   kind, face0, oflags, verts, vnormals, faces,
                                                   fnormals, spheres)  # fmt: skip
+    if kind[g] != KIND_MESH:
+        # the distance to the point moved onto the exact surface (Embree's float32 t was
+        # off by 1.6 % 0.1 units from a sphere of radius 1e5)
+        t = (px - ox) * dx + (py - oy) * dy + (pz - oz) * dz
     m = np.uint64(omat[g])
     mflags = int(mats[m, M_FLAGS])
     dielectric = (mflags & MF_DIELECTRIC) != 0
@@ -552,7 +619,8 @@ def _shade_hit(scene, f, u, variant, env, max_depth, kind, face0, tex, omat, ofl
         aov[0], aov[1] = 1.0, t
         aov[2], aov[3], aov[4] = nx, ny, nz
         aov[5], aov[6], aov[7] = kdr, kdg, kdb
-    unit = _hit_unit(g, prim, kind, face0, spheres, env[7])
+    share = _own_share(g, prim, kind, face0, spheres)
+    unit = env[7] + share  # the reflection and refraction rays' (_hit_unit)
     eps = ray_offset(px, py, pz, unit)
     # ---------------------------------------------------------- ambient
     if mflags & MF_KA_IS_KD:
@@ -579,7 +647,7 @@ def _shade_hit(scene, f, u, variant, env, max_depth, kind, face0, tex, omat, ofl
         parallel = depth == 0 and env[6] != 0.0
         # Gouraud: the model at the three vertices, interpolated by the barycentrics
         shadow = (scene, f, u, kind, face0, oflags, fnormals, spheres, counts, row, depth,
-                  dcounts, rec, rec_idx)  # fmt: skip
+                  dcounts, rec, rec_idx, (g, prim, False))  # fmt: skip
         gdr, gdg, gdb, gsr, gsg, gsb, nsh = _gouraud_in_variant(
             variant, (lights, shadow, verts, vnormals, faces, face0[g] + prim, bu, bv, nsgn,
                       gx, gy, gz, -dx if parallel else ox, -dy if parallel else oy,
@@ -589,18 +657,22 @@ def _shade_hit(scene, f, u, variant, env, max_depth, kind, face0, tex, omat, ofl
         lg += wg * (kdg * gdg + ksg * gsg)
         lb += wb * (kdb * gdb + ksb * gsb)
     elif has_diffuse or has_spec or (variant & V_SPD):  # SPD: shadow rays at every hit
-        if variant & V_DEFER:
+        sunit, skip_own = _shadow_unit(share, g, prim, kind, face0, spheres, env[7], px, py, pz,
+                                       gx, gy, gz)  # fmt: skip
+        if (variant & V_DEFER) and not skip_own:
             # the light waits for its shadow ray, traced in a packet (throughput included)
             nsh = _queue_shadows(lights, dq, k, depth, px, py, pz, nx, ny, nz, gx, gy, gz, -dx,
                                  -dy, -dz, shin, has_spec, (mflags & MF_CLASSIC) != 0, wr * kdr,
                                  wg * kdg, wb * kdb, wr * ksr, wg * ksg, wb * ksb, counts,
-                                 profiling, dcounts, row, unit)  # fmt: skip
+                                 profiling, dcounts, row, sunit)  # fmt: skip
         else:
+            # one ray at a time, also with V_DEFER where the primitive's own hits are
+            # walked past (large exact spheres and cones seen from outside)
             shadow = (scene, f, u, kind, face0, oflags, fnormals, spheres, counts, row, depth,
-                      dcounts, rec, rec_idx)  # fmt: skip
+                      dcounts, rec, rec_idx, (g, prim, skip_own))  # fmt: skip
             ddr, ddg, ddb, dsr, dsg, dsb, nsh = direct_light(
                 lights, variant, shadow, px, py, pz, nx, ny, nz, gx, gy, gz, -dx, -dy, -dz,
-                shin, has_spec, (mflags & MF_CLASSIC) != 0, unit)  # fmt: skip
+                shin, has_spec, (mflags & MF_CLASSIC) != 0, sunit)  # fmt: skip
             lr += wr * (kdr * ddr + ksr * dsr)
             lg += wg * (kdg * ddg + ksg * dsg)
             lb += wb * (kdb * ddb + ksb * dsb)
@@ -1497,10 +1569,15 @@ def closest_hit(scene, f, u, valid, args, ox, oy, oz, dx, dy, dz, has_cull, kind
 
 @njit(cache=True, error_model="numpy")
 def shadow_blocked(scene, f, u, valid, args, ox, oy, oz, dx, dy, dz, tmax, packet, has_cull,
-                   kind, face0, oflags, fnormals, spheres):  # fmt: skip
-    """The kernel's shadow test of the segment (0, tmax) along unit d from o: as a
-    one-lane ``rtcOccluded16`` where ``packet`` (the kernel defers its shadow rays,
-    :func:`defers`), else as the kernel's single ray."""
+                   kind, face0, oflags, fnormals, spheres, g0, p0, skip_own):  # fmt: skip
+    """The kernel's shadow test of the segment (0, tmax) along unit d from o, a ray that
+    leaves primitive (g0, p0): where ``skip_own``, one ray at a time past that
+    primitive's hits (:func:`_shadow_unit`); else as a one-lane ``rtcOccluded16`` where
+    ``packet`` (the kernel defers its shadow rays, :func:`defers`), or as the kernel's
+    single ray."""
+    if skip_own:
+        return _blocked_past(scene, f, u, ox, oy, oz, dx, dy, dz, tmax, has_cull, kind, face0,
+                             oflags, fnormals, spheres, g0, p0)  # fmt: skip
     if packet:
         set_lane(f, u, 0, ox, oy, oz, dx, dy, dz, 0.0, tmax)
         occluded16(scene, f, u, valid, args, 1)
@@ -1520,8 +1597,17 @@ def surface_point(g, prim, bu, bv, ox, oy, oz, dx, dy, dz, t, kind, face0, oflag
 
 @njit(cache=True, error_model="numpy")
 def hit_unit(g, prim, kind, face0, spheres, unit):
-    """The ray-offset unit at hit (g, prim), as the kernel takes it (:func:`_hit_unit`)."""
+    """The ray-offset unit of the reflection and refraction rays at hit (g, prim), as the
+    kernel takes it (:func:`_hit_unit`)."""
     return _hit_unit(g, prim, kind, face0, spheres, unit)
+
+
+@njit(cache=True, error_model="numpy")
+def shadow_unit(g, prim, kind, face0, spheres, unit, px, py, pz, gx, gy, gz):
+    """(ray-offset unit of the shadow rays at hit point p of (g, prim), whether their hits
+    on (g, prim) are skipped), as the kernel takes them (:func:`_shadow_unit`)."""
+    return _shadow_unit(_own_share(g, prim, kind, face0, spheres), g, prim, kind, face0,
+                        spheres, unit, px, py, pz, gx, gy, gz)  # fmt: skip
 
 
 @njit(cache=True, error_model="numpy")
@@ -1535,7 +1621,7 @@ def gouraud_light(scene, f, u, has_cull, kind, face0, oflags, fnormals, spheres,
     rec = np.zeros((0, 8), np.float32)
     rec_idx = np.zeros(1, np.int64)
     shadow = (scene, f, u, kind, face0, oflags, fnormals, spheres, counts, 0, 0, dcounts, rec,
-              rec_idx)  # fmt: skip
+              rec_idx, (np.uint32(INVALID_GEOMETRY_ID), np.uint32(0), False))  # fmt: skip
     return _gouraud_direct(lights, V_GOURAUD | V_CULL if has_cull else V_GOURAUD, shadow, verts,
                            vnormals, faces, fi, bu, bv, nsgn, gx, gy, gz, ex, ey, ez, from_point,
                            shin, has_spec, classic, unit)  # fmt: skip
