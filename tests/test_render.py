@@ -292,6 +292,38 @@ def test04g_a_small_ball_on_a_long_exact_cylinder_keeps_its_contact_shadow(tmp_p
     assert not dark["bare"].any(), int(dark["bare"].sum())
 
 
+def test04h_a_mirror_ground_sphere_reflects_what_rests_on_it():
+    """A mirror ground sphere of radius 1e5 left the lowest 0.1 units out of its
+    reflections (the offset of 1e-6 of its radius): a red ball of radius 0.05 resting on
+    it was hardly reflected.  Its mirror rays leave from the scene's offset and skip the
+    sphere's own hits, as its shadow rays do.  The picture must be the one over a flat,
+    small mirror, except on edges, where Embree's float32 hits on the big sphere move a
+    silhouette by a fraction of a pixel."""
+    rs = 0.05
+    ball = {"type": "sphere", "material": "red", "center": [0, rs, 0], "radius": rs}
+    big = {"type": "sphere", "material": "mirror", "center": [0, -1e5, 0], "radius": 1e5}
+    flat = {"type": "rectangle", "material": "mirror",
+            "transform": [{"scale": 10}, {"rotate_x": -90}]}  # fmt: skip
+    sc = {
+        "render": {"width": 64, "height": 64, "spp": 1, "jitter": False,
+                   "background": [0.2, 0.3, 0.9]},
+        "camera": {"type": "perspective", "position": [0, 2 * rs, 8 * rs],
+                   "look_at": [0, 0.5 * rs, 0], "fov": 40},
+        "materials": {"red": {"diffuse": [0.9, 0.1, 0.1]},
+                      "mirror": {"diffuse": 0.0, "mirror": 0.8}},
+        "lights": [{"type": "point", "position": [0, 700 * rs, 700 * rs],
+                    "intensity": 2e6 * rs**2}],
+    }  # fmt: skip
+    big_img = render(scene_from_dict({**sc, "objects": [big, ball]}, "t.toml")).image
+    flat_img = render(scene_from_dict({**sc, "objects": [flat, ball]}, "t.toml")).image
+    lum = np.pad(flat_img.sum(axis=2), 1, mode="edge")
+    differ = np.abs(big_img - flat_img).max(axis=2) > 0.05
+    assert differ.sum() < 60, int(differ.sum())  # (the shadow rays' change alone: 348)
+    for y, x in zip(*np.nonzero(differ)):
+        around = lum[y : y + 3, x : x + 3]
+        assert around.max() - around.min() > 0.1, (x, y)  # an edge of the flat picture
+
+
 def test05_one_sided_back_faces_are_black_twosided_are_shaded():
     flipped = {"type": "rectangle", "material": "m", "transform": [{"rotate_x": 180}]}
     one = render(_scene([flipped]))

@@ -98,6 +98,9 @@ class Node:
     #: not in ``shadows``, which lists the hit's own)
     gouraud_shadows: int = 0
     shadows: list = field(default_factory=list)
+    #: (geomID, primID) of the primitive this ray leaves outwards and skips (the kernel's
+    #: mirror ray off a large exact sphere or cone); INVALID_GEOMETRY_ID: none
+    own: tuple = (INVALID_GEOMETRY_ID, 0)
     notes: list = field(default_factory=list)  #: what happened at the hit (TIR, ...)
     stop: str = ""  #: why no children: miss, depth limit, no mirror or transmission, ...
     pruned: bool = False  #: not traced: its weight fell below the cutoff
@@ -136,21 +139,22 @@ class _Tracer:
         self.unit = prepared.unit  # the ray-offset unit (raytrace.config.offset_unit)
         self.parallel = self.scene.camera.type != "perspective"
 
-    def closest(self, o, d):
+    def closest(self, o, d, own=(INVALID_GEOMETRY_ID, 0)):
+        """The kernel's closest hit; ``own`` (geomID, primID): the primitive a mirror ray
+        leaves outwards, whose hits are skipped (INVALID_GEOMETRY_ID: none)."""
         g, t, prim, bu, bv = W.closest_hit(self.handle, self.pf, self.pu, self.pvalid,
                                            self.pargs, *o, *d, self.has_cull, self.kind,
                                            self.face0, self.oflags, self.fnormals,
-                                           self.spheres)  # fmt: skip
+                                           self.spheres, int(own[0]), int(own[1]))  # fmt: skip
         return int(g), float(t), int(prim), float(bu), float(bv)
 
-    def blocked(self, o, d, tmax, own=(INVALID_GEOMETRY_ID, 0, False)):
-        """The kernel's shadow test; ``own`` (geomID, primID, skip): the primitive the ray
-        leaves, and whether its hits on it are skipped."""
+    def blocked(self, o, d, tmax, own=(INVALID_GEOMETRY_ID, 0)):
+        """The kernel's shadow test; ``own`` (geomID, primID): the primitive the ray leaves,
+        whose hits are skipped (INVALID_GEOMETRY_ID: none)."""
         return bool(W.shadow_blocked(self.handle, self.pf, self.pu, self.pvalid, self.pargs,
                                      *o, *d, tmax, self.defer, self.has_cull, self.kind,
                                      self.face0, self.oflags, self.fnormals, self.spheres,
-                                     np.uint32(own[0]), np.uint32(own[1]),
-                                     bool(own[2])))  # fmt: skip
+                                     np.uint32(own[0]), np.uint32(own[1])))  # fmt: skip
 
 
 def _direct(tr, node, p, n, g, wo, shin, has_spec, classic, hit):
@@ -161,6 +165,7 @@ def _direct(tr, node, p, n, g, wo, shin, has_spec, classic, hit):
                                    tr.spheres, tr.unit, *p, *g)  # fmt: skip
     eps = ray_offset(*p, unit)
     so = (p[0] + eps * g[0], p[1] + eps * g[1], p[2] + eps * g[2])
+    own = (hit[0] if skip_own else INVALID_GEOMETRY_ID, hit[1])
     D = [0.0, 0.0, 0.0]
     S = [0.0, 0.0, 0.0]
     for k in range(tr.lights.shape[0]):
@@ -174,7 +179,7 @@ def _direct(tr, node, p, n, g, wo, shin, has_spec, classic, hit):
         E = _rgb(er, eg, eb)
         sr = ShadowRay(k, "visible", E, target, _rgb(lx, ly, lz))
         node.shadows.append(sr)
-        if tr.blocked(so, (lx, ly, lz), tmax, (hit[0], hit[1], skip_own)):
+        if tr.blocked(so, (lx, ly, lz), tmax, own):
             sr.result = "blocked"
             continue
         for c in range(3):
@@ -194,7 +199,7 @@ def _shade(tr, node):  # noqa: C901 - one hit, as the kernel's loop body
     sc = tr.scene
     o, d = node.origin, node.direction
     dx, dy, dz = d
-    g, t, prim, bu, bv = tr.closest(o, d)
+    g, t, prim, bu, bv = tr.closest(o, d, node.own)
     if g == INVALID_GEOMETRY_ID:
         node.stop = "miss: the background"
         node.contribution = tuple(w * b for w, b in zip(node.weight, tr.bg))
@@ -240,6 +245,8 @@ def _shade(tr, node):  # noqa: C901 - one hit, as the kernel's loop body
     node.normal = _rgb(nx, ny, nz)
     unit = W.hit_unit(g, prim, tr.kind, tr.face0, tr.spheres, tr.unit)
     eps = ray_offset(px, py, pz, unit)
+    sunit, skip_own = W.shadow_unit(np.uint32(g), np.uint32(prim), tr.kind, tr.face0, tr.spheres,
+                                    tr.unit, px, py, pz, gx, gy, gz)  # fmt: skip
     ka = kd if mflags & MF_KA_IS_KD else (mats[m, M_KA], mats[m, M_KA + 1], mats[m, M_KA + 2])
     node.ambient = tuple(float(a * i) for a, i in zip(ka, tr.amb))
     ks = (mats[m, M_KS], mats[m, M_KS + 1], mats[m, M_KS + 2])
@@ -318,8 +325,11 @@ def _shade(tr, node):  # noqa: C901 - one hit, as the kernel's loop body
         if max(w) <= 0.0:
             continue
         ln = 1.0 / math.sqrt(cd[0] ** 2 + cd[1] ** 2 + cd[2] ** 2)
-        org = (px + sgn * eps * gx, py + sgn * eps * gy, pz + sgn * eps * gz)
-        c = Node(KINDS[1 + child], node.depth + 1, org, tuple(x * ln for x in cd), w)
+        ceps, own = eps, (INVALID_GEOMETRY_ID, 0)
+        if child == 0 and skip_own:  # the kernel's mirror ray off a large exact primitive
+            ceps, own = ray_offset(px, py, pz, sunit), (g, prim)
+        org = (px + sgn * ceps * gx, py + sgn * ceps * gy, pz + sgn * ceps * gz)
+        c = Node(KINDS[1 + child], node.depth + 1, org, tuple(x * ln for x in cd), w, own=own)
         if max(w) < config.WEIGHT_CUTOFF:
             c.pruned = True
             c.stop = f"the weight cutoff: weight {max(w):.3g} < {config.WEIGHT_CUTOFF:g}"

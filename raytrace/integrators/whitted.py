@@ -116,6 +116,8 @@ V_DEFER = 32
 #: lights whose camera-hit shadow rays can wait in the queue; samples a queue holds per light
 MAX_DEFER_LIGHTS = 16
 QCAP = 256
+#: "no primitive": a ray that skips none of its own hits (:func:`_closest`)
+NO_OWN = np.uint32(INVALID_GEOMETRY_ID)
 
 RAY_EPSILON = config.RAY_EPSILON
 SPHERE_OFFSET_SHARE = config.SPHERE_OFFSET_SHARE
@@ -258,18 +260,18 @@ def _hit_unit(g, prim, kind, face0, spheres, unit):
 
 @njit(cache=True, forceinline=True, error_model="numpy")
 def _shadow_unit(share, g, prim, kind, face0, spheres, unit, px, py, pz, gx, gy, gz):
-    """(ray-offset unit of the shadow rays at hit point p of (g, prim), whether their hits
-    on (g, prim) itself are skipped), g the unit geometric normal towards the viewer's
-    side, ``share`` the primitive's :func:`_own_share`.  Where that is at most
-    ``unit + max |p_i|`` the
-    shadow rays leave from the reflection rays' offset (:func:`_hit_unit`), at most twice
-    the scene's.  Where it is larger (a sphere of radius 1e5 under objects a unit
-    across: an offset of 0.1 units) and the point is seen from outside the primitive,
-    they leave from the scene's offset, which other objects' contact shadows need, and
-    every hit on the primitive itself is skipped (:func:`_blocked_past`): a ray that
-    leaves a sphere or a cone's side outwards cannot meet it again (its solid is convex),
-    so any such hit is Embree's float32 error.  Seen from inside (a dome, a tube) the
-    primitive can shadow itself, and the larger offset stays."""
+    """(ray-offset unit of the shadow rays, and of the mirror ray, at hit point p of (g,
+    prim); whether their hits on (g, prim) itself are skipped), g the unit geometric
+    normal towards the viewer's side, ``share`` the primitive's :func:`_own_share`.
+    Where that is at most ``unit + max |p_i|`` they leave from the refraction ray's
+    offset (:func:`_hit_unit`), at most twice the scene's.  Where it is larger (a sphere
+    of radius 1e5 under objects a unit across: an offset of 0.1 units) and the point is
+    seen from outside the primitive, they leave from the scene's offset, which other
+    objects' contact shadows and reflections need, and every hit on the primitive itself
+    is skipped (:func:`_closest`): a ray that leaves a sphere or a cone's side outwards
+    cannot meet it again (its solid is convex), so any such hit is Embree's float32
+    error.  Seen from inside (a dome, a tube) the primitive can shadow itself, and the
+    larger offset stays; so it does for the refraction ray, which enters the primitive."""
     if share <= unit + max(abs(px), abs(py), abs(pz)):
         return unit + share, False
     si = _face_row(face0, g, prim)
@@ -347,8 +349,10 @@ def _culled(g, prim, t, ox, oy, oz, dx, dy, dz, kind, face0, oflags, fnormals, s
 
 @njit(cache=True, forceinline=True, error_model="numpy")
 def _closest(scene, f, u, ox, oy, oz, dx, dy, dz, tfar, has_cull, kind, face0, oflags, fnormals,
-             spheres):  # fmt: skip
-    """Closest hit, skipping back faces of objects with ``cull_backfaces``.
+             spheres, g0, p0):  # fmt: skip
+    """Closest hit, skipping back faces of objects with ``cull_backfaces`` and every hit
+    on primitive (g0, p0), the one the ray leaves outwards where :func:`_shadow_unit`
+    says its hits are Embree's error (g0 = INVALID_GEOMETRY_ID: none).
 
     Returns (geomID, t, prim, u, v); geomID = INVALID_GEOMETRY_ID on a miss.
     """
@@ -359,10 +363,11 @@ def _closest(scene, f, u, ox, oy, oz, dx, dy, dz, tfar, has_cull, kind, face0, o
             return g, 0.0, 0, 0.0, 0.0
         t = np.float64(f[8])
         prim = u[17]
-        if has_cull and _culled(g, prim, t, ox, oy, oz, dx, dy, dz, kind, face0, oflags,
-                                fnormals, spheres):  # fmt: skip
-            # past the culled hit by a step relative to t (a scene's own scale), and at
-            # least the smallest float32 step from 0 (a culled face at the origin)
+        own = g == g0 and prim == p0
+        if own or (has_cull and _culled(g, prim, t, ox, oy, oz, dx, dy, dz, kind, face0, oflags,
+                                        fnormals, spheres)):  # fmt: skip
+            # past the hit by a step relative to t (a scene's own scale), and at least
+            # the smallest float32 step from 0 (a culled face at the origin)
             tnear = max(t * (1.0 + RAY_EPSILON), 1e-37)
             continue
         return g, t, prim, np.float64(f[15]), np.float64(f[16])
@@ -370,34 +375,15 @@ def _closest(scene, f, u, ox, oy, oz, dx, dy, dz, tfar, has_cull, kind, face0, o
 
 @njit(cache=True, forceinline=True, error_model="numpy")
 def _blocked(scene, f, u, ox, oy, oz, dx, dy, dz, tfar, has_cull, kind, face0, oflags, fnormals,
-             spheres):  # fmt: skip
-    """Shadow test on the segment (0, tfar)."""
-    if not has_cull:
+             spheres, g0, p0):  # fmt: skip
+    """Shadow test on the segment (0, tfar) of a ray that leaves primitive (g0, p0) (whose
+    hits are skipped, :func:`_closest`; g0 = INVALID_GEOMETRY_ID: none are, and without
+    back-face culling the test is one ``rtcOccluded1``)."""
+    if not has_cull and g0 == INVALID_GEOMETRY_ID:
         return occluded(scene, f, u, ox, oy, oz, dx, dy, dz, 0.0, tfar)
     g, _t, _p, _u, _v = _closest(scene, f, u, ox, oy, oz, dx, dy, dz, tfar, has_cull, kind, face0,
-                                 oflags, fnormals, spheres)  # fmt: skip
+                                 oflags, fnormals, spheres, g0, p0)  # fmt: skip
     return g != INVALID_GEOMETRY_ID
-
-
-@njit(cache=True, forceinline=True, error_model="numpy")
-def _blocked_past(scene, f, u, ox, oy, oz, dx, dy, dz, tfar, has_cull, kind, face0, oflags,
-                  fnormals, spheres, g0, p0):  # fmt: skip
-    """Shadow test on the segment (0, tfar) of a ray that leaves primitive (g0, p0)
-    outwards (:func:`_shadow_unit`): its hits on (g0, p0) and culled back faces are walked
-    past, each by a step relative to t."""
-    tnear = 0.0
-    while True:
-        g = intersect(scene, f, u, ox, oy, oz, dx, dy, dz, tnear, tfar)
-        if g == INVALID_GEOMETRY_ID:
-            return False
-        t = np.float64(f[8])
-        prim = u[17]
-        own = g == g0 and prim == p0
-        if own or (has_cull and _culled(g, prim, t, ox, oy, oz, dx, dy, dz, kind, face0, oflags,
-                                        fnormals, spheres)):  # fmt: skip
-            tnear = max(t * (1.0 + RAY_EPSILON), 1e-37)
-            continue
-        return True
 
 
 # ------------------------------------------------------------------ the ray tree
@@ -416,9 +402,9 @@ def _visible_traced(shadow, variant, ox, oy, oz, dx, dy, dz, tmax):
     """:func:`raytrace.shading.lights.visible` for the tracer: ``shadow`` is the tuple
     (scene, f, u, kind, face0, oflags, fnormals, spheres, counts, row, depth, dcounts, rec,
     rec_idx, own) of the ray tree's call sites; the shadow ray is counted (and, by variant,
-    counted by depth and recorded) and traced.  ``own`` is (g0, p0, skip): the primitive
-    the ray leaves, and whether its hits on it are skipped (:func:`_shadow_unit`; False:
-    the ray is one ``rtcOccluded1``)."""
+    counted by depth and recorded) and traced.  ``own`` is (g0, p0): the primitive the
+    ray leaves, whose hits are skipped (:func:`_shadow_unit`; g0 = INVALID_GEOMETRY_ID:
+    none are, and the ray is one ``rtcOccluded1``)."""
     if not isinstance(shadow, types.BaseTuple):
         return None
 
@@ -446,10 +432,7 @@ def _visible_traced(shadow, variant, ox, oy, oz, dx, dy, dz, tmax):
             dcounts[row, depth, K_SHADOW] += 1
         if recording:
             _record(rec, rec_idx, row, ox, oy, oz, dx, dy, dz, tmax, np.int64(3))
-        g0, p0, skip_own = own
-        if skip_own:
-            return not _blocked_past(scene, f, u, ox, oy, oz, dx, dy, dz, tmax, has_cull, kind,
-                                     face0, oflags, fnormals, spheres, g0, p0)  # fmt: skip
+        g0, p0 = own
         return not _blocked(
             scene,
             f,
@@ -467,6 +450,8 @@ def _visible_traced(shadow, variant, ox, oy, oz, dx, dy, dz, tmax):
             oflags,
             fnormals,
             spheres,
+            g0,
+            p0,
         )
 
     return impl
@@ -620,8 +605,12 @@ def _shade_hit(scene, f, u, variant, env, max_depth, kind, face0, tex, omat, ofl
         aov[2], aov[3], aov[4] = nx, ny, nz
         aov[5], aov[6], aov[7] = kdr, kdg, kdb
     share = _own_share(g, prim, kind, face0, spheres)
-    unit = env[7] + share  # the reflection and refraction rays' (_hit_unit)
+    unit = env[7] + share  # the refraction rays' (_hit_unit)
     eps = ray_offset(px, py, pz, unit)
+    # the shadow rays' (and, with skip_own, the reflection ray's: a mirror ray leaves the
+    # outside of a sphere or cone outwards too)
+    sunit, skip_own = _shadow_unit(share, g, prim, kind, face0, spheres, env[7], px, py, pz, gx,
+                                   gy, gz)  # fmt: skip
     # ---------------------------------------------------------- ambient
     if mflags & MF_KA_IS_KD:
         kar, kag, kab = kdr, kdg, kdb
@@ -647,7 +636,7 @@ def _shade_hit(scene, f, u, variant, env, max_depth, kind, face0, tex, omat, ofl
         parallel = depth == 0 and env[6] != 0.0
         # Gouraud: the model at the three vertices, interpolated by the barycentrics
         shadow = (scene, f, u, kind, face0, oflags, fnormals, spheres, counts, row, depth,
-                  dcounts, rec, rec_idx, (g, prim, False))  # fmt: skip
+                  dcounts, rec, rec_idx, (NO_OWN, prim))  # fmt: skip
         gdr, gdg, gdb, gsr, gsg, gsb, nsh = _gouraud_in_variant(
             variant, (lights, shadow, verts, vnormals, faces, face0[g] + prim, bu, bv, nsgn,
                       gx, gy, gz, -dx if parallel else ox, -dy if parallel else oy,
@@ -657,8 +646,6 @@ def _shade_hit(scene, f, u, variant, env, max_depth, kind, face0, tex, omat, ofl
         lg += wg * (kdg * gdg + ksg * gsg)
         lb += wb * (kdb * gdb + ksb * gsb)
     elif has_diffuse or has_spec or (variant & V_SPD):  # SPD: shadow rays at every hit
-        sunit, skip_own = _shadow_unit(share, g, prim, kind, face0, spheres, env[7], px, py, pz,
-                                       gx, gy, gz)  # fmt: skip
         if (variant & V_DEFER) and not skip_own:
             # the light waits for its shadow ray, traced in a packet (throughput included)
             nsh = _queue_shadows(lights, dq, k, depth, px, py, pz, nx, ny, nz, gx, gy, gz, -dx,
@@ -669,7 +656,7 @@ def _shade_hit(scene, f, u, variant, env, max_depth, kind, face0, tex, omat, ofl
             # one ray at a time, also with V_DEFER where the primitive's own hits are
             # walked past (large exact spheres and cones seen from outside)
             shadow = (scene, f, u, kind, face0, oflags, fnormals, spheres, counts, row, depth,
-                      dcounts, rec, rec_idx, (g, prim, skip_own))  # fmt: skip
+                      dcounts, rec, rec_idx, (g if skip_own else NO_OWN, prim))  # fmt: skip
             ddr, ddg, ddb, dsr, dsg, dsb, nsh = direct_light(
                 lights, variant, shadow, px, py, pz, nx, ny, nz, gx, gy, gz, -dx, -dy, -dz,
                 shin, has_spec, (mflags & MF_CLASSIC) != 0, sunit)  # fmt: skip
@@ -733,9 +720,14 @@ def _shade_hit(scene, f, u, variant, env, max_depth, kind, face0, tex, omat, ofl
                 dcounts[row, depth + 1, K_PRUNED] += 1
             continue
         ln = 1.0 / math.sqrt(cdx * cdx + cdy * cdy + cdz * cdz)
-        dst[nd, 0] = px + sgn * eps * gx
-        dst[nd, 1] = py + sgn * eps * gy
-        dst[nd, 2] = pz + sgn * eps * gz
+        ceps = eps
+        idst[nd, 3], idst[nd, 4] = NO_OWN, 0
+        if child == 0 and skip_own:  # from the plain offset, past this primitive's hits
+            ceps = ray_offset(px, py, pz, sunit)
+            idst[nd, 3], idst[nd, 4] = g, prim
+        dst[nd, 0] = px + sgn * ceps * gx
+        dst[nd, 1] = py + sgn * ceps * gy
+        dst[nd, 2] = pz + sgn * ceps * gz
         dst[nd, 3], dst[nd, 4], dst[nd, 5] = cdx * ln, cdy * ln, cdz * ln
         dst[nd, 6], dst[nd, 7], dst[nd, 8] = cwr, cwg, cwb
         idst[nd, 0], idst[nd, 1], idst[nd, 2] = depth + 1, 1 + child, k
@@ -756,7 +748,9 @@ def _trace_sample(scene, f, u, prays, phits, k, max_depth, env, variant, kind, f
     shades a band's tree level by level instead (:func:`_render_band`).
 
     stack : (max_depth + 3, 9) float64 scratch (origin, direction, throughput);
-    istack : (max_depth + 3, 3) int64 scratch (depth, kind, sample).  ``rec`` (n, 8)
+    istack : (max_depth + 3, 5) int64 scratch (depth, kind, sample, and the geomID and
+    primID of the primitive a ray leaves outwards past its own hits, :func:`_closest`;
+    NO_OWN: none).  ``rec`` (n, 8)
     float32, with V_RECORD, receives every ray traced (origin, direction, tfar, kind) at
     row ``rec_idx[row]`` (benchmarks replay them through Embree alone).  ``dcounts`` (H,
     max_depth + 2, N_COUNTERS) int64, with V_PROFILE, counts rays by tree depth and kind
@@ -770,6 +764,7 @@ def _trace_sample(scene, f, u, prays, phits, k, max_depth, env, variant, kind, f
         stack[0, c] = prays[k, c]
     stack[0, 6], stack[0, 7], stack[0, 8] = 1.0, 1.0, 1.0
     istack[0, 0], istack[0, 1], istack[0, 2] = 0, 0, k
+    istack[0, 3], istack[0, 4] = NO_OWN, 0
     lr = lg = lb = 0.0
     deepest = 0
     rays = 0
@@ -792,7 +787,9 @@ def _trace_sample(scene, f, u, prays, phits, k, max_depth, env, variant, kind, f
             if recording:
                 _record(rec, rec_idx, row, ox, oy, oz, dx, dy, dz, np.inf, rkind)
             g, t, prim, bu, bv = _closest(scene, f, u, ox, oy, oz, dx, dy, dz, np.inf, has_cull,
-                                          kind, face0, oflags, fnormals, spheres)  # fmt: skip
+                                          kind, face0, oflags, fnormals, spheres,
+                                          np.uint32(istack[sp, 3]),
+                                          np.uint32(istack[sp, 4]))  # fmt: skip
         r, gg, bb, sp, nsh = _shade_hit(scene, f, u, variant, env, max_depth, kind, face0, tex,
                                         omat, oflags, verts, vnormals, faces, fnormals, spheres,
                                         mats, lights, counts, row, dcounts, rec, rec_idx, dq,
@@ -965,8 +962,28 @@ def _camera_packet(scene, f, u, valid, args, lanes, m, prays, phits, has_cull, k
                 continue
             g, t, prim, bu, bv = _closest(scene, f, u, prays[k, 0], prays[k, 1], prays[k, 2],
                                           prays[k, 3], prays[k, 4], prays[k, 5], np.inf, has_cull,
-                                          kind, face0, oflags, fnormals, spheres)  # fmt: skip
+                                          kind, face0, oflags, fnormals, spheres, NO_OWN,
+                                          np.uint32(0))  # fmt: skip
             phits[k, 0], phits[k, 1], phits[k, 2], phits[k, 3], phits[k, 4] = t, bu, bv, g, prim
+
+
+@njit(cache=True, forceinline=True, error_model="numpy")
+def _past_own(scene, f, u, lanes, m, prays, pint, phits, has_cull, kind, face0, oflags, fnormals,
+              spheres):  # fmt: skip
+    """After :func:`_camera_packet`: a lane whose hit is the primitive its ray leaves
+    outwards (``pint[k, 3:5]``, geomID and primID: a mirror ray off a large exact sphere or
+    cone, :func:`_shadow_unit`), which it cannot meet again, is traced again alone past
+    that primitive's hits (:func:`_closest`)."""
+    for lane in range(m):
+        k = lanes[lane]
+        g0 = np.uint32(pint[k, 3])
+        if g0 == NO_OWN or np.uint32(phits[k, 3]) != g0 or np.uint32(phits[k, 4]) != pint[k, 4]:
+            continue
+        g, t, prim, bu, bv = _closest(scene, f, u, prays[k, 0], prays[k, 1], prays[k, 2],
+                                      prays[k, 3], prays[k, 4], prays[k, 5], np.inf, has_cull,
+                                      kind, face0, oflags, fnormals, spheres, g0,
+                                      np.uint32(pint[k, 4]))  # fmt: skip
+        phits[k, 0], phits[k, 1], phits[k, 2], phits[k, 3], phits[k, 4] = t, bu, bv, g, prim
 
 
 @njit(
@@ -1066,6 +1083,7 @@ def _render_band(scene, b, width, height, nx_s, ny_s, seed, jitter, max_depth, c
                                        height)  # fmt: skip
             wf[0, e, 6], wf[0, e, 7], wf[0, e, 8] = 1.0, 1.0, 1.0
             wi[0, e, 0], wi[0, e, 1] = 0, 0
+            wi[0, e, 3], wi[0, e, 4] = NO_OWN, 0
             wi[0, e, 2] = ((gj - j0) * width + gi) * spp + gs
             gs += 1
             ix += 1
@@ -1123,6 +1141,9 @@ def _render_band(scene, b, width, height, nx_s, ny_s, seed, jitter, max_depth, c
                             parity += 1
                         _camera_packet(scene, f, u, valid, args, lanes, m, lvf, whit, has_cull,
                                        kind, face0, oflags, fnormals, spheres)  # fmt: skip
+                        if pk == 1:
+                            _past_own(scene, f, u, lanes, m, lvf, lvi, whit, has_cull, kind,
+                                      face0, oflags, fnormals, spheres)  # fmt: skip
             # -------------------------------------------------- their hits, shaded
             dn = min(d + 1, n_lv - 1)  # at max_depth no child is pushed
             nd = np.int64(0)  # level d + 1 is empty: d is the deepest level holding rays
@@ -1172,11 +1193,11 @@ def _env(bg, amb, cam, unit):
 def _scratch(n, max_depth):
     """One thread's scratch arrays for adaptive sampling's bands of ``n`` camera rays:
     (f, u, valid, args) a coherent packet buffer, lanes (16,), stack (max_depth + 3, 9),
-    istack (max_depth + 3, 3), aov (8,), prays (n, 6), phits (n, 5), rowc (N_COUNTERS,)
+    istack (max_depth + 3, 5), aov (8,), prays (n, 6), phits (n, 5), rowc (N_COUNTERS,)
     zeroed."""
     f, u, valid, args = packet_buffer(True)
     return (f, u, valid, args, np.empty(PACKET, np.int64), np.empty((max_depth + 3, 9)),
-            np.empty((max_depth + 3, 3), np.int64), np.empty(8), np.empty((n, 6)),
+            np.empty((max_depth + 3, 5), np.int64), np.empty(8), np.empty((n, 6)),
             np.empty((n, 5)), np.zeros(N_COUNTERS, np.int64))  # fmt: skip
 
 
@@ -1184,13 +1205,14 @@ def _scratch(n, max_depth):
 def _wave(n, max_depth):
     """One thread's level queues of the ray tree (:func:`_render_band`) for bands of
     ``n`` samples: wf (max_depth + 1, 2 QCAP, 9) float64 rays (origin, direction,
-    throughput), wi (max_depth + 1, 2 QCAP, 3) int64 (depth, kind, sample), wn
+    throughput), wi (max_depth + 1, 2 QCAP, 5) int64 (depth, kind, sample, and the
+    primitive a ray leaves outwards past its own hits: geomID, primID, NO_OWN none), wn
     (max_depth + 1,) int64 rays per level, whit (2 QCAP, 5) hits (t, u, v, geomID, primID)
     of the rays a level gives, at their index; and per sample srad (n, 3) float64
     radiance, saov (n, 8) aov, srays (n,) and sdeep (n,) int64 rays traced and deepest
     depth."""
     lv = max_depth + 1
-    return (np.empty((lv, 2 * QCAP, 9)), np.empty((lv, 2 * QCAP, 3), np.int64),
+    return (np.empty((lv, 2 * QCAP, 9)), np.empty((lv, 2 * QCAP, 5), np.int64),
             np.zeros(lv, np.int64), np.empty((2 * QCAP, 5)), np.empty((n, 3)), np.empty((n, 8)),
             np.empty(n, np.int64), np.empty(n, np.int64))  # fmt: skip
 
@@ -1413,7 +1435,7 @@ def _render_adaptive_band(scene, b, width, height, threshold, max_level, max_dep
                             _record(rec, rec_idx, j0, ox, oy, oz, dx, dy, dz, np.inf, np.int64(4))
                         g, t, prim, bu, bv = _closest(scene, f, u, ox, oy, oz, dx, dy, dz, np.inf,
                                                       has_cull, kind, face0, oflags, fnormals,
-                                                      spheres)  # fmt: skip
+                                                      spheres, NO_OWN, np.uint32(0))  # fmt: skip
                         phits[0, 0], phits[0, 1], phits[0, 2] = t, bu, bv
                         phits[0, 3], phits[0, 4] = g, prim
                         rowc[K_CAMERA] += 1
@@ -1552,38 +1574,40 @@ def sample_grid(spp: int) -> tuple[int, int]:
 # traced here as a packet of one lane (a lane's result does not depend on the others).
 @njit(cache=True, error_model="numpy")
 def closest_hit(scene, f, u, valid, args, ox, oy, oz, dx, dy, dz, has_cull, kind, face0, oflags,
-                fnormals, spheres):  # fmt: skip
+                fnormals, spheres, g0, p0):  # fmt: skip
     """The kernel's closest hit of one ray (back faces of ``cull_backfaces`` objects
-    skipped, as :func:`_camera_packet` skips them) in the packet buffer (f, u, valid,
-    args: :func:`raytrace.accel.embree.packet_buffer`): (geomID, t, prim, u, v), geomID =
-    INVALID_GEOMETRY_ID on a miss."""
+    skipped, as :func:`_camera_packet` skips them, and the hits on primitive (g0, p0), the
+    one a mirror ray leaves outwards, as :func:`_past_own` skips them; g0 = NO_OWN: none)
+    in the packet buffer (f, u, valid, args: :func:`raytrace.accel.embree.packet_buffer`):
+    (geomID, t, prim, u, v), geomID = INVALID_GEOMETRY_ID on a miss."""
     lanes = np.zeros(1, np.int64)
     ray = np.empty((1, 6))
     ray[0, 0], ray[0, 1], ray[0, 2], ray[0, 3], ray[0, 4], ray[0, 5] = ox, oy, oz, dx, dy, dz
+    pint = np.empty((1, 5), np.int64)
+    pint[0, 3], pint[0, 4] = g0, p0
     hit = np.empty((1, 5))
     set_lane(f, u, 0, ox, oy, oz, dx, dy, dz, 0.0, np.inf)
     _camera_packet(scene, f, u, valid, args, lanes, 1, ray, hit, has_cull, kind, face0, oflags,
                    fnormals, spheres)  # fmt: skip
+    _past_own(scene, f, u, lanes, 1, ray, pint, hit, has_cull, kind, face0, oflags, fnormals,
+              spheres)  # fmt: skip
     return np.uint32(hit[0, 3]), hit[0, 0], np.uint32(hit[0, 4]), hit[0, 1], hit[0, 2]
 
 
 @njit(cache=True, error_model="numpy")
 def shadow_blocked(scene, f, u, valid, args, ox, oy, oz, dx, dy, dz, tmax, packet, has_cull,
-                   kind, face0, oflags, fnormals, spheres, g0, p0, skip_own):  # fmt: skip
+                   kind, face0, oflags, fnormals, spheres, g0, p0):  # fmt: skip
     """The kernel's shadow test of the segment (0, tmax) along unit d from o, a ray that
-    leaves primitive (g0, p0): where ``skip_own``, one ray at a time past that
-    primitive's hits (:func:`_shadow_unit`); else as a one-lane ``rtcOccluded16`` where
-    ``packet`` (the kernel defers its shadow rays, :func:`defers`), or as the kernel's
-    single ray."""
-    if skip_own:
-        return _blocked_past(scene, f, u, ox, oy, oz, dx, dy, dz, tmax, has_cull, kind, face0,
-                             oflags, fnormals, spheres, g0, p0)  # fmt: skip
-    if packet:
+    leaves primitive (g0, p0) (g0 = NO_OWN: none): where it skips that primitive's hits
+    (:func:`_shadow_unit`), one ray at a time past them; else as a one-lane
+    ``rtcOccluded16`` where ``packet`` (the kernel defers its shadow rays,
+    :func:`defers`), or as the kernel's single ray."""
+    if packet and g0 == NO_OWN:
         set_lane(f, u, 0, ox, oy, oz, dx, dy, dz, 0.0, tmax)
         occluded16(scene, f, u, valid, args, 1)
         return not (f[16 * W_TFAR] >= 0.0)
     return _blocked(scene, f, u, ox, oy, oz, dx, dy, dz, tmax, has_cull, kind, face0, oflags,
-                    fnormals, spheres)  # fmt: skip
+                    fnormals, spheres, g0, p0)  # fmt: skip
 
 
 @njit(cache=True, error_model="numpy")
@@ -1621,7 +1645,7 @@ def gouraud_light(scene, f, u, has_cull, kind, face0, oflags, fnormals, spheres,
     rec = np.zeros((0, 8), np.float32)
     rec_idx = np.zeros(1, np.int64)
     shadow = (scene, f, u, kind, face0, oflags, fnormals, spheres, counts, 0, 0, dcounts, rec,
-              rec_idx, (np.uint32(INVALID_GEOMETRY_ID), np.uint32(0), False))  # fmt: skip
+              rec_idx, (NO_OWN, np.uint32(0)))  # fmt: skip
     return _gouraud_direct(lights, V_GOURAUD | V_CULL if has_cull else V_GOURAUD, shadow, verts,
                            vnormals, faces, fi, bu, bv, nsgn, gx, gy, gz, ex, ey, ez, from_point,
                            shin, has_spec, classic, unit)  # fmt: skip
