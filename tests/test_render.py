@@ -232,9 +232,9 @@ def test04f_a_small_ball_on_a_big_ground_sphere_keeps_its_contact_shadow(radius)
     """A ball of radius 0.05 resting on a ground sphere of radius 1e5 cast no shadow at
     all (0 of 562 pixels): the ground's shadow rays left from 1e-6 of its radius, 0.1
     units, above the ball.  They leave from the scene's offset now, past the ground's own
-    float32 hits only.  The ground pixels in shadow must be those under a flat, small
-    ground rectangle (the control: a ground with no float32 trouble), and without the
-    ball none may be (acne)."""
+    float32 hits only.  The ground pixels in shadow must be exactly those under a flat,
+    small ground rectangle (the control: a ground with no float32 trouble), and without
+    the ball none may be (acne)."""
     rs = 0.05
     ball = {"type": "sphere", "material": "m", "center": [0, rs, 0], "radius": rs}
     sphere = {"type": "sphere", "material": "m", "center": [0, -radius, 0], "radius": radius}
@@ -254,7 +254,7 @@ def test04f_a_small_ball_on_a_big_ground_sphere_keeps_its_contact_shadow(radius)
         assert ground.sum() > 1000
         dark[name] = ground & (res.image.sum(axis=2) == 0)
     assert dark["flat"].sum() > 400  # the ball's shadow, beside it
-    assert int((dark["sphere"] != dark["flat"]).sum()) <= 4, int(dark["sphere"].sum())
+    assert np.array_equal(dark["sphere"], dark["flat"]), int(dark["sphere"].sum())
     assert not dark["bare"].any()
 
 
@@ -296,9 +296,9 @@ def test04h_a_mirror_ground_sphere_reflects_what_rests_on_it():
     """A mirror ground sphere of radius 1e5 left the lowest 0.1 units out of its
     reflections (the offset of 1e-6 of its radius): a red ball of radius 0.05 resting on
     it was hardly reflected.  Its mirror rays leave from the scene's offset and skip the
-    sphere's own hits, as its shadow rays do.  The picture must be the one over a flat,
-    small mirror, except on edges, where Embree's float32 hits on the big sphere move a
-    silhouette by a fraction of a pixel."""
+    sphere's own hits, as its shadow rays do, and its hits are found again in float64
+    (Embree's float32 ones, 1.6e-3 off along the ray here, moved 30 edge pixels).  Every
+    pixel must be the one over a flat, small mirror."""
     rs = 0.05
     ball = {"type": "sphere", "material": "red", "center": [0, rs, 0], "radius": rs}
     big = {"type": "sphere", "material": "mirror", "center": [0, -1e5, 0], "radius": 1e5}
@@ -316,12 +316,9 @@ def test04h_a_mirror_ground_sphere_reflects_what_rests_on_it():
     }  # fmt: skip
     big_img = render(scene_from_dict({**sc, "objects": [big, ball]}, "t.toml")).image
     flat_img = render(scene_from_dict({**sc, "objects": [flat, ball]}, "t.toml")).image
-    lum = np.pad(flat_img.sum(axis=2), 1, mode="edge")
-    differ = np.abs(big_img - flat_img).max(axis=2) > 0.05
-    assert differ.sum() < 60, int(differ.sum())  # (the shadow rays' change alone: 348)
-    for y, x in zip(*np.nonzero(differ)):
-        around = lum[y : y + 3, x : x + 3]
-        assert around.max() - around.min() > 0.1, (x, y)  # an edge of the flat picture
+    # (the shadow rays' change alone: 348 pixels off by more than 0.05, up to 0.72)
+    worst = float(np.abs(big_img - flat_img).max())
+    assert worst < 1e-3, worst
 
 
 def test05_one_sided_back_faces_are_black_twosided_are_shaded():

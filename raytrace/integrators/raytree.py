@@ -211,7 +211,7 @@ def _shade(tr, node):  # noqa: C901 - one hit, as the kernel's loop body
     px, py, pz, gx, gy, gz, nx, ny, nz = W.surface_point(g, prim, bu, bv, *o, *d, t, tr.kind,
                                                          tr.face0, tr.oflags, tr.verts,
                                                          tr.vnormals, tr.faces, tr.fnormals,
-                                                         tr.spheres)  # fmt: skip
+                                                         tr.spheres, tr.unit)  # fmt: skip
     node.point = _rgb(px, py, pz)
     if tr.kind[g] != KIND_MESH:  # the distance to the point on the exact surface, as the kernel's Z
         node.distance = float((px - o[0]) * dx + (py - o[1]) * dy + (pz - o[2]) * dz)

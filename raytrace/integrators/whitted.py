@@ -286,17 +286,46 @@ def _shadow_unit(share, g, prim, kind, face0, spheres, unit, px, py, pz, gx, gy,
 
 
 @njit(cache=True, forceinline=True, error_model="numpy")
+def _sphere_t(cx, cy, cz, r, ox, oy, oz, dx, dy, dz, t):
+    """The distance along o + t d to the sphere (centre c, radius |r|) in float64: of the
+    two roots, the one nearer Embree's float32 ``t`` (whose error grows with the radius:
+    1.6e-3 at 0.1 units from a sphere of radius 1e5, which moved the hit along the
+    surface); ``t`` itself where float64 finds the ray missing it by a hair.  The root is
+    taken about the point of the line nearest the centre, ``-b +- sqrt(r^2 - |h|^2)``
+    with h the centre's offset from the line, which keeps its precision at any radius."""
+    ocx, ocy, ocz = ox - cx, oy - cy, oz - cz
+    inv_a = 1.0 / (dx * dx + dy * dy + dz * dz)
+    b = (ocx * dx + ocy * dy + ocz * dz) * inv_a
+    hx, hy, hz = ocx - b * dx, ocy - b * dy, ocz - b * dz
+    disc = (r * r - (hx * hx + hy * hy + hz * hz)) * inv_a
+    if not disc >= 0.0:
+        return t
+    sq = math.sqrt(disc)
+    t0, t1 = -b - sq, -b + sq
+    return t0 if abs(t0 - t) <= abs(t1 - t) else t1
+
+
+@njit(cache=True, forceinline=True, error_model="numpy")
 def _surface(g, prim, bu, bv, ox, oy, oz, dx, dy, dz, t, kind, face0, oflags, verts, vnormals,
-             faces, fnormals, spheres):  # fmt: skip
+             faces, fnormals, spheres, unit):  # fmt: skip
     """Hit point, unit geometric normal and unit shading normal of a hit.  On an exact
     sphere or cone the point o + t d (t Embree's float32 distance, off the surface by
     up to ~1e-7 of t: 1e-3 for a camera 10^4 away) is moved onto the surface, radially,
     in float64, so that rays leave it from its offset (:func:`_hit_unit`) and not from
-    inside."""
+    inside.  On a sphere large for the scene (its :func:`_own_share` above ``unit + max
+    |p_i|``, ``unit`` the scene's offset unit, as :func:`_shadow_unit` tells them), t is
+    first found again in float64 (:func:`_sphere_t`): there Embree's error moves the hit
+    along the surface by more than the ray offsets (1.6e-3 units at 0.1 units from a
+    sphere of radius 1e5).  Elsewhere it is far below them, and the test costs less than
+    the root (whitted.toml: 1.05 - 1.07x the tracing time with the root on every hit)."""
     if kind[g] == KIND_SPHERE:
         si = _face_row(face0, g, prim)
         cx, cy, cz, r = spheres[si, 0], spheres[si, 1], spheres[si, 2], spheres[si, 3]
-        qx, qy, qz = ox + t * dx - cx, oy + t * dy - cy, oz + t * dz - cz
+        qx, qy, qz = ox + t * dx, oy + t * dy, oz + t * dz
+        if SPHERE_OFFSET_SHARE * abs(r) > unit + max(abs(qx), abs(qy), abs(qz)):
+            t = _sphere_t(cx, cy, cz, r, ox, oy, oz, dx, dy, dz, t)
+            qx, qy, qz = ox + t * dx, oy + t * dy, oz + t * dz
+        qx, qy, qz = qx - cx, qy - cy, qz - cz
         ql = math.sqrt(qx * qx + qy * qy + qz * qz)
         # a negative r (only the inside visible) turns the normal inward
         inv = 1.0 / ql if ql > 0.0 else 0.0
@@ -569,7 +598,7 @@ def _shade_hit(scene, f, u, variant, env, max_depth, kind, face0, tex, omat, ofl
         counts[K_EYE_HIT] += 1
     px, py, pz, gx, gy, gz, nx, ny, nz = _surface(g, prim, bu, bv, ox, oy, oz, dx, dy, dz, t,
                                                   kind, face0, oflags, verts, vnormals, faces,
-                                                  fnormals, spheres)  # fmt: skip
+                                                  fnormals, spheres, env[7])  # fmt: skip
     if kind[g] != KIND_MESH:
         # the distance to the point moved onto the exact surface (Embree's float32 t was
         # off by 1.6 % 0.1 units from a sphere of radius 1e5)
@@ -1612,11 +1641,12 @@ def shadow_blocked(scene, f, u, valid, args, ox, oy, oz, dx, dy, dz, tmax, packe
 
 @njit(cache=True, error_model="numpy")
 def surface_point(g, prim, bu, bv, ox, oy, oz, dx, dy, dz, t, kind, face0, oflags, verts,
-                  vnormals, faces, fnormals, spheres):  # fmt: skip
+                  vnormals, faces, fnormals, spheres, unit):  # fmt: skip
     """Hit point, unit geometric normal and unit shading normal of hit (g, prim, bu, bv)
-    at distance t along o + t d, as the kernel computes them (9 floats)."""
+    at distance t along o + t d, as the kernel computes them (9 floats); ``unit`` the
+    scene's offset unit."""
     return _surface(g, prim, bu, bv, ox, oy, oz, dx, dy, dz, t, kind, face0, oflags, verts,
-                    vnormals, faces, fnormals, spheres)  # fmt: skip
+                    vnormals, faces, fnormals, spheres, unit)  # fmt: skip
 
 
 @njit(cache=True, error_model="numpy")
