@@ -321,6 +321,32 @@ def test04h_a_mirror_ground_sphere_reflects_what_rests_on_it():
     assert worst < 1e-3, worst
 
 
+@pytest.mark.parametrize("radius", [1e7, 1e12])
+def test04i_a_huge_ground_sphere_renders_as_a_flat_ground(radius):
+    """Sweep 16: ground spheres of radius 1e7 and more came out half black (1,822 of 4,096
+    pixels off a flat ground's picture, by up to 0.66): Embree's float32 near root fell
+    below 0, and it gave the sphere's far side, a back face 1.5e6 units away.  From an
+    origin outside a large sphere the float64 near root is the hit.  Every pixel must be
+    the flat ground's (the control, whose picture has the ball, its shadow and a lit
+    floor)."""
+    ball = {"type": "sphere", "material": "m", "center": [0, 0.05, 0], "radius": 0.05}
+    big = {"type": "sphere", "material": "m", "center": [0, -radius, 0], "radius": radius}
+    flat = {"type": "rectangle", "material": "m", "transform": [{"scale": 10}, {"rotate_x": -90}]}
+    sc = {
+        "render": {"width": 64, "height": 64, "spp": 1, "jitter": False},
+        "camera": {"type": "perspective", "position": [0, 0.3, 0.6], "look_at": [0, 0.03, 0],
+                   "fov": 40},
+        "materials": {"m": {"diffuse": 0.8}},
+        "lights": [{"type": "point", "position": [2, 3, 1], "intensity": 40}],
+    }  # fmt: skip
+    flat_img = render(scene_from_dict({**sc, "objects": [flat, ball]}, "t.toml")).image
+    big_img = render(scene_from_dict({**sc, "objects": [big, ball]}, "t.toml")).image
+    lum = flat_img.sum(axis=2)
+    assert (lum == 0).sum() > 20 and (lum > 0.5).sum() > 2000  # shadow and lit floor
+    worst = float(np.abs(big_img - flat_img).max())
+    assert worst < 1e-3, worst
+
+
 def test05_one_sided_back_faces_are_black_twosided_are_shaded():
     flipped = {"type": "rectangle", "material": "m", "transform": [{"rotate_x": 180}]}
     one = render(_scene([flipped]))

@@ -286,13 +286,17 @@ def _shadow_unit(share, g, prim, kind, face0, spheres, unit, px, py, pz, gx, gy,
 
 
 @njit(cache=True, forceinline=True, error_model="numpy")
-def _sphere_t(cx, cy, cz, r, ox, oy, oz, dx, dy, dz, t):
-    """The distance along o + t d to the sphere (centre c, radius |r|) in float64: of the
-    two roots, the one nearer Embree's float32 ``t`` (whose error grows with the radius:
-    1.6e-3 at 0.1 units from a sphere of radius 1e5, which moved the hit along the
-    surface); ``t`` itself where float64 finds the ray missing it by a hair.  The root is
-    taken about the point of the line nearest the centre, ``-b +- sqrt(r^2 - |h|^2)``
-    with h the centre's offset from the line, which keeps its precision at any radius."""
+def _sphere_t(cx, cy, cz, r, ox, oy, oz, dx, dy, dz, t, near_culled):
+    """The distance along o + t d to the sphere (centre c, radius |r|) in float64, for
+    Embree's float32 hit at ``t`` (whose error grows with the radius: 1.6e-3 at 0.1 units
+    from a sphere of radius 1e5, which moved the hit along the surface).  From an origin
+    outside the sphere the near root is the hit, unless ``near_culled`` (its face is a
+    culled back face): on a sphere of radius 1e7 Embree's near root fell below 0 for half
+    a view, and it gave the far one, 1.5e6 units away (sweep 16).  Otherwise the root
+    nearer ``t``; ``t`` itself where float64 finds the ray missing the sphere by a hair
+    or meeting it only behind the origin.  The roots are taken about the point of the
+    line nearest the centre, ``-b +- sqrt(r^2 - |h|^2)`` with h the centre's offset from
+    the line, which keeps their precision at any radius."""
     ocx, ocy, ocz = ox - cx, oy - cy, oz - cz
     inv_a = 1.0 / (dx * dx + dy * dy + dz * dz)
     b = (ocx * dx + ocy * dy + ocz * dz) * inv_a
@@ -302,6 +306,10 @@ def _sphere_t(cx, cy, cz, r, ox, oy, oz, dx, dy, dz, t):
         return t
     sq = math.sqrt(disc)
     t0, t1 = -b - sq, -b + sq
+    if t0 > 0.0 and not near_culled and ocx * ocx + ocy * ocy + ocz * ocz > r * r:
+        return t0
+    if t1 <= 0.0:
+        return t
     return t0 if abs(t0 - t) <= abs(t1 - t) else t1
 
 
@@ -313,7 +321,8 @@ def _surface(g, prim, bu, bv, ox, oy, oz, dx, dy, dz, t, kind, face0, oflags, ve
     up to ~1e-7 of t: 1e-3 for a camera 10^4 away) is moved onto the surface, radially,
     in float64, so that rays leave it from its offset (:func:`_hit_unit`) and not from
     inside.  On a sphere large for the scene (its :func:`_own_share` above ``unit + max
-    |p_i|``, ``unit`` the scene's offset unit, as :func:`_shadow_unit` tells them), t is
+    |p_i|``, ``unit`` the scene's offset unit, as :func:`_shadow_unit` tells them; p the
+    hit or the ray's origin, whichever is nearer the world's origin), t is
     first found again in float64 (:func:`_sphere_t`): there Embree's error moves the hit
     along the surface by more than the ray offsets (1.6e-3 units at 0.1 units from a
     sphere of radius 1e5).  Elsewhere it is far below them, and the test costs less than
@@ -322,8 +331,12 @@ def _surface(g, prim, bu, bv, ox, oy, oz, dx, dy, dz, t, kind, face0, oflags, ve
         si = _face_row(face0, g, prim)
         cx, cy, cz, r = spheres[si, 0], spheres[si, 1], spheres[si, 2], spheres[si, 3]
         qx, qy, qz = ox + t * dx, oy + t * dy, oz + t * dz
-        if SPHERE_OFFSET_SHARE * abs(r) > unit + max(abs(qx), abs(qy), abs(qz)):
-            t = _sphere_t(cx, cy, cz, r, ox, oy, oz, dx, dy, dz, t)
+        # (the origin too: Embree's hit may be the far side, 1.5e6 units off, sweep 16)
+        near = min(max(abs(qx), abs(qy), abs(qz)), max(abs(ox), abs(oy), abs(oz)))
+        if SPHERE_OFFSET_SHARE * abs(r) > unit + near:
+            # from outside, the near face is a back face where only the inside is visible
+            t = _sphere_t(cx, cy, cz, r, ox, oy, oz, dx, dy, dz, t,
+                          r < 0.0 and (oflags[g] & OF_CULL) != 0)  # fmt: skip
             qx, qy, qz = ox + t * dx, oy + t * dy, oz + t * dz
         qx, qy, qz = qx - cx, qy - cy, qz - cz
         ql = math.sqrt(qx * qx + qy * qy + qz * qz)
