@@ -986,15 +986,22 @@ def test_nearly_flat_cones_are_tessellated_and_seen(axis):
     assert np.array_equal(covered[~rim], inside[~rim])
 
 
-def test_nff_splits_nearly_flat_cones_from_exact_ones(nff):
+def test_nff_splits_nearly_flat_and_very_long_cones_from_exact_ones(nff):
     from raytrace import geometry
 
     sc = load_nff(
-        nff(HEAD + "f 1 1 1 1 0 0 0 0\nc 0 0 0 1 0 0 2 0.5\nc 0 0 3 1 0 0 3.000001 0.5\n")
+        nff(
+            HEAD + "f 1 1 1 1 0 0 0 0\nc 0 0 0 1 0 0 2 0.5\nc 0 0 3 1 0 0 3.000001 0.5\n"
+            "c 0 0 10 1 0 0 190 1\nc 0 0 200 1 0 0 411 1\n"
+        )
     )
     g = geometry.build(sc)
     kinds = {o.name: int(k) for o, k in zip(sc.objects, g.kind)}
-    assert kinds == {"nff0_cones": geometry.KIND_CONE, "nff0_flat_cones": geometry.KIND_MESH}
+    # nearly flat (axis 1e-6) and very long (axis 211 > 200 radii) cones are tessellated,
+    # one 180 radii long stays exact
+    assert kinds == {"nff0_cones": geometry.KIND_CONE,
+                     "nff0_tessellated_cones": geometry.KIND_MESH}  # fmt: skip
+    assert len(sc.objects[0].params["base"]) == 2 and len(sc.objects[1].params["base"]) == 2
 
 
 BOWTIE = "p 4\n-1 0 -1\n1 0 1\n1 0 -1\n-1 0 1\n"  # its two lobes cancel: signed area 0

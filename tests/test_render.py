@@ -258,23 +258,30 @@ def test04f_a_small_ball_on_a_big_ground_sphere_keeps_its_contact_shadow(radius)
     assert not dark["bare"].any()
 
 
-def test04g_a_small_ball_on_a_long_exact_cylinder_keeps_its_contact_shadow(tmp_path):
-    """The same on an NFF cylinder 1,000 units long (an exact cone, whose offset share is
-    its size: 0.01 units).  Its shadow rays leave from the scene's offset, and every hit
+@pytest.mark.parametrize("half", [95, 500])
+def test04g_a_small_ball_on_a_long_cylinder_keeps_its_contact_shadow(tmp_path, half):
+    """The same on an NFF cylinder 190 units long, an exact cone whose offset share is
+    its size (2e-3 units): its shadow rays leave from the scene's offset, and every hit
     on the cylinder itself is skipped, as a ray that leaves its side outwards cannot meet
-    it again.  The shadow must be the one on a cylinder 4 units long (little float32 error),
-    and without the ball nothing on the long one may be dark: a first try that skipped
-    only the cylinder's hits near the surface left 20 % of it speckled (Embree's float32
-    cone test found it again 0.013 units up)."""
+    it again.  And on one 1,000 long (0.01 units), which is tessellated since sweep 16
+    (axis over 200 radii: Embree's float32 cone lost 136 camera rays of 4,096 at length
+    10,000).  The shadow must be the one on a cylinder 4 units long, and without the ball
+    nothing on the long one may be dark: a first try that skipped only the cylinder's
+    hits near the surface left 20 % of it speckled (Embree's float32 cone test found it
+    again 0.013 units up)."""
+    from raytrace import geometry
+
     dark = {}
-    for name, half, ball in (("long", 500, True), ("short", 2, True), ("bare", 500, False)):
+    for name, h, ball in (("long", half, True), ("short", 2, True), ("bare", half, False)):
         path = tmp_path / f"{name}.nff"
         path.write_text(
             "v\nfrom 0 1.5 0.001\nat 0 1 0\nup 0 0 -1\nangle 30\nhither 0.001\n"
             "resolution 48 48\nb 0 0 0\nl 35 36 0\nf 0.8 0.8 0.8 1 0 0 0 1\n"
-            f"c {-half} 0 0 1 {half} 0 0 1\n" + ("s 0 1.05 0 0.05\n" if ball else "")
+            f"c {-h} 0 0 1 {h} 0 0 1\n" + ("s 0 1.05 0 0.05\n" if ball else "")
         )
         sc = load_scene(path)
+        kind = geometry.build(sc).kind[0]
+        assert kind == (geometry.KIND_CONE if 2 * h <= 200 else geometry.KIND_MESH)
         res = render(sc, spp=1)
         rod = (res.aovs["alpha"] > 0) & (res.aovs["N"][..., 1] > 0.9)
         rod &= res.aovs["Z"] > 0.47  # the ball's top is nearer
@@ -282,9 +289,9 @@ def test04g_a_small_ball_on_a_long_exact_cylinder_keeps_its_contact_shadow(tmp_p
         ambient = 0.8 * sc.render.ambient[0] * 3  # the three channels, no light
         dark[name] = rod & (res.image.sum(axis=2) < ambient * 1.001)
     assert dark["short"].sum() > 100
-    # Pixels may differ only on the shadow's rim: Embree's float32 hits on the long
-    # cylinder are off along its axis by up to 5e-4 units here (not moved: see
-    # geometry's exact cones), which moves the rim by a pixel
+    # Pixels may differ only on the shadow's rim: Embree's float32 hits on an exact long
+    # cylinder are off along its axis (up to 5e-4 units at length 1,000; there is no
+    # float64 root for cones), the tessellated one's by its chords (1e-3 of the radius)
     short = np.pad(dark["short"], 1, mode="edge")
     for y, x in zip(*np.nonzero(dark["long"] != dark["short"])):
         around = short[y : y + 3, x : x + 3]

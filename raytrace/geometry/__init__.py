@@ -296,10 +296,12 @@ def _similarity_scale(m: np.ndarray) -> float | None:
     return float(sv[0]) if np.allclose(sv, sv[0], rtol=1e-9) else None
 
 
-def _any_nearly_flat(obj) -> bool:
-    """Whether a ``cones`` object holds a :func:`cones.nearly_flat` cone."""
+def _any_needs_triangles(obj) -> bool:
+    """Whether a ``cones`` object holds a cone that :func:`cones.needs_triangles`."""
     p = obj.params
-    return bool(cones.nearly_flat(p["base"], p["apex"], p["base_radius"], p["apex_radius"]).any())
+    return bool(
+        cones.needs_triangles(p["base"], p["apex"], p["base_radius"], p["apex_radius"]).any()
+    )
 
 
 def _cone_rows(obj, scale: float) -> np.ndarray:
@@ -354,8 +356,9 @@ def build(scene) -> SceneGeometry:
         try:
             with np.errstate(all="ignore"):  # results are checked below
                 # cones are exact (Embree cone curves) under a similarity, unless one of
-                # them is nearly flat (Embree's float32 curves lose those); else tessellated
-                if obj.type == "cones" and not _any_nearly_flat(obj):
+                # them is nearly flat or very long (Embree's float32 curves lose those);
+                # else tessellated
+                if obj.type == "cones" and not _any_needs_triangles(obj):
                     cone_scale = _similarity_scale(obj.transform)
                 if is_sphere:
                     c, r, rot_t = _spheres(obj)

@@ -1,8 +1,9 @@
 """Open cone frusta (NFF's ``c`` primitive: cylinders and cones without end caps) as
 triangles with their exact normals, all cones of an object at once.  (The tracer
 intersects a ``cones`` object exactly, as Embree cone curves, when its transform is a
-similarity and none of its cones is :func:`nearly_flat`; these triangles serve the
-raster preview, the Mitsuba converters, non-uniform transforms and nearly flat cones.)
+similarity and none of its cones :func:`needs_triangles`; these triangles serve the
+raster preview, the Mitsuba converters, non-uniform transforms and the cones that need
+them: nearly flat and very long ones.)
 
 A frustum runs from ``base`` (radius ``base_radius``) to ``apex`` (radius
 ``apex_radius``); either radius may be 0 (a true cone), not both.  Both radii negative
@@ -40,8 +41,17 @@ DEFAULT_RELATIVE_TOLERANCE = 1e-3
 #: (an annulus or a disc): Embree's float32 cone curves lose it (an annulus of radii 1
 #: and 0.5 seen 11 degrees above its plane covers 0.027 of a 128x96 image for axis
 #: lengths 1e-2 to 1e-4, 0.007 at 1e-5, 0.0007 at 1e-6, nothing at 1e-9), so such cones
-#: are tessellated instead (:func:`nearly_flat`).
+#: are tessellated instead (:func:`needs_triangles`).
 FLAT_AXIS_FRACTION = 1e-3
+#: A cone whose axis is longer than this many times its larger |radius| is tessellated
+#: too (:func:`needs_triangles`): Embree's float32 cone-curve test errs by about L^2 / r
+#: times float32's precision.  Measured on a ball of radius 0.05 resting on a cylinder
+#: of radius 1 seen from 0.5 units (64x64, against a cylinder 4 long): pixels off by
+#: more than 0.01 at lengths 100, 200, 500, 1,000, 2,000 and 10,000 were 3, 2, 14, 39,
+#: 153 and 2,825, the depth off by up to 1e-5, 4e-5, 1.6e-4, 9e-4, 2.7e-3 and 2.05, and at
+#: 10,000 136 camera rays missed it (sweep 16).  The SPD's longest cones (rings) are 78
+#: times their radius, and stay exact.
+LONG_AXIS_RATIO = 200.0
 
 
 def _chord_error(r: np.ndarray, k: np.ndarray) -> np.ndarray:
@@ -76,15 +86,17 @@ def _frame(w: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return u, np.cross(w, u)
 
 
-def nearly_flat(base, apex, base_radius, apex_radius) -> np.ndarray:
-    """(n,) bool: the cones whose axis length is below ``FLAT_AXIS_FRACTION`` times their
-    larger |radius| (base, apex: (n, 3); radii: (n,); any consistent unit: the ratio is
-    unchanged by a similarity transform)."""
+def needs_triangles(base, apex, base_radius, apex_radius) -> np.ndarray:
+    """(n,) bool: the cones Embree's float32 cone curves do not hold, which are
+    tessellated: those whose axis is shorter than ``FLAT_AXIS_FRACTION`` or longer than
+    ``LONG_AXIS_RATIO`` times their larger |radius| (base, apex: (n, 3); radii: (n,); any
+    consistent unit: the ratios are unchanged by a similarity transform)."""
     base = np.asarray(base, np.float64).reshape(-1, 3)
     apex = np.asarray(apex, np.float64).reshape(-1, 3)
     r = np.maximum(np.abs(np.asarray(base_radius, np.float64)),
                    np.abs(np.asarray(apex_radius, np.float64)))  # fmt: skip
-    return np.linalg.norm(apex - base, axis=1) < FLAT_AXIS_FRACTION * r
+    axis = np.linalg.norm(apex - base, axis=1)
+    return (axis < FLAT_AXIS_FRACTION * r) | (axis > LONG_AXIS_RATIO * r)
 
 
 def cone_mesh(base, apex, base_radius, apex_radius, tolerance=None):

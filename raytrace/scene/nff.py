@@ -59,7 +59,7 @@ from pathlib import Path
 import numpy as np
 
 from ..errors import SceneError, one_line, warn
-from ..geometry.cones import nearly_flat
+from ..geometry.cones import needs_triangles
 from ..geometry.limits import COORD_LIMIT
 from ..geometry.polygons import EARCUT_CROSSING, triangulate_polygons
 from .load import scene_from_dict
@@ -577,14 +577,15 @@ class _Reader:
             if mask.any():
                 i = int(np.argmax(mask))
                 self.mistake(int(cg[i]), f'"c" expects {msg}, got "{self.text_of(int(cg[i]))}"')
-        # nearly flat cones apart: their object is tessellated, the others stay exact
-        flat = nearly_flat(v[:, :3], v[:, 4:7], rb, ra)
+        # nearly flat and very long cones apart: their object is tessellated, the others
+        # stay exact
+        flat = needs_triangles(v[:, :3], v[:, 4:7], rb, ra)
         for key, idx in _blocks(2 * prim_mat[cg] + flat):
             name = self.material_names[key // 2]
             obj = {
                 "type": "cones",
                 "material": name,
-                "name": f"{name}_{'flat_' if key % 2 else ''}cones",
+                "name": f"{name}_{'tessellated_' if key % 2 else ''}cones",
                 "base": v[idx, :3],
                 "apex": v[idx, 4:7],
                 "base_radius": v[idx, 3],
