@@ -18,9 +18,10 @@ RAY_EPSILON = 1e-5
 #: tube 100 times longer than wide, 0.3 and 0.5 of the cone's size still re-hit it, 1
 #: gives the exact counts.  The sphere's share is 3x the least that held; it makes the
 #: offset 1e-6 of the radius (0.1 units on a sphere of radius 1e5).  Shadow and mirror
-#: rays that leave such a primitive outwards use the plain offset and skip its own hits
-#: instead (:func:`raytrace.integrators.whitted.shadow_unit`), so contact shadows and
-#: reflections of smaller objects resting on it are kept.
+#: rays that leave such a primitive outwards, or such a sphere inwards (a dome: they then
+#: meet it at the far end of their chord, found in float64), use the plain offset and
+#: skip Embree's hits on it instead (:func:`raytrace.integrators.whitted.shadow_unit`),
+#: so contact shadows and reflections of smaller objects resting on it are kept.
 SPHERE_OFFSET_SHARE = 0.1
 CONE_OFFSET_SHARE = 1.0
 

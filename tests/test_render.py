@@ -354,6 +354,43 @@ def test04i_a_huge_ground_sphere_renders_as_a_flat_ground(radius):
     assert worst < 1e-3, worst
 
 
+@pytest.mark.parametrize("mirror", [False, True], ids=["diffuse", "mirror"])
+def test04j_a_ball_inside_a_huge_dome_keeps_its_shadow_and_reflection(mirror):
+    """Sweep 16 F2: a ball on the inside floor of a sphere of radius 1e5 (a dome) lost its
+    shadow (47 of 4,096 pixels off a flat ground's picture by up to 0.59) and, on a mirror
+    floor, its reflection (82 pixels by up to 0.41): rays seen from inside a large sphere
+    left it at an offset of 1 unit, its radius' share.  They now leave at the scene's
+    offset and meet the sphere only at the far end of their chord, found in float64.
+    Every pixel must be the flat ground's; with the light outside the dome, none is lit
+    (the chord's far end shadows every point).  At radius 1e6 Embree's float32 sphere
+    test is off by about 0.06 units, the ball's size, and a few pixels differ (listed in
+    docs/benchmarks.md)."""
+    mat = {"diffuse": 0.3, "mirror": 0.6} if mirror else {"diffuse": 0.8}
+    mat["twosided"] = True
+    radius = 1e5
+    ball = {"type": "sphere", "material": "b", "center": [0, 0.05, 0], "radius": 0.05}
+    dome = {"type": "sphere", "material": "m", "center": [0, radius, 0], "radius": radius}
+    flat = {"type": "rectangle", "material": "m", "transform": [{"scale": 10}, {"rotate_x": -90}]}
+    sc = {
+        "render": {"width": 64, "height": 64, "spp": 1, "jitter": False},
+        "camera": {"type": "perspective", "position": [0, 0.3, 0.6], "look_at": [0, 0.03, 0],
+                   "fov": 40},
+        "materials": {"m": mat, "b": {"diffuse": 0.8}},
+        "lights": [{"type": "point", "position": [2, 3, 1], "intensity": 40}],
+    }  # fmt: skip
+    flat_res = render(scene_from_dict({**sc, "objects": [flat, ball]}, "t.toml"))
+    dome_res = render(scene_from_dict({**sc, "objects": [dome, ball]}, "t.toml"))
+    lum = flat_res.image.sum(axis=2)
+    assert (lum == 0).sum() > 20 and (lum > 0.2).sum() > 2000  # shadow and lit floor
+    if mirror:
+        assert flat_res.counts["reflection"] > 3000
+    worst = float(np.abs(dome_res.image - flat_res.image).max())
+    assert worst < 1e-3, worst
+    outside = [{"type": "point", "position": [2, 3 * radius, 1], "intensity": 1e9}]
+    dark = render(scene_from_dict({**sc, "lights": outside, "objects": [dome, ball]}, "t.toml"))
+    assert dark.image.max() == 0.0
+
+
 def test05_one_sided_back_faces_are_black_twosided_are_shaded():
     flipped = {"type": "rectangle", "material": "m", "transform": [{"rotate_x": 180}]}
     one = render(_scene([flipped]))

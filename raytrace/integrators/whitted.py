@@ -270,8 +270,11 @@ def _shadow_unit(share, g, prim, kind, face0, spheres, unit, px, py, pz, gx, gy,
     objects' contact shadows and reflections need, and every hit on the primitive itself
     is skipped (:func:`_closest`): a ray that leaves a sphere or a cone's side outwards
     cannot meet it again (its solid is convex), so any such hit is Embree's float32
-    error.  Seen from inside (a dome, a tube) the primitive can shadow itself, and the
-    larger offset stays; so it does for the refraction ray, which enters the primitive."""
+    error.  So they do on a sphere seen from inside (a dome): a ray that leaves it inwards
+    meets it once more, at the far end of its chord, which :func:`_own_chord` finds in
+    float64 (sweep 16 F2: a ball on the floor of a dome of radius 1e5 lost its shadow to
+    the offset of 1e4 units' share).  A cone seen from inside (a tube) keeps the larger
+    offset; so does the refraction ray, which enters the primitive."""
     if share <= unit + max(abs(px), abs(py), abs(pz)):
         return unit + share, False
     si = _face_row(face0, g, prim)
@@ -280,7 +283,7 @@ def _shadow_unit(share, g, prim, kind, face0, spheres, unit, px, py, pz, gx, gy,
     else:  # a cone: _cone_normal times its side is the outward normal
         ox, oy, oz = _cone_normal(spheres, si, px, py, pz)
         ox, oy, oz = ox * spheres[si, 8], oy * spheres[si, 8], oz * spheres[si, 8]
-    if ox * gx + oy * gy + oz * gz > 0.0:
+    if kind[g] == KIND_SPHERE or ox * gx + oy * gy + oz * gz > 0.0:
         return unit, True
     return unit + share, False
 
@@ -390,18 +393,50 @@ def _culled(g, prim, t, ox, oy, oz, dx, dy, dz, kind, face0, oflags, fnormals, s
 
 
 @njit(cache=True, forceinline=True, error_model="numpy")
+def _own_chord(g0, p0, kind, face0, spheres, ox, oy, oz, dx, dy, dz):
+    """The distance along o + t d at which a ray that leaves exact sphere (g0, p0) into it
+    (seen from its inside: a dome, :func:`_shadow_unit`) meets it again, in float64: the
+    far root, taken as :func:`_sphere_t` takes it, which keeps its precision at any
+    radius.  0 where the ray leaves the sphere outwards (it cannot meet it again) or (g0,
+    p0) is none (g0 = INVALID_GEOMETRY_ID) or not a sphere."""
+    if g0 == INVALID_GEOMETRY_ID or kind[g0] != KIND_SPHERE:
+        return 0.0
+    si = _face_row(face0, g0, p0)
+    ocx, ocy, ocz = ox - spheres[si, 0], oy - spheres[si, 1], oz - spheres[si, 2]
+    inv_a = 1.0 / (dx * dx + dy * dy + dz * dz)
+    b = (ocx * dx + ocy * dy + ocz * dz) * inv_a
+    if not b < 0.0:  # d points out of the sphere at o
+        return 0.0
+    hx, hy, hz = ocx - b * dx, ocy - b * dy, ocz - b * dz
+    r = spheres[si, 3]
+    disc = (r * r - (hx * hx + hy * hy + hz * hz)) * inv_a
+    return -b + math.sqrt(max(disc, 0.0))
+
+
+@njit(cache=True, forceinline=True, error_model="numpy")
 def _closest(scene, f, u, ox, oy, oz, dx, dy, dz, tfar, has_cull, kind, face0, oflags, fnormals,
              spheres, g0, p0):  # fmt: skip
-    """Closest hit, skipping back faces of objects with ``cull_backfaces`` and every hit
-    on primitive (g0, p0), the one the ray leaves outwards where :func:`_shadow_unit`
-    says its hits are Embree's error (g0 = INVALID_GEOMETRY_ID: none).
+    """Closest hit on the segment (0, tfar), skipping back faces of objects with
+    ``cull_backfaces`` and every hit Embree reports on primitive (g0, p0), the one the ray
+    leaves where :func:`_shadow_unit` says those are its float32 error (g0 =
+    INVALID_GEOMETRY_ID: none).  A ray that leaves a sphere into it meets it at the far
+    end of its chord (:func:`_own_chord`): that is the hit (with u = v = 0) unless
+    something nearer is, or it is a culled back face.
 
     Returns (geomID, t, prim, u, v); geomID = INVALID_GEOMETRY_ID on a miss.
     """
+    tc = _own_chord(g0, p0, kind, face0, spheres, ox, oy, oz, dx, dy, dz)
+    chord = (0.0 < tc < tfar and not (has_cull and _culled(g0, p0, tc, ox, oy, oz, dx, dy, dz,
+                                                            kind, face0, oflags, fnormals,
+                                                            spheres)))  # fmt: skip
+    if chord:
+        tfar = tc
     tnear = 0.0
     while True:
         g = intersect(scene, f, u, ox, oy, oz, dx, dy, dz, tnear, tfar)
         if g == INVALID_GEOMETRY_ID:
+            if chord:
+                return g0, tc, p0, 0.0, 0.0
             return g, 0.0, 0, 0.0, 0.0
         t = np.float64(f[8])
         prim = u[17]
@@ -1012,19 +1047,26 @@ def _camera_packet(scene, f, u, valid, args, lanes, m, prays, phits, has_cull, k
 @njit(cache=True, forceinline=True, error_model="numpy")
 def _past_own(scene, f, u, lanes, m, prays, pint, phits, has_cull, kind, face0, oflags, fnormals,
               spheres):  # fmt: skip
-    """After :func:`_camera_packet`: a lane whose hit is the primitive its ray leaves
-    outwards (``pint[k, 3:5]``, geomID and primID: a mirror ray off a large exact sphere or
-    cone, :func:`_shadow_unit`), which it cannot meet again, is traced again alone past
-    that primitive's hits (:func:`_closest`)."""
+    """After :func:`_camera_packet`: a lane whose ray leaves a primitive whose own hits are
+    Embree's error (``pint[k, 3:5]``, geomID and primID: a mirror ray off a large exact
+    sphere or cone, :func:`_shadow_unit`) is traced again alone past that primitive's
+    hits (:func:`_closest`) where its hit is that primitive, or where it leaves a sphere
+    into it (:func:`_own_chord`: the far end of the chord is the hit unless something is
+    nearer, which float32 may have missed or put past it)."""
     for lane in range(m):
         k = lanes[lane]
         g0 = np.uint32(pint[k, 3])
-        if g0 == NO_OWN or np.uint32(phits[k, 3]) != g0 or np.uint32(phits[k, 4]) != pint[k, 4]:
+        if g0 == NO_OWN:
+            continue
+        p0 = np.uint32(pint[k, 4])
+        if (np.uint32(phits[k, 3]) != g0 or np.uint32(phits[k, 4]) != p0) and _own_chord(
+                g0, p0, kind, face0, spheres, prays[k, 0], prays[k, 1], prays[k, 2],
+                prays[k, 3], prays[k, 4], prays[k, 5]) == 0.0:  # fmt: skip
             continue
         g, t, prim, bu, bv = _closest(scene, f, u, prays[k, 0], prays[k, 1], prays[k, 2],
                                       prays[k, 3], prays[k, 4], prays[k, 5], np.inf, has_cull,
                                       kind, face0, oflags, fnormals, spheres, g0,
-                                      np.uint32(pint[k, 4]))  # fmt: skip
+                                      p0)  # fmt: skip
         phits[k, 0], phits[k, 1], phits[k, 2], phits[k, 3], phits[k, 4] = t, bu, bv, g, prim
 
 
