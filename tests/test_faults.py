@@ -3,7 +3,9 @@
 Every output must afterwards be the old file or a complete new one (bit-identical to an
 uninterrupted render of the same settings), an interrupted run exits 130 / 143 with one
 line, and no temporary file survives the next run to the same target.  Moments are drawn
-uniformly over a measured uninterrupted run (seeded, so a failure can be replayed)."""
+uniformly over a measured uninterrupted run (seeded, so a failure can be replayed), and
+a signal is never sent before the run's handlers are installed (the promise starts with
+raytrace's main: before it, Python's own start-up prints its KeyboardInterrupt)."""
 
 import os
 import random
@@ -55,6 +57,24 @@ def _startup_window():
     return 1.5 * best
 
 
+def _wait_for_handlers(p, timeout=60.0):
+    """Wait until child p catches SIGTERM (bit 15 of ``SigCgt`` in its /proc status:
+    raytrace's main has installed its handlers; Python itself catches only SIGINT), or
+    has exited.  Where the load makes start-up slower than :func:`_startup_window`
+    measured, a signal would otherwise meet Python's own start-up, outside the promise
+    (seen under a loaded machine: a KeyboardInterrupt in runpy's imports)."""
+    end = time.monotonic() + timeout
+    status = Path(f"/proc/{p.pid}/status")
+    while p.poll() is None and time.monotonic() < end:
+        try:
+            for line in status.read_text().splitlines():
+                if line.startswith("SigCgt:") and int(line.split()[1], 16) & (1 << 14):
+                    return
+        except OSError:  # no /proc: the measured window alone
+            return
+        time.sleep(0.002)
+
+
 def _timed_reference(tmp_path):
     ref = tmp_path / "reference.exr"
     t = time.perf_counter()
@@ -74,8 +94,11 @@ def test01_signals_leave_old_or_complete_outputs(tmp_path):
     outcomes = []
     for sig in plan:
         out.write_bytes(old)
+        t0 = time.monotonic()
         p = _start("-o", str(out), *ARGS, cwd=tmp_path)
-        time.sleep(rng.uniform(start, duration * 1.1))
+        moment = rng.uniform(start, duration * 1.1)
+        _wait_for_handlers(p)
+        time.sleep(max(0.0, moment - (time.monotonic() - t0)))
         p.send_signal(sig)
         rc = p.wait()
         err = p.stderr.read()
