@@ -769,6 +769,118 @@ def test07l_a_binary_ply_of_mixed_faces_with_normals_and_uvs(tmp_path):
     assert np.allclose(m.normals, [0, 0, 1]) and np.allclose(m.uvs * 3, m.vertices[:, :2])
 
 
+def _ply_faces(fmt: str, verts, faces, index="int", extra_vertex="") -> bytes:
+    """A PLY of ``verts`` ((x, y) in z = 0, plus ``extra_vertex`` values per vertex) and
+    ``faces`` (vertex index lists), in ``fmt``."""
+    import struct
+
+    names = "".join(f"property float {p}\n" for p in extra_vertex.split())
+    head = (f"ply\nformat {fmt} 1.0\nelement vertex {len(verts)}\nproperty float x\n"
+            f"property float y\nproperty float z\n{names}element face {len(faces)}\n"
+            f"property list uchar {index} vertex_indices\nend_header\n").encode()  # fmt: skip
+    if fmt == "ascii":
+        body = "".join(" ".join(map(str, (*v[:2], 0, *v[2:]))) + "\n" for v in verts)
+        body += "".join(f"{len(f)} {' '.join(map(str, f))}\n" for f in faces)
+        return head + body.encode()
+    e = "<" if fmt == "binary_little_endian" else ">"
+    code = {"int": "i", "uint": "I", "uchar": "B"}[index]
+    body = b"".join(struct.pack(e + f"{len(v) + 1}f", *v[:2], 0, *v[2:]) for v in verts)
+    body += b"".join(struct.pack(e + f"B{len(f)}{code}", len(f), *f) for f in faces)
+    return head + body
+
+
+@pytest.mark.parametrize("index", ["uint", "uchar"])
+@pytest.mark.parametrize("fmt", ["binary_little_endian", "binary_big_endian"])
+def test07n_a_binary_ply_whose_mixed_faces_add_up_to_the_firsts_size(tmp_path, fmt, index):
+    """Sweep 17: Blender's quad, triangle and pentagon (4 + 3 + 5 indices, three times the
+    first face's 4) passed trimesh's length check, and it read three quads of the wrong
+    vertices, without a word (area 2.5 of 3).  Every binary PLY's face records are now
+    walked, and faces of mixed counts read as written: the quad, the triangle and the
+    pentagon cover 1, 0.5 and 1.5, every triangle counter-clockwise."""
+    import io
+
+    from trimesh.exchange.ply import load_ply
+
+    verts = [(0, 0), (1, 0), (1, 1), (0, 1), (2, 0), (3, 1), (3, 0), (2, 2)]
+    faces = [[0, 1, 2, 3], [1, 4, 2], [4, 6, 5, 7, 2]]  # the pentagon covers 2.5
+    data = _ply_faces(fmt, verts, faces, index)
+    wrong = load_ply(io.BytesIO(data))["faces"]  # the negative control: trimesh's reading
+    assert np.asarray(wrong).shape == (3, 4)
+    tris = _mesh(data, tmp_path, "mixed.ply")
+    a = _areas(tris)
+    pentagon = 0.5 * abs(sum(verts[f][0] * verts[g][1] - verts[g][0] * verts[f][1]
+                             for f, g in zip(faces[2], faces[2][1:] + faces[2][:1])))  # fmt: skip
+    assert len(tris) == 2 + 1 + 3 and np.all(a > 0), a
+    assert np.isclose(a.sum(), 1 + 0.5 + pentagon), (a.sum(), pentagon)
+
+
+def test07o_a_ply_face_whose_count_runs_past_the_data_is_refused(tmp_path):
+    """Sweep 17: a binary face record whose vertex count (255) is more than the indices
+    that follow was read as a triangle; it is a one-line error naming the face."""
+    from raytrace.geometry.shapes import MeshFileError, read_mesh_file
+
+    data = bytearray(_ply_faces("binary_little_endian", U_VERTS[:3], [[0, 1, 2], [0, 1, 2]]))
+    data[-13] = 255  # the second face's count
+    (tmp_path / "x.ply").write_bytes(bytes(data))
+    with pytest.raises(MeshFileError, match="face 1 of 2 runs past the end of the file"):
+        read_mesh_file(tmp_path / "x.ply")
+
+
+@pytest.mark.parametrize("fmt", ["ascii", "binary_little_endian"])
+def test07p_ply_faces_of_two_vertices_are_skipped_with_a_warning(tmp_path, fmt, capsys):
+    """Sweep 17: a face of 2 vertices beside a triangle made the file "truncated or
+    malformed"; it is skipped with a warning, as an OBJ's is, and the triangle kept."""
+    tris = _mesh(_ply_faces(fmt, U_VERTS[:3], [[0, 1], [0, 1, 2]]), tmp_path, "d.ply")
+    assert len(tris) == 1
+    assert "1 face of fewer than 3 vertices (the first: face 0" in capsys.readouterr().err
+
+
+def test07q_a_ply_with_uvs_and_a_vertex_no_face_uses(tmp_path):
+    """Sweep 17: a valid PLY with uvs per vertex and one vertex that no face uses was
+    called truncated (trimesh drops such vertices where a file has uvs)."""
+    from raytrace.geometry.shapes import read_mesh_file
+
+    verts = [(0, 0, 0, 0), (1, 0, 1, 0), (1, 1, 1, 1), (9, 9, 0, 1)]
+    (tmp_path / "u.ply").write_bytes(_ply_faces("ascii", verts, [[0, 1, 2]], extra_vertex="s t"))
+    m = read_mesh_file(tmp_path / "u.ply")
+    assert len(m.faces) == 1 and np.allclose(m.uvs[m.faces[0]], [(0, 0), (1, 0), (1, 1)])
+
+
+BOW_TIE = [(0, 0), (1, 0), (0, 1), (1, 1)]  # in this order: its edges cross, its lobes cancel
+STAR = [(3 + math.cos(a), math.sin(a)) for a in np.arange(5) * 4 * math.pi / 5]  # a pentagram
+
+
+@pytest.mark.parametrize("suffix", [".obj", ".ply"])
+def test07r_crossing_mesh_faces_are_warned_of_as_nff_polygons_are(tmp_path, suffix, capsys):
+    """Sweep 17: a bow tie face was fanned into a whole square, half of it facing back,
+    and a pentagram cut by ear clipping, both without a word (NFF polygons warned).  The
+    bow tie (no signed area) is now dropped and the pentagram cut by ear clipping, each
+    with a warning; the triangle beside them stays."""
+    from raytrace.geometry.shapes import read_mesh_file
+
+    verts = [*BOW_TIE, *STAR, (5, 5), (6, 5), (5, 6)]
+    faces = [[0, 1, 2, 3], [4, 5, 6, 7, 8], [9, 10, 11]]
+    if suffix == ".obj":
+        data = "".join(f"v {x} {y} 0\n" for x, y in verts)
+        data += "".join("f " + " ".join(str(i + 1) for i in f) + "\n" for f in faces)
+        data = data.encode()
+    else:
+        data = _ply_faces("ascii", verts, faces)
+    (tmp_path / f"x{suffix}").write_bytes(data)
+    m = read_mesh_file(tmp_path / f"x{suffix}")
+    err = capsys.readouterr().err
+    tris = m.vertices[m.faces]
+    x = tris[:, :, 0]
+    assert not np.any(np.all(x <= 1, axis=1))  # no bow tie left
+    assert np.sum(np.all(x >= 5, axis=1)) == 1 and np.sum(np.all((x > 1) & (x < 5), axis=1)) > 0
+    assert np.all(_areas(tris) > 0)
+    if suffix == ".obj":
+        assert "line 13: warning: 1 polygon face without area or winding round" in err, err
+        assert "line 14: warning: 1 polygon face whose edges cross" in err, err
+    else:
+        assert "2 polygon faces whose edges cross (the first: face 0" in err, err
+
+
 def test07m_a_ply_header_count_does_not_size_the_face_arrays(tmp_path):
     """A binary PLY of mixed faces whose header declares 10^9 faces (the data holds two)
     is refused in one line, and the face-list reader gives up before it allocates 8 GB

@@ -57,18 +57,18 @@ def _walk_binary(b, at, n_faces, is_list, count_size, count_signed, item_size, i
                  index_prop, big, counts, indices, fill):  # fmt: skip
     """Walk ``n_faces`` face records from byte ``at``: the vertex count of each (into
     ``counts``) and, with ``fill``, its indices (into ``indices``).  Returns the number of
-    indices, or -1 where the records run past the data."""
+    indices, or -1 - f where record f runs past the data."""
     n = len(b)
     total = 0
     for f in range(n_faces):
         for p in range(len(is_list)):
             if is_list[p]:
                 if at + count_size[p] > n:
-                    return -1
+                    return -1 - f
                 m = _int(b, at, count_size[p], count_signed[p], big)
                 at += count_size[p]
                 if m < 0 or at + m * item_size[p] > n:
-                    return -1
+                    return -1 - f
                 if p == index_prop:
                     counts[f] = m
                     if fill:
@@ -79,7 +79,9 @@ def _walk_binary(b, at, n_faces, is_list, count_size, count_signed, item_size, i
                 at += m * item_size[p]
             else:
                 at += item_size[p]
-    return total if at <= n else -1
+        if at > n:
+            return -1 - f
+    return total
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
@@ -91,12 +93,12 @@ def _walk_ascii(v, n_faces, is_list, index_prop, counts, indices, fill):
     for f in range(n_faces):
         for p in range(len(is_list)):
             if i >= n:
-                return -1
+                return -1 - f
             if is_list[p]:
                 m = int(v[i])
                 i += 1
                 if m < 0 or i + m > n:
-                    return -1
+                    return -1 - f
                 if p == index_prop:
                     counts[f] = m
                     if fill:
@@ -109,9 +111,18 @@ def _walk_ascii(v, n_faces, is_list, index_prop, counts, indices, fill):
     return total
 
 
+def _ran_past(total: int, n_faces: int):
+    """ValueError for a walk that ran past the data at face ``-1 - total``."""
+    return ValueError(f"face {-1 - total} of {n_faces} runs past the end of the file (its "
+                      "vertex count is more than the indices that follow): truncated or "
+                      "malformed")  # fmt: skip
+
+
 def face_lists(data: bytes):
     """``(counts (F,), indices (sum counts,))`` of the faces of PLY ``data`` as written,
-    or None where the layout is not one this reader follows (see the module)."""
+    or None where the layout is not one this reader follows (see the module).
+    ValueError where a face record runs past the end of the data (a vertex count larger
+    than the indices that follow: trimesh read such a file's faces as triangles)."""
     head = _header(data)
     if head is None:
         return None
@@ -143,7 +154,7 @@ def face_lists(data: bytes):
             return None
         total = _walk_ascii(v, n_faces, is_list, index_prop, counts, counts, False)
         if total < 0:
-            return None
+            raise _ran_past(total, n_faces)
         indices = np.zeros(total, np.int64)
         _walk_ascii(v, n_faces, is_list, index_prop, counts, indices, True)
         return counts, indices
@@ -163,27 +174,74 @@ def face_lists(data: bytes):
     item_signed = np.array([bool(_TYPES[p[2]][1]) for p in props])
     big = fmt == "binary_big_endian"
     args = (count_size, count_signed, item_size, item_signed, index_prop, big)
-    total = _walk_binary(b, at, n_faces, is_list, *args, counts, counts, False)
-    if total < 0 or _TYPES[props[index_prop][2]][1] is None:
+    if _TYPES[props[index_prop][2]][1] is None:  # float indices
         return None
+    total = _walk_binary(b, at, n_faces, is_list, *args, counts, counts, False)
+    if total < 0:
+        raise _ran_past(total, n_faces)
     indices = np.zeros(total, np.int64)
     _walk_binary(b, at, n_faces, is_list, *args, counts, indices, True)
     return counts, indices
 
 
+def binary_faces_uniform(data: bytes):
+    """Whether every face record of binary PLY ``data`` has the first's vertex count
+    (True: trimesh's binary reader, which sizes every record as the first, reads it
+    right), or not (False: faces of mixed counts, for :func:`binary_mesh`); None where
+    the layout is not one this check follows (faces of scalar properties and one list,
+    after elements of fixed-size records) or the records do not fit the data.  One
+    numpy record view of the faces: 1e-9 s a face, where :func:`face_lists` walks them
+    one by one (37 ms for 1.3 M triangles)."""
+    head = _header(data)
+    if head is None or head[0] not in ("binary_little_endian", "binary_big_endian"):
+        return None
+    fmt, elements, body = head
+    names = [e[0] for e in elements]
+    if "face" not in names:
+        return None
+    fi = names.index("face")
+    at = body
+    for _, count, ps in elements[:fi]:
+        if any(p[1] is not None or p[2] not in _TYPES for p in ps):
+            return None
+        at += count * sum(_TYPES[p[2]][0] for p in ps)
+    props, n_faces = elements[fi][2], elements[fi][1]
+    lists = [k for k, p in enumerate(props) if p[1] is not None]
+    if len(lists) != 1 or any(t not in _TYPES for p in props for t in p[1:] if t):
+        return None
+    if _TYPES[props[lists[0]][1]][1] is None:  # a list counted by a float
+        return None
+    e = "<" if fmt == "binary_little_endian" else ">"
+    before = sum(_TYPES[p[2]][0] for p in props[: lists[0]])
+    count_t = np.dtype(e + _TYPES[props[lists[0]][1]][2])
+    if n_faces == 0 or at + before + count_t.itemsize > len(data):
+        return None
+    m = int(np.frombuffer(data, count_t, 1, at + before)[0])
+    if m < 0:
+        return None
+    fields = []
+    for k, p in enumerate(props):
+        if p[1] is None:
+            fields.append((f"p{k}", e + _TYPES[p[2]][2]))
+        else:
+            fields += [("count", count_t), (f"p{k}", e + _TYPES[p[2]][2], (m,))]
+    rec = np.dtype(fields)
+    if at + n_faces * rec.itemsize > len(data):
+        return None  # (short for records of the first's size: mixed, or truncated)
+    return bool(np.all(np.frombuffer(data, rec, n_faces, at)["count"] == m))
+
+
 #: (u, v) property names of a vertex's texture coordinates, as writers spell them
-_UV_NAMES = (("s", "t"), ("u", "v"), ("texture_u", "texture_v"), ("texture_s", "texture_t"))
+UV_NAMES = (("s", "t"), ("u", "v"), ("texture_u", "texture_v"), ("texture_s", "texture_t"))
 
 
 def binary_mesh(data: bytes):
-    """``(vertices (n, 3), faces (f, 3), uv (n, 2) or None, normals (n, 3) or None)`` of
-    a binary PLY whose faces mix vertex counts, which trimesh's binary reader cannot
-    read (it sizes every face record as the first: "PLY is unexpected length"): the
-    vertex element (the first, of fixed-size records) by a numpy record type, the faces
-    by :func:`face_lists`, cut by :func:`raytrace.geometry.polygons.face_triangles`.  None
-    where the layout is not that."""
-    from .polygons import face_triangles
-
+    """``(vertices (n, 3), counts (F,), indices (sum counts,), uv (n, 2) or None, normals
+    (n, 3) or None)`` of a binary PLY (one whose faces mix vertex counts: trimesh's binary
+    reader sizes every face record as the first, and misread such files where the sizes
+    happened to add up, sweep 17): the vertex element (the first, of fixed-size records)
+    by a numpy record type, the faces as :func:`face_lists` reads them, for the caller to
+    cut.  None where the layout is not that; ValueError as :func:`face_lists`."""
     head = _header(data)
     if head is None or head[0] not in ("binary_little_endian", "binary_big_endian"):
         return None
@@ -205,11 +263,9 @@ def binary_mesh(data: bytes):
     normals = (np.stack([rec[c].astype(float) for c in ("nx", "ny", "nz")], axis=1)
                if {"nx", "ny", "nz"} <= set(names) else None)  # fmt: skip
     uv = next((np.stack([rec[a].astype(float), rec[b].astype(float)], axis=1)
-               for a, b in _UV_NAMES if a in names and b in names), None)  # fmt: skip
+               for a, b in UV_NAMES if a in names and b in names), None)  # fmt: skip
     got = face_lists(data)
     if got is None:
         return None
     counts, idx = got
-    if not len(counts) or np.any(counts < 3) or np.any(idx < 0) or np.any(idx >= n):
-        return None
-    return v, face_triangles(v, counts, idx), uv, normals
+    return v, counts, idx, uv, normals

@@ -96,6 +96,16 @@ def _areas(q: np.ndarray):
     return normal, size, extent, size > DEGENERATE_AREA * extent
 
 
+def _lobes_cancel(q, flat, extent):
+    """(m,): polygons ``q`` (m, n, 3) (translated to start at the origin) without area
+    (not ``flat``: their Newell normal vanishes) whose vertices are not on one line: the
+    lobes of a self-crossing polygon (a symmetric bow tie) cancel.  ``extent`` (m,) their
+    squared extent."""
+    far = q[np.arange(len(q)), np.argmax(np.einsum("mij,mij->mi", q, q), axis=1)]
+    spread = np.max(np.linalg.norm(np.cross(far[:, None], q), axis=2), axis=1)
+    return ~flat & (spread > 1e-6 * extent)
+
+
 def _convex(q, normal, size, flat):
     """(convex (m,), turning angles (m, n), straight (m,): some vertex turns no way) of the
     polygons ``q`` (m, n, 3) with
@@ -128,7 +138,9 @@ def not_fans(vertices, counts, firsts) -> np.ndarray:
     one of no area turns no way and covers nothing) and their angles at v0 add up to
     less than once around (n >= 5: a spiral's fan triangles all turn one way).  A concave
     quad whose notch is at v0 or v2 is fanned right; polygons without area are left
-    alone (their fan covers nothing either), and so are polygons that are not planar
+    alone where their vertices lie on one line (their fan covers nothing either), not
+    where their lobes cancel (a symmetric bow tie, whose fan covers a square, half of it
+    facing back: sweep 17), and so are polygons that are not planar
     (a vertex off the Newell plane by more than :data:`PLANAR` of the polygon's size):
     they have no inside to be star-shaped about, and ear clipping in that plane dropped
     the ears that look flat there (an outside user's pentagon of a square and one
@@ -149,12 +161,13 @@ def not_fans(vertices, counts, firsts) -> np.ndarray:
         size2 = np.einsum("mj,mj->m", normal, normal)
         extent = np.max(np.einsum("mij,mij->mi", q, q), axis=1)
         flat = np.sqrt(size2) > DEGENERATE_AREA * extent
+        cancel = _lobes_cancel(q, flat, extent)  # (v0 itself, at 0, spreads nothing)
         with np.errstate(all="ignore"):  # (rows that are not flat are not used)
             off = np.abs(np.einsum("mij,mj->mi", q, normal)) / np.sqrt(size2)[:, None]
         flat &= np.max(off, axis=1) <= PLANAR * np.sqrt(extent)
         # a fan triangle turning the other way (beyond rounding) overlaps its neighbours
         tol = 1e-12 * extent[:, None] * np.sqrt(size2)[:, None]
-        wrong = flat & np.any(turn < -tol, axis=1)
+        wrong = (flat & np.any(turn < -tol, axis=1)) | cancel
         if n >= 5:
             dots = np.einsum("mij,mij->mi", q[:, :-1], q[:, 1:])
             with np.errstate(all="ignore"):
@@ -199,10 +212,7 @@ def triangulate_polygons(vertices, counts, firsts):
             tris.append(firsts[sel][:, None] + np.arange(3))
             polys.append(sel)
             continue
-        # no area, yet not on one line: the lobes of a self-crossing polygon cancel
-        far = q[np.arange(len(q)), np.argmax(np.einsum("mij,mij->mi", q, q), axis=1)]
-        spread = np.max(np.linalg.norm(np.cross(far[:, None], q), axis=2), axis=1)
-        crossed.append(block[~flat & (spread > 1e-6 * extent)])
+        crossed.append(block[_lobes_cancel(q, flat, extent)])
         convex, angle, straight = _convex(q, normal, size, flat)
         if convex.any():
             k = np.arange(1, n - 1)
@@ -254,16 +264,19 @@ def triangulate_polygons(vertices, counts, firsts):
     return tris[order], polys[order], crossed
 
 
-def cut_faces(points, counts, firsts) -> tuple[np.ndarray, np.ndarray]:
-    """Triangles of a mesh file's polygon faces (3 or more vertices each; arguments as
-    :func:`triangulate_polygons`'): ``(tris, poly)``, (t, 3) indices into ``points`` and
-    (t,) the face of each, in face order.  Each face is a fan from its first vertex (as
-    trimesh cuts them; faces without area too, as the file has them) unless
-    :func:`not_fans` finds the fan wrong; those are cut by ear clipping."""
+def cut_faces(points, counts, firsts) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Triangles of a mesh file's polygon faces (arguments as
+    :func:`triangulate_polygons`'): ``(tris, poly, crossed)``, (t, 3) indices into
+    ``points``, (t,) the face of each, in face order, and the (sorted) faces whose edges
+    cross (:func:`triangulate_polygons`: cut as ear clipping cuts them, or given no
+    triangles where their lobes cancel), for the caller to warn of.  Each face is a fan
+    from its first vertex (as trimesh cuts them; faces without area too, as the file has
+    them) unless :func:`not_fans` finds the fan wrong; those are cut by ear clipping.
+    Faces of fewer than 3 vertices get no triangles."""
     counts = np.asarray(counts, np.int64)
     firsts = np.asarray(firsts, np.int64)
     cut = not_fans(points, counts, firsts)
-    keep = np.ones(len(counts), bool)
+    keep = counts >= 3
     keep[cut] = False
     tris, polys = [], []
     for n in np.unique(counts[keep]):
@@ -272,25 +285,28 @@ def cut_faces(points, counts, firsts) -> tuple[np.ndarray, np.ndarray]:
         fan = np.stack([np.zeros_like(k), k, k + 1], axis=1)
         tris.append((firsts[sel][:, None, None] + fan).reshape(-1, 3))
         polys.append(np.repeat(sel, n - 2))
+    crossed = np.zeros(0, np.int64)
     if len(cut):
-        t, p, _ = triangulate_polygons(points, counts[cut], firsts[cut])
+        t, p, c = triangulate_polygons(points, counts[cut], firsts[cut])
         tris.append(t)
         polys.append(cut[p])
+        crossed = cut[c]
     if not tris:
-        return np.zeros((0, 3), np.int64), np.zeros(0, np.int64)
+        return np.zeros((0, 3), np.int64), np.zeros(0, np.int64), crossed
     tris, polys = np.concatenate(tris), np.concatenate(polys)
     order = np.argsort(polys, kind="stable")
-    return tris[order], polys[order]
+    return tris[order], polys[order], crossed
 
 
-def face_triangles(vertices, counts, indices) -> np.ndarray:
-    """Triangles (t, 3), as vertex indices, of a mesh file's faces: face i is the
+def face_triangles(vertices, counts, indices) -> tuple[np.ndarray, np.ndarray]:
+    """``(tris, crossed)``: the triangles (t, 3), as vertex indices, of a mesh file's
+    faces, and the faces whose edges cross (:func:`cut_faces`).  Face i is the
     ``counts[i]`` vertex indices that follow the previous faces' in ``indices`` (over
-    ``vertices`` (n, 3)); cut by :func:`cut_faces`.  Indices outside the vertices are
-    taken as vertex 0 for the cut (and kept as they are: the caller reports them)."""
+    ``vertices`` (n, 3)).  Indices outside the vertices are taken as vertex 0 for the cut
+    (and kept as they are: the caller reports them)."""
     counts = np.asarray(counts, np.int64)
     indices = np.asarray(indices, np.int64)
     inside = (indices >= 0) & (indices < len(vertices))
     pts = vertices[np.where(inside, indices, 0)] if len(vertices) else np.zeros((len(indices), 3))
-    tris, _ = cut_faces(pts, counts, np.cumsum(counts) - counts)
-    return indices[tris]
+    tris, _, crossed = cut_faces(pts, counts, np.cumsum(counts) - counts)
+    return indices[tris], crossed

@@ -291,7 +291,7 @@ def _read(path: Path, data: bytes, notes: list) -> MeshFile:
                 raise
         elif suffix in (".glb", ".gltf"):
             parts = _gltf_parts(trimesh, path, data, notes)
-        elif suffix == ".ply" and (arrays := _ply_arrays(data)) is not None:
+        elif suffix == ".ply" and (arrays := _ply_arrays(data, notes)) is not None:
             parts = [("", arrays)]
             _note_ply_colours(data, notes)
         else:  # (STL and OFF from the bytes read: their text may have been re-encoded)
@@ -356,41 +356,90 @@ def _read(path: Path, data: bytes, notes: list) -> MeshFile:
     )
 
 
-def _ply_arrays(data: bytes):
+def _ply_arrays(data: bytes, notes: list):
     """``(vertices, faces, uv or None, normals or None)`` of a PLY file of triangles, as
-    trimesh's PLY reader (``trimesh.exchange.ply.load_ply``) gives them; None for other
-    files (no faces, or polygons: :func:`_read` then goes through ``trimesh.load``, which
-    triangulates).  The ``Trimesh`` that ``trimesh.load`` builds around the same arrays
-    converts and hashes them, a quarter of a 1.3 M-triangle file's load for nothing used
-    here (``benchmarks/large_mesh.py``)."""
+    trimesh's PLY reader (``trimesh.exchange.ply.load_ply``) gives them, or of polygons
+    cut here (:func:`_ply_polygons`); None for other files (no faces: :func:`_read` then
+    goes through ``trimesh.load``).  The ``Trimesh`` that ``trimesh.load`` builds around
+    the same arrays converts and hashes them, a quarter of a 1.3 M-triangle file's load
+    for nothing used here (``benchmarks/large_mesh.py``).  A binary PLY whose faces mix
+    vertex counts (Blender writes them) is read by :func:`raytrace.geometry.ply_faces.
+    binary_mesh`: trimesh sizes every face record as the first, and where the sizes
+    added up it read wrong triangles without a word (sweep 17)."""
     from trimesh.exchange.ply import load_ply
 
+    from .ply_faces import binary_faces_uniform, binary_mesh, face_lists
+    from .ply_header import read_header
+
+    h = read_header(data)
+    if h is not None and h.format in ("binary_little_endian", "binary_big_endian"):
+        uniform = binary_faces_uniform(data)
+        if uniform is None:  # (a layout the quick check does not follow: walk the faces)
+            got = face_lists(data)
+            uniform = got is None or not len(got[0]) or bool(np.all(got[0] == got[0][0]))
+        if not uniform:
+            mesh = binary_mesh(data)
+            if mesh is None:
+                raise MeshFileError(
+                    "a binary PLY whose faces mix vertex counts, in a layout this reader "
+                    "does not follow (the vertex element first, of scalar properties): "
+                    "trimesh's reader sizes every face as the first and would misread it"
+                )
+            v, counts, idx, uv, n = mesh
+            return v, _ply_polygons(v, counts, idx, notes), uv, n, len(counts)
     try:
         kw = load_ply(io.BytesIO(data))
     except ValueError as e:
         if "unexpected length" not in str(e):
             raise
-        # a binary PLY whose faces mix vertex counts (Blender writes them): trimesh sizes
-        # every face record as the first
-        from .ply_faces import binary_mesh
-
-        got = binary_mesh(data)
-        if got is None:
-            raise
-        return got
+        raise MeshFileError(
+            "the file's binary data do not match its header (PLY is unexpected length): "
+            "truncated or malformed"
+        ) from None
     v, f = kw.get("vertices"), kw.get("faces")
-    arrays = isinstance(v, np.ndarray) and isinstance(f, np.ndarray)  # ragged faces: lists
-    if not arrays or f.ndim != 2 or f.shape[1] < 3 or v.ndim != 2:
-        return None
-    if f.shape[1] > 3:  # polygons of one vertex count (quads, say), not yet triangulated
-        from .polygons import face_triangles
-
-        m, k = f.shape
-        f = face_triangles(np.asarray(v, float), np.full(m, k), f.astype(np.int64).ravel())
-    else:
-        f = _mixed_polygon_triangles(data, np.asarray(v, float), f)
     uv = getattr(kw.get("visual"), "uv", None)
-    return v, f, uv, kw.get("vertex_normals")
+    if not isinstance(v, np.ndarray) or v.ndim != 2 or f is None:
+        return None
+    if not isinstance(f, np.ndarray) or f.ndim != 2 or f.shape[1] < 3:
+        # ragged faces (lists: a face of fewer than 3 vertices among them), as written
+        got = face_lists(data) if len(v) == h.counts().get("vertex", -1) else None
+        if got is None:
+            return None
+        counts, idx = got
+        return v, _ply_polygons(np.asarray(v, float), counts, idx, notes), uv, \
+            kw.get("vertex_normals"), len(counts)  # fmt: skip
+    records = len(f)
+    if f.shape[1] > 3:  # polygons of one vertex count (quads, say), not yet triangulated
+        m, k = f.shape
+        f = _ply_polygons(np.asarray(v, float), np.full(m, k), f.astype(np.int64).ravel(),
+                          notes)  # fmt: skip
+    else:
+        f, records = _mixed_polygon_triangles(data, np.asarray(v, float), f, notes)
+    return v, f, uv, kw.get("vertex_normals"), records
+
+
+def _ply_polygons(v, counts, idx, notes: list) -> np.ndarray:
+    """Triangles (t, 3) of a PLY's faces as the file lists them (``counts`` (F,) and
+    ``idx`` (sum counts,), over vertices ``v`` (n, 3)), cut by :func:`raytrace.geometry.
+    polygons.face_triangles`; a note in ``notes`` for faces of fewer than 3 vertices
+    (skipped, as an OBJ's are) and for faces whose edges cross (cut as ear clipping cuts
+    them, or left out where their lobes cancel: as NFF polygons are)."""
+    from .polygons import face_triangles
+
+    counts = np.asarray(counts, np.int64)
+    tris, crossed = face_triangles(v, counts, idx)
+    short = np.flatnonzero(counts < 3)
+    if len(short):
+        k = len(short)
+        notes.append((None, f"{k} face{'s' if k > 1 else ''} of fewer than 3 vertices (the "
+                            f"first: face {short[0]}, counting from 0): skipped"))  # fmt: skip
+    if len(crossed):
+        k, j = len(crossed), int(crossed[0])
+        notes.append((None, f"{k} polygon face{'s' if k > 1 else ''} whose edges cross (the "
+                            f"first: face {j}, counting from 0, of {counts[j]} vertices): cut "
+                            "as ear clipping cuts them, or left out where their lobes cancel "
+                            "to no area"))  # fmt: skip
+    return tris
 
 
 #: PLY property names of a colour, as whole triples (MeshLab, Blender, Mitsuba: red green
@@ -413,8 +462,9 @@ def _note_ply_colours(data: bytes, notes: list) -> None:
                           "not read, the materials' colours are used"))  # fmt: skip
 
 
-def _mixed_polygon_triangles(data: bytes, v: np.ndarray, f: np.ndarray) -> np.ndarray:
-    """``f``, the triangles trimesh made of a PLY's faces, or, where they came from faces
+def _mixed_polygon_triangles(data: bytes, v: np.ndarray, f: np.ndarray, notes: list):
+    """``(triangles, the face records they come from)``: ``f``, the triangles trimesh
+    made of a PLY's faces (one record each), or, where they came from faces
     of mixed vertex counts (more triangles than faces, which trimesh fans), the faces as
     the file lists them (:func:`raytrace.geometry.ply_faces.face_lists`) cut by
     :func:`raytrace.geometry.polygons.cut_faces`: fans where right, ear clipping where
@@ -424,18 +474,19 @@ def _mixed_polygon_triangles(data: bytes, v: np.ndarray, f: np.ndarray) -> np.nd
 
     h = read_header(data)
     n = h.counts() if h is not None else {}
-    if len(f) <= n.get("face", len(f)) or len(v) != n.get("vertex", -1):
-        return f  # triangles only, or vertices that are not the file's
+    if len(f) == n.get("face", len(f)) or len(v) != n.get("vertex", -1):
+        # triangles only, or vertices that are not the file's (fewer triangles than
+        # faces: trimesh dropped faces of fewer than 3 vertices, or the file is short)
+        return f, len(f)
     from .ply_faces import face_lists
-    from .polygons import face_triangles
 
     got = face_lists(data)
     if got is None or len(got[0]) != n["face"]:
-        return f
+        return f, len(f)
     counts, idx = got
-    if np.any(counts < 3) or np.any(idx < 0) or np.any(idx >= len(v)):
-        return f  # (trimesh's reading of such a file stands, and is checked later)
-    return face_triangles(v, counts, idx)
+    if np.any(idx < 0) or np.any(idx >= len(v)):
+        return f, len(f)  # (trimesh's reading of such a file stands, and is checked later)
+    return _ply_polygons(v, counts, idx, notes), len(counts)
 
 
 def _checked_part(trimesh, mesh, ply_data, notes: list):
@@ -443,8 +494,8 @@ def _checked_part(trimesh, mesh, ply_data, notes: list):
     the same four arrays from :func:`_ply_arrays`), as the file gives them (checked, not
     merged); None for a part without triangles.  Warnings go to ``notes``."""
     if isinstance(mesh, tuple):
-        v, f, uv, n = mesh
-        return _checked_arrays(v, f, uv, n, ply_data, notes)
+        v, f, uv, n, records = mesh
+        return _checked_arrays(v, f, uv, n, ply_data, notes, records)
     if not isinstance(mesh, trimesh.Trimesh):
         return None  # points or lines
     uv = getattr(mesh.visual, "uv", None)
@@ -453,12 +504,13 @@ def _checked_part(trimesh, mesh, ply_data, notes: list):
     return _checked_arrays(mesh.vertices, mesh.faces, uv, n, ply_data, notes)
 
 
-def _checked_arrays(v, f, uv, n, ply_data, notes: list):
+def _checked_arrays(v, f, uv, n, ply_data, notes: list, records=None):
     """See :func:`_checked_part`: ``v`` (n, 3), ``f`` (m, 3), ``uv`` (n, 2) or None and
     ``n`` (n, 3) or None as read; ``ply_data`` the PLY file's bytes (its header's counts
-    are checked against what was read) or None.  A vertex normal that is zero or not
-    finite becomes a NaN row (the vertex is then given one made from the faces, see
-    :func:`raytrace.geometry.object_mesh`), with a warning in ``notes`` saying how many."""
+    are checked against what was read: ``records`` face records, default m) or None.  A
+    vertex normal that is zero or not finite becomes a NaN row (the vertex is then given
+    one made from the faces, see :func:`raytrace.geometry.object_mesh`), with a warning
+    in ``notes`` saying how many."""
     v = np.asarray(v, dtype=float)
     if v.ndim != 2 or v.shape[1] != 3:
         raise MeshFileError(f"vertices of {v.shape[-1] if v.ndim == 2 else '?'} coordinates, "
@@ -468,7 +520,7 @@ def _checked_arrays(v, f, uv, n, ply_data, notes: list):
         raise MeshFileError(f"faces of shape {f.shape}, expected triangles (m, 3)")
     f = f.reshape(-1, 3)
     if ply_data is not None:
-        _check_ply_counts(ply_data, len(v), len(f))
+        _check_ply_counts(ply_data, len(v), len(f) if records is None else records)
     if len(f) == 0:
         return None
     if f.min() < 0 or f.max() >= len(v):
@@ -779,7 +831,7 @@ def _cut_polygon_faces(text: bytes, notes: list) -> bytes:
     cut = cut[ok[cut]]
     if not len(cut):
         return text
-    tris, poly, _ = triangulate_polygons(pts, n[cut], firsts[cut])
+    tris, poly, crossed = triangulate_polygons(pts, n[cut], firsts[cut])
     out, last, dropped = [], 0, []
     blocks = {}  # face (its index among all polygon faces) -> its triangles
     if len(poly):
@@ -799,10 +851,17 @@ def _cut_polygon_faces(text: bytes, notes: list) -> bytes:
         last = s1
     out.append(text[last:])
     if dropped:
-        (s0, k), n = dropped[0], len(dropped)
+        (s0, k), m = dropped[0], len(dropped)
         notes.append((text.count(b"\n", 0, s0 + 1),
-                      f"{n} polygon face{'s' if n > 1 else ''} without area or winding round "
+                      f"{m} polygon face{'s' if m > 1 else ''} without area or winding round "
                       f"more than once (the first here, of {k} vertices): dropped"))  # fmt: skip
+    cut_crossed = [j for j in cut[crossed].tolist() if j in blocks]
+    if cut_crossed:  # (an OBJ's polygons are simple: where not, say so, as for NFF)
+        j, m = cut_crossed[0], len(cut_crossed)
+        notes.append((text.count(b"\n", 0, int(starts[j]) + 1),
+                      f"{m} polygon face{'s' if m > 1 else ''} whose edges cross (the "
+                      f"first here, of {int(n[j])} vertices): cut as ear clipping cuts "
+                      "them"))  # fmt: skip
     return b"".join(out)
 
 
@@ -1588,7 +1647,9 @@ def _check_off_counts(data: bytes) -> None:
 
 
 def _check_ply_counts(data: bytes, n_vertices: int, n_faces: int) -> None:
-    """ValueError when the PLY header declares other vertex/face counts than were read."""
+    """ValueError when the PLY header declares other vertex/face counts than were read
+    (``n_faces``: face records, or the triangles made of them where trimesh cut them)."""
+    from .ply_faces import UV_NAMES
     from .ply_header import read_header
 
     h = read_header(data)
@@ -1597,11 +1658,21 @@ def _check_ply_counts(data: bytes, n_vertices: int, n_faces: int) -> None:
     declared = h.counts()
     face_uv = any(p[1] is not None and p[0] in ("texcoord", "texcoords", "uv")
                   for e in h.elements if e.name == "face" for p in e.properties)  # fmt: skip
+    vertex_props = {p[0] for e in h.elements if e.name == "vertex" for p in e.properties}
+    vertex_uv = any(a in vertex_props and b in vertex_props for a, b in UV_NAMES)
     want_v, want_f = declared.get("vertex", n_vertices), declared.get("face", 0)
     # polygons are split into triangles, so there may be more faces than declared; uvs per
     # face corner (MeshLab's "property list uchar float texcoord") split vertices where
-    # their corners' uvs differ (trimesh), so there may be more vertices than declared
-    if (n_vertices < want_v if face_uv else n_vertices != want_v) or n_faces < want_f:
+    # their corners' uvs differ (trimesh), so there may be more vertices than declared;
+    # with uvs per vertex trimesh drops the vertices no face uses (sweep 17: a valid file
+    # was called truncated), so there may be fewer (the face records are then all there)
+    if face_uv:
+        short_v = n_vertices < want_v
+    elif vertex_uv:
+        short_v = n_vertices > want_v or (n_vertices < want_v and n_faces < want_f)
+    else:
+        short_v = n_vertices != want_v
+    if short_v or n_faces < want_f:
         raise MeshFileError(
             f"truncated or malformed PLY: its header declares {want_v} vertices and "
             f"{want_f} faces, the file holds {n_vertices} vertices and {n_faces} triangles"
