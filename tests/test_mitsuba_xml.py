@@ -1268,3 +1268,39 @@ def test14_export_image_texture(mi, write_scene, tmp_path):
     _, paths2 = export_mitsuba(scene2, tmp_path / "out2")
     copies = sorted(p.name for p in (tmp_path / "out2" / "textures").iterdir())
     assert copies == ["tex.png"], copies
+
+
+@pytest.mark.parametrize(
+    "emitter, key",
+    [
+        ('<emitter type="point"><spectrum name="intensity" value="15"/></emitter>', "intensity"),
+        ('<emitter type="directional"><vector name="direction" value="0,0,-1"/>'
+         '<spectrum name="irradiance" value="2"/></emitter>', "irradiance"),
+        ('<emitter type="constant"><spectrum name="radiance" value="0.5"/></emitter>', "radiance"),
+    ],
+)  # fmt: skip
+def test15_an_emitters_uniform_spectrum_is_mitsubas_d65(mi, tmp_path, emitter, key, capsys):
+    """Sweep 17: a point light's ``<spectrum value="15"/>`` was read as grey 15, where
+    Mitsuba's RGB variants read an emitter's uniform spectrum as that much of their D65
+    illuminant, (18.07, 14.22, 13.63): the image was 0.2 too dark in red.  Each emitter's
+    value must be the one Mitsuba itself holds for the same file (``mi.traverse``), and
+    an ``<rgb>`` of the same number stays grey (the control)."""
+    head = ('<scene version="3.0.0"><integrator type="direct"/><shape type="sphere"/>'
+            '<sensor type="perspective"/>')  # fmt: skip
+    path = tmp_path / "e.xml"
+    path.write_text(head + emitter + "</scene>")
+    theirs = next(np.array(v) for k, v in mi.traverse(mi.load_file(str(path))).items()
+                  if k.endswith(f"{key}.value"))  # fmt: skip
+    data, _ = read_mitsuba_xml(path)
+    ours = data["render"]["ambient"] if key == "radiance" else data["lights"][0][key]
+    assert np.allclose(ours, theirs, rtol=1e-6), (ours, theirs)
+    assert not np.allclose(theirs, theirs[0])  # not grey
+    path.write_text(head + re.sub(r'<spectrum (name="\w+") value="([\d.]+)"/>',
+                                  r'<rgb \1 value="\2"/>', emitter) + "</scene>")  # fmt: skip
+    data, _ = read_mitsuba_xml(path)
+    grey = data["render"]["ambient"] if key == "radiance" else data["lights"][0][key]
+    assert np.allclose(grey, grey[0]) and grey[0] == float(
+        re.search(r'value="([\d.]+)"/>', emitter)[1]
+    )
+    if key == "radiance":  # README: nearest, which the reading says
+        assert "read as our ambient term k_a I_a, unoccluded" in capsys.readouterr().err

@@ -116,6 +116,11 @@ OBJECT_TAGS = (
     "rfilter",
     "texture",
 )
+#: Linear RGB of Mitsuba 3's D65 illuminant of unit scale in its RGB variants: what an
+#: emitter's ``<spectrum value="1"/>`` becomes there (``mi.traverse`` of a point light,
+#: scalar_rgb, Mitsuba 3.9.1; ``<rgb>`` and ``<float>`` values stay grey).
+D65_RGB = (1.20479393, 0.948291004, 0.908916056)
+
 PROPERTY_TAGS = ("float", "integer", "boolean", "string", "rgb", "spectrum", "point", "vector")
 #: The attributes each element may have (Mitsuba 3 refuses others: "unexpected attribute").
 ATTRIBUTES = {
@@ -510,8 +515,12 @@ class _Plugin:
             raise _error(c, f"{c.what()}: expected a value or x, y and z (no {missing})")
         return [_numbers(c, c.attrs[k], (1,), k)[0] for k in "xyz"]
 
-    def colour(self, name, default=None):
-        """An rgb, a uniform spectrum or a float, as linear RGB (a list of 3)."""
+    def colour(self, name, default=None, emitted=False):
+        """An rgb, a uniform spectrum or a float, as linear RGB (a list of 3).  ``emitted``:
+        an emitter's intensity, radiance or irradiance, where Mitsuba's RGB variants read
+        a uniform spectrum as that much of its D65 illuminant (:data:`D65_RGB`), not
+        grey (sweep 17: a point light's ``<spectrum value="15"/>`` rendered 0.2 too dark in
+        red here); rgb and float values are grey there too."""
         c = self._prop(name, ("rgb", "spectrum", "float", "integer"))
         if c is None:
             return default
@@ -524,6 +533,8 @@ class _Plugin:
                 f"{c.what()}: a sampled spectrum is not in the supported subset (rgb or one value)",
             )
         v = _numbers(c, text, (1, 3) if c.tag == "rgb" else (1,), "value")
+        if emitted and c.tag == "spectrum":
+            return [v[0] * k for k in D65_RGB]
         return v * 3 if len(v) == 1 else v
 
     def reflectance(self, name, default=None):
@@ -1489,7 +1500,13 @@ class _Reader:
         r = self.data["render"]
         if kind == "constant":
             p = _Plugin(self, n, ("radiance",))
-            c = np.array(p.colour("radiance", [1.0] * 3))
+            c = np.array(p.colour("radiance", [1.0] * 3, emitted=True))
+            if c.max() > 0:  # (README's table: nearest; say so, as for the others)
+                warn(self.file, n.line, f"{n.what()} read as our ambient term k_a I_a, "
+                                        "unoccluded: Mitsuba's reaches a Lambert surface "
+                                        "as k_d I_a times the unoccluded share of its "
+                                        "hemisphere, darker in corners and under objects "
+                                        "(nearest)")  # fmt: skip
             r["ambient"] = (np.array(r.get("ambient", [0.0] * 3)) + c).tolist()
             self.where["render.ambient"] = n
             if not self.hide_emitters:
@@ -1506,7 +1523,11 @@ class _Reader:
                 raise _error(n, f"{n.what()}: give either position or to_world, not both")
             pos = pos if pos is not None else (t.matrix[:3, 3].tolist() if t else [0.0] * 3)
             lights.append(
-                {"type": "point", "position": pos, "intensity": p.colour("intensity", [1.0] * 3)}
+                {
+                    "type": "point",
+                    "position": pos,
+                    "intensity": p.colour("intensity", [1.0] * 3, emitted=True),
+                }
             )
         elif kind == "spot":
             p = _Plugin(self, n, ("to_world", "intensity", "cutoff_angle", "beam_width"))
@@ -1516,7 +1537,7 @@ class _Reader:
                 "type": "spot",
                 "position": m[:3, 3].tolist(),
                 "look_at": (m[:3, 3] + m[:3, 2]).tolist(),
-                "intensity": p.colour("intensity", [1.0] * 3),
+                "intensity": p.colour("intensity", [1.0] * 3, emitted=True),
             }
             if t is not None and t.lookat is not None:
                 light["position"], light["look_at"] = list(t.lookat[0]), list(t.lookat[1])
@@ -1536,7 +1557,7 @@ class _Reader:
                 {
                     "type": "directional",
                     "direction": d,
-                    "irradiance": p.colour("irradiance", [1.0] * 3),
+                    "irradiance": p.colour("irradiance", [1.0] * 3, emitted=True),
                 }
             )
         else:
