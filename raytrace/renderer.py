@@ -82,6 +82,7 @@ class Prepared:
         self.omat, self.oflags = pack_objects(
             scene.objects, mat_index, g.kind == geo_mod.KIND_SPHERE
         )
+        _warn_textures_without_uvs(scene, g)
         self.has_cull = bool(any(o.cull_backfaces for o in scene.objects))
         self.has_gouraud = bool(any(o.shading == "gouraud" for o in scene.objects))
         self.lights = pack_lights(scene.lights)
@@ -233,6 +234,27 @@ def tree_rays_bound(mirror: float, transmission: float, max_depth: int,
             if lw >= math.log(cutoff):
                 total += math.comb(d, a)
     return total
+
+
+_TEXTURE_WARNED: set = set()  #: (scene file, object) pairs warned of, once a process
+
+
+def _warn_textures_without_uvs(scene: Scene, g) -> None:
+    """A warning for each mesh object whose material has a texture but whose mesh has no
+    texture coordinates (an OBJ whose faces do not all give ``vt``, a glTF without
+    ``TEXCOORD_0``): each triangle then maps the texture by its barycentrics, Mitsuba's
+    convention, which is rarely what the file meant (sweep 17: no word was said)."""
+    for i, obj in enumerate(scene.objects):
+        m = scene.materials.get(obj.material)
+        if m is None or m.texture is None or g.kind[i] != geo_mod.KIND_MESH:
+            continue
+        if g.uvmode[i] != geo_mod.UV_BARYCENTRIC or (str(scene.path), i) in _TEXTURE_WARNED:
+            continue
+        _TEXTURE_WARNED.add((str(scene.path), i))
+        warn(scene.path, f"objects[{obj.index}]",
+             f'material "{obj.material}" has a texture, but the mesh has no texture '
+             "coordinates: each triangle maps it by its barycentrics (Mitsuba's "
+             "convention)")  # fmt: skip
 
 
 def warn_exploding_trees(scene: Scene, max_depth: int, tree_cutoff: bool) -> None:

@@ -1600,3 +1600,96 @@ def test12k_zero_vertex_normals_warn_and_take_the_faces_normals(tmp_path, capsys
     flat = np.array([0, -1, 2]) / math.sqrt(5)
     made = np.isnan(mf.normals).any(axis=1)
     assert np.allclose(n[made], flat) and np.allclose(n[~made], [0, 0, 1])
+
+
+def _gltf_doc(tmp_path, **node):
+    """A one-quad glTF (a data-URI buffer) whose node has the keys ``node``; its JSON."""
+    p = gltf(tmp_path / "n.gltf", [(QUAD_V, QUAD_F, None, None, None)])
+    doc = json.loads(p.read_text())
+    doc["nodes"][0].update(node)
+    return doc
+
+
+@pytest.mark.parametrize(
+    "node, fragment",
+    [
+        ({"translation": [1, 2]}, r"nodes\[0\]\.translation: expected 3 finite numbers"),
+        ({"translation": "1,2,3"}, r"nodes\[0\]\.translation: expected 3 finite numbers"),
+        ({"rotation": [0, 0, 0, 0]}, r"nodes\[0\]\.rotation: a quaternion of length 0"),
+        ({"rotation": [0, 0, 1]}, r"nodes\[0\]\.rotation: expected 4 finite numbers"),
+        ({"scale": [0, 1, 1]}, r"nodes\[0\]\.scale: \[0, 1, 1\] is singular"),
+        ({"matrix": [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1], "translation": [1, 0, 0]},
+         r"nodes\[0\]: a matrix and translation"),
+        ({"matrix": [1, 0, 0, 0.5, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]},
+         r"nodes\[0\]\.matrix: its last row is \[0\.5, 0\.0, 0\.0, 1\.0\]"),
+    ],
+)  # fmt: skip
+def test12n_gltf_node_transforms_are_checked_by_key(tmp_path, node, fragment):
+    """Sweep 17: a two-number translation raised numpy's "shapes (4,4) and (3,3) not
+    aligned", a string one "could not convert string to float"; a matrix beside a
+    translation had both applied, a zero quaternion was the identity, a zero scale and
+    a projective row were taken in silence.  Each is one line naming the node's key;
+    the same file with a valid node reads (the control)."""
+    p = tmp_path / "n.gltf"
+    p.write_text(json.dumps(_gltf_doc(tmp_path, **node)))
+    with pytest.raises(shapes.MeshFileError, match=fragment):
+        shapes.read_mesh_file(p)
+    p.write_text(json.dumps(_gltf_doc(tmp_path, translation=[1, 2, 3], rotation=[0, 0, 0, 1])))
+    assert np.allclose(shapes.read_mesh_file(p).vertices, QUAD_V + [1, 2, 3])
+
+
+def test12o_gltf_attributes_morph_targets_skins_and_buffers_above(tmp_path, capsys):
+    """Sweep 17: a TEXCOORD_0 of 2 elements beside 4 positions was dropped in silence (a
+    one-line error now: glTF asks for equal counts); morph targets with weights and a
+    skin were ignored without a word (warnings now: neither is read); a buffer in a
+    folder above the file (``../buffers/q.bin``, a relative URI) was refused in
+    trimesh's words."""
+    doc = _gltf_doc(tmp_path)
+    doc["accessors"].append({**doc["accessors"][0], "type": "VEC2", "count": 2})
+    doc["accessors"][-1].pop("min", None), doc["accessors"][-1].pop("max", None)
+    doc["meshes"][0]["primitives"][0]["attributes"]["TEXCOORD_0"] = len(doc["accessors"]) - 1
+    p = tmp_path / "uv.gltf"
+    p.write_text(json.dumps(doc))
+    with pytest.raises(shapes.MeshFileError, match=r"TEXCOORD_0: accessors\[2\] holds 2 "):
+        shapes.read_mesh_file(p)
+    doc = _gltf_doc(tmp_path, skin=0)
+    doc["meshes"][0]["weights"] = [1.0]
+    doc["meshes"][0]["primitives"][0]["targets"] = [{"POSITION": 0}]
+    doc["skins"] = [{"joints": [0]}]
+    p = tmp_path / "morph.gltf"
+    p.write_text(json.dumps(doc))
+    shapes.read_mesh_file(p)
+    err = capsys.readouterr().err
+    assert "meshes[0]: its morph targets are not applied" in err
+    assert "nodes[0].skin: not read" in err
+    doc = _gltf_doc(tmp_path)
+    uri = doc["buffers"][0]["uri"]
+    (tmp_path / "buffers").mkdir()
+    (tmp_path / "buffers" / "q.bin").write_bytes(base64.b64decode(uri.split(",", 1)[1]))
+    doc["buffers"][0]["uri"] = "../buffers/q.bin"
+    (tmp_path / "models").mkdir()
+    p = tmp_path / "models" / "up.gltf"
+    p.write_text(json.dumps(doc))
+    assert np.allclose(shapes.read_mesh_file(p).vertices, QUAD_V)
+
+
+def test12p_non_finite_uvs_are_refused_and_a_texture_without_uvs_is_warned_of(tmp_path, capsys):
+    """Sweep 17: ``vt nan 0`` and ``vt 1e400 0`` were dropped in silence, and a texture on
+    a mesh without uvs (an OBJ whose faces do not all name a ``vt``) was mapped by each
+    triangle's barycentrics without a word.  The first is an error, the second a
+    warning naming the object and its material."""
+    write_png(tmp_path / "t.png", np.full((2, 2, 3), 0.5))
+    (tmp_path / "m.mtl").write_text("newmtl m\nmap_Kd t.png\n")
+    v = "mtllib m.mtl\nusemtl m\nv 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\n"
+    (tmp_path / "nan.obj").write_text(v + "vt nan 0\nvt 1e400 0\nvt 0 1\nf 1/1 2/2 3/3\n")
+    with pytest.raises(shapes.MeshFileError, match=r"non-finite texture coordinates: vertex"):
+        shapes.read_mesh_file(tmp_path / "nan.obj")
+    (tmp_path / "mix.obj").write_text(v + "vt 0 0\nvt 1 0\nvt 1 1\nf 1/1 2/2 3/3\nf 1 3 4\n")
+    text = VIEW.format(w=4, h=4, vh=1) + '[[objects]]\ntype = "mesh"\nfile = "mix.obj"\n'
+    render(load_scene(write(tmp_path / "s.toml", text)))
+    err = capsys.readouterr().err
+    assert 'objects[0]: warning: material "mix.obj:m" has a texture, but the mesh has no' in err
+    (tmp_path / "ok.obj").write_text(v + "vt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nf 1/1 2/2 3/3 4/4\n")
+    text = text.replace("mix.obj", "ok.obj")
+    render(load_scene(write(tmp_path / "s2.toml", text)))
+    assert "has a texture, but" not in capsys.readouterr().err  # the control

@@ -25,6 +25,7 @@ import hashlib
 import io
 import json
 import logging
+import math
 import os
 import re
 from dataclasses import dataclass, field
@@ -535,6 +536,10 @@ def _checked_arrays(v, f, uv, n, ply_data, notes: list, records=None):
     # PLY, and nothing needs it (vertex normals merge positions themselves, Embree and the
     # raster engine take duplicate vertices and degenerate faces as they are).
     uv = np.asarray(uv, dtype=float) if uv is not None and len(uv) == len(v) else None
+    if uv is not None and not np.all(np.isfinite(uv)):
+        j = int(np.argmax(~np.isfinite(uv).all(axis=1)))
+        # (sweep 17: they were dropped in silence, and the texture mapped by barycentrics)
+        raise MeshFileError(f"non-finite texture coordinates: vertex {j}'s are {uv[j].tolist()}")
     if n is not None:
         n = np.array(n, dtype=float)
         if n.shape != v.shape:
@@ -1186,15 +1191,66 @@ def check_gltf(path, data: bytes, header: dict, notes: list) -> None:
             raise MeshFileError(f"nodes[{k}].children: expected node indices below {len(nodes)}")
     _gltf_acyclic(nodes)
     for k, node in enumerate(nodes):
-        m = node.get("matrix") if isinstance(node, dict) else None
-        if m is None:
-            continue
+        if isinstance(node, dict):
+            _check_gltf_node(k, node)
+            if "skin" in node and "mesh" in node:
+                notes.append((None, f"nodes[{k}].skin: not read; the mesh is placed by its "
+                                    "node's transform, not by its joints"))  # fmt: skip
+    meshes = _gltf_list(header, "meshes")
+    for i, mesh in enumerate(meshes):
+        prims = mesh.get("primitives") if isinstance(mesh, dict) else None
+        weighted = isinstance(mesh, dict) and _gltf_weighted(mesh.get("weights"))
+        weighted |= any(isinstance(nd, dict) and nd.get("mesh") == i
+                        and _gltf_weighted(nd.get("weights")) for nd in nodes)  # fmt: skip
+        if weighted and any(isinstance(p, dict) and p.get("targets")
+                            for p in (prims if isinstance(prims, list) else [])):  # fmt: skip
+            notes.append((None, f"meshes[{i}]: its morph targets are not applied (their "
+                                "weights are not 0): the base geometry is drawn"))  # fmt: skip
+
+
+def _gltf_weighted(w) -> bool:
+    """Whether morph-target weights ``w`` (a mesh's or node's ``weights``) move anything."""
+    return isinstance(w, list) and any(_is_real(x) and x != 0 for x in w)
+
+
+def _check_gltf_node(k: int, node: dict) -> None:
+    """MeshFileError naming node k's transform key where glTF 2.0 (section 5.25, "node")
+    forbids it: a ``matrix`` of other than 16 finite numbers, not affine (its last row
+    other than 0 0 0 1: trimesh dropped a projective row) or singular, or beside
+    ``translation``, ``rotation`` or ``scale`` (trimesh applied both); a translation or
+    scale of other than 3 finite numbers, a rotation of other than 4 (a unit quaternion:
+    one of length 0 is no rotation), a scale that flattens the mesh.  trimesh's own
+    messages named no key (sweep 17: "shapes (4,4) and (3,3) not aligned")."""
+    m = node.get("matrix")
+    trs = [key for key in ("translation", "rotation", "scale") if key in node]
+    if m is not None:
         ok = isinstance(m, list) and len(m) == 16 and all(_is_real(x) for x in m)
         if not ok:
             raise MeshFileError(f"nodes[{k}].matrix: expected 16 finite numbers")
+        if trs:
+            raise MeshFileError(f"nodes[{k}]: a matrix and {', '.join(trs)}: glTF allows "
+                                "one way to give a node's transform, not both")  # fmt: skip
         a = np.array(m, float).reshape(4, 4).T  # column-major
         if not abs(np.linalg.det(a[:3, :3])) >= _GLTF_SINGULAR:
             raise MeshFileError(f"nodes[{k}].matrix: singular (it flattens the mesh)")
+        if not np.array_equal(a[3], [0.0, 0.0, 0.0, 1.0]):
+            raise MeshFileError(f"nodes[{k}].matrix: its last row is {a[3].tolist()}, "
+                                "expected 0 0 0 1 (an affine transform)")  # fmt: skip
+        return
+    for key, n in (("translation", 3), ("rotation", 4), ("scale", 3)):
+        v = node.get(key)
+        if v is None:
+            continue
+        if not (isinstance(v, list) and len(v) == n and all(_is_real(x) for x in v)):
+            raise MeshFileError(f"nodes[{k}].{key}: expected {n} finite numbers, got "
+                                f"{one_line(repr(v), 40)}")  # fmt: skip
+    q = node.get("rotation")
+    if q is not None and not math.sqrt(sum(x * x for x in q)) > 1e-6:
+        raise MeshFileError(f"nodes[{k}].rotation: a quaternion of length 0, expected a "
+                            "unit quaternion (x, y, z, w)")  # fmt: skip
+    sc = node.get("scale")
+    if sc is not None and not abs(sc[0] * sc[1] * sc[2]) >= _GLTF_SINGULAR:
+        raise MeshFileError(f"nodes[{k}].scale: {sc} is singular (it flattens the mesh)")
 
 
 def _gltf_index(v, n: int) -> bool:
@@ -1275,6 +1331,15 @@ def _gltf_primitive_accessors(where: str, prim: dict, accessors: list, notes: li
                 '"normalized": true; glTF 2.0 allows unsigned byte or short texture '
                 "coordinates only normalized (to [0, 1])"
             )
+    pos = attrs.get("POSITION")
+    n_pos = accessors[pos].get("count") if _gltf_index(pos, len(accessors)) else None
+    for name, k in attrs.items():
+        if not _gltf_index(k, len(accessors)):
+            continue
+        n = accessors[k].get("count")
+        if n_pos is not None and n != n_pos:  # (glTF 2.0 3.7.2.1: all the same count)
+            raise MeshFileError(f"{where}.attributes.{name}: accessors[{k}] holds {n} "
+                                f"elements, POSITION {n_pos}; expected the same count")  # fmt: skip
     k = prim.get("indices")
     if k is None:
         k = attrs.get("POSITION")
@@ -1331,13 +1396,14 @@ def gltf_uri_file(path: Path, uri: str) -> Path:
 def _gltf_resolver(trimesh, path: Path):
     """A trimesh resolver for the glTF at ``path`` that opens its buffers and images by
     :func:`gltf_uri_file` (trimesh's own opens the name as written, so a percent-encoded
-    name was not found)."""
+    name was not found), also in a folder above the file's (``../buffers/a.bin``, a
+    relative URI as glTF allows: trimesh refused it, in its own words, sweep 17)."""
 
     class _Resolver(trimesh.resolvers.FilePathResolver):
         def get(self, name: str):
             return super().get(os.path.relpath(gltf_uri_file(path, name), path.parent))
 
-    return _Resolver(str(path))
+    return _Resolver(str(path), allow_anywhere=True)
 
 
 def _glb_bin_length(data: bytes) -> int:
