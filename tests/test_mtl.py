@@ -1693,3 +1693,23 @@ def test12p_non_finite_uvs_are_refused_and_a_texture_without_uvs_is_warned_of(tm
     text = text.replace("mix.obj", "ok.obj")
     render(load_scene(write(tmp_path / "s2.toml", text)))
     assert "has a texture, but" not in capsys.readouterr().err  # the control
+
+
+def test12q_an_mtl_and_an_ascii_stl_may_start_with_a_byte_order_mark(tmp_path):
+    """Sweep 17: an MTL file starting with a UTF-8 byte-order mark was refused ('"\\ufeff
+    newmtl" before any "newmtl"'), an ASCII STL with one was "not an STL file"; OBJ and
+    NFF files with one were read.  Both are read now, as without the mark."""
+    bom = b"\xef\xbb\xbf"
+    (tmp_path / "m.mtl").write_bytes(bom + b"newmtl red\nKd 0.8 0.1 0.1\n")
+    (tmp_path / "m.obj").write_text(
+        "mtllib m.mtl\nusemtl red\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"
+    )
+    text = VIEW.format(w=4, h=4, vh=1) + '[[objects]]\ntype = "mesh"\nfile = "m.obj"\n'
+    s = load_scene(write(tmp_path / "s.toml", text))
+    assert np.allclose(s.materials["m.obj:red"].diffuse, [0.8, 0.1, 0.1])
+    stl = b"solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\n"
+    stl += b"endloop\nendfacet\nendsolid t\n"
+    (tmp_path / "t.stl").write_bytes(bom + stl)
+    (tmp_path / "u.stl").write_bytes(stl)
+    a, b = shapes.read_mesh_file(tmp_path / "t.stl"), shapes.read_mesh_file(tmp_path / "u.stl")
+    assert len(a.faces) == 1 and np.array_equal(a.vertices, b.vertices)

@@ -254,13 +254,16 @@ def read_mesh_bytes(path) -> bytes:
     if not data.strip():
         raise MeshFileError("the file is empty")
     suffix = path.suffix.lower()
+    if suffix in (".obj", ".off", ".stl") and not (suffix == ".stl" and _stl_binary(data)):
+        # a UTF-8 byte-order mark is no statement (sweep 17: an ASCII STL with one was
+        # "not an STL file", as trimesh reads it)
+        data = data.removeprefix(b"\xef\xbb\xbf")
     _check_format(suffix, data)
     text = suffix in (".obj", ".off") or (suffix == ".stl" and not _stl_binary(data))
     if text and not _is_utf8(data):
         data = data.decode("latin-1").encode("utf-8")  # as the MTL reader takes such text
     if suffix == ".obj":
-        # a UTF-8 byte-order mark is no statement; CRLF and CR-only lines end as LF ones
-        data = data.removeprefix(b"\xef\xbb\xbf")
+        # CRLF and CR-only lines end as LF ones
         if b"\r" in data:
             data = data.replace(b"\r\n", b"\n").replace(b"\r", b"\n")
     return data

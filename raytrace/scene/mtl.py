@@ -296,6 +296,7 @@ class MaterialReader:
             raw = lib.read_bytes()
         except OSError as e:
             raise SceneError(str(lib), "", f"cannot read: {e.strerror or e}") from None
+        raw = raw.removeprefix(b"\xef\xbb\xbf")  # a UTF-8 byte-order mark (sweep 17)
         try:
             text = raw.decode("utf-8")
         except UnicodeDecodeError:
