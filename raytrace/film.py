@@ -309,7 +309,33 @@ def write_image(
             ok = out.close() and ok
         if not ok:
             raise UserError(f"{path}: cannot write image: {oiio.geterror() or 'write failed'}")
+        _check_written(tmp, path)
     return clamped
+
+
+#: the last 12 bytes of every complete PNG file: its IEND chunk (length 0, type, CRC)
+_PNG_END = b"\x00\x00\x00\x00IEND\xaeB`\x82"
+
+
+def _check_written(tmp: Path, path: Path) -> None:
+    """UserError naming ``path`` where the image written to ``tmp`` did not reach the
+    disk whole: its data are flushed to the device (``fsync``, which reports a write that
+    failed late), and a PNG must end with its IEND chunk.  OpenImageIO's PNG writer
+    reports success when the disk is full (sweep 17: the old PNG was replaced by an
+    empty file, or a cut one, with exit 0)."""
+    try:
+        fd = os.open(tmp, os.O_RDONLY)
+        try:
+            os.fsync(fd)
+            size = os.fstat(fd).st_size
+            tail = os.pread(fd, len(_PNG_END), max(0, size - len(_PNG_END)))
+        finally:
+            os.close(fd)
+    except OSError as e:
+        raise UserError(f"{path}: cannot write image: {e.strerror or e}") from None
+    if size == 0 or (path.suffix.lower() == ".png" and tail != _PNG_END):
+        raise UserError(f"{path}: cannot write image: the file was cut short at {size} bytes "
+                        "(is the disk full?); the old file is left as it was")  # fmt: skip
 
 
 def _chunks(h: int, row_bytes: int):

@@ -204,10 +204,34 @@ def _lean_load_overload(self, sig, target_context):
             return None
 
 
+_SAVE_WARNED: list = [False]
+
+
+def _safe_save_overload(self, sig, data):
+    """numba's ``Cache.save_overload``, where a write that fails (a full disk, a file-size
+    limit: sweep 17 saw numba's OSError end a render in a traceback) is one warning line
+    for the process and no error: the kernel runs, and is compiled again next time."""
+    try:
+        self._save_overload(sig, data)
+    except OSError as e:
+        if not _SAVE_WARNED[0]:
+            _SAVE_WARNED[0] = True
+            from .errors import warn
+
+            warn(self.cache_path, None,
+                 f"cannot save compiled kernels here ({e.strerror or e}): they are "
+                 "compiled again by the next process")  # fmt: skip
+
+
 def _lean_loads(caching) -> bool:
     """Replace ``caching.Cache.load_overload`` (module ``numba.core.caching``) by
-    :func:`_lean_load_overload`; returns whether it was replaced."""
+    :func:`_lean_load_overload`, and its ``save_overload`` by
+    :func:`_safe_save_overload`; returns whether the load was replaced."""
     cache = getattr(caching, "Cache", None)
+    save = getattr(cache, "save_overload", None)
+    if save is not None and "_save_overload" in getattr(getattr(save, "__code__", None),
+                                                         "co_names", ()):  # fmt: skip
+        cache.save_overload = _safe_save_overload
     own = getattr(cache, "load_overload", None)
     if own is None or own is _lean_load_overload:
         return own is _lean_load_overload

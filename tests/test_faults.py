@@ -339,3 +339,32 @@ def test_a_command_lists_each_output_folder_once(tmp_path, monkeypatch):
                  "--png", str(frames / "f_##.png"), "-q"]) == 0  # fmt: skip
     assert listed.count(str(frames)) <= 1, listed.count(str(frames))
     assert len(list(frames.glob("f_*.png"))) == 40
+
+
+def test06_a_png_that_cannot_be_written_whole_leaves_the_old_file(tmp_path):
+    """Sweep 17: on a full disk OpenImageIO's PNG writer reported success, and the old PNG
+    was replaced by an empty or cut file (exit 0).  A file-size limit (RLIMIT_FSIZE, as a
+    full disk: writes past it fail) stands in for the full disk: the render must fail in
+    one line naming the PNG, and the old file, its bytes, stay.  (numba's own cache
+    writes past the limit raised an OSError traceback: now one warning.)"""
+    out = tmp_path / "keep.png"
+    old = bytes(range(256)) * 4
+    out.write_bytes(old)
+    code = (
+        "import resource, signal, sys\n"
+        "signal.signal(signal.SIGXFSZ, signal.SIG_IGN)\n"
+        "resource.setrlimit(resource.RLIMIT_FSIZE, (1500, 1500))\n"
+        "from raytrace.cli import main\n"
+        f"sys.exit(main(['render', {str(SCENES / 'whitted.toml')!r}, '-o', {str(out)!r},"
+        " '--width', '64', '--height', '48', '--spp', '1', '-q']))\n"
+    )
+    p = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True, text=True)
+    assert p.returncode == 2, (p.returncode, p.stderr)
+    lines = p.stderr.strip().splitlines()
+    assert lines[-1] == (
+        f"{out}: cannot write image: the file was cut short at 1500 bytes (is the disk full?); "
+        "the old file is left as it was"
+    ), p.stderr
+    # a kernel numba compiles here cannot be saved past the limit either: one warning
+    assert all("warning: cannot save compiled kernels here" in ln for ln in lines[:-1]), lines
+    assert out.read_bytes() == old and _temporaries(tmp_path) == []
