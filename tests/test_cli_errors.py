@@ -729,3 +729,53 @@ def test_a_thread_count_numba_cannot_take_is_one_line(value, tmp_path):
         "numba may use), or leave it unset (one per core)"
     )
     assert not (tmp_path / "x.exr").exists()
+
+
+@pytest.mark.parametrize("value", ["bogus", "tbb"])
+def test_a_threading_layer_numba_cannot_take_is_one_line(value, tmp_path):
+    """Sweep 17: NUMBA_THREADING_LAYER=bogus (and tbb, not installed) raised numba's
+    ValueError from the first parallel kernel, a traceback after the scene was built."""
+    import importlib.util
+
+    if value == "tbb" and importlib.util.find_spec("tbb") is not None:
+        pytest.skip("Intel TBB is installed here: the tbb layer is valid")
+    env = {**os.environ, "NUMBA_THREADING_LAYER": value}
+    argv = [
+        sys.executable,
+        "-m",
+        "raytrace",
+        "render",
+        WHITTED,
+        "-q",
+        "-o",
+        str(tmp_path / "x.exr"),
+    ]
+    r = subprocess.run(argv, capture_output=True, text=True, env=env)
+    assert r.returncode == 2 and "Traceback" not in r.stderr, r.stderr
+    assert r.stderr.strip().startswith(f"NUMBA_THREADING_LAYER={value!r}: "), r.stderr
+    assert len(r.stderr.strip().splitlines()) == 1 and not (tmp_path / "x.exr").exists()
+
+
+def test_a_file_name_that_is_not_utf8_is_one_line_before_any_work(tmp_path):
+    """Sweep 17: a scene or an output named with bytes that are not UTF-8 (Python hands
+    them on as surrogates) ended render, compare, reference, export and explain in
+    tracebacks, some after the whole render (OpenImageIO and the EXR header take text)."""
+    bad = os.fsdecode(bytes(tmp_path) + b"/yy\xff.exr")
+    argv = [sys.executable, "-m", "raytrace", "render", WHITTED, "-q", "-o", bad]
+    r = subprocess.run(argv, capture_output=True, text=True, errors="replace")
+    assert r.returncode == 2 and "Traceback" not in r.stderr, r.stderr
+    assert "not valid UTF-8; raytrace reads and writes file names as UTF-8" in r.stderr
+    assert list(tmp_path.iterdir()) == []
+
+
+@pytest.mark.parametrize("ref", ["", ".", "/", "missing.exr"])
+def test_compare_of_an_empty_a_folder_or_a_missing_name_is_one_line(ref, tmp_path, capsys):
+    """Sweep 17: ``compare w.exr ''`` (and ``./``, ``/``) raised pathlib's "has an empty
+    name" from the sidecars' names, a traceback."""
+    from raytrace.film import write_image
+
+    test = tmp_path / "t.exr"
+    write_image(test, np.ones((2, 2, 3), np.float32), ["R", "G", "B"])
+    rc, err = _main(["compare", str(test), ref], capsys)
+    assert rc == 2 and "expected an image file as the reference" in err, err
+    assert len(err.strip().splitlines()) == 1

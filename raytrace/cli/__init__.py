@@ -153,15 +153,47 @@ def _finish_program(status: int) -> NoReturn:
     os._exit(status)
 
 
+#: numba's threading layers (``NUMBA_THREADING_LAYER``: its names and its kinds)
+_LAYERS = ("default", "safe", "forksafe", "threadsafe", "tbb", "omp", "workqueue")
+
+
 def _check_environment() -> None:
-    """UserError for an environment variable that would make numba's import raise (a
-    traceback, sweep 13): ``NUMBA_NUM_THREADS`` must be a whole number >= 1."""
+    """UserError for an environment variable that would make numba's import or its first
+    parallel kernel raise (a traceback, sweeps 13 and 17): ``NUMBA_NUM_THREADS`` must be a
+    whole number >= 1, ``NUMBA_THREADING_LAYER`` one of numba's layers (tbb installed)."""
+    layer = os.environ.get("NUMBA_THREADING_LAYER")
+    if layer is not None and layer.strip().lower() not in _LAYERS:
+        raise UserError(
+            f"NUMBA_THREADING_LAYER={layer!r}: expected one of {', '.join(_LAYERS)} (numba's "
+            "threading layers), or leave it unset"
+        )
+    if layer is not None and layer.strip().lower() == "tbb":
+        import importlib.util
+
+        if importlib.util.find_spec("tbb") is None:
+            raise UserError("NUMBA_THREADING_LAYER='tbb': Intel TBB is not installed (pip "
+                            "install tbb), or leave it unset")  # fmt: skip
     v = os.environ.get("NUMBA_NUM_THREADS")
     if v is not None and not (re.fullmatch(r"[0-9]{1,6}", v.strip()) and 1 <= int(v) <= 4096):
         raise UserError(
             f"NUMBA_NUM_THREADS={v!r}: expected a whole number from 1 to 4096 (the threads "
             "numba may use), or leave it unset (one per core)"
         )
+
+
+def _check_utf8(argv) -> None:
+    """UserError for an argument that is not UTF-8 text (a file name of other bytes, which
+    Python hands on as surrogates): OpenImageIO, the EXR header and the JSON outputs take
+    text, and such names ended renders in tracebacks after the work (sweep 17)."""
+    for a in argv:
+        try:
+            str(a).encode("utf-8")
+        except UnicodeEncodeError:
+            shown = str(a).encode("utf-8", "surrogateescape").decode("utf-8", "replace")
+            raise UserError(
+                f"argument {shown!r}: not valid UTF-8; raytrace reads and writes file names "
+                "as UTF-8 text (rename the file)"
+            ) from None
 
 
 def main(argv=None) -> int:
@@ -187,6 +219,7 @@ def _main(argv) -> int:
     previous = _install_signal_handlers()
     try:
         _check_environment()
+        _check_utf8(sys.argv[1:] if argv is None else argv)
         parser = build_parser()
         args = parser.parse_args(argv)
         files.check_interrupt()

@@ -150,6 +150,11 @@ def run_compare(args) -> int:
 
     outputs = [("--json", args.json, (".json",)), ("--heatmap", args.heatmap, (".png",))]
     A.check_outputs(outputs)
+    for what, name in (("the test", args.test), ("the reference", args.ref)):
+        p = Path(name)
+        if not p.is_file():  # ('' and '/' had no name for the sidecars: a traceback)
+            said = "an empty name" if not name else "a folder" if p.is_dir() else "file not found"
+            raise UserError(f"{name or repr(name)}: {said}; expected an image file as {what}")
     A.refuse_inputs(outputs, [args.test, args.ref, *sidecar_paths(args.ref)], "an input")
     test = read_linear(args.test, "test")
     ref = read_linear(args.ref, "reference")
