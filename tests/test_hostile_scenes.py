@@ -944,3 +944,27 @@ def test_a_matrix_step_of_small_scale_factors_is_invertible(write_scene):
     ):
         p = write_scene(BASE + box(f"transform = [{{matrix = {rank2}}}]"))
         expect(p, "objects[0].transform[0].matrix", "expected an invertible affine matrix")
+
+
+def test07s_tessellated_spheres_have_a_triangle_budget():
+    """Sweep 17: a 5 KB scene of 200 flat-shaded spheres of 1024 segments (210 M
+    triangles) grew past 5 GB before it ran out of memory.  An object's tessellated
+    spheres may make at most 2^24 triangles: that set is refused at load, naming
+    ``segments``; one sphere of the largest 4096 segments (16.8 M) is still allowed,
+    and the face count of a tessellated sphere is the one the limit counts."""
+    from raytrace.geometry import shapes
+    from raytrace.geometry.limits import MAX_SPHERE_TRIANGLES, sphere_triangles
+
+    base = {
+        "camera": {"position": [0, 0, 5], "look_at": [0, 0, 0]},
+        "materials": {"m": {"diffuse": 0.5}},
+    }
+    many = {"type": "spheres", "material": "m", "shading": "flat", "segments": 1024,
+            "centers": [[3 * k, 0, 0] for k in range(200)], "radii": [1.0] * 200}  # fmt: skip
+    with pytest.raises(SceneError, match=r"objects\[0\]\.segments: 200 spheres of 1024 segments"):
+        scene_from_dict({**base, "objects": [many]}, "t.toml")
+    one = {"type": "sphere", "material": "m", "shading": "flat", "segments": 4096}
+    scene_from_dict({**base, "objects": [one]}, "t.toml")
+    assert sphere_triangles(4096) <= MAX_SPHERE_TRIANGLES < 200 * sphere_triangles(1024)
+    for n in (3, 16, 33):
+        assert len(shapes.uv_sphere((0, 0, 0), 1.0, n, max(2, n // 2))[1]) == sphere_triangles(n)

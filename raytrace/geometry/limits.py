@@ -69,3 +69,17 @@ def check_transform(m: np.ndarray) -> str | None:
         if inv is None or not np.all(np.isfinite(inv)):
             return "the composed transform cannot be inverted in float64 (normals need it)"
     return None
+
+
+#: Most triangles one object's tessellated spheres may make (a ``sphere`` or a ``spheres``
+#: set with flat or Gouraud shading: 2 n (n/2 - 1) each, n its segments): 2^24, one sphere
+#: of the largest 4096 segments (16.8 M triangles, about 4 GB built).  A 5 KB scene of 200
+#: spheres of 1024 segments (210 M triangles) had grown past 5 GB before it ran out of
+#: memory (sweep 17).
+MAX_SPHERE_TRIANGLES = 1 << 24
+
+
+def sphere_triangles(segments: int) -> int:
+    """Triangles of one tessellated sphere of ``segments`` (:func:`raytrace.geometry.
+    shapes.uv_sphere` with ``segments`` around and ``max(2, segments // 2)`` pole to pole)."""
+    return 2 * segments * (max(2, segments // 2) - 1)

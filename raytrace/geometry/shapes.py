@@ -75,15 +75,16 @@ def uv_sphere(center, radius, n_lon: int, n_lat: int):
     n = np.vstack([[0, 0, 1.0], ring, [0, 0, -1.0]])
     north, south = 0, len(n) - 1
     idx = lambda i, j: 1 + i * n_lon + (j % n_lon)  # noqa: E731
-    f = []
-    for j in range(n_lon):
-        f.append((north, idx(0, j), idx(0, j + 1)))
-        for i in range(n_lat - 2):
-            a, b, c, d = idx(i, j), idx(i + 1, j), idx(i + 1, j + 1), idx(i, j + 1)
-            f.append((a, b, c))
-            f.append((a, c, d))
-        f.append((idx(n_lat - 2, j), south, idx(n_lat - 2, j + 1)))
-    return np.asarray(center) + radius * n, np.asarray(f, np.int64), n
+    # per meridian j: the cap at the north pole, two triangles per band, the south cap
+    # (arrays at once: the loop over 16.8 M faces of 4096 segments took half a minute)
+    j = np.arange(n_lon, dtype=np.int64)[:, None]
+    i = np.arange(n_lat - 2, dtype=np.int64)[None, :]
+    a, b, c, d = idx(i, j), idx(i + 1, j), idx(i + 1, j + 1), idx(i, j + 1)
+    bands = np.stack([np.stack([a, b, c], -1), np.stack([a, c, d], -1)], axis=2)
+    top = np.stack([np.full_like(j, north), idx(0, j), idx(0, j + 1)], -1)
+    bottom = np.stack([idx(n_lat - 2, j), np.full_like(j, south), idx(n_lat - 2, j + 1)], -1)
+    f = np.concatenate([top, bands.reshape(n_lon, -1, 3), bottom], axis=1).reshape(-1, 3)
+    return np.asarray(center) + radius * n, f, n
 
 
 def disk(segments: int = 128):

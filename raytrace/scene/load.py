@@ -22,7 +22,13 @@ from .. import config
 from .. import transform as tf
 from ..colour import srgb_to_linear
 from ..errors import SceneError, one_line
-from ..geometry.limits import COORD_LIMIT, MIN_LENGTH, check_transform
+from ..geometry.limits import (
+    COORD_LIMIT,
+    MAX_SPHERE_TRIANGLES,
+    MIN_LENGTH,
+    check_transform,
+    sphere_triangles,
+)
 from ..geometry.shapes import MESH_SUFFIXES
 from . import mtl
 from .animate import parse_path
@@ -735,7 +741,16 @@ def _object(file, i, data, materials, base: Path, reader=None) -> Object:
                 )
         else:
             default = 32 if kind == "sphere" else 16
-            obj.params["segments"] = t.integer("segments", default, 3, 4096)
+            obj.params["segments"] = seg = t.integer("segments", default, 3, 4096)
+            n_sph = 1 if kind == "sphere" else len(obj.params["centers"])
+            if n_sph * sphere_triangles(seg) > MAX_SPHERE_TRIANGLES:
+                raise t.error(
+                    "segments",
+                    f"{n_sph} spheres of {seg} segments tessellate into "
+                    f"{n_sph * sphere_triangles(seg):,} triangles, more than the "
+                    f"{MAX_SPHERE_TRIANGLES:,} an object may make (about 4 GB); use fewer "
+                    'segments, or shading = "phong" (exact spheres)',
+                )
         lin = obj.transform[:3, :3]
         sv = np.linalg.svd(lin, compute_uv=False) if t.has("transform") else None
         if sv is not None and (not np.allclose(sv, sv[0], rtol=1e-6) or np.linalg.det(lin) < 0):
