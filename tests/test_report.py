@@ -407,3 +407,31 @@ def test_cli_makes_a_missing_refs_folder(tmp_path, capsys):
     err = capsys.readouterr().err
     assert rc == 2 and "is not a folder" in err and len(err.strip().splitlines()) == 1, err
     assert not (tmp_path / "r3" / "index.html").exists()
+
+
+@pytest.mark.parametrize("damage", ["junk", "xyz"])
+def test_report_of_an_unusable_reference_is_the_users_mistake(tmp_path, capsys, damage):
+    """Sweep 17: a reference EXR that does not read as radiance (junk bytes, X Y Z channels)
+    was a failed comparison, exit 1, with nothing on stderr, as a regression would be;
+    ``reference`` calls such files an error.  report exits 2 and names the file; a missing
+    reference stays a failed row, not a mistake (the control)."""
+    from raytrace.cli import main
+    from raytrace.film import read_image, write_image
+
+    refs = tmp_path / "refs"
+    refs.mkdir()
+    for suffix in (".exr", ".var.exr", ".json"):
+        shutil.copy(ROOT / "refs" / f"whitted{suffix}", refs / f"whitted{suffix}")
+    ref = refs / "whitted.exr"
+    if damage == "junk":
+        ref.write_bytes(b"not an image" * 100)
+    else:
+        px, names, meta = read_image(ref)  # the same numbers, as X Y Z: no radiance
+        write_image(ref, px, [{"R": "X", "G": "Y", "B": "Z"}.get(n, n) for n in names], meta)
+    scene = str(ROOT / "scenes" / "whitted.toml")
+    argv = ["report", scene, "-o", str(tmp_path / "rep"), "--refs", str(refs), "--spp", "1"]
+    assert main(argv) == 2
+    err = capsys.readouterr().err
+    assert str(ref) in err and "Traceback" not in err, err
+    missing = write_report([scene], tmp_path / "rep2", refs_dir=tmp_path, render_missing=False)
+    assert not missing[0].passed and not missing[0].mistake

@@ -27,6 +27,14 @@ from .report_page import page, scene_payload
 CONVERGENCE_SPP = (1, 4, 16)
 
 
+class ReferenceUnusable(UserError):
+    """A reference whose files exist but cannot be used: an EXR or variance that does not
+    read as radiance (junk, other channels, NaN), or files that are not the reference
+    their sidecar describes.  The user's to mend (``raytrace reference --force``), as
+    ``reference`` refuses them: ``report`` exits 2, not 1 (sweep 17: such a reference was
+    a failed comparison, a regression to the reader, with nothing on stderr)."""
+
+
 @dataclass
 class SceneValidation:
     scene_path: Path
@@ -48,8 +56,9 @@ class SceneValidation:
     #: made by :func:`write_report` once the scene's pictures are written; the images and
     #: maps are then dropped (a report of 200 scenes held them all: 726 MB at 160x120)
     viewer: dict | None = None
-    #: the error is the scene's own (a SceneError: it cannot be read or built), a user's
-    #: mistake (the report exits 2), not a failed check
+    #: the error is the scene's own (a SceneError: it cannot be read or built) or its
+    #: reference's (:class:`ReferenceUnusable`), a user's mistake (the report exits 2),
+    #: not a failed check
     mistake: bool = False
 
     @property
@@ -100,13 +109,16 @@ def validate_scene(
             f"{scene.path.name}: no reference at {ref_exr} (run: raytrace reference {scene.path})"
         )
     # refused as compare refuses them: no EXR, NaN or Inf (film.write_image needs C order)
-    ref = np.ascontiguousarray(read_linear(ref_exr, "reference"))
     var_p, _ = sidecar_paths(ref_exr)
-    ref_var = read_variance(var_p, ref_exr, ref)
+    try:
+        ref = np.ascontiguousarray(read_linear(ref_exr, "reference"))
+        ref_var = read_variance(var_p, ref_exr, ref)
+    except UserError as e:
+        raise ReferenceUnusable(str(e)) from None
     if ref_var is None:  # (reference_status said it is there: removed since)
         raise UserError(f"{var_p}: the reference's variance is missing")
     if status == "mismatched":  # (after the checks of the pictures, which say more)
-        raise UserError(incomplete_reference(ref_exr) or f"{ref_exr}: not one reference")
+        raise ReferenceUnusable(incomplete_reference(ref_exr) or f"{ref_exr}: not one reference")
     meta = read_sidecar(ref_exr) or {}
     h, w = ref.shape[:2]
     spp = test_spp or THRESHOLDS["test_spp"]
@@ -203,7 +215,8 @@ def write_report(
                 write_reference(scene, ref, spp=spp or REF_SPP, variant=variant, force=True)
             v = validate_scene(scene, ref, convergence_spp=convergence_spp)
         except UserError as e:
-            v = SceneValidation(sp, ref, "missing", error=str(e), mistake=isinstance(e, SceneError))
+            mistake = isinstance(e, SceneError | ReferenceUnusable)
+            v = SceneValidation(sp, ref, "missing", error=str(e), mistake=mistake)
             results.append(v)
             continue
         im = report_images(sp)
