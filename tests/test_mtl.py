@@ -1713,3 +1713,26 @@ def test12q_an_mtl_and_an_ascii_stl_may_start_with_a_byte_order_mark(tmp_path):
     (tmp_path / "u.stl").write_bytes(stl)
     a, b = shapes.read_mesh_file(tmp_path / "t.stl"), shapes.read_mesh_file(tmp_path / "u.stl")
     assert len(a.faces) == 1 and np.array_equal(a.vertices, b.vertices)
+
+
+def test12r_a_deep_gltf_node_chain_is_placed_in_linear_time(tmp_path):
+    """Sweep 17: a quad under 800 nested nodes took 50 s to read (3,000: past 120 s):
+    trimesh multiplies a path's matrices by numpy's multi_dot, whose order search takes
+    time ~n^3.  Each node's transform is now multiplied along its path: 1,000 nested
+    translations and quarter turns place the quad where composing them by hand does."""
+    doc = _gltf_doc(tmp_path)
+    n = 1000
+    q = [0.0, 0.0, math.sin(math.pi / 8), math.cos(math.pi / 8)]  # 45 degrees about z
+    doc["nodes"] = [{"children": [k + 1], "translation": [0.01, 0, 0], "rotation": q}
+                    for k in range(n)] + [{"mesh": 0}]  # fmt: skip
+    doc["scenes"] = [{"nodes": [0]}]
+    p = tmp_path / "deep.gltf"
+    p.write_text(json.dumps(doc))
+    m = np.eye(4)
+    c, s = math.cos(math.pi / 4), math.sin(math.pi / 4)
+    step = np.array([[c, -s, 0, 0.01], [s, c, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1.0]])
+    for _ in range(n):
+        m = m @ step
+    want = QUAD_V @ m[:3, :3].T + m[:3, 3]
+    got = shapes.read_mesh_file(p).vertices
+    assert np.allclose(np.sort(got, axis=0), np.sort(want, axis=0), atol=1e-9)

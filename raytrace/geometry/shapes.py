@@ -940,14 +940,36 @@ def _absolute(token: bytes, nv: int, nvt: int, nvn: int) -> bytes:
     return b"/".join(parts)
 
 
+def _world_matrix(graph, node) -> np.ndarray:
+    """(4, 4): the transform from the world (``graph.base_frame``) to ``node`` of a trimesh
+    scene graph, as ``graph.get`` gives it, multiplied along the path left to right:
+    trimesh's own takes numpy's ``multi_dot``, whose search for the best order takes time
+    ~n^3 in the path's length (sweep 17: a glTF of 800 nested nodes took 50 s, 3,000
+    over 120 s)."""
+    t = graph.transforms
+    path = t.shortest_path(graph.base_frame, node) if node != graph.base_frame else [node]
+    m = np.eye(4)
+    for u, v in zip(path, path[1:]):
+        edge = t.edge_data.get((u, v))
+        if edge is not None:
+            if "matrix" in edge:
+                m = m @ edge["matrix"]
+        else:  # a backward edge (trimesh inverts its matrix too)
+            m = m @ np.linalg.inv(t.edge_data[(v, u)].get("matrix", np.eye(4)))
+    return m
+
+
 def _scene_parts(trimesh, scene, group_of) -> list:
     """``(group_of(mesh), trimesh.Trimesh)`` of every instance of a trimesh Scene's meshes
     in the scene's coordinates: node transforms applied (points by the matrix, normals by
     its inverse transpose, the winding reversed by a mirror)."""
     parts = []
     for node in scene.graph.nodes_geometry:
-        m, gname = scene.graph[node]
-        mesh = scene.geometry[gname]
+        m, gname = (
+            _world_matrix(scene.graph, node),
+            scene.graph.transforms.node_data[node].get("geometry"),
+        )
+        mesh = scene.geometry.get(gname)
         if not isinstance(mesh, trimesh.Trimesh):
             continue
         group = group_of(mesh)
