@@ -1736,3 +1736,64 @@ def test12r_a_deep_gltf_node_chain_is_placed_in_linear_time(tmp_path):
     want = QUAD_V @ m[:3, :3].T + m[:3, 3]
     got = shapes.read_mesh_file(p).vertices
     assert np.allclose(np.sort(got, axis=0), np.sort(want, axis=0), atol=1e-9)
+
+
+def _relative_rule(text: bytes):
+    """The rewrite of negative OBJ face indices line by line, as the Python reader did it
+    (the oracle of :func:`raytrace.geometry.obj_scan.absolute_indices`): ``(text, None)``
+    or ``(None, message)``."""
+    out, n = [], {b"v": 0, b"vt": 0, b"vn": 0}
+    for ln in text.split(b"\n"):
+        word = ln[: ln.find(b" ")] if b" " in ln else b""
+        if word in n:
+            n[word] += 1
+        elif word == b"f" and b"-" in ln:
+            toks = []
+            for tok in ln[2:].split():
+                parts = tok.split(b"/")
+                for k, what in zip(range(len(parts)), (b"v", b"vt", b"vn")):
+                    if parts[k].startswith(b"-") and parts[k][1:].isdigit():
+                        i = int(parts[k])
+                        if n[what] + 1 + i < 1:
+                            return None, f"{what.decode()} {i}, but only {n[what]}"
+                        parts[k] = str(n[what] + 1 + i).encode()
+                toks.append(b"/".join(parts))
+            ln = b"f " + b" ".join(toks)
+        out.append(ln)
+    return b"\n".join(out), None
+
+
+def test12s_negative_obj_indices_are_made_absolute_as_the_line_rule_says():
+    """Sweep 17: an OBJ of 500,000 quads with negative indices took twice as long to read:
+    17 of its 25 s went to rewriting them line by line in Python.  The jitted rewrite
+    (9 - 16x faster on that file, the same bytes) must give the line rule's text on 3,000
+    random files of v / vt / vn / f lines, spacing and odd tokens, and refuse the same
+    files."""
+    import random
+
+    from raytrace.geometry.obj_scan import absolute_indices
+
+    rng = random.Random(17)
+    odd = [b"", b"-x", b"-", b"-1e2", b"--1", b"+1"]
+    for _ in range(3000):
+        lines = [b"# ours"]
+        for _ in range(rng.randint(1, 12)):
+            kind = rng.choice([b"v 0 0 0", b"vt 0 0", b"vn 0 0 1", b"f", b"o x", b"vp 1"])
+            if kind != b"f":
+                lines.append(kind)
+                continue
+            refs = []
+            for _ in range(rng.randint(1, 5)):
+                parts = [str(rng.choice([-3, -2, -1, 1, 2, 3, -10])).encode()
+                         for _ in range(rng.randint(1, 3))]  # fmt: skip
+                if rng.random() < 0.2:
+                    parts[rng.randrange(len(parts))] = rng.choice(odd)
+                refs.append(b"/".join(parts))
+            lines.append(b"f " + rng.choice([b" ", b"  ", b"\t"]).join(refs))
+        text = b"\n".join(lines) + rng.choice([b"", b"\n"])
+        want, why = _relative_rule(text)
+        got, bad = absolute_indices(text)
+        assert got == want, (text, got, want)
+        assert (bad is None) == (why is None), (text, bad, why)
+        if bad is not None:
+            assert why == f"{bad[1]} {bad[2]}, but only {bad[3]}", (why, bad)

@@ -263,3 +263,125 @@ def check_lines(text: bytes) -> np.ndarray:
     if out[VT_MAX] < 0:
         out[VT_MIN] = -1
     return out
+
+
+@njit(cache=True, nogil=True, inline="always")
+def _blank(c):
+    return c == _SP or c == 9 or c == 11 or c == 12 or c == _CR
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def _absolute(t, out, fill, err):
+    """Copy OBJ text ``t`` (LF lines) into ``out`` (with ``fill``; else only count), each
+    ``f`` line that holds a '-' rewritten as ``f`` and its references joined by single
+    spaces, every negative index made absolute: counted back from the ``v``, ``vt`` or
+    ``vn`` lines before it.  Returns the bytes written; -1 where an index counts back past
+    the first, with ``err`` = (the line's start, the part 0 / 1 / 2, the index, the count
+    before it)."""
+    n = len(t)
+    i = 0
+    o = 0
+    nv = 0
+    nvt = 0
+    nvn = 0
+    while i < n:
+        j = _line_end(t, i, n)
+        is_f = j - i >= 2 and t[i] == 102 and t[i + 1] == _SP
+        minus = False
+        if is_f:
+            for k in range(i, j):
+                if t[k] == 45:
+                    minus = True
+                    break
+        if j - i >= 2 and t[i] == 118 and t[i + 1] == _SP:
+            nv += 1
+        elif (
+            j - i >= 3 and t[i] == 118 and t[i + 2] == _SP and (t[i + 1] == 116 or t[i + 1] == 110)
+        ):
+            if t[i + 1] == 116:
+                nvt += 1
+            else:
+                nvn += 1
+        if not (is_f and minus):
+            for k in range(i, j):
+                if fill:
+                    out[o] = t[k]
+                o += 1
+        else:
+            if fill:
+                out[o] = 102
+            o += 1
+            k = i + 2
+            while True:
+                while k < j and _blank(t[k]):
+                    k += 1
+                if k >= j:
+                    break
+                e = k
+                while e < j and not _blank(t[e]):
+                    e += 1
+                if fill:
+                    out[o] = _SP
+                o += 1
+                p = k
+                part = 0
+                while True:
+                    q = p
+                    while q < e and t[q] != 47:
+                        q += 1
+                    number = part < 3 and q - p >= 2 and t[p] == 45
+                    value = 0
+                    for r in range(p + 1, q):
+                        if not (48 <= t[r] <= 57):
+                            number = False
+                            break
+                        if value < 10**17:
+                            value = value * 10 + (t[r] - 48)
+                    if number:
+                        count = nv if part == 0 else (nvt if part == 1 else nvn)
+                        a = count + 1 - value
+                        if a < 1:
+                            err[0], err[1], err[2], err[3] = i, part, value, count
+                            return -1
+                        digits = 1
+                        while a >= 10**digits:
+                            digits += 1
+                        for d in range(digits):
+                            if fill:
+                                out[o + digits - 1 - d] = 48 + (a // 10**d) % 10
+                        o += digits
+                    else:
+                        for r in range(p, q):
+                            if fill:
+                                out[o] = t[r]
+                            o += 1
+                    if q >= e:
+                        break
+                    if fill:
+                        out[o] = 47
+                    o += 1
+                    p = q + 1
+                    part += 1
+                k = e
+        if j < n:
+            if fill:
+                out[o] = _NL
+            o += 1
+        i = j + 1
+    return o
+
+
+def absolute_indices(text: bytes):
+    """``(text, None)``: OBJ text (LF lines) with relative (negative) face indices made
+    absolute, counted back from the ``v``, ``vt`` and ``vn`` lines read so far; or ``(None,
+    (offset of the line, "v" / "vt" / "vn", the index, the lines before it))`` for an index
+    that counts back past the first.  Two jitted passes (the size, then the bytes): the
+    same rewrite line by line in Python took 17 of 25 s of reading 500,000 quads."""
+    t = np.frombuffer(text, np.uint8)
+    err = np.zeros(4, np.int64)
+    size = _absolute(t, np.empty(0, np.uint8), False, err)
+    if size < 0:
+        return None, (int(err[0]), ("v", "vt", "vn")[err[1]], -int(err[2]), int(err[3]))
+    out = np.empty(size, np.uint8)
+    _absolute(t, out, True, err)
+    return out.tobytes(), None

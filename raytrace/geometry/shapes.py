@@ -759,7 +759,17 @@ def _obj_geometry(text: bytes, notes: list) -> bytes:
             f"v/vt/vn counted from 1 (negative: back from the last vertex read), got {got!r}"
         )
     if re.search(rb"\nf [^\n-]*-", text) is not None:
-        text = _absolute_indices(text)
+        from .obj_scan import absolute_indices
+
+        got, bad = absolute_indices(text)
+        if got is None:  # (the text's first line is ours: the file's line is its index)
+            at, what, i, count = bad
+            end = text.find(b"\n", at)
+            shown = text[at : end if end >= 0 else len(text)][:60].decode("utf-8", "replace")
+            line = text.count(b"\n", 0, at)
+            raise MeshFileError(f'line {line}: "f" refers to {what} {i}, but only {count} '
+                                f"{what} lines precede it: {shown!r}")  # fmt: skip
+        text = got
     return _cut_polygon_faces(text, notes)
 
 
@@ -784,28 +794,6 @@ def _note_elements_not_read(text: bytes, notes: list) -> None:
                     if word == b"surf" else "")  # fmt: skip
             notes.append((None, f'{n} {what} element{"s" if n > 1 else ""} ("{word.decode()}"): '
                           f"not a polygon, skipped{hint}"))  # fmt: skip
-
-
-def _absolute_indices(text: bytes) -> bytes:
-    """:func:`_obj_geometry`'s text with relative (negative) face indices made absolute:
-    they count back from the v, vt and vn lines read so far.  MeshFileError for one that
-    counts back past the first (trimesh would read it from the end of the file)."""
-    out, nv, nvt, nvn = [], 0, 0, 0
-    for k, ln in enumerate(text.split(b"\n")):
-        if ln.startswith(b"v "):
-            nv += 1
-        elif ln.startswith(b"vt "):
-            nvt += 1
-        elif ln.startswith(b"vn "):
-            nvn += 1
-        elif ln.startswith(b"f ") and b"-" in ln:
-            try:
-                ln = b"f " + b" ".join(_absolute(t, nv, nvt, nvn) for t in ln[2:].split())
-            except ValueError as e:  # k: the file's line (the text's first line is ours)
-                shown = ln[:60].decode("utf-8", "replace")
-                raise MeshFileError(f'line {k}: "f" refers to {e}: {shown!r}') from None
-        out.append(ln)
-    return b"\n".join(out)
 
 
 #: the start of a face line of four or more vertex references (lines follow a newline)
@@ -922,22 +910,6 @@ def _locate_obj_mistake(data: bytes) -> None:
 def _has_line(data: bytes, start: bytes) -> bool:
     """Whether a line of ``data`` begins with ``start`` (a literal search, not a regex)."""
     return data.startswith(start) or b"\n" + start in data
-
-
-def _absolute(token: bytes, nv: int, nvt: int, nvn: int) -> bytes:
-    """Face vertex ``token`` (v, v/vt, v//vn, v/vt/vn) with negative indices counted back
-    from ``nv`` / ``nvt`` / ``nvn`` read so far (-1: the last), as absolute ones."""
-    parts = token.split(b"/")
-    for k, count, what in zip(range(len(parts)), (nv, nvt, nvn), ("v", "vt", "vn")):
-        if parts[k].startswith(b"-"):
-            try:
-                i = int(parts[k])
-            except ValueError:
-                continue  # not a number: trimesh's reader reports it
-            if count + 1 + i < 1:
-                raise ValueError(f"{what} {i}, but only {count} {what} lines precede it")
-            parts[k] = str(count + 1 + i).encode()
-    return b"/".join(parts)
 
 
 def _world_matrix(graph, node) -> np.ndarray:
