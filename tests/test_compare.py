@@ -200,3 +200,23 @@ def test_compare_refuses_exr_layouts_it_would_misread(tmp_path, capsys):
         assert _cli(["compare", str(tmp_path / f"{name}.exr"), str(tmp_path / "a.exr")]) == 2
         err = capsys.readouterr().err
         assert fragment in err and f"{name}.exr" in err, (name, err)
+
+
+@pytest.mark.parametrize("damage", ["sidecar", "variance"])
+def test_a_damaged_sidecar_or_a_negative_variance_is_refused(tmp_path, damage):
+    """Sweep 17: a reference sidecar of ``{bad`` was read as none (the Z-test skipped:
+    "no sample count", exit 0) where ``[]`` was refused, and a variance of -1 everywhere
+    fed the Z-test.  Both are one line naming the file, exit 2; the same files whole pass
+    (the control)."""
+    a = _img()
+    ref, var, js = tmp_path / "r.exr", tmp_path / "r.var.exr", tmp_path / "r.json"
+    _write(ref, a)
+    _write(tmp_path / "t.exr", a)
+    _write(var, np.full_like(a, 1e-4))
+    js.write_text(json.dumps({"spp": 64}))
+    assert _cli(["compare", str(tmp_path / "t.exr"), str(ref)]) == 0
+    if damage == "sidecar":
+        js.write_text("{bad")
+    else:
+        _write(var, np.full_like(a, -1.0))
+    assert _cli(["compare", str(tmp_path / "t.exr"), str(ref)]) == 2

@@ -161,7 +161,15 @@ def run_compare(args) -> int:
     check_same_size(args.test, test, args.ref, ref)
     var_p, _ = sidecar_paths(args.ref)
     ref_var = read_variance(var_p, args.ref, ref)
-    meta = read_sidecar(args.ref) or {}
+    meta = read_sidecar(args.ref)
+    js = sidecar_paths(args.ref)[1]
+    if meta is None and js.is_file():
+        try:  # a render's --stats beside its EXR is no sidecar; an unreadable file is wrong
+            json.loads(js.read_text(encoding="utf-8-sig"))
+        except (OSError, ValueError) as e:
+            raise UserError(f"{js}: the reference's sidecar is not JSON ({one_line(e, 80)}); "
+                            "render the reference again, or remove it") from None  # fmt: skip
+    meta = meta or {}
     ref_spp = meta.get("spp")
     test_spp = args.spp
     if test_spp is None:

@@ -277,6 +277,11 @@ def read_variance(var_path, ref_path, ref: np.ndarray) -> np.ndarray | None:
     if not Path(var_path).is_file():
         return None
     var = read_linear(var_path, "reference's variance")
+    if np.any(var < 0):  # (a variance is a mean of squares: sweep 17 fed -1 to the Z-test)
+        raise UserError(
+            f"{var_path}: the reference's variance has {int(np.sum(var < 0))} negative "
+            "values; render the reference again (raytrace reference --force)"
+        )
     if var.shape != ref.shape:
         raise UserError(
             f"{var_path}: the reference's variance is {var.shape[1]}x{var.shape[0]} but the "
