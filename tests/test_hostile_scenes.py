@@ -968,3 +968,30 @@ def test07s_tessellated_spheres_have_a_triangle_budget():
     assert sphere_triangles(4096) <= MAX_SPHERE_TRIANGLES < 200 * sphere_triangles(1024)
     for n in (3, 16, 33):
         assert len(shapes.uv_sphere((0, 0, 0), 1.0, n, max(2, n // 2))[1]) == sphere_triangles(n)
+
+
+@pytest.mark.parametrize("where", ["value", "key", "list"])
+def test07t_strings_longer_than_the_limit_are_refused_by_key(where):
+    """Sweep 17: the README's Limits table says strings are at most 1000 characters, but a
+    5,000,000-character object name was rendered (and ``explain`` printed 5 MB of it), and
+    a 5,000-character material key taken.  Each is refused naming its key; 1000 pass."""
+    base = {
+        "camera": {"position": [0, 0, 5], "look_at": [0, 0, 0]},
+        "materials": {"m": {"diffuse": 0.5}},
+        "objects": [{"type": "sphere", "material": "m"}],
+    }
+    for n, ok in ((1000, True), (1001, False)):
+        s = "x" * n
+        if where == "value":
+            sc = {**base, "objects": [{"type": "sphere", "material": "m", "name": s}]}
+        elif where == "key":
+            sc = {**base, "materials": {s: {"diffuse": 0.5}},
+                  "objects": [{"type": "sphere", "material": s}]}  # fmt: skip
+        else:
+            sc = {**base, "render": {"channels": ["yiq", s]}}
+        if ok:
+            if where != "list":
+                scene_from_dict(sc, "t.toml")
+            continue
+        with pytest.raises(SceneError, match="a (string|key) of 1,001 characters; at most 1000"):
+            scene_from_dict(sc, "t.toml")

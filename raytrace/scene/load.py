@@ -21,7 +21,7 @@ import numpy as np
 from .. import config
 from .. import transform as tf
 from ..colour import srgb_to_linear
-from ..errors import SceneError, one_line
+from ..errors import MAX_TEXT, SceneError, one_line
 from ..geometry.limits import (
     COORD_LIMIT,
     MAX_SPHERE_TRIANGLES,
@@ -809,21 +809,22 @@ def _plain(file, v, depth: int = 0, node=None, bulk: bool = False):
     than :data:`MAX_NESTING` (the key path is spelled out only for the error); the
     recursion is bounded by that check."""
     if depth > MAX_NESTING:
-        parts = []
-        while node is not None:
-            node, k = node
-            parts.append(f"[{k}]" if isinstance(k, int) else f".{k}")
-        key = "".join(reversed(parts)).lstrip(".")
         raise SceneError(
             file,
-            one_line(key, 200),
+            _key_path(node),
             f"nesting too deep: arrays or tables nested beyond {MAX_NESTING} levels",
         )
+    if isinstance(v, str) and len(v) > MAX_TEXT:
+        raise SceneError(file, _key_path(node), f"a string of {len(v):,} characters; "
+                                                f"at most {MAX_TEXT} (README, Limits)")  # fmt: skip
     if isinstance(v, dict):
         kind = v.get("type")
         inner = isinstance(kind, str) and kind in BULK_OBJECTS
         out = None
         for k, x in v.items():
+            if len(str(k)) > MAX_TEXT:  # (a 5,000-character material name was taken)
+                raise SceneError(file, _key_path(node), f"a key of {len(str(k)):,} "
+                                 f"characters; at most {MAX_TEXT} (README, Limits)")  # fmt: skip
             y = _plain(file, x, depth + 1, (node, str(k)), inner)
             if y is not x:
                 if out is None:
@@ -832,7 +833,7 @@ def _plain(file, v, depth: int = 0, node=None, bulk: bool = False):
         return v if out is None else out
     if isinstance(v, list | tuple):
         out = None if isinstance(v, list) else list(v)
-        if all(type(x) in _PLAIN_SCALARS for x in v):  # the common leaf list: nothing inside
+        if all(type(x) in _PLAIN_NUMBERS for x in v):  # the common leaf list: nothing inside
             return v if out is None else out
         for j, x in enumerate(v):
             y = _plain(file, x, depth + 1, (node, j))
@@ -848,7 +849,17 @@ def _plain(file, v, depth: int = 0, node=None, bulk: bool = False):
     return v
 
 
-_PLAIN_SCALARS = frozenset((int, float, str, bool))
+_PLAIN_NUMBERS = frozenset((int, float, bool))  #: (strings are checked one by one)
+
+
+def _key_path(node) -> str:
+    """The key path of :func:`_plain`'s ``node`` (a chain of (parent, key) pairs), as the
+    errors spell it (``objects[3].name``), at most 200 characters."""
+    parts = []
+    while node is not None:
+        node, k = node
+        parts.append(f"[{k}]" if isinstance(k, int) else f".{k}")
+    return one_line("".join(reversed(parts)).lstrip("."), 200)
 
 
 def scene_from_dict(data: dict, path, sha256: str = "") -> Scene:
