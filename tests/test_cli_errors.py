@@ -611,7 +611,7 @@ def test_sweep9_empty_export_folder_newlines_and_cluster_options_first(tmp_path,
     t = tmp_path
     monkeypatch.chdir(t)  # where an empty -o would have written
     for argv, fragment in (
-        (["export", WHITTED, "-o", ""], "-o: an empty folder name"),
+        (["export", WHITTED, "-o", ""], "-o: an empty value"),
         (["explain", str(t / "nl\nmissing.toml"), "--matrices"], "nl\\nmissing.toml: file not"),
         (["render", WHITTED, "-q", "-o", str(t / "no\ndir" / "a.exr")], "no\\ndir"),
         (["reference", WHITTED, "--threads-per-worker", "2"], "--threads-per-worker: only"),
@@ -779,3 +779,16 @@ def test_compare_of_an_empty_a_folder_or_a_missing_name_is_one_line(ref, tmp_pat
     rc, err = _main(["compare", str(test), ref], capsys)
     assert rc == 2 and "expected an image file as the reference" in err, err
     assert len(err.strip().splitlines()) == 1
+
+
+@pytest.mark.parametrize(
+    "argv",
+    [["render", WHITTED, "-o", ""], ["report", WHITTED, "-o", ""],
+     ["reference", WHITTED, "-o", ""], ["render", WHITTED, "--stats="]],
+)  # fmt: skip
+def test_an_option_given_an_empty_value_is_one_line(argv, capsys, tmp_path, monkeypatch):
+    """Sweep 17: ``render -o ''`` wrote SCENE_NAME.exr, ``report -o ''`` into the current
+    folder and ``reference -o ''`` to the default reference, as if the option were not
+    given; ``export`` and ``convert`` refused it.  Every empty option value is refused."""
+    monkeypatch.chdir(tmp_path)
+    _check(argv, ": an empty value; give a file name or leave the option out", capsys, tmp_path)

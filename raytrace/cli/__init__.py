@@ -196,6 +196,19 @@ def _check_utf8(argv) -> None:
             ) from None
 
 
+def _check_empty(argv) -> None:
+    """UserError for an option given an empty value (``-o ''``, ``--json=``): render and
+    report took it as no option and wrote to their defaults (sweep 17); no option of
+    raytrace takes an empty value."""
+    argv = [str(a) for a in argv]
+    for k, a in enumerate(argv):
+        opt = argv[k - 1] if a == "" and k and argv[k - 1].startswith("-") else None
+        if a.startswith("--") and a.endswith("=") and len(a) > 3:
+            opt = a[:-1]
+        if opt is not None and not _NEGATIVE_EXP(opt) and opt != "--":
+            raise UserError(f"{opt}: an empty value; give a file name or leave the option out")
+
+
 def main(argv=None) -> int:
     """Run the command line; returns the exit status (0 ok, 1 a failed check, 2 a user
     error, 130 / 143 interrupted by SIGINT / SIGTERM).
@@ -220,6 +233,7 @@ def _main(argv) -> int:
     try:
         _check_environment()
         _check_utf8(sys.argv[1:] if argv is None else argv)
+        _check_empty(sys.argv[1:] if argv is None else argv)
         parser = build_parser()
         args = parser.parse_args(argv)
         files.check_interrupt()
