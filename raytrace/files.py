@@ -300,9 +300,13 @@ def atomic_target(path):
     """Context manager: yields a temporary path beside ``path`` to write; on success the
     temporary replaces ``path`` (unless an interrupt was recorded), on any exception it is
     removed.  Raises UserError (naming ``path``) for a missing folder or a failed write.
-    Inside :func:`one_commit` the finished temporary is left to it to rename."""
+    Inside :func:`one_commit` the finished temporary is left to it to rename.  A symbolic
+    link is followed: the file it names is replaced, and the link stays."""
     global _written
     path = Path(path)
+    if path.is_symlink():  # write where the link points, as a shell's > does: the link
+        # stays (sweep 17: it became a regular file, the file it named left as it was)
+        path = Path(os.path.realpath(path))
     folder = path.parent if str(path.parent) else Path(".")
     if not folder.is_dir():
         raise UserError(f"{path}: folder {folder} does not exist")

@@ -2,6 +2,7 @@
 nothing written.  In-process through ``raytrace.cli.main`` (an exception escaping it
 would fail the test); test06 runs a few through ``python -m raytrace`` end to end."""
 
+import json
 import os
 import subprocess
 import sys
@@ -792,3 +793,23 @@ def test_an_option_given_an_empty_value_is_one_line(argv, capsys, tmp_path, monk
     given; ``export`` and ``convert`` refused it.  Every empty option value is refused."""
     monkeypatch.chdir(tmp_path)
     _check(argv, ": an empty value; give a file name or leave the option out", capsys, tmp_path)
+
+
+def test_an_output_through_a_symbolic_link_replaces_the_file_it_names(tmp_path, capsys):
+    """Sweep 17: ``--stats ls.json`` with ls.json a link to s.json turned the link into a
+    regular file and left s.json as it was.  The file the link names is replaced (as a
+    shell's > writes through it), the link stays; a dangling link's file is made."""
+    target, link = tmp_path / "s.json", tmp_path / "ls.json"
+    target.write_text("{}")
+    link.symlink_to(target.name)
+    out = tmp_path / "o.exr"
+    small = ["--width", "8", "--height", "6", "--spp", "1", "-q"]
+    rc, err = _main(["render", WHITTED, "-o", str(out), "--stats", str(link), "--force", *small],
+                    capsys)  # fmt: skip
+    assert rc == 0, err
+    assert link.is_symlink() and json.loads(target.read_text())["width"] == 8
+    dangling = tmp_path / "d.exr"
+    dangling.symlink_to("made.exr")
+    rc, err = _main(["render", WHITTED, "-o", str(dangling), *small], capsys)
+    assert rc == 0, err
+    assert dangling.is_symlink() and (tmp_path / "made.exr").is_file()
