@@ -1304,3 +1304,21 @@ def test15_an_emitters_uniform_spectrum_is_mitsubas_d65(mi, tmp_path, emitter, k
     )
     if key == "radiance":  # README: nearest, which the reading says
         assert "read as our ambient term k_a I_a, unoccluded" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize(
+    "shape, fragment",
+    [
+        ('<emitter type="point" id="L"/><shape type="sphere"><ref id="L"/></shape>',
+         r'<emitter type="point"> in <shape type="sphere">: only an area emitter may sit'),
+        ('<shape><float name="radius" value="1"/></shape>',
+         r"<shape>: no type attribute \(expected one of sphere"),
+    ],
+)  # fmt: skip
+def test16_shape_mistakes_say_what_they_are(tmp_path, shape, fragment):
+    """Sweep 17: a <ref> to a point light inside a shape was called an unsupported area
+    emitter, and a shape without a type "not in the supported subset"."""
+    p = tmp_path / "s.xml"
+    p.write_text('<scene version="3.0.0"><sensor type="perspective"/>' + shape + "</scene>")
+    with pytest.raises(SceneError, match=fragment):
+        load_mitsuba_xml(p)

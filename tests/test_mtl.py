@@ -947,7 +947,7 @@ def test08b_convert_refuses_what_it_cannot_convert(tmp_path, capsys):
         f"{tmp_path}: is a folder, expected an NFF file or a mesh file to convert"
     )
     assert main(["convert", str(p), "-o", ""]) == 2
-    assert "-o: an empty file name" in capsys.readouterr().err
+    assert "-o: an empty value" in capsys.readouterr().err
 
 
 def test08c_render_a_mesh_file_from_the_command_line(tmp_path):
@@ -1797,3 +1797,25 @@ def test12s_negative_obj_indices_are_made_absolute_as_the_line_rule_says():
         assert (bad is None) == (why is None), (text, bad, why)
         if bad is not None:
             assert why == f"{bad[1]} {bad[2]}, but only {bad[3]}", (why, bad)
+
+
+def test12t_a_glb_bin_chunk_past_the_file_and_a_gltf_without_scenes_say_so(tmp_path):
+    """Sweep 17: a GLB whose BIN chunk claims more bytes than the file holds gave
+    trimesh's "chunk was not expected length!", and a glTF of nodes and meshes without
+    ``scenes`` said "the file holds no triangles"."""
+    import struct
+
+    doc = _gltf_doc(tmp_path)
+    blob = base64.b64decode(doc["buffers"][0].pop("uri").split(",", 1)[1])
+    text = json.dumps(doc).encode()
+    text += b" " * (-len(text) % 4)
+    body = struct.pack("<I", len(text)) + b"JSON" + text
+    body += struct.pack("<I", 10**9) + b"BIN\0" + blob
+    (tmp_path / "b.glb").write_bytes(b"glTF" + struct.pack("<II", 2, 12 + len(body)) + body)
+    with pytest.raises(shapes.MeshFileError, match=r"GLB BIN chunk: a length of 1000000000"):
+        shapes.read_mesh_file(tmp_path / "b.glb")
+    doc = _gltf_doc(tmp_path)
+    doc.pop("scenes"), doc.pop("scene")
+    (tmp_path / "n.gltf").write_text(json.dumps(doc))
+    with pytest.raises(shapes.MeshFileError, match=r'no "scenes": the file\'s meshes are'):
+        shapes.read_mesh_file(tmp_path / "n.gltf")

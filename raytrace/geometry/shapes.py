@@ -1057,6 +1057,13 @@ def check_gltf(path, data: bytes, header: dict, notes: list) -> None:
             raise MeshFileError(
                 f"GLB header: a length of {total} bytes, but the file has {len(data)}"
             )
+        at = _glb_bin_at(data)
+        if at is not None and int.from_bytes(data[at : at + 4], "little") > len(data) - at - 8:
+            raise MeshFileError(  # (trimesh: "chunk was not expected length!", sweep 17)
+                f"GLB BIN chunk: a length of {int.from_bytes(data[at : at + 4], 'little')} "
+                f"bytes, but the file holds {len(data) - at - 8} after its chunk header"
+            )
+
     req = header.get("extensionsRequired") or []
     if req:
         raise MeshFileError(
@@ -1178,6 +1185,10 @@ def check_gltf(path, data: bytes, header: dict, notes: list) -> None:
         if not scenes:
             raise MeshFileError(f"scene: {one_line(repr(sc), 20)}, but the file has no scenes")
         raise MeshFileError(f"scene: expected a scene index below {len(scenes)}, got {sc!r}")
+    if not scenes and _gltf_list(header, "meshes"):
+        raise MeshFileError('no "scenes": the file\'s meshes are placed in no scene (a glTF '
+                            "without scenes is a library of them); expected scenes and "
+                            "their nodes")  # fmt: skip
     for k, scene in enumerate(scenes):
         roots = scene.get("nodes", []) if isinstance(scene, dict) else None
         if not (isinstance(roots, list) and all(_gltf_index(c, len(nodes)) for c in roots)):

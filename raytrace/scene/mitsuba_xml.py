@@ -1576,11 +1576,17 @@ class _Reader:
             "obj": ("filename", "face_normals", "flip_tex_coords"),
             "ply": ("filename", "face_normals"),
         }
+        if "type" not in n.attrs:
+            raise _error(n, f"{n.what()}: no type attribute (expected one of {', '.join(SHAPES)})")
         if kind not in own:
             raise _unsupported(n, SHAPES)
         p = _Plugin(self, n, (*common, *own[kind]), ("bsdf", "emitter"))
         if p.nested("emitter"):
             c, e = p.nested("emitter")[0]
+            if e.attrs.get("type") != "area":  # (a <ref> to a point light, sweep 17)
+                raise _error(c, f"{e.what()} in {n.what()}: only an area emitter may sit "
+                                "in a shape (Mitsuba refuses others too); put it in the "
+                                "scene")  # fmt: skip
             raise _error(
                 c, f"{e.what()} in {n.what()}: area emitters are not in the supported subset"
             )
