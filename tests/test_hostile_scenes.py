@@ -5,6 +5,7 @@ by probing (tests/fuzz keeps them fixed at random)."""
 from __future__ import annotations
 
 import math
+import re
 import struct
 from pathlib import Path
 
@@ -995,3 +996,26 @@ def test07t_strings_longer_than_the_limit_are_refused_by_key(where):
             continue
         with pytest.raises(SceneError, match="a (string|key) of 1,001 characters; at most 1000"):
             scene_from_dict(sc, "t.toml")
+
+
+@pytest.mark.parametrize(
+    "edit, fragment",
+    [
+        (lambda h: h.replace(b"property float x\n", b""), "element vertex: no property x"),
+        (lambda h: h.replace(b"property float x", b"property float128 x"),
+         "property 'x' of type 'float128'; expected one of PLY's"),
+        (lambda h: h.replace(b"end_header\n", b""), 'its header has no "end_header" line'),
+        (lambda h: h.replace(b"ascii", b"binary_middle_endian"),
+         "format 'binary_middle_endian': expected one of ascii"),
+    ],
+)  # fmt: skip
+def test07u_ply_header_mistakes_name_what_is_wrong(tmp_path, edit, fragment):
+    """Sweep 17: trimesh's messages for these headers were "'x'", "'float128'", "list
+    index out of range" and "PLY is unexpected length"."""
+    from raytrace.geometry.shapes import MeshFileError, read_mesh_file
+
+    data = _ply_faces("ascii", U_VERTS[:3], [[0, 1, 2]])
+    head, body = data.split(b"end_header\n", 1)
+    (tmp_path / "h.ply").write_bytes(edit(head + b"end_header\n") + body)
+    with pytest.raises(MeshFileError, match=re.escape(fragment)):
+        read_mesh_file(tmp_path / "h.ply")

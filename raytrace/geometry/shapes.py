@@ -285,6 +285,8 @@ def _read(path: Path, data: bytes, notes: list) -> MeshFile:
     suffix = path.suffix.lower()
     if suffix == ".off":
         _check_off_counts(data)
+    if suffix == ".ply":
+        _check_ply_header(data)
     try:
         if suffix == ".obj":
             try:
@@ -1719,6 +1721,41 @@ def _check_off_counts(data: bytes) -> None:
             f"truncated OFF: its header declares {nv} vertices and {nf} faces, the file has "
             f"{body} lines of them"
         )
+
+
+#: PLY's scalar types (as written in the spec and by its common writers)
+_PLY_TYPES = {"char", "uchar", "short", "ushort", "int", "uint", "float", "double", "int8",
+              "uint8", "int16", "uint16", "int32", "uint32", "float32", "float64"}  # fmt: skip
+_PLY_FORMATS = ("ascii", "binary_little_endian", "binary_big_endian")
+
+
+def _check_ply_header(data: bytes) -> None:
+    """MeshFileError naming what a PLY header lacks or holds that trimesh would report in
+    its own terms (sweep 17: "'x'", "'float128'", "list index out of range", "PLY is
+    unexpected length"): an ``end_header`` line, a format of the three PLY has, property
+    types PLY has, x, y and z on the vertex element."""
+    from .ply_header import read_header
+
+    h = read_header(data)
+    if h is None:
+        raise MeshFileError('not a PLY file: its header has no "end_header" line')
+    if h.format not in _PLY_FORMATS:
+        raise MeshFileError(f"format {h.format!r}: expected one of {', '.join(_PLY_FORMATS)}")
+    for e in h.elements:
+        for name, count_t, item_t in e.properties:
+            bad = [t for t in (count_t, item_t) if t is not None and t not in _PLY_TYPES]
+            if bad and bad[0] == "?":
+                form = '"property TYPE NAME" or "property list TYPE TYPE NAME"'
+                raise MeshFileError(f"element {e.name}: property {name!r}: expected {form}")
+            if bad:
+                kinds = ", ".join(sorted(_PLY_TYPES))
+                raise MeshFileError(f"element {e.name}: property {name!r} of type {bad[0]!r}; "
+                                    f"expected one of PLY's: {kinds}")  # fmt: skip
+    vertex = next((e for e in h.elements if e.name == "vertex"), None)
+    have = {p[0] for p in vertex.properties} if vertex is not None else set()
+    if vertex is not None and vertex.count and not {"x", "y", "z"} <= have:
+        missing = ", ".join(k for k in "xyz" if k not in have)
+        raise MeshFileError(f"element vertex: no property {missing} (a vertex's position)")
 
 
 def _check_ply_counts(data: bytes, n_vertices: int, n_faces: int) -> None:
