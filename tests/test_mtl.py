@@ -1819,3 +1819,14 @@ def test12t_a_glb_bin_chunk_past_the_file_and_a_gltf_without_scenes_say_so(tmp_p
     (tmp_path / "n.gltf").write_text(json.dumps(doc))
     with pytest.raises(shapes.MeshFileError, match=r'no "scenes": the file\'s meshes are'):
         shapes.read_mesh_file(tmp_path / "n.gltf")
+
+
+def test12u_obj_statements_not_read_are_said_with_their_line(tmp_path, capsys):
+    """Sweep 17: ``call other.obj`` (an OBJ include) and ``csh``, ``lod``, ``shadow_obj``
+    were skipped without a word; each is a warning naming its first line."""
+    text = "v 0 0 0\nv 1 0 0\ncall other.obj\nv 0 1 0\nlod 2\nf 1 2 3\n"
+    (tmp_path / "c.obj").write_text(text)
+    assert len(shapes.read_mesh_file(tmp_path / "c.obj").faces) == 1
+    err = capsys.readouterr().err
+    assert 'line 3: warning: "call" (another file\'s statements, included): not read' in err
+    assert 'line 5: warning: "lod" (a level of detail): not read' in err

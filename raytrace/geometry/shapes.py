@@ -796,6 +796,24 @@ def _note_elements_not_read(text: bytes, notes: list) -> None:
                     if word == b"surf" else "")  # fmt: skip
             notes.append((None, f'{n} {what} element{"s" if n > 1 else ""} ("{word.decode()}"): '
                           f"not a polygon, skipped{hint}"))  # fmt: skip
+    for word, what in _OBJ_STATEMENTS_NOT_READ:
+        n = text.count(b"\n" + word + b" ")
+        if n:
+            notes.append((text.count(b"\n", 0, text.find(b"\n" + word + b" ") + 1),
+                          f'"{word.decode()}" ({what}): not read'
+                          + (f" ({n} such lines)" if n > 1 else "")))  # fmt: skip
+
+
+#: OBJ statements of the spec that change what is drawn and are not read (a note each)
+_OBJ_STATEMENTS_NOT_READ = (
+    (b"call", "another file's statements, included"),
+    (b"csh", "a shell command"),
+    (b"lod", "a level of detail"),
+    (b"shadow_obj", "a shadow object"),
+    (b"trace_obj", "a ray-tracing object"),
+    (b"usemap", "a texture map"),
+    (b"maplib", "texture map files"),
+)
 
 
 #: the start of a face line of four or more vertex references (lines follow a newline)
