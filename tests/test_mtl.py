@@ -1830,3 +1830,16 @@ def test12u_obj_statements_not_read_are_said_with_their_line(tmp_path, capsys):
     err = capsys.readouterr().err
     assert 'line 3: warning: "call" (another file\'s statements, included): not read' in err
     assert 'line 5: warning: "lod" (a level of detail): not read' in err
+
+
+def test12v_an_mtl_with_d_and_tr_that_disagree_warns(tmp_path, capsys):
+    """Sweep 17: ``d 0.3`` then ``Tr 0.3`` in one material took d (dissolve 0.3) and said
+    nothing of the Tr line, which means dissolve 0.7; agreeing ones say nothing."""
+    (tmp_path / "m.mtl").write_text("newmtl a\nd 0.3\nTr 0.3\nnewmtl b\nd 0.3\nTr 0.7\n")
+    v = "mtllib m.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\n"
+    (tmp_path / "m.obj").write_text(v + "usemtl a\nf 1 2 3\nusemtl b\nf 1 3 2\n")
+    text = VIEW.format(w=4, h=4, vh=1) + '[[objects]]\ntype = "mesh"\nfile = "m.obj"\n'
+    load_scene(write(tmp_path / "s.toml", text))
+    err = capsys.readouterr().err
+    assert 'line 3: warning: "Tr 0.3" beside "d 0.3" (line 2), which say other dissolves' in err
+    assert "line 6" not in err

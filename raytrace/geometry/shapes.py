@@ -28,6 +28,7 @@ import logging
 import math
 import os
 import re
+import warnings
 from dataclasses import dataclass, field
 from pathlib import Path
 from urllib.parse import unquote, unquote_to_bytes
@@ -303,8 +304,12 @@ def _read(path: Path, data: bytes, notes: list) -> MeshFile:
             _note_ply_colours(data, notes)
         else:  # (STL and OFF from the bytes read: their text may have been re-encoded)
             where = io.BytesIO(data) if suffix in (".stl", ".off") else str(path)
-            loaded = trimesh.load(where, file_type=suffix[1:], process=False)  # (force="mesh"
-            # drops normals)
+            # (numpy's overflow warnings on 1e300 coordinates reached stderr before our
+            # message, sweep 17; such numbers are refused below)
+            with np.errstate(all="ignore"), warnings.catch_warnings():
+                warnings.simplefilter("ignore", RuntimeWarning)
+                loaded = trimesh.load(where, file_type=suffix[1:], process=False)  # (force=
+                # "mesh" drops normals)
             if isinstance(loaded, trimesh.Scene):
                 parts = _scene_parts(trimesh, loaded, lambda mesh: "")
             else:

@@ -420,6 +420,11 @@ class MaterialReader:
         tr = number("tr", 0.0, 1.0)
         if d is None and tr is not None:
             d = 1.0 - tr
+        elif d is not None and tr is not None and abs(d - (1.0 - tr)) > 1e-6:
+            # (sweep 17: "d 0.3" and "Tr 0.3" together, the second ignored without a word)
+            self.warn(lib, st["tr"][2], "d and tr",
+                      f'"{st["tr"][0]} {st["tr"][1]}" beside "{st["d"][0]} {st["d"][1]}" '
+                      f"(line {st['d'][2]}), which say other dissolves: d is taken")  # fmt: skip
         if d == 0.0 and illum not in (5, 6, 7):
             key = "d" if "d" in st else "tr"
             hint = ('; MeshLab and some other exporters write "Tr 1" meaning opaque (a "d 1" '

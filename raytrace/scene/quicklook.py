@@ -80,8 +80,9 @@ def quicklook_dict(path, folder=None, reader: MaterialReader | None = None):
     except ValueError as e:
         raise SceneError(str(path), "", str(e)) from None
     lo, hi = mf.vertices.min(axis=0), mf.vertices.max(axis=0)
-    c = (lo + hi) / 2
-    r = float(np.linalg.norm(hi - lo)) / 2
+    with np.errstate(all="ignore"):  # (1e300 coordinates: inf, refused below by the limit)
+        c = (lo + hi) / 2
+        r = float(np.linalg.norm(hi - lo)) / 2
     if not r > 0:
         raise SceneError(str(path), "", "the mesh has no extent (all its vertices coincide)")
 
