@@ -277,7 +277,7 @@ MESHES = [
     ("garbage.glb", bytes(range(256)) * 3, "not a GLB file"),
     ("empty.obj", b"", "the file is empty"),
     ("empty.stl", b"", "the file is empty"),
-    ("nan.obj", b"v 0 0 0\nv nan 0 0\nv 0 1 0\nf 1 2 3\n", "non-finite vertex coordinates"),
+    ("nan.obj", b"v 0 0 0\nv nan 0 0\nv 0 1 0\nf 1 2 3\n", "line 2: non-finite vertex coordinates"),
     ("inf.ply", (PLY_HEAD + "0 0 0\ninf 0 0\n0 1 0\n3 0 1 2\n").encode(), "non-finite vertex"),
     ("truncated.ply", (PLY_HEAD + "0 0 0\n1 0 0\n").encode(), "truncated"),
     ("index.ply", (PLY_HEAD + "0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n").encode(), "face 0 refers"),

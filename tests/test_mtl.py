@@ -1682,7 +1682,9 @@ def test12p_non_finite_uvs_are_refused_and_a_texture_without_uvs_is_warned_of(tm
     (tmp_path / "m.mtl").write_text("newmtl m\nmap_Kd t.png\n")
     v = "mtllib m.mtl\nusemtl m\nv 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\n"
     (tmp_path / "nan.obj").write_text(v + "vt nan 0\nvt 1e400 0\nvt 0 1\nf 1/1 2/2 3/3\n")
-    with pytest.raises(shapes.MeshFileError, match=r"non-finite texture coordinates: vertex"):
+    with pytest.raises(
+        shapes.MeshFileError, match=r"line 7: non-finite texture coordinates: .vt nan 0."
+    ):
         shapes.read_mesh_file(tmp_path / "nan.obj")
     (tmp_path / "mix.obj").write_text(v + "vt 0 0\nvt 1 0\nvt 1 1\nf 1/1 2/2 3/3\nf 1 3 4\n")
     text = VIEW.format(w=4, h=4, vh=1) + '[[objects]]\ntype = "mesh"\nfile = "mix.obj"\n'

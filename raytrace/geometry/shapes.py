@@ -333,7 +333,12 @@ def _read(path: Path, data: bytes, notes: list) -> MeshFile:
     for group, meshes in by_group.items():
         v0, f0 = nv, nf
         for mesh in meshes:
-            got = _checked_part(trimesh, mesh, data if suffix == ".ply" else None, notes)
+            try:
+                got = _checked_part(trimesh, mesh, data if suffix == ".ply" else None, notes)
+            except MeshFileError as e:
+                if suffix == ".obj" and str(e).startswith("non-finite"):
+                    _locate_obj_non_finite(data, str(e))
+                raise
             if got is None:
                 continue
             v, f, uv, n = got
@@ -885,6 +890,26 @@ def _cut_polygon_faces(text: bytes, notes: list) -> bytes:
                       f"first here, of {int(n[j])} vertices): cut as ear clipping cuts "
                       "them"))  # fmt: skip
     return b"".join(out)
+
+
+def _locate_obj_non_finite(data: bytes, message: str) -> None:
+    """MeshFileError naming the first ``v`` or ``vt`` line of OBJ ``data`` (LF lines) with a
+    coordinate that is not finite (``1e400`` reads as inf), for ``message``, which names
+    the vertex as trimesh numbered it (from 0, after its reordering: sweep 17 asked for
+    the line); nothing where no such line is found.  Line by line: the error path only."""
+    word = b"vt" if "texture" in message else b"v"
+    for k, ln in enumerate(data.split(b"\n"), start=1):
+        parts = ln.split()
+        if parts[:1] != [word]:
+            continue
+        try:
+            bad = not all(math.isfinite(float(x)) for x in parts[1:])
+        except ValueError:
+            continue
+        if bad:
+            shown = ln.strip()[:60].decode("utf-8", "replace")
+            what = "texture coordinates" if word == b"vt" else "vertex coordinates"
+            raise MeshFileError(f"line {k}: non-finite {what}: {shown!r}")
 
 
 def _locate_obj_mistake(data: bytes) -> None:
