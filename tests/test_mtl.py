@@ -1845,3 +1845,11 @@ def test12v_an_mtl_with_d_and_tr_that_disagree_warns(tmp_path, capsys):
     err = capsys.readouterr().err
     assert 'line 3: warning: "Tr 0.3" beside "d 0.3" (line 2), which say other dissolves' in err
     assert "line 6" not in err
+
+
+def test12w_an_obj_whose_faces_name_no_vertices_names_the_line(tmp_path):
+    """Sweep 17: ``f 1 2 3`` in a file without ``v`` lines said only "the file holds no
+    triangles"."""
+    (tmp_path / "f.obj").write_text("o x\nf 1 2 3\n")
+    with pytest.raises(shapes.MeshFileError, match=r'line 2: "f" refers to v 1, but the file'):
+        shapes.read_mesh_file(tmp_path / "f.obj")

@@ -354,6 +354,8 @@ def _read(path: Path, data: bytes, notes: list) -> MeshFile:
             groups.append(group)
             spans[group] = (v0, nv, f0, nf)
     if nf == 0:
+        if suffix == ".obj":  # (faces that refer past the vertices: name the line, sweep 17)
+            _locate_obj_mistake(data)
         raise MeshFileError("the file holds no triangles" + _no_triangles_why(suffix, data))
     if suffix == ".obj" and (
         (not has_n and _has_line(data, b"vn ")) or (not has_uv and _has_line(data, b"vt "))
