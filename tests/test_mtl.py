@@ -1853,3 +1853,15 @@ def test12w_an_obj_whose_faces_name_no_vertices_names_the_line(tmp_path):
     (tmp_path / "f.obj").write_text("o x\nf 1 2 3\n")
     with pytest.raises(shapes.MeshFileError, match=r'line 2: "f" refers to v 1, but the file'):
         shapes.read_mesh_file(tmp_path / "f.obj")
+
+
+def test12x_obj_lines_ending_in_a_backslash_continue_on_the_next(tmp_path):
+    """Sweep 17: the OBJ spec's line continuation (a backslash at a line's end) was
+    refused, '"v" expects 3 numbers ... got 2'.  The statements are joined, and a later
+    mistake still names its own line."""
+    (tmp_path / "c.obj").write_text("v 0 0 0\nv 1 \\\n 0 0\nv 0 1 0\nf 1 2 \\\n3\n")
+    m = shapes.read_mesh_file(tmp_path / "c.obj")
+    assert len(m.faces) == 1 and np.allclose(np.sort(m.vertices[:, 0]), [0, 0, 1])
+    (tmp_path / "d.obj").write_text("v 0 0 \\\n0\nv 1 0 0\nv 0 1\nf 1 2 3\n")
+    with pytest.raises(shapes.MeshFileError, match=r"line 4: "):
+        shapes.read_mesh_file(tmp_path / "d.obj")

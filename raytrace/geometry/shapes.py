@@ -268,7 +268,29 @@ def read_mesh_bytes(path) -> bytes:
         # CRLF and CR-only lines end as LF ones
         if b"\r" in data:
             data = data.replace(b"\r\n", b"\n").replace(b"\r", b"\n")
+        if b"\\\n" in data:
+            data = _joined_continuations(data)
     return data
+
+
+def _joined_continuations(data: bytes) -> bytes:
+    """OBJ text (LF lines) with each line that ends in a backslash joined to the next, as
+    the OBJ spec allows (sweep 17: such a "v" line was "expects 3 numbers ... got 2"); the
+    lines it took follow it empty, so every line keeps its number (an error names the
+    first line of the statement)."""
+    out, taken, pending = [], 0, b""
+    for ln in data.split(b"\n"):
+        if ln.endswith(b"\\"):
+            pending += ln[:-1] + b" "
+            taken += 1
+            continue
+        out.append(pending + ln)
+        out += [b""] * taken
+        pending, taken = b"", 0
+    if pending:
+        out.append(pending)
+        out += [b""] * (taken - 1)
+    return b"\n".join(out)
 
 
 def _trimesh():
@@ -1116,6 +1138,14 @@ def check_gltf(path, data: bytes, header: dict, notes: list) -> None:
                 f"bytes, but the file holds {len(data) - at - 8} after its chunk header"
             )
 
+    asset = header.get("asset") if isinstance(header.get("asset"), dict) else {}
+    least = asset.get("minVersion")
+    if (
+        isinstance(least, str)
+        and re.fullmatch(r"\d+\.\d+", least)
+        and (tuple(map(int, least.split("."))) > (2, 0))
+    ):  # (sweep 17: 2.1 was read as 2.0 without a word)
+        raise MeshFileError(f"asset.minVersion {least}: raytrace reads glTF 2.0")
     req = header.get("extensionsRequired") or []
     if req:
         raise MeshFileError(
