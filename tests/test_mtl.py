@@ -1865,3 +1865,15 @@ def test12x_obj_lines_ending_in_a_backslash_continue_on_the_next(tmp_path):
     (tmp_path / "d.obj").write_text("v 0 0 \\\n0\nv 1 0 0\nv 0 1\nf 1 2 3\n")
     with pytest.raises(shapes.MeshFileError, match=r"line 4: "):
         shapes.read_mesh_file(tmp_path / "d.obj")
+
+
+def test12y_a_face_line_of_other_words_is_an_error_not_also_a_short_face(tmp_path, capsys):
+    """Sweep 17: ``f 1,2,3`` was warned of as a face of fewer than 3 vertices, skipped, and
+    then refused as not integer indices: one line says what it is."""
+    (tmp_path / "c.obj").write_text("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1,2,3\n")
+    with pytest.raises(shapes.MeshFileError, match=r'line 4: "f" expects integer indices'):
+        shapes.read_mesh_file(tmp_path / "c.obj")
+    assert "fewer than 3 vertices" not in capsys.readouterr().err
+    (tmp_path / "d.obj").write_text("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2\nf 1 2 3\n")
+    assert len(shapes.read_mesh_file(tmp_path / "d.obj").faces) == 1
+    assert "line 4: warning: 1 face line of fewer than 3 vertices" in capsys.readouterr().err

@@ -775,7 +775,11 @@ def _obj_geometry(text: bytes, notes: list) -> bytes:
         notes.append((None, f"{got[scan.COLOURED]} vertices have a colour (v x y z r g b): "
                       "not read, the materials' colours are used"))  # fmt: skip
     _note_elements_not_read(text, notes)
-    if got[scan.SHORT_FACES]:
+    first_short = (text.split(b"\n", int(got[scan.SHORT_LINE]) + 1)[-1].split(b"\n", 1)[0]
+                   if got[scan.SHORT_FACES] else b"")  # fmt: skip
+    # (a face line of other words, "f 1,2,3", is an error below, not a short face: sweep
+    # 17 saw both said of one line)
+    if got[scan.SHORT_FACES] and re.fullmatch(rb"f(?: +-?\d+(?:/-?\d*){0,2})* *", first_short):
         n = int(got[scan.SHORT_FACES])
         notes.append((int(got[scan.SHORT_LINE]),
                       f"{n} face line{'s' if n > 1 else ''} of fewer than 3 vertices (the "
