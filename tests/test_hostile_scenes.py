@@ -1019,3 +1019,26 @@ def test07u_ply_header_mistakes_name_what_is_wrong(tmp_path, edit, fragment):
     (tmp_path / "h.ply").write_bytes(edit(head + b"end_header\n") + body)
     with pytest.raises(MeshFileError, match=re.escape(fragment)):
         read_mesh_file(tmp_path / "h.ply")
+
+
+@pytest.mark.parametrize(
+    "body, fragment",
+    [
+        ("vertex 0 0 0\nvertex 1 x 0\nvertex 1 1 0\n", 'line 5: "vertex" expects 3 numbers'),
+        ("vertex 0 0 0\nvertex 1 0 0\nvertex 1 1 0\nvertex 0 1 0\n",
+         "line 7: a loop of more than 3 vertices"),
+    ],
+)  # fmt: skip
+def test07v_ascii_stl_mistakes_name_their_line(tmp_path, body, fragment):
+    """Sweep 17: numpy's "could not convert string to float" and "cannot reshape array of
+    size 4 into shape (3)" were the messages; a file cut inside a facet said "the file
+    holds no triangles"."""
+    from raytrace.geometry.shapes import MeshFileError, read_mesh_file
+
+    text = f"solid q\nfacet normal 0 0 1\nouter loop\n{body}endloop\nendfacet\nendsolid q\n"
+    (tmp_path / "a.stl").write_text(text)
+    with pytest.raises(MeshFileError, match=re.escape(fragment)):
+        read_mesh_file(tmp_path / "a.stl")
+    (tmp_path / "t.stl").write_text("solid q\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\n")
+    with pytest.raises(MeshFileError, match="the file ends inside the facet of line 2"):
+        read_mesh_file(tmp_path / "t.stl")

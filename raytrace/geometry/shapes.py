@@ -345,6 +345,8 @@ def _read(path: Path, data: bytes, notes: list) -> MeshFile:
     except StopIteration:  # trimesh's OBJ reader on a file without geometry
         raise MeshFileError("the file holds no triangles") from None
     except Exception as e:  # trimesh raises many types for unreadable files
+        if suffix == ".stl" and not _stl_binary(data):
+            _locate_stl_mistake(data)  # names the line where it can
         raise MeshFileError(f"cannot read mesh: {_line(e)}") from None
     groups, vs, fs, uvs, ns, spans = [], [], [], [], [], {}
     nv = nf = 0
@@ -378,6 +380,8 @@ def _read(path: Path, data: bytes, notes: list) -> MeshFile:
     if nf == 0:
         if suffix == ".obj":  # (faces that refer past the vertices: name the line, sweep 17)
             _locate_obj_mistake(data)
+        if suffix == ".stl" and not _stl_binary(data):
+            _locate_stl_mistake(data)
         raise MeshFileError("the file holds no triangles" + _no_triangles_why(suffix, data))
     if suffix == ".obj" and (
         (not has_n and _has_line(data, b"vn ")) or (not has_uv and _has_line(data, b"vt "))
@@ -918,6 +922,51 @@ def _cut_polygon_faces(text: bytes, notes: list) -> bytes:
                       f"first here, of {int(n[j])} vertices): cut as ear clipping cuts "
                       "them"))  # fmt: skip
     return b"".join(out)
+
+
+def _locate_stl_mistake(data: bytes) -> None:
+    """After trimesh failed on an ASCII STL, or read no triangles from it: MeshFileError
+    naming the first line that breaks the form ``facet normal n n n / outer loop / vertex
+    x y z (three) / endloop / endfacet``, or the facet the file ends in (sweep 17:
+    numpy's "could not convert", "cannot reshape array of size 4 into shape (3)", "the
+    file holds no triangles"); nothing where none is found.  The error path only."""
+    lines = data.decode("utf-8", "replace").splitlines()
+    want, verts, open_at = "facet", 0, None
+    for k, ln in enumerate(lines, start=1):
+        w = ln.split()
+        if not w or w[0] in ("solid", "endsolid"):
+            if w[:1] == ["endsolid"] and want != "facet":
+                raise MeshFileError(f"line {k}: the facet of line {open_at} is not complete")
+            continue
+        shown = ln.strip()[:60]
+        if w[0] == "vertex":
+            try:
+                ok = len(w) == 4 and all(math.isfinite(float(x)) for x in w[1:])
+            except ValueError:
+                ok = False
+            if not ok:
+                raise MeshFileError(f'line {k}: "vertex" expects 3 numbers, got {shown!r}')
+            verts += 1
+            if want != "vertex" or verts > 3:
+                raise MeshFileError(f"line {k}: a loop of more than 3 vertices (STL facets "
+                                    f"are triangles): {shown!r}")  # fmt: skip
+            continue
+        if w[0] not in ("facet", "outer", "endloop", "endfacet"):
+            raise MeshFileError(f"line {k}: {shown!r}: not an ASCII STL statement")
+        if w[0] == "facet" and want == "facet":
+            want, open_at = "outer", k
+        elif w[0] == "outer" and want == "outer":
+            want, verts = "vertex", 0
+        elif w[0] == "endloop" and want == "vertex" and verts == 3:
+            want = "endfacet"
+        elif w[0] == "endfacet" and want == "endfacet":
+            want = "facet"
+        else:
+            wanted = "its vertices" if want == "vertex" else want
+            raise MeshFileError(f"line {k}: {shown!r} where the facet of line {open_at} "
+                                f"expects {wanted}")  # fmt: skip
+    if want != "facet":
+        raise MeshFileError(f"the file ends inside the facet of line {open_at}: truncated")
 
 
 def _locate_obj_non_finite(data: bytes, message: str) -> None:
