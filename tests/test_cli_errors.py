@@ -707,12 +707,9 @@ def test_a_read_only_folder_of_current_references_is_read(tmp_path, capsys, monk
     assert rc == 2 and "is not writable" in err, err
 
 
-@pytest.mark.parametrize("value", ["0", "-1", "two", "\u00b2", "", " ", "100000"])
-def test_a_thread_count_numba_cannot_take_is_one_line(value, tmp_path):
-    """Sweep 13: NUMBA_NUM_THREADS=0 or -1 made numba's import raise, a traceback; sweep
-    15: "\u00b2" passed str.isdigit and then raised in int(), a blank value printed numba's
-    warning, and 100000 was blamed on the image's memory."""
-    env = {**os.environ, "NUMBA_NUM_THREADS": value}
+def _render_with(tmp_path, **env):
+    """``raytrace render`` of whitted.toml in a process with ``env`` added to its
+    environment, which must fail in one line (exit 2, no traceback); its result."""
     argv = [
         sys.executable,
         "-m",
@@ -723,8 +720,17 @@ def test_a_thread_count_numba_cannot_take_is_one_line(value, tmp_path):
         "-o",
         str(tmp_path / "x.exr"),
     ]
-    r = subprocess.run(argv, capture_output=True, text=True, env=env)
+    r = subprocess.run(argv, capture_output=True, text=True, env={**os.environ, **env})
     assert r.returncode == 2 and "Traceback" not in r.stderr, r.stderr
+    return r
+
+
+@pytest.mark.parametrize("value", ["0", "-1", "two", "\u00b2", "", " ", "100000"])
+def test_a_thread_count_numba_cannot_take_is_one_line(value, tmp_path):
+    """Sweep 13: NUMBA_NUM_THREADS=0 or -1 made numba's import raise, a traceback; sweep
+    15: "\u00b2" passed str.isdigit and then raised in int(), a blank value printed numba's
+    warning, and 100000 was blamed on the image's memory."""
+    r = _render_with(tmp_path, NUMBA_NUM_THREADS=value)
     assert r.stderr.strip() == (
         f"NUMBA_NUM_THREADS={value!r}: expected a whole number from 1 to 4096 (the threads "
         "numba may use), or leave it unset (one per core)"
@@ -740,19 +746,7 @@ def test_a_threading_layer_numba_cannot_take_is_one_line(value, tmp_path):
 
     if value == "tbb" and importlib.util.find_spec("tbb") is not None:
         pytest.skip("Intel TBB is installed here: the tbb layer is valid")
-    env = {**os.environ, "NUMBA_THREADING_LAYER": value}
-    argv = [
-        sys.executable,
-        "-m",
-        "raytrace",
-        "render",
-        WHITTED,
-        "-q",
-        "-o",
-        str(tmp_path / "x.exr"),
-    ]
-    r = subprocess.run(argv, capture_output=True, text=True, env=env)
-    assert r.returncode == 2 and "Traceback" not in r.stderr, r.stderr
+    r = _render_with(tmp_path, NUMBA_THREADING_LAYER=value)
     assert r.stderr.strip().startswith(f"NUMBA_THREADING_LAYER={value!r}: "), r.stderr
     assert len(r.stderr.strip().splitlines()) == 1 and not (tmp_path / "x.exr").exists()
 

@@ -118,19 +118,25 @@ def _ran_past(total: int, n_faces: int):
                       "malformed")  # fmt: skip
 
 
+def _faces_header(data: bytes, binary: bool = False):
+    """(format, elements, body offset, index of the face element) of PLY ``data`` (see
+    :func:`_header`), or None without a face element (``binary``: or in ASCII)."""
+    head = _header(data)
+    if head is None or (binary and head[0] not in ("binary_little_endian", "binary_big_endian")):
+        return None
+    names = [e[0] for e in head[1]]
+    return (*head, names.index("face")) if "face" in names else None
+
+
 def face_lists(data: bytes):
     """``(counts (F,), indices (sum counts,))`` of the faces of PLY ``data`` as written,
     or None where the layout is not one this reader follows (see the module).
     ValueError where a face record runs past the end of the data (a vertex count larger
     than the indices that follow: trimesh read such a file's faces as triangles)."""
-    head = _header(data)
+    head = _faces_header(data)
     if head is None:
         return None
-    fmt, elements, body = head
-    names = [e[0] for e in elements]
-    if "face" not in names:
-        return None
-    fi = names.index("face")
+    fmt, elements, body, fi = head
     props = elements[fi][2]
     index_prop = next((k for k, p in enumerate(props) if p[0] in _INDEX_NAMES and p[1]), None)
     if index_prop is None or any(t not in _TYPES for p in props for t in p[1:] if t):
@@ -192,14 +198,10 @@ def binary_faces_uniform(data: bytes):
     after elements of fixed-size records) or the records do not fit the data.  One
     numpy record view of the faces: 1e-9 s a face, where :func:`face_lists` walks them
     one by one (37 ms for 1.3 M triangles)."""
-    head = _header(data)
-    if head is None or head[0] not in ("binary_little_endian", "binary_big_endian"):
+    head = _faces_header(data, binary=True)
+    if head is None:
         return None
-    fmt, elements, body = head
-    names = [e[0] for e in elements]
-    if "face" not in names:
-        return None
-    fi = names.index("face")
+    fmt, elements, body, fi = head
     at = body
     for _, count, ps in elements[:fi]:
         if any(p[1] is not None or p[2] not in _TYPES for p in ps):
