@@ -1039,7 +1039,7 @@ def _has_line(data: bytes, start: bytes) -> bool:
     return data.startswith(start) or b"\n" + start in data
 
 
-def _world_matrix(graph, node) -> np.ndarray:
+def world_matrix(graph, node) -> np.ndarray:
     """(4, 4): the transform from the world (``graph.base_frame``) to ``node`` of a trimesh
     scene graph, as ``graph.get`` gives it, multiplied along the path left to right:
     trimesh's own takes numpy's ``multi_dot``, whose search for the best order takes time
@@ -1065,7 +1065,7 @@ def _scene_parts(trimesh, scene, group_of) -> list:
     parts = []
     for node in scene.graph.nodes_geometry:
         m, gname = (
-            _world_matrix(scene.graph, node),
+            world_matrix(scene.graph, node),
             scene.graph.transforms.node_data[node].get("geometry"),
         )
         mesh = scene.geometry.get(gname)
