@@ -196,8 +196,8 @@ def binary_faces_uniform(data: bytes):
     right), or not (False: faces of mixed counts, for :func:`binary_mesh`); None where
     the layout is not one this check follows (faces of scalar properties and one list,
     after elements of fixed-size records) or the records do not fit the data.  One
-    numpy record view of the faces: 1e-9 s a face, where :func:`face_lists` walks them
-    one by one (37 ms for 1.3 M triangles)."""
+    numpy record view of the faces, 45x faster than :func:`face_lists`, which walks them
+    one by one (1.3 M triangles, benchmarks/readers.py)."""
     head = _faces_header(data, binary=True)
     if head is None:
         return None
