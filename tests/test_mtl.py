@@ -1768,9 +1768,9 @@ def _relative_rule(text: bytes):
 def test12s_negative_obj_indices_are_made_absolute_as_the_line_rule_says():
     """Sweep 17: an OBJ of 500,000 quads with negative indices took twice as long to read:
     17 of its 25 s went to rewriting them line by line in Python.  The jitted rewrite
-    (16.6x faster on such a file, benchmarks/readers.py; the same bytes) must give the line rule's text on 3,000
-    random files of v / vt / vn / f lines, spacing and odd tokens, and refuse the same
-    files."""
+    (16.6x faster on such a file, benchmarks/readers.py; the same bytes) must give the
+    line rule's text on 3,000 random files of v / vt / vn / f lines, spacing and odd
+    tokens, and refuse the same files."""
     import random
 
     from raytrace.geometry.obj_scan import absolute_indices
