@@ -1322,3 +1322,12 @@ def test16_shape_mistakes_say_what_they_are(tmp_path, shape, fragment):
     p.write_text('<scene version="3.0.0"><sensor type="perspective"/>' + shape + "</scene>")
     with pytest.raises(SceneError, match=fragment):
         load_mitsuba_xml(p)
+
+
+def test16b_a_document_whose_root_is_not_a_scene_says_so(tmp_path):
+    """Sweep 17: a file whose root is ``<shape version="3.0.0" type="sphere"/>`` said
+    '<shape>: unexpected attribute "version"'."""
+    p = tmp_path / "s.xml"
+    p.write_text('<shape version="3.0.0" type="sphere"/>')
+    with pytest.raises(SceneError, match=r'<shape>: expected a <scene version="3.x"> document'):
+        load_mitsuba_xml(p)

@@ -241,6 +241,9 @@ def _parse(file: str, data: bytes) -> _Node:
     def start(tag, attrs):
         if len(stack) > MAX_ELEMENT_DEPTH:
             raise _Refused(p.CurrentLineNumber, f"elements nested deeper than {MAX_ELEMENT_DEPTH}")
+        if len(stack) == 1 and tag != "scene":  # (the root: before its attributes, sweep 17)
+            raise _Refused(p.CurrentLineNumber, f'<{tag}>: expected a <scene version="3.x"> '
+                                                "document")  # fmt: skip
         extra = sorted(set(attrs) - ATTRIBUTES.get(tag, set(attrs)))
         if extra:
             raise _Refused(p.CurrentLineNumber, f'<{tag}>: unexpected attribute "{extra[0]}"')
