@@ -128,6 +128,18 @@ def _faces_header(data: bytes, binary: bool = False):
     return (*head, names.index("face")) if "face" in names else None
 
 
+def _faces_at(elements, fi: int, body: int) -> int | None:
+    """The byte offset of a binary PLY's face records (element ``fi`` of ``elements``,
+    the data starting at ``body``), or None where an element before them has records of
+    no fixed size (a list property, or a type this reader does not know)."""
+    at = body
+    for _, count, ps in elements[:fi]:
+        if any(p[1] is not None or p[2] not in _TYPES for p in ps):
+            return None
+        at += count * sum(_TYPES[p[2]][0] for p in ps)
+    return at
+
+
 def face_lists(data: bytes):
     """``(counts (F,), indices (sum counts,))`` of the faces of PLY ``data`` as written,
     or None where the layout is not one this reader follows (see the module).
@@ -166,12 +178,8 @@ def face_lists(data: bytes):
         return counts, indices
     if fmt not in ("binary_little_endian", "binary_big_endian"):
         return None
-    at = body
-    for _, count, ps in elements[:fi]:
-        if any(p[1] is not None for p in ps) or any(p[2] not in _TYPES for p in ps):
-            return None
-        at += count * sum(_TYPES[p[2]][0] for p in ps)
-    if any(_TYPES[p[1]][1] is None for p in props if p[1]):  # a list counted by a float
+    at = _faces_at(elements, fi, body)
+    if at is None or any(_TYPES[p[1]][1] is None for p in props if p[1]):  # (a float count)
         return None
     b = np.frombuffer(data, np.uint8)
     count_size = np.array([_TYPES[p[1]][0] if p[1] else 0 for p in props], np.int64)
@@ -202,11 +210,9 @@ def binary_faces_uniform(data: bytes):
     if head is None:
         return None
     fmt, elements, body, fi = head
-    at = body
-    for _, count, ps in elements[:fi]:
-        if any(p[1] is not None or p[2] not in _TYPES for p in ps):
-            return None
-        at += count * sum(_TYPES[p[2]][0] for p in ps)
+    at = _faces_at(elements, fi, body)
+    if at is None:
+        return None
     props, n_faces = elements[fi][2], elements[fi][1]
     lists = [k for k, p in enumerate(props) if p[1] is not None]
     if len(lists) != 1 or any(t not in _TYPES for p in props for t in p[1:] if t):

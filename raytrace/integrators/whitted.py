@@ -289,6 +289,20 @@ def _shadow_unit(share, g, prim, kind, face0, spheres, unit, px, py, pz, gx, gy,
 
 
 @njit(cache=True, forceinline=True, error_model="numpy")
+def _line_sphere(cx, cy, cz, r, ox, oy, oz, dx, dy, dz):
+    """(b, disc, |o - c|^2) of the line o + t d and the sphere (centre c, radius |r|): its
+    roots are ``-b +- sqrt(disc)`` (none where disc < 0), taken about the point of the
+    line nearest the centre (``disc = (r^2 - |h|^2) / |d|^2``, h the centre's offset from
+    the line), which keeps their precision at any radius."""
+    ocx, ocy, ocz = ox - cx, oy - cy, oz - cz
+    inv_a = 1.0 / (dx * dx + dy * dy + dz * dz)
+    b = (ocx * dx + ocy * dy + ocz * dz) * inv_a
+    hx, hy, hz = ocx - b * dx, ocy - b * dy, ocz - b * dz
+    disc = (r * r - (hx * hx + hy * hy + hz * hz)) * inv_a
+    return b, disc, ocx * ocx + ocy * ocy + ocz * ocz
+
+
+@njit(cache=True, forceinline=True, error_model="numpy")
 def _sphere_t(cx, cy, cz, r, ox, oy, oz, dx, dy, dz, t, near_culled):
     """The distance along o + t d to the sphere (centre c, radius |r|) in float64, for
     Embree's float32 hit at ``t`` (whose error grows with the radius: 1.6e-3 at 0.1 units
@@ -297,19 +311,13 @@ def _sphere_t(cx, cy, cz, r, ox, oy, oz, dx, dy, dz, t, near_culled):
     culled back face): on a sphere of radius 1e7 Embree's near root fell below 0 for half
     a view, and it gave the far one, 1.5e6 units away (sweep 16).  Otherwise the root
     nearer ``t``; ``t`` itself where float64 finds the ray missing the sphere by a hair
-    or meeting it only behind the origin.  The roots are taken about the point of the
-    line nearest the centre, ``-b +- sqrt(r^2 - |h|^2)`` with h the centre's offset from
-    the line, which keeps their precision at any radius."""
-    ocx, ocy, ocz = ox - cx, oy - cy, oz - cz
-    inv_a = 1.0 / (dx * dx + dy * dy + dz * dz)
-    b = (ocx * dx + ocy * dy + ocz * dz) * inv_a
-    hx, hy, hz = ocx - b * dx, ocy - b * dy, ocz - b * dz
-    disc = (r * r - (hx * hx + hy * hy + hz * hz)) * inv_a
+    or meeting it only behind the origin.  The roots are :func:`_line_sphere`'s."""
+    b, disc, oc2 = _line_sphere(cx, cy, cz, r, ox, oy, oz, dx, dy, dz)
     if not disc >= 0.0:
         return t
     sq = math.sqrt(disc)
     t0, t1 = -b - sq, -b + sq
-    if t0 > 0.0 and not near_culled and ocx * ocx + ocy * ocy + ocz * ocz > r * r:
+    if t0 > 0.0 and not near_culled and oc2 > r * r:
         return t0
     if t1 <= 0.0:
         return t
@@ -395,21 +403,17 @@ def _culled(g, prim, t, ox, oy, oz, dx, dy, dz, kind, face0, oflags, fnormals, s
 @njit(cache=True, forceinline=True, error_model="numpy")
 def _own_chord(g0, p0, kind, face0, spheres, ox, oy, oz, dx, dy, dz):
     """The distance along o + t d at which a ray that leaves exact sphere (g0, p0) into it
-    (seen from its inside: a dome, :func:`_shadow_unit`) meets it again, in float64: the
-    far root, taken as :func:`_sphere_t` takes it, which keeps its precision at any
-    radius.  0 where the ray leaves the sphere outwards (it cannot meet it again) or (g0,
-    p0) is none (g0 = INVALID_GEOMETRY_ID) or not a sphere."""
+    (seen from its inside: a dome, :func:`_shadow_unit`) meets it again, in float64.  0
+    where the ray leaves the sphere outwards (it cannot meet it again) or (g0,
+    p0) is none (g0 = INVALID_GEOMETRY_ID) or not a sphere.  (The far root of
+    :func:`_line_sphere`.)"""
     if g0 == INVALID_GEOMETRY_ID or kind[g0] != KIND_SPHERE:
         return 0.0
     si = _face_row(face0, g0, p0)
-    ocx, ocy, ocz = ox - spheres[si, 0], oy - spheres[si, 1], oz - spheres[si, 2]
-    inv_a = 1.0 / (dx * dx + dy * dy + dz * dz)
-    b = (ocx * dx + ocy * dy + ocz * dz) * inv_a
+    b, disc, _ = _line_sphere(spheres[si, 0], spheres[si, 1], spheres[si, 2], spheres[si, 3],
+                              ox, oy, oz, dx, dy, dz)  # fmt: skip
     if not b < 0.0:  # d points out of the sphere at o
         return 0.0
-    hx, hy, hz = ocx - b * dx, ocy - b * dy, ocz - b * dz
-    r = spheres[si, 3]
-    disc = (r * r - (hx * hx + hy * hy + hz * hz)) * inv_a
     return -b + math.sqrt(max(disc, 0.0))
 
 
